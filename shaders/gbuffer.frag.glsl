@@ -1,0 +1,29 @@
+#version 300 es
+#define SHADER_NAME gbuffer
+// G-buffer pass, fragment stage (SPEC section 1, pass 1): one MRT write per pixel.
+//   location 0, R32F:         view-space z (negative in front of the camera; cleared to 0 = background)
+//   location 1, RGBA16F:      xyz unit view-space normal, facing the camera; w Blinn-Phong exponent n
+//   location 2, SRGB8_ALPHA8: rgb albedo = Kd * diffuse map (linear; the target encodes sRGB), a = Ks
+// Faces seen from behind get their normal flipped, so open meshes (walls, a teapot) shade both sides.
+precision highp float;
+
+in vec3 vViewPosition;
+in vec3 vViewNormal;
+in vec2 vUV;
+
+uniform vec3 uDiffuse;
+uniform sampler2D uDiffuseMap;
+uniform float uSpecular;
+uniform float uShininess;
+
+layout(location = 0) out float oDepth;
+layout(location = 1) out vec4 oNormal;
+layout(location = 2) out vec4 oAlbedo;
+
+void main() {
+  vec3 n = normalize(vViewNormal);
+  if (!gl_FrontFacing) n = -n;
+  oDepth = vViewPosition.z;
+  oNormal = vec4(n, uShininess);
+  oAlbedo = vec4(uDiffuse * texture(uDiffuseMap, vUV).rgb, uSpecular);
+}

@@ -1,0 +1,25 @@
+#version 300 es
+#define SHADER_NAME gbuffer
+// G-buffer pass, vertex stage (SPEC section 1, pass 1).
+// In: model-space position, normal, UV. Out: view-space position and normal (normal matrix =
+// inverse transpose of the model-view's upper 3x3), clip-space position.
+
+layout(location = 0) in vec3 aPosition; // locations fixed here and in src/scene/gpu.ts ATTRIBUTES
+layout(location = 1) in vec3 aNormal;
+layout(location = 2) in vec2 aUV;
+
+uniform mat4 uModelView;
+uniform mat3 uNormalMatrix;
+uniform mat4 uProjection;
+
+out vec3 vViewPosition;
+out vec3 vViewNormal;
+out vec2 vUV;
+
+void main() {
+  vec4 viewPosition = uModelView * vec4(aPosition, 1.0);
+  vViewPosition = viewPosition.xyz;
+  vViewNormal = uNormalMatrix * aNormal;
+  vUV = aUV;
+  gl_Position = uProjection * viewPosition;
+}

@@ -1,0 +1,27 @@
+/**
+ * The one full-screen triangle every full-screen pass draws: three vertices generated from
+ * gl_VertexID in shaders/fullscreen.vert.glsl, so there is no vertex buffer at all, only an
+ * empty vertex array (WebGL2 wants one bound).
+ */
+import { createResources } from './resources.js';
+import vertex from '../../shaders/fullscreen.vert.glsl?raw';
+
+export { vertex as fullscreenVertex };
+
+export interface FullscreenTriangle {
+  draw(): void;
+  dispose(): void;
+}
+
+export function createFullscreenTriangle(gl: WebGL2RenderingContext): FullscreenTriangle {
+  const resources = createResources(gl);
+  const vao = resources.vertexArray();
+  return {
+    draw() {
+      gl.bindVertexArray(vao);
+      gl.drawArrays(gl.TRIANGLES, 0, 3);
+      gl.bindVertexArray(null);
+    },
+    dispose: () => resources.dispose(),
+  };
+}

@@ -1,0 +1,65 @@
+/**
+ * Every GL object a module creates goes through a tracker, and the module's dispose() is one
+ * call to the tracker's dispose(): nothing is listed twice by hand, so nothing is forgotten.
+ */
+/** Any object a context creates and deletes. */
+export type GlObject = WebGLTexture | WebGLFramebuffer | WebGLBuffer | WebGLVertexArrayObject | WebGLProgram;
+
+export interface Resources {
+  texture(): WebGLTexture;
+  framebuffer(): WebGLFramebuffer;
+  buffer(): WebGLBuffer;
+  vertexArray(): WebGLVertexArrayObject;
+  /** Adopts a program created elsewhere (e.g. by twgl) so it is deleted with the rest. */
+  program(program: WebGLProgram): WebGLProgram;
+  /** Deletes one tracked object now (a resize replacing a texture). */
+  release(object: GlObject): void;
+  /** Deletes every object still tracked. Safe to call twice. */
+  dispose(): void;
+  /** How many objects are alive, for leak tests. */
+  readonly count: number;
+}
+
+type Kind = 'texture' | 'framebuffer' | 'buffer' | 'vertexArray' | 'program';
+
+function must<T>(object: T | null, what: string): T {
+  if (object === null) throw new Error(`alchemy-ao: gl.create${what}() returned null (context lost?)`);
+  return object;
+}
+
+export function createResources(gl: WebGL2RenderingContext): Resources {
+  const alive = new Map<GlObject, Kind>();
+  const track = <T extends GlObject>(object: T, kind: Kind): T => {
+    alive.set(object, kind);
+    return object;
+  };
+  const destroy = (object: GlObject, kind: Kind) => {
+    switch (kind) {
+      case 'texture': gl.deleteTexture(object as WebGLTexture); break;
+      case 'framebuffer': gl.deleteFramebuffer(object as WebGLFramebuffer); break;
+      case 'buffer': gl.deleteBuffer(object as WebGLBuffer); break;
+      case 'vertexArray': gl.deleteVertexArray(object as WebGLVertexArrayObject); break;
+      case 'program': gl.deleteProgram(object as WebGLProgram); break;
+    }
+  };
+  return {
+    texture: () => track(must(gl.createTexture(), 'Texture'), 'texture'),
+    framebuffer: () => track(must(gl.createFramebuffer(), 'Framebuffer'), 'framebuffer'),
+    buffer: () => track(must(gl.createBuffer(), 'Buffer'), 'buffer'),
+    vertexArray: () => track(must(gl.createVertexArray(), 'VertexArray'), 'vertexArray'),
+    program: (program) => track(program, 'program'),
+    release(object) {
+      const kind = alive.get(object);
+      if (kind === undefined) return;
+      alive.delete(object);
+      destroy(object, kind);
+    },
+    dispose() {
+      for (const [object, kind] of alive) destroy(object, kind);
+      alive.clear();
+    },
+    get count() {
+      return alive.size;
+    },
+  };
+}

@@ -1,0 +1,126 @@
+/**
+ * Render targets: textures sized to the canvas and the framebuffers that bind them. Formats are
+ * named, each with what it needs from the context; a framebuffer is checked for completeness
+ * whenever its attachments' storage changes.
+ */
+import { requireExtension } from './context.js';
+import type { Resources } from './resources.js';
+
+export type TargetFormat = 'r8' | 'r32f' | 'rgba16f' | 'rgba8' | 'srgba8' | 'depth24';
+
+interface FormatInfo {
+  internalFormat: number;
+  format: number;
+  type: number;
+  /** Rendering to it needs EXT_color_buffer_float. */
+  float: boolean;
+}
+
+const FORMATS: Record<TargetFormat, FormatInfo> = {
+  r8: { internalFormat: 0x8229 /* R8 */, format: 0x1903 /* RED */, type: 0x1401 /* UNSIGNED_BYTE */, float: false },
+  r32f: { internalFormat: 0x822e /* R32F */, format: 0x1903 /* RED */, type: 0x1406 /* FLOAT */, float: true },
+  rgba16f: { internalFormat: 0x881a /* RGBA16F */, format: 0x1908 /* RGBA */, type: 0x140b /* HALF_FLOAT */, float: true },
+  rgba8: { internalFormat: 0x8058 /* RGBA8 */, format: 0x1908 /* RGBA */, type: 0x1401 /* UNSIGNED_BYTE */, float: false },
+  // Linear values in, sRGB-encoded storage: 8 bits without banding in the darks.
+  srgba8: { internalFormat: 0x8c43 /* SRGB8_ALPHA8 */, format: 0x1908 /* RGBA */, type: 0x1401 /* UNSIGNED_BYTE */, float: false },
+  depth24: { internalFormat: 0x81a6 /* DEPTH_COMPONENT24 */, format: 0x1902 /* DEPTH_COMPONENT */, type: 0x1405 /* UNSIGNED_INT */, float: false },
+};
+
+/** A target's declaration: what it stores, in which space. */
+export interface TargetSpec {
+  format: TargetFormat;
+  /** Channel contents and space, shown in the docs and the debug views. */
+  doc: string;
+}
+
+export interface Targets<Name extends string> {
+  readonly textures: Readonly<Record<Name, WebGLTexture>>;
+  readonly width: number;
+  readonly height: number;
+  /** A framebuffer with `colors` as COLOR_ATTACHMENT0.. in order and an optional depth target. */
+  framebuffer(colors: readonly Name[], depth?: Name): WebGLFramebuffer;
+  /** Re-specifies every texture's storage; returns false (and does nothing) when the size is unchanged. */
+  resize(width: number, height: number): boolean;
+}
+
+const STATUS: Record<number, string> = {
+  0x8cd6: 'INCOMPLETE_ATTACHMENT',
+  0x8cd7: 'INCOMPLETE_MISSING_ATTACHMENT',
+  0x8cd9: 'INCOMPLETE_DIMENSIONS',
+  0x8cdd: 'UNSUPPORTED',
+  0x8d56: 'INCOMPLETE_MULTISAMPLE',
+};
+
+export function createTargets<Name extends string>(
+  gl: WebGL2RenderingContext,
+  resources: Resources,
+  specs: Readonly<Record<Name, TargetSpec>>,
+): Targets<Name> {
+  const names = Object.keys(specs) as Name[];
+  if (names.some((name) => FORMATS[specs[name].format].float)) {
+    requireExtension(gl, 'EXT_color_buffer_float', `to render to the float G-buffer targets (${names.filter((n) => FORMATS[specs[n].format].float).join(', ')})`);
+  }
+  const textures = {} as Record<Name, WebGLTexture>;
+  for (const name of names) {
+    const texture = resources.texture();
+    gl.bindTexture(gl.TEXTURE_2D, texture);
+    // Every pass reads targets with texelFetch: nearest, clamped, no mips.
+    gl.texParameteri(gl.TEXTURE_2D, gl.TEXTURE_MIN_FILTER, gl.NEAREST);
+    gl.texParameteri(gl.TEXTURE_2D, gl.TEXTURE_MAG_FILTER, gl.NEAREST);
+    gl.texParameteri(gl.TEXTURE_2D, gl.TEXTURE_WRAP_S, gl.CLAMP_TO_EDGE);
+    gl.texParameteri(gl.TEXTURE_2D, gl.TEXTURE_WRAP_T, gl.CLAMP_TO_EDGE);
+    textures[name] = texture;
+  }
+  gl.bindTexture(gl.TEXTURE_2D, null);
+
+  const framebuffers: { fbo: WebGLFramebuffer; label: string }[] = [];
+  let width = 0;
+  let height = 0;
+
+  const check = (fbo: WebGLFramebuffer, label: string) => {
+    gl.bindFramebuffer(gl.FRAMEBUFFER, fbo);
+    const status = gl.checkFramebufferStatus(gl.FRAMEBUFFER);
+    gl.bindFramebuffer(gl.FRAMEBUFFER, null);
+    if (status !== gl.FRAMEBUFFER_COMPLETE && !gl.isContextLost()) {
+      throw new Error(`alchemy-ao: framebuffer [${label}] is not complete: ${STATUS[status] ?? `0x${status.toString(16)}`}`);
+    }
+  };
+
+  return {
+    textures,
+    get width() {
+      return width;
+    },
+    get height() {
+      return height;
+    },
+    framebuffer(colors, depth) {
+      const fbo = resources.framebuffer();
+      gl.bindFramebuffer(gl.FRAMEBUFFER, fbo);
+      colors.forEach((name, i) => gl.framebufferTexture2D(gl.FRAMEBUFFER, gl.COLOR_ATTACHMENT0 + i, gl.TEXTURE_2D, textures[name], 0));
+      if (depth !== undefined) gl.framebufferTexture2D(gl.FRAMEBUFFER, gl.DEPTH_ATTACHMENT, gl.TEXTURE_2D, textures[depth], 0);
+      gl.drawBuffers(colors.map((_, i) => gl.COLOR_ATTACHMENT0 + i));
+      gl.bindFramebuffer(gl.FRAMEBUFFER, null);
+      const label = [...colors, ...(depth ? [depth] : [])].join(', ');
+      framebuffers.push({ fbo, label });
+      if (width > 0) check(fbo, label);
+      return fbo;
+    },
+    resize(w, h) {
+      if (w === width && h === height) return false;
+      if (!(w >= 1 && h >= 1 && Number.isInteger(w) && Number.isInteger(h))) {
+        throw new RangeError(`alchemy-ao: target size must be positive integers, got ${w} x ${h}`);
+      }
+      for (const name of names) {
+        const info = FORMATS[specs[name].format];
+        gl.bindTexture(gl.TEXTURE_2D, textures[name]);
+        gl.texImage2D(gl.TEXTURE_2D, 0, info.internalFormat, w, h, 0, info.format, info.type, null);
+      }
+      gl.bindTexture(gl.TEXTURE_2D, null);
+      width = w;
+      height = h;
+      for (const { fbo, label } of framebuffers) check(fbo, label);
+      return true;
+    },
+  };
+}

@@ -1,0 +1,275 @@
+/**
+ * The one parameter schema. Every user-facing setting is declared here exactly once, with its
+ * default, range, label and documentation; defaults, validation, the lil-gui panel, the HUD and
+ * the README table are all derived from it. No other file writes a default.
+ */
+
+/** Which part of the frame a parameter belongs to (a folder in the panel, a block in the docs). */
+export type ParamGroup = 'ao' | 'blur' | 'shading' | 'view';
+
+interface ParamBase {
+  label: string;
+  /** One sentence a user reads in the panel tooltip and the README. */
+  doc: string;
+  group: ParamGroup;
+  /** True when a change rebuilds a program (a loop bound or a #define), not just a uniform. */
+  compileTime?: boolean;
+}
+
+export interface NumberParam extends ParamBase {
+  kind: 'number';
+  value: number;
+  min: number;
+  max: number;
+  step: number;
+  integer?: boolean;
+  /** The symbol used in SPEC.md and the shaders, e.g. "sigma". */
+  symbol?: string;
+}
+
+export interface EnumParam<T extends string = string> extends ParamBase {
+  kind: 'enum';
+  value: T;
+  options: readonly T[];
+}
+
+export interface BooleanParam extends ParamBase {
+  kind: 'boolean';
+  value: boolean;
+}
+
+/** A linear RGB colour, each channel in [0, 1]. */
+export interface ColorParam extends ParamBase {
+  kind: 'color';
+  value: readonly [number, number, number];
+}
+
+export type ParamSpec = NumberParam | EnumParam | BooleanParam | ColorParam;
+
+/** Debug views: what the shading pass writes to the screen. */
+export const DEBUG_VIEWS = ['final', 'aoBlurred', 'aoRaw', 'aoOnly', 'positions', 'normals', 'albedo', 'depth'] as const;
+export type DebugView = (typeof DEBUG_VIEWS)[number];
+
+export const TECHNIQUES = ['alchemy'] as const;
+export const SAMPLERS = ['random'] as const;
+export const FILTERS = ['none', 'bilateral'] as const;
+export const SCENES = ['room', 'plane'] as const;
+
+export const schema = {
+  // --- ambient obscurance (SPEC section 3) -----------------------------------------------
+  technique: {
+    kind: 'enum', group: 'ao', value: 'alchemy', options: TECHNIQUES, compileTime: true,
+    label: 'technique',
+    // The algorithm this project is named after.
+    doc: 'Screen-space AO estimator: Alchemy ambient obscurance (McGuire et al. 2011).',
+  },
+  sampler: {
+    kind: 'enum', group: 'ao', value: 'random', options: SAMPLERS,
+    label: 'sampler',
+    // The original Alchemy choice; the study compares the others against it.
+    doc: 'How the N kernel points are placed in the hemisphere.',
+  },
+  samples: {
+    kind: 'number', group: 'ao', value: 16, min: 4, max: 576, step: 1, integer: true, compileTime: true, symbol: 'N',
+    label: 'samples N',
+    // The paper used 12; 16 leaves noise that a 4x4-tile blur removes, at interactive cost.
+    doc: 'Kernel points per pixel (a #define: changing it rebuilds the AO program).',
+  },
+  radius: {
+    kind: 'number', group: 'ao', value: 1, min: 0, max: 5, step: 0.01, symbol: 'r',
+    label: 'radius r',
+    // A metre: the size of the room's furniture, so creases and contact read at a glance.
+    doc: 'World-space sampling radius, in scene units.',
+  },
+  bias: {
+    kind: 'number', group: 'ao', value: 0.005, min: 0, max: 0.1, step: 0.0005, symbol: 'beta',
+    label: 'bias beta',
+    // The thesis' value: enough to hide depth-precision self-occlusion on flat floors.
+    doc: 'Depth bias; the estimator subtracts z_P * beta, so it grows with distance.',
+  },
+  intensity: {
+    kind: 'number', group: 'ao', value: 0.5, min: 0, max: 2, step: 0.001, symbol: 'sigma',
+    label: 'intensity sigma',
+    // With r = 1 and k = 2, the built-in room's floor-wall crease reads about 0.5, as
+    // cosine-weighted AO of a 90-degree crease does. (The thesis' study used 0.05 with r = 0.5, k = 6.)
+    doc: 'Intensity scale of the obscurance sum. It has units of length: scale it with r.',
+  },
+  contrast: {
+    kind: 'number', group: 'ao', value: 2, min: 0.1, max: 10, step: 0.1, symbol: 'k',
+    label: 'contrast k',
+    // Deepens creases without greying open floor; the thesis' study used 6.
+    doc: 'Exponent applied to the obscurance.',
+  },
+  epsilon: {
+    kind: 'number', group: 'ao', value: 1e-4, min: 1e-6, max: 0.01, step: 1e-6, symbol: 'epsilon',
+    label: 'epsilon',
+    // SPEC section 3: small against v.v at the kernel's smallest distance (0.1 r)^2.
+    doc: 'Guards the division by v.v against zero.',
+  },
+  seed: {
+    kind: 'number', group: 'ao', value: 1, min: 0, max: 2147483647, step: 1, integer: true,
+    label: 'seed',
+    // Any fixed value: the point is that one seed gives one image.
+    doc: 'Seed of the kernel and noise PRNG; the same seed renders the same image.',
+  },
+  // --- blur ---------------------------------------------------------------------------------
+  filter: {
+    kind: 'enum', group: 'blur', value: 'bilateral', options: FILTERS,
+    label: 'filter',
+    // The Alchemy paper's choice: keeps AO from bleeding across depth edges.
+    doc: 'Denoising filter run on the raw AO: none, or a separable depth- and normal-aware bilateral.',
+  },
+  blurRadius: {
+    kind: 'number', group: 'blur', value: 4, min: 1, max: 8, step: 1, integer: true, compileTime: true,
+    label: 'blur radius',
+    // The noise tile is 4 pixels wide: a radius of 4 covers a whole tile either side.
+    doc: 'Taps either side of the centre in each of the two blur directions (a #define).',
+  },
+  blurSigma: {
+    kind: 'number', group: 'blur', value: 3, min: 0.5, max: 8, step: 0.1, symbol: 'sigma_s',
+    label: 'blur sigma_s',
+    // The thesis' bilateral sigma_s.
+    doc: 'Spatial standard deviation of the blur, in pixels.',
+  },
+  blurDepthTolerance: {
+    kind: 'number', group: 'blur', value: 0.02, min: 0.001, max: 1, step: 0.001,
+    label: 'depth tolerance',
+    // 2% of the depth: neighbours on the same surface pass, a silhouette edge does not.
+    doc: 'Relative depth difference at which a neighbour\'s weight falls to 1/e.',
+  },
+  blurNormalPower: {
+    kind: 'number', group: 'blur', value: 8, min: 0, max: 64, step: 1,
+    label: 'normal power',
+    // cos^8 halves a neighbour's weight at 24 degrees: creases stay crisp, curved surfaces blur.
+    doc: 'Exponent on the normals\' dot product in the blur weight; 0 ignores normals.',
+  },
+  // --- shading (SPEC section 1, pass 4) ---------------------------------------------------
+  aoEnabled: {
+    kind: 'boolean', group: 'shading', value: true,
+    label: 'AO on',
+    // The point of the project; off shows what the ambient term looks like without it.
+    doc: 'Multiply the ambient term by the AO (off: ambient is unoccluded).',
+  },
+  ambient: {
+    kind: 'color', group: 'shading', value: [0.58, 0.6, 0.64],
+    label: 'ambient Ka',
+    // A strong, slightly blue sky term, stronger than the key light, so the AO shapes the image.
+    doc: 'Ambient light colour, multiplied by the albedo and the AO.',
+  },
+  lightColor: {
+    kind: 'color', group: 'shading', value: [0.5, 0.47, 0.42],
+    label: 'light colour',
+    // A warm key light, weaker than the ambient so the AO stays visible.
+    doc: 'Directional light colour (Id = Is), multiplied by Kd and Ks.',
+  },
+  lightAzimuth: {
+    kind: 'number', group: 'shading', value: 35, min: -180, max: 180, step: 1,
+    label: 'light azimuth',
+    // From the front right, so the room's back wall is lit.
+    doc: 'Direction the light comes from, degrees about the world up axis.',
+  },
+  lightElevation: {
+    kind: 'number', group: 'shading', value: 55, min: -90, max: 90, step: 1,
+    label: 'light elevation',
+    // High enough that the floor is lit, low enough to model the objects.
+    doc: 'Angle of the light above the horizon, degrees.',
+  },
+  // --- view -----------------------------------------------------------------------------------
+  debugView: {
+    kind: 'enum', group: 'view', value: 'final', options: DEBUG_VIEWS,
+    label: 'debug view',
+    // The shaded frame; the rest show each buffer of the pipeline.
+    doc: 'Which buffer is shown: the final frame, the AO before or after the blur, or a G-buffer channel.',
+  },
+  scene: {
+    kind: 'enum', group: 'view', value: 'room', options: SCENES,
+    label: 'scene',
+    // The built-in room has corners, cracks and contact shadows to look at.
+    doc: 'Built-in scene: the generated room, or an open plane (which must come out unoccluded).',
+  },
+} as const satisfies Record<string, ParamSpec>;
+
+export type Schema = typeof schema;
+export type ParamName = keyof Schema;
+
+type ValueOf<S> = S extends { kind: 'number' }
+  ? number
+  : S extends { kind: 'boolean' }
+    ? boolean
+    : S extends { kind: 'color' }
+      ? [number, number, number]
+      : S extends { kind: 'enum'; options: readonly (infer T)[] }
+        ? T
+        : never;
+
+/** The full set of settings, typed from the schema. */
+export type Params = { -readonly [K in ParamName]: ValueOf<Schema[K]> };
+
+export const paramNames = Object.keys(schema) as ParamName[];
+
+/** A fresh object of every default. */
+export function defaultParams(): Params {
+  const out: Record<string, unknown> = {};
+  for (const name of paramNames) {
+    const spec: ParamSpec = schema[name];
+    out[name] = spec.kind === 'color' ? [...spec.value] : spec.value;
+  }
+  return out as Params;
+}
+
+/**
+ * Checks one value against its declaration.
+ * @throws TypeError for an unknown name or a value of the wrong type, RangeError for a number
+ * outside its range, a non-integer where an integer is required, or an unknown enum option.
+ * Each message names the option, the value and what was expected.
+ */
+export function validateParam(name: string, value: unknown): void {
+  if (!Object.prototype.hasOwnProperty.call(schema, name)) {
+    throw new TypeError(`alchemy-ao: unknown option '${name}' (known: ${paramNames.join(', ')})`);
+  }
+  const spec: ParamSpec = schema[name as ParamName];
+  const shown = typeof value === 'string' ? `'${value}'` : Array.isArray(value) ? `[${value.join(', ')}]` : String(value);
+  switch (spec.kind) {
+    case 'number':
+      if (typeof value !== 'number' || Number.isNaN(value)) {
+        throw new TypeError(`alchemy-ao: option '${name}' must be a number, got ${shown}`);
+      }
+      if (value < spec.min || value > spec.max) {
+        throw new RangeError(`alchemy-ao: option '${name}' = ${shown} is outside [${spec.min}, ${spec.max}]`);
+      }
+      if (spec.integer && !Number.isInteger(value)) {
+        throw new RangeError(`alchemy-ao: option '${name}' = ${shown} must be an integer in [${spec.min}, ${spec.max}]`);
+      }
+      return;
+    case 'boolean':
+      if (typeof value !== 'boolean') throw new TypeError(`alchemy-ao: option '${name}' must be a boolean, got ${shown}`);
+      return;
+    case 'enum':
+      if (typeof value !== 'string') throw new TypeError(`alchemy-ao: option '${name}' must be a string, got ${shown}`);
+      if (!(spec.options as readonly string[]).includes(value)) {
+        throw new RangeError(`alchemy-ao: option '${name}' = ${shown} is not one of ${spec.options.map((o) => `'${o}'`).join(', ')}`);
+      }
+      return;
+    case 'color':
+      if (!Array.isArray(value) || value.length !== 3 || value.some((c) => typeof c !== 'number' || Number.isNaN(c))) {
+        throw new TypeError(`alchemy-ao: option '${name}' must be an [r, g, b] array of numbers, got ${shown}`);
+      }
+      if (value.some((c: number) => c < 0 || c > 1)) {
+        throw new RangeError(`alchemy-ao: option '${name}' = ${shown} has a channel outside [0, 1]`);
+      }
+      return;
+  }
+}
+
+/**
+ * Returns `base` with `patch` applied, after validating every patched value. `base` is not
+ * modified, so a rejected patch leaves the caller's settings (and the frame) as they were.
+ */
+export function withParams(base: Params, patch: Partial<Params>): Params {
+  for (const [name, value] of Object.entries(patch)) validateParam(name, value);
+  const next = { ...base, ...patch } as Params;
+  for (const name of paramNames) {
+    if (schema[name].kind === 'color') (next as Record<string, unknown>)[name] = [...(next[name] as number[])];
+  }
+  return next;
+}

@@ -1,0 +1,27 @@
+/** What every pass shares: where it draws and the frame it draws for. */
+import type { Params } from '../params.js';
+import type { Camera } from '../scene/camera.js';
+
+/** A render destination: a framebuffer (null = the canvas) and its size in pixels. */
+export interface Output {
+  framebuffer: WebGLFramebuffer | null;
+  width: number;
+  height: number;
+}
+
+/** The per-frame settings every pass reads from. */
+export interface Frame {
+  params: Params;
+  camera: Camera;
+}
+
+/** One pass: render its inputs into an output; dispose deletes everything it created. */
+export interface Pass<Inputs> {
+  render(inputs: Inputs, frame: Frame): void;
+  dispose(): void;
+}
+
+export function bindOutput(gl: WebGL2RenderingContext, output: Output): void {
+  gl.bindFramebuffer(gl.FRAMEBUFFER, output.framebuffer);
+  gl.viewport(0, 0, output.width, output.height);
+}

@@ -1,0 +1,118 @@
+/**
+ * The frame, as data and then as code. TARGETS declares every texture the frame writes (format
+ * and what each channel holds, in which space); render() runs the passes in order:
+ *
+ *   G-buffer -> Alchemy AO -> blur H -> blur V -> shade (+ the demo's overlay, in the DOM)
+ *
+ * The pipeline owns the targets, the shared full-screen triangle and the passes, and deletes all
+ * of them in dispose(). It never touches the canvas beyond drawing into it.
+ */
+import { createFullscreenTriangle } from './gl/fullscreen.js';
+import { createResources } from './gl/resources.js';
+import { createTargets, type TargetSpec } from './gl/targets.js';
+import type { Params } from './params.js';
+import { createAlchemyPass } from './passes/alchemy.js';
+import { createBilateralPass } from './passes/bilateral.js';
+import { createGBufferPass } from './passes/gbuffer.js';
+import { createShadingPass } from './passes/shading.js';
+import type { Frame, Output } from './passes/types.js';
+import type { Camera } from './scene/camera.js';
+import type { GpuScene } from './scene/gpu.js';
+
+export const TARGETS = {
+  depth: { format: 'r32f', doc: 'view-space z, negative in front of the camera; 0 = background' },
+  normal: { format: 'rgba16f', doc: 'xyz unit view-space normal facing the camera; w Blinn-Phong exponent' },
+  albedo: { format: 'srgba8', doc: 'rgb albedo (Kd x diffuse map), stored sRGB, read linear; a specular intensity' },
+  zbuffer: { format: 'depth24', doc: 'hardware depth for the G-buffer depth test only' },
+  aoRaw: { format: 'r8', doc: 'obscurance straight from the AO pass, 1 = unoccluded' },
+  aoBlurH: { format: 'r8', doc: 'obscurance after the horizontal blur' },
+  ao: { format: 'r8', doc: 'obscurance after both blur directions' },
+} as const satisfies Record<string, TargetSpec>;
+
+export type TargetName = keyof typeof TARGETS;
+
+export interface Pipeline {
+  /** Resizes every target; does nothing when the size is unchanged. */
+  resize(width: number, height: number): void;
+  /** Renders one frame of `scene` seen by `camera` into `output` (default: the canvas). */
+  render(scene: GpuScene, camera: Camera, params: Params, output?: Output): void;
+  /**
+   * Reads a target back as 4 floats per pixel, rows bottom-up (GL order). For tests and the
+   * study; it stalls the GPU.
+   */
+  readTarget(name: Exclude<TargetName, 'zbuffer'>): Float32Array;
+  readonly width: number;
+  readonly height: number;
+  dispose(): void;
+}
+
+export function createPipeline(gl: WebGL2RenderingContext, width: number, height: number): Pipeline {
+  const resources = createResources(gl);
+  const targets = createTargets(gl, resources, TARGETS);
+  targets.resize(width, height);
+  const framebuffers = {
+    gbuffer: targets.framebuffer(['depth', 'normal', 'albedo'], 'zbuffer'),
+    aoRaw: targets.framebuffer(['aoRaw']),
+    aoBlurH: targets.framebuffer(['aoBlurH']),
+    ao: targets.framebuffer(['ao']),
+  };
+  const readBuffer = resources.framebuffer();
+  const triangle = createFullscreenTriangle(gl);
+  const passes = {
+    gbuffer: createGBufferPass(gl),
+    alchemy: createAlchemyPass(gl, triangle),
+    blur: createBilateralPass(gl, triangle),
+    shading: createShadingPass(gl, triangle),
+  };
+  const into = (framebuffer: WebGLFramebuffer | null): Output => ({ framebuffer, width: targets.width, height: targets.height });
+
+  return {
+    get width() {
+      return targets.width;
+    },
+    get height() {
+      return targets.height;
+    },
+    resize(w, h) {
+      targets.resize(w, h);
+    },
+    render(scene, camera, params, output = into(null)) {
+      const t = targets.textures;
+      const frame: Frame = { params, camera };
+      passes.gbuffer.render({ scene, output: into(framebuffers.gbuffer) }, frame);
+      passes.alchemy.render({ depth: t.depth, normal: t.normal, output: into(framebuffers.aoRaw) }, frame);
+      let ao = t.aoRaw;
+      if (params.filter === 'bilateral') {
+        passes.blur.render({ ao: t.aoRaw, depth: t.depth, normal: t.normal, direction: 'horizontal', output: into(framebuffers.aoBlurH) }, frame);
+        passes.blur.render({ ao: t.aoBlurH, depth: t.depth, normal: t.normal, direction: 'vertical', output: into(framebuffers.ao) }, frame);
+        ao = t.ao;
+      }
+      passes.shading.render({ depth: t.depth, normal: t.normal, albedo: t.albedo, ao, aoRaw: t.aoRaw, output }, frame);
+    },
+    readTarget(name) {
+      const spec: TargetSpec = TARGETS[name];
+      const w = targets.width;
+      const h = targets.height;
+      gl.bindFramebuffer(gl.FRAMEBUFFER, readBuffer);
+      gl.framebufferTexture2D(gl.FRAMEBUFFER, gl.COLOR_ATTACHMENT0, gl.TEXTURE_2D, targets.textures[name], 0);
+      gl.readBuffer(gl.COLOR_ATTACHMENT0);
+      let out: Float32Array;
+      if (spec.format === 'r32f' || spec.format === 'rgba16f') {
+        out = new Float32Array(w * h * 4);
+        gl.readPixels(0, 0, w, h, gl.RGBA, gl.FLOAT, out);
+      } else {
+        const bytes = new Uint8Array(w * h * 4);
+        gl.readPixels(0, 0, w, h, gl.RGBA, gl.UNSIGNED_BYTE, bytes);
+        out = Float32Array.from(bytes, (b) => b / 255);
+      }
+      gl.framebufferTexture2D(gl.FRAMEBUFFER, gl.COLOR_ATTACHMENT0, gl.TEXTURE_2D, null, 0);
+      gl.bindFramebuffer(gl.FRAMEBUFFER, null);
+      return out;
+    },
+    dispose() {
+      for (const pass of Object.values(passes)) pass.dispose();
+      triangle.dispose();
+      resources.dispose();
+    },
+  };
+}

@@ -1,0 +1,89 @@
+/**
+ * The built-in scenes. The room is generated here and written to public/models/room/ by
+ * scripts/generate-room.ts (so the demo loads it through the OBJ path like any other model);
+ * the plane is built in memory. Each comes with its default orbit and, for tests, named world-
+ * space probe points whose expected obscurance is known.
+ */
+import type { MaterialData, MeshData } from './mesh.js';
+import type { OrbitState } from './camera.js';
+import { MeshBuilder } from './procedural.js';
+
+export interface BuiltinScene {
+  orbit: OrbitState;
+  /** World-space points the tests read: each scene says what they should show. */
+  probes: Record<string, [number, number, number]>;
+}
+
+/** Half the room's floor edge, in metres. */
+export const ROOM_HALF = 6;
+/** Wall height, in metres. */
+export const ROOM_WALL = 4;
+
+export const ROOM: BuiltinScene = {
+  orbit: { target: [0, 1.2, -1.5], distance: 14, azimuth: 28, elevation: 30, fovY: 50 },
+  probes: {
+    // Where the floor meets the back wall, clear of every object: an inside corner.
+    corner: [0.6, 0.03, -ROOM_HALF + 0.03],
+    // Open floor 1.6 m in front of it: farther than the 0.5 m radius from any wall or object.
+    openFloor: [0.6, 0, -ROOM_HALF + 1.6],
+  },
+};
+
+export const ROOM_FILES = { obj: 'room.obj', mtl: 'room.mtl', floorTexture: 'floor.png' } as const;
+
+const material = (name: string, diffuse: [number, number, number], specular = 0.05, shininess = 16, diffuseMap?: string): MaterialData => ({
+  name,
+  diffuse,
+  specular,
+  shininess,
+  ...(diffuseMap ? { diffuseMap } : {}),
+});
+
+/** The default room: floor, three walls, boxes, columns, a sphere and a torus knot. */
+export function buildRoom(): MeshData {
+  const b = new MeshBuilder('room');
+  const floor = b.material(material('floor', [0.85, 0.85, 0.85], 0.1, 32, ROOM_FILES.floorTexture));
+  const wall = b.material(material('wall', [0.78, 0.76, 0.72]));
+  const red = b.material(material('box_red', [0.7, 0.22, 0.18], 0.2, 48));
+  const blue = b.material(material('box_blue', [0.2, 0.35, 0.7], 0.2, 48));
+  const stone = b.material(material('column', [0.75, 0.72, 0.66], 0.05, 12));
+  const gold = b.material(material('sphere', [0.85, 0.65, 0.25], 0.5, 96));
+  const green = b.material(material('knot', [0.25, 0.6, 0.35], 0.3, 64));
+
+  const h = ROOM_HALF;
+  // Floor, facing up; UVs one tile per 2 m, so they run to +-3 and need REPEAT.
+  b.quad(floor, [-h, 0, h], [2 * h, 0, 0], [0, 0, -2 * h], 0.5);
+  // Back, left and right walls facing into the room; the front and the top stay open for the camera.
+  b.quad(wall, [-h, 0, -h], [2 * h, 0, 0], [0, ROOM_WALL, 0]);
+  b.quad(wall, [-h, 0, h], [0, 0, -2 * h], [0, ROOM_WALL, 0]);
+  b.quad(wall, [h, 0, -h], [0, 0, 2 * h], [0, ROOM_WALL, 0]);
+
+  // A stack of two boxes near the back-left corner: contact creases and a step.
+  b.box(red, [-3.4, 0.8, -3.6], [0.8, 0.8, 0.8], 12);
+  b.box(blue, [-3.3, 2.1, -3.5], [0.5, 0.5, 0.5], 40);
+  // A low, wide box against the right wall: a long crease along the wall and the floor.
+  b.box(blue, [h - 0.6, 0.3, 0.5], [0.6, 0.3, 1.4], 0);
+  // A small box turned on the open floor.
+  b.box(red, [2.2, 0.35, 2.2], [0.35, 0.35, 0.35], 30);
+  // Columns: round, standing on the floor, one close to the left wall for a narrow gap.
+  b.cylinder(stone, [-4.9, 0, 0.5], 0.4, ROOM_WALL);
+  b.cylinder(stone, [3.6, 0, -4.2], 0.4, ROOM_WALL);
+  // A sphere resting on the floor: a point of contact with a soft ring of obscurance.
+  b.sphere(gold, [2.8, 1, -1.6], 1);
+  // A torus knot hovering just above the floor: self-occlusion and a contact shadow.
+  b.torusKnot(green, [-0.8, 1.15, -0.2], 1.5, 0.28);
+  return b.build();
+}
+
+export const PLANE: BuiltinScene = {
+  orbit: { target: [0, 0, 0], distance: 8, azimuth: 20, elevation: 35, fovY: 50 },
+  probes: { centre: [0, 0, 0] },
+};
+
+/** An open 40 m x 40 m plane at y = 0: nothing occludes it, so AO must be 1 everywhere. */
+export function buildPlane(): MeshData {
+  const b = new MeshBuilder('plane');
+  const grey = b.material(material('plane', [0.8, 0.8, 0.8], 0.05, 16));
+  b.quad(grey, [-20, 0, 20], [40, 0, 0], [0, 0, -40], 0.5);
+  return b.build();
+}

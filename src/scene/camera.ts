@@ -1,0 +1,61 @@
+/**
+ * Cameras. A camera is its two matrices plus the numbers passes need; the orbit camera is the
+ * demo's way of making one. Right-handed, looking down -z in view space (gl-matrix conventions).
+ */
+import { mat4, vec3 } from 'gl-matrix';
+
+export interface Camera {
+  /** World -> view. Rigid (rotation + translation), so view-space units are scene units. */
+  view: mat4;
+  /** View -> clip. Perspective or orthographic. */
+  projection: mat4;
+  near: number;
+  far: number;
+}
+
+/** An orbit around a target: angles in degrees, elevation measured up from the horizon. */
+export interface OrbitState {
+  target: [number, number, number];
+  distance: number;
+  azimuth: number;
+  elevation: number;
+  /** Vertical field of view, degrees. */
+  fovY: number;
+}
+
+export const ELEVATION_LIMIT = 89;
+
+/** The eye position of an orbit state, in world space. */
+export function orbitEye(state: OrbitState): vec3 {
+  const az = (state.azimuth * Math.PI) / 180;
+  const el = (state.elevation * Math.PI) / 180;
+  return vec3.fromValues(
+    state.target[0] + state.distance * Math.cos(el) * Math.sin(az),
+    state.target[1] + state.distance * Math.sin(el),
+    state.target[2] + state.distance * Math.cos(el) * Math.cos(az),
+  );
+}
+
+/**
+ * Builds the camera of an orbit state for an aspect ratio. Near and far bracket a scene of
+ * bounding radius `sceneRadius` around the target, so depth precision is spent on the scene.
+ */
+export function orbitCamera(state: OrbitState, aspect: number, sceneRadius: number): Camera {
+  const eye = orbitEye(state);
+  const view = mat4.lookAt(mat4.create(), eye, state.target, [0, 1, 0]);
+  const far = state.distance + sceneRadius * 2;
+  const near = Math.max(far / 2000, state.distance - sceneRadius * 2, 0.01);
+  const projection = mat4.perspective(mat4.create(), (state.fovY * Math.PI) / 180, aspect, near, far);
+  return { view, projection, near, far };
+}
+
+/** Returns the state after a drag of (dx, dy) pixels; elevation stays off the poles. */
+export function orbitRotate(state: OrbitState, dx: number, dy: number, degreesPerPixel = 0.3): OrbitState {
+  const elevation = Math.max(-ELEVATION_LIMIT, Math.min(ELEVATION_LIMIT, state.elevation + dy * degreesPerPixel));
+  return { ...state, azimuth: state.azimuth - dx * degreesPerPixel, elevation };
+}
+
+/** Returns the state after a zoom by `factor` (> 1 moves away), kept within [min, max]. */
+export function orbitZoom(state: OrbitState, factor: number, min: number, max: number): OrbitState {
+  return { ...state, distance: Math.max(min, Math.min(max, state.distance * factor)) };
+}

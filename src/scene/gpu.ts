@@ -1,0 +1,92 @@
+/**
+ * Mesh data on the GPU: one interleaved-free set of vertex buffers (positions, normals, UVs at
+ * attribute locations 0, 1, 2, as shaders/gbuffer.vert.glsl fixes them), one 32-bit index buffer
+ * holding every material's list back to back, and one draw per material.
+ */
+import { mat4 } from 'gl-matrix';
+import { createResources } from '../gl/resources.js';
+import type { MaterialData, MeshData } from './mesh.js';
+
+export interface Draw {
+  vertexArray: WebGLVertexArrayObject;
+  /** Byte offset into the index buffer. */
+  offset: number;
+  count: number;
+  material: MaterialData;
+  /** The material's diffuse map, or a 1x1 white texture. */
+  diffuseMap: WebGLTexture;
+}
+
+export interface GpuScene {
+  readonly mesh: MeshData;
+  /** Model -> world. */
+  readonly model: mat4;
+  readonly draws: readonly Draw[];
+  dispose(): void;
+}
+
+/** Decoded images by the material's diffuseMap name. */
+export type ImageMap = ReadonlyMap<string, TexImageSource>;
+
+export const ATTRIBUTES = { aPosition: 0, aNormal: 1, aUV: 2 } as const;
+
+/** Uploads `mesh`. Materials whose map is not in `images` use their colour alone. */
+export function createGpuScene(gl: WebGL2RenderingContext, mesh: MeshData, images: ImageMap = new Map(), model = mat4.create()): GpuScene {
+  const resources = createResources(gl);
+  const vertexArray = resources.vertexArray();
+  gl.bindVertexArray(vertexArray);
+  const attribute = (location: number, data: Float32Array, size: number) => {
+    gl.bindBuffer(gl.ARRAY_BUFFER, resources.buffer());
+    gl.bufferData(gl.ARRAY_BUFFER, data, gl.STATIC_DRAW);
+    gl.enableVertexAttribArray(location);
+    gl.vertexAttribPointer(location, size, gl.FLOAT, false, 0, 0);
+  };
+  attribute(ATTRIBUTES.aPosition, mesh.positions, 3);
+  attribute(ATTRIBUTES.aNormal, mesh.normals, 3);
+  attribute(ATTRIBUTES.aUV, mesh.uvs, 2);
+
+  const total = mesh.groups.reduce((sum, group) => sum + group.indices.length, 0);
+  const indices = new Uint32Array(total);
+  const ranges: { offset: number; count: number }[] = [];
+  let cursor = 0;
+  for (const group of mesh.groups) {
+    indices.set(group.indices, cursor);
+    ranges.push({ offset: cursor * 4, count: group.indices.length });
+    cursor += group.indices.length;
+  }
+  gl.bindBuffer(gl.ELEMENT_ARRAY_BUFFER, resources.buffer());
+  gl.bufferData(gl.ELEMENT_ARRAY_BUFFER, indices, gl.STATIC_DRAW);
+  gl.bindVertexArray(null);
+  gl.bindBuffer(gl.ARRAY_BUFFER, null);
+
+  const white = resources.texture();
+  gl.bindTexture(gl.TEXTURE_2D, white);
+  gl.texImage2D(gl.TEXTURE_2D, 0, gl.SRGB8_ALPHA8, 1, 1, 0, gl.RGBA, gl.UNSIGNED_BYTE, new Uint8Array([255, 255, 255, 255]));
+  const maps = new Map<string, WebGLTexture>();
+  for (const [name, image] of images) {
+    const texture = resources.texture();
+    gl.bindTexture(gl.TEXTURE_2D, texture);
+    // Albedo maps are sRGB-encoded; SRGB8_ALPHA8 decodes them to linear on fetch.
+    gl.texImage2D(gl.TEXTURE_2D, 0, gl.SRGB8_ALPHA8, gl.RGBA, gl.UNSIGNED_BYTE, image);
+    gl.generateMipmap(gl.TEXTURE_2D);
+    // UVs run far outside [0, 1] in real scenes (Sibenik): repeat, never clamp.
+    gl.texParameteri(gl.TEXTURE_2D, gl.TEXTURE_WRAP_S, gl.REPEAT);
+    gl.texParameteri(gl.TEXTURE_2D, gl.TEXTURE_WRAP_T, gl.REPEAT);
+    gl.texParameteri(gl.TEXTURE_2D, gl.TEXTURE_MIN_FILTER, gl.LINEAR_MIPMAP_LINEAR);
+    gl.texParameteri(gl.TEXTURE_2D, gl.TEXTURE_MAG_FILTER, gl.LINEAR);
+    maps.set(name, texture);
+  }
+  gl.bindTexture(gl.TEXTURE_2D, null);
+
+  const draws: Draw[] = mesh.groups.map((group, i) => {
+    const material = mesh.materials[group.material]!;
+    return {
+      vertexArray,
+      offset: ranges[i]!.offset,
+      count: ranges[i]!.count,
+      material,
+      diffuseMap: (material.diffuseMap && maps.get(material.diffuseMap)) || white,
+    };
+  });
+  return { mesh, model, draws, dispose: () => resources.dispose() };
+}

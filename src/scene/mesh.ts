@@ -1,0 +1,120 @@
+/**
+ * Mesh data on the CPU, the form every scene takes before it reaches the GPU: flat typed arrays,
+ * 32-bit indices (WebGL2 draws UNSIGNED_INT, so > 65535 vertices need no splitting), one index
+ * list per material.
+ */
+
+export interface MaterialData {
+  name: string;
+  /** Linear RGB diffuse colour Kd, multiplied by the diffuse map when there is one. */
+  diffuse: [number, number, number];
+  /** Specular intensity (the mean of Ks). */
+  specular: number;
+  /** Blinn-Phong exponent Ns. */
+  shininess: number;
+  /** Diffuse map file name, relative to the MTL file, as the MTL wrote it. */
+  diffuseMap?: string;
+}
+
+export interface MeshGroup {
+  material: number;
+  indices: Uint32Array;
+}
+
+export interface Bounds {
+  min: [number, number, number];
+  max: [number, number, number];
+}
+
+export interface MeshData {
+  name: string;
+  positions: Float32Array;
+  normals: Float32Array;
+  uvs: Float32Array;
+  groups: MeshGroup[];
+  materials: MaterialData[];
+  bounds: Bounds;
+  /** Problems that were worked around (a missing MTL, a missing texture, computed normals). */
+  warnings: string[];
+}
+
+/** The material a mesh gets when its file names none: light grey, a little specular. */
+export function defaultMaterial(name = 'default'): MaterialData {
+  return { name, diffuse: [0.8, 0.8, 0.8], specular: 0.1, shininess: 32 };
+}
+
+export function computeBounds(positions: Float32Array): Bounds {
+  const min: [number, number, number] = [Infinity, Infinity, Infinity];
+  const max: [number, number, number] = [-Infinity, -Infinity, -Infinity];
+  for (let i = 0; i < positions.length; i += 3) {
+    for (let c = 0; c < 3; c++) {
+      const value = positions[i + c]!;
+      if (value < min[c]!) min[c] = value;
+      if (value > max[c]!) max[c] = value;
+    }
+  }
+  return { min, max };
+}
+
+/** Centre and radius of the bounding sphere around the bounds' box. */
+export function boundingSphere(bounds: Bounds): { center: [number, number, number]; radius: number } {
+  const center = [0, 1, 2].map((c) => (bounds.min[c]! + bounds.max[c]!) / 2) as [number, number, number];
+  const radius = Math.hypot(...[0, 1, 2].map((c) => (bounds.max[c]! - bounds.min[c]!) / 2));
+  return { center, radius };
+}
+
+/**
+ * Fills the normals of vertices whose normal is missing, NaN or zero with the area-weighted sum
+ * of the normals of the triangles that use them (the cross product's length is twice the area,
+ * so zero-area faces add nothing). Returns how many vertices it filled.
+ */
+export function fillMissingNormals(positions: Float32Array, normals: Float32Array, groups: readonly MeshGroup[]): number {
+  const vertexCount = positions.length / 3;
+  const needs = new Uint8Array(vertexCount);
+  let missing = 0;
+  for (let v = 0; v < vertexCount; v++) {
+    const x = normals[v * 3]!, y = normals[v * 3 + 1]!, z = normals[v * 3 + 2]!;
+    const length = Math.hypot(x, y, z);
+    if (!(length > 1e-12) || !Number.isFinite(length)) {
+      needs[v] = 1;
+      missing++;
+      normals[v * 3] = normals[v * 3 + 1] = normals[v * 3 + 2] = 0;
+    }
+  }
+  if (missing === 0) return 0;
+  for (const group of groups) {
+    const indices = group.indices;
+    for (let i = 0; i + 2 < indices.length; i += 3) {
+      const a = indices[i]!, b = indices[i + 1]!, c = indices[i + 2]!;
+      if (!needs[a] && !needs[b] && !needs[c]) continue;
+      const ax = positions[a * 3]!, ay = positions[a * 3 + 1]!, az = positions[a * 3 + 2]!;
+      const e1x = positions[b * 3]! - ax, e1y = positions[b * 3 + 1]! - ay, e1z = positions[b * 3 + 2]! - az;
+      const e2x = positions[c * 3]! - ax, e2y = positions[c * 3 + 1]! - ay, e2z = positions[c * 3 + 2]! - az;
+      const nx = e1y * e2z - e1z * e2y, ny = e1z * e2x - e1x * e2z, nz = e1x * e2y - e1y * e2x;
+      for (const v of [a, b, c]) {
+        if (!needs[v]) continue;
+        normals[v * 3] = normals[v * 3]! + nx;
+        normals[v * 3 + 1] = normals[v * 3 + 1]! + ny;
+        normals[v * 3 + 2] = normals[v * 3 + 2]! + nz;
+      }
+    }
+  }
+  for (let v = 0; v < vertexCount; v++) {
+    if (!needs[v]) continue;
+    const length = Math.hypot(normals[v * 3]!, normals[v * 3 + 1]!, normals[v * 3 + 2]!);
+    if (length > 0) {
+      normals[v * 3] = normals[v * 3]! / length;
+      normals[v * 3 + 1] = normals[v * 3 + 1]! / length;
+      normals[v * 3 + 2] = normals[v * 3 + 2]! / length;
+    } else {
+      // Only degenerate faces use this vertex: any unit vector will do, it covers no pixels.
+      normals[v * 3 + 1] = 1;
+    }
+  }
+  return missing;
+}
+
+/** Triangle count over all groups. */
+export function triangleCount(mesh: MeshData): number {
+  return mesh.groups.reduce((sum, group) => sum + group.indices.length / 3, 0);
+}

@@ -1,0 +1,231 @@
+/**
+ * OBJ + MTL to {@link MeshData}, through webgl-obj-loader, with what that loader does not do
+ * done around it (../shared/models/SOURCES.md lists the cases):
+ *
+ * - before it: every line is checked and rewritten into the form the loader reads correctly:
+ *   negative (relative) face indices resolved to absolute ones (the loader would read them as
+ *   absolute and dedupe `-4` in one face with `-4` in another), indices range-checked, corners
+ *   without a normal written `v/vt/` (the loader reads the last field of `v/vt` as a normal),
+ *   vertex lines cut to three numbers (a fourth `w` or a colour would shift its stride), faces
+ *   before any `usemtl` given a material of their own;
+ * - after it: one Uint32 index list per material (`indicesPerMaterial`, not `indices`, which is
+ *   only the last material's), normals computed where the file has none.
+ *
+ * Errors name the file and the 1-based line. Pure: no DOM, no GL, runs in Node.
+ */
+import * as objLoaderModule from 'webgl-obj-loader';
+import { computeBounds, defaultMaterial, fillMissingNormals, type MaterialData, type MeshData, type MeshGroup } from './mesh.js';
+
+// webgl-obj-loader ships a UMD bundle: Vite exposes its exports as named ones, Node's ESM
+// loader only as `default`. Take whichever is there.
+const objLoader = ((objLoaderModule as unknown as { default?: typeof objLoaderModule }).default ?? objLoaderModule) as typeof objLoaderModule;
+
+/** A model file that cannot be read. `file` and `line` (1-based; 0 when no line applies) say where. */
+export class ModelError extends Error {
+  constructor(readonly file: string, readonly line: number, readonly reason: string) {
+    super(line > 0 ? `${file}:${line}: ${reason}` : `${file}: ${reason}`);
+    this.name = 'ModelError';
+  }
+}
+
+/** The name the loader gives faces that come before any `usemtl`. */
+export const UNNAMED_MATERIAL = '__alchemy_ao_default__';
+
+export interface PreparedObj {
+  /** The OBJ rewritten for webgl-obj-loader (see the module comment). */
+  text: string;
+  /** `mtllib` names in order of appearance. */
+  materialLibraries: string[];
+  counts: { v: number; vt: number; vn: number; f: number };
+}
+
+function parseNumbers(fields: string[], count: number, file: string, line: number, what: string): string {
+  if (fields.length < count) throw new ModelError(file, line, `${what} needs ${count} numbers, found ${fields.length}`);
+  const out: string[] = [];
+  for (let i = 0; i < count; i++) {
+    const value = Number(fields[i]);
+    if (!Number.isFinite(value)) throw new ModelError(file, line, `${what} has a non-finite number '${fields[i]}'`);
+    out.push(fields[i]!);
+  }
+  return out.join(' ');
+}
+
+function resolveIndex(field: string, count: number, file: string, line: number, what: string): number {
+  if (!/^[+-]?\d+$/.test(field)) throw new ModelError(file, line, `face ${what} index '${field}' is not an integer`);
+  const index = Number(field);
+  const absolute = index < 0 ? count + index + 1 : index;
+  if (index === 0 || absolute < 1 || absolute > count) {
+    throw new ModelError(file, line, `face ${what} index ${field} is out of range (${count} ${what}s defined so far)`);
+  }
+  return absolute;
+}
+
+/**
+ * Validates and rewrites OBJ text for webgl-obj-loader.
+ * @throws ModelError with the file and line of the first problem.
+ */
+export function prepareObj(source: string, file: string): PreparedObj {
+  if (source.includes('\u0000')) throw new ModelError(file, 0, 'is binary, not OBJ text');
+  const lines = source.split(/\r?\n|\r/);
+  const out: string[] = [];
+  const materialLibraries: string[] = [];
+  const counts = { v: 0, vt: 0, vn: 0, f: 0 };
+  let sawMaterial = false;
+  let facesWithoutMaterial = false;
+  for (let i = 0; i < lines.length; i++) {
+    const lineNo = i + 1;
+    const line = lines[i]!.trim();
+    if (line === '' || line.startsWith('#')) continue;
+    const fields = line.split(/\s+/);
+    const keyword = fields.shift()!;
+    switch (keyword) {
+      case 'v':
+        out.push(`v ${parseNumbers(fields, 3, file, lineNo, 'vertex')}`);
+        counts.v++;
+        break;
+      case 'vn':
+        out.push(`vn ${parseNumbers(fields, 3, file, lineNo, 'normal')}`);
+        counts.vn++;
+        break;
+      case 'vt':
+        out.push(`vt ${parseNumbers(fields.length >= 2 ? fields : [...fields, '0'], 2, file, lineNo, 'texture coordinate')}`);
+        counts.vt++;
+        break;
+      case 'f': {
+        if (fields.length < 3) throw new ModelError(file, lineNo, `face has ${fields.length} corners, needs at least 3`);
+        const corners = fields.map((corner) => {
+          const parts = corner.split('/');
+          if (parts.length > 3) throw new ModelError(file, lineNo, `face corner '${corner}' has more than three fields`);
+          const v = resolveIndex(parts[0] ?? '', counts.v, file, lineNo, 'vertex');
+          const vt = parts[1] ? resolveIndex(parts[1], counts.vt, file, lineNo, 'texture coordinate') : '';
+          const vn = parts[2] ? resolveIndex(parts[2], counts.vn, file, lineNo, 'normal') : '';
+          return `${v}/${vt}/${vn}`;
+        });
+        if (!sawMaterial) facesWithoutMaterial = true;
+        out.push(`f ${corners.join(' ')}`);
+        counts.f++;
+        break;
+      }
+      case 'usemtl':
+        sawMaterial = true;
+        out.push(`usemtl ${fields.join(' ') || UNNAMED_MATERIAL}`);
+        break;
+      case 'mtllib':
+        if (fields.length === 0) throw new ModelError(file, lineNo, 'mtllib names no file');
+        materialLibraries.push(...fields);
+        break;
+      default:
+        // o, g, s, l, p and anything else: nothing the loader or the renderer uses.
+        break;
+    }
+  }
+  if (counts.f === 0) throw new ModelError(file, 0, counts.v === 0 ? 'has no vertices and no faces (is it an OBJ file?)' : 'has no faces');
+  if (facesWithoutMaterial) out.unshift(`usemtl ${UNNAMED_MATERIAL}`);
+  return { text: out.join('\n'), materialLibraries, counts };
+}
+
+function mean(values: readonly number[] | undefined): number {
+  if (!values || values.length === 0) return 0;
+  return values.reduce((a, b) => a + b, 0) / values.length;
+}
+
+/**
+ * Reads MTL text into materials by name. Unparseable numbers fall back to the default material's
+ * values with a warning, so a damaged MTL never loses the geometry.
+ */
+export function parseMtl(source: string, file: string, warnings: string[]): Map<string, MaterialData> {
+  if (source.includes('\u0000')) throw new ModelError(file, 0, 'is binary, not MTL text');
+  const originalWarn = console.warn;
+  let library: InstanceType<typeof objLoader.MaterialLibrary>;
+  // The loader console.warn()s on directives it does not know (Tr, Ke); collect them instead.
+  console.warn = (...args: unknown[]) => warnings.push(`${file}: ${args.map(String).join(' ')}`);
+  try {
+    library = new objLoader.MaterialLibrary(source);
+  } finally {
+    console.warn = originalWarn;
+  }
+  const materials = new Map<string, MaterialData>();
+  for (const [name, material] of Object.entries(library.materials)) {
+    const fallback = defaultMaterial(name);
+    const kd = material.diffuse as number[] | undefined;
+    const diffuse = kd && kd.length >= 3 && kd.every(Number.isFinite) ? ([kd[0], kd[1], kd[2]] as [number, number, number]) : fallback.diffuse;
+    if (diffuse === fallback.diffuse) warnings.push(`${file}: material '${name}' has no valid Kd; using grey`);
+    const ks = mean(material.specular as number[] | undefined);
+    const ns = Number(material.specularExponent);
+    const map = material.mapDiffuse?.filename;
+    materials.set(name, {
+      name,
+      diffuse: diffuse.map((c) => Math.min(1, Math.max(0, c))) as [number, number, number],
+      specular: Number.isFinite(ks) ? Math.min(1, Math.max(0, ks)) : fallback.specular,
+      shininess: Number.isFinite(ns) && ns > 0 ? ns : fallback.shininess,
+      ...(map ? { diffuseMap: map } : {}),
+    });
+  }
+  return materials;
+}
+
+export interface ObjInput {
+  obj: string;
+  objFile: string;
+  /** MTL text per library name the OBJ asked for (or that was found by the OBJ's own name). */
+  mtl?: { text: string; file: string }[];
+  /** Problems found while fetching, carried into the result's warnings. */
+  warnings?: string[];
+}
+
+/**
+ * Parses an OBJ (and its MTL files) into mesh data.
+ * @throws ModelError for anything that loses geometry; everything else becomes a warning.
+ */
+export function parseObj(input: ObjInput): MeshData {
+  const warnings = [...(input.warnings ?? [])];
+  const prepared = prepareObj(input.obj, input.objFile);
+  const library = new Map<string, MaterialData>();
+  for (const mtl of input.mtl ?? []) for (const [name, material] of parseMtl(mtl.text, mtl.file, warnings)) library.set(name, material);
+
+  let mesh: InstanceType<typeof objLoader.Mesh>;
+  try {
+    mesh = new objLoader.Mesh(prepared.text);
+  } catch (error) {
+    throw new ModelError(input.objFile, 0, `webgl-obj-loader failed: ${(error as Error).message}`);
+  }
+  const vertexCount = mesh.vertices.length / 3;
+  const positions = Float32Array.from(mesh.vertices);
+  const normals = new Float32Array(vertexCount * 3);
+  if (mesh.vertexNormals.length === vertexCount * 3) normals.set(mesh.vertexNormals);
+  else normals.fill(NaN);
+  const uvs = new Float32Array(vertexCount * 2);
+  if (mesh.textures.length === vertexCount * 2) {
+    uvs.set(mesh.textures);
+    // Corners without a vt read NaN: give them (0, 0).
+    for (let i = 0; i < uvs.length; i++) if (!Number.isFinite(uvs[i]!)) uvs[i] = 0;
+  }
+
+  const materials: MaterialData[] = [];
+  const groups: MeshGroup[] = [];
+  const names = mesh.materialNames.length > 0 ? mesh.materialNames : [UNNAMED_MATERIAL];
+  mesh.indicesPerMaterial.forEach((indices, i) => {
+    if (indices.length === 0) return;
+    const name = names[i] ?? UNNAMED_MATERIAL;
+    let material = library.get(name);
+    if (!material) {
+      if (name !== UNNAMED_MATERIAL) warnings.push(`${input.objFile}: material '${name}' is not defined in any MTL; using grey`);
+      material = defaultMaterial(name);
+    }
+    materials.push(material);
+    groups.push({ material: materials.length - 1, indices: Uint32Array.from(indices) });
+  });
+
+  const filled = fillMissingNormals(positions, normals, groups);
+  if (filled > 0) warnings.push(`${input.objFile}: computed normals for ${filled} of ${vertexCount} vertices`);
+  return {
+    name: input.objFile.replace(/^.*[\\/]/, '').replace(/\.obj$/i, ''),
+    positions,
+    normals,
+    uvs,
+    groups,
+    materials,
+    bounds: computeBounds(positions),
+    warnings,
+  };
+}

@@ -1,0 +1,98 @@
+/**
+ * Driving the demo page headless: open it in test mode, wait until it is ready, and read its
+ * canvas and pipeline targets back as typed arrays. Shared by the browser tests, the study and
+ * the bench (through tools/harness.ts).
+ */
+import type { Browser, Page } from 'puppeteer';
+import { PNG } from 'pngjs';
+import { openPage, type PageProblems } from './harness.js';
+
+export interface Image {
+  width: number;
+  height: number;
+  /** RGBA, rows top-down (as PNG stores them). */
+  data: Uint8Array;
+}
+
+export interface FloatImage {
+  width: number;
+  height: number;
+  /** 4 floats per pixel, rows bottom-up (GL order). */
+  data: Float32Array;
+}
+
+export interface DemoPage {
+  page: Page;
+  problems: PageProblems;
+  /** Calls a window.alchemyTest method in the page. */
+  call<T = unknown>(method: string, ...args: unknown[]): Promise<T>;
+  canvas(): Promise<Image>;
+  target(name: string): Promise<FloatImage>;
+  close(): Promise<void>;
+}
+
+function decode(base64: string): Buffer {
+  return Buffer.from(base64, 'base64');
+}
+
+/** Flips GL's bottom-up rows into top-down order. */
+export function flipRows(data: Uint8Array, width: number, height: number): Uint8Array {
+  const out = new Uint8Array(data.length);
+  const row = width * 4;
+  for (let y = 0; y < height; y++) out.set(data.subarray((height - 1 - y) * row, (height - y) * row), y * row);
+  return out;
+}
+
+/**
+ * Opens `${baseUrl}/?test&...query` and waits for the demo to report ready (its first frames
+ * rendered). Throws with the page's own errors if it reports any instead.
+ */
+export async function openDemo(browser: Browser, baseUrl: string, query: Record<string, string | number> = {}, size = { width: 256, height: 256 }): Promise<DemoPage> {
+  const search = new URLSearchParams({ test: '', w: String(size.width), h: String(size.height), ...Object.fromEntries(Object.entries(query).map(([k, v]) => [k, String(v)])) });
+  const { page, problems } = await openPage(browser, `${baseUrl}/?${search.toString()}`, size);
+  try {
+    await page.waitForFunction(
+      () => (window as unknown as { alchemyReady?: boolean }).alchemyReady === true || document.querySelector('#messages .error') !== null,
+      { timeout: 300_000, polling: 100 },
+    );
+  } catch (error) {
+    throw new Error(`demo did not become ready: ${(error as Error).message}\n${problems.errors.join('\n')}`);
+  }
+  const ready = await page.evaluate(() => (window as unknown as { alchemyReady?: boolean }).alchemyReady === true);
+  if (!ready) {
+    const text = await page.evaluate(() => document.getElementById('messages')?.textContent ?? '');
+    throw new Error(`demo reported an error before it was ready: ${text}\n${problems.errors.join('\n')}`);
+  }
+  const call = <T>(method: string, ...args: unknown[]) =>
+    page.evaluate(
+      (m, a) => (window as unknown as { alchemyTest: Record<string, (...x: unknown[]) => unknown> }).alchemyTest[m]!(...a),
+      method,
+      args,
+    ) as Promise<T>;
+  return {
+    page,
+    problems,
+    call,
+    async canvas() {
+      const { width, height, data } = await call<{ width: number; height: number; data: string }>('renderAndReadCanvas');
+      return { width, height, data: flipRows(new Uint8Array(decode(data)), width, height) };
+    },
+    async target(name) {
+      const { width, height, data } = await call<{ width: number; height: number; data: string }>('renderAndReadTarget', name);
+      const bytes = decode(data);
+      return { width, height, data: new Float32Array(bytes.buffer, bytes.byteOffset, bytes.byteLength / 4) };
+    },
+    close: () => page.close(),
+  };
+}
+
+export function encodePng(image: Image): Buffer {
+  const png = new PNG({ width: image.width, height: image.height });
+  png.data.set(image.data);
+  return PNG.sync.write(png);
+}
+
+export function decodePng(buffer: Buffer): Image {
+  const png = PNG.sync.read(buffer);
+  return { width: png.width, height: png.height, data: new Uint8Array(png.data) };
+}

@@ -1,0 +1,114 @@
+/**
+ * The one headless rendering harness: it starts the demo's Vite server and a headless
+ * Chromium on SwiftShader, and opens pages that fail on any page error.
+ *
+ * Browser tests, the study and the bench all render through this module, so the flags that
+ * make WebGL2 work headless (and keep Chromium quiet on a closed network) live in one place.
+ */
+import { mkdtempSync, rmSync } from 'node:fs';
+import { tmpdir } from 'node:os';
+import { join } from 'node:path';
+import puppeteer, { type Browser, type Page } from 'puppeteer';
+import { createServer, type ViteDevServer } from 'vite';
+
+import { repoRoot } from './paths.js';
+export { repoRoot };
+
+/**
+ * Which Chrome to launch: ALCHEMY_CHROME wins, then PUPPETEER_EXECUTABLE_PATH, then Debian's
+ * /usr/bin/chromium. Set ALCHEMY_CHROME=puppeteer to use the Chrome puppeteer downloaded itself.
+ */
+export function chromePath(): string | undefined {
+  const fromEnv = process.env.ALCHEMY_CHROME ?? process.env.PUPPETEER_EXECUTABLE_PATH;
+  if (fromEnv === 'puppeteer') return undefined;
+  return fromEnv ?? '/usr/bin/chromium';
+}
+
+/** Flags for WebGL2 on SwiftShader, without the background traffic a closed network refuses. */
+export const chromeFlags: readonly string[] = [
+  '--headless=new',
+  '--no-sandbox',
+  '--use-angle=swiftshader',
+  '--enable-unsafe-swiftshader',
+  '--ignore-gpu-blocklist',
+  '--disable-quic',
+  '--no-first-run',
+  '--disable-background-networking',
+  '--disable-component-update',
+  '--disable-sync',
+  '--disable-default-apps',
+  '--disable-extensions',
+  '--mute-audio',
+];
+
+export interface LaunchedBrowser {
+  browser: Browser;
+  close(): Promise<void>;
+}
+
+/** Launches Chromium with a fresh profile that is removed again on close. */
+export async function launchBrowser(): Promise<LaunchedBrowser> {
+  const userDataDir = mkdtempSync(join(tmpdir(), 'alchemy-ao-chrome-'));
+  const browser = await puppeteer.launch({
+    executablePath: chromePath(),
+    headless: true,
+    args: [...chromeFlags, `--user-data-dir=${userDataDir}`],
+    protocolTimeout: 600_000,
+  });
+  return {
+    browser,
+    async close() {
+      await browser.close();
+      rmSync(userDataDir, { recursive: true, force: true });
+    },
+  };
+}
+
+export interface DemoServer {
+  url: string;
+  close(): Promise<void>;
+}
+
+/**
+ * Serves the demo with Vite on a free loopback port. `fsAllow` adds folders the page may fetch
+ * through `/@fs/` (the shared test models live beside the checkout, not in it).
+ */
+export async function startDemoServer(fsAllow: string[] = []): Promise<DemoServer> {
+  const server: ViteDevServer = await createServer({
+    root: repoRoot,
+    configFile: join(repoRoot, 'vite.config.ts'),
+    logLevel: 'error',
+    server: { host: '127.0.0.1', port: 0, strictPort: false, hmr: false, fs: { allow: [repoRoot, ...fsAllow] } },
+    optimizeDeps: { noDiscovery: true, include: [] },
+  });
+  await server.listen();
+  const address = server.httpServer?.address();
+  if (!address || typeof address === 'string') throw new Error('harness: Vite did not report a port');
+  return { url: `http://127.0.0.1:${address.port}`, close: () => server.close() };
+}
+
+/** What went wrong on a page: uncaught errors, console errors, failed requests. */
+export interface PageProblems {
+  errors: string[];
+}
+
+/**
+ * Opens a page that records every page error and console error. Tests assert the list is
+ * empty, so a GL error or a shader that fails to compile is a failed test, never a silent one.
+ */
+export async function openPage(
+  browser: Browser,
+  url: string,
+  size = { width: 256, height: 256 },
+): Promise<{ page: Page; problems: PageProblems }> {
+  const page = await browser.newPage();
+  await page.setViewport({ ...size, deviceScaleFactor: 1 });
+  const problems: PageProblems = { errors: [] };
+  page.on('pageerror', (error) => problems.errors.push(`pageerror: ${String(error)}`));
+  page.on('console', (message) => {
+    if (message.type() === 'error') problems.errors.push(`console.error: ${message.text()}`);
+  });
+  page.on('requestfailed', (request) => problems.errors.push(`requestfailed: ${request.url()}`));
+  await page.goto(url, { waitUntil: 'load', timeout: 300_000 });
+  return { page, problems };
+}

@@ -1,0 +1,49 @@
+/**
+ * One config for the three things Vite does here:
+ * - `vite` / `vite build`: the demo (index.html -> demo/main.ts), built to dist-demo/;
+ * - `vite build --mode lib`: the library (src/index.ts) as ESM in dist/, dependencies external;
+ * - vitest: two projects, `unit` (Node, no GPU) and `browser` (puppeteer + SwiftShader).
+ */
+import { defineConfig } from 'vitest/config';
+
+const dependencies = ['twgl.js', 'gl-matrix', 'webgl-obj-loader', 'lil-gui'];
+
+export default defineConfig(({ mode }) => ({
+  base: './',
+  // No SPA fallback: a missing model must be a 404, not index.html parsed as OBJ.
+  appType: 'mpa',
+  // Pre-bundle the CommonJS/UMD dependencies up front, so the first page load never triggers a
+  // dependency re-optimisation and reload in the middle of a browser test.
+  optimizeDeps: { include: dependencies },
+  build:
+    mode === 'lib'
+      ? {
+          outDir: 'dist',
+          emptyOutDir: false,
+          sourcemap: true,
+          lib: { entry: 'src/index.ts', formats: ['es'], fileName: () => 'index.js' },
+          rollupOptions: { external: (id: string) => dependencies.some((d) => id === d || id.startsWith(`${d}/`)) },
+        }
+      : { outDir: 'dist-demo', sourcemap: true },
+  test: {
+    projects: [
+      {
+        extends: true,
+        test: { name: 'unit', include: ['tests/unit/**/*.test.ts'], environment: 'node' },
+      },
+      {
+        extends: true,
+        test: {
+          name: 'browser',
+          include: ['tests/browser/**/*.test.ts'],
+          environment: 'node',
+          globalSetup: ['tests/browser/setup.ts'],
+          // SwiftShader renders on the CPU: one page at a time, generous timeouts.
+          fileParallelism: false,
+          testTimeout: 180_000,
+          hookTimeout: 300_000,
+        },
+      },
+    ],
+  },
+}));
