@@ -56,6 +56,20 @@ function exposeTestApi(app: App) {
     project: (point: [number, number, number]) => app.project(point),
     probes: () => app.probes(),
     messages: () => messages.list(),
+    /** Loses the context through WEBGL_lose_context and waits until the app has rebuilt it. */
+    loseAndRestoreContext: async () => {
+      const extension = app.gl.getExtension('WEBGL_lose_context');
+      if (!extension) throw new Error('WEBGL_lose_context is not available');
+      const event = (name: string) => new Promise((resolve) => canvas.addEventListener(name, resolve, { once: true }));
+      const lost = event('webglcontextlost');
+      extension.loseContext();
+      await lost;
+      // Restoring is allowed only once the lost event's dispatch has finished.
+      await new Promise((resolve) => setTimeout(resolve, 0));
+      const restored = event('webglcontextrestored');
+      extension.restoreContext();
+      await restored;
+    },
     sceneLabel: () => app.sceneLabel,
   };
   Object.assign(window, { alchemyTest: api });

@@ -64,7 +64,7 @@ export function boundingSphere(bounds: Bounds): { center: [number, number, numbe
 }
 
 /**
- * Fills the normals of vertices whose normal is missing, NaN or zero with the area-weighted sum
+ * Normalises every normal, and fills those of vertices whose normal is missing, NaN or zero with the area-weighted sum
  * of the normals of the triangles that use them (the cross product's length is twice the area,
  * so zero-area faces add nothing). Returns how many vertices it filled.
  */
@@ -79,6 +79,11 @@ export function fillMissingNormals(positions: Float32Array, normals: Float32Arra
       needs[v] = 1;
       missing++;
       normals[v * 3] = normals[v * 3 + 1] = normals[v * 3 + 2] = 0;
+    } else if (length !== 1) {
+      // Files store normals to a few digits; make them unit so every consumer can rely on it.
+      normals[v * 3] = x / length;
+      normals[v * 3 + 1] = y / length;
+      normals[v * 3 + 2] = z / length;
     }
   }
   if (missing === 0) return 0;

@@ -1,0 +1,146 @@
+/**
+ * The demo as a user meets it: every debug view renders, the final image matches its reference,
+ * bad files leave the last good scene on screen, shared real scenes load, and a lost context
+ * comes back with the same image.
+ */
+import { existsSync, mkdirSync, readFileSync, writeFileSync } from 'node:fs';
+import { join } from 'node:path';
+import pixelmatch from 'pixelmatch';
+import type { Browser } from 'puppeteer';
+import { afterAll, afterEach, beforeAll, describe, expect, inject, it } from 'vitest';
+import { DEBUG_VIEWS } from '../../src/params.js';
+import { decodePng, encodePng, type DemoPage, type Image } from '../../tools/demo-page.js';
+import { repoRoot } from '../../tools/paths.js';
+import { connect, foreground, mean, open } from './demo.js';
+
+let browser: Browser;
+let demo: DemoPage | undefined;
+
+beforeAll(async () => {
+  browser = await connect();
+});
+afterAll(async () => {
+  await browser.disconnect();
+});
+afterEach(async () => {
+  if (demo) {
+    expect(demo.problems.errors, 'page errors').toEqual([]);
+    await demo.close();
+    demo = undefined;
+  }
+});
+
+/** pixelmatch's per-pixel colour distance threshold (0..1, in YIQ space). */
+const PIXEL_THRESHOLD = 0.1;
+/** Largest share of pixels allowed past that threshold. */
+const MAX_DIFFERING = 0.005;
+const referenceDir = join(repoRoot, 'tests/reference');
+const outputDir = join(repoRoot, 'tests/browser/__output__');
+
+function compareToReference(name: string, actual: Image) {
+  const file = join(referenceDir, `${name}.png`);
+  if (process.env.UPDATE_REFERENCES === '1' || !existsSync(file)) {
+    if (process.env.CI && !existsSync(file)) throw new Error(`reference ${name}.png is missing; run npm run test:update-references and commit it`);
+    mkdirSync(referenceDir, { recursive: true });
+    writeFileSync(file, encodePng(actual));
+    return;
+  }
+  const reference = decodePng(readFileSync(file));
+  expect([actual.width, actual.height]).toEqual([reference.width, reference.height]);
+  const diff = new Uint8Array(actual.data.length);
+  const differing = pixelmatch(reference.data, actual.data, diff, actual.width, actual.height, { threshold: PIXEL_THRESHOLD });
+  const share = differing / (actual.width * actual.height);
+  if (share > MAX_DIFFERING) {
+    mkdirSync(outputDir, { recursive: true });
+    writeFileSync(join(outputDir, `${name}.actual.png`), encodePng(actual));
+    writeFileSync(join(outputDir, `${name}.diff.png`), encodePng({ ...actual, data: diff }));
+  }
+  expect(share, `${name}: ${differing} pixels differ (see tests/browser/__output__/)`).toBeLessThanOrEqual(MAX_DIFFERING);
+}
+
+const digest = (image: Image) => Buffer.from(image.data).toString('base64');
+
+describe('the demo page', () => {
+  it('renders every debug view, each different from the others, with and without the blur', async () => {
+    demo = await open(browser);
+    const images: Record<string, Record<string, string>> = {};
+    for (const filter of ['bilateral', 'none'] as const) {
+      const views: Record<string, string> = (images[filter] = {});
+      for (const debugView of DEBUG_VIEWS) {
+        await demo.call('setParams', { debugView, filter });
+        views[debugView] = digest(await demo.canvas());
+      }
+      const distinct = new Set(Object.values(views));
+      // With the filter off, the blurred view is the raw one by definition.
+      expect(distinct.size, filter).toBe(filter === 'none' ? DEBUG_VIEWS.length - 1 : DEBUG_VIEWS.length);
+      if (filter === 'none') expect(views.aoBlurred).toBe(views.aoRaw);
+    }
+    // The blur changes what the frame shows, and never the raw buffer.
+    expect(images.none!.final).not.toBe(images.bilateral!.final);
+    expect(images.none!.aoRaw).toBe(images.bilateral!.aoRaw);
+  });
+
+  it('matches the reference images of its named views', async () => {
+    demo = await open(browser);
+    compareToReference('room-final', await demo.canvas());
+    await demo.call('setParams', { debugView: 'aoBlurred' });
+    compareToReference('room-ao', await demo.canvas());
+    await demo.call('setParams', { debugView: 'aoRaw', filter: 'none' });
+    compareToReference('room-ao-raw', await demo.canvas());
+  });
+
+  it('keeps the last good scene when a model is broken or missing, and says what and where', async () => {
+    demo = await open(browser);
+    const before = await demo.canvas();
+    expect(await demo.call('loadUrl', '/tests/fixtures/broken.obj')).toBe(false);
+    expect(await demo.call('loadUrl', '/tests/fixtures/missing.obj')).toBe(false);
+    const messages = await demo.call<string[]>('messages');
+    expect(messages.join('\n')).toMatch(/error: broken\.obj:5: face vertex index 9 is out of range.*\(still showing room\)/);
+    expect(messages.join('\n')).toMatch(/error: missing\.obj: could not be fetched \(HTTP 404\)/);
+    expect(await demo.call('sceneLabel')).toBe('room');
+    expect(digest(await demo.canvas())).toBe(digest(before));
+    // The 404 is logged by the browser itself; it is the one error this test expects.
+    demo.problems.errors = demo.problems.errors.filter((e) => !/404|missing\.obj/.test(e));
+  });
+
+  it('rejects an out-of-range setting without changing the frame', async () => {
+    demo = await open(browser);
+    const before = await demo.canvas();
+    await expect(demo.call('setParams', { radius: -1 })).rejects.toThrow(/'radius' = -1 is outside \[0, 5\]/);
+    expect(digest(await demo.canvas())).toBe(digest(before));
+  });
+
+  it('renders the same image after the context is lost and restored', async () => {
+    demo = await open(browser);
+    const before = await demo.canvas();
+    await demo.call('loseAndRestoreContext');
+    expect(digest(await demo.canvas())).toBe(digest(before));
+  });
+});
+
+const shared = inject('sharedModels');
+const hasShared = (folder: string) => shared !== '' && existsSync(join(shared, folder));
+if (!shared) console.warn('[skip] ../shared/models not found: the shared-scene browser cases are skipped');
+
+describe('real scenes from ../shared/models', () => {
+  for (const [folder, file] of [
+    ['cornell_box', 'CornellBox-Original.obj'],
+    ['sibenik', 'sibenik.obj'],
+  ] as const) {
+    it.skipIf(!hasShared(folder))(`${folder}: loads, renders without error, and has occluded corners`, async () => {
+      demo = await open(browser);
+      expect(await demo.call('loadUrl', `/@fs${join(shared, folder, file)}`)).toBe(true);
+      // Sibenik's OBJ names an MTL that does not exist (SOURCES.md); the loader falls back to
+      // sibenik.mtl, and the browser logs the one 404 on the way.
+      demo.problems.errors = demo.problems.errors.filter((e) => !/untitled\.mtl|status of 404/.test(e));
+      const messages = await demo.call<string[]>('messages');
+      expect(messages.filter((m) => m.startsWith('error'))).toEqual([]);
+      expect(messages.join('\n')).not.toMatch(/texture could not be loaded/);
+      const depth = await demo.target('depth');
+      const ao = foreground(await demo.target('aoRaw'), depth);
+      expect(ao.length).toBeGreaterThan(5000);
+      expect(mean(ao)).toBeLessThan(0.99);
+      expect(Math.min(...ao)).toBeLessThan(0.6);
+    });
+  }
+});

@@ -1,0 +1,129 @@
+/**
+ * The pipeline, checked where only a browser can check it: real WebGL2 (SwiftShader), at
+ * 256 x 256. Each test states a property of AO a graphics engineer would check; together they
+ * fail if the AO were constant (sigma test, corner test), inverted (open plane) or absent
+ * (corner test). Every test also fails on any page error or GL error.
+ */
+import { mat4, vec3, vec4 } from 'gl-matrix';
+import type { Browser } from 'puppeteer';
+import { afterAll, afterEach, beforeAll, describe, expect, it } from 'vitest';
+import type { DemoPage } from '../../tools/demo-page.js';
+import { connect, foreground, mean, open, sample } from './demo.js';
+
+let browser: Browser;
+let demo: DemoPage;
+
+beforeAll(async () => {
+  browser = await connect();
+});
+afterAll(async () => {
+  await browser.disconnect();
+});
+afterEach(async () => {
+  if (demo) {
+    expect(demo.problems.errors, 'page errors').toEqual([]);
+    await demo.close();
+  }
+});
+
+interface CameraInfo {
+  view: number[];
+  projection: number[];
+}
+
+describe('G-buffer', () => {
+  it('holds the analytic view-space depth and normal of a known plane', async () => {
+    demo = await open(browser, { scene: 'plane' });
+    const depth = await demo.target('depth');
+    const normal = await demo.target('normal');
+    const camera = await demo.call<CameraInfo>('camera');
+    const view = mat4.clone(camera.view as unknown as mat4);
+    const p = camera.projection;
+    // The plane y = 0 in view space: its normal and one point on it (the world origin).
+    const n = vec3.normalize(vec3.create(), vec3.transformMat4(vec3.create(), [0, 1, 0], mat4.fromValues(view[0]!, view[1]!, view[2]!, 0, view[4]!, view[5]!, view[6]!, 0, view[8]!, view[9]!, view[10]!, 0, 0, 0, 0, 1)));
+    const o = vec4.transformMat4(vec4.create(), [0, 0, 0, 1], view);
+    const toWorld = mat4.invert(mat4.create(), view)!;
+    const { width, height } = depth;
+    let checked = 0;
+    for (let y = 2; y < height; y += 9) {
+      for (let x = 3; x < width; x += 9) {
+        const ndcX = ((x + 0.5) / width) * 2 - 1;
+        const ndcY = ((y + 0.5) / height) * 2 - 1;
+        const d = vec3.fromValues(ndcX / p[0]!, ndcY / p[5]!, -1);
+        const t = vec3.dot(n, [o[0], o[1], o[2]]) / vec3.dot(n, d);
+        const z = depth.data[(y * width + x) * 4]!;
+        const hit = vec3.scale(vec3.create(), d, t);
+        // Where the ray meets the 40 m plane, the pixel must hold it; elsewhere, background.
+        const world = vec4.transformMat4(vec4.create(), [hit[0], hit[1], hit[2], 1], toWorld);
+        const onPlane = t > 0 && Math.abs(world[0]) < 19.9 && Math.abs(world[2]) < 19.9;
+        const nearEdge = t > 0 && (Math.abs(Math.abs(world[0]) - 20) < 0.2 || Math.abs(Math.abs(world[2]) - 20) < 0.2);
+        if (nearEdge) continue;
+        if (!onPlane) {
+          expect(z, `background at ${x},${y}`).toBe(0);
+          continue;
+        }
+        // float32 interpolation near the horizon: 5e-4 relative is half a millimetre per metre.
+        expect(Math.abs(z - hit[2]) / Math.abs(hit[2]), `depth at ${x},${y}`).toBeLessThan(5e-4);
+        const i = (y * width + x) * 4;
+        for (let c = 0; c < 3; c++) expect(Math.abs(normal.data[i + c]! - n[c]!), `normal at ${x},${y}`).toBeLessThan(2e-3);
+        checked++;
+      }
+    }
+    expect(checked).toBeGreaterThan(300);
+  });
+});
+
+describe('Alchemy AO', () => {
+  it('leaves an open plane unoccluded: every pixel within 0.02 of 1, before and after the blur', async () => {
+    demo = await open(browser, { scene: 'plane' });
+    const depth = await demo.target('depth');
+    for (const target of ['aoRaw', 'ao']) {
+      const ao = foreground(await demo.target(target), depth);
+      expect(ao.length).toBeGreaterThan(20000);
+      expect(Math.min(...ao), target).toBeGreaterThan(0.98);
+    }
+  });
+
+  it('darkens the room\'s inside corner by at least 0.15 against the open floor beside it', async () => {
+    demo = await open(browser);
+    const probes = await demo.call<Record<string, [number, number, number]>>('probes');
+    const corner = await demo.call<[number, number]>('project', probes.corner);
+    const floor = await demo.call<[number, number]>('project', probes.openFloor);
+    for (const target of ['aoRaw', 'ao']) {
+      const ao = await demo.target(target);
+      const atCorner = sample(ao, corner[0], corner[1]);
+      const atFloor = sample(ao, floor[0], floor[1]);
+      expect(atFloor, `${target}: open floor`).toBeGreaterThan(0.95);
+      expect(atFloor - atCorner, `${target}: corner ${atCorner.toFixed(3)} vs floor ${atFloor.toFixed(3)}`).toBeGreaterThanOrEqual(0.15);
+    }
+  });
+
+  it('darkens the image as sigma rises', async () => {
+    demo = await open(browser);
+    const depth = await demo.target('depth');
+    const means: number[] = [];
+    for (const intensity of [0.1, 0.3, 0.6, 1.2]) {
+      await demo.call('setParams', { intensity });
+      means.push(mean(foreground(await demo.target('aoRaw'), depth)));
+    }
+    for (let i = 1; i < means.length; i++) expect(means[i]!, `means ${means.map((m) => m.toFixed(4)).join(' > ')}`).toBeLessThan(means[i - 1]! - 0.005);
+  });
+
+  it('returns exactly 1 everywhere when r = 0', async () => {
+    demo = await open(browser, { radius: 0 });
+    const depth = await demo.target('depth');
+    const ao = foreground(await demo.target('aoRaw'), depth);
+    expect(ao.length).toBeGreaterThan(30000);
+    expect(Math.min(...ao)).toBe(1);
+  });
+
+  it('renders the same image for the same seed and a different one for another', async () => {
+    demo = await open(browser, { seed: 3 });
+    const a = await demo.target('aoRaw');
+    const b = await demo.target('aoRaw');
+    await demo.call('setParams', { seed: 4 });
+    const c = await demo.target('aoRaw');
+    expect(Buffer.from(a.data.buffer).equals(Buffer.from(b.data.buffer))).toBe(true);
+    expect(Buffer.from(a.data.buffer).equals(Buffer.from(c.data.buffer))).toBe(false);
+  });
+});

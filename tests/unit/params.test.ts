@@ -1,0 +1,63 @@
+import { readFileSync } from 'node:fs';
+import { join } from 'node:path';
+import { describe, expect, it } from 'vitest';
+import { defaultParams, paramNames, schema, validateParam, withParams, type ParamSpec } from '../../src/params.js';
+import { paramsTable } from '../../scripts/params-table.js';
+import { repoRoot } from '../../tools/paths.js';
+
+describe('the parameter schema', () => {
+  it('has every default inside its own range', () => {
+    const params = defaultParams();
+    for (const name of paramNames) {
+      expect(() => validateParam(name, params[name]), name).not.toThrow();
+      const spec: ParamSpec = schema[name];
+      if (spec.kind === 'number') {
+        expect(spec.min, name).toBeLessThan(spec.max);
+        expect(spec.step, name).toBeGreaterThan(0);
+      }
+      expect(spec.label.length, name).toBeGreaterThan(0);
+      expect(spec.doc.length, name).toBeGreaterThan(10);
+    }
+  });
+
+  it('writes a default only in src/params.ts, with a reason beside each', () => {
+    const source = readFileSync(join(repoRoot, 'src/params.ts'), 'utf8');
+    for (const name of paramNames) {
+      const block = source.slice(source.indexOf(`  ${name}: {`));
+      const body = block.slice(0, block.indexOf('\n  },'));
+      expect(body, `${name} has a // reason comment`).toMatch(/\n\s*\/\/ \S/);
+    }
+  });
+
+  it('rejects wrong types with TypeError and out-of-range values with RangeError, naming both', () => {
+    expect(() => validateParam('radius', 'big')).toThrow(TypeError);
+    expect(() => validateParam('radius', -1)).toThrow(RangeError);
+    expect(() => validateParam('radius', -1)).toThrow(/'radius' = -1 is outside \[0, 5\]/);
+    expect(() => validateParam('samples', 12.5)).toThrow(/integer/);
+    expect(() => validateParam('radius', NaN)).toThrow(TypeError);
+    expect(() => validateParam('filter', 'median')).toThrow(/'filter' = 'median' is not one of 'none', 'bilateral'/);
+    expect(() => validateParam('aoEnabled', 1)).toThrow(TypeError);
+    expect(() => validateParam('ambient', [0, 0, 2])).toThrow(RangeError);
+    expect(() => validateParam('ambient', [0, 0])).toThrow(TypeError);
+    expect(() => validateParam('radiuss', 1)).toThrow(/unknown option 'radiuss'/);
+  });
+
+  it('applies a patch without touching the original, and not at all when a value is bad', () => {
+    const base = defaultParams();
+    const next = withParams(base, { radius: 2, ambient: [0.1, 0.2, 0.3] });
+    expect(next.radius).toBe(2);
+    expect(base.radius).toBe(schema.radius.value);
+    next.ambient[0] = 0.9;
+    expect(base.ambient).toEqual([...schema.ambient.value]);
+    expect(() => withParams(base, { radius: 2, samples: 1 })).toThrow(RangeError);
+    expect(base.radius).toBe(schema.radius.value);
+  });
+
+  it('is the table in the README (npm run docs:params regenerates it)', () => {
+    const readme = readFileSync(join(repoRoot, 'README.md'), 'utf8');
+    const start = readme.indexOf('<!-- params:start -->');
+    const end = readme.indexOf('<!-- params:end -->');
+    expect(start).toBeGreaterThan(0);
+    expect(readme.slice(start + '<!-- params:start -->'.length, end).trim()).toBe(paramsTable().trim());
+  });
+});

@@ -1,0 +1,66 @@
+import { readdirSync, readFileSync } from 'node:fs';
+import { join } from 'node:path';
+import { describe, expect, it } from 'vitest';
+import { injectDefines, numberLines, resolveIncludes } from '../../src/gl/include.js';
+import { chunks } from '../../src/gl/shaders.js';
+import { assembleSource } from '../../src/gl/program.js';
+import { debugViewDefines } from '../../src/uniforms.js';
+import { DEBUG_VIEWS } from '../../src/params.js';
+import { repoRoot } from '../../tools/paths.js';
+
+const shaderDir = join(repoRoot, 'shaders');
+const stages = readdirSync(shaderDir).filter((f) => f.endsWith('.glsl'));
+
+describe('the #include resolver', () => {
+  it('replaces includes recursively', () => {
+    const out = resolveIncludes('a\n#include <x>\nb', { x: 'x1\n#include <y>', y: 'y1' });
+    expect(out).toBe('a\nx1\ny1\nb');
+  });
+  it('throws on an unknown chunk, naming it and the file', () => {
+    expect(() => resolveIncludes('#include <nope>', { x: '' }, 'alchemy.frag')).toThrow(/#include <nope> in alchemy\.frag: no such chunk \(known: x\)/);
+  });
+  it('throws on a cycle', () => {
+    expect(() => resolveIncludes('#include <a>', { a: '#include <b>', b: '#include <a>' })).toThrow(/cycle a -> b -> a/);
+  });
+  it('injects defines right after #version, and only there', () => {
+    expect(injectDefines('#version 300 es\nvoid main() {}', { N: 16, ON: true })).toBe('#version 300 es\n#define N 16\n#define ON 1\nvoid main() {}');
+    expect(() => injectDefines('precision highp float;\n', { N: 1 })).toThrow(/line 1 must be '#version 300 es'/);
+    expect(() => injectDefines('#version 300 es\n', { 'bad-name': 1 })).toThrow(/UPPER_SNAKE_CASE/);
+  });
+  it('numbers lines for error messages', () => {
+    expect(numberLines('a\nb')).toBe('1: a\n2: b');
+  });
+});
+
+describe('every shader file', () => {
+  it('exists as a chunk or a stage', () => {
+    expect(stages.length).toBeGreaterThanOrEqual(6);
+    expect(Object.keys(chunks).sort()).toEqual(readdirSync(join(shaderDir, 'chunks')).map((f) => f.replace('.glsl', '')).sort());
+  });
+  for (const file of stages) {
+    it(`${file}: #version on line 1, SHADER_NAME on line 2, a header that says what it implements`, () => {
+      const lines = readFileSync(join(shaderDir, file), 'utf8').split('\n');
+      expect(lines[0]).toBe('#version 300 es');
+      expect(lines[1]).toMatch(/^#define SHADER_NAME [a-z-]+$/);
+      expect(lines[2]).toMatch(/^\/\/ \S/);
+      // Resolves with real chunks and a define set: no unknown include, version still first.
+      const assembled = assembleSource(lines.join('\n'), { SAMPLE_COUNT: 8 }, file);
+      expect(assembled.startsWith('#version 300 es\n#define SAMPLE_COUNT 8\n')).toBe(true);
+      expect(assembled).not.toMatch(/#include/);
+    });
+  }
+  it('chunks prefix their functions with the chunk name', () => {
+    for (const [name, source] of Object.entries(chunks)) {
+      const functions = [...source.matchAll(/^\w+\s+(\w+)\s*\(/gm)].map((m) => m[1]);
+      expect(functions.length, name).toBeGreaterThan(0);
+      for (const fn of functions) expect(fn, name).toMatch(new RegExp(`^${name}_`));
+    }
+  });
+  it('the shading shader and the schema share one list of debug views', () => {
+    const defines = debugViewDefines();
+    expect(Object.values(defines)).toEqual(DEBUG_VIEWS.map((_, i) => i));
+    const source = readFileSync(join(shaderDir, 'shading.frag.glsl'), 'utf8');
+    const used = new Set([...source.matchAll(/\bVIEW_[A-Z_]+\b/g)].map((m) => m[0]));
+    expect([...used].sort()).toEqual(Object.keys(defines).sort());
+  });
+});
