@@ -20,6 +20,8 @@ export default defineConfig(({ mode }) => ({
       ? {
           outDir: 'dist',
           emptyOutDir: false,
+          // The demo's models are not part of the package.
+          copyPublicDir: false,
           sourcemap: true,
           lib: { entry: 'src/index.ts', formats: ['es'], fileName: () => 'index.js' },
           rollupOptions: { external: (id: string) => dependencies.some((d) => id === d || id.startsWith(`${d}/`)) },

@@ -47,20 +47,28 @@ export function flipRows(data: Uint8Array, width: number, height: number): Uint8
  * Opens `${baseUrl}/?test&...query` and waits for the demo to report ready (its first frames
  * rendered). Throws with the page's own errors if it reports any instead.
  */
-export async function openDemo(browser: Browser, baseUrl: string, query: Record<string, string | number> = {}, size = { width: 256, height: 256 }): Promise<DemoPage> {
+export async function openDemo(
+  browser: Browser,
+  baseUrl: string,
+  query: Record<string, string | number> = {},
+  size = { width: 256, height: 256 },
+  beforeLoad?: (page: Page) => Promise<void>,
+): Promise<DemoPage> {
   const search = new URLSearchParams({ test: '', w: String(size.width), h: String(size.height), ...Object.fromEntries(Object.entries(query).map(([k, v]) => [k, String(v)])) });
-  const { page, problems } = await openPage(browser, `${baseUrl}/?${search.toString()}`, size);
+  const { page, problems } = await openPage(browser, `${baseUrl}/?${search.toString()}`, size, beforeLoad);
   try {
     await page.waitForFunction(
       () => (window as unknown as { alchemyReady?: boolean }).alchemyReady === true || document.querySelector('#messages .error') !== null,
       { timeout: 300_000, polling: 100 },
     );
   } catch (error) {
+    await page.close();
     throw new Error(`demo did not become ready: ${(error as Error).message}\n${problems.errors.join('\n')}`);
   }
   const ready = await page.evaluate(() => (window as unknown as { alchemyReady?: boolean }).alchemyReady === true);
   if (!ready) {
     const text = await page.evaluate(() => document.getElementById('messages')?.textContent ?? '');
+    await page.close();
     throw new Error(`demo reported an error before it was ready: ${text}\n${problems.errors.join('\n')}`);
   }
   const call = <T>(method: string, ...args: unknown[]) =>

@@ -100,8 +100,10 @@ export async function openPage(
   browser: Browser,
   url: string,
   size = { width: 256, height: 256 },
+  beforeLoad?: (page: Page) => Promise<void>,
 ): Promise<{ page: Page; problems: PageProblems }> {
   const page = await browser.newPage();
+  await beforeLoad?.(page);
   await page.setViewport({ ...size, deviceScaleFactor: 1 });
   const problems: PageProblems = { errors: [] };
   page.on('pageerror', (error) => problems.errors.push(`pageerror: ${String(error)}`));

@@ -110,6 +110,18 @@ describe('the demo page', () => {
     expect(digest(await demo.canvas())).toBe(digest(before));
   });
 
+  it('says which extension is missing when the context lacks EXT_color_buffer_float', async () => {
+    const hide = async (page: import('puppeteer').Page) => {
+      await page.evaluateOnNewDocument(() => {
+        const original = WebGL2RenderingContext.prototype.getExtension;
+        WebGL2RenderingContext.prototype.getExtension = function (this: WebGL2RenderingContext, name: string) {
+          return name === 'EXT_color_buffer_float' ? null : original.call(this, name);
+        } as typeof original;
+      });
+    };
+    await expect(open(browser, {}, undefined, hide)).rejects.toThrow(/lacks EXT_color_buffer_float, needed to render to the float G-buffer targets \(depth, normal\)/);
+  });
+
   it('renders the same image after the context is lost and restored', async () => {
     demo = await open(browser);
     const before = await demo.canvas();

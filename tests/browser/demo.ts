@@ -2,7 +2,7 @@
  * What the browser tests share: connecting to the browser the global setup launched, opening the
  * demo, and reading AO values out of the buffers it returns.
  */
-import puppeteer, { type Browser } from 'puppeteer';
+import puppeteer, { type Browser, type Page } from 'puppeteer';
 import { inject } from 'vitest';
 import { openDemo, type DemoPage, type FloatImage } from '../../tools/demo-page.js';
 
@@ -10,8 +10,13 @@ export async function connect(): Promise<Browser> {
   return puppeteer.connect({ browserWSEndpoint: inject('wsEndpoint'), protocolTimeout: 600_000 });
 }
 
-export function open(browser: Browser, query: Record<string, string | number> = {}, size = { width: 256, height: 256 }): Promise<DemoPage> {
-  return openDemo(browser, inject('baseUrl'), query, size);
+export function open(
+  browser: Browser,
+  query: Record<string, string | number> = {},
+  size = { width: 256, height: 256 },
+  beforeLoad?: (page: Page) => Promise<void>,
+): Promise<DemoPage> {
+  return openDemo(browser, inject('baseUrl'), query, size, beforeLoad);
 }
 
 /** Channel 0 at GL pixel (x, y), averaged over a (2k+1)^2 window. */
