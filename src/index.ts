@@ -12,6 +12,7 @@ export {
   TECHNIQUES,
   SAMPLERS,
   FILTERS,
+  type Filter,
   type Params,
   type ParamName,
   type ParamSpec,
@@ -19,17 +20,20 @@ export {
 } from './params.js';
 export { createGBufferPass, type GBufferInputs } from './passes/gbuffer.js';
 export { createAlchemyPass, type AlchemyInputs } from './passes/alchemy.js';
-export { createBilateralPass, type BlurInputs } from './passes/bilateral.js';
+export { createCrytekPass, type CrytekInputs } from './passes/crytek.js';
+export { createSeparableBlurPass, createBilateral2dPass, createBoxBlurPass, type SeparableBlurInputs, type FilterInputs } from './passes/blur.js';
+export { createFullscreenPass, type FullscreenPassSpec } from './passes/fullscreen-pass.js';
+export { createHemispherePass, type HemisphereInputs, type HemisphereSpec } from './passes/hemisphere.js';
 export { createShadingPass, type ShadingInputs } from './passes/shading.js';
 export type { Output, Frame, Pass } from './passes/types.js';
 export { createFullscreenTriangle, type FullscreenTriangle } from './gl/fullscreen.js';
 export { MissingExtensionError, assertNoGlError, describeContext } from './gl/context.js';
 export { ShaderError } from './gl/program.js';
-export { createKernel, radialScale, RADIAL_MIN, type SamplerName } from './sampling/kernel.js';
+export { createKernel, radialScale, RADIAL_MIN, SAMPLER_NAMES, strataGrid, type SamplerName } from './sampling/kernel.js';
 export { createNoise, NOISE_SIZE } from './sampling/noise.js';
 export { gaussianWeights } from './sampling/gaussian.js';
 export { createRandom } from './sampling/prng.js';
-export { alchemyUniforms, blurUniforms, shadingUniforms } from './uniforms.js';
+export { alchemyUniforms, crytekUniforms, separableBlurUniforms, bilateral2dUniforms, shadingUniforms } from './uniforms.js';
 export { orbitCamera, orbitRotate, orbitZoom, orbitEye, type Camera, type OrbitState } from './scene/camera.js';
 export { parseObj, prepareObj, parseMtl, ModelError, type ObjInput } from './scene/obj.js';
 export { loadObj, type LoadedModel, type LoadProgress } from './scene/load.js';

@@ -3,6 +3,7 @@
  * default, range, label and documentation; defaults, validation, the lil-gui panel, the HUD and
  * the README table are all derived from it. No other file writes a default.
  */
+import { SAMPLER_NAMES } from './sampling/kernel.js';
 
 /** Which part of the frame a parameter belongs to (a folder in the panel, a block in the docs). */
 export type ParamGroup = 'ao' | 'blur' | 'shading' | 'view';
@@ -50,9 +51,11 @@ export type ParamSpec = NumberParam | EnumParam | BooleanParam | ColorParam;
 export const DEBUG_VIEWS = ['final', 'aoBlurred', 'aoRaw', 'aoOnly', 'positions', 'normals', 'albedo', 'depth'] as const;
 export type DebugView = (typeof DEBUG_VIEWS)[number];
 
-export const TECHNIQUES = ['alchemy'] as const;
-export const SAMPLERS = ['random'] as const;
-export const FILTERS = ['none', 'bilateral'] as const;
+export const TECHNIQUES = ['alchemy', 'crytek'] as const;
+export const SAMPLERS = SAMPLER_NAMES;
+/** none; the thesis' 2D bilateral; the separable depth/normal bilateral; separable Gaussian; 4x4 box. */
+export const FILTERS = ['none', 'bilateral2d', 'bilateral', 'gaussian', 'box'] as const;
+export type Filter = (typeof FILTERS)[number];
 export const SCENES = ['room', 'plane'] as const;
 
 export const schema = {
@@ -61,13 +64,13 @@ export const schema = {
     kind: 'enum', group: 'ao', value: 'alchemy', options: TECHNIQUES, compileTime: true,
     label: 'technique',
     // The algorithm this project is named after.
-    doc: 'Screen-space AO estimator: Alchemy ambient obscurance (McGuire et al. 2011).',
+    doc: 'Screen-space AO estimator: Alchemy ambient obscurance (McGuire et al. 2011) or Crytek SSAO (Mittring 2007).',
   },
   sampler: {
     kind: 'enum', group: 'ao', value: 'random', options: SAMPLERS,
     label: 'sampler',
     // The original Alchemy choice; the study compares the others against it.
-    doc: 'How the N kernel points are placed in the hemisphere.',
+    doc: 'How the N kernel points are placed: random, a uniform lattice, stratified, cosine-weighted (importance-weighted back to the uniform estimator), or Hammersley.',
   },
   samples: {
     kind: 'number', group: 'ao', value: 16, min: 4, max: 576, step: 1, integer: true, compileTime: true, symbol: 'N',
@@ -106,6 +109,18 @@ export const schema = {
     // SPEC section 3: small against v.v at the kernel's smallest distance (0.1 r)^2.
     doc: 'Guards the division by v.v against zero.',
   },
+  crytekBias: {
+    kind: 'number', group: 'ao', value: 0.02, min: 0, max: 0.5, step: 0.001,
+    label: 'Crytek depth bias',
+    // 2 cm: above the depth error of a flat floor seen at a grazing angle, below any real crease.
+    doc: 'Crytek only: a sample counts as occluded when the surface is this far (scene units) in front of it.',
+  },
+  crytekPower: {
+    kind: 'number', group: 'ao', value: 2, min: 0.1, max: 10, step: 0.1, symbol: 'p',
+    label: 'Crytek power',
+    // Matches the Alchemy default's contrast k; the thesis used 3 with r = 0.1.
+    doc: 'Crytek only: exponent applied to the unoccluded fraction.',
+  },
   seed: {
     kind: 'number', group: 'ao', value: 1, min: 0, max: 2147483647, step: 1, integer: true,
     label: 'seed',
@@ -117,31 +132,37 @@ export const schema = {
     kind: 'enum', group: 'blur', value: 'bilateral', options: FILTERS,
     label: 'filter',
     // The Alchemy paper's choice: keeps AO from bleeding across depth edges.
-    doc: 'Denoising filter run on the raw AO: none, or a separable depth- and normal-aware bilateral.',
+    doc: "Denoising filter on the raw AO: none; the thesis' 2D bilateral (range on AO); a separable depth- and normal-aware bilateral; a separable Gaussian; the 4x4 box.",
   },
   blurRadius: {
     kind: 'number', group: 'blur', value: 4, min: 1, max: 8, step: 1, integer: true, compileTime: true,
     label: 'blur radius',
     // The noise tile is 4 pixels wide: a radius of 4 covers a whole tile either side.
-    doc: 'Taps either side of the centre in each of the two blur directions (a #define).',
+    doc: "Taps either side of the centre, per direction for the separable filters and per axis for the 2D bilateral (a #define). The thesis' Gaussian kernel size 8 is radius 4.",
   },
   blurSigma: {
     kind: 'number', group: 'blur', value: 3, min: 0.5, max: 8, step: 0.1, symbol: 'sigma_s',
     label: 'blur sigma_s',
     // The thesis' bilateral sigma_s.
-    doc: 'Spatial standard deviation of the blur, in pixels.',
+    doc: "Spatial standard deviation of the Gaussian and bilateral filters, in pixels (the thesis' Gaussian 'strength').",
+  },
+  blurRangeSigma: {
+    kind: 'number', group: 'blur', value: 0.2, min: 0.01, max: 10, step: 0.01, symbol: 'sigma_r',
+    label: 'range sigma_r',
+    // AO steps of 0.2 keep 60% weight: noise averages out, a contact shadow's edge survives.
+    doc: "2D bilateral only: standard deviation of the range term on AO differences. The thesis' 3 makes it flat, i.e. a Gaussian.",
   },
   blurDepthTolerance: {
     kind: 'number', group: 'blur', value: 0.02, min: 0.001, max: 1, step: 0.001,
     label: 'depth tolerance',
     // 2% of the depth: neighbours on the same surface pass, a silhouette edge does not.
-    doc: 'Relative depth difference at which a neighbour\'s weight falls to 1/e.',
+    doc: 'Separable bilateral only: relative depth difference at which a neighbour\'s weight falls to 1/e.',
   },
   blurNormalPower: {
     kind: 'number', group: 'blur', value: 8, min: 0, max: 64, step: 1,
     label: 'normal power',
     // cos^8 halves a neighbour's weight at 24 degrees: creases stay crisp, curved surfaces blur.
-    doc: 'Exponent on the normals\' dot product in the blur weight; 0 ignores normals.',
+    doc: 'Separable bilateral only: exponent on the normals\' dot product in the blur weight; 0 ignores normals.',
   },
   // --- shading (SPEC section 1, pass 4) ---------------------------------------------------
   aoEnabled: {

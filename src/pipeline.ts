@@ -2,7 +2,9 @@
  * The frame, as data and then as code. TARGETS declares every texture the frame writes (format
  * and what each channel holds, in which space); render() runs the passes in order:
  *
- *   G-buffer -> Alchemy AO -> blur H -> blur V -> shade (+ the demo's overlay, in the DOM)
+ *   G-buffer -> AO (Alchemy or Crytek) -> filter (H then V when separable) -> shade
+ *
+ * (the demo's overlay is drawn in the DOM, over the canvas).
  *
  * The pipeline owns the targets, the shared full-screen triangle and the passes, and deletes all
  * of them in dispose(). It never touches the canvas beyond drawing into it.
@@ -10,9 +12,10 @@
 import { createFullscreenTriangle } from './gl/fullscreen.js';
 import { createResources } from './gl/resources.js';
 import { createTargets, type TargetSpec } from './gl/targets.js';
-import type { Params } from './params.js';
+import type { Filter, Params } from './params.js';
 import { createAlchemyPass } from './passes/alchemy.js';
-import { createBilateralPass } from './passes/bilateral.js';
+import { createBilateral2dPass, createBoxBlurPass, createSeparableBlurPass } from './passes/blur.js';
+import { createCrytekPass } from './passes/crytek.js';
 import { createGBufferPass } from './passes/gbuffer.js';
 import { createShadingPass } from './passes/shading.js';
 import type { Frame, Output } from './passes/types.js';
@@ -25,8 +28,8 @@ export const TARGETS = {
   albedo: { format: 'srgba8', doc: 'rgb albedo (Kd x diffuse map), stored sRGB, read linear; a specular intensity' },
   zbuffer: { format: 'depth24', doc: 'hardware depth for the G-buffer depth test only' },
   aoRaw: { format: 'r8', doc: 'obscurance straight from the AO pass, 1 = unoccluded' },
-  aoBlurH: { format: 'r8', doc: 'obscurance after the horizontal blur' },
-  ao: { format: 'r8', doc: 'obscurance after both blur directions' },
+  aoBlurH: { format: 'r8', doc: 'obscurance after the horizontal pass of a separable filter' },
+  ao: { format: 'r8', doc: 'obscurance after the filter' },
 } as const satisfies Record<string, TargetSpec>;
 
 export type TargetName = keyof typeof TARGETS;
@@ -61,10 +64,33 @@ export function createPipeline(gl: WebGL2RenderingContext, width: number, height
   const passes = {
     gbuffer: createGBufferPass(gl),
     alchemy: createAlchemyPass(gl, triangle),
-    blur: createBilateralPass(gl, triangle),
+    crytek: createCrytekPass(gl, triangle),
+    separable: createSeparableBlurPass(gl, triangle),
+    bilateral2d: createBilateral2dPass(gl, triangle),
+    box: createBoxBlurPass(gl, triangle),
     shading: createShadingPass(gl, triangle),
   };
   const into = (framebuffer: WebGLFramebuffer | null): Output => ({ framebuffer, width: targets.width, height: targets.height });
+
+  /** Runs the chosen filter on aoRaw and returns the texture that holds the result. */
+  const filter = (name: Filter, frame: Frame): WebGLTexture => {
+    const t = targets.textures;
+    switch (name) {
+      case 'none':
+        return t.aoRaw;
+      case 'bilateral':
+      case 'gaussian': {
+        const edgeAware = name === 'bilateral';
+        passes.separable.render({ ao: t.aoRaw, depth: t.depth, normal: t.normal, direction: 'horizontal', edgeAware, output: into(framebuffers.aoBlurH) }, frame);
+        passes.separable.render({ ao: t.aoBlurH, depth: t.depth, normal: t.normal, direction: 'vertical', edgeAware, output: into(framebuffers.ao) }, frame);
+        return t.ao;
+      }
+      case 'bilateral2d':
+      case 'box':
+        passes[name].render({ ao: t.aoRaw, depth: t.depth, output: into(framebuffers.ao) }, frame);
+        return t.ao;
+    }
+  };
 
   return {
     get width() {
@@ -80,13 +106,8 @@ export function createPipeline(gl: WebGL2RenderingContext, width: number, height
       const t = targets.textures;
       const frame: Frame = { params, camera };
       passes.gbuffer.render({ scene, output: into(framebuffers.gbuffer) }, frame);
-      passes.alchemy.render({ depth: t.depth, normal: t.normal, output: into(framebuffers.aoRaw) }, frame);
-      let ao = t.aoRaw;
-      if (params.filter === 'bilateral') {
-        passes.blur.render({ ao: t.aoRaw, depth: t.depth, normal: t.normal, direction: 'horizontal', output: into(framebuffers.aoBlurH) }, frame);
-        passes.blur.render({ ao: t.aoBlurH, depth: t.depth, normal: t.normal, direction: 'vertical', output: into(framebuffers.ao) }, frame);
-        ao = t.ao;
-      }
+      passes[params.technique].render({ depth: t.depth, normal: t.normal, output: into(framebuffers.aoRaw) }, frame);
+      const ao = filter(params.filter, frame);
       passes.shading.render({ depth: t.depth, normal: t.normal, albedo: t.albedo, ao, aoRaw: t.aoRaw, output }, frame);
     },
     readTarget(name) {

@@ -30,18 +30,37 @@ export function alchemyUniforms(params: Params, camera: Camera): AlchemyUniforms
   };
 }
 
-export interface BlurUniforms {
-  uWeights: Float32Array;
-  uDepthTolerance: number;
-  uNormalPower: number;
+/** Scalar uniforms of the Crytek pass (SPEC section 4). */
+export interface CrytekUniforms {
+  uProjection: mat4;
+  uRadius: number;
+  uDepthBias: number;
+  uPower: number;
+  uInvCount: number;
 }
 
-export function blurUniforms(params: Params): BlurUniforms {
+export function crytekUniforms(params: Params, camera: Camera): CrytekUniforms {
   return {
-    uWeights: gaussianWeights(params.blurRadius, params.blurSigma),
-    uDepthTolerance: params.blurDepthTolerance,
-    uNormalPower: params.blurNormalPower,
+    uProjection: camera.projection,
+    uRadius: params.radius,
+    uDepthBias: params.crytekBias,
+    uPower: params.crytekPower,
+    uInvCount: 1 / params.samples,
   };
+}
+
+/**
+ * The separable filter's uniforms: the Gaussian table, plus the edge weights when it runs as the
+ * bilateral (the Gaussian form's shader has no such uniforms, and a record must match its GLSL).
+ */
+export function separableBlurUniforms(params: Params, edgeAware: boolean): Record<string, unknown> {
+  const weights = gaussianWeights(params.blurRadius, params.blurSigma);
+  return edgeAware ? { uWeights: weights, uDepthTolerance: params.blurDepthTolerance, uNormalPower: params.blurNormalPower } : { uWeights: weights };
+}
+
+/** The thesis' 2D bilateral: the same Gaussian table (used as w[|dx|] w[|dy|]) and 1 / (2 sigma_r^2). */
+export function bilateral2dUniforms(params: Params): { uWeights: Float32Array; uRangeFactor: number } {
+  return { uWeights: gaussianWeights(params.blurRadius, params.blurSigma), uRangeFactor: 1 / (2 * params.blurRangeSigma * params.blurRangeSigma) };
 }
 
 /** The world-space unit vector towards a light at (azimuth, elevation) degrees, y up. */

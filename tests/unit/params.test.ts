@@ -35,7 +35,7 @@ describe('the parameter schema', () => {
     expect(() => validateParam('radius', -1)).toThrow(/'radius' = -1 is outside \[0, 5\]/);
     expect(() => validateParam('samples', 12.5)).toThrow(/integer/);
     expect(() => validateParam('radius', NaN)).toThrow(TypeError);
-    expect(() => validateParam('filter', 'median')).toThrow(/'filter' = 'median' is not one of 'none', 'bilateral'/);
+    expect(() => validateParam('filter', 'median')).toThrow(/'filter' = 'median' is not one of 'none', 'bilateral2d', 'bilateral', 'gaussian', 'box'/);
     expect(() => validateParam('aoEnabled', 1)).toThrow(TypeError);
     expect(() => validateParam('ambient', [0, 0, 2])).toThrow(RangeError);
     expect(() => validateParam('ambient', [0, 0])).toThrow(TypeError);

@@ -41,7 +41,7 @@ describe('every shader file', () => {
     it(`${file}: #version on line 1, SHADER_NAME on line 2, a header that says what it implements`, () => {
       const lines = readFileSync(join(shaderDir, file), 'utf8').split('\n');
       expect(lines[0]).toBe('#version 300 es');
-      expect(lines[1]).toMatch(/^#define SHADER_NAME [a-z-]+$/);
+      expect(lines[1]).toMatch(/^#define SHADER_NAME [a-z0-9-]+$/);
       expect(lines[2]).toMatch(/^\/\/ \S/);
       // Resolves with real chunks and a define set: no unknown include, version still first.
       const assembled = assembleSource(lines.join('\n'), { SAMPLE_COUNT: 8 }, file);

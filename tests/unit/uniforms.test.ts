@@ -1,7 +1,7 @@
 import { mat4, vec3 } from 'gl-matrix';
 import { describe, expect, it } from 'vitest';
 import { defaultParams, withParams } from '../../src/params.js';
-import { alchemyUniforms, blurUniforms, lightDirectionWorld, shadingUniforms } from '../../src/uniforms.js';
+import { alchemyUniforms, bilateral2dUniforms, crytekUniforms, lightDirectionWorld, separableBlurUniforms, shadingUniforms } from '../../src/uniforms.js';
 import { orbitCamera, orbitEye } from '../../src/scene/camera.js';
 
 const camera = orbitCamera({ target: [0, 0, 0], distance: 10, azimuth: 30, elevation: 20, fovY: 60 }, 1.5, 5);
@@ -15,9 +15,22 @@ describe('toUniforms', () => {
     expect(u.uProjection).toBe(camera.projection);
   });
 
-  it('gives the blur a normalised table of blurRadius + 1 weights', () => {
-    const u = blurUniforms(withParams(defaultParams(), { blurRadius: 6 }));
-    expect(u.uWeights.length).toBe(7);
+  it('gives each filter exactly the uniforms its shader declares', () => {
+    const params = withParams(defaultParams(), { blurRadius: 6, blurRangeSigma: 0.5 });
+    expect(Object.keys(separableBlurUniforms(params, false))).toEqual(['uWeights']);
+    expect(Object.keys(separableBlurUniforms(params, true)).sort()).toEqual(['uDepthTolerance', 'uNormalPower', 'uWeights']);
+    expect((separableBlurUniforms(params, false).uWeights as Float32Array).length).toBe(7);
+    const b = bilateral2dUniforms(params);
+    expect(b.uRangeFactor).toBeCloseTo(1 / (2 * 0.25), 12);
+    // The 2D spatial weights w[|dx|] w[|dy|] over the (2R+1)^2 window sum to 1.
+    let total = 0;
+    for (let dy = -6; dy <= 6; dy++) for (let dx = -6; dx <= 6; dx++) total += b.uWeights[Math.abs(dx)]! * b.uWeights[Math.abs(dy)]!;
+    expect(total).toBeCloseTo(1, 6);
+  });
+
+  it('gives Crytek 1/N and its own bias and power', () => {
+    const u = crytekUniforms(withParams(defaultParams(), { samples: 32, crytekBias: 0.05, crytekPower: 3, radius: 0.1 }), camera);
+    expect([u.uInvCount, u.uDepthBias, u.uPower, u.uRadius]).toEqual([1 / 32, 0.05, 3, 0.1]);
   });
 
   it('moves the light into view space as a unit vector', () => {

@@ -1,0 +1,33 @@
+// The sample kernel and the per-pixel rotation, shared by every hemisphere AO estimator.
+//
+// uKernel: SAMPLE_COUNT x 1 RGBA32F, xyz a point in the tangent-space unit hemisphere (z along
+// the normal), w its estimator weight relative to the uniform estimator (src/sampling/kernel.ts).
+// uNoise: NOISE_SIZE x NOISE_SIZE RG32F, a unit vector in the tangent plane per texel, tiled over
+// the screen (SPEC section 2).
+
+uniform sampler2D uKernel;
+uniform sampler2D uNoise;
+
+vec4 kernel_point(int i) {
+  return texelFetch(uKernel, ivec2(i, 0), 0);
+}
+
+// TBN by Gram-Schmidt from the normal and the noise tile's vector at this pixel: the kernel turns
+// about the normal by a different angle in each pixel of the tile.
+mat3 kernel_tangentBasis(ivec2 pixel, vec3 n) {
+  vec3 noise = vec3(texelFetch(uNoise, pixel % NOISE_SIZE, 0).xy, 0.0);
+  vec3 t = noise - n * dot(noise, n);
+  // The noise vector can be parallel to a normal that lies in the view plane: pick another axis.
+  if (dot(t, t) < 1e-6) t = abs(n.x) < 0.9 ? vec3(1.0, 0.0, 0.0) - n * n.x : vec3(0.0, 1.0, 0.0) - n * n.y;
+  t = normalize(t);
+  return mat3(t, cross(n, t), n);
+}
+
+// The pixel a view-space point projects to; false when it is behind the camera or off screen.
+bool kernel_project(vec3 S, ivec2 size, out ivec2 q) {
+  vec4 clip = uProjection * vec4(S, 1.0);
+  q = ivec2(-1);
+  if (clip.w <= 0.0) return false;
+  q = ivec2(floor((clip.xy / clip.w * 0.5 + 0.5) * vec2(size)));
+  return all(greaterThanEqual(q, ivec2(0))) && all(lessThan(q, size));
+}

@@ -1,0 +1,36 @@
+/**
+ * A full-screen pass from three declarations: its fragment shader, the #defines it needs from
+ * the frame (the program is rebuilt only when they change), and the uniform record it sets
+ * (which must match the GLSL exactly; src/gl/program.ts checks). Every full-screen pass of the
+ * pipeline is one of these, so each pass file says only what is particular to it.
+ */
+import type { Defines } from '../gl/include.js';
+import { fullscreenVertex, type FullscreenTriangle } from '../gl/fullscreen.js';
+import { createProgramSlot } from '../gl/program.js';
+import { createResources } from '../gl/resources.js';
+import { bindOutput, type Frame, type Output, type Pass } from './types.js';
+
+export interface FullscreenPassSpec<Inputs> {
+  name: string;
+  fragment: string;
+  defines(inputs: Inputs, frame: Frame): Defines;
+  uniforms(inputs: Inputs, frame: Frame): Record<string, unknown>;
+}
+
+export function createFullscreenPass<Inputs extends { output: Output }>(
+  gl: WebGL2RenderingContext,
+  triangle: FullscreenTriangle,
+  spec: FullscreenPassSpec<Inputs>,
+): Pass<Inputs> {
+  const resources = createResources(gl);
+  const slot = createProgramSlot(gl, resources, { name: spec.name, vertex: fullscreenVertex, fragment: spec.fragment });
+  return {
+    render(inputs, frame) {
+      const program = slot.get(spec.defines(inputs, frame));
+      bindOutput(gl, inputs.output);
+      program.use(spec.uniforms(inputs, frame));
+      triangle.draw();
+    },
+    dispose: () => resources.dispose(),
+  };
+}

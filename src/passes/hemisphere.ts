@@ -1,0 +1,64 @@
+/**
+ * The AO passes that sample a normal-oriented hemisphere (Alchemy, Crytek): a kernel texture
+ * and a noise texture, re-uploaded only when sampler, N or seed change, and a fragment shader
+ * whose loop bound N is a #define. alchemy.ts and crytek.ts say which shader and which uniforms.
+ */
+import { fullscreenVertex, type FullscreenTriangle } from '../gl/fullscreen.js';
+import { createProgramSlot } from '../gl/program.js';
+import { createResources } from '../gl/resources.js';
+import { createKernel } from '../sampling/kernel.js';
+import { createNoise, NOISE_SIZE } from '../sampling/noise.js';
+import { bindOutput, type Frame, type Output, type Pass } from './types.js';
+
+export interface HemisphereInputs {
+  depth: WebGLTexture;
+  normal: WebGLTexture;
+  output: Output;
+}
+
+export interface HemisphereSpec {
+  name: string;
+  fragment: string;
+  /** The technique's scalar uniforms (the textures are added here). */
+  uniforms(frame: Frame): Record<string, unknown>;
+}
+
+function upload(gl: WebGL2RenderingContext, texture: WebGLTexture, internalFormat: number, format: number, width: number, height: number, data: Float32Array) {
+  gl.bindTexture(gl.TEXTURE_2D, texture);
+  gl.texParameteri(gl.TEXTURE_2D, gl.TEXTURE_MIN_FILTER, gl.NEAREST);
+  gl.texParameteri(gl.TEXTURE_2D, gl.TEXTURE_MAG_FILTER, gl.NEAREST);
+  gl.texImage2D(gl.TEXTURE_2D, 0, internalFormat, width, height, 0, format, gl.FLOAT, data);
+  gl.bindTexture(gl.TEXTURE_2D, null);
+}
+
+/**
+ * Kernels go to the GPU in an N x 1 RGBA32F texture rather than a uniform array: WebGL2
+ * guarantees only 224 fragment uniform vectors, and the study runs N = 576.
+ */
+export function createHemispherePass(gl: WebGL2RenderingContext, triangle: FullscreenTriangle, spec: HemisphereSpec): Pass<HemisphereInputs> {
+  const resources = createResources(gl);
+  const slot = createProgramSlot(gl, resources, { name: spec.name, vertex: fullscreenVertex, fragment: spec.fragment });
+  const kernelTexture = resources.texture();
+  const noiseTexture = resources.texture();
+  let kernelKey = '';
+  let noiseSeed = -1;
+  return {
+    render({ depth, normal, output }, frame) {
+      const { params } = frame;
+      const key = `${params.sampler}/${params.samples}/${params.seed}`;
+      if (key !== kernelKey) {
+        upload(gl, kernelTexture, gl.RGBA32F, gl.RGBA, params.samples, 1, createKernel(params.sampler, params.samples, params.seed));
+        kernelKey = key;
+      }
+      if (params.seed !== noiseSeed) {
+        upload(gl, noiseTexture, gl.RG32F, gl.RG, NOISE_SIZE, NOISE_SIZE, createNoise(params.seed));
+        noiseSeed = params.seed;
+      }
+      const program = slot.get({ SAMPLE_COUNT: params.samples, NOISE_SIZE });
+      bindOutput(gl, output);
+      program.use({ ...spec.uniforms(frame), uDepth: depth, uNormal: normal, uKernel: kernelTexture, uNoise: noiseTexture });
+      triangle.draw();
+    },
+    dispose: () => resources.dispose(),
+  };
+}
