@@ -15,6 +15,8 @@ import { PLANE, ROOM, ROOM_FILES, buildPlane, type BuiltinScene } from '../src/s
 import { orbitCamera, type Camera, type OrbitState } from '../src/scene/camera.js';
 import { createGpuScene, type GpuScene } from '../src/scene/gpu.js';
 import { loadObj, type LoadProgress } from '../src/scene/load.js';
+import { FILES_ORIGIN, filesFetch, pickObj } from '../src/scene/files.js';
+import { createGpuTimer, type GpuTimer } from '../src/gl/timer.js';
 import { boundingSphere, type MeshData } from '../src/scene/mesh.js';
 
 /** A scene as the app keeps it: CPU data (to rebuild after a context loss) and its GPU copy. */
@@ -45,6 +47,10 @@ export interface App {
   loadBuiltin(name: Params['scene']): Promise<void>;
   /** Loads an OBJ by URL; on failure the current scene stays and the error is reported. */
   loadUrl(url: string): Promise<boolean>;
+  /** Loads an OBJ (with its MTL and textures) from picked or dropped files. */
+  loadFiles(files: readonly File[]): Promise<boolean>;
+  /** GPU time per pass of the latest measured frame (empty without timer queries). */
+  readonly timer: GpuTimer;
   camera(): Camera;
   /** Renders one frame and returns its CPU time in ms. Throws on a GL error in `checked` mode. */
   render(): number;
@@ -61,12 +67,13 @@ export function orbitFor(mesh: MeshData): OrbitState {
   return { target: center, distance: radius * 2.2, azimuth: 30, elevation: 25, fovY: 50 };
 }
 
-export async function createApp(canvas: HTMLCanvasElement, initial: Partial<Params>, events: AppEvents, checked: boolean): Promise<App> {
+export async function createApp(canvas: HTMLCanvasElement, initial: Partial<Params>, initialOrbit: OrbitState | undefined, events: AppEvents, checked: boolean): Promise<App> {
   const context = canvas.getContext('webgl2', { antialias: false, alpha: false, preserveDrawingBuffer: false });
   if (!context) throw new Error('alchemy-ao demo: this browser has no WebGL2');
   const gl = context;
   let params = withParams(defaultParams(), initial);
   let pipeline = createPipeline(gl, canvas.width, canvas.height);
+  let timer = createGpuTimer(gl);
   let scene: SceneRecord | undefined;
   let orbit: OrbitState = ROOM.orbit;
   let lost = false;
@@ -81,9 +88,9 @@ export async function createApp(canvas: HTMLCanvasElement, initial: Partial<Para
     for (const warning of record.mesh.warnings) events.message('warning', warning);
   };
 
-  const loadModel = async (url: string, builtin?: BuiltinScene): Promise<boolean> => {
+  const loadModel = async (url: string, builtin?: BuiltinScene, fetchFn?: typeof fetch): Promise<boolean> => {
     try {
-      const { mesh, images } = await loadObj(url, { ...(events.progress ? { onProgress: events.progress } : {}) });
+      const { mesh, images } = await loadObj(url, { ...(events.progress ? { onProgress: events.progress } : {}), ...(fetchFn ? { fetch: fetchFn } : {}) });
       adopt({
         label: mesh.name,
         mesh,
@@ -108,6 +115,7 @@ export async function createApp(canvas: HTMLCanvasElement, initial: Partial<Para
   canvas.addEventListener('webglcontextrestored', () => {
     // The same create path as start-up: new pipeline, the current scene uploaded again.
     pipeline = createPipeline(gl, canvas.width, canvas.height);
+    timer = createGpuTimer(gl);
     if (scene) scene = { ...scene, gpu: upload(scene.mesh, scene.images) };
     lost = false;
     events.message('info', 'WebGL context restored');
@@ -133,6 +141,9 @@ export async function createApp(canvas: HTMLCanvasElement, initial: Partial<Para
     get lost() {
       return lost;
     },
+    get timer() {
+      return timer;
+    },
     setParams(patch) {
       const next = withParams(params, patch);
       const sceneChanged = next.scene !== params.scene;
@@ -148,6 +159,16 @@ export async function createApp(canvas: HTMLCanvasElement, initial: Partial<Para
       }
     },
     loadUrl: (url) => loadModel(url),
+    async loadFiles(files) {
+      let obj: File;
+      try {
+        obj = pickObj(files);
+      } catch (error) {
+        events.message('error', (error as Error).message);
+        return false;
+      }
+      return loadModel(new URL(obj.name, FILES_ORIGIN).href, undefined, filesFetch(files));
+    },
     camera() {
       return orbitCamera(orbit, canvas.width / canvas.height, scene?.radius ?? 10);
     },
@@ -155,7 +176,7 @@ export async function createApp(canvas: HTMLCanvasElement, initial: Partial<Para
       if (lost || !scene) return 0;
       const start = performance.now();
       pipeline.resize(canvas.width, canvas.height);
-      pipeline.render(scene.gpu, app.camera(), params);
+      pipeline.render(scene.gpu, app.camera(), params, undefined, timer);
       if (checked) assertNoGlError(gl, 'the frame');
       return performance.now() - start;
     },
@@ -167,6 +188,7 @@ export async function createApp(canvas: HTMLCanvasElement, initial: Partial<Para
     probes: () => scene?.probes ?? {},
   };
   await app.loadBuiltin(params.scene);
+  if (initialOrbit) orbit = initialOrbit;
   return app;
 }
 

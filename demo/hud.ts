@@ -1,14 +1,25 @@
 /**
- * The on-frame overlay (SPEC section 1, pass 5): technique, parameters, renderer, FPS and ms per
- * frame. Text only (textContent), so nothing from a file name or an MTL reaches the page as HTML.
+ * The on-frame overlay (SPEC section 1, pass 5): technique and parameters, renderer, vendor and
+ * browser strings, frame time and FPS, GPU milliseconds per pass (EXT_disjoint_timer_query_webgl2
+ * where present), and a small history graph. Text only (textContent), so nothing from a file
+ * name or an MTL reaches the page as HTML.
  */
 import { paramNames, schema, type Params } from '../src/params.js';
 
-export interface Hud {
-  update(params: Params, frameMs: number, sceneLabel: string): void;
+export interface HudFrame {
+  params: Params;
+  /** Time since the previous frame, ms. */
+  frameMs: number;
+  /** GPU ms per pass of the latest measured frame; empty without timer queries. */
+  gpu: ReadonlyMap<string, number>;
+  sceneLabel: string;
 }
 
-/** The HUD's parameter lines: every AO and blur setting, as the schema labels them. */
+export interface Hud {
+  update(frame: HudFrame): void;
+}
+
+/** The HUD's parameter lines: every AO and filter setting, as the schema labels them. */
 export function describeParams(params: Params): string[] {
   return paramNames
     .filter((name) => schema[name].group === 'ao' || schema[name].group === 'blur')
@@ -18,19 +29,58 @@ export function describeParams(params: Params): string[] {
     });
 }
 
-export function createHud(element: HTMLElement, renderer: string): Hud {
+const HISTORY = 120;
+
+export function createHud(element: HTMLElement, strings: { renderer: string; vendor: string; browser: string }): Hud {
+  const text = document.createElement('div');
+  const graph = document.createElement('canvas');
+  graph.width = HISTORY * 2;
+  graph.height = 40;
+  graph.style.display = 'block';
+  graph.style.marginTop = '4px';
+  element.replaceChildren(text, graph);
+  const context = graph.getContext('2d');
+  const history: number[] = [];
   let smoothed = 0;
+
+  const draw = () => {
+    if (!context) return;
+    const max = Math.max(16.7, ...history) * 1.1;
+    context.clearRect(0, 0, graph.width, graph.height);
+    context.fillStyle = 'rgba(255,255,255,0.15)';
+    const y60 = graph.height - (16.7 / max) * graph.height;
+    context.fillRect(0, y60, graph.width, 1); // the 60 fps line
+    context.strokeStyle = '#7fd1ff';
+    context.beginPath();
+    history.forEach((ms, i) => {
+      const x = (i / (HISTORY - 1)) * graph.width;
+      const y = graph.height - (ms / max) * graph.height;
+      if (i === 0) context.moveTo(x, y);
+      else context.lineTo(x, y);
+    });
+    context.stroke();
+  };
+
   return {
-    update(params, frameMs, sceneLabel) {
+    update({ params, frameMs, gpu, sceneLabel }) {
       // An exponential average: steady enough to read, quick enough to follow a change.
       smoothed = smoothed === 0 ? frameMs : smoothed * 0.9 + frameMs * 0.1;
-      element.textContent = [
+      const gpuTotal = [...gpu.values()].reduce((a, b) => a + b, 0);
+      history.push(gpu.size ? gpuTotal : frameMs);
+      if (history.length > HISTORY) history.shift();
+      const timing = gpu.size
+        ? [`GPU ${gpuTotal.toFixed(2)} ms: ${[...gpu].map(([pass, ms]) => `${pass} ${ms.toFixed(2)}`).join(', ')}`]
+        : ['GPU timer queries unavailable: graph shows frame time'];
+      text.textContent = [
         `alchemy-ao | ${params.technique} | ${sceneLabel}`,
         `${(1000 / smoothed).toFixed(1)} fps | ${smoothed.toFixed(1)} ms/frame`,
-        renderer,
+        ...timing,
+        `${strings.renderer} | ${strings.vendor}`,
+        strings.browser,
         '',
         ...describeParams(params),
       ].join('\n');
+      draw();
     },
   };
 }

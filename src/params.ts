@@ -147,9 +147,9 @@ export const schema = {
     doc: "Spatial standard deviation of the Gaussian and bilateral filters, in pixels (the thesis' Gaussian 'strength').",
   },
   blurRangeSigma: {
-    kind: 'number', group: 'blur', value: 0.2, min: 0.01, max: 10, step: 0.01, symbol: 'sigma_r',
+    kind: 'number', group: 'blur', value: 0.3, min: 0.01, max: 10, step: 0.01, symbol: 'sigma_r',
     label: 'range sigma_r',
-    // AO steps of 0.2 keep 60% weight: noise averages out, a contact shadow's edge survives.
+    // A neighbour 0.3 away in AO keeps 60% weight: small noise averages out, a hard contact edge survives.
     doc: "2D bilateral only: standard deviation of the range term on AO differences. The thesis' 3 makes it flat, i.e. a Gaussian.",
   },
   blurDepthTolerance: {

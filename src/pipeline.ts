@@ -10,6 +10,7 @@
  * of them in dispose(). It never touches the canvas beyond drawing into it.
  */
 import { createFullscreenTriangle } from './gl/fullscreen.js';
+import type { GpuTimer } from './gl/timer.js';
 import { createResources } from './gl/resources.js';
 import { createTargets, type TargetSpec } from './gl/targets.js';
 import type { Filter, Params } from './params.js';
@@ -37,8 +38,11 @@ export type TargetName = keyof typeof TARGETS;
 export interface Pipeline {
   /** Resizes every target; does nothing when the size is unchanged. */
   resize(width: number, height: number): void;
-  /** Renders one frame of `scene` seen by `camera` into `output` (default: the canvas). */
-  render(scene: GpuScene, camera: Camera, params: Params, output?: Output): void;
+  /**
+   * Renders one frame of `scene` seen by `camera` into `output` (default: the canvas). With a
+   * `timer`, each pass is timed on the GPU under its name.
+   */
+  render(scene: GpuScene, camera: Camera, params: Params, output?: Output, timer?: GpuTimer): void;
   /**
    * Reads a target back as 4 floats per pixel, rows bottom-up (GL order). For tests and the
    * study; it stalls the GPU.
@@ -102,13 +106,20 @@ export function createPipeline(gl: WebGL2RenderingContext, width: number, height
     resize(w, h) {
       targets.resize(w, h);
     },
-    render(scene, camera, params, output = into(null)) {
+    render(scene, camera, params, output = into(null), timer) {
       const t = targets.textures;
       const frame: Frame = { params, camera };
-      passes.gbuffer.render({ scene, output: into(framebuffers.gbuffer) }, frame);
-      passes[params.technique].render({ depth: t.depth, normal: t.normal, output: into(framebuffers.aoRaw) }, frame);
-      const ao = filter(params.filter, frame);
-      passes.shading.render({ depth: t.depth, normal: t.normal, albedo: t.albedo, ao, aoRaw: t.aoRaw, output }, frame);
+      const timed = (label: string, step: () => void) => {
+        timer?.begin(label);
+        step();
+        timer?.end();
+      };
+      timed('gbuffer', () => passes.gbuffer.render({ scene, output: into(framebuffers.gbuffer) }, frame));
+      timed(params.technique, () => passes[params.technique].render({ depth: t.depth, normal: t.normal, output: into(framebuffers.aoRaw) }, frame));
+      let ao = t.aoRaw;
+      timed(params.filter, () => (ao = filter(params.filter, frame)));
+      timed('shading', () => passes.shading.render({ depth: t.depth, normal: t.normal, albedo: t.albedo, ao, aoRaw: t.aoRaw, output }, frame));
+      timer?.endFrame();
     },
     readTarget(name) {
       const spec: TargetSpec = TARGETS[name];

@@ -3,13 +3,14 @@
  * call to the tracker's dispose(): nothing is listed twice by hand, so nothing is forgotten.
  */
 /** Any object a context creates and deletes. */
-export type GlObject = WebGLTexture | WebGLFramebuffer | WebGLBuffer | WebGLVertexArrayObject | WebGLProgram;
+export type GlObject = WebGLTexture | WebGLFramebuffer | WebGLBuffer | WebGLVertexArrayObject | WebGLProgram | WebGLQuery;
 
 export interface Resources {
   texture(): WebGLTexture;
   framebuffer(): WebGLFramebuffer;
   buffer(): WebGLBuffer;
   vertexArray(): WebGLVertexArrayObject;
+  query(): WebGLQuery;
   /** Adopts a program created elsewhere (e.g. by twgl) so it is deleted with the rest. */
   program(program: WebGLProgram): WebGLProgram;
   /** Deletes one tracked object now (a resize replacing a texture). */
@@ -20,7 +21,7 @@ export interface Resources {
   readonly count: number;
 }
 
-type Kind = 'texture' | 'framebuffer' | 'buffer' | 'vertexArray' | 'program';
+type Kind = 'texture' | 'framebuffer' | 'buffer' | 'vertexArray' | 'program' | 'query';
 
 function must<T>(object: T | null, what: string): T {
   if (object === null) throw new Error(`alchemy-ao: gl.create${what}() returned null (context lost?)`);
@@ -40,6 +41,7 @@ export function createResources(gl: WebGL2RenderingContext): Resources {
       case 'buffer': gl.deleteBuffer(object as WebGLBuffer); break;
       case 'vertexArray': gl.deleteVertexArray(object as WebGLVertexArrayObject); break;
       case 'program': gl.deleteProgram(object as WebGLProgram); break;
+      case 'query': gl.deleteQuery(object as WebGLQuery); break;
     }
   };
   return {
@@ -47,6 +49,7 @@ export function createResources(gl: WebGL2RenderingContext): Resources {
     framebuffer: () => track(must(gl.createFramebuffer(), 'Framebuffer'), 'framebuffer'),
     buffer: () => track(must(gl.createBuffer(), 'Buffer'), 'buffer'),
     vertexArray: () => track(must(gl.createVertexArray(), 'VertexArray'), 'vertexArray'),
+    query: () => track(must(gl.createQuery(), 'Query'), 'query'),
     program: (program) => track(program, 'program'),
     release(object) {
       const kind = alive.get(object);

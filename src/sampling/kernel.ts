@@ -85,6 +85,18 @@ export function radicalInverse(i: number, base: number): number {
 
 const GOLDEN = (Math.sqrt(5) - 1) / 2;
 
+const gcd = (a: number, b: number): number => (b === 0 ? a : gcd(b, a % b));
+
+/**
+ * A deterministic permutation of 0..n-1 that scatters neighbours: i -> i * k mod n with k the
+ * integer nearest n times the golden ratio that is coprime to n.
+ */
+export function goldenPermutation(n: number): number[] {
+  let k = Math.max(1, Math.round(n * GOLDEN));
+  while (gcd(k, n) !== 1) k++;
+  return Array.from({ length: n }, (_, i) => (i * k) % n);
+}
+
 function shuffled(n: number, random: Random): number[] {
   const order = Array.from({ length: n }, (_, i) => i);
   for (let i = n - 1; i > 0; i--) {
@@ -110,16 +122,17 @@ function randomPoints(n: number, random: Random): KernelPoint[] {
 }
 
 /**
- * A regular lattice: the centre of each stratum, and radial variates spread evenly over [0, 1)
- * in golden-ratio order so that neighbouring cells get unlike distances. No randomness at all:
- * the seed changes nothing, and the error shows as banding instead of noise.
+ * A regular lattice: the centre of each stratum, and radial variates at the centres of N equal
+ * radial strata, in golden-ratio order so that neighbouring cells get unlike distances. No
+ * randomness at all: the seed changes nothing, and the error shows as banding instead of noise.
  */
 function uniformPoints(n: number): KernelPoint[] {
   const grid = strataGrid(n);
+  const radial = goldenPermutation(n);
   return Array.from({ length: n }, (_, i) => {
     const row = Math.floor(i / grid.cols);
     const col = i % grid.cols;
-    return { dir: direction((row + 0.5) / grid.rows, ((col + 0.5) / grid.cols) * 2 * Math.PI), t: (0.5 + i * GOLDEN) % 1, weight: 1 };
+    return { dir: direction((row + 0.5) / grid.rows, ((col + 0.5) / grid.cols) * 2 * Math.PI), t: (radial[i]! + 0.5) / n, weight: 1 };
   });
 }
 

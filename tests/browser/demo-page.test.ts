@@ -87,6 +87,12 @@ describe('the demo page', () => {
     compareToReference('room-ao', await demo.canvas());
     await demo.call('setParams', { debugView: 'aoRaw', filter: 'none' });
     compareToReference('room-ao-raw', await demo.canvas());
+    await demo.call('setParams', { sampler: 'cosine' });
+    compareToReference('room-ao-raw-cosine', await demo.canvas());
+    await demo.call('setParams', { technique: 'crytek', sampler: 'random', filter: 'bilateral', debugView: 'aoBlurred' });
+    compareToReference('room-crytek-ao', await demo.canvas());
+    await demo.call('setParams', { technique: 'alchemy', filter: 'box', debugView: 'final' });
+    compareToReference('room-final-box', await demo.canvas());
   });
 
   it('keeps the last good scene when a model is broken or missing, and says what and where', async () => {

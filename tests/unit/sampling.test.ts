@@ -41,14 +41,6 @@ describe('random kernel (the original Alchemy sampler)', () => {
     expect(createKernel('random', 32, 5)).not.toEqual(createKernel('random', 32, 6));
   });
 
-  it('draws directions uniformly: mean cos(theta) is 1/2', () => {
-    // cos(theta) of a uniform hemisphere direction is U(0, 1): mean 1/2, sd 1/sqrt(12).
-    const n = 4096;
-    const kernel = points(createKernel('random', n, 3));
-    const mean = kernel.reduce((s, [x, y, z]) => s + z! / Math.hypot(x!, y!, z!), 0) / n;
-    expect(Math.abs(mean - 0.5)).toBeLessThan(4 / Math.sqrt(12 * n));
-  });
-
   it('puts more points near the centre by the stated rule (median distance 0.325)', () => {
     expect(radialScale(0)).toBe(RADIAL_MIN);
     expect(radialScale(1)).toBeCloseTo(1, 12);

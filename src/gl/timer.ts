@@ -1,0 +1,69 @@
+/**
+ * GPU time per pass through EXT_disjoint_timer_query_webgl2. Results arrive a few frames late
+ * (queries are read only once available, never waited on); a frame the GPU reports as disjoint
+ * is dropped. Without the extension, `available` is false and every call is a no-op, so the
+ * pipeline can always be handed a timer.
+ */
+import { createResources } from './resources.js';
+
+interface TimerQueryExt {
+  TIME_ELAPSED_EXT: number;
+  GPU_DISJOINT_EXT: number;
+}
+
+export interface GpuTimer {
+  readonly available: boolean;
+  /** Starts timing `label` (one at a time; the pipeline's passes run in sequence). */
+  begin(label: string): void;
+  end(): void;
+  /** Closes the frame and collects whatever earlier frames have finished. */
+  endFrame(): void;
+  /** The latest complete frame: ms per label, in pass order. Empty until one has arrived. */
+  latest(): ReadonlyMap<string, number>;
+  dispose(): void;
+}
+
+export function createGpuTimer(gl: WebGL2RenderingContext): GpuTimer {
+  const ext = gl.getExtension('EXT_disjoint_timer_query_webgl2') as TimerQueryExt | null;
+  const resources = createResources(gl);
+  const free: WebGLQuery[] = [];
+  let open: { label: string; query: WebGLQuery }[] = [];
+  const pending: { label: string; query: WebGLQuery }[][] = [];
+  let latest = new Map<string, number>();
+  let active = false;
+  if (!ext) {
+    return { available: false, begin() {}, end() {}, endFrame() {}, latest: () => latest, dispose() {} };
+  }
+  return {
+    available: true,
+    begin(label) {
+      if (active) throw new Error(`GpuTimer: begin('${label}') while another query is open`);
+      const query = free.pop() ?? resources.query();
+      gl.beginQuery(ext.TIME_ELAPSED_EXT, query);
+      open.push({ label, query });
+      active = true;
+    },
+    end() {
+      if (!active) return;
+      gl.endQuery(ext.TIME_ELAPSED_EXT);
+      active = false;
+    },
+    endFrame() {
+      if (open.length) pending.push(open);
+      open = [];
+      const disjoint = gl.getParameter(ext.GPU_DISJOINT_EXT) as boolean;
+      while (pending.length) {
+        const frame = pending[0]!;
+        const last = frame[frame.length - 1]!.query;
+        if (!disjoint && !gl.getQueryParameter(last, gl.QUERY_RESULT_AVAILABLE)) break;
+        pending.shift();
+        if (!disjoint) latest = new Map(frame.map(({ label, query }) => [label, (gl.getQueryParameter(query, gl.QUERY_RESULT) as number) / 1e6]));
+        for (const { query } of frame) free.push(query);
+      }
+      // A GPU that never answers must not grow the queue without bound.
+      while (pending.length > 8) for (const { query } of pending.shift()!) free.push(query);
+    },
+    latest: () => latest,
+    dispose: () => resources.dispose(),
+  };
+}

@@ -1,0 +1,28 @@
+/**
+ * Named parameter sets: the thesis' own settings (SPEC sections 3-5), so its figures can be
+ * reproduced from the panel or the URL, and `default`, which puts every AO and filter setting
+ * back to the schema's defaults. A preset is a patch: what it does not name stays as it is.
+ */
+import { defaultParams, paramNames, schema, type Params } from './params.js';
+
+function defaultsOf(groups: readonly string[]): Partial<Params> {
+  const params = defaultParams();
+  return Object.fromEntries(paramNames.filter((name) => groups.includes(schema[name].group)).map((name) => [name, params[name]])) as Partial<Params>;
+}
+
+export const PRESETS = {
+  default: defaultsOf(['ao', 'blur']),
+  // SPEC section 6, study A: r 0.5, beta 0.005, sigma 0.05, k 6; Gaussian blur strength 2, size 8.
+  'thesis: fixed study': { technique: 'alchemy', radius: 0.5, bias: 0.005, intensity: 0.05, contrast: 6, filter: 'gaussian', blurSigma: 2, blurRadius: 4 },
+  // SPEC section 4: the normal-oriented Crytek SSAO with radius 0.1, raised to the power 3.
+  'thesis: Crytek': { technique: 'crytek', radius: 0.1, crytekPower: 3 },
+  // SPEC section 5: the separable Gaussian, strength 2, kernel size 8 (radius 4).
+  'thesis: Gaussian': { filter: 'gaussian', blurSigma: 2, blurRadius: 4 },
+  // SPEC section 5: the single-pass 2D bilateral, sigma_s 3, sigma_r 3.
+  'thesis: bilateral': { filter: 'bilateral2d', blurSigma: 3, blurRangeSigma: 3 },
+  // SPEC section 5: the 4x4 box, the size of the noise tile.
+  'thesis: box': { filter: 'box' },
+} as const satisfies Record<string, Partial<Params>>;
+
+export type PresetName = keyof typeof PRESETS;
+export const PRESET_NAMES = Object.keys(PRESETS) as PresetName[];

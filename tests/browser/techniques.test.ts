@@ -1,0 +1,178 @@
+/**
+ * Every technique of the thesis' study, switchable live (SPEC sections 2, 4, 5): each
+ * combination renders, combinations that must differ do, each filter behaves as a filter, and
+ * the page's state survives a trip through its URL.
+ */
+import type { Browser } from 'puppeteer';
+import { afterAll, afterEach, beforeAll, describe, expect, it } from 'vitest';
+import { FILTERS, SAMPLERS, TECHNIQUES } from '../../src/params.js';
+import { toQuery } from '../../demo/url.js';
+import { defaultParams, withParams } from '../../src/params.js';
+import type { DemoPage, FloatImage } from '../../tools/demo-page.js';
+import { connect, foreground, mean, open, sample, variance } from './demo.js';
+
+let browser: Browser;
+let demo: DemoPage | undefined;
+
+beforeAll(async () => {
+  browser = await connect();
+});
+afterAll(async () => {
+  await browser.disconnect();
+});
+afterEach(async () => {
+  if (demo) {
+    expect(demo.problems.errors, 'page errors').toEqual([]);
+    await demo.close();
+    demo = undefined;
+  }
+});
+
+const bytes = (image: FloatImage) => Buffer.from(image.data.buffer, image.data.byteOffset, image.data.byteLength);
+
+describe('every technique x sampler x filter', () => {
+  it('renders without error, and the combinations that must differ do', async () => {
+    demo = await open(browser, { samples: 8 }, { width: 96, height: 96 });
+    const raw = new Map<string, Buffer>();
+    for (const technique of TECHNIQUES) {
+      for (const sampler of SAMPLERS) {
+        let none: Buffer | undefined;
+        for (const filter of FILTERS) {
+          await demo.call('setParams', { technique, sampler, filter });
+          const aoRaw = await demo.target('aoRaw');
+          const values = Array.from({ length: aoRaw.width * aoRaw.height }, (_, i) => aoRaw.data[i * 4]!);
+          expect(Math.min(...values), `${technique}/${sampler}/${filter} occludes something`).toBeLessThan(0.9);
+          raw.set(`${technique}/${sampler}`, bytes(aoRaw));
+          // What the frame shows (the filtered AO) differs from the unfiltered one for every filter.
+          await demo.call('setParams', { debugView: 'aoBlurred' });
+          const shown = Buffer.from((await demo.canvas()).data);
+          await demo.call('setParams', { debugView: 'final' });
+          if (filter === 'none') none = shown;
+          else expect(shown.equals(none!), `${technique}/${sampler}: ${filter} changes the image`).toBe(false);
+        }
+      }
+      expect(raw.get(`${technique}/uniform`)!.equals(raw.get(`${technique}/random`)!), `${technique}: uniform vs random`).toBe(false);
+      expect(raw.get(`${technique}/cosine`)!.equals(raw.get(`${technique}/random`)!), `${technique}: cosine vs random`).toBe(false);
+    }
+    expect(raw.get('alchemy/random')!.equals(raw.get('crytek/random')!)).toBe(false);
+  }, 600_000);
+});
+
+describe('the techniques', () => {
+  for (const technique of TECHNIQUES) {
+    it(`${technique} darkens the room's inside corner against the open floor`, async () => {
+      demo = await open(browser, { technique });
+      const probes = await demo.call<Record<string, [number, number, number]>>('probes');
+      const corner = await demo.call<[number, number]>('project', probes.corner);
+      const floor = await demo.call<[number, number]>('project', probes.openFloor);
+      const ao = await demo.target('aoRaw');
+      expect(sample(ao, floor[0], floor[1])).toBeGreaterThan(0.95);
+      expect(sample(ao, floor[0], floor[1]) - sample(ao, corner[0], corner[1])).toBeGreaterThanOrEqual(0.15);
+    });
+  }
+});
+
+describe('the filters', () => {
+  it('each lowers the AO variance over a noisy flat region and keeps its mean', async () => {
+    // A strip of floor 1.2 m from the back wall, parallel to it and clear of every object: its
+    // true obscurance is one constant, so what varies along it is noise (N = 8 for plenty). A
+    // 2 m radius makes the obscurance there fall off gently across the strip, so a filter that
+    // ignores geometry is not charged for the gradient it averages.
+    demo = await open(browser, { samples: 8, radius: 2, intensity: 1 });
+    const pixels: [number, number][] = [];
+    for (let i = 0; i <= 60; i++) pixels.push(await demo.call<[number, number]>('project', [-1.5 + (3 * i) / 60, 0, -4.8]));
+    const along = (image: FloatImage) => pixels.map(([x, y]) => sample(image, x, y, 0));
+    const depth = await demo.target('depth');
+    const rawImage = await demo.target('aoRaw');
+    const raw = along(rawImage);
+    const rawMean = mean(foreground(rawImage, depth));
+    expect(variance(raw)).toBeGreaterThan(1e-3);
+    for (const filter of FILTERS.filter((f) => f !== 'none')) {
+      await demo.call('setParams', { filter });
+      const image = await demo.target('ao');
+      const filtered = along(image);
+      const imageMean = mean(foreground(image, depth));
+      const summary = `${filter}: strip variance ${variance(filtered).toExponential(2)} vs ${variance(raw).toExponential(2)}, strip mean ${mean(filtered).toFixed(3)} vs ${mean(raw).toFixed(3)}, image mean ${imageMean.toFixed(4)} vs ${rawMean.toFixed(4)}`;
+      // The 2D bilateral keeps large AO steps by design (its range term), so its bar is lower.
+      expect(variance(filtered), summary).toBeLessThan(variance(raw) * (filter === 'bilateral2d' ? 0.8 : 0.5));
+      // A normalised filter moves no obscurance around on average: the image mean stays. Along
+      // the strip it may move by what the filter averages in from either side (a few hundredths).
+      expect(Math.abs(imageMean - rawMean), summary).toBeLessThan(0.01);
+      expect(Math.abs(mean(filtered) - mean(raw)), summary).toBeLessThan(0.05);
+    }
+  });
+
+  it('the edge-aware ones keep a depth edge sharper than the Gaussian does', async () => {
+    demo = await open(browser);
+    const depth = await demo.target('depth');
+    /** Mean AO contrast across depth edges: horizontal neighbours whose depth differs by > 10%. */
+    const edgeContrast = (ao: FloatImage) => {
+      const contrasts: number[] = [];
+      for (let y = 0; y < ao.height; y++) {
+        for (let x = 0; x + 1 < ao.width; x++) {
+          const i = (y * ao.width + x) * 4;
+          const za = depth.data[i]!;
+          const zb = depth.data[i + 4]!;
+          if (za < 0 && zb < 0 && Math.abs(za - zb) > 0.1 * Math.abs(za)) contrasts.push(Math.abs(ao.data[i]! - ao.data[i + 4]!));
+        }
+      }
+      expect(contrasts.length).toBeGreaterThan(100);
+      return mean(contrasts);
+    };
+    const contrast: Record<string, number> = {};
+    for (const filter of ['none', 'gaussian', 'bilateral', 'bilateral2d'] as const) {
+      await demo.call('setParams', { filter, blurSigma: 3, blurRadius: 4 });
+      contrast[filter] = edgeContrast(await demo.target(filter === 'none' ? 'aoRaw' : 'ao'));
+    }
+    const summary = JSON.stringify(contrast);
+    expect(contrast.bilateral!, summary).toBeGreaterThan(contrast.gaussian! * 1.2);
+    expect(contrast.bilateral2d!, summary).toBeGreaterThan(contrast.gaussian!);
+  });
+});
+
+describe('the page state', () => {
+  it('reopens exactly from its URL: settings, seed and camera', async () => {
+    const params = withParams(defaultParams(), { technique: 'crytek', sampler: 'stratified', samples: 24, radius: 0.75, seed: 42, filter: 'gaussian', blurSigma: 2.5, ambient: [0.2, 0.3, 0.4], debugView: 'aoBlurred' });
+    const orbit = { target: [0.5, 1, -2] as [number, number, number], distance: 11.5, azimuth: -20.25, elevation: 33, fovY: 45 };
+    const query = toQuery(params, orbit);
+    demo = await open(browser, Object.fromEntries(new URLSearchParams(query)));
+    expect(await demo.call('params')).toEqual(params);
+    expect(await demo.call('orbit')).toEqual(orbit);
+    expect(await demo.call('query')).toBe(query);
+    expect(await demo.call('messages')).toEqual([]);
+  });
+
+  it('times each pass on the GPU where the browser offers timer queries', async () => {
+    demo = await open(browser, { filter: 'bilateral' });
+    const { available, passes } = await demo.call<{ available: boolean; passes: Record<string, number> }>('gpuTimings', 20);
+    if (!available) return; // A browser without EXT_disjoint_timer_query_webgl2: the HUD says so.
+    expect(Object.keys(passes)).toEqual(['gbuffer', 'alchemy', 'bilateral', 'shading']);
+    for (const ms of Object.values(passes)) expect(ms).toBeGreaterThan(0);
+  });
+
+  it('loads a model from dropped files (OBJ + MTL + texture), and says so when no OBJ is among them', async () => {
+    demo = await open(browser, { scene: 'plane' });
+    expect(await demo.call('sceneLabel')).toBe('plane');
+    expect(await demo.call('dropFiles', ['/models/room/room.obj', '/models/room/room.mtl', '/models/room/floor.png'])).toBe(true);
+    expect(await demo.call('sceneLabel')).toBe('room');
+    expect(await demo.call('dropFiles', ['/models/room/room.mtl'])).toBe(false);
+    const messages = (await demo.call<string[]>('messages')).join('\n');
+    expect(messages).toMatch(/error: no \.obj among the 1 picked file\(s\): room\.mtl/);
+    expect(messages).not.toMatch(/texture could not be loaded|not found/);
+    // The dropped room's texture made it: the floor is not the flat material colour.
+    await demo.call('setParams', { debugView: 'albedo' });
+    const depth = await demo.target('depth');
+    const albedo = foreground(await demo.target('albedo'), depth);
+    expect(new Set(albedo.map((v) => v.toFixed(2))).size).toBeGreaterThan(10);
+  });
+
+  it('saves a screenshot as PNG with a JSON of the state that reopens it', async () => {
+    demo = await open(browser, { radius: 0.8 });
+    const shot = await demo.call<{ type: string; size: number; signature: number[]; json: string }>('screenshot');
+    expect(shot.type).toBe('image/png');
+    expect(shot.signature).toEqual([137, 80, 78, 71, 13, 10, 26, 10]);
+    const state = JSON.parse(shot.json);
+    expect(state.params.radius).toBe(0.8);
+    expect(state.url).toMatch(/\?radius=0\.8&camera=/);
+  });
+});
