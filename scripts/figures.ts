@@ -14,8 +14,15 @@ interface Figure {
   panels: Record<string, string | number>[];
 }
 
+const AO = { debugView: 'aoBlurred' };
+const RAW = { debugView: 'aoRaw', filter: 'none' };
+
 const FIGURES: Figure[] = [
-  { file: 'room.png', size: { width: 480, height: 360 }, panels: [{}, { debugView: 'aoBlurred' }] },
+  { file: 'room.png', size: { width: 480, height: 360 }, panels: [{}, AO] },
+  // The study's axes, one row each, at the room's default camera.
+  { file: 'techniques.png', size: { width: 320, height: 240 }, panels: [AO, { ...AO, technique: 'crytek' }, { ...AO, technique: 'crytek', radius: 0.1, crytekPower: 3 }] },
+  { file: 'samplers.png', size: { width: 240, height: 180 }, panels: ['random', 'uniform', 'stratified', 'cosine', 'hammersley'].map((sampler) => ({ ...RAW, sampler })) },
+  { file: 'filters.png', size: { width: 240, height: 180 }, panels: ['none', 'bilateral2d', 'bilateral', 'gaussian', 'box'].map((filter) => ({ ...AO, filter })) },
 ];
 
 /** Places images side by side with a 4-pixel dark gutter. */
@@ -37,7 +44,8 @@ const server = await startDemoServer();
 const browser = await launchBrowser();
 try {
   mkdirSync(join(repoRoot, 'docs'), { recursive: true });
-  for (const figure of FIGURES) {
+  const only = process.argv[2];
+  for (const figure of FIGURES.filter((f) => !only || f.file === only)) {
     const images: Image[] = [];
     for (const panel of figure.panels) {
       const demo = await openDemo(browser.browser, server.url, panel, figure.size);

@@ -4,10 +4,10 @@
  * the page's state survives a trip through its URL.
  */
 import type { Browser } from 'puppeteer';
-import { afterAll, afterEach, beforeAll, describe, expect, it } from 'vitest';
-import { FILTERS, SAMPLERS, TECHNIQUES } from '../../src/params.js';
+import { afterAll, afterEach, beforeAll, describe, expect, inject, it } from 'vitest';
+import { defaultParams, FILTERS, paramNames, SAMPLERS, schema, TECHNIQUES, withParams } from '../../src/params.js';
 import { toQuery } from '../../demo/url.js';
-import { defaultParams, withParams } from '../../src/params.js';
+import { openPage } from '../../tools/harness.js';
 import type { DemoPage, FloatImage } from '../../tools/demo-page.js';
 import { connect, foreground, mean, open, sample, variance } from './demo.js';
 
@@ -174,5 +174,27 @@ describe('the page state', () => {
     const state = JSON.parse(shot.json);
     expect(state.params.radius).toBe(0.8);
     expect(state.url).toMatch(/\?radius=0\.8&camera=/);
+  });
+});
+
+describe('the panel', () => {
+  it('has a control for every parameter of the schema, the presets and the file and screenshot actions', async () => {
+    const { page, problems } = await openPage(browser, `${inject('baseUrl')}/?scene=plane`, { width: 900, height: 700 });
+    try {
+      await page.waitForSelector('.lil-gui .lil-controller', { timeout: 120_000 });
+      const names = await page.$$eval('.lil-gui .lil-controller .lil-name', (nodes) => nodes.map((n) => n.textContent ?? ''));
+      for (const name of paramNames) expect(names, name).toContain(schema[name].label + ('compileTime' in schema[name] && schema[name].compileTime ? ' *' : ''));
+      expect(names).toEqual(expect.arrayContaining(['preset', 'open OBJ + MTL + textures...', 'save screenshot (PNG + JSON)']));
+      // Choosing a preset from the panel applies it: the thesis' Crytek setting switches technique.
+      await page.evaluate(() => {
+        const select = [...document.querySelectorAll('.lil-gui .lil-controller')].find((c) => c.querySelector('.lil-name')?.textContent === 'preset')!.querySelector('select')!;
+        select.value = [...select.options].find((o) => o.textContent === 'thesis: Crytek')!.value;
+        select.dispatchEvent(new Event('change'));
+      });
+      await page.waitForFunction(() => new URLSearchParams(location.search).get('technique') === 'crytek', { timeout: 30_000 });
+      expect(problems.errors).toEqual([]);
+    } finally {
+      await page.close();
+    }
   });
 });
