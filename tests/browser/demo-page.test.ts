@@ -6,29 +6,13 @@
 import { existsSync, mkdirSync, readFileSync, writeFileSync } from 'node:fs';
 import { join } from 'node:path';
 import pixelmatch from 'pixelmatch';
-import type { Browser } from 'puppeteer';
-import { afterAll, afterEach, beforeAll, describe, expect, inject, it } from 'vitest';
+import { describe, expect, inject, it } from 'vitest';
 import { DEBUG_VIEWS } from '../../src/params.js';
-import { decodePng, encodePng, type DemoPage, type Image } from '../../tools/demo-page.js';
+import { decodePng, encodePng, type Image } from '../../tools/demo-page.js';
 import { repoRoot } from '../../tools/paths.js';
-import { connect, foreground, mean, open } from './demo.js';
+import { foreground, mean, useBrowser } from './demo.js';
 
-let browser: Browser;
-let demo: DemoPage | undefined;
-
-beforeAll(async () => {
-  browser = await connect();
-});
-afterAll(async () => {
-  await browser.disconnect();
-});
-afterEach(async () => {
-  if (demo) {
-    expect(demo.problems.errors, 'page errors').toEqual([]);
-    await demo.close();
-    demo = undefined;
-  }
-});
+const session = useBrowser();
 
 /** pixelmatch's per-pixel colour distance threshold (0..1, in YIQ space). */
 const PIXEL_THRESHOLD = 0.1;
@@ -62,7 +46,7 @@ const digest = (image: Image) => Buffer.from(image.data).toString('base64');
 
 describe('the demo page', () => {
   it('renders every debug view, each different from the others, with and without the blur', async () => {
-    demo = await open(browser);
+    const demo = await session.open();
     const images: Record<string, Record<string, string>> = {};
     for (const filter of ['bilateral', 'none'] as const) {
       const views: Record<string, string> = (images[filter] = {});
@@ -81,7 +65,7 @@ describe('the demo page', () => {
   });
 
   it('matches the reference images of its named views', async () => {
-    demo = await open(browser);
+    const demo = await session.open();
     compareToReference('room-final', await demo.canvas());
     await demo.call('setParams', { debugView: 'aoBlurred' });
     compareToReference('room-ao', await demo.canvas());
@@ -96,7 +80,7 @@ describe('the demo page', () => {
   });
 
   it('keeps the last good scene when a model is broken or missing, and says what and where', async () => {
-    demo = await open(browser);
+    const demo = await session.open();
     const before = await demo.canvas();
     expect(await demo.call('loadUrl', '/tests/fixtures/broken.obj')).toBe(false);
     expect(await demo.call('loadUrl', '/tests/fixtures/missing.obj')).toBe(false);
@@ -110,7 +94,7 @@ describe('the demo page', () => {
   });
 
   it('rejects an out-of-range setting without changing the frame', async () => {
-    demo = await open(browser);
+    const demo = await session.open();
     const before = await demo.canvas();
     await expect(demo.call('setParams', { radius: -1 })).rejects.toThrow(/'radius' = -1 is outside \[0, 5\]/);
     expect(digest(await demo.canvas())).toBe(digest(before));
@@ -125,11 +109,11 @@ describe('the demo page', () => {
         } as typeof original;
       });
     };
-    await expect(open(browser, {}, undefined, hide)).rejects.toThrow(/lacks EXT_color_buffer_float, needed to render to the float G-buffer targets \(depth, normal\)/);
+    await expect(session.open({}, undefined, hide)).rejects.toThrow(/lacks EXT_color_buffer_float, needed to render to the float G-buffer targets \(depth, normal\)/);
   });
 
   it('renders the same image after the context is lost and restored', async () => {
-    demo = await open(browser);
+    const demo = await session.open();
     const before = await demo.canvas();
     await demo.call('loseAndRestoreContext');
     expect(digest(await demo.canvas())).toBe(digest(before));
@@ -146,7 +130,7 @@ describe('real scenes from ../shared/models', () => {
     ['sibenik', 'sibenik.obj'],
   ] as const) {
     it.skipIf(!hasShared(folder))(`${folder}: loads, renders without error, and has occluded corners`, async () => {
-      demo = await open(browser);
+      const demo = await session.open();
       expect(await demo.call('loadUrl', `/@fs${join(shared, folder, file)}`)).toBe(true);
       // Sibenik's OBJ names an MTL that does not exist (SOURCES.md); the loader falls back to
       // sibenik.mtl, and the browser logs the one 404 on the way.

@@ -3,20 +3,45 @@
  * demo, and reading AO values out of the buffers it returns.
  */
 import puppeteer, { type Browser, type Page } from 'puppeteer';
-import { inject } from 'vitest';
+import { afterAll, afterEach, beforeAll, expect, inject } from 'vitest';
 import { openDemo, type DemoPage, type FloatImage } from '../../tools/demo-page.js';
 
-export async function connect(): Promise<Browser> {
-  return puppeteer.connect({ browserWSEndpoint: inject('wsEndpoint'), protocolTimeout: 600_000 });
+export interface BrowserSession {
+  readonly browser: Browser;
+  /** Opens the demo in test mode; the page is closed, and its errors asserted empty, after the test. */
+  open(query?: Record<string, string | number>, size?: { width: number; height: number }, beforeLoad?: (page: Page) => Promise<void>): Promise<DemoPage>;
 }
 
-export function open(
-  browser: Browser,
-  query: Record<string, string | number> = {},
-  size = { width: 256, height: 256 },
-  beforeLoad?: (page: Page) => Promise<void>,
-): Promise<DemoPage> {
-  return openDemo(browser, inject('baseUrl'), query, size, beforeLoad);
+/**
+ * Connects the test file to the browser the global setup launched, and installs the hooks every
+ * browser test shares: each demo page a test opens fails the test on any page error, and is
+ * closed after it.
+ */
+export function useBrowser(): BrowserSession {
+  let browser: Browser | undefined;
+  const opened: DemoPage[] = [];
+  beforeAll(async () => {
+    browser = await puppeteer.connect({ browserWSEndpoint: inject('wsEndpoint'), protocolTimeout: 600_000 });
+  });
+  afterAll(async () => {
+    await browser?.disconnect();
+  });
+  afterEach(async () => {
+    const pages = opened.splice(0);
+    for (const demo of pages) await demo.close();
+    for (const demo of pages) expect(demo.problems.errors, 'page errors').toEqual([]);
+  });
+  return {
+    get browser() {
+      if (!browser) throw new Error('useBrowser: the browser is connected in beforeAll');
+      return browser;
+    },
+    async open(query = {}, size = { width: 256, height: 256 }, beforeLoad) {
+      const demo = await openDemo(this.browser, inject('baseUrl'), query, size, beforeLoad);
+      opened.push(demo);
+      return demo;
+    },
+  };
 }
 
 /** Channel 0 at GL pixel (x, y), averaged over a (2k+1)^2 window. */

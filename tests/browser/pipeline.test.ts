@@ -5,26 +5,10 @@
  * (corner test). Every test also fails on any page error or GL error.
  */
 import { mat4, vec3, vec4 } from 'gl-matrix';
-import type { Browser } from 'puppeteer';
-import { afterAll, afterEach, beforeAll, describe, expect, it } from 'vitest';
-import type { DemoPage } from '../../tools/demo-page.js';
-import { connect, foreground, mean, open, sample } from './demo.js';
+import { describe, expect, it } from 'vitest';
+import { foreground, mean, sample, useBrowser } from './demo.js';
 
-let browser: Browser;
-let demo: DemoPage;
-
-beforeAll(async () => {
-  browser = await connect();
-});
-afterAll(async () => {
-  await browser.disconnect();
-});
-afterEach(async () => {
-  if (demo) {
-    expect(demo.problems.errors, 'page errors').toEqual([]);
-    await demo.close();
-  }
-});
+const session = useBrowser();
 
 interface CameraInfo {
   view: number[];
@@ -33,7 +17,7 @@ interface CameraInfo {
 
 describe('G-buffer', () => {
   it('holds the analytic view-space depth and normal of a known plane', async () => {
-    demo = await open(browser, { scene: 'plane' });
+    const demo = await session.open({ scene: 'plane' });
     const depth = await demo.target('depth');
     const normal = await demo.target('normal');
     const camera = await demo.call<CameraInfo>('camera');
@@ -75,7 +59,7 @@ describe('G-buffer', () => {
 
 describe('Alchemy AO', () => {
   it('leaves an open plane unoccluded: every pixel within 0.02 of 1, before and after the blur', async () => {
-    demo = await open(browser, { scene: 'plane' });
+    const demo = await session.open({ scene: 'plane' });
     const depth = await demo.target('depth');
     for (const target of ['aoRaw', 'ao']) {
       const ao = foreground(await demo.target(target), depth);
@@ -85,7 +69,7 @@ describe('Alchemy AO', () => {
   });
 
   it('darkens the room\'s inside corner by at least 0.15 against the open floor beside it', async () => {
-    demo = await open(browser);
+    const demo = await session.open();
     const probes = await demo.call<Record<string, [number, number, number]>>('probes');
     const corner = await demo.call<[number, number]>('project', probes.corner);
     const floor = await demo.call<[number, number]>('project', probes.openFloor);
@@ -99,7 +83,7 @@ describe('Alchemy AO', () => {
   });
 
   it('darkens the image as sigma rises', async () => {
-    demo = await open(browser);
+    const demo = await session.open();
     const depth = await demo.target('depth');
     const means: number[] = [];
     for (const intensity of [0.1, 0.3, 0.6, 1.2]) {
@@ -110,7 +94,7 @@ describe('Alchemy AO', () => {
   });
 
   it('returns exactly 1 everywhere when r = 0', async () => {
-    demo = await open(browser, { radius: 0 });
+    const demo = await session.open({ radius: 0 });
     const depth = await demo.target('depth');
     const ao = foreground(await demo.target('aoRaw'), depth);
     expect(ao.length).toBeGreaterThan(30000);
@@ -118,7 +102,7 @@ describe('Alchemy AO', () => {
   });
 
   it('renders the same image for the same seed and a different one for another', async () => {
-    demo = await open(browser, { seed: 3 });
+    const demo = await session.open({ seed: 3 });
     const a = await demo.target('aoRaw');
     const b = await demo.target('aoRaw');
     await demo.call('setParams', { seed: 4 });

@@ -3,36 +3,20 @@
  * combination renders, combinations that must differ do, each filter behaves as a filter, and
  * the page's state survives a trip through its URL.
  */
-import type { Browser } from 'puppeteer';
-import { afterAll, afterEach, beforeAll, describe, expect, inject, it } from 'vitest';
+import { describe, expect, inject, it } from 'vitest';
 import { defaultParams, FILTERS, paramNames, SAMPLERS, schema, TECHNIQUES, withParams } from '../../src/params.js';
 import { toQuery } from '../../demo/url.js';
 import { openPage } from '../../tools/harness.js';
-import type { DemoPage, FloatImage } from '../../tools/demo-page.js';
-import { connect, foreground, mean, open, sample, variance } from './demo.js';
+import type { FloatImage } from '../../tools/demo-page.js';
+import { foreground, mean, sample, variance, useBrowser } from './demo.js';
 
-let browser: Browser;
-let demo: DemoPage | undefined;
-
-beforeAll(async () => {
-  browser = await connect();
-});
-afterAll(async () => {
-  await browser.disconnect();
-});
-afterEach(async () => {
-  if (demo) {
-    expect(demo.problems.errors, 'page errors').toEqual([]);
-    await demo.close();
-    demo = undefined;
-  }
-});
+const session = useBrowser();
 
 const bytes = (image: FloatImage) => Buffer.from(image.data.buffer, image.data.byteOffset, image.data.byteLength);
 
 describe('every technique x sampler x filter', () => {
   it('renders without error, and the combinations that must differ do', async () => {
-    demo = await open(browser, { samples: 8 }, { width: 96, height: 96 });
+    const demo = await session.open({ samples: 8 }, { width: 96, height: 96 });
     const raw = new Map<string, Buffer>();
     for (const technique of TECHNIQUES) {
       for (const sampler of SAMPLERS) {
@@ -61,7 +45,7 @@ describe('every technique x sampler x filter', () => {
 describe('the techniques', () => {
   for (const technique of TECHNIQUES) {
     it(`${technique} darkens the room's inside corner against the open floor`, async () => {
-      demo = await open(browser, { technique });
+      const demo = await session.open({ technique });
       const probes = await demo.call<Record<string, [number, number, number]>>('probes');
       const corner = await demo.call<[number, number]>('project', probes.corner);
       const floor = await demo.call<[number, number]>('project', probes.openFloor);
@@ -78,7 +62,7 @@ describe('the filters', () => {
     // true obscurance is one constant, so what varies along it is noise (N = 8 for plenty). A
     // 2 m radius makes the obscurance there fall off gently across the strip, so a filter that
     // ignores geometry is not charged for the gradient it averages.
-    demo = await open(browser, { samples: 8, radius: 2, intensity: 1 });
+    const demo = await session.open({ samples: 8, radius: 2, intensity: 1 });
     const pixels: [number, number][] = [];
     for (let i = 0; i <= 60; i++) pixels.push(await demo.call<[number, number]>('project', [-1.5 + (3 * i) / 60, 0, -4.8]));
     const along = (image: FloatImage) => pixels.map(([x, y]) => sample(image, x, y, 0));
@@ -103,7 +87,7 @@ describe('the filters', () => {
   });
 
   it('the edge-aware ones keep a depth edge sharper than the Gaussian does', async () => {
-    demo = await open(browser);
+    const demo = await session.open();
     const depth = await demo.target('depth');
     /** Mean AO contrast across depth edges: horizontal neighbours whose depth differs by > 10%. */
     const edgeContrast = (ao: FloatImage) => {
@@ -135,7 +119,7 @@ describe('the page state', () => {
     const params = withParams(defaultParams(), { technique: 'crytek', sampler: 'stratified', samples: 24, radius: 0.75, seed: 42, filter: 'gaussian', blurSigma: 2.5, ambient: [0.2, 0.3, 0.4], debugView: 'aoBlurred' });
     const orbit = { target: [0.5, 1, -2] as [number, number, number], distance: 11.5, azimuth: -20.25, elevation: 33, fovY: 45 };
     const query = toQuery(params, orbit);
-    demo = await open(browser, Object.fromEntries(new URLSearchParams(query)));
+    const demo = await session.open(Object.fromEntries(new URLSearchParams(query)));
     expect(await demo.call('params')).toEqual(params);
     expect(await demo.call('orbit')).toEqual(orbit);
     expect(await demo.call('query')).toBe(query);
@@ -143,7 +127,7 @@ describe('the page state', () => {
   });
 
   it('times each pass on the GPU where the browser offers timer queries', async () => {
-    demo = await open(browser, { filter: 'bilateral' });
+    const demo = await session.open({ filter: 'bilateral' });
     const { available, passes } = await demo.call<{ available: boolean; passes: Record<string, number> }>('gpuTimings', 20);
     if (!available) return; // A browser without EXT_disjoint_timer_query_webgl2: the HUD says so.
     expect(Object.keys(passes)).toEqual(['gbuffer', 'alchemy', 'bilateral', 'shading']);
@@ -151,7 +135,7 @@ describe('the page state', () => {
   });
 
   it('loads a model from dropped files (OBJ + MTL + texture), and says so when no OBJ is among them', async () => {
-    demo = await open(browser, { scene: 'plane' });
+    const demo = await session.open({ scene: 'plane' });
     expect(await demo.call('sceneLabel')).toBe('plane');
     expect(await demo.call('dropFiles', ['/models/room/room.obj', '/models/room/room.mtl', '/models/room/floor.png'])).toBe(true);
     expect(await demo.call('sceneLabel')).toBe('room');
@@ -167,7 +151,7 @@ describe('the page state', () => {
   });
 
   it('saves a screenshot as PNG with a JSON of the state that reopens it', async () => {
-    demo = await open(browser, { radius: 0.8 });
+    const demo = await session.open({ radius: 0.8 });
     const shot = await demo.call<{ type: string; size: number; signature: number[]; json: string }>('screenshot');
     expect(shot.type).toBe('image/png');
     expect(shot.signature).toEqual([137, 80, 78, 71, 13, 10, 26, 10]);
@@ -179,7 +163,7 @@ describe('the page state', () => {
 
 describe('the panel', () => {
   it('has a control for every parameter of the schema, the presets and the file and screenshot actions', async () => {
-    const { page, problems } = await openPage(browser, `${inject('baseUrl')}/?scene=plane`, { width: 900, height: 700 });
+    const { page, problems } = await openPage(session.browser, `${inject('baseUrl')}/?scene=plane`, { width: 900, height: 700 });
     try {
       await page.waitForSelector('.lil-gui .lil-controller', { timeout: 120_000 });
       const names = await page.$$eval('.lil-gui .lil-controller .lil-name', (nodes) => nodes.map((n) => n.textContent ?? ''));
