@@ -4,12 +4,15 @@
  * - `vite build --mode lib`: the library (src/index.ts) as ESM in dist/, dependencies external;
  * - vitest: two projects, `unit` (Node, no GPU) and `browser` (puppeteer + SwiftShader).
  */
+import { fileURLToPath } from 'node:url';
 import { defineConfig } from 'vitest/config';
 
 const dependencies = ['twgl.js', 'gl-matrix', 'webgl-obj-loader', 'lil-gui'];
 
 export default defineConfig(({ mode }) => ({
   base: './',
+  // Examples import the package by its name, as an app would; in this repo that is the source.
+  resolve: mode === 'lib' ? {} : { alias: { 'alchemy-ao': fileURLToPath(new URL('./src/index.ts', import.meta.url)) } },
   // No SPA fallback: a missing model must be a 404, not index.html parsed as OBJ.
   appType: 'mpa',
   // Pre-bundle the CommonJS/UMD dependencies up front, so the first page load never triggers a

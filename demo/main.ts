@@ -8,10 +8,10 @@ import { describeContext } from '../src/gl/context.js';
 import type { ParamName, Params } from '../src/params.js';
 import { PRESETS } from '../src/presets.js';
 import { orbitRotate, orbitZoom } from '../src/scene/camera.js';
-import type { TargetName } from '../src/pipeline.js';
 import { createApp, type App } from './app.js';
 import { createPanel } from './gui.js';
 import { createHud, createMessages } from './hud.js';
+import { exposeTestApi } from './test-api.js';
 import { parseQuery, toQuery } from './url.js';
 
 const canvas = document.getElementById('canvas') as HTMLCanvasElement;
@@ -19,15 +19,7 @@ const messages = createMessages(document.getElementById('messages')!);
 const progress = document.getElementById('progress')!;
 const { patch, orbit, options, problems } = parseQuery(location.search);
 
-function encode(data: Float32Array | Uint8Array): string {
-  const bytes = new Uint8Array(data.buffer, data.byteOffset, data.byteLength);
-  let text = '';
-  for (let i = 0; i < bytes.length; i += 0x8000) text += String.fromCharCode(...bytes.subarray(i, i + 0x8000));
-  return btoa(text);
-}
-
-/** The canvas as PNG and the state that made it (settings, camera, the URL that reopens it). */
-async function captureScreenshot(app: App): Promise<{ png: Blob; json: string }> {
+export async function captureScreenshot(app: App): Promise<{ png: Blob; json: string }> {
   app.render();
   // toBlob in the same task as the render: the drawing buffer is not preserved past it.
   const png = await new Promise<Blob>((resolve, reject) => canvas.toBlob((blob) => (blob ? resolve(blob) : reject(new Error('canvas.toBlob failed'))), 'image/png'));
@@ -42,85 +34,6 @@ function download(blob: Blob, name: string) {
   link.download = name;
   link.click();
   setTimeout(() => URL.revokeObjectURL(link.href), 1000);
-}
-
-/** What headless tests call through page.evaluate. Buffers come back base64-encoded. */
-function exposeTestApi(app: App) {
-  const api = {
-    params: () => structuredClone(app.params),
-    setParams: (next: Partial<Params>) => app.setParams(next),
-    orbit: () => structuredClone(app.orbit),
-    setOrbit: (next: Partial<App['orbit']>) => {
-      app.orbit = { ...app.orbit, ...next };
-    },
-    query: () => toQuery(app.params, app.orbit),
-    loadUrl: (url: string) => app.loadUrl(url),
-    loadBuiltin: (name: Params['scene']) => app.loadBuiltin(name),
-    /** Fetches each URL into a File and drops them all on the canvas, as a user would. */
-    dropFiles: async (urls: string[]) => {
-      const transfer = new DataTransfer();
-      for (const url of urls) {
-        const response = await fetch(url);
-        transfer.items.add(new File([await response.blob()], decodeURIComponent(url.replace(/^.*\//, ''))));
-      }
-      const loaded = new Promise((resolve) => canvas.addEventListener('alchemy-files-loaded', resolve, { once: true }));
-      canvas.dispatchEvent(new DragEvent('drop', { dataTransfer: transfer, bubbles: true, cancelable: true }));
-      return loaded.then((event) => (event as CustomEvent<boolean>).detail);
-    },
-    render: (frames = 1) => {
-      for (let i = 0; i < frames; i++) app.render();
-    },
-    /** Renders and reads the canvas: RGBA bytes, rows bottom-up. */
-    renderAndReadCanvas: () => {
-      app.render();
-      const { gl } = app;
-      const pixels = new Uint8Array(gl.drawingBufferWidth * gl.drawingBufferHeight * 4);
-      gl.readPixels(0, 0, gl.drawingBufferWidth, gl.drawingBufferHeight, gl.RGBA, gl.UNSIGNED_BYTE, pixels);
-      return { width: gl.drawingBufferWidth, height: gl.drawingBufferHeight, data: encode(pixels) };
-    },
-    /** Renders and reads a pipeline target: 4 floats per pixel, rows bottom-up. */
-    renderAndReadTarget: (name: Exclude<TargetName, 'zbuffer'>) => {
-      app.render();
-      return { width: app.pipeline.width, height: app.pipeline.height, data: encode(app.pipeline.readTarget(name)) };
-    },
-    /** Renders `frames` frames and returns the GPU ms per pass of the latest measured one. */
-    gpuTimings: async (frames = 6) => {
-      for (let i = 0; i < frames && app.timer.latest().size === 0; i++) {
-        app.render();
-        app.gl.finish();
-        await new Promise((resolve) => setTimeout(resolve, 20));
-      }
-      return { available: app.timer.available, passes: Object.fromEntries(app.timer.latest()) };
-    },
-    screenshot: async () => {
-      const { png, json } = await captureScreenshot(app);
-      const head = new Uint8Array(await png.slice(0, 8).arrayBuffer());
-      return { type: png.type, size: png.size, signature: Array.from(head), json };
-    },
-    camera: () => {
-      const camera = app.camera();
-      return { view: [...camera.view], projection: [...camera.projection], near: camera.near, far: camera.far };
-    },
-    project: (point: [number, number, number]) => app.project(point),
-    probes: () => app.probes(),
-    messages: () => messages.list(),
-    sceneLabel: () => app.sceneLabel,
-    /** Loses the context through WEBGL_lose_context and waits until the app has rebuilt it. */
-    loseAndRestoreContext: async () => {
-      const extension = app.gl.getExtension('WEBGL_lose_context');
-      if (!extension) throw new Error('WEBGL_lose_context is not available');
-      const event = (name: string) => new Promise((resolve) => canvas.addEventListener(name, resolve, { once: true }));
-      const lost = event('webglcontextlost');
-      extension.loseContext();
-      await lost;
-      // Restoring is allowed only once the lost event's dispatch has finished.
-      await new Promise((resolve) => setTimeout(resolve, 0));
-      const restored = event('webglcontextrestored');
-      extension.restoreContext();
-      await restored;
-    },
-  };
-  Object.assign(window, { alchemyTest: api });
 }
 
 function attachControls(app: App) {
@@ -214,7 +127,7 @@ async function main() {
   const openFiles = attachFiles(app);
 
   if (options.test) {
-    exposeTestApi(app);
+    exposeTestApi(app, canvas, messages, captureScreenshot);
     for (let i = 0; i < options.frames; i++) app.render();
     Object.assign(window, { alchemyReady: true });
     return;

@@ -38,4 +38,10 @@ export { orbitCamera, orbitRotate, orbitZoom, orbitEye, type Camera, type OrbitS
 export { parseObj, prepareObj, parseMtl, ModelError, type ObjInput } from './scene/obj.js';
 export { loadObj, type LoadedModel, type LoadProgress } from './scene/load.js';
 export { createGpuScene, type GpuScene, type ImageMap } from './scene/gpu.js';
-export type { MeshData, MaterialData, MeshGroup, Bounds } from './scene/mesh.js';
+export { meshFromArrays, type MeshArrays, type MeshData, type MaterialData, type MeshGroup, type Bounds } from './scene/mesh.js';
+export { createAOOnly, AO_ONLY_TARGETS, type AOOnly, type AOOnlyInputs, type AOOnlyOptions } from './ao-only.js';
+export { createObscuranceStage, OBSCURANCE_TARGETS, type ObscuranceStage, type ObscuranceInputs } from './obscurance.js';
+export { createGpuTimer, type GpuTimer } from './gl/timer.js';
+export { PRESETS, PRESET_NAMES, type PresetName } from './presets.js';
+export { filesFetch, pickObj } from './scene/files.js';
+export { buildRoom, buildPlane, ROOM, PLANE, type BuiltinScene } from './scene/builtin.js';

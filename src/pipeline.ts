@@ -4,19 +4,19 @@
  *
  *   G-buffer -> AO (Alchemy or Crytek) -> filter (H then V when separable) -> shade
  *
- * (the demo's overlay is drawn in the DOM, over the canvas).
+ * (the demo's overlay is drawn in the DOM, over the canvas). The middle two are the obscurance
+ * stage (src/obscurance.ts), which the AO-only mode (src/ao-only.ts) shares.
  *
  * The pipeline owns the targets, the shared full-screen triangle and the passes, and deletes all
- * of them in dispose(). It never touches the canvas beyond drawing into it.
+ * of them in dispose(). It never touches the canvas beyond drawing into it, and never listens to
+ * its events: after a context loss, the app creates a new pipeline.
  */
 import { createFullscreenTriangle } from './gl/fullscreen.js';
 import type { GpuTimer } from './gl/timer.js';
 import { createResources } from './gl/resources.js';
 import { createTargets, type TargetSpec } from './gl/targets.js';
-import type { Filter, Params } from './params.js';
-import { createAlchemyPass } from './passes/alchemy.js';
-import { createBilateral2dPass, createBoxBlurPass, createSeparableBlurPass } from './passes/blur.js';
-import { createCrytekPass } from './passes/crytek.js';
+import { createObscuranceStage, OBSCURANCE_TARGETS } from './obscurance.js';
+import type { Params } from './params.js';
 import { createGBufferPass } from './passes/gbuffer.js';
 import { createShadingPass } from './passes/shading.js';
 import type { Frame, Output } from './passes/types.js';
@@ -28,9 +28,7 @@ export const TARGETS = {
   normal: { format: 'rgba16f', doc: 'xyz unit view-space normal facing the camera; w Blinn-Phong exponent' },
   albedo: { format: 'srgba8', doc: 'rgb albedo (Kd x diffuse map), stored sRGB, read linear; a specular intensity' },
   zbuffer: { format: 'depth24', doc: 'hardware depth for the G-buffer depth test only' },
-  aoRaw: { format: 'r8', doc: 'obscurance straight from the AO pass, 1 = unoccluded' },
-  aoBlurH: { format: 'r8', doc: 'obscurance after the horizontal pass of a separable filter' },
-  ao: { format: 'r8', doc: 'obscurance after the filter' },
+  ...OBSCURANCE_TARGETS,
 } as const satisfies Record<string, TargetSpec>;
 
 export type TargetName = keyof typeof TARGETS;
@@ -57,44 +55,12 @@ export function createPipeline(gl: WebGL2RenderingContext, width: number, height
   const resources = createResources(gl);
   const targets = createTargets(gl, resources, TARGETS);
   targets.resize(width, height);
-  const framebuffers = {
-    gbuffer: targets.framebuffer(['depth', 'normal', 'albedo'], 'zbuffer'),
-    aoRaw: targets.framebuffer(['aoRaw']),
-    aoBlurH: targets.framebuffer(['aoBlurH']),
-    ao: targets.framebuffer(['ao']),
-  };
-  const readBuffer = resources.framebuffer();
+  const gbufferFramebuffer = targets.framebuffer(['depth', 'normal', 'albedo'], 'zbuffer');
   const triangle = createFullscreenTriangle(gl);
-  const passes = {
-    gbuffer: createGBufferPass(gl),
-    alchemy: createAlchemyPass(gl, triangle),
-    crytek: createCrytekPass(gl, triangle),
-    separable: createSeparableBlurPass(gl, triangle),
-    bilateral2d: createBilateral2dPass(gl, triangle),
-    box: createBoxBlurPass(gl, triangle),
-    shading: createShadingPass(gl, triangle),
-  };
+  const gbuffer = createGBufferPass(gl);
+  const obscurance = createObscuranceStage(gl, triangle, targets);
+  const shading = createShadingPass(gl, triangle);
   const into = (framebuffer: WebGLFramebuffer | null): Output => ({ framebuffer, width: targets.width, height: targets.height });
-
-  /** Runs the chosen filter on aoRaw and returns the texture that holds the result. */
-  const filter = (name: Filter, frame: Frame): WebGLTexture => {
-    const t = targets.textures;
-    switch (name) {
-      case 'none':
-        return t.aoRaw;
-      case 'bilateral':
-      case 'gaussian': {
-        const edgeAware = name === 'bilateral';
-        passes.separable.render({ ao: t.aoRaw, depth: t.depth, normal: t.normal, direction: 'horizontal', edgeAware, output: into(framebuffers.aoBlurH) }, frame);
-        passes.separable.render({ ao: t.aoBlurH, depth: t.depth, normal: t.normal, direction: 'vertical', edgeAware, output: into(framebuffers.ao) }, frame);
-        return t.ao;
-      }
-      case 'bilateral2d':
-      case 'box':
-        passes[name].render({ ao: t.aoRaw, depth: t.depth, output: into(framebuffers.ao) }, frame);
-        return t.ao;
-    }
-  };
 
   return {
     get width() {
@@ -109,40 +75,20 @@ export function createPipeline(gl: WebGL2RenderingContext, width: number, height
     render(scene, camera, params, output = into(null), timer) {
       const t = targets.textures;
       const frame: Frame = { params, camera };
-      const timed = (label: string, step: () => void) => {
-        timer?.begin(label);
-        step();
-        timer?.end();
-      };
-      timed('gbuffer', () => passes.gbuffer.render({ scene, output: into(framebuffers.gbuffer) }, frame));
-      timed(params.technique, () => passes[params.technique].render({ depth: t.depth, normal: t.normal, output: into(framebuffers.aoRaw) }, frame));
-      let ao = t.aoRaw;
-      timed(params.filter, () => (ao = filter(params.filter, frame)));
-      timed('shading', () => passes.shading.render({ depth: t.depth, normal: t.normal, albedo: t.albedo, ao, aoRaw: t.aoRaw, output }, frame));
+      timer?.begin('gbuffer');
+      gbuffer.render({ scene, output: into(gbufferFramebuffer) }, frame);
+      timer?.end();
+      const ao = obscurance.render({ depth: t.depth, normal: t.normal }, frame, timer);
+      timer?.begin('shading');
+      shading.render({ depth: t.depth, normal: t.normal, albedo: t.albedo, ao, aoRaw: t.aoRaw, output }, frame);
+      timer?.end();
       timer?.endFrame();
     },
-    readTarget(name) {
-      const spec: TargetSpec = TARGETS[name];
-      const w = targets.width;
-      const h = targets.height;
-      gl.bindFramebuffer(gl.FRAMEBUFFER, readBuffer);
-      gl.framebufferTexture2D(gl.FRAMEBUFFER, gl.COLOR_ATTACHMENT0, gl.TEXTURE_2D, targets.textures[name], 0);
-      gl.readBuffer(gl.COLOR_ATTACHMENT0);
-      let out: Float32Array;
-      if (spec.format === 'r32f' || spec.format === 'rgba16f') {
-        out = new Float32Array(w * h * 4);
-        gl.readPixels(0, 0, w, h, gl.RGBA, gl.FLOAT, out);
-      } else {
-        const bytes = new Uint8Array(w * h * 4);
-        gl.readPixels(0, 0, w, h, gl.RGBA, gl.UNSIGNED_BYTE, bytes);
-        out = Float32Array.from(bytes, (b) => b / 255);
-      }
-      gl.framebufferTexture2D(gl.FRAMEBUFFER, gl.COLOR_ATTACHMENT0, gl.TEXTURE_2D, null, 0);
-      gl.bindFramebuffer(gl.FRAMEBUFFER, null);
-      return out;
-    },
+    readTarget: (name) => targets.read(name),
     dispose() {
-      for (const pass of Object.values(passes)) pass.dispose();
+      gbuffer.dispose();
+      obscurance.dispose();
+      shading.dispose();
       triangle.dispose();
       resources.dispose();
     },

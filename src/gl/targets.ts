@@ -41,6 +41,11 @@ export interface Targets<Name extends string> {
   framebuffer(colors: readonly Name[], depth?: Name): WebGLFramebuffer;
   /** Re-specifies every texture's storage; returns false (and does nothing) when the size is unchanged. */
   resize(width: number, height: number): boolean;
+  /**
+   * Reads a colour target back as 4 floats per pixel, rows bottom-up (GL order): float formats
+   * as stored, 8-bit ones divided by 255. For tests and the study; it stalls the GPU.
+   */
+  read(name: Name): Float32Array;
 }
 
 const STATUS: Record<number, string> = {
@@ -74,6 +79,7 @@ export function createTargets<Name extends string>(
   gl.bindTexture(gl.TEXTURE_2D, null);
 
   const framebuffers: { fbo: WebGLFramebuffer; label: string }[] = [];
+  let readBuffer: WebGLFramebuffer | undefined;
   let width = 0;
   let height = 0;
 
@@ -105,6 +111,26 @@ export function createTargets<Name extends string>(
       framebuffers.push({ fbo, label });
       if (width > 0) check(fbo, label);
       return fbo;
+    },
+    read(name) {
+      const format = specs[name].format;
+      if (format === 'depth24') throw new Error(`alchemy-ao: target '${name}' is a depth buffer and cannot be read as colour`);
+      readBuffer ??= resources.framebuffer();
+      gl.bindFramebuffer(gl.FRAMEBUFFER, readBuffer);
+      gl.framebufferTexture2D(gl.FRAMEBUFFER, gl.COLOR_ATTACHMENT0, gl.TEXTURE_2D, textures[name], 0);
+      gl.readBuffer(gl.COLOR_ATTACHMENT0);
+      let out: Float32Array;
+      if (FORMATS[format].float) {
+        out = new Float32Array(width * height * 4);
+        gl.readPixels(0, 0, width, height, gl.RGBA, gl.FLOAT, out);
+      } else {
+        const bytes = new Uint8Array(width * height * 4);
+        gl.readPixels(0, 0, width, height, gl.RGBA, gl.UNSIGNED_BYTE, bytes);
+        out = Float32Array.from(bytes, (b) => b / 255);
+      }
+      gl.framebufferTexture2D(gl.FRAMEBUFFER, gl.COLOR_ATTACHMENT0, gl.TEXTURE_2D, null, 0);
+      gl.bindFramebuffer(gl.FRAMEBUFFER, null);
+      return out;
     },
     resize(w, h) {
       if (w === width && h === height) return false;

@@ -25,7 +25,15 @@ export interface LoadOptions {
   onProgress?: (progress: LoadProgress) => void;
 }
 
-const baseName = (path: string) => path.replace(/^.*\//, '');
+/** The file name of a URL or path, as a person would read it (percent-escapes decoded). */
+const baseName = (path: string) => {
+  const name = path.replace(/[?#].*$/, '').replace(/^.*\//, '');
+  try {
+    return decodeURIComponent(name);
+  } catch {
+    return name;
+  }
+};
 
 async function fetchText(url: string, doFetch: typeof fetch): Promise<string> {
   let response: Response;

@@ -123,3 +123,50 @@ export function fillMissingNormals(positions: Float32Array, normals: Float32Arra
 export function triangleCount(mesh: MeshData): number {
   return mesh.groups.reduce((sum, group) => sum + group.indices.length / 3, 0);
 }
+
+/** What an app hands over to draw through the full pipeline. */
+export interface MeshArrays {
+  positions: ArrayLike<number>;
+  /** Triangle list; omitted, every three positions are a triangle. */
+  indices?: ArrayLike<number>;
+  /** Per-vertex normals; omitted (or partly NaN), they are computed from the triangles. */
+  normals?: ArrayLike<number>;
+  uvs?: ArrayLike<number>;
+  material?: Partial<MaterialData>;
+  name?: string;
+}
+
+/**
+ * Mesh data from plain arrays, checked: a wrong length is a TypeError, an index out of range or
+ * a non-finite coordinate a RangeError, each naming the array and the position.
+ */
+export function meshFromArrays(arrays: MeshArrays): MeshData {
+  const name = arrays.name ?? 'mesh';
+  const positions = Float32Array.from(arrays.positions ?? []);
+  if (positions.length === 0 || positions.length % 3 !== 0) throw new TypeError(`alchemy-ao: meshFromArrays '${name}': positions must hold 3 numbers per vertex, got ${positions.length}`);
+  const bad = positions.findIndex((v) => !Number.isFinite(v));
+  if (bad >= 0) throw new RangeError(`alchemy-ao: meshFromArrays '${name}': positions[${bad}] is ${positions[bad]}`);
+  const vertexCount = positions.length / 3;
+  const indices = arrays.indices ? Uint32Array.from(arrays.indices) : Uint32Array.from({ length: vertexCount }, (_, i) => i);
+  if (indices.length % 3 !== 0) throw new TypeError(`alchemy-ao: meshFromArrays '${name}': indices must hold 3 per triangle, got ${indices.length}`);
+  const outOfRange = indices.findIndex((i) => i >= vertexCount);
+  if (outOfRange >= 0) throw new RangeError(`alchemy-ao: meshFromArrays '${name}': indices[${outOfRange}] = ${indices[outOfRange]} but there are ${vertexCount} vertices`);
+  const check = (array: ArrayLike<number> | undefined, size: number, what: string) => {
+    if (array && array.length !== vertexCount * size) throw new TypeError(`alchemy-ao: meshFromArrays '${name}': ${what} must hold ${size} numbers per vertex (${vertexCount * size}), got ${array.length}`);
+  };
+  check(arrays.normals, 3, 'normals');
+  check(arrays.uvs, 2, 'uvs');
+  const normals = arrays.normals ? Float32Array.from(arrays.normals) : new Float32Array(vertexCount * 3).fill(NaN);
+  const groups = [{ material: 0, indices }];
+  const filled = fillMissingNormals(positions, normals, groups);
+  return {
+    name,
+    positions,
+    normals,
+    uvs: arrays.uvs ? Float32Array.from(arrays.uvs) : new Float32Array(vertexCount * 2),
+    groups,
+    materials: [{ ...defaultMaterial(name), ...arrays.material }],
+    bounds: computeBounds(positions),
+    warnings: filled > 0 && arrays.normals ? [`${name}: computed normals for ${filled} of ${vertexCount} vertices`] : [],
+  };
+}

@@ -1,0 +1,126 @@
+/**
+ * AO-only mode: for an app that renders its own frame. It takes the app's depth texture (and
+ * optionally its view-space normals) with the projection matrix, and returns an obscurance
+ * texture the app multiplies into its own ambient term. Perspective and orthographic
+ * projections both work; without normals they are reconstructed from depth.
+ *
+ *   app depth (+ normals) -> prepare (view z, normal) -> AO -> filter -> ao texture
+ */
+import { mat4 } from 'gl-matrix';
+import { createFullscreenTriangle } from './gl/fullscreen.js';
+import { createResources } from './gl/resources.js';
+import { createTargets, type TargetSpec } from './gl/targets.js';
+import { createObscuranceStage, OBSCURANCE_TARGETS } from './obscurance.js';
+import { defaultParams, withParams, type Params } from './params.js';
+import { createFullscreenPass } from './passes/fullscreen-pass.js';
+import type { Output } from './passes/types.js';
+import prepareFragment from '../shaders/prepare.frag.glsl?raw';
+
+export const AO_ONLY_TARGETS = {
+  depth: { format: 'r32f', doc: 'view-space z from the app depth buffer; 0 = background' },
+  normal: { format: 'rgba16f', doc: 'xyz unit view-space normal, from the app or reconstructed from depth' },
+  ...OBSCURANCE_TARGETS,
+} as const satisfies Record<string, TargetSpec>;
+
+export interface AOOnlyInputs {
+  /** The app's depth texture (DEPTH_COMPONENT16/24/32F), the same size as the AO targets. */
+  depth: WebGLTexture;
+  /** Optional view-space normals; without them, normals are reconstructed from depth. */
+  normal?: WebGLTexture;
+  /** The projection the app rendered `depth` with (column-major, as gl-matrix and three.js store it). */
+  projection: ArrayLike<number>;
+}
+
+export interface AOOnlyOptions {
+  width: number;
+  height: number;
+  /** How `normal` stores a vector: 'unit' = rgb in [0, 1] (n * 0.5 + 0.5), 'signed' = as is. */
+  normalEncoding?: 'unit' | 'signed';
+}
+
+export interface AOOnly {
+  /** Renders the obscurance of `inputs` with `params` (a patch over the defaults); returns the R8 AO texture. */
+  render(inputs: AOOnlyInputs, params?: Partial<Params>): WebGLTexture;
+  resize(width: number, height: number): void;
+  /** Reads a target back (tests, the study): 4 floats per pixel, rows bottom-up. */
+  readTarget(name: keyof typeof AO_ONLY_TARGETS): Float32Array;
+  readonly width: number;
+  readonly height: number;
+  /** Deletes every GL object this created. The app's textures are the app's. */
+  dispose(): void;
+}
+
+interface PrepareInputs {
+  depth: WebGLTexture;
+  normal?: WebGLTexture;
+  projection: mat4;
+  output: Output;
+}
+
+const NO_PATCH: Partial<Params> = Object.freeze({});
+
+function checkSize(what: string, width: unknown, height: unknown) {
+  for (const [name, value] of [['width', width], ['height', height]] as const) {
+    if (typeof value !== 'number') throw new TypeError(`alchemy-ao: ${what} option '${name}' must be a number, got ${String(value)}`);
+    if (!Number.isInteger(value) || value < 1 || value > 16384) throw new RangeError(`alchemy-ao: ${what} option '${name}' = ${value} must be an integer in [1, 16384]`);
+  }
+}
+
+export function createAOOnly(gl: WebGL2RenderingContext, options: AOOnlyOptions): AOOnly {
+  checkSize('createAOOnly', options?.width, options?.height);
+  const encoding = options.normalEncoding ?? 'unit';
+  if (encoding !== 'unit' && encoding !== 'signed') throw new RangeError(`alchemy-ao: createAOOnly option 'normalEncoding' = '${String(encoding)}' is not one of 'unit', 'signed'`);
+  const resources = createResources(gl);
+  const targets = createTargets(gl, resources, AO_ONLY_TARGETS);
+  targets.resize(options.width, options.height);
+  const prepareFramebuffer = targets.framebuffer(['depth', 'normal']);
+  const triangle = createFullscreenTriangle(gl);
+  const prepare = createFullscreenPass<PrepareInputs>(gl, triangle, {
+    name: 'prepare-depth',
+    fragment: prepareFragment,
+    defines: ({ normal }) => ({ HAS_NORMALS: normal !== undefined, NORMALS_UNIT_ENCODED: encoding === 'unit' }),
+    uniforms: ({ depth, normal, projection }) => ({ uSourceDepth: depth, ...(normal ? { uSourceNormal: normal } : {}), uProjection: projection }),
+  });
+  const obscurance = createObscuranceStage(gl, triangle, targets);
+  const projection = mat4.create();
+  const view = mat4.create();
+  const defaults = defaultParams();
+  let lastPatch: Partial<Params> | undefined;
+  let params = defaults;
+
+  return {
+    get width() {
+      return targets.width;
+    },
+    get height() {
+      return targets.height;
+    },
+    render(inputs, patch = NO_PATCH) {
+      if (!inputs || !inputs.depth) throw new TypeError('alchemy-ao: AOOnly.render needs { depth, projection }');
+      if (!inputs.projection || inputs.projection.length !== 16) throw new TypeError('alchemy-ao: AOOnly.render input \'projection\' must be 16 numbers (a column-major mat4)');
+      // The defaults with this patch; an app that passes the same object each frame pays once.
+      if (patch !== lastPatch) {
+        params = withParams(defaults, patch);
+        lastPatch = patch;
+      }
+      for (let i = 0; i < 16; i++) projection[i] = inputs.projection[i]!;
+      const camera = { view, projection, near: 0, far: 0 };
+      const frame = { params, camera };
+      prepare.render({ depth: inputs.depth, ...(inputs.normal ? { normal: inputs.normal } : {}), projection, output: { framebuffer: prepareFramebuffer, width: targets.width, height: targets.height } }, frame);
+      const ao = obscurance.render({ depth: targets.textures.depth, normal: targets.textures.normal }, frame);
+      gl.bindFramebuffer(gl.FRAMEBUFFER, null);
+      return ao;
+    },
+    resize(width, height) {
+      checkSize('AOOnly.resize', width, height);
+      targets.resize(width, height);
+    },
+    readTarget: (name) => targets.read(name),
+    dispose() {
+      prepare.dispose();
+      obscurance.dispose();
+      triangle.dispose();
+      resources.dispose();
+    },
+  };
+}

@@ -1,0 +1,85 @@
+/**
+ * The package as another app uses it: the AO-only mode in a plain twgl app (perspective and
+ * orthographic), every GL object deleted by dispose, 2,000 frames of changing settings without a
+ * GL error or a growing object count, and nothing user-supplied reaching the page as HTML.
+ */
+import { describe, expect, inject, it } from 'vitest';
+import { installGlCounter, totalLive, type GlLive } from '../../tools/gl-counter.js';
+import { openPage } from '../../tools/harness.js';
+import { useBrowser } from './demo.js';
+
+const session = useBrowser();
+
+async function openExample(query: string) {
+  const { page, problems } = await openPage(session.browser, `${inject('baseUrl')}/examples/twgl/index.html${query}`, { width: 256, height: 256 }, (p) => p.evaluateOnNewDocument(installGlCounter).then(() => undefined));
+  await page.waitForFunction(() => 'example' in window, { timeout: 120_000 });
+  return { page, problems };
+}
+
+describe('AO-only mode in a plain WebGL2 + twgl app (examples/twgl)', () => {
+  for (const [label, query] of [['perspective', ''], ['orthographic', '?ortho']] as const) {
+    it(`${label}: darkens the room's corner from the app's depth buffer alone, and leaves open floor lit`, async () => {
+      const { page, problems } = await openExample(query);
+      try {
+        const result = await page.evaluate(() => {
+          const example = (window as unknown as { example: { project(p: number[]): [number, number]; probes: Record<string, number[]>; glError: number } }).example;
+          const gl = (document.getElementById('canvas') as HTMLCanvasElement).getContext('webgl2')!;
+          const read = (point: number[]) => {
+            const [x, y] = example.project(point);
+            const pixel = new Uint8Array(4 * 9);
+            gl.readPixels(Math.floor(x) - 1, Math.floor(y) - 1, 3, 3, gl.RGBA, gl.UNSIGNED_BYTE, pixel);
+            let sum = 0;
+            for (let i = 0; i < 9; i++) sum += pixel[i * 4]!;
+            return sum / 9 / 255;
+          };
+          return { corner: read(example.probes.corner!), floor: read(example.probes.openFloor!), glError: example.glError };
+        });
+        expect(result.glError).toBe(0);
+        // The example shows 0.8 * AO: open floor reads 0.8, the corner at least 0.8 * 0.15 less.
+        expect(result.floor, JSON.stringify(result)).toBeGreaterThan(0.78);
+        expect(result.floor - result.corner, JSON.stringify(result)).toBeGreaterThan(0.12);
+        // Its dispose deletes everything the package created (the app's own objects remain).
+        const before = await page.evaluate(() => (window as unknown as { __glLive(): GlLive }).__glLive());
+        await page.evaluate(() => (window as unknown as { example: { dispose(): void } }).example.dispose());
+        const after = await page.evaluate(() => (window as unknown as { __glLive(): GlLive }).__glLive());
+        expect(totalLive(after)).toBeLessThan(totalLive(before));
+        expect(problems.errors).toEqual([]);
+      } finally {
+        await page.close();
+      }
+    });
+  }
+});
+
+describe('lifetime', () => {
+  it('dispose deletes every GL object the pipeline, a scene and the AO-only mode created, and adds no context listener', async () => {
+    const demo = await session.open({}, undefined, (p) => p.evaluateOnNewDocument(installGlCounter).then(() => undefined));
+    const { before, alive, after, contextListeners } = await demo.call<{ before: GlLive; alive: GlLive; after: GlLive; contextListeners: number }>('lifecycle');
+    expect(totalLive(alive)).toBeGreaterThan(totalLive(before) + 20);
+    expect(after).toEqual(before);
+    expect(contextListeners).toBe(0);
+  });
+
+  it('renders 2,000 frames while every parameter and the size change: no GL error, a flat GL object count', async () => {
+    const demo = await session.open({}, { width: 64, height: 64 }, (p) => p.evaluateOnNewDocument(installGlCounter).then(() => undefined));
+    const counts = await demo.call<{ frame: number; live: GlLive }[]>('soak', 2000, 7);
+    expect(counts.length).toBeGreaterThan(5);
+    // After the first frames have built what they need, the count does not move.
+    const settled = counts.filter((c) => c.frame >= 250).map((c) => totalLive(c.live));
+    expect(Math.max(...settled) - Math.min(...settled), JSON.stringify(counts.map((c) => [c.frame, totalLive(c.live)]))).toBe(0);
+  }, 600_000);
+});
+
+describe('safety', () => {
+  it('shows file and material names as text, never as HTML', async () => {
+    const demo = await session.open();
+    const evil = '<img src=x onerror="window.__pwned=1">';
+    await demo.call('loadUrl', `/tests/fixtures/${encodeURIComponent(evil)}.obj`);
+    const html = await demo.page.evaluate(() => document.getElementById('messages')!.innerHTML);
+    expect(html).not.toContain('<img');
+    expect(await demo.page.evaluate(() => document.querySelectorAll('#messages img').length)).toBe(0);
+    expect(await demo.page.evaluate(() => (window as unknown as { __pwned?: number }).__pwned)).toBeUndefined();
+    expect((await demo.call<string[]>('messages')).join()).toContain('<img src=x');
+    demo.problems.errors = demo.problems.errors.filter((e) => !/404|img/.test(e));
+  });
+});
