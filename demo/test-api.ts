@@ -32,6 +32,19 @@ export function exposeTestApi(app: App, canvas: HTMLCanvasElement, messages: { l
     },
     query: () => toQuery(app.params, app.orbit),
     loadUrl: (url: string) => app.loadUrl(url),
+    /** Loads `url` while a 10 ms interval timer runs: the longest gap between its ticks is how long the page froze. */
+    loadUrlTimed: async (url: string) => {
+      let last = performance.now();
+      let maxGapMs = 0;
+      const timer = setInterval(() => {
+        const now = performance.now();
+        maxGapMs = Math.max(maxGapMs, now - last);
+        last = now;
+      }, 10);
+      const ok = await app.loadUrl(url);
+      clearInterval(timer);
+      return { ok, maxGapMs };
+    },
     loadBuiltin: (name: Params['scene']) => app.loadBuiltin(name),
     /** Fetches each URL into a File and drops them all on the canvas, as a user would. */
     dropFiles: async (urls: string[]) => {

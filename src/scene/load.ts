@@ -4,7 +4,7 @@
  * or texture is a warning with a fallback, and a missing or broken OBJ a {@link ModelError}.
  */
 import type { MeshData } from './mesh.js';
-import { ModelError, parseObj, prepareObj } from './obj.js';
+import { ModelError, parseObj, type ObjInput } from './obj.js';
 
 export interface LoadedModel {
   mesh: MeshData;
@@ -23,6 +23,41 @@ export interface LoadProgress {
 export interface LoadOptions {
   fetch?: typeof fetch;
   onProgress?: (progress: LoadProgress) => void;
+  /** Parse on the calling thread instead of a worker (where workers are unavailable, this is the default). */
+  mainThread?: boolean;
+}
+
+/**
+ * Parses in a module worker, so that a large OBJ (Sibenik is 6.7 MB of text) does not block the
+ * page for the second or two webgl-obj-loader takes. Falls back to the calling thread where
+ * there is no Worker (Node) or it cannot start.
+ */
+export function parseObjOffThread(input: ObjInput): Promise<MeshData> {
+  let worker: Worker;
+  try {
+    worker = new Worker(new URL('./parse-worker.ts', import.meta.url), { type: 'module', name: 'alchemy-ao OBJ parser' });
+  } catch {
+    return Promise.resolve().then(() => parseObj(input));
+  }
+  return new Promise<MeshData>((resolve, reject) => {
+    worker.onmessage = (event: MessageEvent<{ mesh?: MeshData; error?: { file: string; line: number; reason: string } }>) => {
+      worker.terminate();
+      const { mesh, error } = event.data;
+      if (mesh) resolve(mesh);
+      else reject(new ModelError(error!.file, error!.line, error!.reason));
+    };
+    worker.onerror = (event) => {
+      worker.terminate();
+      // A worker that failed to start (a bundler that did not emit it): parse here instead.
+      event.preventDefault();
+      try {
+        resolve(parseObj(input));
+      } catch (error) {
+        reject(error);
+      }
+    };
+    worker.postMessage(input);
+  });
 }
 
 /** The file name of a URL or path, as a person would read it (percent-escapes decoded). */
@@ -46,6 +81,11 @@ async function fetchText(url: string, doFetch: typeof fetch): Promise<string> {
   return response.text();
 }
 
+/** The `mtllib` names of an OBJ, read without parsing the rest (that happens off the main thread). */
+function mtllibNames(text: string): string[] {
+  return [...text.matchAll(/^[ \t]*mtllib[ \t]+(.+?)[ \t]*\r?$/gm)].flatMap((m) => m[1]!.split(/\s+/));
+}
+
 /**
  * Loads the OBJ at `url`. MTL files are looked up by the OBJ's `mtllib` names, then by the OBJ's
  * own name with .mtl (Sibenik's OBJ names a file that does not exist); texture paths are
@@ -58,8 +98,7 @@ export async function loadObj(url: string, options: LoadOptions = {}): Promise<L
   const absolute = new URL(url, globalThis.location?.href ?? 'http://localhost/');
   progress(`fetching ${objFile}`, 0, 1);
   const objText = await fetchText(absolute.href, doFetch);
-  progress(`reading ${objFile}`, 1, 2);
-  const { materialLibraries } = prepareObj(objText, objFile);
+  const materialLibraries = mtllibNames(objText);
 
   const warnings: string[] = [];
   const mtl: { text: string; file: string }[] = [];
@@ -81,7 +120,9 @@ export async function loadObj(url: string, options: LoadOptions = {}): Promise<L
     warnings.push(`${objFile}: mtllib ${missing.join(', ')} not found`);
   }
 
-  const mesh = parseObj({ obj: objText, objFile, mtl, warnings });
+  progress(`parsing ${objFile}`, 1, 2);
+  const input: ObjInput = { obj: objText, objFile, mtl, warnings };
+  const mesh = typeof Worker === 'undefined' || options.mainThread ? parseObj(input) : await parseObjOffThread(input);
   const maps = [...new Set(mesh.materials.flatMap((m) => (m.diffuseMap ? [m.diffuseMap] : [])))];
   const images = new Map<string, ImageBitmap>();
   let done = 0;

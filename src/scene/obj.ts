@@ -141,6 +141,10 @@ export function parseMtl(source: string, file: string, warnings: string[]): Map<
   console.warn = (...args: unknown[]) => warnings.push(`${file}: ${args.map(String).join(' ')}`);
   try {
     library = new objLoader.MaterialLibrary(source);
+  } catch (error) {
+    // The loader throws TypeErrors on some damaged directives: a bad MTL costs colours, not geometry.
+    warnings.push(`${file}: could not be read (${(error as Error).message}); its materials are grey`);
+    return new Map();
   } finally {
     console.warn = originalWarn;
   }

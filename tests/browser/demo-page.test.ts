@@ -131,7 +131,11 @@ describe('real scenes from ../shared/models', () => {
   ] as const) {
     it.skipIf(!hasShared(folder))(`${folder}: loads, renders without error, and has occluded corners`, async () => {
       const demo = await session.open();
-      expect(await demo.call('loadUrl', `/@fs${join(shared, folder, file)}`)).toBe(true);
+      const { ok, maxGapMs } = await demo.call<{ ok: boolean; maxGapMs: number }>('loadUrlTimed', `/@fs${join(shared, folder, file)}`);
+      expect(ok).toBe(true);
+      // Parsing runs in a worker, so the page never freezes for long. Measured for Sibenik on
+      // SwiftShader: about 330 ms with the worker (the upload), about 1150 ms parsing in the page.
+      expect(maxGapMs).toBeLessThan(700);
       // Sibenik's OBJ names an MTL that does not exist (SOURCES.md); the loader falls back to
       // sibenik.mtl, and the browser logs the one 404 on the way.
       demo.problems.errors = demo.problems.errors.filter((e) => !/untitled\.mtl|status of 404/.test(e));

@@ -83,3 +83,20 @@ describe('safety', () => {
     demo.problems.errors = demo.problems.errors.filter((e) => !/404|img/.test(e));
   });
 });
+
+describe('bad input in the browser', () => {
+  it('a missing texture becomes the material colour, with a warning that names it', async () => {
+    const demo = await session.open();
+    expect(await demo.call('loadUrl', '/tests/fixtures/missing-texture.obj')).toBe(true);
+    expect((await demo.call<string[]>('messages')).join('\n')).toMatch(/warning: no-such-texture\.png: texture could not be loaded \(HTTP 404\); using the material colour/);
+    await demo.call('setParams', { debugView: 'albedo' });
+    const depth = await demo.target('depth');
+    const albedo = await demo.target('albedo');
+    // The albedo target stores sRGB: Kd (0.2, 0.6, 0.3) encodes to about (0.48, 0.80, 0.58).
+    const i = depth.data.findIndex((z, k) => k % 4 === 0 && z < 0);
+    expect(i).toBeGreaterThanOrEqual(0);
+    expect(albedo.data[i]!).toBeCloseTo(0.48, 1);
+    expect(albedo.data[i + 1]!).toBeCloseTo(0.8, 1);
+    demo.problems.errors = demo.problems.errors.filter((e) => !/404|no-such-texture/.test(e));
+  });
+});
