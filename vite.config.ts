@@ -4,13 +4,39 @@
  * - `vite build --mode lib`: the library (src/index.ts) as ESM in dist/, dependencies external;
  * - vitest: two projects, `unit` (Node, no GPU) and `browser` (puppeteer + SwiftShader).
  */
+import { readFileSync } from 'node:fs';
 import { fileURLToPath } from 'node:url';
+import type { Plugin } from 'vite';
 import { defineConfig } from 'vitest/config';
 
 const dependencies = ['twgl.js', 'gl-matrix', 'webgl-obj-loader', 'lil-gui'];
 
+/**
+ * In the library build, shader text ships without its comments and indentation: the annotated
+ * sources ship beside it in shaders/, and users' bundles should not pay for the prose.
+ * #version stays on line 1; every line that carries code is kept as it is.
+ */
+export function stripGlslComments(source: string): string {
+  return source
+    .replace(/\/\*[\s\S]*?\*\//g, '')
+    .split('\n')
+    .map((line) => line.replace(/\/\/.*$/, '').trim())
+    .filter((line) => line !== '')
+    .join('\n');
+}
+
+const glslForLibrary: Plugin = {
+  name: 'alchemy-ao:glsl-strip-comments',
+  enforce: 'pre',
+  load(id) {
+    if (!/\.glsl\?raw$/.test(id)) return null;
+    return `export default ${JSON.stringify(stripGlslComments(readFileSync(id.replace(/\?raw$/, ''), 'utf8')))};`;
+  },
+};
+
 export default defineConfig(({ mode }) => ({
   base: './',
+  plugins: mode === 'lib' ? [glslForLibrary] : [],
   // Examples import the package by its name, as an app would; in this repo that is the source.
   resolve: mode === 'lib' ? {} : { alias: { 'alchemy-ao': fileURLToPath(new URL('./src/index.ts', import.meta.url)) } },
   // No SPA fallback: a missing model must be a 404, not index.html parsed as OBJ.

@@ -64,3 +64,17 @@ describe('every shader file', () => {
     expect([...used].sort()).toEqual(Object.keys(defines).sort());
   });
 });
+
+describe('the library build strips shader comments', async () => {
+  const { stripGlslComments } = await import('../../vite.config.js');
+  it('keeps #version first and every line of code, drops every comment', () => {
+    for (const file of stages) {
+      const source = readFileSync(join(shaderDir, file), 'utf8');
+      const stripped = stripGlslComments(source);
+      expect(stripped.split('\n')[0]).toBe('#version 300 es');
+      expect(stripped).not.toMatch(/\/\/|\/\*/);
+      const code = (text: string) => text.split('\n').map((l) => l.replace(/\/\/.*$/, '').trim()).filter(Boolean);
+      expect(stripped.split('\n')).toEqual(code(source));
+    }
+  });
+});
