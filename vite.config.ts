@@ -36,7 +36,9 @@ const glslForLibrary: Plugin = {
 
 export default defineConfig(({ mode }) => ({
   base: './',
-  plugins: mode === 'lib' ? [glslForLibrary] : [],
+  plugins: mode === 'lib' || mode === 'render-page' ? [glslForLibrary] : [],
+  // `vite build --mode render-page`: the page the command-line renderer drives, into dist/cli/render.
+  ...(mode === 'render-page' ? { root: fileURLToPath(new URL('./cli/page', import.meta.url)) } : {}),
   // Examples import the package by its name, as an app would; in this repo that is the source.
   resolve: mode === 'lib' ? {} : { alias: { 'alchemy-ao': fileURLToPath(new URL('./src/index.ts', import.meta.url)) } },
   // No SPA fallback: a missing model must be a 404, not index.html parsed as OBJ.
@@ -55,7 +57,9 @@ export default defineConfig(({ mode }) => ({
           lib: { entry: 'src/index.ts', formats: ['es'], fileName: () => 'index.js' },
           rollupOptions: { external: (id: string) => dependencies.some((d) => id === d || id.startsWith(`${d}/`)) },
         }
-      : { outDir: 'dist-demo', sourcemap: true },
+      : mode === 'render-page'
+        ? { outDir: fileURLToPath(new URL('./dist/cli/render', import.meta.url)), emptyOutDir: true }
+        : { outDir: 'dist-demo', sourcemap: true },
   test: {
     projects: [
       {

@@ -12,7 +12,7 @@ import { assertNoGlError, describeContext } from '../src/gl/context.js';
 import { defaultParams, withParams, type Params } from '../src/params.js';
 import { createPipeline, type Pipeline } from '../src/pipeline.js';
 import { PLANE, ROOM, ROOM_FILES, buildPlane, type BuiltinScene } from '../src/scene/builtin.js';
-import { orbitCamera, type Camera, type OrbitState } from '../src/scene/camera.js';
+import { orbitAround, orbitCamera, type Camera, type OrbitState } from '../src/scene/camera.js';
 import { createGpuScene, type GpuScene } from '../src/scene/gpu.js';
 import { loadObj, type LoadProgress } from '../src/scene/load.js';
 import { FILES_ORIGIN, filesFetch, pickObj } from '../src/scene/files.js';
@@ -62,10 +62,6 @@ export interface App {
 
 export const ROOM_URL = `./models/room/${ROOM_FILES.obj}`;
 
-export function orbitFor(mesh: MeshData): OrbitState {
-  const { center, radius } = boundingSphere(mesh.bounds);
-  return { target: center, distance: radius * 2.2, azimuth: 30, elevation: 25, fovY: 50 };
-}
 
 export async function createApp(canvas: HTMLCanvasElement, initial: Partial<Params>, initialOrbit: OrbitState | undefined, events: AppEvents, checked: boolean): Promise<App> {
   const context = canvas.getContext('webgl2', { antialias: false, alpha: false, preserveDrawingBuffer: false });
@@ -96,7 +92,7 @@ export async function createApp(canvas: HTMLCanvasElement, initial: Partial<Para
         mesh,
         images,
         radius: boundingSphere(mesh.bounds).radius,
-        orbit: builtin?.orbit ?? orbitFor(mesh),
+        orbit: builtin?.orbit ?? orbitAround(mesh.bounds),
         probes: builtin?.probes ?? {},
       });
       return true;

@@ -11,35 +11,11 @@ import { join } from 'node:path';
 import puppeteer, { type Browser, type Page } from 'puppeteer';
 import { createServer, type ViteDevServer } from 'vite';
 
+import { chromeFlags, findChrome } from '../cli/chrome.js';
 import { repoRoot } from './paths.js';
 export { repoRoot };
 
-/**
- * Which Chrome to launch: ALCHEMY_CHROME wins, then PUPPETEER_EXECUTABLE_PATH, then Debian's
- * /usr/bin/chromium. Set ALCHEMY_CHROME=puppeteer to use the Chrome puppeteer downloaded itself.
- */
-export function chromePath(): string | undefined {
-  const fromEnv = process.env.ALCHEMY_CHROME ?? process.env.PUPPETEER_EXECUTABLE_PATH;
-  if (fromEnv === 'puppeteer') return undefined;
-  return fromEnv ?? '/usr/bin/chromium';
-}
-
-/** Flags for WebGL2 on SwiftShader, without the background traffic a closed network refuses. */
-export const chromeFlags: readonly string[] = [
-  '--headless=new',
-  '--no-sandbox',
-  '--use-angle=swiftshader',
-  '--enable-unsafe-swiftshader',
-  '--ignore-gpu-blocklist',
-  '--disable-quic',
-  '--no-first-run',
-  '--disable-background-networking',
-  '--disable-component-update',
-  '--disable-sync',
-  '--disable-default-apps',
-  '--disable-extensions',
-  '--mute-audio',
-];
+export { chromeFlags };
 
 export interface LaunchedBrowser {
   browser: Browser;
@@ -50,7 +26,7 @@ export interface LaunchedBrowser {
 export async function launchBrowser(): Promise<LaunchedBrowser> {
   const userDataDir = mkdtempSync(join(tmpdir(), 'alchemy-ao-chrome-'));
   const browser = await puppeteer.launch({
-    executablePath: chromePath(),
+    executablePath: findChrome(),
     headless: true,
     args: [...chromeFlags, `--user-data-dir=${userDataDir}`],
     protocolTimeout: 600_000,

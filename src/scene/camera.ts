@@ -3,6 +3,7 @@
  * demo's way of making one. Right-handed, looking down -z in view space (gl-matrix conventions).
  */
 import { mat4, vec3 } from 'gl-matrix';
+import { boundingSphere, type Bounds } from './mesh.js';
 
 export interface Camera {
   /** World -> view. Rigid (rotation + translation), so view-space units are scene units. */
@@ -58,4 +59,10 @@ export function orbitRotate(state: OrbitState, dx: number, dy: number, degreesPe
 /** Returns the state after a zoom by `factor` (> 1 moves away), kept within [min, max]. */
 export function orbitZoom(state: OrbitState, factor: number, min: number, max: number): OrbitState {
   return { ...state, distance: Math.max(min, Math.min(max, state.distance * factor)) };
+}
+
+/** An orbit that frames `bounds`: aimed at its centre, far enough back to see all of it. */
+export function orbitAround(bounds: Bounds): OrbitState {
+  const { center, radius } = boundingSphere(bounds);
+  return { target: center, distance: radius * 2.2, azimuth: 30, elevation: 25, fovY: 50 };
 }

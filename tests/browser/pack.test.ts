@@ -59,6 +59,9 @@ describe('npm pack', () => {
     mkdirSync(app);
     writeFileSync(join(app, 'package.json'), JSON.stringify({ name: 'consumer', private: true, type: 'module', dependencies: { 'alchemy-ao': `file:${tarball}` } }));
     execFileSync('npm', ['install', '--no-audit', '--no-fund', '--prefer-offline', '--ignore-scripts'], { cwd: app, stdio: 'pipe' });
+    // The command-line renderer is installed as a bin with its page beside it.
+    expect(execFileSync(join(app, 'node_modules/.bin/alchemy-ao'), ['--help'], { encoding: 'utf8' })).toMatch(/^usage: alchemy-ao render/);
+    expect(files).toContain('dist/cli/render/index.html');
     writeFileSync(join(app, 'index.html'), '<!doctype html><link rel="icon" href="data:,"><canvas id="c" width="128" height="128"></canvas><script type="module" src="./main.js"></script>');
     writeFileSync(
       join(app, 'main.js'),
