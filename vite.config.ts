@@ -10,6 +10,8 @@ import type { Plugin } from 'vite';
 import { defineConfig } from 'vitest/config';
 
 const dependencies = ['twgl.js', 'gl-matrix', 'webgl-obj-loader', 'lil-gui'];
+// Pre-bundled for the dev server only: the examples' three.js is a dev dependency, never a package one.
+const devOnly = ['three'];
 
 /**
  * In the library build, shader text ships without its comments and indentation: the annotated
@@ -45,7 +47,7 @@ export default defineConfig(({ mode }) => ({
   appType: 'mpa',
   // Pre-bundle the CommonJS/UMD dependencies up front, so the first page load never triggers a
   // dependency re-optimisation and reload in the middle of a browser test.
-  optimizeDeps: { include: dependencies },
+  optimizeDeps: { include: [...dependencies, ...devOnly] },
   build:
     mode === 'lib'
       ? {

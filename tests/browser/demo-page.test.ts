@@ -103,10 +103,11 @@ describe('the demo page', () => {
   it('says which extension is missing when the context lacks EXT_color_buffer_float', async () => {
     const hide = async (page: import('puppeteer').Page) => {
       await page.evaluateOnNewDocument(() => {
-        const original = WebGL2RenderingContext.prototype.getExtension;
-        WebGL2RenderingContext.prototype.getExtension = function (this: WebGL2RenderingContext, name: string) {
+        const proto = WebGL2RenderingContext.prototype as unknown as { getExtension: (name: string) => unknown };
+        const original = proto.getExtension;
+        proto.getExtension = function (this: WebGL2RenderingContext, name: string) {
           return name === 'EXT_color_buffer_float' ? null : original.call(this, name);
-        } as typeof original;
+        };
       });
     };
     await expect(session.open({}, undefined, hide)).rejects.toThrow(/lacks EXT_color_buffer_float, needed to render to the float G-buffer targets \(depth, normal\)/);

@@ -10,16 +10,16 @@ import { useBrowser } from './demo.js';
 
 const session = useBrowser();
 
-async function openExample(query: string) {
-  const { page, problems } = await openPage(session.browser, `${inject('baseUrl')}/examples/twgl/index.html${query}`, { width: 256, height: 256 }, (p) => p.evaluateOnNewDocument(installGlCounter).then(() => undefined));
+async function openExample(example: string, query: string) {
+  const { page, problems } = await openPage(session.browser, `${inject('baseUrl')}/examples/${example}/index.html${query}`, { width: 256, height: 256 }, (p) => p.evaluateOnNewDocument(installGlCounter).then(() => undefined));
   await page.waitForFunction(() => 'example' in window, { timeout: 120_000 });
   return { page, problems };
 }
 
-describe('AO-only mode in a plain WebGL2 + twgl app (examples/twgl)', () => {
-  for (const [label, query] of [['perspective', ''], ['orthographic', '?ortho']] as const) {
-    it(`${label}: darkens the room's corner from the app's depth buffer alone, and leaves open floor lit`, async () => {
-      const { page, problems } = await openExample(query);
+describe('AO-only mode in other apps: plain WebGL2 + twgl (examples/twgl), three.js (examples/three)', () => {
+  for (const [example, label, query] of [['twgl', 'perspective', ''], ['twgl', 'orthographic', '?ortho'], ['three', 'perspective', ''], ['three', 'orthographic', '?ortho']] as const) {
+    it(`${example}, ${label}: darkens the room's corner from the app's depth buffer alone, and leaves open floor lit`, async () => {
+      const { page, problems } = await openExample(example, query);
       try {
         const result = await page.evaluate(() => {
           const example = (window as unknown as { example: { project(p: number[]): [number, number]; probes: Record<string, number[]>; glError: number } }).example;
