@@ -41,6 +41,7 @@ export interface AOOnlyOptions {
 export interface AOOnly {
   /** Renders the obscurance of `inputs` with `params` (a patch over the defaults); returns the R8 AO texture. */
   render(inputs: AOOnlyInputs, params?: Partial<Params>): WebGLTexture;
+  /** Resizes the targets to the app's depth texture; does nothing when unchanged. */
   resize(width: number, height: number): void;
   /** Reads a target back (tests, the study): 4 floats per pixel, rows bottom-up. */
   readTarget(name: keyof typeof AO_ONLY_TARGETS): Float32Array;
@@ -66,6 +67,7 @@ function checkSize(what: string, width: unknown, height: unknown) {
   }
 }
 
+/** Creates the AO-only mode for an app that renders its own frame; see the module comment. Throws TypeError or RangeError for bad options. */
 export function createAOOnly(gl: WebGL2RenderingContext, options: AOOnlyOptions): AOOnly {
   checkSize('createAOOnly', options?.width, options?.height);
   const encoding = options.normalEncoding ?? 'unit';

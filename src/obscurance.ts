@@ -31,9 +31,11 @@ export interface ObscuranceInputs {
 export interface ObscuranceStage {
   /** Renders AO and its filter; returns the texture holding the result (aoRaw when unfiltered). */
   render(inputs: ObscuranceInputs, frame: Frame, timer?: GpuTimer): WebGLTexture;
+  /** Deletes the passes' programs and textures (the targets are the owner's). */
   dispose(): void;
 }
 
+/** Creates the obscurance stage over targets its caller owns (they must include OBSCURANCE_TARGETS). */
 export function createObscuranceStage(
   gl: WebGL2RenderingContext,
   triangle: FullscreenTriangle,

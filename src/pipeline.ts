@@ -48,6 +48,7 @@ export interface Pipeline {
   readTarget(name: Exclude<TargetName, 'zbuffer'>): Float32Array;
   readonly width: number;
   readonly height: number;
+  /** Deletes every GL object the pipeline created. */
   dispose(): void;
 }
 

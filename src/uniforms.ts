@@ -19,6 +19,7 @@ export interface AlchemyUniforms {
   uEpsilon: number;
 }
 
+/** The Alchemy pass's uniforms for these settings and this camera. */
 export function alchemyUniforms(params: Params, camera: Camera): AlchemyUniforms {
   return {
     uProjection: camera.projection,
@@ -39,6 +40,7 @@ export interface CrytekUniforms {
   uInvCount: number;
 }
 
+/** The Crytek pass's uniforms for these settings and this camera. */
 export function crytekUniforms(params: Params, camera: Camera): CrytekUniforms {
   return {
     uProjection: camera.projection,
@@ -88,6 +90,7 @@ export function debugViewIndex(view: DebugView): number {
   return DEBUG_VIEWS.indexOf(view);
 }
 
+/** The shading pass's uniforms: the light moved into view space, the debug view as its index. */
 export function shadingUniforms(params: Params, camera: Camera): ShadingUniforms {
   const toView = mat3.fromMat4(mat3.create(), camera.view);
   const direction = vec3.transformMat3(vec3.create(), lightDirectionWorld(params.lightAzimuth, params.lightElevation), toView);

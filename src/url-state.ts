@@ -36,6 +36,7 @@ export function parseCamera(text: string): OrbitState | string {
   return { target: [tx, ty, tz], distance, azimuth, elevation, fovY };
 }
 
+/** Writes an orbit as `tx,ty,tz,distance,azimuth,elevation,fov`, the form parseCamera reads. */
 export function formatCamera(orbit: OrbitState): string {
   return [...orbit.target, orbit.distance, orbit.azimuth, orbit.elevation, orbit.fovY].map(String).join(',');
 }

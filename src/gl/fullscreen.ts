@@ -9,10 +9,13 @@ import vertex from '../../shaders/fullscreen.vert.glsl?raw';
 export { vertex as fullscreenVertex };
 
 export interface FullscreenTriangle {
+  /** Draws the triangle with whatever program and framebuffer are bound. */
   draw(): void;
+  /** Deletes its vertex array. */
   dispose(): void;
 }
 
+/** Creates the shared full-screen triangle (an empty vertex array; positions come from gl_VertexID). */
 export function createFullscreenTriangle(gl: WebGL2RenderingContext): FullscreenTriangle {
   const resources = createResources(gl);
   const vao = resources.vertexArray();

@@ -8,6 +8,7 @@ import { injectDefines, numberLines, resolveIncludes, type Defines } from './inc
 import type { Resources } from './resources.js';
 import { chunks } from './shaders.js';
 
+/** A shader that failed to compile or link, or whose uniform record does not match its GLSL; the message carries the numbered source. */
 export class ShaderError extends Error {
   constructor(message: string) {
     super(message);

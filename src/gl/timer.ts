@@ -15,14 +15,17 @@ export interface GpuTimer {
   readonly available: boolean;
   /** Starts timing `label` (one at a time; the pipeline's passes run in sequence). */
   begin(label: string): void;
+  /** Stops timing the label begun last. */
   end(): void;
   /** Closes the frame and collects whatever earlier frames have finished. */
   endFrame(): void;
   /** The latest complete frame: ms per label, in pass order. Empty until one has arrived. */
   latest(): ReadonlyMap<string, number>;
+  /** Deletes its queries. */
   dispose(): void;
 }
 
+/** Creates a per-pass GPU timer; without EXT_disjoint_timer_query_webgl2 it is a no-op with `available` false. */
 export function createGpuTimer(gl: WebGL2RenderingContext): GpuTimer {
   const ext = gl.getExtension('EXT_disjoint_timer_query_webgl2') as TimerQueryExt | null;
   const resources = createResources(gl);

@@ -7,6 +7,7 @@ import fragment from '../../shaders/alchemy.frag.glsl?raw';
 
 export type AlchemyInputs = HemisphereInputs;
 
+/** Creates the Alchemy AO pass (raw obscurance from view-space depth and normals). */
 export function createAlchemyPass(gl: WebGL2RenderingContext, triangle: FullscreenTriangle): Pass<AlchemyInputs> {
   return createHemispherePass(gl, triangle, { name: 'alchemy-ao', fragment, uniforms: ({ params, camera }) => ({ ...alchemyUniforms(params, camera) }) });
 }

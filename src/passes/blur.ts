@@ -33,6 +33,7 @@ export interface FilterInputs {
 
 const DIRECTIONS = { horizontal: [1, 0], vertical: [0, 1] } as const;
 
+/** Creates the separable filter: one direction per render, Gaussian or depth- and normal-aware bilateral. */
 export function createSeparableBlurPass(gl: WebGL2RenderingContext, triangle: FullscreenTriangle): Pass<SeparableBlurInputs> {
   return createFullscreenPass<SeparableBlurInputs>(gl, triangle, {
     name: 'separable-blur',
@@ -48,6 +49,7 @@ export function createSeparableBlurPass(gl: WebGL2RenderingContext, triangle: Fu
   });
 }
 
+/** Creates the thesis' one-pass 2D bilateral filter (range term on the AO). */
 export function createBilateral2dPass(gl: WebGL2RenderingContext, triangle: FullscreenTriangle): Pass<FilterInputs> {
   return createFullscreenPass<FilterInputs>(gl, triangle, {
     name: 'bilateral-2d',
@@ -57,6 +59,7 @@ export function createBilateral2dPass(gl: WebGL2RenderingContext, triangle: Full
   });
 }
 
+/** Creates the thesis' 4x4 box filter, the size of the noise tile. */
 export function createBoxBlurPass(gl: WebGL2RenderingContext, triangle: FullscreenTriangle): Pass<FilterInputs> {
   return createFullscreenPass<FilterInputs>(gl, triangle, {
     name: 'box-blur',

@@ -7,6 +7,7 @@ import fragment from '../../shaders/crytek.frag.glsl?raw';
 
 export type CrytekInputs = HemisphereInputs;
 
+/** Creates the Crytek SSAO pass (raw obscurance from view-space depth and normals). */
 export function createCrytekPass(gl: WebGL2RenderingContext, triangle: FullscreenTriangle): Pass<CrytekInputs> {
   return createHemispherePass(gl, triangle, { name: 'crytek-ssao', fragment, uniforms: ({ params, camera }) => ({ ...crytekUniforms(params, camera) }) });
 }

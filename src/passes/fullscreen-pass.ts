@@ -13,10 +13,13 @@ import { bindOutput, type Frame, type Output, type Pass } from './types.js';
 export interface FullscreenPassSpec<Inputs> {
   name: string;
   fragment: string;
+  /** The #defines for this draw; a change rebuilds the program. */
   defines(inputs: Inputs, frame: Frame): Defines;
+  /** The uniform record for this draw; its keys must be exactly the program's active uniforms. */
   uniforms(inputs: Inputs, frame: Frame): Record<string, unknown>;
 }
 
+/** Creates a full-screen pass from its declaration; its program is rebuilt only when its defines change. */
 export function createFullscreenPass<Inputs extends { output: Output }>(
   gl: WebGL2RenderingContext,
   triangle: FullscreenTriangle,

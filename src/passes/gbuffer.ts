@@ -19,6 +19,7 @@ const CLEAR_DEPTH = new Float32Array([0, 0, 0, 0]); // z = 0 marks background
 const CLEAR_ZERO = new Float32Array([0, 0, 0, 0]);
 const CLEAR_FAR = new Float32Array([1]);
 
+/** Creates the G-buffer pass: it rasterises a scene into the pipeline's depth, normal and albedo targets. */
 export function createGBufferPass(gl: WebGL2RenderingContext): Pass<GBufferInputs> {
   const resources = createResources(gl);
   const program = createProgram(gl, resources, { name: 'gbuffer', vertex, fragment });

@@ -21,6 +21,7 @@ export interface ShadingInputs {
 
 const VIEW_DEFINES = debugViewDefines();
 
+/** Creates the Blinn-Phong shading pass, which also draws the debug views. */
 export function createShadingPass(gl: WebGL2RenderingContext, triangle: FullscreenTriangle): Pass<ShadingInputs> {
   return createFullscreenPass<ShadingInputs>(gl, triangle, {
     name: 'shading',

@@ -17,7 +17,9 @@ export interface Frame {
 
 /** One pass: render its inputs into an output; dispose deletes everything it created. */
 export interface Pass<Inputs> {
+  /** Draws into `inputs.output` for this frame's settings and camera. */
   render(inputs: Inputs, frame: Frame): void;
+  /** Deletes every GL object the pass created. */
   dispose(): void;
 }
 

@@ -22,6 +22,7 @@ export interface GpuScene {
   /** Model -> world. */
   readonly model: mat4;
   readonly draws: readonly Draw[];
+  /** Deletes the buffers, vertex array and textures. */
   dispose(): void;
 }
 

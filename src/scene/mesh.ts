@@ -43,6 +43,7 @@ export function defaultMaterial(name = 'default'): MaterialData {
   return { name, diffuse: [0.8, 0.8, 0.8], specular: 0.1, shininess: 32 };
 }
 
+/** The axis-aligned bounds of a flat xyz position array. */
 export function computeBounds(positions: Float32Array): Bounds {
   const min: [number, number, number] = [Infinity, Infinity, Infinity];
   const max: [number, number, number] = [-Infinity, -Infinity, -Infinity];
