@@ -22,9 +22,11 @@ let files: string[];
 
 beforeAll(() => {
   work = mkdtempSync(join(tmpdir(), 'alchemy-ao-pack-'));
-  // `npm pack` runs prepack, which builds dist/ first.
-  const out = execFileSync('npm', ['pack', '--json', '--pack-destination', work], { cwd: repoRoot, encoding: 'utf8', stdio: ['ignore', 'pipe', 'pipe'] });
-  const info = JSON.parse(out.slice(out.indexOf('['))) as { filename: string; files: { path: string }[] }[];
+  // What prepack does, run on its own so that the build's log cannot mix with pack's JSON.
+  execFileSync('npm', ['run', 'build:lib'], { cwd: repoRoot, stdio: 'pipe' });
+  execFileSync('npm', ['run', 'build:cli'], { cwd: repoRoot, stdio: 'pipe' });
+  const out = execFileSync('npm', ['pack', '--json', '--ignore-scripts', '--pack-destination', work], { cwd: repoRoot, encoding: 'utf8', stdio: ['ignore', 'pipe', 'pipe'] });
+  const info = JSON.parse(out) as { filename: string; files: { path: string }[] }[];
   tarball = join(work, info[0]!.filename);
   files = info[0]!.files.map((f) => f.path);
 }, 300_000);
