@@ -32,20 +32,22 @@ export function exposeTestApi(app: App, canvas: HTMLCanvasElement, messages: { l
     },
     query: () => toQuery(app.params, app.orbit),
     loadUrl: (url: string) => app.loadUrl(url),
-    /** Loads `url` while a 10 ms interval timer runs: the longest gap between its ticks is how long the page froze. */
-    loadUrlTimed: async (url: string) => {
-      let last = performance.now();
-      let maxGapMs = 0;
-      const timer = setInterval(() => {
-        const now = performance.now();
-        maxGapMs = Math.max(maxGapMs, now - last);
-        last = now;
-      }, 10);
-      const ok = await app.loadUrl(url);
-      clearInterval(timer);
-      return { ok, maxGapMs };
+    /** Loads `url` and counts the replies of the workers it started (the OBJ parser answers once). */
+    loadUrlCountingWorkers: async (url: string) => {
+      const NativeWorker = window.Worker;
+      let workerReplies = 0;
+      window.Worker = class extends NativeWorker {
+        constructor(script: string | URL, options?: WorkerOptions) {
+          super(script, options);
+          this.addEventListener('message', () => workerReplies++);
+        }
+      };
+      try {
+        return { ok: await app.loadUrl(url), workerReplies };
+      } finally {
+        window.Worker = NativeWorker;
+      }
     },
-    loadBuiltin: (name: Params['scene']) => app.loadBuiltin(name),
     /** Fetches each URL into a File and drops them all on the canvas, as a user would. */
     dropFiles: async (urls: string[]) => {
       const transfer = new DataTransfer();

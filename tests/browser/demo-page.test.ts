@@ -132,11 +132,11 @@ describe('real scenes from ../shared/models', () => {
   ] as const) {
     it.skipIf(!hasShared(folder))(`${folder}: loads, renders without error, and has occluded corners`, async () => {
       const demo = await session.open();
-      const { ok, maxGapMs } = await demo.call<{ ok: boolean; maxGapMs: number }>('loadUrlTimed', `/@fs${join(shared, folder, file)}`);
+      const { ok, workerReplies } = await demo.call<{ ok: boolean; workerReplies: number }>('loadUrlCountingWorkers', `/@fs${join(shared, folder, file)}`);
       expect(ok).toBe(true);
-      // Parsing runs in a worker, so the page never freezes for long. Measured for Sibenik on
-      // SwiftShader: about 330 ms with the worker (the upload), about 1150 ms parsing in the page.
-      expect(maxGapMs).toBeLessThan(700);
+      // The model was parsed in a worker that answered (not on the page's thread, which would
+      // freeze it: about 1150 ms for Sibenik on SwiftShader, against 330 ms for the upload alone).
+      expect(workerReplies).toBe(1);
       // Sibenik's OBJ names an MTL that does not exist (SOURCES.md); the loader falls back to
       // sibenik.mtl, and the browser logs the one 404 on the way.
       demo.problems.errors = demo.problems.errors.filter((e) => !/untitled\.mtl|status of 404/.test(e));
