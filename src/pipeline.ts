@@ -48,6 +48,8 @@ export interface Pipeline {
   readTarget(name: Exclude<TargetName, 'zbuffer'>): Float32Array;
   readonly width: number;
   readonly height: number;
+  /** The view-space z target (R32F, 0 = background), for passes an app adds after the G-buffer. */
+  readonly depthTexture: WebGLTexture;
   /** Deletes every GL object the pipeline created. */
   dispose(): void;
 }
@@ -69,6 +71,9 @@ export function createPipeline(gl: WebGL2RenderingContext, width: number, height
     },
     get height() {
       return targets.height;
+    },
+    get depthTexture() {
+      return targets.textures.depth;
     },
     resize(w, h) {
       targets.resize(w, h);

@@ -21,6 +21,13 @@ export interface GpuTimer {
   endFrame(): void;
   /** The latest complete frame: ms per label, in pass order. Empty until one has arrived. */
   latest(): ReadonlyMap<string, number>;
+  /**
+   * Every frame completed since the last call, oldest first (benchmarks read them all; the
+   * overlay only needs latest()). Frames the GPU reported as disjoint are missing.
+   */
+  drain(): ReadonlyMap<string, number>[];
+  /** Frames whose queries have not all been answered yet. */
+  readonly pending: number;
   /** Deletes its queries. */
   dispose(): void;
 }
@@ -33,9 +40,10 @@ export function createGpuTimer(gl: WebGL2RenderingContext): GpuTimer {
   let open: { label: string; query: WebGLQuery }[] = [];
   const pending: { label: string; query: WebGLQuery }[][] = [];
   let latest = new Map<string, number>();
+  let completed: Map<string, number>[] = [];
   let active = false;
   if (!ext) {
-    return { available: false, begin() {}, end() {}, endFrame() {}, latest: () => latest, dispose() {} };
+    return { available: false, begin() {}, end() {}, endFrame() {}, latest: () => latest, drain: () => [], pending: 0, dispose() {} };
   }
   return {
     available: true,
@@ -60,13 +68,26 @@ export function createGpuTimer(gl: WebGL2RenderingContext): GpuTimer {
         const last = frame[frame.length - 1]!.query;
         if (!disjoint && !gl.getQueryParameter(last, gl.QUERY_RESULT_AVAILABLE)) break;
         pending.shift();
-        if (!disjoint) latest = new Map(frame.map(({ label, query }) => [label, (gl.getQueryParameter(query, gl.QUERY_RESULT) as number) / 1e6]));
+        if (!disjoint) {
+          latest = new Map(frame.map(({ label, query }) => [label, (gl.getQueryParameter(query, gl.QUERY_RESULT) as number) / 1e6]));
+          completed.push(latest);
+          // Nobody draining (the overlay): keep a bounded history.
+          if (completed.length > 256) completed.shift();
+        }
         for (const { query } of frame) free.push(query);
       }
       // A GPU that never answers must not grow the queue without bound.
       while (pending.length > 8) for (const { query } of pending.shift()!) free.push(query);
     },
     latest: () => latest,
+    drain() {
+      const out = completed;
+      completed = [];
+      return out;
+    },
+    get pending() {
+      return pending.length;
+    },
     dispose: () => resources.dispose(),
   };
 }

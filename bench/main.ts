@@ -1,0 +1,132 @@
+/**
+ * The page `npm run bench` drives (scripts/bench.ts): one scene, one fixed camera, and
+ * window.alchemyBench to time alchemy-ao's passes (GPU timer queries, and readPixels-synced wall
+ * time per frame) and the floor pass beside them.
+ */
+import {
+  buildRoom,
+  boundingSphere,
+  createFullscreenPass,
+  createFullscreenTriangle,
+  createGpuScene,
+  createGpuTimer,
+  createPipeline,
+  defaultParams,
+  loadObj,
+  orbitAround,
+  orbitCamera,
+  ROOM,
+  withParams,
+  type Camera,
+  type GpuScene,
+  type Params,
+} from 'alchemy-ao';
+import { createResources } from '../src/gl/resources.js';
+import { createTargets } from '../src/gl/targets.js';
+import floorFragment from './floor.frag.glsl?raw';
+
+const canvas = document.getElementById('canvas') as HTMLCanvasElement;
+const gl = canvas.getContext('webgl2', { antialias: false, preserveDrawingBuffer: false })!;
+const timer = createGpuTimer(gl);
+const pixel = new Uint8Array(4);
+const sync = () => gl.readPixels(0, 0, 1, 1, gl.RGBA, gl.UNSIGNED_BYTE, pixel);
+const idle = () => new Promise((resolve) => setTimeout(resolve, 0));
+
+let state: { scene: GpuScene; camera: Camera; pipeline: ReturnType<typeof createPipeline> } | undefined;
+
+/** Waits until every timed frame has its answer, then returns them all. */
+async function drainTimer(): Promise<ReadonlyMap<string, number>[]> {
+  const frames: ReadonlyMap<string, number>[] = [];
+  for (let tries = 0; timer.pending > 0 && tries < 2000; tries++) {
+    timer.endFrame();
+    frames.push(...timer.drain());
+    await idle();
+  }
+  frames.push(...timer.drain());
+  return frames;
+}
+
+async function time(frames: number, warmup: number, draw: () => void): Promise<{ passes: Record<string, number[]>; wall: number[] }> {
+  for (let i = 0; i < warmup; i++) draw();
+  sync();
+  await drainTimer();
+  const wall: number[] = [];
+  for (let i = 0; i < frames; i++) {
+    const start = performance.now();
+    draw();
+    sync();
+    wall.push(performance.now() - start);
+  }
+  const passes: Record<string, number[]> = {};
+  for (const frame of await drainTimer()) for (const [label, ms] of frame) (passes[label] ??= []).push(ms);
+  return { passes, wall };
+}
+
+const api = {
+  info: () => {
+    const debug = gl.getExtension('WEBGL_debug_renderer_info');
+    return {
+      renderer: String(gl.getParameter(debug ? debug.UNMASKED_RENDERER_WEBGL : gl.RENDERER)),
+      vendor: String(gl.getParameter(debug ? debug.UNMASKED_VENDOR_WEBGL : gl.VENDOR)),
+      browser: navigator.userAgent,
+      timerQueries: timer.available,
+    };
+  },
+  async setup(width: number, height: number, objUrl?: string) {
+    canvas.width = width;
+    canvas.height = height;
+    const model = objUrl ? await loadObj(objUrl) : { mesh: buildRoom(), images: new Map() };
+    const orbit = objUrl ? orbitAround(model.mesh.bounds) : ROOM.orbit;
+    const camera = orbitCamera(orbit, width / height, boundingSphere(model.mesh.bounds).radius);
+    state?.pipeline.dispose();
+    state?.scene.dispose();
+    state = { scene: createGpuScene(gl, model.mesh, model.images), camera, pipeline: createPipeline(gl, width, height) };
+    const triangles = model.mesh.groups.reduce((sum, g) => sum + g.indices.length / 3, 0);
+    return { triangles };
+  },
+  /** Times the full frame with these settings: GPU ms per pass, and wall ms per synced frame. */
+  async run(patch: Partial<Params>, frames: number, warmup: number) {
+    const { scene, camera, pipeline } = state!;
+    const params = withParams(defaultParams(), patch);
+    return time(frames, warmup, () => pipeline.render(scene, camera, params, undefined, timer));
+  },
+  /** Times the floor pass with `fetches` depth reads per pixel, on the frame's own depth target. */
+  async floor(fetches: number, frames: number, warmup: number) {
+    const { scene, camera, pipeline } = state!;
+    pipeline.render(scene, camera, defaultParams());
+    const resources = createResources(gl);
+    const targets = createTargets(gl, resources, { floor: { format: 'r8', doc: 'the floor pass output' } });
+    targets.resize(pipeline.width, pipeline.height);
+    const framebuffer = targets.framebuffer(['floor']);
+    const triangle = createFullscreenTriangle(gl);
+    const pass = createFullscreenPass<{ output: { framebuffer: WebGLFramebuffer; width: number; height: number } }>(gl, triangle, {
+      name: 'bench-floor',
+      fragment: floorFragment,
+      defines: () => ({ FETCHES: fetches }),
+      uniforms: () => ({ uDepth: pipeline.depthTexture }),
+    });
+    const frame = { params: defaultParams(), camera };
+    const result = await time(frames, warmup, () => {
+      timer.begin(`floor${fetches}`);
+      pass.render({ output: { framebuffer, width: targets.width, height: targets.height } }, frame);
+      timer.end();
+      timer.endFrame();
+    });
+    pass.dispose();
+    triangle.dispose();
+    resources.dispose();
+    return result;
+  },
+  /** The current frame's obscurance as the shading pass shows it (aoBlurred view), PNG base64. */
+  async aoImage(patch: Partial<Params>) {
+    const { scene, camera, pipeline } = state!;
+    pipeline.render(scene, camera, withParams(defaultParams(), { ...patch, debugView: 'aoBlurred' }));
+    const blob = await new Promise<Blob>((resolve) => canvas.toBlob((b) => resolve(b!), 'image/png'));
+    const bytes = new Uint8Array(await blob.arrayBuffer());
+    let text = '';
+    for (let i = 0; i < bytes.length; i += 0x8000) text += String.fromCharCode(...bytes.subarray(i, i + 0x8000));
+    return btoa(text);
+  },
+};
+
+Object.assign(window, { alchemyBench: api, alchemyBenchReady: true });

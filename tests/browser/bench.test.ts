@@ -1,0 +1,38 @@
+/**
+ * npm run bench -- --quick: the benchmark runs end to end at a tiny size and writes its JSON with
+ * every row (the floor at each N, alchemy-ao at each N with each filter). Nothing here is timed:
+ * the numbers belong to `npm run bench`, not to a pass/fail test.
+ */
+import { execFile } from 'node:child_process';
+import { existsSync, mkdtempSync, readFileSync, rmSync } from 'node:fs';
+import { tmpdir } from 'node:os';
+import { join } from 'node:path';
+import { afterAll, describe, expect, it } from 'vitest';
+import { FILTERS } from '../../src/params.js';
+import { repoRoot } from '../../tools/paths.js';
+
+const out = mkdtempSync(join(tmpdir(), 'alchemy-ao-bench-'));
+afterAll(() => rmSync(out, { recursive: true, force: true }));
+
+describe('npm run bench -- --quick', () => {
+  it('writes bench.json with every row, each with per-pass statistics and its AO image', async () => {
+    const output = await new Promise<string>((resolve, reject) =>
+      execFile('npx', ['tsx', 'scripts/bench.ts', '--quick', '--out', out], { cwd: repoRoot, timeout: 300_000 }, (error, stdout, stderr) => (error ? reject(new Error(`${error.message}\n${stderr}`)) : resolve(stdout))),
+    );
+    expect(output).toMatch(/\| room \| 64x36 \| alchemy N=16 bilateral \|/);
+    const report = JSON.parse(readFileSync(join(out, 'bench.json'), 'utf8'));
+    const configs = report.rows.map((r: { config: string }) => r.config);
+    for (const n of [8, 16, 32]) {
+      expect(configs).toContain(`floor: ${n} depth fetches`);
+      for (const filter of FILTERS) expect(configs).toContain(`alchemy N=${n} ${filter}`);
+    }
+    for (const row of report.rows) {
+      expect(row.wallFrame.median, row.config).toBeGreaterThan(0);
+      expect(row.wallFrame.min).toBeLessThanOrEqual(row.wallFrame.median);
+      expect(row.wallFrame.max).toBeGreaterThanOrEqual(row.wallFrame.median);
+      if (report.timerQueries) expect(Object.keys(row.passes).length, row.config).toBeGreaterThan(0);
+      if (row.image) expect(existsSync(join(out, row.image)), row.image).toBe(true);
+    }
+    expect(report.renderer).toMatch(/\S/);
+  }, 300_000);
+});
