@@ -11,7 +11,7 @@ import { defineConfig } from 'vitest/config';
 
 const dependencies = ['twgl.js', 'gl-matrix', 'webgl-obj-loader', 'lil-gui'];
 // Pre-bundled for the dev server only: the examples' three.js is a dev dependency, never a package one.
-const devOnly = ['three'];
+const devOnly = ['three', 'n8ao', 'three/examples/jsm/postprocessing/EffectComposer.js', 'three/examples/jsm/postprocessing/RenderPass.js', 'three/examples/jsm/postprocessing/GTAOPass.js', 'three/examples/jsm/postprocessing/SAOPass.js', 'three/examples/jsm/postprocessing/SSAOPass.js', 'three/examples/jsm/postprocessing/OutputPass.js'];
 
 /**
  * In the library build, shader text ships without its comments and indentation: the annotated

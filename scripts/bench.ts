@@ -77,7 +77,11 @@ const configs: { config: string; patch: Partial<Params>; samples?: number; filte
   ...SAMPLES.flatMap((samples) => FILTERS.map((filter) => ({ config: `alchemy N=${samples} ${filter}`, patch: { samples, filter }, samples, filter }))),
 ];
 
-const total = scenes.length * sizes.length * configs.length;
+/** The peers run on the built-in room only: their pages build it themselves, as three meshes. */
+const PEERS = ['plain render', 'three GTAOPass', 'three SAOPass', 'three SSAOPass', 'N8AO default', 'N8AO 8 samples'];
+const withPeers = !flag('no-peers');
+
+const total = scenes.length * sizes.length * configs.length + (withPeers ? sizes.length * PEERS.length : 0);
 let done = 0;
 const started = Date.now();
 const progress = (label: string) => {
@@ -120,6 +124,27 @@ try {
       }
       if (problems.errors.length) throw new Error(`bench page errors:\n${problems.errors.join('\n')}`);
       await page.close();
+    }
+  }
+  if (withPeers) {
+    for (const [width, height] of sizes) {
+      for (const peer of PEERS) {
+        // A fresh page per peer: each brings its own renderer and GL state.
+        const { page, problems } = await openPage(browser.browser, `${server.url}/bench/peers.html`, { width, height });
+        await page.waitForFunction(() => 'alchemyPeersReady' in window, { timeout: 120_000 });
+        const call = <T>(method: string, ...callArgs: unknown[]) =>
+          page.evaluate((m, a) => (window as unknown as { alchemyPeers: Record<string, (...x: unknown[]) => unknown> }).alchemyPeers[m]!(...a), method, callArgs) as Promise<T>;
+        await call('setup', width, height, peer);
+        const result = await call<{ passes: Record<string, number[]>; wall: number[] }>('run', frames, warmup);
+        const file = `room-${width}x${height}-${peer.replace(/\W+/g, '-')}.png`;
+        writeFileSync(join(outDir, file), Buffer.from(await call<string>('aoImage'), 'base64'));
+        const passes = Object.fromEntries(Object.entries(result.passes).map(([k, v]) => [k, stat(v)]));
+        rows.push({ scene: 'room', size: `${width}x${height}`, config: peer, passes, ...(result.passes.frame ? { gpuFrame: stat(result.passes.frame) } : {}), wallFrame: stat(result.wall), image: file });
+        // three and n8ao warn on the console about their own settings; only page errors count.
+        if (problems.errors.some((e) => e.startsWith('pageerror'))) throw new Error(`${peer}: ${problems.errors.join('\n')}`);
+        await page.close();
+        progress(`room ${width}x${height} ${peer}`);
+      }
     }
   }
 } finally {
