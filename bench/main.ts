@@ -23,6 +23,7 @@ import {
 } from 'alchemy-ao';
 import { createResources } from '../src/gl/resources.js';
 import { createTargets } from '../src/gl/targets.js';
+import { canvasToPngBase64 } from '../tools/encode.js';
 import floorFragment from './floor.frag.glsl?raw';
 
 const canvas = document.getElementById('canvas') as HTMLCanvasElement;
@@ -121,11 +122,7 @@ const api = {
   async aoImage(patch: Partial<Params>) {
     const { scene, camera, pipeline } = state!;
     pipeline.render(scene, camera, withParams(defaultParams(), { ...patch, debugView: 'aoBlurred' }));
-    const blob = await new Promise<Blob>((resolve) => canvas.toBlob((b) => resolve(b!), 'image/png'));
-    const bytes = new Uint8Array(await blob.arrayBuffer());
-    let text = '';
-    for (let i = 0; i < bytes.length; i += 0x8000) text += String.fromCharCode(...bytes.subarray(i, i + 0x8000));
-    return btoa(text);
+    return canvasToPngBase64(canvas);
   },
 };
 

@@ -12,13 +12,8 @@ import { createRandom } from '../src/sampling/prng.js';
 import { assertNoGlError } from '../src/gl/context.js';
 import type { App } from './app.js';
 import { toQuery } from './url.js';
+import { bytesToBase64 } from '../tools/encode.js';
 
-function encode(data: Float32Array | Uint8Array): string {
-  const bytes = new Uint8Array(data.buffer, data.byteOffset, data.byteLength);
-  let text = '';
-  for (let i = 0; i < bytes.length; i += 0x8000) text += String.fromCharCode(...bytes.subarray(i, i + 0x8000));
-  return btoa(text);
-}
 
 /** The canvas as PNG and the state that made it (settings, camera, the URL that reopens it). */
 /** What headless tests call through page.evaluate. Buffers come back base64-encoded. */
@@ -68,12 +63,12 @@ export function exposeTestApi(app: App, canvas: HTMLCanvasElement, messages: { l
       const { gl } = app;
       const pixels = new Uint8Array(gl.drawingBufferWidth * gl.drawingBufferHeight * 4);
       gl.readPixels(0, 0, gl.drawingBufferWidth, gl.drawingBufferHeight, gl.RGBA, gl.UNSIGNED_BYTE, pixels);
-      return { width: gl.drawingBufferWidth, height: gl.drawingBufferHeight, data: encode(pixels) };
+      return { width: gl.drawingBufferWidth, height: gl.drawingBufferHeight, data: bytesToBase64(pixels) };
     },
     /** Renders and reads a pipeline target: 4 floats per pixel, rows bottom-up. */
     renderAndReadTarget: (name: Exclude<TargetName, 'zbuffer'>) => {
       app.render();
-      return { width: app.pipeline.width, height: app.pipeline.height, data: encode(app.pipeline.readTarget(name)) };
+      return { width: app.pipeline.width, height: app.pipeline.height, data: bytesToBase64(app.pipeline.readTarget(name)) };
     },
     /** Renders `frames` frames and returns the GPU ms per pass of the latest measured one. */
     gpuTimings: async (frames = 6) => {

@@ -18,11 +18,12 @@
 precision highp float;
 precision highp int;
 
+#include <projection>
+
 uniform highp sampler2D uSourceDepth;
 #if HAS_NORMALS
 uniform sampler2D uSourceNormal;
 #endif
-uniform mat4 uProjection;
 
 layout(location = 0) out float oDepth;
 layout(location = 1) out vec4 oNormal;
@@ -35,11 +36,7 @@ float viewZ(ivec2 pixel) {
 }
 
 vec3 viewPosition(ivec2 pixel, float z) {
-  vec2 ndc = (vec2(pixel) + 0.5) / vec2(textureSize(uSourceDepth, 0)) * 2.0 - 1.0;
-  float w = uProjection[2][3] * z + uProjection[3][3];
-  vec2 xy = (ndc * w - vec2(uProjection[2][0], uProjection[2][1]) * z - vec2(uProjection[3][0], uProjection[3][1]))
-          / vec2(uProjection[0][0], uProjection[1][1]);
-  return vec3(xy, z);
+  return projection_viewPosition(projection_ndc(pixel, textureSize(uSourceDepth, 0)), z);
 }
 
 // The derivative of P along `axis`, towards the side whose depth is closer to the centre's.

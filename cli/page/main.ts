@@ -3,18 +3,12 @@
  * camera of the query (src/url-state.ts) at ?w x ?h, and leaves window.alchemyRender with the
  * PNG, or with the RMSE against ?compare=URL and a difference image.
  */
+import { canvasToPngBase64 } from '../../tools/encode.js';
 import { boundingSphere, createGpuScene, createPipeline, defaultParams, loadObj, orbitAround, orbitCamera, stateFromQuery, withParams } from 'alchemy-ao';
 
 const query = new URLSearchParams(location.search);
 const canvas = document.getElementById('canvas') as HTMLCanvasElement;
 
-const toBase64 = async (blob: Blob) => {
-  const bytes = new Uint8Array(await blob.arrayBuffer());
-  let text = '';
-  for (let i = 0; i < bytes.length; i += 0x8000) text += String.fromCharCode(...bytes.subarray(i, i + 0x8000));
-  return btoa(text);
-};
-const png = (source: HTMLCanvasElement) => new Promise<Blob>((resolve, reject) => source.toBlob((b) => (b ? resolve(b) : reject(new Error('toBlob failed'))), 'image/png'));
 
 /** RGBA bytes of a PNG, top-down, exactly as stored (no colour management, no premultiplication). */
 async function decode(url: string): Promise<ImageData> {
@@ -40,7 +34,7 @@ async function main() {
   pipeline.render(createGpuScene(gl, mesh, images), camera, params);
   const error = gl.getError();
   if (error !== gl.NO_ERROR) throw new Error(`GL error 0x${error.toString(16)}`);
-  const result: Record<string, unknown> = { png: await toBase64(await png(canvas)), width: canvas.width, height: canvas.height, warnings: mesh.warnings };
+  const result: Record<string, unknown> = { png: await canvasToPngBase64(canvas), width: canvas.width, height: canvas.height, warnings: mesh.warnings };
 
   const compare = query.get('compare');
   if (compare) {
@@ -66,7 +60,7 @@ async function main() {
     [scratch.width, scratch.height] = [canvas.width, canvas.height];
     scratch.getContext('2d')!.putImageData(diff, 0, 0);
     result.rmse = Math.sqrt(sum / (canvas.width * canvas.height * 3));
-    result.diffPng = await toBase64(await png(scratch));
+    result.diffPng = await canvasToPngBase64(scratch);
   }
   Object.assign(window, { alchemyRender: result });
 }
