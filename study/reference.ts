@@ -1,0 +1,111 @@
+/**
+ * The study's references, from a frame the demo rendered headless:
+ * - groundTruth: ray-traced cosine-weighted AO (study/raytrace.ts) at every G-buffer pixel,
+ *   on worker threads (one per core), cached on disk by everything that determines it.
+ * Points come from the G-buffer exactly as the AO passes see them: view z and the projection
+ * give the view-space position, the normal target gives n; the scene's triangles are moved into
+ * view space with the same view matrix.
+ */
+import { createHash } from 'node:crypto';
+import { existsSync, mkdirSync, readFileSync, writeFileSync } from 'node:fs';
+import { availableParallelism } from 'node:os';
+import { join } from 'node:path';
+import { Worker } from 'node:worker_threads';
+import type { MeshData } from '../src/scene/mesh.js';
+import type { FloatImage } from '../tools/demo-page.js';
+import { repoRoot } from '../tools/paths.js';
+import { buildBvh, traceAO, type ReferenceOptions, type ReferenceResult } from './raytrace.js';
+
+export interface FrameBuffers {
+  depth: FloatImage;
+  normal: FloatImage;
+  /** Column-major 4x4s, as the demo's test API returns them. */
+  view: ArrayLike<number>;
+  projection: ArrayLike<number>;
+}
+
+/** View-space positions (NaN x for background) and normals per pixel, GL row order. */
+export function gbufferPoints({ depth, normal, projection: m }: FrameBuffers): { points: Float32Array; normals: Float32Array } {
+  const { width, height } = depth;
+  const points = new Float32Array(width * height * 3);
+  const normals = new Float32Array(width * height * 3);
+  for (let y = 0; y < height; y++) {
+    for (let x = 0; x < width; x++) {
+      const i = y * width + x;
+      const z = depth.data[i * 4]!;
+      if (!(z < 0)) {
+        points[i * 3] = NaN;
+        continue;
+      }
+      // The inverse of chunks/projection.glsl, in double precision.
+      const ndcX = ((x + 0.5) / width) * 2 - 1;
+      const ndcY = ((y + 0.5) / height) * 2 - 1;
+      const w = m[11]! * z + m[15]!;
+      points[i * 3] = (ndcX * w - m[8]! * z - m[12]!) / m[0]!;
+      points[i * 3 + 1] = (ndcY * w - m[9]! * z - m[13]!) / m[5]!;
+      points[i * 3 + 2] = z;
+      normals.set(normal.data.subarray(i * 4, i * 4 + 3), i * 3);
+    }
+  }
+  return { points, normals };
+}
+
+/** The mesh's triangles in view space, one index list. */
+export function viewSpaceGeometry(mesh: MeshData, view: ArrayLike<number>): { positions: Float32Array; indices: Uint32Array } {
+  const positions = new Float32Array(mesh.positions.length);
+  for (let i = 0; i < mesh.positions.length; i += 3) {
+    const [x, y, z] = [mesh.positions[i]!, mesh.positions[i + 1]!, mesh.positions[i + 2]!];
+    for (let r = 0; r < 3; r++) positions[i + r] = view[r]! * x + view[4 + r]! * y + view[8 + r]! * z + view[12 + r]!;
+  }
+  const total = mesh.groups.reduce((s, g) => s + g.indices.length, 0);
+  const indices = new Uint32Array(total);
+  let at = 0;
+  for (const g of mesh.groups) {
+    indices.set(g.indices, at);
+    at += g.indices.length;
+  }
+  return { positions, indices };
+}
+
+export const CACHE_DIR = join(repoRoot, 'study/cache');
+
+/**
+ * Ray-traced ground truth for one frame: AO per pixel (NaN on background), GL row order, and its
+ * mean standard error. Traced on `workers` threads; cached under `cacheKey` (give the scene,
+ * camera, size and options in it) when one is given. `workers` 0 traces on this thread.
+ */
+export async function groundTruth(frame: FrameBuffers, mesh: MeshData, options: ReferenceOptions, cacheKey?: string, workers = Math.min(2, availableParallelism())): Promise<ReferenceResult> {
+  const file = cacheKey ? join(CACHE_DIR, `${createHash('sha1').update(JSON.stringify({ cacheKey, options, view: Array.from(frame.view), projection: Array.from(frame.projection), size: [frame.depth.width, frame.depth.height] })).digest('hex')}.json`) : undefined;
+  if (file && existsSync(file)) {
+    const cached = JSON.parse(readFileSync(file, 'utf8')) as { ao: (number | null)[]; standardError: number };
+    return { ao: Float32Array.from(cached.ao, (v) => (v === null ? NaN : v)), standardError: cached.standardError };
+  }
+  const { points, normals } = gbufferPoints(frame);
+  const geometry = viewSpaceGeometry(mesh, frame.view);
+  const count = points.length / 3;
+  if (workers === 0) return traceAO(buildBvh(geometry), points, normals, options);
+  const chunk = Math.ceil(count / workers);
+  const parts = await Promise.all(
+    Array.from({ length: workers }, (_, w) => {
+      const start = w * chunk;
+      const end = Math.min(count, start + chunk);
+      return new Promise<ReferenceResult>((resolve, reject) => {
+        const worker = new Worker(new URL('./reference-worker.mjs', import.meta.url), { workerData: { geometry, points, normals, options, start, end } });
+        worker.once('message', resolve);
+        worker.once('error', reject);
+      });
+    }),
+  );
+  const ao = new Float32Array(count);
+  let at = 0;
+  for (const part of parts) {
+    ao.set(part.ao, at);
+    at += part.ao.length;
+  }
+  const result = { ao, standardError: parts.reduce((s, p) => s + p.standardError * p.ao.length, 0) / count };
+  if (file) {
+    mkdirSync(CACHE_DIR, { recursive: true });
+    writeFileSync(file, JSON.stringify({ ao: Array.from(ao, (v) => (Number.isNaN(v) ? null : v)), standardError: result.standardError }));
+  }
+  return result;
+}

@@ -1,0 +1,54 @@
+/**
+ * The study's references and metrics on frames the demo renders headless (small, few rays):
+ * the ray-traced ground truth of the open plane is 1 everywhere; in the room it is darker at the
+ * inside corner than on the open floor; RMSE of a configuration against itself is 0 and against
+ * another above 0; SSIM of an image with itself is 1.
+ */
+import { describe, expect, it } from 'vitest';
+import { buildPlane, buildRoom } from '../../src/scene/builtin.js';
+import { groundTruth } from '../../study/reference.js';
+import { differenceImage, rmse, structuralSimilarity } from '../../study/metrics.js';
+import { sample, useBrowser } from './demo.js';
+
+const session = useBrowser();
+const SIZE = { width: 96, height: 96 };
+
+async function frame(query: Record<string, string | number>) {
+  const demo = await session.open(query, SIZE);
+  const camera = await demo.call<{ view: number[]; projection: number[] }>('camera');
+  return { demo, buffers: { depth: await demo.target('depth'), normal: await demo.target('normal'), view: camera.view, projection: camera.projection } };
+}
+
+const channel0 = (data: Float32Array) => Float32Array.from({ length: data.length / 4 }, (_, i) => data[i * 4]!);
+
+describe('the study: references and metrics', () => {
+  it('ray-traces the open plane to exactly 1 everywhere', async () => {
+    const { buffers } = await frame({ scene: 'plane' });
+    const { ao, standardError } = await groundTruth(buffers, buildPlane(), { radius: 1, rays: 64, seed: 1 }, undefined, 0);
+    const foreground = Array.from(ao).filter((v) => !Number.isNaN(v));
+    expect(foreground.length).toBeGreaterThan(2000);
+    expect(Math.min(...foreground)).toBe(1);
+    expect(standardError).toBe(0);
+  });
+
+  it('ray-traces the room darker in its corner than on its open floor, and scores AO against it', async () => {
+    const { demo, buffers } = await frame({});
+    const truth = await groundTruth(buffers, buildRoom(), { radius: 1, rays: 64, seed: 1 });
+    const probes = await demo.call<Record<string, [number, number, number]>>('probes');
+    const image = { width: SIZE.width, height: SIZE.height, data: Float32Array.from({ length: truth.ao.length * 4 }, (_, i) => (i % 4 === 0 ? truth.ao[i / 4]! : 0)) };
+    const corner = await demo.call<[number, number]>('project', probes.corner);
+    const floor = await demo.call<[number, number]>('project', probes.openFloor);
+    expect(sample(image, floor[0], floor[1], 0)).toBeGreaterThan(0.95);
+    expect(sample(image, corner[0], corner[1], 0)).toBeLessThan(0.75);
+
+    const alchemy = channel0((await demo.target('ao')).data);
+    await demo.call('setParams', { technique: 'crytek' });
+    const crytek = channel0((await demo.target('ao')).data);
+    expect(rmse(truth.ao, alchemy)).toBeGreaterThan(0);
+    expect(rmse(alchemy, alchemy)).toBe(0);
+    expect(rmse(truth.ao, crytek)).not.toBe(rmse(truth.ao, alchemy));
+    expect(structuralSimilarity(truth.ao, truth.ao, SIZE.width, SIZE.height)).toBeCloseTo(1, 6);
+    expect(structuralSimilarity(truth.ao, alchemy, SIZE.width, SIZE.height)).toBeLessThan(1);
+    expect(Math.max(...differenceImage(truth.ao, alchemy))).toBeGreaterThan(0);
+  });
+});
