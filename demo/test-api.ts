@@ -79,6 +79,23 @@ export function exposeTestApi(app: App, canvas: HTMLCanvasElement, messages: { l
       }
       return { available: app.timer.available, passes: Object.fromEntries(app.timer.latest()) };
     },
+    /** Renders `warmup` frames, then `frames` timed ones; returns each pass's median GPU ms. */
+    timePasses: async (warmup = 2, frames = 5) => {
+      const settle = async () => {
+        for (let tries = 0; app.timer.pending > 0 && tries < 2000; tries++) {
+          app.timer.endFrame();
+          await new Promise((resolve) => setTimeout(resolve, 0));
+        }
+      };
+      for (let i = 0; i < warmup; i++) app.render();
+      await settle();
+      app.timer.drain();
+      for (let i = 0; i < frames; i++) app.render();
+      await settle();
+      const byPass: Record<string, number[]> = {};
+      for (const frame of app.timer.drain()) for (const [pass, ms] of frame) (byPass[pass] ??= []).push(ms);
+      return Object.fromEntries(Object.entries(byPass).map(([pass, list]) => [pass, list.sort((a, b) => a - b)[list.length >> 1]!]));
+    },
     screenshot: async () => {
       const { png, json } = await captureScreenshot(app);
       const head = new Uint8Array(await png.slice(0, 8).arrayBuffer());

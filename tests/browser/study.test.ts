@@ -4,7 +4,12 @@
  * inside corner than on the open floor; RMSE of a configuration against itself is 0 and against
  * another above 0; SSIM of an image with itself is 1.
  */
+import { execFile } from 'node:child_process';
+import { existsSync, mkdtempSync, readFileSync, rmSync } from 'node:fs';
+import { tmpdir } from 'node:os';
+import { join } from 'node:path';
 import { describe, expect, it } from 'vitest';
+import { repoRoot } from '../../tools/paths.js';
 import { buildPlane, buildRoom } from '../../src/scene/builtin.js';
 import { groundTruth } from '../../study/reference.js';
 import { differenceImage, rmse, structuralSimilarity } from '../../study/metrics.js';
@@ -51,4 +56,29 @@ describe('the study: references and metrics', () => {
     expect(structuralSimilarity(truth.ao, alchemy, SIZE.width, SIZE.height)).toBeLessThan(1);
     expect(Math.max(...differenceImage(truth.ao, alchemy))).toBeGreaterThan(0);
   });
+});
+
+describe('npm run study -- --quick', () => {
+  it('writes study.json, study.csv, every image and report.html for the quick subset', async () => {
+    const out = mkdtempSync(join(tmpdir(), 'alchemy-ao-study-'));
+    try {
+      await new Promise<void>((resolve, reject) =>
+        execFile('npx', ['tsx', 'study/run.ts', '--quick', '--out', out], { cwd: repoRoot, timeout: 300_000 }, (error, _stdout, stderr) => (error ? reject(new Error(`${error.message}\n${stderr}`)) : resolve())),
+      );
+      const study = JSON.parse(readFileSync(join(out, 'study.json'), 'utf8')) as { cells: { study: string; rmseTruth: number; rmseSampled: number; ssimTruth: number; image: string; diff: string; truth: string }[] };
+      expect(new Set(study.cells.map((c) => c.study))).toEqual(new Set(['A: samplers', 'B: kernel size', 'filters', 'techniques']));
+      for (const cell of study.cells) {
+        expect(cell.rmseTruth).toBeGreaterThan(0);
+        expect(cell.ssimTruth).toBeLessThan(1);
+        for (const image of [cell.image, cell.diff, cell.truth]) expect(existsSync(join(out, image)), image).toBe(true);
+      }
+      expect(readFileSync(join(out, 'study.csv'), 'utf8').split('\n').length).toBe(study.cells.length + 2);
+      const report = readFileSync(join(out, 'report.html'), 'utf8');
+      expect(report).toContain('<h2>A: samplers</h2>');
+      expect(report).toContain('new Chart(');
+      expect(existsSync(join(out, 'chart.umd.js'))).toBe(true);
+    } finally {
+      rmSync(out, { recursive: true, force: true });
+    }
+  }, 300_000);
 });
