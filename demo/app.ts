@@ -9,6 +9,7 @@
  */
 import { mat4, vec4 } from 'gl-matrix';
 import { assertNoGlError, describeContext } from '../src/gl/context.js';
+import { ShaderError } from '../src/gl/program.js';
 import { defaultParams, withParams, type Params } from '../src/params.js';
 import { createPipeline, type Pipeline } from '../src/pipeline.js';
 import { PLANE, ROOM, ROOM_FILES, buildPlane, type BuiltinScene } from '../src/scene/builtin.js';
@@ -68,6 +69,8 @@ export async function createApp(canvas: HTMLCanvasElement, initial: Partial<Para
   if (!context) throw new Error('alchemy-ao demo: this browser has no WebGL2');
   const gl = context;
   let params = withParams(defaultParams(), initial);
+  /** The last settings a frame rendered with: where a failed shader build falls back to. */
+  let lastGood = params;
   let pipeline = createPipeline(gl, canvas.width, canvas.height);
   let timer = createGpuTimer(gl);
   let scene: SceneRecord | undefined;
@@ -172,7 +175,17 @@ export async function createApp(canvas: HTMLCanvasElement, initial: Partial<Para
       if (lost || !scene) return 0;
       const start = performance.now();
       pipeline.resize(canvas.width, canvas.height);
-      pipeline.render(scene.gpu, app.camera(), params, undefined, timer);
+      try {
+        pipeline.render(scene.gpu, app.camera(), params, undefined, timer);
+        lastGood = params;
+      } catch (error) {
+        // A program that fails to build for these settings (a driver's loop or uniform limit):
+        // say so, go back to the last settings that rendered, and render those instead.
+        if (!(error instanceof ShaderError) || params === lastGood) throw error;
+        events.message('error', `${error.message.split('\n')[0]} (settings reverted)`);
+        params = lastGood;
+        pipeline.render(scene.gpu, app.camera(), params, undefined, timer);
+      }
       if (checked) assertNoGlError(gl, 'the frame');
       return performance.now() - start;
     },

@@ -169,9 +169,12 @@ async function main() {
   }, 500);
 
   let previous = 0;
+  let shown = app.params;
   const frame = (now: number) => {
     try {
       app.render();
+      // The app may have changed the settings itself (a shader that failed to build reverts them).
+      if (app.params !== shown) panel.refresh((shown = app.params));
       // Frame time as the interval between frames: what a user feels, GPU work included.
       if (previous > 0) hud.update({ params: app.params, frameMs: now - previous, gpu: app.timer.latest(), sceneLabel: app.sceneLabel });
       previous = now;

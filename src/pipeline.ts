@@ -81,14 +81,20 @@ export function createPipeline(gl: WebGL2RenderingContext, width: number, height
     render(scene, camera, params, output = into(null), timer) {
       const t = targets.textures;
       const frame: Frame = { params, camera };
-      timer?.begin('gbuffer');
-      gbuffer.render({ scene, output: into(gbufferFramebuffer) }, frame);
-      timer?.end();
-      const ao = obscurance.render({ depth: t.depth, normal: t.normal }, frame, timer);
-      timer?.begin('shading');
-      shading.render({ depth: t.depth, normal: t.normal, albedo: t.albedo, ao, aoRaw: t.aoRaw, output }, frame);
-      timer?.end();
-      timer?.endFrame();
+      try {
+        timer?.begin('gbuffer');
+        gbuffer.render({ scene, output: into(gbufferFramebuffer) }, frame);
+        timer?.end();
+        const ao = obscurance.render({ depth: t.depth, normal: t.normal }, frame, timer);
+        timer?.begin('shading');
+        shading.render({ depth: t.depth, normal: t.normal, albedo: t.albedo, ao, aoRaw: t.aoRaw, output }, frame);
+        timer?.end();
+        timer?.endFrame();
+      } catch (error) {
+        // A pass that throws (a shader that will not build) must not leave a query open.
+        timer?.abortFrame();
+        throw error;
+      }
     },
     readTarget: (name) => targets.read(name),
     dispose() {

@@ -19,6 +19,8 @@ export interface GpuTimer {
   end(): void;
   /** Closes the frame and collects whatever earlier frames have finished. */
   endFrame(): void;
+  /** Drops the frame in progress (a pass threw): ends an open query, keeps nothing of it. */
+  abortFrame(): void;
   /** The latest complete frame: ms per label, in pass order. Empty until one has arrived. */
   latest(): ReadonlyMap<string, number>;
   /**
@@ -43,7 +45,7 @@ export function createGpuTimer(gl: WebGL2RenderingContext): GpuTimer {
   let completed: Map<string, number>[] = [];
   let active = false;
   if (!ext) {
-    return { available: false, begin() {}, end() {}, endFrame() {}, latest: () => latest, drain: () => [], pending: 0, dispose() {} };
+    return { available: false, begin() {}, end() {}, endFrame() {}, abortFrame() {}, latest: () => latest, drain: () => [], pending: 0, dispose() {} };
   }
   return {
     available: true,
@@ -58,6 +60,13 @@ export function createGpuTimer(gl: WebGL2RenderingContext): GpuTimer {
       if (!active) return;
       gl.endQuery(ext.TIME_ELAPSED_EXT);
       active = false;
+    },
+    abortFrame() {
+      if (active) gl.endQuery(ext.TIME_ELAPSED_EXT);
+      active = false;
+      // Its queries may still be answered; they go back to the pool unread.
+      for (const { query } of open) free.push(query);
+      open = [];
     },
     endFrame() {
       if (open.length) pending.push(open);

@@ -100,6 +100,32 @@ describe('the demo page', () => {
     expect(digest(await demo.canvas())).toBe(digest(before));
   });
 
+  it('falls back to the last settings that rendered when a shader fails to build, and says why', async () => {
+    // A driver that cannot build the AO program with N = 64 (as a loop or uniform limit would).
+    const refuse = async (page: import('puppeteer').Page) => {
+      await page.evaluateOnNewDocument(() => {
+        const proto = WebGL2RenderingContext.prototype as unknown as { getShaderParameter: (s: WebGLShader, p: number) => unknown; shaderSource: (s: WebGLShader, src: string) => void };
+        const sources = new WeakMap<WebGLShader, string>();
+        const shaderSource = proto.shaderSource;
+        proto.shaderSource = function (this: WebGL2RenderingContext, shader, source) {
+          sources.set(shader, source);
+          return shaderSource.call(this, shader, source);
+        };
+        const getShaderParameter = proto.getShaderParameter;
+        proto.getShaderParameter = function (this: WebGL2RenderingContext, shader, pname) {
+          if (pname === this.COMPILE_STATUS && /#define SAMPLE_COUNT 64\b/.test(sources.get(shader) ?? '')) return false;
+          return getShaderParameter.call(this, shader, pname);
+        };
+      });
+    };
+    const demo = await session.open({}, undefined, refuse);
+    const before = await demo.canvas();
+    await demo.call('setParams', { samples: 64 });
+    expect(digest(await demo.canvas())).toBe(digest(before));
+    expect((await demo.call<{ samples: number }>('params')).samples).toBe(16);
+    expect((await demo.call<string[]>('messages')).join('\n')).toMatch(/error: alchemy-ao (vertex|fragment) shader failed to compile.*\(settings reverted\)/);
+  });
+
   it('says which extension is missing when the context lacks EXT_color_buffer_float', async () => {
     const hide = async (page: import('puppeteer').Page) => {
       await page.evaluateOnNewDocument(() => {
