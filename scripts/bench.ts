@@ -7,7 +7,8 @@
  *   npm run bench                      the room (and Sibenik when ../shared/models has it),
  *                                      1280x720 and 1920x1080, 20 frames after 3 of warm-up
  *   npm run bench -- --quick           a tiny size and 2 frames: every row, for the test
- *   npm run bench -- --out DIR --frames N --sizes 1280x720,640x360 --no-sibenik
+ *   npm run bench -- --out DIR --frames N --sizes 1280x720,640x360 --no-sibenik --no-peers
+ *                    --only TEXT   (only the configurations whose name contains TEXT)
  *
  * Writes DIR/bench.json (default bench/out/) and the AO image of every configuration.
  */
@@ -72,10 +73,13 @@ if (!quick && !flag('no-sibenik')) {
   else console.warn('[skip] Sibenik not found in ../shared/models: benchmarking the room only');
 }
 
+const only = option('only');
 const configs: { config: string; patch: Partial<Params>; samples?: number; filter?: string; floor?: number }[] = [
   ...SAMPLES.map((n) => ({ config: `floor: ${n} depth fetches`, patch: {}, floor: n })),
   ...SAMPLES.flatMap((samples) => FILTERS.map((filter) => ({ config: `alchemy N=${samples} ${filter}`, patch: { samples, filter }, samples, filter }))),
-];
+  // The thesis' future-work question: is the kernel faster in a texture than in uniforms?
+  ...SAMPLES.map((samples) => ({ config: `alchemy N=${samples} none, kernel in texture`, patch: { samples, filter: 'none' as const, kernelStorage: 'texture' as const }, samples, filter: 'none' })),
+].filter((c) => !only || c.config.includes(only));
 
 /** The peers run on the built-in room only: their pages build it themselves, as three meshes. */
 const PEERS = ['plain render', 'three GTAOPass', 'three SAOPass', 'three SSAOPass', 'N8AO default', 'N8AO 8 samples'];

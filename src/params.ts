@@ -78,6 +78,12 @@ export const schema = {
     // The paper used 12; 16 leaves noise that a 4x4-tile blur removes, at interactive cost.
     doc: 'Kernel points per pixel (a #define: changing it rebuilds the AO program).',
   },
+  kernelStorage: {
+    kind: 'enum', group: 'ao', value: 'auto', options: ['auto', 'texture'], compileTime: true,
+    label: 'kernel storage',
+    // No difference measured on SwiftShader (README, Performance); uniforms save a fetch per sample, for a GPU run to confirm.
+    doc: 'Where the AO pass reads its kernel: auto = a uniform array up to N = 64 and a texture above; texture = always the N x 1 texture.',
+  },
   radius: {
     kind: 'number', group: 'ao', value: 1, min: 0, max: 5, step: 0.01, symbol: 'r',
     label: 'radius r',

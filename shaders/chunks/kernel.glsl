@@ -1,15 +1,25 @@
 // The sample kernel and the per-pixel rotation, shared by every hemisphere AO estimator.
 //
-// uKernel: SAMPLE_COUNT x 1 RGBA32F, xyz a point in the tangent-space unit hemisphere (z along
-// the normal), w its estimator weight relative to the uniform estimator (src/sampling/kernel.ts).
+// A kernel point: xyz in the tangent-space unit hemisphere (z along the normal), w its estimator
+// weight relative to the uniform estimator (src/sampling/kernel.ts). KERNEL_IN_UNIFORMS 1: the
+// points are the uniform array uKernelPoints (a fetch-free read; WebGL2 guarantees room for
+// N <= 64 beside the other uniforms); 0: the SAMPLE_COUNT x 1 RGBA32F texture uKernel (any N).
 // uNoise: NOISE_SIZE x NOISE_SIZE RG32F, a unit vector in the tangent plane per texel, tiled over
 // the screen (SPEC section 2).
 
+#if KERNEL_IN_UNIFORMS
+uniform vec4 uKernelPoints[SAMPLE_COUNT];
+#else
 uniform sampler2D uKernel;
+#endif
 uniform sampler2D uNoise;
 
 vec4 kernel_point(int i) {
+#if KERNEL_IN_UNIFORMS
+  return uKernelPoints[i];
+#else
   return texelFetch(uKernel, ivec2(i, 0), 0);
+#endif
 }
 
 // TBN by Gram-Schmidt from the normal and the noise tile's vector at this pixel: the kernel turns

@@ -31,9 +31,14 @@ function upload(gl: WebGL2RenderingContext, texture: WebGLTexture, internalForma
   gl.bindTexture(gl.TEXTURE_2D, null);
 }
 
+/** Largest N whose kernel goes in a uniform array: 64 vec4s, well inside WebGL2's guaranteed 224. */
+export const UNIFORM_KERNEL_LIMIT = 64;
+
 /**
- * Kernels go to the GPU in an N x 1 RGBA32F texture rather than a uniform array: WebGL2
- * guarantees only 224 fragment uniform vectors, and the study runs N = 576.
+ * Kernels up to UNIFORM_KERNEL_LIMIT points go to the GPU as a uniform array (no texture fetch
+ * per sample); larger ones, or all with kernelStorage 'texture', as an N x 1 RGBA32F texture,
+ * the thesis' suggested future work: WebGL2 guarantees only 224 fragment uniform vectors, and the
+ * study runs N = 576.
  */
 export function createHemispherePass(gl: WebGL2RenderingContext, triangle: FullscreenTriangle, spec: HemisphereSpec): Pass<HemisphereInputs> {
   const resources = createResources(gl);
@@ -41,22 +46,25 @@ export function createHemispherePass(gl: WebGL2RenderingContext, triangle: Fulls
   const kernelTexture = resources.texture();
   const noiseTexture = resources.texture();
   let kernelKey = '';
+  let kernel: Float32Array = new Float32Array(0);
   let noiseSeed = -1;
   return {
     render({ depth, normal, output }, frame) {
       const { params } = frame;
       const key = `${params.sampler}/${params.samples}/${params.seed}`;
       if (key !== kernelKey) {
-        upload(gl, kernelTexture, gl.RGBA32F, gl.RGBA, params.samples, 1, createKernel(params.sampler, params.samples, params.seed));
+        kernel = createKernel(params.sampler, params.samples, params.seed);
+        upload(gl, kernelTexture, gl.RGBA32F, gl.RGBA, params.samples, 1, kernel);
         kernelKey = key;
       }
+      const inUniforms = params.kernelStorage === 'auto' && params.samples <= UNIFORM_KERNEL_LIMIT;
       if (params.seed !== noiseSeed) {
         upload(gl, noiseTexture, gl.RG32F, gl.RG, NOISE_SIZE, NOISE_SIZE, createNoise(params.seed));
         noiseSeed = params.seed;
       }
-      const program = slot.get({ SAMPLE_COUNT: params.samples, NOISE_SIZE });
+      const program = slot.get({ SAMPLE_COUNT: params.samples, NOISE_SIZE, KERNEL_IN_UNIFORMS: inUniforms });
       bindOutput(gl, output);
-      program.use({ ...spec.uniforms(frame), uDepth: depth, uNormal: normal, uKernel: kernelTexture, uNoise: noiseTexture });
+      program.use({ ...spec.uniforms(frame), uDepth: depth, uNormal: normal, ...(inUniforms ? { uKernelPoints: kernel } : { uKernel: kernelTexture }), uNoise: noiseTexture });
       triangle.draw();
     },
     dispose: () => resources.dispose(),

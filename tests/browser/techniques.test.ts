@@ -42,6 +42,16 @@ describe('every technique x sampler x filter', () => {
   }, 600_000);
 });
 
+describe('the kernel storage', () => {
+  it('renders the same AO from a uniform array as from the texture', async () => {
+    const demo = await session.open({ samples: 32 });
+    const uniforms = await demo.target('aoRaw');
+    await demo.call('setParams', { kernelStorage: 'texture' });
+    const texture = await demo.target('aoRaw');
+    expect(bytes(uniforms).equals(bytes(texture))).toBe(true);
+  });
+});
+
 describe('the techniques', () => {
   for (const technique of TECHNIQUES) {
     it(`${technique} darkens the room's inside corner against the open floor`, async () => {
