@@ -36,6 +36,9 @@ function download(blob: Blob, name: string) {
   setTimeout(() => URL.revokeObjectURL(link.href), 1000);
 }
 
+/** Closest and farthest the orbit may zoom, scene units: inside the room to well outside Sibenik. */
+const ZOOM = { min: 0.5, max: 500 } as const;
+
 function attachControls(app: App) {
   const pointers = new Map<number, { x: number; y: number }>();
   let pinch = 0;
@@ -53,7 +56,7 @@ function attachControls(app: App) {
     } else if (pointers.size === 2) {
       const [a, b] = [...pointers.values()];
       const distance = Math.hypot(a!.x - b!.x, a!.y - b!.y);
-      if (pinch > 0) app.orbit = orbitZoom(app.orbit, pinch / distance, 0.5, 500);
+      if (pinch > 0) app.orbit = orbitZoom(app.orbit, pinch / distance, ZOOM.min, ZOOM.max);
       pinch = distance;
     }
   });
@@ -67,7 +70,7 @@ function attachControls(app: App) {
     'wheel',
     (event) => {
       event.preventDefault();
-      app.orbit = orbitZoom(app.orbit, Math.exp(event.deltaY * 0.001), 0.5, 500);
+      app.orbit = orbitZoom(app.orbit, Math.exp(event.deltaY * 0.001), ZOOM.min, ZOOM.max);
     },
     { passive: false },
   );

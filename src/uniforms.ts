@@ -52,17 +52,27 @@ export function crytekUniforms(params: Params, camera: Camera): CrytekUniforms {
 }
 
 /**
+ * The Gaussian table for (radius, sigma), computed once per change rather than once per frame:
+ * the filter passes ask for it every frame with the same settings.
+ */
+let cachedTable: { radius: number; sigma: number; weights: Float32Array } | undefined;
+function gaussianTable(radius: number, sigma: number): Float32Array {
+  if (!cachedTable || cachedTable.radius !== radius || cachedTable.sigma !== sigma) cachedTable = { radius, sigma, weights: gaussianWeights(radius, sigma) };
+  return cachedTable.weights;
+}
+
+/**
  * The separable filter's uniforms: the Gaussian table, plus the edge weights when it runs as the
  * bilateral (the Gaussian form's shader has no such uniforms, and a record must match its GLSL).
  */
 export function separableBlurUniforms(params: Params, edgeAware: boolean): Record<string, unknown> {
-  const weights = gaussianWeights(params.blurRadius, params.blurSigma);
+  const weights = gaussianTable(params.blurRadius, params.blurSigma);
   return edgeAware ? { uWeights: weights, uDepthTolerance: params.blurDepthTolerance, uNormalPower: params.blurNormalPower } : { uWeights: weights };
 }
 
 /** The thesis' 2D bilateral: the same Gaussian table (used as w[|dx|] w[|dy|]) and 1 / (2 sigma_r^2). */
 export function bilateral2dUniforms(params: Params): { uWeights: Float32Array; uRangeFactor: number } {
-  return { uWeights: gaussianWeights(params.blurRadius, params.blurSigma), uRangeFactor: 1 / (2 * params.blurRangeSigma * params.blurRangeSigma) };
+  return { uWeights: gaussianTable(params.blurRadius, params.blurSigma), uRangeFactor: 1 / (2 * params.blurRangeSigma * params.blurRangeSigma) };
 }
 
 /** The world-space unit vector towards a light at (azimuth, elevation) degrees, y up. */

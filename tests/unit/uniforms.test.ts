@@ -20,6 +20,9 @@ describe('toUniforms', () => {
     expect(Object.keys(separableBlurUniforms(params, false))).toEqual(['uWeights']);
     expect(Object.keys(separableBlurUniforms(params, true)).sort()).toEqual(['uDepthTolerance', 'uNormalPower', 'uWeights']);
     expect((separableBlurUniforms(params, false).uWeights as Float32Array).length).toBe(7);
+    // The table is built once per setting, not once per frame.
+    expect(separableBlurUniforms(params, true).uWeights).toBe(separableBlurUniforms(params, false).uWeights);
+    expect(separableBlurUniforms(withParams(params, { blurSigma: 2 }), true).uWeights).not.toBe(separableBlurUniforms(params, true).uWeights);
     const b = bilateral2dUniforms(params);
     expect(b.uRangeFactor).toBeCloseTo(1 / (2 * 0.25), 12);
     // The 2D spatial weights w[|dx|] w[|dy|] over the (2R+1)^2 window sum to 1.
