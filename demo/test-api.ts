@@ -169,6 +169,17 @@ export function exposeTestApi(app: App, canvas: HTMLCanvasElement, messages: { l
           case 'color': return [random(), random(), random()];
         }
       };
+      // Warm-up: one frame per option of every enum, so each pass has built a program once;
+      // from then on, a growing count is a leak, not a first use.
+      for (const name of paramNames) {
+        const spec: ParamSpec = schema[name];
+        if (spec.kind !== 'enum' || name === 'scene') continue;
+        for (const option of spec.options) {
+          app.setParams({ [name]: option } as Partial<Params>);
+          app.render();
+        }
+        app.setParams({ [name]: spec.value } as Partial<Params>);
+      }
       for (let frame = 0; frame < frames; frame++) {
         const patch: Record<string, unknown> = {};
         for (const name of paramNames) {

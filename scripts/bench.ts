@@ -9,6 +9,7 @@
  *   npm run bench -- --quick           a tiny size and 2 frames: every row, for the test
  *   npm run bench -- --out DIR --frames N --sizes 1280x720,640x360 --no-sibenik --no-peers
  *                    --only TEXT   (only the configurations whose name contains TEXT)
+ *                    --peers A,B   (only the peers whose name contains A or B)
  *
  * Writes DIR/bench.json (default bench/out/) and the AO image of every configuration.
  */
@@ -82,7 +83,9 @@ const configs: { config: string; patch: Partial<Params>; samples?: number; filte
 ].filter((c) => !only || c.config.includes(only));
 
 /** The peers run on the built-in room only: their pages build it themselves, as three meshes. */
-const PEERS = ['plain render', 'three GTAOPass', 'three SAOPass', 'three SSAOPass', 'N8AO default', 'N8AO 8 samples'];
+const ALL_PEERS = ['plain render', 'three GTAOPass', 'three SAOPass', 'three SSAOPass', 'N8AO default', 'N8AO 8 samples'];
+const peerFilter = option('peers');
+const PEERS = peerFilter ? ALL_PEERS.filter((p) => peerFilter.split(',').some((name) => p.includes(name))) : ALL_PEERS;
 const withPeers = !flag('no-peers');
 
 const total = scenes.length * sizes.length * configs.length + (withPeers ? sizes.length * PEERS.length : 0);

@@ -16,8 +16,13 @@
 // that grows with distance. Samples off screen, behind the camera or on background add nothing.
 //
 // In:  uDepth, uNormal (G-buffer, chunks/gbuffer.glsl), uKernel, uNoise (chunks/kernel.glsl).
-// Out: obscurance in [0, 1], 1 = unoccluded; background = 1.
+// Out: r = obscurance in [0, 1], 1 = unoccluded; g = the pixel's view z, so the filter reads
+// both with one fetch per tap. Background = (1, 0).
 // Defines: SAMPLE_COUNT (N), NOISE_SIZE.
+//
+// Speed (measured on SwiftShader, see README "Performance"): the sample loop is unrolled, every
+// read is a texture() at a texel centre, and a sample off screen or on background is masked out
+// rather than skipped, so the loop body has no branch.
 precision highp float;
 precision highp int;
 
@@ -30,30 +35,31 @@ uniform float uIntensityScale; // 2 sigma / N
 uniform float uContrast;       // k
 uniform float uEpsilon;        // epsilon
 
-out float oObscurance;
+out vec2 oObscurance;
 
 void main() {
-  ivec2 pixel = ivec2(gl_FragCoord.xy);
-  float z = gbuffer_depth(pixel);
+  vec2 size = vec2(textureSize(uDepth, 0));
+  vec2 uv = gl_FragCoord.xy / size;
+  float z = gbuffer_depthAt(uv);
   if (gbuffer_isBackground(z)) {
-    oObscurance = 1.0;
+    oObscurance = vec2(1.0, 0.0);
     return;
   }
-  vec3 P = gbuffer_viewPosition(pixel, z);
-  vec3 n = gbuffer_normal(pixel);
-  mat3 tbn = kernel_tangentBasis(pixel, n);
-  ivec2 size = textureSize(uDepth, 0);
+  vec3 P = kernel_viewPosition(uv, z);
+  vec3 n = gbuffer_normalAt(uv);
+  mat3 tbn = kernel_tangentBasis(n);
   float bias = z * uBias;
 
   float sum = 0.0;
+  #pragma unroll
   for (int i = 0; i < SAMPLE_COUNT; i++) {
     vec4 s = kernel_point(i);
-    ivec2 q;
-    if (!kernel_project(P + tbn * (s.xyz * uRadius), size, q)) continue;
-    float zq = gbuffer_depth(q);
-    if (gbuffer_isBackground(zq)) continue;
-    vec3 v = gbuffer_viewPosition(q, zq) - P;
-    sum += s.w * max(0.0, dot(v, n) + bias) / (dot(v, v) + uEpsilon);
+    vec2 q;
+    bool onScreen = kernel_project(P + tbn * (s.xyz * uRadius), size, q);
+    float zq = gbuffer_depthAt(q);
+    vec3 v = kernel_viewPosition(q, zq) - P;
+    float term = s.w * max(0.0, dot(v, n) + bias) / (dot(v, v) + uEpsilon);
+    sum += onScreen && !gbuffer_isBackground(zq) ? term : 0.0;
   }
-  oObscurance = pow(max(0.0, 1.0 - uIntensityScale * sum), uContrast);
+  oObscurance = vec2(pow(max(0.0, 1.0 - uIntensityScale * sum), uContrast), z);
 }

@@ -11,7 +11,8 @@
 //                foreground object in front of a distant wall) fades out instead of darkening
 // with S_i = P + TBN * (r * s_i) as in the Alchemy pass and w_i the kernel weight.
 //
-// In:  uDepth, uNormal (G-buffer), uKernel, uNoise. Out: obscurance in [0, 1], 1 = unoccluded.
+// In:  uDepth, uNormal (G-buffer), uKernel, uNoise. Out: r = obscurance in [0, 1], 1 = unoccluded,
+// g = view z (as alchemy.frag.glsl, whose speed notes apply here too). Background = (1, 0).
 // Defines: SAMPLE_COUNT (N), NOISE_SIZE.
 precision highp float;
 precision highp int;
@@ -24,29 +25,30 @@ uniform float uDepthBias;  // scene units
 uniform float uPower;      // p
 uniform float uInvCount;   // 1 / N
 
-out float oObscurance;
+out vec2 oObscurance;
 
 void main() {
-  ivec2 pixel = ivec2(gl_FragCoord.xy);
-  float z = gbuffer_depth(pixel);
+  vec2 size = vec2(textureSize(uDepth, 0));
+  vec2 uv = gl_FragCoord.xy / size;
+  float z = gbuffer_depthAt(uv);
   if (gbuffer_isBackground(z)) {
-    oObscurance = 1.0;
+    oObscurance = vec2(1.0, 0.0);
     return;
   }
-  vec3 P = gbuffer_viewPosition(pixel, z);
-  mat3 tbn = kernel_tangentBasis(pixel, gbuffer_normal(pixel));
-  ivec2 size = textureSize(uDepth, 0);
+  vec3 P = kernel_viewPosition(uv, z);
+  mat3 tbn = kernel_tangentBasis(gbuffer_normalAt(uv));
 
   float occlusion = 0.0;
+  #pragma unroll
   for (int i = 0; i < SAMPLE_COUNT; i++) {
     vec4 s = kernel_point(i);
     vec3 S = P + tbn * (s.xyz * uRadius);
-    ivec2 q;
-    if (!kernel_project(S, size, q)) continue;
-    float zq = gbuffer_depth(q);
-    if (gbuffer_isBackground(zq)) continue;
+    vec2 q;
+    bool onScreen = kernel_project(S, size, q);
+    float zq = gbuffer_depthAt(q);
     float range = smoothstep(0.0, 1.0, uRadius / max(abs(z - zq), 1e-6));
-    occlusion += s.w * step(S.z + uDepthBias, zq) * range;
+    float term = s.w * step(S.z + uDepthBias, zq) * range;
+    occlusion += onScreen && !gbuffer_isBackground(zq) ? term : 0.0;
   }
-  oObscurance = pow(clamp(1.0 - occlusion * uInvCount, 0.0, 1.0), uPower);
+  oObscurance = vec2(pow(clamp(1.0 - occlusion * uInvCount, 0.0, 1.0), uPower), z);
 }

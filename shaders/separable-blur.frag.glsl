@@ -4,58 +4,81 @@
 //
 // EDGE_AWARE 0, the thesis' separable Gaussian (SPEC section 5):
 //   B(p) = sum_q G(|p - q|; sigma) A(q)
-// EDGE_AWARE 1, the depth- and normal-aware bilateral of the Alchemy paper (section 4) and SAO:
+// EDGE_AWARE 1, the depth-aware bilateral of the Alchemy paper (section 4) and SAO:
 //   B(p) = sum_q G * Wz * Wn * A(q) / sum_q G * Wz * Wn
 //   Wz = exp(-((z_q - z_p) / (tau * |z_p|))^2)   relative depth difference, tau = depth tolerance
-//   Wn = max(n_p . n_q, 0)^m                      m = normal power
-// G is a normalised Gaussian table (src/sampling/gaussian.ts) uploaded as uWeights[0..R]. Taps
-// off screen are dropped and the rest renormalised; the edge-aware form also drops background.
-// In:  uAO (R8 obscurance), uDepth, uNormal (G-buffer). Out: blurred obscurance; background = 1.
-// Defines: BLUR_RADIUS (R, taps either side), EDGE_AWARE (0 or 1).
+//   Wn = max(n_p . n_q, 0)^m                      m = normal power; NORMAL_AWARE 0 when m = 0
+// G is a normalised Gaussian table (src/sampling/gaussian.ts) folded into paired taps: taps i and
+// i + 1 are one bilinear read between them (Rakos 2010), so radius R costs 1 + 2 ceil(R / 2)
+// reads. The obscurance target carries view z in g, so one read gives a tap's AO and its depth
+// (the pair's mean depth: a pair that straddles a silhouette gets a depth far from either side
+// and drops out). Without LINEAR_TAPS (no OES_texture_float_linear) each paired read is done by
+// hand from its two texels, with the same result. Taps past the edge repeat the edge texel.
+// In:  uAO (RG32F: r obscurance, g view z), uNormal (G-buffer, NORMAL_AWARE only).
+// Out: r blurred obscurance, g view z (for the next direction); background = (1, 0).
+// Defines: TAP_COUNT (paired reads a side), EDGE_AWARE, NORMAL_AWARE, LINEAR_TAPS.
 precision highp float;
 precision highp int;
 
-#include <gbuffer>
-
 uniform sampler2D uAO;
-uniform ivec2 uDirection;            // (1, 0) or (0, 1)
-uniform float uWeights[BLUR_RADIUS + 1];
+uniform vec2 uStep;                 // one texel along the direction, in texture coordinates
+uniform float uCentreWeight;        // G(0)
+uniform vec2 uTaps[TAP_COUNT];      // (offset in texels, G weight of the pair)
 #if EDGE_AWARE
-uniform float uDepthTolerance;       // tau
-uniform float uNormalPower;          // m
+uniform float uDepthTolerance;      // tau
+#if NORMAL_AWARE
+uniform sampler2D uNormal;
+uniform float uNormalPower;         // m
+#endif
 #endif
 
-out float oObscurance;
+out vec2 oObscurance;
+
+// (obscurance, z) at `offset` texels from uv along the direction, bilinear between texels.
+vec2 readTap(vec2 uv, float offset) {
+#if LINEAR_TAPS
+  return texture(uAO, uv + offset * uStep).rg;
+#else
+  float base = floor(offset);
+  vec2 a = texture(uAO, uv + base * uStep).rg;
+  vec2 b = texture(uAO, uv + (base + 1.0) * uStep).rg;
+  return mix(a, b, offset - base);
+#endif
+}
 
 void main() {
-  ivec2 p = ivec2(gl_FragCoord.xy);
-  float z = gbuffer_depth(p);
-  if (gbuffer_isBackground(z)) {
-    oObscurance = 1.0;
+  vec2 uv = gl_FragCoord.xy / vec2(textureSize(uAO, 0));
+  vec2 centre = texture(uAO, uv).rg;
+  float z = centre.g;
+  if (z >= 0.0) {
+    oObscurance = vec2(1.0, 0.0);
     return;
   }
-  ivec2 size = textureSize(uAO, 0);
 #if EDGE_AWARE
-  vec3 n = gbuffer_normal(p);
   float invTolerance = 1.0 / (uDepthTolerance * abs(z));
+#if NORMAL_AWARE
+  vec3 n = texture(uNormal, uv).xyz;
+#endif
 #endif
 
-  float sum = uWeights[0] * texelFetch(uAO, p, 0).r;
-  float weightSum = uWeights[0];
-  for (int i = 1; i <= BLUR_RADIUS; i++) {
-    for (int side = -1; side <= 1; side += 2) {
-      ivec2 q = p + uDirection * (i * side);
-      if (any(lessThan(q, ivec2(0))) || any(greaterThanEqual(q, size))) continue;
-      float w = uWeights[i];
+  float sum = uCentreWeight * centre.r;
+  float weightSum = uCentreWeight;
+  #pragma unroll
+  for (int i = 0; i < TAP_COUNT; i++) {
+    vec2 t = uTaps[i];
+    vec2 before = readTap(uv, -t.x);
+    vec2 after = readTap(uv, t.x);
+    vec2 w = vec2(t.y);
 #if EDGE_AWARE
-      float zq = gbuffer_depth(q);
-      if (gbuffer_isBackground(zq)) continue;
-      float dz = (zq - z) * invTolerance;
-      w *= exp(-dz * dz) * pow(max(dot(n, gbuffer_normal(q)), 1e-4), uNormalPower);
+    vec2 dz = (vec2(before.g, after.g) - z) * invTolerance;
+    w *= exp(-dz * dz);
+#if NORMAL_AWARE
+    // The nearest texel's normal to each paired read (uNormal is nearest-filtered).
+    w *= pow(max(vec2(dot(n, texture(uNormal, uv - t.x * uStep).xyz), dot(n, texture(uNormal, uv + t.x * uStep).xyz)), 1e-4), vec2(uNormalPower));
 #endif
-      sum += w * texelFetch(uAO, q, 0).r;
-      weightSum += w;
-    }
+#endif
+    sum += w.x * before.r + w.y * after.r;
+    weightSum += w.x + w.y;
   }
-  oObscurance = sum / weightSum;
+  oObscurance = vec2(sum / weightSum, z);
 }

@@ -7,8 +7,10 @@
 // with Ka = ambient colour * albedo, Kd = albedo (Kd * diffuse map, from the G-buffer), Ks the
 // specular intensity, Id = Is = the light colour, L the unit direction towards the light and
 // H = normalize(L + V), all in view space. Output is sRGB-encoded for the canvas.
-// uView selects a debug view (VIEW_* defines, generated from the schema's DEBUG_VIEWS).
-// In: G-buffer (uDepth, uNormal, uAlbedo), uAO (after the blur), uAORaw (before it).
+// VIEW selects a debug view at compile time (VIEW_* defines, generated from the schema's
+// DEBUG_VIEWS): a CPU renderer such as SwiftShader pays for every branch a uniform could take,
+// so the final image's program holds only the final image's code and reads.
+// In: G-buffer (uDepth, uNormal, uAlbedo), uAO (after the blur), uAORaw (before it; aoRaw view).
 precision highp float;
 precision highp int;
 
@@ -17,8 +19,9 @@ precision highp int;
 
 uniform sampler2D uAlbedo;
 uniform sampler2D uAO;
+#if VIEW == VIEW_AO_RAW
 uniform sampler2D uAORaw;
-uniform int uView;
+#endif
 uniform float uAOEnabled;   // 1: AO multiplies the ambient term; 0: ambient is unoccluded
 uniform vec3 uAmbient;
 uniform vec3 uLightColor;
@@ -38,27 +41,39 @@ vec3 blinnPhong(vec3 P, vec3 n, vec3 albedo, float ks, float shininess, float ao
 }
 
 void main() {
-  ivec2 pixel = ivec2(gl_FragCoord.xy);
-  float z = gbuffer_depth(pixel);
+  vec2 uv = gl_FragCoord.xy / vec2(textureSize(uDepth, 0));
+  float z = gbuffer_depthAt(uv);
   if (gbuffer_isBackground(z)) {
-    oColor = vec4(uView == VIEW_FINAL || uView == VIEW_ALBEDO ? color_linearToSrgb(uBackground) : vec3(0.0), 1.0);
+#if VIEW == VIEW_FINAL || VIEW == VIEW_ALBEDO
+    oColor = vec4(color_linearToSrgb(uBackground), 1.0);
+#else
+    oColor = vec4(0.0, 0.0, 0.0, 1.0);
+#endif
     return;
   }
-  vec3 P = gbuffer_viewPosition(pixel, z);
-  vec4 normal = texelFetch(uNormal, pixel, 0);
-  vec4 albedo = texelFetch(uAlbedo, pixel, 0);
-  float aoBlurred = texelFetch(uAO, pixel, 0).r;
-  float aoRaw = texelFetch(uAORaw, pixel, 0).r;
-  float ao = mix(1.0, aoBlurred, uAOEnabled);
+  vec3 P = gbuffer_viewPositionAt(uv, z);
 
   vec3 color;
-  if (uView == VIEW_AO_BLURRED) color = vec3(aoBlurred);
-  else if (uView == VIEW_AO_RAW) color = vec3(aoRaw);
-  else if (uView == VIEW_AO_ONLY) color = color_linearToSrgb(blinnPhong(P, normal.xyz, vec3(0.8), 0.0, 1.0, ao));
-  else if (uView == VIEW_POSITIONS) color = clamp(0.5 + P / uFar, 0.0, 1.0);
-  else if (uView == VIEW_NORMALS) color = normal.xyz * 0.5 + 0.5;
-  else if (uView == VIEW_ALBEDO) color = color_linearToSrgb(albedo.rgb);
-  else if (uView == VIEW_DEPTH) color = vec3(1.0 - clamp(-z / uFar, 0.0, 1.0));
-  else color = color_linearToSrgb(blinnPhong(P, normal.xyz, albedo.rgb, albedo.a, normal.w, ao));
+#if VIEW == VIEW_AO_BLURRED
+  color = vec3(texture(uAO, uv).r);
+#elif VIEW == VIEW_AO_RAW
+  color = vec3(texture(uAORaw, uv).r);
+#elif VIEW == VIEW_AO_ONLY
+  float ao = mix(1.0, texture(uAO, uv).r, uAOEnabled);
+  color = color_linearToSrgb(blinnPhong(P, gbuffer_normalAt(uv), vec3(0.8), 0.0, 1.0, ao));
+#elif VIEW == VIEW_POSITIONS
+  color = clamp(0.5 + P / uFar, 0.0, 1.0);
+#elif VIEW == VIEW_NORMALS
+  color = gbuffer_normalAt(uv) * 0.5 + 0.5;
+#elif VIEW == VIEW_ALBEDO
+  color = color_linearToSrgb(texture(uAlbedo, uv).rgb);
+#elif VIEW == VIEW_DEPTH
+  color = vec3(1.0 - clamp(-z / uFar, 0.0, 1.0));
+#else
+  vec4 normal = texture(uNormal, uv);
+  vec4 albedo = texture(uAlbedo, uv);
+  float ao = mix(1.0, texture(uAO, uv).r, uAOEnabled);
+  color = color_linearToSrgb(blinnPhong(P, normal.xyz, albedo.rgb, albedo.a, normal.w, ao));
+#endif
   oColor = vec4(color, 1.0);
 }

@@ -39,7 +39,7 @@ export interface AOOnlyOptions {
 }
 
 export interface AOOnly {
-  /** Renders the obscurance of `inputs` with `params` (a patch over the defaults); returns the R8 AO texture. */
+  /** Renders the obscurance of `inputs` with `params` (a patch over the defaults); returns the texture whose r channel holds it (1 = unoccluded). */
   render(inputs: AOOnlyInputs, params?: Partial<Params>): WebGLTexture;
   /** Resizes the targets to the app's depth texture; does nothing when unchanged. */
   resize(width: number, height: number): void;
@@ -109,7 +109,7 @@ export function createAOOnly(gl: WebGL2RenderingContext, options: AOOnlyOptions)
       const camera = { view, projection, near: 0, far: 0 };
       const frame = { params, camera };
       prepare.render({ depth: inputs.depth, ...(inputs.normal ? { normal: inputs.normal } : {}), projection, output: { framebuffer: prepareFramebuffer, width: targets.width, height: targets.height } }, frame);
-      const ao = obscurance.render({ depth: targets.textures.depth, normal: targets.textures.normal }, frame);
+      const { ao } = obscurance.render({ depth: targets.textures.depth, normal: targets.textures.normal }, frame);
       gl.bindFramebuffer(gl.FRAMEBUFFER, null);
       return ao;
     },

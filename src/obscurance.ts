@@ -1,9 +1,10 @@
 /**
  * The obscurance stage, shared by the full pipeline and the AO-only mode: from a view-space
- * depth and normal, the chosen AO estimator writes aoRaw, and the chosen filter turns it into
- * the obscurance the frame uses.
+ * depth and normal, the chosen AO estimator writes raw obscurance, and the chosen filter turns
+ * it into the obscurance the frame uses.
  *
- *   depth + normal -> AO (Alchemy or Crytek) -> aoRaw -> filter (H then V when separable) -> ao
+ *   full: depth + normal -> AO (Alchemy or Crytek) -> aoRaw -> filter (H then V when separable) -> ao
+ *   half: depth + normal -> downsample -> AO -> filter, all at half size -> depth-aware upsample -> ao
  */
 import type { FullscreenTriangle } from './gl/fullscreen.js';
 import type { Targets, TargetSpec } from './gl/targets.js';
@@ -12,14 +13,22 @@ import type { Filter } from './params.js';
 import { createAlchemyPass } from './passes/alchemy.js';
 import { createBilateral2dPass, createBoxBlurPass, createSeparableBlurPass } from './passes/blur.js';
 import { createCrytekPass } from './passes/crytek.js';
+import { createDownsamplePass, createUpsamplePass } from './passes/resample.js';
 import type { Frame, Output } from './passes/types.js';
 
 /** The targets the stage writes; their owner (pipeline or AO-only) allocates and sizes them. */
 export const OBSCURANCE_TARGETS = {
-  aoRaw: { format: 'r8', doc: 'obscurance straight from the AO pass, 1 = unoccluded' },
-  aoBlurH: { format: 'r8', doc: 'obscurance after the horizontal pass of a separable filter' },
-  ao: { format: 'r8', doc: 'obscurance after the filter' },
+  aoRaw: { format: 'rg32f', linear: true, doc: 'r: obscurance straight from the AO pass, 1 = unoccluded; g: view z (0 = background), for the filter' },
+  aoBlurH: { format: 'rg32f', linear: true, doc: 'r: obscurance after the horizontal pass of a separable filter; g: view z' },
+  ao: { format: 'r8', doc: 'obscurance after the filter (and the upsample, at half resolution)' },
+  depthHalf: { format: 'r32f', scale: 'half', doc: 'half resolution: view z of one texel of each 2x2 block' },
+  normalHalf: { format: 'rgba16f', scale: 'half', doc: 'half resolution: the normal of that texel' },
+  aoRawHalf: { format: 'rg32f', scale: 'half', linear: true, doc: 'half resolution: r raw obscurance, g view z' },
+  aoBlurHHalf: { format: 'rg32f', scale: 'half', linear: true, doc: 'half resolution: after the horizontal filter pass' },
+  aoHalf: { format: 'rg32f', scale: 'half', linear: true, doc: 'half resolution: r filtered obscurance, g view z, for the upsample' },
 } as const satisfies Record<string, TargetSpec>;
+
+type ObscuranceTarget = keyof typeof OBSCURANCE_TARGETS;
 
 export interface ObscuranceInputs {
   /** View-space z (R32F), 0 = background. */
@@ -28,9 +37,16 @@ export interface ObscuranceInputs {
   normal: WebGLTexture;
 }
 
+export interface ObscuranceResult {
+  /** The obscurance the frame uses, full size, in r (aoRaw when unfiltered at full resolution). */
+  ao: WebGLTexture;
+  /** The obscurance before the filter, in r (half size at half resolution), for the aoRaw view. */
+  raw: WebGLTexture;
+}
+
 export interface ObscuranceStage {
-  /** Renders AO and its filter; returns the texture holding the result (aoRaw when unfiltered). */
-  render(inputs: ObscuranceInputs, frame: Frame, timer?: GpuTimer): WebGLTexture;
+  /** Renders AO, its filter and (at half resolution) the resampling; returns the textures that hold the result. */
+  render(inputs: ObscuranceInputs, frame: Frame, timer?: GpuTimer): ObscuranceResult;
   /** Deletes the passes' programs and textures (the targets are the owner's). */
   dispose(): void;
 }
@@ -39,52 +55,70 @@ export interface ObscuranceStage {
 export function createObscuranceStage(
   gl: WebGL2RenderingContext,
   triangle: FullscreenTriangle,
-  targets: Targets<keyof typeof OBSCURANCE_TARGETS | (string & {})>,
+  targets: Targets<ObscuranceTarget | (string & {})>,
 ): ObscuranceStage {
-  const t = targets.textures;
-  const framebuffers = {
-    aoRaw: targets.framebuffer(['aoRaw']),
-    aoBlurH: targets.framebuffer(['aoBlurH']),
-    ao: targets.framebuffer(['ao']),
-  };
+  const t = targets.textures as Record<ObscuranceTarget, WebGLTexture>;
+  const linear = targets.linear as Record<ObscuranceTarget, boolean>;
+  // Every framebuffer up front: a frame allocates nothing, whichever settings it switches to.
+  const names = Object.keys(OBSCURANCE_TARGETS).filter((name) => name !== 'depthHalf' && name !== 'normalHalf') as ObscuranceTarget[];
+  const framebuffer = Object.fromEntries(names.map((name) => [name, targets.framebuffer([name])])) as Record<ObscuranceTarget, WebGLFramebuffer>;
+  const halfGBuffer = targets.framebuffer(['depthHalf', 'normalHalf']);
+  const output = (name: ObscuranceTarget): Output => ({ framebuffer: framebuffer[name], ...targets.sizeOf(name) });
   const passes = {
     alchemy: createAlchemyPass(gl, triangle),
     crytek: createCrytekPass(gl, triangle),
     separable: createSeparableBlurPass(gl, triangle),
     bilateral2d: createBilateral2dPass(gl, triangle),
     box: createBoxBlurPass(gl, triangle),
+    downsample: createDownsamplePass(gl, triangle),
+    upsample: createUpsamplePass(gl, triangle),
   };
-  const into = (framebuffer: WebGLFramebuffer): Output => ({ framebuffer, width: targets.width, height: targets.height });
 
-  /** Runs the chosen filter on aoRaw and returns the texture that holds the result. */
-  const filter = (name: Filter, { depth, normal }: ObscuranceInputs, frame: Frame): WebGLTexture => {
+  /** Runs the chosen filter on `raw` (the AO pass's output) and returns the texture that holds the result. */
+  const filter = (name: Filter, raw: ObscuranceTarget, blurH: ObscuranceTarget, out: ObscuranceTarget, { depth, normal }: ObscuranceInputs, frame: Frame): ObscuranceTarget => {
     switch (name) {
       case 'none':
-        return t.aoRaw!;
+        return raw;
       case 'bilateral':
       case 'gaussian': {
         const edgeAware = name === 'bilateral';
-        passes.separable.render({ ao: t.aoRaw!, depth, normal, direction: 'horizontal', edgeAware, output: into(framebuffers.aoBlurH) }, frame);
-        passes.separable.render({ ao: t.aoBlurH!, depth, normal, direction: 'vertical', edgeAware, output: into(framebuffers.ao) }, frame);
-        return t.ao!;
+        passes.separable.render({ ao: t[raw], aoLinear: linear[raw], normal, direction: 'horizontal', edgeAware, output: output(blurH) }, frame);
+        passes.separable.render({ ao: t[blurH], aoLinear: linear[blurH], normal, direction: 'vertical', edgeAware, output: output(out) }, frame);
+        return out;
       }
       case 'bilateral2d':
       case 'box':
-        passes[name].render({ ao: t.aoRaw!, depth, output: into(framebuffers.ao) }, frame);
-        return t.ao!;
+        passes[name].render({ ao: t[raw], depth, output: output(out) }, frame);
+        return out;
     }
   };
 
   return {
     render(inputs, frame, timer) {
       const { params } = frame;
+      if (params.resolution === 'full') {
+        timer?.begin(params.technique);
+        passes[params.technique].render({ ...inputs, output: output('aoRaw') }, frame);
+        timer?.end();
+        timer?.begin(params.filter);
+        const ao = filter(params.filter, 'aoRaw', 'aoBlurH', 'ao', inputs, frame);
+        timer?.end();
+        return { ao: t[ao], raw: t.aoRaw };
+      }
+      timer?.begin('downsample');
+      passes.downsample.render({ ...inputs, output: { framebuffer: halfGBuffer, ...targets.sizeOf('depthHalf') } }, frame);
+      timer?.end();
+      const halfInputs = { depth: t.depthHalf, normal: t.normalHalf };
       timer?.begin(params.technique);
-      passes[params.technique].render({ ...inputs, output: into(framebuffers.aoRaw) }, frame);
+      passes[params.technique].render({ ...halfInputs, output: output('aoRawHalf') }, frame);
       timer?.end();
       timer?.begin(params.filter);
-      const ao = filter(params.filter, inputs, frame);
+      const filtered = filter(params.filter, 'aoRawHalf', 'aoBlurHHalf', 'aoHalf', halfInputs, frame);
       timer?.end();
-      return ao;
+      timer?.begin('upsample');
+      passes.upsample.render({ depth: inputs.depth, aoHalf: t[filtered], output: output('ao') }, frame);
+      timer?.end();
+      return { ao: t.ao, raw: t.aoRawHalf };
     },
     dispose() {
       for (const pass of Object.values(passes)) pass.dispose();

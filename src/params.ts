@@ -78,6 +78,13 @@ export const schema = {
     // The paper used 12; 16 leaves noise that a 4x4-tile blur removes, at interactive cost.
     doc: 'Kernel points per pixel (a #define: changing it rebuilds the AO program).',
   },
+  resolution: {
+    kind: 'enum', group: 'ao', value: 'full', options: ['full', 'half'],
+    label: 'AO resolution',
+    // Full by default: the reference images and the study measure the estimator itself. Half costs
+    // about a third as much on SwiftShader (README, Performance); the study reports its error.
+    doc: 'half: the AO and its filter run at half width and height on a subsampled G-buffer, then a depth-aware upsample brings the obscurance back to full size.',
+  },
   kernelStorage: {
     kind: 'enum', group: 'ao', value: 'auto', options: ['auto', 'texture'], compileTime: true,
     label: 'kernel storage',
@@ -141,15 +148,18 @@ export const schema = {
     doc: "Denoising filter on the raw AO: none; the thesis' 2D bilateral (range on AO); a separable depth- and normal-aware bilateral; a separable Gaussian; the 4x4 box.",
   },
   blurRadius: {
-    kind: 'number', group: 'blur', value: 4, min: 1, max: 8, step: 1, integer: true, compileTime: true,
+    kind: 'number', group: 'blur', value: 2, min: 1, max: 8, step: 1, integer: true, compileTime: true,
     label: 'blur radius',
-    // The noise tile is 4 pixels wide: a radius of 4 covers a whole tile either side.
+    // With sigma 1.7 a radius of 2 spans the 4-pixel noise tile and cancels it exactly (see
+    // blurSigma), in 3 reads per direction: the default that keeps the blur under a quarter of the AO pass.
     doc: "Taps either side of the centre, per direction for the separable filters and per axis for the 2D bilateral (a #define). The thesis' Gaussian kernel size 8 is radius 4.",
   },
   blurSigma: {
-    kind: 'number', group: 'blur', value: 3, min: 0.5, max: 8, step: 0.1, symbol: 'sigma_s',
+    kind: 'number', group: 'blur', value: 1.7, min: 0.5, max: 8, step: 0.1, symbol: 'sigma_s',
     label: 'blur sigma_s',
-    // The thesis' bilateral sigma_s.
+    // At radius 2, sigma = 2 / sqrt(2 ln 2) = 1.70 makes G(2) = G(0) / 2, so the 5 taps' response
+    // at the noise tile's period of 4 pixels, G(0) + 2 G(1) cos(pi/2) + 2 G(2) cos(pi), is 0: the
+    // tile's pattern is removed exactly, in each direction. (The thesis used sigma_s 3 at radius 4.)
     doc: "Spatial standard deviation of the Gaussian and bilateral filters, in pixels (the thesis' Gaussian 'strength').",
   },
   blurRangeSigma: {
@@ -165,10 +175,12 @@ export const schema = {
     doc: 'Separable bilateral only: relative depth difference at which a neighbour\'s weight falls to 1/e.',
   },
   blurNormalPower: {
-    kind: 'number', group: 'blur', value: 8, min: 0, max: 64, step: 1,
+    kind: 'number', group: 'blur', value: 0, min: 0, max: 64, step: 1,
     label: 'normal power',
-    // cos^8 halves a neighbour's weight at 24 degrees: creases stay crisp, curved surfaces blur.
-    doc: 'Separable bilateral only: exponent on the normals\' dot product in the blur weight; 0 ignores normals.',
+    // 0, as SAO and the Alchemy paper's own filter: depth alone finds silhouettes, and normals
+    // cost two more reads per tap pair (the filter's cost +55% on SwiftShader). 8 halves a
+    // neighbour's weight at 24 degrees, for creases that must stay crisp.
+    doc: 'Separable bilateral only: exponent on the normals\' dot product in the blur weight; 0 ignores normals (and reads none).',
   },
   // --- shading (SPEC section 1, pass 4) ---------------------------------------------------
   aoEnabled: {

@@ -4,6 +4,8 @@
  *
  *   G-buffer -> AO (Alchemy or Crytek) -> filter (H then V when separable) -> shade
  *
+ * (at half resolution the AO and filter run on a downsampled G-buffer and are upsampled before
+ * shading) *
  * (the demo's overlay is drawn in the DOM, over the canvas). The middle two are the obscurance
  * stage (src/obscurance.ts), which the AO-only mode (src/ao-only.ts) shares.
  *
@@ -85,9 +87,9 @@ export function createPipeline(gl: WebGL2RenderingContext, width: number, height
         timer?.begin('gbuffer');
         gbuffer.render({ scene, output: into(gbufferFramebuffer) }, frame);
         timer?.end();
-        const ao = obscurance.render({ depth: t.depth, normal: t.normal }, frame, timer);
+        const { ao, raw } = obscurance.render({ depth: t.depth, normal: t.normal }, frame, timer);
         timer?.begin('shading');
-        shading.render({ depth: t.depth, normal: t.normal, albedo: t.albedo, ao, aoRaw: t.aoRaw, output }, frame);
+        shading.render({ depth: t.depth, normal: t.normal, albedo: t.albedo, ao, aoRaw: raw, output }, frame);
         timer?.end();
         timer?.endFrame();
       } catch (error) {

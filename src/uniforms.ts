@@ -5,12 +5,25 @@
  */
 import { mat3, vec3, type mat4 } from 'gl-matrix';
 import { DEBUG_VIEWS, type DebugView, type Params } from './params.js';
-import { gaussianWeights } from './sampling/gaussian.js';
+import { gaussianWeights, pairedTaps } from './sampling/gaussian.js';
 import type { Camera } from './scene/camera.js';
+
+/**
+ * The hemisphere passes' projection to and from texture coordinates (shaders/chunks/kernel.glsl
+ * derives them), written into `out` (8 floats: uToTexture then uToView) so a frame allocates
+ * nothing. Valid for projections whose w row is (0, 0, m23, m33): perspective and orthographic.
+ */
+export function projectionConstants(projection: mat4, out = new Float32Array(16)): { uToTexture: Float32Array; uToView: Float32Array } {
+  const m = projection; // column-major: m[c * 4 + r]
+  const toTexture = out.subarray(0, 8);
+  const toView = out.subarray(8, 16);
+  toTexture.set([m[0]! / 2, m[5]! / 2, m[8]! / 2, m[9]! / 2, m[12]! / 2, m[13]! / 2, m[11]!, m[15]!]);
+  toView.set([2 / m[0]!, 2 / m[5]!, -1 / m[0]!, -1 / m[5]!, -m[8]! / m[0]!, -m[9]! / m[5]!, -m[12]! / m[0]!, -m[13]! / m[5]!]);
+  return { uToTexture: toTexture, uToView: toView };
+}
 
 /** Scalar uniforms of the Alchemy pass (SPEC section 3). */
 export interface AlchemyUniforms {
-  uProjection: mat4;
   uRadius: number;
   uBias: number;
   /** 2 sigma / N: the estimator's scale folded into one constant. */
@@ -22,7 +35,6 @@ export interface AlchemyUniforms {
 /** The Alchemy pass's uniforms for these settings and this camera. */
 export function alchemyUniforms(params: Params, camera: Camera): AlchemyUniforms {
   return {
-    uProjection: camera.projection,
     uRadius: params.radius,
     uBias: params.bias,
     uIntensityScale: (2 * params.intensity) / params.samples,
@@ -33,7 +45,6 @@ export function alchemyUniforms(params: Params, camera: Camera): AlchemyUniforms
 
 /** Scalar uniforms of the Crytek pass (SPEC section 4). */
 export interface CrytekUniforms {
-  uProjection: mat4;
   uRadius: number;
   uDepthBias: number;
   uPower: number;
@@ -43,7 +54,6 @@ export interface CrytekUniforms {
 /** The Crytek pass's uniforms for these settings and this camera. */
 export function crytekUniforms(params: Params, camera: Camera): CrytekUniforms {
   return {
-    uProjection: camera.projection,
     uRadius: params.radius,
     uDepthBias: params.crytekBias,
     uPower: params.crytekPower,
@@ -55,24 +65,37 @@ export function crytekUniforms(params: Params, camera: Camera): CrytekUniforms {
  * The Gaussian table for (radius, sigma), computed once per change rather than once per frame:
  * the filter passes ask for it every frame with the same settings.
  */
-let cachedTable: { radius: number; sigma: number; weights: Float32Array } | undefined;
-function gaussianTable(radius: number, sigma: number): Float32Array {
-  if (!cachedTable || cachedTable.radius !== radius || cachedTable.sigma !== sigma) cachedTable = { radius, sigma, weights: gaussianWeights(radius, sigma) };
-  return cachedTable.weights;
+let cachedTable: { radius: number; sigma: number; weights: Float32Array; taps: Float32Array } | undefined;
+function gaussianTable(radius: number, sigma: number): { weights: Float32Array; taps: Float32Array } {
+  if (!cachedTable || cachedTable.radius !== radius || cachedTable.sigma !== sigma) {
+    const weights = gaussianWeights(radius, sigma);
+    cachedTable = { radius, sigma, weights, taps: pairedTaps(weights) };
+  }
+  return cachedTable;
+}
+
+/** Whether the separable bilateral weighs neighbours by their normals (a #define: m = 0 reads no normals). */
+export function blurReadsNormals(params: Params, edgeAware: boolean): boolean {
+  return edgeAware && params.blurNormalPower > 0;
 }
 
 /**
- * The separable filter's uniforms: the Gaussian table, plus the edge weights when it runs as the
- * bilateral (the Gaussian form's shader has no such uniforms, and a record must match its GLSL).
+ * The separable filter's uniforms: the Gaussian table as paired bilinear taps, plus the edge
+ * weights when it runs as the bilateral (the Gaussian form's shader has no such uniforms, and a
+ * record must match its GLSL). uStep (the direction) is the pass's to add.
  */
 export function separableBlurUniforms(params: Params, edgeAware: boolean): Record<string, unknown> {
-  const weights = gaussianTable(params.blurRadius, params.blurSigma);
-  return edgeAware ? { uWeights: weights, uDepthTolerance: params.blurDepthTolerance, uNormalPower: params.blurNormalPower } : { uWeights: weights };
+  const { weights, taps } = gaussianTable(params.blurRadius, params.blurSigma);
+  const common = { uCentreWeight: weights[0], uTaps: taps };
+  if (!edgeAware) return common;
+  return blurReadsNormals(params, edgeAware)
+    ? { ...common, uDepthTolerance: params.blurDepthTolerance, uNormalPower: params.blurNormalPower }
+    : { ...common, uDepthTolerance: params.blurDepthTolerance };
 }
 
 /** The thesis' 2D bilateral: the same Gaussian table (used as w[|dx|] w[|dy|]) and 1 / (2 sigma_r^2). */
 export function bilateral2dUniforms(params: Params): { uWeights: Float32Array; uRangeFactor: number } {
-  return { uWeights: gaussianTable(params.blurRadius, params.blurSigma), uRangeFactor: 1 / (2 * params.blurRangeSigma * params.blurRangeSigma) };
+  return { uWeights: gaussianTable(params.blurRadius, params.blurSigma).weights, uRangeFactor: 1 / (2 * params.blurRangeSigma * params.blurRangeSigma) };
 }
 
 /** The world-space unit vector towards a light at (azimuth, elevation) degrees, y up. */
@@ -84,7 +107,6 @@ export function lightDirectionWorld(azimuthDeg: number, elevationDeg: number): v
 
 export interface ShadingUniforms {
   uProjection: mat4;
-  uView: number;
   uAOEnabled: number;
   uAmbient: readonly number[];
   uLightColor: readonly number[];
@@ -100,13 +122,12 @@ export function debugViewIndex(view: DebugView): number {
   return DEBUG_VIEWS.indexOf(view);
 }
 
-/** The shading pass's uniforms: the light moved into view space, the debug view as its index. */
+/** The shading pass's uniforms: the light moved into view space (the debug view is a #define, debugViewIndex). */
 export function shadingUniforms(params: Params, camera: Camera): ShadingUniforms {
   const toView = mat3.fromMat4(mat3.create(), camera.view);
   const direction = vec3.transformMat3(vec3.create(), lightDirectionWorld(params.lightAzimuth, params.lightElevation), toView);
   return {
     uProjection: camera.projection,
-    uView: debugViewIndex(params.debugView),
     uAOEnabled: params.aoEnabled ? 1 : 0,
     uAmbient: params.ambient,
     uLightColor: params.lightColor,

@@ -15,12 +15,28 @@ float gbuffer_depth(ivec2 pixel) {
   return texelFetch(uDepth, pixel, 0).r;
 }
 
+// The same reads at a texel centre's texture coordinate. The targets are nearest-filtered and
+// clamped, so texture() returns exactly that texel; on SwiftShader it costs about 60% of a
+// texelFetch, which checks bounds on every read. The hot loops use these.
+float gbuffer_depthAt(vec2 uv) {
+  return texture(uDepth, uv).r;
+}
+
+vec3 gbuffer_normalAt(vec2 uv) {
+  return texture(uNormal, uv).xyz;
+}
+
 bool gbuffer_isBackground(float z) {
   return z >= 0.0;
 }
 
 vec3 gbuffer_normal(ivec2 pixel) {
   return texelFetch(uNormal, pixel, 0).xyz;
+}
+
+// The view-space position at texture coordinate `uv`, whose view z is `z`.
+vec3 gbuffer_viewPositionAt(vec2 uv, float z) {
+  return projection_viewPosition(uv * 2.0 - 1.0, z);
 }
 
 // The view-space position at the centre of `pixel`, whose view z is `z`.

@@ -23,9 +23,10 @@ vec4 kernel_point(int i) {
 }
 
 // TBN by Gram-Schmidt from the normal and the noise tile's vector at this pixel: the kernel turns
-// about the normal by a different angle in each pixel of the tile.
-mat3 kernel_tangentBasis(ivec2 pixel, vec3 n) {
-  vec3 noise = vec3(texelFetch(uNoise, pixel % NOISE_SIZE, 0).xy, 0.0);
+// about the normal by a different angle in each pixel of the tile. uNoise repeats, so the tile
+// is read at gl_FragCoord / NOISE_SIZE with no integer modulo.
+mat3 kernel_tangentBasis(vec3 n) {
+  vec3 noise = vec3(texture(uNoise, gl_FragCoord.xy / float(NOISE_SIZE)).xy, 0.0);
   vec3 t = noise - n * dot(noise, n);
   // The noise vector can be parallel to a normal that lies in the view plane: pick another axis.
   if (dot(t, t) < 1e-6) t = abs(n.x) < 0.9 ? vec3(1.0, 0.0, 0.0) - n * n.x : vec3(0.0, 1.0, 0.0) - n * n.y;
@@ -33,11 +34,30 @@ mat3 kernel_tangentBasis(ivec2 pixel, vec3 n) {
   return mat3(t, cross(n, t), n);
 }
 
-// The pixel a view-space point projects to; false when it is behind the camera or off screen.
-bool kernel_project(vec3 S, ivec2 size, out ivec2 q) {
-  vec4 clip = uProjection * vec4(S, 1.0);
-  q = ivec2(-1);
-  if (clip.w <= 0.0) return false;
-  q = ivec2(floor((clip.xy / clip.w * 0.5 + 0.5) * vec2(size)));
-  return all(greaterThanEqual(q, ivec2(0))) && all(lessThan(q, size));
+// Projection to and from texture coordinates without a divide by a matrix entry per sample; the
+// projection's w row is (0, 0, m23, m33) and its x, y rows have no cross terms (m_cr =
+// uProjection[c][r], chunks/projection). From clip = M (S, 1), st = ndc / 2 + 1/2 and
+// w = m23 z + m33:
+//   st   = (S.xy (m00, m11) / 2 + S.z (m20, m21) / 2 + (m30, m31) / 2) / w + 1/2
+//   P.xy = w (2 uv - 1) / (m00, m11) - z (m20, m21) / (m00, m11) - (m30, m31) / (m00, m11)
+// src/uniforms.ts (projectionConstants) folds them into:
+//   uToTexture[0] = (m00/2, m11/2, m20/2, m21/2), uToTexture[1] = (m30/2, m31/2, m23, m33)
+//   uToView[0] = (2/m00, 2/m11, -1/m00, -1/m11), uToView[1] = (-m20/m00, -m21/m11, -m30/m00, -m31/m11)
+uniform vec4 uToTexture[2];
+uniform vec4 uToView[2];
+
+// The view-space position seen at texture coordinate uv, whose view z is z.
+vec3 kernel_viewPosition(vec2 uv, float z) {
+  float w = uToTexture[1].z * z + uToTexture[1].w;
+  return vec3(w * (uv * uToView[0].xy + uToView[0].zw) + z * uToView[1].xy + uToView[1].zw, z);
+}
+
+// The texel a view-space point S projects to, as the texture coordinate of that texel's centre
+// (so a nearest-filtered texture() reads exactly that texel). Returns false when S is behind the
+// camera or off screen; uv is then still a valid coordinate, for a branch-free caller.
+bool kernel_project(vec3 S, vec2 size, out vec2 uv) {
+  float w = uToTexture[1].z * S.z + uToTexture[1].w;
+  vec2 st = (S.xy * uToTexture[0].xy + S.z * uToTexture[0].zw + uToTexture[1].xy) / w + 0.5;
+  uv = (floor(st * size) + 0.5) / size;
+  return w > 0.0 && all(greaterThanEqual(st, vec2(0.0))) && all(lessThan(st, vec2(1.0)));
 }

@@ -44,3 +44,45 @@ export function numberLines(source: string): string {
   const width = String(lines.length).length;
   return lines.map((line, i) => `${String(i + 1).padStart(width, ' ')}: ${line}`).join('\n');
 }
+
+/** Loops longer than this stay loops: unrolled N = 576 reference kernels would take minutes to compile. */
+export const UNROLL_LIMIT = 64;
+
+const UNROLL = /^[ \t]*#pragma[ \t]+unroll[ \t]*\n[ \t]*for[ \t]*\([ \t]*int[ \t]+(\w+)[ \t]*=[ \t]*0[ \t]*;[ \t]*\1[ \t]*<[ \t]*(\w+)[ \t]*;[ \t]*\1\+\+[ \t]*\)[ \t]*\{/gm;
+
+/**
+ * Unrolls every `#pragma unroll` loop of the form `for (int i = 0; i < COUNT; i++) { ... }` whose
+ * COUNT is an integer literal or a define, into COUNT blocks that each start with
+ * `const int i = k;`. GLSL ES has no portable unroll hint, and SwiftShader (the CPU renderer of
+ * headless Chrome) runs loops as loops: on it a 16-tap loop costs about twice the same 16 taps
+ * written out. Loop bodies must not `break` or `continue` (there is no loop left to leave).
+ * A count above UNROLL_LIMIT leaves the loop as it is.
+ * @throws Error for an unknown count, or a body that breaks or continues.
+ */
+export function unrollLoops(source: string, defines: Defines, from = 'shader'): string {
+  let out = '';
+  let last = 0;
+  for (const match of source.matchAll(UNROLL)) {
+    const [header, index, countName] = match as unknown as [string, string, string];
+    const start = match.index!;
+    // The body: from after the header's `{` to its matching `}`.
+    let depth = 1;
+    let end = start + header.length;
+    for (; end < source.length && depth > 0; end++) {
+      if (source[end] === '{') depth++;
+      else if (source[end] === '}') depth--;
+    }
+    if (depth !== 0) throw new Error(`${from}: #pragma unroll loop over ${index} has no closing brace`);
+    const body = source.slice(start + header.length, end - 1);
+    const value = /^\d+$/.test(countName) ? Number(countName) : defines[countName];
+    if (typeof value !== 'number' || !Number.isInteger(value) || value < 0) {
+      throw new Error(`${from}: #pragma unroll loop bound '${countName}' is neither an integer nor an integer define`);
+    }
+    if (/\b(break|continue)\b/.test(body)) throw new Error(`${from}: #pragma unroll loop over ${index} must not break or continue`);
+    out += source.slice(last, start);
+    if (value > UNROLL_LIMIT) out += source.slice(start, end);
+    else for (let k = 0; k < value; k++) out += `{ const int ${index} = ${k};${body}}\n`;
+    last = end;
+  }
+  return out + source.slice(last);
+}

@@ -4,7 +4,7 @@
  * twgl.setUniforms silently skips a name the program does not have.
  */
 import * as twgl from 'twgl.js';
-import { injectDefines, numberLines, resolveIncludes, type Defines } from './include.js';
+import { injectDefines, numberLines, resolveIncludes, unrollLoops, type Defines } from './include.js';
 import type { Resources } from './resources.js';
 import { chunks } from './shaders.js';
 
@@ -49,9 +49,9 @@ function compile(gl: WebGL2RenderingContext, type: number, source: string, label
   return shader;
 }
 
-/** Assembles the final GLSL of one stage: includes, then defines after `#version`. */
+/** Assembles the final GLSL of one stage: includes, `#pragma unroll` loops, then defines after `#version`. */
 export function assembleSource(source: string, defines: Defines, label: string): string {
-  return injectDefines(resolveIncludes(source, chunks, label), defines, label);
+  return injectDefines(unrollLoops(resolveIncludes(source, chunks, label), defines, label), defines, label);
 }
 
 function activeUniforms(gl: WebGL2RenderingContext, program: WebGLProgram): Set<string> {

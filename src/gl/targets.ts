@@ -6,7 +6,7 @@
 import { requireExtension } from './context.js';
 import type { Resources } from './resources.js';
 
-export type TargetFormat = 'r8' | 'r32f' | 'rgba16f' | 'rgba8' | 'srgba8' | 'depth24';
+export type TargetFormat = 'r8' | 'r32f' | 'rg32f' | 'rgba16f' | 'rgba8' | 'srgba8' | 'depth24';
 
 interface FormatInfo {
   internalFormat: number;
@@ -19,6 +19,7 @@ interface FormatInfo {
 const FORMATS: Record<TargetFormat, FormatInfo> = {
   r8: { internalFormat: 0x8229 /* R8 */, format: 0x1903 /* RED */, type: 0x1401 /* UNSIGNED_BYTE */, float: false },
   r32f: { internalFormat: 0x822e /* R32F */, format: 0x1903 /* RED */, type: 0x1406 /* FLOAT */, float: true },
+  rg32f: { internalFormat: 0x8230 /* RG32F */, format: 0x8227 /* RG */, type: 0x1406 /* FLOAT */, float: true },
   rgba16f: { internalFormat: 0x881a /* RGBA16F */, format: 0x1908 /* RGBA */, type: 0x140b /* HALF_FLOAT */, float: true },
   rgba8: { internalFormat: 0x8058 /* RGBA8 */, format: 0x1908 /* RGBA */, type: 0x1401 /* UNSIGNED_BYTE */, float: false },
   // Linear values in, sRGB-encoded storage: 8 bits without banding in the darks.
@@ -31,13 +32,30 @@ export interface TargetSpec {
   format: TargetFormat;
   /** Channel contents and space, shown in the docs and the debug views. */
   doc: string;
+  /**
+   * Bilinear filtering for passes that read it with texture() between texels (the separable
+   * filter's paired taps). A float target gets it only where the context has
+   * OES_texture_float_linear; `Targets.linear` says whether it did. texelFetch ignores it.
+   */
+  linear?: boolean;
+  /** 'half': half the width and height (rounded up), for the half-resolution obscurance. */
+  scale?: 'full' | 'half';
+}
+
+/** The size of a target of `spec` in a frame of width x height. */
+export function targetSize(spec: TargetSpec, width: number, height: number): { width: number; height: number } {
+  return spec.scale === 'half' ? { width: Math.ceil(width / 2), height: Math.ceil(height / 2) } : { width, height };
 }
 
 export interface Targets<Name extends string> {
   readonly textures: Readonly<Record<Name, WebGLTexture>>;
+  /** Whether each target is bilinear-filtered (asked for with `linear` and supported). */
+  readonly linear: Readonly<Record<Name, boolean>>;
   readonly width: number;
   readonly height: number;
-  /** A framebuffer with `colors` as COLOR_ATTACHMENT0.. in order and an optional depth target. */
+  /** The size of one target (the frame's, or half of it for a 'half' target). */
+  sizeOf(name: Name): { width: number; height: number };
+  /** A framebuffer with `colors` as COLOR_ATTACHMENT0.. in order and an optional depth target (all of one scale). */
   framebuffer(colors: readonly Name[], depth?: Name): WebGLFramebuffer;
   /** Re-specifies every texture's storage; returns false (and does nothing) when the size is unchanged. */
   resize(width: number, height: number): boolean;
@@ -66,12 +84,17 @@ export function createTargets<Name extends string>(
     requireExtension(gl, 'EXT_color_buffer_float', `to render to the float G-buffer targets (${names.filter((n) => FORMATS[specs[n].format].float).join(', ')})`);
   }
   const textures = {} as Record<Name, WebGLTexture>;
+  const linear = {} as Record<Name, boolean>;
+  const floatLinear = names.some((name) => specs[name].linear && FORMATS[specs[name].format].float) && gl.getExtension('OES_texture_float_linear') !== null;
   for (const name of names) {
     const texture = resources.texture();
     gl.bindTexture(gl.TEXTURE_2D, texture);
-    // Every pass reads targets with texelFetch: nearest, clamped, no mips.
-    gl.texParameteri(gl.TEXTURE_2D, gl.TEXTURE_MIN_FILTER, gl.NEAREST);
-    gl.texParameteri(gl.TEXTURE_2D, gl.TEXTURE_MAG_FILTER, gl.NEAREST);
+    // Passes read targets at texel centres (texelFetch, or texture() at the centre): nearest,
+    // clamped, no mips; bilinear only where a pass asks for it between texels.
+    linear[name] = Boolean(specs[name].linear) && (!FORMATS[specs[name].format].float || floatLinear);
+    const filter = linear[name] ? gl.LINEAR : gl.NEAREST;
+    gl.texParameteri(gl.TEXTURE_2D, gl.TEXTURE_MIN_FILTER, filter);
+    gl.texParameteri(gl.TEXTURE_2D, gl.TEXTURE_MAG_FILTER, filter);
     gl.texParameteri(gl.TEXTURE_2D, gl.TEXTURE_WRAP_S, gl.CLAMP_TO_EDGE);
     gl.texParameteri(gl.TEXTURE_2D, gl.TEXTURE_WRAP_T, gl.CLAMP_TO_EDGE);
     textures[name] = texture;
@@ -94,13 +117,17 @@ export function createTargets<Name extends string>(
 
   return {
     textures,
+    linear,
     get width() {
       return width;
     },
     get height() {
       return height;
     },
+    sizeOf: (name) => targetSize(specs[name], width, height),
     framebuffer(colors, depth) {
+      const scales = new Set([...colors, ...(depth !== undefined ? [depth] : [])].map((name) => specs[name].scale ?? 'full'));
+      if (scales.size > 1) throw new Error(`alchemy-ao: framebuffer [${colors.join(', ')}] mixes full- and half-size targets`);
       const fbo = resources.framebuffer();
       gl.bindFramebuffer(gl.FRAMEBUFFER, fbo);
       colors.forEach((name, i) => gl.framebufferTexture2D(gl.FRAMEBUFFER, gl.COLOR_ATTACHMENT0 + i, gl.TEXTURE_2D, textures[name], 0));
@@ -119,13 +146,14 @@ export function createTargets<Name extends string>(
       gl.bindFramebuffer(gl.FRAMEBUFFER, readBuffer);
       gl.framebufferTexture2D(gl.FRAMEBUFFER, gl.COLOR_ATTACHMENT0, gl.TEXTURE_2D, textures[name], 0);
       gl.readBuffer(gl.COLOR_ATTACHMENT0);
+      const size = targetSize(specs[name], width, height);
       let out: Float32Array;
       if (FORMATS[format].float) {
-        out = new Float32Array(width * height * 4);
-        gl.readPixels(0, 0, width, height, gl.RGBA, gl.FLOAT, out);
+        out = new Float32Array(size.width * size.height * 4);
+        gl.readPixels(0, 0, size.width, size.height, gl.RGBA, gl.FLOAT, out);
       } else {
-        const bytes = new Uint8Array(width * height * 4);
-        gl.readPixels(0, 0, width, height, gl.RGBA, gl.UNSIGNED_BYTE, bytes);
+        const bytes = new Uint8Array(size.width * size.height * 4);
+        gl.readPixels(0, 0, size.width, size.height, gl.RGBA, gl.UNSIGNED_BYTE, bytes);
         out = Float32Array.from(bytes, (b) => b / 255);
       }
       gl.framebufferTexture2D(gl.FRAMEBUFFER, gl.COLOR_ATTACHMENT0, gl.TEXTURE_2D, null, 0);
@@ -139,8 +167,9 @@ export function createTargets<Name extends string>(
       }
       for (const name of names) {
         const info = FORMATS[specs[name].format];
+        const size = targetSize(specs[name], w, h);
         gl.bindTexture(gl.TEXTURE_2D, textures[name]);
-        gl.texImage2D(gl.TEXTURE_2D, 0, info.internalFormat, w, h, 0, info.format, info.type, null);
+        gl.texImage2D(gl.TEXTURE_2D, 0, info.internalFormat, size.width, size.height, 0, info.format, info.type, null);
       }
       gl.bindTexture(gl.TEXTURE_2D, null);
       width = w;

@@ -8,7 +8,7 @@
  */
 import type { FullscreenTriangle } from '../gl/fullscreen.js';
 import { NOISE_SIZE } from '../sampling/noise.js';
-import { bilateral2dUniforms, separableBlurUniforms } from '../uniforms.js';
+import { bilateral2dUniforms, blurReadsNormals, separableBlurUniforms } from '../uniforms.js';
 import { createFullscreenPass } from './fullscreen-pass.js';
 import type { Output, Pass } from './types.js';
 import separableFragment from '../../shaders/separable-blur.frag.glsl?raw';
@@ -16,8 +16,10 @@ import bilateral2dFragment from '../../shaders/bilateral2d.frag.glsl?raw';
 import boxFragment from '../../shaders/box.frag.glsl?raw';
 
 export interface SeparableBlurInputs {
+  /** RG32F: obscurance and view z (the AO passes' output, or the first direction's). */
   ao: WebGLTexture;
-  depth: WebGLTexture;
+  /** Whether `ao` is bilinear-filtered: one read per tap pair instead of two. */
+  aoLinear: boolean;
   normal: WebGLTexture;
   direction: 'horizontal' | 'vertical';
   /** Bilateral (depth and normal weights) when true, plain Gaussian when false. */
@@ -31,21 +33,28 @@ export interface FilterInputs {
   output: Output;
 }
 
-const DIRECTIONS = { horizontal: [1, 0], vertical: [0, 1] } as const;
-
-/** Creates the separable filter: one direction per render, Gaussian or depth- and normal-aware bilateral. */
+/** Creates the separable filter: one direction per render, Gaussian or depth- (and normal-) aware bilateral. */
 export function createSeparableBlurPass(gl: WebGL2RenderingContext, triangle: FullscreenTriangle): Pass<SeparableBlurInputs> {
+  const step = new Float32Array(2);
   return createFullscreenPass<SeparableBlurInputs>(gl, triangle, {
     name: 'separable-blur',
     fragment: separableFragment,
-    defines: ({ edgeAware }, { params }) => ({ BLUR_RADIUS: params.blurRadius, EDGE_AWARE: edgeAware }),
-    uniforms: ({ ao, depth, normal, direction, edgeAware }, { params }) => ({
-      ...separableBlurUniforms(params, edgeAware),
-      uAO: ao,
-      uDepth: depth,
-      ...(edgeAware ? { uNormal: normal } : {}),
-      uDirection: DIRECTIONS[direction],
+    defines: ({ edgeAware, aoLinear }, { params }) => ({
+      TAP_COUNT: Math.ceil(params.blurRadius / 2),
+      EDGE_AWARE: edgeAware,
+      NORMAL_AWARE: blurReadsNormals(params, edgeAware),
+      LINEAR_TAPS: aoLinear,
     }),
+    uniforms: ({ ao, normal, direction, edgeAware, output }, { params }) => {
+      step[0] = direction === 'horizontal' ? 1 / output.width : 0;
+      step[1] = direction === 'vertical' ? 1 / output.height : 0;
+      return {
+        ...separableBlurUniforms(params, edgeAware),
+        uAO: ao,
+        ...(blurReadsNormals(params, edgeAware) ? { uNormal: normal } : {}),
+        uStep: step,
+      };
+    },
   });
 }
 

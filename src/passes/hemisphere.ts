@@ -8,6 +8,7 @@ import { createProgramSlot } from '../gl/program.js';
 import { createResources } from '../gl/resources.js';
 import { createKernel } from '../sampling/kernel.js';
 import { createNoise, NOISE_SIZE } from '../sampling/noise.js';
+import { projectionConstants } from '../uniforms.js';
 import { bindOutput, type Frame, type Output, type Pass } from './types.js';
 
 export interface HemisphereInputs {
@@ -27,6 +28,9 @@ function upload(gl: WebGL2RenderingContext, texture: WebGLTexture, internalForma
   gl.bindTexture(gl.TEXTURE_2D, texture);
   gl.texParameteri(gl.TEXTURE_2D, gl.TEXTURE_MIN_FILTER, gl.NEAREST);
   gl.texParameteri(gl.TEXTURE_2D, gl.TEXTURE_MAG_FILTER, gl.NEAREST);
+  // The noise tile is read with texture() at gl_FragCoord / NOISE_SIZE: it must repeat.
+  gl.texParameteri(gl.TEXTURE_2D, gl.TEXTURE_WRAP_S, gl.REPEAT);
+  gl.texParameteri(gl.TEXTURE_2D, gl.TEXTURE_WRAP_T, gl.REPEAT);
   gl.texImage2D(gl.TEXTURE_2D, 0, internalFormat, width, height, 0, format, gl.FLOAT, data);
   gl.bindTexture(gl.TEXTURE_2D, null);
 }
@@ -48,6 +52,7 @@ export function createHemispherePass(gl: WebGL2RenderingContext, triangle: Fulls
   let kernelKey = '';
   let kernel: Float32Array = new Float32Array(0);
   let noiseSeed = -1;
+  const projection = new Float32Array(16);
   return {
     render({ depth, normal, output }, frame) {
       const { params } = frame;
@@ -64,7 +69,7 @@ export function createHemispherePass(gl: WebGL2RenderingContext, triangle: Fulls
       }
       const program = slot.get({ SAMPLE_COUNT: params.samples, NOISE_SIZE, KERNEL_IN_UNIFORMS: inUniforms });
       bindOutput(gl, output);
-      program.use({ ...spec.uniforms(frame), uDepth: depth, uNormal: normal, ...(inUniforms ? { uKernelPoints: kernel } : { uKernel: kernelTexture }), uNoise: noiseTexture });
+      program.use({ ...spec.uniforms(frame), ...projectionConstants(frame.camera.projection, projection), uDepth: depth, uNormal: normal, ...(inUniforms ? { uKernelPoints: kernel } : { uKernel: kernelTexture }), uNoise: noiseTexture });
       triangle.draw();
     },
     dispose: () => resources.dispose(),

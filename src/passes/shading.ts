@@ -3,7 +3,8 @@
  * the debug views (shaders/shading.frag.glsl).
  */
 import type { FullscreenTriangle } from '../gl/fullscreen.js';
-import { debugViewDefines, shadingUniforms } from '../uniforms.js';
+import type { DebugView } from '../params.js';
+import { debugViewDefines, debugViewIndex, shadingUniforms } from '../uniforms.js';
 import { createFullscreenPass } from './fullscreen-pass.js';
 import type { Output, Pass } from './types.js';
 import fragment from '../../shaders/shading.frag.glsl?raw';
@@ -21,19 +22,32 @@ export interface ShadingInputs {
 
 const VIEW_DEFINES = debugViewDefines();
 
+/** What each view's program reads, beyond the depth every view reads; the rest are compiled out. */
+const VIEW_READS: Record<DebugView, readonly string[]> = {
+  final: ['uNormal', 'uAlbedo', 'uAO', 'uAOEnabled', 'uAmbient', 'uLightColor', 'uLightDirection', 'uBackground'],
+  aoBlurred: ['uAO'],
+  aoRaw: ['uAORaw'],
+  aoOnly: ['uNormal', 'uAO', 'uAOEnabled', 'uAmbient', 'uLightColor', 'uLightDirection'],
+  positions: ['uFar'],
+  normals: ['uNormal'],
+  albedo: ['uAlbedo', 'uBackground'],
+  depth: ['uFar'],
+};
+
+/** The record the view's program declares: the uniform check in src/gl/program.ts holds it to exactly that. */
+function shadingRecord(view: DebugView, all: Record<string, unknown>): Record<string, unknown> {
+  const record: Record<string, unknown> = { uProjection: all.uProjection, uDepth: all.uDepth };
+  for (const name of VIEW_READS[view]) record[name] = all[name];
+  return record;
+}
+
 /** Creates the Blinn-Phong shading pass, which also draws the debug views. */
 export function createShadingPass(gl: WebGL2RenderingContext, triangle: FullscreenTriangle): Pass<ShadingInputs> {
   return createFullscreenPass<ShadingInputs>(gl, triangle, {
     name: 'shading',
     fragment,
-    defines: () => VIEW_DEFINES,
-    uniforms: ({ depth, normal, albedo, ao, aoRaw }, { params, camera }) => ({
-      ...shadingUniforms(params, camera),
-      uDepth: depth,
-      uNormal: normal,
-      uAlbedo: albedo,
-      uAO: ao,
-      uAORaw: aoRaw,
-    }),
+    // One program per debug view (VIEW): the final image's holds only what it reads.
+    defines: (_, { params }) => ({ ...VIEW_DEFINES, VIEW: debugViewIndex(params.debugView) }),
+    uniforms: ({ depth, normal, albedo, ao, aoRaw }, { params, camera }) => shadingRecord(params.debugView, { ...shadingUniforms(params, camera), uDepth: depth, uNormal: normal, uAlbedo: albedo, uAO: ao, uAORaw: aoRaw }),
   });
 }

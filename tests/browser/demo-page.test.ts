@@ -136,7 +136,7 @@ describe('the demo page', () => {
         };
       });
     };
-    await expect(session.open({}, undefined, hide)).rejects.toThrow(/lacks EXT_color_buffer_float, needed to render to the float G-buffer targets \(depth, normal\)/);
+    await expect(session.open({}, undefined, hide)).rejects.toThrow(/lacks EXT_color_buffer_float, needed to render to the float G-buffer targets \(depth, normal, aoRaw/);
   });
 
   it('renders the same image after the context is lost and restored', async () => {

@@ -1,7 +1,7 @@
 import { readdirSync, readFileSync } from 'node:fs';
 import { join } from 'node:path';
 import { describe, expect, it } from 'vitest';
-import { injectDefines, numberLines, resolveIncludes } from '../../src/gl/include.js';
+import { injectDefines, numberLines, resolveIncludes, unrollLoops, UNROLL_LIMIT } from '../../src/gl/include.js';
 import { chunks } from '../../src/gl/shaders.js';
 import { assembleSource } from '../../src/gl/program.js';
 import { debugViewDefines } from '../../src/uniforms.js';
@@ -32,6 +32,30 @@ describe('the #include resolver', () => {
   });
 });
 
+describe('#pragma unroll', () => {
+  const loop = (count: string, body = ' sum += w[i]; ') => `float f() {\n  #pragma unroll\n  for (int i = 0; i < ${count}; i++) {${body}}\n  return sum;\n}`;
+  it('writes the loop out once per iteration, with the index a constant', () => {
+    const out = unrollLoops(loop('N'), { N: 3 });
+    expect(out).not.toMatch(/for|pragma/);
+    expect(out.match(/const int i = \d;/g)).toEqual(['const int i = 0;', 'const int i = 1;', 'const int i = 2;']);
+    expect(out.match(/sum \+= w\[i\];/g)).toHaveLength(3);
+    expect(out.endsWith('\n  return sum;\n}')).toBe(true);
+  });
+  it('keeps nested braces inside each copy', () => {
+    const out = unrollLoops(loop('2', ' if (a) { b(); } '), {});
+    expect(out.match(/\{ b\(\); \}/g)).toHaveLength(2);
+  });
+  it('leaves loops past the limit and loops without the pragma alone', () => {
+    expect(unrollLoops(loop('N'), { N: UNROLL_LIMIT + 1 })).toBe(loop('N'));
+    const plain = 'for (int i = 0; i < N; i++) { x(); }';
+    expect(unrollLoops(plain, { N: 4 })).toBe(plain);
+  });
+  it('refuses a bound it cannot read and a body that breaks or continues', () => {
+    expect(() => unrollLoops(loop('M'), { N: 3 }, 'blur.frag')).toThrow(/blur\.frag: #pragma unroll loop bound 'M'/);
+    expect(() => unrollLoops(loop('2', ' if (a) continue; '), {})).toThrow(/must not break or continue/);
+  });
+});
+
 describe('every shader file', () => {
   it('exists as a chunk or a stage', () => {
     expect(stages.length).toBeGreaterThanOrEqual(6);
@@ -44,7 +68,7 @@ describe('every shader file', () => {
       expect(lines[1]).toMatch(/^#define SHADER_NAME [a-z0-9-]+$/);
       expect(lines[2]).toMatch(/^\/\/ \S/);
       // Resolves with real chunks and a define set: no unknown include, version still first.
-      const assembled = assembleSource(lines.join('\n'), { SAMPLE_COUNT: 8 }, file);
+      const assembled = assembleSource(lines.join('\n'), { SAMPLE_COUNT: 8, TAP_COUNT: 2 }, file);
       expect(assembled.startsWith('#version 300 es\n#define SAMPLE_COUNT 8\n')).toBe(true);
       expect(assembled).not.toMatch(/#include/);
     });

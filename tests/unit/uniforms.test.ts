@@ -1,7 +1,8 @@
 import { mat4, vec3 } from 'gl-matrix';
 import { describe, expect, it } from 'vitest';
 import { defaultParams, withParams } from '../../src/params.js';
-import { alchemyUniforms, bilateral2dUniforms, crytekUniforms, lightDirectionWorld, separableBlurUniforms, shadingUniforms } from '../../src/uniforms.js';
+import { alchemyUniforms, bilateral2dUniforms, debugViewIndex, crytekUniforms, lightDirectionWorld, projectionConstants, separableBlurUniforms, shadingUniforms } from '../../src/uniforms.js';
+import { gaussianWeights, pairedTaps } from '../../src/sampling/gaussian.js';
 import { orbitCamera, orbitEye } from '../../src/scene/camera.js';
 
 const camera = orbitCamera({ target: [0, 0, 0], distance: 10, azimuth: 30, elevation: 20, fovY: 60 }, 1.5, 5);
@@ -12,17 +13,63 @@ describe('toUniforms', () => {
     const u = alchemyUniforms(params, camera);
     expect(u.uIntensityScale).toBeCloseTo((2 * 0.3) / 24, 12);
     expect([u.uRadius, u.uBias, u.uContrast, u.uEpsilon]).toEqual([0.7, 0.01, 3, 2e-4]);
-    expect(u.uProjection).toBe(camera.projection);
+  });
+
+  // The GLSL of chunks/kernel.glsl, in TypeScript: project to texture coordinates, and back.
+  const toTexture = (c: Float32Array, S: number[]) => {
+    const w = c[6]! * S[2]! + c[7]!;
+    return [(S[0]! * c[0]! + S[2]! * c[2]! + c[4]!) / w + 0.5, (S[1]! * c[1]! + S[2]! * c[3]! + c[5]!) / w + 0.5];
+  };
+  const toView = (t: Float32Array, v: Float32Array, uv: number[], z: number) => {
+    const w = t[6]! * z + t[7]!;
+    return [w * (uv[0]! * v[0]! + v[2]!) + z * v[4]! + v[6]!, w * (uv[1]! * v[1]! + v[3]!) + z * v[5]! + v[7]!, z];
+  };
+  for (const [name, projection] of [
+    ['perspective', mat4.perspective(mat4.create(), 1, 1.5, 0.1, 50)],
+    ['off-centre frustum', mat4.frustum(mat4.create(), -0.1, 0.2, -0.05, 0.12, 0.1, 50)],
+    ['orthographic', mat4.ortho(mat4.create(), -3, 5, -2, 4, 0.1, 50)],
+  ] as const) {
+    it(`folds the ${name} projection into constants that agree with the matrix, both ways`, () => {
+      const { uToTexture, uToView } = projectionConstants(projection);
+      for (const S of [[0.3, -0.2, -2], [-1.5, 1, -7], [2, 2.5, -30]]) {
+        const clip = [0, 1, 3].map((r) => projection[r]! * S[0]! + projection[4 + r]! * S[1]! + projection[8 + r]! * S[2]! + projection[12 + r]!);
+        const uv = toTexture(uToTexture, S);
+        expect(uv[0]).toBeCloseTo(clip[0]! / clip[2]! / 2 + 0.5, 9);
+        expect(uv[1]).toBeCloseTo(clip[1]! / clip[2]! / 2 + 0.5, 9);
+        const back = toView(uToTexture, uToView, uv, S[2]!);
+        for (let i = 0; i < 3; i++) expect(back[i]).toBeCloseTo(S[i]!, 6);
+      }
+    });
+  }
+
+  it('pairs Gaussian taps into bilinear reads that give the same blur', () => {
+    for (const [radius, sigma] of [[4, 3], [2, 1.7], [5, 2], [1, 1]] as const) {
+      const weights = gaussianWeights(radius, sigma);
+      const taps = pairedTaps(weights);
+      expect(taps.length).toBe(2 * Math.ceil(radius / 2));
+      // A bilinear read at offset o = k + f returns (1 - f) A[k] + f A[k + 1]; summed over the
+      // pairs this must reproduce each tap's weight exactly.
+      const implied = new Float64Array(radius + 2);
+      for (let k = 0; k < taps.length; k += 2) {
+        const o = taps[k]!;
+        const base = Math.floor(o);
+        implied[base] = implied[base]! + taps[k + 1]! * (1 - (o - base));
+        implied[base + 1] = implied[base + 1]! + taps[k + 1]! * (o - base);
+      }
+      for (let i = 1; i <= radius; i++) expect(implied[i]).toBeCloseTo(weights[i]!, 6);
+      expect(implied[radius + 1]).toBeCloseTo(0, 9);
+    }
   });
 
   it('gives each filter exactly the uniforms its shader declares', () => {
     const params = withParams(defaultParams(), { blurRadius: 6, blurRangeSigma: 0.5 });
-    expect(Object.keys(separableBlurUniforms(params, false))).toEqual(['uWeights']);
-    expect(Object.keys(separableBlurUniforms(params, true)).sort()).toEqual(['uDepthTolerance', 'uNormalPower', 'uWeights']);
-    expect((separableBlurUniforms(params, false).uWeights as Float32Array).length).toBe(7);
+    expect(Object.keys(separableBlurUniforms(params, false)).sort()).toEqual(['uCentreWeight', 'uTaps']);
+    expect(Object.keys(separableBlurUniforms(withParams(params, { blurNormalPower: 8 }), true)).sort()).toEqual(['uCentreWeight', 'uDepthTolerance', 'uNormalPower', 'uTaps']);
+    expect(Object.keys(separableBlurUniforms(withParams(params, { blurNormalPower: 0 }), true)).sort()).toEqual(['uCentreWeight', 'uDepthTolerance', 'uTaps']);
+    expect((separableBlurUniforms(params, false).uTaps as Float32Array).length).toBe(6);
     // The table is built once per setting, not once per frame.
-    expect(separableBlurUniforms(params, true).uWeights).toBe(separableBlurUniforms(params, false).uWeights);
-    expect(separableBlurUniforms(withParams(params, { blurSigma: 2 }), true).uWeights).not.toBe(separableBlurUniforms(params, true).uWeights);
+    expect(separableBlurUniforms(params, true).uTaps).toBe(separableBlurUniforms(params, false).uTaps);
+    expect(separableBlurUniforms(withParams(params, { blurSigma: 2 }), true).uTaps).not.toBe(separableBlurUniforms(params, true).uTaps);
     const b = bilateral2dUniforms(params);
     expect(b.uRangeFactor).toBeCloseTo(1 / (2 * 0.25), 12);
     // The 2D spatial weights w[|dx|] w[|dy|] over the (2R+1)^2 window sum to 1.
@@ -49,7 +96,7 @@ describe('toUniforms', () => {
   });
 
   it('maps the debug view to its index in the schema', () => {
-    expect(shadingUniforms(withParams(defaultParams(), { debugView: 'normals' }), camera).uView).toBe(5);
+    expect(debugViewIndex('normals')).toBe(5);
     expect(shadingUniforms(defaultParams(), camera).uAOEnabled).toBe(1);
   });
 });
