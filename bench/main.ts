@@ -91,8 +91,8 @@ const api = {
     const params = withParams(defaultParams(), patch);
     return time(frames, warmup, () => pipeline.render(scene, camera, params, undefined, timer));
   },
-  /** Times the floor pass with `fetches` depth reads per pixel, on the frame's own depth target. */
-  async floor(fetches: number, frames: number, warmup: number) {
+  /** Times the floor pass with `fetches` depth reads per pixel (a loop, or `unrolled`), on the frame's own depth target. */
+  async floor(fetches: number, frames: number, warmup: number, unrolled = false) {
     const { scene, camera, pipeline } = state!;
     pipeline.render(scene, camera, defaultParams());
     const resources = createResources(gl);
@@ -103,12 +103,12 @@ const api = {
     const pass = createFullscreenPass<{ output: { framebuffer: WebGLFramebuffer; width: number; height: number } }>(gl, triangle, {
       name: 'bench-floor',
       fragment: floorFragment,
-      defines: () => ({ FETCHES: fetches }),
+      defines: () => ({ FETCHES: fetches, UNROLLED: unrolled }),
       uniforms: () => ({ uDepth: pipeline.depthTexture }),
     });
     const frame = { params: defaultParams(), camera };
     const result = await time(frames, warmup, () => {
-      timer.begin(`floor${fetches}`);
+      timer.begin(`floor${fetches}${unrolled ? ' unrolled' : ''}`);
       pass.render({ output: { framebuffer, width: targets.width, height: targets.height } }, frame);
       timer.end();
       timer.endFrame();
@@ -117,6 +117,38 @@ const api = {
     triangle.dispose();
     resources.dispose();
     return result;
+  },
+  /**
+   * The G-buffer at every `stride`-th pixel of each `stride`-th row (GL order, from stride / 2),
+   * with the camera: what the ray-traced reference needs for the RMSE column.
+   */
+  gbufferSamples(stride: number) {
+    const { scene, camera, pipeline } = state!;
+    pipeline.render(scene, camera, defaultParams());
+    const depth = pipeline.readTarget('depth');
+    const normal = pipeline.readTarget('normal');
+    const z: number[] = [];
+    const n: number[] = [];
+    const pixels: { x: number; y: number }[] = [];
+    for (let y = stride >> 1; y < pipeline.height; y += stride) {
+      for (let x = stride >> 1; x < pipeline.width; x += stride) {
+        const i = y * pipeline.width + x;
+        pixels.push({ x, y });
+        z.push(depth[i * 4]!);
+        n.push(normal[i * 4]!, normal[i * 4 + 1]!, normal[i * 4 + 2]!);
+      }
+    }
+    return { pixels, z, n, view: Array.from(camera.view), projection: Array.from(camera.projection), width: pipeline.width, height: pipeline.height };
+  },
+  /** The obscurance the frame shades with, at the same pixels as gbufferSamples. */
+  aoSamples(patch: Partial<Params>, stride: number) {
+    const { scene, camera, pipeline } = state!;
+    const params = withParams(defaultParams(), patch);
+    pipeline.render(scene, camera, params);
+    const ao = pipeline.readTarget(params.filter === 'none' && params.resolution === 'full' ? 'aoRaw' : 'ao');
+    const out: number[] = [];
+    for (let y = stride >> 1; y < pipeline.height; y += stride) for (let x = stride >> 1; x < pipeline.width; x += stride) out.push(ao[(y * pipeline.width + x) * 4]!);
+    return out;
   },
   /** The current frame's obscurance as the shading pass shows it (aoBlurred view), PNG base64. */
   async aoImage(patch: Partial<Params>) {

@@ -55,7 +55,9 @@ const api = {
     composer = new EffectComposer(renderer);
     composer.setPixelRatio(1);
     composer.setSize(width, height);
-    composer.addPass(new RenderPass(scene, camera));
+    // N8AOPass renders the scene itself ("N8AOPass replaces RenderPass", its README); the others
+    // post-process a RenderPass's frame.
+    if (!peer.startsWith('N8AO')) composer.addPass(new RenderPass(scene, camera));
     aoOnly = undefined;
     if (peer === 'three GTAOPass') {
       const pass = new GTAOPass(scene, camera, width, height);

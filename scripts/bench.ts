@@ -10,12 +10,19 @@
  *   npm run bench -- --out DIR --frames N --sizes 1280x720,640x360 --no-sibenik --no-peers
  *                    --only TEXT   (only the configurations whose name contains TEXT)
  *                    --peers A,B   (only the peers whose name contains A or B)
+ *                    --no-rmse     (skip the ray-traced reference and the RMSE column)
  *
  * Writes DIR/bench.json (default bench/out/) and the AO image of every configuration.
  */
-import { existsSync, mkdirSync, writeFileSync } from 'node:fs';
+import { existsSync, mkdirSync, readFileSync, writeFileSync } from 'node:fs';
 import { join, resolve } from 'node:path';
+import { PNG } from 'pngjs';
 import { FILTERS, type Params } from '../src/params.js';
+import { buildRoom } from '../src/scene/builtin.js';
+import type { MeshData } from '../src/scene/mesh.js';
+import { parseObj } from '../src/scene/obj.js';
+import { rmse } from '../study/metrics.js';
+import { groundTruthAt, pointsAt } from '../study/reference.js';
 import { launchBrowser, openPage, startDemoServer } from '../tools/harness.js';
 import { repoRoot, sharedModelsDir } from '../tools/paths.js';
 
@@ -38,6 +45,8 @@ interface Row {
   /** Wall ms per readPixels-synced frame. */
   wallFrame: Stat;
   image?: string;
+  /** RMSE of the frame's obscurance against the ray-traced reference (SPEC section 6), over the sampled foreground pixels. */
+  rmse?: number;
 }
 
 const args = process.argv.slice(2);
@@ -67,17 +76,29 @@ function gpuFrames(passes: Record<string, number[]>): number[] {
 }
 
 const shared = sharedModelsDir();
-const scenes: { name: string; url?: string }[] = [{ name: 'room' }];
+const scenes: { name: string; url?: string; mesh: () => MeshData }[] = [{ name: 'room', mesh: buildRoom }];
 const sibenik = shared ? join(shared, 'sibenik/sibenik.obj') : undefined;
 if (!quick && !flag('no-sibenik')) {
-  if (sibenik && existsSync(sibenik)) scenes.push({ name: 'sibenik', url: `/@fs${sibenik}` });
-  else console.warn('[skip] Sibenik not found in ../shared/models: benchmarking the room only');
+  if (sibenik && existsSync(sibenik)) {
+    const dir = join(shared!, 'sibenik');
+    scenes.push({ name: 'sibenik', url: `/@fs${sibenik}`, mesh: () => parseObj({ obj: readFileSync(sibenik, 'utf8'), objFile: 'sibenik.obj', mtl: [{ text: readFileSync(join(dir, 'sibenik.mtl'), 'utf8'), file: 'sibenik.mtl' }] }) });
+  } else console.warn('[skip] Sibenik not found in ../shared/models: benchmarking the room only');
 }
+/** The RMSE column: the reference is traced at about this many pixels of each frame (a regular grid), with this many rays each. */
+const RMSE_POINTS = quick ? 400 : 57_600;
+const RMSE_RAYS = quick ? 16 : 256;
+const withRmse = !flag('no-rmse');
 
 const only = option('only');
-const configs: { config: string; patch: Partial<Params>; samples?: number; filter?: string; floor?: number }[] = [
-  ...SAMPLES.map((n) => ({ config: `floor: ${n} depth fetches`, patch: {}, floor: n })),
+const configs: { config: string; patch: Partial<Params>; samples?: number; filter?: string; floor?: number; unrolled?: boolean }[] = [
+  ...SAMPLES.flatMap((n) => [
+    { config: `floor: ${n} depth fetches`, patch: {}, floor: n },
+    { config: `floor: ${n} depth fetches, unrolled`, patch: {}, floor: n, unrolled: true },
+  ]),
   ...SAMPLES.flatMap((samples) => FILTERS.map((filter) => ({ config: `alchemy N=${samples} ${filter}`, patch: { samples, filter }, samples, filter }))),
+  ...SAMPLES.flatMap((samples) =>
+    (['none', 'bilateral'] as const).map((filter) => ({ config: `alchemy N=${samples} ${filter}, half resolution`, patch: { samples, filter, resolution: 'half' as const }, samples, filter })),
+  ),
   // The thesis' future-work question: is the kernel faster in a texture than in uniforms?
   ...SAMPLES.map((samples) => ({ config: `alchemy N=${samples} none, kernel in texture`, patch: { samples, filter: 'none' as const, kernelStorage: 'texture' as const }, samples, filter: 'none' })),
 ].filter((c) => !only || c.config.includes(only));
@@ -99,6 +120,44 @@ const progress = (label: string) => {
   process.stderr.write(`\r[${bar}] ${done}/${total} ${label.padEnd(44)} ${elapsed.toFixed(0)} s, ETA ${eta.toFixed(0)} s `);
 };
 
+type Call = <T>(method: string, ...callArgs: unknown[]) => Promise<T>;
+
+/**
+ * The ray-traced reference of this scene's bench frame (study/reference.ts), traced at every
+ * stride-th pixel of every stride-th row (about RMSE_POINTS of them) and cached like the study's.
+ */
+async function reference(scene: (typeof scenes)[number], width: number, height: number, call: Call): Promise<{ ao: Float32Array; stride: number; standardError: number }> {
+  const stride = Math.max(1, Math.round(Math.sqrt((width * height) / RMSE_POINTS)));
+  const g = await call<{ pixels: { x: number; y: number }[]; z: number[]; n: number[]; view: number[]; projection: number[] }>('gbufferSamples', stride);
+  const started = Date.now();
+  const truth = await groundTruthAt(
+    () => pointsAt(g.pixels, width, height, (i) => g.z[i]!, (i) => g.n.slice(i * 3, i * 3 + 3), g.projection),
+    scene.mesh(),
+    g.view,
+    { radius: 1, rays: RMSE_RAYS, seed: 1 },
+    { bench: scene.name, width, height, stride, projection: g.projection },
+  );
+  process.stderr.write(`\rreference ${scene.name} ${width}x${height}: ${g.pixels.length} points x ${RMSE_RAYS} rays, standard error ${truth.standardError.toFixed(4)}, ${((Date.now() - started) / 1000).toFixed(0)} s\n`);
+  return { ao: truth.ao, stride, standardError: truth.standardError };
+}
+
+/**
+ * A peer's AO-only canvas at the reference's pixels, as linear obscurance. The canvas went
+ * through three's OutputPass, which encodes sRGB, so it is decoded; rows are top-down there.
+ */
+function peerSamples(png: Buffer, stride: number): Float32Array {
+  const image = PNG.sync.read(png);
+  const out: number[] = [];
+  for (let y = stride >> 1; y < image.height; y += stride) {
+    for (let x = stride >> 1; x < image.width; x += stride) {
+      const c = image.data[((image.height - 1 - y) * image.width + x) * 4]! / 255;
+      out.push(c <= 0.04045 ? c / 12.92 : ((c + 0.055) / 1.055) ** 2.4);
+    }
+  }
+  return Float32Array.from(out);
+}
+
+const truths = new Map<string, { ao: Float32Array; stride: number; standardError: number }>();
 mkdirSync(outDir, { recursive: true });
 const server = await startDemoServer(shared ? [shared] : []);
 const browser = await launchBrowser();
@@ -114,9 +173,11 @@ try {
       info = await call('info');
       const { triangles } = await call<{ triangles: number }>('setup', width, height, scene.url);
       info = { ...info, [`${scene.name}Triangles`]: triangles };
+      const truth = withRmse ? await reference(scene, width, height, call) : undefined;
+      if (truth) truths.set(`${scene.name} ${width}x${height}`, truth);
       for (const c of configs) {
         const result = c.floor
-          ? await call<{ passes: Record<string, number[]>; wall: number[] }>('floor', c.floor, frames, warmup)
+          ? await call<{ passes: Record<string, number[]>; wall: number[] }>('floor', c.floor, frames, warmup, c.unrolled ?? false)
           : await call<{ passes: Record<string, number[]>; wall: number[] }>('run', c.patch, frames, warmup);
         const passes = Object.fromEntries(Object.entries(result.passes).map(([k, v]) => [k, stat(v)]));
         const gpu = gpuFrames(result.passes);
@@ -125,6 +186,7 @@ try {
           const file = `${scene.name}-${width}x${height}-N${c.samples}-${c.filter}.png`;
           writeFileSync(join(outDir, file), Buffer.from(await call<string>('aoImage', c.patch), 'base64'));
           row.image = file;
+          if (truth) row.rmse = rmse(truth.ao, Float32Array.from(await call<number[]>('aoSamples', c.patch, truth.stride)));
         }
         rows.push(row);
         progress(`${scene.name} ${width}x${height} ${c.config}`);
@@ -144,9 +206,12 @@ try {
         await call('setup', width, height, peer);
         const result = await call<{ passes: Record<string, number[]>; wall: number[] }>('run', frames, warmup);
         const file = `room-${width}x${height}-${peer.replace(/\W+/g, '-')}.png`;
-        writeFileSync(join(outDir, file), Buffer.from(await call<string>('aoImage'), 'base64'));
+        const png = Buffer.from(await call<string>('aoImage'), 'base64');
+        writeFileSync(join(outDir, file), png);
         const passes = Object.fromEntries(Object.entries(result.passes).map(([k, v]) => [k, stat(v)]));
-        rows.push({ scene: 'room', size: `${width}x${height}`, config: peer, passes, ...(result.passes.frame ? { gpuFrame: stat(result.passes.frame) } : {}), wallFrame: stat(result.wall), image: file });
+        const truth = truths.get(`room ${width}x${height}`);
+        const peerRmse = truth && peer !== 'plain render' ? rmse(truth.ao, peerSamples(png, truth.stride)) : undefined;
+        rows.push({ scene: 'room', size: `${width}x${height}`, config: peer, passes, ...(result.passes.frame ? { gpuFrame: stat(result.passes.frame) } : {}), wallFrame: stat(result.wall), image: file, ...(peerRmse !== undefined ? { rmse: peerRmse } : {}) });
         // three and n8ao warn on the console about their own settings; only page errors count.
         if (problems.errors.some((e) => e.startsWith('pageerror'))) throw new Error(`${peer}: ${problems.errors.join('\n')}`);
         await page.close();
@@ -160,17 +225,56 @@ try {
   await server.close();
 }
 
-const report = { date: new Date().toISOString(), quick, frames, warmup, machine: { node: process.version, platform: process.platform, arch: process.arch }, ...info, rows };
+/** The speed issue's targets, as same-run ratios on the room at 1280x720 (or the first size run). */
+function targets(): { name: string; value: number; limit: number; met: boolean }[] {
+  const size = rows.some((r) => r.size === '1280x720') ? '1280x720' : `${sizes[0]![0]}x${sizes[0]![1]}`;
+  const row = (config: string) => rows.find((r) => r.scene === 'room' && r.size === size && r.config === config);
+  const frame = (config: string) => row(config)?.gpuFrame?.median;
+  const pass = (config: string, name: string) => row(config)?.passes[name]?.median;
+  const stage = (config: string) => {
+    const r = row(config);
+    return r ? Object.entries(r.passes).filter(([k]) => k !== 'gbuffer' && k !== 'shading').reduce((sum, [, v]) => sum + v.median, 0) : undefined;
+  };
+  const out: { name: string; value: number; limit: number; met: boolean }[] = [];
+  const add = (name: string, value: number | undefined, limit: number) => {
+    if (value !== undefined && Number.isFinite(value)) out.push({ name, value, limit, met: value <= limit });
+  };
+  const full = 'alchemy N=16 bilateral';
+  const half = 'alchemy N=16 bilateral, half resolution';
+  const n8ao = frame('N8AO default');
+  if (n8ao) {
+    add(`frame (${full}) / N8AO default frame`, frame(full)! / n8ao, 0.25);
+    add(`frame (${half}) / N8AO default frame`, frame(half)! / n8ao, 0.25);
+  }
+  for (const peer of PEERS.filter((p) => p !== 'plain render' && p !== 'N8AO default')) {
+    const other = frame(peer);
+    if (other) add(`frame (${half}) / ${peer} frame`, frame(half)! / other, 1);
+  }
+  add(`AO pass (${full}) / floor, 16 fetches`, pass(full, 'alchemy')! / pass('floor: 16 depth fetches', 'floor16')!, 1.5);
+  add(`AO pass (${full}) / floor, 16 fetches unrolled (for information)`, pass(full, 'alchemy')! / pass('floor: 16 depth fetches, unrolled', 'floor16 unrolled')!, Infinity);
+  add(`bilateral / AO pass (${full})`, pass(full, 'bilateral')! / pass(full, 'alchemy')!, 0.25);
+  add(`obscurance stage, half / full resolution`, stage(half)! / stage(full)!, 0.5);
+  const rmseFull = row(full)?.rmse;
+  const rmseHalf = row(half)?.rmse;
+  if (rmseFull && rmseHalf) add('RMSE vs ray-traced reference, half / full resolution', rmseHalf / rmseFull, 1.1);
+  return out;
+}
+
+const targetList = targets();
+const report = { date: new Date().toISOString(), quick, frames, warmup, machine: { node: process.version, platform: process.platform, arch: process.arch }, ...info, references: Object.fromEntries([...truths].map(([k, t]) => [k, { points: t.ao.length, rays: RMSE_RAYS, standardError: t.standardError }])), targets: targetList, rows };
 writeFileSync(join(outDir, 'bench.json'), `${JSON.stringify(report, null, 2)}\n`);
 
 // The terminal table: per-pass GPU medians (min-max), and the synced wall time.
 const ms = (s?: Stat) => (s ? `${s.median.toFixed(1)} (${s.min.toFixed(1)}-${s.max.toFixed(1)})` : 'n/a');
 console.log(`\n${String(info.renderer)}\n`);
-console.log('| scene | size | configuration | G-buffer | AO | filter | shading | GPU frame | wall frame |');
-console.log('|---|---|---|---|---|---|---|---|---|');
+console.log('| scene | size | configuration | G-buffer | AO | filter | resampling | shading | GPU frame | wall frame | RMSE |');
+console.log('|---|---|---|---|---|---|---|---|---|---|---|');
 for (const r of rows) {
   const floorPass = Object.entries(r.passes).find(([k]) => k.startsWith('floor'))?.[1];
   const ao = r.passes.alchemy ?? floorPass;
-  console.log(`| ${r.scene} | ${r.size} | ${r.config} | ${ms(r.passes.gbuffer)} | ${ms(ao)} | ${r.filter && r.filter !== 'none' ? ms(r.passes[r.filter]) : '-'} | ${ms(r.passes.shading)} | ${ms(r.gpuFrame)} | ${ms(r.wallFrame)} |`);
+  const resampling = r.passes.downsample && r.passes.upsample ? `${(r.passes.downsample.median + r.passes.upsample.median).toFixed(1)}` : '-';
+  console.log(`| ${r.scene} | ${r.size} | ${r.config} | ${ms(r.passes.gbuffer)} | ${ms(ao)} | ${r.filter && r.filter !== 'none' ? ms(r.passes[r.filter]) : '-'} | ${resampling} | ${ms(r.passes.shading)} | ${ms(r.gpuFrame)} | ${ms(r.wallFrame)} | ${r.rmse !== undefined ? r.rmse.toFixed(4) : '-'} |`);
 }
+console.log('\n| target | value | limit | met |\n|---|---|---|---|');
+for (const t of targetList) console.log(`| ${t.name} | ${t.value.toFixed(3)} | ${Number.isFinite(t.limit) ? `<= ${t.limit}` : '-'} | ${Number.isFinite(t.limit) ? (t.met ? 'yes' : 'no') : '-'} |`);
 console.log(`\nwrote ${join(outDir, 'bench.json')} (${rows.length} rows)`);

@@ -25,28 +25,41 @@ export interface FrameBuffers {
 }
 
 /** View-space positions (NaN x for background) and normals per pixel, GL row order. */
-export function gbufferPoints({ depth, normal, projection: m }: FrameBuffers): { points: Float32Array; normals: Float32Array } {
+export function gbufferPoints({ depth, normal, projection }: FrameBuffers): { points: Float32Array; normals: Float32Array } {
   const { width, height } = depth;
-  const points = new Float32Array(width * height * 3);
-  const normals = new Float32Array(width * height * 3);
-  for (let y = 0; y < height; y++) {
-    for (let x = 0; x < width; x++) {
-      const i = y * width + x;
-      const z = depth.data[i * 4]!;
-      if (!(z < 0)) {
-        points[i * 3] = NaN;
-        continue;
-      }
-      // The inverse of chunks/projection.glsl, in double precision.
-      const ndcX = ((x + 0.5) / width) * 2 - 1;
-      const ndcY = ((y + 0.5) / height) * 2 - 1;
-      const w = m[11]! * z + m[15]!;
-      points[i * 3] = (ndcX * w - m[8]! * z - m[12]!) / m[0]!;
-      points[i * 3 + 1] = (ndcY * w - m[9]! * z - m[13]!) / m[5]!;
-      points[i * 3 + 2] = z;
-      normals.set(normal.data.subarray(i * 4, i * 4 + 3), i * 3);
+  const pixels = Array.from({ length: width * height }, (_, i) => ({ x: i % width, y: Math.floor(i / width) }));
+  return pointsAt(pixels, width, height, (i) => depth.data[i * 4]!, (i) => normal.data.subarray(i * 4, i * 4 + 3), projection);
+}
+
+/**
+ * View-space positions (NaN x for background) and normals at chosen pixels of a width x height
+ * frame: the i-th point is pixels[i], with view z z(i) and normal n(i). The inverse of
+ * chunks/projection.glsl, in double precision.
+ */
+export function pointsAt(
+  pixels: readonly { x: number; y: number }[],
+  width: number,
+  height: number,
+  z: (i: number) => number,
+  n: (i: number) => ArrayLike<number>,
+  m: ArrayLike<number>,
+): { points: Float32Array; normals: Float32Array } {
+  const points = new Float32Array(pixels.length * 3);
+  const normals = new Float32Array(pixels.length * 3);
+  pixels.forEach(({ x, y }, i) => {
+    const depth = z(i);
+    if (!(depth < 0)) {
+      points[i * 3] = NaN;
+      return;
     }
-  }
+    const ndcX = ((x + 0.5) / width) * 2 - 1;
+    const ndcY = ((y + 0.5) / height) * 2 - 1;
+    const w = m[11]! * depth + m[15]!;
+    points[i * 3] = (ndcX * w - m[8]! * depth - m[12]!) / m[0]!;
+    points[i * 3 + 1] = (ndcY * w - m[9]! * depth - m[13]!) / m[5]!;
+    points[i * 3 + 2] = depth;
+    normals.set(n(i), i * 3);
+  });
   return { points, normals };
 }
 
@@ -75,13 +88,33 @@ export const CACHE_DIR = join(repoRoot, 'study/cache');
  * camera, size and options in it) when one is given. `workers` 0 traces on this thread.
  */
 export async function groundTruth(frame: FrameBuffers, mesh: MeshData, options: ReferenceOptions, cacheKey?: string, workers = Math.min(2, availableParallelism())): Promise<ReferenceResult> {
-  const file = cacheKey ? join(CACHE_DIR, `${createHash('sha1').update(JSON.stringify({ cacheKey, options, view: Array.from(frame.view), projection: Array.from(frame.projection), size: [frame.depth.width, frame.depth.height] })).digest('hex')}.json`) : undefined;
+  const key = cacheKey ? { cacheKey, projection: Array.from(frame.projection), size: [frame.depth.width, frame.depth.height] } : undefined;
+  return groundTruthAt(() => gbufferPoints(frame), mesh, frame.view, options, key, workers);
+}
+
+/**
+ * Ray-traced ground truth at given view-space points (`points()` is called only when the cache
+ * misses): AO per point, NaN on background, and its mean standard error. `cacheKey`, when given,
+ * must hold everything besides the mesh's view and the options that determines the points.
+ */
+export async function groundTruthAt(
+  points: () => { points: Float32Array; normals: Float32Array },
+  mesh: MeshData,
+  view: ArrayLike<number>,
+  options: ReferenceOptions,
+  cacheKey?: unknown,
+  workers = Math.min(2, availableParallelism()),
+): Promise<ReferenceResult> {
+  const file = cacheKey ? join(CACHE_DIR, `${createHash('sha1').update(JSON.stringify({ cacheKey, options, view: Array.from(view) })).digest('hex')}.json`) : undefined;
   if (file && existsSync(file)) {
     const cached = JSON.parse(readFileSync(file, 'utf8')) as { ao: (number | null)[]; standardError: number };
     return { ao: Float32Array.from(cached.ao, (v) => (v === null ? NaN : v)), standardError: cached.standardError };
   }
-  const { points, normals } = gbufferPoints(frame);
-  const geometry = viewSpaceGeometry(mesh, frame.view);
+  return traceAndCache(points(), mesh, view, options, file, workers);
+}
+
+async function traceAndCache({ points, normals }: { points: Float32Array; normals: Float32Array }, mesh: MeshData, view: ArrayLike<number>, options: ReferenceOptions, file: string | undefined, workers: number): Promise<ReferenceResult> {
+  const geometry = viewSpaceGeometry(mesh, view);
   const count = points.length / 3;
   if (workers === 0) return traceAO(buildBvh(geometry), points, normals, options);
   const chunk = Math.ceil(count / workers);
