@@ -37,6 +37,7 @@ export { alchemyUniforms, crytekUniforms, separableBlurUniforms, bilateral2dUnif
 export { orbitCamera, orbitRotate, orbitZoom, orbitEye, orbitAround, type Camera, type OrbitState } from './scene/camera.js';
 export { parseObj, prepareObj, parseMtl, ModelError, type ObjInput } from './scene/obj.js';
 export { loadObj, type LoadedModel, type LoadProgress } from './scene/load.js';
+export { parsePly } from './scene/ply.js';
 export { createGpuScene, type GpuScene, type ImageMap } from './scene/gpu.js';
 export { meshFromArrays, boundingSphere, computeBounds, type MeshArrays, type MeshData, type MaterialData, type MeshGroup, type Bounds } from './scene/mesh.js';
 export { createAOOnly, AO_ONLY_TARGETS, type AOOnly, type AOOnlyInputs, type AOOnlyOptions } from './ao-only.js';

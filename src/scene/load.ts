@@ -5,6 +5,7 @@
  */
 import type { MeshData } from './mesh.js';
 import { ModelError, parseObj, type ObjInput } from './obj.js';
+import { parsePly } from './ply.js';
 
 export interface LoadedModel {
   mesh: MeshData;
@@ -87,7 +88,7 @@ function mtllibNames(text: string): string[] {
 }
 
 /**
- * Loads the OBJ at `url`. MTL files are looked up by the OBJ's `mtllib` names, then by the OBJ's
+ * Loads the OBJ (or ASCII PLY, by its extension) at `url`. MTL files are looked up by the OBJ's `mtllib` names, then by the OBJ's
  * own name with .mtl (Sibenik's OBJ names a file that does not exist); texture paths are
  * resolved against the MTL's URL.
  */
@@ -98,6 +99,11 @@ export async function loadObj(url: string, options: LoadOptions = {}): Promise<L
   const absolute = new URL(url, globalThis.location?.href ?? 'http://localhost/');
   progress(`fetching ${objFile}`, 0, 1);
   const objText = await fetchText(absolute.href, doFetch);
+  // Stanford PLY (the scanned models' own format): geometry only, no materials or textures.
+  if (/\.ply$/i.test(objFile)) {
+    progress(`parsing ${objFile}`, 1, 2);
+    return { mesh: parsePly(objText, objFile), images: new Map() };
+  }
   const materialLibraries = mtllibNames(objText);
 
   const warnings: string[] = [];

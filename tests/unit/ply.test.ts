@@ -1,0 +1,36 @@
+import { existsSync, readFileSync } from 'node:fs';
+import { join } from 'node:path';
+import { describe, expect, it } from 'vitest';
+import { parsePly } from '../../src/scene/ply.js';
+import { sharedModelsDir } from '../../tools/paths.js';
+
+const header = (vertices: number, faces: number, extra = '') =>
+  `ply\nformat ascii 1.0\ncomment test\nelement vertex ${vertices}\nproperty float x\nproperty float y\nproperty float z\n${extra}element face ${faces}\nproperty list uchar int vertex_indices\nend_header\n`;
+
+describe('the PLY reader', () => {
+  it('reads vertices and fan-triangulates faces, computing normals it was not given', () => {
+    const mesh = parsePly(`${header(4, 1)}0 0 0\n1 0 0\n1 1 0\n0 1 0\n4 0 1 2 3\n`, 'quad.ply');
+    expect(Array.from(mesh.groups[0]!.indices)).toEqual([0, 1, 2, 0, 2, 3]);
+    expect(mesh.bounds).toEqual({ min: [0, 0, 0], max: [1, 1, 0] });
+    for (let i = 0; i < 4; i++) expect(Math.abs(mesh.normals[i * 3 + 2]!)).toBeCloseTo(1, 6);
+    expect(mesh.name).toBe('quad');
+  });
+  it('takes the normals it is given and skips properties it does not know', () => {
+    const extra = 'property float nx\nproperty float ny\nproperty float nz\nproperty uchar red\n';
+    const mesh = parsePly(`${header(3, 1, extra)}0 0 0 0 1 0 255\n1 0 0 0 1 0 255\n0 0 1 0 1 0 255\n3 0 1 2\n`, 't.ply');
+    expect(Array.from(mesh.normals.subarray(0, 3))).toEqual([0, 1, 0]);
+  });
+  it('says what is wrong and where', () => {
+    expect(() => parsePly('obj\n', 'a.ply')).toThrow(/a\.ply:1: not a PLY file/);
+    expect(() => parsePly(header(3, 1).replace('ascii', 'binary_little_endian'), 'b.ply')).toThrow(/b\.ply:2: format 'binary_little_endian' is not supported/);
+    expect(() => parsePly(`${header(3, 1)}0 0 0\n1 0 0\n0 1 0\n3 0 1 7\n`, 'c.ply')).toThrow(/c\.ply:14: face 0: index 7 is out of range \(3 vertices\)/);
+    expect(() => parsePly(`${header(3, 1)}0 0 0\n1 x 0\n`, 'd.ply')).toThrow(/d\.ply:12: vertex 1: not a number/);
+    expect(() => parsePly(`${header(3, 1)}0 0 0\n`, 'e.ply')).toThrow(/e\.ply:\d+: ends before vertex 1/);
+  });
+  const dragon = join(sharedModelsDir() ?? '', 'dragon/dragon_vrip_res4.ply');
+  it.skipIf(!existsSync(dragon))('reads the Stanford dragon (res4) as its header says: 5,205 vertices, 11,102 triangles', () => {
+    const mesh = parsePly(readFileSync(dragon, 'utf8'), 'dragon_vrip_res4.ply');
+    expect(mesh.positions.length / 3).toBe(5205);
+    expect(mesh.groups[0]!.indices.length / 3).toBe(11102);
+  });
+});
