@@ -27,6 +27,13 @@ export interface ReferenceOptions {
   /** Rays per pixel; rounded up to a square for stratification. */
   rays: number;
   seed: number;
+  /**
+   * How a ray that hits within r occludes. 'none' (default): fully, the cosine-weighted ambient
+   * occlusion XeGTAO and GTAO compare against. 'alchemy': by the Alchemy paper's falloff
+   * rho(t) = u t / max(u, t)^2 of the hit distance t (SPEC section 3), with u = r / 10 (the
+   * spec gives no u; a tenth of the radius puts the peak of rho near contact).
+   */
+  falloff?: 'none' | 'alchemy';
 }
 
 export interface ReferenceResult {
@@ -74,7 +81,10 @@ export function traceAO(bvh: MeshBVH, points: Float32Array, normals: Float32Arra
     const rotation = random() * 2 * Math.PI;
     const lift = offset * (1 + Math.abs(points[i * 3 + 2]!));
     ray.origin.set(px + n.x * lift, points[i * 3 + 1]! + n.y * lift, points[i * 3 + 2]! + n.z * lift);
-    let open = 0;
+    // Per ray, the occlusion o in [0, 1]; AO = 1 - mean(o), its standard error from o's variance.
+    let occlusion = 0;
+    let occlusionSquared = 0;
+    const u = options.radius / 10;
     for (let k = 0; k < rays; k++) {
       const u1 = ((k % side) + random()) / side;
       const u2 = (Math.floor(k / side) + random()) / side;
@@ -85,11 +95,15 @@ export function traceAO(bvh: MeshBVH, points: Float32Array, normals: Float32Arra
       const y = r * Math.sin(phi);
       const z = Math.sqrt(Math.max(0, 1 - u1));
       ray.direction.set(t.x * x + b.x * y + n.x * z, t.y * x + b.y * y + n.y * z, t.z * x + b.z * y + n.z * z);
-      if (!bvh.raycastFirst(ray, DoubleSide, 0, options.radius)) open++;
+      const hit = bvh.raycastFirst(ray, DoubleSide, 0, options.radius);
+      if (!hit) continue;
+      const o = options.falloff === 'alchemy' ? (u * hit.distance) / Math.max(u, hit.distance) ** 2 : 1;
+      occlusion += o;
+      occlusionSquared += o * o;
     }
-    const p = open / rays;
-    ao[i - start] = p;
-    errorSum += Math.sqrt((p * (1 - p)) / rays);
+    const mean = occlusion / rays;
+    ao[i - start] = 1 - mean;
+    errorSum += Math.sqrt(Math.max(0, occlusionSquared / rays - mean * mean) / rays);
     counted++;
   }
   return { ao, standardError: counted ? errorSum / counted : 0 };

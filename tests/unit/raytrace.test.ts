@@ -3,7 +3,9 @@
  * an open plane is unoccluded (AO = 1 exactly); a point in a 90-degree crease sees half its
  * cosine-weighted hemisphere (AO = 1/2); under an infinite ceiling at height h with rays bounded
  * at r > h, a ray escapes when cos(theta) < h / r, and cos^2 is uniform for cosine-weighted
- * directions, so AO = (h / r)^2.
+ * directions, so AO = (h / r)^2. With the Alchemy falloff rho(t) = u t / max(u, t)^2 and h > u, a
+ * ray at cos(theta) = c hits at t = h / c and occludes u c / h, so with s = c^2 uniform,
+ * AO = 1 - (u / h) * integral over s from (h/r)^2 to 1 of sqrt(s) = 1 - (2u / 3h) (1 - (h / r)^3).
  */
 import { describe, expect, it } from 'vitest';
 import { buildBvh, traceAO } from '../../study/raytrace.js';
@@ -49,6 +51,22 @@ describe('ray-traced ambient occlusion', () => {
       const { ao, standardError } = traceAO(bvh, points, normals, { radius, rays: 4096, seed: 3 });
       for (const value of ao) expect(Math.abs(value - (0.5 / radius) ** 2), `r = ${radius}`).toBeLessThan(4 * standardError + 2e-3);
     }
+  });
+
+  it("is 1 - (2u / 3h)(1 - (h / r)^3) under that ceiling with the Alchemy falloff", () => {
+    const ceiling = quad([0, 0.5, 0], [1, 0, 0], [0, 0, 1], 50, 4);
+    const bvh = buildBvh(geometry(floor(), ceiling));
+    const points = Float32Array.from([0, 0, 0, 2, 0, 3]);
+    const normals = Float32Array.from([...up, ...up]);
+    const radius = 2;
+    const u = radius / 10;
+    const expected = 1 - ((2 * u) / (3 * 0.5)) * (1 - (0.5 / radius) ** 3);
+    const { ao, standardError } = traceAO(bvh, points, normals, { radius, rays: 4096, seed: 5, falloff: 'alchemy' });
+    expect(standardError).toBeGreaterThan(0);
+    for (const value of ao) expect(Math.abs(value - expected)).toBeLessThan(4 * standardError + 2e-3);
+    // An open plane stays exactly 1: the falloff only weighs hits.
+    const open = traceAO(buildBvh(geometry(floor())), points, normals, { radius, rays: 64, seed: 5, falloff: 'alchemy' });
+    expect(Array.from(open.ao)).toEqual([1, 1]);
   });
 
   it('is the same for the same seed, whatever range of points is traced', () => {
