@@ -79,8 +79,8 @@ export function exposeTestApi(app: App, canvas: HTMLCanvasElement, messages: { l
       }
       return { available: app.timer.available, passes: Object.fromEntries(app.timer.latest()) };
     },
-    /** Renders `warmup` frames, then `frames` timed ones; returns each pass's median GPU ms. */
-    timePasses: async (warmup = 2, frames = 5) => {
+    /** Renders `warmup` frames, then `frames` timed ones; returns each pass's median GPU ms (with `stats`, { median, min, max }). */
+    timePasses: async (warmup = 2, frames = 5, stats = false) => {
       const settle = async () => {
         for (let tries = 0; app.timer.pending > 0 && tries < 2000; tries++) {
           app.timer.endFrame();
@@ -94,7 +94,13 @@ export function exposeTestApi(app: App, canvas: HTMLCanvasElement, messages: { l
       await settle();
       const byPass: Record<string, number[]> = {};
       for (const frame of app.timer.drain()) for (const [pass, ms] of frame) (byPass[pass] ??= []).push(ms);
-      return Object.fromEntries(Object.entries(byPass).map(([pass, list]) => [pass, list.sort((a, b) => a - b)[list.length >> 1]!]));
+      return Object.fromEntries(
+        Object.entries(byPass).map(([pass, list]) => {
+          const sorted = list.sort((a, b) => a - b);
+          const median = sorted[sorted.length >> 1]!;
+          return [pass, stats ? { median, min: sorted[0]!, max: sorted[sorted.length - 1]! } : median];
+        }),
+      );
     },
     screenshot: async () => {
       const { png, json } = await captureScreenshot(app);

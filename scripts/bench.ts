@@ -6,6 +6,7 @@
  *
  *   npm run bench                      the room (and Sibenik when ../shared/models has it),
  *                                      1280x720 and 1920x1080, 20 frames after 3 of warm-up
+ *                                      (20 frames to settle each page first; peers: 10 of warm-up)
  *   npm run bench -- --quick           a tiny size and 2 frames: every row, for the test
  *   npm run bench -- --out DIR --frames N --sizes 1280x720,640x360 --no-sibenik --no-peers
  *                    --only TEXT   (only the configurations whose name contains TEXT)
@@ -23,7 +24,7 @@ import type { MeshData } from '../src/scene/mesh.js';
 import { parseObj } from '../src/scene/obj.js';
 import { rmse } from '../study/metrics.js';
 import { groundTruthAt, pointsAt } from '../study/reference.js';
-import { launchBrowser, openPage, startDemoServer } from '../tools/harness.js';
+import { launchBrowser, openPage, startDemoServer, withoutKnownSceneNoise } from '../tools/harness.js';
 import { repoRoot, sharedModelsDir } from '../tools/paths.js';
 
 interface Stat {
@@ -175,6 +176,11 @@ try {
       info = { ...info, [`${scene.name}Triangles`]: triangles };
       const truth = withRmse ? await reference(scene, width, height, call) : undefined;
       if (truth) truths.set(`${scene.name} ${width}x${height}`, truth);
+      // Settle before the first timed row: a fresh page renders its first frames (shader JIT,
+      // the renderer's threads starting) slower, and those must not be charged to whichever
+      // configuration comes first (in one run the 16-fetch floor read 212 ms this way, against
+      // 83-107 ms settled).
+      await call('run', {}, quick ? 1 : 15, quick ? 0 : 5);
       for (const c of configs) {
         const result = c.floor
           ? await call<{ passes: Record<string, number[]>; wall: number[] }>('floor', c.floor, frames, warmup, c.unrolled ?? false)
@@ -191,7 +197,8 @@ try {
         rows.push(row);
         progress(`${scene.name} ${width}x${height} ${c.config}`);
       }
-      if (problems.errors.length) throw new Error(`bench page errors:\n${problems.errors.join('\n')}`);
+      const errors = withoutKnownSceneNoise(problems.errors);
+      if (errors.length) throw new Error(`bench page errors:\n${errors.join('\n')}`);
       await page.close();
     }
   }
@@ -204,7 +211,7 @@ try {
         const call = <T>(method: string, ...callArgs: unknown[]) =>
           page.evaluate((m, a) => (window as unknown as { alchemyPeers: Record<string, (...x: unknown[]) => unknown> }).alchemyPeers[m]!(...a), method, callArgs) as Promise<T>;
         await call('setup', width, height, peer);
-        const result = await call<{ passes: Record<string, number[]>; wall: number[] }>('run', frames, warmup);
+        const result = await call<{ passes: Record<string, number[]>; wall: number[] }>('run', frames, quick ? warmup : 10);
         const file = `room-${width}x${height}-${peer.replace(/\W+/g, '-')}.png`;
         const png = Buffer.from(await call<string>('aoImage'), 'base64');
         writeFileSync(join(outDir, file), png);
@@ -246,9 +253,12 @@ function targets(): { name: string; value: number; limit: number; met: boolean }
     add(`frame (${full}) / N8AO default frame`, frame(full)! / n8ao, 0.25);
     add(`frame (${half}) / N8AO default frame`, frame(half)! / n8ao, 0.25);
   }
-  for (const peer of PEERS.filter((p) => p !== 'plain render' && p !== 'N8AO default')) {
-    const other = frame(peer);
-    if (other) add(`frame (${half}) / ${peer} frame`, frame(half)! / other, 1);
+  // "Below every other peer": against the fastest of them.
+  const others = PEERS.filter((p) => p !== 'plain render' && p !== 'N8AO default').flatMap((p) => (frame(p) ? [{ p, ms: frame(p)! }] : []));
+  if (others.length) {
+    const fastest = others.reduce((a, b) => (b.ms < a.ms ? b : a));
+    add(`frame (${full}) / fastest other peer (${fastest.p})`, frame(full)! / fastest.ms, 1);
+    add(`frame (${half}) / fastest other peer (${fastest.p})`, frame(half)! / fastest.ms, 1);
   }
   add(`AO pass (${full}) / floor, 16 fetches`, pass(full, 'alchemy')! / pass('floor: 16 depth fetches', 'floor16')!, 1.5);
   add(`AO pass (${full}) / floor, 16 fetches unrolled (for information)`, pass(full, 'alchemy')! / pass('floor: 16 depth fetches, unrolled', 'floor16 unrolled')!, Infinity);

@@ -12,6 +12,12 @@ function defaultsOf(groups: readonly string[]): Partial<Params> {
 
 export const PRESETS = {
   default: defaultsOf(['ao', 'blur']),
+  // npm run study's auto-tune (README, The study): the lowest mean RMSE against the ray-traced
+  // truth over 14 training views of 7 scenes; held out: 0.216 -> 0.128 against the defaults.
+  'tuned: ray-traced truth': { technique: 'alchemy', intensity: 0.25, contrast: 3, bias: 0.03 },
+  'tuned: ray-traced truth, Crytek': { technique: 'crytek', crytekPower: 2, crytekBias: 0.005 },
+  // The speed issue's half-resolution mode: about a third of the obscurance's cost (README, Performance).
+  'fast: half resolution': { resolution: 'half' },
   // SPEC section 6, study A: r 0.5, beta 0.005, sigma 0.05, k 6; Gaussian blur strength 2, size 8.
   'thesis: fixed study': { technique: 'alchemy', radius: 0.5, bias: 0.005, intensity: 0.05, contrast: 6, filter: 'gaussian', blurSigma: 2, blurRadius: 4 },
   // SPEC section 4: the normal-oriented Crytek SSAO with radius 0.1, raised to the power 3.

@@ -16,12 +16,14 @@
 import { existsSync, mkdirSync, readFileSync, writeFileSync } from 'node:fs';
 import { join, resolve } from 'node:path';
 import { PNG } from 'pngjs';
-import { FILTERS, SAMPLERS, type Params } from '../src/params.js';
+import { defaultParams, FILTERS, SAMPLERS, withParams, type Params } from '../src/params.js';
 import { buildRoom } from '../src/scene/builtin.js';
 import type { MeshData } from '../src/scene/mesh.js';
 import { parseObj } from '../src/scene/obj.js';
+import { parsePly } from '../src/scene/ply.js';
+import { boundingSphere } from '../src/scene/mesh.js';
 import { openDemo } from '../tools/demo-page.js';
-import { launchBrowser, startDemoServer } from '../tools/harness.js';
+import { launchBrowser, startDemoServer, withoutKnownSceneNoise } from '../tools/harness.js';
 import { repoRoot, sharedModelsDir } from '../tools/paths.js';
 import { differenceImage, rmse, structuralSimilarity } from './metrics.js';
 import { groundTruth } from './reference.js';
@@ -42,40 +44,86 @@ interface SceneSpec {
   /** Demo query that shows it. */
   query: Record<string, string>;
   mesh: () => MeshData;
-  /** Sampling radius in scene units, and the orbits the study views it from. */
-  radius: number;
-  cameras: { azimuth: number; elevation: number }[];
+  /**
+   * Sampling radius in scene units; omitted, a tenth of the bounding sphere's radius (rounded to
+   * two significant digits), so every scene is sampled at the same relative scale.
+   */
+  radius?: number;
+  /** The views the study takes: orbit angles, and the distance as a multiple of the bounding radius (2.2 = the demo's framing; below 1 = inside). */
+  cameras: { azimuth: number; elevation: number; distance?: number }[];
 }
 
 const shared = sharedModelsDir();
-const sharedObj = (folder: string, file: string) => (shared && existsSync(join(shared, folder, file)) ? join(shared, folder, file) : undefined);
-const scenes: SceneSpec[] = [{ name: 'room', query: {}, mesh: buildRoom, radius: 1, cameras: [{ azimuth: 28, elevation: 30 }, { azimuth: -35, elevation: 22 }] }];
+const sharedFile = (folder: string, file: string) => (shared && existsSync(join(shared, folder, file)) ? join(shared, folder, file) : undefined);
+const objScene = (name: string, folder: string, file: string, mtl: string | undefined, cameras: SceneSpec['cameras'], radius?: number): SceneSpec | undefined => {
+  const path = sharedFile(folder, file);
+  if (!path) {
+    console.warn(`[skip] ${name}: ${folder}/${file} not found in ../shared/models`);
+    return undefined;
+  }
+  const mtlPath = mtl ? sharedFile(folder, mtl) : undefined;
+  return {
+    name,
+    query: { obj: `/@fs${path}` },
+    mesh: () => parseObj({ obj: readFileSync(path, 'utf8'), objFile: file, mtl: mtlPath ? [{ text: readFileSync(mtlPath, 'utf8'), file: mtl! }] : [] }),
+    ...(radius !== undefined ? { radius } : {}),
+    cameras,
+  };
+};
+const OUTSIDE = [{ azimuth: 30, elevation: 25 }, { azimuth: -60, elevation: 12 }, { azimuth: 150, elevation: 35 }];
+const INSIDE = [{ azimuth: 90, elevation: 8, distance: 0.35 }, { azimuth: -30, elevation: 15, distance: 0.25 }, { azimuth: 200, elevation: 5, distance: 0.3 }];
+const scenes: SceneSpec[] = [{ name: 'room', query: {}, mesh: buildRoom, radius: 1, cameras: [{ azimuth: 28, elevation: 30 }, { azimuth: -35, elevation: 22 }, { azimuth: 140, elevation: 40 }] }];
 if (!quick) {
-  const cornell = sharedObj('cornell_box', 'CornellBox-Original.obj');
-  if (cornell) {
-    const dir = join(shared!, 'cornell_box');
-    scenes.push({
-      name: 'cornell_box',
-      query: { obj: `/@fs${cornell}` },
-      mesh: () => parseObj({ obj: readFileSync(cornell, 'utf8'), objFile: 'CornellBox-Original.obj', mtl: [{ text: readFileSync(join(dir, 'CornellBox-Original.mtl'), 'utf8'), file: 'CornellBox-Original.mtl' }] }),
-      radius: 0.25,
-      cameras: [{ azimuth: 0, elevation: 10 }, { azimuth: 25, elevation: 25 }],
-    });
-  } else console.warn('[skip] cornell_box not found in ../shared/models');
+  const dragonPath = sharedFile('dragon', 'dragon_vrip_res2.ply');
+  if (!dragonPath) console.warn('[skip] dragon: dragon/dragon_vrip_res2.ply not found in ../shared/models');
+  scenes.push(
+    ...[
+      objScene('cornell_box', 'cornell_box', 'CornellBox-Original.obj', 'CornellBox-Original.mtl', [{ azimuth: 0, elevation: 10 }, { azimuth: 25, elevation: 25 }, { azimuth: -20, elevation: 5 }], 0.25),
+      objScene('sibenik', 'sibenik', 'sibenik.obj', 'sibenik.mtl', INSIDE),
+      objScene('sponza', 'dabrovic_sponza', 'sponza.obj', undefined, INSIDE),
+      objScene('bunny', 'bunny', 'stanford-bunny.obj', undefined, OUTSIDE),
+      objScene('teapot', 'teapot', 'teapot.obj', undefined, OUTSIDE),
+    ].filter((scene): scene is SceneSpec => scene !== undefined),
+  );
+  if (dragonPath) scenes.push({ name: 'dragon', query: { obj: `/@fs${dragonPath}` }, mesh: () => parsePly(readFileSync(dragonPath, 'utf8'), 'dragon_vrip_res2.ply'), cameras: OUTSIDE });
 }
 const only = option('scene');
 const chosen = only ? scenes.filter((s) => s.name === only) : scenes;
+if (only && chosen.length === 0) throw new Error(`--scene ${only}: no such scene (known: ${scenes.map((s) => s.name).join(', ')})`);
+
+/** Two significant digits: a radius a person can read and type. */
+const roundRadius = (r: number) => Number(r.toPrecision(2));
 
 /** The configurations of each study; every one is scored against both references. */
-function configurations(): { study: string; label: string; patch: Partial<Params> }[] {
-  const out: { study: string; label: string; patch: Partial<Params> }[] = [];
+function configurations(): { study: string; label: string; patch: Partial<Params>; off?: boolean }[] {
+  const out: { study: string; label: string; patch: Partial<Params>; off?: boolean }[] = [];
   for (const sampler of SAMPLERS) out.push({ study: 'A: samplers', label: sampler, patch: { sampler, samples: 16 } });
   for (const sampler of quick ? ['random', 'hammersley'] as const : SAMPLERS) for (const samples of [8, 16, 32, 64]) out.push({ study: 'B: kernel size', label: `${sampler} N=${samples}`, patch: { sampler, samples } });
   for (const filter of FILTERS) out.push({ study: 'filters', label: filter, patch: { filter, samples: 16 } });
   out.push({ study: 'techniques', label: 'alchemy', patch: { technique: 'alchemy', samples: 16 } });
   out.push({ study: 'techniques', label: 'crytek', patch: { technique: 'crytek', samples: 16 } });
+  // How much the AO is worth at all: the error of shading with none (obscurance 1 everywhere).
+  out.push({ study: 'techniques', label: 'AO off', patch: { samples: 16 }, off: true });
+  for (const resolution of ['full', 'half'] as const) out.push({ study: 'resolution', label: `${resolution} resolution`, patch: { samples: 16, resolution } });
+  const study = option('study');
+  return study ? out.filter((c) => c.study.toLowerCase().includes(study.toLowerCase())) : out;
+}
+
+/**
+ * The auto-tune's search space: sigma, k and beta for Alchemy, power and bias for Crytek, with
+ * the default sampler (random), N = 16 and the default filter. The radius is not searched: it is
+ * part of the truth's definition (rays bounded at r).
+ */
+function candidates(): { technique: 'alchemy' | 'crytek'; patch: Partial<Params> }[] {
+  const out: { technique: 'alchemy' | 'crytek'; patch: Partial<Params> }[] = [];
+  // The defaults are scored as a candidate where the grid holds them, from the techniques study otherwise.
+  const grid = quick ? { sigma: [0.5, 1.5], k: [1, 2], beta: [0.005], p: [1, 2], cb: [0.02] } : { sigma: [0.25, 0.5, 1, 2], k: [0.5, 1, 2, 3], beta: [0.002, 0.01, 0.03], p: [0.5, 1, 2, 3], cb: [0.005, 0.02, 0.05] };
+  for (const intensity of grid.sigma) for (const contrast of grid.k) for (const bias of grid.beta) out.push({ technique: 'alchemy', patch: { technique: 'alchemy', intensity, contrast, bias } });
+  for (const crytekPower of grid.p) for (const crytekBias of grid.cb) out.push({ technique: 'crytek', patch: { technique: 'crytek', crytekPower, crytekBias } });
   return out;
 }
+/** Views the auto-tune trains on (the studies use them too); the last camera of each scene is held out. */
+const isTraining = (scene: SceneSpec, camera: number) => camera < scene.cameras.length - 1;
 
 function writeGrey(file: string, values: ArrayLike<number>, width: number, height: number, scale = 1) {
   const png = new PNG({ width, height });
@@ -90,25 +138,57 @@ function writeGrey(file: string, values: ArrayLike<number>, width: number, heigh
 }
 
 const channel0 = (data: Float32Array) => Float32Array.from({ length: data.length / 4 }, (_, i) => data[i * 4]!);
+const srgbToLinear = (c: number) => (c <= 0.04045 ? c / 12.92 : ((c + 0.055) / 1.055) ** 2.4);
+const linearToSrgb = (c: number) => {
+  const x = Math.min(1, Math.max(0, c));
+  return x <= 0.0031308 ? x * 12.92 : 1.055 * x ** (1 / 2.4) - 0.055;
+};
+/** A canvas read back (rows top-down, RGBA bytes) as RGB in [0, 1], rows bottom-up like the targets. */
+const glOrder = ({ width, height, data }: { width: number; height: number; data: Uint8Array }) => {
+  const out = new Float32Array(width * height * 3);
+  for (let y = 0; y < height; y++) for (let x = 0; x < width; x++) for (let k = 0; k < 3; k++) out[((height - 1 - y) * width + x) * 3 + k] = data[(y * width + x) * 4 + k]! / 255;
+  return out;
+};
 
 mkdirSync(join(outDir, 'images'), { recursive: true });
 const configs = configurations();
-const total = chosen.reduce((n, s) => n + s.cameras.length, 0) * configs.length;
+const tuning = option('study') && !'auto-tune'.includes(option('study')!.toLowerCase()) ? [] : candidates();
+const trainingViews = chosen.reduce((n, sc) => n + sc.cameras.length - 1, 0);
+const total = trainingViews * (configs.length + tuning.length) + chosen.length * 2;
 let done = 0;
 const started = Date.now();
 const cells: StudyCell[] = [];
+/** tuneError[candidate][view] = RMSE against the truth; heldOut[view] = the held-out views' errors, default and tuned. */
+const tuneError: number[][] = tuning.map(() => []);
+const heldOutViews: { scene: string; camera: number; truth: Float32Array; demo: Awaited<ReturnType<typeof openDemo>> | undefined }[] = [];
+const radii: Record<string, number> = {};
+const step = (label: string) => {
+  done++;
+  const elapsed = (Date.now() - started) / 1000;
+  process.stderr.write(`\r[${'#'.repeat(Math.round((done / total) * 30)).padEnd(30, '.')}] ${done}/${total} ${label.padEnd(40).slice(0, 40)} ETA ${((elapsed / done) * (total - done)).toFixed(0)} s `);
+};
 const server = await startDemoServer(shared ? [shared] : []);
 const browser = await launchBrowser();
 let renderer = '';
+const heldOut: { scene: string; camera: number; technique: string; rmseDefault: number; rmseTuned: number }[] = [];
+let tuned: Record<string, { patch: Partial<Params>; trainingRmse: number; defaultTrainingRmse: number }> = {};
 try {
+  const views: { scene: SceneSpec; camera: number; radius: number; truth: Float32Array; query: Record<string, string | number> ; orbit: Record<string, unknown> }[] = [];
   for (const scene of chosen) {
     const mesh = scene.mesh();
+    const sphere = boundingSphere(mesh.bounds);
+    const radius = scene.radius ?? roundRadius(0.1 * sphere.radius);
+    radii[scene.name] = radius;
     for (const [c, camera] of scene.cameras.entries()) {
-      const demo = await openDemo(browser.browser, server.url, { ...scene.query, radius: scene.radius }, size);
-      await demo.call('setOrbit', camera);
+      const query = { ...scene.query, radius };
+      const orbit = { azimuth: camera.azimuth, elevation: camera.elevation, ...(camera.distance ? { distance: camera.distance * sphere.radius, target: sphere.center } : {}) };
+      const demo = await openDemo(browser.browser, server.url, query, size);
+      await demo.call('setOrbit', orbit);
       const view = await demo.call<{ view: number[]; projection: number[] }>('camera');
       const buffers = { depth: await demo.target('depth'), normal: await demo.target('normal'), view: view.view, projection: view.projection };
-      const truth = await groundTruth(buffers, mesh, { radius: scene.radius, rays, seed: 1 }, `${scene.name}/${c}`);
+      const truth = await groundTruth(buffers, mesh, { radius, rays, seed: 1 }, `${scene.name}/${c}`);
+      // The same truth weighed by the Alchemy paper's falloff: what its estimator aims at.
+      const falloff = await groundTruth(buffers, mesh, { radius, rays, seed: 1, falloff: 'alchemy' }, `${scene.name}/${c}`);
       const prefix = `${scene.name}-cam${c}`;
       writeGrey(join(outDir, 'images', `${prefix}-truth.png`), truth.ao, size.width, size.height);
       renderer ||= (await demo.page.evaluate(() => {
@@ -118,16 +198,50 @@ try {
       })) as string;
       const depth = buffers.depth.data;
       const mask = (values: Float32Array) => values.map((v, i) => (depth[i * 4]! < 0 ? v : NaN));
+      /** The frame's obscurance with these settings, as the shading pass reads it. */
+      const obscurance = async (patch: Partial<Params>) => {
+        const full = defaultsFor({ radius, ...patch });
+        await demo.call('setParams', full);
+        return channel0((await demo.target(full.filter === 'none' && full.resolution !== 'half' ? 'aoRaw' : 'ao')).data);
+      };
+      // The final image's reference: the frame shaded with the truth as its AO. Shading is linear
+      // in AO (I = AO Ka + direct, shaders/shading.frag.glsl), so it is the frame with AO off
+      // less Ka (1 - truth), Ka = ambient x albedo (both read from the page, sRGB-decoded).
+      await demo.call('setParams', { ...defaultsFor({ radius }), debugView: 'albedo' });
+      const albedo = glOrder(await demo.canvas());
+      await demo.call('setParams', { ...defaultsFor({ radius, aoEnabled: false }), debugView: 'final' });
+      const unoccluded = glOrder(await demo.canvas());
+      const ambient = defaultParams().ambient;
+      const shadedTruth = new Float32Array(unoccluded.length);
+      for (let i = 0; i < shadedTruth.length; i++) {
+        const ka = ambient[i % 3]! * srgbToLinear(albedo[i]!);
+        const pixel = Math.floor(i / 3);
+        shadedTruth[i] = Number.isNaN(truth.ao[pixel]!) ? NaN : linearToSrgb(srgbToLinear(unoccluded[i]!) - ka * (1 - truth.ao[pixel]!));
+      }
+      /** The final image (sRGB, 3 channels, GL order) with these settings; AO off = the unoccluded frame. */
+      const shaded = async (patch: Partial<Params>, off: boolean) => {
+        if (off) return unoccluded;
+        await demo.call('setParams', defaultsFor({ radius, ...patch }));
+        return glOrder(await demo.canvas());
+      };
+      views.push({ scene, camera: c, radius, truth: truth.ao, query, orbit });
+      if (!isTraining(scene, c)) {
+        // Held out: scored once the auto-tune has chosen, below.
+        heldOutViews.push({ scene: scene.name, camera: c, truth: truth.ao, demo });
+        step(`${prefix} held out`);
+        continue;
+      }
+      // The thesis' reference, per technique and sampler: 576 samples, unfiltered.
+      const sampledReferences = new Map<string, Float32Array>();
       for (const config of configs) {
-        const patch = { radius: scene.radius, ...config.patch };
-        // The thesis' reference: the same technique and sampler at 576 samples, unfiltered.
-        await demo.call('setParams', { ...patch, samples: 576, filter: 'none' });
-        const sampled = mask(channel0((await demo.target('aoRaw')).data));
-        await demo.call('setParams', { ...defaultsFor(patch) });
-        const result = channel0((await demo.target(patch.filter === 'none' ? 'aoRaw' : 'ao')).data);
+        const patch = { radius, ...config.patch };
+        const key = `${patch.technique ?? 'alchemy'}/${patch.sampler ?? 'random'}`;
+        if (!sampledReferences.has(key)) sampledReferences.set(key, mask(await obscurance({ ...patch, samples: 576, filter: 'none', resolution: 'full' })));
+        const sampled = sampledReferences.get(key)!;
+        const result = config.off ? new Float32Array(size.width * size.height).fill(1) : await obscurance(patch);
         // Medians after a warm-up: the first frame of a new N also pays for its shader's JIT.
-        const passes = await demo.call<Record<string, number>>('timePasses', 2, quick ? 3 : 7);
-        const ms = Object.entries(passes).filter(([k]) => k !== 'gbuffer' && k !== 'shading').reduce((s, [, v]) => s + v, 0);
+        const passes = config.off ? {} : await demo.call<Record<string, { median: number; min: number; max: number }>>('timePasses', 1, quick ? 2 : 5, true);
+        const ms = Object.entries(passes).filter(([k]) => k !== 'gbuffer' && k !== 'shading').reduce((sum, [, v]) => sum + v.median, 0);
         const id = `${prefix}-${config.study.replace(/\W+/g, '')}-${config.label.replace(/\W+/g, '_')}`;
         writeGrey(join(outDir, 'images', `${id}.png`), mask(result), size.width, size.height);
         writeGrey(join(outDir, 'images', `${id}-diff.png`), differenceImage(truth.ao, result), size.width, size.height, 4);
@@ -136,38 +250,94 @@ try {
           camera: c,
           study: config.study,
           label: config.label,
-          params: patch,
+          params: defaultsFor(patch),
           rmseTruth: rmse(truth.ao, result),
+          rmseFalloff: rmse(falloff.ao, result),
+          rmseShaded: rmse(shadedTruth, await shaded(patch, config.off ?? false)),
           rmseSampled: rmse(sampled, result),
           ssimTruth: structuralSimilarity(truth.ao, result, size.width, size.height),
           ms,
+          passes,
           image: `images/${id}.png`,
           diff: `images/${id}-diff.png`,
           truth: `images/${prefix}-truth.png`,
           truthError: truth.standardError,
         });
-        done++;
-        const elapsed = (Date.now() - started) / 1000;
-        process.stderr.write(`\r[${'#'.repeat(Math.round((done / total) * 30)).padEnd(30, '.')}] ${done}/${total} ${`${scene.name} cam${c} ${config.label}`.padEnd(36)} ETA ${((elapsed / done) * (total - done)).toFixed(0)} s `);
+        step(`${prefix} ${config.label}`);
       }
-      if (demo.problems.errors.length) throw new Error(demo.problems.errors.join('\n'));
+      for (const [i, candidate] of tuning.entries()) {
+        tuneError[i]!.push(rmse(truth.ao, await obscurance(candidate.patch)));
+        step(`${prefix} tune ${i + 1}/${tuning.length}`);
+      }
+      const errors = withoutKnownSceneNoise(demo.problems.errors);
+      if (errors.length) throw new Error(errors.join('\n'));
       await demo.close();
     }
   }
+  // Auto-tune: per technique, the candidate with the lowest mean RMSE over the training views;
+  // the defaults are scored the same way, and both again on the held-out views.
+  const mean = (values: number[]) => values.reduce((a, b) => a + b, 0) / values.length;
+  tuned = {};
+  for (const technique of ['alchemy', 'crytek'] as const) {
+    const indices = tuning.map((t, i) => ({ t, i })).filter(({ t }) => t.technique === technique);
+    if (indices.length === 0 || tuneError[0]!.length === 0) continue;
+    const best = indices.reduce((a, b) => (mean(tuneError[b.i]!) < mean(tuneError[a.i]!) ? b : a));
+    const defaults = defaultParams();
+    const isDefault = (patch: Partial<Params>) => Object.entries(patch).every(([k, v]) => k === 'technique' || defaults[k as keyof Params] === v);
+    const byDefault = indices.find(({ t }) => isDefault(t.patch));
+    const defaultCells = cells.filter((c) => c.study === 'techniques' && c.label === technique);
+    const defaultTrainingRmse = byDefault ? mean(tuneError[byDefault.i]!) : defaultCells.length ? mean(defaultCells.map((c) => c.rmseTruth)) : NaN;
+    tuned[technique] = { patch: best.t.patch, trainingRmse: mean(tuneError[best.i]!), defaultTrainingRmse };
+  }
+  for (const view of heldOutViews) {
+    const scene = views.find((v) => v.scene.name === view.scene && v.camera === view.camera)!;
+    for (const [technique, result] of Object.entries(tuned)) {
+      const score = async (patch: Partial<Params>) => {
+        const full = defaultsFor({ radius: scene.radius, ...patch });
+        await view.demo!.call('setParams', full);
+        return rmse(view.truth, channel0((await view.demo!.target('ao')).data));
+      };
+      heldOut.push({ scene: view.scene, camera: view.camera, technique, rmseDefault: await score({ technique: technique as 'alchemy' | 'crytek' }), rmseTuned: await score(result.patch) });
+    }
+    await view.demo!.close();
+    view.demo = undefined;
+    step(`${view.scene} cam${view.camera} held-out scores`);
+  }
 } finally {
   process.stderr.write('\n');
+  for (const view of heldOutViews) await view.demo?.close();
   await browser.close();
   await server.close();
 }
 
-/** A configuration's full settings: its patch over the defaults (the page applies it whole). */
+/**
+ * A configuration's full settings: its patch over the defaults, every parameter given, so no
+ * setting of an earlier cell carries over (the scene and the view are the page's own).
+ */
 function defaultsFor(patch: Partial<Params>): Partial<Params> {
-  return { technique: 'alchemy', sampler: 'random', filter: 'bilateral', ...patch };
+  const { scene: _scene, debugView: _view, ...rest } = withParams(defaultParams(), patch);
+  return rest;
 }
 
-const meta = { date: new Date().toISOString(), quick, size, rays, renderer, node: process.version };
-writeFileSync(join(outDir, 'study.json'), `${JSON.stringify({ ...meta, cells }, null, 2)}\n`);
-const columns = ['scene', 'camera', 'study', 'label', 'rmseTruth', 'rmseSampled', 'ssimTruth', 'ms'] as const;
+/** Per study and configuration, the means over every training view: the numbers the README quotes. */
+const summary = [...new Set(cells.map((c) => `${c.study}\u0000${c.label}`))].map((key) => {
+  const [study, label] = key.split('\u0000') as [string, string];
+  const group = cells.filter((c) => c.study === study && c.label === label);
+  const mean = (pick: (c: StudyCell) => number) => group.reduce((sum, c) => sum + pick(c), 0) / group.length;
+  return { study, label, views: group.length, rmseTruth: mean((c) => c.rmseTruth), rmseFalloff: mean((c) => c.rmseFalloff), rmseShaded: mean((c) => c.rmseShaded), rmseSampled: mean((c) => c.rmseSampled), ssimTruth: mean((c) => c.ssimTruth), ms: mean((c) => c.ms) };
+});
+console.log('\n| study | configuration | views | RMSE vs truth | vs falloff truth | shaded | vs 576 samples | SSIM | AO + filter ms |\n|---|---|---|---|---|---|---|---|---|');
+for (const r of summary) console.log(`| ${r.study} | ${r.label} | ${r.views} | ${r.rmseTruth.toFixed(4)} | ${r.rmseFalloff.toFixed(4)} | ${r.rmseShaded.toFixed(4)} | ${r.rmseSampled.toFixed(4)} | ${r.ssimTruth.toFixed(3)} | ${r.ms.toFixed(1)} |`);
+for (const [technique, t] of Object.entries(tuned)) {
+  const held = heldOut.filter((h) => h.technique === technique);
+  const mean = (pick: (h: (typeof held)[number]) => number) => held.reduce((sum, h) => sum + pick(h), 0) / Math.max(1, held.length);
+  console.log(`auto-tune ${technique}: ${JSON.stringify(t.patch)}; training RMSE ${t.defaultTrainingRmse.toFixed(4)} -> ${t.trainingRmse.toFixed(4)}; held out ${mean((h) => h.rmseDefault).toFixed(4)} -> ${mean((h) => h.rmseTuned).toFixed(4)}`);
+}
+
+const meta = { date: new Date().toISOString(), quick, size, rays, renderer, node: process.version, radii, seconds: Math.round((Date.now() - started) / 1000) };
+writeFileSync(join(outDir, 'study.json'), `${JSON.stringify({ ...meta, tuned, heldOut, summary, cells }, null, 2)}\n`);
+writeFileSync(join(outDir, 'tuned.json'), `${JSON.stringify(tuned, null, 2)}\n`);
+const columns = ['scene', 'camera', 'study', 'label', 'rmseTruth', 'rmseFalloff', 'rmseShaded', 'rmseSampled', 'ssimTruth', 'ms'] as const;
 writeFileSync(join(outDir, 'study.csv'), `${columns.join(',')}\n${cells.map((c) => columns.map((k) => JSON.stringify(c[k])).join(',')).join('\n')}\n`);
-writeReport(join(outDir, 'report.html'), meta, cells);
+writeReport(join(outDir, 'report.html'), meta, cells, { tuned, heldOut }, summary);
 console.log(`wrote ${outDir}: ${cells.length} cells, report.html`);

@@ -90,3 +90,12 @@ export async function openPage(
   await page.goto(url, { waitUntil: 'load', timeout: 300_000 });
   return { page, problems };
 }
+
+/**
+ * Page errors less the one a shared scene causes by design: Sibenik's OBJ names an MTL that does
+ * not exist (untitled.mtl); the loader falls back to sibenik.mtl with a warning, and the browser
+ * logs the 404 on the way.
+ */
+export function withoutKnownSceneNoise(errors: readonly string[]): string[] {
+  return errors.filter((e) => !/untitled\.mtl|status of 404/.test(e));
+}

@@ -10,6 +10,7 @@ import { describe, expect, inject, it } from 'vitest';
 import { DEBUG_VIEWS } from '../../src/params.js';
 import { decodePng, encodePng, type Image } from '../../tools/demo-page.js';
 import { repoRoot } from '../../tools/paths.js';
+import { withoutKnownSceneNoise } from '../../tools/harness.js';
 import { foreground, mean, useBrowser } from './demo.js';
 
 const session = useBrowser();
@@ -163,9 +164,7 @@ describe('real scenes from ../shared/models', () => {
       // The model was parsed in a worker that answered (not on the page's thread, which would
       // freeze it: about 1150 ms for Sibenik on SwiftShader, against 330 ms for the upload alone).
       expect(workerReplies).toBe(1);
-      // Sibenik's OBJ names an MTL that does not exist (SOURCES.md); the loader falls back to
-      // sibenik.mtl, and the browser logs the one 404 on the way.
-      demo.problems.errors = demo.problems.errors.filter((e) => !/untitled\.mtl|status of 404/.test(e));
+      demo.problems.errors = withoutKnownSceneNoise(demo.problems.errors);
       const messages = await demo.call<string[]>('messages');
       expect(messages.filter((m) => m.startsWith('error'))).toEqual([]);
       expect(messages.join('\n')).not.toMatch(/texture could not be loaded/);

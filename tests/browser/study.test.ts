@@ -65,8 +65,18 @@ describe('npm run study -- --quick', () => {
       await new Promise<void>((resolve, reject) =>
         execFile('npx', ['tsx', 'study/run.ts', '--quick', '--out', out], { cwd: repoRoot, timeout: 300_000 }, (error, _stdout, stderr) => (error ? reject(new Error(`${error.message}\n${stderr}`)) : resolve())),
       );
-      const study = JSON.parse(readFileSync(join(out, 'study.json'), 'utf8')) as { cells: { study: string; rmseTruth: number; rmseSampled: number; ssimTruth: number; image: string; diff: string; truth: string }[] };
-      expect(new Set(study.cells.map((c) => c.study))).toEqual(new Set(['A: samplers', 'B: kernel size', 'filters', 'techniques']));
+      const study = JSON.parse(readFileSync(join(out, 'study.json'), 'utf8')) as {
+        cells: { study: string; rmseTruth: number; rmseSampled: number; ssimTruth: number; image: string; diff: string; truth: string }[];
+        tuned: Record<string, { trainingRmse: number; defaultTrainingRmse: number }>;
+        heldOut: { rmseDefault: number; rmseTuned: number }[];
+      };
+      expect(new Set(study.cells.map((c) => c.study))).toEqual(new Set(['A: samplers', 'B: kernel size', 'filters', 'techniques', 'resolution']));
+      // The auto-tune chose per technique from its grid (which includes nothing worse than it
+      // keeps), and scored the choice on the held-out camera.
+      expect(Object.keys(study.tuned).sort()).toEqual(['alchemy', 'crytek']);
+      for (const t of Object.values(study.tuned)) expect(t.trainingRmse).toBeGreaterThan(0);
+      expect(study.heldOut.length).toBe(2);
+      for (const h of study.heldOut) expect(h.rmseTuned).toBeGreaterThan(0);
       for (const cell of study.cells) {
         expect(cell.rmseTruth).toBeGreaterThan(0);
         expect(cell.ssimTruth).toBeLessThan(1);
@@ -75,6 +85,7 @@ describe('npm run study -- --quick', () => {
       expect(readFileSync(join(out, 'study.csv'), 'utf8').split('\n').length).toBe(study.cells.length + 2);
       const report = readFileSync(join(out, 'report.html'), 'utf8');
       expect(report).toContain('<h2>A: samplers</h2>');
+      expect(report).toContain('<h2>Auto-tune against the ray-traced truth</h2>');
       expect(report).toContain('new Chart(');
       expect(existsSync(join(out, 'chart.umd.js'))).toBe(true);
     } finally {
