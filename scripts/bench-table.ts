@@ -6,21 +6,9 @@
 import { readFileSync } from 'node:fs';
 import { join } from 'node:path';
 import { repoRoot } from '../tools/paths.js';
+// Types only: the import is erased, so bench.ts does not run.
+import type { Row, Stat } from './bench.js';
 
-interface Stat {
-  median: number;
-  min: number;
-  max: number;
-}
-interface Row {
-  scene: string;
-  size: string;
-  config: string;
-  filter?: string;
-  passes: Record<string, Stat>;
-  gpuFrame?: Stat;
-  rmse?: number;
-}
 const file = process.argv[2] ?? join(repoRoot, 'bench/out/bench.json');
 const report = JSON.parse(readFileSync(file, 'utf8')) as { date: string; renderer: string; browser: string; frames: number; warmup: number; rows: Row[]; targets: { name: string; value: number; limit: number | null; met: boolean }[]; references: Record<string, { points: number; rays: number; standardError: number }> };
 

@@ -27,13 +27,14 @@ import { groundTruthAt, pointsAt } from '../study/reference.js';
 import { launchBrowser, openPage, startDemoServer, withoutKnownSceneNoise } from '../tools/harness.js';
 import { repoRoot, sharedModelsDir } from '../tools/paths.js';
 
-interface Stat {
+/** Exported as types only (scripts/bench-table.ts reads bench.json with them). */
+export interface Stat {
   median: number;
   min: number;
   max: number;
 }
 
-interface Row {
+export interface Row {
   scene: string;
   size: string;
   config: string;

@@ -10,16 +10,20 @@ import type { Camera } from './scene/camera.js';
 
 /**
  * The hemisphere passes' projection to and from texture coordinates (shaders/chunks/kernel.glsl
- * derives them), written into `out` (8 floats: uToTexture then uToView) so a frame allocates
- * nothing. Valid for projections whose w row is (0, 0, m23, m33): perspective and orthographic.
+ * derives them), written into `out` (two 8-float arrays) so a frame allocates nothing. Valid for projections whose w row is (0, 0, m23, m33): perspective and orthographic.
  */
-export function projectionConstants(projection: mat4, out = new Float32Array(16)): { uToTexture: Float32Array; uToView: Float32Array } {
+export function projectionConstants(
+  projection: mat4,
+  out: { uToTexture: Float32Array; uToView: Float32Array } = { uToTexture: new Float32Array(8), uToView: new Float32Array(8) },
+): { uToTexture: Float32Array; uToView: Float32Array } {
   const m = projection; // column-major: m[c * 4 + r]
-  const toTexture = out.subarray(0, 8);
-  const toView = out.subarray(8, 16);
-  toTexture.set([m[0]! / 2, m[5]! / 2, m[8]! / 2, m[9]! / 2, m[12]! / 2, m[13]! / 2, m[11]!, m[15]!]);
-  toView.set([2 / m[0]!, 2 / m[5]!, -1 / m[0]!, -1 / m[5]!, -m[8]! / m[0]!, -m[9]! / m[5]!, -m[12]! / m[0]!, -m[13]! / m[5]!]);
-  return { uToTexture: toTexture, uToView: toView };
+  const { uToTexture: toTexture, uToView: toView } = out;
+  // Element by element: this runs every frame, and an array literal would be a fresh allocation.
+  toTexture[0] = m[0]! / 2; toTexture[1] = m[5]! / 2; toTexture[2] = m[8]! / 2; toTexture[3] = m[9]! / 2;
+  toTexture[4] = m[12]! / 2; toTexture[5] = m[13]! / 2; toTexture[6] = m[11]!; toTexture[7] = m[15]!;
+  toView[0] = 2 / m[0]!; toView[1] = 2 / m[5]!; toView[2] = -1 / m[0]!; toView[3] = -1 / m[5]!;
+  toView[4] = -m[8]! / m[0]!; toView[5] = -m[9]! / m[5]!; toView[6] = -m[12]! / m[0]!; toView[7] = -m[13]! / m[5]!;
+  return out;
 }
 
 /** Scalar uniforms of the Alchemy pass (SPEC section 3). */

@@ -97,5 +97,15 @@ export async function openPage(
  * logs the 404 on the way.
  */
 export function withoutKnownSceneNoise(errors: readonly string[]): string[] {
-  return errors.filter((e) => !/untitled\.mtl|status of 404/.test(e));
+  // The console's 404 line does not name its URL: drop one such line per untitled.mtl request
+  // that failed, and no more, so any other 404 still fails the caller.
+  let excused = errors.filter((e) => /^requestfailed: .*\/untitled\.mtl$/.test(e)).length;
+  return errors.filter((e) => {
+    if (/^requestfailed: .*\/untitled\.mtl$/.test(e)) return false;
+    if (excused > 0 && /status of 404/.test(e)) {
+      excused--;
+      return false;
+    }
+    return true;
+  });
 }

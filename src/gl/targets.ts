@@ -105,6 +105,8 @@ export function createTargets<Name extends string>(
   let readBuffer: WebGLFramebuffer | undefined;
   let width = 0;
   let height = 0;
+  // Each target's size, worked out once per resize: passes ask for it every frame.
+  const sizes = {} as Record<Name, { width: number; height: number }>;
 
   const check = (fbo: WebGLFramebuffer, label: string) => {
     gl.bindFramebuffer(gl.FRAMEBUFFER, fbo);
@@ -124,7 +126,7 @@ export function createTargets<Name extends string>(
     get height() {
       return height;
     },
-    sizeOf: (name) => targetSize(specs[name], width, height),
+    sizeOf: (name) => sizes[name]!,
     framebuffer(colors, depth) {
       const scales = new Set([...colors, ...(depth !== undefined ? [depth] : [])].map((name) => specs[name].scale ?? 'full'));
       if (scales.size > 1) throw new Error(`alchemy-ao: framebuffer [${colors.join(', ')}] mixes full- and half-size targets`);
@@ -174,6 +176,7 @@ export function createTargets<Name extends string>(
       gl.bindTexture(gl.TEXTURE_2D, null);
       width = w;
       height = h;
+      for (const name of names) sizes[name] = targetSize(specs[name], w, h);
       for (const { fbo, label } of framebuffers) check(fbo, label);
       return true;
     },

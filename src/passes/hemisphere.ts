@@ -52,7 +52,7 @@ export function createHemispherePass(gl: WebGL2RenderingContext, triangle: Fulls
   let kernelKey = '';
   let kernel: Float32Array = new Float32Array(0);
   let noiseSeed = -1;
-  const projection = new Float32Array(16);
+  const projection = { uToTexture: new Float32Array(8), uToView: new Float32Array(8) };
   return {
     render({ depth, normal, output }, frame) {
       const { params } = frame;
