@@ -22,6 +22,8 @@ import {
   type Params,
 } from 'alchemy-ao';
 import { createResources } from '../src/gl/resources.js';
+import { createHemispherePass } from '../src/passes/hemisphere.js';
+import { alchemyUniforms } from '../src/uniforms.js';
 import { createTargets } from '../src/gl/targets.js';
 import { canvasToPngBase64 } from '../tools/encode.js';
 import floorFragment from './floor.frag.glsl?raw';
@@ -117,6 +119,39 @@ const api = {
     triangle.dispose();
     resources.dispose();
     return result;
+  },
+  /**
+   * Speed work's A/B: Alchemy pass variants (fragment sources, same uniforms as
+   * shaders/alchemy.frag.glsl) timed against each other on the frame's own G-buffer, a few
+   * frames of each in turn, `rounds` times over. Returns each variant's GPU ms per frame.
+   */
+  async variants(sources: string[], frames: number, warmup: number, rounds: number) {
+    const { scene, camera, pipeline } = state!;
+    const params = defaultParams();
+    pipeline.render(scene, camera, params);
+    const resources = createResources(gl);
+    const targets = createTargets(gl, resources, { out: { format: 'rg32f', doc: 'the variant output' } });
+    targets.resize(pipeline.width, pipeline.height);
+    const output = { framebuffer: targets.framebuffer(['out']), width: targets.width, height: targets.height };
+    const triangle = createFullscreenTriangle(gl);
+    const passes = sources.map((fragment, i) => createHemispherePass(gl, triangle, { name: `variant-${i}`, fragment, uniforms: (frame) => ({ ...alchemyUniforms(frame.params, frame.camera) }) }));
+    const inputs = { depth: pipeline.depthTexture, normal: pipeline.normalTexture, output };
+    const out = passes.map(() => [] as number[]);
+    for (let round = 0; round < rounds; round++) {
+      for (const [i, pass] of passes.entries()) {
+        const result = await time(frames, warmup, () => {
+          timer.begin('variant');
+          pass.render(inputs, { params, camera });
+          timer.end();
+          timer.endFrame();
+        });
+        out[i]!.push(...(result.passes.variant ?? []));
+      }
+    }
+    for (const pass of passes) pass.dispose();
+    triangle.dispose();
+    resources.dispose();
+    return out;
   },
   /**
    * The G-buffer at every `stride`-th pixel of each `stride`-th row (GL order, from stride / 2),

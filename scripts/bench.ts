@@ -5,13 +5,24 @@
  * readPixels. Beside them, the floor: a bare pass doing the same number of depth fetches.
  *
  *   npm run bench                      the room (and Sibenik when ../shared/models has it),
- *                                      1280x720 and 1920x1080, 20 frames after 3 of warm-up
- *                                      (20 frames to settle each page first; peers: 10 of warm-up)
+ *                                      1280x720 and 1920x1080, 21 frames per configuration in
+ *                                      3 rounds of 7, each after 2 of warm-up
  *   npm run bench -- --quick           a tiny size and 2 frames: every row, for the test
- *   npm run bench -- --out DIR --frames N --sizes 1280x720,640x360 --no-sibenik --no-peers
+ *   npm run bench -- --out DIR --frames N --rounds R --sizes 1280x720,640x360 --no-sibenik --no-peers
  *                    --only TEXT   (only the configurations whose name contains TEXT)
  *                    --peers A,B   (only the peers whose name contains A or B)
  *                    --no-rmse     (skip the ray-traced reference and the RMSE column)
+ *   npm run bench -- --ao-variants a.glsl,b.glsl [--sizes WxH --frames N --rounds R]
+ *                    speed work's A/B: Alchemy pass variants (same uniforms as
+ *                    shaders/alchemy.frag.glsl, chunks from shaders/chunks) timed against each
+ *                    other on the room, in turns on one page; prints their medians and exits
+ *
+ * Rounds: every configuration of a size (ours on each scene, and every peer, each on its own
+ * page, all open at once) runs a few frames, then the next one, and the whole sequence repeats.
+ * This machine's speed wanders (up to 2x within minutes, from neighbours on the host); a stall
+ * that lasts a minute then lands on one round of every configuration rather than on all the
+ * frames of one. A row's median is the median of its rounds' medians; min and max are over
+ * every timed frame.
  *
  * Writes DIR/bench.json (default bench/out/) and the AO image of every configuration.
  */
@@ -59,22 +70,50 @@ const option = (name: string) => {
 };
 const quick = flag('quick');
 const outDir = resolve(option('out') ?? join(repoRoot, 'bench/out'));
-const frames = Number(option('frames') ?? (quick ? 2 : 20));
-const warmup = quick ? 1 : 3;
+const frames = Number(option('frames') ?? (quick ? 2 : 21));
+const rounds = Math.max(1, Number(option('rounds') ?? (quick ? 1 : 3)));
+const framesPerRound = Math.max(1, Math.ceil(frames / rounds));
+const warmup = quick ? 1 : 2;
 const sizes = (option('sizes') ?? (quick ? '64x36' : '1280x720,1920x1080')).split(',').map((s) => s.split('x').map(Number) as [number, number]);
 const SAMPLES = [8, 16, 32];
 
-function stat(values: number[]): Stat {
+function median(values: readonly number[]): number {
   const sorted = [...values].sort((a, b) => a - b);
   const mid = sorted.length >> 1;
-  return { median: sorted.length % 2 ? sorted[mid]! : (sorted[mid - 1]! + sorted[mid]!) / 2, min: sorted[0]!, max: sorted[sorted.length - 1]! };
+  return sorted.length % 2 ? sorted[mid]! : (sorted[mid - 1]! + sorted[mid]!) / 2;
 }
 
+/** Per round, the timed frames' values: the median of the rounds' medians, min and max over all frames. */
+function stat(perRound: readonly number[][]): Stat {
+  const rounds = perRound.filter((r) => r.length > 0);
+  const all = rounds.flat();
+  return { median: median(rounds.map(median)), min: Math.min(...all), max: Math.max(...all) };
+}
+
+/** One frame's GPU ms, the sum of its passes, for each frame of a round. */
 function gpuFrames(passes: Record<string, number[]>): number[] {
   const lists = Object.values(passes);
   if (lists.length === 0) return [];
   const n = Math.min(...lists.map((l) => l.length));
   return Array.from({ length: n }, (_, i) => lists.reduce((sum, l) => sum + l[i]!, 0));
+}
+
+/** What one configuration's rounds collected. */
+interface Timings {
+  passes: Record<string, number[][]>;
+  gpu: number[][];
+  wall: number[][];
+}
+
+function addRound(t: Timings, result: { passes: Record<string, number[]>; wall: number[] }): void {
+  for (const [k, v] of Object.entries(result.passes)) (t.passes[k] ??= []).push(v);
+  t.gpu.push(gpuFrames(result.passes));
+  t.wall.push(result.wall);
+}
+
+function timed(t: Timings): Pick<Row, 'passes' | 'gpuFrame' | 'wallFrame'> {
+  const gpu = t.gpu.filter((r) => r.length > 0);
+  return { passes: Object.fromEntries(Object.entries(t.passes).map(([k, v]) => [k, stat(v)])), ...(gpu.length ? { gpuFrame: stat(gpu) } : {}), wallFrame: stat(t.wall) };
 }
 
 const shared = sharedModelsDir();
@@ -102,7 +141,7 @@ const configs: { config: string; patch: Partial<Params>; samples?: number; filte
     (['none', 'bilateral'] as const).map((filter) => ({ config: `alchemy N=${samples} ${filter}, half resolution`, patch: { samples, filter, resolution: 'half' as const }, samples, filter })),
   ),
   // The thesis' future-work question: is the kernel faster in a texture than in uniforms?
-  ...SAMPLES.map((samples) => ({ config: `alchemy N=${samples} none, kernel in texture`, patch: { samples, filter: 'none' as const, kernelStorage: 'texture' as const }, samples, filter: 'none' })),
+  ...[16].map((samples) => ({ config: `alchemy N=${samples} none, kernel in texture`, patch: { samples, filter: 'none' as const, kernelStorage: 'texture' as const }, samples, filter: 'none' })),
 ].filter((c) => !only || c.config.includes(only));
 
 /** The peers run on the built-in room only: their pages build it themselves, as three meshes. */
@@ -111,7 +150,7 @@ const peerFilter = option('peers');
 const PEERS = peerFilter ? ALL_PEERS.filter((p) => peerFilter.split(',').some((name) => p.includes(name))) : ALL_PEERS;
 const withPeers = !flag('no-peers');
 
-const total = scenes.length * sizes.length * configs.length + (withPeers ? sizes.length * PEERS.length : 0);
+const total = rounds * sizes.length * (scenes.length * configs.length + (withPeers ? PEERS.length : 0));
 let done = 0;
 const started = Date.now();
 const progress = (label: string) => {
@@ -119,7 +158,7 @@ const progress = (label: string) => {
   const elapsed = (Date.now() - started) / 1000;
   const eta = (elapsed / done) * (total - done);
   const bar = '#'.repeat(Math.round((done / total) * 30)).padEnd(30, '.');
-  process.stderr.write(`\r[${bar}] ${done}/${total} ${label.padEnd(44)} ${elapsed.toFixed(0)} s, ETA ${eta.toFixed(0)} s `);
+  process.stderr.write(`\r[${bar}] ${done}/${total} ${label.padEnd(52)} ${elapsed.toFixed(0)} s, ETA ${eta.toFixed(0)} s `);
 };
 
 type Call = <T>(method: string, ...callArgs: unknown[]) => Promise<T>;
@@ -159,72 +198,116 @@ function peerSamples(png: Buffer, stride: number): Float32Array {
   return Float32Array.from(out);
 }
 
+const variantFiles = option('ao-variants')?.split(',');
+if (variantFiles) {
+  const [width, height] = sizes[0]!;
+  const server = await startDemoServer();
+  const browser = await launchBrowser();
+  try {
+    const { page } = await openPage(browser.browser, `${server.url}/bench/index.html`, { width, height });
+    await page.waitForFunction(() => 'alchemyBenchReady' in window, { timeout: 120_000 });
+    await page.evaluate((w, h) => (window as unknown as { alchemyBench: { setup(w: number, h: number): Promise<unknown> } }).alchemyBench.setup(w, h), width, height);
+    const sources = variantFiles.map((f) => readFileSync(f, 'utf8'));
+    const times = (await page.evaluate((src, f, w, r) => (window as unknown as { alchemyBench: { variants(s: string[], f: number, w: number, r: number): Promise<number[][]> } }).alchemyBench.variants(src, f, w, r), sources, framesPerRound, warmup, rounds)) as number[][];
+    const base = median(times[0]!);
+    for (const [i, t] of times.entries()) console.log(`${variantFiles[i]}: median ${median(t).toFixed(1)} ms (${Math.min(...t).toFixed(1)}-${Math.max(...t).toFixed(1)}), ${(median(t) / base).toFixed(3)}x the first, ${t.length} frames`);
+  } finally {
+    await browser.close();
+    await server.close();
+  }
+  process.exit(0);
+}
+
 const truths = new Map<string, { ao: Float32Array; stride: number; standardError: number }>();
 mkdirSync(outDir, { recursive: true });
 const server = await startDemoServer(shared ? [shared] : []);
 const browser = await launchBrowser();
 const rows: Row[] = [];
 let info: Record<string, unknown> = {};
+const empty = (): Timings => ({ passes: {}, gpu: [], wall: [] });
+
+/** Opens one of the bench's pages and returns a caller for its window API, checked for page errors at the end. */
+async function open(file: string, ready: string, api: string, width: number, height: number) {
+  const { page, problems } = await openPage(browser.browser, `${server.url}/bench/${file}`, { width, height });
+  await page.waitForFunction((name) => name in window, { timeout: 120_000 }, ready);
+  const call = <T>(method: string, ...callArgs: unknown[]) =>
+    page.evaluate((name, m, a) => (window as unknown as Record<string, Record<string, (...x: unknown[]) => unknown>>)[name]![m]!(...a), api, method, callArgs) as Promise<T>;
+  // Each timed call brings its page to the front, so no page runs as a throttled background tab.
+  const front = async <T>(method: string, ...callArgs: unknown[]) => {
+    await page.bringToFront();
+    return call<T>(method, ...callArgs);
+  };
+  return { page, problems, call, front };
+}
+
 try {
-  for (const scene of scenes) {
-    for (const [width, height] of sizes) {
-      const { page, problems } = await openPage(browser.browser, `${server.url}/bench/index.html`, { width, height });
-      await page.waitForFunction(() => 'alchemyBenchReady' in window, { timeout: 120_000 });
-      const call = <T>(method: string, ...callArgs: unknown[]) =>
-        page.evaluate((m, a) => (window as unknown as { alchemyBench: Record<string, (...x: unknown[]) => unknown> }).alchemyBench[m]!(...a), method, callArgs) as Promise<T>;
-      info = await call('info');
-      const { triangles } = await call<{ triangles: number }>('setup', width, height, scene.url);
+  for (const [width, height] of sizes) {
+    // Every page of this size is opened and settled first, then the rounds run over all of them.
+    const ours = [];
+    for (const scene of scenes) {
+      const p = await open('index.html', 'alchemyBenchReady', 'alchemyBench', width, height);
+      info = { ...info, ...(await p.call<Record<string, unknown>>('info')) };
+      const { triangles } = await p.call<{ triangles: number }>('setup', width, height, scene.url);
       info = { ...info, [`${scene.name}Triangles`]: triangles };
-      const truth = withRmse ? await reference(scene, width, height, call) : undefined;
+      const truth = withRmse ? await reference(scene, width, height, p.call) : undefined;
       if (truth) truths.set(`${scene.name} ${width}x${height}`, truth);
-      // Settle before the first timed row: a fresh page renders its first frames (shader JIT,
-      // the renderer's threads starting) slower, and those must not be charged to whichever
-      // configuration comes first (in one run the 16-fetch floor read 212 ms this way, against
-      // 83-107 ms settled).
-      await call('run', {}, quick ? 1 : 15, quick ? 0 : 5);
-      for (const c of configs) {
-        const result = c.floor
-          ? await call<{ passes: Record<string, number[]>; wall: number[] }>('floor', c.floor, frames, warmup, c.unrolled ?? false)
-          : await call<{ passes: Record<string, number[]>; wall: number[] }>('run', c.patch, frames, warmup);
-        const passes = Object.fromEntries(Object.entries(result.passes).map(([k, v]) => [k, stat(v)]));
-        const gpu = gpuFrames(result.passes);
-        const row: Row = { scene: scene.name, size: `${width}x${height}`, config: c.config, ...(c.samples ? { samples: c.samples } : {}), ...(c.filter ? { filter: c.filter } : {}), passes, ...(gpu.length ? { gpuFrame: stat(gpu) } : {}), wallFrame: stat(result.wall) };
+      // Settle: a fresh page renders its first frames (shader JIT, the renderer's threads
+      // starting) slower, and those must not be charged to whichever configuration comes first
+      // (in one run the 16-fetch floor read 212 ms this way, against 83-107 ms settled).
+      await p.front('run', {}, quick ? 1 : 15, quick ? 0 : 5);
+      ours.push({ scene, truth, ...p, timings: configs.map(empty) });
+    }
+    const peers = [];
+    for (const peer of withPeers ? PEERS : []) {
+      // A page per peer: each brings its own renderer and GL state.
+      const p = await open('peers.html', 'alchemyPeersReady', 'alchemyPeers', width, height);
+      await p.call('setup', width, height, peer);
+      await p.front('run', 1, quick ? warmup : 10);
+      peers.push({ peer, ...p, timings: empty() });
+    }
+    for (let round = 0; round < rounds; round++) {
+      for (const o of ours) {
+        for (const [i, c] of configs.entries()) {
+          addRound(
+            o.timings[i]!,
+            c.floor
+              ? await o.front<{ passes: Record<string, number[]>; wall: number[] }>('floor', c.floor, framesPerRound, warmup, c.unrolled ?? false)
+              : await o.front<{ passes: Record<string, number[]>; wall: number[] }>('run', c.patch, framesPerRound, warmup),
+          );
+          progress(`round ${round + 1}/${rounds} ${o.scene.name} ${width}x${height} ${c.config}`);
+        }
+      }
+      for (const p of peers) {
+        addRound(p.timings, await p.front<{ passes: Record<string, number[]>; wall: number[] }>('run', framesPerRound, warmup));
+        progress(`round ${round + 1}/${rounds} room ${width}x${height} ${p.peer}`);
+      }
+    }
+    for (const o of ours) {
+      for (const [i, c] of configs.entries()) {
+        const row: Row = { scene: o.scene.name, size: `${width}x${height}`, config: c.config, ...(c.samples ? { samples: c.samples } : {}), ...(c.filter ? { filter: c.filter } : {}), ...timed(o.timings[i]!) };
         if (!c.floor) {
-          const file = `${scene.name}-${width}x${height}-N${c.samples}-${c.filter}.png`;
-          writeFileSync(join(outDir, file), Buffer.from(await call<string>('aoImage', c.patch), 'base64'));
+          const file = `${o.scene.name}-${width}x${height}-${c.config.replace(/\W+/g, '-')}.png`;
+          writeFileSync(join(outDir, file), Buffer.from(await o.call<string>('aoImage', c.patch), 'base64'));
           row.image = file;
-          if (truth) row.rmse = rmse(truth.ao, Float32Array.from(await call<number[]>('aoSamples', c.patch, truth.stride)));
+          if (o.truth) row.rmse = rmse(o.truth.ao, Float32Array.from(await o.call<number[]>('aoSamples', c.patch, o.truth.stride)));
         }
         rows.push(row);
-        progress(`${scene.name} ${width}x${height} ${c.config}`);
       }
-      const errors = withoutKnownSceneNoise(problems.errors);
+      const errors = withoutKnownSceneNoise(o.problems.errors);
       if (errors.length) throw new Error(`bench page errors:\n${errors.join('\n')}`);
-      await page.close();
+      await o.page.close();
     }
-  }
-  if (withPeers) {
-    for (const [width, height] of sizes) {
-      for (const peer of PEERS) {
-        // A fresh page per peer: each brings its own renderer and GL state.
-        const { page, problems } = await openPage(browser.browser, `${server.url}/bench/peers.html`, { width, height });
-        await page.waitForFunction(() => 'alchemyPeersReady' in window, { timeout: 120_000 });
-        const call = <T>(method: string, ...callArgs: unknown[]) =>
-          page.evaluate((m, a) => (window as unknown as { alchemyPeers: Record<string, (...x: unknown[]) => unknown> }).alchemyPeers[m]!(...a), method, callArgs) as Promise<T>;
-        await call('setup', width, height, peer);
-        const result = await call<{ passes: Record<string, number[]>; wall: number[] }>('run', frames, quick ? warmup : 10);
-        const file = `room-${width}x${height}-${peer.replace(/\W+/g, '-')}.png`;
-        const png = Buffer.from(await call<string>('aoImage'), 'base64');
-        writeFileSync(join(outDir, file), png);
-        const passes = Object.fromEntries(Object.entries(result.passes).map(([k, v]) => [k, stat(v)]));
-        const truth = truths.get(`room ${width}x${height}`);
-        const peerRmse = truth && peer !== 'plain render' ? rmse(truth.ao, peerSamples(png, truth.stride)) : undefined;
-        rows.push({ scene: 'room', size: `${width}x${height}`, config: peer, passes, ...(result.passes.frame ? { gpuFrame: stat(result.passes.frame) } : {}), wallFrame: stat(result.wall), image: file, ...(peerRmse !== undefined ? { rmse: peerRmse } : {}) });
-        // three and n8ao warn on the console about their own settings; only page errors count.
-        if (problems.errors.some((e) => e.startsWith('pageerror'))) throw new Error(`${peer}: ${problems.errors.join('\n')}`);
-        await page.close();
-        progress(`room ${width}x${height} ${peer}`);
-      }
+    for (const p of peers) {
+      // Last: the AO-only view changes the peer's output for good.
+      const file = `room-${width}x${height}-${p.peer.replace(/\W+/g, '-')}.png`;
+      const png = Buffer.from(await p.call<string>('aoImage'), 'base64');
+      writeFileSync(join(outDir, file), png);
+      const truth = truths.get(`room ${width}x${height}`);
+      const peerRmse = truth && p.peer !== 'plain render' ? rmse(truth.ao, peerSamples(png, truth.stride)) : undefined;
+      rows.push({ scene: 'room', size: `${width}x${height}`, config: p.peer, ...timed(p.timings), image: file, ...(peerRmse !== undefined ? { rmse: peerRmse } : {}) });
+      // three and n8ao warn on the console about their own settings; only page errors count.
+      if (p.problems.errors.some((e) => e.startsWith('pageerror'))) throw new Error(`${p.peer}: ${p.problems.errors.join('\n')}`);
+      await p.page.close();
     }
   }
 } finally {
@@ -272,7 +355,7 @@ function targets(): { name: string; value: number; limit: number; met: boolean }
 }
 
 const targetList = targets();
-const report = { date: new Date().toISOString(), quick, frames, warmup, machine: { node: process.version, platform: process.platform, arch: process.arch }, ...info, references: Object.fromEntries([...truths].map(([k, t]) => [k, { points: t.ao.length, rays: RMSE_RAYS, standardError: t.standardError }])), targets: targetList, rows };
+const report = { date: new Date().toISOString(), quick, frames, rounds, framesPerRound, warmup, machine: { node: process.version, platform: process.platform, arch: process.arch }, ...info, references: Object.fromEntries([...truths].map(([k, t]) => [k, { points: t.ao.length, rays: RMSE_RAYS, standardError: t.standardError }])), targets: targetList, rows };
 writeFileSync(join(outDir, 'bench.json'), `${JSON.stringify(report, null, 2)}\n`);
 
 // The terminal table: per-pass GPU medians (min-max), and the synced wall time.

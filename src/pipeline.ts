@@ -52,6 +52,8 @@ export interface Pipeline {
   readonly height: number;
   /** The view-space z target (R32F, 0 = background), for passes an app adds after the G-buffer. */
   readonly depthTexture: WebGLTexture;
+  /** The view-space normal target (RGBA16F, unit normal in xyz), likewise. */
+  readonly normalTexture: WebGLTexture;
   /** Deletes every GL object the pipeline created. */
   dispose(): void;
 }
@@ -76,6 +78,9 @@ export function createPipeline(gl: WebGL2RenderingContext, width: number, height
     },
     get depthTexture() {
       return targets.textures.depth;
+    },
+    get normalTexture() {
+      return targets.textures.normal;
     },
     resize(w, h) {
       targets.resize(w, h);

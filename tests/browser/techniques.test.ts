@@ -52,6 +52,37 @@ describe('the kernel storage', () => {
   });
 });
 
+describe('the separable filter without OES_texture_float_linear', () => {
+  // With the extension, a tap pair is one bilinear read between two texels (LINEAR_TAPS 1);
+  // without it, two nearest reads weighted by hand (LINEAR_TAPS 0). SwiftShader has the
+  // extension, so the second path runs only where a test hides it.
+  const hideFloatLinear = async (page: import('puppeteer').Page) => {
+    await page.evaluateOnNewDocument(() => {
+      const proto = WebGL2RenderingContext.prototype as unknown as { getExtension: (name: string) => unknown };
+      const original = proto.getExtension;
+      proto.getExtension = function (this: WebGL2RenderingContext, name: string) {
+        return name === 'OES_texture_float_linear' ? null : original.call(this, name);
+      };
+    });
+  };
+  for (const filter of ['bilateral', 'gaussian'] as const) {
+    it(`${filter}: gives the same AO with two nearest reads per tap pair as with one bilinear read`, async () => {
+      const linear = await session.open({ filter });
+      const nearest = await session.open({ filter }, undefined, hideFloatLinear);
+      const a = await linear.target('ao');
+      const b = await nearest.target('ao');
+      const raw = await nearest.target('aoRaw');
+      // The filter did run on the nearest path: it changed the raw AO.
+      expect(bytes(b).equals(bytes(raw))).toBe(false);
+      // Same arithmetic up to the bilinear unit's weight precision (8 bits of fraction on
+      // SwiftShader), read back from the 8-bit AO target: at most one step of 1/255 apart.
+      let worst = 0;
+      for (let i = 0; i < a.data.length; i += 4) worst = Math.max(worst, Math.abs(a.data[i]! - b.data[i]!));
+      expect(worst).toBeLessThanOrEqual(1.5 / 255);
+    });
+  }
+});
+
 describe('the techniques', () => {
   for (const technique of TECHNIQUES) {
     it(`${technique} darkens the room's inside corner against the open floor`, async () => {
