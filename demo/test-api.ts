@@ -12,7 +12,8 @@ import { createRandom } from '../src/sampling/prng.js';
 import { assertNoGlError } from '../src/gl/context.js';
 import type { App } from './app.js';
 import { toQuery } from './url.js';
-import { bytesToBase64 } from '../tools/encode.js';
+import { base64ToBytes, bytesToBase64 } from '../tools/encode.js';
+import { rmse } from '../tools/rmse.js';
 
 
 /** The canvas as PNG and the state that made it (settings, camera, the URL that reopens it). */
@@ -69,6 +70,28 @@ export function exposeTestApi(app: App, canvas: HTMLCanvasElement, messages: { l
     renderAndReadTarget: (name: Exclude<TargetName, 'zbuffer'>) => {
       app.render();
       return { width: app.pipeline.width, height: app.pipeline.height, data: bytesToBase64(app.pipeline.readTarget(name)) };
+    },
+    /**
+     * The study's auto-tune, scored in the page: for each settings patch, renders the frame and
+     * returns the RMSE of the obscurance the shading reads (the filtered AO target, or the raw
+     * one when unfiltered at full resolution) against `reference` (Float32 per pixel, NaN =
+     * masked, base64). One call for a whole grid instead of one AO buffer sent back per candidate.
+     * The settings in force before the call are restored after it.
+     */
+    rmseBatch: (reference: string, patches: Partial<Params>[]) => {
+      const bytes = base64ToBytes(reference);
+      const truth = new Float32Array(bytes.buffer, bytes.byteOffset, bytes.byteLength / 4);
+      const before = structuredClone(app.params);
+      try {
+        return patches.map((patch) => {
+          app.setParams(patch);
+          app.render();
+          const p = app.params;
+          return rmse(truth, app.pipeline.readTarget(p.filter === 'none' && p.resolution !== 'half' ? 'aoRaw' : 'ao'), 4);
+        });
+      } finally {
+        app.setParams(before);
+      }
     },
     /** Renders `frames` frames and returns the GPU ms per pass of the latest measured one. */
     gpuTimings: async (frames = 6) => {

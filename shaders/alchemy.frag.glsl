@@ -31,9 +31,9 @@ precision highp int;
 
 uniform float uRadius;         // r, view-space units (= scene units: the view matrix is rigid)
 uniform float uBias;           // beta
-uniform float uIntensityScale; // 2 sigma / N
+uniform float uIntensityScale; // 2 sigma / N (2 sigma r / N relative to r: src/uniforms.ts)
 uniform float uContrast;       // k
-uniform float uEpsilon;        // epsilon
+uniform float uEpsilon;        // epsilon (epsilon r^2 relative to r)
 
 out vec2 oObscurance;
 

@@ -21,7 +21,7 @@ precision highp int;
 #include <kernel>
 
 uniform float uRadius;     // r, scene units
-uniform float uDepthBias;  // scene units
+uniform float uDepthBias;  // scene units (the bias times r relative to r: src/uniforms.ts)
 uniform float uPower;      // p
 uniform float uInvCount;   // 1 / N
 

@@ -97,6 +97,14 @@ export const schema = {
     // A metre: the size of the room's furniture, so creases and contact read at a glance.
     doc: 'World-space sampling radius, in scene units.',
   },
+  relativeToRadius: {
+    kind: 'boolean', group: 'ao', value: true,
+    label: 'relative to r',
+    // Alchemy's sum has units of 1 / length: with sigma in scene units, settings made for a 12 m
+    // room blacken a 15 cm bunny (study: RMSE 0.44 against the truth, worse than no AO). Relative
+    // to r, one setting fits every scale, and at r = 1 nothing changes.
+    doc: 'Measure sigma, epsilon and the Crytek depth bias relative to r (sigma r, epsilon r^2, bias r), so one setting gives the same image of a scene at any scale. Off: absolute scene units, as in the thesis.',
+  },
   bias: {
     kind: 'number', group: 'ao', value: 0.005, min: 0, max: 0.1, step: 0.0005, symbol: 'beta',
     label: 'bias beta',
@@ -108,7 +116,7 @@ export const schema = {
     label: 'intensity sigma',
     // With r = 1 and k = 2, the built-in room's floor-wall crease reads about 0.5, as
     // cosine-weighted AO of a 90-degree crease does. (The thesis' study used 0.05 with r = 0.5, k = 6.)
-    doc: 'Intensity scale of the obscurance sum. It has units of length: scale it with r.',
+    doc: 'Intensity scale of the obscurance sum: a length (scene units), or a multiple of r with "relative to r".',
   },
   contrast: {
     kind: 'number', group: 'ao', value: 2, min: 0.1, max: 10, step: 0.1, symbol: 'k',
@@ -120,13 +128,13 @@ export const schema = {
     kind: 'number', group: 'ao', value: 1e-4, min: 1e-6, max: 0.01, step: 1e-6, symbol: 'epsilon',
     label: 'epsilon',
     // SPEC section 3: small against v.v at the kernel's smallest distance (0.1 r)^2.
-    doc: 'Guards the division by v.v against zero.',
+    doc: 'Guards the division by v.v against zero (squared scene units, or a multiple of r^2 with "relative to r").',
   },
   crytekBias: {
     kind: 'number', group: 'ao', value: 0.02, min: 0, max: 0.5, step: 0.001,
     label: 'Crytek depth bias',
     // 2 cm: above the depth error of a flat floor seen at a grazing angle, below any real crease.
-    doc: 'Crytek only: a sample counts as occluded when the surface is this far (scene units) in front of it.',
+    doc: 'Crytek only: a sample counts as occluded when the surface is this far in front of it (scene units, or a multiple of r with "relative to r").',
   },
   crytekPower: {
     kind: 'number', group: 'ao', value: 2, min: 0.1, max: 10, step: 0.1, symbol: 'p',

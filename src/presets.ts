@@ -19,9 +19,9 @@ export const PRESETS = {
   // The speed issue's half-resolution mode: about a third of the obscurance's cost (README, Performance).
   'fast: half resolution': { resolution: 'half' },
   // SPEC section 6, study A: r 0.5, beta 0.005, sigma 0.05, k 6; Gaussian blur strength 2, size 8.
-  'thesis: fixed study': { technique: 'alchemy', radius: 0.5, bias: 0.005, intensity: 0.05, contrast: 6, filter: 'gaussian', blurSigma: 2, blurRadius: 4 },
+  'thesis: fixed study': { technique: 'alchemy', relativeToRadius: false, radius: 0.5, bias: 0.005, intensity: 0.05, contrast: 6, filter: 'gaussian', blurSigma: 2, blurRadius: 4 },
   // SPEC section 4: the normal-oriented Crytek SSAO with radius 0.1, raised to the power 3.
-  'thesis: Crytek': { technique: 'crytek', radius: 0.1, crytekPower: 3 },
+  'thesis: Crytek': { technique: 'crytek', relativeToRadius: false, radius: 0.1, crytekPower: 3 },
   // SPEC section 5: the separable Gaussian, strength 2, kernel size 8 (radius 4).
   'thesis: Gaussian': { filter: 'gaussian', blurSigma: 2, blurRadius: 4 },
   // SPEC section 5: the single-pass 2D bilateral, sigma_s 3, sigma_r 3.

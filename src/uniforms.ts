@@ -41,9 +41,10 @@ export function alchemyUniforms(params: Params, camera: Camera): AlchemyUniforms
   return {
     uRadius: params.radius,
     uBias: params.bias,
-    uIntensityScale: (2 * params.intensity) / params.samples,
+    // SPEC section 3's 2 sigma / N; relative to r, sigma r and epsilon r^2 (the sum scales as 1 / r).
+    uIntensityScale: (2 * params.intensity * (params.relativeToRadius ? params.radius : 1)) / params.samples,
     uContrast: params.contrast,
-    uEpsilon: params.epsilon,
+    uEpsilon: params.epsilon * (params.relativeToRadius ? params.radius * params.radius : 1),
   };
 }
 
@@ -59,7 +60,7 @@ export interface CrytekUniforms {
 export function crytekUniforms(params: Params, camera: Camera): CrytekUniforms {
   return {
     uRadius: params.radius,
-    uDepthBias: params.crytekBias,
+    uDepthBias: params.crytekBias * (params.relativeToRadius ? params.radius : 1),
     uPower: params.crytekPower,
     uInvCount: 1 / params.samples,
   };

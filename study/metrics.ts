@@ -13,19 +13,7 @@ interface ImageLike {
   height: number;
 }
 
-/** RMSE of `result` against `reference` over the pixels where the reference is a number. */
-export function rmse(reference: ArrayLike<number>, result: ArrayLike<number>): number {
-  let sum = 0;
-  let n = 0;
-  for (let i = 0; i < reference.length; i++) {
-    const r = reference[i]!;
-    if (Number.isNaN(r)) continue;
-    const d = r - result[i]!;
-    sum += d * d;
-    n++;
-  }
-  return n ? Math.sqrt(sum / n) : 0;
-}
+export { rmse } from '../tools/rmse.js';
 
 function grey(values: ArrayLike<number>, mask: ArrayLike<number>, width: number, height: number): ImageLike {
   const data = new Uint8ClampedArray(width * height * 4);

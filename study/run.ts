@@ -27,7 +27,7 @@ import { launchBrowser, startDemoServer, withoutKnownSceneNoise } from '../tools
 import { repoRoot, sharedModelsDir } from '../tools/paths.js';
 import { differenceImage, rmse, structuralSimilarity } from './metrics.js';
 import { groundTruth } from './reference.js';
-import { writeReport, type StudyCell } from './report.js';
+import { writeReport, type StudyCell, type TuneResult } from './report.js';
 
 const args = process.argv.slice(2);
 const option = (name: string) => {
@@ -102,6 +102,9 @@ function configurations(): { study: string; label: string; patch: Partial<Params
   for (const filter of FILTERS) out.push({ study: 'filters', label: filter, patch: { filter, samples: 16 } });
   out.push({ study: 'techniques', label: 'alchemy', patch: { technique: 'alchemy', samples: 16 } });
   out.push({ study: 'techniques', label: 'crytek', patch: { technique: 'crytek', samples: 16 } });
+  // The thesis' units: sigma, epsilon and the Crytek bias in scene units rather than relative to r.
+  out.push({ study: 'techniques', label: 'alchemy, absolute units', patch: { technique: 'alchemy', samples: 16, relativeToRadius: false } });
+  out.push({ study: 'techniques', label: 'crytek, absolute units', patch: { technique: 'crytek', samples: 16, relativeToRadius: false } });
   // How much the AO is worth at all: the error of shading with none (obscurance 1 everywhere).
   out.push({ study: 'techniques', label: 'AO off', patch: { samples: 16 }, off: true });
   for (const resolution of ['full', 'half'] as const) out.push({ study: 'resolution', label: `${resolution} resolution`, patch: { samples: 16, resolution } });
@@ -110,17 +113,36 @@ function configurations(): { study: string; label: string; patch: Partial<Params
 }
 
 /**
- * The auto-tune's search space: sigma, k and beta for Alchemy, power and bias for Crytek, with
- * the default sampler (random), N = 16 and the default filter. The radius is not searched: it is
- * part of the truth's definition (rays bounded at r).
+ * The auto-tune's search space, per technique and sampler (N = 16, the default filter): sigma, k
+ * and beta for Alchemy, power and bias for Crytek, each relative to r (the default). The radius
+ * is not searched: it is part of the truth's definition (rays bounded at r). Every candidate
+ * names its sampler, so the defaults with that sampler are scored the same way.
  */
-function candidates(): { technique: 'alchemy' | 'crytek'; patch: Partial<Params> }[] {
-  const out: { technique: 'alchemy' | 'crytek'; patch: Partial<Params> }[] = [];
-  // The defaults are scored as a candidate where the grid holds them, from the techniques study otherwise.
-  const grid = quick ? { sigma: [0.5, 1.5], k: [1, 2], beta: [0.005], p: [1, 2], cb: [0.02] } : { sigma: [0.25, 0.5, 1, 2], k: [0.5, 1, 2, 3], beta: [0.002, 0.01, 0.03], p: [0.5, 1, 2, 3], cb: [0.005, 0.02, 0.05] };
-  for (const intensity of grid.sigma) for (const contrast of grid.k) for (const bias of grid.beta) out.push({ technique: 'alchemy', patch: { technique: 'alchemy', intensity, contrast, bias } });
-  for (const crytekPower of grid.p) for (const crytekBias of grid.cb) out.push({ technique: 'crytek', patch: { technique: 'crytek', crytekPower, crytekBias } });
+const TUNE_GRID = quick
+  ? { samplers: ['random', 'hammersley'] as const, sigma: [0.5, 1.5], k: [1, 2], beta: [0.005], p: [1, 2], cb: [0.02] }
+  : { samplers: SAMPLERS, sigma: [0.125, 0.25, 0.5, 1, 2], k: [1, 2, 3, 4, 6], beta: [0.002, 0.01, 0.03], p: [1, 2, 3, 4], cb: [0.002, 0.005, 0.02, 0.05] };
+interface Candidate {
+  technique: 'alchemy' | 'crytek';
+  sampler: (typeof SAMPLERS)[number];
+  patch: Partial<Params>;
+  /** The defaults with this technique and sampler: what the tuned settings are measured against. */
+  baseline?: boolean;
+}
+function candidates(): Candidate[] {
+  const out: Candidate[] = [];
+  const g = TUNE_GRID;
+  for (const sampler of g.samplers) {
+    for (const technique of ['alchemy', 'crytek'] as const) out.push({ technique, sampler, patch: { technique, sampler, samples: 16 }, baseline: true });
+    for (const intensity of g.sigma) for (const contrast of g.k) for (const bias of g.beta) out.push({ technique: 'alchemy', sampler, patch: { technique: 'alchemy', sampler, samples: 16, intensity, contrast, bias } });
+    for (const crytekPower of g.p) for (const crytekBias of g.cb) out.push({ technique: 'crytek', sampler, patch: { technique: 'crytek', sampler, samples: 16, crytekPower, crytekBias } });
+  }
   return out;
+}
+/** The parameters a tuned patch has at the edge of the grid: the optimum may lie beyond. */
+function onGridEdge(patch: Partial<Params>): string[] {
+  const g = TUNE_GRID;
+  const axes: [keyof Params, readonly number[]][] = patch.technique === 'crytek' ? [['crytekPower', g.p], ['crytekBias', g.cb]] : [['intensity', g.sigma], ['contrast', g.k], ['bias', g.beta]];
+  return axes.filter(([k, values]) => values.length > 1 && (patch[k] === values[0] || patch[k] === values[values.length - 1])).map(([k]) => `${k} ${String(patch[k])}`);
 }
 /** Views the auto-tune trains on (the studies use them too); the last camera of each scene is held out. */
 const isTraining = (scene: SceneSpec, camera: number) => camera < scene.cameras.length - 1;
@@ -143,6 +165,8 @@ const linearToSrgb = (c: number) => {
   const x = Math.min(1, Math.max(0, c));
   return x <= 0.0031308 ? x * 12.92 : 1.055 * x ** (1 / 2.4) - 0.055;
 };
+/** Rec. 709 luma of an RGB image (3 values per pixel; NaN stays NaN), for SSIM on the shaded frame. */
+const luma = (rgb: Float32Array) => Float32Array.from({ length: rgb.length / 3 }, (_, i) => 0.2126 * rgb[i * 3]! + 0.7152 * rgb[i * 3 + 1]! + 0.0722 * rgb[i * 3 + 2]!);
 /** A canvas read back (rows top-down, RGBA bytes) as RGB in [0, 1], rows bottom-up like the targets. */
 const glOrder = ({ width, height, data }: { width: number; height: number; data: Uint8Array }) => {
   const out = new Float32Array(width * height * 3);
@@ -154,7 +178,7 @@ mkdirSync(join(outDir, 'images'), { recursive: true });
 const configs = configurations();
 const tuning = option('study') && !'auto-tune'.includes(option('study')!.toLowerCase()) ? [] : candidates();
 const trainingViews = chosen.reduce((n, sc) => n + sc.cameras.length - 1, 0);
-const total = trainingViews * (configs.length + tuning.length) + chosen.length * 2;
+const total = trainingViews * (configs.length + 1) + chosen.length * 2;
 let done = 0;
 const started = Date.now();
 const cells: StudyCell[] = [];
@@ -170,8 +194,8 @@ const step = (label: string) => {
 const server = await startDemoServer(shared ? [shared] : []);
 const browser = await launchBrowser();
 let renderer = '';
-const heldOut: { scene: string; camera: number; technique: string; rmseDefault: number; rmseTuned: number }[] = [];
-let tuned: Record<string, { patch: Partial<Params>; trainingRmse: number; defaultTrainingRmse: number }> = {};
+const heldOut: TuneResult['heldOut'] = [];
+let tuned: TuneResult['tuned'] = {};
 try {
   const views: { scene: SceneSpec; camera: number; radius: number; truth: Float32Array; query: Record<string, string | number> ; orbit: Record<string, unknown> }[] = [];
   for (const scene of chosen) {
@@ -233,19 +257,29 @@ try {
       }
       // The thesis' reference, per technique and sampler: 576 samples, unfiltered.
       const sampledReferences = new Map<string, Float32Array>();
+      // Several studies share a configuration (the defaults are in five of them; study B's N = 16
+      // is study A): each distinct one is rendered and scored once per view.
+      const measured = new Map<string, StudyCell>();
       for (const config of configs) {
         const patch = { radius, ...config.patch };
-        const key = `${patch.technique ?? 'alchemy'}/${patch.sampler ?? 'random'}`;
+        const same = measured.get(JSON.stringify({ off: config.off ?? false, ...defaultsFor(patch) }));
+        if (same) {
+          cells.push({ ...same, study: config.study, label: config.label });
+          step(`${prefix} ${config.label}`);
+          continue;
+        }
+        const key = `${patch.technique ?? 'alchemy'}/${patch.sampler ?? 'random'}/${patch.relativeToRadius ?? true}`;
         if (!sampledReferences.has(key)) sampledReferences.set(key, mask(await obscurance({ ...patch, samples: 576, filter: 'none', resolution: 'full' })));
         const sampled = sampledReferences.get(key)!;
         const result = config.off ? new Float32Array(size.width * size.height).fill(1) : await obscurance(patch);
+        const finalImage = await shaded(patch, config.off ?? false);
         // Medians after a warm-up: the first frame of a new N also pays for its shader's JIT.
         const passes = config.off ? {} : await demo.call<Record<string, { median: number; min: number; max: number }>>('timePasses', 1, quick ? 2 : 5, true);
         const ms = Object.entries(passes).filter(([k]) => k !== 'gbuffer' && k !== 'shading').reduce((sum, [, v]) => sum + v.median, 0);
         const id = `${prefix}-${config.study.replace(/\W+/g, '')}-${config.label.replace(/\W+/g, '_')}`;
         writeGrey(join(outDir, 'images', `${id}.png`), mask(result), size.width, size.height);
         writeGrey(join(outDir, 'images', `${id}-diff.png`), differenceImage(truth.ao, result), size.width, size.height, 4);
-        cells.push({
+        const cell: StudyCell = {
           scene: scene.name,
           camera: c,
           study: config.study,
@@ -253,7 +287,8 @@ try {
           params: defaultsFor(patch),
           rmseTruth: rmse(truth.ao, result),
           rmseFalloff: rmse(falloff.ao, result),
-          rmseShaded: rmse(shadedTruth, await shaded(patch, config.off ?? false)),
+          rmseShaded: rmse(shadedTruth, finalImage),
+          ssimShaded: structuralSimilarity(luma(shadedTruth), luma(finalImage), size.width, size.height),
           rmseSampled: rmse(sampled, result),
           ssimTruth: structuralSimilarity(truth.ao, result, size.width, size.height),
           ms,
@@ -262,43 +297,42 @@ try {
           diff: `images/${id}-diff.png`,
           truth: `images/${prefix}-truth.png`,
           truthError: truth.standardError,
-        });
+        };
+        cells.push(cell);
+        measured.set(JSON.stringify({ off: config.off ?? false, ...defaultsFor(patch) }), cell);
         step(`${prefix} ${config.label}`);
       }
-      for (const [i, candidate] of tuning.entries()) {
-        tuneError[i]!.push(rmse(truth.ao, await obscurance(candidate.patch)));
-        step(`${prefix} tune ${i + 1}/${tuning.length}`);
+      // The whole grid in one call: the page renders each candidate and scores it against the truth.
+      if (tuning.length) {
+        const scores = await demo.call<number[]>('rmseBatch', Buffer.from(truth.ao.buffer, truth.ao.byteOffset, truth.ao.byteLength).toString('base64'), tuning.map((t) => defaultsFor({ radius, ...t.patch })));
+        for (const [i, score] of scores.entries()) tuneError[i]!.push(score);
       }
+      step(`${prefix} auto-tune, ${tuning.length} candidates`);
       const errors = withoutKnownSceneNoise(demo.problems.errors);
       if (errors.length) throw new Error(errors.join('\n'));
       await demo.close();
     }
   }
-  // Auto-tune: per technique, the candidate with the lowest mean RMSE over the training views;
-  // the defaults are scored the same way, and both again on the held-out views.
+  // Auto-tune: per technique and sampler, the candidate with the lowest mean RMSE over the
+  // training views; the defaults with that sampler are a candidate too, and both are scored
+  // again on the held-out views.
   const mean = (values: number[]) => values.reduce((a, b) => a + b, 0) / values.length;
   tuned = {};
   for (const technique of ['alchemy', 'crytek'] as const) {
-    const indices = tuning.map((t, i) => ({ t, i })).filter(({ t }) => t.technique === technique);
-    if (indices.length === 0 || tuneError[0]!.length === 0) continue;
-    const best = indices.reduce((a, b) => (mean(tuneError[b.i]!) < mean(tuneError[a.i]!) ? b : a));
-    const defaults = defaultParams();
-    const isDefault = (patch: Partial<Params>) => Object.entries(patch).every(([k, v]) => k === 'technique' || defaults[k as keyof Params] === v);
-    const byDefault = indices.find(({ t }) => isDefault(t.patch));
-    const defaultCells = cells.filter((c) => c.study === 'techniques' && c.label === technique);
-    const defaultTrainingRmse = byDefault ? mean(tuneError[byDefault.i]!) : defaultCells.length ? mean(defaultCells.map((c) => c.rmseTruth)) : NaN;
-    tuned[technique] = { patch: best.t.patch, trainingRmse: mean(tuneError[best.i]!), defaultTrainingRmse };
+    for (const sampler of TUNE_GRID.samplers) {
+      const indices = tuning.map((t, i) => ({ t, i })).filter(({ t }) => t.technique === technique && t.sampler === sampler);
+      if (indices.length === 0 || tuneError[0]!.length === 0) continue;
+      const best = indices.reduce((a, b) => (mean(tuneError[b.i]!) < mean(tuneError[a.i]!) ? b : a));
+      const baseline = indices.find(({ t }) => t.baseline)!;
+      tuned[`${technique}/${sampler}`] = { technique, sampler, patch: best.t.patch, trainingRmse: mean(tuneError[best.i]!), defaultTrainingRmse: mean(tuneError[baseline.i]!), onGridEdge: best.t.baseline ? [] : onGridEdge(best.t.patch) };
+    }
   }
   for (const view of heldOutViews) {
     const scene = views.find((v) => v.scene.name === view.scene && v.camera === view.camera)!;
-    for (const [technique, result] of Object.entries(tuned)) {
-      const score = async (patch: Partial<Params>) => {
-        const full = defaultsFor({ radius: scene.radius, ...patch });
-        await view.demo!.call('setParams', full);
-        return rmse(view.truth, channel0((await view.demo!.target('ao')).data));
-      };
-      heldOut.push({ scene: view.scene, camera: view.camera, technique, rmseDefault: await score({ technique: technique as 'alchemy' | 'crytek' }), rmseTuned: await score(result.patch) });
-    }
+    const entries = Object.values(tuned);
+    const patches = entries.flatMap((t) => [defaultsFor({ radius: scene.radius, technique: t.technique as Params['technique'], sampler: t.sampler as Params['sampler'], samples: 16 }), defaultsFor({ radius: scene.radius, ...(t.patch as Partial<Params>) })]);
+    const scores = await view.demo!.call<number[]>('rmseBatch', Buffer.from(view.truth.buffer, view.truth.byteOffset, view.truth.byteLength).toString('base64'), patches);
+    for (const [i, t] of entries.entries()) heldOut.push({ scene: view.scene, camera: view.camera, technique: t.technique, sampler: t.sampler, rmseDefault: scores[2 * i]!, rmseTuned: scores[2 * i + 1]! });
     await view.demo!.close();
     view.demo = undefined;
     step(`${view.scene} cam${view.camera} held-out scores`);
@@ -324,20 +358,21 @@ const summary = [...new Set(cells.map((c) => `${c.study}\u0000${c.label}`))].map
   const [study, label] = key.split('\u0000') as [string, string];
   const group = cells.filter((c) => c.study === study && c.label === label);
   const mean = (pick: (c: StudyCell) => number) => group.reduce((sum, c) => sum + pick(c), 0) / group.length;
-  return { study, label, views: group.length, rmseTruth: mean((c) => c.rmseTruth), rmseFalloff: mean((c) => c.rmseFalloff), rmseShaded: mean((c) => c.rmseShaded), rmseSampled: mean((c) => c.rmseSampled), ssimTruth: mean((c) => c.ssimTruth), ms: mean((c) => c.ms) };
+  return { study, label, views: group.length, rmseTruth: mean((c) => c.rmseTruth), rmseFalloff: mean((c) => c.rmseFalloff), rmseShaded: mean((c) => c.rmseShaded), rmseSampled: mean((c) => c.rmseSampled), ssimTruth: mean((c) => c.ssimTruth), ssimShaded: mean((c) => c.ssimShaded), ms: mean((c) => c.ms) };
 });
-console.log('\n| study | configuration | views | RMSE vs truth | vs falloff truth | shaded | vs 576 samples | SSIM | AO + filter ms |\n|---|---|---|---|---|---|---|---|---|');
-for (const r of summary) console.log(`| ${r.study} | ${r.label} | ${r.views} | ${r.rmseTruth.toFixed(4)} | ${r.rmseFalloff.toFixed(4)} | ${r.rmseShaded.toFixed(4)} | ${r.rmseSampled.toFixed(4)} | ${r.ssimTruth.toFixed(3)} | ${r.ms.toFixed(1)} |`);
-for (const [technique, t] of Object.entries(tuned)) {
-  const held = heldOut.filter((h) => h.technique === technique);
+console.log('\n| study | configuration | views | RMSE vs truth | vs falloff truth | shaded | vs 576 samples | SSIM | SSIM, shaded | AO + filter ms |\n|---|---|---|---|---|---|---|---|---|---|');
+for (const r of summary) console.log(`| ${r.study} | ${r.label} | ${r.views} | ${r.rmseTruth.toFixed(4)} | ${r.rmseFalloff.toFixed(4)} | ${r.rmseShaded.toFixed(4)} | ${r.rmseSampled.toFixed(4)} | ${r.ssimTruth.toFixed(3)} | ${r.ssimShaded.toFixed(3)} | ${r.ms.toFixed(1)} |`);
+for (const [key, t] of Object.entries(tuned)) {
+  const held = heldOut.filter((h) => h.technique === t.technique && h.sampler === t.sampler);
   const mean = (pick: (h: (typeof held)[number]) => number) => held.reduce((sum, h) => sum + pick(h), 0) / Math.max(1, held.length);
-  console.log(`auto-tune ${technique}: ${JSON.stringify(t.patch)}; training RMSE ${t.defaultTrainingRmse.toFixed(4)} -> ${t.trainingRmse.toFixed(4)}; held out ${mean((h) => h.rmseDefault).toFixed(4)} -> ${mean((h) => h.rmseTuned).toFixed(4)}`);
+  const { technique: _t, sampler: _s, samples: _n, ...chosen } = t.patch;
+  console.log(`auto-tune ${key}: ${JSON.stringify(chosen)}${t.onGridEdge.length ? ` (at the grid's edge: ${t.onGridEdge.join(', ')})` : ''}; training RMSE ${t.defaultTrainingRmse.toFixed(4)} -> ${t.trainingRmse.toFixed(4)}; held out ${mean((h) => h.rmseDefault).toFixed(4)} -> ${mean((h) => h.rmseTuned).toFixed(4)}`);
 }
 
 const meta = { date: new Date().toISOString(), quick, size, rays, renderer, node: process.version, radii, seconds: Math.round((Date.now() - started) / 1000) };
 writeFileSync(join(outDir, 'study.json'), `${JSON.stringify({ ...meta, tuned, heldOut, summary, cells }, null, 2)}\n`);
 writeFileSync(join(outDir, 'tuned.json'), `${JSON.stringify(tuned, null, 2)}\n`);
-const columns = ['scene', 'camera', 'study', 'label', 'rmseTruth', 'rmseFalloff', 'rmseShaded', 'rmseSampled', 'ssimTruth', 'ms'] as const;
+const columns = ['scene', 'camera', 'study', 'label', 'rmseTruth', 'rmseFalloff', 'rmseShaded', 'rmseSampled', 'ssimTruth', 'ssimShaded', 'ms'] as const;
 writeFileSync(join(outDir, 'study.csv'), `${columns.join(',')}\n${cells.map((c) => columns.map((k) => JSON.stringify(c[k])).join(',')).join('\n')}\n`);
 writeReport(join(outDir, 'report.html'), meta, cells, { tuned, heldOut }, summary);
 console.log(`wrote ${outDir}: ${cells.length} cells, report.html`);

@@ -1,5 +1,5 @@
 /**
- * Bytes to base64 in a page, for handing buffers and PNGs back through page.evaluate (which
+ * Bytes to base64 and back in a page, for handing buffers and PNGs back through page.evaluate (which
  * carries strings well and typed arrays badly). Used by the demo's test API, the bench pages and
  * the command-line renderer's page.
  */
@@ -8,6 +8,14 @@ export function bytesToBase64(data: ArrayBufferView): string {
   let text = '';
   for (let i = 0; i < bytes.length; i += 0x8000) text += String.fromCharCode(...bytes.subarray(i, i + 0x8000));
   return btoa(text);
+}
+
+/** The other way: base64 from Node (Buffer.toString('base64')) to bytes in the page. */
+export function base64ToBytes(text: string): Uint8Array {
+  const binary = atob(text);
+  const bytes = new Uint8Array(binary.length);
+  for (let i = 0; i < binary.length; i++) bytes[i] = binary.charCodeAt(i);
+  return bytes;
 }
 
 export async function blobToBase64(blob: Blob): Promise<string> {

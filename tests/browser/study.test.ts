@@ -52,6 +52,13 @@ describe('the study: references and metrics', () => {
     expect(rmse(truth.ao, alchemy)).toBeGreaterThan(0);
     expect(rmse(alchemy, alchemy)).toBe(0);
     expect(rmse(truth.ao, crytek)).not.toBe(rmse(truth.ao, alchemy));
+    // The auto-tune scores its grid in the page: the same numbers as here, and the page's
+    // settings are left as they were.
+    const base64 = Buffer.from(truth.ao.buffer, truth.ao.byteOffset, truth.ao.byteLength).toString('base64');
+    const [inPageAlchemy, inPageCrytek] = await demo.call<number[]>('rmseBatch', base64, [{ technique: 'alchemy' }, { technique: 'crytek' }]);
+    expect(inPageAlchemy).toBeCloseTo(rmse(truth.ao, alchemy), 6);
+    expect(inPageCrytek).toBeCloseTo(rmse(truth.ao, crytek), 6);
+    expect((await demo.call<{ technique: string }>('params')).technique).toBe('crytek');
     expect(structuralSimilarity(truth.ao, truth.ao, SIZE.width, SIZE.height)).toBeCloseTo(1, 6);
     expect(structuralSimilarity(truth.ao, alchemy, SIZE.width, SIZE.height)).toBeLessThan(1);
     expect(Math.max(...differenceImage(truth.ao, alchemy))).toBeGreaterThan(0);
@@ -66,20 +73,26 @@ describe('npm run study -- --quick', () => {
         execFile('npx', ['tsx', 'study/run.ts', '--quick', '--out', out], { cwd: repoRoot, timeout: 300_000 }, (error, _stdout, stderr) => (error ? reject(new Error(`${error.message}\n${stderr}`)) : resolve())),
       );
       const study = JSON.parse(readFileSync(join(out, 'study.json'), 'utf8')) as {
-        cells: { study: string; rmseTruth: number; rmseSampled: number; ssimTruth: number; image: string; diff: string; truth: string }[];
-        tuned: Record<string, { trainingRmse: number; defaultTrainingRmse: number }>;
+        cells: { study: string; rmseTruth: number; rmseSampled: number; ssimTruth: number; ssimShaded: number; image: string; diff: string; truth: string }[];
+        tuned: Record<string, { technique: string; sampler: string; trainingRmse: number; defaultTrainingRmse: number }>;
         heldOut: { rmseDefault: number; rmseTuned: number }[];
       };
       expect(new Set(study.cells.map((c) => c.study))).toEqual(new Set(['A: samplers', 'B: kernel size', 'filters', 'techniques', 'resolution']));
-      // The auto-tune chose per technique from its grid (which includes nothing worse than it
-      // keeps), and scored the choice on the held-out camera.
-      expect(Object.keys(study.tuned).sort()).toEqual(['alchemy', 'crytek']);
-      for (const t of Object.values(study.tuned)) expect(t.trainingRmse).toBeGreaterThan(0);
-      expect(study.heldOut.length).toBe(2);
+      // The auto-tune chose per technique and sampler from its grid, which holds the defaults,
+      // so it is never worse than them on the training views; and scored each choice on the
+      // held-out camera.
+      expect(Object.keys(study.tuned).sort()).toEqual(['alchemy/hammersley', 'alchemy/random', 'crytek/hammersley', 'crytek/random']);
+      for (const t of Object.values(study.tuned)) {
+        expect(t.trainingRmse).toBeGreaterThan(0);
+        expect(t.trainingRmse).toBeLessThanOrEqual(t.defaultTrainingRmse);
+      }
+      expect(study.heldOut.length).toBe(4);
       for (const h of study.heldOut) expect(h.rmseTuned).toBeGreaterThan(0);
       for (const cell of study.cells) {
         expect(cell.rmseTruth).toBeGreaterThan(0);
         expect(cell.ssimTruth).toBeLessThan(1);
+        expect(cell.ssimShaded).toBeGreaterThan(0);
+        expect(cell.ssimShaded).toBeLessThanOrEqual(1);
         for (const image of [cell.image, cell.diff, cell.truth]) expect(existsSync(join(out, image)), image).toBe(true);
       }
       expect(readFileSync(join(out, 'study.csv'), 'utf8').split('\n').length).toBe(study.cells.length + 2);
