@@ -7,7 +7,7 @@ import { createPipeline, type TargetName } from '../src/pipeline.js';
 import { createAOOnly } from '../src/ao-only.js';
 import { createGpuScene } from '../src/scene/gpu.js';
 import { buildRoom } from '../src/scene/builtin.js';
-import { FILTERS, paramNames, schema, TECHNIQUES, type ParamSpec, type Params } from '../src/params.js';
+import { FILTERS, paramNames, schema, TECHNIQUES, withParams, type ParamSpec, type Params } from '../src/params.js';
 import { createRandom } from '../src/sampling/prng.js';
 import { assertNoGlError } from '../src/gl/context.js';
 import type { App } from './app.js';
@@ -75,23 +75,20 @@ export function exposeTestApi(app: App, canvas: HTMLCanvasElement, messages: { l
      * The study's auto-tune, scored in the page: for each settings patch, renders the frame and
      * returns the RMSE of the obscurance the shading reads (the filtered AO target, or the raw
      * one when unfiltered at full resolution) against `reference` (Float32 per pixel, NaN =
-     * masked, base64). One call for a whole grid instead of one AO buffer sent back per candidate.
-     * The settings in force before the call are restored after it.
+     * masked, base64). One call for a whole grid instead of one AO buffer sent back per candidate;
+     * the page's own settings are not changed.
      */
     rmseBatch: (reference: string, patches: Partial<Params>[]) => {
       const bytes = base64ToBytes(reference);
       const truth = new Float32Array(bytes.buffer, bytes.byteOffset, bytes.byteLength / 4);
-      const before = structuredClone(app.params);
-      try {
-        return patches.map((patch) => {
-          app.setParams(patch);
-          app.render();
-          const p = app.params;
-          return rmse(truth, app.pipeline.readTarget(p.filter === 'none' && p.resolution !== 'half' ? 'aoRaw' : 'ao'), 4);
-        });
-      } finally {
-        app.setParams(before);
-      }
+      // The G-buffer is the same for every candidate: draw it once, then rerun only the AO.
+      app.render();
+      const camera = app.camera();
+      return patches.map((patch) => {
+        const p = withParams(app.params, patch);
+        app.pipeline.renderObscurance(camera, p);
+        return rmse(truth, app.pipeline.readTarget(p.filter === 'none' && p.resolution !== 'half' ? 'aoRaw' : 'ao'), 4);
+      });
     },
     /** Renders `frames` frames and returns the GPU ms per pass of the latest measured one. */
     gpuTimings: async (frames = 6) => {

@@ -44,6 +44,13 @@ export interface Pipeline {
    */
   render(scene: GpuScene, camera: Camera, params: Params, output?: Output, timer?: GpuTimer): void;
   /**
+   * Runs only the obscurance stage (AO, filter, resampling) with `params`, on the G-buffer the
+   * last render left for the same `camera`; readTarget('aoRaw' | 'ao') then reads the result.
+   * For tools that sweep AO settings over one fixed frame (the study's auto-tune): the scene is
+   * not drawn again and nothing is shaded.
+   */
+  renderObscurance(camera: Camera, params: Params): void;
+  /**
    * Reads a target back as 4 floats per pixel, rows bottom-up (GL order). For tests and the
    * study; it stalls the GPU.
    */
@@ -102,6 +109,10 @@ export function createPipeline(gl: WebGL2RenderingContext, width: number, height
         timer?.abortFrame();
         throw error;
       }
+    },
+    renderObscurance(camera, params) {
+      const t = targets.textures;
+      obscurance.render({ depth: t.depth, normal: t.normal }, { params, camera });
     },
     readTarget: (name) => targets.read(name),
     dispose() {

@@ -50,26 +50,43 @@ export function buildBvh(geometry: Geometry): MeshBVH {
   return new MeshBVH(g);
 }
 
+/** Both truths of a set of points, from the same rays: plain cosine AO, and weighed by the Alchemy falloff. */
+export interface BothReferences {
+  none: ReferenceResult;
+  alchemy: ReferenceResult;
+}
+
 /**
  * AO at `points` (xyz each, NaN x = background) with unit `normals`, for the points in
- * [start, end). The origin is pushed off the surface along n by `offset` times (1 + |z|): points
- * reconstructed from a float depth buffer sit up to about 1e-4 |z| off their surface, more at
- * grazing angles, and one that lands behind it would see every ray hit.
+ * [start, end), as `options.falloff` asks (traceBoth gives both from the same rays).
  */
 export function traceAO(bvh: MeshBVH, points: Float32Array, normals: Float32Array, options: ReferenceOptions, start = 0, end = points.length / 3, offset = 1e-3): ReferenceResult {
+  return traceBoth(bvh, points, normals, options, start, end, offset)[options.falloff ?? 'none'];
+}
+
+/**
+ * Both truths at `points` from one set of rays (a ray's hit distance gives its occlusion under
+ * either definition; `options.falloff` is ignored). The origin is pushed off the surface along n
+ * by `offset` times (1 + |z|): points reconstructed from a float depth buffer sit up to about
+ * 1e-4 |z| off their surface, more at grazing angles, and one that lands behind it would see
+ * every ray hit.
+ */
+export function traceBoth(bvh: MeshBVH, points: Float32Array, normals: Float32Array, options: ReferenceOptions, start = 0, end = points.length / 3, offset = 1e-3): BothReferences {
   const side = Math.max(1, Math.ceil(Math.sqrt(options.rays)));
   const rays = side * side;
-  const ao = new Float32Array(end - start);
+  const estimates = { none: new Float32Array(end - start), alchemy: new Float32Array(end - start) };
+  const errorSums = { none: 0, alchemy: 0 };
   const ray = new Ray();
   const t = new Vector3();
   const b = new Vector3();
   const n = new Vector3();
-  let errorSum = 0;
   let counted = 0;
+  const u = options.radius / 10;
   for (let i = start; i < end; i++) {
     const px = points[i * 3]!;
     if (Number.isNaN(px)) {
-      ao[i - start] = NaN;
+      estimates.none[i - start] = NaN;
+      estimates.alchemy[i - start] = NaN;
       continue;
     }
     // Each pixel its own stream, so a result does not depend on how rows are split among workers.
@@ -81,10 +98,11 @@ export function traceAO(bvh: MeshBVH, points: Float32Array, normals: Float32Arra
     const rotation = random() * 2 * Math.PI;
     const lift = offset * (1 + Math.abs(points[i * 3 + 2]!));
     ray.origin.set(px + n.x * lift, points[i * 3 + 1]! + n.y * lift, points[i * 3 + 2]! + n.z * lift);
-    // Per ray, the occlusion o in [0, 1]; AO = 1 - mean(o), its standard error from o's variance.
-    let occlusion = 0;
-    let occlusionSquared = 0;
-    const u = options.radius / 10;
+    // Per ray, the occlusion o in [0, 1] (1 on a hit within r; rho(t) under the falloff);
+    // AO = 1 - mean(o), its standard error from o's variance.
+    let hits = 0;
+    let falloff = 0;
+    let falloffSquared = 0;
     for (let k = 0; k < rays; k++) {
       const u1 = ((k % side) + random()) / side;
       const u2 = (Math.floor(k / side) + random()) / side;
@@ -97,14 +115,20 @@ export function traceAO(bvh: MeshBVH, points: Float32Array, normals: Float32Arra
       ray.direction.set(t.x * x + b.x * y + n.x * z, t.y * x + b.y * y + n.y * z, t.z * x + b.z * y + n.z * z);
       const hit = bvh.raycastFirst(ray, DoubleSide, 0, options.radius);
       if (!hit) continue;
-      const o = options.falloff === 'alchemy' ? (u * hit.distance) / Math.max(u, hit.distance) ** 2 : 1;
-      occlusion += o;
-      occlusionSquared += o * o;
+      const o = (u * hit.distance) / Math.max(u, hit.distance) ** 2;
+      hits++;
+      falloff += o;
+      falloffSquared += o * o;
     }
-    const mean = occlusion / rays;
-    ao[i - start] = 1 - mean;
-    errorSum += Math.sqrt(Math.max(0, occlusionSquared / rays - mean * mean) / rays);
+    const plain = hits / rays;
+    const weighed = falloff / rays;
+    estimates.none[i - start] = 1 - plain;
+    estimates.alchemy[i - start] = 1 - weighed;
+    // o is 0 or 1 without the falloff, so its mean square is its mean.
+    errorSums.none += Math.sqrt(Math.max(0, plain - plain * plain) / rays);
+    errorSums.alchemy += Math.sqrt(Math.max(0, falloffSquared / rays - weighed * weighed) / rays);
     counted++;
   }
-  return { ao, standardError: counted ? errorSum / counted : 0 };
+  const result = (k: 'none' | 'alchemy') => ({ ao: estimates[k], standardError: counted ? errorSums[k] / counted : 0 });
+  return { none: result('none'), alchemy: result('alchemy') };
 }

@@ -14,7 +14,7 @@ import { Worker } from 'node:worker_threads';
 import type { MeshData } from '../src/scene/mesh.js';
 import type { FloatImage } from '../tools/demo-page.js';
 import { repoRoot } from '../tools/paths.js';
-import { buildBvh, traceAO, type ReferenceOptions, type ReferenceResult } from './raytrace.js';
+import { buildBvh, traceBoth, type BothReferences, type ReferenceOptions, type ReferenceResult } from './raytrace.js';
 
 export interface FrameBuffers {
   depth: FloatImage;
@@ -96,6 +96,8 @@ export async function groundTruth(frame: FrameBuffers, mesh: MeshData, options: 
  * Ray-traced ground truth at given view-space points (`points()` is called only when the cache
  * misses): AO per point, NaN on background, and its mean standard error. `cacheKey`, when given,
  * must hold everything besides the mesh's view and the options that determines the points.
+ * Both truths (with and without the Alchemy falloff) are traced from the same rays and cached
+ * together, so asking for the other one next costs nothing.
  */
 export async function groundTruthAt(
   points: () => { points: Float32Array; normals: Float32Array },
@@ -105,40 +107,54 @@ export async function groundTruthAt(
   cacheKey?: unknown,
   workers = Math.min(2, availableParallelism()),
 ): Promise<ReferenceResult> {
-  const file = cacheKey ? join(CACHE_DIR, `${createHash('sha1').update(JSON.stringify({ cacheKey, options, view: Array.from(view) })).digest('hex')}.json`) : undefined;
+  const { falloff = 'none', ...traced } = options;
+  const file = cacheKey ? join(CACHE_DIR, `${createHash('sha1').update(JSON.stringify({ format: 2, cacheKey, options: traced, view: Array.from(view) })).digest('hex')}.json`) : undefined;
   if (file && existsSync(file)) {
-    const cached = JSON.parse(readFileSync(file, 'utf8')) as { ao: (number | null)[]; standardError: number };
-    return { ao: Float32Array.from(cached.ao, (v) => (v === null ? NaN : v)), standardError: cached.standardError };
+    const cached = JSON.parse(readFileSync(file, 'utf8')) as Record<'none' | 'alchemy', { ao: (number | null)[]; standardError: number }>;
+    return { ao: Float32Array.from(cached[falloff].ao, (v) => (v === null ? NaN : v)), standardError: cached[falloff].standardError };
   }
-  return traceAndCache(points(), mesh, view, options, file, workers);
+  return (await traceAndCache(points(), mesh, view, traced, file, workers))[falloff];
 }
 
-async function traceAndCache({ points, normals }: { points: Float32Array; normals: Float32Array }, mesh: MeshData, view: ArrayLike<number>, options: ReferenceOptions, file: string | undefined, workers: number): Promise<ReferenceResult> {
+async function traceAndCache({ points, normals }: { points: Float32Array; normals: Float32Array }, mesh: MeshData, view: ArrayLike<number>, options: ReferenceOptions, file: string | undefined, workers: number): Promise<BothReferences> {
   const geometry = viewSpaceGeometry(mesh, view);
   const count = points.length / 3;
-  if (workers === 0) return traceAO(buildBvh(geometry), points, normals, options);
-  const chunk = Math.ceil(count / workers);
-  const parts = await Promise.all(
-    Array.from({ length: workers }, (_, w) => {
-      const start = w * chunk;
-      const end = Math.min(count, start + chunk);
-      return new Promise<ReferenceResult>((resolve, reject) => {
-        const worker = new Worker(new URL('./reference-worker.mjs', import.meta.url), { workerData: { geometry, points, normals, options, start, end } });
-        worker.once('message', resolve);
-        worker.once('error', reject);
-      });
-    }),
-  );
-  const ao = new Float32Array(count);
-  let at = 0;
-  for (const part of parts) {
-    ao.set(part.ao, at);
-    at += part.ao.length;
-  }
-  const result = { ao, standardError: parts.reduce((s, p) => s + p.standardError * p.ao.length, 0) / count };
+  const result =
+    workers === 0
+      ? traceBoth(buildBvh(geometry), points, normals, options)
+      : merge(
+          count,
+          await Promise.all(
+            Array.from({ length: workers }, (_, w) => {
+              const chunk = Math.ceil(count / workers);
+              const start = w * chunk;
+              const end = Math.min(count, start + chunk);
+              return new Promise<BothReferences>((resolve, reject) => {
+                const worker = new Worker(new URL('./reference-worker.mjs', import.meta.url), { workerData: { geometry, points, normals, options, start, end } });
+                worker.once('message', resolve);
+                worker.once('error', reject);
+              });
+            }),
+          ),
+        );
   if (file) {
     mkdirSync(CACHE_DIR, { recursive: true });
-    writeFileSync(file, JSON.stringify({ ao: Array.from(ao, (v) => (Number.isNaN(v) ? null : v)), standardError: result.standardError }));
+    const stored = (r: ReferenceResult) => ({ ao: Array.from(r.ao, (v) => (Number.isNaN(v) ? null : v)), standardError: r.standardError });
+    writeFileSync(file, JSON.stringify({ none: stored(result.none), alchemy: stored(result.alchemy) }));
   }
   return result;
+}
+
+/** The workers' consecutive ranges as one result per truth; standard errors weighed by range length. */
+function merge(count: number, parts: BothReferences[]): BothReferences {
+  const one = (k: keyof BothReferences): ReferenceResult => {
+    const ao = new Float32Array(count);
+    let at = 0;
+    for (const part of parts) {
+      ao.set(part[k].ao, at);
+      at += part[k].ao.length;
+    }
+    return { ao, standardError: parts.reduce((s, p) => s + p[k].standardError * p[k].ao.length, 0) / count };
+  };
+  return { none: one('none'), alchemy: one('alchemy') };
 }

@@ -120,7 +120,7 @@ function configurations(): { study: string; label: string; patch: Partial<Params
  */
 const TUNE_GRID = quick
   ? { samplers: ['random', 'hammersley'] as const, sigma: [0.5, 1.5], k: [1, 2], beta: [0.005], p: [1, 2], cb: [0.02] }
-  : { samplers: SAMPLERS, sigma: [0.125, 0.25, 0.5, 1, 2], k: [1, 2, 3, 4, 6], beta: [0.002, 0.01, 0.03], p: [1, 2, 3, 4], cb: [0.002, 0.005, 0.02, 0.05] };
+  : { samplers: SAMPLERS, sigma: [0.0625, 0.125, 0.25, 0.5, 1], k: [1, 2, 3, 4, 6], beta: [0, 0.002, 0.01], p: [0.5, 1, 2, 3], cb: [0.001, 0.002, 0.005, 0.02, 0.05] };
 interface Candidate {
   technique: 'alchemy' | 'crytek';
   sampler: (typeof SAMPLERS)[number];

@@ -11,7 +11,7 @@ import { DEBUG_VIEWS } from '../../src/params.js';
 import { decodePng, encodePng, type Image } from '../../tools/demo-page.js';
 import { repoRoot } from '../../tools/paths.js';
 import { withoutKnownSceneNoise } from '../../tools/harness.js';
-import { foreground, mean, useBrowser } from './demo.js';
+import { foreground, hideExtension, mean, useBrowser } from './demo.js';
 
 const session = useBrowser();
 
@@ -128,15 +128,7 @@ describe('the demo page', () => {
   });
 
   it('says which extension is missing when the context lacks EXT_color_buffer_float', async () => {
-    const hide = async (page: import('puppeteer').Page) => {
-      await page.evaluateOnNewDocument(() => {
-        const proto = WebGL2RenderingContext.prototype as unknown as { getExtension: (name: string) => unknown };
-        const original = proto.getExtension;
-        proto.getExtension = function (this: WebGL2RenderingContext, name: string) {
-          return name === 'EXT_color_buffer_float' ? null : original.call(this, name);
-        };
-      });
-    };
+    const hide = hideExtension('EXT_color_buffer_float');
     await expect(session.open({}, undefined, hide)).rejects.toThrow(/lacks EXT_color_buffer_float, needed to render to the float G-buffer targets \(depth, normal, aoRaw/);
   });
 

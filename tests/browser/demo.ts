@@ -44,6 +44,22 @@ export function useBrowser(): BrowserSession {
   };
 }
 
+/**
+ * A `beforeLoad` hook for session.open: the page's WebGL2 contexts report `extension` as
+ * missing (getExtension returns null), as a browser without it would.
+ */
+export function hideExtension(extension: string): (page: Page) => Promise<void> {
+  return async (page) => {
+    await page.evaluateOnNewDocument((name) => {
+      const proto = WebGL2RenderingContext.prototype as unknown as { getExtension: (name: string) => unknown };
+      const original = proto.getExtension;
+      proto.getExtension = function (this: WebGL2RenderingContext, asked: string) {
+        return asked === name ? null : original.call(this, asked);
+      };
+    }, extension);
+  };
+}
+
 /** Channel 0 at GL pixel (x, y), averaged over a (2k+1)^2 window. */
 export function sample(image: FloatImage, x: number, y: number, k = 1): number {
   let sum = 0;

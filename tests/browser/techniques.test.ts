@@ -8,7 +8,7 @@ import { defaultParams, FILTERS, paramNames, SAMPLERS, schema, TECHNIQUES, withP
 import { toQuery } from '../../demo/url.js';
 import { openPage } from '../../tools/harness.js';
 import type { FloatImage } from '../../tools/demo-page.js';
-import { foreground, mean, sample, variance, useBrowser } from './demo.js';
+import { foreground, hideExtension, mean, sample, variance, useBrowser } from './demo.js';
 
 const session = useBrowser();
 
@@ -56,15 +56,7 @@ describe('the separable filter without OES_texture_float_linear', () => {
   // With the extension, a tap pair is one bilinear read between two texels (LINEAR_TAPS 1);
   // without it, two nearest reads weighted by hand (LINEAR_TAPS 0). SwiftShader has the
   // extension, so the second path runs only where a test hides it.
-  const hideFloatLinear = async (page: import('puppeteer').Page) => {
-    await page.evaluateOnNewDocument(() => {
-      const proto = WebGL2RenderingContext.prototype as unknown as { getExtension: (name: string) => unknown };
-      const original = proto.getExtension;
-      proto.getExtension = function (this: WebGL2RenderingContext, name: string) {
-        return name === 'OES_texture_float_linear' ? null : original.call(this, name);
-      };
-    });
-  };
+  const hideFloatLinear = hideExtension('OES_texture_float_linear');
   for (const filter of ['bilateral', 'gaussian'] as const) {
     it(`${filter}: gives the same AO with two nearest reads per tap pair as with one bilinear read`, async () => {
       const linear = await session.open({ filter });

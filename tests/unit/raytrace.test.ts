@@ -8,7 +8,7 @@
  * AO = 1 - (u / h) * integral over s from (h/r)^2 to 1 of sqrt(s) = 1 - (2u / 3h) (1 - (h / r)^3).
  */
 import { describe, expect, it } from 'vitest';
-import { buildBvh, traceAO } from '../../study/raytrace.js';
+import { buildBvh, traceAO, traceBoth } from '../../study/raytrace.js';
 
 /** A square of half-size `half` centred at `c`, spanned by axes u and v. */
 function quad(c: number[], u: number[], v: number[], half: number, base: number) {
@@ -76,5 +76,20 @@ describe('ray-traced ambient occlusion', () => {
     const whole = traceAO(bvh, points, normals, { radius: 1, rays: 64, seed: 4 }).ao;
     const second = traceAO(bvh, points, normals, { radius: 1, rays: 64, seed: 4 }, 5, 10).ao;
     expect(Array.from(second)).toEqual(Array.from(whole.subarray(5, 10)));
+  });
+
+  it('traces both truths from the same rays: the falloff only lightens, and only where a ray hit', () => {
+    const bvh = buildBvh(geometry(floor(), quad([0, 0.5, 0], [1, 0, 0], [0, 0, 1], 50, 4)));
+    const points = Float32Array.from({ length: 30 }, (_, i) => (i % 3 === 1 ? 0 : i * 0.1));
+    const normals = Float32Array.from({ length: 30 }, (_, i) => (i % 3 === 1 ? 1 : 0));
+    const options = { radius: 1, rays: 64, seed: 4 };
+    const both = traceBoth(bvh, points, normals, options);
+    // rho(t) <= 1 for every hit, so the weighed obscurance is never below the plain one.
+    for (let i = 0; i < both.none.ao.length; i++) {
+      expect(both.alchemy.ao[i]!).toBeGreaterThanOrEqual(both.none.ao[i]!);
+      if (both.none.ao[i] === 1) expect(both.alchemy.ao[i]).toBe(1);
+      else expect(both.alchemy.ao[i]!).toBeLessThan(1);
+    }
+    expect(Math.min(...both.none.ao)).toBeLessThan(1);
   });
 });
