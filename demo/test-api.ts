@@ -195,8 +195,19 @@ export function exposeTestApi(app: App, canvas: HTMLCanvasElement, messages: { l
           case 'color': return [random(), random(), random()];
         }
       };
-      // Warm-up: one frame per option of every enum, so each pass has built a program once;
-      // from then on, a growing count is a leak, not a first use.
+      // Warm-up: one frame per combination of the enums that choose which pass instances run
+      // (technique x filter x resolution: the half-resolution stage has its own), then one per
+      // option of every other enum, so each pass has built a program once; from then on, a
+      // growing count is a leak, not a first use.
+      for (const technique of TECHNIQUES) {
+        for (const filter of FILTERS) {
+          for (const resolution of schema.resolution.options) {
+            app.setParams({ technique, filter, resolution });
+            app.render();
+          }
+        }
+      }
+      app.setParams({ technique: schema.technique.value, filter: schema.filter.value, resolution: schema.resolution.value });
       for (const name of paramNames) {
         const spec: ParamSpec = schema[name];
         if (spec.kind !== 'enum' || name === 'scene') continue;

@@ -12,10 +12,12 @@ function defaultsOf(groups: readonly string[]): Partial<Params> {
 
 export const PRESETS = {
   default: defaultsOf(['ao', 'blur']),
-  // npm run study's auto-tune (README, The study): the lowest mean RMSE against the ray-traced
-  // truth over 14 training views of 7 scenes; held out: 0.216 -> 0.128 against the defaults.
-  'tuned: ray-traced truth': { technique: 'alchemy', intensity: 0.25, contrast: 3, bias: 0.03 },
-  'tuned: ray-traced truth, Crytek': { technique: 'crytek', crytekPower: 2, crytekBias: 0.005 },
+  // npm run study's auto-tune (README, The study): per technique, the sampler and settings with
+  // the lowest mean RMSE against the ray-traced truth over 14 training views of 7 scenes, N = 16,
+  // relative to r. Held out: Alchemy 0.111 -> 0.083, Crytek 0.085 -> 0.084 against the defaults
+  // with the same sampler.
+  'tuned: ray-traced truth': { technique: 'alchemy', relativeToRadius: true, sampler: 'uniform', samples: 16, intensity: 0.0625, contrast: 6, bias: 0.002 },
+  'tuned: ray-traced truth, Crytek': { technique: 'crytek', relativeToRadius: true, sampler: 'uniform', samples: 16, crytekPower: 2, crytekBias: 0.05 },
   // The speed issue's half-resolution mode: about a third of the obscurance's cost (README, Performance).
   'fast: half resolution': { resolution: 'half' },
   // SPEC section 6, study A: r 0.5, beta 0.005, sigma 0.05, k 6; Gaussian blur strength 2, size 8.

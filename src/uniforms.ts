@@ -44,7 +44,9 @@ export function alchemyUniforms(params: Params, camera: Camera): AlchemyUniforms
     // SPEC section 3's 2 sigma / N; relative to r, sigma r and epsilon r^2 (the sum scales as 1 / r).
     uIntensityScale: (2 * params.intensity * (params.relativeToRadius ? params.radius : 1)) / params.samples,
     uContrast: params.contrast,
-    uEpsilon: params.epsilon * (params.relativeToRadius ? params.radius * params.radius : 1),
+    // Relative to r, epsilon r^2 vanishes with r: the floor keeps v.v + epsilon > 0 at r = 0,
+    // where every v is 0 (and the AO is 1, sigma r being 0 too).
+    uEpsilon: params.relativeToRadius ? Math.max(params.epsilon * params.radius * params.radius, 1e-12) : params.epsilon,
   };
 }
 

@@ -34,6 +34,12 @@ export interface GpuTimer {
   dispose(): void;
 }
 
+/**
+ * Frames whose queries may wait for the GPU's answer; older ones are dropped unread. The query
+ * pool therefore never holds more than (MAX_PENDING_FRAMES + 1) frames' worth of queries.
+ */
+export const MAX_PENDING_FRAMES = 8;
+
 /** Creates a per-pass GPU timer; without EXT_disjoint_timer_query_webgl2 it is a no-op with `available` false. */
 export function createGpuTimer(gl: WebGL2RenderingContext): GpuTimer {
   const ext = gl.getExtension('EXT_disjoint_timer_query_webgl2') as TimerQueryExt | null;
@@ -86,7 +92,7 @@ export function createGpuTimer(gl: WebGL2RenderingContext): GpuTimer {
         for (const { query } of frame) free.push(query);
       }
       // A GPU that never answers must not grow the queue without bound.
-      while (pending.length > 8) for (const { query } of pending.shift()!) free.push(query);
+      while (pending.length > MAX_PENDING_FRAMES) for (const { query } of pending.shift()!) free.push(query);
     },
     latest: () => latest,
     drain() {

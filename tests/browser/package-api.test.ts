@@ -5,6 +5,7 @@
  */
 import { describe, expect, inject, it } from 'vitest';
 import { installGlCounter, totalLive, type GlLive } from '../../tools/gl-counter.js';
+import { MAX_PENDING_FRAMES } from '../../src/gl/timer.js';
 import { openPage } from '../../tools/harness.js';
 import { useBrowser } from './demo.js';
 
@@ -65,8 +66,13 @@ describe('lifetime', () => {
     const counts = await demo.call<{ frame: number; live: GlLive }[]>('soak', 2000, 7);
     expect(counts.length).toBeGreaterThan(5);
     // After the first frames have built what they need, the count does not move.
-    const settled = counts.filter((c) => c.frame >= 250).map((c) => totalLive(c.live));
-    expect(Math.max(...settled) - Math.min(...settled), JSON.stringify(counts.map((c) => [c.frame, totalLive(c.live)]))).toBe(0);
+    // After the first frames have built what they need, the count does not move; except the
+    // GPU timer's query pool, which grows with the GPU's lag up to its bound: MAX_PENDING_FRAMES
+    // + 1 frames of at most 7 timed passes (G-buffer, downsample, AO, two blur directions,
+    // upsample, shading).
+    const settled = counts.filter((c) => c.frame >= 250).map((c) => totalLive({ ...c.live, Query: 0 }));
+    expect(Math.max(...settled) - Math.min(...settled), JSON.stringify(counts.map((c) => [c.frame, c.live]))).toBe(0);
+    for (const c of counts) expect(c.live.Query!).toBeLessThanOrEqual((MAX_PENDING_FRAMES + 1) * 7);
   }, 600_000);
 });
 
