@@ -180,7 +180,7 @@ const api = {
     const { scene, camera, pipeline } = state!;
     const params = withParams(defaultParams(), patch);
     pipeline.render(scene, camera, params);
-    const ao = pipeline.readTarget(params.filter === 'none' && params.resolution === 'full' ? 'aoRaw' : 'ao');
+    const ao = pipeline.readObscurance();
     const out: number[] = [];
     for (let y = stride >> 1; y < pipeline.height; y += stride) for (let x = stride >> 1; x < pipeline.width; x += stride) out.push(ao[(y * pipeline.width + x) * 4]!);
     return out;

@@ -71,10 +71,14 @@ export function exposeTestApi(app: App, canvas: HTMLCanvasElement, messages: { l
       app.render();
       return { width: app.pipeline.width, height: app.pipeline.height, data: bytesToBase64(app.pipeline.readTarget(name)) };
     },
+    /** Renders and reads the obscurance the frame shades with (pipeline.readObscurance). */
+    renderAndReadObscurance: () => {
+      app.render();
+      return { width: app.pipeline.width, height: app.pipeline.height, data: bytesToBase64(app.pipeline.readObscurance()) };
+    },
     /**
      * The study's auto-tune, scored in the page: for each settings patch, renders the frame and
-     * returns the RMSE of the obscurance the shading reads (the filtered AO target, or the raw
-     * one when unfiltered at full resolution) against `reference` (Float32 per pixel, NaN =
+     * returns the RMSE of the obscurance the shading reads against `reference` (Float32 per pixel, NaN =
      * masked, base64). One call for a whole grid instead of one AO buffer sent back per candidate;
      * the page's own settings are not changed.
      */
@@ -87,7 +91,7 @@ export function exposeTestApi(app: App, canvas: HTMLCanvasElement, messages: { l
       return patches.map((patch) => {
         const p = withParams(app.params, patch);
         app.pipeline.renderObscurance(camera, p);
-        return rmse(truth, app.pipeline.readTarget(p.filter === 'none' && p.resolution !== 'half' ? 'aoRaw' : 'ao'), 4);
+        return rmse(truth, app.pipeline.readObscurance(), 4);
       });
     },
     /** Renders `frames` frames and returns the GPU ms per pass of the latest measured one. */
@@ -195,19 +199,8 @@ export function exposeTestApi(app: App, canvas: HTMLCanvasElement, messages: { l
           case 'color': return [random(), random(), random()];
         }
       };
-      // Warm-up: one frame per combination of the enums that choose which pass instances run
-      // (technique x filter x resolution: the half-resolution stage has its own), then one per
-      // option of every other enum, so each pass has built a program once; from then on, a
-      // growing count is a leak, not a first use.
-      for (const technique of TECHNIQUES) {
-        for (const filter of FILTERS) {
-          for (const resolution of schema.resolution.options) {
-            app.setParams({ technique, filter, resolution });
-            app.render();
-          }
-        }
-      }
-      app.setParams({ technique: schema.technique.value, filter: schema.filter.value, resolution: schema.resolution.value });
+      // Warm-up: one frame per option of every enum, so each pass has built a program once;
+      // from then on, a growing count is a leak, not a first use.
       for (const name of paramNames) {
         const spec: ParamSpec = schema[name];
         if (spec.kind !== 'enum' || name === 'scene') continue;

@@ -198,28 +198,7 @@ function peerSamples(png: Buffer, stride: number): Float32Array {
   return Float32Array.from(out);
 }
 
-const variantFiles = option('ao-variants')?.split(',');
-if (variantFiles) {
-  const [width, height] = sizes[0]!;
-  const server = await startDemoServer();
-  const browser = await launchBrowser();
-  try {
-    const { page } = await openPage(browser.browser, `${server.url}/bench/index.html`, { width, height });
-    await page.waitForFunction(() => 'alchemyBenchReady' in window, { timeout: 120_000 });
-    await page.evaluate((w, h) => (window as unknown as { alchemyBench: { setup(w: number, h: number): Promise<unknown> } }).alchemyBench.setup(w, h), width, height);
-    const sources = variantFiles.map((f) => readFileSync(f, 'utf8'));
-    const times = (await page.evaluate((src, f, w, r) => (window as unknown as { alchemyBench: { variants(s: string[], f: number, w: number, r: number): Promise<number[][]> } }).alchemyBench.variants(src, f, w, r), sources, framesPerRound, warmup, rounds)) as number[][];
-    const base = median(times[0]!);
-    for (const [i, t] of times.entries()) console.log(`${variantFiles[i]}: median ${median(t).toFixed(1)} ms (${Math.min(...t).toFixed(1)}-${Math.max(...t).toFixed(1)}), ${(median(t) / base).toFixed(3)}x the first, ${t.length} frames`);
-  } finally {
-    await browser.close();
-    await server.close();
-  }
-  process.exit(0);
-}
-
 const truths = new Map<string, { ao: Float32Array; stride: number; standardError: number }>();
-mkdirSync(outDir, { recursive: true });
 const server = await startDemoServer(shared ? [shared] : []);
 const browser = await launchBrowser();
 const rows: Row[] = [];
@@ -239,6 +218,23 @@ async function open(file: string, ready: string, api: string, width: number, hei
   };
   return { page, problems, call, front };
 }
+
+const variantFiles = option('ao-variants')?.split(',');
+if (variantFiles) {
+  const [width, height] = sizes[0]!;
+  try {
+    const p = await open('index.html', 'alchemyBenchReady', 'alchemyBench', width, height);
+    await p.call('setup', width, height);
+    const times = await p.front<number[][]>('variants', variantFiles.map((f) => readFileSync(f, 'utf8')), framesPerRound, warmup, rounds);
+    const base = median(times[0]!);
+    for (const [i, t] of times.entries()) console.log(`${variantFiles[i]}: median ${median(t).toFixed(1)} ms (${Math.min(...t).toFixed(1)}-${Math.max(...t).toFixed(1)}), ${(median(t) / base).toFixed(3)}x the first, ${t.length} frames`);
+  } finally {
+    await browser.close();
+    await server.close();
+  }
+  process.exit(0);
+}
+mkdirSync(outDir, { recursive: true });
 
 try {
   for (const [width, height] of sizes) {

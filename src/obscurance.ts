@@ -42,6 +42,8 @@ export interface ObscuranceResult {
   ao: WebGLTexture;
   /** The obscurance before the filter, in r (half size at half resolution), for the aoRaw view. */
   raw: WebGLTexture;
+  /** Which full-size target `ao` is. */
+  target: 'ao' | 'aoRaw';
 }
 
 export interface ObscuranceStage {
@@ -103,7 +105,7 @@ export function createObscuranceStage(
         timer?.begin(params.filter);
         const ao = filter(params.filter, 'aoRaw', 'aoBlurH', 'ao', inputs, frame);
         timer?.end();
-        return { ao: t[ao], raw: t.aoRaw };
+        return { ao: t[ao], raw: t.aoRaw, target: ao === 'aoRaw' ? 'aoRaw' : 'ao' };
       }
       timer?.begin('downsample');
       passes.downsample.render({ ...inputs, output: { framebuffer: halfGBuffer, ...targets.sizeOf('depthHalf') } }, frame);
@@ -118,7 +120,7 @@ export function createObscuranceStage(
       timer?.begin('upsample');
       passes.upsample.render({ depth: inputs.depth, aoHalf: t[filtered], output: output('ao') }, frame);
       timer?.end();
-      return { ao: t.ao, raw: t.aoRawHalf };
+      return { ao: t.ao, raw: t.aoRawHalf, target: 'ao' };
     },
     dispose() {
       for (const pass of Object.values(passes)) pass.dispose();

@@ -45,7 +45,7 @@ export interface Pipeline {
   render(scene: GpuScene, camera: Camera, params: Params, output?: Output, timer?: GpuTimer): void;
   /**
    * Runs only the obscurance stage (AO, filter, resampling) with `params`, on the G-buffer the
-   * last render left for the same `camera`; readTarget('aoRaw' | 'ao') then reads the result.
+   * last render left for the same `camera`; readObscurance then reads the result.
    * For tools that sweep AO settings over one fixed frame (the study's auto-tune): the scene is
    * not drawn again and nothing is shaded.
    */
@@ -55,6 +55,12 @@ export interface Pipeline {
    * study; it stalls the GPU.
    */
   readTarget(name: Exclude<TargetName, 'zbuffer'>): Float32Array;
+  /**
+   * Reads the obscurance the last render (or renderObscurance) produced for shading, whichever
+   * target holds it for those settings (the raw AO when unfiltered at full resolution), as
+   * readTarget does.
+   */
+  readObscurance(): Float32Array;
   readonly width: number;
   readonly height: number;
   /** The view-space z target (R32F, 0 = background), for passes an app adds after the G-buffer. */
@@ -75,6 +81,7 @@ export function createPipeline(gl: WebGL2RenderingContext, width: number, height
   const obscurance = createObscuranceStage(gl, triangle, targets);
   const shading = createShadingPass(gl, triangle);
   const into = (framebuffer: WebGLFramebuffer | null): Output => ({ framebuffer, width: targets.width, height: targets.height });
+  let obscuranceTarget: 'ao' | 'aoRaw' = 'ao';
 
   return {
     get width() {
@@ -99,7 +106,8 @@ export function createPipeline(gl: WebGL2RenderingContext, width: number, height
         timer?.begin('gbuffer');
         gbuffer.render({ scene, output: into(gbufferFramebuffer) }, frame);
         timer?.end();
-        const { ao, raw } = obscurance.render({ depth: t.depth, normal: t.normal }, frame, timer);
+        const { ao, raw, target } = obscurance.render({ depth: t.depth, normal: t.normal }, frame, timer);
+        obscuranceTarget = target;
         timer?.begin('shading');
         shading.render({ depth: t.depth, normal: t.normal, albedo: t.albedo, ao, aoRaw: raw, output }, frame);
         timer?.end();
@@ -112,9 +120,10 @@ export function createPipeline(gl: WebGL2RenderingContext, width: number, height
     },
     renderObscurance(camera, params) {
       const t = targets.textures;
-      obscurance.render({ depth: t.depth, normal: t.normal }, { params, camera });
+      obscuranceTarget = obscurance.render({ depth: t.depth, normal: t.normal }, { params, camera }).target;
     },
     readTarget: (name) => targets.read(name),
+    readObscurance: () => targets.read(obscuranceTarget),
     dispose() {
       gbuffer.dispose();
       obscurance.dispose();

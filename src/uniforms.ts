@@ -26,6 +26,9 @@ export function projectionConstants(
   return out;
 }
 
+/** The unit the scale-dependent settings are measured in: r with relativeToRadius, else 1 scene unit. */
+const lengthUnit = (params: Params) => (params.relativeToRadius ? params.radius : 1);
+
 /** Scalar uniforms of the Alchemy pass (SPEC section 3). */
 export interface AlchemyUniforms {
   uRadius: number;
@@ -42,11 +45,11 @@ export function alchemyUniforms(params: Params, camera: Camera): AlchemyUniforms
     uRadius: params.radius,
     uBias: params.bias,
     // SPEC section 3's 2 sigma / N; relative to r, sigma r and epsilon r^2 (the sum scales as 1 / r).
-    uIntensityScale: (2 * params.intensity * (params.relativeToRadius ? params.radius : 1)) / params.samples,
+    uIntensityScale: (2 * params.intensity * lengthUnit(params)) / params.samples,
     uContrast: params.contrast,
     // Relative to r, epsilon r^2 vanishes with r: the floor keeps v.v + epsilon > 0 at r = 0,
     // where every v is 0 (and the AO is 1, sigma r being 0 too).
-    uEpsilon: params.relativeToRadius ? Math.max(params.epsilon * params.radius * params.radius, 1e-12) : params.epsilon,
+    uEpsilon: Math.max(params.epsilon * lengthUnit(params) ** 2, 1e-12),
   };
 }
 
@@ -62,7 +65,7 @@ export interface CrytekUniforms {
 export function crytekUniforms(params: Params, camera: Camera): CrytekUniforms {
   return {
     uRadius: params.radius,
-    uDepthBias: params.crytekBias * (params.relativeToRadius ? params.radius : 1),
+    uDepthBias: params.crytekBias * lengthUnit(params),
     uPower: params.crytekPower,
     uInvCount: 1 / params.samples,
   };

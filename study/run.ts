@@ -226,7 +226,7 @@ try {
       const obscurance = async (patch: Partial<Params>) => {
         const full = defaultsFor({ radius, ...patch });
         await demo.call('setParams', full);
-        return channel0((await demo.target(full.filter === 'none' && full.resolution !== 'half' ? 'aoRaw' : 'ao')).data);
+        return channel0((await demo.obscurance()).data);
       };
       // The final image's reference: the frame shaded with the truth as its AO. Shading is linear
       // in AO (I = AO Ka + direct, shaders/shading.frag.glsl), so it is the frame with AO off

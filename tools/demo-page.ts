@@ -28,7 +28,16 @@ export interface DemoPage {
   call<T = unknown>(method: string, ...args: unknown[]): Promise<T>;
   canvas(): Promise<Image>;
   target(name: string): Promise<FloatImage>;
+  /** Renders and reads the obscurance the frame shades with, whichever target holds it. */
+  obscurance(): Promise<FloatImage>;
   close(): Promise<void>;
+}
+
+/** A float buffer the test API sent back (base64 of 4 floats per pixel). */
+async function floats(answer: Promise<unknown>): Promise<FloatImage> {
+  const { width, height, data } = (await answer) as { width: number; height: number; data: string };
+  const bytes = decode(data);
+  return { width, height, data: new Float32Array(bytes.buffer, bytes.byteOffset, bytes.byteLength / 4) };
 }
 
 function decode(base64: string): Buffer {
@@ -85,11 +94,8 @@ export async function openDemo(
       const { width, height, data } = await call<{ width: number; height: number; data: string }>('renderAndReadCanvas');
       return { width, height, data: flipRows(new Uint8Array(decode(data)), width, height) };
     },
-    async target(name) {
-      const { width, height, data } = await call<{ width: number; height: number; data: string }>('renderAndReadTarget', name);
-      const bytes = decode(data);
-      return { width, height, data: new Float32Array(bytes.buffer, bytes.byteOffset, bytes.byteLength / 4) };
-    },
+    target: (name) => floats(call('renderAndReadTarget', name)),
+    obscurance: () => floats(call('renderAndReadObscurance')),
     close: () => page.close(),
   };
 }

@@ -59,6 +59,10 @@ describe('the study: references and metrics', () => {
     expect(inPageAlchemy).toBeCloseTo(rmse(truth.ao, alchemy), 6);
     expect(inPageCrytek).toBeCloseTo(rmse(truth.ao, crytek), 6);
     expect((await demo.call<{ technique: string }>('params')).technique).toBe('crytek');
+    // The obscurance the frame shades with: the filtered target, or the raw one without a filter.
+    expect(channel0((await demo.obscurance()).data)).toEqual(crytek);
+    await demo.call('setParams', { filter: 'none' });
+    expect(channel0((await demo.obscurance()).data)).toEqual(channel0((await demo.target('aoRaw')).data));
     expect(structuralSimilarity(truth.ao, truth.ao, SIZE.width, SIZE.height)).toBeCloseTo(1, 6);
     expect(structuralSimilarity(truth.ao, alchemy, SIZE.width, SIZE.height)).toBeLessThan(1);
     expect(Math.max(...differenceImage(truth.ao, alchemy))).toBeGreaterThan(0);
