@@ -11,6 +11,7 @@ import {
   createGpuScene,
   createGpuTimer,
   createPipeline,
+  createSeparableBlurPass,
   defaultParams,
   loadObj,
   orbitAround,
@@ -28,6 +29,7 @@ import { alchemyUniforms } from '../src/uniforms.js';
 import { createTargets } from '../src/gl/targets.js';
 import { canvasToPngBase64 } from '../tools/encode.js';
 import floorFragment from './floor.frag.glsl?raw';
+import alchemyFragment from '../shaders/alchemy.frag.glsl?raw';
 
 const canvas = document.getElementById('canvas') as HTMLCanvasElement;
 const gl = canvas.getContext('webgl2', { antialias: false, preserveDrawingBuffer: false })!;
@@ -122,34 +124,64 @@ const api = {
     return result;
   },
   /**
-   * Speed work's A/B: Alchemy pass variants (fragment sources, same uniforms as
-   * shaders/alchemy.frag.glsl) timed against each other on the frame's own G-buffer, a few
-   * frames of each in turn, `rounds` times over. Returns each variant's GPU ms per frame.
+   * Speed work's A/B: pass variants timed against each other on the frame's own G-buffer, a few
+   * frames of each in turn, `rounds` times over. kind 'ao': Alchemy fragment sources (same
+   * defines and uniforms as shaders/alchemy.frag.glsl), timed alone. kind 'blur': separable
+   * filter sources (as shaders/separable-blur.frag.glsl), timed over both directions of the
+   * default bilateral on the default Alchemy output. Returns each variant's GPU ms per frame.
    */
-  async variants(sources: string[], frames: number, warmup: number, rounds: number) {
+  async variants(kind: 'ao' | 'blur', sources: string[], frames: number, warmup: number, rounds: number) {
     const { scene, camera, pipeline } = state!;
     const params = defaultParams();
+    const frame = { params, camera };
     pipeline.render(scene, camera, params);
     const resources = createResources(gl);
-    const targets = createTargets(gl, resources, { out: { format: 'rg32f', doc: 'the variant output' } });
+    const targets = createTargets(gl, resources, {
+      raw: { format: 'rg32f', linear: true, doc: 'the AO (variant) output' },
+      blurH: { format: 'rg32f', linear: true, doc: 'the blur variant\'s horizontal pass' },
+      out: { format: 'r8', doc: 'the blur variant\'s output' },
+    });
     targets.resize(pipeline.width, pipeline.height);
-    const output = { framebuffer: targets.framebuffer(['out']), width: targets.width, height: targets.height };
+    const output = (name: 'raw' | 'blurH' | 'out') => ({ framebuffer: targets.framebuffer([name]), width: targets.width, height: targets.height });
     const triangle = createFullscreenTriangle(gl);
-    const passes = sources.map((fragment, i) => createHemispherePass(gl, triangle, { name: `variant-${i}`, fragment, uniforms: (frame) => ({ ...alchemyUniforms(frame.params, frame.camera) }), defines: (frame) => alchemyDefines(frame.params) }));
-    const inputs = { depth: pipeline.depthTexture, normal: pipeline.normalTexture, output };
-    const out = passes.map(() => [] as number[]);
+    const gbuffer = { depth: pipeline.depthTexture, normal: pipeline.normalTexture };
+    const aoPass = (fragment: string, name: string) =>
+      createHemispherePass(gl, triangle, { name, fragment, uniforms: (f) => ({ ...alchemyUniforms(f.params, f.camera) }), defines: (f) => alchemyDefines(f.params) });
+    const disposers: (() => void)[] = [];
+    const draws: (() => void)[] = [];
+    if (kind === 'ao') {
+      for (const [i, fragment] of sources.entries()) {
+        const pass = aoPass(fragment, `variant-${i}`);
+        disposers.push(() => pass.dispose());
+        draws.push(() => pass.render({ ...gbuffer, output: output('raw') }, frame));
+      }
+    } else {
+      const ao = aoPass(alchemyFragment, 'alchemy');
+      disposers.push(() => ao.dispose());
+      ao.render({ ...gbuffer, output: output('raw') }, frame);
+      const common = { normal: pipeline.normalTexture, edgeAware: true };
+      for (const fragment of sources) {
+        const pass = createSeparableBlurPass(gl, triangle, fragment);
+        disposers.push(() => pass.dispose());
+        draws.push(() => {
+          pass.render({ ...common, ao: targets.textures.raw, aoLinear: targets.linear.raw, direction: 'horizontal', output: output('blurH') }, frame);
+          pass.render({ ...common, ao: targets.textures.blurH, aoLinear: targets.linear.blurH, direction: 'vertical', output: output('out') }, frame);
+        });
+      }
+    }
+    const out = draws.map(() => [] as number[]);
     for (let round = 0; round < rounds; round++) {
-      for (const [i, pass] of passes.entries()) {
+      for (const [i, draw] of draws.entries()) {
         const result = await time(frames, warmup, () => {
           timer.begin('variant');
-          pass.render(inputs, { params, camera });
+          draw();
           timer.end();
           timer.endFrame();
         });
         out[i]!.push(...(result.passes.variant ?? []));
       }
     }
-    for (const pass of passes) pass.dispose();
+    for (const dispose of disposers) dispose();
     triangle.dispose();
     resources.dispose();
     return out;

@@ -16,6 +16,9 @@
  *                    speed work's A/B: Alchemy pass variants (same uniforms as
  *                    shaders/alchemy.frag.glsl, chunks from shaders/chunks) timed against each
  *                    other on the room, in turns on one page; prints their medians and exits
+ *   npm run bench -- --blur-variants a.glsl,b.glsl [...]
+ *                    the same for separable filter variants (as shaders/separable-blur.frag.glsl),
+ *                    both directions of the default bilateral over the default AO
  *
  * Rounds: every configuration of a size (ours on each scene, and every peer, each on its own
  * page, all open at once) runs a few frames, then the next one, and the whole sequence repeats.
@@ -221,13 +224,14 @@ async function open(file: string, ready: string, api: string, width: number, hei
   return { page, problems, call, front };
 }
 
-const variantFiles = option('ao-variants')?.split(',');
-if (variantFiles) {
+const variantKind = option('ao-variants') ? 'ao' : option('blur-variants') ? 'blur' : undefined;
+const variantFiles = option(`${variantKind}-variants`)?.split(',');
+if (variantKind && variantFiles) {
   const [width, height] = sizes[0]!;
   try {
     const p = await open('index.html', 'alchemyBenchReady', 'alchemyBench', width, height);
     await p.call('setup', width, height);
-    const times = await p.front<number[][]>('variants', variantFiles.map((f) => readFileSync(f, 'utf8')), framesPerRound, warmup, rounds);
+    const times = await p.front<number[][]>('variants', variantKind, variantFiles.map((f) => readFileSync(f, 'utf8')), framesPerRound, warmup, rounds);
     const base = median(times[0]!);
     for (const [i, t] of times.entries()) console.log(`${variantFiles[i]}: median ${median(t).toFixed(1)} ms (${Math.min(...t).toFixed(1)}-${Math.max(...t).toFixed(1)}), ${(median(t) / base).toFixed(3)}x the first, ${t.length} frames`);
   } finally {
