@@ -1,7 +1,13 @@
 /**
  * Program creation: includes and defines resolved (src/gl/include.ts), compile and link errors
  * thrown with numbered source, and a uniform record that must match the GLSL exactly, because
- * twgl.setUniforms silently skips a name the program does not have.
+ * twgl's setters silently skip a name the program does not have.
+ *
+ * Uniforms are uploaded only when they change: a program keeps its uniform values between draws,
+ * so each one remembers what it last sent (numbers as is, vectors and matrices as a copy) and
+ * calls gl.uniform* only for a value that differs. Samplers get a fixed texture unit each when
+ * the program is made; a draw only binds their textures, since texture units are shared by every
+ * program (and the app) and cannot be assumed to hold what this program left there.
  */
 import * as twgl from 'twgl.js';
 import { injectDefines, numberLines, resolveIncludes, unrollLoops, type Defines } from './include.js';
@@ -30,8 +36,9 @@ export interface Program {
   /** Active uniform names, arrays by their base name. */
   readonly uniforms: ReadonlySet<string>;
   /**
-   * Binds the program and sets `values`. On the first call the keys must equal the program's
-   * active uniforms: a missing or extra name throws instead of rendering wrong.
+   * Binds the program, uploads the values of `values` that changed since the last call and binds
+   * its textures. On the first call the keys must equal the program's active uniforms: a missing
+   * or extra name throws instead of rendering wrong.
    */
   use(values: Readonly<Record<string, unknown>>): void;
 }
@@ -54,14 +61,58 @@ export function assembleSource(source: string, defines: Defines, label: string):
   return injectDefines(unrollLoops(resolveIncludes(source, chunks, label), defines, label), defines, label);
 }
 
-function activeUniforms(gl: WebGL2RenderingContext, program: WebGLProgram): Set<string> {
+/** The texture target each sampler type binds to. */
+const SAMPLER_TARGETS: Readonly<Record<number, number>> = {
+  0x8b5e /* SAMPLER_2D */: 0x0de1 /* TEXTURE_2D */,
+  0x8dca /* INT_SAMPLER_2D */: 0x0de1,
+  0x8dd2 /* UNSIGNED_INT_SAMPLER_2D */: 0x0de1,
+  0x8b5f /* SAMPLER_3D */: 0x806f /* TEXTURE_3D */,
+  0x8b60 /* SAMPLER_CUBE */: 0x8513 /* TEXTURE_CUBE_MAP */,
+  0x8dc1 /* SAMPLER_2D_ARRAY */: 0x8c1a /* TEXTURE_2D_ARRAY */,
+};
+
+/** Active uniform names (arrays by their base name), and the texture target of each sampler. */
+function activeUniforms(gl: WebGL2RenderingContext, program: WebGLProgram): { names: Set<string>; samplers: Map<string, number> } {
   const names = new Set<string>();
+  const samplers = new Map<string, number>();
   const count = gl.getProgramParameter(program, gl.ACTIVE_UNIFORMS) as number;
   for (let i = 0; i < count; i++) {
     const info = gl.getActiveUniform(program, i);
-    if (info && !info.name.startsWith('gl_')) names.add(info.name.replace(/\[0\]$/, ''));
+    if (!info || info.name.startsWith('gl_')) continue;
+    const name = info.name.replace(/\[0\]$/, '');
+    names.add(name);
+    const target = SAMPLER_TARGETS[info.type];
+    if (target !== undefined) {
+      if (info.size > 1) throw new ShaderError(`uniform ${name}: arrays of samplers are not supported`);
+      samplers.set(name, target);
+    }
   }
-  return names;
+  return { names, samplers };
+}
+
+/**
+ * Whether `value` equals what `last` holds (a number, or a copy of a vector), so it need not be
+ * uploaded. Copies are Float64Array: a plain number[] compares exactly, not after float32 rounding.
+ */
+function unchanged(value: unknown, last: unknown): boolean {
+  if (typeof value === 'number' || typeof value === 'boolean') return value === last;
+  if (!(last instanceof Float64Array) || !value || typeof value !== 'object' || !('length' in value)) return false;
+  const array = value as ArrayLike<number>;
+  if (array.length !== last.length) return false;
+  for (let i = 0; i < array.length; i++) if (array[i] !== last[i]) return false;
+  return true;
+}
+
+/** What to remember of an uploaded value: the number, or a copy of the vector (reusing `last`'s storage). */
+function remembered(value: unknown, last: unknown): unknown {
+  if (typeof value === 'number' || typeof value === 'boolean') return value;
+  if (value && typeof value === 'object' && 'length' in value) {
+    const array = value as ArrayLike<number>;
+    const copy = last instanceof Float64Array && last.length === array.length ? last : new Float64Array(array.length);
+    for (let i = 0; i < array.length; i++) copy[i] = array[i]!;
+    return copy;
+  }
+  return undefined;
 }
 
 /** Compiles and links `source`; the program is tracked by `resources`. */
@@ -82,8 +133,17 @@ export function createProgram(gl: WebGL2RenderingContext, resources: Resources, 
     throw new ShaderError(`${source.name} failed to link:\n${log}`);
   }
   resources.program(program);
-  const info = twgl.createProgramInfoFromProgram(gl, program);
-  const uniforms = activeUniforms(gl, program);
+  const setters = twgl.createUniformSetters(gl, program) as Record<string, (value: unknown) => void>;
+  const { names: uniforms, samplers } = activeUniforms(gl, program);
+  // One texture unit per sampler, set once: the program keeps it.
+  const units = new Map<string, { unit: number; target: number }>();
+  gl.useProgram(program);
+  for (const [name, target] of samplers) {
+    const unit = units.size;
+    units.set(name, { unit, target });
+    gl.uniform1i(gl.getUniformLocation(program, name), unit);
+  }
+  const last = new Map<string, unknown>();
   let checked = false;
   return {
     name: source.name,
@@ -104,7 +164,19 @@ export function createProgram(gl: WebGL2RenderingContext, resources: Resources, 
         checked = true;
       }
       gl.useProgram(program);
-      twgl.setUniforms(info, values);
+      for (const name in values) {
+        const value = values[name];
+        const sampler = units.get(name);
+        if (sampler) {
+          gl.activeTexture(gl.TEXTURE0 + sampler.unit);
+          gl.bindTexture(sampler.target, value as WebGLTexture | null);
+          continue;
+        }
+        const previous = last.get(name);
+        if (unchanged(value, previous)) continue;
+        setters[name]!(value);
+        last.set(name, remembered(value, previous));
+      }
     },
   };
 }
@@ -117,22 +189,33 @@ export interface ProgramSlot {
   get(defines: Defines): Program;
 }
 
+/** Whether two define sets have the same names and values (checked every draw: no allocation). */
+export function sameDefines(a: Defines, b: Defines): boolean {
+  let count = 0;
+  for (const name in a) {
+    if (a[name] !== b[name]) return false;
+    count++;
+  }
+  for (const _name in b) count--;
+  return count === 0;
+}
+
 export function createProgramSlot(
   gl: WebGL2RenderingContext,
   resources: Resources,
   source: Omit<ProgramSource, 'defines'>,
 ): ProgramSlot {
-  let key = '';
+  let built: Defines = {};
   let current: Program | undefined;
   return {
     get(defines) {
-      const nextKey = JSON.stringify(defines);
-      if (current && nextKey === key) return current;
+      if (current && sameDefines(defines, built)) return current;
       // Build first: a failed compile keeps the last good program.
       const next = createProgram(gl, resources, { ...source, defines });
       if (current) resources.release(current.program);
       current = next;
-      key = nextKey;
+      // A copy: the caller may reuse (and change) the object it passed.
+      built = { ...defines };
       return current;
     },
   };

@@ -5,6 +5,7 @@
  * (corner test). Every test also fails on any page error or GL error.
  */
 import { mat4, vec3, vec4 } from 'gl-matrix';
+import type { Page } from 'puppeteer';
 import { describe, expect, it } from 'vitest';
 import { foreground, mean, sample, useBrowser } from './demo.js';
 import { schema } from '../../src/params.js';
@@ -55,6 +56,47 @@ describe('G-buffer', () => {
       }
     }
     expect(checked).toBeGreaterThan(300);
+  });
+});
+
+/** Counts the page's gl.uniform* calls (window.__uniformCalls), installed before any page script. */
+async function countUniformCalls(page: Page): Promise<void> {
+  await page.evaluateOnNewDocument(() => {
+    const w = window as unknown as { __uniformCalls: number };
+    w.__uniformCalls = 0;
+    const proto = WebGL2RenderingContext.prototype as unknown as Record<string, (...args: unknown[]) => unknown>;
+    for (const name of Object.getOwnPropertyNames(proto)) {
+      if (!/^uniform(Matrix)?[1-4]/.test(name)) continue;
+      const original = proto[name]!;
+      proto[name] = function (this: unknown, ...args: unknown[]) {
+        w.__uniformCalls++;
+        return original.apply(this, args);
+      };
+    }
+  });
+}
+
+describe('uniform uploads', () => {
+  it('re-uploads no uniform for a frame like the last one, and only what changed otherwise', async () => {
+    // The plane: one material, so nothing varies between the draws of a frame either.
+    const demo = await session.open({ scene: 'plane' }, undefined, countUniformCalls);
+    const calls = () => demo.page.evaluate(() => (window as unknown as { __uniformCalls: number }).__uniformCalls);
+    await demo.call('render', 2);
+    const before = await calls();
+    expect(before, 'the first frames upload everything').toBeGreaterThan(20);
+    await demo.call('render', 3);
+    expect((await calls()) - before, 'three unchanged frames').toBe(0);
+    const ao = await demo.target('aoRaw');
+    // One parameter changed: its uniform goes up, not the rest.
+    const changedFrom = await calls();
+    await demo.call('setParams', { radius: 0.5 });
+    await demo.call('render', 1);
+    const changed = (await calls()) - changedFrom;
+    expect(changed).toBeGreaterThan(0);
+    expect(changed).toBeLessThan(6);
+    // And back: the image is the first one again, so no needed upload was skipped.
+    await demo.call('setParams', { radius: 1 });
+    expect((await demo.target('aoRaw')).data).toEqual(ao.data);
   });
 });
 

@@ -3,7 +3,7 @@ import { join } from 'node:path';
 import { describe, expect, it } from 'vitest';
 import { injectDefines, numberLines, resolveIncludes, unrollLoops, UNROLL_LIMIT } from '../../src/gl/include.js';
 import { chunks } from '../../src/gl/shaders.js';
-import { assembleSource } from '../../src/gl/program.js';
+import { assembleSource, sameDefines } from '../../src/gl/program.js';
 import { debugViewDefines } from '../../src/uniforms.js';
 import { DEBUG_VIEWS } from '../../src/params.js';
 import { repoRoot } from '../../tools/paths.js';
@@ -29,6 +29,18 @@ describe('the #include resolver', () => {
   });
   it('numbers lines for error messages', () => {
     expect(numberLines('a\nb')).toBe('1: a\n2: b');
+  });
+});
+
+describe('the program slot\'s define check', () => {
+  it('rebuilds for a changed, added or removed define, and not for an equal set in another order', () => {
+    expect(sameDefines({ A: 1, B: true, C: 'x' }, { C: 'x', A: 1, B: true })).toBe(true);
+    expect(sameDefines({}, {})).toBe(true);
+    expect(sameDefines({ A: 1 }, { A: 2 })).toBe(false);
+    expect(sameDefines({ A: true }, { A: 1 })).toBe(false);
+    expect(sameDefines({ A: 1 }, { A: 1, B: 0 })).toBe(false);
+    expect(sameDefines({ A: 1, B: 0 }, { A: 1 })).toBe(false);
+    expect(sameDefines({ A: 1, B: 0 }, { A: 1, C: 0 })).toBe(false);
   });
 });
 
