@@ -24,7 +24,7 @@ const line = (r: Row, withScene: boolean) => {
 console.log(`Run of ${report.date}, ${report.frames} timed frames after ${report.warmup} of warm-up; renderer: ${report.renderer}; ${report.browser}\n`);
 console.log('| configuration | G-buffer | AO | filter | resampling | shading | GPU frame | RMSE |\n|---|---|---|---|---|---|---|---|');
 const main = report.rows.filter((r) => r.scene === 'room' && r.size === '1280x720');
-for (const r of main) if (!r.config.includes('kernel in texture') && !/N=(8|32) (bilateral2d|gaussian|box)$/.test(r.config)) console.log(line(r, false));
+for (const r of main) if (!r.config.includes('kernel in uniforms') && !/N=(8|32) (bilateral2d|gaussian|box)$/.test(r.config)) console.log(line(r, false));
 console.log('\n| scene and size | configuration | G-buffer | AO | filter | resampling | shading | GPU frame | RMSE |\n|---|---|---|---|---|---|---|---|---|');
 const keep = ['floor: 16 depth fetches', 'alchemy N=16 bilateral', 'alchemy N=16 bilateral, half resolution', 'N8AO default', 'three GTAOPass'];
 for (const r of report.rows.filter((x) => !(x.scene === 'room' && x.size === '1280x720') && keep.includes(x.config))) console.log(line(r, true));

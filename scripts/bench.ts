@@ -146,7 +146,7 @@ const configs: { config: string; patch: Partial<Params>; samples?: number; filte
   // The thesis' sampling, a normal-oriented hemisphere, against the default screen-space disk.
   ...(['none', 'bilateral'] as const).map((filter) => ({ config: `alchemy N=16 ${filter}, hemisphere samples`, patch: { samples: 16, filter, sampleSpace: 'hemisphere' as const }, samples: 16, filter })),
   // The thesis' future-work question: is the kernel faster in a texture than in uniforms?
-  ...[16].map((samples) => ({ config: `alchemy N=${samples} none, kernel in texture`, patch: { samples, filter: 'none' as const, kernelStorage: 'texture' as const }, samples, filter: 'none' })),
+  ...[16].map((samples) => ({ config: `alchemy N=${samples} none, kernel in uniforms`, patch: { samples, filter: 'none' as const, kernelStorage: 'uniforms' as const }, samples, filter: 'none' })),
 ].filter((c) => !only || c.config.includes(only));
 
 /** The peers run on the built-in room only: their pages build it themselves, as three meshes. */

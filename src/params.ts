@@ -86,10 +86,11 @@ export const schema = {
     doc: 'half: the AO and its filter run at half width and height on a subsampled G-buffer, then a depth-aware upsample brings the obscurance back to full size.',
   },
   kernelStorage: {
-    kind: 'enum', group: 'ao', value: 'auto', options: ['auto', 'texture'], compileTime: true,
+    kind: 'enum', group: 'ao', value: 'texture', options: ['texture', 'uniforms'], compileTime: true,
     label: 'kernel storage',
-    // No difference measured on SwiftShader (README, Performance); uniforms save a fetch per sample, for a GPU run to confirm.
-    doc: 'Where the AO pass reads its kernel: auto = a uniform array up to N = 64 and a texture above; texture = always the N x 1 texture.',
+    // The texture: faster on SwiftShader in three bench runs (0.55-0.95x the AO pass with
+    // uniforms; README, Performance). On a GPU both are cheap beside the depth reads; unmeasured.
+    doc: 'Where the AO pass reads its kernel: texture = the N x 1 RGBA32F texture, one fetch per sample; uniforms = a uniform array for N <= 64 (the texture above, where WebGL2 guarantees too few uniform vectors).',
   },
   sampleSpace: {
     kind: 'enum', group: 'ao', value: 'screen', options: ['screen', 'hemisphere'], compileTime: true,

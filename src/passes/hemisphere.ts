@@ -43,10 +43,10 @@ function upload(gl: WebGL2RenderingContext, texture: WebGLTexture, internalForma
 export const UNIFORM_KERNEL_LIMIT = 64;
 
 /**
- * Kernels up to UNIFORM_KERNEL_LIMIT points go to the GPU as a uniform array (no texture fetch
- * per sample); larger ones, or all with kernelStorage 'texture', as an N x 1 RGBA32F texture,
- * the thesis' suggested future work: WebGL2 guarantees only 224 fragment uniform vectors, and the
- * study runs N = 576.
+ * The kernel goes to the GPU as an N x 1 RGBA32F texture (the thesis' suggested future work, and
+ * the faster of the two on SwiftShader), or with kernelStorage 'uniforms' as a uniform array up
+ * to UNIFORM_KERNEL_LIMIT points (the texture above it: WebGL2 guarantees only 224 fragment
+ * uniform vectors, and the study runs N = 576).
  */
 export function createHemispherePass(gl: WebGL2RenderingContext, triangle: FullscreenTriangle, spec: HemisphereSpec): Pass<HemisphereInputs> {
   const resources = createResources(gl);
@@ -66,7 +66,7 @@ export function createHemispherePass(gl: WebGL2RenderingContext, triangle: Fulls
         upload(gl, kernelTexture, gl.RGBA32F, gl.RGBA, params.samples, 1, kernel);
         kernelKey = key;
       }
-      const inUniforms = params.kernelStorage === 'auto' && params.samples <= UNIFORM_KERNEL_LIMIT;
+      const inUniforms = params.kernelStorage === 'uniforms' && params.samples <= UNIFORM_KERNEL_LIMIT;
       if (params.seed !== noiseSeed) {
         upload(gl, noiseTexture, gl.RG32F, gl.RG, NOISE_SIZE, NOISE_SIZE, createNoise(params.seed));
         noiseSeed = params.seed;

@@ -44,7 +44,7 @@ describe('every technique x sampler x filter', () => {
 
 describe('the kernel storage', () => {
   it('renders the same AO from a uniform array as from the texture', async () => {
-    const demo = await session.open({ samples: 32 });
+    const demo = await session.open({ samples: 32, kernelStorage: 'uniforms' });
     const uniforms = await demo.target('aoRaw');
     await demo.call('setParams', { kernelStorage: 'texture' });
     const texture = await demo.target('aoRaw');
