@@ -142,7 +142,8 @@ const api = {
       out: { format: 'r8', doc: 'the blur variant\'s output' },
     });
     targets.resize(pipeline.width, pipeline.height);
-    const output = (name: 'raw' | 'blurH' | 'out') => ({ framebuffer: targets.framebuffer([name]), width: targets.width, height: targets.height });
+    const into = (name: 'raw' | 'blurH' | 'out') => ({ framebuffer: targets.framebuffer([name]), width: targets.width, height: targets.height });
+    const output = { raw: into('raw'), blurH: into('blurH'), out: into('out') };
     const triangle = createFullscreenTriangle(gl);
     const gbuffer = { depth: pipeline.depthTexture, normal: pipeline.normalTexture };
     const aoPass = (fragment: string, name: string) =>
@@ -153,19 +154,21 @@ const api = {
       for (const [i, fragment] of sources.entries()) {
         const pass = aoPass(fragment, `variant-${i}`);
         disposers.push(() => pass.dispose());
-        draws.push(() => pass.render({ ...gbuffer, output: output('raw') }, frame));
+        draws.push(() => pass.render({ ...gbuffer, output: output.raw }, frame));
       }
     } else {
       const ao = aoPass(alchemyFragment, 'alchemy');
       disposers.push(() => ao.dispose());
-      ao.render({ ...gbuffer, output: output('raw') }, frame);
+      ao.render({ ...gbuffer, output: output.raw }, frame);
       const common = { normal: pipeline.normalTexture, edgeAware: true };
       for (const fragment of sources) {
-        const pass = createSeparableBlurPass(gl, triangle, fragment);
-        disposers.push(() => pass.dispose());
+        // One pass per direction, as the obscurance stage runs them (each keeps its uniforms).
+        const horizontal = createSeparableBlurPass(gl, triangle, fragment);
+        const vertical = createSeparableBlurPass(gl, triangle, fragment);
+        disposers.push(() => horizontal.dispose(), () => vertical.dispose());
         draws.push(() => {
-          pass.render({ ...common, ao: targets.textures.raw, aoLinear: targets.linear.raw, direction: 'horizontal', output: output('blurH') }, frame);
-          pass.render({ ...common, ao: targets.textures.blurH, aoLinear: targets.linear.blurH, direction: 'vertical', output: output('out') }, frame);
+          horizontal.render({ ...common, ao: targets.textures.raw, aoLinear: targets.linear.raw, direction: 'horizontal', output: output.blurH }, frame);
+          vertical.render({ ...common, ao: targets.textures.blurH, aoLinear: targets.linear.blurH, direction: 'vertical', output: output.out }, frame);
         });
       }
     }
