@@ -10,6 +10,7 @@ import {
   createFullscreenTriangle,
   createGpuScene,
   createGpuTimer,
+  createAlchemyPass,
   createPipeline,
   createSeparableBlurPass,
   defaultParams,
@@ -29,7 +30,6 @@ import { alchemyUniforms } from '../src/uniforms.js';
 import { createTargets } from '../src/gl/targets.js';
 import { canvasToPngBase64 } from '../tools/encode.js';
 import floorFragment from './floor.frag.glsl?raw';
-import alchemyFragment from '../shaders/alchemy.frag.glsl?raw';
 
 const canvas = document.getElementById('canvas') as HTMLCanvasElement;
 const gl = canvas.getContext('webgl2', { antialias: false, preserveDrawingBuffer: false })!;
@@ -157,18 +157,16 @@ const api = {
         draws.push(() => pass.render({ ...gbuffer, output: output.raw }, frame));
       }
     } else {
-      const ao = aoPass(alchemyFragment, 'alchemy');
+      const ao = createAlchemyPass(gl, triangle);
       disposers.push(() => ao.dispose());
       ao.render({ ...gbuffer, output: output.raw }, frame);
       const common = { normal: pipeline.normalTexture, edgeAware: true };
       for (const fragment of sources) {
-        // One pass per direction, as the obscurance stage runs them (each keeps its uniforms).
-        const horizontal = createSeparableBlurPass(gl, triangle, fragment);
-        const vertical = createSeparableBlurPass(gl, triangle, fragment);
-        disposers.push(() => horizontal.dispose(), () => vertical.dispose());
+        const pass = createSeparableBlurPass(gl, triangle, fragment);
+        disposers.push(() => pass.dispose());
         draws.push(() => {
-          horizontal.render({ ...common, ao: targets.textures.raw, aoLinear: targets.linear.raw, direction: 'horizontal', output: output.blurH }, frame);
-          vertical.render({ ...common, ao: targets.textures.blurH, aoLinear: targets.linear.blurH, direction: 'vertical', output: output.out }, frame);
+          pass.render({ ...common, ao: targets.textures.raw, aoLinear: targets.linear.raw, direction: 'horizontal', output: output.blurH }, frame);
+          pass.render({ ...common, ao: targets.textures.blurH, aoLinear: targets.linear.blurH, direction: 'vertical', output: output.out }, frame);
         });
       }
     }

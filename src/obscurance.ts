@@ -69,10 +69,7 @@ export function createObscuranceStage(
   const passes = {
     alchemy: createAlchemyPass(gl, triangle),
     crytek: createCrytekPass(gl, triangle),
-    // One per direction, each with its own program: a program keeps its uniforms (uStep), so
-    // neither direction re-uploads them every frame.
-    separableH: createSeparableBlurPass(gl, triangle),
-    separableV: createSeparableBlurPass(gl, triangle),
+    separable: createSeparableBlurPass(gl, triangle),
     bilateral2d: createBilateral2dPass(gl, triangle),
     box: createBoxBlurPass(gl, triangle),
     downsample: createDownsamplePass(gl, triangle),
@@ -87,8 +84,8 @@ export function createObscuranceStage(
       case 'bilateral':
       case 'gaussian': {
         const edgeAware = name === 'bilateral';
-        passes.separableH.render({ ao: t[raw], aoLinear: linear[raw], normal, direction: 'horizontal', edgeAware, output: output(blurH) }, frame);
-        passes.separableV.render({ ao: t[blurH], aoLinear: linear[blurH], normal, direction: 'vertical', edgeAware, output: output(out) }, frame);
+        passes.separable.render({ ao: t[raw], aoLinear: linear[raw], normal, direction: 'horizontal', edgeAware, output: output(blurH) }, frame);
+        passes.separable.render({ ao: t[blurH], aoLinear: linear[blurH], normal, direction: 'vertical', edgeAware, output: output(out) }, frame);
         return out;
       }
       case 'bilateral2d':

@@ -88,8 +88,8 @@ export const schema = {
   kernelStorage: {
     kind: 'enum', group: 'ao', value: 'texture', options: ['texture', 'uniforms'], compileTime: true,
     label: 'kernel storage',
-    // The texture: faster on SwiftShader in three bench runs (0.55-0.95x the AO pass with
-    // uniforms; README, Performance). On a GPU both are cheap beside the depth reads; unmeasured.
+    // The texture: faster on SwiftShader in every row of four bench runs (0.57-0.98x the AO pass
+    // with uniforms; README, Performance). On a GPU both are cheap beside the depth reads; unmeasured.
     doc: 'Where the AO pass reads its kernel: texture = the N x 1 RGBA32F texture, one fetch per sample; uniforms = a uniform array for N <= 64 (the texture above, where WebGL2 guarantees too few uniform vectors).',
   },
   sampleSpace: {

@@ -77,23 +77,24 @@ async function countUniformCalls(page: Page): Promise<void> {
 }
 
 describe('uniform uploads', () => {
-  it('re-uploads no uniform for a frame like the last one, and only what changed otherwise', async () => {
-    // The plane: one material, so nothing varies between the draws of a frame either.
+  it('re-uploads only what changes within a frame for a frame like the last one, and only what changed otherwise', async () => {
+    // The plane: one material. What still changes between draws of one frame is the separable
+    // filter's direction (one program drawn twice, uStep horizontal then vertical): 2 calls.
     const demo = await session.open({ scene: 'plane' }, undefined, countUniformCalls);
     const calls = () => demo.page.evaluate(() => (window as unknown as { __uniformCalls: number }).__uniformCalls);
     await demo.call('render', 2);
     const before = await calls();
     expect(before, 'the first frames upload everything').toBeGreaterThan(20);
     await demo.call('render', 3);
-    expect((await calls()) - before, 'three unchanged frames').toBe(0);
+    expect((await calls()) - before, 'three unchanged frames').toBe(3 * 2);
     const ao = await demo.target('aoRaw');
     // One parameter changed: its uniform goes up, not the rest.
     const changedFrom = await calls();
     await demo.call('setParams', { radius: 0.5 });
     await demo.call('render', 1);
     const changed = (await calls()) - changedFrom;
-    expect(changed).toBeGreaterThan(0);
-    expect(changed).toBeLessThan(6);
+    expect(changed).toBeGreaterThan(2);
+    expect(changed).toBeLessThan(8);
     // And back: the image is the first one again, so no needed upload was skipped.
     await demo.call('setParams', { radius: 1 });
     expect((await demo.target('aoRaw')).data).toEqual(ao.data);
