@@ -24,7 +24,7 @@
 // both with one fetch per tap. Background = (1, 0).
 // Defines: SAMPLE_COUNT (N), NOISE_SIZE, SAMPLE_SPACE.
 //
-// Speed (measured on SwiftShader, see README "Performance"): the sample loop is unrolled, every
+// Speed (docs/performance.md): the sample loop is unrolled, every
 // read is a texture() at a texel centre, and a sample off screen or on background is masked out
 // rather than skipped, so the loop body has no branch.
 precision highp float;
@@ -45,11 +45,11 @@ void main() {
   vec2 size = vec2(textureSize(uDepth, 0));
   vec2 uv = gl_FragCoord.xy / size;
   float z = gbuffer_depthAt(uv);
-  if (gbuffer_isBackground(z)) {
+  if (depth_isBackground(z)) {
     oObscurance = vec2(1.0, 0.0);
     return;
   }
-  vec3 P = kernel_viewPosition(uv, z);
+  vec3 P = projection_viewPosition(uv, z);
   vec3 n = gbuffer_normalAt(uv);
   float bias = z * uBias;
   float sum = 0.0;
@@ -62,11 +62,11 @@ void main() {
   #pragma unroll
   for (int i = 0; i < SAMPLE_COUNT; i++) {
     vec2 st = uv + M * kernel_point(i).xy;
-    vec2 q = kernel_texelCentre(st, size);
+    vec2 q = projection_texelCentre(st, size);
     float zq = gbuffer_depthAt(q);
-    vec3 v = kernel_viewPosition(q, zq) - P;
+    vec3 v = projection_viewPosition(q, zq) - P;
     float term = max(0.0, dot(v, n) + bias) / (dot(v, v) + uEpsilon);
-    sum += kernel_onScreen(st) && !gbuffer_isBackground(zq) ? term : 0.0;
+    sum += projection_onScreen(st) && !depth_isBackground(zq) ? term : 0.0;
   }
 #else
   mat3 tbn = kernel_tangentBasis(n);
@@ -74,11 +74,11 @@ void main() {
   for (int i = 0; i < SAMPLE_COUNT; i++) {
     vec4 s = kernel_point(i);
     vec2 q;
-    bool onScreen = kernel_project(P + tbn * (s.xyz * uRadius), size, q);
+    bool onScreen = projection_project(P + tbn * (s.xyz * uRadius), size, q);
     float zq = gbuffer_depthAt(q);
-    vec3 v = kernel_viewPosition(q, zq) - P;
+    vec3 v = projection_viewPosition(q, zq) - P;
     float term = s.w * max(0.0, dot(v, n) + bias) / (dot(v, v) + uEpsilon);
-    sum += onScreen && !gbuffer_isBackground(zq) ? term : 0.0;
+    sum += onScreen && !depth_isBackground(zq) ? term : 0.0;
   }
 #endif
   oObscurance = vec2(pow(max(0.0, 1.0 - uIntensityScale * sum), uContrast), z);

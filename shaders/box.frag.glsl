@@ -20,7 +20,7 @@ out float oObscurance;
 
 void main() {
   ivec2 p = ivec2(gl_FragCoord.xy);
-  if (gbuffer_isBackground(gbuffer_depth(p))) {
+  if (depth_isBackground(gbuffer_depth(p))) {
     oObscurance = 1.0;
     return;
   }

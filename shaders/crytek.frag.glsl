@@ -31,11 +31,11 @@ void main() {
   vec2 size = vec2(textureSize(uDepth, 0));
   vec2 uv = gl_FragCoord.xy / size;
   float z = gbuffer_depthAt(uv);
-  if (gbuffer_isBackground(z)) {
+  if (depth_isBackground(z)) {
     oObscurance = vec2(1.0, 0.0);
     return;
   }
-  vec3 P = kernel_viewPosition(uv, z);
+  vec3 P = projection_viewPosition(uv, z);
   mat3 tbn = kernel_tangentBasis(gbuffer_normalAt(uv));
 
   float occlusion = 0.0;
@@ -44,11 +44,11 @@ void main() {
     vec4 s = kernel_point(i);
     vec3 S = P + tbn * (s.xyz * uRadius);
     vec2 q;
-    bool onScreen = kernel_project(S, size, q);
+    bool onScreen = projection_project(S, size, q);
     float zq = gbuffer_depthAt(q);
     float range = smoothstep(0.0, 1.0, uRadius / max(abs(z - zq), 1e-6));
     float term = s.w * step(S.z + uDepthBias, zq) * range;
-    occlusion += onScreen && !gbuffer_isBackground(zq) ? term : 0.0;
+    occlusion += onScreen && !depth_isBackground(zq) ? term : 0.0;
   }
   oObscurance = vec2(pow(clamp(1.0 - occlusion * uInvCount, 0.0, 1.0), uPower), z);
 }

@@ -1,7 +1,7 @@
 #version 300 es
 #define SHADER_NAME fullscreen-triangle
 // One triangle that covers the viewport: vertices (-1,-1), (3,-1), (-1,3) from gl_VertexID, so no
-// vertex buffer is needed. Full-screen passes read their inputs with texelFetch(gl_FragCoord).
+// vertex buffer is needed. Full-screen passes find their pixel from gl_FragCoord.
 
 void main() {
   vec2 corner = vec2(float((gl_VertexID & 1) << 2), float((gl_VertexID & 2) << 1));

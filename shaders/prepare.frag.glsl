@@ -18,8 +18,11 @@
 precision highp float;
 precision highp int;
 
+#include <depth>
 #include <projection>
 #include <normal>
+
+uniform mat4 uProjection;            // the app's projection, for its depth mapping
 
 uniform highp sampler2D uSourceDepth;
 #if HAS_NORMALS
@@ -37,16 +40,16 @@ float viewZ(ivec2 pixel) {
 }
 
 vec3 viewPosition(ivec2 pixel, float z) {
-  return projection_viewPosition(projection_ndc(pixel, textureSize(uSourceDepth, 0)), z);
+  return projection_viewPosition((vec2(pixel) + 0.5) / vec2(textureSize(uSourceDepth, 0)), z);
 }
 
 // The derivative of P along `axis`, towards the side whose depth is closer to the centre's.
 vec3 derivative(ivec2 pixel, vec3 P, ivec2 axis) {
   float zPlus = viewZ(pixel + axis);
   float zMinus = viewZ(pixel - axis);
-  bool usePlus = zPlus < 0.0 && (zMinus >= 0.0 || abs(zPlus - P.z) <= abs(zMinus - P.z));
+  bool usePlus = !depth_isBackground(zPlus) && (depth_isBackground(zMinus) || abs(zPlus - P.z) <= abs(zMinus - P.z));
   if (usePlus) return viewPosition(pixel + axis, zPlus) - P;
-  if (zMinus < 0.0) return P - viewPosition(pixel - axis, zMinus);
+  if (!depth_isBackground(zMinus)) return P - viewPosition(pixel - axis, zMinus);
   return vec3(0.0);
 }
 
@@ -54,7 +57,7 @@ void main() {
   ivec2 pixel = ivec2(gl_FragCoord.xy);
   float z = viewZ(pixel);
   oDepth = z;
-  if (z >= 0.0) {
+  if (depth_isBackground(z)) {
     oNormal = vec4(0.0);
     return;
   }

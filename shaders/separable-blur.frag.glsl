@@ -20,6 +20,7 @@
 precision highp float;
 precision highp int;
 
+#include <depth>
 #include <normal>
 
 uniform sampler2D uAO;
@@ -52,7 +53,7 @@ void main() {
   vec2 uv = gl_FragCoord.xy / vec2(textureSize(uAO, 0));
   vec2 centre = texture(uAO, uv).rg;
   float z = centre.g;
-  if (z >= 0.0) {
+  if (depth_isBackground(z)) {
     oObscurance = vec2(1.0, 0.0);
     return;
   }

@@ -43,7 +43,7 @@ vec3 blinnPhong(vec3 P, vec3 n, vec3 albedo, float ks, float shininess, float ao
 void main() {
   vec2 uv = gl_FragCoord.xy / vec2(textureSize(uDepth, 0));
   float z = gbuffer_depthAt(uv);
-  if (gbuffer_isBackground(z)) {
+  if (depth_isBackground(z)) {
 #if VIEW == VIEW_FINAL || VIEW == VIEW_ALBEDO
     oColor = vec4(color_linearToSrgb(uBackground), 1.0);
 #else

@@ -14,6 +14,8 @@
 precision highp float;
 precision highp int;
 
+#include <depth>
+
 uniform sampler2D uDepth;
 uniform sampler2D uAOHalf;
 uniform float uDepthTolerance;  // tau
@@ -23,7 +25,7 @@ out float oObscurance;
 void main() {
   vec2 uv = gl_FragCoord.xy / vec2(textureSize(uDepth, 0));
   float z = texture(uDepth, uv).r;
-  if (z >= 0.0) {
+  if (depth_isBackground(z)) {
     oObscurance = 1.0;
     return;
   }

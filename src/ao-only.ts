@@ -14,6 +14,7 @@ import { createObscuranceStage, OBSCURANCE_TARGETS } from './obscurance.js';
 import { defaultParams, withParams, type Params } from './params.js';
 import { createFullscreenPass } from './passes/fullscreen-pass.js';
 import type { Output } from './passes/types.js';
+import { projectionConstants } from './uniforms.js';
 import prepareFragment from '../shaders/prepare.frag.glsl?raw';
 
 export const AO_ONLY_TARGETS = {
@@ -60,6 +61,20 @@ interface PrepareInputs {
 
 const NO_PATCH: Partial<Params> = Object.freeze({});
 
+/** Whether two patches hold the same settings (colour arrays compared by channel). */
+function samePatch(a: Partial<Params>, b: Partial<Params>): boolean {
+  const keys = Object.keys(a) as (keyof Params)[];
+  if (keys.length !== Object.keys(b).length) return false;
+  return keys.every((key) => {
+    const x = a[key];
+    const y = b[key];
+    return Array.isArray(x) && Array.isArray(y) ? x.length === y.length && x.every((c, i) => c === y[i]) : x === y;
+  });
+}
+
+/** A copy the caller cannot change afterwards. */
+const copyPatch = (patch: Partial<Params>): Partial<Params> => Object.fromEntries(Object.entries(patch).map(([k, v]) => [k, Array.isArray(v) ? [...v] : v])) as Partial<Params>;
+
 function checkSize(what: string, width: unknown, height: unknown) {
   for (const [name, value] of [['width', width], ['height', height]] as const) {
     if (typeof value !== 'number') throw new TypeError(`alchemy-ao: ${what} option '${name}' must be a number, got ${String(value)}`);
@@ -77,11 +92,12 @@ export function createAOOnly(gl: WebGL2RenderingContext, options: AOOnlyOptions)
   targets.resize(options.width, options.height);
   const prepareFramebuffer = targets.framebuffer(['depth', 'normal']);
   const triangle = createFullscreenTriangle(gl);
+  const constants = { uToTexture: new Float32Array(8), uToView: new Float32Array(8) };
   const prepare = createFullscreenPass<PrepareInputs>(gl, triangle, {
     name: 'prepare-depth',
     fragment: prepareFragment,
     defines: ({ normal }) => ({ HAS_NORMALS: normal !== undefined, NORMALS_UNIT_ENCODED: encoding === 'unit' }),
-    uniforms: ({ depth, normal, projection }) => ({ uSourceDepth: depth, ...(normal ? { uSourceNormal: normal } : {}), uProjection: projection }),
+    uniforms: ({ depth, normal, projection }) => ({ uSourceDepth: depth, ...(normal ? { uSourceNormal: normal } : {}), uProjection: projection, ...projectionConstants(projection, constants) }),
   });
   const obscurance = createObscuranceStage(gl, triangle, targets);
   const projection = mat4.create();
@@ -100,10 +116,12 @@ export function createAOOnly(gl: WebGL2RenderingContext, options: AOOnlyOptions)
     render(inputs, patch = NO_PATCH) {
       if (!inputs || !inputs.depth) throw new TypeError('alchemy-ao: AOOnly.render needs { depth, projection }');
       if (!inputs.projection || inputs.projection.length !== 16) throw new TypeError('alchemy-ao: AOOnly.render input \'projection\' must be 16 numbers (a column-major mat4)');
-      // The defaults with this patch; an app that passes the same object each frame pays once.
-      if (patch !== lastPatch) {
+      // The defaults with this patch, validated again only when a setting changed: compared by
+      // value against a copy, so a patch changed in place is seen, and a steady one costs no
+      // validation per frame.
+      if (lastPatch === undefined || !samePatch(patch, lastPatch)) {
         params = withParams(defaults, patch);
-        lastPatch = patch;
+        lastPatch = copyPatch(patch);
       }
       for (let i = 0; i < 16; i++) projection[i] = inputs.projection[i]!;
       const camera = { view, projection, near: 0, far: 0 };

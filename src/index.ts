@@ -8,6 +8,7 @@ export {
   validateParam,
   withParams,
   paramNames,
+  describeRange,
   DEBUG_VIEWS,
   TECHNIQUES,
   SAMPLERS,
@@ -16,6 +17,9 @@ export {
   type Params,
   type ParamName,
   type ParamSpec,
+  type ParamGroup,
+  type NumberParam,
+  type EnumParam,
   type DebugView,
 } from './params.js';
 export { createGBufferPass, type GBufferInputs } from './passes/gbuffer.js';
@@ -23,17 +27,15 @@ export { createAlchemyPass, type AlchemyInputs } from './passes/alchemy.js';
 export { createCrytekPass, type CrytekInputs } from './passes/crytek.js';
 export { createSeparableBlurPass, createBilateral2dPass, createBoxBlurPass, type SeparableBlurInputs, type FilterInputs } from './passes/blur.js';
 export { createFullscreenPass, type FullscreenPassSpec } from './passes/fullscreen-pass.js';
-export { createHemispherePass, type HemisphereInputs, type HemisphereSpec } from './passes/hemisphere.js';
 export { createShadingPass, type ShadingInputs } from './passes/shading.js';
 export type { Output, Frame, Pass } from './passes/types.js';
 export { createFullscreenTriangle, type FullscreenTriangle } from './gl/fullscreen.js';
+export { createTargets, type Targets, type TargetSpec, type TargetFormat } from './gl/targets.js';
+export { createResources, type Resources } from './gl/resources.js';
 export { MissingExtensionError, assertNoGlError, describeContext } from './gl/context.js';
 export { ShaderError } from './gl/program.js';
-export { createKernel, radialScale, RADIAL_MIN, SAMPLER_NAMES, strataGrid, type SamplerName } from './sampling/kernel.js';
-export { createNoise, NOISE_SIZE } from './sampling/noise.js';
-export { gaussianWeights } from './sampling/gaussian.js';
+export type { SamplerName } from './sampling/kernel.js';
 export { createRandom } from './sampling/prng.js';
-export { alchemyUniforms, crytekUniforms, separableBlurUniforms, bilateral2dUniforms, shadingUniforms } from './uniforms.js';
 export { orbitCamera, orbitRotate, orbitZoom, orbitEye, orbitAround, type Camera, type OrbitState } from './scene/camera.js';
 export { parseObj, prepareObj, parseMtl, ModelError, type ObjInput } from './scene/obj.js';
 export { loadObj, type LoadedModel, type LoadProgress } from './scene/load.js';
@@ -41,9 +43,9 @@ export { parsePly } from './scene/ply.js';
 export { createGpuScene, type GpuScene, type ImageMap } from './scene/gpu.js';
 export { meshFromArrays, boundingSphere, computeBounds, type MeshArrays, type MeshData, type MaterialData, type MeshGroup, type Bounds } from './scene/mesh.js';
 export { createAOOnly, AO_ONLY_TARGETS, type AOOnly, type AOOnlyInputs, type AOOnlyOptions } from './ao-only.js';
-export { createObscuranceStage, OBSCURANCE_TARGETS, type ObscuranceStage, type ObscuranceInputs } from './obscurance.js';
+export { createObscuranceStage, OBSCURANCE_TARGETS, type ObscuranceStage, type ObscuranceInputs, type ObscuranceResult } from './obscurance.js';
 export { createGpuTimer, type GpuTimer } from './gl/timer.js';
 export { PRESETS, PRESET_NAMES, type PresetName } from './presets.js';
-export { filesFetch, pickObj } from './scene/files.js';
-export { buildRoom, buildPlane, ROOM, PLANE, type BuiltinScene } from './scene/builtin.js';
+export { filesFetch, pickObj, FILES_ORIGIN } from './scene/files.js';
+export { buildRoom, buildPlane, ROOM, ROOM_FILES, PLANE, type BuiltinScene } from './scene/builtin.js';
 export { stateToQuery, stateFromQuery, parseCamera, formatCamera } from './url-state.js';

@@ -21,7 +21,17 @@ export interface NumberParam extends ParamBase {
   kind: 'number';
   value: number;
   min: number;
+  /** Infinity where the value has no upper bound (a length: scenes come in any unit). */
   max: number;
+  /** True when `min` itself is refused (a radius must be > 0). */
+  minExclusive?: boolean;
+  /**
+   * The panel's slider range where `max` is Infinity. For a `length`, a multiple of the loaded
+   * scene's bounding-sphere radius; otherwise in the setting's own units.
+   */
+  sliderMax?: number;
+  /** A length in scene units: its slider follows the loaded scene's size. */
+  length?: boolean;
   step: number;
   integer?: boolean;
   /** The symbol used in SPEC.md and the shaders, e.g. "sigma". */
@@ -56,7 +66,6 @@ export const SAMPLERS = SAMPLER_NAMES;
 /** none; the thesis' 2D bilateral; the separable depth/normal bilateral; separable Gaussian; 4x4 box. */
 export const FILTERS = ['none', 'bilateral2d', 'bilateral', 'gaussian', 'box'] as const;
 export type Filter = (typeof FILTERS)[number];
-export const SCENES = ['room', 'plane'] as const;
 
 export const schema = {
   // --- ambient obscurance (SPEC section 3) -----------------------------------------------
@@ -81,30 +90,30 @@ export const schema = {
   resolution: {
     kind: 'enum', group: 'ao', value: 'full', options: ['full', 'half'],
     label: 'AO resolution',
-    // Full by default: the reference images and the study measure the estimator itself. Half costs
-    // 0.3-0.4x as much on SwiftShader (README, Performance); the study reports its error.
+    // Full by default: the reference images and the study measure the estimator itself. Half
+    // costs a fraction as much (docs/performance.md); the study reports its error.
     doc: 'half: the AO and its filter run at half width and height on a subsampled G-buffer, then a depth-aware upsample brings the obscurance back to full size.',
   },
   kernelStorage: {
     kind: 'enum', group: 'ao', value: 'texture', options: ['texture', 'uniforms'], compileTime: true,
     label: 'kernel storage',
-    // The texture: faster on SwiftShader in every row of four bench runs (0.57-0.98x the AO pass
-    // with uniforms; README, Performance). On a GPU both are cheap beside the depth reads; unmeasured.
+    // The texture: any N with one fetch per sample, and the faster of the two on SwiftShader
+    // (docs/performance.md). On a GPU both are cheap beside the depth reads.
     doc: 'Where the AO pass reads its kernel: texture = the N x 1 RGBA32F texture, one fetch per sample; uniforms = a uniform array for N <= 64 (the texture above, where WebGL2 guarantees too few uniform vectors).',
   },
   sampleSpace: {
     kind: 'enum', group: 'ao', value: 'screen', options: ['screen', 'hemisphere'], compileTime: true,
     label: 'sample space',
-    // Screen: the sampling of McGuire et al.'s paper, and on SwiftShader 0.72x the hemisphere's
-    // AO pass (no 3D rotation or projection per sample; README, Performance). Hemisphere: the
-    // thesis' form, which the study compares it with.
+    // Screen: the sampling of McGuire et al.'s paper, and the cheaper of the two (no 3D rotation
+    // or projection per sample; docs/performance.md). Hemisphere: the thesis' form, which the
+    // study compares it with.
     doc: 'Alchemy only: where the kernel points lie. screen = a disk of radius r facing the camera, read at the points\' projections (McGuire et al. 2011); hemisphere = the normal-oriented hemisphere of radius r, each point projected (the thesis).',
   },
   radius: {
-    kind: 'number', group: 'ao', value: 1, min: 0, max: 5, step: 0.01, symbol: 'r',
+    kind: 'number', group: 'ao', value: 1, min: 0, minExclusive: true, max: Infinity, length: true, sliderMax: 0.5, step: 0.001, symbol: 'r',
     label: 'radius r',
     // A metre: the size of the room's furniture, so creases and contact read at a glance.
-    doc: 'World-space sampling radius, in scene units.',
+    doc: 'World-space sampling radius, in scene units: any positive length, so a scene in millimetres or kilometres takes its own (the panel\'s slider reaches half the scene\'s bounding radius).',
   },
   relativeToRadius: {
     kind: 'boolean', group: 'ao', value: true,
@@ -121,7 +130,7 @@ export const schema = {
     doc: 'Depth bias; the estimator subtracts z_P * beta, so it grows with distance.',
   },
   intensity: {
-    kind: 'number', group: 'ao', value: 0.5, min: 0, max: 2, step: 0.001, symbol: 'sigma',
+    kind: 'number', group: 'ao', value: 0.5, min: 0, max: Infinity, sliderMax: 2, step: 0.001, symbol: 'sigma',
     label: 'intensity sigma',
     // With r = 1 and k = 2, the built-in room's floor-wall crease reads about 0.5, as
     // cosine-weighted AO of a 90-degree crease does. (The thesis' study used 0.05 with r = 0.5, k = 6.)
@@ -134,13 +143,13 @@ export const schema = {
     doc: 'Exponent applied to the obscurance.',
   },
   epsilon: {
-    kind: 'number', group: 'ao', value: 1e-4, min: 1e-6, max: 0.01, step: 1e-6, symbol: 'epsilon',
+    kind: 'number', group: 'ao', value: 1e-4, min: 1e-6, max: Infinity, sliderMax: 0.01, step: 1e-6, symbol: 'epsilon',
     label: 'epsilon',
     // SPEC section 3: small against v.v at the kernel's smallest distance (0.1 r)^2.
     doc: 'Guards the division by v.v against zero (squared scene units, or a multiple of r^2 with "relative to r").',
   },
   crytekBias: {
-    kind: 'number', group: 'ao', value: 0.02, min: 0, max: 0.5, step: 0.001,
+    kind: 'number', group: 'ao', value: 0.02, min: 0, max: Infinity, sliderMax: 0.5, step: 0.001,
     label: 'Crytek depth bias',
     // 2 cm: above the depth error of a flat floor seen at a grazing angle, below any real crease.
     doc: 'Crytek only: a sample counts as occluded when the surface is this far in front of it (scene units, or a multiple of r with "relative to r").',
@@ -195,7 +204,7 @@ export const schema = {
     kind: 'number', group: 'blur', value: 0, min: 0, max: 64, step: 1,
     label: 'normal power',
     // 0, as SAO and the Alchemy paper's own filter: depth alone finds silhouettes, and normals
-    // cost two more reads per tap pair (the filter's cost +55% on SwiftShader). 8 halves a
+    // cost two more reads per tap pair (a large share of the filter's cost). 8 halves a
     // neighbour's weight at 24 degrees, for creases that must stay crisp.
     doc: 'Separable bilateral only: exponent on the normals\' dot product in the blur weight; 0 ignores normals (and reads none).',
   },
@@ -237,12 +246,6 @@ export const schema = {
     // The shaded frame; the rest show each buffer of the pipeline.
     doc: 'Which buffer is shown: the final frame, the AO before or after the blur, or a G-buffer channel.',
   },
-  scene: {
-    kind: 'enum', group: 'view', value: 'room', options: SCENES,
-    label: 'scene',
-    // The built-in room has corners, cracks and contact shadows to look at.
-    doc: 'Built-in scene: the generated room, or an open plane (which must come out unoccluded).',
-  },
 } as const satisfies Record<string, ParamSpec>;
 
 export type Schema = typeof schema;
@@ -273,10 +276,17 @@ export function defaultParams(): Params {
   return out as Params;
 }
 
+/** A number setting's range as a reader writes it: [0, 2], (0, inf), [1e-6, inf). */
+export function describeRange(spec: NumberParam): string {
+  const upper = Number.isFinite(spec.max) ? `${spec.max}]` : 'inf)';
+  return `${spec.minExclusive ? '(' : '['}${spec.min}, ${upper}`;
+}
+
 /**
  * Checks one value against its declaration.
  * @throws TypeError for an unknown name or a value of the wrong type, RangeError for a number
- * outside its range, a non-integer where an integer is required, or an unknown enum option.
+ * outside its range (infinities included), a non-integer where an integer is required, or an
+ * unknown enum option.
  * Each message names the option, the value and what was expected.
  */
 export function validateParam(name: string, value: unknown): void {
@@ -290,8 +300,8 @@ export function validateParam(name: string, value: unknown): void {
       if (typeof value !== 'number' || Number.isNaN(value)) {
         throw new TypeError(`alchemy-ao: option '${name}' must be a number, got ${shown}`);
       }
-      if (value < spec.min || value > spec.max) {
-        throw new RangeError(`alchemy-ao: option '${name}' = ${shown} is outside [${spec.min}, ${spec.max}]`);
+      if (!Number.isFinite(value) || value < spec.min || value > spec.max || (spec.minExclusive && value === spec.min)) {
+        throw new RangeError(`alchemy-ao: option '${name}' = ${shown} is outside ${describeRange(spec)}`);
       }
       if (spec.integer && !Number.isInteger(value)) {
         throw new RangeError(`alchemy-ao: option '${name}' = ${shown} must be an integer in [${spec.min}, ${spec.max}]`);

@@ -4,10 +4,10 @@
  *
  *   G-buffer -> AO (Alchemy or Crytek) -> filter (H then V when separable) -> shade
  *
- * (at half resolution the AO and filter run on a downsampled G-buffer and are upsampled before
- * shading) *
- * (the demo's overlay is drawn in the DOM, over the canvas). The middle two are the obscurance
- * stage (src/obscurance.ts), which the AO-only mode (src/ao-only.ts) shares.
+ * At half resolution the AO and filter run on a downsampled G-buffer and are upsampled before
+ * shading; with AO off neither runs. The middle two are the obscurance stage
+ * (src/obscurance.ts), which the AO-only mode (src/ao-only.ts) shares. The demo's overlay is
+ * drawn in the DOM, over the canvas.
  *
  * The pipeline owns the targets, the shared full-screen triangle and the passes, and deletes all
  * of them in dispose(). It never touches the canvas beyond drawing into it, and never listens to
@@ -16,7 +16,7 @@
 import { createFullscreenTriangle } from './gl/fullscreen.js';
 import type { GpuTimer } from './gl/timer.js';
 import { createResources } from './gl/resources.js';
-import { createTargets, type TargetSpec } from './gl/targets.js';
+import { createConstantTexture, createTargets, type TargetSpec } from './gl/targets.js';
 import { createObscuranceStage, OBSCURANCE_TARGETS } from './obscurance.js';
 import type { Params } from './params.js';
 import { createGBufferPass } from './passes/gbuffer.js';
@@ -44,23 +44,10 @@ export interface Pipeline {
    */
   render(scene: GpuScene, camera: Camera, params: Params, output?: Output, timer?: GpuTimer): void;
   /**
-   * Runs only the obscurance stage (AO, filter, resampling) with `params`, on the G-buffer the
-   * last render left for the same `camera`; readObscurance then reads the result.
-   * For tools that sweep AO settings over one fixed frame (the study's auto-tune): the scene is
-   * not drawn again and nothing is shaded.
-   */
-  renderObscurance(camera: Camera, params: Params): void;
-  /**
-   * Reads a target back as 4 floats per pixel, rows bottom-up (GL order). For tests and the
-   * study; it stalls the GPU.
+   * Reads a target back as 4 floats per pixel, rows bottom-up (GL order). It stalls the GPU:
+   * for tests and tools, not for every frame.
    */
   readTarget(name: Exclude<TargetName, 'zbuffer'>): Float32Array;
-  /**
-   * Reads the obscurance the last render (or renderObscurance) produced for shading, whichever
-   * target holds it for those settings (the raw AO when unfiltered at full resolution), as
-   * readTarget does.
-   */
-  readObscurance(): Float32Array;
   readonly width: number;
   readonly height: number;
   /** The view-space z target (R32F, 0 = background), for passes an app adds after the G-buffer. */
@@ -81,7 +68,9 @@ export function createPipeline(gl: WebGL2RenderingContext, width: number, height
   const obscurance = createObscuranceStage(gl, triangle, targets);
   const shading = createShadingPass(gl, triangle);
   const into = (framebuffer: WebGLFramebuffer | null): Output => ({ framebuffer, width: targets.width, height: targets.height });
-  let obscuranceTarget: 'ao' | 'aoRaw' = 'ao';
+  // With AO off no AO or filter pass runs; the shading pass (and the AO debug views) read this
+  // 1 x 1 texture of obscurance 1 instead.
+  const unoccluded = createConstantTexture(gl, resources, 255);
 
   return {
     get width() {
@@ -106,8 +95,7 @@ export function createPipeline(gl: WebGL2RenderingContext, width: number, height
         timer?.begin('gbuffer');
         gbuffer.render({ scene, output: into(gbufferFramebuffer) }, frame);
         timer?.end();
-        const { ao, raw, target } = obscurance.render({ depth: t.depth, normal: t.normal }, frame, timer);
-        obscuranceTarget = target;
+        const { ao, raw } = params.aoEnabled ? obscurance.render({ depth: t.depth, normal: t.normal }, frame, timer) : { ao: unoccluded, raw: unoccluded };
         timer?.begin('shading');
         shading.render({ depth: t.depth, normal: t.normal, albedo: t.albedo, ao, aoRaw: raw, output }, frame);
         timer?.end();
@@ -118,12 +106,7 @@ export function createPipeline(gl: WebGL2RenderingContext, width: number, height
         throw error;
       }
     },
-    renderObscurance(camera, params) {
-      const t = targets.textures;
-      obscuranceTarget = obscurance.render({ depth: t.depth, normal: t.normal }, { params, camera }).target;
-    },
     readTarget: (name) => targets.read(name),
-    readObscurance: () => targets.read(obscuranceTarget),
     dispose() {
       gbuffer.dispose();
       obscurance.dispose();

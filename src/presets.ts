@@ -12,15 +12,13 @@ function defaultsOf(groups: readonly string[]): Partial<Params> {
 
 export const PRESETS = {
   default: defaultsOf(['ao', 'blur']),
-  // npm run study's auto-tune (README, The study; the run of 2026-12-15, 23 min): per technique
-  // and sample space, the sampler and settings with the lowest mean RMSE against the ray-traced
-  // truth over 14 training views of 7 scenes, N = 16, relative to r. Held out, against the
-  // defaults with the same sampler and space: Alchemy in the hemisphere 0.111 -> 0.083, on the
-  // screen-space disk (the default space, 0.8x the AO cost) 0.095 -> 0.084, Crytek 0.085 -> 0.084.
+  // npm run study's auto-tune: per technique and sample space, the sampler and settings with the
+  // lowest mean RMSE against the ray-traced truth over the study's training views, N = 16,
+  // relative to r. Their held-out scores against the defaults are in docs/study.md.
   'tuned: ray-traced truth': { technique: 'alchemy', sampleSpace: 'hemisphere', relativeToRadius: true, sampler: 'uniform', samples: 16, intensity: 0.0625, contrast: 6, bias: 0.002 },
   'tuned: ray-traced truth, screen': { technique: 'alchemy', sampleSpace: 'screen', relativeToRadius: true, sampler: 'random', samples: 16, intensity: 0.125, contrast: 4, bias: 0.002 },
   'tuned: ray-traced truth, Crytek': { technique: 'crytek', relativeToRadius: true, sampler: 'uniform', samples: 16, crytekPower: 2, crytekBias: 0.05 },
-  // The speed issue's half-resolution mode: 0.3-0.4x the obscurance's cost (README, Performance).
+  // AO and filter at half width and height, for slower GPUs (cost and error: docs/performance.md).
   'fast: half resolution': { resolution: 'half' },
   // SPEC section 6, study A: r 0.5, beta 0.005, sigma 0.05, k 6; Gaussian blur strength 2, size 8.
   'thesis: fixed study': { technique: 'alchemy', sampleSpace: 'hemisphere', relativeToRadius: false, radius: 0.5, bias: 0.005, intensity: 0.05, contrast: 6, filter: 'gaussian', blurSigma: 2, blurRadius: 4 },

@@ -9,8 +9,9 @@ import { gaussianWeights, pairedTaps } from './sampling/gaussian.js';
 import type { Camera } from './scene/camera.js';
 
 /**
- * The hemisphere passes' projection to and from texture coordinates (shaders/chunks/kernel.glsl
- * derives them), written into `out` (two 8-float arrays) so a frame allocates nothing. Valid for projections whose w row is (0, 0, m23, m33): perspective and orthographic.
+ * The kernel passes' projection to and from texture coordinates (shaders/chunks/projection.glsl
+ * derives them), written into `out` (two 8-float arrays) so a frame allocates nothing. Valid for
+ * projections whose w row is (0, 0, m23, m33): perspective and orthographic.
  */
 export function projectionConstants(
   projection: mat4,
@@ -39,8 +40,8 @@ export interface AlchemyUniforms {
   uEpsilon: number;
 }
 
-/** The Alchemy pass's uniforms for these settings and this camera. */
-export function alchemyUniforms(params: Params, camera: Camera): AlchemyUniforms {
+/** The Alchemy pass's uniforms for these settings. */
+export function alchemyUniforms(params: Params): AlchemyUniforms {
   return {
     uRadius: params.radius,
     uBias: params.bias,
@@ -61,8 +62,8 @@ export interface CrytekUniforms {
   uInvCount: number;
 }
 
-/** The Crytek pass's uniforms for these settings and this camera. */
-export function crytekUniforms(params: Params, camera: Camera): CrytekUniforms {
+/** The Crytek pass's uniforms for these settings. */
+export function crytekUniforms(params: Params): CrytekUniforms {
   return {
     uRadius: params.radius,
     uDepthBias: params.crytekBias * lengthUnit(params),
@@ -116,7 +117,8 @@ export function lightDirectionWorld(azimuthDeg: number, elevationDeg: number): v
 }
 
 export interface ShadingUniforms {
-  uProjection: mat4;
+  uToTexture: Float32Array;
+  uToView: Float32Array;
   uAOEnabled: number;
   uAmbient: readonly number[];
   uLightColor: readonly number[];
@@ -137,7 +139,7 @@ export function shadingUniforms(params: Params, camera: Camera): ShadingUniforms
   const toView = mat3.fromMat4(mat3.create(), camera.view);
   const direction = vec3.transformMat3(vec3.create(), lightDirectionWorld(params.lightAzimuth, params.lightElevation), toView);
   return {
-    uProjection: camera.projection,
+    ...projectionConstants(camera.projection),
     uAOEnabled: params.aoEnabled ? 1 : 0,
     uAmbient: params.ambient,
     uLightColor: params.lightColor,

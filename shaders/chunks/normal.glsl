@@ -6,8 +6,8 @@
 // the upper half, the lower half folded over the diagonals, a point p in [-1, 1]^2. Each
 // coordinate is quantised to 12 bits (step 2 / 4095: under 0.06 degrees of error) and the two
 // 12-bit integers are packed into bytes r = x >> 4, g = (x & 15) << 4 | y >> 8, b = y & 255.
-// RGBA16F, the obvious choice, costs a third more G-buffer time on SwiftShader and has only
-// 10 bits of mantissa (README, Performance). The target is nearest-filtered: packed bytes do not
+// RGBA16F, the obvious choice, writes twice the bytes per pixel and has only 10 bits of
+// mantissa. The target is nearest-filtered: packed bytes do not
 // interpolate.
 
 vec2 normal_signNotZero(vec2 v) {

@@ -54,8 +54,8 @@ const UNROLL = /^[ \t]*#pragma[ \t]+unroll[ \t]*\n[ \t]*for[ \t]*\([ \t]*int[ \t
  * Unrolls every `#pragma unroll` loop of the form `for (int i = 0; i < COUNT; i++) { ... }` whose
  * COUNT is an integer literal or a define, into COUNT blocks that each start with
  * `const int i = k;`. GLSL ES has no portable unroll hint, and SwiftShader (the CPU renderer of
- * headless Chrome) runs loops as loops: on it a 16-tap loop costs about twice the same 16 taps
- * written out. Loop bodies must not `break` or `continue` (there is no loop left to leave).
+ * headless Chrome) runs loops as loops: on it a loop of taps costs clearly more than the same
+ * taps written out. Loop bodies must not `break` or `continue` (there is no loop left to leave).
  * A count above UNROLL_LIMIT leaves the loop as it is.
  * @throws Error for an unknown count, or a body that breaks or continues.
  */

@@ -5,11 +5,17 @@
 /** Any object a context creates and deletes. */
 export type GlObject = WebGLTexture | WebGLFramebuffer | WebGLBuffer | WebGLVertexArrayObject | WebGLProgram | WebGLQuery;
 
+/** A record of the GL objects one module created, so its dispose() deletes them all. */
 export interface Resources {
+  /** Creates and records a texture. */
   texture(): WebGLTexture;
+  /** Creates and records a framebuffer. */
   framebuffer(): WebGLFramebuffer;
+  /** Creates and records a buffer. */
   buffer(): WebGLBuffer;
+  /** Creates and records a vertex array. */
   vertexArray(): WebGLVertexArrayObject;
+  /** Creates and records a query. */
   query(): WebGLQuery;
   /** Adopts a program created elsewhere (e.g. by twgl) so it is deleted with the rest. */
   program(program: WebGLProgram): WebGLProgram;
@@ -17,8 +23,6 @@ export interface Resources {
   release(object: GlObject): void;
   /** Deletes every object still tracked. Safe to call twice. */
   dispose(): void;
-  /** How many objects are alive, for leak tests. */
-  readonly count: number;
 }
 
 type Kind = 'texture' | 'framebuffer' | 'buffer' | 'vertexArray' | 'program' | 'query';
@@ -28,6 +32,7 @@ function must<T>(object: T | null, what: string): T {
   return object;
 }
 
+/** Creates an empty record of GL objects for `gl`; everything made through it goes in its dispose(). */
 export function createResources(gl: WebGL2RenderingContext): Resources {
   const alive = new Map<GlObject, Kind>();
   const track = <T extends GlObject>(object: T, kind: Kind): T => {
@@ -60,9 +65,6 @@ export function createResources(gl: WebGL2RenderingContext): Resources {
     dispose() {
       for (const [object, kind] of alive) destroy(object, kind);
       alive.clear();
-    },
-    get count() {
-      return alive.size;
     },
   };
 }

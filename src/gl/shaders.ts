@@ -1,6 +1,6 @@
 /**
- * Every GLSL file of the project, as text (Vite's ?raw). Passes import their stage sources from
- * here; chunks are looked up by name by the #include resolver.
+ * The shared GLSL chunks (shaders/chunks/*.glsl) as text, by name, for the #include resolver.
+ * Each pass imports its own stage sources directly (Vite's ?raw).
  */
 const chunkFiles = import.meta.glob('../../shaders/chunks/*.glsl', { query: '?raw', import: 'default', eager: true }) as Record<string, string>;
 

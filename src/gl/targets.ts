@@ -4,34 +4,11 @@
  * whenever its attachments' storage changes.
  */
 import { requireExtension } from './context.js';
-import { decodeNormalBytes } from './normal-encoding.js';
+import { FORMATS, type TargetFormat } from './formats.js';
+import { readTexture } from './readback.js';
 import type { Resources } from './resources.js';
 
-export type TargetFormat = 'r8' | 'r32f' | 'rg32f' | 'rgba16f' | 'rgba8' | 'srgba8' | 'normal8' | 'depth24';
-
-interface FormatInfo {
-  internalFormat: number;
-  format: number;
-  type: number;
-  /** Rendering to it needs EXT_color_buffer_float. */
-  float: boolean;
-  /** For an 8-bit format whose bytes are not plain unorm values: what its texels read back as (4 floats each). */
-  decode?: (bytes: Uint8Array) => Float32Array;
-}
-
-const FORMATS: Record<TargetFormat, FormatInfo> = {
-  r8: { internalFormat: 0x8229 /* R8 */, format: 0x1903 /* RED */, type: 0x1401 /* UNSIGNED_BYTE */, float: false },
-  r32f: { internalFormat: 0x822e /* R32F */, format: 0x1903 /* RED */, type: 0x1406 /* FLOAT */, float: true },
-  rg32f: { internalFormat: 0x8230 /* RG32F */, format: 0x8227 /* RG */, type: 0x1406 /* FLOAT */, float: true },
-  rgba16f: { internalFormat: 0x881a /* RGBA16F */, format: 0x1908 /* RGBA */, type: 0x140b /* HALF_FLOAT */, float: true },
-  rgba8: { internalFormat: 0x8058 /* RGBA8 */, format: 0x1908 /* RGBA */, type: 0x1401 /* UNSIGNED_BYTE */, float: false },
-  // Linear values in, sRGB-encoded storage: 8 bits without banding in the darks.
-  srgba8: { internalFormat: 0x8c43 /* SRGB8_ALPHA8 */, format: 0x1908 /* RGBA */, type: 0x1401 /* UNSIGNED_BYTE */, float: false },
-  // RGBA8 holding a packed unit normal (rgb) and a material byte (a): shaders/chunks/normal.glsl.
-  // read() returns the decoded vector in rgb.
-  normal8: { internalFormat: 0x8058 /* RGBA8 */, format: 0x1908 /* RGBA */, type: 0x1401 /* UNSIGNED_BYTE */, float: false, decode: decodeNormalBytes },
-  depth24: { internalFormat: 0x81a6 /* DEPTH_COMPONENT24 */, format: 0x1902 /* DEPTH_COMPONENT */, type: 0x1405 /* UNSIGNED_INT */, float: false },
-};
+export type { TargetFormat } from './formats.js';
 
 /** A target's declaration: what it stores, in which space. */
 export interface TargetSpec {
@@ -80,23 +57,29 @@ const STATUS: Record<number, string> = {
   0x8d56: 'INCOMPLETE_MULTISAMPLE',
 };
 
-export function createTargets<Name extends string>(
-  gl: WebGL2RenderingContext,
-  resources: Resources,
-  specs: Readonly<Record<Name, TargetSpec>>,
-): Targets<Name> {
-  const names = Object.keys(specs) as Name[];
-  if (names.some((name) => FORMATS[specs[name].format].float)) {
-    requireExtension(gl, 'EXT_color_buffer_float', `to render to the float G-buffer targets (${names.filter((n) => FORMATS[specs[n].format].float).join(', ')})`);
+/** Throws, naming the framebuffer's attachments, unless `fbo` is complete (or the context is lost). */
+function checkComplete(gl: WebGL2RenderingContext, fbo: WebGLFramebuffer, label: string): void {
+  gl.bindFramebuffer(gl.FRAMEBUFFER, fbo);
+  const status = gl.checkFramebufferStatus(gl.FRAMEBUFFER);
+  gl.bindFramebuffer(gl.FRAMEBUFFER, null);
+  if (status !== gl.FRAMEBUFFER_COMPLETE && !gl.isContextLost()) {
+    throw new Error(`alchemy-ao: framebuffer [${label}] is not complete: ${STATUS[status] ?? `0x${status.toString(16)}`}`);
   }
+}
+
+/**
+ * One texture per target, with its sampling state set once. Passes read targets at texel
+ * centres (texelFetch, or texture() at the centre): nearest, clamped, no mips; bilinear only
+ * where a pass asks for it between texels and the context can filter that format.
+ */
+function allocateTextures<Name extends string>(gl: WebGL2RenderingContext, resources: Resources, specs: Readonly<Record<Name, TargetSpec>>) {
+  const names = Object.keys(specs) as Name[];
   const textures = {} as Record<Name, WebGLTexture>;
   const linear = {} as Record<Name, boolean>;
   const floatLinear = names.some((name) => specs[name].linear && FORMATS[specs[name].format].float) && gl.getExtension('OES_texture_float_linear') !== null;
   for (const name of names) {
     const texture = resources.texture();
     gl.bindTexture(gl.TEXTURE_2D, texture);
-    // Passes read targets at texel centres (texelFetch, or texture() at the centre): nearest,
-    // clamped, no mips; bilinear only where a pass asks for it between texels.
     linear[name] = Boolean(specs[name].linear) && (!FORMATS[specs[name].format].float || floatLinear);
     const filter = linear[name] ? gl.LINEAR : gl.NEAREST;
     gl.texParameteri(gl.TEXTURE_2D, gl.TEXTURE_MIN_FILTER, filter);
@@ -106,22 +89,40 @@ export function createTargets<Name extends string>(
     textures[name] = texture;
   }
   gl.bindTexture(gl.TEXTURE_2D, null);
+  return { textures, linear };
+}
 
+/** Re-specifies each target's storage for a frame of w x h. */
+function specifyStorage<Name extends string>(gl: WebGL2RenderingContext, specs: Readonly<Record<Name, TargetSpec>>, textures: Record<Name, WebGLTexture>, w: number, h: number): void {
+  for (const name of Object.keys(specs) as Name[]) {
+    const info = FORMATS[specs[name].format];
+    const size = targetSize(specs[name], w, h);
+    gl.bindTexture(gl.TEXTURE_2D, textures[name]);
+    gl.texImage2D(gl.TEXTURE_2D, 0, info.internalFormat, size.width, size.height, 0, info.format, info.type, null);
+  }
+  gl.bindTexture(gl.TEXTURE_2D, null);
+}
+
+/**
+ * Creates the textures of `specs` and, on demand, framebuffers over them. Requires
+ * EXT_color_buffer_float when any target is a float format. Storage is given on the first
+ * resize().
+ */
+export function createTargets<Name extends string>(
+  gl: WebGL2RenderingContext,
+  resources: Resources,
+  specs: Readonly<Record<Name, TargetSpec>>,
+): Targets<Name> {
+  const names = Object.keys(specs) as Name[];
+  const floats = names.filter((n) => FORMATS[specs[n].format].float);
+  if (floats.length) requireExtension(gl, 'EXT_color_buffer_float', `to render to the float targets (${floats.join(', ')})`);
+  const { textures, linear } = allocateTextures(gl, resources, specs);
   const framebuffers: { fbo: WebGLFramebuffer; label: string }[] = [];
   let readBuffer: WebGLFramebuffer | undefined;
   let width = 0;
   let height = 0;
   // Each target's size, worked out once per resize: passes ask for it every frame.
   const sizes = {} as Record<Name, { width: number; height: number }>;
-
-  const check = (fbo: WebGLFramebuffer, label: string) => {
-    gl.bindFramebuffer(gl.FRAMEBUFFER, fbo);
-    const status = gl.checkFramebufferStatus(gl.FRAMEBUFFER);
-    gl.bindFramebuffer(gl.FRAMEBUFFER, null);
-    if (status !== gl.FRAMEBUFFER_COMPLETE && !gl.isContextLost()) {
-      throw new Error(`alchemy-ao: framebuffer [${label}] is not complete: ${STATUS[status] ?? `0x${status.toString(16)}`}`);
-    }
-  };
 
   return {
     textures,
@@ -134,58 +135,50 @@ export function createTargets<Name extends string>(
     },
     sizeOf: (name) => sizes[name]!,
     framebuffer(colors, depth) {
-      const scales = new Set([...colors, ...(depth !== undefined ? [depth] : [])].map((name) => specs[name].scale ?? 'full'));
-      if (scales.size > 1) throw new Error(`alchemy-ao: framebuffer [${colors.join(', ')}] mixes full- and half-size targets`);
+      const all = [...colors, ...(depth !== undefined ? [depth] : [])];
+      if (new Set(all.map((name) => specs[name].scale ?? 'full')).size > 1) throw new Error(`alchemy-ao: framebuffer [${colors.join(', ')}] mixes full- and half-size targets`);
       const fbo = resources.framebuffer();
       gl.bindFramebuffer(gl.FRAMEBUFFER, fbo);
       colors.forEach((name, i) => gl.framebufferTexture2D(gl.FRAMEBUFFER, gl.COLOR_ATTACHMENT0 + i, gl.TEXTURE_2D, textures[name], 0));
       if (depth !== undefined) gl.framebufferTexture2D(gl.FRAMEBUFFER, gl.DEPTH_ATTACHMENT, gl.TEXTURE_2D, textures[depth], 0);
       gl.drawBuffers(colors.map((_, i) => gl.COLOR_ATTACHMENT0 + i));
       gl.bindFramebuffer(gl.FRAMEBUFFER, null);
-      const label = [...colors, ...(depth ? [depth] : [])].join(', ');
+      const label = all.join(', ');
       framebuffers.push({ fbo, label });
-      if (width > 0) check(fbo, label);
+      if (width > 0) checkComplete(gl, fbo, label);
       return fbo;
     },
     read(name) {
       const format = specs[name].format;
-      if (format === 'depth24') throw new Error(`alchemy-ao: target '${name}' is a depth buffer and cannot be read as colour`);
+      if (FORMATS[format].depth) throw new Error(`alchemy-ao: target '${name}' is a depth buffer and cannot be read as colour`);
       readBuffer ??= resources.framebuffer();
-      gl.bindFramebuffer(gl.FRAMEBUFFER, readBuffer);
-      gl.framebufferTexture2D(gl.FRAMEBUFFER, gl.COLOR_ATTACHMENT0, gl.TEXTURE_2D, textures[name], 0);
-      gl.readBuffer(gl.COLOR_ATTACHMENT0);
       const size = targetSize(specs[name], width, height);
-      let out: Float32Array;
-      if (FORMATS[format].float) {
-        out = new Float32Array(size.width * size.height * 4);
-        gl.readPixels(0, 0, size.width, size.height, gl.RGBA, gl.FLOAT, out);
-      } else {
-        const bytes = new Uint8Array(size.width * size.height * 4);
-        gl.readPixels(0, 0, size.width, size.height, gl.RGBA, gl.UNSIGNED_BYTE, bytes);
-        const decode = FORMATS[format].decode;
-        out = decode ? decode(bytes) : Float32Array.from(bytes, (b) => b / 255);
-      }
-      gl.framebufferTexture2D(gl.FRAMEBUFFER, gl.COLOR_ATTACHMENT0, gl.TEXTURE_2D, null, 0);
-      gl.bindFramebuffer(gl.FRAMEBUFFER, null);
-      return out;
+      return readTexture(gl, readBuffer, textures[name], format, size.width, size.height);
     },
     resize(w, h) {
       if (w === width && h === height) return false;
       if (!(w >= 1 && h >= 1 && Number.isInteger(w) && Number.isInteger(h))) {
         throw new RangeError(`alchemy-ao: target size must be positive integers, got ${w} x ${h}`);
       }
-      for (const name of names) {
-        const info = FORMATS[specs[name].format];
-        const size = targetSize(specs[name], w, h);
-        gl.bindTexture(gl.TEXTURE_2D, textures[name]);
-        gl.texImage2D(gl.TEXTURE_2D, 0, info.internalFormat, size.width, size.height, 0, info.format, info.type, null);
-      }
-      gl.bindTexture(gl.TEXTURE_2D, null);
+      specifyStorage(gl, specs, textures, w, h);
       width = w;
       height = h;
       for (const name of names) sizes[name] = targetSize(specs[name], w, h);
-      for (const { fbo, label } of framebuffers) check(fbo, label);
+      for (const { fbo, label } of framebuffers) checkComplete(gl, fbo, label);
       return true;
     },
   };
+}
+
+/** A 1 x 1 R8 texture holding `value` (0-255): a constant input for a pass that needs one. */
+export function createConstantTexture(gl: WebGL2RenderingContext, resources: Resources, value: number): WebGLTexture {
+  const texture = resources.texture();
+  gl.bindTexture(gl.TEXTURE_2D, texture);
+  gl.texParameteri(gl.TEXTURE_2D, gl.TEXTURE_MIN_FILTER, gl.NEAREST);
+  gl.texParameteri(gl.TEXTURE_2D, gl.TEXTURE_MAG_FILTER, gl.NEAREST);
+  gl.pixelStorei(gl.UNPACK_ALIGNMENT, 1);
+  gl.texImage2D(gl.TEXTURE_2D, 0, gl.R8, 1, 1, 0, gl.RED, gl.UNSIGNED_BYTE, new Uint8Array([value]));
+  gl.pixelStorei(gl.UNPACK_ALIGNMENT, 4);
+  gl.bindTexture(gl.TEXTURE_2D, null);
+  return texture;
 }

@@ -35,14 +35,13 @@ export interface FilterInputs {
 
 /**
  * Creates the separable filter: one direction per render, Gaussian or depth- (and normal-) aware
- * bilateral. `fragment` replaces shaders/separable-blur.frag.glsl with a variant that takes the
- * same defines and uniforms (the bench's A/B of filter variants).
+ * bilateral.
  */
-export function createSeparableBlurPass(gl: WebGL2RenderingContext, triangle: FullscreenTriangle, fragment = separableFragment): Pass<SeparableBlurInputs> {
+export function createSeparableBlurPass(gl: WebGL2RenderingContext, triangle: FullscreenTriangle): Pass<SeparableBlurInputs> {
   const step = new Float32Array(2);
   return createFullscreenPass<SeparableBlurInputs>(gl, triangle, {
     name: 'separable-blur',
-    fragment,
+    fragment: separableFragment,
     defines: ({ edgeAware, aoLinear }, { params }) => ({
       TAP_COUNT: Math.ceil(params.blurRadius / 2),
       EDGE_AWARE: edgeAware,

@@ -36,7 +36,7 @@ const VIEW_READS: Record<DebugView, readonly string[]> = {
 
 /** The record the view's program declares: the uniform check in src/gl/program.ts holds it to exactly that. */
 function shadingRecord(view: DebugView, all: Record<string, unknown>): Record<string, unknown> {
-  const record: Record<string, unknown> = { uProjection: all.uProjection, uDepth: all.uDepth };
+  const record: Record<string, unknown> = { uToTexture: all.uToTexture, uToView: all.uToView, uDepth: all.uDepth };
   for (const name of VIEW_READS[view]) record[name] = all[name];
   return record;
 }

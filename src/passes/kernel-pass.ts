@@ -1,8 +1,8 @@
 /**
- * The AO passes that read a sample kernel and a per-pixel rotation (Alchemy, Crytek): a kernel
- * texture and a noise texture, re-uploaded only when sampler, N or seed change, and a fragment
- * shader whose loop bound N is a #define. alchemy.ts and crytek.ts say which shader, which
- * uniforms and which further #defines (Alchemy's sample space).
+ * What the AO estimators that read a sample kernel and a per-pixel rotation share (Alchemy, in
+ * either sample space, and Crytek): a kernel texture and a noise texture, re-uploaded only when
+ * sampler, N or seed change, and a fragment shader whose loop bound N is a #define. alchemy.ts
+ * and crytek.ts say which shader, which uniforms and which further #defines.
  */
 import { fullscreenVertex, type FullscreenTriangle } from '../gl/fullscreen.js';
 import type { Defines } from '../gl/include.js';
@@ -13,13 +13,13 @@ import { createNoise, NOISE_SIZE } from '../sampling/noise.js';
 import { projectionConstants } from '../uniforms.js';
 import { bindOutput, type Frame, type Output, type Pass } from './types.js';
 
-export interface HemisphereInputs {
+export interface KernelPassInputs {
   depth: WebGLTexture;
   normal: WebGLTexture;
   output: Output;
 }
 
-export interface HemisphereSpec {
+export interface KernelPassSpec {
   name: string;
   fragment: string;
   /** The technique's scalar uniforms (the textures are added here). */
@@ -48,7 +48,7 @@ export const UNIFORM_KERNEL_LIMIT = 64;
  * to UNIFORM_KERNEL_LIMIT points (the texture above it: WebGL2 guarantees only 224 fragment
  * uniform vectors, and the study runs N = 576).
  */
-export function createHemispherePass(gl: WebGL2RenderingContext, triangle: FullscreenTriangle, spec: HemisphereSpec): Pass<HemisphereInputs> {
+export function createKernelPass(gl: WebGL2RenderingContext, triangle: FullscreenTriangle, spec: KernelPassSpec): Pass<KernelPassInputs> {
   const resources = createResources(gl);
   const slot = createProgramSlot(gl, resources, { name: spec.name, vertex: fullscreenVertex, fragment: spec.fragment });
   const kernelTexture = resources.texture();
