@@ -1,5 +1,5 @@
 /**
- * The one headless rendering harness: it starts the demo's Vite server and a headless
+ * Launching the headless browser and the dev server: it starts the demo's Vite server and a headless
  * Chromium on SwiftShader, and opens pages that fail on any page error.
  *
  * Browser tests, the study and the bench all render through this module, so the flags that
@@ -11,7 +11,7 @@ import { join } from 'node:path';
 import puppeteer, { type Browser, type Page } from 'puppeteer';
 import { createServer, type ViteDevServer } from 'vite';
 
-import { chromeFlags, findChrome } from '../cli/chrome.js';
+import { chromeFlags, findChrome } from './chrome.js';
 import { repoRoot } from './paths.js';
 export { repoRoot };
 
@@ -22,11 +22,20 @@ export interface LaunchedBrowser {
   close(): Promise<void>;
 }
 
+/** The browser puppeteer downloaded for itself, when it did (not with PUPPETEER_SKIP_DOWNLOAD). */
+function puppeteersOwnChrome(): string | undefined {
+  try {
+    return puppeteer.executablePath();
+  } catch {
+    return undefined;
+  }
+}
+
 /** Launches Chromium with a fresh profile that is removed again on close. */
 export async function launchBrowser(): Promise<LaunchedBrowser> {
   const userDataDir = mkdtempSync(join(tmpdir(), 'alchemy-ao-chrome-'));
   const browser = await puppeteer.launch({
-    executablePath: findChrome(),
+    executablePath: findChrome(undefined, puppeteersOwnChrome()),
     headless: true,
     args: [...chromeFlags, `--user-data-dir=${userDataDir}`],
     protocolTimeout: 600_000,

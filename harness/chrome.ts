@@ -1,7 +1,7 @@
 /**
  * Headless Chromium for WebGL2: the flags that make it render on SwiftShader (or the GPU it
  * finds) without background traffic, and where to find a Chrome. Shared by the command-line
- * renderer and the test harness (tools/harness.ts), so they live in one place.
+ * renderer and the headless harness (harness/browser.ts), so they live in one place.
  */
 import { existsSync } from 'node:fs';
 
@@ -33,14 +33,16 @@ const CANDIDATES = [
 
 /**
  * The Chrome to launch: `explicit`, then ALCHEMY_CHROME, PUPPETEER_EXECUTABLE_PATH, CHROME_PATH,
- * then the usual install places. `puppeteer` (from any of those) means the browser puppeteer
- * downloads itself (undefined executable path).
+ * then the usual install places, then `bundled` (the browser puppeteer downloaded, where the
+ * caller has puppeteer and it did). `puppeteer` (from any of those) means puppeteer's own
+ * browser (undefined executable path).
+ * @throws Error naming every place it looked, when there is no Chrome at all.
  */
-export function findChrome(explicit?: string): string | undefined {
+export function findChrome(explicit?: string, bundled?: string, candidates: readonly string[] = CANDIDATES): string | undefined {
   const named = explicit ?? process.env.ALCHEMY_CHROME ?? process.env.PUPPETEER_EXECUTABLE_PATH ?? process.env.CHROME_PATH;
   if (named === 'puppeteer') return undefined;
   if (named) return named;
-  const found = CANDIDATES.find((path) => existsSync(path));
-  if (!found) throw new Error(`no Chrome found (looked in ${CANDIDATES.join(', ')}); pass --chrome PATH or set ALCHEMY_CHROME`);
+  const found = candidates.find((path) => existsSync(path)) ?? (bundled && existsSync(bundled) ? bundled : undefined);
+  if (!found) throw new Error(`no Chrome found (looked in ${[...candidates, bundled ?? "puppeteer's own download (none)"].join(', ')}); install one, pass --chrome PATH or set ALCHEMY_CHROME`);
   return found;
 }

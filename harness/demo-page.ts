@@ -1,18 +1,13 @@
 /**
  * Driving the demo page headless: open it in test mode, wait until it is ready, and read its
  * canvas and pipeline targets back as typed arrays. Shared by the browser tests, the study and
- * the bench (through tools/harness.ts).
+ * the bench (through harness/browser.ts).
  */
 import type { Browser, Page } from 'puppeteer';
-import { PNG } from 'pngjs';
-import { openPage, type PageProblems } from './harness.js';
+import { openPage, type PageProblems } from './browser.js';
+import { flipRows, type Image } from './png.js';
 
-export interface Image {
-  width: number;
-  height: number;
-  /** RGBA, rows top-down (as PNG stores them). */
-  data: Uint8Array;
-}
+export type { Image } from './png.js';
 
 export interface FloatImage {
   width: number;
@@ -42,14 +37,6 @@ async function floats(answer: Promise<unknown>): Promise<FloatImage> {
 
 function decode(base64: string): Buffer {
   return Buffer.from(base64, 'base64');
-}
-
-/** Flips GL's bottom-up rows into top-down order. */
-export function flipRows(data: Uint8Array, width: number, height: number): Uint8Array {
-  const out = new Uint8Array(data.length);
-  const row = width * 4;
-  for (let y = 0; y < height; y++) out.set(data.subarray((height - 1 - y) * row, (height - y) * row), y * row);
-  return out;
 }
 
 /**
@@ -98,15 +85,4 @@ export async function openDemo(
     obscurance: () => floats(call('renderAndReadObscurance')),
     close: () => page.close(),
   };
-}
-
-export function encodePng(image: Image): Buffer {
-  const png = new PNG({ width: image.width, height: image.height });
-  png.data.set(image.data);
-  return PNG.sync.write(png);
-}
-
-export function decodePng(buffer: Buffer): Image {
-  const png = PNG.sync.read(buffer);
-  return { width: png.width, height: png.height, data: new Uint8Array(png.data) };
 }

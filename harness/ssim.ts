@@ -1,7 +1,7 @@
 /**
- * Image metrics of the study (SPEC section 6), over the foreground only (background pixels, NaN
- * in a reference, are masked): RMSE = sqrt(sum (ref - res)^2 / n), SSIM (ssim.js, on the AO as
- * an 8-bit grey image with background set equal in both), and the difference image |ref - res|.
+ * SSIM for the study (ssim.js), on AO or luma as an 8-bit grey image with the background set
+ * equal in both images, so only the foreground is compared. Node only: the pure metrics are in
+ * harness/metrics.ts.
  */
 import ssimModule from 'ssim.js';
 
@@ -13,8 +13,6 @@ interface ImageLike {
   height: number;
 }
 
-export { rmse } from '../tools/rmse.js';
-
 function grey(values: ArrayLike<number>, mask: ArrayLike<number>, width: number, height: number): ImageLike {
   const data = new Uint8ClampedArray(width * height * 4);
   for (let i = 0; i < width * height; i++) {
@@ -24,12 +22,7 @@ function grey(values: ArrayLike<number>, mask: ArrayLike<number>, width: number,
   return { data, width, height };
 }
 
-/** Mean SSIM of `result` against `reference` (1 = identical). */
+/** Mean SSIM of `result` against `reference` (1 = identical); NaN in the reference masks a pixel. */
 export function structuralSimilarity(reference: ArrayLike<number>, result: ArrayLike<number>, width: number, height: number): number {
   return ssim(grey(reference, reference, width, height), grey(result, reference, width, height)).mssim;
-}
-
-/** |reference - result| per pixel, 0 on background: the thesis' difference image. */
-export function differenceImage(reference: ArrayLike<number>, result: ArrayLike<number>): Float32Array {
-  return Float32Array.from({ length: reference.length }, (_, i) => (Number.isNaN(reference[i]!) ? 0 : Math.abs(reference[i]! - result[i]!)));
 }

@@ -1,32 +1,52 @@
 /**
- * window.alchemyTest: what the headless tests (tests/browser) call through page.evaluate, in
- * test mode only (?test). Buffers come back base64-encoded. Nothing here runs in the
- * interactive demo.
+ * window.alchemyTest: what the headless tests, the study and the figure scripts call through
+ * page.evaluate, in the demo's test mode only (?test: demo/main.ts imports this module then and
+ * only then). Buffers come back base64-encoded. It drives the demo app and the public API; it
+ * reaches into nothing else.
  */
-import { createPipeline, type TargetName } from '../src/pipeline.js';
-import { createAOOnly } from '../src/ao-only.js';
-import { createGpuScene } from '../src/scene/gpu.js';
-import { buildRoom } from '../src/scene/builtin.js';
-import { FILTERS, paramNames, schema, TECHNIQUES, withParams, type ParamSpec, type Params } from '../src/params.js';
-import { createRandom } from '../src/sampling/prng.js';
-import { assertNoGlError } from '../src/gl/context.js';
-import type { App } from './app.js';
-import { toQuery } from './url.js';
-import { base64ToBytes, bytesToBase64 } from '../tools/encode.js';
-import { rmse } from '../tools/rmse.js';
+import { assertNoGlError, buildRoom, describeContext, createAOOnly, createGBufferPass, createResources, createTargets, TARGETS, createGpuScene, createPipeline, createRandom, FILTERS, paramNames, schema, stateToQuery, TECHNIQUES, withParams, type ParamSpec, type Params, type TargetName } from 'alchemy-ao';
+import type { App } from '../../demo/app.js';
+import { base64ToBytes, bytesToBase64 } from './encode.js';
+import { rmse } from '../metrics.js';
+import { createObscuranceProbe, type ObscuranceProbe } from './obscurance-probe.js';
+import { byLabel, settleTimer, spread } from './timing.js';
 
+type Capture = (app: App) => Promise<{ png: Blob; json: string }>;
+type GlLive = () => Record<string, number>;
+const glLive: GlLive = () => (window as unknown as { __glLive: GlLive }).__glLive();
+const contextListeners = () => (window as unknown as { __contextListeners: number }).__contextListeners;
 
-/** The canvas as PNG and the state that made it (settings, camera, the URL that reopens it). */
-/** What headless tests call through page.evaluate. Buffers come back base64-encoded. */
-export function exposeTestApi(app: App, canvas: HTMLCanvasElement, messages: { list(): string[] }, captureScreenshot: (app: App) => Promise<{ png: Blob; json: string }>) {
-  const api = {
+/** Settings, camera and scene: what a test sets before it renders. */
+function stateApi(app: App) {
+  return {
     params: () => structuredClone(app.params),
     setParams: (next: Partial<Params>) => app.setParams(next),
     orbit: () => structuredClone(app.orbit),
     setOrbit: (next: Partial<App['orbit']>) => {
       app.orbit = { ...app.orbit, ...next };
     },
-    query: () => toQuery(app.params, app.orbit),
+    query: () => stateToQuery(app.params, app.orbit),
+    sceneLabel: () => app.sceneLabel,
+    renderer: () => describeContext(app.gl).renderer,
+    camera: () => {
+      const camera = app.camera();
+      return { view: [...camera.view], projection: [...camera.projection], near: camera.near, far: camera.far };
+    },
+    project: (point: [number, number, number]) => app.project(point),
+    probes: () => app.probes(),
+    /** The built-in room with every length multiplied by `scale`, framed by the room's own orbit scaled alike. */
+    loadScaledRoom: (scale: number, orbit: App['orbit']) => {
+      const room = buildRoom();
+      const positions = room.positions.map((v) => v * scale);
+      const bounds = { min: room.bounds.min.map((v) => v * scale) as [number, number, number], max: room.bounds.max.map((v) => v * scale) as [number, number, number] };
+      app.loadMesh({ ...room, positions, bounds }, `room x ${scale}`, { ...orbit, target: orbit.target.map((v) => v * scale) as [number, number, number], distance: orbit.distance * scale });
+    },
+  };
+}
+
+/** Loading models by URL and by drop, as a user would. */
+function loadingApi(app: App, canvas: HTMLCanvasElement) {
+  return {
     loadUrl: (url: string) => app.loadUrl(url),
     /** Loads `url` and counts the replies of the workers it started (the OBJ parser answers once). */
     loadUrlCountingWorkers: async (url: string) => {
@@ -44,7 +64,7 @@ export function exposeTestApi(app: App, canvas: HTMLCanvasElement, messages: { l
         window.Worker = NativeWorker;
       }
     },
-    /** Fetches each URL into a File and drops them all on the canvas, as a user would. */
+    /** Fetches each URL into a File and drops them all on the canvas. */
     dropFiles: async (urls: string[]) => {
       const transfer = new DataTransfer();
       for (const url of urls) {
@@ -55,6 +75,22 @@ export function exposeTestApi(app: App, canvas: HTMLCanvasElement, messages: { l
       canvas.dispatchEvent(new DragEvent('drop', { dataTransfer: transfer, bubbles: true, cancelable: true }));
       return loaded.then((event) => (event as CustomEvent<boolean>).detail);
     },
+  };
+}
+
+/** Rendering and reading back: the canvas, a pipeline target, the obscurance the frame shades with. */
+function readingApi(app: App, capture: Capture) {
+  let probe: { gl: WebGL2RenderingContext; pipeline: App['pipeline']; probe: ObscuranceProbe } | undefined;
+  /** The probe over the app's current pipeline (a new one after a context loss). */
+  const probeFor = () => {
+    if (probe?.pipeline !== app.pipeline) {
+      if (probe && !app.gl.isContextLost()) probe.probe.dispose();
+      probe = { gl: app.gl, pipeline: app.pipeline, probe: createObscuranceProbe(app.gl) };
+    }
+    return probe.probe;
+  };
+  const size = () => ({ width: app.pipeline.width, height: app.pipeline.height });
+  return {
     render: (frames = 1) => {
       for (let i = 0; i < frames; i++) app.render();
     },
@@ -69,32 +105,37 @@ export function exposeTestApi(app: App, canvas: HTMLCanvasElement, messages: { l
     /** Renders and reads a pipeline target: 4 floats per pixel, rows bottom-up. */
     renderAndReadTarget: (name: Exclude<TargetName, 'zbuffer'>) => {
       app.render();
-      return { width: app.pipeline.width, height: app.pipeline.height, data: bytesToBase64(app.pipeline.readTarget(name)) };
+      return { ...size(), data: bytesToBase64(app.pipeline.readTarget(name)) };
     },
-    /** Renders and reads the obscurance the frame shades with (pipeline.readObscurance). */
+    /** Renders and reads the obscurance the frame shades with (the AO stage's output for these settings). */
     renderAndReadObscurance: () => {
       app.render();
-      return { width: app.pipeline.width, height: app.pipeline.height, data: bytesToBase64(app.pipeline.readObscurance()) };
+      return { ...size(), data: bytesToBase64(probeFor().read(app.pipeline, app.camera(), app.params)) };
     },
     /**
-     * The study's auto-tune, scored in the page: for each settings patch, renders the frame and
-     * returns the RMSE of the obscurance the shading reads against `reference` (Float32 per pixel, NaN =
-     * masked, base64). One call for a whole grid instead of one AO buffer sent back per candidate;
-     * the page's own settings are not changed.
+     * The study's auto-tune, scored in the page: for each settings patch, the RMSE of the
+     * obscurance against `reference` (Float32 per pixel, NaN = masked, base64). The G-buffer is
+     * drawn once; only the obscurance stage runs per candidate. The page's settings stay as they are.
      */
     rmseBatch: (reference: string, patches: Partial<Params>[]) => {
       const bytes = base64ToBytes(reference);
       const truth = new Float32Array(bytes.buffer, bytes.byteOffset, bytes.byteLength / 4);
-      // The G-buffer is the same for every candidate: draw it once, then rerun only the AO.
       app.render();
       const camera = app.camera();
-      return patches.map((patch) => {
-        const p = withParams(app.params, patch);
-        app.pipeline.renderObscurance(camera, p);
-        return rmse(truth, app.pipeline.readObscurance(), 4);
-      });
+      return patches.map((patch) => rmse(truth, probeFor().read(app.pipeline, camera, withParams(app.params, patch)), 4));
     },
-    /** Renders `frames` frames and returns the GPU ms per pass of the latest measured one. */
+    screenshot: async () => {
+      const { png, json } = await capture(app);
+      const head = new Uint8Array(await png.slice(0, 8).arrayBuffer());
+      return { type: png.type, size: png.size, signature: Array.from(head), json };
+    },
+  };
+}
+
+/** GPU timings of the app's frames. */
+function timingApi(app: App) {
+  return {
+    /** Renders up to `frames` frames until one is measured; returns the GPU ms per pass of the latest. */
     gpuTimings: async (frames = 6) => {
       for (let i = 0; i < frames && app.timer.latest().size === 0; i++) {
         app.render();
@@ -103,51 +144,48 @@ export function exposeTestApi(app: App, canvas: HTMLCanvasElement, messages: { l
       }
       return { available: app.timer.available, passes: Object.fromEntries(app.timer.latest()) };
     },
-    /** Renders `warmup` frames, then `frames` timed ones; returns each pass's median GPU ms (with `stats`, { median, min, max }). */
+    /** Renders `warmup` frames, then `frames` timed ones; each pass's median GPU ms (with `stats`, { median, min, max }). */
     timePasses: async (warmup = 2, frames = 5, stats = false) => {
-      const settle = async () => {
-        for (let tries = 0; app.timer.pending > 0 && tries < 2000; tries++) {
-          app.timer.endFrame();
-          await new Promise((resolve) => setTimeout(resolve, 0));
-        }
-      };
       for (let i = 0; i < warmup; i++) app.render();
-      await settle();
-      app.timer.drain();
+      await settleTimer(app.timer);
       for (let i = 0; i < frames; i++) app.render();
-      await settle();
-      const byPass: Record<string, number[]> = {};
-      for (const frame of app.timer.drain()) for (const [pass, ms] of frame) (byPass[pass] ??= []).push(ms);
-      return Object.fromEntries(
-        Object.entries(byPass).map(([pass, list]) => {
-          const sorted = list.sort((a, b) => a - b);
-          const median = sorted[sorted.length >> 1]!;
-          return [pass, stats ? { median, min: sorted[0]!, max: sorted[sorted.length - 1]! } : median];
-        }),
-      );
+      const passes = byLabel(await settleTimer(app.timer));
+      return Object.fromEntries(Object.entries(passes).map(([pass, list]) => [pass, stats ? spread(list) : spread(list).median]));
     },
-    screenshot: async () => {
-      const { png, json } = await captureScreenshot(app);
-      const head = new Uint8Array(await png.slice(0, 8).arrayBuffer());
-      return { type: png.type, size: png.size, signature: Array.from(head), json };
-    },
-    camera: () => {
-      const camera = app.camera();
-      return { view: [...camera.view], projection: [...camera.projection], near: camera.near, far: camera.far };
-    },
-    project: (point: [number, number, number]) => app.project(point),
-    probes: () => app.probes(),
-    messages: () => messages.list(),
-    sceneLabel: () => app.sceneLabel,
+  };
+}
+
+/** A value for `name` drawn from its range (an unbounded one from its slider's), for the soak. */
+function randomValue(name: (typeof paramNames)[number], random: () => number): unknown {
+  const spec: ParamSpec = schema[name];
+  switch (spec.kind) {
+    case 'number': {
+      // Keep N modest: the soak is about state changes, not shader size.
+      const max = name === 'samples' ? 32 : Number.isFinite(spec.max) ? spec.max : spec.sliderMax!;
+      const value = spec.min + random() * (max - spec.min);
+      return spec.integer ? Math.round(value) : Math.max(value, spec.minExclusive ? spec.min + spec.step : spec.min);
+    }
+    case 'enum':
+      return spec.options[Math.floor(random() * spec.options.length)];
+    case 'boolean':
+      return random() < 0.5;
+    case 'color':
+      return [random(), random(), random()];
+  }
+}
+
+/** Lifetimes and long runs: GL object counts around create / render / dispose, a soak, a context loss. Needs harness/in-page/gl-counter.ts installed. */
+function lifetimeApi(app: App, canvas: HTMLCanvasElement) {
+  return {
     /**
      * Creates a pipeline, a scene and an AO-only instance, renders every technique and filter and
-     * a resize through them, disposes all three, and returns the live GL object counts (needs
-     * tools/gl-counter.ts installed) before, while alive, and after.
+     * a resize through them, disposes all three, and returns the live GL object counts before,
+     * while alive and after, and the context listeners added meanwhile.
      */
     lifecycle: () => {
       const { gl } = app;
-      const live = () => (window as unknown as { __glLive: () => Record<string, number> }).__glLive();
-      const before = live();
+      const before = glLive();
+      const listenersBefore = contextListeners();
       const pipeline = createPipeline(gl, 64, 64);
       const scene = createGpuScene(gl, buildRoom());
       const aoOnly = createAOOnly(gl, { width: 64, height: 64 });
@@ -156,7 +194,6 @@ export function exposeTestApi(app: App, canvas: HTMLCanvasElement, messages: { l
       gl.texStorage2D(gl.TEXTURE_2D, 1, gl.DEPTH_COMPONENT24, 64, 64);
       gl.texParameteri(gl.TEXTURE_2D, gl.TEXTURE_MIN_FILTER, gl.NEAREST);
       gl.texParameteri(gl.TEXTURE_2D, gl.TEXTURE_MAG_FILTER, gl.NEAREST);
-      const listenersBefore = (window as unknown as { __contextListeners: number }).__contextListeners;
       for (const technique of TECHNIQUES) {
         for (const filter of FILTERS) {
           pipeline.render(scene, app.camera(), { ...app.params, technique, filter });
@@ -167,13 +204,12 @@ export function exposeTestApi(app: App, canvas: HTMLCanvasElement, messages: { l
       pipeline.render(scene, app.camera(), app.params);
       aoOnly.resize(80, 48);
       assertNoGlError(gl, 'the lifecycle renders');
-      const alive = live();
+      const alive = glLive();
       pipeline.dispose();
       scene.dispose();
       aoOnly.dispose();
       gl.deleteTexture(depth);
-      const contextListeners = (window as unknown as { __contextListeners: number }).__contextListeners - listenersBefore;
-      return { before, alive, after: live(), contextListeners };
+      return { before, alive, after: glLive(), contextListeners: contextListeners() - listenersBefore };
     },
     /**
      * Renders `frames` frames at small sizes, changing every parameter (a seeded random value from
@@ -182,28 +218,13 @@ export function exposeTestApi(app: App, canvas: HTMLCanvasElement, messages: { l
      */
     soak: (frames: number, seed = 1) => {
       const random = createRandom(seed);
-      const live = () => (window as unknown as { __glLive: () => Record<string, number> }).__glLive();
       const sizes = [[64, 64], [48, 80], [96, 32], [1, 1], [64, 64]] as const;
       const counts: { frame: number; live: Record<string, number> }[] = [];
-      const pick = (name: (typeof paramNames)[number]): unknown => {
-        const spec: ParamSpec = schema[name];
-        switch (spec.kind) {
-          case 'number': {
-            // Keep N and the blur radius modest: the soak is about state changes, not shader size.
-            const max = name === 'samples' ? 32 : spec.max;
-            const value = spec.min + random() * (max - spec.min);
-            return spec.integer ? Math.round(value) : value;
-          }
-          case 'enum': return spec.options[Math.floor(random() * spec.options.length)];
-          case 'boolean': return random() < 0.5;
-          case 'color': return [random(), random(), random()];
-        }
-      };
       // Warm-up: one frame per option of every enum, so each pass has built a program once;
       // from then on, a growing count is a leak, not a first use.
       for (const name of paramNames) {
         const spec: ParamSpec = schema[name];
-        if (spec.kind !== 'enum' || name === 'scene') continue;
+        if (spec.kind !== 'enum') continue;
         for (const option of spec.options) {
           app.setParams({ [name]: option } as Partial<Params>);
           app.render();
@@ -212,19 +233,52 @@ export function exposeTestApi(app: App, canvas: HTMLCanvasElement, messages: { l
       }
       for (let frame = 0; frame < frames; frame++) {
         const patch: Record<string, unknown> = {};
-        for (const name of paramNames) {
-          if (name === 'scene') continue;
-          const spec: ParamSpec = schema[name];
-          if (spec.compileTime && frame % 100 !== 0) continue;
-          patch[name] = pick(name);
-        }
+        for (const name of paramNames) if (!(schema[name] as ParamSpec).compileTime || frame % 100 === 0) patch[name] = randomValue(name, random);
         app.setParams(patch as Partial<Params>);
         if (frame % 50 === 0) [canvas.width, canvas.height] = sizes[(frame / 50) % sizes.length]!;
         app.render();
         assertNoGlError(app.gl, `soak frame ${frame}`);
-        if (frame % 250 === 0 || frame === frames - 1) counts.push({ frame, live: live() });
+        if (frame % 250 === 0 || frame === frames - 1) counts.push({ frame, live: glLive() });
       }
       return counts;
+    },
+    /**
+     * The AO-only mode over the app's own depth: renders with a patch object, changes a setting
+     * of that same object in place, renders again, and returns the mean obscurance of each render
+     * and of a fresh instance given the changed settings.
+     */
+    aoOnlyPatchInPlace: () => {
+      const { gl } = app;
+      app.render();
+      const size = { width: 64, height: 64 };
+      // The room's hardware depth at 64 x 64, from the G-buffer pass into targets of this test's own.
+      const resources = createResources(gl);
+      const targets = createTargets(gl, resources, { depth: TARGETS.depth, normal: TARGETS.normal, albedo: TARGETS.albedo, zbuffer: TARGETS.zbuffer });
+      targets.resize(size.width, size.height);
+      const scene = createGpuScene(gl, buildRoom());
+      const gbuffer = createGBufferPass(gl);
+      gbuffer.render({ scene, output: { framebuffer: targets.framebuffer(['depth', 'normal', 'albedo'], 'zbuffer'), ...size } }, { params: app.params, camera: app.camera() });
+      const depth = targets.textures.zbuffer;
+      const meanOf = (ao: ReturnType<typeof createAOOnly>) => {
+        const data = ao.readTarget('ao');
+        let sum = 0;
+        for (let i = 0; i < data.length; i += 4) sum += data[i]!;
+        return sum / (data.length / 4);
+      };
+      const projection = app.camera().projection;
+      const patch: Partial<Params> = { radius: 1 };
+      const aoOnly = createAOOnly(gl, size);
+      aoOnly.render({ depth, projection }, patch);
+      const before = meanOf(aoOnly);
+      patch.radius = 0.1;
+      aoOnly.render({ depth, projection }, patch);
+      const after = meanOf(aoOnly);
+      const fresh = createAOOnly(gl, size);
+      fresh.render({ depth, projection }, { radius: 0.1 });
+      const expected = meanOf(fresh);
+      for (const d of [aoOnly, fresh, gbuffer, scene, resources]) d.dispose();
+      assertNoGlError(gl, 'the AO-only renders');
+      return { before, after, expected };
     },
     /** Loses the context through WEBGL_lose_context and waits until the app has rebuilt it. */
     loseAndRestoreContext: async () => {
@@ -241,6 +295,17 @@ export function exposeTestApi(app: App, canvas: HTMLCanvasElement, messages: { l
       await restored;
     },
   };
-  Object.assign(window, { alchemyTest: api });
 }
 
+/** Installs window.alchemyTest over the demo app. */
+export function exposeTestApi(app: App, canvas: HTMLCanvasElement, messages: { list(): string[] }, capture: Capture): void {
+  const api = {
+    ...stateApi(app),
+    ...loadingApi(app, canvas),
+    ...readingApi(app, capture),
+    ...timingApi(app),
+    ...lifetimeApi(app, canvas),
+    messages: () => messages.list(),
+  };
+  Object.assign(window, { alchemyTest: api });
+}

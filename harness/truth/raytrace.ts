@@ -13,7 +13,7 @@
  */
 import { BufferAttribute, BufferGeometry, DoubleSide, Ray, Vector3 } from 'three';
 import { MeshBVH } from 'three-mesh-bvh';
-import { createRandom } from '../src/sampling/prng.js';
+import { createRandom } from '../../src/sampling/prng.js';
 
 export interface Geometry {
   /** xyz per vertex, in the same space as the points (view space). */

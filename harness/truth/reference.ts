@@ -1,6 +1,6 @@
 /**
- * The study's references, from a frame the demo rendered headless:
- * - groundTruth: ray-traced cosine-weighted AO (study/raytrace.ts) at every G-buffer pixel,
+ * The ray-traced references of the study and the bench, from a frame the demo rendered headless:
+ * - groundTruth: ray-traced cosine-weighted AO (harness/truth/raytrace.ts) at every G-buffer pixel,
  *   on worker threads (one per core), cached on disk by everything that determines it.
  * Points come from the G-buffer exactly as the AO passes see them: view z and the projection
  * give the view-space position, the normal target gives n; the scene's triangles are moved into
@@ -11,9 +11,9 @@ import { existsSync, mkdirSync, readFileSync, writeFileSync } from 'node:fs';
 import { availableParallelism } from 'node:os';
 import { join } from 'node:path';
 import { Worker } from 'node:worker_threads';
-import type { MeshData } from '../src/scene/mesh.js';
-import type { FloatImage } from '../tools/demo-page.js';
-import { repoRoot } from '../tools/paths.js';
+import type { MeshData } from '../../src/scene/mesh.js';
+import type { FloatImage } from '../demo-page.js';
+import { repoRoot } from '../paths.js';
 import { buildBvh, traceBoth, type BothReferences, type ReferenceOptions, type ReferenceResult } from './raytrace.js';
 
 export interface FrameBuffers {
@@ -80,7 +80,8 @@ export function viewSpaceGeometry(mesh: MeshData, view: ArrayLike<number>): { po
   return { positions, indices };
 }
 
-export const CACHE_DIR = join(repoRoot, 'study/cache');
+/** The traced truths, keyed by everything that determines them (git-ignored). */
+export const CACHE_DIR = join(repoRoot, '.cache/truth');
 
 /**
  * Ray-traced ground truth for one frame: AO per pixel (NaN on background), GL row order, and its

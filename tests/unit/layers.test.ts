@@ -1,0 +1,105 @@
+/**
+ * The layering, read from the imports themselves: the library imports nothing outside src/ and
+ * shaders/; pages that run in a browser reach the library through its public entry only; the
+ * instruments (tests/, study/, bench/, cli/) share code through harness/ and never import each
+ * other; nothing but tests imports tests/. A type-only import is erased at build and counts for
+ * nothing here.
+ */
+import { readdirSync, readFileSync, statSync } from 'node:fs';
+import { dirname, join, relative, resolve } from 'node:path';
+import { describe, expect, it } from 'vitest';
+import { repoRoot } from '../../harness/paths.js';
+
+interface Import {
+  file: string;
+  specifier: string;
+  dynamic: boolean;
+}
+
+const ROOTS = ['src', 'demo', 'harness', 'tests', 'study', 'bench', 'cli', 'scripts', 'examples'];
+
+function sourceFiles(dir: string): string[] {
+  return readdirSync(dir).flatMap((name) => {
+    const path = join(dir, name);
+    if (statSync(path).isDirectory()) return name === 'node_modules' ? [] : sourceFiles(path);
+    return /\.(ts|mts|mjs)$/.test(name) ? [path] : [];
+  });
+}
+
+/** Every runtime import of a source text: static imports and re-exports (not `import type`), and dynamic import(). */
+export function importsOf(file: string, text: string): Import[] {
+  const out: Import[] = [];
+  const code = text.replace(/\/\*[\s\S]*?\*\//g, '').replace(/^\s*\/\/.*$/gm, '');
+  for (const m of code.matchAll(/^\s*(import|export)\s+(type\s+)?([^'";]*?\s+from\s+)?['"]([^'"]+)['"]/gm)) {
+    if (m[2]) continue;
+    // `import { type A, type B } from` is type-only too.
+    if (m[3] && /^\s*\{[^}]*\}\s+from\s+$/.test(m[3]) && m[3].replace(/\s+from\s+$/, '').replace(/[{}\s]/g, '').split(',').filter(Boolean).every((name) => name.startsWith('type'))) continue;
+    out.push({ file, specifier: m[4]!, dynamic: false });
+  }
+  for (const m of code.matchAll(/\bimport\(\s*['"]([^'"]+)['"]\s*\)/g)) out.push({ file, specifier: m[1]!, dynamic: true });
+  return out;
+}
+
+/** The top-level folder an import lands in ('pkg:name' for a package, 'alchemy-ao' for the public entry). */
+function target(imp: Import): string {
+  const s = imp.specifier;
+  if (s === 'alchemy-ao') return 'alchemy-ao';
+  if (!s.startsWith('.')) return `pkg:${s.startsWith('@') ? s.split('/').slice(0, 2).join('/') : s.split('/')[0]!}`;
+  const path = relative(repoRoot, resolve(dirname(imp.file), s.replace(/\?raw$/, '')));
+  return path.split(/[\\/]/)[0]!;
+}
+
+/** Files that run in a page: they reach the library through 'alchemy-ao' only. */
+const inPage = (file: string) => /^(demo|examples|harness[\\/]in-page|cli[\\/]page)[\\/]/.test(file) || /^bench[\\/](main|peers)\.ts$/.test(file);
+
+const packageJson = JSON.parse(readFileSync(join(repoRoot, 'package.json'), 'utf8')) as { dependencies: Record<string, string> };
+
+/** The rule an import breaks, or undefined. `file` is relative to the repository root. */
+export function violation(file: string, imp: Import): string | undefined {
+  const from = file.split(/[\\/]/)[0]!;
+  const to = target({ ...imp, file: join(repoRoot, file) });
+  const where = `${file} imports '${imp.specifier}'`;
+  if (from === 'src') {
+    if (to === 'src' || to === 'shaders') return undefined;
+    if (to.startsWith('pkg:') && to.slice(4) in packageJson.dependencies) return undefined;
+    return `${where}: the library imports only src/, shaders/ and its runtime dependencies`;
+  }
+  if (to === 'tests' && from !== 'tests') return `${where}: only tests import tests/`;
+  if (inPage(file) && to === 'src') return `${where}: a page reaches the library through 'alchemy-ao', its public entry`;
+  if (from === 'demo') {
+    if (to === 'harness' && imp.dynamic && /harness\/in-page\/test-api\.js$/.test(imp.specifier)) return undefined;
+    if (to === 'alchemy-ao' || to === 'demo' || to.startsWith('pkg:')) return undefined;
+    return `${where}: the demo imports the package's public entry and its own files (and the test API, dynamically, in test mode)`;
+  }
+  if (from === 'harness' && ['tests', 'study', 'bench', 'cli', 'scripts', 'demo'].includes(to)) return `${where}: the harness serves the instruments and imports none of them`;
+  const instruments = ['tests', 'study', 'bench', 'cli'];
+  if (instruments.includes(from) && instruments.includes(to) && to !== from) return `${where}: ${from}/ and ${to}/ share code through harness/, never directly`;
+  return undefined;
+}
+
+const allImports = () => ROOTS.flatMap((root) => sourceFiles(join(repoRoot, root))).flatMap((path) => importsOf(path, readFileSync(path, 'utf8')));
+
+describe('the layering', () => {
+  it('holds in every source file', () => {
+    const imports = allImports();
+    // The reader sees the imports (a broken pattern would see none and pass everything).
+    expect(imports.length).toBeGreaterThan(300);
+    expect(imports.some((imp) => imp.dynamic)).toBe(true);
+    expect(imports.map((imp) => violation(relative(repoRoot, imp.file), imp)).filter(Boolean)).toEqual([]);
+  });
+
+  it('would catch the library importing the demo or the harness, and instruments importing each other', () => {
+    const check = (file: string, text: string) => importsOf(join(repoRoot, file), text).map((imp) => violation(file, imp)).filter(Boolean);
+    expect(check('src/pipeline.ts', "import { App } from '../demo/app.js';")).toHaveLength(1);
+    expect(check('src/pipeline.ts', "import { rmse } from '../harness/metrics.js';")).toHaveLength(1);
+    expect(check('src/pipeline.ts', "import GUI from 'lil-gui';")).toHaveLength(1);
+    expect(check('demo/main.ts', "import { createPipeline } from '../src/pipeline.js';")).toHaveLength(1);
+    expect(check('demo/main.ts', "import { exposeTestApi } from '../harness/in-page/test-api.js';")).toHaveLength(1);
+    expect(check('bench/run.ts', "import { groundTruth } from '../study/view.js';")).toHaveLength(1);
+    expect(check('harness/browser.ts', "import { render } from '../cli/render.js';")).toHaveLength(1);
+    // What is allowed: a type-only import, the test API loaded dynamically, a pure library module in Node.
+    expect(check('harness/in-page/test-api.ts', "import type { App } from '../../demo/app.js';")).toHaveLength(0);
+    expect(check('demo/main.ts', "const m = await import('../harness/in-page/test-api.js');")).toHaveLength(0);
+    expect(check('study/run.ts', "import { boundingSphere } from '../src/scene/mesh.js';")).toHaveLength(0);
+  });
+});
