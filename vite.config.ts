@@ -9,7 +9,10 @@ import { fileURLToPath } from 'node:url';
 import type { Plugin } from 'vite';
 import { defineConfig } from 'vitest/config';
 
-const dependencies = ['twgl.js', 'gl-matrix', 'webgl-obj-loader', 'lil-gui'];
+// The library's runtime dependencies stay external in its build: package.json says which.
+const dependencies = Object.keys((JSON.parse(readFileSync(new URL('./package.json', import.meta.url), 'utf8')) as { dependencies: Record<string, string> }).dependencies);
+// Pre-bundled for the dev server: the demo's panel.
+const demoOnly = ['lil-gui'];
 // Pre-bundled for the dev server only: the examples' three.js is a dev dependency, never a package one.
 const devOnly = ['three', 'n8ao', 'three/examples/jsm/postprocessing/EffectComposer.js', 'three/examples/jsm/postprocessing/RenderPass.js', 'three/examples/jsm/postprocessing/GTAOPass.js', 'three/examples/jsm/postprocessing/SAOPass.js', 'three/examples/jsm/postprocessing/SSAOPass.js', 'three/examples/jsm/postprocessing/OutputPass.js'];
 
@@ -47,7 +50,7 @@ export default defineConfig(({ mode }) => ({
   appType: 'mpa',
   // Pre-bundle the CommonJS/UMD dependencies up front, so the first page load never triggers a
   // dependency re-optimisation and reload in the middle of a browser test.
-  optimizeDeps: { include: [...dependencies, ...devOnly] },
+  optimizeDeps: { include: [...dependencies, ...demoOnly, ...devOnly] },
   build:
     mode === 'lib'
       ? {

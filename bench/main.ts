@@ -1,19 +1,20 @@
 /**
- * The page `npm run bench` drives (scripts/bench.ts): one scene, one fixed camera, and
+ * The page `npm run bench` drives (bench/run.ts): one scene, one fixed camera, and
  * window.alchemyBench to time alchemy-ao's passes (GPU timer queries, and readPixels-synced wall
  * time per frame) and the floor pass beside them.
  */
 import {
-  buildRoom,
   boundingSphere,
+  buildRoom,
   createFullscreenPass,
   createFullscreenTriangle,
   createGpuScene,
   createGpuTimer,
-  createAlchemyPass,
   createPipeline,
-  createSeparableBlurPass,
+  createResources,
+  createTargets,
   defaultParams,
+  describeContext,
   loadObj,
   orbitAround,
   orbitCamera,
@@ -23,12 +24,9 @@ import {
   type GpuScene,
   type Params,
 } from 'alchemy-ao';
-import { createResources } from '../src/gl/resources.js';
-import { createHemispherePass } from '../src/passes/hemisphere.js';
-import { alchemyDefines } from '../src/passes/alchemy.js';
-import { alchemyUniforms } from '../src/uniforms.js';
-import { createTargets } from '../src/gl/targets.js';
-import { canvasToPngBase64 } from '../tools/encode.js';
+import { canvasToPngBase64 } from '../harness/in-page/encode.js';
+import { createObscuranceProbe } from '../harness/in-page/obscurance-probe.js';
+import { byLabel, settleTimer } from '../harness/in-page/timing.js';
 import floorFragment from './floor.frag.glsl?raw';
 
 const canvas = document.getElementById('canvas') as HTMLCanvasElement;
@@ -39,23 +37,13 @@ const sync = () => gl.readPixels(0, 0, 1, 1, gl.RGBA, gl.UNSIGNED_BYTE, pixel);
 const idle = () => new Promise((resolve) => setTimeout(resolve, 0));
 
 let state: { scene: GpuScene; camera: Camera; pipeline: ReturnType<typeof createPipeline> } | undefined;
-
-/** Waits until every timed frame has its answer, then returns them all. */
-async function drainTimer(): Promise<ReadonlyMap<string, number>[]> {
-  const frames: ReadonlyMap<string, number>[] = [];
-  for (let tries = 0; timer.pending > 0 && tries < 2000; tries++) {
-    timer.endFrame();
-    frames.push(...timer.drain());
-    await idle();
-  }
-  frames.push(...timer.drain());
-  return frames;
-}
+/** The obscurance the frame shades with, for the RMSE column (from the public obscurance stage). */
+const probe = createObscuranceProbe(gl);
 
 async function time(frames: number, warmup: number, draw: () => void): Promise<{ passes: Record<string, number[]>; wall: number[] }> {
   for (let i = 0; i < warmup; i++) draw();
   sync();
-  await drainTimer();
+  await settleTimer(timer);
   const wall: number[] = [];
   for (let i = 0; i < frames; i++) {
     const start = performance.now();
@@ -63,20 +51,13 @@ async function time(frames: number, warmup: number, draw: () => void): Promise<{
     sync();
     wall.push(performance.now() - start);
   }
-  const passes: Record<string, number[]> = {};
-  for (const frame of await drainTimer()) for (const [label, ms] of frame) (passes[label] ??= []).push(ms);
-  return { passes, wall };
+  return { passes: byLabel(await settleTimer(timer)), wall };
 }
 
 const api = {
   info: () => {
-    const debug = gl.getExtension('WEBGL_debug_renderer_info');
-    return {
-      renderer: String(gl.getParameter(debug ? debug.UNMASKED_RENDERER_WEBGL : gl.RENDERER)),
-      vendor: String(gl.getParameter(debug ? debug.UNMASKED_VENDOR_WEBGL : gl.VENDOR)),
-      browser: navigator.userAgent,
-      timerQueries: timer.available,
-    };
+    const { renderer, vendor } = describeContext(gl);
+    return { renderer, vendor, browser: navigator.userAgent, timerQueries: timer.available };
   },
   async setup(width: number, height: number, objUrl?: string) {
     canvas.width = width;
@@ -124,70 +105,6 @@ const api = {
     return result;
   },
   /**
-   * Speed work's A/B: pass variants timed against each other on the frame's own G-buffer, a few
-   * frames of each in turn, `rounds` times over. kind 'ao': Alchemy fragment sources (same
-   * defines and uniforms as shaders/alchemy.frag.glsl), timed alone. kind 'blur': separable
-   * filter sources (as shaders/separable-blur.frag.glsl), timed over both directions of the
-   * default bilateral on the default Alchemy output. Returns each variant's GPU ms per frame.
-   */
-  async variants(kind: 'ao' | 'blur', sources: string[], frames: number, warmup: number, rounds: number) {
-    const { scene, camera, pipeline } = state!;
-    const params = defaultParams();
-    const frame = { params, camera };
-    pipeline.render(scene, camera, params);
-    const resources = createResources(gl);
-    const targets = createTargets(gl, resources, {
-      raw: { format: 'rg32f', linear: true, doc: 'the AO (variant) output' },
-      blurH: { format: 'rg32f', linear: true, doc: 'the blur variant\'s horizontal pass' },
-      out: { format: 'r8', doc: 'the blur variant\'s output' },
-    });
-    targets.resize(pipeline.width, pipeline.height);
-    const into = (name: 'raw' | 'blurH' | 'out') => ({ framebuffer: targets.framebuffer([name]), width: targets.width, height: targets.height });
-    const output = { raw: into('raw'), blurH: into('blurH'), out: into('out') };
-    const triangle = createFullscreenTriangle(gl);
-    const gbuffer = { depth: pipeline.depthTexture, normal: pipeline.normalTexture };
-    const aoPass = (fragment: string, name: string) =>
-      createHemispherePass(gl, triangle, { name, fragment, uniforms: (f) => ({ ...alchemyUniforms(f.params, f.camera) }), defines: (f) => alchemyDefines(f.params) });
-    const disposers: (() => void)[] = [];
-    const draws: (() => void)[] = [];
-    if (kind === 'ao') {
-      for (const [i, fragment] of sources.entries()) {
-        const pass = aoPass(fragment, `variant-${i}`);
-        disposers.push(() => pass.dispose());
-        draws.push(() => pass.render({ ...gbuffer, output: output.raw }, frame));
-      }
-    } else {
-      const ao = createAlchemyPass(gl, triangle);
-      disposers.push(() => ao.dispose());
-      ao.render({ ...gbuffer, output: output.raw }, frame);
-      const common = { normal: pipeline.normalTexture, edgeAware: true };
-      for (const fragment of sources) {
-        const pass = createSeparableBlurPass(gl, triangle, fragment);
-        disposers.push(() => pass.dispose());
-        draws.push(() => {
-          pass.render({ ...common, ao: targets.textures.raw, aoLinear: targets.linear.raw, direction: 'horizontal', output: output.blurH }, frame);
-          pass.render({ ...common, ao: targets.textures.blurH, aoLinear: targets.linear.blurH, direction: 'vertical', output: output.out }, frame);
-        });
-      }
-    }
-    const out = draws.map(() => [] as number[]);
-    for (let round = 0; round < rounds; round++) {
-      for (const [i, draw] of draws.entries()) {
-        const result = await time(frames, warmup, () => {
-          timer.begin('variant');
-          draw();
-          timer.end();
-          timer.endFrame();
-        });
-        out[i]!.push(...(result.passes.variant ?? []));
-      }
-    }
-    for (const dispose of disposers) dispose();
-    triangle.dispose();
-    resources.dispose();
-    return out;
-  },
-  /**
    * The G-buffer at every `stride`-th pixel of each `stride`-th row (GL order, from stride / 2),
    * with the camera: what the ray-traced reference needs for the RMSE column.
    */
@@ -214,7 +131,7 @@ const api = {
     const { scene, camera, pipeline } = state!;
     const params = withParams(defaultParams(), patch);
     pipeline.render(scene, camera, params);
-    const ao = pipeline.readObscurance();
+    const ao = probe.read(pipeline, camera, params);
     const out: number[] = [];
     for (let y = stride >> 1; y < pipeline.height; y += stride) for (let x = stride >> 1; x < pipeline.width; x += stride) out.push(ao[(y * pipeline.width + x) * 4]!);
     return out;

@@ -3,7 +3,7 @@
  * bench/main.ts: three.js GTAOPass, SAOPass and SSAOPass, and N8AO, each in three's
  * EffectComposer after a RenderPass, at their own defaults. Timed as whole frames (GPU timer
  * query around composer.render, and readPixels-synced wall time), because their passes are not
- * ours to split. window.alchemyPeers is what scripts/bench.ts calls.
+ * ours to split. window.alchemyPeers is what bench/run.ts calls.
  */
 import * as THREE from 'three';
 import { EffectComposer } from 'three/examples/jsm/postprocessing/EffectComposer.js';
@@ -14,7 +14,8 @@ import { SSAOPass } from 'three/examples/jsm/postprocessing/SSAOPass.js';
 import { OutputPass } from 'three/examples/jsm/postprocessing/OutputPass.js';
 import { N8AOPass } from 'n8ao';
 import { buildRoom, createGpuTimer, orbitCamera, orbitEye, ROOM } from 'alchemy-ao';
-import { canvasToPngBase64 } from '../tools/encode.js';
+import { canvasToPngBase64 } from '../harness/in-page/encode.js';
+import { settleTimer } from '../harness/in-page/timing.js';
 
 export const PEERS = ['plain render', 'three GTAOPass', 'three SAOPass', 'three SSAOPass', 'N8AO default', 'N8AO 8 samples'] as const;
 type Peer = (typeof PEERS)[number];
@@ -86,15 +87,7 @@ const api = {
     const gl = renderer!.getContext() as WebGL2RenderingContext;
     const timer = createGpuTimer(gl);
     /** Every timed frame's GPU ms, once the GPU has answered them all. */
-    const drain = async () => {
-      const out: number[] = [];
-      for (let tries = 0; timer.pending > 0 && tries < 2000; tries++) {
-        timer.endFrame();
-        out.push(...timer.drain().map((f) => f.get('frame')!));
-        await new Promise((resolve) => setTimeout(resolve, 0));
-      }
-      return [...out, ...timer.drain().map((f) => f.get('frame')!)];
-    };
+    const drain = async () => (await settleTimer(timer)).map((f) => f.get('frame')!);
     const pixel = new Uint8Array(4);
     const draw = () => {
       timer.begin('frame');

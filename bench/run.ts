@@ -12,13 +12,6 @@
  *                    --only TEXT   (only the configurations whose name contains TEXT)
  *                    --peers A,B   (only the peers whose name contains A or B)
  *                    --no-rmse     (skip the ray-traced reference and the RMSE column)
- *   npm run bench -- --ao-variants a.glsl,b.glsl [--sizes WxH --frames N --rounds R]
- *                    speed work's A/B: Alchemy pass variants (same uniforms as
- *                    shaders/alchemy.frag.glsl, chunks from shaders/chunks) timed against each
- *                    other on the room, in turns on one page; prints their medians and exits
- *   npm run bench -- --blur-variants a.glsl,b.glsl [...]
- *                    the same for separable filter variants (as shaders/separable-blur.frag.glsl),
- *                    both directions of the default bilateral over the default AO
  *
  * Rounds: every configuration of a size (ours on each scene, and every peer, each on its own
  * page, all open at once) runs a few frames, then the next one, and the whole sequence repeats.
@@ -36,12 +29,14 @@ import { FILTERS, type Params } from '../src/params.js';
 import { buildRoom } from '../src/scene/builtin.js';
 import type { MeshData } from '../src/scene/mesh.js';
 import { parseObj } from '../src/scene/obj.js';
-import { rmse } from '../study/metrics.js';
-import { groundTruthAt, pointsAt } from '../study/reference.js';
-import { launchBrowser, openPage, startDemoServer, withoutKnownSceneNoise } from '../tools/harness.js';
-import { repoRoot, sharedModelsDir } from '../tools/paths.js';
+import { parseArgs } from '../harness/args.js';
+import { machineInfo } from '../harness/machine.js';
+import { rmse, srgbToLinear } from '../harness/metrics.js';
+import { groundTruthAt, pointsAt } from '../harness/truth/reference.js';
+import { launchBrowser, openPage, startDemoServer, withoutKnownSceneNoise } from '../harness/browser.js';
+import { repoRoot, sharedModelsDir } from '../harness/paths.js';
 
-/** Exported as types only (scripts/bench-table.ts reads bench.json with them). */
+/** Exported as types only (scripts/docs.ts reads bench.json with them). */
 export interface Stat {
   median: number;
   min: number;
@@ -65,12 +60,7 @@ export interface Row {
   rmse?: number;
 }
 
-const args = process.argv.slice(2);
-const flag = (name: string) => args.includes(`--${name}`);
-const option = (name: string) => {
-  const i = args.indexOf(`--${name}`);
-  return i >= 0 ? args[i + 1] : undefined;
-};
+const { flag, option } = parseArgs();
 const quick = flag('quick');
 const outDir = resolve(option('out') ?? join(repoRoot, 'bench/out'));
 const frames = Number(option('frames') ?? (quick ? 2 : 21));
@@ -197,7 +187,7 @@ function peerSamples(png: Buffer, stride: number): Float32Array {
   for (let y = stride >> 1; y < image.height; y += stride) {
     for (let x = stride >> 1; x < image.width; x += stride) {
       const c = image.data[((image.height - 1 - y) * image.width + x) * 4]! / 255;
-      out.push(c <= 0.04045 ? c / 12.92 : ((c + 0.055) / 1.055) ** 2.4);
+      out.push(srgbToLinear(c));
     }
   }
   return Float32Array.from(out);
@@ -224,22 +214,6 @@ async function open(file: string, ready: string, api: string, width: number, hei
   return { page, problems, call, front };
 }
 
-const variantKind = option('ao-variants') ? 'ao' : option('blur-variants') ? 'blur' : undefined;
-const variantFiles = option(`${variantKind}-variants`)?.split(',');
-if (variantKind && variantFiles) {
-  const [width, height] = sizes[0]!;
-  try {
-    const p = await open('index.html', 'alchemyBenchReady', 'alchemyBench', width, height);
-    await p.call('setup', width, height);
-    const times = await p.front<number[][]>('variants', variantKind, variantFiles.map((f) => readFileSync(f, 'utf8')), framesPerRound, warmup, rounds);
-    const base = median(times[0]!);
-    for (const [i, t] of times.entries()) console.log(`${variantFiles[i]}: median ${median(t).toFixed(1)} ms (${Math.min(...t).toFixed(1)}-${Math.max(...t).toFixed(1)}), ${(median(t) / base).toFixed(3)}x the first, ${t.length} frames`);
-  } finally {
-    await browser.close();
-    await server.close();
-  }
-  process.exit(0);
-}
 mkdirSync(outDir, { recursive: true });
 
 try {
@@ -357,7 +331,7 @@ function targets(): { name: string; value: number; limit: number; met: boolean }
 }
 
 const targetList = targets();
-const report = { date: new Date().toISOString(), quick, frames, rounds, framesPerRound, warmup, machine: { node: process.version, platform: process.platform, arch: process.arch }, ...info, references: Object.fromEntries([...truths].map(([k, t]) => [k, { points: t.ao.length, rays: RMSE_RAYS, standardError: t.standardError }])), targets: targetList, rows };
+const report = { date: new Date().toISOString(), quick, frames, rounds, framesPerRound, warmup, machine: machineInfo(), ...info, references: Object.fromEntries([...truths].map(([k, t]) => [k, { points: t.ao.length, rays: RMSE_RAYS, standardError: t.standardError }])), targets: targetList, rows };
 writeFileSync(join(outDir, 'bench.json'), `${JSON.stringify(report, null, 2)}\n`);
 
 // The terminal table: per-pass GPU medians (min-max), and the synced wall time.

@@ -16,7 +16,7 @@ import { mkdtempSync, rmSync } from 'node:fs';
 import { tmpdir } from 'node:os';
 import { dirname, extname, join, normalize, resolve, sep } from 'node:path';
 import { fileURLToPath } from 'node:url';
-import { chromeFlags, findChrome } from './chrome.js';
+import { chromeFlags, findChrome } from '../harness/chrome.js';
 
 const USAGE = `usage: alchemy-ao render <scene.obj> --out <file.png> [--width N] [--height N]
          [--camera tx,ty,tz,distance,azimuth,elevation,fov] [--<setting> <value> ...]

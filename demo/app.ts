@@ -8,17 +8,36 @@
  * build leaves the last good settings in place.
  */
 import { mat4, vec4 } from 'gl-matrix';
-import { assertNoGlError, describeContext } from '../src/gl/context.js';
-import { ShaderError } from '../src/gl/program.js';
-import { defaultParams, withParams, type Params } from '../src/params.js';
-import { createPipeline, type Pipeline } from '../src/pipeline.js';
-import { PLANE, ROOM, ROOM_FILES, buildPlane, type BuiltinScene } from '../src/scene/builtin.js';
-import { orbitAround, orbitCamera, type Camera, type OrbitState } from '../src/scene/camera.js';
-import { createGpuScene, type GpuScene } from '../src/scene/gpu.js';
-import { loadObj, type LoadProgress } from '../src/scene/load.js';
-import { FILES_ORIGIN, filesFetch, pickObj } from '../src/scene/files.js';
-import { createGpuTimer, type GpuTimer } from '../src/gl/timer.js';
-import { boundingSphere, type MeshData } from '../src/scene/mesh.js';
+import {
+  assertNoGlError,
+  boundingSphere,
+  buildPlane,
+  createGpuScene,
+  createGpuTimer,
+  createPipeline,
+  defaultParams,
+  filesFetch,
+  FILES_ORIGIN,
+  loadObj,
+  orbitAround,
+  orbitCamera,
+  pickObj,
+  PLANE,
+  ROOM,
+  ROOM_FILES,
+  ShaderError,
+  withParams,
+  type BuiltinScene,
+  type Camera,
+  type GpuScene,
+  type GpuTimer,
+  type LoadProgress,
+  type MeshData,
+  type OrbitState,
+  type Params,
+  type Pipeline,
+} from 'alchemy-ao';
+import type { DemoScene } from './settings.js';
 
 /** A scene as the app keeps it: CPU data (to rebuild after a context loss) and its GPU copy. */
 interface SceneRecord {
@@ -26,6 +45,7 @@ interface SceneRecord {
   mesh: MeshData;
   images: Map<string, ImageBitmap>;
   gpu: GpuScene;
+  /** Bounding-sphere radius, scene units: the camera's clip range and the panel's length sliders follow it. */
   radius: number;
   orbit: OrbitState;
   probes: BuiltinScene['probes'];
@@ -34,22 +54,28 @@ interface SceneRecord {
 export interface AppEvents {
   message(kind: 'error' | 'warning' | 'info', text: string): void;
   progress?(progress: LoadProgress): void;
+  /** A new scene replaced the old one. */
+  sceneChanged?(label: string, radius: number): void;
 }
 
 export interface App {
   readonly gl: WebGL2RenderingContext;
   readonly params: Params;
   readonly sceneLabel: string;
+  /** The current scene's bounding-sphere radius, scene units. */
+  readonly sceneRadius: number;
   orbit: OrbitState;
   readonly pipeline: Pipeline;
   /** Validates and applies a patch; throws (and changes nothing) when a value is invalid. */
   setParams(patch: Partial<Params>): void;
   /** Loads a built-in scene; on failure the current scene stays. */
-  loadBuiltin(name: Params['scene']): Promise<void>;
+  loadBuiltin(name: DemoScene): Promise<void>;
   /** Loads an OBJ by URL; on failure the current scene stays and the error is reported. */
   loadUrl(url: string): Promise<boolean>;
   /** Loads an OBJ (with its MTL and textures) from picked or dropped files. */
   loadFiles(files: readonly File[]): Promise<boolean>;
+  /** Shows a mesh built in memory, framed by its bounds. */
+  loadMesh(mesh: MeshData, label: string, orbit?: OrbitState): void;
   /** GPU time per pass of the latest measured frame (empty without timer queries). */
   readonly timer: GpuTimer;
   camera(): Camera;
@@ -63,62 +89,125 @@ export interface App {
 
 export const ROOM_URL = `./models/room/${ROOM_FILES.obj}`;
 
+/** The scene slot: what is shown, replaced only by a scene that has fully loaded. */
+function createSceneSlot(gl: WebGL2RenderingContext, events: AppEvents) {
+  let current: SceneRecord | undefined;
+  const adopt = (record: Omit<SceneRecord, 'gpu'>) => {
+    const gpu = createGpuScene(gl, record.mesh, record.images);
+    current?.gpu.dispose();
+    current = { ...record, gpu };
+    for (const warning of record.mesh.warnings) events.message('warning', warning);
+    events.sceneChanged?.(record.label, record.radius);
+  };
+  const loadModel = async (url: string, builtin?: BuiltinScene, fetchFn?: typeof fetch): Promise<boolean> => {
+    try {
+      const { mesh, images } = await loadObj(url, { ...(events.progress ? { onProgress: events.progress } : {}), ...(fetchFn ? { fetch: fetchFn } : {}) });
+      adopt({ label: mesh.name, mesh, images, radius: boundingSphere(mesh.bounds).radius, orbit: builtin?.orbit ?? orbitAround(mesh.bounds), probes: builtin?.probes ?? {} });
+      return true;
+    } catch (error) {
+      events.message('error', `${(error as Error).message}${current ? ` (still showing ${current.label})` : ''}`);
+      return false;
+    }
+  };
+  return {
+    get current() {
+      return current;
+    },
+    adopt,
+    loadModel,
+    /** After a context loss: the same scene uploaded again into the new context. */
+    reupload() {
+      if (current) current = { ...current, gpu: createGpuScene(gl, current.mesh, current.images) };
+    },
+  };
+}
 
-export async function createApp(canvas: HTMLCanvasElement, initial: Partial<Params>, initialOrbit: OrbitState | undefined, events: AppEvents, checked: boolean): Promise<App> {
+/** The GPU side the app renders with; rebuilt by the same create path after a context loss. */
+function createGpu(gl: WebGL2RenderingContext, canvas: HTMLCanvasElement) {
+  return { pipeline: createPipeline(gl, canvas.width, canvas.height), timer: createGpuTimer(gl) };
+}
+
+/**
+ * This page owns the context, so on a loss it asks for the context back and rendering stops;
+ * on restore, `restore` runs the create path again.
+ */
+function watchContext(canvas: HTMLCanvasElement, events: AppEvents, restore: () => void): { readonly lost: boolean } {
+  let lost = false;
+  canvas.addEventListener('webglcontextlost', (event) => {
+    event.preventDefault();
+    lost = true;
+    events.message('warning', 'WebGL context lost; waiting for it to come back');
+  });
+  canvas.addEventListener('webglcontextrestored', () => {
+    restore();
+    lost = false;
+    events.message('info', 'WebGL context restored');
+  });
+  return {
+    get lost() {
+      return lost;
+    },
+  };
+}
+
+/** The ways a scene arrives; each resolves to the orbit that frames it, or undefined when it failed (the old scene stays). */
+function createLoaders(scene: ReturnType<typeof createSceneSlot>, events: AppEvents) {
+  const inMemory = (label: string, mesh: MeshData, orbit: OrbitState, probes: BuiltinScene['probes'] = {}) => {
+    scene.adopt({ label, mesh, images: new Map(), radius: boundingSphere(mesh.bounds).radius, orbit, probes });
+    return orbit;
+  };
+  const fromUrl = async (url: string, builtin?: BuiltinScene, fetchFn?: typeof fetch) => ((await scene.loadModel(url, builtin, fetchFn)) ? scene.current!.orbit : undefined);
+  return {
+    builtin: (name: DemoScene) => (name === 'room' ? fromUrl(ROOM_URL, ROOM) : Promise.resolve(inMemory('plane', buildPlane(), PLANE.orbit, PLANE.probes))),
+    url: (url: string) => fromUrl(url),
+    async files(files: readonly File[]) {
+      let obj: File;
+      try {
+        obj = pickObj(files);
+      } catch (error) {
+        events.message('error', (error as Error).message);
+        return undefined;
+      }
+      return fromUrl(new URL(obj.name, FILES_ORIGIN).href, undefined, filesFetch(files));
+    },
+    mesh: (mesh: MeshData, label: string, orbit?: OrbitState) => inMemory(label, mesh, orbit ?? orbitAround(mesh.bounds)),
+  };
+}
+
+export async function createApp(canvas: HTMLCanvasElement, initial: Partial<Params>, initialOrbit: OrbitState | undefined, events: AppEvents, checked: boolean, firstScene: DemoScene = 'room'): Promise<App> {
   const context = canvas.getContext('webgl2', { antialias: false, alpha: false, preserveDrawingBuffer: false });
   if (!context) throw new Error('alchemy-ao demo: this browser has no WebGL2');
   const gl = context;
   let params = withParams(defaultParams(), initial);
   /** The last settings a frame rendered with: where a failed shader build falls back to. */
   let lastGood = params;
-  let pipeline = createPipeline(gl, canvas.width, canvas.height);
-  let timer = createGpuTimer(gl);
-  let scene: SceneRecord | undefined;
+  let gpu = createGpu(gl, canvas);
+  const scene = createSceneSlot(gl, events);
+  const load = createLoaders(scene, events);
   let orbit: OrbitState = ROOM.orbit;
-  let lost = false;
-
-  const upload = (mesh: MeshData, images: Map<string, ImageBitmap>) => createGpuScene(gl, mesh, images);
-
-  const adopt = (record: Omit<SceneRecord, 'gpu'>) => {
-    const gpu = upload(record.mesh, record.images);
-    scene?.gpu.dispose();
-    scene = { ...record, gpu };
-    orbit = record.orbit;
-    for (const warning of record.mesh.warnings) events.message('warning', warning);
+  /** Shows the orbit a load framed the new scene with; false when the load failed. */
+  const framed = (next: OrbitState | undefined) => {
+    if (next) orbit = next;
+    return next !== undefined;
   };
+  const contextState = watchContext(canvas, events, () => {
+    gpu = createGpu(gl, canvas);
+    scene.reupload();
+  });
 
-  const loadModel = async (url: string, builtin?: BuiltinScene, fetchFn?: typeof fetch): Promise<boolean> => {
+  /** One frame; a program that fails to build for these settings falls back to the last good ones. */
+  const renderFrame = (record: SceneRecord) => {
     try {
-      const { mesh, images } = await loadObj(url, { ...(events.progress ? { onProgress: events.progress } : {}), ...(fetchFn ? { fetch: fetchFn } : {}) });
-      adopt({
-        label: mesh.name,
-        mesh,
-        images,
-        radius: boundingSphere(mesh.bounds).radius,
-        orbit: builtin?.orbit ?? orbitAround(mesh.bounds),
-        probes: builtin?.probes ?? {},
-      });
-      return true;
+      gpu.pipeline.render(record.gpu, app.camera(), params, undefined, gpu.timer);
+      lastGood = params;
     } catch (error) {
-      events.message('error', `${(error as Error).message}${scene ? ` (still showing ${scene.label})` : ''}`);
-      return false;
+      // A driver's loop or uniform limit: say so, go back to the last settings that rendered.
+      if (!(error instanceof ShaderError) || params === lastGood) throw error;
+      events.message('error', `${error.message.split('\n')[0]} (settings reverted)`);
+      params = lastGood;
+      gpu.pipeline.render(record.gpu, app.camera(), params, undefined, gpu.timer);
     }
   };
-
-  canvas.addEventListener('webglcontextlost', (event) => {
-    // This page owns the context, so it asks for it back; rendering stops until then.
-    event.preventDefault();
-    lost = true;
-    events.message('warning', 'WebGL context lost; waiting for it to come back');
-  });
-  canvas.addEventListener('webglcontextrestored', () => {
-    // The same create path as start-up: new pipeline, the current scene uploaded again.
-    pipeline = createPipeline(gl, canvas.width, canvas.height);
-    timer = createGpuTimer(gl);
-    if (scene) scene = { ...scene, gpu: upload(scene.mesh, scene.images) };
-    lost = false;
-    events.message('info', 'WebGL context restored');
-  });
 
   const app: App = {
     gl,
@@ -126,7 +215,10 @@ export async function createApp(canvas: HTMLCanvasElement, initial: Partial<Para
       return params;
     },
     get sceneLabel() {
-      return scene?.label ?? 'no scene';
+      return scene.current?.label ?? 'no scene';
+    },
+    get sceneRadius() {
+      return scene.current?.radius ?? 10;
     },
     get orbit() {
       return orbit;
@@ -135,57 +227,28 @@ export async function createApp(canvas: HTMLCanvasElement, initial: Partial<Para
       orbit = next;
     },
     get pipeline() {
-      return pipeline;
+      return gpu.pipeline;
     },
     get lost() {
-      return lost;
+      return contextState.lost;
     },
     get timer() {
-      return timer;
+      return gpu.timer;
     },
     setParams(patch) {
-      const next = withParams(params, patch);
-      const sceneChanged = next.scene !== params.scene;
-      params = next;
-      if (sceneChanged) void app.loadBuiltin(next.scene);
+      params = withParams(params, patch);
     },
-    async loadBuiltin(name) {
-      if (name === 'room') {
-        await loadModel(ROOM_URL, ROOM);
-      } else {
-        const mesh = buildPlane();
-        adopt({ label: 'plane', mesh, images: new Map(), radius: boundingSphere(mesh.bounds).radius, orbit: PLANE.orbit, probes: PLANE.probes });
-      }
-    },
-    loadUrl: (url) => loadModel(url),
-    async loadFiles(files) {
-      let obj: File;
-      try {
-        obj = pickObj(files);
-      } catch (error) {
-        events.message('error', (error as Error).message);
-        return false;
-      }
-      return loadModel(new URL(obj.name, FILES_ORIGIN).href, undefined, filesFetch(files));
-    },
-    camera() {
-      return orbitCamera(orbit, canvas.width / canvas.height, scene?.radius ?? 10);
-    },
+    loadBuiltin: async (name) => void framed(await load.builtin(name)),
+    loadUrl: async (url) => framed(await load.url(url)),
+    loadFiles: async (files) => framed(await load.files(files)),
+    loadMesh: (mesh, label, meshOrbit) => void framed(load.mesh(mesh, label, meshOrbit)),
+    camera: () => orbitCamera(orbit, canvas.width / canvas.height, app.sceneRadius),
     render() {
-      if (lost || !scene) return 0;
+      const record = scene.current;
+      if (contextState.lost || !record) return 0;
       const start = performance.now();
-      pipeline.resize(canvas.width, canvas.height);
-      try {
-        pipeline.render(scene.gpu, app.camera(), params, undefined, timer);
-        lastGood = params;
-      } catch (error) {
-        // A program that fails to build for these settings (a driver's loop or uniform limit):
-        // say so, go back to the last settings that rendered, and render those instead.
-        if (!(error instanceof ShaderError) || params === lastGood) throw error;
-        events.message('error', `${error.message.split('\n')[0]} (settings reverted)`);
-        params = lastGood;
-        pipeline.render(scene.gpu, app.camera(), params, undefined, timer);
-      }
+      gpu.pipeline.resize(canvas.width, canvas.height);
+      renderFrame(record);
       if (checked) assertNoGlError(gl, 'the frame');
       return performance.now() - start;
     },
@@ -194,11 +257,9 @@ export async function createApp(canvas: HTMLCanvasElement, initial: Partial<Para
       const clip = vec4.transformMat4(vec4.create(), [point[0], point[1], point[2], 1], mat4.multiply(mat4.create(), camera.projection, camera.view));
       return [((clip[0] / clip[3]) * 0.5 + 0.5) * canvas.width, ((clip[1] / clip[3]) * 0.5 + 0.5) * canvas.height];
     },
-    probes: () => scene?.probes ?? {},
+    probes: () => scene.current?.probes ?? {},
   };
-  await app.loadBuiltin(params.scene);
+  await app.loadBuiltin(firstScene);
   if (initialOrbit) orbit = initialOrbit;
   return app;
 }
-
-export { describeContext };

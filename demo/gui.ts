@@ -1,16 +1,17 @@
 /**
- * The lil-gui panel, built from the schema: presets and actions on top, then one folder per
- * group with one controller per parameter, each with its documentation as a tooltip. No range
- * or default is written here.
+ * The lil-gui panel, built from the schema (and the demo's own settings): presets and actions on
+ * top, then one folder per group with one controller per setting, each with its documentation as
+ * a tooltip. No range or default is written here; a length's slider follows the scene's size.
  */
 import GUI, { type Controller } from 'lil-gui';
-import { paramNames, schema, type ParamGroup, type ParamName, type ParamSpec, type Params } from '../src/params.js';
-import { PRESET_NAMES, type PresetName } from '../src/presets.js';
+import { paramNames, schema, PRESET_NAMES, type NumberParam, type ParamGroup, type ParamName, type ParamSpec, type Params, type PresetName } from 'alchemy-ao';
+import { demoSettings, type DemoScene } from './settings.js';
 
 const FOLDERS: Record<ParamGroup, string> = { ao: 'Ambient obscurance', blur: 'Filter', shading: 'Shading', view: 'View' };
 
 export interface PanelActions {
   change(name: ParamName, value: unknown): void;
+  scene(name: DemoScene): void;
   preset(name: PresetName): void;
   openFiles(): void;
   screenshot(): void;
@@ -19,48 +20,65 @@ export interface PanelActions {
 export interface Panel {
   /** Shows `params` (after a change that did not come from the panel). */
   refresh(params: Params): void;
+  /** Fits the length sliders to a scene of this bounding radius. */
+  fitScene(radius: number): void;
   dispose(): void;
 }
 
-export function createPanel(params: Params, actions: PanelActions): Panel {
+/** The slider's upper end: the schema's max, or for an unbounded setting its sliderMax (times the scene's radius for a length). */
+function sliderMax(spec: NumberParam, sceneRadius: number): number {
+  if (Number.isFinite(spec.max)) return spec.max;
+  return (spec.sliderMax ?? 1) * (spec.length ? sceneRadius : 1);
+}
+
+function addController(folder: GUI, model: Record<string, unknown>, name: string, spec: ParamSpec, sceneRadius: number): Controller {
+  switch (spec.kind) {
+    case 'number':
+      return folder.add(model, name, spec.min, sliderMax(spec, sceneRadius), spec.length ? Math.min(spec.step, sliderMax(spec, sceneRadius) / 1000) : spec.step);
+    case 'enum':
+      return folder.add(model, name, [...spec.options]);
+    case 'boolean':
+      return folder.add(model, name);
+    case 'color':
+      return folder.addColor(model, name);
+  }
+}
+
+export function createPanel(params: Params, scene: DemoScene, sceneRadius: number, actions: PanelActions): Panel {
   const gui = new GUI({ title: 'alchemy-ao' });
-  const model = structuredClone(params) as Record<string, unknown>;
+  const model = { ...structuredClone(params), scene } as Record<string, unknown>;
   const top = { preset: 'default' as PresetName, 'open OBJ + MTL + textures...': actions.openFiles, 'save screenshot (PNG + JSON)': actions.screenshot };
-  gui.add(top, 'preset', PRESET_NAMES).onChange((name: PresetName) => actions.preset(name)).domElement.title = "Apply a named parameter set: the thesis' settings, or the defaults.";
+  gui.add(top, 'preset', PRESET_NAMES).onChange((name: PresetName) => actions.preset(name)).domElement.title = "Apply a named parameter set: the thesis' settings, the tuned ones, or the defaults.";
   gui.add(top, 'open OBJ + MTL + textures...');
   gui.add(top, 'save screenshot (PNG + JSON)');
   const folders = new Map<ParamGroup, GUI>();
+  const folder = (group: ParamGroup) => folders.get(group) ?? folders.set(group, gui.addFolder(FOLDERS[group])).get(group)!;
   const controllers: Controller[] = [];
+  const lengths: { controller: Controller; spec: NumberParam }[] = [];
   for (const name of paramNames) {
     const spec: ParamSpec = schema[name];
-    let folder = folders.get(spec.group);
-    if (!folder) folders.set(spec.group, (folder = gui.addFolder(FOLDERS[spec.group])));
-    let controller: Controller;
-    switch (spec.kind) {
-      case 'number':
-        controller = folder.add(model, name, spec.min, spec.max, spec.step);
-        break;
-      case 'enum':
-        controller = folder.add(model, name, [...spec.options]);
-        break;
-      case 'boolean':
-        controller = folder.add(model, name);
-        break;
-      case 'color':
-        controller = folder.addColor(model, name);
-        break;
-    }
+    const controller = addController(folder(spec.group), model, name, spec, sceneRadius);
     controller.name(spec.label + (spec.compileTime ? ' *' : ''));
     controller.domElement.title = spec.doc + (spec.compileTime ? ' (* rebuilds a shader)' : '');
     // Sliders report every step; recompiling a shader per step would stall the tab.
     if (spec.compileTime && spec.kind === 'number') controller.onFinishChange((value: unknown) => actions.change(name, value));
     else controller.onChange((value: unknown) => actions.change(name, Array.isArray(value) ? [...value] : value));
+    if (spec.kind === 'number' && spec.length) lengths.push({ controller, spec });
     controllers.push(controller);
   }
+  const sceneSpec = demoSettings.scene;
+  const sceneController = folder(sceneSpec.group).add(model, 'scene', [...sceneSpec.options]).name(sceneSpec.label).onChange((name: DemoScene) => actions.scene(name));
+  sceneController.domElement.title = sceneSpec.doc;
   return {
     refresh(next) {
       for (const name of paramNames) model[name] = structuredClone(next[name]);
       for (const controller of controllers) controller.updateDisplay();
+    },
+    fitScene(radius) {
+      for (const { controller, spec } of lengths) {
+        const max = sliderMax(spec, radius);
+        controller.max(max).step(Math.min(spec.step, max / 1000)).updateDisplay();
+      }
     },
     dispose: () => gui.destroy(),
   };

@@ -4,7 +4,7 @@
  * where present), and a small history graph. Text only (textContent), so nothing from a file
  * name or an MTL reaches the page as HTML.
  */
-import { paramNames, schema, type Params } from '../src/params.js';
+import { paramNames, schema, type Params } from 'alchemy-ao';
 
 export interface HudFrame {
   params: Params;

@@ -1,29 +1,28 @@
 /**
  * The demo page: the app, the panel, the overlay, the orbit controls, file drop and the URL.
- * With `?test` it renders a fixed number of frames at a fixed size instead, and exposes
- * window.alchemyTest so headless tests (tests/browser) can set parameters, render and read
- * buffers back.
+ * With `?test` it renders a fixed number of frames at a fixed size instead, and loads the
+ * headless tests' in-page API (harness/in-page/test-api.ts) so they can set parameters, render
+ * and read buffers back; the interactive page never loads it.
  */
-import { describeContext } from '../src/gl/context.js';
-import type { ParamName, Params } from '../src/params.js';
-import { PRESETS } from '../src/presets.js';
-import { orbitRotate, orbitZoom } from '../src/scene/camera.js';
+import { describeContext, orbitRotate, orbitZoom, PRESETS, type ParamName, type Params } from 'alchemy-ao';
 import { createApp, type App } from './app.js';
 import { createPanel } from './gui.js';
 import { createHud, createMessages } from './hud.js';
-import { exposeTestApi } from './test-api.js';
-import { parseQuery, toQuery } from './url.js';
+import type { DemoScene } from './settings.js';
+import { parseQuery, toQuery, type DemoOptions } from './url.js';
 
 const canvas = document.getElementById('canvas') as HTMLCanvasElement;
 const messages = createMessages(document.getElementById('messages')!);
 const progress = document.getElementById('progress')!;
 const { patch, orbit, options, problems } = parseQuery(location.search);
+/** The built-in scene the panel last chose (the URL carries it). */
+let shownScene: DemoScene = options.scene;
 
 export async function captureScreenshot(app: App): Promise<{ png: Blob; json: string }> {
   app.render();
   // toBlob in the same task as the render: the drawing buffer is not preserved past it.
   const png = await new Promise<Blob>((resolve, reject) => canvas.toBlob((blob) => (blob ? resolve(blob) : reject(new Error('canvas.toBlob failed'))), 'image/png'));
-  const query = toQuery(app.params, app.orbit);
+  const query = toQuery(app.params, app.orbit, shownScene);
   const json = JSON.stringify({ params: app.params, camera: app.orbit, scene: app.sceneLabel, url: `${location.origin}${location.pathname}?${query}` }, null, 2);
   return { png, json };
 }
@@ -96,81 +95,39 @@ function attachFiles(app: App): () => void {
   return () => input.click();
 }
 
-async function main() {
+/** Test mode draws at a fixed size; the interactive page follows the canvas's CSS size. */
+function sizeCanvas(options: DemoOptions) {
   if (options.test) {
     document.body.classList.add('test');
     canvas.style.width = `${options.width}px`;
     canvas.style.height = `${options.height}px`;
     canvas.width = options.width;
     canvas.height = options.height;
-  } else {
-    const fit = () => {
-      const dpr = Math.min(window.devicePixelRatio || 1, 2);
-      canvas.width = Math.max(1, Math.round(canvas.clientWidth * dpr));
-      canvas.height = Math.max(1, Math.round(canvas.clientHeight * dpr));
-    };
-    fit();
-    new ResizeObserver(fit).observe(canvas);
-  }
-
-  const app = await createApp(
-    canvas,
-    patch,
-    orbit,
-    {
-      message: (kind, text) => messages.show(kind, text),
-      progress: ({ stage, done, total }) => {
-        progress.textContent = stage === 'done' ? '' : `loading: ${stage} (${done}/${total})`;
-      },
-    },
-    options.test,
-  );
-  for (const problem of problems) messages.show('warning', problem);
-  if (options.obj) await app.loadUrl(options.obj);
-  const openFiles = attachFiles(app);
-
-  if (options.test) {
-    exposeTestApi(app, canvas, messages, captureScreenshot);
-    for (let i = 0; i < options.frames; i++) app.render();
-    Object.assign(window, { alchemyReady: true });
     return;
   }
-
-  const info = describeContext(app.gl);
-  const hud = createHud(document.getElementById('hud')!, { renderer: info.renderer, vendor: info.vendor, browser: navigator.userAgent.replace(/^.*\) (?=\S+\/[\d.]+ \S+\/[\d.]+$)/, '') });
-  const apply = (next: Partial<Params>) => {
-    try {
-      app.setParams(next);
-    } catch (error) {
-      messages.show('error', (error as Error).message);
-    }
-    panel.refresh(app.params);
+  const fit = () => {
+    const dpr = Math.min(window.devicePixelRatio || 1, 2);
+    canvas.width = Math.max(1, Math.round(canvas.clientWidth * dpr));
+    canvas.height = Math.max(1, Math.round(canvas.clientHeight * dpr));
   };
-  const panel = createPanel(app.params, {
-    change: (name: ParamName, value: unknown) => apply({ [name]: value } as Partial<Params>),
-    preset: (name) => apply(PRESETS[name]),
-    openFiles,
-    screenshot: () => {
-      captureScreenshot(app)
-        .then(({ png, json }) => {
-          download(png, 'alchemy-ao.png');
-          download(new Blob([json], { type: 'application/json' }), 'alchemy-ao.json');
-        })
-        .catch((error: unknown) => messages.show('error', String(error)));
-    },
-  });
-  attachControls(app);
+  fit();
+  new ResizeObserver(fit).observe(canvas);
+}
 
-  // The URL follows the state, at most twice a second (browsers throttle history updates).
+/** The URL follows the state, at most twice a second (browsers throttle history updates). */
+function syncUrl(app: App) {
   let shownQuery = location.search.replace(/^\?/, '');
   setInterval(() => {
-    const query = [toQuery(app.params, app.orbit), options.obj ? `obj=${encodeURIComponent(options.obj)}` : ''].filter(Boolean).join('&');
+    const query = [toQuery(app.params, app.orbit, shownScene), options.obj ? `obj=${encodeURIComponent(options.obj)}` : ''].filter(Boolean).join('&');
     if (query !== shownQuery) {
       history.replaceState(null, '', `${location.pathname}${query ? `?${query}` : ''}`);
       shownQuery = query;
     }
   }, 500);
+}
 
+/** The animation loop: render, refresh the panel when the app reverted a setting, update the overlay. */
+function runLoop(app: App, panel: ReturnType<typeof createPanel>, hud: ReturnType<typeof createHud>) {
   let previous = 0;
   let shown = app.params;
   const frame = (now: number) => {
@@ -189,6 +146,73 @@ async function main() {
     requestAnimationFrame(frame);
   };
   requestAnimationFrame(frame);
+}
+
+/** The page a person uses: overlay, panel, controls, URL and the loop. */
+function startInteractive(app: App, openFiles: () => void, fitScene: { current?: (radius: number) => void }) {
+  const info = describeContext(app.gl);
+  const hud = createHud(document.getElementById('hud')!, { renderer: info.renderer, vendor: info.vendor, browser: navigator.userAgent.replace(/^.*\) (?=\S+\/[\d.]+ \S+\/[\d.]+$)/, '') });
+  const apply = (next: Partial<Params>) => {
+    try {
+      app.setParams(next);
+    } catch (error) {
+      messages.show('error', (error as Error).message);
+    }
+    panel.refresh(app.params);
+  };
+  const panel = createPanel(app.params, shownScene, app.sceneRadius, {
+    change: (name: ParamName, value: unknown) => apply({ [name]: value } as Partial<Params>),
+    scene: (name) => {
+      shownScene = name;
+      void app.loadBuiltin(name);
+    },
+    preset: (name) => apply(PRESETS[name]),
+    openFiles,
+    screenshot: () => {
+      captureScreenshot(app)
+        .then(({ png, json }) => {
+          download(png, 'alchemy-ao.png');
+          download(new Blob([json], { type: 'application/json' }), 'alchemy-ao.json');
+        })
+        .catch((error: unknown) => messages.show('error', String(error)));
+    },
+  });
+  fitScene.current = (radius) => panel.fitScene(radius);
+  attachControls(app);
+  syncUrl(app);
+  runLoop(app, panel, hud);
+}
+
+async function main() {
+  sizeCanvas(options);
+  const fitScene: { current?: (radius: number) => void } = {};
+  const app = await createApp(
+    canvas,
+    patch,
+    orbit,
+    {
+      message: (kind, text) => messages.show(kind, text),
+      progress: ({ stage, done, total }) => {
+        progress.textContent = stage === 'done' ? '' : `loading: ${stage} (${done}/${total})`;
+      },
+      sceneChanged: (_label, radius) => fitScene.current?.(radius),
+    },
+    options.test,
+    options.scene,
+  );
+  for (const problem of problems) messages.show('warning', problem);
+  if (options.obj) await app.loadUrl(options.obj);
+  const openFiles = attachFiles(app);
+
+  if (options.test) {
+    // Loaded only here, so the interactive page's bundle carries none of the test API.
+    const { exposeTestApi } = await import('../harness/in-page/test-api.js');
+    exposeTestApi(app, canvas, messages, captureScreenshot);
+    for (let i = 0; i < options.frames; i++) app.render();
+    Object.assign(window, { alchemyReady: true });
+    return;
+  }
+  startInteractive(app, openFiles, fitScene);
 }
 
 main().catch((error: unknown) => {

@@ -1,10 +1,10 @@
 /**
- * The demo's URL: the view state (src/url-state.ts: settings and camera) plus the demo's own
- * switches: ?test&frames=N&w=256&h=256 for headless tests, and ?obj=URL to load a model.
+ * The demo's URL: the view state (the library's settings and camera, `stateFromQuery`) plus the
+ * demo's own: ?scene=room|plane, ?obj=URL to load a model, and ?test&frames=N&w=256&h=256 for
+ * headless tests.
  */
-import type { Params } from '../src/params.js';
-import type { OrbitState } from '../src/scene/camera.js';
-import { stateFromQuery, stateToQuery } from '../src/url-state.js';
+import { stateFromQuery, stateToQuery, type OrbitState, type Params } from 'alchemy-ao';
+import { DEMO_SCENES, demoSettings, type DemoScene } from './settings.js';
 
 export interface DemoOptions {
   /** Headless test mode: fixed size, no animation loop, window.alchemyTest exposed. */
@@ -13,14 +13,19 @@ export interface DemoOptions {
   frames: number;
   width: number;
   height: number;
+  /** The built-in scene shown first. */
+  scene: DemoScene;
   /** An OBJ URL to load instead of the built-in scene. */
   obj?: string;
 }
 
-const SWITCHES = new Set(['test', 'frames', 'w', 'h', 'obj']);
+const SWITCHES = new Set(['test', 'frames', 'w', 'h', 'obj', 'scene']);
 
-/** The query that reopens this view (settings and camera). */
-export const toQuery = stateToQuery;
+/** The query that reopens this view (settings, camera and the built-in scene when not the default). */
+export function toQuery(params: Params, orbit?: OrbitState, scene: DemoScene = demoSettings.scene.value): string {
+  const state = stateToQuery(params, orbit);
+  return scene === demoSettings.scene.value ? state : [state, `scene=${scene}`].filter(Boolean).join('&');
+}
 
 /** Reads settings, the camera and switches from a query string; problems come back as messages. */
 export function parseQuery(search: string): { patch: Partial<Params>; orbit?: OrbitState; options: DemoOptions; problems: string[] } {
@@ -30,9 +35,15 @@ export function parseQuery(search: string): { patch: Partial<Params>; orbit?: Or
     const value = Number(query.get(key));
     return query.has(key) && Number.isInteger(value) && value > 0 ? value : fallback;
   };
+  const asked = query.get('scene');
+  let scene: DemoScene = demoSettings.scene.value;
+  if (asked !== null) {
+    if ((DEMO_SCENES as readonly string[]).includes(asked)) scene = asked as DemoScene;
+    else state.problems.push(`URL: scene '${asked}' is not one of ${DEMO_SCENES.map((s) => `'${s}'`).join(', ')}`);
+  }
   const obj = query.get('obj');
   return {
     ...state,
-    options: { test: query.has('test'), frames: int('frames', 1), width: int('w', 256), height: int('h', 256), ...(obj ? { obj } : {}) },
+    options: { test: query.has('test'), frames: int('frames', 1), width: int('w', 256), height: int('h', 256), scene, ...(obj ? { obj } : {}) },
   };
 }

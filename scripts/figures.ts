@@ -4,9 +4,10 @@
  */
 import { mkdirSync, writeFileSync } from 'node:fs';
 import { join } from 'node:path';
-import { encodePng, openDemo, type Image } from '../tools/demo-page.js';
-import { launchBrowser, startDemoServer } from '../tools/harness.js';
-import { repoRoot } from '../tools/paths.js';
+import { openDemo } from '../harness/demo-page.js';
+import { encodePng, sideBySide, type Image } from '../harness/png.js';
+import { launchBrowser, startDemoServer } from '../harness/browser.js';
+import { repoRoot } from '../harness/paths.js';
 
 interface Figure {
   file: string;
@@ -25,20 +26,6 @@ const FIGURES: Figure[] = [
   { file: 'filters.png', size: { width: 240, height: 180 }, panels: ['none', 'bilateral2d', 'bilateral', 'gaussian', 'box'].map((filter) => ({ ...AO, filter })) },
 ];
 
-/** Places images side by side with a 4-pixel dark gutter. */
-function row(images: Image[]): Image {
-  const gutter = 4;
-  const height = Math.max(...images.map((i) => i.height));
-  const width = images.reduce((w, i) => w + i.width, 0) + gutter * (images.length - 1);
-  const data = new Uint8Array(width * height * 4).fill(0);
-  for (let p = 3; p < data.length; p += 4) data[p] = 255;
-  let x0 = 0;
-  for (const image of images) {
-    for (let y = 0; y < image.height; y++) data.set(image.data.subarray(y * image.width * 4, (y + 1) * image.width * 4), (y * width + x0) * 4);
-    x0 += image.width + gutter;
-  }
-  return { width, height, data };
-}
 
 const server = await startDemoServer();
 const browser = await launchBrowser();
@@ -53,7 +40,7 @@ try {
       if (demo.problems.errors.length) throw new Error(demo.problems.errors.join('\n'));
       await demo.close();
     }
-    writeFileSync(join(repoRoot, 'docs', figure.file), encodePng(row(images)));
+    writeFileSync(join(repoRoot, 'docs', figure.file), encodePng(sideBySide(images)));
     console.log(`wrote docs/${figure.file}`);
   }
 } finally {

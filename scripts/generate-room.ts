@@ -8,7 +8,7 @@ import { join } from 'node:path';
 import { buildRoom, ROOM_FILES } from '../src/scene/builtin.js';
 import { roomTexturePng, roomHeader } from './room-assets.js';
 import { toMtl, toObj } from '../src/scene/procedural.js';
-import { repoRoot } from '../tools/paths.js';
+import { repoRoot } from '../harness/paths.js';
 
 const dir = join(repoRoot, 'public/models/room');
 mkdirSync(dir, { recursive: true });

@@ -1,10 +1,10 @@
 /**
  * Screenshots the interactive demo page (panel, overlay and all) as a person sees it:
- *   npx tsx tools/screenshot.ts out.png [query]
+ *   npx tsx scripts/screenshot.ts out.png [query]
  * Fails when the page reports an error.
  */
 import { writeFileSync } from 'node:fs';
-import { launchBrowser, openPage, startDemoServer } from './harness.js';
+import { launchBrowser, openPage, startDemoServer } from '../harness/browser.js';
 
 const [out = 'screenshot.png', query = ''] = process.argv.slice(2);
 const server = await startDemoServer();

@@ -1,7 +1,7 @@
 /**
  * The package's size as a user's bundle pays for it: each JavaScript file of dist/, minified
  * (esbuild) and gzipped. `npm run size` prints it; tests/package/pack.test.ts holds it to BUDGET.
- * Dependencies (twgl.js, gl-matrix, webgl-obj-loader, lil-gui) are not counted: they stay
+ * Dependencies (package.json "dependencies") are not counted: they stay
  * external in dist/index.js (the parse worker bundles webgl-obj-loader, and is counted).
  */
 import { readdirSync, readFileSync, statSync } from 'node:fs';
@@ -9,7 +9,7 @@ import { join, relative } from 'node:path';
 import { fileURLToPath } from 'node:url';
 import { gzipSync } from 'node:zlib';
 import { transform } from 'esbuild';
-import { repoRoot } from '../tools/paths.js';
+import { repoRoot } from '../harness/paths.js';
 
 /** Minified + gzip bytes allowed for dist/index.js, and for the parse worker. */
 export const BUDGET = { index: 26 * 1024, worker: 24 * 1024 } as const;

@@ -1,10 +1,11 @@
 /**
  * Renders demo views headless to PNG files, for a person to look at:
- *   npx tsx tools/snapshot.ts out.png [key=value ...]   (e.g. debugView=aoRaw w=512 h=512)
+ *   npx tsx scripts/snapshot.ts out.png [key=value ...]   (e.g. debugView=aoRaw w=512 h=512)
  */
 import { writeFileSync } from 'node:fs';
-import { launchBrowser, startDemoServer } from './harness.js';
-import { encodePng, openDemo } from './demo-page.js';
+import { launchBrowser, startDemoServer } from '../harness/browser.js';
+import { openDemo } from '../harness/demo-page.js';
+import { encodePng } from '../harness/png.js';
 
 const [out = 'snapshot.png', ...pairs] = process.argv.slice(2);
 const query = Object.fromEntries(pairs.map((pair) => pair.split('=') as [string, string]));

@@ -3,12 +3,12 @@
  * camera of the query (src/url-state.ts) at ?w x ?h, and leaves window.alchemyRender with the
  * PNG, or with the RMSE against ?compare=URL and a difference image.
  */
-import { canvasToPngBase64 } from '../../tools/encode.js';
+import { canvasToPngBase64 } from '../../harness/in-page/encode.js';
+import { rmse } from '../../harness/metrics.js';
 import { boundingSphere, createGpuScene, createPipeline, defaultParams, loadObj, orbitAround, orbitCamera, stateFromQuery, withParams } from 'alchemy-ao';
 
 const query = new URLSearchParams(location.search);
 const canvas = document.getElementById('canvas') as HTMLCanvasElement;
-
 
 /** RGBA bytes of a PNG, top-down, exactly as stored (no colour management, no premultiplication). */
 async function decode(url: string): Promise<ImageData> {
@@ -42,16 +42,20 @@ async function main() {
     if (reference.width !== canvas.width || reference.height !== canvas.height) throw new Error(`reference is ${reference.width} x ${reference.height}, the render ${canvas.width} x ${canvas.height}`);
     const pixels = new Uint8Array(canvas.width * canvas.height * 4);
     gl.readPixels(0, 0, canvas.width, canvas.height, gl.RGBA, gl.UNSIGNED_BYTE, pixels);
+    // Both images as RGB in [0, 1], rows top-down (GL rows run bottom-up), and the difference x 4
+    // so small drift is visible.
+    const rendered = new Float32Array(canvas.width * canvas.height * 3);
+    const expected = new Float32Array(rendered.length);
     const diff = new ImageData(canvas.width, canvas.height);
-    let sum = 0;
     for (let y = 0; y < canvas.height; y++) {
       for (let x = 0; x < canvas.width; x++) {
-        const a = ((canvas.height - 1 - y) * canvas.width + x) * 4; // GL rows run bottom-up
+        const a = ((canvas.height - 1 - y) * canvas.width + x) * 4;
         const b = (y * canvas.width + x) * 4;
         for (let c = 0; c < 3; c++) {
-          const d = (pixels[a + c]! - reference.data[b + c]!) / 255;
-          sum += d * d;
-          diff.data[b + c] = Math.min(255, Math.abs(d) * 255 * 4); // x4 so small drift is visible
+          const i = (y * canvas.width + x) * 3 + c;
+          rendered[i] = pixels[a + c]! / 255;
+          expected[i] = reference.data[b + c]! / 255;
+          diff.data[b + c] = Math.min(255, Math.abs(rendered[i]! - expected[i]!) * 255 * 4);
         }
         diff.data[b + 3] = 255;
       }
@@ -59,7 +63,7 @@ async function main() {
     const scratch = document.createElement('canvas');
     [scratch.width, scratch.height] = [canvas.width, canvas.height];
     scratch.getContext('2d')!.putImageData(diff, 0, 0);
-    result.rmse = Math.sqrt(sum / (canvas.width * canvas.height * 3));
+    result.rmse = rmse(expected, rendered);
     result.diffPng = await canvasToPngBase64(scratch);
   }
   Object.assign(window, { alchemyRender: result });

@@ -1,0 +1,376 @@
+/**
+ * The generated documentation: docs/study.md, docs/performance.md and docs/parameters.md, and
+ * the README's generated blocks (parameters, the headline study and bench tables), from the
+ * schema and from the last runs' JSON kept in docs/data/.
+ *
+ *   npm run docs:generate                                    regenerate everything from docs/data/
+ *   npm run docs:generate -- --study study/out/study.json    first take a finished study run
+ *   npm run docs:generate -- --bench bench/out/bench.json    first take a finished bench run
+ *
+ * tests/unit/docs.test.ts fails when a generated file is stale. Every table names its run: the
+ * date, the machine and the browser, in one header line.
+ */
+import { existsSync, readFileSync, writeFileSync } from 'node:fs';
+import { join } from 'node:path';
+import { fileURLToPath } from 'node:url';
+import { describeRange, paramNames, schema, type ParamSpec } from '../src/params.js';
+import { parseArgs } from '../harness/args.js';
+import { machineInfo } from '../harness/machine.js';
+import { repoRoot } from '../harness/paths.js';
+// Types only: the imports are erased, so neither run starts.
+import type { Row, Stat } from '../bench/run.js';
+import type { StudyCell, SummaryRow, TuneResult } from '../study/report.js';
+
+// ---- the runs' data ------------------------------------------------------------------------
+
+type BenchRow = Row;
+
+export interface BenchData {
+  date: string;
+  frames: number;
+  rounds: number;
+  warmup: number;
+  renderer: string;
+  browser: string;
+  machine?: { cpus?: number; cpuModel?: string; memoryGiB?: number; node?: string };
+  targets: { name: string; value: number; limit: number | null; met: boolean }[];
+  references: Record<string, { points: number; rays: number; standardError: number }>;
+  rows: BenchRow[];
+}
+
+/** What docs/data/study.json keeps of a study run: everything but the per-cell images. */
+export interface StudyData {
+  date: string;
+  renderer: string;
+  size: { width: number; height: number };
+  rays: number;
+  radii: Record<string, number>;
+  seconds: number;
+  machine?: BenchData['machine'];
+  browser?: string;
+  summary: SummaryRow[];
+  /** Mean RMSE against the truth per study, configuration and scene, over the training views. */
+  perScene: Record<string, Record<string, Record<string, number>>>;
+  tuned: TuneResult['tuned'];
+  heldOut: TuneResult['heldOut'];
+}
+
+const DATA = join(repoRoot, 'docs/data');
+
+/** This machine, for a run's JSON that did not record one (the run and the import happen on one machine). */
+const thisMachine = (): NonNullable<BenchData['machine']> => machineInfo();
+
+/** A study run's study.json, trimmed to what the docs need. */
+function trimStudy(file: string): StudyData {
+  const run = JSON.parse(readFileSync(file, 'utf8')) as Omit<StudyData, 'perScene'> & { cells: StudyCell[] };
+  const perScene: StudyData['perScene'] = {};
+  const sums = new Map<string, { sum: number; n: number }>();
+  for (const c of run.cells) {
+    const key = JSON.stringify([c.study, c.label, c.scene]);
+    const s = sums.get(key) ?? { sum: 0, n: 0 };
+    s.sum += c.rmseTruth;
+    s.n++;
+    sums.set(key, s);
+  }
+  for (const [key, { sum, n }] of sums) {
+    const [study, label, scene] = JSON.parse(key) as [string, string, string];
+    ((perScene[study] ??= {})[label] ??= {})[scene] = sum / n;
+  }
+  return { date: run.date, renderer: run.renderer, size: run.size, rays: run.rays, radii: run.radii, seconds: run.seconds, machine: run.machine ?? thisMachine(), ...(run.browser ? { browser: run.browser } : {}), summary: run.summary, perScene, tuned: run.tuned, heldOut: run.heldOut };
+}
+
+function trimBench(file: string): BenchData {
+  const run = JSON.parse(readFileSync(file, 'utf8')) as BenchData & { machine?: Record<string, unknown> };
+  return { ...run, machine: { ...thisMachine(), ...(run.machine as BenchData['machine']) }, rows: run.rows.map(({ scene, size, config, filter, passes, gpuFrame, wallFrame, rmse }) => ({ scene, size, config, ...(filter ? { filter } : {}), passes, ...(gpuFrame ? { gpuFrame } : {}), wallFrame, ...(rmse !== undefined ? { rmse } : {}) })) };
+}
+
+// ---- formatting ------------------------------------------------------------------------------
+
+const f4 = (x: number | undefined) => (x === undefined ? '' : x.toFixed(4));
+const f1 = (x: number | undefined) => (x === undefined ? '' : x.toFixed(1));
+const spread = (s?: Stat) => (s ? `${s.median.toFixed(1)} (${s.min.toFixed(1)}-${s.max.toFixed(1)})` : '');
+const table = (head: readonly string[], rows: readonly (readonly string[])[]) => [`| ${head.join(' | ')} |`, `|${head.map(() => '---').join('|')}|`, ...rows.map((r) => `| ${r.join(' | ')} |`)].join('\n');
+const mean = (values: readonly number[]) => values.reduce((a, b) => a + b, 0) / Math.max(1, values.length);
+const browserName = (ua: string | undefined) => (ua ? (/(HeadlessChrome|Chrome)\/[\d.]+/.exec(ua)?.[0] ?? ua) : 'headless Chromium');
+const machineLine = (m: BenchData['machine']) => (m ? `${m.cpus ?? '?'} CPU cores (${m.cpuModel ?? 'unknown'}), ${m.memoryGiB ?? '?'} GiB` : 'machine not recorded');
+/** The one header line every generated table carries. */
+const runLine = (what: string, date: string, machine: BenchData['machine'], renderer: string, browser: string | undefined) => `${what} of ${date.slice(0, 10)} (${date}) on ${machineLine(machine)}; renderer ${renderer}; ${browserName(browser)}.`;
+
+// ---- parameters -------------------------------------------------------------------------------
+
+function rangeOf(spec: ParamSpec): string {
+  switch (spec.kind) {
+    case 'number':
+      return `${describeRange(spec)}${spec.integer ? ', integer' : ''}`;
+    case 'enum':
+      return spec.options.map((o) => `\`${o}\``).join(', ');
+    case 'boolean':
+      return 'true / false';
+    case 'color':
+      return 'RGB, each in [0, 1]';
+  }
+}
+const defaultOf = (spec: ParamSpec) => (spec.kind === 'color' ? `[${spec.value.join(', ')}]` : String(spec.value));
+const nameOf = (name: string, spec: ParamSpec) => `\`${name}\`${spec.kind === 'number' && spec.symbol ? ` (${spec.symbol})` : ''}`;
+
+/** Every parameter with its documentation: docs/parameters.md. */
+export function parametersTable(): string {
+  return table(
+    ['parameter', 'group', 'default', 'range', 'what it does'],
+    paramNames.map((name) => {
+      const spec: ParamSpec = schema[name];
+      return [nameOf(name, spec), spec.group, defaultOf(spec), rangeOf(spec), `${spec.doc}${spec.compileTime ? ' Rebuilds a shader.' : ''}`];
+    }),
+  );
+}
+
+/** The README's short form: name, default, range and label. */
+export function parametersSummary(): string {
+  return table(
+    ['parameter', 'default', 'range', ''],
+    paramNames.map((name) => {
+      const spec: ParamSpec = schema[name];
+      return [nameOf(name, spec), defaultOf(spec), rangeOf(spec), spec.label];
+    }),
+  );
+}
+
+// ---- the study --------------------------------------------------------------------------------
+
+const SCENE_ORDER = ['room', 'cornell_box', 'sibenik', 'sponza', 'bunny', 'teapot', 'dragon'];
+const scenesOf = (study: StudyData) => SCENE_ORDER.filter((s) => s in study.radii).concat(Object.keys(study.radii).filter((s) => !SCENE_ORDER.includes(s)));
+
+/** Rows of one study: each configuration's RMSE against the truth per scene, and the mean. */
+function perSceneTable(study: StudyData, name: string, labels?: readonly string[]): string {
+  const scenes = scenesOf(study);
+  const rows = study.perScene[name] ?? {};
+  return table(
+    ['configuration', ...scenes, 'mean'],
+    (labels ?? Object.keys(rows)).filter((l) => rows[l]).map((label) => [label, ...scenes.map((s) => f4(rows[label]![s])), f4(study.summary.find((r) => r.study === name && r.label === label)?.rmseTruth)]),
+  );
+}
+
+/** Per tuned variant: held-out RMSE of the defaults and of the tuned settings, by scene. */
+function heldOutRows(study: StudyData, key: string) {
+  const t = study.tuned[key]!;
+  const held = study.heldOut.filter((h) => h.technique === t.technique && h.sampler === t.sampler);
+  return { t, held, rmseDefault: mean(held.map((h) => h.rmseDefault)), rmseTuned: mean(held.map((h) => h.rmseTuned)) };
+}
+
+/** The best tuned setting per technique variant (lowest held-out mean). */
+function bestTuned(study: StudyData): ReturnType<typeof heldOutRows>[] {
+  const byVariant = new Map<string, ReturnType<typeof heldOutRows>>();
+  for (const key of Object.keys(study.tuned)) {
+    const r = heldOutRows(study, key);
+    const seen = byVariant.get(r.t.technique);
+    if (!seen || r.rmseTuned < seen.rmseTuned) byVariant.set(r.t.technique, r);
+  }
+  return [...byVariant.values()];
+}
+
+/** The README's study table: RMSE against the ray-traced truth per scene for the headline configurations. */
+export function studyHeadline(study: StudyData): string {
+  const line = runLine('Study run', study.date, study.machine, study.renderer, study.browser);
+  return `${perSceneTable(study, 'techniques', ['alchemy', 'alchemy, hemisphere samples', 'crytek', 'AO off'])}\n\n${line} RMSE of the obscurance against ray-traced AO (lower is better), means over the training views; defaults, N = 16. Details: [docs/study.md](docs/study.md).`;
+}
+
+export function studyPage(study: StudyData): string {
+  const summary = table(
+    ['study', 'configuration', 'views', 'RMSE vs truth', 'vs falloff truth', 'shaded image', 'vs 576 samples', 'SSIM', 'SSIM, shaded', 'AO + filter ms'],
+    study.summary.map((r) => [r.study, r.label, String(r.views), f4(r.rmseTruth), f4(r.rmseFalloff), f4(r.rmseShaded), f4(r.rmseSampled), r.ssimTruth.toFixed(3), r.ssimShaded.toFixed(3), f1(r.ms)]),
+  );
+  const tuned = table(
+    ['technique', 'sampler', 'chosen', 'training, defaults', 'training, tuned', 'held out, defaults', 'held out, tuned'],
+    Object.keys(study.tuned).map((key) => {
+      const { t, rmseDefault, rmseTuned } = heldOutRows(study, key);
+      const { technique: _t, sampler: _s, samples: _n, ...chosen } = t.patch;
+      return [t.technique, t.sampler, `\`${JSON.stringify(chosen)}\`${t.onGridEdge.length ? ` (grid edge: ${t.onGridEdge.join(', ')})` : ''}`, f4(t.defaultTrainingRmse), f4(t.trainingRmse), f4(rmseDefault), f4(rmseTuned)];
+    }),
+  );
+  const best = table(
+    ['technique', 'sampler', ...scenesOf(study).map((s) => `${s} (default -> tuned)`)],
+    bestTuned(study).map(({ t, held }) => [t.technique, t.sampler, ...scenesOf(study).map((s) => {
+      const h = held.find((x) => x.scene === s);
+      return h ? `${h.rmseDefault.toFixed(3)} -> ${h.rmseTuned.toFixed(3)}` : '';
+    })]),
+  );
+  const radii = scenesOf(study).map((s) => `${s} ${study.radii[s]}`).join(', ');
+  // The figures npm run study:figures made from a run (truth, Alchemy, Crytek, difference x 4).
+  const figures = scenesOf(study).filter((s) => existsSync(join(repoRoot, 'docs', `study-${s}.png`))).map((s) => `![${s}: truth, Alchemy, Crytek, |truth - Alchemy| x 4](study-${s}.png)`).join('\n');
+  return `# The study
+
+<!-- Generated by scripts/docs.ts from docs/data/study.json: edit the script, not this page. -->
+
+${runLine('Study run', study.date, study.machine, study.renderer, study.browser)} ${study.size.width} x ${study.size.height}, ${study.rays} stratified rays per pixel for the truth, ${Math.round(study.seconds / 60)} minutes.
+
+\`npm run study\` runs the thesis' comparative study (SPEC section 6) as one command
+(\`study/run.ts\`). For every scene and camera it renders the G-buffer headless and ray-traces a
+ground truth against the scene's real triangles (\`harness/truth/\`): cosine-weighted AO with
+rays bounded at r, and the same weighed by the Alchemy paper's falloff rho(t) = u t / max(u, t)^2
+(u = r / 10). Each configuration is scored against both truths, against the thesis' own
+reference (the same settings at 576 samples, unfiltered: sampling error only), and as a final
+shaded image against the frame shaded with the ray-traced AO: RMSE over the foreground, SSIM,
+and GPU milliseconds of the AO and filter passes. It writes \`study/out/\` (study.json, study.csv,
+every image, report.html with image grids and error-against-time plots).
+
+Scenes and radii (scene units; a tenth of the bounding radius unless the scene has its own):
+${radii}. Three cameras each; the last camera of each scene is held out of the auto-tune.
+
+## Each scene, at the defaults
+
+RMSE against the ray-traced truth (lower is better), means over the training views:
+
+${perSceneTable(study, 'techniques')}
+
+Camera 0 of each scene: the ray-traced truth, Alchemy at the defaults, Crytek at the defaults,
+and |truth - Alchemy| x 4.
+
+${figures}
+
+## Every configuration
+
+Means over the training views.
+
+${summary}
+
+## Samplers and kernel size, per scene
+
+${perSceneTable(study, 'A: samplers')}
+
+${perSceneTable(study, 'B: kernel size')}
+
+## Filters and resolution, per scene
+
+${perSceneTable(study, 'filters')}
+
+${perSceneTable(study, 'resolution')}
+
+## Auto-tune against the truth
+
+Grid search per technique, sample space and sampler (N = 16, the default filter, settings
+relative to r) for the lowest mean RMSE over the training views, then scored on the held-out
+views. A parameter at the edge of its grid is marked: the optimum may lie beyond. The presets
+\`tuned: ...\` (src/presets.ts) hold the chosen settings.
+
+${tuned}
+
+The best of each technique on the held-out views, per scene:
+
+${best}
+
+Regenerate: \`npm run study\`, then \`npm run docs:generate -- --study study/out/study.json\`.
+`;
+}
+
+// ---- performance ------------------------------------------------------------------------------
+
+const HEADLINE = ['alchemy N=16 bilateral', 'alchemy N=16 bilateral, half resolution', 'N8AO default', 'N8AO 8 samples', 'three GTAOPass', 'three SAOPass', 'three SSAOPass', 'plain render'];
+
+function mainSize(bench: BenchData): string {
+  return bench.rows.some((r) => r.size === '1280x720') ? '1280x720' : bench.rows[0]?.size ?? '';
+}
+
+/** The README's bench table: whole-frame GPU ms and RMSE, ours against the peers at their defaults. */
+export function benchHeadline(bench: BenchData): string {
+  const size = mainSize(bench);
+  const rows = HEADLINE.flatMap((config) => bench.rows.filter((r) => r.scene === 'room' && r.size === size && r.config === config));
+  const body = table(['configuration (the room, ' + size.replace('x', ' x ') + ')', 'GPU ms per frame', 'RMSE vs ray-traced'], rows.map((r) => [r.config, f1(r.gpuFrame?.median ?? r.wallFrame.median), f4(r.rmse)]));
+  return `${body}\n\n${runLine('Bench run', bench.date, bench.machine, bench.renderer, bench.browser)} A CPU renderer: on a GPU every number is far smaller and only ratios carry over. The peers run at their own defaults, not tuned against the truth. Details: [docs/performance.md](docs/performance.md).`;
+}
+
+function benchLine(r: BenchRow, withScene: boolean): string[] {
+  const floor = Object.entries(r.passes).find(([k]) => k.startsWith('floor'))?.[1];
+  const ao = r.passes.alchemy ?? r.passes.crytek ?? floor;
+  const resampling = r.passes.downsample && r.passes.upsample ? f1(r.passes.downsample.median + r.passes.upsample.median) : '';
+  const filter = r.filter && r.filter !== 'none' ? f1(r.passes[r.filter]?.median) : '';
+  return [...(withScene ? [`${r.scene} ${r.size}`] : []), r.config, f1(r.passes.gbuffer?.median), spread(ao), filter, resampling, f1(r.passes.shading?.median), spread(r.gpuFrame), f4(r.rmse)];
+}
+
+export function performancePage(bench: BenchData): string {
+  const size = mainSize(bench);
+  const head = ['configuration', 'G-buffer', 'AO', 'filter', 'resampling', 'shading', 'GPU frame', 'RMSE'];
+  const main = table(head, bench.rows.filter((r) => r.scene === 'room' && r.size === size).map((r) => benchLine(r, false)));
+  const others = bench.rows.filter((r) => !(r.scene === 'room' && r.size === size));
+  const rest = others.length ? `## The other scenes and sizes\n\n${table(['scene and size', ...head], others.map((r) => benchLine(r, true)))}\n\n` : '';
+  const targets = table(['target (the room, ' + size + ')', 'value', 'limit', 'met'], bench.targets.map((t) => [t.name, t.value.toFixed(3), t.limit === null || !Number.isFinite(t.limit) ? '-' : `<= ${t.limit}`, t.limit === null || !Number.isFinite(t.limit) ? '-' : t.met ? 'yes' : 'no']));
+  const references = Object.entries(bench.references).map(([k, v]) => `${k}: ${v.points} points x ${v.rays} rays, standard error ${v.standardError.toFixed(4)}`).join('; ');
+  return `# Performance
+
+<!-- Generated by scripts/docs.ts from docs/data/bench.json: edit the script, not this page. -->
+
+${runLine('Bench run', bench.date, bench.machine, bench.renderer, bench.browser)} ${bench.rounds} rounds of ${Math.ceil(bench.frames / bench.rounds)} timed frames after ${bench.warmup} of warm-up per configuration.
+
+\`npm run bench\` (\`bench/run.ts\`) times every pass in headless Chromium with GPU timer queries
+(\`EXT_disjoint_timer_query_webgl2\`), on the built-in room (and Sibenik, when ../shared/models
+has it): alchemy-ao at N = 8, 16 and 32 with every filter and at half resolution, the two sample
+spaces, the two kernel storages, a floor pass that does nothing but N depth reads (as a loop,
+and unrolled), and the peers a user would pick instead (three.js GTAOPass, SAOPass and
+SSAOPass, N8AO at its default and at 8 samples) in three's EffectComposer, at their own
+defaults, on the same geometry and camera. Each AO image gets its RMSE against the ray-traced
+truth (cosine AO bounded at r = 1).
+
+Every configuration of a size runs a few frames, then the next one, and the whole sequence
+repeats: a stall of the machine lands on one round of every row rather than on all of one row's
+frames. A row's median is the median of its rounds' medians; min and max are over every frame.
+
+This machine renders WebGL with SwiftShader, on the CPU. There every full-screen pass carries a
+fixed cost of several milliseconds and memory traffic dominates; on a GPU the numbers are far
+smaller and the ratios between passes differ. The bench runs unchanged where a GPU is present
+(the same command): compare runs only on the same machine.
+
+## The room at ${size.replace('x', ' x ')}
+
+GPU ms, median (min-max); RMSE against the ray-traced truth.
+
+${main}
+
+${rest}## Targets
+
+Same-run ratios the project holds itself to:
+
+${targets}
+
+References: ${references}.
+
+Regenerate: \`npm run bench\`, then \`npm run docs:generate -- --bench bench/out/bench.json\`.
+`;
+}
+
+// ---- writing ----------------------------------------------------------------------------------
+
+/** Replaces the text between `<!-- name:start -->` and `<!-- name:end -->` in `text`. */
+export function replaceBlock(text: string, name: string, body: string): string {
+  const start = `<!-- ${name}:start -->`;
+  const end = `<!-- ${name}:end -->`;
+  const a = text.indexOf(start);
+  const b = text.indexOf(end);
+  if (a < 0 || b < a) throw new Error(`README.md has no ${name} markers`);
+  return `${text.slice(0, a + start.length)}\n${body}\n${text.slice(b)}`;
+}
+
+/** Every generated file's path and expected content, from docs/data/ and the schema. */
+export function generated(): { file: string; content: string }[] {
+  const study = JSON.parse(readFileSync(join(DATA, 'study.json'), 'utf8')) as StudyData;
+  const bench = JSON.parse(readFileSync(join(DATA, 'bench.json'), 'utf8')) as BenchData;
+  let readme = readFileSync(join(repoRoot, 'README.md'), 'utf8');
+  readme = replaceBlock(readme, 'params', parametersSummary());
+  readme = replaceBlock(readme, 'study', studyHeadline(study));
+  readme = replaceBlock(readme, 'bench', benchHeadline(bench));
+  return [
+    { file: 'README.md', content: readme },
+    { file: 'docs/parameters.md', content: `# Parameters\n\n<!-- Generated by scripts/docs.ts from src/params.ts: edit the schema, not this page. -->\n\nEvery setting of the schema (\`src/params.ts\`): its default, its range and what it does. A\nsetting outside its range is refused with a RangeError that names it. Lengths in scene units\nhave no upper bound: scenes come in any unit.\n\n${parametersTable()}\n` },
+    { file: 'docs/study.md', content: studyPage(study) },
+    { file: 'docs/performance.md', content: performancePage(bench) },
+  ];
+}
+
+if (process.argv[1] === fileURLToPath(import.meta.url)) {
+  const { option } = parseArgs();
+  const studyRun = option('study');
+  const benchRun = option('bench');
+  if (studyRun) writeFileSync(join(DATA, 'study.json'), `${JSON.stringify(trimStudy(studyRun), null, 1)}\n`);
+  if (benchRun) writeFileSync(join(DATA, 'bench.json'), `${JSON.stringify(trimBench(benchRun), null, 1)}\n`);
+  if (!existsSync(join(DATA, 'study.json')) || !existsSync(join(DATA, 'bench.json'))) throw new Error('docs/data/ needs study.json and bench.json: pass --study and --bench once');
+  for (const { file, content } of generated()) writeFileSync(join(repoRoot, file), content);
+  console.log('wrote README.md (generated blocks), docs/parameters.md, docs/study.md, docs/performance.md');
+}
