@@ -9,7 +9,7 @@ import { tmpdir } from 'node:os';
 import { join } from 'node:path';
 import { afterAll, describe, expect, it } from 'vitest';
 import { FILTERS } from '../../src/params.js';
-import { repoRoot } from '../../tools/paths.js';
+import { repoRoot } from '../../harness/paths.js';
 
 const out = mkdtempSync(join(tmpdir(), 'alchemy-ao-bench-'));
 afterAll(() => rmSync(out, { recursive: true, force: true }));
@@ -17,7 +17,7 @@ afterAll(() => rmSync(out, { recursive: true, force: true }));
 describe('npm run bench -- --quick', () => {
   it('writes bench.json with every row, each with per-pass statistics and its AO image', async () => {
     const output = await new Promise<string>((resolve, reject) =>
-      execFile('npx', ['tsx', 'scripts/bench.ts', '--quick', '--out', out], { cwd: repoRoot, timeout: 300_000 }, (error, stdout, stderr) => (error ? reject(new Error(`${error.message}\n${stderr}`)) : resolve(stdout))),
+      execFile('npx', ['tsx', 'bench/run.ts', '--quick', '--out', out], { cwd: repoRoot, timeout: 300_000 }, (error, stdout, stderr) => (error ? reject(new Error(`${error.message}\n${stderr}`)) : resolve(stdout))),
     );
     expect(output).toMatch(/\| room \| 64x36 \| alchemy N=16 bilateral \|/);
     const report = JSON.parse(readFileSync(join(out, 'bench.json'), 'utf8'));

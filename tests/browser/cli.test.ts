@@ -8,8 +8,8 @@ import { existsSync, mkdtempSync, readFileSync, rmSync } from 'node:fs';
 import { tmpdir } from 'node:os';
 import { join } from 'node:path';
 import { afterAll, beforeAll, describe, expect, it } from 'vitest';
-import { decodePng } from '../../tools/demo-page.js';
-import { repoRoot } from '../../tools/paths.js';
+import { decodePng } from '../../harness/png.js';
+import { repoRoot } from '../../harness/paths.js';
 
 const cli = join(repoRoot, 'dist/cli/alchemy-ao.js');
 const room = join(repoRoot, 'public/models/room/room.obj');
@@ -54,7 +54,7 @@ describe('alchemy-ao render', () => {
   it('exits 2 and names the problem for a bad setting, a missing file or no command', async () => {
     const bad = await run('render', room, '--out', join(work, 'x.png'), '--radius', '-1');
     expect(bad.code).toBe(2);
-    expect(bad.output).toMatch(/'radius' = -1 is outside \[0, 5\]/);
+    expect(bad.output).toMatch(/'radius' = -1 is outside \(0, inf\)/);
     const missing = await run('render', join(work, 'nope.obj'), '--out', join(work, 'x.png'));
     expect(missing.code).toBe(2);
     expect(missing.output).toMatch(/nope\.obj: no such file/);

@@ -4,7 +4,7 @@
  */
 import puppeteer, { type Browser, type Page } from 'puppeteer';
 import { afterAll, afterEach, beforeAll, expect, inject } from 'vitest';
-import { openDemo, type DemoPage, type FloatImage } from '../../tools/demo-page.js';
+import { openDemo, type DemoPage, type FloatImage } from '../../harness/demo-page.js';
 
 export interface BrowserSession {
   readonly browser: Browser;

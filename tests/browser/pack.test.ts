@@ -11,8 +11,8 @@ import { extname, join } from 'node:path';
 import { build } from 'vite';
 import { afterAll, beforeAll, describe, expect, it } from 'vitest';
 import { BUDGET, measure } from '../../scripts/size.js';
-import { openPage } from '../../tools/harness.js';
-import { repoRoot } from '../../tools/paths.js';
+import { openPage } from '../../harness/browser.js';
+import { repoRoot } from '../../harness/paths.js';
 import { useBrowser } from './demo.js';
 
 const session = useBrowser();
@@ -46,6 +46,19 @@ describe('npm pack', () => {
     expect(files.some((f) => /^dist\/assets\/parse-worker-.*\.js$/.test(f))).toBe(true);
     for (const f of files) expect(f, f).not.toMatch(/^(tests|demo|examples|tools|scripts|public|\.ci)\//);
     expect(files).not.toContain('index.html');
+  });
+
+  it('declares as runtime dependencies exactly the packages dist/ imports (no GUI, nothing only the demo uses)', () => {
+    const manifest = JSON.parse(readFileSync(join(repoRoot, 'package.json'), 'utf8')) as { dependencies: Record<string, string> };
+    const bundled = files.filter((f) => /^dist\/.*\.js$/.test(f) && !f.startsWith('dist/cli/'));
+    const imported = new Set<string>();
+    for (const file of bundled) {
+      const text = readFileSync(join(repoRoot, file), 'utf8');
+      for (const m of text.matchAll(/(?:\bfrom\s*|\bimport\s*\(?\s*)["']([^"'./][^"']*)["']/g)) imported.add(m[1]!.startsWith('@') ? m[1]!.split('/').slice(0, 2).join('/') : m[1]!.split('/')[0]!);
+    }
+    expect(imported.size).toBeGreaterThan(0);
+    expect([...imported].sort()).toEqual(Object.keys(manifest.dependencies).sort());
+    expect(manifest.dependencies).not.toHaveProperty('lil-gui');
   });
 
   it(`stays within its size budget (minified + gzip: index ${BUDGET.index / 1024} KiB, worker ${BUDGET.worker / 1024} KiB)`, async () => {

@@ -4,9 +4,9 @@
  * GL error or a growing object count, and nothing user-supplied reaching the page as HTML.
  */
 import { describe, expect, inject, it } from 'vitest';
-import { installGlCounter, totalLive, type GlLive } from '../../tools/gl-counter.js';
+import { installGlCounter, totalLive, type GlLive } from '../../harness/in-page/gl-counter.js';
 import { MAX_PENDING_FRAMES } from '../../src/gl/timer.js';
-import { openPage } from '../../tools/harness.js';
+import { openPage } from '../../harness/browser.js';
 import { useBrowser } from './demo.js';
 
 const session = useBrowser();
@@ -55,6 +55,16 @@ describe('AO-only mode in other apps: plain WebGL2 + twgl (examples/twgl), three
   }
 });
 
+describe('AO-only settings', () => {
+  it('sees a patch object changed in place: the next render uses the new value', async () => {
+    const demo = await session.open();
+    const { before, after, expected } = await demo.call<{ before: number; after: number; expected: number }>('aoOnlyPatchInPlace');
+    // r 1 -> 0.1: much less of the room's corners is occluded.
+    expect(after - before, JSON.stringify({ before, after, expected })).toBeGreaterThan(0.01);
+    expect(after).toBeCloseTo(expected, 6);
+  });
+});
+
 describe('lifetime', () => {
   it('dispose deletes every GL object the pipeline, a scene and the AO-only mode created, and adds no context listener', async () => {
     const demo = await session.open({}, undefined, (p) => p.evaluateOnNewDocument(installGlCounter).then(() => undefined));
@@ -68,7 +78,6 @@ describe('lifetime', () => {
     const demo = await session.open({}, { width: 64, height: 64 }, (p) => p.evaluateOnNewDocument(installGlCounter).then(() => undefined));
     const counts = await demo.call<{ frame: number; live: GlLive }[]>('soak', 2000, 7);
     expect(counts.length).toBeGreaterThan(5);
-    // After the first frames have built what they need, the count does not move.
     // After the first frames have built what they need, the count does not move; except the
     // GPU timer's query pool, which grows with the GPU's lag up to its bound: MAX_PENDING_FRAMES
     // + 1 frames of at most 7 timed passes (G-buffer, downsample, AO, two blur directions,

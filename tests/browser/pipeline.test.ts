@@ -101,6 +101,56 @@ describe('uniform uploads', () => {
   });
 });
 
+describe('scene units', () => {
+  it('gives the same obscurance for the room scaled by 100 with r scaled by 100', async () => {
+    const demo = await session.open({});
+    const orbit = await demo.call<{ target: number[]; distance: number }>('orbit');
+    const metres = await demo.obscurance();
+    await demo.call('loadScaledRoom', 100, orbit);
+    await demo.call('setParams', { radius: 100 });
+    const centimetres = await demo.obscurance();
+    let worst = 0;
+    let sum = 0;
+    let n = 0;
+    for (let i = 0; i < metres.data.length; i += 4) {
+      const d = Math.abs(metres.data[i]! - centimetres.data[i]!);
+      worst = Math.max(worst, d);
+      sum += d;
+      n++;
+    }
+    // Float32 depth is relative: the two differ by rounding, at silhouettes a pixel at most.
+    expect(sum / n, `mean |difference| (worst ${worst.toFixed(4)})`).toBeLessThan(1 / 255);
+    // And it is not the same image by accident: at r = 1 the scaled room is unoccluded.
+    await demo.call('setParams', { radius: 1 });
+    const tiny = await demo.obscurance();
+    let darker = 0;
+    for (let i = 0; i < metres.data.length; i += 4) if (tiny.data[i]! - metres.data[i]! > 0.1) darker++;
+    expect(darker).toBeGreaterThan(1000);
+  });
+});
+
+describe('AO off', () => {
+  it('runs no AO and no filter pass, and shades exactly as with obscurance 1', async () => {
+    const demo = await session.open({ aoEnabled: 'false' });
+    const timings = await demo.call<{ available: boolean; passes: Record<string, number> }>('gpuTimings', 8);
+    if (timings.available) expect(Object.keys(timings.passes).sort()).toEqual(['gbuffer', 'shading']);
+    const off = await demo.canvas();
+    // Obscurance 1 everywhere with AO on: r far below a pixel (the test above shows it is exactly 1).
+    await demo.call('setParams', { aoEnabled: true, radius: 1e-6 });
+    const one = await demo.canvas();
+    expect(Buffer.from(off.data).equals(Buffer.from(one.data))).toBe(true);
+    // The AO views show the obscurance the frame uses: 1.
+    await demo.call('setParams', { aoEnabled: false, radius: 1, debugView: 'aoBlurred' });
+    const view = await demo.canvas();
+    const depth = await demo.target('depth');
+    const shown: number[] = [];
+    // Canvas rows run top-down, the depth target's bottom-up; background is drawn black.
+    for (let y = 0; y < view.height; y++) for (let x = 0; x < view.width; x++) if (depth.data[((view.height - 1 - y) * view.width + x) * 4]! < 0) shown.push(view.data[(y * view.width + x) * 4]!);
+    expect(shown.length).toBeGreaterThan(30000);
+    expect(Math.min(...shown)).toBe(255);
+  });
+});
+
 // Every property holds for both places the Alchemy samples can lie (schema: sampleSpace).
 describe.each(schema.sampleSpace.options)('Alchemy AO, %s samples', (sampleSpace) => {
   it('leaves an open plane unoccluded: every pixel within 0.02 of 1, before and after the blur', async () => {
@@ -138,12 +188,14 @@ describe.each(schema.sampleSpace.options)('Alchemy AO, %s samples', (sampleSpace
     for (let i = 1; i < means.length; i++) expect(means[i]!, `means ${means.map((m) => m.toFixed(4)).join(' > ')}`).toBeLessThan(means[i - 1]! - 0.005);
   });
 
-  it('returns exactly 1 everywhere when r = 0', async () => {
-    const demo = await session.open({ radius: 0, sampleSpace });
+  it('returns exactly 1 everywhere when r is far below a pixel (every sample reads its own pixel), and refuses r = 0', async () => {
+    const demo = await session.open({ radius: 1e-6, sampleSpace });
     const depth = await demo.target('depth');
     const ao = foreground(await demo.target('aoRaw'), depth);
     expect(ao.length).toBeGreaterThan(30000);
     expect(Math.min(...ao)).toBe(1);
+    await expect(demo.call('setParams', { radius: 0 })).rejects.toThrow(/'radius' = 0 is outside \(0, inf\)/);
+    expect((await demo.call<{ radius: number }>('params')).radius).toBe(1e-6);
   });
 
   it('renders the same image for the same seed and a different one for another', async () => {

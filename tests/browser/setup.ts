@@ -3,8 +3,8 @@
  * file. Test files connect to the browser over its WebSocket endpoint.
  */
 import type { TestProject } from 'vitest/node';
-import { launchBrowser, startDemoServer, type DemoServer, type LaunchedBrowser } from '../../tools/harness.js';
-import { sharedModelsDir } from '../../tools/paths.js';
+import { launchBrowser, startDemoServer, type DemoServer, type LaunchedBrowser } from '../../harness/browser.js';
+import { sharedModelsDir } from '../../harness/paths.js';
 
 declare module 'vitest' {
   export interface ProvidedContext {

@@ -9,10 +9,11 @@ import { existsSync, mkdtempSync, readFileSync, rmSync } from 'node:fs';
 import { tmpdir } from 'node:os';
 import { join } from 'node:path';
 import { describe, expect, it } from 'vitest';
-import { repoRoot } from '../../tools/paths.js';
+import { repoRoot } from '../../harness/paths.js';
 import { buildPlane, buildRoom } from '../../src/scene/builtin.js';
-import { groundTruth } from '../../study/reference.js';
-import { differenceImage, rmse, structuralSimilarity } from '../../study/metrics.js';
+import { groundTruth } from '../../harness/truth/reference.js';
+import { differenceImage, rmse } from '../../harness/metrics.js';
+import { structuralSimilarity } from '../../harness/ssim.js';
 import { sample, useBrowser } from './demo.js';
 
 const session = useBrowser();

@@ -6,8 +6,8 @@
 import { describe, expect, inject, it } from 'vitest';
 import { defaultParams, FILTERS, paramNames, SAMPLERS, schema, TECHNIQUES, withParams } from '../../src/params.js';
 import { toQuery } from '../../demo/url.js';
-import { openPage } from '../../tools/harness.js';
-import type { FloatImage } from '../../tools/demo-page.js';
+import { openPage } from '../../harness/browser.js';
+import type { FloatImage } from '../../harness/demo-page.js';
 import { foreground, hideExtension, mean, sample, variance, useBrowser } from './demo.js';
 
 const session = useBrowser();

@@ -4,11 +4,12 @@
  */
 import { readFileSync } from 'node:fs';
 import { describe, expect, it } from 'vitest';
+import { linearToSrgb } from '../../harness/metrics.js';
 
 const source = readFileSync(new URL('../../shaders/chunks/color.glsl', import.meta.url), 'utf8');
 const fit = /curve = ([\d.]+) \* s1 \+ ([\d.]+) \* s2 - ([\d.]+) \* s3 - ([\d.]+) \* c;/.exec(source);
 
-const exact = (c: number) => (c < 0.0031308 ? c * 12.92 : 1.055 * c ** (1 / 2.4) - 0.055);
+const exact = linearToSrgb;
 
 function encoded(c: number, [a, b, d, e]: number[]): number {
   if (c < 0.0031308) return c * 12.92;

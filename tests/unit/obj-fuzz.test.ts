@@ -9,7 +9,7 @@ import { readFileSync } from 'node:fs';
 import { join } from 'node:path';
 import { describe, expect, it } from 'vitest';
 import { ModelError, parseObj } from '../../src/scene/obj.js';
-import { repoRoot } from '../../tools/paths.js';
+import { repoRoot } from '../../harness/paths.js';
 
 const CUBE = `# a cube with normals and UVs
 mtllib cube.mtl

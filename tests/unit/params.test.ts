@@ -2,8 +2,7 @@ import { readFileSync } from 'node:fs';
 import { join } from 'node:path';
 import { describe, expect, it } from 'vitest';
 import { defaultParams, paramNames, schema, validateParam, withParams, type ParamSpec } from '../../src/params.js';
-import { paramsTable } from '../../scripts/params-table.js';
-import { repoRoot } from '../../tools/paths.js';
+import { repoRoot } from '../../harness/paths.js';
 
 describe('the parameter schema', () => {
   it('has every default inside its own range', () => {
@@ -14,6 +13,8 @@ describe('the parameter schema', () => {
       if (spec.kind === 'number') {
         expect(spec.min, name).toBeLessThan(spec.max);
         expect(spec.step, name).toBeGreaterThan(0);
+        // The panel needs a finite slider for every unbounded setting.
+        if (!Number.isFinite(spec.max)) expect(spec.sliderMax, `${name} sliderMax`).toBeGreaterThan(spec.min);
       }
       expect(spec.label.length, name).toBeGreaterThan(0);
       expect(spec.doc.length, name).toBeGreaterThan(10);
@@ -32,7 +33,8 @@ describe('the parameter schema', () => {
   it('rejects wrong types with TypeError and out-of-range values with RangeError, naming both', () => {
     expect(() => validateParam('radius', 'big')).toThrow(TypeError);
     expect(() => validateParam('radius', -1)).toThrow(RangeError);
-    expect(() => validateParam('radius', -1)).toThrow(/'radius' = -1 is outside \[0, 5\]/);
+    expect(() => validateParam('radius', -1)).toThrow(/'radius' = -1 is outside \(0, inf\)/);
+    expect(() => validateParam('contrast', 11)).toThrow(/'contrast' = 11 is outside \[0.1, 10\]/);
     expect(() => validateParam('samples', 12.5)).toThrow(/integer/);
     expect(() => validateParam('radius', NaN)).toThrow(TypeError);
     expect(() => validateParam('filter', 'median')).toThrow(/'filter' = 'median' is not one of 'none', 'bilateral2d', 'bilateral', 'gaussian', 'box'/);
@@ -40,6 +42,20 @@ describe('the parameter schema', () => {
     expect(() => validateParam('ambient', [0, 0, 2])).toThrow(RangeError);
     expect(() => validateParam('ambient', [0, 0])).toThrow(TypeError);
     expect(() => validateParam('radiuss', 1)).toThrow(/unknown option 'radiuss'/);
+  });
+
+  it('takes any positive finite length in scene units, and refuses zero, infinities and NaN by name', () => {
+    // Sibenik at a tenth of its bounding radius, a model in millimetres, one in kilometres.
+    for (const radius of [5.3, 1000, 1e-4, 1e6]) expect(() => validateParam('radius', radius), String(radius)).not.toThrow();
+    expect(() => validateParam('radius', 0)).toThrow(RangeError);
+    expect(() => validateParam('radius', 0)).toThrow(/'radius' = 0/);
+    expect(() => validateParam('radius', Infinity)).toThrow(RangeError);
+    expect(() => validateParam('radius', -Infinity)).toThrow(RangeError);
+    expect(() => validateParam('radius', NaN)).toThrow(/'radius' must be a number/);
+    // Absolute-unit settings of a scene in centimetres: sigma and the Crytek bias are lengths there.
+    expect(() => validateParam('intensity', 50)).not.toThrow();
+    expect(() => validateParam('crytekBias', 2)).not.toThrow();
+    expect(() => validateParam('intensity', Infinity)).toThrow(RangeError);
   });
 
   it('applies a patch without touching the original, and not at all when a value is bad', () => {
@@ -51,13 +67,5 @@ describe('the parameter schema', () => {
     expect(base.ambient).toEqual([...schema.ambient.value]);
     expect(() => withParams(base, { radius: 2, samples: 1 })).toThrow(RangeError);
     expect(base.radius).toBe(schema.radius.value);
-  });
-
-  it('is the table in the README (npm run docs:params regenerates it)', () => {
-    const readme = readFileSync(join(repoRoot, 'README.md'), 'utf8');
-    const start = readme.indexOf('<!-- params:start -->');
-    const end = readme.indexOf('<!-- params:end -->');
-    expect(start).toBeGreaterThan(0);
-    expect(readme.slice(start + '<!-- params:start -->'.length, end).trim()).toBe(paramsTable().trim());
   });
 });

@@ -8,7 +8,7 @@
  * AO = 1 - (u / h) * integral over s from (h/r)^2 to 1 of sqrt(s) = 1 - (2u / 3h) (1 - (h / r)^3).
  */
 import { describe, expect, it } from 'vitest';
-import { buildBvh, traceAO, traceBoth } from '../../study/raytrace.js';
+import { buildBvh, traceAO, traceBoth } from '../../harness/truth/raytrace.js';
 
 /** A square of half-size `half` centred at `c`, spanned by axes u and v. */
 function quad(c: number[], u: number[], v: number[], half: number, base: number) {

@@ -6,7 +6,7 @@ import { parseObj } from '../../src/scene/obj.js';
 import { toMtl, toObj } from '../../src/scene/procedural.js';
 import { triangleCount } from '../../src/scene/mesh.js';
 import { roomHeader, roomTexturePng } from '../../scripts/room-assets.js';
-import { repoRoot } from '../../tools/paths.js';
+import { repoRoot } from '../../harness/paths.js';
 
 const dir = join(repoRoot, 'public/models/room');
 

@@ -6,7 +6,7 @@ import { chunks } from '../../src/gl/shaders.js';
 import { assembleSource, sameDefines } from '../../src/gl/program.js';
 import { debugViewDefines } from '../../src/uniforms.js';
 import { DEBUG_VIEWS } from '../../src/params.js';
-import { repoRoot } from '../../tools/paths.js';
+import { repoRoot } from '../../harness/paths.js';
 
 const shaderDir = join(repoRoot, 'shaders');
 const stages = readdirSync(shaderDir).filter((f) => f.endsWith('.glsl'));

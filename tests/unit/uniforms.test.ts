@@ -10,19 +10,19 @@ const camera = orbitCamera({ target: [0, 0, 0], distance: 10, azimuth: 30, eleva
 describe('toUniforms', () => {
   it('folds 2 sigma / N into one constant and passes the rest through (absolute units)', () => {
     const params = withParams(defaultParams(), { relativeToRadius: false, intensity: 0.3, samples: 24, radius: 0.7, bias: 0.01, contrast: 3, epsilon: 2e-4 });
-    const u = alchemyUniforms(params, camera);
+    const u = alchemyUniforms(params);
     expect(u.uIntensityScale).toBeCloseTo((2 * 0.3) / 24, 12);
     expect([u.uRadius, u.uBias, u.uContrast, u.uEpsilon]).toEqual([0.7, 0.01, 3, 2e-4]);
   });
 
   it('relative to r, scales sigma by r and epsilon by r^2, so a scene scaled by s renders the same with r scaled by s', () => {
     const params = withParams(defaultParams(), { intensity: 0.3, samples: 24, radius: 0.7, epsilon: 2e-4 });
-    const u = alchemyUniforms(params, camera);
+    const u = alchemyUniforms(params);
     expect(u.uIntensityScale).toBeCloseTo((2 * 0.3 * 0.7) / 24, 12);
     expect(u.uEpsilon).toBeCloseTo(2e-4 * 0.49, 15);
     // The estimator's term (v.n + z beta) / (v.v + epsilon) scales as 1 / s when every length
     // does: (2 sigma r / N) times it is unchanged.
-    const small = alchemyUniforms(withParams(params, { radius: 0.007 }), camera);
+    const small = alchemyUniforms(withParams(params, { radius: 0.007 }));
     const s = 0.01;
     const term = (vn: number, vv: number, eps: number) => vn / (vv + eps);
     expect(small.uIntensityScale * term(0.3 * s, 0.2 * s * s, small.uEpsilon)).toBeCloseTo(u.uIntensityScale * term(0.3, 0.2, u.uEpsilon), 12);
@@ -92,9 +92,9 @@ describe('toUniforms', () => {
   });
 
   it('gives Crytek 1/N and its own bias and power', () => {
-    const u = crytekUniforms(withParams(defaultParams(), { relativeToRadius: false, samples: 32, crytekBias: 0.05, crytekPower: 3, radius: 0.1 }), camera);
+    const u = crytekUniforms(withParams(defaultParams(), { relativeToRadius: false, samples: 32, crytekBias: 0.05, crytekPower: 3, radius: 0.1 }));
     expect([u.uInvCount, u.uDepthBias, u.uPower, u.uRadius]).toEqual([1 / 32, 0.05, 3, 0.1]);
-    expect(crytekUniforms(withParams(defaultParams(), { crytekBias: 0.05, radius: 0.1 }), camera).uDepthBias).toBeCloseTo(0.005, 15);
+    expect(crytekUniforms(withParams(defaultParams(), { crytekBias: 0.05, radius: 0.1 })).uDepthBias).toBeCloseTo(0.005, 15);
   });
 
   it('moves the light into view space as a unit vector', () => {

@@ -12,7 +12,8 @@ function randomParams(seed: number): Params {
     const spec: ParamSpec = schema[name];
     switch (spec.kind) {
       case 'number': {
-        const value = spec.min + random() * (spec.max - spec.min);
+        const max = Number.isFinite(spec.max) ? spec.max : spec.sliderMax!;
+        const value = spec.min + random() * (max - spec.min) + (spec.minExclusive ? 1e-6 : 0);
         patch[name] = spec.integer ? Math.round(value) : value;
         break;
       }
@@ -51,7 +52,9 @@ describe('the URL state', () => {
   });
 
   it('reads the test switches', () => {
-    expect(parseQuery('?test&frames=3&w=64&h=32&obj=/a.obj').options).toEqual({ test: true, frames: 3, width: 64, height: 32, obj: '/a.obj' });
+    expect(parseQuery('?test&frames=3&w=64&h=32&obj=/a.obj').options).toEqual({ test: true, frames: 3, width: 64, height: 32, scene: 'room', obj: '/a.obj' });
+    expect(parseQuery('?scene=plane').options.scene).toBe('plane');
+    expect(parseQuery('?scene=castle').problems.join('\n')).toMatch(/scene 'castle' is not one of 'room', 'plane'/);
   });
 });
 
