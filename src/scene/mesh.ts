@@ -121,6 +121,31 @@ export function fillMissingNormals(positions: Float32Array, normals: Float32Arra
 }
 
 /** Triangle count over all groups. */
+/**
+ * `indices` without its zero-area triangles (a repeated corner, or three corners on one line):
+ * they cover no pixel, and their normal is undefined, so they would only spoil the normals
+ * computed around them. A triangle counts as zero-area when twice its area is at most 1e-12
+ * times its longest edge squared (an angle under about 1e-12 radians).
+ */
+export function dropZeroAreaTriangles(positions: ArrayLike<number>, indices: ArrayLike<number>): { indices: Uint32Array; dropped: number } {
+  const kept: number[] = [];
+  let dropped = 0;
+  for (let t = 0; t + 2 < indices.length; t += 3) {
+    const [a, b, c] = [indices[t]! * 3, indices[t + 1]! * 3, indices[t + 2]! * 3];
+    const e1 = [positions[b]! - positions[a]!, positions[b + 1]! - positions[a + 1]!, positions[b + 2]! - positions[a + 2]!];
+    const e2 = [positions[c]! - positions[a]!, positions[c + 1]! - positions[a + 1]!, positions[c + 2]! - positions[a + 2]!];
+    const e3 = [e2[0]! - e1[0]!, e2[1]! - e1[1]!, e2[2]! - e1[2]!];
+    const cross = Math.hypot(e1[1]! * e2[2]! - e1[2]! * e2[1]!, e1[2]! * e2[0]! - e1[0]! * e2[2]!, e1[0]! * e2[1]! - e1[1]! * e2[0]!);
+    const longest = Math.max(Math.hypot(...e1), Math.hypot(...e2), Math.hypot(...e3));
+    if (!(cross > 1e-12 * longest * longest)) {
+      dropped++;
+      continue;
+    }
+    kept.push(indices[t]!, indices[t + 1]!, indices[t + 2]!);
+  }
+  return { indices: Uint32Array.from(kept), dropped };
+}
+
 export function triangleCount(mesh: MeshData): number {
   return mesh.groups.reduce((sum, group) => sum + group.indices.length / 3, 0);
 }

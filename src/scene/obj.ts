@@ -14,7 +14,7 @@
  * Errors name the file and the 1-based line. Pure: no DOM, no GL, runs in Node.
  */
 import * as objLoaderModule from 'webgl-obj-loader';
-import { computeBounds, defaultMaterial, fillMissingNormals, type MaterialData, type MeshData, type MeshGroup } from './mesh.js';
+import { computeBounds, defaultMaterial, dropZeroAreaTriangles, fillMissingNormals, type MaterialData, type MeshData, type MeshGroup } from './mesh.js';
 
 // webgl-obj-loader ships a UMD bundle: Vite exposes its exports as named ones, Node's ESM
 // loader only as `default`. Take whichever is there.
@@ -31,9 +31,29 @@ export class ModelError extends Error {
 /** The name the loader gives faces that come before any `usemtl`. */
 export const UNNAMED_MATERIAL = '__alchemy_ao_default__';
 
+/**
+ * The token the loader sees for the i-th material name. webgl-obj-loader keys plain objects by
+ * material name, so a name such as `constructor` or `__proto__` would reach Object.prototype;
+ * every name goes to the loader as a token of this form and comes back by its index.
+ */
+export const materialToken = (i: number) => `alchemy_ao_material_${i}`;
+const TOKEN = /^alchemy_ao_material_(\d+)$/;
+
+/** Rewrites `newmtl` names to tokens (so any name a user can write is safe in the loader), and returns the names by token. */
+function tokenizeMaterials(source: string): { text: string; names: string[] } {
+  const names: string[] = [];
+  const text = source.replace(/^([ \t]*newmtl[ \t]+)(.*?)[ \t]*$/gm, (_line, head: string, name: string) => {
+    names.push(name);
+    return `${head}${materialToken(names.length - 1)}`;
+  });
+  return { text, names };
+}
+
 export interface PreparedObj {
   /** The OBJ rewritten for webgl-obj-loader (see the module comment). */
   text: string;
+  /** The material names as the file wrote them, by the token the rewritten text uses for each (materialToken). */
+  materials: string[];
   /** `mtllib` names in order of appearance. */
   materialLibraries: string[];
   counts: { v: number; vt: number; vn: number; f: number };
@@ -72,6 +92,12 @@ export function prepareObj(source: string, file: string): PreparedObj {
   const counts = { v: 0, vt: 0, vn: 0, f: 0 };
   let sawMaterial = false;
   let facesWithoutMaterial = false;
+  const materials: string[] = [];
+  const tokenOf = (name: string) => {
+    let i = materials.indexOf(name);
+    if (i < 0) i = materials.push(name) - 1;
+    return materialToken(i);
+  };
   for (let i = 0; i < lines.length; i++) {
     const lineNo = i + 1;
     const line = lines[i]!.trim();
@@ -108,7 +134,7 @@ export function prepareObj(source: string, file: string): PreparedObj {
       }
       case 'usemtl':
         sawMaterial = true;
-        out.push(`usemtl ${fields.join(' ') || UNNAMED_MATERIAL}`);
+        out.push(`usemtl ${tokenOf(fields.join(' ') || UNNAMED_MATERIAL)}`);
         break;
       case 'mtllib':
         if (fields.length === 0) throw new ModelError(file, lineNo, 'mtllib names no file');
@@ -120,8 +146,8 @@ export function prepareObj(source: string, file: string): PreparedObj {
     }
   }
   if (counts.f === 0) throw new ModelError(file, 0, counts.v === 0 ? 'has no vertices and no faces (is it an OBJ file?)' : 'has no faces');
-  if (facesWithoutMaterial) out.unshift(`usemtl ${UNNAMED_MATERIAL}`);
-  return { text: out.join('\n'), materialLibraries, counts };
+  if (facesWithoutMaterial) out.unshift(`usemtl ${tokenOf(UNNAMED_MATERIAL)}`);
+  return { text: out.join('\n'), materials, materialLibraries, counts };
 }
 
 function mean(values: readonly number[] | undefined): number {
@@ -139,8 +165,9 @@ export function parseMtl(source: string, file: string, warnings: string[]): Map<
   let library: InstanceType<typeof objLoader.MaterialLibrary>;
   // The loader console.warn()s on directives it does not know (Tr, Ke); collect them instead.
   console.warn = (...args: unknown[]) => warnings.push(`${file}: ${args.map(String).join(' ')}`);
+  const { text, names } = tokenizeMaterials(source);
   try {
-    library = new objLoader.MaterialLibrary(source);
+    library = new objLoader.MaterialLibrary(text);
   } catch (error) {
     // The loader throws TypeErrors on some damaged directives: a bad MTL costs colours, not geometry.
     warnings.push(`${file}: could not be read (${(error as Error).message}); its materials are grey`);
@@ -149,7 +176,10 @@ export function parseMtl(source: string, file: string, warnings: string[]): Map<
     console.warn = originalWarn;
   }
   const materials = new Map<string, MaterialData>();
-  for (const [name, material] of Object.entries(library.materials)) {
+  for (const [token, material] of Object.entries(library.materials)) {
+    const index = TOKEN.exec(token)?.[1];
+    if (index === undefined) continue;
+    const name = names[Number(index)]!;
     const fallback = defaultMaterial(name);
     const kd = material.diffuse as number[] | undefined;
     const diffuse = kd && kd.length >= 3 && kd.every(Number.isFinite) ? ([kd[0], kd[1], kd[2]] as [number, number, number]) : fallback.diffuse;
@@ -207,18 +237,25 @@ export function parseObj(input: ObjInput): MeshData {
 
   const materials: MaterialData[] = [];
   const groups: MeshGroup[] = [];
-  const names = mesh.materialNames.length > 0 ? mesh.materialNames : [UNNAMED_MATERIAL];
-  mesh.indicesPerMaterial.forEach((indices, i) => {
+  // The loader's material names are prepareObj's tokens: back to the names the file wrote.
+  const nameOf = (token: string | undefined) => prepared.materials[Number(TOKEN.exec(token ?? '')?.[1] ?? NaN)] ?? UNNAMED_MATERIAL;
+  let dropped = 0;
+  mesh.indicesPerMaterial.forEach((raw, i) => {
+    const kept = dropZeroAreaTriangles(positions, raw);
+    dropped += kept.dropped;
+    const indices = kept.indices;
     if (indices.length === 0) return;
-    const name = names[i] ?? UNNAMED_MATERIAL;
+    const name = nameOf(mesh.materialNames[i]);
     let material = library.get(name);
     if (!material) {
       if (name !== UNNAMED_MATERIAL) warnings.push(`${input.objFile}: material '${name}' is not defined in any MTL; using grey`);
       material = defaultMaterial(name);
     }
     materials.push(material);
-    groups.push({ material: materials.length - 1, indices: Uint32Array.from(indices) });
+    groups.push({ material: materials.length - 1, indices });
   });
+  if (groups.length === 0) throw new ModelError(input.objFile, 0, `has no faces of non-zero area (${dropped} zero-area faces)`);
+  if (dropped > 0) warnings.push(`${input.objFile}: dropped ${dropped} zero-area face${dropped === 1 ? '' : 's'}`);
 
   const filled = fillMissingNormals(positions, normals, groups);
   if (filled > 0) warnings.push(`${input.objFile}: computed normals for ${filled} of ${vertexCount} vertices`);

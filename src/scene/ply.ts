@@ -4,7 +4,7 @@
  * properties are skipped; faces are index lists, fan-triangulated. Binary PLY is refused with a
  * clear error rather than guessed at. Every error is a {@link ModelError} with file and line.
  */
-import { computeBounds, defaultMaterial, fillMissingNormals, type MeshData } from './mesh.js';
+import { computeBounds, defaultMaterial, dropZeroAreaTriangles, fillMissingNormals, type MeshData } from './mesh.js';
 import { ModelError } from './obj.js';
 
 interface Element {
@@ -77,7 +77,9 @@ export function parsePly(source: string, file: string): MeshData {
       }
     }
   }
-  const groups = [{ material: 0, indices: Uint32Array.from(triangles) }];
+  const { indices, dropped } = dropZeroAreaTriangles(positions, triangles);
+  if (indices.length === 0) throw new ModelError(file, 0, `has no faces of non-zero area (${dropped} zero-area faces)`);
+  const groups = [{ material: 0, indices }];
   const filled = fillMissingNormals(positions, normals, groups);
   const name = file.replace(/\.ply$/i, '');
   return {
@@ -88,6 +90,9 @@ export function parsePly(source: string, file: string): MeshData {
     groups,
     materials: [defaultMaterial(name)],
     bounds: computeBounds(positions),
-    warnings: filled > 0 && hasNormals ? [`${file}: computed normals for ${filled} of ${vertex.count} vertices`] : [],
+    warnings: [
+      ...(filled > 0 && hasNormals ? [`${file}: computed normals for ${filled} of ${vertex.count} vertices`] : []),
+      ...(dropped > 0 ? [`${file}: dropped ${dropped} zero-area face${dropped === 1 ? '' : 's'}`] : []),
+    ],
   };
 }

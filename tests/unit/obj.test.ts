@@ -3,7 +3,7 @@ import { join } from 'node:path';
 import { describe, expect, it } from 'vitest';
 import { ModelError, parseObj, prepareObj } from '../../src/scene/obj.js';
 import { triangleCount, type MeshData } from '../../src/scene/mesh.js';
-import { sharedModelsDir } from '../../tools/paths.js';
+import { sharedModelsDir } from '../../harness/paths.js';
 
 const parse = (obj: string, mtl?: string) => parseObj({ obj, objFile: 'test.obj', ...(mtl ? { mtl: [{ text: mtl, file: 'test.mtl' }] } : {}) });
 
@@ -134,13 +134,14 @@ describe.skipIf(!shared || !existsSync(sharedFile('cornell_box')))('shared model
 });
 
 describe.skipIf(!shared || !existsSync(sharedFile('sibenik')))('shared model: Sibenik', () => {
-  it('has 73,564 triangles in 14 materials, 32-bit indices and UVs outside [0, 1]', () => {
+  it('has 73,564 triangles (8 of zero area, dropped) in 14 materials, 32-bit indices and UVs outside [0, 1]', () => {
     const mesh = parseObj({
       obj: readFileSync(sharedFile('sibenik', 'sibenik.obj'), 'utf8'),
       objFile: 'sibenik.obj',
       mtl: [{ text: readFileSync(sharedFile('sibenik', 'sibenik.mtl'), 'utf8'), file: 'sibenik.mtl' }],
     });
-    expect(triangleCount(mesh)).toBe(73564);
+    expect(triangleCount(mesh)).toBe(73564 - 8);
+    expect(mesh.warnings).toContain('sibenik.obj: dropped 8 zero-area faces');
     expect(mesh.groups.length).toBe(14);
     expect(mesh.materials.every((m) => m.name !== '__alchemy_ao_default__')).toBe(true);
     expect(mesh.positions.length / 3).toBeGreaterThan(65535);
@@ -158,4 +159,24 @@ describe.skipIf(!shared || !existsSync(sharedFile('sibenik')))('shared model: Si
     expect(mesh.materials.filter((m) => m.diffuseMap).length).toBeGreaterThan(0);
     expectFinite(mesh);
   }, 60_000);
+});
+
+describe('names and shapes a user can write', () => {
+  const quad = 'v 0 0 0\nv 1 0 0\nv 1 1 0\nv 0 1 0\n';
+  it.each(['constructor', '__proto__', 'toString', 'hasOwnProperty', 'valueOf', 'a b'])('loads a material named %j, with its MTL colour', (name) => {
+    const mesh = parseObj({ obj: `mtllib m.mtl\n${quad}usemtl ${name}\nf 1 2 3\nusemtl plain\nf 1 3 4\n`, objFile: 'names.obj', mtl: [{ text: `newmtl ${name}\nKd 1 0 0\nnewmtl plain\nKd 0 0 1\n`, file: 'm.mtl' }] });
+    expect(mesh.materials.map((m) => m.name)).toEqual([name, 'plain']);
+    expect(mesh.materials[0]!.diffuse).toEqual([1, 0, 0]);
+    expect(mesh.materials[1]!.diffuse).toEqual([0, 0, 1]);
+    expect(mesh.warnings.filter((w) => !/computed normals/.test(w))).toEqual([]);
+  });
+
+  it('drops zero-area faces (a repeated corner, three corners on a line) and says how many', () => {
+    const mesh = parseObj({ obj: `${quad}v 2 0 0\nf 1 2 3\nf 1 1 2\nf 1 2 5\nf 1 3 4\n`, objFile: 'flat.obj' });
+    expect(triangleCount(mesh)).toBe(2);
+    expect(mesh.warnings).toContain('flat.obj: dropped 2 zero-area faces');
+    expectFinite(mesh);
+    // Nothing left to draw is an error that says so, not an empty mesh.
+    expect(() => parseObj({ obj: 'v 0 0 0\nv 1 0 0\nf 1 2 2\n', objFile: 'line.obj' })).toThrow(/line.obj: has no faces of non-zero area \(1 zero-area faces\)/);
+  });
 });

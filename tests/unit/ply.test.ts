@@ -2,7 +2,7 @@ import { existsSync, readFileSync } from 'node:fs';
 import { join } from 'node:path';
 import { describe, expect, it } from 'vitest';
 import { parsePly } from '../../src/scene/ply.js';
-import { sharedModelsDir } from '../../tools/paths.js';
+import { sharedModelsDir } from '../../harness/paths.js';
 
 const header = (vertices: number, faces: number, extra = '') =>
   `ply\nformat ascii 1.0\ncomment test\nelement vertex ${vertices}\nproperty float x\nproperty float y\nproperty float z\n${extra}element face ${faces}\nproperty list uchar int vertex_indices\nend_header\n`;
@@ -14,6 +14,11 @@ describe('the PLY reader', () => {
     expect(mesh.bounds).toEqual({ min: [0, 0, 0], max: [1, 1, 0] });
     for (let i = 0; i < 4; i++) expect(Math.abs(mesh.normals[i * 3 + 2]!)).toBeCloseTo(1, 6);
     expect(mesh.name).toBe('quad');
+  });
+  it('drops zero-area faces and says how many', () => {
+    const mesh = parsePly(`${header(4, 3)}0 0 0\n1 0 0\n1 1 0\n2 0 0\n3 0 1 2\n3 0 0 1\n3 0 1 3\n`, 'flat.ply');
+    expect(Array.from(mesh.groups[0]!.indices)).toEqual([0, 1, 2]);
+    expect(mesh.warnings).toContain('flat.ply: dropped 2 zero-area faces');
   });
   it('takes the normals it is given and skips properties it does not know', () => {
     const extra = 'property float nx\nproperty float ny\nproperty float nz\nproperty uchar red\n';
