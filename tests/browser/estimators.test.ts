@@ -1,0 +1,83 @@
+/**
+ * The shaders against the formulas: the GPU's unfiltered obscurance at a few hundred pixels of
+ * the room, beside SPEC's Alchemy (both sample spaces) and Crytek evaluated on the CPU in double
+ * precision (harness/estimators.ts) from the same G-buffer, kernel and noise. They must agree to
+ * 1/255; and a dropped factor, a flipped sign or an exponent off by one must not.
+ */
+import { describe, expect, it } from 'vitest';
+import { evaluate, type EstimatorSettings, type GBuffer } from '../../harness/estimators.js';
+import { defaultParams, withParams, type Params } from '../../src/params.js';
+import { createKernel } from '../../src/sampling/kernel.js';
+import { createNoise, NOISE_SIZE } from '../../src/sampling/noise.js';
+import { useBrowser } from './demo.js';
+
+const session = useBrowser();
+/** Every 13th pixel of every 13th row: about 400 of the 256 x 256 frame. */
+const STRIDE = 13;
+const TOLERANCE = 1 / 255;
+
+const CASES: [string, Partial<Params>][] = [
+  ['Alchemy, screen-space disk', { technique: 'alchemy', sampleSpace: 'screen' }],
+  ['Alchemy, hemisphere, cosine kernel (weighted terms)', { technique: 'alchemy', sampleSpace: 'hemisphere', sampler: 'cosine' }],
+  ['Alchemy, absolute units, r = 0.6', { technique: 'alchemy', relativeToRadius: false, radius: 0.6, intensity: 0.2, contrast: 3 }],
+  ['Crytek', { technique: 'crytek', sampler: 'stratified' }],
+];
+
+/** Scores the GPU's raw obscurance against the evaluator with `settings` at the grid's pixels. */
+function compare(g: GBuffer, gpu: Float32Array, params: Params, settings: EstimatorSettings) {
+  const samples = { kernel: createKernel(params.sampler, params.samples, params.seed), noise: createNoise(params.seed), noiseSize: NOISE_SIZE };
+  let scored = 0;
+  let ambiguous = 0;
+  let worst = 0;
+  let outside = 0;
+  for (let y = STRIDE >> 1; y < g.height; y += STRIDE) {
+    for (let x = STRIDE >> 1; x < g.width; x += STRIDE) {
+      const cpu = evaluate(g, samples, settings, x, y);
+      if (cpu === 'background') continue;
+      if (cpu === 'ambiguous') {
+        ambiguous++;
+        continue;
+      }
+      const d = Math.abs(cpu - gpu[(y * g.width + x) * 4]!);
+      worst = Math.max(worst, d);
+      if (d > TOLERANCE) outside++;
+      scored++;
+    }
+  }
+  return { scored, ambiguous, worst, outside };
+}
+
+describe('the AO shaders against SPEC evaluated on the CPU', () => {
+  for (const [label, patch] of CASES) {
+    it(`${label}: agrees to 1/255, and the formula with a sign, a factor or an exponent wrong does not`, async () => {
+      const params = withParams(defaultParams(), { ...patch, filter: 'none' });
+      const demo = await session.open({});
+      await demo.call('setParams', params);
+      const depth = await demo.target('depth');
+      const normal = await demo.target('normal');
+      const raw = await demo.target('aoRaw');
+      const { projection } = await demo.call<{ projection: number[] }>('camera');
+      const g: GBuffer = {
+        width: depth.width,
+        height: depth.height,
+        depth: Float64Array.from({ length: depth.width * depth.height }, (_, i) => depth.data[i * 4]!),
+        normal: Float64Array.from({ length: depth.width * depth.height * 3 }, (_, i) => normal.data[Math.floor(i / 3) * 4 + (i % 3)]!),
+        projection,
+      };
+      const settings: EstimatorSettings = { ...params };
+      const right = compare(g, raw.data, params, settings);
+      expect(right.scored, JSON.stringify(right)).toBeGreaterThan(200);
+      expect(right.ambiguous, JSON.stringify(right)).toBeLessThan(right.scored / 10);
+      expect(right.outside, `${JSON.stringify(right)}: pixels off by more than 1/255`).toBe(0);
+      // The same check with the formula changed must fail, or it would not catch a wrong shader.
+      const mutations: [string, Partial<EstimatorSettings>][] =
+        params.technique === 'alchemy'
+          ? [['beta with its sign flipped', { bias: -params.bias }], ['sigma halved', { intensity: params.intensity / 2 }], ['k off by one', { contrast: params.contrast + 1 }]]
+          : [['the depth bias with its sign flipped', { crytekBias: -params.crytekBias }], ['the count halved', { samples: params.samples / 2 }], ['p off by one', { crytekPower: params.crytekPower + 1 }]];
+      for (const [what, change] of mutations) {
+        const wrong = compare(g, raw.data, params, { ...settings, ...change });
+        expect(wrong.outside, `${what}: ${JSON.stringify(wrong)}`).toBeGreaterThan(wrong.scored / 10);
+      }
+    });
+  }
+});
