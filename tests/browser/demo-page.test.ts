@@ -8,21 +8,29 @@ import { join } from 'node:path';
 import pixelmatch from 'pixelmatch';
 import { describe, expect, inject, it } from 'vitest';
 import { DEBUG_VIEWS } from '../../src/params.js';
-import { decodePng, encodePng, type Image } from '../../tools/demo-page.js';
-import { repoRoot } from '../../tools/paths.js';
-import { withoutKnownSceneNoise } from '../../tools/harness.js';
+import { decodePng, encodePng, type Image } from '../../harness/png.js';
+import { repoRoot } from '../../harness/paths.js';
+import { withoutKnownSceneNoise } from '../../harness/browser.js';
+import { aoImageProblems } from '../../harness/metrics.js';
 import { foreground, hideExtension, mean, useBrowser } from './demo.js';
 
 const session = useBrowser();
 
-/** pixelmatch's per-pixel colour distance threshold (0..1, in YIQ space). */
-const PIXEL_THRESHOLD = 0.1;
-/** Largest share of pixels allowed past that threshold. */
-const MAX_DIFFERING = 0.005;
+/**
+ * Colour views: pixelmatch at a tight per-pixel threshold (0..1 in YIQ), on at most this share
+ * of the pixels. AO views are held to the AO-unit rule instead (harness/metrics.ts,
+ * aoImageProblems: 2/255 on 99.9% of pixels, none past 8/255, the mean within 0.5/255).
+ */
+const PIXEL_THRESHOLD = 0.03;
+const MAX_DIFFERING = 0.001;
 const referenceDir = join(repoRoot, 'tests/reference');
 const outputDir = join(repoRoot, 'tests/browser/__output__');
 
-function compareToReference(name: string, actual: Image) {
+/**
+ * Compares `actual` with tests/reference/<name>.png. A missing reference fails in CI; elsewhere,
+ * and with UPDATE_REFERENCES=1 (npm run test:update-references), it is written.
+ */
+function compareToReference(name: string, actual: Image, kind: 'ao' | 'colour') {
   const file = join(referenceDir, `${name}.png`);
   if (process.env.UPDATE_REFERENCES === '1' || !existsSync(file)) {
     if (process.env.CI && !existsSync(file)) throw new Error(`reference ${name}.png is missing; run npm run test:update-references and commit it`);
@@ -34,13 +42,13 @@ function compareToReference(name: string, actual: Image) {
   expect([actual.width, actual.height]).toEqual([reference.width, reference.height]);
   const diff = new Uint8Array(actual.data.length);
   const differing = pixelmatch(reference.data, actual.data, diff, actual.width, actual.height, { threshold: PIXEL_THRESHOLD });
-  const share = differing / (actual.width * actual.height);
-  if (share > MAX_DIFFERING) {
+  const problems = kind === 'ao' ? aoImageProblems(reference.data, actual.data) : differing / (actual.width * actual.height) > MAX_DIFFERING ? [`${differing} pixels differ past ${PIXEL_THRESHOLD} (allowed ${MAX_DIFFERING * 100}%)`] : [];
+  if (problems.length) {
     mkdirSync(outputDir, { recursive: true });
     writeFileSync(join(outputDir, `${name}.actual.png`), encodePng(actual));
     writeFileSync(join(outputDir, `${name}.diff.png`), encodePng({ ...actual, data: diff }));
   }
-  expect(share, `${name}: ${differing} pixels differ (see tests/browser/__output__/)`).toBeLessThanOrEqual(MAX_DIFFERING);
+  expect(problems, `${name} (see tests/browser/__output__/)`).toEqual([]);
 }
 
 const digest = (image: Image) => Buffer.from(image.data).toString('base64');
@@ -67,17 +75,17 @@ describe('the demo page', () => {
 
   it('matches the reference images of its named views', async () => {
     const demo = await session.open();
-    compareToReference('room-final', await demo.canvas());
+    compareToReference('room-final', await demo.canvas(), 'colour');
     await demo.call('setParams', { debugView: 'aoBlurred' });
-    compareToReference('room-ao', await demo.canvas());
+    compareToReference('room-ao', await demo.canvas(), 'ao');
     await demo.call('setParams', { debugView: 'aoRaw', filter: 'none' });
-    compareToReference('room-ao-raw', await demo.canvas());
+    compareToReference('room-ao-raw', await demo.canvas(), 'ao');
     await demo.call('setParams', { sampler: 'cosine' });
-    compareToReference('room-ao-raw-cosine', await demo.canvas());
+    compareToReference('room-ao-raw-cosine', await demo.canvas(), 'ao');
     await demo.call('setParams', { technique: 'crytek', sampler: 'random', filter: 'bilateral', debugView: 'aoBlurred' });
-    compareToReference('room-crytek-ao', await demo.canvas());
+    compareToReference('room-crytek-ao', await demo.canvas(), 'ao');
     await demo.call('setParams', { technique: 'alchemy', filter: 'box', debugView: 'final' });
-    compareToReference('room-final-box', await demo.canvas());
+    compareToReference('room-final-box', await demo.canvas(), 'colour');
   });
 
   it('keeps the last good scene when a model is broken or missing, and says what and where', async () => {
@@ -97,7 +105,7 @@ describe('the demo page', () => {
   it('rejects an out-of-range setting without changing the frame', async () => {
     const demo = await session.open();
     const before = await demo.canvas();
-    await expect(demo.call('setParams', { radius: -1 })).rejects.toThrow(/'radius' = -1 is outside \[0, 5\]/);
+    await expect(demo.call('setParams', { radius: -1 })).rejects.toThrow(/'radius' = -1 is outside \(0, inf\)/);
     expect(digest(await demo.canvas())).toBe(digest(before));
   });
 
@@ -129,7 +137,7 @@ describe('the demo page', () => {
 
   it('says which extension is missing when the context lacks EXT_color_buffer_float', async () => {
     const hide = hideExtension('EXT_color_buffer_float');
-    await expect(session.open({}, undefined, hide)).rejects.toThrow(/lacks EXT_color_buffer_float, needed to render to the float G-buffer targets \(depth, aoRaw/);
+    await expect(session.open({}, undefined, hide)).rejects.toThrow(/lacks EXT_color_buffer_float, needed to render to the float targets \(depth, aoRaw/);
   });
 
   it('renders the same image after the context is lost and restored', async () => {
@@ -165,6 +173,14 @@ describe('real scenes from ../shared/models', () => {
       expect(ao.length).toBeGreaterThan(5000);
       expect(mean(ao)).toBeLessThan(0.99);
       expect(Math.min(...ao)).toBeLessThan(0.6);
+      if (folder === 'sibenik') {
+        // A radius in the cathedral's own units (a tenth of its bounding-box diagonal): taken
+        // as it is, and it sees more occlusion than r = 1.
+        await demo.call('setParams', { radius: 5.3 });
+        const wide = foreground(await demo.target('aoRaw'), depth);
+        expect(mean(wide)).toBeLessThan(mean(ao));
+        expect((await demo.call<string[]>('messages')).filter((m) => m.startsWith('error'))).toEqual([]);
+      }
     });
   }
 });
