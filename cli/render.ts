@@ -1,9 +1,9 @@
 #!/usr/bin/env node
 /**
- * alchemy-ao render: renders an OBJ headless with any setting of the schema, and compares the
+ * alchemy-ao render: renders an OBJ or PLY headless with any setting of the schema, and compares the
  * result with a reference image, for screenshot regression in a user's CI.
  *
- *   alchemy-ao render scene.obj --out ao.png [--width 512] [--height 512]
+ *   alchemy-ao render scene.obj|scene.ply --out ao.png [--width 512] [--height 512]
  *       [--camera tx,ty,tz,distance,azimuth,elevation,fov] [--<setting> <value> ...]
  *       [--compare ref.png [--tolerance 0.01] [--diff diff.png]] [--chrome PATH]
  *
@@ -18,7 +18,7 @@ import { dirname, extname, join, normalize, resolve, sep } from 'node:path';
 import { fileURLToPath } from 'node:url';
 import { chromeFlags, findChrome } from '../harness/chrome.js';
 
-const USAGE = `usage: alchemy-ao render <scene.obj> --out <file.png> [--width N] [--height N]
+const USAGE = `usage: alchemy-ao render <scene.obj|scene.ply> --out <file.png> [--width N] [--height N]
          [--camera tx,ty,tz,distance,azimuth,elevation,fov] [--<setting> <value> ...]
          [--compare <ref.png> [--tolerance T] [--diff <diff.png>]] [--chrome <path>]
 Settings are the parameter schema's names (README "Parameters"), e.g. --technique crytek
@@ -57,7 +57,7 @@ export function parseArgs(argv: readonly string[]): RenderArgs {
     if (value === undefined) throw new UsageError(`--${key} needs a value`);
     named[key] = value;
   }
-  if (positionals.length !== 1) throw new UsageError(`expected one OBJ file, got ${positionals.length}`);
+  if (positionals.length !== 1) throw new UsageError(`expected one OBJ or PLY file, got ${positionals.length}`);
   if (!named.out) throw new UsageError('--out is required');
   const number = (key: string, fallback: number, integer: boolean) => {
     if (named[key] === undefined) return fallback;
@@ -79,7 +79,7 @@ export function parseArgs(argv: readonly string[]): RenderArgs {
   };
 }
 
-const TYPES: Record<string, string> = { '.html': 'text/html', '.js': 'text/javascript', '.png': 'image/png', '.jpg': 'image/jpeg', '.obj': 'text/plain', '.mtl': 'text/plain' };
+const TYPES: Record<string, string> = { '.html': 'text/html', '.js': 'text/javascript', '.png': 'image/png', '.jpg': 'image/jpeg', '.obj': 'text/plain', '.mtl': 'text/plain', '.ply': 'application/octet-stream' };
 
 /** Serves the render page at /page/, the model's folder at /model/ and the reference at /ref.png. */
 function serve(pageDir: string, modelDir: string, reference?: string): Promise<{ server: Server; url: string }> {

@@ -90,7 +90,7 @@ function attachFiles(app: App): () => void {
   const input = document.createElement('input');
   input.type = 'file';
   input.multiple = true;
-  input.accept = '.obj,.mtl,image/*';
+  input.accept = '.obj,.ply,.mtl,image/*';
   input.addEventListener('change', () => void load([...(input.files ?? [])]));
   return () => input.click();
 }

@@ -24,10 +24,10 @@ export function filesFetch(files: readonly File[]): typeof fetch {
   }) as typeof fetch;
 }
 
-/** The OBJ among the picked files, or an error that says what was picked instead. */
+/** The model (an OBJ or a PLY) among the picked files, or an error that says what was picked instead. */
 export function pickObj(files: readonly File[]): File {
-  const objs = files.filter((f) => /\.obj$/i.test(f.name));
-  if (objs.length === 0) throw new Error(`no .obj among the ${files.length} picked file(s): ${files.map((f) => f.name).join(', ') || 'none'}`);
-  if (objs.length > 1) throw new Error(`pick one .obj at a time (got ${objs.map((f) => f.name).join(', ')})`);
-  return objs[0]!;
+  const models = files.filter((f) => /\.(obj|ply)$/i.test(f.name));
+  if (models.length === 0) throw new Error(`no .obj or .ply among the ${files.length} picked file(s): ${files.map((f) => f.name).join(', ') || 'none'}`);
+  if (models.length > 1) throw new Error(`pick one model (.obj or .ply) at a time (got ${models.map((f) => f.name).join(', ')})`);
+  return models[0]!;
 }

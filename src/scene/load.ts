@@ -5,6 +5,7 @@
  */
 import type { MeshData } from './mesh.js';
 import { ModelError, parseObj, type ObjInput } from './obj.js';
+import type { ParseRequest } from './parse-worker.js';
 import { parsePly } from './ply.js';
 
 export interface LoadedModel {
@@ -28,17 +29,20 @@ export interface LoadOptions {
   mainThread?: boolean;
 }
 
+/** Parses a request on the calling thread: what the worker does, where there is none. */
+const parseHere = (request: ParseRequest): MeshData => ('obj' in request ? parseObj(request.obj) : parsePly(request.ply.bytes, request.ply.file));
+
 /**
- * Parses in a module worker, so that a large OBJ (Sibenik is 6.7 MB of text) does not block the
- * page for the second or two webgl-obj-loader takes. Falls back to the calling thread where
- * there is no Worker (Node) or it cannot start.
+ * Parses in a module worker, so that a large model (Sibenik is 6.7 MB of OBJ text, the full
+ * dragon 34 MB of PLY) does not block the page while it is read. Falls back to the calling
+ * thread where there is no Worker (Node) or it cannot start.
  */
-export function parseObjOffThread(input: ObjInput): Promise<MeshData> {
+export function parseOffThread(request: ParseRequest): Promise<MeshData> {
   let worker: Worker;
   try {
-    worker = new Worker(new URL('./parse-worker.ts', import.meta.url), { type: 'module', name: 'alchemy-ao OBJ parser' });
+    worker = new Worker(new URL('./parse-worker.ts', import.meta.url), { type: 'module', name: 'alchemy-ao model parser' });
   } catch {
-    return Promise.resolve().then(() => parseObj(input));
+    return Promise.resolve().then(() => parseHere(request));
   }
   return new Promise<MeshData>((resolve, reject) => {
     worker.onmessage = (event: MessageEvent<{ mesh?: MeshData; error?: { file: string; line: number; reason: string } }>) => {
@@ -52,12 +56,12 @@ export function parseObjOffThread(input: ObjInput): Promise<MeshData> {
       // A worker that failed to start (a bundler that did not emit it): parse here instead.
       event.preventDefault();
       try {
-        resolve(parseObj(input));
+        resolve(parseHere(request));
       } catch (error) {
         reject(error);
       }
     };
-    worker.postMessage(input);
+    worker.postMessage(request);
   });
 }
 
@@ -71,7 +75,7 @@ const baseName = (path: string) => {
   }
 };
 
-async function fetchText(url: string, doFetch: typeof fetch): Promise<string> {
+async function fetchOk(url: string, doFetch: typeof fetch): Promise<Response> {
   let response: Response;
   try {
     response = await doFetch(url);
@@ -79,8 +83,10 @@ async function fetchText(url: string, doFetch: typeof fetch): Promise<string> {
     throw new ModelError(baseName(url), 0, `could not be fetched (${(error as Error).message})`);
   }
   if (!response.ok) throw new ModelError(baseName(url), 0, `could not be fetched (HTTP ${response.status})`);
-  return response.text();
+  return response;
 }
+
+const fetchText = async (url: string, doFetch: typeof fetch) => (await fetchOk(url, doFetch)).text();
 
 /** The `mtllib` names of an OBJ, read without parsing the rest (that happens off the main thread). */
 function mtllibNames(text: string): string[] {
@@ -88,22 +94,24 @@ function mtllibNames(text: string): string[] {
 }
 
 /**
- * Loads the OBJ (or ASCII PLY, by its extension) at `url`. MTL files are looked up by the OBJ's `mtllib` names, then by the OBJ's
- * own name with .mtl (Sibenik's OBJ names a file that does not exist); texture paths are
- * resolved against the MTL's URL.
+ * Loads the OBJ (or PLY, ASCII or binary, by its extension) at `url`. MTL files are looked up
+ * by the OBJ's `mtllib` names, then by the OBJ's own name with .mtl (Sibenik's OBJ names a file
+ * that does not exist); texture paths are resolved against the MTL's URL.
  */
 export async function loadObj(url: string, options: LoadOptions = {}): Promise<LoadedModel> {
   const doFetch = options.fetch ?? fetch.bind(globalThis);
   const progress = (stage: string, done: number, total: number) => options.onProgress?.({ stage, done, total });
   const objFile = baseName(url);
   const absolute = new URL(url, globalThis.location?.href ?? 'http://localhost/');
+  const parse = (request: ParseRequest) => (typeof Worker === 'undefined' || options.mainThread ? parseHere(request) : parseOffThread(request));
   progress(`fetching ${objFile}`, 0, 1);
-  const objText = await fetchText(absolute.href, doFetch);
   // Stanford PLY (the scanned models' own format): geometry only, no materials or textures.
   if (/\.ply$/i.test(objFile)) {
+    const bytes = new Uint8Array(await (await fetchOk(absolute.href, doFetch)).arrayBuffer());
     progress(`parsing ${objFile}`, 1, 2);
-    return { mesh: parsePly(objText, objFile), images: new Map() };
+    return { mesh: await parse({ ply: { bytes, file: objFile } }), images: new Map() };
   }
+  const objText = await fetchText(absolute.href, doFetch);
   const materialLibraries = mtllibNames(objText);
 
   const warnings: string[] = [];
@@ -128,7 +136,7 @@ export async function loadObj(url: string, options: LoadOptions = {}): Promise<L
 
   progress(`parsing ${objFile}`, 1, 2);
   const input: ObjInput = { obj: objText, objFile, mtl, warnings };
-  const mesh = typeof Worker === 'undefined' || options.mainThread ? parseObj(input) : await parseObjOffThread(input);
+  const mesh = await parse({ obj: input });
   const maps = [...new Set(mesh.materials.flatMap((m) => (m.diffuseMap ? [m.diffuseMap] : [])))];
   const images = new Map<string, ImageBitmap>();
   let done = 0;

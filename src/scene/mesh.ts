@@ -88,6 +88,8 @@ export function fillMissingNormals(positions: Float32Array, normals: Float32Arra
     }
   }
   if (missing === 0) return 0;
+  // Summed in double precision: the cross products of far-apart float32 vertices overflow float32.
+  const sums = new Float64Array(vertexCount * 3);
   for (const group of groups) {
     const indices = group.indices;
     for (let i = 0; i + 2 < indices.length; i += 3) {
@@ -99,19 +101,19 @@ export function fillMissingNormals(positions: Float32Array, normals: Float32Arra
       const nx = e1y * e2z - e1z * e2y, ny = e1z * e2x - e1x * e2z, nz = e1x * e2y - e1y * e2x;
       for (const v of [a, b, c]) {
         if (!needs[v]) continue;
-        normals[v * 3] = normals[v * 3]! + nx;
-        normals[v * 3 + 1] = normals[v * 3 + 1]! + ny;
-        normals[v * 3 + 2] = normals[v * 3 + 2]! + nz;
+        sums[v * 3] = sums[v * 3]! + nx;
+        sums[v * 3 + 1] = sums[v * 3 + 1]! + ny;
+        sums[v * 3 + 2] = sums[v * 3 + 2]! + nz;
       }
     }
   }
   for (let v = 0; v < vertexCount; v++) {
     if (!needs[v]) continue;
-    const length = Math.hypot(normals[v * 3]!, normals[v * 3 + 1]!, normals[v * 3 + 2]!);
-    if (length > 0) {
-      normals[v * 3] = normals[v * 3]! / length;
-      normals[v * 3 + 1] = normals[v * 3 + 1]! / length;
-      normals[v * 3 + 2] = normals[v * 3 + 2]! / length;
+    const length = Math.hypot(sums[v * 3]!, sums[v * 3 + 1]!, sums[v * 3 + 2]!);
+    if (length > 0 && Number.isFinite(length)) {
+      normals[v * 3] = sums[v * 3]! / length;
+      normals[v * 3 + 1] = sums[v * 3 + 1]! / length;
+      normals[v * 3 + 2] = sums[v * 3 + 2]! / length;
     } else {
       // Only degenerate faces use this vertex: any unit vector will do, it covers no pixels.
       normals[v * 3 + 1] = 1;
@@ -120,7 +122,15 @@ export function fillMissingNormals(positions: Float32Array, normals: Float32Arra
   return missing;
 }
 
-/** Triangle count over all groups. */
+/**
+ * The index of the first value that is not finite in float32 (a number within double's range
+ * but past float32's, 1e39 say, is stored as Infinity), or -1.
+ */
+export function firstNonFinite(values: Float32Array): number {
+  for (let i = 0; i < values.length; i++) if (!Number.isFinite(values[i]!)) return i;
+  return -1;
+}
+
 /**
  * `indices` without its zero-area triangles (a repeated corner, or three corners on one line):
  * they cover no pixel, and their normal is undefined, so they would only spoil the normals
@@ -146,6 +156,7 @@ export function dropZeroAreaTriangles(positions: ArrayLike<number>, indices: Arr
   return { indices: Uint32Array.from(kept), dropped };
 }
 
+/** Triangle count over all groups. */
 export function triangleCount(mesh: MeshData): number {
   return mesh.groups.reduce((sum, group) => sum + group.indices.length / 3, 0);
 }

@@ -14,7 +14,7 @@
  * Errors name the file and the 1-based line. Pure: no DOM, no GL, runs in Node.
  */
 import * as objLoaderModule from 'webgl-obj-loader';
-import { computeBounds, defaultMaterial, dropZeroAreaTriangles, fillMissingNormals, type MaterialData, type MeshData, type MeshGroup } from './mesh.js';
+import { computeBounds, defaultMaterial, dropZeroAreaTriangles, fillMissingNormals, firstNonFinite, type MaterialData, type MeshData, type MeshGroup } from './mesh.js';
 
 // webgl-obj-loader ships a UMD bundle: Vite exposes its exports as named ones, Node's ESM
 // loader only as `default`. Take whichever is there.
@@ -225,6 +225,8 @@ export function parseObj(input: ObjInput): MeshData {
   }
   const vertexCount = mesh.vertices.length / 3;
   const positions = Float32Array.from(mesh.vertices);
+  const bad = firstNonFinite(positions);
+  if (bad >= 0) throw new ModelError(input.objFile, 0, `a vertex has a coordinate outside the float32 range (${mesh.vertices[bad]})`);
   const normals = new Float32Array(vertexCount * 3);
   if (mesh.vertexNormals.length === vertexCount * 3) normals.set(mesh.vertexNormals);
   else normals.fill(NaN);

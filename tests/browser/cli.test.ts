@@ -39,6 +39,13 @@ describe('alchemy-ao render', () => {
     expect(new Set(Array.from(image.data.filter((_, i) => i % 4 === 0))).size).toBeGreaterThan(20);
   });
 
+  it('renders a binary PLY as it renders an OBJ', async () => {
+    const out = join(work, 'box.png');
+    const { code, output } = await run('render', join(repoRoot, 'tests/fixtures/box-binary.ply'), '--out', out, '--width', '96', '--height', '96', '--debugView', 'aoRaw');
+    expect(code, output).toBe(0);
+    expect(decodePng(readFileSync(out)).width).toBe(96);
+  });
+
   it('exits 0 against its own output, and 1 with a difference image when the AO drifts', async () => {
     const reference = join(work, 'ref.png');
     expect((await run('render', room, '--out', reference, '--width', '128', '--height', '128')).code).toBe(0);

@@ -174,13 +174,26 @@ describe('the page state', () => {
     expect(await demo.call('sceneLabel')).toBe('room');
     expect(await demo.call('dropFiles', ['/models/room/room.mtl'])).toBe(false);
     const messages = (await demo.call<string[]>('messages')).join('\n');
-    expect(messages).toMatch(/error: no \.obj among the 1 picked file\(s\): room\.mtl/);
+    expect(messages).toMatch(/error: no \.obj or \.ply among the 1 picked file\(s\): room\.mtl/);
     expect(messages).not.toMatch(/texture could not be loaded|not found/);
     // The dropped room's texture made it: the floor is not the flat material colour.
     await demo.call('setParams', { debugView: 'albedo' });
     const depth = await demo.target('depth');
     const albedo = foreground(await demo.target('albedo'), depth);
     expect(new Set(albedo.map((v) => v.toFixed(2))).size).toBeGreaterThan(10);
+  });
+
+  it('loads a dropped binary PLY, parsed in the worker, and darkens where its box meets its floor', async () => {
+    const demo = await session.open();
+    expect(await demo.call('dropFiles', ['/tests/fixtures/box-binary.ply'])).toBe(true);
+    expect(await demo.call('sceneLabel')).toBe('box-binary');
+    const { ok, workerReplies } = await demo.call<{ ok: boolean; workerReplies: number }>('loadUrlCountingWorkers', '/tests/fixtures/box-binary.ply');
+    expect(ok).toBe(true);
+    expect(workerReplies).toBe(1);
+    const depth = await demo.target('depth');
+    const ao = foreground(await demo.target('aoRaw'), depth);
+    expect(ao.length).toBeGreaterThan(5000);
+    expect(Math.min(...ao)).toBeLessThan(0.7);
   });
 
   it('saves a screenshot as PNG with a JSON of the state that reopens it', async () => {

@@ -171,6 +171,12 @@ describe('names and shapes a user can write', () => {
     expect(mesh.warnings.filter((w) => !/computed normals/.test(w))).toEqual([]);
   });
 
+  it('refuses a coordinate past float32, and computes finite normals for far-apart vertices', () => {
+    expect(() => parseObj({ obj: 'v 1e39 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n', objFile: 'far.obj' })).toThrow(/far\.obj: a vertex has a coordinate outside the float32 range/);
+    const mesh = parseObj({ obj: 'v -3e37 0 0\nv 3e37 0 0\nv 0 3e37 0\nf 1 2 3\n', objFile: 'huge.obj' });
+    expectFinite(mesh);
+  });
+
   it('drops zero-area faces (a repeated corner, three corners on a line) and says how many', () => {
     const mesh = parseObj({ obj: `${quad}v 2 0 0\nf 1 2 3\nf 1 1 2\nf 1 2 5\nf 1 3 4\n`, objFile: 'flat.obj' });
     expect(triangleCount(mesh)).toBe(2);

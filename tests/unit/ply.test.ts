@@ -7,6 +7,19 @@ import { sharedModelsDir } from '../../harness/paths.js';
 const header = (vertices: number, faces: number, extra = '') =>
   `ply\nformat ascii 1.0\ncomment test\nelement vertex ${vertices}\nproperty float x\nproperty float y\nproperty float z\n${extra}element face ${faces}\nproperty list uchar int vertex_indices\nend_header\n`;
 
+/** The unit quad as binary PLY: float x, y, z, then a uchar-counted int list. */
+function binaryQuad(endian: 'little' | 'big'): Uint8Array {
+  const head = new TextEncoder().encode(`ply\nformat binary_${endian}_endian 1.0\nelement vertex 4\nproperty float x\nproperty float y\nproperty float z\nelement face 1\nproperty list uchar int vertex_indices\nend_header\n`);
+  const body = new DataView(new ArrayBuffer(4 * 12 + 1 + 16));
+  [[0, 0, 0], [1, 0, 0], [1, 1, 0], [0, 1, 0]].flat().forEach((v, i) => body.setFloat32(i * 4, v, endian === 'little'));
+  body.setUint8(48, 4);
+  [0, 1, 2, 3].forEach((v, i) => body.setInt32(49 + i * 4, v, endian === 'little'));
+  const out = new Uint8Array(head.length + body.byteLength);
+  out.set(head);
+  out.set(new Uint8Array(body.buffer), head.length);
+  return out;
+}
+
 describe('the PLY reader', () => {
   it('reads vertices and fan-triangulates faces, computing normals it was not given', () => {
     const mesh = parsePly(`${header(4, 1)}0 0 0\n1 0 0\n1 1 0\n0 1 0\n4 0 1 2 3\n`, 'quad.ply');
@@ -27,10 +40,27 @@ describe('the PLY reader', () => {
   });
   it('says what is wrong and where', () => {
     expect(() => parsePly('obj\n', 'a.ply')).toThrow(/a\.ply:1: not a PLY file/);
-    expect(() => parsePly(header(3, 1).replace('ascii', 'binary_little_endian'), 'b.ply')).toThrow(/b\.ply:2: format 'binary_little_endian' is not supported/);
+    expect(() => parsePly(header(3, 1).replace('ascii', 'binary_little_endian'), 'b.ply')).toThrow(/b\.ply:2: format 'binary_little_endian' is binary: pass the file's bytes/);
     expect(() => parsePly(`${header(3, 1)}0 0 0\n1 0 0\n0 1 0\n3 0 1 7\n`, 'c.ply')).toThrow(/c\.ply:14: face 0: index 7 is out of range \(3 vertices\)/);
     expect(() => parsePly(`${header(3, 1)}0 0 0\n1 x 0\n`, 'd.ply')).toThrow(/d\.ply:12: vertex 1: not a number/);
-    expect(() => parsePly(`${header(3, 1)}0 0 0\n`, 'e.ply')).toThrow(/e\.ply:\d+: ends before vertex 1/);
+    expect(() => parsePly(`${header(3, 1)}0 0 0\n`, 'e.ply')).toThrow(/e\.ply:\d+: element 'vertex' promises 3 rows, the file holds 2 lines/);
+    expect(() => parsePly(`${header(3, 1)}0 0 0\n 0 0\n0 1 0\n3 0 1 2\n`, 'g.ply')).toThrow(/g\.ply:12: vertex 1 has 2 numbers, its properties need 3/);
+    expect(() => parsePly(`${header(3, 1)}0 0 0\n1e39 0 0\n0 1 0\n3 0 1 2\n`, 'h.ply')).toThrow(/h\.ply: vertex 1 has a coordinate outside the float32 range/);
+    // A count no file could hold is refused before anything is allocated.
+    expect(() => parsePly(`${header(1e12, 1)}0 0 0\n`, 'f.ply')).toThrow(/f\.ply:\d+: element 'vertex' promises 1000000000000 rows/);
+  });
+  it('reads binary PLY, little- and big-endian, with the same mesh as the ASCII file', () => {
+    const ascii = parsePly(`${header(4, 1)}0 0 0\n1 0 0\n1 1 0\n0 1 0\n4 0 1 2 3\n`, 'quad.ply');
+    for (const endian of ['little', 'big'] as const) {
+      const bytes = binaryQuad(endian);
+      const mesh = parsePly(bytes, 'quad.ply');
+      expect(Array.from(mesh.positions)).toEqual(Array.from(ascii.positions));
+      expect(Array.from(mesh.groups[0]!.indices)).toEqual(Array.from(ascii.groups[0]!.indices));
+      // Cut short: the byte where it ends.
+      expect(() => parsePly(bytes.subarray(0, bytes.length - 3), 'cut.ply')).toThrow(/cut\.ply: byte \d+: (ends inside|the header promises|face 0)/);
+    }
+    // ASCII given as bytes reads the same.
+    expect(Array.from(parsePly(new TextEncoder().encode(`${header(4, 1)}0 0 0\n1 0 0\n1 1 0\n0 1 0\n4 0 1 2 3\n`), 'quad.ply').positions)).toEqual(Array.from(ascii.positions));
   });
   const dragon = join(sharedModelsDir() ?? '', 'dragon/dragon_vrip_res4.ply');
   it.skipIf(!existsSync(dragon))('reads the Stanford dragon (res4) as its header says: 5,205 vertices, 11,102 triangles', () => {

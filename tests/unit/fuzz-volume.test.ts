@@ -1,0 +1,97 @@
+/**
+ * Fuzzing at volume: 10,000 mutated cases per format (OBJ, MTL, PLY in ASCII and binary), each
+ * bounded in time. Only a mesh that is safe to upload or a ModelError comes out; anything else
+ * (a TypeError from inside a parser, a RangeError from an allocation, a hang) fails.
+ */
+import fc from 'fast-check';
+import { describe, expect, it } from 'vitest';
+import { ModelError, parseMtl, parseObj } from '../../src/scene/obj.js';
+import { parsePly } from '../../src/scene/ply.js';
+import type { MeshData } from '../../src/scene/mesh.js';
+
+const CASES = 10_000;
+/** Per case: far above what a healthy parse of these small files takes. */
+const CASE_MS = 250;
+
+const OBJ = 'mtllib m.mtl\nv -1 -1 0\nv 1 -1 0\nv 1 1 0\nv -1 1 0\nv 0 0 1\nvt 0 0\nvt 1 0\nvt 1 1\nvn 0 0 1\nusemtl red\nf 1/1/1 2/2/1 3/3/1 4/1/1\nusemtl blue\nf -5 -4 -1\nf 2 3 5\n';
+const MTL = 'newmtl red\nKd 1 0 0\nKs 0.5 0.5 0.5\nNs 32\nnewmtl blue\nKd 0 0 1\nmap_Kd blue.png\nd 0.5\n';
+const PLY = 'ply\nformat ascii 1.0\nelement vertex 4\nproperty float x\nproperty float y\nproperty float z\nelement face 2\nproperty list uchar int vertex_indices\nend_header\n0 0 0\n1 0 0\n1 1 0\n0 1 1\n3 0 1 2\n4 0 1 2 3\n';
+
+function binaryPly(): Uint8Array {
+  const head = new TextEncoder().encode('ply\nformat binary_little_endian 1.0\nelement vertex 4\nproperty float x\nproperty float y\nproperty float z\nelement face 2\nproperty list uchar int vertex_indices\nend_header\n');
+  const body = new DataView(new ArrayBuffer(48 + 13 + 17));
+  [0, 0, 0, 1, 0, 0, 1, 1, 0, 0, 1, 1].forEach((v, i) => body.setFloat32(i * 4, v, true));
+  body.setUint8(48, 3);
+  [0, 1, 2].forEach((v, i) => body.setInt32(49 + i * 4, v, true));
+  body.setUint8(61, 4);
+  [0, 1, 2, 3].forEach((v, i) => body.setInt32(62 + i * 4, v, true));
+  const out = new Uint8Array(head.length + body.byteLength);
+  out.set(head);
+  out.set(new Uint8Array(body.buffer), head.length);
+  return out;
+}
+
+/** Text mutations: a line lost, doubled or swapped, a token replaced, the file cut short. */
+const mutatedText = (base: string) =>
+  fc.array(fc.tuple(fc.constantFrom('delete', 'duplicate', 'swap', 'token', 'truncate'), fc.nat(), fc.nat(), fc.oneof(fc.constantFrom('NaN', '-1', '0', '1e999', '99999999999', '3', '-0', '', 'list', 'float', 'end_header', 'newmtl', 'Kd', '__proto__', 'constructor'), fc.string({ maxLength: 6 }))), { minLength: 1, maxLength: 5 }).map((mutations) => {
+    let lines = base.split('\n');
+    for (const [kind, a, b, token] of mutations) {
+      const i = lines.length ? a % lines.length : 0;
+      if (kind === 'delete') lines.splice(i, 1);
+      else if (kind === 'duplicate') lines.splice(i, 0, lines[i] ?? '');
+      else if (kind === 'swap') [lines[i], lines[b % Math.max(1, lines.length)]] = [lines[b % Math.max(1, lines.length)] ?? '', lines[i] ?? ''];
+      else if (kind === 'truncate') lines = lines.join('\n').slice(0, a % (lines.join('\n').length + 1)).split('\n');
+      else {
+        const tokens = (lines[i] ?? '').split(' ');
+        tokens[b % Math.max(1, tokens.length)] = token;
+        lines[i] = tokens.join(' ');
+      }
+    }
+    return lines.join('\n');
+  });
+
+/** Byte mutations: bytes overwritten, the file cut short. */
+const mutatedBytes = (base: Uint8Array) =>
+  fc.tuple(fc.array(fc.tuple(fc.nat(), fc.integer({ min: 0, max: 255 })), { minLength: 1, maxLength: 6 }), fc.option(fc.nat())).map(([writes, cut]) => {
+    const out = new Uint8Array(base);
+    for (const [at, value] of writes) out[at % out.length] = value;
+    return cut === null ? out : out.subarray(0, cut % (out.length + 1));
+  });
+
+function safe(mesh: MeshData) {
+  const vertices = mesh.positions.length / 3;
+  for (const array of [mesh.positions, mesh.normals, mesh.uvs]) if (!array.every(Number.isFinite)) throw new Error('non-finite vertex data escaped');
+  for (const g of mesh.groups) for (const i of g.indices) if (i >= vertices) throw new Error(`index ${i} >= ${vertices} escaped`);
+}
+
+/** Runs `parse`; only a safe mesh or a ModelError may come out, within CASE_MS. */
+function bounded(parse: () => MeshData | void) {
+  const started = performance.now();
+  try {
+    const mesh = parse();
+    if (mesh) safe(mesh);
+  } catch (error) {
+    if (!(error instanceof ModelError)) throw error;
+  }
+  expect(performance.now() - started).toBeLessThan(CASE_MS);
+}
+
+describe(`${CASES.toLocaleString('en')} mutated files per format`, () => {
+  it('OBJ', () => {
+    fc.assert(fc.property(mutatedText(OBJ), (obj) => bounded(() => parseObj({ obj, objFile: 'f.obj', mtl: [{ text: MTL, file: 'm.mtl' }] }))), { numRuns: CASES, seed: 11 });
+  }, 120_000);
+  it('MTL', () => {
+    fc.assert(fc.property(mutatedText(MTL), (mtl) => bounded(() => {
+      parseMtl(mtl, 'm.mtl', []);
+      return parseObj({ obj: OBJ, objFile: 'f.obj', mtl: [{ text: mtl, file: 'm.mtl' }] });
+    })), { numRuns: CASES, seed: 12 });
+  }, 120_000);
+  it('PLY, ASCII', () => {
+    fc.assert(fc.property(mutatedText(PLY), (ply) => bounded(() => parsePly(ply, 'f.ply'))), { numRuns: CASES, seed: 13 });
+  }, 120_000);
+  it('PLY, binary', () => {
+    const base = binaryPly();
+    expect(parsePly(base, 'f.ply').groups[0]!.indices.length).toBe(9);
+    fc.assert(fc.property(mutatedBytes(base), (bytes) => bounded(() => parsePly(bytes, 'f.ply'))), { numRuns: CASES, seed: 14 });
+  }, 120_000);
+});
