@@ -94,7 +94,7 @@ const mean = (values: readonly number[]) => values.reduce((a, b) => a + b, 0) / 
 const browserName = (ua: string | undefined) => (ua ? (/(HeadlessChrome|Chrome)\/[\d.]+/.exec(ua)?.[0] ?? ua) : 'headless Chromium');
 const machineLine = (m: BenchData['machine']) => (m ? `${m.cpus ?? '?'} CPU cores (${m.cpuModel ?? 'unknown'}), ${m.memoryGiB ?? '?'} GiB` : 'machine not recorded');
 /** The one header line every generated table carries. */
-const runLine = (what: string, date: string, machine: BenchData['machine'], renderer: string, browser: string | undefined) => `${what} of ${date.slice(0, 10)} (${date}) on ${machineLine(machine)}; renderer ${renderer}; ${browserName(browser)}.`;
+const runLine = (what: string, date: string, machine: BenchData['machine'], renderer: string, browser: string | undefined) => `${what} of ${date.replace('T', ' ').replace(/\.\d+Z$/, ' UTC')} on ${machineLine(machine)}; renderer ${renderer}; ${browserName(browser)}.`;
 
 // ---- parameters -------------------------------------------------------------------------------
 
@@ -171,7 +171,8 @@ function bestTuned(study: StudyData): ReturnType<typeof heldOutRows>[] {
 /** The README's study table: RMSE against the ray-traced truth per scene for the headline configurations. */
 export function studyHeadline(study: StudyData): string {
   const line = runLine('Study run', study.date, study.machine, study.renderer, study.browser);
-  return `${perSceneTable(study, 'techniques', ['alchemy', 'alchemy, hemisphere samples', 'crytek', 'AO off'])}\n\n${line} RMSE of the obscurance against ray-traced AO (lower is better), means over the training views; defaults, N = 16. Details: [docs/study.md](docs/study.md).`;
+  const tuned = bestTuned(study).map(({ t, rmseDefault, rmseTuned }) => `${t.technique} (${t.sampler}) ${rmseDefault.toFixed(3)} -> ${rmseTuned.toFixed(3)}`).join(', ');
+  return `${perSceneTable(study, 'techniques', ['alchemy', 'alchemy, hemisphere samples', 'crytek', 'AO off'])}\n\n${line} RMSE of the obscurance against ray-traced AO (lower is better), means over the training views; defaults, N = 16. Tuned against the truth (the \`tuned: ...\` presets), on the views held out of the tuning, defaults -> tuned: ${tuned}. Inside the buildings (Sibenik, Sponza) the error is still highest. Details: [docs/study.md](docs/study.md).`;
 }
 
 export function studyPage(study: StudyData): string {
@@ -275,7 +276,7 @@ export function benchHeadline(bench: BenchData): string {
   const size = mainSize(bench);
   const rows = HEADLINE.flatMap((config) => bench.rows.filter((r) => r.scene === 'room' && r.size === size && r.config === config));
   const body = table(['configuration (the room, ' + size.replace('x', ' x ') + ')', 'GPU ms per frame', 'RMSE vs ray-traced'], rows.map((r) => [r.config, f1(r.gpuFrame?.median ?? r.wallFrame.median), f4(r.rmse)]));
-  return `${body}\n\n${runLine('Bench run', bench.date, bench.machine, bench.renderer, bench.browser)} A CPU renderer: on a GPU every number is far smaller and only ratios carry over. The peers run at their own defaults, not tuned against the truth. Details: [docs/performance.md](docs/performance.md).`;
+  return `${body}\n\n${runLine('Bench run', bench.date, bench.machine, bench.renderer, bench.browser)} A CPU renderer: on a GPU every number is far smaller and only ratios carry over. The peers run at their own defaults, not tuned against the truth: tuned, N8AO and three's SSAOPass come as close as alchemy-ao, and closer inside buildings, so this table says how far each default is from cosine AO at r = 1, not which algorithm is better. Details: [docs/performance.md](docs/performance.md).`;
 }
 
 function benchLine(r: BenchRow, withScene: boolean): string[] {
