@@ -1,6 +1,6 @@
 /**
  * The package's size as a user's bundle pays for it: each JavaScript file of dist/, minified
- * (esbuild) and gzipped. `npm run size` prints it; tests/package/pack.test.ts holds it to BUDGET.
+ * (esbuild) and gzipped. `npm run size` prints it; tests/browser/pack.test.ts holds it to BUDGET.
  * Dependencies (package.json "dependencies") are not counted: they stay
  * external in dist/index.js (the parse worker bundles webgl-obj-loader, and is counted).
  */
@@ -11,8 +11,11 @@ import { gzipSync } from 'node:zlib';
 import { transform } from 'esbuild';
 import { repoRoot } from '../harness/paths.js';
 
-/** Minified + gzip bytes allowed for dist/index.js, and for the parse worker. */
-export const BUDGET = { index: 26 * 1024, worker: 24 * 1024 } as const;
+/**
+ * Minified + gzip bytes allowed for dist/index.js, and for the parse worker. Both hold the PLY
+ * reader (ASCII and binary) since models parse in the worker and parsePly is public.
+ */
+export const BUDGET = { index: 28 * 1024, worker: 26 * 1024 } as const;
 
 function files(dir: string): string[] {
   return readdirSync(dir).flatMap((name) => {
