@@ -109,7 +109,9 @@ export async function loadObj(url: string, options: LoadOptions = {}): Promise<L
   if (/\.ply$/i.test(objFile)) {
     const bytes = new Uint8Array(await (await fetchOk(absolute.href, doFetch)).arrayBuffer());
     progress(`parsing ${objFile}`, 1, 2);
-    return { mesh: await parse({ ply: { bytes, file: objFile } }), images: new Map() };
+    const mesh = await parse({ ply: { bytes, file: objFile } });
+    progress('done', 1, 1);
+    return { mesh, images: new Map() };
   }
   const objText = await fetchText(absolute.href, doFetch);
   const materialLibraries = mtllibNames(objText);
