@@ -31,10 +31,13 @@ function sliderMax(spec: NumberParam, sceneRadius: number): number {
   return (spec.sliderMax ?? 1) * (spec.length ? sceneRadius : 1);
 }
 
+/** A length's slider moves in steps of at most a thousandth of its range, so a small scene still gets a smooth slider. */
+const sliderStep = (spec: NumberParam, max: number) => (spec.length ? Math.min(spec.step, max / 1000) : spec.step);
+
 function addController(folder: GUI, model: Record<string, unknown>, name: string, spec: ParamSpec, sceneRadius: number): Controller {
   switch (spec.kind) {
     case 'number':
-      return folder.add(model, name, spec.min, sliderMax(spec, sceneRadius), spec.length ? Math.min(spec.step, sliderMax(spec, sceneRadius) / 1000) : spec.step);
+      return folder.add(model, name, spec.min, sliderMax(spec, sceneRadius), sliderStep(spec, sliderMax(spec, sceneRadius)));
     case 'enum':
       return folder.add(model, name, [...spec.options]);
     case 'boolean':
@@ -77,7 +80,7 @@ export function createPanel(params: Params, scene: DemoScene, sceneRadius: numbe
     fitScene(radius) {
       for (const { controller, spec } of lengths) {
         const max = sliderMax(spec, radius);
-        controller.max(max).step(Math.min(spec.step, max / 1000)).updateDisplay();
+        controller.max(max).step(sliderStep(spec, max)).updateDisplay();
       }
     },
     dispose: () => gui.destroy(),

@@ -2,7 +2,7 @@
  * The AO estimators of SPEC sections 3 and 4, evaluated on the CPU in double precision from a
  * G-buffer the GPU wrote, the kernel and the noise tile: an independent reading of the formulas,
  * to check the shaders against. It shares no code with the shaders' projection constants: it
- * projects with the matrix itself.
+ * projects with the matrix itself (harness/projection.ts).
  *
  *   Alchemy:  A = max(0, 1 - (2 sigma / N) sum_i w_i max(0, v_i . n + z_P beta) / (v_i . v_i + eps))^k
  *   Crytek:   A = clamp(1 - (1 / N) sum_i w_i [z(Q_i) >= z(S_i) + bias] smoothstep(0, 1, r / |z_P - z(Q_i)|), 0, 1)^p
@@ -15,6 +15,7 @@
  * depth test's threshold, can go either way in single precision: the pixel is then reported as
  * ambiguous instead of scored, so a comparison never rests on rounding.
  */
+import { toTexture, viewPosition, type Vec3 } from './projection.js';
 
 export interface GBuffer {
   width: number;
@@ -48,7 +49,6 @@ export interface Samples {
   noiseSize: number;
 }
 
-type Vec3 = [number, number, number];
 
 const dot = (a: Vec3, b: Vec3) => a[0] * b[0] + a[1] * b[1] + a[2] * b[2];
 const sub = (a: Vec3, b: Vec3): Vec3 => [a[0] - b[0], a[1] - b[1], a[2] - b[2]];
@@ -61,21 +61,6 @@ const cross = (a: Vec3, b: Vec3): Vec3 => [a[1] * b[2] - a[2] * b[1], a[2] * b[0
 /** How close (in texels) to a texel edge a sample may fall before its texel is uncertain: float32 texture coordinates at these sizes are good to about 2e-5 texels. */
 const EDGE = 1e-4;
 
-/** The projection of a view-space point: texture coordinate and w (clip = M (S, 1)). */
-function project(m: ArrayLike<number>, S: Vec3): { st: [number, number]; w: number } {
-  const x = m[0]! * S[0] + m[4]! * S[1] + m[8]! * S[2] + m[12]!;
-  const y = m[1]! * S[0] + m[5]! * S[1] + m[9]! * S[2] + m[13]!;
-  const w = m[3]! * S[0] + m[7]! * S[1] + m[11]! * S[2] + m[15]!;
-  return { st: [(x / w) * 0.5 + 0.5, (y / w) * 0.5 + 0.5], w };
-}
-
-/** The view-space position whose projection is texture coordinate st at view depth z. */
-function unproject(m: ArrayLike<number>, st: readonly [number, number], z: number): Vec3 {
-  const w = m[3]! * 0 + m[11]! * z + m[15]!;
-  const ndc = [st[0] * 2 - 1, st[1] * 2 - 1];
-  return [(ndc[0]! * w - m[8]! * z - m[12]!) / m[0]!, (ndc[1]! * w - m[9]! * z - m[13]!) / m[5]!, z];
-}
-
 /** Obscurance at pixel (x, y), or 'ambiguous' when a sample's texel or test rests on rounding, or 'background'. */
 export function evaluate(g: GBuffer, s: Samples, p: EstimatorSettings, x: number, y: number): number | 'ambiguous' | 'background' {
   const { width, height, projection: m } = g;
@@ -83,7 +68,7 @@ export function evaluate(g: GBuffer, s: Samples, p: EstimatorSettings, x: number
   const z = g.depth[at(x, y)]!;
   if (z >= 0) return 'background';
   const uv: [number, number] = [(x + 0.5) / width, (y + 0.5) / height];
-  const P = unproject(m, uv, z);
+  const P = viewPosition(m, uv, z);
   const n: Vec3 = [g.normal[at(x, y) * 3]!, g.normal[at(x, y) * 3 + 1]!, g.normal[at(x, y) * 3 + 2]!];
   const noiseAt = ((y % s.noiseSize) * s.noiseSize + (x % s.noiseSize)) * 2;
   const rotation = [s.noise[noiseAt]!, s.noise[noiseAt + 1]!] as const;
@@ -102,7 +87,7 @@ export function evaluate(g: GBuffer, s: Samples, p: EstimatorSettings, x: number
         ? [p.radius * (rotation[0] * k[0] - rotation[1] * k[1]), p.radius * (rotation[1] * k[0] + rotation[0] * k[1]), 0]
         : [0, 1, 2].map((c) => p.radius * (t[c]! * k[0] + b[c]! * k[1] + n[c]! * k[2])) as Vec3;
     const S: Vec3 = [P[0] + offset[0], P[1] + offset[1], P[2] + offset[2]];
-    const { st, w } = project(m, S);
+    const { st, w } = toTexture(m, S);
     const weight = p.technique === 'alchemy' && p.sampleSpace === 'screen' ? 1 : k[3];
     const texel = [st[0] * width, st[1] * height];
     if (texel.some((c) => Math.abs(c - Math.round(c)) < EDGE)) return 'ambiguous';
@@ -112,7 +97,7 @@ export function evaluate(g: GBuffer, s: Samples, p: EstimatorSettings, x: number
     const zq = g.depth[at(qx, qy)]!;
     if (zq >= 0) continue;
     if (p.technique === 'alchemy') {
-      const v = sub(unproject(m, [(qx + 0.5) / width, (qy + 0.5) / height], zq), P);
+      const v = sub(viewPosition(m, [(qx + 0.5) / width, (qy + 0.5) / height], zq), P);
       sum += (weight * Math.max(0, dot(v, n) + z * p.bias)) / (dot(v, v) + Math.max(p.epsilon * unit * unit, 1e-12));
     } else {
       const threshold = S[2] + p.crytekBias * unit;

@@ -170,9 +170,7 @@ function bestTuned(study: StudyData): ReturnType<typeof heldOutRows>[] {
 
 /** The README's study table: RMSE against the ray-traced truth per scene for the headline configurations. */
 export function studyHeadline(study: StudyData): string {
-  const line = runLine('Study run', study.date, study.machine, study.renderer, study.browser);
-  const tuned = bestTuned(study).map(({ t, rmseDefault, rmseTuned }) => `${t.technique} (${t.sampler}) ${rmseDefault.toFixed(3)} -> ${rmseTuned.toFixed(3)}`).join(', ');
-  return `${perSceneTable(study, 'techniques', ['alchemy', 'alchemy, hemisphere samples', 'crytek', 'AO off'])}\n\n${line} RMSE of the obscurance against ray-traced AO (lower is better), means over the training views; defaults, N = 16. Tuned against the truth (the \`tuned: ...\` presets), on the views held out of the tuning, defaults -> tuned: ${tuned}. Inside the buildings (Sibenik, Sponza) the error is still highest. Details: [docs/study.md](docs/study.md).`;
+  return `${perSceneTable(study, 'techniques', ['alchemy', 'alchemy, hemisphere samples', 'crytek', 'AO off'])}\n\nRMSE of the obscurance against ray-traced AO (lower is better) at the defaults, N = 16. The run, the settings tuned against the truth and every other study: [docs/study.md](docs/study.md).`;
 }
 
 export function studyPage(study: StudyData): string {
@@ -276,7 +274,7 @@ export function benchHeadline(bench: BenchData): string {
   const size = mainSize(bench);
   const rows = HEADLINE.flatMap((config) => bench.rows.filter((r) => r.scene === 'room' && r.size === size && r.config === config));
   const body = table(['configuration (the room, ' + size.replace('x', ' x ') + ')', 'GPU ms per frame', 'RMSE vs ray-traced'], rows.map((r) => [r.config, f1(r.gpuFrame?.median ?? r.wallFrame.median), f4(r.rmse)]));
-  return `${body}\n\n${runLine('Bench run', bench.date, bench.machine, bench.renderer, bench.browser)} A CPU renderer: on a GPU every number is far smaller and only ratios carry over. The peers run at their own defaults, not tuned against the truth: tuned, N8AO and three's SSAOPass come as close as alchemy-ao, and closer inside buildings, so this table says how far each default is from cosine AO at r = 1, not which algorithm is better. Details: [docs/performance.md](docs/performance.md).`;
+  return `${body}\n\nOn SwiftShader, a CPU renderer: on a GPU every number is far smaller and only ratios carry over. The peers run at their own defaults, not tuned against the truth; tuned, N8AO and three's SSAOPass come as close as alchemy-ao, and closer inside buildings, so the RMSE column says how far each default is from cosine AO at r = 1, not which algorithm is better. The run, every pass and configuration: [docs/performance.md](docs/performance.md).`;
 }
 
 function benchLine(r: BenchRow, withScene: boolean): string[] {

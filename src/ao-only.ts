@@ -61,15 +61,20 @@ interface PrepareInputs {
 
 const NO_PATCH: Partial<Params> = Object.freeze({});
 
-/** Whether two patches hold the same settings (colour arrays compared by channel). */
+/** Whether two patches hold the same settings (colour arrays compared by channel). Runs each frame, so it allocates nothing. */
 function samePatch(a: Partial<Params>, b: Partial<Params>): boolean {
-  const keys = Object.keys(a) as (keyof Params)[];
-  if (keys.length !== Object.keys(b).length) return false;
-  return keys.every((key) => {
-    const x = a[key];
-    const y = b[key];
-    return Array.isArray(x) && Array.isArray(y) ? x.length === y.length && x.every((c, i) => c === y[i]) : x === y;
-  });
+  let keys = 0;
+  for (const key in a) {
+    keys++;
+    const x = a[key as keyof Params];
+    const y = b[key as keyof Params];
+    if (Array.isArray(x)) {
+      if (!Array.isArray(y) || x.length !== y.length) return false;
+      for (let i = 0; i < x.length; i++) if (x[i] !== y[i]) return false;
+    } else if (x !== y) return false;
+  }
+  for (const _ in b) keys--;
+  return keys === 0;
 }
 
 /** A copy the caller cannot change afterwards. */

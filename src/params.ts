@@ -113,7 +113,7 @@ export const schema = {
     kind: 'number', group: 'ao', value: 1, min: 0, minExclusive: true, max: Infinity, length: true, sliderMax: 0.5, step: 0.001, symbol: 'r',
     label: 'radius r',
     // A metre: the size of the room's furniture, so creases and contact read at a glance.
-    doc: 'World-space sampling radius, in scene units: any positive length, so a scene in millimetres or kilometres takes its own (the panel\'s slider reaches half the scene\'s bounding radius).',
+    doc: 'World-space sampling radius, in scene units: any positive length, so a scene in millimetres or kilometres takes its own (the panel\'s slider follows the loaded scene\'s size).',
   },
   relativeToRadius: {
     kind: 'boolean', group: 'ao', value: true,

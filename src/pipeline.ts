@@ -71,6 +71,7 @@ export function createPipeline(gl: WebGL2RenderingContext, width: number, height
   // With AO off no AO or filter pass runs; the shading pass (and the AO debug views) read this
   // 1 x 1 texture of obscurance 1 instead.
   const unoccluded = createConstantTexture(gl, resources, 255);
+  const noObscurance = { ao: unoccluded, raw: unoccluded };
 
   return {
     get width() {
@@ -95,7 +96,7 @@ export function createPipeline(gl: WebGL2RenderingContext, width: number, height
         timer?.begin('gbuffer');
         gbuffer.render({ scene, output: into(gbufferFramebuffer) }, frame);
         timer?.end();
-        const { ao, raw } = params.aoEnabled ? obscurance.render({ depth: t.depth, normal: t.normal }, frame, timer) : { ao: unoccluded, raw: unoccluded };
+        const { ao, raw } = params.aoEnabled ? obscurance.render({ depth: t.depth, normal: t.normal }, frame, timer) : noObscurance;
         timer?.begin('shading');
         shading.render({ depth: t.depth, normal: t.normal, albedo: t.albedo, ao, aoRaw: raw, output }, frame);
         timer?.end();

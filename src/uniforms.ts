@@ -134,12 +134,16 @@ export function debugViewIndex(view: DebugView): number {
   return DEBUG_VIEWS.indexOf(view);
 }
 
-/** The shading pass's uniforms: the light moved into view space (the debug view is a #define, debugViewIndex). */
-export function shadingUniforms(params: Params, camera: Camera): ShadingUniforms {
+/**
+ * The shading pass's uniforms: the light moved into view space (the debug view is a #define,
+ * debugViewIndex). `projection` receives the projection constants, so a pass that keeps one
+ * allocates none per frame.
+ */
+export function shadingUniforms(params: Params, camera: Camera, projection?: { uToTexture: Float32Array; uToView: Float32Array }): ShadingUniforms {
   const toView = mat3.fromMat4(mat3.create(), camera.view);
   const direction = vec3.transformMat3(vec3.create(), lightDirectionWorld(params.lightAzimuth, params.lightElevation), toView);
   return {
-    ...projectionConstants(camera.projection),
+    ...projectionConstants(camera.projection, projection),
     uAOEnabled: params.aoEnabled ? 1 : 0,
     uAmbient: params.ambient,
     uLightColor: params.lightColor,

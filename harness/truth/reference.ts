@@ -14,6 +14,7 @@ import { Worker } from 'node:worker_threads';
 import type { MeshData } from '../../src/scene/mesh.js';
 import type { FloatImage } from '../demo-page.js';
 import { repoRoot } from '../paths.js';
+import { viewPosition } from '../projection.js';
 import { buildBvh, traceBoth, type BothReferences, type ReferenceOptions, type ReferenceResult } from './raytrace.js';
 
 export interface FrameBuffers {
@@ -33,8 +34,8 @@ export function gbufferPoints({ depth, normal, projection }: FrameBuffers): { po
 
 /**
  * View-space positions (NaN x for background) and normals at chosen pixels of a width x height
- * frame: the i-th point is pixels[i], with view z z(i) and normal n(i). The inverse of
- * chunks/projection.glsl, in double precision.
+ * frame: the i-th point is pixels[i], with view z z(i) and normal n(i), placed by the matrix
+ * itself in double precision (harness/projection.ts).
  */
 export function pointsAt(
   pixels: readonly { x: number; y: number }[],
@@ -52,12 +53,7 @@ export function pointsAt(
       points[i * 3] = NaN;
       return;
     }
-    const ndcX = ((x + 0.5) / width) * 2 - 1;
-    const ndcY = ((y + 0.5) / height) * 2 - 1;
-    const w = m[11]! * depth + m[15]!;
-    points[i * 3] = (ndcX * w - m[8]! * depth - m[12]!) / m[0]!;
-    points[i * 3 + 1] = (ndcY * w - m[9]! * depth - m[13]!) / m[5]!;
-    points[i * 3 + 2] = depth;
+    points.set(viewPosition(m, [(x + 0.5) / width, (y + 0.5) / height], depth), i * 3);
     normals.set(n(i), i * 3);
   });
   return { points, normals };

@@ -53,18 +53,18 @@ export function createKernelPass(gl: WebGL2RenderingContext, triangle: Fullscree
   const slot = createProgramSlot(gl, resources, { name: spec.name, vertex: fullscreenVertex, fragment: spec.fragment });
   const kernelTexture = resources.texture();
   const noiseTexture = resources.texture();
-  let kernelKey = '';
+  /** What the kernel texture holds now; compared field by field, so a steady frame builds no key. */
+  const uploaded = { sampler: '', samples: 0, seed: -1 };
   let kernel: Float32Array = new Float32Array(0);
   let noiseSeed = -1;
   const projection = { uToTexture: new Float32Array(8), uToView: new Float32Array(8) };
   return {
     render({ depth, normal, output }, frame) {
       const { params } = frame;
-      const key = `${params.sampler}/${params.samples}/${params.seed}`;
-      if (key !== kernelKey) {
+      if (params.sampler !== uploaded.sampler || params.samples !== uploaded.samples || params.seed !== uploaded.seed) {
         kernel = createKernel(params.sampler, params.samples, params.seed);
         upload(gl, kernelTexture, gl.RGBA32F, gl.RGBA, params.samples, 1, kernel);
-        kernelKey = key;
+        Object.assign(uploaded, { sampler: params.sampler, samples: params.samples, seed: params.seed });
       }
       const inUniforms = params.kernelStorage === 'uniforms' && params.samples <= UNIFORM_KERNEL_LIMIT;
       if (params.seed !== noiseSeed) {

@@ -43,11 +43,12 @@ function shadingRecord(view: DebugView, all: Record<string, unknown>): Record<st
 
 /** Creates the Blinn-Phong shading pass, which also draws the debug views. */
 export function createShadingPass(gl: WebGL2RenderingContext, triangle: FullscreenTriangle): Pass<ShadingInputs> {
+  const projection = { uToTexture: new Float32Array(8), uToView: new Float32Array(8) };
   return createFullscreenPass<ShadingInputs>(gl, triangle, {
     name: 'shading',
     fragment,
     // One program per debug view (VIEW): the final image's holds only what it reads.
     defines: (_, { params }) => ({ ...VIEW_DEFINES, VIEW: debugViewIndex(params.debugView) }),
-    uniforms: ({ depth, normal, albedo, ao, aoRaw }, { params, camera }) => shadingRecord(params.debugView, { ...shadingUniforms(params, camera), uDepth: depth, uNormal: normal, uAlbedo: albedo, uAO: ao, uAORaw: aoRaw }),
+    uniforms: ({ depth, normal, albedo, ao, aoRaw }, { params, camera }) => shadingRecord(params.debugView, { ...shadingUniforms(params, camera, projection), uDepth: depth, uNormal: normal, uAlbedo: albedo, uAO: ao, uAORaw: aoRaw }),
   });
 }

@@ -28,8 +28,8 @@ describe('the generated docs (npm run docs:generate)', () => {
     for (const [, target] of readme.matchAll(/\]\(((?!https?:|#)[^)\s]+)\)/g)) expect(() => readFileSync(join(repoRoot, target!.replace(/#.*$/, ''))), target).not.toThrow();
   });
 
-  it('name no run date or run-specific measurement in src/ or shaders/ comments', () => {
-    const files = execFileSync('git', ['ls-files', 'src', 'shaders'], { cwd: repoRoot, encoding: 'utf8' }).split('\n').filter(Boolean);
+  it('name no run date or session in src/, shaders/ or the README (a run is named in docs/ only)', () => {
+    const files = [...execFileSync('git', ['ls-files', 'src', 'shaders'], { cwd: repoRoot, encoding: 'utf8' }).split('\n').filter(Boolean), 'README.md'];
     for (const file of files) {
       const text = readFileSync(join(repoRoot, file), 'utf8');
       expect(text, file).not.toMatch(/\b20\d\d-\d\d-\d\d\b/);

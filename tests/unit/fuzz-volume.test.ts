@@ -8,6 +8,7 @@ import { describe, expect, it } from 'vitest';
 import { ModelError, parseMtl, parseObj } from '../../src/scene/obj.js';
 import { parsePly } from '../../src/scene/ply.js';
 import type { MeshData } from '../../src/scene/mesh.js';
+import { binaryPly } from './ply-files.js';
 
 const CASES = 10_000;
 /** Per case: far above what a healthy parse of these small files takes. */
@@ -16,20 +17,6 @@ const CASE_MS = 250;
 const OBJ = 'mtllib m.mtl\nv -1 -1 0\nv 1 -1 0\nv 1 1 0\nv -1 1 0\nv 0 0 1\nvt 0 0\nvt 1 0\nvt 1 1\nvn 0 0 1\nusemtl red\nf 1/1/1 2/2/1 3/3/1 4/1/1\nusemtl blue\nf -5 -4 -1\nf 2 3 5\n';
 const MTL = 'newmtl red\nKd 1 0 0\nKs 0.5 0.5 0.5\nNs 32\nnewmtl blue\nKd 0 0 1\nmap_Kd blue.png\nd 0.5\n';
 const PLY = 'ply\nformat ascii 1.0\nelement vertex 4\nproperty float x\nproperty float y\nproperty float z\nelement face 2\nproperty list uchar int vertex_indices\nend_header\n0 0 0\n1 0 0\n1 1 0\n0 1 1\n3 0 1 2\n4 0 1 2 3\n';
-
-function binaryPly(): Uint8Array {
-  const head = new TextEncoder().encode('ply\nformat binary_little_endian 1.0\nelement vertex 4\nproperty float x\nproperty float y\nproperty float z\nelement face 2\nproperty list uchar int vertex_indices\nend_header\n');
-  const body = new DataView(new ArrayBuffer(48 + 13 + 17));
-  [0, 0, 0, 1, 0, 0, 1, 1, 0, 0, 1, 1].forEach((v, i) => body.setFloat32(i * 4, v, true));
-  body.setUint8(48, 3);
-  [0, 1, 2].forEach((v, i) => body.setInt32(49 + i * 4, v, true));
-  body.setUint8(61, 4);
-  [0, 1, 2, 3].forEach((v, i) => body.setInt32(62 + i * 4, v, true));
-  const out = new Uint8Array(head.length + body.byteLength);
-  out.set(head);
-  out.set(new Uint8Array(body.buffer), head.length);
-  return out;
-}
 
 /** Text mutations: a line lost, doubled or swapped, a token replaced, the file cut short. */
 const mutatedText = (base: string) =>
@@ -90,7 +77,7 @@ describe(`${CASES.toLocaleString('en')} mutated files per format`, () => {
     fc.assert(fc.property(mutatedText(PLY), (ply) => bounded(() => parsePly(ply, 'f.ply'))), { numRuns: CASES, seed: 13 });
   }, 120_000);
   it('PLY, binary', () => {
-    const base = binaryPly();
+    const base = binaryPly([[0, 0, 0], [1, 0, 0], [1, 1, 0], [0, 1, 1]], [[0, 1, 2], [0, 1, 2, 3]]);
     expect(parsePly(base, 'f.ply').groups[0]!.indices.length).toBe(9);
     fc.assert(fc.property(mutatedBytes(base), (bytes) => bounded(() => parsePly(bytes, 'f.ply'))), { numRuns: CASES, seed: 14 });
   }, 120_000);

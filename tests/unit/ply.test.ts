@@ -3,22 +3,13 @@ import { join } from 'node:path';
 import { describe, expect, it } from 'vitest';
 import { parsePly } from '../../src/scene/ply.js';
 import { sharedModelsDir } from '../../harness/paths.js';
+import { binaryPly } from './ply-files.js';
 
 const header = (vertices: number, faces: number, extra = '') =>
   `ply\nformat ascii 1.0\ncomment test\nelement vertex ${vertices}\nproperty float x\nproperty float y\nproperty float z\n${extra}element face ${faces}\nproperty list uchar int vertex_indices\nend_header\n`;
 
-/** The unit quad as binary PLY: float x, y, z, then a uchar-counted int list. */
-function binaryQuad(endian: 'little' | 'big'): Uint8Array {
-  const head = new TextEncoder().encode(`ply\nformat binary_${endian}_endian 1.0\nelement vertex 4\nproperty float x\nproperty float y\nproperty float z\nelement face 1\nproperty list uchar int vertex_indices\nend_header\n`);
-  const body = new DataView(new ArrayBuffer(4 * 12 + 1 + 16));
-  [[0, 0, 0], [1, 0, 0], [1, 1, 0], [0, 1, 0]].flat().forEach((v, i) => body.setFloat32(i * 4, v, endian === 'little'));
-  body.setUint8(48, 4);
-  [0, 1, 2, 3].forEach((v, i) => body.setInt32(49 + i * 4, v, endian === 'little'));
-  const out = new Uint8Array(head.length + body.byteLength);
-  out.set(head);
-  out.set(new Uint8Array(body.buffer), head.length);
-  return out;
-}
+/** The unit quad as binary PLY. */
+const binaryQuad = (endian: 'little' | 'big') => binaryPly([[0, 0, 0], [1, 0, 0], [1, 1, 0], [0, 1, 0]], [[0, 1, 2, 3]], endian);
 
 describe('the PLY reader', () => {
   it('reads vertices and fan-triangulates faces, computing normals it was not given', () => {
