@@ -4,8 +4,16 @@
  * to check the shaders against. It shares no code with the shaders' projection constants: it
  * projects with the matrix itself (harness/projection.ts).
  *
- *   Alchemy:  A = max(0, 1 - (2 sigma / N) sum_i w_i max(0, v_i . n + z_P beta) / (v_i . v_i + eps))^k
- *   Crytek:   A = clamp(1 - (1 / N) sum_i w_i [z(Q_i) >= z(S_i) + bias] smoothstep(0, 1, r / |z_P - z(Q_i)|), 0, 1)^p
+ *   Alchemy:  A = max(0, 1 - (2 sigma / N) sum_i w_i g(|v_i|) max(0, v_i . n + z_P beta) / (v_i . v_i + eps))^k
+ *   Crytek:   A = clamp(1 - (1 / N) sum_i w_i [z(Q_i) >= z(S_i) + bias] smoothstep(0, 1, r / dz_i) g(dz_i), 0, 1)^p,  dz_i = |z_P - z(Q_i)|
+ *   GTAO:     A = (1 / S) sum_slices |n_p| (a(h0) + a(h1)),  a(h) = (cos gamma + 2 h sin gamma - cos(2 h - gamma)) / 4,
+ *             h1 = gamma + pi/2 - E1, h0 = gamma - pi/2 + E0, sin E = max over the march of g(|v|) (v . n) / (|v| |n_p|)
+ *
+ * with g(d) the range weight: 1 up to 3/4 R r, falling linearly to 0 at R r (none when R = 0).
+ * GTAO's horizons come from its march (shaders/gtao.frag.glsl): slice i at azimuth pi (i + u) / S
+ * about V, marched along its screen direction,
+ * steps at ((j + u') / M)^2 of the projected radius, u and u' strata of the 4 x 4 Bayer matrix,
+ * each sample's elevation above P's tangent plane scaled by g.
  *
  * with v_i = Q_i - P, Q_i the G-buffer position at the texel sample i falls in, and samples off
  * screen, behind the camera or on background adding nothing. With `relativeToRadius`, sigma,
@@ -29,7 +37,7 @@ export interface GBuffer {
 }
 
 export interface EstimatorSettings {
-  technique: 'alchemy' | 'crytek';
+  technique: 'alchemy' | 'crytek' | 'gtao';
   sampleSpace: 'screen' | 'hemisphere';
   samples: number;
   radius: number;
@@ -40,6 +48,9 @@ export interface EstimatorSettings {
   epsilon: number;
   crytekBias: number;
   crytekPower: number;
+  range: number;
+  slices: number;
+  thinOccluder: number;
 }
 
 /** xyz and w per kernel point (N x 4), and (cos, sin) per noise texel (4 x 4 x 2, row-major). */
@@ -61,6 +72,75 @@ const cross = (a: Vec3, b: Vec3): Vec3 => [a[1] * b[2] - a[2] * b[1], a[2] * b[0
 /** How close (in texels) to a texel edge a sample may fall before its texel is uncertain: float32 texture coordinates at these sizes are good to about 2e-5 texels. */
 const EDGE = 1e-4;
 
+/** The range weight g(d) (schema.range). */
+const rangeWeight = (p: EstimatorSettings, d: number) => (p.range === 0 ? 1 : Math.min(1, Math.max(0, 4 - (4 * d) / (p.range * p.radius))));
+
+const BAYER = [0, 8, 2, 10, 12, 4, 14, 6, 3, 11, 1, 9, 15, 7, 13, 5];
+
+/** The texel texture coordinate st falls in, or 'ambiguous' within a hair of an edge, or undefined off the target. */
+function texelOf(st: readonly number[], width: number, height: number): [number, number] | 'ambiguous' | undefined {
+  const texel = [st[0]! * width, st[1]! * height];
+  if (texel.some((c) => Math.abs(c - Math.round(c)) < EDGE)) return 'ambiguous';
+  if (st[0]! < 0 || st[1]! < 0 || st[0]! >= 1 || st[1]! >= 1) return undefined;
+  return [Math.floor(texel[0]!), Math.floor(texel[1]!)];
+}
+
+/** GTAO at pixel (x, y) of a perspective or orthographic view. */
+function evaluateGtao(g: GBuffer, p: EstimatorSettings, x: number, y: number, P: Vec3, n: Vec3): number | 'ambiguous' {
+  const { width, height, projection: m } = g;
+  const ortho = m[11] === 0;
+  const V = ortho ? ([0, 0, 1] as Vec3) : normalize([-P[0], -P[1], -P[2]]);
+  const w = m[11]! * P[2] + m[15]!;
+  const radiusPixels = ((p.radius * m[0]!) / 2 / w) * width;
+  const e1 = normalize(cross([0, 1, 0], V));
+  const e2 = cross(V, e1);
+  const b = BAYER[(y & 3) * 4 + (x & 3)]!;
+  const u = (b + 0.5) / 16;
+  const uStep = (((7 * b) & 15) + 0.5) / 16;
+  const steps = Math.min(16, Math.max(1, Math.round(p.samples / (2 * p.slices))));
+  let visibility = 0;
+  for (let i = 0; i < p.slices; i++) {
+    const phi = (Math.PI * (i + u)) / p.slices;
+    const T: Vec3 = [0, 1, 2].map((c) => Math.cos(phi) * e1[c]! + Math.sin(phi) * e2[c]!) as Vec3;
+    // The screen direction of P + e T, from the projection matrix itself (harness/projection.ts).
+    // A step small against P (the projection bends at second order), large against rounding.
+    const e = 1e-7 * (1 + Math.hypot(...P));
+    const ahead = toTexture(m, [P[0] + e * T[0], P[1] + e * T[1], P[2] + e * T[2]]).st;
+    const here = toTexture(m, P).st;
+    const screen = [(ahead[0] - here[0]) * width, (ahead[1] - here[1]) * height];
+    const length = Math.hypot(screen[0]!, screen[1]!);
+    const d = [screen[0]! / length, screen[1]! / length] as const;
+    const axis = cross(T, V);
+    const np = sub(n, axis.map((c) => c * dot(n, axis)) as Vec3);
+    const npLength = Math.hypot(...np);
+    const cosGamma = Math.min(1, Math.max(-1, dot(np, V) / npLength));
+    const gamma = (dot(np, T) < 0 ? -1 : 1) * Math.acos(cosGamma);
+    const horizon = [0, 0]; // the highest sin E (times |n_p|) on the -d and the +d side
+    for (let j = 0; j < steps; j++) {
+      const t = (j + uStep) / steps;
+      const pixels = Math.max(t * t * radiusPixels, 1);
+      for (const side of [0, 1]) {
+        const sign = side === 0 ? -1 : 1;
+        const st = [(x + 0.5) / width + (sign * d[0] * pixels) / width, (y + 0.5) / height + (sign * d[1] * pixels) / height];
+        const texel = texelOf(st, width, height);
+        if (texel === 'ambiguous') return 'ambiguous';
+        if (!texel) continue;
+        const zq = g.depth[texel[1] * width + texel[0]]!;
+        if (zq >= 0) continue;
+        const v = sub(viewPosition(m, [(texel[0] + 0.5) / width, (texel[1] + 0.5) / height], zq), P);
+        const dist = Math.hypot(...v);
+        const e = (rangeWeight(p, dist) * Math.max(0, dot(v, n))) / Math.max(dist, 1e-12);
+        horizon[side] = e > horizon[side]! ? e : horizon[side]! + (e - horizon[side]!) * p.thinOccluder;
+      }
+    }
+    const h1 = gamma + Math.PI / 2 - Math.asin(Math.min(horizon[1]! / npLength, 1));
+    const h0 = gamma - Math.PI / 2 + Math.asin(Math.min(horizon[0]! / npLength, 1));
+    const arc = (h: number) => (cosGamma + 2 * h * Math.sin(gamma) - Math.cos(2 * h - gamma)) / 4;
+    visibility += npLength * (arc(h0) + arc(h1));
+  }
+  return Math.max(0, visibility / p.slices);
+}
+
 /** Obscurance at pixel (x, y), or 'ambiguous' when a sample's texel or test rests on rounding, or 'background'. */
 export function evaluate(g: GBuffer, s: Samples, p: EstimatorSettings, x: number, y: number): number | 'ambiguous' | 'background' {
   const { width, height, projection: m } = g;
@@ -72,6 +152,7 @@ export function evaluate(g: GBuffer, s: Samples, p: EstimatorSettings, x: number
   const n: Vec3 = [g.normal[at(x, y) * 3]!, g.normal[at(x, y) * 3 + 1]!, g.normal[at(x, y) * 3 + 2]!];
   const noiseAt = ((y % s.noiseSize) * s.noiseSize + (x % s.noiseSize)) * 2;
   const rotation = [s.noise[noiseAt]!, s.noise[noiseAt + 1]!] as const;
+  if (p.technique === 'gtao') return evaluateGtao(g, p, x, y, P, n);
   const unit = p.relativeToRadius ? p.radius : 1;
   // The tangent basis the hemisphere turns by: Gram-Schmidt from n and the noise vector.
   let t = sub([rotation[0], rotation[1], 0], n.map((c) => c * dot([rotation[0], rotation[1], 0], n)) as Vec3);
@@ -98,13 +179,13 @@ export function evaluate(g: GBuffer, s: Samples, p: EstimatorSettings, x: number
     if (zq >= 0) continue;
     if (p.technique === 'alchemy') {
       const v = sub(viewPosition(m, [(qx + 0.5) / width, (qy + 0.5) / height], zq), P);
-      sum += (weight * Math.max(0, dot(v, n) + z * p.bias)) / (dot(v, v) + Math.max(p.epsilon * unit * unit, 1e-12));
+      sum += (weight * rangeWeight(p, Math.hypot(...v)) * Math.max(0, dot(v, n) + z * p.bias)) / (dot(v, v) + Math.max(p.epsilon * unit * unit, 1e-12));
     } else {
       const threshold = S[2] + p.crytekBias * unit;
       if (Math.abs(zq - threshold) < 1e-4 * Math.abs(z)) return 'ambiguous';
       const ratio = p.radius / Math.max(Math.abs(z - zq), 1e-6);
       const r = Math.min(1, Math.max(0, ratio));
-      sum += zq >= threshold ? weight * r * r * (3 - 2 * r) : 0;
+      sum += zq >= threshold ? weight * r * r * (3 - 2 * r) * rangeWeight(p, Math.abs(z - zq)) : 0;
     }
   }
   if (p.technique === 'alchemy') return Math.max(0, 1 - ((2 * p.intensity * unit) / p.samples) * sum) ** p.contrast;

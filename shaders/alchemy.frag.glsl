@@ -5,8 +5,12 @@
 // McGuire, Osman, Bukowski, Hennessy, "The Alchemy Screen-Space Ambient Obscurance Algorithm",
 // HPG 2011, eq. (9-10); SPEC.md sections 2-3:
 //
-//   A(P) = max(0, 1 - (2 sigma / N) * sum_i w_i * max(0, v_i . n + z_P beta) / (v_i . v_i + epsilon)) ^ k
+//   A(P) = max(0, 1 - (2 sigma / N) * sum_i w_i * g(|v_i|) * max(0, v_i . n + z_P beta) / (v_i . v_i + epsilon)) ^ k
 //
+// g is the range weight (halo suppression, schema.range): g(d) = clamp(a - b d, 0, 1), 1 up to
+// 3/4 R r and 0 from R r on, so an occluder outside the ball of radius R r around P (a column far
+// in front of the wall whose kernel it falls in) adds nothing; the paper's estimator integrates
+// over that ball and assumes every Q_i lies in it. (a, b) = (1, 0) when R = 0: no limit.
 // with v_i = Q_i - P, Q_i the G-buffer position at the texel of the i-th sample. z_P < 0 (the
 // camera looks down -z), so z_P * beta subtracts a bias that grows with distance. Samples off
 // screen, behind the camera or on background add nothing. Where the samples lie (SAMPLE_SPACE):
@@ -38,6 +42,7 @@ uniform float uBias;           // beta
 uniform float uIntensityScale; // 2 sigma / N (2 sigma r / N relative to r: src/uniforms.ts)
 uniform float uContrast;       // k
 uniform float uEpsilon;        // epsilon (epsilon r^2 relative to r)
+uniform vec2 uRangeFade;       // (a, b) of the range weight g(d) = clamp(a - b d, 0, 1)
 
 out vec2 oObscurance;
 
@@ -65,7 +70,8 @@ void main() {
     vec2 q = projection_texelCentre(st, size);
     float zq = gbuffer_depthAt(q);
     vec3 v = projection_viewPosition(q, zq) - P;
-    float term = max(0.0, dot(v, n) + bias) / (dot(v, v) + uEpsilon);
+    float vv = dot(v, v);
+    float term = clamp(uRangeFade.x - uRangeFade.y * sqrt(vv), 0.0, 1.0) * max(0.0, dot(v, n) + bias) / (vv + uEpsilon);
     sum += projection_onScreen(st) && !depth_isBackground(zq) ? term : 0.0;
   }
 #else
@@ -77,7 +83,8 @@ void main() {
     bool onScreen = projection_project(P + tbn * (s.xyz * uRadius), size, q);
     float zq = gbuffer_depthAt(q);
     vec3 v = projection_viewPosition(q, zq) - P;
-    float term = s.w * max(0.0, dot(v, n) + bias) / (dot(v, v) + uEpsilon);
+    float vv = dot(v, v);
+    float term = s.w * clamp(uRangeFade.x - uRangeFade.y * sqrt(vv), 0.0, 1.0) * max(0.0, dot(v, n) + bias) / (vv + uEpsilon);
     sum += onScreen && !depth_isBackground(zq) ? term : 0.0;
   }
 #endif

@@ -11,6 +11,7 @@
 // DEBUG_VIEWS): a CPU renderer such as SwiftShader pays for every branch a uniform could take,
 // so the final image's program holds only the final image's code and reads.
 // In: G-buffer (uDepth, uNormal, uAlbedo), uAO (after the blur), uAORaw (before it; aoRaw view).
+// Unfiltered GTAO can exceed 1 by its quadrature noise (gtao.frag.glsl); the AO is read clamped.
 precision highp float;
 precision highp int;
 
@@ -59,7 +60,7 @@ void main() {
 #elif VIEW == VIEW_AO_RAW
   color = vec3(texture(uAORaw, uv).r);
 #elif VIEW == VIEW_AO_ONLY
-  float ao = mix(1.0, texture(uAO, uv).r, uAOEnabled);
+  float ao = mix(1.0, min(texture(uAO, uv).r, 1.0), uAOEnabled);
   color = color_linearToSrgb(blinnPhong(P, gbuffer_normalAt(uv), vec3(0.8), 0.0, 1.0, ao));
 #elif VIEW == VIEW_POSITIONS
   color = clamp(0.5 + P / uFar, 0.0, 1.0);
@@ -72,7 +73,7 @@ void main() {
 #else
   vec4 normal = texture(uNormal, uv);
   vec4 albedo = texture(uAlbedo, uv);
-  float ao = mix(1.0, texture(uAO, uv).r, uAOEnabled);
+  float ao = mix(1.0, min(texture(uAO, uv).r, 1.0), uAOEnabled);
   color = color_linearToSrgb(blinnPhong(P, normal_decode(normal.rgb), albedo.rgb, albedo.a, normal_decodeShininess(normal.a), ao));
 #endif
   oColor = vec4(color, 1.0);

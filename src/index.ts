@@ -1,5 +1,5 @@
 /**
- * alchemy-ao: screen-space ambient obscurance for WebGL2. The public API, and nothing else.
+ * alchemy-ao: screen-space ambient occlusion for WebGL2 (GTAO, Alchemy AO, Crytek SSAO). The public API, and nothing else.
  */
 export { createPipeline, TARGETS, type Pipeline, type TargetName } from './pipeline.js';
 export {
@@ -21,10 +21,12 @@ export {
   type NumberParam,
   type EnumParam,
   type DebugView,
+  type Technique,
 } from './params.js';
 export { createGBufferPass, type GBufferInputs } from './passes/gbuffer.js';
 export { createAlchemyPass, type AlchemyInputs } from './passes/alchemy.js';
 export { createCrytekPass, type CrytekInputs } from './passes/crytek.js';
+export { createGtaoPass, type GtaoInputs } from './passes/gtao.js';
 export { createSeparableBlurPass, createBilateral2dPass, createBoxBlurPass, type SeparableBlurInputs, type FilterInputs } from './passes/blur.js';
 export { createFullscreenPass, type FullscreenPassSpec } from './passes/fullscreen-pass.js';
 export { createShadingPass, type ShadingInputs } from './passes/shading.js';
@@ -47,5 +49,5 @@ export { createObscuranceStage, OBSCURANCE_TARGETS, type ObscuranceStage, type O
 export { createGpuTimer, type GpuTimer } from './gl/timer.js';
 export { PRESETS, PRESET_NAMES, type PresetName } from './presets.js';
 export { filesFetch, pickObj, FILES_ORIGIN } from './scene/files.js';
-export { buildRoom, buildPlane, ROOM, ROOM_FILES, PLANE, type BuiltinScene } from './scene/builtin.js';
+export { buildRoom, buildPlane, buildCrease, ROOM, ROOM_FILES, PLANE, CREASE, type BuiltinScene } from './scene/builtin.js';
 export { stateToQuery, stateFromQuery, parseCamera, formatCamera } from './url-state.js';

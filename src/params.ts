@@ -15,6 +15,8 @@ interface ParamBase {
   group: ParamGroup;
   /** True when a change rebuilds a program (a loop bound or a #define), not just a uniform. */
   compileTime?: boolean;
+  /** The techniques that read it, where not every one does (the panel greys it out for the others). */
+  techniques?: readonly Technique[];
 }
 
 export interface NumberParam extends ParamBase {
@@ -61,7 +63,9 @@ export type ParamSpec = NumberParam | EnumParam | BooleanParam | ColorParam;
 export const DEBUG_VIEWS = ['final', 'aoBlurred', 'aoRaw', 'aoOnly', 'positions', 'normals', 'albedo', 'depth'] as const;
 export type DebugView = (typeof DEBUG_VIEWS)[number];
 
-export const TECHNIQUES = ['alchemy', 'crytek'] as const;
+export const TECHNIQUES = ['alchemy', 'crytek', 'gtao'] as const;
+export type Technique = (typeof TECHNIQUES)[number];
+const KERNEL_TECHNIQUES = ['alchemy', 'crytek'] as const;
 export const SAMPLERS = SAMPLER_NAMES;
 /** none; the thesis' 2D bilateral; the separable depth/normal bilateral; separable Gaussian; 4x4 box. */
 export const FILTERS = ['none', 'bilateral2d', 'bilateral', 'gaussian', 'box'] as const;
@@ -70,13 +74,15 @@ export type Filter = (typeof FILTERS)[number];
 export const schema = {
   // --- ambient obscurance (SPEC section 3) -----------------------------------------------
   technique: {
-    kind: 'enum', group: 'ao', value: 'alchemy', options: TECHNIQUES, compileTime: true,
+    kind: 'enum', group: 'ao', value: 'gtao', options: TECHNIQUES, compileTime: true,
     label: 'technique',
-    // The algorithm this project is named after.
-    doc: 'Screen-space AO estimator: Alchemy ambient obscurance (McGuire et al. 2011) or Crytek SSAO (Mittring 2007).',
+    // GTAO estimates the cosine-weighted visibility the ray-traced truth measures, and the study
+    // finds it closest to that truth in every scene class, interiors most of all (docs/study.md).
+    // Alchemy, the algorithm this project is named after, and Crytek stay for comparison.
+    doc: 'Screen-space AO estimator: Alchemy ambient obscurance (McGuire et al. 2011), Crytek SSAO (Mittring 2007), or horizon-based GTAO (Jimenez et al. 2016).',
   },
   sampler: {
-    kind: 'enum', group: 'ao', value: 'random', options: SAMPLERS,
+    kind: 'enum', group: 'ao', techniques: KERNEL_TECHNIQUES, value: 'random', options: SAMPLERS,
     label: 'sampler',
     // The original Alchemy choice; the study compares the others against it.
     doc: 'How the N kernel points are placed: random, a uniform lattice, stratified, cosine-weighted (importance-weighted back to the uniform estimator), or Hammersley.',
@@ -95,14 +101,14 @@ export const schema = {
     doc: 'half: the AO and its filter run at half width and height on a subsampled G-buffer, then a depth-aware upsample brings the obscurance back to full size.',
   },
   kernelStorage: {
-    kind: 'enum', group: 'ao', value: 'texture', options: ['texture', 'uniforms'], compileTime: true,
+    kind: 'enum', group: 'ao', techniques: KERNEL_TECHNIQUES, value: 'texture', options: ['texture', 'uniforms'], compileTime: true,
     label: 'kernel storage',
     // The texture: any N with one fetch per sample, and the faster of the two on SwiftShader
     // (docs/performance.md). On a GPU both are cheap beside the depth reads.
     doc: 'Where the AO pass reads its kernel: texture = the N x 1 RGBA32F texture, one fetch per sample; uniforms = a uniform array for N <= 64 (the texture above, where WebGL2 guarantees too few uniform vectors).',
   },
   sampleSpace: {
-    kind: 'enum', group: 'ao', value: 'screen', options: ['screen', 'hemisphere'], compileTime: true,
+    kind: 'enum', group: 'ao', techniques: ['alchemy'], value: 'screen', options: ['screen', 'hemisphere'], compileTime: true,
     label: 'sample space',
     // Screen: the sampling of McGuire et al.'s paper, and the cheaper of the two (no 3D rotation
     // or projection per sample; docs/performance.md). Hemisphere: the thesis' form, which the
@@ -115,8 +121,33 @@ export const schema = {
     // A metre: the size of the room's furniture, so creases and contact read at a glance.
     doc: 'World-space sampling radius, in scene units: any positive length, so a scene in millimetres or kilometres takes its own (the panel\'s slider follows the loaded scene\'s size).',
   },
+  range: {
+    kind: 'number', group: 'ao', value: 2, min: 0, max: 100, step: 0.05, symbol: 'R',
+    label: 'range R',
+    // The truth the study measures against counts an occluder only within r of the shaded point.
+    // A column seen in front of a far wall lands inside the wall's screen-space kernel while lying
+    // metres in front of it, and without a range it darkens a halo around itself. 1 fades such
+    // occluders out between 3 r / 4 and r, the truth's own bound; the study finds 2 closer to the
+    // truth for GTAO (its march finds fewer occluders than the truth's rays, and a wider range
+    // makes up part of it) and no worse for Alchemy.
+    doc: 'Halo suppression: an occluder farther than R r from the shaded point counts nothing, its weight falling linearly from 1 at 3/4 R r (all three techniques; Crytek keeps its own depth-range check beside it). 0 = no limit, the estimators as their papers and the thesis wrote them.',
+  },
+  slices: {
+    kind: 'number', group: 'ao', techniques: ['gtao'], value: 2, min: 1, max: 16, step: 1, integer: true, compileTime: true,
+    label: 'GTAO slices',
+    // Two slices of N / 4 steps each side: the per-pixel rotation and the 4 x 4 blur make them
+    // eight directions per tile, and longer marches find the broad occluders of rooms.
+    doc: 'GTAO only: screen-space directions per pixel; each marches N / (2 slices) steps each way (at least 1, at most 16), so N stays the number of depth reads up to 32 per slice.',
+  },
+  thinOccluder: {
+    kind: 'number', group: 'ao', techniques: ['gtao'], value: 0, min: 0, max: 0.95, step: 0.05,
+    label: 'GTAO thin occluders',
+    // Off: depth buffers show only front faces, and most of what a room or a building holds is
+    // thicker than its radius.
+    doc: "GTAO only: Jimenez et al.'s thickness heuristic, how far a horizon falls back towards a lower sample behind it; 0 treats every occluder as solid, higher values let light pass behind thin ones.",
+  },
   relativeToRadius: {
-    kind: 'boolean', group: 'ao', value: true,
+    kind: 'boolean', group: 'ao', techniques: KERNEL_TECHNIQUES, value: true,
     label: 'relative to r',
     // Alchemy's sum has units of 1 / length: with sigma in scene units, settings made for a 12 m
     // room blacken a 15 cm bunny (study: RMSE 0.44 against the truth, worse than no AO). Relative
@@ -124,44 +155,44 @@ export const schema = {
     doc: 'Measure sigma, epsilon and the Crytek depth bias relative to r (sigma r, epsilon r^2, bias r), so one setting gives the same image of a scene at any scale. Off: absolute scene units, as in the thesis.',
   },
   bias: {
-    kind: 'number', group: 'ao', value: 0.005, min: 0, max: 0.1, step: 0.0005, symbol: 'beta',
+    kind: 'number', group: 'ao', techniques: ['alchemy'], value: 0.005, min: 0, max: 0.1, step: 0.0005, symbol: 'beta',
     label: 'bias beta',
     // The thesis' value: enough to hide depth-precision self-occlusion on flat floors.
     doc: 'Depth bias; the estimator subtracts z_P * beta, so it grows with distance.',
   },
   intensity: {
-    kind: 'number', group: 'ao', value: 0.5, min: 0, max: Infinity, sliderMax: 2, step: 0.001, symbol: 'sigma',
+    kind: 'number', group: 'ao', techniques: ['alchemy'], value: 0.5, min: 0, max: Infinity, sliderMax: 2, step: 0.001, symbol: 'sigma',
     label: 'intensity sigma',
     // With r = 1 and k = 2, the built-in room's floor-wall crease reads about 0.5, as
     // cosine-weighted AO of a 90-degree crease does. (The thesis' study used 0.05 with r = 0.5, k = 6.)
     doc: 'Intensity scale of the obscurance sum: a length (scene units), or a multiple of r with "relative to r".',
   },
   contrast: {
-    kind: 'number', group: 'ao', value: 2, min: 0.1, max: 10, step: 0.1, symbol: 'k',
+    kind: 'number', group: 'ao', techniques: ['alchemy'], value: 2, min: 0.1, max: 10, step: 0.1, symbol: 'k',
     label: 'contrast k',
     // Deepens creases without greying open floor; the thesis' study used 6.
     doc: 'Exponent applied to the obscurance.',
   },
   epsilon: {
-    kind: 'number', group: 'ao', value: 1e-4, min: 1e-6, max: Infinity, sliderMax: 0.01, step: 1e-6, symbol: 'epsilon',
+    kind: 'number', group: 'ao', techniques: ['alchemy'], value: 1e-4, min: 1e-6, max: Infinity, sliderMax: 0.01, step: 1e-6, symbol: 'epsilon',
     label: 'epsilon',
     // SPEC section 3: small against v.v at the kernel's smallest distance (0.1 r)^2.
     doc: 'Guards the division by v.v against zero (squared scene units, or a multiple of r^2 with "relative to r").',
   },
   crytekBias: {
-    kind: 'number', group: 'ao', value: 0.02, min: 0, max: Infinity, sliderMax: 0.5, step: 0.001,
+    kind: 'number', group: 'ao', techniques: ['crytek'], value: 0.02, min: 0, max: Infinity, sliderMax: 0.5, step: 0.001,
     label: 'Crytek depth bias',
     // 2 cm: above the depth error of a flat floor seen at a grazing angle, below any real crease.
     doc: 'Crytek only: a sample counts as occluded when the surface is this far in front of it (scene units, or a multiple of r with "relative to r").',
   },
   crytekPower: {
-    kind: 'number', group: 'ao', value: 2, min: 0.1, max: 10, step: 0.1, symbol: 'p',
+    kind: 'number', group: 'ao', techniques: ['crytek'], value: 2, min: 0.1, max: 10, step: 0.1, symbol: 'p',
     label: 'Crytek power',
     // Matches the Alchemy default's contrast k; the thesis used 3 with r = 0.1.
     doc: 'Crytek only: exponent applied to the unoccluded fraction.',
   },
   seed: {
-    kind: 'number', group: 'ao', value: 1, min: 0, max: 2147483647, step: 1, integer: true,
+    kind: 'number', group: 'ao', techniques: KERNEL_TECHNIQUES, value: 1, min: 0, max: 2147483647, step: 1, integer: true,
     label: 'seed',
     // Any fixed value: the point is that one seed gives one image.
     doc: 'Seed of the kernel and noise PRNG; the same seed renders the same image.',

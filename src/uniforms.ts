@@ -30,6 +30,21 @@ export function projectionConstants(
 /** The unit the scale-dependent settings are measured in: r with relativeToRadius, else 1 scene unit. */
 const lengthUnit = (params: Params) => (params.relativeToRadius ? params.radius : 1);
 
+/**
+ * The range weight w(d) = clamp(a - b d, 0, 1) of an occluder at distance d, as (a, b): 1 up to
+ * 3/4 R r, 0 from R r on (schema.range); R = 0 gives (1, 0), no limit. Written into `out`.
+ */
+export function rangeFade(params: Params, out: [number, number] = [0, 0]): [number, number] {
+  if (params.range === 0) {
+    out[0] = 1;
+    out[1] = 0;
+  } else {
+    out[0] = 4;
+    out[1] = 4 / (params.range * params.radius);
+  }
+  return out;
+}
+
 /** Scalar uniforms of the Alchemy pass (SPEC section 3). */
 export interface AlchemyUniforms {
   uRadius: number;
@@ -38,6 +53,7 @@ export interface AlchemyUniforms {
   uIntensityScale: number;
   uContrast: number;
   uEpsilon: number;
+  uRangeFade: [number, number];
 }
 
 /** The Alchemy pass's uniforms for these settings. */
@@ -51,6 +67,7 @@ export function alchemyUniforms(params: Params): AlchemyUniforms {
     // Relative to r, epsilon r^2 vanishes with r: the floor keeps v.v + epsilon > 0 at r = 0,
     // where every v is 0 (and the AO is 1, sigma r being 0 too).
     uEpsilon: Math.max(params.epsilon * lengthUnit(params) ** 2, 1e-12),
+    uRangeFade: rangeFade(params),
   };
 }
 
@@ -60,6 +77,7 @@ export interface CrytekUniforms {
   uDepthBias: number;
   uPower: number;
   uInvCount: number;
+  uRangeFade: [number, number];
 }
 
 /** The Crytek pass's uniforms for these settings. */
@@ -69,7 +87,31 @@ export function crytekUniforms(params: Params): CrytekUniforms {
     uDepthBias: params.crytekBias * lengthUnit(params),
     uPower: params.crytekPower,
     uInvCount: 1 / params.samples,
+    uRangeFade: rangeFade(params),
   };
+}
+
+/**
+ * Most steps per side of a GTAO slice: the march is unrolled, and SwiftShader fails to build the
+ * program well before 32 steps (2 x 32 inlined reads per slice); past a radius of a few dozen
+ * pixels more slices buy more than longer marches anyway.
+ */
+export const GTAO_MAX_STEPS = 16;
+
+/** GTAO's slices and steps per side for N depth reads: N / (2 slices) steps, at least 1 and at most GTAO_MAX_STEPS. */
+export function gtaoLayout(params: Params): { slices: number; steps: number } {
+  return { slices: params.slices, steps: Math.min(GTAO_MAX_STEPS, Math.max(1, Math.round(params.samples / (2 * params.slices)))) };
+}
+
+/** Scalar uniforms of the GTAO pass. */
+export interface GtaoUniforms {
+  uRadius: number;
+  uRangeFade: [number, number];
+  uThinOccluder: number;
+}
+
+export function gtaoUniforms(params: Params): GtaoUniforms {
+  return { uRadius: params.radius, uRangeFade: rangeFade(params), uThinOccluder: params.thinOccluder };
 }
 
 /**

@@ -4,7 +4,7 @@
  * only then). Buffers come back base64-encoded. It drives the demo app and the public API; it
  * reaches into nothing else.
  */
-import { assertNoGlError, buildRoom, describeContext, createAOOnly, createGBufferPass, createResources, createTargets, TARGETS, createGpuScene, createPipeline, createRandom, FILTERS, paramNames, schema, stateToQuery, TECHNIQUES, withParams, type ParamSpec, type Params, type TargetName } from 'alchemy-ao';
+import { assertNoGlError, buildCrease, CREASE, buildRoom, describeContext, createAOOnly, createGBufferPass, createResources, createTargets, TARGETS, createGpuScene, createPipeline, createRandom, FILTERS, paramNames, schema, stateToQuery, TECHNIQUES, withParams, type ParamSpec, type Params, type TargetName } from 'alchemy-ao';
 import type { App } from '../../demo/app.js';
 import { base64ToBytes, bytesToBase64 } from './encode.js';
 import { rmse } from '../metrics.js';
@@ -34,6 +34,11 @@ function stateApi(app: App) {
     },
     project: (point: [number, number, number]) => app.project(point),
     probes: () => app.probes(),
+    /** The 90-degree crease (buildCrease), framed by its orbit; returns its probes. */
+    loadCrease: () => {
+      app.loadMesh(buildCrease(), 'crease', CREASE.orbit);
+      return CREASE.probes;
+    },
     /** The built-in room with every length multiplied by `scale`, framed by the room's own orbit scaled alike. */
     loadScaledRoom: (scale: number, orbit: App['orbit']) => {
       const room = buildRoom();

@@ -87,3 +87,21 @@ export function buildPlane(): MeshData {
   b.quad(grey, [-20, 0, 20], [40, 0, 0], [0, 0, -40], 0.5);
   return b.build();
 }
+
+/**
+ * A 90-degree crease: the floor y = 0 meeting the wall z = 0 (facing +z), each 40 m wide. The
+ * cosine-weighted visibility of a floor point at the crease is exactly 1/2 (the wall hides half
+ * of its cosine-weighted hemisphere), and it rises to 1 a radius away.
+ */
+export function buildCrease(): MeshData {
+  const b = new MeshBuilder('crease');
+  const grey = b.material(material('crease', [0.8, 0.8, 0.8], 0.05, 16));
+  b.quad(grey, [-20, 0, 20], [40, 0, 0], [0, 0, -20], 0.5);
+  b.quad(grey, [-20, 0, 0], [40, 0, 0], [0, 20, 0], 0.5);
+  return b.build();
+}
+
+export const CREASE: BuiltinScene = {
+  orbit: { target: [0, 0.5, 1], distance: 7, azimuth: 15, elevation: 30, fovY: 50 },
+  probes: { crease: [0, 0, 0.02], away: [0, 0, 3] },
+};

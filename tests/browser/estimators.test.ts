@@ -1,6 +1,6 @@
 /**
  * The shaders against the formulas: the GPU's unfiltered obscurance at a few hundred pixels of
- * the room, beside SPEC's Alchemy (both sample spaces) and Crytek evaluated on the CPU in double
+ * the room, beside SPEC's Alchemy (both sample spaces), Crytek and GTAO evaluated on the CPU in double
  * precision (harness/estimators.ts) from the same G-buffer, kernel and noise. They must agree to
  * 1/255; and a dropped factor, a flipped sign or an exponent off by one must not.
  */
@@ -17,10 +17,15 @@ const STRIDE = 13;
 const TOLERANCE = 1 / 255;
 
 const CASES: [string, Partial<Params>][] = [
-  ['Alchemy, screen-space disk', { technique: 'alchemy', sampleSpace: 'screen' }],
-  ['Alchemy, hemisphere, cosine kernel (weighted terms)', { technique: 'alchemy', sampleSpace: 'hemisphere', sampler: 'cosine' }],
-  ['Alchemy, absolute units, r = 0.6', { technique: 'alchemy', relativeToRadius: false, radius: 0.6, intensity: 0.2, contrast: 3 }],
-  ['Crytek', { technique: 'crytek', sampler: 'stratified' }],
+  // R = 0: the estimators as their papers wrote them.
+  ['Alchemy, screen-space disk', { technique: 'alchemy', sampleSpace: 'screen', range: 0 }],
+  ['Alchemy, hemisphere, cosine kernel (weighted terms)', { technique: 'alchemy', sampleSpace: 'hemisphere', sampler: 'cosine', range: 0 }],
+  ['Alchemy, absolute units, r = 0.6', { technique: 'alchemy', relativeToRadius: false, radius: 0.6, intensity: 0.2, contrast: 3, range: 0 }],
+  ['Crytek', { technique: 'crytek', sampler: 'stratified', range: 0 }],
+  ['Alchemy, range R = 0.8 (halo suppression)', { technique: 'alchemy', range: 0.8 }],
+  ['Crytek, range R = 1.5', { technique: 'crytek', range: 1.5 }],
+  ['GTAO', { technique: 'gtao' }],
+  ['GTAO, 3 slices, N = 24, thin occluders 0.5, no range limit', { technique: 'gtao', slices: 3, samples: 24, thinOccluder: 0.5, range: 0 }],
 ];
 
 /** Scores the GPU's raw obscurance against the evaluator with `settings` at the grid's pixels. */
@@ -73,7 +78,10 @@ describe('the AO shaders against SPEC evaluated on the CPU', () => {
       const mutations: [string, Partial<EstimatorSettings>][] =
         params.technique === 'alchemy'
           ? [['beta with its sign flipped', { bias: -params.bias }], ['sigma halved', { intensity: params.intensity / 2 }], ['k off by one', { contrast: params.contrast + 1 }]]
-          : [['the depth bias with its sign flipped', { crytekBias: -params.crytekBias }], ['the count halved', { samples: params.samples / 2 }], ['p off by one', { crytekPower: params.crytekPower + 1 }]];
+          : params.technique === 'crytek'
+            ? [params.range > 0 ? ['the range halved', { range: params.range / 2 }] : ['the depth bias with its sign flipped', { crytekBias: -params.crytekBias }], ['the count halved', { samples: params.samples / 2 }], ['p off by one', { crytekPower: params.crytekPower + 1 }]]
+            : [['one slice more', { slices: params.slices + 1 }], ['the radius halved', { radius: params.radius / 2 }], params.thinOccluder > 0 ? ['the thickness heuristic off', { thinOccluder: 0 }] : ['the range halved', { range: params.range / 2 }]];
+      if (params.range > 0 && params.technique !== 'gtao') mutations.push(['the range doubled', { range: params.range * 2 }]);
       for (const [what, change] of mutations) {
         const wrong = compare(g, raw.data, params, { ...settings, ...change });
         expect(wrong.outside, `${what}: ${JSON.stringify(wrong)}`).toBeGreaterThan(wrong.scored / 10);

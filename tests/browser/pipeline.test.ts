@@ -208,3 +208,57 @@ describe.each(schema.sampleSpace.options)('Alchemy AO, %s samples', (sampleSpace
     expect(Buffer.from(a.data.buffer).equals(Buffer.from(c.data.buffer))).toBe(false);
   });
 });
+
+// GTAO's closed forms (shaders/gtao.frag.glsl, Jimenez et al. 2016 eq. 10): the visible arc's
+// cosine-weighted integral is exact where the horizons are, so an open plane gives 1 and a point
+// in a 90-degree crease 1/2, up to what the march and the depth buffer's precision miss.
+describe('GTAO', () => {
+  it('leaves an open plane at 1: the filtered visibility within 0.02 on 99.9% of pixels, its mean within 0.005', async () => {
+    // A pixel's two slices are a coarse quadrature of the integral over the slice angle (at
+    // grazing angles one slice reads well above 1, the other below), so the raw value is not 1
+    // pixel by pixel; over the 4 x 4 tile the slices are stratified, and the filter's average is.
+    const demo = await session.open({ scene: 'plane', technique: 'gtao' });
+    const depth = await demo.target('depth');
+    const ao = foreground(await demo.target('ao'), depth);
+    const raw = foreground(await demo.target('aoRaw'), depth);
+    expect(ao.length).toBeGreaterThan(20000);
+    const off = ao.filter((v) => Math.abs(v - 1) > 0.02).length;
+    expect(off, `${off} of ${ao.length} pixels more than 0.02 from 1`).toBeLessThanOrEqual(ao.length / 1000);
+    expect(Math.abs(mean(raw) - 1), `raw mean ${mean(raw).toFixed(4)}`).toBeLessThan(0.005);
+  });
+
+  it('gives 1/2 in a 90-degree crease and 1 a radius away, with the range and without', async () => {
+    // N = 64, 4 slices: the march's steps find the wall's horizon closely enough that what is
+    // left is the horizon it misses between steps (the estimate converges to 1/2 from above).
+    const demo = await session.open({ technique: 'gtao', samples: 64, slices: 4 });
+    const probes = await demo.call<Record<string, [number, number, number]>>('loadCrease');
+    // R = 1.4: full weight out to 1.05 r, so the wall counts as the truth's rays bounded at r see it.
+    for (const range of [0, 1.4]) {
+      await demo.call('setParams', { radius: 0.5, range });
+      const raw = await demo.target('aoRaw');
+      const ao = await demo.target('ao');
+      // Along the crease, 5 mm out, over 40 pixels: every stratum of the tile.
+      const along: number[] = [];
+      for (let i = 0; i < 40; i++) {
+        const [x, y] = await demo.call<[number, number]>('project', [-1 + i / 20, 0, 0.005]);
+        along.push(sample(raw, x, y));
+      }
+      expect(Math.abs(mean(along) - 0.5), `R = ${range}: at the crease ${mean(along).toFixed(3)}`).toBeLessThan(0.04);
+      const away = await demo.call<[number, number]>('project', probes.away);
+      expect(sample(ao, away[0], away[1]), `R = ${range}: 3 m out`).toBeGreaterThan(0.98);
+    }
+  });
+
+  it('rises monotonically from the crease: nearer the wall is never lighter', async () => {
+    const demo = await session.open({ technique: 'gtao', radius: 0.5 });
+    await demo.call('loadCrease');
+    const ao = await demo.target('ao');
+    const along: number[] = [];
+    for (let i = 0; i <= 12; i++) {
+      const [x, y] = await demo.call<[number, number]>('project', [0, 0, 0.02 + (0.6 * i) / 12]);
+      along.push(sample(ao, x, y));
+    }
+    for (let i = 1; i < along.length; i++) expect(along[i]!, along.map((v) => v.toFixed(3)).join(' ')).toBeGreaterThanOrEqual(along[i - 1]! - 0.02);
+    expect(along[along.length - 1]! - along[0]!).toBeGreaterThan(0.3);
+  });
+});

@@ -1,7 +1,7 @@
 import { mat4, vec3 } from 'gl-matrix';
 import { describe, expect, it } from 'vitest';
 import { defaultParams, withParams } from '../../src/params.js';
-import { alchemyUniforms, bilateral2dUniforms, debugViewIndex, crytekUniforms, lightDirectionWorld, projectionConstants, separableBlurUniforms, shadingUniforms } from '../../src/uniforms.js';
+import { alchemyUniforms, bilateral2dUniforms, debugViewIndex, crytekUniforms, GTAO_MAX_STEPS, gtaoLayout, lightDirectionWorld, projectionConstants, rangeFade, separableBlurUniforms, shadingUniforms } from '../../src/uniforms.js';
 import { gaussianWeights, pairedTaps } from '../../src/sampling/gaussian.js';
 import { orbitCamera, orbitEye } from '../../src/scene/camera.js';
 
@@ -130,5 +130,27 @@ describe('orbit camera', () => {
     // The view matrix is rigid, so view-space lengths are world-space lengths.
     const m = mat4.clone(cam.view);
     expect(Math.hypot(m[0]!, m[1]!, m[2]!)).toBeCloseTo(1, 6);
+  });
+});
+
+describe('the range weight and the GTAO layout', () => {
+  const weight = ([a, b]: [number, number], d: number) => Math.min(1, Math.max(0, a - b * d));
+  it('weighs occluders 1 up to 3/4 R r, 0 from R r, linearly between, and 1 everywhere with R = 0', () => {
+    const params = withParams(defaultParams(), { radius: 2, range: 1.5 });
+    const fade = rangeFade(params);
+    expect(weight(fade, 0)).toBe(1);
+    expect(weight(fade, 0.75 * 3)).toBeCloseTo(1, 12);
+    expect(weight(fade, 0.875 * 3)).toBeCloseTo(0.5, 12);
+    expect(weight(fade, 3)).toBeCloseTo(0, 12);
+    expect(weight(fade, 30)).toBe(0);
+    expect(rangeFade(withParams(params, { range: 0 }))).toEqual([1, 0]);
+  });
+
+  it('splits N into slices x steps each way, at least one step and at most GTAO_MAX_STEPS', () => {
+    const layout = (samples: number, slices: number) => gtaoLayout(withParams(defaultParams(), { samples, slices }));
+    expect(layout(16, 2)).toEqual({ slices: 2, steps: 4 });
+    expect(layout(16, 4)).toEqual({ slices: 4, steps: 2 });
+    expect(layout(4, 16)).toEqual({ slices: 16, steps: 1 });
+    expect(layout(576, 2)).toEqual({ slices: 2, steps: GTAO_MAX_STEPS });
   });
 });

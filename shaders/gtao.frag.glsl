@@ -1,0 +1,140 @@
+#version 300 es
+#define SHADER_NAME gtao
+// Ground-truth based ambient occlusion, horizon-based (Jimenez, Wu, Pesce, Jarabo, "Practical
+// Realtime Strategies for Accurate Indirect Occlusion", SIGGRAPH 2016 course; Activision tech
+// report ATVI-TR-16-01). It estimates the cosine-weighted visibility the study's ray tracer
+// measures,
+//
+//   A(P) = 1/pi * integral over the hemisphere around n of V(P, w) (n . w) dw,        (eq. 1)
+//
+// in slices: half-planes through the view vector V = normalize(-P) (V = +z for an orthographic
+// camera). The slice at azimuth phi about V holds V and the unit tangent T = cos phi e1 + sin phi
+// e2 (e1, e2 orthonormal, normal to V); angles are measured from V, positive towards T. Taking phi
+// uniform about V, not the screen direction uniform, keeps the estimate unbiased off the image's
+// centre, where the two differ. With the normal projected into the slice, n_p, at signed angle
+// gamma from V, and the horizon angles h0 <= 0 <= h1 (the highest occluder on either side), the
+// visible arc has the closed-form cosine-weighted integral (eq. 7, 10)
+//
+//   a(h) = (cos gamma + 2 h sin gamma - cos(2 h - gamma)) / 4,
+//   A(P) ~= (1 / S) * sum over the S slices of |n_p| (a(h0) + a(h1)),
+//
+// each h within the hemisphere, gamma -+ pi/2. An open plane gives exactly 1, a point in a
+// 90-degree crease 1/2.
+//
+// The horizons: the slice projects to the screen line through P's pixel along d = d st / d e of
+// P + e T; the march reads depth along +d and -d. A sample Q, v = Q - P, rises above P's tangent
+// plane by the elevation E with sin E = (v . n) / (|v| |n_p|), which is its angle above the
+// slice's tangent line when Q lies in the slice; so h1 = gamma + pi/2 - E1 and h0 = gamma - pi/2 +
+// E0 with E the highest elevation on each side. Measured from the tangent plane rather than as an
+// angle from V, a neighbour on the same plane has E = 0 exactly even though the texel centre it is
+// read at lies beside the slice (an angle from V would count that offset as occlusion, and it is
+// largest a pixel or two away, where every march starts).
+//
+// Bounded like the truth (its rays stop at r): a sample at distance d lifts the horizon only by
+// its range weight g(d) = clamp(a - b d, 0, 1) (schema.range; alchemy.frag.glsl), sin E being
+// scaled by it (XeGTAO's falloff, on the elevation). The thickness heuristic (GTAO section 4.3):
+// a sample below the current horizon pulls it back by uThinOccluder, so that a thin object in
+// front counts less than a wall; 0 = plain maximum.
+//
+// Samples: SLICE_COUNT directions pi / S apart, at phi_i = pi (i + u) / S, and STEP_COUNT steps
+// each way at distances ((j + u') / STEP_COUNT)^2 of the projected radius, at least a pixel away.
+// u and u' are strata of a 4 x 4 tile: u = (b + 1/2) / 16 with b the pixel's entry in the Bayer
+// matrix, u' the same for 7 b mod 16. A slice's value depends on its angle to the normal's tilt
+// (|n_p| and gamma change with phi), so S slices alone are a coarse quadrature of the integral over
+// phi; stratified over the tile, the 16 pixels take 16 S evenly spaced directions, which the 4 x 4
+// filter averages. A step off screen or on background leaves the horizon as it is.
+//
+// In:  uDepth, uNormal (G-buffer). Out: r = visibility, 1 = unoccluded (at or above 1 where nothing occludes: see the end),
+// g = view z (as alchemy.frag.glsl). Background = (1, 0).
+// Defines: SLICE_COUNT, STEP_COUNT.
+precision highp float;
+precision highp int;
+
+#include <gbuffer>
+
+uniform float uRadius;       // r, scene units
+uniform vec2 uRangeFade;     // (a, b) of the range weight g(d) = clamp(a - b d, 0, 1)
+uniform float uThinOccluder; // the thickness heuristic's blend, [0, 1)
+
+out vec2 oObscurance;
+
+const float PI = 3.14159265358979;
+const float HALF_PI = 1.57079632679490;
+
+// The 4 x 4 ordered-dither (Bayer) matrix: 16 strata, one per pixel of the noise tile.
+const int BAYER[16] = int[16](0, 8, 2, 10, 12, 4, 14, 6, 3, 11, 1, 9, 15, 7, 13, 5);
+
+// Cosine-weighted integral of the arc from V to horizon angle h, for a normal at angle gamma (eq. 10).
+float gtao_arc(float h, float gamma, float cosGamma, float sinGamma) {
+  return 0.25 * (cosGamma + 2.0 * h * sinGamma - cos(2.0 * h - gamma));
+}
+
+// One step of the march: the highest sin E after the sample at texture coordinate st (n is P's
+// normal, unit; sin E is scaled by 1 / |n_p| per slice, after the march).
+float gtao_step(float horizon, vec2 st, vec2 size, vec3 P, vec3 n) {
+  vec2 q = projection_texelCentre(st, size);
+  float zq = gbuffer_depthAt(q);
+  vec3 v = projection_viewPosition(q, zq) - P;
+  float d = length(v);
+  float e = clamp(uRangeFade.x - uRangeFade.y * d, 0.0, 1.0) * max(0.0, dot(v, n)) / max(d, 1e-12);
+  float next = e > horizon ? e : mix(horizon, e, uThinOccluder);
+  return projection_onScreen(st) && !depth_isBackground(zq) ? next : horizon;
+}
+
+void main() {
+  vec2 size = vec2(textureSize(uDepth, 0));
+  vec2 uv = gl_FragCoord.xy / size;
+  float z = gbuffer_depthAt(uv);
+  if (depth_isBackground(z)) {
+    oObscurance = vec2(1.0, 0.0);
+    return;
+  }
+  vec3 P = projection_viewPosition(uv, z);
+  vec3 n = gbuffer_normalAt(uv);
+  // m23 = 0 for an orthographic projection: every view ray is parallel to +z.
+  vec3 V = uToTexture[1].z != 0.0 ? normalize(-P) : vec3(0.0, 0.0, 1.0);
+  // r in pixels at P's depth: d st / d x = (m00 / 2) / w (chunks/projection.glsl).
+  float w = uToTexture[1].z * z + uToTexture[1].w;
+  float radiusPixels = uRadius * uToTexture[0].x / w * size.x;
+  // An orthonormal basis of the plane normal to V (V is never far from +z inside a frustum).
+  vec3 e1 = normalize(cross(vec3(0.0, 1.0, 0.0), V));
+  vec3 e2 = cross(V, e1);
+  ivec2 pixel = ivec2(gl_FragCoord.xy) & 3;
+  int b = BAYER[pixel.y * 4 + pixel.x];
+  float u = (float(b) + 0.5) / 16.0;
+  float uStep = (float((7 * b) & 15) + 0.5) / 16.0;
+
+  float visibility = 0.0;
+  for (int i = 0; i < SLICE_COUNT; i++) {
+    // The slice's tangent T at azimuth phi about V, and the screen direction P + e T moves along.
+    float phi = PI * (float(i) + u) / float(SLICE_COUNT);
+    vec3 T = cos(phi) * e1 + sin(phi) * e2;
+    vec2 dst = (T.xy * uToTexture[0].xy + T.z * uToTexture[0].zw) * w - (P.xy * uToTexture[0].xy + P.z * uToTexture[0].zw + uToTexture[1].xy) * (uToTexture[1].z * T.z);
+    vec2 d = normalize(dst * size);
+    vec3 axis = cross(T, V);
+    vec3 np = n - axis * dot(n, axis);
+    float npLength = length(np);
+    float cosGamma = clamp(dot(np, V) / max(npLength, 1e-12), -1.0, 1.0);
+    float gamma = (dot(np, T) < 0.0 ? -1.0 : 1.0) * acos(cosGamma);
+    float sinGamma = sin(gamma);
+    float horizon1 = 0.0;
+    float horizon0 = 0.0;
+    // A plain loop, not unrolled: inside the slice loop, SwiftShader fails to build the program
+    // once 16 steps are unrolled, and a GPU's compiler unrolls a constant bound itself.
+    for (int j = 0; j < STEP_COUNT; j++) {
+      float t = (float(j) + uStep) / float(STEP_COUNT);
+      vec2 offset = d * max(t * t * radiusPixels, 1.0) / size;
+      horizon1 = gtao_step(horizon1, uv + offset, size, P, n);
+      horizon0 = gtao_step(horizon0, uv - offset, size, P, n);
+    }
+    float invLength = 1.0 / max(npLength, 1e-12);
+    float h1 = gamma + HALF_PI - asin(min(horizon1 * invLength, 1.0));
+    float h0 = gamma - HALF_PI + asin(min(horizon0 * invLength, 1.0));
+    visibility += npLength * (gtao_arc(h0, gamma, cosGamma, sinGamma) + gtao_arc(h1, gamma, cosGamma, sinGamma));
+  }
+  // Not clamped at 1: a pixel's few slices give a quadrature sample of the integral over phi that
+  // lies above or below it (at grazing angles by tens of percent), and the filter's average of
+  // them is what converges; clamping each first would bias the average low. The R8 target after
+  // the filter and the shading pass clamp.
+  oObscurance = vec2(max(visibility / float(SLICE_COUNT), 0.0), z);
+}
