@@ -129,14 +129,18 @@ const configs: { config: string; patch: Partial<Params>; samples?: number; filte
     { config: `floor: ${n} depth fetches`, patch: {}, floor: n },
     { config: `floor: ${n} depth fetches, unrolled`, patch: {}, floor: n, unrolled: true },
   ]),
-  ...SAMPLES.flatMap((samples) => FILTERS.map((filter) => ({ config: `alchemy N=${samples} ${filter}`, patch: { samples, filter }, samples, filter }))),
+  // GTAO, the default technique, at each N with and without its filter, and at half resolution.
+  ...SAMPLES.flatMap((samples) => (['none', 'bilateral'] as const).map((filter) => ({ config: `gtao N=${samples} ${filter}`, patch: { technique: 'gtao' as const, samples, filter }, samples, filter }))),
+  ...(['none', 'bilateral'] as const).map((filter) => ({ config: `gtao N=16 ${filter}, half resolution`, patch: { technique: 'gtao' as const, samples: 16, filter, resolution: 'half' as const }, samples: 16, filter })),
+  ...SAMPLES.flatMap((samples) => FILTERS.map((filter) => ({ config: `alchemy N=${samples} ${filter}`, patch: { technique: 'alchemy' as const, samples, filter }, samples, filter }))),
   ...SAMPLES.flatMap((samples) =>
-    (['none', 'bilateral'] as const).map((filter) => ({ config: `alchemy N=${samples} ${filter}, half resolution`, patch: { samples, filter, resolution: 'half' as const }, samples, filter })),
+    (['none', 'bilateral'] as const).map((filter) => ({ config: `alchemy N=${samples} ${filter}, half resolution`, patch: { technique: 'alchemy' as const, samples, filter, resolution: 'half' as const }, samples, filter })),
   ),
+  { config: 'crytek N=16 bilateral', patch: { technique: 'crytek' as const, samples: 16, filter: 'bilateral' as const }, samples: 16, filter: 'bilateral' },
   // The thesis' sampling, a normal-oriented hemisphere, against the default screen-space disk.
-  ...(['none', 'bilateral'] as const).map((filter) => ({ config: `alchemy N=16 ${filter}, hemisphere samples`, patch: { samples: 16, filter, sampleSpace: 'hemisphere' as const }, samples: 16, filter })),
+  ...(['none', 'bilateral'] as const).map((filter) => ({ config: `alchemy N=16 ${filter}, hemisphere samples`, patch: { technique: 'alchemy' as const, samples: 16, filter, sampleSpace: 'hemisphere' as const }, samples: 16, filter })),
   // The thesis' future-work question: is the kernel faster in a texture than in uniforms?
-  ...[16].map((samples) => ({ config: `alchemy N=${samples} none, kernel in uniforms`, patch: { samples, filter: 'none' as const, kernelStorage: 'uniforms' as const }, samples, filter: 'none' })),
+  ...[16].map((samples) => ({ config: `alchemy N=${samples} none, kernel in uniforms`, patch: { technique: 'alchemy' as const, samples, filter: 'none' as const, kernelStorage: 'uniforms' as const }, samples, filter: 'none' })),
 ].filter((c) => !only || c.config.includes(only));
 
 /** The peers run on the built-in room only: their pages build it themselves, as three meshes. */
@@ -306,8 +310,10 @@ function targets(): { name: string; value: number; limit: number; met: boolean }
   const add = (name: string, value: number | undefined, limit: number) => {
     if (value !== undefined && Number.isFinite(value)) out.push({ name, value, limit, met: value <= limit });
   };
-  const full = 'alchemy N=16 bilateral';
-  const half = 'alchemy N=16 bilateral, half resolution';
+  // The defaults (GTAO), and Alchemy, the default before it, for the AO pass's own ratios.
+  const full = 'gtao N=16 bilateral';
+  const half = 'gtao N=16 bilateral, half resolution';
+  const alchemy = 'alchemy N=16 bilateral';
   const n8ao = frame('N8AO default');
   if (n8ao) {
     add(`frame (${full}) / N8AO default frame`, frame(full)! / n8ao, 0.25);
@@ -320,9 +326,11 @@ function targets(): { name: string; value: number; limit: number; met: boolean }
     add(`frame (${full}) / fastest other peer (${fastest.p})`, frame(full)! / fastest.ms, 1);
     add(`frame (${half}) / fastest other peer (${fastest.p})`, frame(half)! / fastest.ms, 1);
   }
-  add(`AO pass (${full}) / floor, 16 fetches`, pass(full, 'alchemy')! / pass('floor: 16 depth fetches', 'floor16')!, 1.5);
-  add(`AO pass (${full}) / floor, 16 fetches unrolled (for information)`, pass(full, 'alchemy')! / pass('floor: 16 depth fetches, unrolled', 'floor16 unrolled')!, Infinity);
-  add(`bilateral / AO pass (${full})`, pass(full, 'bilateral')! / pass(full, 'alchemy')!, 0.25);
+  add(`AO pass (${alchemy}) / floor, 16 fetches`, pass(alchemy, 'alchemy')! / pass('floor: 16 depth fetches', 'floor16')!, 1.5);
+  add(`AO pass (${full}) / floor, 16 fetches (for information)`, pass(full, 'gtao')! / pass('floor: 16 depth fetches', 'floor16')!, Infinity);
+  add(`AO pass (${full}) / AO pass (${alchemy}) (for information)`, pass(full, 'gtao')! / pass(alchemy, 'alchemy')!, Infinity);
+  add(`frame (${full}) / frame (${alchemy})`, frame(full)! / frame(alchemy)!, 1);
+  add(`bilateral / AO pass (${full})`, pass(full, 'bilateral')! / pass(full, 'gtao')!, 0.25);
   add(`obscurance stage, half / full resolution`, stage(half)! / stage(full)!, 0.5);
   const rmseFull = row(full)?.rmse;
   const rmseHalf = row(half)?.rmse;

@@ -1,7 +1,7 @@
 /**
- * The generated documentation: docs/study.md, docs/performance.md and docs/parameters.md, and
- * the README's generated blocks (parameters, the headline study and bench tables), from the
- * schema and from the last runs' JSON kept in docs/data/.
+ * The generated documentation: docs/study.md, docs/performance.md and docs/parameters.md, the
+ * README's generated blocks (parameters, the headline study and bench tables), and the tuned
+ * presets (src/tuned-presets.ts), from the schema and from the last runs' JSON kept in docs/data/.
  *
  *   npm run docs:generate                                    regenerate everything from docs/data/
  *   npm run docs:generate -- --study study/out/study.json    first take a finished study run
@@ -11,9 +11,11 @@
  * date, the machine and the browser, in one header line.
  */
 import { existsSync, readFileSync, writeFileSync } from 'node:fs';
-import { join } from 'node:path';
+import { dirname, join } from 'node:path';
 import { fileURLToPath } from 'node:url';
 import { describeRange, paramNames, schema, type ParamSpec } from '../src/params.js';
+import { decodePng, encodePng, sideBySide } from '../harness/png.js';
+import { SCENE_CLASSES, classOf, type SceneClass } from '../study/configurations.js';
 import { parseArgs } from '../harness/args.js';
 import { machineInfo } from '../harness/machine.js';
 import { repoRoot } from '../harness/paths.js';
@@ -45,11 +47,13 @@ export interface StudyData {
   size: { width: number; height: number };
   rays: number;
   radii: Record<string, number>;
+  /** The radii the auto-tune trained and was held out at, as multiples of each scene's. */
+  radiusScales?: number[];
   seconds: number;
   machine?: BenchData['machine'];
   browser?: string;
   summary: SummaryRow[];
-  /** Mean RMSE against the truth per study, configuration and scene, over the training views. */
+  /** Mean RMSE against the truth per study, configuration and scene, over the views the studies ran on (camera 0 of each scene). */
   perScene: Record<string, Record<string, Record<string, number>>>;
   tuned: TuneResult['tuned'];
   heldOut: TuneResult['heldOut'];
@@ -76,7 +80,7 @@ function trimStudy(file: string): StudyData {
     const [study, label, scene] = JSON.parse(key) as [string, string, string];
     ((perScene[study] ??= {})[label] ??= {})[scene] = sum / n;
   }
-  return { date: run.date, renderer: run.renderer, size: run.size, rays: run.rays, radii: run.radii, seconds: run.seconds, machine: run.machine ?? thisMachine(), ...(run.browser ? { browser: run.browser } : {}), summary: run.summary, perScene, tuned: run.tuned, heldOut: run.heldOut };
+  return { date: run.date, renderer: run.renderer, size: run.size, rays: run.rays, radii: run.radii, ...(run.radiusScales ? { radiusScales: run.radiusScales } : {}), seconds: run.seconds, machine: run.machine ?? thisMachine(), ...(run.browser ? { browser: run.browser } : {}), summary: run.summary, perScene, tuned: run.tuned, heldOut: run.heldOut };
 }
 
 function trimBench(file: string): BenchData {
@@ -157,20 +161,76 @@ function heldOutRows(study: StudyData, key: string) {
   return { t, held, rmseDefault: mean(held.map((h) => h.rmseDefault)), rmseTuned: mean(held.map((h) => h.rmseTuned)) };
 }
 
-/** The best tuned setting per technique variant (lowest held-out mean). */
+const CLASSES = Object.keys(SCENE_CLASSES) as SceneClass[];
+const worstClass = (byClass: Record<string, number> | undefined) => (byClass ? Math.max(...Object.values(byClass)) : Infinity);
+
+/**
+ * The chosen setting per technique variant: of its samplers, the one whose worst scene class on
+ * the training views is lowest (chosen on training data, like the setting itself).
+ */
 function bestTuned(study: StudyData): ReturnType<typeof heldOutRows>[] {
   const byVariant = new Map<string, ReturnType<typeof heldOutRows>>();
   for (const key of Object.keys(study.tuned)) {
     const r = heldOutRows(study, key);
     const seen = byVariant.get(r.t.technique);
-    if (!seen || r.rmseTuned < seen.rmseTuned) byVariant.set(r.t.technique, r);
+    if (!seen || worstClass(r.t.trainingByClass) < worstClass(seen.t.trainingByClass)) byVariant.set(r.t.technique, r);
   }
   return [...byVariant.values()];
 }
 
+/** Held-out mean RMSE per scene class (every held-out view and radius of the class's scenes). */
+function heldOutByClass(held: StudyData['heldOut'], pick: (h: StudyData['heldOut'][number]) => number): Record<SceneClass, number | undefined> {
+  return Object.fromEntries(CLASSES.map((c) => {
+    const rows = held.filter((h) => classOf(h.scene) === c);
+    return [c, rows.length ? mean(rows.map(pick)) : undefined];
+  })) as Record<SceneClass, number | undefined>;
+}
+
+/** The study's tuned presets as TypeScript: src/tuned-presets.ts, which src/presets.ts spreads. */
+export function tunedPresetsSource(study: StudyData): string {
+  const entries = bestTuned(study).map(({ t }) => {
+    const patch = { relativeToRadius: true, ...t.patch };
+    return `  ${JSON.stringify(`tuned: ${t.technique}`)}: ${JSON.stringify(patch).replace(/"(\w+)":/g, '$1: ').replace(/,(?=\w)/g, ', ').replace(/"/g, "'")},`;
+  });
+  return `// Generated by scripts/docs.ts (npm run docs:generate) from docs/data/study.json, the last study
+// run's auto-tune: per technique, the setting whose worst scene class (interiors, rooms,
+// objects) was closest to the ray-traced truth on the training views at every radius. Edit
+// neither by hand; tests/unit/docs.test.ts fails when it is stale.
+import type { Params } from './params.js';
+
+export const TUNED_PRESETS = {
+${entries.join('\n')}
+} as const satisfies Record<string, Partial<Params>>;
+`;
+}
+
+/**
+ * Per tuned variant and scene class, the held-out view (and radius) where the tuned setting is
+ * furthest from the truth, shown beside the truth: docs/study-worst-<variant>.png, from a study
+ * run's images (beside its study.json). Returns the files written.
+ */
+export function writeWorstViews(study: StudyData, runDir: string): string[] {
+  const written: string[] = [];
+  for (const { t, held } of bestTuned(study)) {
+    const panels = [];
+    for (const c of CLASSES) {
+      const rows = held.filter((h) => classOf(h.scene) === c);
+      if (!rows.length) continue;
+      const worst = rows.reduce((a, b) => (b.rmseTuned > a.rmseTuned ? b : a));
+      if (!worst.image || !existsSync(join(runDir, worst.image)) || !existsSync(join(runDir, worst.truth))) continue;
+      panels.push(decodePng(readFileSync(join(runDir, worst.truth))), decodePng(readFileSync(join(runDir, worst.image))));
+    }
+    if (!panels.length) continue;
+    const file = `docs/study-worst-${t.technique.replace(/\W+/g, '-')}.png`;
+    writeFileSync(join(repoRoot, file), encodePng(sideBySide(panels)));
+    written.push(file);
+  }
+  return written;
+}
+
 /** The README's study table: RMSE against the ray-traced truth per scene for the headline configurations. */
 export function studyHeadline(study: StudyData): string {
-  return `${perSceneTable(study, 'techniques', ['alchemy', 'alchemy, hemisphere samples', 'crytek', 'AO off'])}\n\nRMSE of the obscurance against ray-traced AO (lower is better) at the defaults, N = 16. The run, the settings tuned against the truth and every other study: [docs/study.md](docs/study.md).`;
+  return `${perSceneTable(study, 'techniques', ['gtao', 'alchemy', 'alchemy, hemisphere samples', 'crytek', 'AO off'])}\n\nRMSE of the obscurance against ray-traced AO (lower is better) at the defaults (GTAO; the others with the same shared settings), N = 16, each scene at its own radius. The run, the settings tuned against the truth at several radii and every other study: [docs/study.md](docs/study.md).`;
 }
 
 export function studyPage(study: StudyData): string {
@@ -178,24 +238,40 @@ export function studyPage(study: StudyData): string {
     ['study', 'configuration', 'views', 'RMSE vs truth', 'vs falloff truth', 'shaded image', 'vs 576 samples', 'SSIM', 'SSIM, shaded', 'AO + filter ms'],
     study.summary.map((r) => [r.study, r.label, String(r.views), f4(r.rmseTruth), f4(r.rmseFalloff), f4(r.rmseShaded), f4(r.rmseSampled), r.ssimTruth.toFixed(3), r.ssimShaded.toFixed(3), f1(r.ms)]),
   );
+  const classHead = CLASSES.map((c) => `${c}, held out (default -> tuned)`);
   const tuned = table(
-    ['technique', 'sampler', 'chosen', 'training, defaults', 'training, tuned', 'held out, defaults', 'held out, tuned'],
+    ['technique', 'sampler', 'chosen', 'worst class, training (default -> tuned)', ...classHead, 'held out, mean (default -> tuned)'],
     Object.keys(study.tuned).map((key) => {
-      const { t, rmseDefault, rmseTuned } = heldOutRows(study, key);
+      const { t, held, rmseDefault, rmseTuned } = heldOutRows(study, key);
       const { technique: _t, sampler: _s, samples: _n, ...chosen } = t.patch;
-      return [t.technique, t.sampler, `\`${JSON.stringify(chosen)}\`${t.onGridEdge.length ? ` (grid edge: ${t.onGridEdge.join(', ')})` : ''}`, f4(t.defaultTrainingRmse), f4(t.trainingRmse), f4(rmseDefault), f4(rmseTuned)];
+      const byDefault = heldOutByClass(held, (h) => h.rmseDefault);
+      const byTuned = heldOutByClass(held, (h) => h.rmseTuned);
+      return [
+        t.technique,
+        t.sampler,
+        `\`${JSON.stringify(chosen)}\`${t.onGridEdge.length ? ` (grid edge: ${t.onGridEdge.join(', ')})` : ''}`,
+        `${f4(worstClass(t.defaultTrainingByClass))} -> ${f4(worstClass(t.trainingByClass))}`,
+        ...CLASSES.map((c) => (byTuned[c] === undefined ? '' : `${f4(byDefault[c])} -> ${f4(byTuned[c])}`)),
+        `${f4(rmseDefault)} -> ${f4(rmseTuned)}`,
+      ];
     }),
   );
+  const scales = study.radiusScales ?? [1];
   const best = table(
     ['technique', 'sampler', ...scenesOf(study).map((s) => `${s} (default -> tuned)`)],
     bestTuned(study).map(({ t, held }) => [t.technique, t.sampler, ...scenesOf(study).map((s) => {
-      const h = held.find((x) => x.scene === s);
-      return h ? `${h.rmseDefault.toFixed(3)} -> ${h.rmseTuned.toFixed(3)}` : '';
+      const rows = held.filter((x) => x.scene === s);
+      return rows.length ? `${mean(rows.map((h) => h.rmseDefault)).toFixed(3)} -> ${mean(rows.map((h) => h.rmseTuned)).toFixed(3)}` : '';
     })]),
   );
+  const worstFigures = bestTuned(study)
+    .map(({ t }) => `docs/study-worst-${t.technique.replace(/\W+/g, '-')}.png`)
+    .filter((file) => existsSync(join(repoRoot, file)))
+    .map((file) => `![${file.slice(5)}: per class (${CLASSES.join(', ')}), the truth and the tuned setting at its worst held-out view](${file.slice(5)})`)
+    .join('\n');
   const radii = scenesOf(study).map((s) => `${s} ${study.radii[s]}`).join(', ');
-  // The figures npm run study:figures made from a run (truth, Alchemy, Crytek, difference x 4).
-  const figures = scenesOf(study).filter((s) => existsSync(join(repoRoot, 'docs', `study-${s}.png`))).map((s) => `![${s}: truth, Alchemy, Crytek, |truth - Alchemy| x 4](study-${s}.png)`).join('\n');
+  // The figures npm run study:figures made from a run (truth, GTAO, Alchemy, Crytek, difference x 4).
+  const figures = scenesOf(study).filter((s) => existsSync(join(repoRoot, 'docs', `study-${s}.png`))).map((s) => `![${s}: truth, GTAO, Alchemy, Crytek, |truth - GTAO| x 4](study-${s}.png)`).join('\n');
   return `# The study
 
 <!-- Generated by scripts/docs.ts from docs/data/study.json: edit the script, not this page. -->
@@ -213,22 +289,23 @@ and GPU milliseconds of the AO and filter passes. It writes \`study/out/\` (stud
 every image, report.html with image grids and error-against-time plots).
 
 Scenes and radii (scene units; a tenth of the bounding radius unless the scene has its own):
-${radii}. Three cameras each; the last camera of each scene is held out of the auto-tune.
+${radii}. Three cameras each: the studies below run on the first, the auto-tune trains on the
+first two at every radius, and the last is held out of it.
 
 ## Each scene, at the defaults
 
-RMSE against the ray-traced truth (lower is better), means over the training views:
+RMSE against the ray-traced truth (lower is better) on camera 0 of each scene:
 
 ${perSceneTable(study, 'techniques')}
 
-Camera 0 of each scene: the ray-traced truth, Alchemy at the defaults, Crytek at the defaults,
-and |truth - Alchemy| x 4.
+Camera 0 of each scene: the ray-traced truth, GTAO (the defaults), Alchemy, Crytek, and
+|truth - GTAO| x 4.
 
 ${figures}
 
 ## Every configuration
 
-Means over the training views.
+Means over camera 0 of the scenes.
 
 ${summary}
 
@@ -247,15 +324,26 @@ ${perSceneTable(study, 'resolution')}
 ## Auto-tune against the truth
 
 Grid search per technique, sample space and sampler (N = 16, the default filter, settings
-relative to r) for the lowest mean RMSE over the training views, then scored on the held-out
-views. A parameter at the edge of its grid is marked: the optimum may lie beyond. The presets
-\`tuned: ...\` (src/presets.ts) hold the chosen settings.
+relative to r, the range R included), each candidate scored on every training view at
+${scales.length} radii per scene (${scales.map((k) => `${k} r`).join(', ')}). The choice minimises
+the worst scene class (${CLASSES.map((c) => `${c}: ${SCENE_CLASSES[c].join(', ')}`).join('; ')}),
+the mean of that class's training views at every radius: one setting that serves every kind of
+scene at any radius, rather than the one that fits the study's cameras best on average. It is
+then scored on the held-out views (the last camera of each scene) at the same radii. A parameter
+at the edge of its grid is marked: the optimum may lie beyond. \`npm run docs:generate\` writes
+the chosen settings to \`src/tuned-presets.ts\`: the presets \`tuned: ...\` are read from this
+run's output, not copied by hand.
 
 ${tuned}
 
-The best of each technique on the held-out views, per scene:
+Each technique's chosen setting on the held-out views, per scene (the mean over the radii):
 
 ${best}
+
+Where each falls furthest from the truth: per scene class, the worst held-out view and radius,
+the truth beside the tuned setting.
+
+${worstFigures}
 
 Regenerate: \`npm run study\`, then \`npm run docs:generate -- --study study/out/study.json\`.
 `;
@@ -263,7 +351,7 @@ Regenerate: \`npm run study\`, then \`npm run docs:generate -- --study study/out
 
 // ---- performance ------------------------------------------------------------------------------
 
-const HEADLINE = ['alchemy N=16 bilateral', 'alchemy N=16 bilateral, half resolution', 'N8AO default', 'N8AO 8 samples', 'three GTAOPass', 'three SAOPass', 'three SSAOPass', 'plain render'];
+const HEADLINE = ['gtao N=16 bilateral', 'gtao N=16 bilateral, half resolution', 'alchemy N=16 bilateral', 'N8AO default', 'N8AO 8 samples', 'three GTAOPass', 'three SAOPass', 'three SSAOPass', 'plain render'];
 
 function mainSize(bench: BenchData): string {
   return bench.rows.some((r) => r.size === '1280x720') ? '1280x720' : bench.rows[0]?.size ?? '';
@@ -279,7 +367,7 @@ export function benchHeadline(bench: BenchData): string {
 
 function benchLine(r: BenchRow, withScene: boolean): string[] {
   const floor = Object.entries(r.passes).find(([k]) => k.startsWith('floor'))?.[1];
-  const ao = r.passes.alchemy ?? r.passes.crytek ?? floor;
+  const ao = r.passes.gtao ?? r.passes.alchemy ?? r.passes.crytek ?? floor;
   const resampling = r.passes.downsample && r.passes.upsample ? f1(r.passes.downsample.median + r.passes.upsample.median) : '';
   const filter = r.filter && r.filter !== 'none' ? f1(r.passes[r.filter]?.median) : '';
   return [...(withScene ? [`${r.scene} ${r.size}`] : []), r.config, f1(r.passes.gbuffer?.median), spread(ao), filter, resampling, f1(r.passes.shading?.median), spread(r.gpuFrame), f4(r.rmse)];
@@ -360,6 +448,7 @@ export function generated(): { file: string; content: string }[] {
     { file: 'docs/parameters.md', content: `# Parameters\n\n<!-- Generated by scripts/docs.ts from src/params.ts: edit the schema, not this page. -->\n\nEvery setting of the schema (\`src/params.ts\`): its default, its range and what it does. A\nsetting outside its range is refused with a RangeError that names it. Lengths in scene units\nhave no upper bound: scenes come in any unit.\n\n${parametersTable()}\n` },
     { file: 'docs/study.md', content: studyPage(study) },
     { file: 'docs/performance.md', content: performancePage(bench) },
+    { file: 'src/tuned-presets.ts', content: tunedPresetsSource(study) },
   ];
 }
 
@@ -367,9 +456,13 @@ if (process.argv[1] === fileURLToPath(import.meta.url)) {
   const { option } = parseArgs();
   const studyRun = option('study');
   const benchRun = option('bench');
-  if (studyRun) writeFileSync(join(DATA, 'study.json'), `${JSON.stringify(trimStudy(studyRun), null, 1)}\n`);
+  if (studyRun) {
+    const trimmed = trimStudy(studyRun);
+    writeFileSync(join(DATA, 'study.json'), `${JSON.stringify(trimmed, null, 1)}\n`);
+    for (const file of writeWorstViews(trimmed, dirname(studyRun))) console.log(`wrote ${file}`);
+  }
   if (benchRun) writeFileSync(join(DATA, 'bench.json'), `${JSON.stringify(trimBench(benchRun), null, 1)}\n`);
   if (!existsSync(join(DATA, 'study.json')) || !existsSync(join(DATA, 'bench.json'))) throw new Error('docs/data/ needs study.json and bench.json: pass --study and --bench once');
   for (const { file, content } of generated()) writeFileSync(join(repoRoot, file), content);
-  console.log('wrote README.md (generated blocks), docs/parameters.md, docs/study.md, docs/performance.md');
+  console.log('wrote README.md (generated blocks), docs/parameters.md, docs/study.md, docs/performance.md, src/tuned-presets.ts');
 }

@@ -16,44 +16,61 @@ export interface Configuration {
 /** The configurations of each study; with `only`, those whose study name contains it. */
 export function configurations(quick: boolean, only?: string): Configuration[] {
   const out: Configuration[] = [];
-  for (const sampler of SAMPLERS) out.push({ study: 'A: samplers', label: sampler, patch: { sampler, samples: 16 } });
-  for (const sampler of quick ? (['random', 'hammersley'] as const) : SAMPLERS) for (const samples of [8, 16, 32, 64]) out.push({ study: 'B: kernel size', label: `${sampler} N=${samples}`, patch: { sampler, samples } });
+  // The kernel's samplers and sizes: the thesis' question, asked of its technique (GTAO reads no kernel).
+  for (const sampler of SAMPLERS) out.push({ study: 'A: samplers', label: sampler, patch: { technique: 'alchemy', sampler, samples: 16 } });
+  for (const sampler of quick ? (['random', 'hammersley'] as const) : SAMPLERS) for (const samples of [8, 16, 32, 64]) out.push({ study: 'B: kernel size', label: `${sampler} N=${samples}`, patch: { technique: 'alchemy', sampler, samples } });
   for (const filter of FILTERS) out.push({ study: 'filters', label: filter, patch: { filter, samples: 16 } });
   out.push({ study: 'techniques', label: 'alchemy', patch: { technique: 'alchemy', samples: 16 } });
   // The thesis' sampling (a normal-oriented hemisphere) against the paper's (a disk facing the camera, the default).
   out.push({ study: 'techniques', label: 'alchemy, hemisphere samples', patch: { technique: 'alchemy', sampleSpace: 'hemisphere', samples: 16 } });
   out.push({ study: 'techniques', label: 'crytek', patch: { technique: 'crytek', samples: 16 } });
+  out.push({ study: 'techniques', label: 'gtao', patch: { technique: 'gtao', samples: 16 } });
   // The thesis' units: sigma, epsilon and the Crytek bias in scene units rather than relative to r.
   out.push({ study: 'techniques', label: 'alchemy, absolute units', patch: { technique: 'alchemy', samples: 16, relativeToRadius: false } });
   out.push({ study: 'techniques', label: 'crytek, absolute units', patch: { technique: 'crytek', samples: 16, relativeToRadius: false } });
   // How much the AO is worth at all: the error of shading with none (obscurance 1 everywhere).
   out.push({ study: 'techniques', label: 'AO off', patch: { samples: 16 }, off: true });
   for (const resolution of ['full', 'half'] as const) out.push({ study: 'resolution', label: `${resolution} resolution`, patch: { samples: 16, resolution } });
+  // Halo suppression: each technique without a range limit (its paper's form) and at R = 1 and 2.
+  for (const technique of ['alchemy', 'crytek', 'gtao'] as const) for (const range of [0, 1, 2]) out.push({ study: 'range', label: `${technique}, R = ${range}`, patch: { technique, samples: 16, range } });
+  // What more samples buy GTAO (its cost per sample differs from the kernel estimators').
+  for (const samples of [8, 16, 32]) out.push({ study: 'gtao samples', label: `gtao N=${samples}`, patch: { technique: 'gtao', samples } });
   return only ? out.filter((c) => c.study.toLowerCase().includes(only.toLowerCase())) : out;
 }
 
 /**
- * The auto-tune's search space, per technique and sampler (N = 16, the default filter): sigma, k
- * and beta for Alchemy, power and bias for Crytek, each relative to r (the default). The radius
- * is not searched: it is part of the truth's definition (rays bounded at r).
+ * The auto-tune's search space (N = 16, the default filter): per technique its own settings,
+ * relative to r, and the range R for all three; per kernel sampler for the kernel estimators
+ * (GTAO reads no kernel). The radius itself is not searched: it is part of the truth's
+ * definition (rays bounded at r). Instead every candidate is scored at several radii per view
+ * (RADIUS_SCALES times the scene's), so a setting that only fits one radius loses.
  */
 export function tuneGrid(quick: boolean) {
   return quick
-    ? { samplers: ['random', 'hammersley'] as const, sigma: [0.5, 1.5], k: [1, 2], beta: [0.005], p: [1, 2], cb: [0.02] }
-    : { samplers: SAMPLERS, sigma: [0.0625, 0.125, 0.25, 0.5, 1], k: [1, 2, 3, 4, 6], beta: [0, 0.002, 0.01], p: [0.5, 1, 2, 3], cb: [0.001, 0.002, 0.005, 0.02, 0.05] };
+    ? { samplers: ['random'] as const, sigma: [0.125, 0.5], k: [2, 4], beta: [0.002], p: [1, 2], cb: [0.02], range: [0, 2], gtaoRange: [1, 2], slices: [2], thin: [0] }
+    : { samplers: ['random'] as const, sigma: [0.125, 0.25, 0.5], k: [2, 4, 6], beta: [0.002], p: [1, 2, 3], cb: [0.02, 0.05], range: [0, 2], gtaoRange: [1.5, 2, 2.5, 3], slices: [1, 2, 3], thin: [0, 0.2] };
 }
 export type TuneGrid = ReturnType<typeof tuneGrid>;
+
+/** The radii each candidate is scored at, as multiples of the scene's radius. */
+export const radiusScales = (quick: boolean): readonly number[] => (quick ? [1] : [1, 2]);
 
 /** What the auto-tune tunes separately: each technique, and Alchemy in both of its sample spaces. */
 export const TUNE_VARIANTS = [
   { name: 'alchemy', patch: { technique: 'alchemy', sampleSpace: 'screen' } },
   { name: 'alchemy, hemisphere', patch: { technique: 'alchemy', sampleSpace: 'hemisphere' } },
   { name: 'crytek', patch: { technique: 'crytek' } },
+  { name: 'gtao', patch: { technique: 'gtao' } },
 ] as const satisfies readonly { name: string; patch: Partial<Params> }[];
+export type TuneVariant = (typeof TUNE_VARIANTS)[number]['name'];
+
+/** The study's scene classes: a default must serve the worst of them. */
+export const SCENE_CLASSES = { interiors: ['sibenik', 'sponza'], rooms: ['room', 'cornell_box'], objects: ['bunny', 'teapot', 'dragon'] } as const;
+export type SceneClass = keyof typeof SCENE_CLASSES;
+export const classOf = (scene: string): SceneClass | undefined => (Object.keys(SCENE_CLASSES) as SceneClass[]).find((c) => (SCENE_CLASSES[c] as readonly string[]).includes(scene));
 
 export interface Candidate {
-  /** A TUNE_VARIANTS name. */
-  technique: (typeof TUNE_VARIANTS)[number]['name'];
+  technique: TuneVariant;
   sampler: (typeof SAMPLERS)[number];
   patch: Partial<Params>;
   /** The defaults with this technique and sampler: what the tuned settings are measured against. */
@@ -63,19 +80,29 @@ export interface Candidate {
 /** Every candidate of the grid; each names its sampler, so the defaults with that sampler are scored the same way. */
 export function candidates(grid: TuneGrid): Candidate[] {
   const out: Candidate[] = [];
-  for (const sampler of grid.samplers) {
-    for (const variant of TUNE_VARIANTS) {
+  for (const variant of TUNE_VARIANTS) {
+    const samplers = variant.patch.technique === 'gtao' ? (['random'] as const) : grid.samplers;
+    for (const sampler of samplers) {
       const base = { ...variant.patch, sampler, samples: 16 };
       out.push({ technique: variant.name, sampler, patch: base, baseline: true });
-      if (variant.patch.technique === 'alchemy') for (const intensity of grid.sigma) for (const contrast of grid.k) for (const bias of grid.beta) out.push({ technique: variant.name, sampler, patch: { ...base, intensity, contrast, bias } });
-      else for (const crytekPower of grid.p) for (const crytekBias of grid.cb) out.push({ technique: variant.name, sampler, patch: { ...base, crytekPower, crytekBias } });
+      if (variant.patch.technique === 'alchemy') for (const intensity of grid.sigma) for (const contrast of grid.k) for (const bias of grid.beta) for (const range of grid.range) out.push({ technique: variant.name, sampler, patch: { ...base, intensity, contrast, bias, range } });
+      else if (variant.patch.technique === 'crytek') for (const crytekPower of grid.p) for (const crytekBias of grid.cb) for (const range of grid.range) out.push({ technique: variant.name, sampler, patch: { ...base, crytekPower, crytekBias, range } });
+      else for (const range of grid.gtaoRange) for (const slices of grid.slices) for (const thinOccluder of grid.thin) out.push({ technique: variant.name, sampler, patch: { ...base, range, slices, thinOccluder } });
     }
   }
   return out;
 }
 
+/** The axes of the grid a technique's candidates vary. */
+function axesOf(grid: TuneGrid, technique: Partial<Params>['technique']): [keyof Params, readonly number[]][] {
+  if (technique === 'crytek') return [['crytekPower', grid.p], ['crytekBias', grid.cb], ['range', grid.range]];
+  if (technique === 'gtao') return [['range', grid.gtaoRange], ['slices', grid.slices], ['thinOccluder', grid.thin]];
+  return [['intensity', grid.sigma], ['contrast', grid.k], ['bias', grid.beta], ['range', grid.range]];
+}
+
 /** The parameters a tuned patch has at the edge of the grid: the optimum may lie beyond. */
 export function onGridEdge(grid: TuneGrid, patch: Partial<Params>): string[] {
-  const axes: [keyof Params, readonly number[]][] = patch.technique === 'crytek' ? [['crytekPower', grid.p], ['crytekBias', grid.cb]] : [['intensity', grid.sigma], ['contrast', grid.k], ['bias', grid.beta]];
-  return axes.filter(([k, values]) => values.length > 1 && (patch[k] === values[0] || patch[k] === values[values.length - 1])).map(([k]) => `${k} ${String(patch[k])}`);
+  return axesOf(grid, patch.technique)
+    .filter(([k, values]) => values.length > 1 && (patch[k] === values[0] || patch[k] === values[values.length - 1]))
+    .map(([k]) => `${k} ${String(patch[k])}`);
 }

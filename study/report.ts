@@ -38,8 +38,22 @@ const escape = (text: unknown) => String(text).replace(/[&<>"']/g, (c) => `&#${c
 
 export interface TuneResult {
   /** Keyed "technique/sampler": the settings chosen, their mean training RMSE and the defaults'. */
-  tuned: Record<string, { technique: string; sampler: string; patch: Record<string, unknown>; trainingRmse: number; defaultTrainingRmse: number; onGridEdge: string[] }>;
-  heldOut: { scene: string; camera: number; technique: string; sampler: string; rmseDefault: number; rmseTuned: number }[];
+  tuned: Record<
+    string,
+    {
+      technique: string;
+      sampler: string;
+      patch: Record<string, unknown>;
+      trainingRmse: number;
+      defaultTrainingRmse: number;
+      /** Mean training RMSE per scene class (interiors, rooms, objects), every radius: the choice minimises the worst. */
+      trainingByClass: Record<string, number>;
+      defaultTrainingByClass: Record<string, number>;
+      onGridEdge: string[];
+    }
+  >;
+  /** Per held-out view, radius scale and tuned variant; image = the tuned obscurance there, truth = the truth's image. */
+  heldOut: { scene: string; camera: number; scale: number; radius: number; technique: string; sampler: string; rmseDefault: number; rmseTuned: number; image: string; truth: string }[];
 }
 
 /** One configuration's means over the views it was scored on. */
@@ -71,7 +85,7 @@ export function writeReport(file: string, meta: Record<string, unknown>, cells: 
 <h1>alchemy-ao: the comparative study</h1>
 <p>${escape(JSON.stringify(meta))}</p>
 <p>RMSE = sqrt(sum (ref - res)^2 / n) over the foreground (SPEC section 6). References: obscurance ray-traced against the scene's triangles (cosine-weighted, rays bounded at r; its mean standard error is in each cell of study.json); the same weighed by the Alchemy falloff rho(t) = u t / max(u, t)^2, u = r / 10; the final shaded image (sRGB, all three channels) against the frame shaded with the ray-traced AO; and the same technique at 576 samples without a filter, as the thesis did. Radii, in scene units: ${escape(JSON.stringify(meta.radii ?? {}))}.</p>
-<h2>Summary: means over the training views</h2>
+<h2>Summary: means over the studies' views (camera 0 of each scene)</h2>
 <table><tr><th>study</th><th>views</th><th>configuration</th><th>RMSE vs ray-traced</th><th>vs falloff truth</th><th>shaded image</th><th>vs 576 samples</th><th>SSIM</th><th>SSIM, shaded</th><th>AO + filter ms</th></tr>${summary
     .map((r) => `<tr><td>${escape(r.study)}</td><td>${r.views}</td><td>${escape(r.label)}</td><td>${r.rmseTruth.toFixed(4)}</td><td>${r.rmseFalloff.toFixed(4)}</td><td>${r.rmseShaded.toFixed(4)}</td><td>${r.rmseSampled.toFixed(4)}</td><td>${r.ssimTruth.toFixed(3)}</td><td>${r.ssimShaded.toFixed(3)}</td><td>${r.ms.toFixed(1)}</td></tr>`)
     .join('')}</table>
@@ -92,9 +106,9 @@ function tuneSection({ tuned, heldOut }: TuneResult): string {
       return `<tr><td>${escape(t.technique)}</td><td>${escape(t.sampler)}</td><td>${escape(JSON.stringify(chosen))}${t.onGridEdge.length ? ` (grid edge: ${escape(t.onGridEdge.join(', '))})` : ''}</td><td>${t.defaultTrainingRmse.toFixed(4)}</td><td>${t.trainingRmse.toFixed(4)}</td><td>${mean(held.map((h) => h.rmseDefault)).toFixed(4)}</td><td>${mean(held.map((h) => h.rmseTuned)).toFixed(4)}</td></tr>`;
     })
     .join('');
-  const held = heldOut.map((h) => `<tr><td>${escape(h.scene)}</td><td>${h.camera}</td><td>${escape(h.technique)}</td><td>${escape(h.sampler)}</td><td>${h.rmseDefault.toFixed(4)}</td><td>${h.rmseTuned.toFixed(4)}</td></tr>`).join('');
+  const held = heldOut.map((h) => `<tr><td>${escape(h.scene)}</td><td>${h.camera}</td><td>${h.scale} (r = ${h.radius})</td><td>${escape(h.technique)}</td><td>${escape(h.sampler)}</td><td>${h.rmseDefault.toFixed(4)}</td><td>${h.rmseTuned.toFixed(4)}</td></tr>`).join('');
   return `<h2>Auto-tune against the ray-traced truth</h2>
-<p>Grid search per technique and sampler (N = 16, default filter, parameters relative to r) for the lowest mean RMSE over the training views (every camera but the last of each scene), then scored on the held-out views. A parameter at the edge of its grid is marked: the optimum may lie beyond it.</p>
+<p>Grid search per technique and sampler (N = 16, default filter, parameters relative to r) for the lowest worst-class RMSE (the mean over a scene class's training views, every camera but the last of each scene, at every radius scale), then scored on the held-out views at the same radii. A parameter at the edge of its grid is marked: the optimum may lie beyond it.</p>
 <table><tr><th>technique</th><th>sampler</th><th>chosen</th><th>training RMSE, defaults</th><th>training RMSE, tuned</th><th>held-out RMSE, defaults</th><th>held-out RMSE, tuned</th></tr>${rows}</table>
-<table><tr><th>scene</th><th>held-out camera</th><th>technique</th><th>sampler</th><th>RMSE, defaults</th><th>RMSE, tuned</th></tr>${held}</table>`;
+<table><tr><th>scene</th><th>held-out camera</th><th>radius scale</th><th>technique</th><th>sampler</th><th>RMSE, defaults</th><th>RMSE, tuned</th></tr>${held}</table>`;
 }

@@ -5,8 +5,9 @@
  * truth (the error of the screen-space approximation itself) and the same settings at 576
  * samples without a filter (the thesis' reference: sampling error only). Metrics: RMSE and SSIM
  * over the foreground, the difference image, and GPU milliseconds of the AO and filter passes.
- * An auto-tune then picks, per technique and sampler, the settings closest to the truth on the
- * training views and scores them on the held-out ones.
+ * An auto-tune then picks, per technique and sampler, the settings whose worst scene class
+ * (interiors, rooms, objects) is closest to the truth on the training views at several radii
+ * per scene, and scores them on the held-out views at the same radii.
  *
  *   npm run study                 every scene found, studies A (samplers), B (N), filters, techniques
  *   npm run study -- --quick      the room only, 64 x 64, few rays: the subset npm test runs
@@ -24,10 +25,10 @@ import { openDemo } from '../harness/demo-page.js';
 import { launchBrowser, startDemoServer, withoutKnownSceneNoise } from '../harness/browser.js';
 import { machineInfo } from '../harness/machine.js';
 import { repoRoot, sharedModelsDir } from '../harness/paths.js';
-import { candidates, configurations, onGridEdge, TUNE_VARIANTS, tuneGrid, type Candidate, type TuneGrid } from './configurations.js';
+import { candidates, classOf, configurations, onGridEdge, radiusScales, TUNE_VARIANTS, tuneGrid, type Candidate, type SceneClass, type TuneGrid } from './configurations.js';
 import { writeReport, type StudyCell, type SummaryRow, type TuneResult } from './report.js';
 import { isTraining, studyScenes } from './scenes.js';
-import { openView, scoreConfigurations, scoreInPage, type View, type ViewOptions } from './view.js';
+import { openView, scoreConfigurations, scoreInPage, writeObscurance, type View, type ViewOptions } from './view.js';
 
 /** Two significant digits: a radius a person can read and type. */
 const roundRadius = (r: number) => Number(r.toPrecision(2));
@@ -44,16 +45,47 @@ function progress(total: number) {
   };
 }
 
-/** Per technique and sampler, the candidate with the lowest mean training RMSE, beside the defaults with that sampler. */
-function chooseTuned(grid: TuneGrid, tuning: readonly Candidate[], errors: readonly number[][]): TuneResult['tuned'] {
+/** Where one training score came from: the scene (for its class) and the radius scale. */
+interface TrainingSlot {
+  scene: string;
+  scale: number;
+}
+
+/** Mean RMSE per scene class over the training slots (every view at every radius). */
+function byClass(errors: readonly number[], slots: readonly TrainingSlot[]): Partial<Record<SceneClass, number>> {
+  const sums: Partial<Record<SceneClass, number[]>> = {};
+  for (const [i, slot] of slots.entries()) {
+    const c = classOf(slot.scene) ?? 'rooms';
+    (sums[c] ??= []).push(errors[i]!);
+  }
+  return Object.fromEntries(Object.entries(sums).map(([c, v]) => [c, mean(v)]));
+}
+const worstOf = (classes: Partial<Record<SceneClass, number>>) => Math.max(...Object.values(classes));
+
+/**
+ * Per technique and sampler, the candidate whose worst scene class (interiors, rooms, objects:
+ * the mean over that class's training views at every radius) is lowest: one setting that must
+ * serve every kind of scene and every radius, beside the defaults with that sampler.
+ */
+function chooseTuned(grid: TuneGrid, tuning: readonly Candidate[], errors: readonly number[][], slots: readonly TrainingSlot[]): TuneResult['tuned'] {
   const tuned: TuneResult['tuned'] = {};
   for (const { name: technique } of TUNE_VARIANTS) {
     for (const sampler of grid.samplers) {
       const indices = tuning.map((t, i) => ({ t, i })).filter(({ t }) => t.technique === technique && t.sampler === sampler);
       if (indices.length === 0 || errors[0]!.length === 0) continue;
-      const best = indices.reduce((a, b) => (mean(errors[b.i]!) < mean(errors[a.i]!) ? b : a));
+      const score = (i: number) => worstOf(byClass(errors[i]!, slots));
+      const best = indices.reduce((a, b) => (score(b.i) < score(a.i) ? b : a));
       const baseline = indices.find(({ t }) => t.baseline)!;
-      tuned[`${technique}/${sampler}`] = { technique, sampler, patch: best.t.patch, trainingRmse: mean(errors[best.i]!), defaultTrainingRmse: mean(errors[baseline.i]!), onGridEdge: best.t.baseline ? [] : onGridEdge(grid, best.t.patch) };
+      tuned[`${technique}/${sampler}`] = {
+        technique,
+        sampler,
+        patch: best.t.patch,
+        trainingRmse: mean(errors[best.i]!),
+        defaultTrainingRmse: mean(errors[baseline.i]!),
+        trainingByClass: byClass(errors[best.i]!, slots),
+        defaultTrainingByClass: byClass(errors[baseline.i]!, slots),
+        onGridEdge: best.t.baseline ? [] : onGridEdge(grid, best.t.patch),
+      };
     }
   }
   return tuned;
@@ -75,7 +107,8 @@ function printSummary(summary: readonly SummaryRow[], tuned: TuneResult['tuned']
   for (const [key, t] of Object.entries(tuned)) {
     const held = heldOut.filter((h) => h.technique === t.technique && h.sampler === t.sampler);
     const { technique: _t, sampler: _s, samples: _n, ...chosen } = t.patch;
-    console.log(`auto-tune ${key}: ${JSON.stringify(chosen)}${t.onGridEdge.length ? ` (at the grid's edge: ${t.onGridEdge.join(', ')})` : ''}; training RMSE ${t.defaultTrainingRmse.toFixed(4)} -> ${t.trainingRmse.toFixed(4)}; held out ${mean(held.map((h) => h.rmseDefault)).toFixed(4)} -> ${mean(held.map((h) => h.rmseTuned)).toFixed(4)}`);
+    const classes = Object.entries(t.trainingByClass).map(([c, v]) => `${c} ${v.toFixed(4)}`).join(', ');
+    console.log(`auto-tune ${key}: ${JSON.stringify(chosen)}${t.onGridEdge.length ? ` (at the grid's edge: ${t.onGridEdge.join(', ')})` : ''}; training RMSE ${t.defaultTrainingRmse.toFixed(4)} -> ${t.trainingRmse.toFixed(4)} (${classes}); held out ${mean(held.map((h) => h.rmseDefault)).toFixed(4)} -> ${mean(held.map((h) => h.rmseTuned)).toFixed(4)}`);
   }
 }
 
@@ -100,15 +133,17 @@ async function main() {
   const configs = configurations(quick, studyFilter);
   const grid = tuneGrid(quick);
   const tuning = studyFilter && !'auto-tune'.includes(studyFilter.toLowerCase()) ? [] : candidates(grid);
+  const scales = radiusScales(quick);
   const trainingViews = scenes.reduce((n, sc) => n + sc.cameras.length - 1, 0);
-  const step = progress(trainingViews * (configs.length + 1) + scenes.length * 2);
+  const heldOutViews = scenes.length;
+  const step = progress(scenes.length * configs.length + trainingViews * scales.length + heldOutViews * scales.length);
   mkdirSync(join(outDir, 'images'), { recursive: true });
 
   const started = Date.now();
   const cells: StudyCell[] = [];
-  /** tuneErrors[candidate][training view] = RMSE against the truth. */
+  /** tuneErrors[candidate][training slot] = RMSE against the truth; slots[k] says which view and radius. */
   const tuneErrors: number[][] = tuning.map(() => []);
-  const heldOutViews: View[] = [];
+  const slots: TrainingSlot[] = [];
   const radii: Record<string, number> = {};
   const heldOut: TuneResult['heldOut'] = [];
   let tuned: TuneResult['tuned'] = {};
@@ -123,46 +158,58 @@ async function main() {
     await view.demo.close();
     if (errors.length) throw new Error(errors.join('\n'));
   };
+  const radiusOf = (scene: (typeof scenes)[number], mesh: ReturnType<(typeof scenes)[number]['mesh']>) => scene.radius ?? roundRadius(0.1 * boundingSphere(mesh.bounds).radius);
   try {
     for (const scene of scenes) {
       const mesh = scene.mesh();
-      const radius = scene.radius ?? roundRadius(0.1 * boundingSphere(mesh.bounds).radius);
+      const radius = radiusOf(scene, mesh);
       radii[scene.name] = radius;
       for (const camera of scene.cameras.keys()) {
-        const view = await openView(open, scene, mesh, camera, radius, options);
-        renderer ||= await view.demo.call<string>('renderer');
-        browserVersion ||= await view.demo.page.browser().version();
-        if (!isTraining(scene, camera)) {
-          // Held out: scored once the auto-tune has chosen, below.
-          heldOutViews.push(view);
-          step(`${view.prefix} held out`);
-          continue;
+        // Held out: scored once the auto-tune has chosen, below.
+        if (!isTraining(scene, camera)) continue;
+        for (const scale of scales) {
+          const view = await openView(open, scene, mesh, camera, roundRadius(radius * scale), options, scale);
+          renderer ||= await view.demo.call<string>('renderer');
+          browserVersion ||= await view.demo.page.browser().version();
+          // The studies on the first camera at the scene's own radius; the auto-tune on every
+          // training camera at every radius.
+          if (scale === 1 && camera === 0) cells.push(...(await scoreConfigurations(view, configs, options, step)));
+          if (tuning.length) {
+            for (const [i, score] of (await scoreInPage(view, tuning.map((t) => t.patch))).entries()) tuneErrors[i]!.push(score);
+            slots.push({ scene: scene.name, scale });
+          }
+          step(`${view.prefix} auto-tune, ${tuning.length} candidates`);
+          await closeChecked(view);
         }
-        cells.push(...(await scoreConfigurations(view, configs, options, step)));
-        if (tuning.length) for (const [i, score] of (await scoreInPage(view, tuning.map((t) => t.patch))).entries()) tuneErrors[i]!.push(score);
-        step(`${view.prefix} auto-tune, ${tuning.length} candidates`);
-        await closeChecked(view);
       }
     }
-    tuned = chooseTuned(grid, tuning, tuneErrors);
-    // The held-out views: the defaults with each chosen sampler, and the tuned settings.
+    tuned = chooseTuned(grid, tuning, tuneErrors, slots);
+    // The held-out views at every radius: the defaults with each chosen sampler, and the tuned
+    // settings; the tuned obscurance is kept as an image, so the report can show the worst view.
     const entries = Object.values(tuned);
     const baselineOf = (t: (typeof entries)[number]) => tuning.find((c) => c.baseline && c.technique === t.technique && c.sampler === t.sampler)!.patch;
-    for (const view of heldOutViews.splice(0)) {
-      const scores = await scoreInPage(view, entries.flatMap((t) => [baselineOf(t), t.patch as Partial<Params>]));
-      for (const [i, t] of entries.entries()) heldOut.push({ scene: view.scene.name, camera: view.camera, technique: t.technique, sampler: t.sampler, rmseDefault: scores[2 * i]!, rmseTuned: scores[2 * i + 1]! });
-      await closeChecked(view);
-      step(`${view.prefix} held-out scores`);
+    for (const scene of scenes) {
+      const mesh = scene.mesh();
+      const camera = scene.cameras.length - 1;
+      for (const scale of scales) {
+        const view = await openView(open, scene, mesh, camera, roundRadius(radii[scene.name]! * scale), options, scale);
+        const scores = await scoreInPage(view, entries.flatMap((t) => [baselineOf(t), t.patch as Partial<Params>]));
+        for (const [i, t] of entries.entries()) {
+          const image = await writeObscurance(view, t.patch as Partial<Params>, options, `${view.prefix}-tuned-${t.technique.replace(/\W+/g, '_')}-${t.sampler}`);
+          heldOut.push({ scene: scene.name, camera, scale, radius: view.radius, technique: t.technique, sampler: t.sampler, rmseDefault: scores[2 * i]!, rmseTuned: scores[2 * i + 1]!, image, truth: `images/${view.prefix}-truth.png` });
+        }
+        await closeChecked(view);
+        step(`${view.prefix} held-out scores`);
+      }
     }
   } finally {
     process.stderr.write('\n');
-    for (const view of heldOutViews) await view.demo.close();
     await browser.close();
     await server.close();
   }
   const summary = summarise(cells);
   printSummary(summary, tuned, heldOut);
-  const meta = { date: new Date().toISOString(), quick, size: options.size, rays: options.rays, renderer, browser: browserVersion, machine: machineInfo(), radii, seconds: Math.round((Date.now() - started) / 1000) };
+  const meta = { date: new Date().toISOString(), quick, size: options.size, rays: options.rays, renderer, browser: browserVersion, machine: machineInfo(), radii, radiusScales: scales, seconds: Math.round((Date.now() - started) / 1000) };
   writeOutputs(outDir, meta, cells, { tuned, heldOut }, summary);
   console.log(`wrote ${outDir}: ${cells.length} cells, report.html`);
 }

@@ -35,7 +35,7 @@ export interface View {
   /** The same weighed by the Alchemy paper's falloff: what its estimator aims at. */
   falloffTruth: Float32Array;
   truthError: number;
-  /** `${scene}-cam${camera}`: the prefix of the view's image files. */
+  /** `${scene}-cam${camera}`, with `-r${scale}` at a radius other than the scene's: the prefix of the view's image files. */
   prefix: string;
 }
 
@@ -61,8 +61,8 @@ const glOrder = ({ width, height, data }: { width: number; height: number; data:
   return out;
 };
 
-/** Opens one view, frames the camera and traces both truths. */
-export async function openView(open: (query: Record<string, string | number>) => Promise<DemoPage>, scene: SceneSpec, mesh: MeshData, camera: number, radius: number, options: ViewOptions): Promise<View> {
+/** Opens one view, frames the camera and traces both truths at `radius` (`scale` times the scene's, for the file names). */
+export async function openView(open: (query: Record<string, string | number>) => Promise<DemoPage>, scene: SceneSpec, mesh: MeshData, camera: number, radius: number, options: ViewOptions, scale = 1): Promise<View> {
   const sphere = boundingSphere(mesh.bounds);
   const spec = scene.cameras[camera]!;
   const demo = await open({ ...scene.query, radius });
@@ -72,7 +72,7 @@ export async function openView(open: (query: Record<string, string | number>) =>
   const key = `${scene.name}/${camera}`;
   const truth = await groundTruth(buffers, mesh, { radius, rays: options.rays, seed: 1 }, key);
   const falloff = await groundTruth(buffers, mesh, { radius, rays: options.rays, seed: 1, falloff: 'alchemy' }, key);
-  const prefix = `${scene.name}-cam${camera}`;
+  const prefix = `${scene.name}-cam${camera}${scale === 1 ? '' : `-r${scale}`}`;
   writeGrey(join(options.outDir, 'images', `${prefix}-truth.png`), truth.ao, options.size.width, options.size.height);
   return { scene, camera, radius, demo, truth: truth.ao, falloffTruth: falloff.ao, truthError: truth.standardError, prefix };
 }
@@ -126,7 +126,9 @@ export async function scoreConfigurations(view: View, configs: readonly Configur
       step(`${view.prefix} ${config.label}`);
       continue;
     }
-    const referencePatch = { ...patch, samples: 576, filter: 'none', resolution: 'full' } as const;
+    // GTAO's reference is 8 slices of 16 steps a side, 256 reads: its march is capped at 16 steps
+    // (src/uniforms.ts), and SwiftShader fails to build the program with 16 slices of them.
+    const referencePatch = { ...patch, filter: 'none', resolution: 'full', ...(settingsOf(patch).technique === 'gtao' ? { samples: 256, slices: 8 } : { samples: 576 }) } as const;
     const referenceKey = imageKey(referencePatch);
     if (!sampledReferences.has(referenceKey)) sampledReferences.set(referenceKey, mask(await obscurance(referencePatch)));
     const result = config.off ? new Float32Array(width * height).fill(1) : await obscurance(patch);
@@ -165,6 +167,14 @@ export async function scoreConfigurations(view: View, configs: readonly Configur
     step(`${view.prefix} ${config.label}`);
   }
   return cells;
+}
+
+/** Renders `patch` on the view and writes its obscurance as images/`name`.png; returns that path. */
+export async function writeObscurance(view: View, patch: Partial<Params>, options: ViewOptions, name: string): Promise<string> {
+  await view.demo.call('setParams', settingsOf({ radius: view.radius, ...patch }));
+  const ao = channel0((await view.demo.obscurance()).data).map((v, i) => (Number.isNaN(view.truth[i]!) ? NaN : v));
+  writeGrey(join(options.outDir, 'images', `${name}.png`), ao, options.size.width, options.size.height);
+  return `images/${name}.png`;
 }
 
 /** The RMSE against the view's truth of each settings patch, scored in the page over one G-buffer. */

@@ -30,13 +30,13 @@ describe('npm run bench -- --quick', () => {
       expect(configs).toContain(`alchemy N=${n} bilateral, half resolution`);
     }
     // Every AO image has its RMSE against the ray-traced reference, a number in [0, 1].
-    for (const row of report.rows.filter((r: { config: string }) => r.config.startsWith('alchemy') || r.config.startsWith('N8AO'))) {
+    for (const row of report.rows.filter((r: { config: string }) => r.config.startsWith('alchemy') || r.config.startsWith('gtao') || r.config.startsWith('N8AO'))) {
       expect(row.rmse, row.config).toBeGreaterThanOrEqual(0);
       expect(row.rmse, row.config).toBeLessThanOrEqual(1);
     }
     expect(report.references['room 64x36'].points).toBeGreaterThan(100);
     // The issue's targets, each with a value (met or not is the real run's business, not a test's).
-    expect(report.targets.map((t: { name: string }) => t.name)).toEqual(expect.arrayContaining(['obscurance stage, half / full resolution', 'bilateral / AO pass (alchemy N=16 bilateral)']));
+    expect(report.targets.map((t: { name: string }) => t.name)).toEqual(expect.arrayContaining(['obscurance stage, half / full resolution', 'bilateral / AO pass (gtao N=16 bilateral)']));
     for (const row of report.rows) {
       expect(row.wallFrame.median, row.config).toBeGreaterThan(0);
       expect(row.wallFrame.min).toBeLessThanOrEqual(row.wallFrame.median);

@@ -38,7 +38,7 @@ describe('the study: references and metrics', () => {
   });
 
   it('ray-traces the room darker in its corner than on its open floor, and scores AO against it', async () => {
-    const { demo, buffers } = await frame({});
+    const { demo, buffers } = await frame({ technique: 'alchemy' });
     const truth = await groundTruth(buffers, buildRoom(), { radius: 1, rays: 64, seed: 1 });
     const probes = await demo.call<Record<string, [number, number, number]>>('probes');
     const image = { width: SIZE.width, height: SIZE.height, data: Float32Array.from({ length: truth.ao.length * 4 }, (_, i) => (i % 4 === 0 ? truth.ao[i / 4]! : 0)) };
@@ -79,20 +79,24 @@ describe('npm run study -- --quick', () => {
       );
       const study = JSON.parse(readFileSync(join(out, 'study.json'), 'utf8')) as {
         cells: { study: string; rmseTruth: number; rmseSampled: number; ssimTruth: number; ssimShaded: number; image: string; diff: string; truth: string }[];
-        tuned: Record<string, { technique: string; sampler: string; trainingRmse: number; defaultTrainingRmse: number }>;
-        heldOut: { rmseDefault: number; rmseTuned: number }[];
+        tuned: Record<string, { technique: string; sampler: string; trainingRmse: number; defaultTrainingRmse: number; trainingByClass: Record<string, number>; defaultTrainingByClass: Record<string, number> }>;
+        heldOut: { rmseDefault: number; rmseTuned: number; image: string; truth: string }[];
       };
-      expect(new Set(study.cells.map((c) => c.study))).toEqual(new Set(['A: samplers', 'B: kernel size', 'filters', 'techniques', 'resolution']));
+      expect(new Set(study.cells.map((c) => c.study))).toEqual(new Set(['A: samplers', 'B: kernel size', 'filters', 'techniques', 'resolution', 'range', 'gtao samples']));
       // The auto-tune chose per technique and sampler from its grid, which holds the defaults,
-      // so it is never worse than them on the training views; and scored each choice on the
-      // held-out camera.
-      expect(Object.keys(study.tuned).sort()).toEqual(['alchemy, hemisphere/hammersley', 'alchemy, hemisphere/random', 'alchemy/hammersley', 'alchemy/random', 'crytek/hammersley', 'crytek/random']);
+      // so its worst scene class is never worse than theirs on the training views; and it
+      // scored each choice on the held-out camera, keeping the tuned image there.
+      expect(Object.keys(study.tuned).sort()).toEqual(['alchemy, hemisphere/random', 'alchemy/random', 'crytek/random', 'gtao/random']);
+      const worst = (byClass: Record<string, number>) => Math.max(...Object.values(byClass));
       for (const t of Object.values(study.tuned)) {
         expect(t.trainingRmse).toBeGreaterThan(0);
-        expect(t.trainingRmse).toBeLessThanOrEqual(t.defaultTrainingRmse);
+        expect(worst(t.trainingByClass)).toBeLessThanOrEqual(worst(t.defaultTrainingByClass));
       }
-      expect(study.heldOut.length).toBe(6);
-      for (const h of study.heldOut) expect(h.rmseTuned).toBeGreaterThan(0);
+      expect(study.heldOut.length).toBe(4);
+      for (const h of study.heldOut) {
+        expect(h.rmseTuned).toBeGreaterThan(0);
+        expect(existsSync(join(out, h.image)) && existsSync(join(out, h.truth))).toBe(true);
+      }
       for (const cell of study.cells) {
         expect(cell.rmseTruth).toBeGreaterThan(0);
         expect(cell.ssimTruth).toBeLessThan(1);
