@@ -58,6 +58,11 @@ export function createPanel(params: Params, scene: DemoScene, sceneRadius: numbe
   const folder = (group: ParamGroup) => folders.get(group) ?? folders.set(group, gui.addFolder(FOLDERS[group])).get(group)!;
   const controllers: Controller[] = [];
   const lengths: { controller: Controller; spec: NumberParam }[] = [];
+  /** The settings only some techniques read, greyed out while another is chosen. */
+  const perTechnique: { controller: Controller; techniques: readonly string[] }[] = [];
+  const showTechnique = (technique: string) => {
+    for (const { controller, techniques } of perTechnique) controller.enable(techniques.includes(technique));
+  };
   for (const name of paramNames) {
     const spec: ParamSpec = schema[name];
     const controller = addController(folder(spec.group), model, name, spec, sceneRadius);
@@ -67,8 +72,14 @@ export function createPanel(params: Params, scene: DemoScene, sceneRadius: numbe
     if (spec.compileTime && spec.kind === 'number') controller.onFinishChange((value: unknown) => actions.change(name, value));
     else controller.onChange((value: unknown) => actions.change(name, Array.isArray(value) ? [...value] : value));
     if (spec.kind === 'number' && spec.length) lengths.push({ controller, spec });
+    if (spec.techniques) perTechnique.push({ controller, techniques: spec.techniques });
+    if (name === 'technique') controller.onChange((value: string) => {
+      showTechnique(value);
+      actions.change(name, value);
+    });
     controllers.push(controller);
   }
+  showTechnique(params.technique);
   const sceneSpec = demoSettings.scene;
   const sceneController = folder(sceneSpec.group).add(model, 'scene', [...sceneSpec.options]).name(sceneSpec.label).onChange((name: DemoScene) => actions.scene(name));
   sceneController.domElement.title = sceneSpec.doc;
@@ -76,6 +87,7 @@ export function createPanel(params: Params, scene: DemoScene, sceneRadius: numbe
     refresh(next) {
       for (const name of paramNames) model[name] = structuredClone(next[name]);
       for (const controller of controllers) controller.updateDisplay();
+      showTechnique(next.technique);
     },
     fitScene(radius) {
       for (const { controller, spec } of lengths) {
