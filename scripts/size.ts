@@ -13,9 +13,10 @@ import { repoRoot } from '../harness/paths.js';
 
 /**
  * Minified + gzip bytes allowed for dist/index.js, and for the parse worker. Both hold the PLY
- * reader (ASCII and binary) since models parse in the worker and parsePly is public.
+ * reader (ASCII and binary) since models parse in the worker and parsePly is public; the index
+ * holds three estimators (GTAO, Alchemy, Crytek) and their shaders.
  */
-export const BUDGET = { index: 28 * 1024, worker: 26 * 1024 } as const;
+export const BUDGET = { index: 30 * 1024, worker: 26 * 1024 } as const;
 
 function files(dir: string): string[] {
   return readdirSync(dir).flatMap((name) => {

@@ -47,10 +47,9 @@ uniform vec2 uRangeFade;       // (a, b) of the range weight g(d) = clamp(a - b 
 out vec2 oObscurance;
 
 void main() {
-  vec2 size = vec2(textureSize(uDepth, 0));
-  vec2 uv = gl_FragCoord.xy / size;
-  float z = gbuffer_depthAt(uv);
-  if (depth_isBackground(z)) {
+  vec2 size, uv;
+  float z;
+  if (!gbuffer_pixel(size, uv, z)) {
     oObscurance = vec2(1.0, 0.0);
     return;
   }

@@ -5,7 +5,7 @@
 // report ATVI-TR-16-01). It estimates the cosine-weighted visibility the study's ray tracer
 // measures,
 //
-//   A(P) = 1/pi * integral over the hemisphere around n of V(P, w) (n . w) dw,        (eq. 1)
+//   A(P) = 1/pi * integral over the hemisphere around n of V(P, w) (n . w) dw,
 //
 // in slices: half-planes through the view vector V = normalize(-P) (V = +z for an orthographic
 // camera). The slice at azimuth phi about V holds V and the unit tangent T = cos phi e1 + sin phi
@@ -13,7 +13,8 @@
 // uniform about V, not the screen direction uniform, keeps the estimate unbiased off the image's
 // centre, where the two differ. With the normal projected into the slice, n_p, at signed angle
 // gamma from V, and the horizon angles h0 <= 0 <= h1 (the highest occluder on either side), the
-// visible arc has the closed-form cosine-weighted integral (eq. 7, 10)
+// visible arc has the closed-form cosine-weighted integral (the report's analytic inner integral:
+// the visibility integral above in slice form, each slice's arc integrated exactly)
 //
 //   a(h) = (cos gamma + 2 h sin gamma - cos(2 h - gamma)) / 4,
 //   A(P) ~= (1 / S) * sum over the S slices of |n_p| (a(h0) + a(h1)),
@@ -32,9 +33,9 @@
 //
 // Bounded like the truth (its rays stop at r): a sample at distance d lifts the horizon only by
 // its range weight g(d) = clamp(a - b d, 0, 1) (schema.range; alchemy.frag.glsl), sin E being
-// scaled by it (XeGTAO's falloff, on the elevation). The thickness heuristic (GTAO section 4.3):
-// a sample below the current horizon pulls it back by uThinOccluder, so that a thin object in
-// front counts less than a wall; 0 = plain maximum.
+// scaled by it (XeGTAO's falloff, on the elevation). The report's thickness heuristic: a sample
+// below the current horizon pulls it back by uThinOccluder, so that a thin object in front counts
+// less than a wall; 0 = plain maximum.
 //
 // Samples: SLICE_COUNT directions pi / S apart, at phi_i = pi (i + u) / S, and STEP_COUNT steps
 // each way at distances ((j + u') / STEP_COUNT)^2 of the projected radius, at least a pixel away.
@@ -64,7 +65,8 @@ const float HALF_PI = 1.57079632679490;
 // The 4 x 4 ordered-dither (Bayer) matrix: 16 strata, one per pixel of the noise tile.
 const int BAYER[16] = int[16](0, 8, 2, 10, 12, 4, 14, 6, 3, 11, 1, 9, 15, 7, 13, 5);
 
-// Cosine-weighted integral of the arc from V to horizon angle h, for a normal at angle gamma (eq. 10).
+// Cosine-weighted integral of the arc from V to horizon angle h, for a normal at angle gamma: the
+// closed form above, integral over [0, h] of cos(theta - gamma) |sin theta| d theta.
 float gtao_arc(float h, float gamma, float cosGamma, float sinGamma) {
   return 0.25 * (cosGamma + 2.0 * h * sinGamma - cos(2.0 * h - gamma));
 }
@@ -82,10 +84,9 @@ float gtao_step(float horizon, vec2 st, vec2 size, vec3 P, vec3 n) {
 }
 
 void main() {
-  vec2 size = vec2(textureSize(uDepth, 0));
-  vec2 uv = gl_FragCoord.xy / size;
-  float z = gbuffer_depthAt(uv);
-  if (depth_isBackground(z)) {
+  vec2 size, uv;
+  float z;
+  if (!gbuffer_pixel(size, uv, z)) {
     oObscurance = vec2(1.0, 0.0);
     return;
   }

@@ -64,6 +64,7 @@ export const DEBUG_VIEWS = ['final', 'aoBlurred', 'aoRaw', 'aoOnly', 'positions'
 export type DebugView = (typeof DEBUG_VIEWS)[number];
 
 export const TECHNIQUES = ['alchemy', 'crytek', 'gtao'] as const;
+/** An AO estimator: the `technique` setting's options. */
 export type Technique = (typeof TECHNIQUES)[number];
 const KERNEL_TECHNIQUES = ['alchemy', 'crytek'] as const;
 export const SAMPLERS = SAMPLER_NAMES;

@@ -110,6 +110,7 @@ export interface GtaoUniforms {
   uThinOccluder: number;
 }
 
+/** The GTAO pass's uniforms for these settings (its slices and steps are #defines: gtaoLayout). */
 export function gtaoUniforms(params: Params): GtaoUniforms {
   return { uRadius: params.radius, uRangeFade: rangeFade(params), uThinOccluder: params.thinOccluder };
 }

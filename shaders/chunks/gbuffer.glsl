@@ -29,6 +29,15 @@ vec3 gbuffer_normalAt(vec2 uv) {
   return normal_decode(texture(uNormal, uv).rgb);
 }
 
+// The pixel a full-screen pass over the G-buffer shades: the target's size, the pixel's texture
+// coordinate and its view z. False on background (the AO passes write obscurance 1 there).
+bool gbuffer_pixel(out vec2 size, out vec2 uv, out float z) {
+  size = vec2(textureSize(uDepth, 0));
+  uv = gl_FragCoord.xy / size;
+  z = gbuffer_depthAt(uv);
+  return !depth_isBackground(z);
+}
+
 // The view-space position at texture coordinate `uv`, whose view z is `z`.
 vec3 gbuffer_viewPositionAt(vec2 uv, float z) {
   return projection_viewPosition(uv, z);

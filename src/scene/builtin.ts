@@ -101,6 +101,7 @@ export function buildCrease(): MeshData {
   return b.build();
 }
 
+/** The crease's framing, and probes on the floor 2 cm and 3 m from the wall. */
 export const CREASE: BuiltinScene = {
   orbit: { target: [0, 0.5, 1], distance: 7, azimuth: 15, elevation: 30, fovY: 50 },
   probes: { crease: [0, 0, 0.02], away: [0, 0, 3] },

@@ -80,7 +80,8 @@ describe('the demo page', () => {
     compareToReference('room-ao', await demo.canvas(), 'ao');
     await demo.call('setParams', { debugView: 'aoRaw', filter: 'none' });
     compareToReference('room-ao-raw', await demo.canvas(), 'ao');
-    await demo.call('setParams', { sampler: 'cosine' });
+    // The kernel's sampler is Alchemy's (GTAO, the default, reads no kernel).
+    await demo.call('setParams', { technique: 'alchemy', sampler: 'cosine' });
     compareToReference('room-ao-raw-cosine', await demo.canvas(), 'ao');
     await demo.call('setParams', { technique: 'crytek', sampler: 'random', filter: 'bilateral', debugView: 'aoBlurred' });
     compareToReference('room-crytek-ao', await demo.canvas(), 'ao');
@@ -132,7 +133,7 @@ describe('the demo page', () => {
     await demo.call('setParams', { samples: 64 });
     expect(digest(await demo.canvas())).toBe(digest(before));
     expect((await demo.call<{ samples: number }>('params')).samples).toBe(16);
-    expect((await demo.call<string[]>('messages')).join('\n')).toMatch(/error: alchemy-ao (vertex|fragment) shader failed to compile.*\(settings reverted\)/);
+    expect((await demo.call<string[]>('messages')).join('\n')).toMatch(/error: gtao (vertex|fragment) shader failed to compile.*\(settings reverted\)/);
   });
 
   it('says which extension is missing when the context lacks EXT_color_buffer_float', async () => {

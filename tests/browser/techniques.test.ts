@@ -19,7 +19,9 @@ describe('every technique x sampler x filter', () => {
     const demo = await session.open({ samples: 8 }, { width: 96, height: 96 });
     const raw = new Map<string, Buffer>();
     for (const technique of TECHNIQUES) {
-      for (const sampler of SAMPLERS) {
+      // GTAO marches screen directions and reads no kernel: one sampler stands for all.
+      const samplers = technique === 'gtao' ? (['random'] as const) : SAMPLERS;
+      for (const sampler of samplers) {
         let none: Buffer | undefined;
         for (const filter of FILTERS) {
           await demo.call('setParams', { technique, sampler, filter });
@@ -35,10 +37,12 @@ describe('every technique x sampler x filter', () => {
           else expect(shown.equals(none!), `${technique}/${sampler}: ${filter} changes the image`).toBe(false);
         }
       }
+      if (technique === 'gtao') continue;
       expect(raw.get(`${technique}/uniform`)!.equals(raw.get(`${technique}/random`)!), `${technique}: uniform vs random`).toBe(false);
       expect(raw.get(`${technique}/cosine`)!.equals(raw.get(`${technique}/random`)!), `${technique}: cosine vs random`).toBe(false);
     }
     expect(raw.get('alchemy/random')!.equals(raw.get('crytek/random')!)).toBe(false);
+    expect(raw.get('gtao/random')!.equals(raw.get('alchemy/random')!)).toBe(false);
   }, 600_000);
 });
 
@@ -163,7 +167,7 @@ describe('the page state', () => {
     const demo = await session.open({ filter: 'bilateral' });
     const { available, passes } = await demo.call<{ available: boolean; passes: Record<string, number> }>('gpuTimings', 20);
     if (!available) return; // A browser without EXT_disjoint_timer_query_webgl2: the HUD says so.
-    expect(Object.keys(passes)).toEqual(['gbuffer', 'alchemy', 'bilateral', 'shading']);
+    expect(Object.keys(passes)).toEqual(['gbuffer', 'gtao', 'bilateral', 'shading']);
     for (const ms of Object.values(passes)) expect(ms).toBeGreaterThan(0);
   });
 

@@ -13,7 +13,7 @@ describe('imageKey', () => {
     expect(imageKey({ ...reference, radius: 2.7 })).not.toBe(imageKey({ ...reference, radius: 2.1 }));
   });
   it('is the same for the same image, however the patch was written', () => {
-    expect(imageKey({ ...reference, technique: 'alchemy' })).toBe(imageKey({ ...reference }));
+    expect(imageKey({ ...reference, technique: 'gtao' })).toBe(imageKey({ ...reference }));
     expect(imageKey({ ...reference, debugView: 'normals' })).toBe(imageKey({ ...reference }));
   });
 });
