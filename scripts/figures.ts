@@ -21,8 +21,9 @@ const RAW = { debugView: 'aoRaw', filter: 'none' };
 const FIGURES: Figure[] = [
   { file: 'room.png', size: { width: 480, height: 360 }, panels: [{}, AO] },
   // The study's axes, one row each, at the room's default camera.
-  { file: 'techniques.png', size: { width: 320, height: 240 }, panels: [AO, { ...AO, technique: 'crytek' }, { ...AO, technique: 'crytek', radius: 0.1, crytekPower: 3 }] },
-  { file: 'samplers.png', size: { width: 240, height: 180 }, panels: ['random', 'uniform', 'stratified', 'cosine', 'hammersley'].map((sampler) => ({ ...RAW, sampler })) },
+  { file: 'techniques.png', size: { width: 320, height: 240 }, panels: [AO, { ...AO, technique: 'alchemy' }, { ...AO, technique: 'crytek' }, { ...AO, technique: 'crytek', range: 0, radius: 0.1, crytekPower: 3 }] },
+  // The kernel's samplers, on Alchemy (GTAO reads no kernel).
+  { file: 'samplers.png', size: { width: 240, height: 180 }, panels: ['random', 'uniform', 'stratified', 'cosine', 'hammersley'].map((sampler) => ({ ...RAW, technique: 'alchemy', sampler })) },
   { file: 'filters.png', size: { width: 240, height: 180 }, panels: ['none', 'bilateral2d', 'bilateral', 'gaussian', 'box'].map((filter) => ({ ...AO, filter })) },
 ];
 
