@@ -4,6 +4,7 @@
  * back to the schema's defaults. A preset is a patch: what it does not name stays as it is.
  */
 import { defaultParams, paramNames, schema, type Params } from './params.js';
+import { TUNED_PRESETS } from './tuned-presets.js';
 
 function defaultsOf(groups: readonly string[]): Partial<Params> {
   const params = defaultParams();
@@ -12,18 +13,17 @@ function defaultsOf(groups: readonly string[]): Partial<Params> {
 
 export const PRESETS = {
   default: defaultsOf(['ao', 'blur']),
-  // npm run study's auto-tune: per technique and sample space, the sampler and settings with the
-  // lowest mean RMSE against the ray-traced truth over the study's training views, N = 16,
-  // relative to r. Their held-out scores against the defaults are in docs/study.md.
-  'tuned: ray-traced truth': { technique: 'alchemy', sampleSpace: 'hemisphere', relativeToRadius: true, sampler: 'uniform', samples: 16, intensity: 0.0625, contrast: 6, bias: 0.002 },
-  'tuned: ray-traced truth, screen': { technique: 'alchemy', sampleSpace: 'screen', relativeToRadius: true, sampler: 'random', samples: 16, intensity: 0.125, contrast: 4, bias: 0.002 },
-  'tuned: ray-traced truth, Crytek': { technique: 'crytek', relativeToRadius: true, sampler: 'uniform', samples: 16, crytekPower: 2, crytekBias: 0.05 },
+  // npm run study's auto-tune (src/tuned-presets.ts, generated from its output): per technique,
+  // the setting whose worst scene class is closest to the ray-traced truth over the training
+  // views at several radii. Their held-out scores against the defaults are in docs/study.md.
+  ...TUNED_PRESETS,
   // AO and filter at half width and height, for slower GPUs (cost and error: docs/performance.md).
   'fast: half resolution': { resolution: 'half' },
   // SPEC section 6, study A: r 0.5, beta 0.005, sigma 0.05, k 6; Gaussian blur strength 2, size 8.
-  'thesis: fixed study': { technique: 'alchemy', sampleSpace: 'hemisphere', relativeToRadius: false, radius: 0.5, bias: 0.005, intensity: 0.05, contrast: 6, filter: 'gaussian', blurSigma: 2, blurRadius: 4 },
+  // The thesis' presets take range 0: its estimators had no range limit.
+  'thesis: fixed study': { technique: 'alchemy', range: 0, sampleSpace: 'hemisphere', relativeToRadius: false, radius: 0.5, bias: 0.005, intensity: 0.05, contrast: 6, filter: 'gaussian', blurSigma: 2, blurRadius: 4 },
   // SPEC section 4: the normal-oriented Crytek SSAO with radius 0.1, raised to the power 3.
-  'thesis: Crytek': { technique: 'crytek', relativeToRadius: false, radius: 0.1, crytekPower: 3 },
+  'thesis: Crytek': { technique: 'crytek', range: 0, relativeToRadius: false, radius: 0.1, crytekPower: 3 },
   // SPEC section 5: the separable Gaussian, strength 2, kernel size 8 (radius 4).
   'thesis: Gaussian': { filter: 'gaussian', blurSigma: 2, blurRadius: 4 },
   // SPEC section 5: the single-pass 2D bilateral, sigma_s 3, sigma_r 3.
