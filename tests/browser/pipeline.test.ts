@@ -135,12 +135,13 @@ describe('AO off', () => {
     const timings = await demo.call<{ available: boolean; passes: Record<string, number> }>('gpuTimings', 8);
     if (timings.available) expect(Object.keys(timings.passes).sort()).toEqual(['gbuffer', 'shading']);
     const off = await demo.canvas();
-    // Obscurance 1 everywhere with AO on: r far below a pixel (the test above shows it is exactly 1).
-    await demo.call('setParams', { aoEnabled: true, radius: 1e-6 });
+    // Obscurance 1 everywhere with AO on: Alchemy with r far below a pixel (the tests below show
+    // it is exactly 1; GTAO's raw value there is its slices' quadrature, 1 only on average).
+    await demo.call('setParams', { aoEnabled: true, technique: 'alchemy', radius: 1e-6 });
     const one = await demo.canvas();
     expect(Buffer.from(off.data).equals(Buffer.from(one.data))).toBe(true);
     // The AO views show the obscurance the frame uses: 1.
-    await demo.call('setParams', { aoEnabled: false, radius: 1, debugView: 'aoBlurred' });
+    await demo.call('setParams', { aoEnabled: false, technique: 'gtao', radius: 1, debugView: 'aoBlurred' });
     const view = await demo.canvas();
     const depth = await demo.target('depth');
     const shown: number[] = [];
@@ -154,7 +155,7 @@ describe('AO off', () => {
 // Every property holds for both places the Alchemy samples can lie (schema: sampleSpace).
 describe.each(schema.sampleSpace.options)('Alchemy AO, %s samples', (sampleSpace) => {
   it('leaves an open plane unoccluded: every pixel within 0.02 of 1, before and after the blur', async () => {
-    const demo = await session.open({ scene: 'plane', sampleSpace });
+    const demo = await session.open({ scene: 'plane', technique: 'alchemy', sampleSpace });
     const depth = await demo.target('depth');
     for (const target of ['aoRaw', 'ao']) {
       const ao = foreground(await demo.target(target), depth);
@@ -164,7 +165,7 @@ describe.each(schema.sampleSpace.options)('Alchemy AO, %s samples', (sampleSpace
   });
 
   it('darkens the room\'s inside corner by at least 0.15 against the open floor beside it', async () => {
-    const demo = await session.open({ sampleSpace });
+    const demo = await session.open({ technique: 'alchemy', sampleSpace });
     const probes = await demo.call<Record<string, [number, number, number]>>('probes');
     const corner = await demo.call<[number, number]>('project', probes.corner);
     const floor = await demo.call<[number, number]>('project', probes.openFloor);
@@ -178,7 +179,7 @@ describe.each(schema.sampleSpace.options)('Alchemy AO, %s samples', (sampleSpace
   });
 
   it('darkens the image as sigma rises', async () => {
-    const demo = await session.open({ sampleSpace });
+    const demo = await session.open({ technique: 'alchemy', sampleSpace });
     const depth = await demo.target('depth');
     const means: number[] = [];
     for (const intensity of [0.1, 0.3, 0.6, 1.2]) {
@@ -189,7 +190,7 @@ describe.each(schema.sampleSpace.options)('Alchemy AO, %s samples', (sampleSpace
   });
 
   it('returns exactly 1 everywhere when r is far below a pixel (every sample reads its own pixel), and refuses r = 0', async () => {
-    const demo = await session.open({ radius: 1e-6, sampleSpace });
+    const demo = await session.open({ radius: 1e-6, technique: 'alchemy', sampleSpace });
     const depth = await demo.target('depth');
     const ao = foreground(await demo.target('aoRaw'), depth);
     expect(ao.length).toBeGreaterThan(30000);
@@ -199,7 +200,7 @@ describe.each(schema.sampleSpace.options)('Alchemy AO, %s samples', (sampleSpace
   });
 
   it('renders the same image for the same seed and a different one for another', async () => {
-    const demo = await session.open({ seed: 3, sampleSpace });
+    const demo = await session.open({ seed: 3, technique: 'alchemy', sampleSpace });
     const a = await demo.target('aoRaw');
     const b = await demo.target('aoRaw');
     await demo.call('setParams', { seed: 4 });
