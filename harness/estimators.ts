@@ -23,6 +23,7 @@
  * depth test's threshold, can go either way in single precision: the pixel is then reported as
  * ambiguous instead of scored, so a comparison never rests on rounding.
  */
+import { GTAO_MAX_STEPS } from '../src/uniforms.js';
 import { toTexture, viewPosition, type Vec3 } from './projection.js';
 
 export interface GBuffer {
@@ -97,7 +98,7 @@ function evaluateGtao(g: GBuffer, p: EstimatorSettings, x: number, y: number, P:
   const b = BAYER[(y & 3) * 4 + (x & 3)]!;
   const u = (b + 0.5) / 16;
   const uStep = (((7 * b) & 15) + 0.5) / 16;
-  const steps = Math.min(16, Math.max(1, Math.round(p.samples / (2 * p.slices))));
+  const steps = Math.min(GTAO_MAX_STEPS, Math.max(1, Math.round(p.samples / (2 * p.slices))));
   let visibility = 0;
   for (let i = 0; i < p.slices; i++) {
     const phi = (Math.PI * (i + u)) / p.slices;

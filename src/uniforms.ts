@@ -56,8 +56,8 @@ export interface AlchemyUniforms {
   uRangeFade: [number, number];
 }
 
-/** The Alchemy pass's uniforms for these settings. */
-export function alchemyUniforms(params: Params): AlchemyUniforms {
+/** The Alchemy pass's uniforms for these settings; `fade` receives uRangeFade, so a pass that keeps one allocates none per frame. */
+export function alchemyUniforms(params: Params, fade?: [number, number]): AlchemyUniforms {
   return {
     uRadius: params.radius,
     uBias: params.bias,
@@ -67,7 +67,7 @@ export function alchemyUniforms(params: Params): AlchemyUniforms {
     // Relative to r, epsilon r^2 vanishes with r: the floor keeps v.v + epsilon > 0 at r = 0,
     // where every v is 0 (and the AO is 1, sigma r being 0 too).
     uEpsilon: Math.max(params.epsilon * lengthUnit(params) ** 2, 1e-12),
-    uRangeFade: rangeFade(params),
+    uRangeFade: rangeFade(params, fade),
   };
 }
 
@@ -80,14 +80,14 @@ export interface CrytekUniforms {
   uRangeFade: [number, number];
 }
 
-/** The Crytek pass's uniforms for these settings. */
-export function crytekUniforms(params: Params): CrytekUniforms {
+/** The Crytek pass's uniforms for these settings (`fade` as for alchemyUniforms). */
+export function crytekUniforms(params: Params, fade?: [number, number]): CrytekUniforms {
   return {
     uRadius: params.radius,
     uDepthBias: params.crytekBias * lengthUnit(params),
     uPower: params.crytekPower,
     uInvCount: 1 / params.samples,
-    uRangeFade: rangeFade(params),
+    uRangeFade: rangeFade(params, fade),
   };
 }
 
@@ -110,9 +110,9 @@ export interface GtaoUniforms {
   uThinOccluder: number;
 }
 
-/** The GTAO pass's uniforms for these settings (its slices and steps are #defines: gtaoLayout). */
-export function gtaoUniforms(params: Params): GtaoUniforms {
-  return { uRadius: params.radius, uRangeFade: rangeFade(params), uThinOccluder: params.thinOccluder };
+/** The GTAO pass's uniforms for these settings (its slices and steps are #defines: gtaoLayout; `fade` as for alchemyUniforms). */
+export function gtaoUniforms(params: Params, fade?: [number, number]): GtaoUniforms {
+  return { uRadius: params.radius, uRangeFade: rangeFade(params, fade), uThinOccluder: params.thinOccluder };
 }
 
 /**

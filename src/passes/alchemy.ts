@@ -14,10 +14,11 @@ const SAMPLE_SPACE_DEFINES = Object.fromEntries(schema.sampleSpace.options.map((
 
 /** Creates the Alchemy AO pass (raw obscurance from view-space depth and normals). */
 export function createAlchemyPass(gl: WebGL2RenderingContext, triangle: FullscreenTriangle): Pass<AlchemyInputs> {
+  const fade: [number, number] = [0, 0];
   return createKernelPass(gl, triangle, {
     name: 'alchemy-ao',
     fragment,
-    uniforms: ({ params }) => ({ ...alchemyUniforms(params) }),
+    uniforms: ({ params }) => ({ ...alchemyUniforms(params, fade) }),
     defines: ({ params }) => SAMPLE_SPACE_DEFINES[params.sampleSpace],
   });
 }

@@ -9,5 +9,6 @@ export type CrytekInputs = KernelPassInputs;
 
 /** Creates the Crytek SSAO pass (raw obscurance from view-space depth and normals). */
 export function createCrytekPass(gl: WebGL2RenderingContext, triangle: FullscreenTriangle): Pass<CrytekInputs> {
-  return createKernelPass(gl, triangle, { name: 'crytek-ssao', fragment, uniforms: ({ params }) => ({ ...crytekUniforms(params) }) });
+  const fade: [number, number] = [0, 0];
+  return createKernelPass(gl, triangle, { name: 'crytek-ssao', fragment, uniforms: ({ params }) => ({ ...crytekUniforms(params, fade) }) });
 }

@@ -1,6 +1,6 @@
 /**
  * What the AO estimators that read a sample kernel and a per-pixel rotation share (Alchemy, in
- * either sample space, and Crytek; GTAO, which reads neither, shares the rest): a kernel texture and a noise texture, re-uploaded only when
+ * either sample space, and Crytek): a kernel texture and a noise texture, re-uploaded only when
  * sampler, N or seed change, and a fragment shader whose loop bound N is a #define. alchemy.ts
  * and crytek.ts say which shader, which uniforms and which further #defines.
  */
@@ -26,8 +26,6 @@ export interface KernelPassSpec {
   uniforms(frame: Frame): Record<string, unknown>;
   /** The technique's own #defines, beside N, the noise size and the kernel storage. */
   defines?(frame: Frame): Defines;
-  /** False for an estimator that reads neither kernel nor noise tile (GTAO marches screen directions, stratified over the tile in its shader). */
-  kernel?: boolean;
 }
 
 function upload(gl: WebGL2RenderingContext, texture: WebGLTexture, internalFormat: number, format: number, width: number, height: number, data: Float32Array) {
@@ -63,20 +61,19 @@ export function createKernelPass(gl: WebGL2RenderingContext, triangle: Fullscree
   return {
     render({ depth, normal, output }, frame) {
       const { params } = frame;
-      const readsKernel = spec.kernel ?? true;
-      if (readsKernel && (params.sampler !== uploaded.sampler || params.samples !== uploaded.samples || params.seed !== uploaded.seed)) {
+      if (params.sampler !== uploaded.sampler || params.samples !== uploaded.samples || params.seed !== uploaded.seed) {
         kernel = createKernel(params.sampler, params.samples, params.seed);
         upload(gl, kernelTexture, gl.RGBA32F, gl.RGBA, params.samples, 1, kernel);
         Object.assign(uploaded, { sampler: params.sampler, samples: params.samples, seed: params.seed });
       }
-      const inUniforms = readsKernel && params.kernelStorage === 'uniforms' && params.samples <= UNIFORM_KERNEL_LIMIT;
-      if (readsKernel && params.seed !== noiseSeed) {
+      const inUniforms = params.kernelStorage === 'uniforms' && params.samples <= UNIFORM_KERNEL_LIMIT;
+      if (params.seed !== noiseSeed) {
         upload(gl, noiseTexture, gl.RG32F, gl.RG, NOISE_SIZE, NOISE_SIZE, createNoise(params.seed));
         noiseSeed = params.seed;
       }
       const program = slot.get({ ...spec.defines?.(frame), SAMPLE_COUNT: params.samples, NOISE_SIZE, KERNEL_IN_UNIFORMS: inUniforms });
       bindOutput(gl, output);
-      program.use({ ...spec.uniforms(frame), ...projectionConstants(frame.camera.projection, projection), uDepth: depth, uNormal: normal, ...(!readsKernel ? {} : inUniforms ? { uKernelPoints: kernel, uNoise: noiseTexture } : { uKernel: kernelTexture, uNoise: noiseTexture }) });
+      program.use({ ...spec.uniforms(frame), ...projectionConstants(frame.camera.projection, projection), uDepth: depth, uNormal: normal, ...(inUniforms ? { uKernelPoints: kernel } : { uKernel: kernelTexture }), uNoise: noiseTexture });
       triangle.draw();
     },
     dispose: () => resources.dispose(),
