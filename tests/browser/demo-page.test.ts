@@ -111,7 +111,8 @@ describe('the demo page', () => {
   });
 
   it('falls back to the last settings that rendered when a shader fails to build, and says why', async () => {
-    // A driver that cannot build the AO program with N = 64 (as a loop or uniform limit would).
+    // A driver that cannot build the AO program with N = 64 (as a loop or uniform limit would):
+    // for GTAO, the default, 64 reads over 2 slices compile as 16 steps a side.
     const refuse = async (page: import('puppeteer').Page) => {
       await page.evaluateOnNewDocument(() => {
         const proto = WebGL2RenderingContext.prototype as unknown as { getShaderParameter: (s: WebGLShader, p: number) => unknown; shaderSource: (s: WebGLShader, src: string) => void };
@@ -123,7 +124,7 @@ describe('the demo page', () => {
         };
         const getShaderParameter = proto.getShaderParameter;
         proto.getShaderParameter = function (this: WebGL2RenderingContext, shader, pname) {
-          if (pname === this.COMPILE_STATUS && /#define SAMPLE_COUNT 64\b/.test(sources.get(shader) ?? '')) return false;
+          if (pname === this.COMPILE_STATUS && /#define STEP_COUNT 16\b/.test(sources.get(shader) ?? '')) return false;
           return getShaderParameter.call(this, shader, pname);
         };
       });
