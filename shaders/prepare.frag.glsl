@@ -7,14 +7,17 @@
 //   ndc_z = (m22 z + m32) / (m23 z + m33)  =>  z = (m32 - ndc_z m33) / (ndc_z m23 - m22)
 // (m_cr = uProjection[c][r]), exact for perspective and orthographic projections. d = 1 (the
 // far plane, where nothing was drawn) is background, written as z = 0.
+// Depth, DEPTH_IS_VIEW_Z 1: uSourceDepth's r already holds view z (negative in front of the
+// camera, 0 where nothing was drawn), as a pre-pass writes it when the depth buffer's own
+// mapping is not the projection's (a logarithmic or reversed depth buffer).
 // Normals, HAS_NORMALS 1: read from uSourceNormal, view space, decoded as n = 2 rgb - 1 when
 // NORMALS_UNIT_ENCODED is 1 (an RGBA8 normal buffer) or taken as stored otherwise.
 // Normals, HAS_NORMALS 0: reconstructed from the depth: n = normalize(dPdx x dPdy), each
 // derivative taken towards the neighbour whose depth is closer, so silhouettes do not smear
 // the normal across the depth edge; turned to face the camera.
-// In: uSourceDepth (DEPTH_COMPONENT*), uSourceNormal. Out: location 0 R32F view z, location 1
+// In: uSourceDepth (DEPTH_COMPONENT*, or R32F view z), uSourceNormal. Out: location 0 R32F view z, location 1
 // RGBA8 view-space normal, packed as the G-buffer's (chunks/normal.glsl).
-// Defines: HAS_NORMALS, NORMALS_UNIT_ENCODED.
+// Defines: DEPTH_IS_VIEW_Z, HAS_NORMALS, NORMALS_UNIT_ENCODED.
 precision highp float;
 precision highp int;
 
@@ -34,9 +37,13 @@ layout(location = 1) out vec4 oNormal;
 
 float viewZ(ivec2 pixel) {
   float d = texelFetch(uSourceDepth, clamp(pixel, ivec2(0), textureSize(uSourceDepth, 0) - 1), 0).r;
+#if DEPTH_IS_VIEW_Z
+  return d;
+#else
   if (d >= 1.0) return 0.0;
   float ndc = d * 2.0 - 1.0;
   return (uProjection[3][2] - ndc * uProjection[3][3]) / (ndc * uProjection[2][3] - uProjection[2][2]);
+#endif
 }
 
 vec3 viewPosition(ivec2 pixel, float z) {

@@ -24,7 +24,7 @@ export const AO_ONLY_TARGETS = {
 } as const satisfies Record<string, TargetSpec>;
 
 export interface AOOnlyInputs {
-  /** The app's depth texture (DEPTH_COMPONENT16/24/32F), the same size as the AO targets. */
+  /** The app's depth texture (DEPTH_COMPONENT16/24/32F, or view z: see `depthEncoding`), the same size as the AO targets. */
   depth: WebGLTexture;
   /** Optional view-space normals; without them, normals are reconstructed from depth. */
   normal?: WebGLTexture;
@@ -37,6 +37,12 @@ export interface AOOnlyOptions {
   height: number;
   /** How `normal` stores a vector: 'unit' = rgb in [0, 1] (n * 0.5 + 0.5), 'signed' = as is. */
   normalEncoding?: 'unit' | 'signed';
+  /**
+   * What `depth` holds: 'hardware' = a depth buffer written through `projection` (the default);
+   * 'view-z' = a float texture whose r is view-space z (negative in front of the camera, 0 where
+   * nothing was drawn), for depth buffers with another mapping (logarithmic, reversed).
+   */
+  depthEncoding?: 'hardware' | 'view-z';
 }
 
 export interface AOOnly {
@@ -92,6 +98,8 @@ export function createAOOnly(gl: WebGL2RenderingContext, options: AOOnlyOptions)
   checkSize('createAOOnly', options?.width, options?.height);
   const encoding = options.normalEncoding ?? 'unit';
   if (encoding !== 'unit' && encoding !== 'signed') throw new RangeError(`alchemy-ao: createAOOnly option 'normalEncoding' = '${String(encoding)}' is not one of 'unit', 'signed'`);
+  const depthEncoding = options.depthEncoding ?? 'hardware';
+  if (depthEncoding !== 'hardware' && depthEncoding !== 'view-z') throw new RangeError(`alchemy-ao: createAOOnly option 'depthEncoding' = '${String(depthEncoding)}' is not one of 'hardware', 'view-z'`);
   const resources = createResources(gl);
   const targets = createTargets(gl, resources, AO_ONLY_TARGETS);
   targets.resize(options.width, options.height);
@@ -101,7 +109,7 @@ export function createAOOnly(gl: WebGL2RenderingContext, options: AOOnlyOptions)
   const prepare = createFullscreenPass<PrepareInputs>(gl, triangle, {
     name: 'prepare-depth',
     fragment: prepareFragment,
-    defines: ({ normal }) => ({ HAS_NORMALS: normal !== undefined, NORMALS_UNIT_ENCODED: encoding === 'unit' }),
+    defines: ({ normal }) => ({ DEPTH_IS_VIEW_Z: depthEncoding === 'view-z', HAS_NORMALS: normal !== undefined, NORMALS_UNIT_ENCODED: encoding === 'unit' }),
     uniforms: ({ depth, normal, projection }) => ({ uSourceDepth: depth, ...(normal ? { uSourceNormal: normal } : {}), uProjection: projection, ...projectionConstants(projection, constants) }),
   });
   const obscurance = createObscuranceStage(gl, triangle, targets);
