@@ -14,7 +14,11 @@ const dependencies = Object.keys((JSON.parse(readFileSync(new URL('./package.jso
 // Pre-bundled for the dev server: the demo's panel.
 const demoOnly = ['lil-gui'];
 // Pre-bundled for the dev server only: the examples' three.js is a dev dependency, never a package one.
-const devOnly = ['three', 'n8ao', 'three/examples/jsm/postprocessing/EffectComposer.js', 'three/examples/jsm/postprocessing/RenderPass.js', 'three/examples/jsm/postprocessing/GTAOPass.js', 'three/examples/jsm/postprocessing/SAOPass.js', 'three/examples/jsm/postprocessing/SSAOPass.js', 'three/examples/jsm/postprocessing/OutputPass.js'];
+const devOnly = ['three', 'n8ao', 'postprocessing', 'three/addons/postprocessing/Pass.js', 'three/examples/jsm/postprocessing/Pass.js', 'three/examples/jsm/postprocessing/EffectComposer.js', 'three/examples/jsm/postprocessing/RenderPass.js', 'three/examples/jsm/postprocessing/GTAOPass.js', 'three/examples/jsm/postprocessing/SAOPass.js', 'three/examples/jsm/postprocessing/SSAOPass.js', 'three/examples/jsm/postprocessing/OutputPass.js'];
+
+/** The package's entry points by the names an app imports them with (exact names: 'alchemy-ao' must not swallow 'alchemy-ao/three'). */
+export const ENTRIES = { 'alchemy-ao': 'src/index.ts', 'alchemy-ao/three': 'src/three/index.ts', 'alchemy-ao/three/postprocessing': 'src/three/postprocessing.ts' } as const;
+const PACKAGE_ALIASES = Object.entries(ENTRIES).map(([name, path]) => ({ find: new RegExp(`^${name.replace(/\//g, '\\/')}$`), replacement: fileURLToPath(new URL(`./${path}`, import.meta.url)) }));
 
 /**
  * In the library build, shader text ships without its comments and indentation: the annotated
@@ -45,7 +49,7 @@ export default defineConfig(({ mode }) => ({
   // `vite build --mode render-page`: the page the command-line renderer drives, into dist/cli/render.
   ...(mode === 'render-page' ? { root: fileURLToPath(new URL('./cli/page', import.meta.url)) } : {}),
   // Examples import the package by its name, as an app would; in this repo that is the source.
-  resolve: mode === 'lib' ? {} : { alias: { 'alchemy-ao': fileURLToPath(new URL('./src/index.ts', import.meta.url)) } },
+  resolve: mode === 'lib' ? {} : { alias: PACKAGE_ALIASES },
   // No SPA fallback: a missing model must be a 404, not index.html parsed as OBJ.
   appType: 'mpa',
   // Pre-bundle the CommonJS/UMD dependencies up front, so the first page load never triggers a

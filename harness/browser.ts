@@ -58,11 +58,14 @@ export interface DemoServer {
  * Serves the demo with Vite on a free loopback port. `fsAllow` adds folders the page may fetch
  * through `/@fs/` (the shared test models live beside the checkout, not in it).
  */
-export async function startDemoServer(fsAllow: string[] = []): Promise<DemoServer> {
+export async function startDemoServer(fsAllow: string[] = [], options: { alias?: { find: RegExp; replacement: string }[] } = {}): Promise<DemoServer> {
   const server: ViteDevServer = await createServer({
     root: repoRoot,
     configFile: join(repoRoot, 'vite.config.ts'),
     logLevel: 'error',
+    // Extra aliases go before the config's own (the first that matches wins): the three.js
+    // pass's test serves the same page on another three this way.
+    ...(options.alias ? { resolve: { alias: options.alias } } : {}),
     server: { host: '127.0.0.1', port: 0, strictPort: false, hmr: false, fs: { allow: [repoRoot, ...fsAllow] } },
     optimizeDeps: { noDiscovery: true, include: [] },
   });

@@ -1,0 +1,132 @@
+/**
+ * Indirect-only AO: the obscurance reaches three's lit materials as their ambient-occlusion term,
+ * so it darkens what three's own aoMap darkens (indirect diffuse, and indirect specular,
+ * clearcoat and sheen where the material has them) and leaves direct light as it is.
+ *
+ * This is the one place where alchemy-ao changes three's shader code. three's `aomap_fragment`
+ * chunk is taken from the running three and rewritten: its `#ifdef USE_AOMAP` guard is lifted and
+ * its `float ambientOcclusion = ...;` line keeps the material's own aoMap (when it has one) and
+ * multiplies alchemy-ao's obscurance in. Everything after that line is three's, so the light the
+ * obscurance reaches follows three's version. A three whose chunk lacks that line gets an error
+ * that says so, rather than a silently unoccluded frame.
+ */
+import { REVISION, ShaderChunk, type IUniform, type Material, type Object3D, type Texture, type WebGLProgramParametersWithUniforms, type WebGLRenderer } from 'three';
+
+/** The uniforms every patched material shares (one object each, so a new value reaches all of them). */
+export interface IndirectUniforms {
+  /** The obscurance, full frame size, r = A. */
+  alchemyAOMap: IUniform<Texture | null>;
+  /** Window x from which on no AO applies (the split display mode); -1 = none anywhere, so a patched material drawn by any other render is unoccluded. */
+  alchemyAOSplit: IUniform<number>;
+}
+
+const AO_LINE = /^([ \t]*)float\s+ambientOcclusion\s*=\s*([^;]+);/m;
+const GUARD = /#ifdef\s+USE_AOMAP/;
+
+/**
+ * three's aomap_fragment chunk rewritten to apply the obscurance (see the module comment).
+ * Throws when the chunk does not have the shape this rewrite reads.
+ */
+export function patchAomapChunk(chunk: string, revision: string = REVISION): string {
+  const line = AO_LINE.exec(chunk);
+  if (!line || !GUARD.test(chunk)) {
+    throw new Error(`alchemy-ao/three: three r${revision}'s aomap_fragment chunk has no '#ifdef USE_AOMAP' guard around 'float ambientOcclusion = ...;', which indirect-only AO rewrites; use mode 'multiply' with this three version`);
+  }
+  const [whole, indent, materialTerm] = line as unknown as [string, string, string];
+  const replacement = [
+    `${indent}#ifdef USE_AOMAP`,
+    `${indent}float ambientOcclusion = ${materialTerm};`,
+    `${indent}#else`,
+    `${indent}float ambientOcclusion = 1.0;`,
+    `${indent}#endif`,
+    `${indent}if (gl_FragCoord.x < alchemyAOSplit) ambientOcclusion *= texelFetch(alchemyAOMap, ivec2(gl_FragCoord.xy), 0).r;`,
+  ].join('\n');
+  // The guard goes, so the code after the AO line runs for every patched material; the guard's
+  // #endif then closes an #if 1 that stands in for it.
+  return chunk.replace(GUARD, '#if 1').replace(whole, replacement);
+}
+
+const DECLARATIONS = 'uniform sampler2D alchemyAOMap;\nuniform float alchemyAOSplit;\n';
+
+/** Whether three gives this material an aoMap term: its lit materials. */
+export function receivesIndirectAO(material: Material): boolean {
+  const m = material as Material & Record<string, unknown>;
+  return m.isMeshStandardMaterial === true || m.isMeshLambertMaterial === true || m.isMeshPhongMaterial === true || m.isMeshToonMaterial === true;
+}
+
+interface Original {
+  onBeforeCompile: Material['onBeforeCompile'];
+  customProgramCacheKey: Material['customProgramCacheKey'];
+  /** Whether the app had set each on the material itself (otherwise it was three's, from the prototype). */
+  own: { onBeforeCompile: boolean; customProgramCacheKey: boolean };
+}
+
+/**
+ * Patches and unpatches materials. A patched material keeps the app's own onBeforeCompile (run
+ * first) and program cache key (extended), and gets both back when unpatched.
+ */
+export class IndirectPatcher {
+  private readonly patched = new Map<Material, Original>();
+  private readonly chunk: string;
+
+  constructor(readonly uniforms: IndirectUniforms) {
+    this.chunk = patchAomapChunk(ShaderChunk.aomap_fragment);
+  }
+
+  /** Patches the lit materials of `scene`'s meshes (transparent ones only when `transparent`), and unpatches the ones that no longer qualify. */
+  update(scene: Object3D, transparent: boolean): void {
+    const wanted = new Set<Material>();
+    scene.traverseVisible((object) => {
+      const material = (object as Object3D & { isMesh?: boolean; material?: Material | Material[] }).material;
+      if (!(object as { isMesh?: boolean }).isMesh || !material) return;
+      for (const m of Array.isArray(material) ? material : [material]) {
+        if (receivesIndirectAO(m) && (transparent || !m.transparent)) wanted.add(m);
+      }
+    });
+    for (const material of [...this.patched.keys()]) if (!wanted.has(material)) this.unpatch(material);
+    for (const material of wanted) if (!this.patched.has(material)) this.patch(material);
+  }
+
+  /** How many materials carry the patch now. */
+  get size(): number {
+    return this.patched.size;
+  }
+
+  /** Gives every patched material its own shader back. */
+  clear(): void {
+    for (const material of [...this.patched.keys()]) this.unpatch(material);
+  }
+
+  private patch(material: Material): void {
+    const has = (key: string) => Object.prototype.hasOwnProperty.call(material, key);
+    const original: Original = {
+      onBeforeCompile: material.onBeforeCompile,
+      customProgramCacheKey: material.customProgramCacheKey,
+      own: { onBeforeCompile: has('onBeforeCompile'), customProgramCacheKey: has('customProgramCacheKey') },
+    };
+    const { chunk, uniforms } = this;
+    material.onBeforeCompile = function (this: Material, shader: WebGLProgramParametersWithUniforms, renderer: WebGLRenderer) {
+      original.onBeforeCompile.call(this, shader, renderer);
+      if (!shader.fragmentShader.includes('#include <aomap_fragment>')) return;
+      shader.uniforms.alchemyAOMap = uniforms.alchemyAOMap;
+      shader.uniforms.alchemyAOSplit = uniforms.alchemyAOSplit;
+      shader.fragmentShader = DECLARATIONS + shader.fragmentShader.replace('#include <aomap_fragment>', chunk);
+    };
+    material.customProgramCacheKey = function (this: Material) {
+      return `${original.customProgramCacheKey.call(this)}|alchemy-ao indirect`;
+    };
+    material.needsUpdate = true;
+    this.patched.set(material, original);
+  }
+
+  private unpatch(material: Material): void {
+    const original = this.patched.get(material)!;
+    const m = material as unknown as Record<string, unknown>;
+    if (original.own.onBeforeCompile) material.onBeforeCompile = original.onBeforeCompile;
+    else delete m.onBeforeCompile;
+    if (original.own.customProgramCacheKey) material.customProgramCacheKey = original.customProgramCacheKey;
+    else delete m.customProgramCacheKey;
+    material.needsUpdate = true;
+    this.patched.delete(material);
+  }
+}

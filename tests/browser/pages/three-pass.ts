@@ -1,0 +1,206 @@
+/**
+ * The page tests/browser/three-pass.test.ts drives: the built-in room as a three.js scene, drawn
+ * by AlchemyAOPass in three's EffectComposer or by AlchemyAOPostPass in pmndrs postprocessing's,
+ * in linear output so a pixel reads as the light it holds. window.threePass is its API; pmndrs
+ * postprocessing loads only when asked for, so the page also runs on a three it does not support.
+ */
+import * as THREE from 'three';
+import { EffectComposer } from 'three/addons/postprocessing/EffectComposer.js';
+import { ShaderPass } from 'three/addons/postprocessing/ShaderPass.js';
+import { buildRoom, orbitCamera, orbitEye, ROOM } from 'alchemy-ao';
+import { AlchemyAOPass, type AOConfiguration } from 'alchemy-ao/three';
+
+export interface Setup {
+  composer: 'three' | 'pmndrs';
+  camera?: 'perspective' | 'orthographic';
+  lights?: 'ambient' | 'directional' | 'both';
+  logarithmicDepthBuffer?: boolean;
+  reversedDepthBuffer?: boolean;
+  /** A pass after ours that inverts the colour, to show the composer runs on. */
+  invertAfter?: boolean;
+  /** A fully transparent panel just behind the open floor. */
+  transparentSlab?: boolean;
+  /** The room's material takes a white texture: a pass that leaves three's texture bindings stale shows another texture there. */
+  textured?: boolean;
+  configuration?: Partial<AOConfiguration>;
+  width?: number;
+  height?: number;
+}
+
+const canvas = document.getElementById('canvas') as HTMLCanvasElement;
+let renderer: THREE.WebGLRenderer | undefined;
+let scene: THREE.Scene;
+let camera: THREE.Camera;
+let composer: { render(): void; setSize(w: number, h: number): void; dispose(): void } | undefined;
+let pass: { configuration: AOConfiguration; dispose(): void } | undefined;
+const materials: THREE.Material[] = [];
+
+function roomScene(lights: Setup['lights'], slab: boolean, textured: boolean): THREE.Scene {
+  const room = buildRoom();
+  const geometry = new THREE.BufferGeometry();
+  geometry.setAttribute('position', new THREE.BufferAttribute(room.positions, 3));
+  geometry.setAttribute('normal', new THREE.BufferAttribute(room.normals, 3));
+  geometry.setIndex(new THREE.BufferAttribute(new Uint32Array(room.groups.flatMap((g) => Array.from(g.indices))), 1));
+  const s = new THREE.Scene();
+  const material = new THREE.MeshLambertMaterial({ color: new THREE.Color().setScalar(0.5), side: THREE.DoubleSide });
+  materials.push(material);
+  if (textured) {
+    geometry.setAttribute('uv', new THREE.BufferAttribute(new Float32Array((room.positions.length / 3) * 2).fill(0.5), 2));
+    const white = new THREE.DataTexture(new Uint8Array([255, 255, 255, 255]), 1, 1);
+    white.needsUpdate = true;
+    material.map = white;
+    material.addEventListener('dispose', () => white.dispose());
+  }
+  s.add(new THREE.Mesh(geometry, material));
+  if (lights !== 'directional') s.add(new THREE.AmbientLight(0xffffff, Math.PI));
+  if (lights !== 'ambient') {
+    const sun = new THREE.DirectionalLight(0xffffff, 2);
+    sun.position.set(2, 6, 4);
+    s.add(sun);
+  }
+  if (slab) {
+    // Upright, 0.3 m behind the open-floor probe (farther from the camera, so it never covers
+    // the probe's pixel): opaque, it would occlude the floor there.
+    const glass = new THREE.MeshLambertMaterial({ transparent: true, opacity: 0, depthWrite: false });
+    materials.push(glass);
+    const panel = new THREE.Mesh(new THREE.BoxGeometry(2, 1.2, 0.05), glass);
+    const [x, , z] = ROOM.probes.openFloor!;
+    panel.position.set(x, 0.6, z - 0.3);
+    s.add(panel);
+  }
+  return s;
+}
+
+function makeCamera(kind: Setup['camera'], aspect: number): THREE.Camera {
+  const ours = orbitCamera(ROOM.orbit, aspect, 10);
+  const c = kind === 'orthographic' ? new THREE.OrthographicCamera(-8 * aspect, 8 * aspect, 8, -8, 0.5, 40) : new THREE.PerspectiveCamera(ROOM.orbit.fovY, aspect, ours.near, ours.far);
+  c.position.fromArray(orbitEye(ROOM.orbit) as unknown as number[]);
+  c.lookAt(...ROOM.orbit.target);
+  c.updateMatrixWorld();
+  return c;
+}
+
+const invert = {
+  uniforms: { tDiffuse: { value: null }, inputBuffer: { value: null } },
+  vertexShader: 'varying vec2 vUv; void main() { vUv = uv; gl_Position = vec4(position.xy, 0.0, 1.0); }',
+  fragmentShader: 'uniform sampler2D tDiffuse; uniform sampler2D inputBuffer; varying vec2 vUv; void main() { gl_FragColor = vec4(1.0 - texture2D(INPUT, vUv).rgb, 1.0); }',
+};
+
+const api = {
+  revision: THREE.REVISION,
+  async setup(options: Setup) {
+    api.dispose();
+    const width = options.width ?? 256;
+    const height = options.height ?? 256;
+    canvas.width = width;
+    canvas.height = height;
+    renderer = new THREE.WebGLRenderer({ canvas, antialias: false, logarithmicDepthBuffer: options.logarithmicDepthBuffer ?? false, reversedDepthBuffer: options.reversedDepthBuffer ?? false, preserveDrawingBuffer: true } as THREE.WebGLRendererParameters);
+    renderer.setPixelRatio(1);
+    renderer.setSize(width, height, false);
+    // Linear output, no tone mapping: a pixel is the light it holds.
+    renderer.outputColorSpace = THREE.LinearSRGBColorSpace;
+    renderer.toneMapping = THREE.NoToneMapping;
+    scene = roomScene(options.lights ?? 'ambient', options.transparentSlab ?? false, options.textured ?? false);
+    camera = makeCamera(options.camera, width / height);
+    const define = (name: string) => ({ ...invert, fragmentShader: invert.fragmentShader.replace('INPUT', name) });
+    if (options.composer === 'three') {
+      const c = new EffectComposer(renderer);
+      c.setPixelRatio(1);
+      c.setSize(width, height);
+      const p = new AlchemyAOPass(scene, camera, width, height);
+      c.addPass(p);
+      if (options.invertAfter) c.addPass(new ShaderPass(define('tDiffuse')));
+      composer = c;
+      pass = p;
+    } else {
+      const pp = await import('postprocessing');
+      const { AlchemyAOPostPass } = await import('alchemy-ao/three/postprocessing');
+      const c = new pp.EffectComposer(renderer, { frameBufferType: THREE.HalfFloatType });
+      const p = new AlchemyAOPostPass(scene, camera, width, height);
+      c.addPass(p);
+      if (options.invertAfter) c.addPass(new pp.ShaderPass(new THREE.ShaderMaterial(define('inputBuffer')), 'inputBuffer'));
+      c.setSize(width, height, false);
+      composer = c;
+      pass = p;
+    }
+    Object.assign(pass.configuration, options.configuration ?? {});
+  },
+  /** Sets configuration entries; returns the error message of the first refused one. */
+  configure(patch: Record<string, unknown>): string | null {
+    try {
+      Object.assign(pass!.configuration, patch);
+      return null;
+    } catch (error) {
+      return String((error as Error).message);
+    }
+  },
+  frame() {
+    composer!.render();
+  },
+  /** three's own render of the scene to the canvas, and a checksum of every pixel. */
+  plain(): number {
+    renderer!.setRenderTarget(null);
+    renderer!.render(scene, camera);
+    return api.checksum();
+  },
+  checksum(): number {
+    const gl = renderer!.getContext();
+    const pixels = new Uint8Array(canvas.width * canvas.height * 4);
+    gl.readPixels(0, 0, canvas.width, canvas.height, gl.RGBA, gl.UNSIGNED_BYTE, pixels);
+    let hash = 0;
+    for (let i = 0; i < pixels.length; i++) hash = (hash * 31 + pixels[i]!) >>> 0;
+    return hash;
+  },
+  /** The red channel (0..1) averaged over 3 x 3 pixels at a probe of the room. */
+  read(probe: string): number {
+    const point = new THREE.Vector3(...(ROOM.probes[probe] as [number, number, number])).project(camera);
+    const x = Math.floor((point.x * 0.5 + 0.5) * canvas.width);
+    const y = Math.floor((point.y * 0.5 + 0.5) * canvas.height);
+    const gl = renderer!.getContext();
+    const pixel = new Uint8Array(4 * 9);
+    gl.readPixels(x - 1, y - 1, 3, 3, gl.RGBA, gl.UNSIGNED_BYTE, pixel);
+    let sum = 0;
+    for (let i = 0; i < 9; i++) sum += pixel[i * 4]!;
+    return sum / 9 / 255;
+  },
+  /** Every probe, after one frame with `patch` applied. */
+  probes(patch: Record<string, unknown> = {}): Record<string, number> {
+    Object.assign(pass!.configuration, patch);
+    api.frame();
+    return { corner: api.read('corner'), openFloor: api.read('openFloor') };
+  },
+  glError: () => renderer!.getContext().getError(),
+  capabilities: () => ({ logarithmicDepthBuffer: renderer!.capabilities.logarithmicDepthBuffer, reversedDepthBuffer: (renderer!.capabilities as { reversedDepthBuffer?: boolean }).reversedDepthBuffer === true }),
+  current: (name: string) => (pass!.configuration as unknown as Record<string, unknown>)[name],
+  resize(width: number, height: number) {
+    canvas.width = width;
+    canvas.height = height;
+    renderer!.setSize(width, height, false);
+    composer!.setSize(width, height);
+    if ((camera as THREE.PerspectiveCamera).isPerspectiveCamera) {
+      (camera as THREE.PerspectiveCamera).aspect = width / height;
+      (camera as THREE.PerspectiveCamera).updateProjectionMatrix();
+    }
+  },
+  live: () => (window as unknown as { __glLive?: () => Record<string, number> }).__glLive?.() ?? {},
+  disposePass() {
+    pass?.dispose();
+    composer?.dispose();
+    pass = undefined;
+    composer = undefined;
+  },
+  /** The scene's materials, released (and so their programs). */
+  disposeMaterials() {
+    for (const m of materials.splice(0)) m.dispose();
+  },
+  dispose() {
+    api.disposePass();
+    api.disposeMaterials();
+    // The next setup's renderer shares this canvas's context and assumes GL's default state.
+    renderer?.resetState();
+    renderer?.dispose();
+    renderer = undefined;
+  },
+};
+
+Object.assign(window, { threePass: api, threePassReady: true });

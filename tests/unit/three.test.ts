@@ -1,0 +1,76 @@
+/**
+ * alchemy-ao/three without a browser: the rewrite of three's aomap_fragment chunk on every three
+ * of the supported range (each installed: three, and three-r180 for the oldest), and the
+ * configuration's checks.
+ */
+import { REVISION, ShaderChunk } from 'three';
+import { describe, expect, it } from 'vitest';
+import { patchAomapChunk } from '../../src/three/indirect.js';
+import { AO_SETTING_NAMES, createConfiguration, PASS_SETTINGS } from '../../src/three/settings.js';
+import { schema } from '../../src/params.js';
+
+/** The chunk as each three of the range runs it (its build strips the source's comments). */
+async function chunkOf(pkg: 'three' | 'three-r180'): Promise<string> {
+  const module = (pkg === 'three' ? await import('three') : await import('three-r180' as string)) as { ShaderChunk: { aomap_fragment: string }; REVISION: string };
+  return module.ShaderChunk.aomap_fragment;
+}
+
+describe("the indirect-only rewrite of three's aomap_fragment", () => {
+  for (const pkg of ['three', 'three-r180'] as const) {
+    it(`${pkg}: applies alchemy-ao's A to every patched material, keeps the material's own aoMap, and leaves the rest of three's code as it is`, async () => {
+      const chunk = await chunkOf(pkg);
+      const patched = patchAomapChunk(chunk, pkg);
+      expect(patched.startsWith(chunk.slice(0, chunk.indexOf('#ifdef USE_AOMAP')) + '#if 1')).toBe(true);
+      expect(patched).toMatch(/#ifdef USE_AOMAP\n\s*float ambientOcclusion = \( texture2D\( aoMap, vAoMapUv \)\.r - 1\.0 \) \* aoMapIntensity \+ 1\.0;\n\s*#else\n\s*float ambientOcclusion = 1\.0;\n\s*#endif/);
+      expect(patched).toMatch(/if \(gl_FragCoord\.x < alchemyAOSplit\) ambientOcclusion \*= texelFetch\(alchemyAOMap, ivec2\(gl_FragCoord\.xy\), 0\)\.r;/);
+      // Every line of three's after the AO term is still there, in order: the light it reaches is three's.
+      const tail = chunk.slice(chunk.indexOf('reflectedLight.indirectDiffuse'));
+      expect(tail).toMatch(/indirectSpecular \*= computeSpecularOcclusion/);
+      expect(patched.endsWith(tail)).toBe(true);
+      // #if / #endif still balance.
+      expect((patched.match(/#endif/g) ?? []).length).toBe((patched.match(/#if/g) ?? []).length);
+    });
+  }
+  it('is given the running three\'s chunk: the revision it names is the installed one', () => {
+    expect(() => patchAomapChunk(ShaderChunk.aomap_fragment)).not.toThrow();
+    expect(() => patchAomapChunk('', REVISION)).toThrow(new RegExp(`three r${REVISION}'s`));
+  });
+  it('refuses a chunk without the AO line or the guard, naming the three revision', () => {
+    expect(() => patchAomapChunk('#ifdef USE_AOMAP\nreflectedLight.indirectDiffuse *= 0.5;\n#endif', '999')).toThrow(/three r999's aomap_fragment chunk has no/);
+    expect(() => patchAomapChunk('float ambientOcclusion = 1.0;', '999')).toThrow(/use mode 'multiply'/);
+  });
+});
+
+describe('the pass configuration', () => {
+  it("holds exactly the schema's AO and filter settings, at the schema's defaults, and the pass's own", () => {
+    const { values } = createConfiguration();
+    expect(AO_SETTING_NAMES.length).toBeGreaterThan(10);
+    for (const name of AO_SETTING_NAMES) expect(values[name], name).toEqual(schema[name].value);
+    expect(AO_SETTING_NAMES).not.toContain('ambient');
+    expect(AO_SETTING_NAMES).not.toContain('debugView');
+    expect(values.mode).toBe(PASS_SETTINGS.mode.value);
+    expect(values.displayMode).toBe('combined');
+    expect(values.transparent).toBe(false);
+  });
+  it('refuses a bad value before it lands, and records good ones in the patch the AO reads', () => {
+    const { values, patch } = createConfiguration();
+    expect(() => (values.radius = 0)).toThrow(RangeError);
+    expect(() => ((values as unknown as Record<string, unknown>).samples = 'many')).toThrow(TypeError);
+    expect(() => ((values as unknown as Record<string, unknown>).halfRes = true)).toThrow(/N8AO's name; here: resolution: 'half'/);
+    expect(() => ((values as unknown as Record<string, unknown>).displayMode = 'debug')).toThrow(/'combined', 'ao', 'off', 'split'/);
+    expect(() => ((values as unknown as Record<string, unknown>).transparent = 1)).toThrow(/true or false/);
+    expect(() => delete (values as unknown as Record<string, unknown>).radius).toThrow(/cannot be deleted/);
+    expect(values.radius).toBe(schema.radius.value);
+    expect(patch).toEqual({});
+    values.radius = 0.25;
+    values.mode = 'indirect';
+    expect(patch).toEqual({ radius: 0.25 });
+  });
+  it('applies a preset whole or not at all', () => {
+    const { values, setPreset, patch } = createConfiguration();
+    setPreset('thesis: Crytek');
+    expect(values.technique).toBe('crytek');
+    expect(patch).toMatchObject({ technique: 'crytek', radius: 0.1, crytekPower: 3 });
+    expect(() => setPreset('nope' as never)).toThrow(/no preset 'nope' \(known: default,/);
+  });
+});
