@@ -152,6 +152,16 @@ function suite(label: string, composers: Setup['composer'][], serve: () => { url
       });
     }
 
+    it('skinned, instanced and morphed meshes occlude where three draws them (the pre-pass uses their transforms)', async () => {
+      const floor: Record<string, number> = {};
+      for (const kind of ['mesh', 'instanced', 'morphed', 'skinned'] as const) {
+        await opened.call((api, k: Setup['neighbour']) => api.setup({ composer: 'three', neighbour: k }), kind);
+        floor[kind] = (await aoAt(opened.call)).openFloor;
+      }
+      expect(floor.mesh, JSON.stringify(floor)).toBeLessThan(0.9);
+      for (const kind of ['instanced', 'morphed', 'skinned']) expect(Math.abs(floor[kind]! - floor.mesh!), `${kind}: ${JSON.stringify(floor)}`).toBeLessThan(0.02);
+    });
+
     it('resize: AO at the new size, corner and floor as before, no GL error', async () => {
       await opened.call((api) => api.setup({ composer: 'three' }));
       const before = await aoAt(opened.call);

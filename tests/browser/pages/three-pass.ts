@@ -20,6 +20,8 @@ export interface Setup {
   invertAfter?: boolean;
   /** A fully transparent panel just behind the open floor. */
   transparentSlab?: boolean;
+  /** A block behind the open-floor probe, put there by the object's position, an instance matrix, a morph target or a bone. */
+  neighbour?: 'mesh' | 'instanced' | 'morphed' | 'skinned';
   /** The room's material takes a white texture: a pass that leaves three's texture bindings stale shows another texture there. */
   textured?: boolean;
   configuration?: Partial<AOConfiguration>;
@@ -35,7 +37,7 @@ let composer: { render(): void; setSize(w: number, h: number): void; dispose(): 
 let pass: { configuration: AOConfiguration; dispose(): void } | undefined;
 const materials: THREE.Material[] = [];
 
-function roomScene(lights: Setup['lights'], slab: boolean, textured: boolean): THREE.Scene {
+function roomScene(lights: Setup['lights'], slab: boolean, textured: boolean, neighbour: Setup['neighbour']): THREE.Scene {
   const room = buildRoom();
   const geometry = new THREE.BufferGeometry();
   geometry.setAttribute('position', new THREE.BufferAttribute(room.positions, 3));
@@ -68,7 +70,49 @@ function roomScene(lights: Setup['lights'], slab: boolean, textured: boolean): T
     panel.position.set(x, 0.6, z - 0.3);
     s.add(panel);
   }
+  if (neighbour) s.add(block(neighbour));
   return s;
+}
+
+/** An upright block 0.35 m behind the open-floor probe, placed by the way `kind` names: the pre-pass must see it where the frame does. */
+function block(kind: NonNullable<Setup['neighbour']>): THREE.Object3D {
+  const [x, , z] = ROOM.probes.openFloor!;
+  const at = new THREE.Vector3(x, 0.4, z - 0.35);
+  const geometry = new THREE.BoxGeometry(1.5, 0.8, 0.1);
+  const material = new THREE.MeshLambertMaterial({ color: new THREE.Color().setScalar(0.5) });
+  materials.push(material);
+  if (kind === 'mesh') {
+    const mesh = new THREE.Mesh(geometry, material);
+    mesh.position.copy(at);
+    return mesh;
+  }
+  if (kind === 'instanced') {
+    const mesh = new THREE.InstancedMesh(geometry, material, 1);
+    mesh.setMatrixAt(0, new THREE.Matrix4().makeTranslation(at));
+    mesh.frustumCulled = false;
+    return mesh;
+  }
+  if (kind === 'morphed') {
+    const moved = (geometry.attributes.position as THREE.BufferAttribute).clone();
+    for (let i = 0; i < moved.count; i++) moved.setXYZ(i, moved.getX(i) + at.x, moved.getY(i) + at.y, moved.getZ(i) + at.z);
+    geometry.morphAttributes.position = [moved];
+    geometry.morphTargetsRelative = false;
+    const mesh = new THREE.Mesh(geometry, material);
+    mesh.updateMorphTargets();
+    mesh.morphTargetInfluences![0] = 1;
+    mesh.frustumCulled = false;
+    return mesh;
+  }
+  const count = geometry.attributes.position!.count;
+  geometry.setAttribute('skinIndex', new THREE.Uint16BufferAttribute(new Uint16Array(count * 4), 4));
+  geometry.setAttribute('skinWeight', new THREE.Float32BufferAttribute(new Float32Array(count * 4).map((_, i) => (i % 4 === 0 ? 1 : 0)), 4));
+  const bone = new THREE.Bone();
+  const mesh = new THREE.SkinnedMesh(geometry, material);
+  mesh.add(bone);
+  mesh.bind(new THREE.Skeleton([bone]));
+  bone.position.copy(at);
+  mesh.frustumCulled = false;
+  return mesh;
 }
 
 function makeCamera(kind: Setup['camera'], aspect: number): THREE.Camera {
@@ -100,7 +144,7 @@ const api = {
     // Linear output, no tone mapping: a pixel is the light it holds.
     renderer.outputColorSpace = THREE.LinearSRGBColorSpace;
     renderer.toneMapping = THREE.NoToneMapping;
-    scene = roomScene(options.lights ?? 'ambient', options.transparentSlab ?? false, options.textured ?? false);
+    scene = roomScene(options.lights ?? 'ambient', options.transparentSlab ?? false, options.textured ?? false, options.neighbour);
     camera = makeCamera(options.camera, width / height);
     const define = (name: string) => ({ ...invert, fragmentShader: invert.fragmentShader.replace('INPUT', name) });
     if (options.composer === 'three') {
