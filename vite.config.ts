@@ -1,7 +1,7 @@
 /**
  * One config for the three things Vite does here:
  * - `vite` / `vite build`: the demo (index.html -> demo/main.ts), built to dist-demo/;
- * - `vite build --mode lib`: the library (src/index.ts) as ESM in dist/, dependencies external;
+ * - `vite build --mode lib`: the library (src/index.ts, and the three.js entries) as ESM in dist/, dependencies external;
  * - vitest: two projects, `unit` (Node, no GPU) and `browser` (puppeteer + SwiftShader).
  */
 import { readFileSync } from 'node:fs';
@@ -10,7 +10,11 @@ import type { Plugin } from 'vite';
 import { defineConfig } from 'vitest/config';
 
 // The library's runtime dependencies stay external in its build: package.json says which.
-const dependencies = Object.keys((JSON.parse(readFileSync(new URL('./package.json', import.meta.url), 'utf8')) as { dependencies: Record<string, string> }).dependencies);
+const manifest = JSON.parse(readFileSync(new URL('./package.json', import.meta.url), 'utf8')) as { dependencies: Record<string, string>; peerDependencies: Record<string, string> };
+const dependencies = Object.keys(manifest.dependencies);
+// So do the optional peers (three, postprocessing: the app's own copies) and the package itself,
+// which the three.js entries import by name so that they share the app's one copy of the core.
+const external = [...dependencies, ...Object.keys(manifest.peerDependencies), 'alchemy-ao'];
 // Pre-bundled for the dev server: the demo's panel.
 const demoOnly = ['lil-gui'];
 // Pre-bundled for the dev server only: the examples' three.js is a dev dependency, never a package one.
@@ -63,8 +67,8 @@ export default defineConfig(({ mode }) => ({
           // The demo's models are not part of the package.
           copyPublicDir: false,
           sourcemap: true,
-          lib: { entry: 'src/index.ts', formats: ['es'], fileName: () => 'index.js' },
-          rollupOptions: { external: (id: string) => dependencies.some((d) => id === d || id.startsWith(`${d}/`)) },
+          lib: { entry: { index: ENTRIES['alchemy-ao'], three: ENTRIES['alchemy-ao/three'], 'three-postprocessing': ENTRIES['alchemy-ao/three/postprocessing'] }, formats: ['es'], fileName: (_format, name) => `${name}.js` },
+          rollupOptions: { external: (id: string) => external.some((d) => id === d || id.startsWith(`${d}/`)) },
         }
       : mode === 'render-page'
         ? { outDir: fileURLToPath(new URL('./dist/cli/render', import.meta.url)), emptyOutDir: true }

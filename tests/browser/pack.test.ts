@@ -41,6 +41,9 @@ describe('npm pack', () => {
     expect(manifest.type).toBe('module');
     expect(manifest.sideEffects).toBe(false);
     expect(manifest.exports['.']).toEqual({ types: './dist/index.d.ts', import: './dist/index.js' });
+    expect(manifest.exports['./three']).toEqual({ types: './dist/three/index.d.ts', import: './dist/three.js' });
+    expect(manifest.exports['./three/postprocessing']).toEqual({ types: './dist/three/postprocessing.d.ts', import: './dist/three-postprocessing.js' });
+    for (const f of ['dist/three.js', 'dist/three-postprocessing.js', 'dist/three/index.d.ts', 'dist/three/postprocessing.d.ts']) expect(files).toContain(f);
     expect(files).toContain('dist/index.js');
     expect(files).toContain('dist/index.d.ts');
     expect(files.some((f) => /^dist\/assets\/parse-worker-.*\.js$/.test(f))).toBe(true);
@@ -48,38 +51,46 @@ describe('npm pack', () => {
     expect(files).not.toContain('index.html');
   });
 
-  it('declares as runtime dependencies exactly the packages dist/ imports (no GUI, nothing only the demo uses)', () => {
-    const manifest = JSON.parse(readFileSync(join(repoRoot, 'package.json'), 'utf8')) as { dependencies: Record<string, string> };
+  it('declares as runtime dependencies exactly the packages the core imports, and three and postprocessing as optional peers of the three.js entries only', () => {
+    const manifest = JSON.parse(readFileSync(join(repoRoot, 'package.json'), 'utf8')) as { dependencies: Record<string, string>; peerDependencies: Record<string, string>; peerDependenciesMeta: Record<string, { optional?: boolean }> };
+    const importsOf = (selected: string[]) => {
+      const imported = new Set<string>();
+      for (const file of selected) {
+        const text = readFileSync(join(repoRoot, file), 'utf8');
+        for (const m of text.matchAll(/(?:\bfrom\s*|\bimport\s*\(?\s*)["']([^"'./][^"']*)["']/g)) imported.add(m[1]!.startsWith('@') ? m[1]!.split('/').slice(0, 2).join('/') : m[1]!.split('/')[0]!);
+      }
+      return [...imported].sort();
+    };
     const bundled = files.filter((f) => /^dist\/.*\.js$/.test(f) && !f.startsWith('dist/cli/'));
-    const imported = new Set<string>();
-    for (const file of bundled) {
-      const text = readFileSync(join(repoRoot, file), 'utf8');
-      for (const m of text.matchAll(/(?:\bfrom\s*|\bimport\s*\(?\s*)["']([^"'./][^"']*)["']/g)) imported.add(m[1]!.startsWith('@') ? m[1]!.split('/').slice(0, 2).join('/') : m[1]!.split('/')[0]!);
-    }
-    expect(imported.size).toBeGreaterThan(0);
-    expect([...imported].sort()).toEqual(Object.keys(manifest.dependencies).sort());
+    const threeFiles = bundled.filter((f) => /^dist\/three[-.]/.test(f));
+    const core = bundled.filter((f) => !threeFiles.includes(f));
+    expect(threeFiles.length).toBeGreaterThanOrEqual(2);
+    expect(importsOf(core)).toEqual(Object.keys(manifest.dependencies).sort());
+    // The three.js entries import the core by its name (one copy of it in the app), three, and pmndrs postprocessing.
+    expect(importsOf(threeFiles)).toEqual(['alchemy-ao', 'postprocessing', 'three']);
+    for (const peer of ['three', 'postprocessing']) expect(manifest.peerDependenciesMeta[peer]?.optional, peer).toBe(true);
     expect(manifest.dependencies).not.toHaveProperty('lil-gui');
+    expect(manifest.dependencies).not.toHaveProperty('three');
   });
 
-  it(`stays within its size budget (minified + gzip: index ${BUDGET.index / 1024} KiB, worker ${BUDGET.worker / 1024} KiB)`, async () => {
+  it(`stays within its size budget (minified + gzip: index ${BUDGET.index / 1024} KiB, worker ${BUDGET.worker / 1024} KiB, the three.js entries ${BUDGET.three / 1024} KiB)`, async () => {
     const sizes = await measure();
     const index = sizes.find((s) => s.file === 'index.js')!;
     const worker = sizes.find((s) => s.file.startsWith('assets/parse-worker'))!;
+    const three = sizes.filter((s) => /^three[-.]/.test(s.file));
     expect(index.minGzip, JSON.stringify(sizes)).toBeLessThanOrEqual(BUDGET.index);
     expect(worker.minGzip, JSON.stringify(sizes)).toBeLessThanOrEqual(BUDGET.worker);
+    expect(three.length).toBeGreaterThanOrEqual(2);
+    expect(three.reduce((sum, s) => sum + s.minGzip, 0), JSON.stringify(three)).toBeLessThanOrEqual(BUDGET.three);
   });
 
   it('installs into a fresh project, bundles with Vite there, and renders AO in Chromium', async () => {
-    const app = join(work, 'app');
-    mkdirSync(app);
-    writeFileSync(join(app, 'package.json'), JSON.stringify({ name: 'consumer', private: true, type: 'module', dependencies: { 'alchemy-ao': `file:${tarball}` } }));
-    execFileSync('npm', ['install', '--no-audit', '--no-fund', '--prefer-offline', '--ignore-scripts'], { cwd: app, stdio: 'pipe' });
+    const app = createApp('app', {});
     // The command-line renderer is installed as a bin with its page beside it.
     expect(execFileSync(join(app, 'node_modules/.bin/alchemy-ao'), ['--help'], { encoding: 'utf8' })).toMatch(/^usage: alchemy-ao render/);
     expect(files).toContain('dist/cli/render/index.html');
-    writeFileSync(join(app, 'index.html'), '<!doctype html><link rel="icon" href="data:,"><canvas id="c" width="128" height="128"></canvas><script type="module" src="./main.js"></script>');
-    writeFileSync(
-      join(app, 'main.js'),
+    const result = await runApp<{ min: number; error: number; triangles: number | string }>(
+      app,
       `import { createPipeline, createGpuScene, buildRoom, orbitCamera, ROOM, defaultParams, loadObj } from 'alchemy-ao';
       const gl = document.getElementById('c').getContext('webgl2');
       const pipeline = createPipeline(gl, 128, 128);
@@ -94,32 +105,106 @@ describe('npm pack', () => {
       const model = await loadObj(url + '#tiny.obj').catch((e) => ({ error: String(e) }));
       window.result = { min, error: gl.getError(), triangles: model.mesh ? model.mesh.groups[0].indices.length / 3 : model.error };`,
     );
-    await build({ root: app, configFile: false, logLevel: 'error', build: { outDir: join(app, 'dist') } });
-    const types: Record<string, string> = { '.html': 'text/html', '.js': 'text/javascript' };
-    const server = createServer((req, res) => {
-      const path = join(app, 'dist', (req.url ?? '/').split('?')[0] === '/' ? 'index.html' : req.url!.split('?')[0]!);
-      let body: Buffer;
-      try {
-        body = readFileSync(path);
-      } catch {
-        res.writeHead(404).end();
-        return;
-      }
-      res.writeHead(200, { 'content-type': types[extname(path)] ?? 'application/octet-stream' }).end(body);
-    });
-    await new Promise<void>((resolve) => server.listen(0, '127.0.0.1', resolve));
-    const port = (server.address() as { port: number }).port;
-    const { page, problems } = await openPage(session.browser, `http://127.0.0.1:${port}/`, { width: 128, height: 128 });
-    try {
-      await page.waitForFunction(() => 'result' in window, { timeout: 120_000 });
-      const result = await page.evaluate(() => (window as unknown as { result: { min: number; error: number; triangles: number | string } }).result);
-      expect(result.error).toBe(0);
-      expect(result.min).toBeLessThan(0.7);
-      expect(result.triangles).toBe(1);
-      expect(problems.errors, JSON.stringify(problems.errors)).toEqual([]);
-    } finally {
-      await page.close();
-      server.close();
+    expect(result.error).toBe(0);
+    expect(result.min).toBeLessThan(0.7);
+    expect(result.triangles).toBe(1);
+  }, 300_000);
+
+  it('alchemy-ao/three: a three.js app with three and postprocessing installs, bundles and draws AO with both passes', async () => {
+    const app = createApp('three-app', { three: THREE_VERSION, postprocessing: POSTPROCESSING_VERSION });
+    const result = await runApp<{ three: number[]; pmndrs: number[]; error: number }>(
+      app,
+      `import * as THREE from 'three';
+      import { EffectComposer as ThreeComposer } from 'three/addons/postprocessing/EffectComposer.js';
+      import { EffectComposer } from 'postprocessing';
+      import { buildRoom, orbitEye, ROOM } from 'alchemy-ao';
+      import { AlchemyAOPass } from 'alchemy-ao/three';
+      import { AlchemyAOPostPass } from 'alchemy-ao/three/postprocessing';
+      const canvas = document.getElementById('c');
+      const renderer = new THREE.WebGLRenderer({ canvas, preserveDrawingBuffer: true });
+      renderer.setSize(128, 128, false);
+      const room = buildRoom();
+      const geometry = new THREE.BufferGeometry();
+      geometry.setAttribute('position', new THREE.BufferAttribute(room.positions, 3));
+      geometry.setAttribute('normal', new THREE.BufferAttribute(room.normals, 3));
+      geometry.setIndex(new THREE.BufferAttribute(new Uint32Array(room.groups.flatMap((g) => Array.from(g.indices))), 1));
+      const scene = new THREE.Scene();
+      scene.add(new THREE.Mesh(geometry, new THREE.MeshLambertMaterial({ side: THREE.DoubleSide })), new THREE.AmbientLight(0xffffff, 2));
+      const camera = new THREE.PerspectiveCamera(ROOM.orbit.fovY, 1, 0.5, 40);
+      camera.position.fromArray(orbitEye(ROOM.orbit));
+      camera.lookAt(...ROOM.orbit.target);
+      camera.updateMatrixWorld();
+      const gl = renderer.getContext();
+      // The obscurance itself (display 'ao') at the corner and on the open floor.
+      const read = () => ['corner', 'openFloor'].map((name) => {
+        const p = new THREE.Vector3(...ROOM.probes[name]).project(camera);
+        const pixel = new Uint8Array(4);
+        gl.readPixels(Math.floor((p.x * 0.5 + 0.5) * 128), Math.floor((p.y * 0.5 + 0.5) * 128), 1, 1, gl.RGBA, gl.UNSIGNED_BYTE, pixel);
+        return pixel[0] / 255;
+      });
+      const three = new ThreeComposer(renderer);
+      const pass = new AlchemyAOPass(scene, camera, 128, 128);
+      pass.configuration.displayMode = 'ao';
+      three.addPass(pass);
+      three.render();
+      const threeProbes = read();
+      pass.dispose();
+      const pmndrs = new EffectComposer(renderer);
+      const post = new AlchemyAOPostPass(scene, camera, 128, 128);
+      post.configuration.displayMode = 'ao';
+      pmndrs.addPass(post);
+      pmndrs.render();
+      window.result = { three: threeProbes, pmndrs: read(), error: gl.getError() };`,
+    );
+    expect(result.error).toBe(0);
+    for (const [corner, floor] of [result.three, result.pmndrs] as [number, number][]) {
+      expect(floor, JSON.stringify(result)).toBeGreaterThan(0.9);
+      expect(corner, JSON.stringify(result)).toBeLessThan(floor - 0.15);
     }
   }, 300_000);
 });
+
+/** The versions the three.js app installs: the ones this repository develops against. */
+const devVersion = (name: string) => (JSON.parse(readFileSync(join(repoRoot, 'node_modules', name, 'package.json'), 'utf8')) as { version: string }).version;
+const THREE_VERSION = devVersion('three');
+const POSTPROCESSING_VERSION = devVersion('postprocessing');
+
+/** A fresh npm project in the work folder with the packed tarball and `dependencies` installed. */
+function createApp(name: string, dependencies: Record<string, string>): string {
+  const app = join(work, name);
+  mkdirSync(app);
+  writeFileSync(join(app, 'package.json'), JSON.stringify({ name: 'consumer', private: true, type: 'module', dependencies: { 'alchemy-ao': `file:${tarball}`, ...dependencies } }));
+  execFileSync('npm', ['install', '--no-audit', '--no-fund', '--prefer-offline', '--ignore-scripts'], { cwd: app, stdio: 'pipe' });
+  return app;
+}
+
+/** Bundles `main` (a module that sets window.result) with Vite in `app`, serves the bundle, and returns what it set; fails on any page error. */
+async function runApp<T>(app: string, main: string): Promise<T> {
+  writeFileSync(join(app, 'index.html'), '<!doctype html><link rel="icon" href="data:,"><canvas id="c" width="128" height="128"></canvas><script type="module" src="./main.js"></script>');
+  writeFileSync(join(app, 'main.js'), main);
+  await build({ root: app, configFile: false, logLevel: 'error', build: { outDir: join(app, 'dist') } });
+  const types: Record<string, string> = { '.html': 'text/html', '.js': 'text/javascript' };
+  const server = createServer((req, res) => {
+    const path = join(app, 'dist', (req.url ?? '/').split('?')[0] === '/' ? 'index.html' : req.url!.split('?')[0]!);
+    let body: Buffer;
+    try {
+      body = readFileSync(path);
+    } catch {
+      res.writeHead(404).end();
+      return;
+    }
+    res.writeHead(200, { 'content-type': types[extname(path)] ?? 'application/octet-stream' }).end(body);
+  });
+  await new Promise<void>((resolve) => server.listen(0, '127.0.0.1', resolve));
+  const port = (server.address() as { port: number }).port;
+  const { page, problems } = await openPage(session.browser, `http://127.0.0.1:${port}/`, { width: 128, height: 128 });
+  try {
+    await page.waitForFunction(() => 'result' in window, { timeout: 120_000 });
+    const result = await page.evaluate(() => (window as unknown as { result: T }).result);
+    expect(problems.errors, JSON.stringify(problems.errors)).toEqual([]);
+    return result as T;
+  } finally {
+    await page.close();
+    server.close();
+  }
+}
