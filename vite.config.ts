@@ -72,7 +72,8 @@ export default defineConfig(({ mode }) => ({
         }
       : mode === 'render-page'
         ? { outDir: fileURLToPath(new URL('./dist/cli/render', import.meta.url)), emptyOutDir: true }
-        : { outDir: 'dist-demo', sourcemap: true },
+        : // The demo links to the three.js example, so it is built beside it.
+          { outDir: 'dist-demo', sourcemap: true, rollupOptions: { input: { main: fileURLToPath(new URL('./index.html', import.meta.url)), three: fileURLToPath(new URL('./examples/three/index.html', import.meta.url)) } } },
   test: {
     projects: [
       {

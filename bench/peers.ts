@@ -1,7 +1,8 @@
 /**
  * The peers a user would pick instead of alchemy-ao, on the same geometry and camera as
  * bench/main.ts: three.js GTAOPass, SAOPass and SSAOPass, and N8AO, each in three's
- * EffectComposer after a RenderPass, at their own defaults. Timed as whole frames (GPU timer
+ * EffectComposer after a RenderPass, at their own defaults; and alchemy-ao's own three.js pass
+ * (alchemy-ao/three) in both its modes, in the same composer on the same three scene. Timed as whole frames (GPU timer
  * query around composer.render, and readPixels-synced wall time), because their passes are not
  * ours to split. window.alchemyPeers is what bench/run.ts calls.
  */
@@ -13,12 +14,12 @@ import { SAOPass } from 'three/examples/jsm/postprocessing/SAOPass.js';
 import { SSAOPass } from 'three/examples/jsm/postprocessing/SSAOPass.js';
 import { OutputPass } from 'three/examples/jsm/postprocessing/OutputPass.js';
 import { N8AOPass } from 'n8ao';
+import { AlchemyAOPass } from 'alchemy-ao/three';
 import { buildRoom, createGpuTimer, orbitCamera, orbitEye, ROOM } from 'alchemy-ao';
 import { canvasToPngBase64 } from '../harness/in-page/encode.js';
 import { settleTimer } from '../harness/in-page/timing.js';
+import { PEERS, type Peer } from './peer-names.js';
 
-export const PEERS = ['plain render', 'three GTAOPass', 'three SAOPass', 'three SSAOPass', 'N8AO default', 'N8AO 8 samples'] as const;
-type Peer = (typeof PEERS)[number];
 
 const canvas = document.getElementById('canvas') as HTMLCanvasElement;
 let renderer: THREE.WebGLRenderer | undefined;
@@ -56,9 +57,10 @@ const api = {
     composer = new EffectComposer(renderer);
     composer.setPixelRatio(1);
     composer.setSize(width, height);
-    // N8AOPass renders the scene itself ("N8AOPass replaces RenderPass", its README); the others
-    // post-process a RenderPass's frame.
-    if (!peer.startsWith('N8AO')) composer.addPass(new RenderPass(scene, camera));
+    // N8AOPass renders the scene itself ("N8AOPass replaces RenderPass", its README), and so does
+    // AlchemyAOPass; the others post-process a RenderPass's frame.
+    const rendersScene = peer.startsWith('N8AO') || peer.startsWith('alchemy-ao');
+    if (!rendersScene) composer.addPass(new RenderPass(scene, camera));
     aoOnly = undefined;
     if (peer === 'three GTAOPass') {
       const pass = new GTAOPass(scene, camera, width, height);
@@ -80,6 +82,11 @@ const api = {
       }
       composer.addPass(pass);
       aoOnly = () => (pass.configuration.renderMode = 1);
+    } else if (peer.startsWith('alchemy-ao')) {
+      const pass = new AlchemyAOPass(scene, camera, width, height);
+      pass.configuration.mode = peer.endsWith('indirect') ? 'indirect' : 'multiply';
+      composer.addPass(pass);
+      aoOnly = () => (pass.configuration.displayMode = 'ao');
     }
     composer.addPass(new OutputPass());
   },

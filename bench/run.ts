@@ -35,6 +35,7 @@ import { rmse, srgbToLinear } from '../harness/metrics.js';
 import { groundTruthAt, pointsAt } from '../harness/truth/reference.js';
 import { launchBrowser, openPage, startDemoServer, withoutKnownSceneNoise } from '../harness/browser.js';
 import { repoRoot, sharedModelsDir } from '../harness/paths.js';
+import { PEERS as PEER_NAMES } from './peer-names.js';
 
 /** Exported as types only (scripts/docs.ts reads bench.json with them). */
 export interface Stat {
@@ -144,7 +145,7 @@ const configs: { config: string; patch: Partial<Params>; samples?: number; filte
 ].filter((c) => !only || c.config.includes(only));
 
 /** The peers run on the built-in room only: their pages build it themselves, as three meshes. */
-const ALL_PEERS = ['plain render', 'three GTAOPass', 'three SAOPass', 'three SSAOPass', 'N8AO default', 'N8AO 8 samples'];
+const ALL_PEERS: readonly string[] = PEER_NAMES;
 const peerFilter = option('peers');
 const PEERS = peerFilter ? ALL_PEERS.filter((p) => peerFilter.split(',').some((name) => p.includes(name))) : ALL_PEERS;
 const withPeers = !flag('no-peers');

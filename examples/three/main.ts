@@ -1,64 +1,73 @@
-// alchemy-ao in a three.js scene: three renders the scene into a render target with a depth
-// texture, alchemy-ao reads that depth texture (normals reconstructed) with three's projection
-// matrix, and the obscurance is multiplied over three's frame. ?ortho: orthographic camera.
+// alchemy-ao in a three.js app: AlchemyAOPass in place of the RenderPass, then three's
+// OutputPass. The select switches between AO multiplied over the frame (what a post-process AO
+// does) and AO on indirect light only (three's lit materials take it as their ambient-occlusion
+// term: the sunlit floor keeps its sunlight). Query: ?mode=indirect, ?display=ao|off|split,
+// ?ortho (an orthographic camera), ?test (256 x 256).
 import * as THREE from 'three';
-import { buildRoom, createAOOnly, orbitEye, ROOM } from 'alchemy-ao';
+import { EffectComposer } from 'three/addons/postprocessing/EffectComposer.js';
+import { OutputPass } from 'three/addons/postprocessing/OutputPass.js';
+import { buildRoom, orbitEye, ROOM } from 'alchemy-ao';
+import { AlchemyAOPass, DISPLAY_MODES, MODES, type DisplayMode, type Mode } from 'alchemy-ao/three';
 
 const canvas = document.getElementById('canvas') as HTMLCanvasElement;
+const query = new URLSearchParams(location.search);
+// ?test: the size the browser tests render at (SwiftShader draws on the CPU).
+if (query.has('test')) canvas.width = canvas.height = 256;
 const { width, height } = canvas;
 const renderer = new THREE.WebGLRenderer({ canvas, antialias: false, preserveDrawingBuffer: true });
-const gl = renderer.getContext() as WebGL2RenderingContext;
+renderer.setPixelRatio(1);
+renderer.setSize(width, height, false);
+renderer.shadowMap.enabled = true;
 
-// A three scene: the built-in room as one BufferGeometry in an unlit grey, so the frame shows AO.
+// The built-in room as three geometry, in a lit material, with a sky and a sun that casts shadows.
 const room = buildRoom();
 const geometry = new THREE.BufferGeometry();
 geometry.setAttribute('position', new THREE.BufferAttribute(room.positions, 3));
+geometry.setAttribute('normal', new THREE.BufferAttribute(room.normals, 3));
 geometry.setIndex(new THREE.BufferAttribute(new Uint32Array(room.groups.flatMap((g) => Array.from(g.indices))), 1));
 const scene = new THREE.Scene();
-scene.add(new THREE.Mesh(geometry, new THREE.MeshBasicMaterial({ color: new THREE.Color().setScalar(0.8), side: THREE.DoubleSide })));
+scene.background = new THREE.Color(0x20242c);
+const mesh = new THREE.Mesh(geometry, new THREE.MeshStandardMaterial({ color: 0xd8d4cc, roughness: 0.9, side: THREE.DoubleSide }));
+mesh.castShadow = mesh.receiveShadow = true;
+scene.add(mesh);
+scene.add(new THREE.HemisphereLight(0xcfe0ff, 0x806850, 1.6));
+const sun = new THREE.DirectionalLight(0xfff2dd, 2.2);
+sun.position.set(6, 10, 5);
+sun.castShadow = true;
+sun.shadow.mapSize.set(1024, 1024);
+Object.assign(sun.shadow.camera, { left: -8, right: 8, top: 8, bottom: -8, near: 1, far: 30 });
+scene.add(sun);
 
-const ortho = new URLSearchParams(location.search).has('ortho');
-const camera = ortho ? new THREE.OrthographicCamera(-8, 8, 8, -8, 0.5, 40) : new THREE.PerspectiveCamera(ROOM.orbit.fovY, width / height, 0.5, 40);
+const camera = query.has('ortho') ? new THREE.OrthographicCamera(-8 * (width / height), 8 * (width / height), 8, -8, 0.5, 40) : new THREE.PerspectiveCamera(ROOM.orbit.fovY, width / height, 0.5, 40);
 camera.position.fromArray(orbitEye(ROOM.orbit) as unknown as number[]);
 camera.lookAt(...ROOM.orbit.target);
 camera.updateMatrixWorld();
 
-// three renders depth into a texture it owns; alchemy-ao reads the WebGLTexture behind it.
-const target = new THREE.WebGLRenderTarget(width, height, { depthTexture: new THREE.DepthTexture(width, height), depthBuffer: true });
-const ao = createAOOnly(gl, { width, height });
+const composer = new EffectComposer(renderer);
+composer.setPixelRatio(1);
+composer.setSize(width, height);
+const pass = new AlchemyAOPass(scene, camera, width, height);
+pass.configuration.mode = (query.get('mode') as Mode) ?? 'multiply';
+pass.configuration.displayMode = (query.get('display') as DisplayMode) ?? 'combined';
+composer.addPass(pass);
+composer.addPass(new OutputPass());
 
-// Multiplies the AO over the canvas: one full-screen triangle with blend DST_COLOR x ZERO.
-const compile = (type: number, source: string) => {
-  const shader = gl.createShader(type)!;
-  gl.shaderSource(shader, source);
-  gl.compileShader(shader);
-  return shader;
-};
-const multiply = gl.createProgram()!;
-gl.attachShader(multiply, compile(gl.VERTEX_SHADER, '#version 300 es\nvoid main() { gl_Position = vec4(vec2(gl_VertexID & 1, gl_VertexID >> 1) * 4.0 - 1.0, 0.0, 1.0); }'));
-gl.attachShader(multiply, compile(gl.FRAGMENT_SHADER, '#version 300 es\nprecision highp float; uniform sampler2D uAO; out vec4 color;\nvoid main() { color = vec4(vec3(texelFetch(uAO, ivec2(gl_FragCoord.xy), 0).r), 1.0); }'));
-gl.linkProgram(multiply);
+// The switch: a select per setting, from the pass's own lists.
+function select<T extends string>(label: string, options: readonly T[], value: T, onChange: (value: T) => void) {
+  const element = document.createElement('select');
+  element.setAttribute('aria-label', label);
+  for (const option of options) element.add(new Option(`${label}: ${option}`, option, false, option === value));
+  element.addEventListener('change', () => {
+    onChange(element.value as T);
+    frame();
+  });
+  document.getElementById('controls')!.append(element);
+}
+select('AO on', MODES, pass.configuration.mode, (mode) => (pass.configuration.mode = mode));
+select('show', DISPLAY_MODES, pass.configuration.displayMode, (display) => (pass.configuration.displayMode = display));
 
 function frame() {
-  renderer.setRenderTarget(target);
-  renderer.render(scene, camera);
-  renderer.setRenderTarget(null);
-  renderer.render(scene, camera);
-
-  const depth = (renderer.properties.get(target.depthTexture!) as { __webglTexture: WebGLTexture }).__webglTexture;
-  const obscurance = ao.render({ depth, projection: camera.projectionMatrix.elements });
-  gl.bindFramebuffer(gl.FRAMEBUFFER, null);
-  gl.viewport(0, 0, width, height);
-  gl.disable(gl.DEPTH_TEST);
-  gl.enable(gl.BLEND);
-  gl.blendFunc(gl.DST_COLOR, gl.ZERO);
-  gl.useProgram(multiply);
-  gl.activeTexture(gl.TEXTURE0);
-  gl.bindTexture(gl.TEXTURE_2D, obscurance);
-  gl.uniform1i(gl.getUniformLocation(multiply, 'uAO'), 0);
-  gl.drawArrays(gl.TRIANGLES, 0, 3);
-  gl.disable(gl.BLEND);
-  renderer.resetState(); // three tracks GL state; tell it we touched it
+  composer.render();
 }
 
 /** Window pixel of a world point, for the test that checks this example. */
@@ -68,4 +77,4 @@ function project(point: [number, number, number]): [number, number] {
 }
 
 frame();
-Object.assign(window, { example: { project, frame, probes: ROOM.probes, glError: gl.getError(), dispose: () => ao.dispose() } });
+Object.assign(window, { example: { project, frame, pass, probes: ROOM.probes, glError: renderer.getContext().getError(), dispose: () => pass.dispose() } });

@@ -1,6 +1,6 @@
 /**
- * The package as another app uses it: the AO-only mode in a plain twgl app (perspective and
- * orthographic), every GL object deleted by dispose, 2,000 frames of changing settings without a
+ * The package as another app uses it: the AO-only mode in a plain twgl app and AlchemyAOPass in a
+ * three.js app (perspective and orthographic), every GL object deleted by dispose, 2,000 frames of changing settings without a
  * GL error or a growing object count, and nothing user-supplied reaching the page as HTML.
  */
 import { describe, expect, inject, it } from 'vitest';
@@ -17,9 +17,9 @@ async function openExample(example: string, query: string) {
   return { page, problems };
 }
 
-describe('AO-only mode in other apps: plain WebGL2 + twgl (examples/twgl), three.js (examples/three)', () => {
-  for (const [example, label, query] of [['twgl', 'perspective', ''], ['twgl', 'orthographic', '?ortho'], ['three', 'perspective', ''], ['three', 'orthographic', '?ortho']] as const) {
-    it(`${example}, ${label}: darkens the room's corner from the app's depth buffer alone, and leaves open floor lit`, async () => {
+describe('the examples: the AO-only mode in a plain WebGL2 + twgl app (examples/twgl), AlchemyAOPass in a three.js app (examples/three, showing the obscurance)', () => {
+  for (const [example, label, query] of [['twgl', 'perspective', ''], ['twgl', 'orthographic', '?ortho'], ['three', 'perspective', '?test&display=ao'], ['three', 'orthographic', '?test&display=ao&ortho']] as const) {
+    it(`${example}, ${label}: darkens the room's corner and leaves open floor lit`, async () => {
       const { page, problems } = await openExample(example, query);
       try {
         const result = await page.evaluate(() => {
@@ -36,7 +36,8 @@ describe('AO-only mode in other apps: plain WebGL2 + twgl (examples/twgl), three
           return { corner: read(example.probes.corner!), floor: read(example.probes.openFloor!), glError: example.glError };
         });
         expect(result.glError).toBe(0);
-        // The example shows 0.8 * AO: open floor reads 0.8 * AO with AO above 0.95 (the pipeline
+        // The twgl example shows 0.8 * AO, the three example A itself, sRGB-encoded by its output
+        // pass (which only raises it): open floor reads at least 0.8 * AO with AO above 0.95 (the pipeline
         // test's bound: the probe lies 1.6 r in front of the back wall, and the screen-space disk of
         // radius r, facing a camera 30 degrees above the floor, reaches 2 r along the floor and
         // so sees the wall's foot), the corner at least 0.8 * 0.15 less.
