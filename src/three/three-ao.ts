@@ -63,11 +63,12 @@ function checkSize(width: unknown, height: unknown, where: string): [number, num
   return [Math.round(width as number), Math.round(height as number)];
 }
 
+/** The scene from the camera with AO, into a render target or the canvas; see the module comment. */
 export class ThreeAO {
   /** The settings (see settings.ts): assign to change; a bad value throws and changes nothing. */
   readonly configuration: AOConfiguration;
   private readonly settings: Configuration;
-  private readonly ao: AOOnly;
+  private ao: AOOnly;
   private readonly prepass: WebGLRenderTarget;
   private readonly prepassMaterials: Record<Side, ShaderMaterial>;
   private readonly hidden = new MeshBasicMaterial({ visible: false });
@@ -93,7 +94,7 @@ export class ThreeAO {
     const gl = renderer.getContext();
     if (typeof WebGL2RenderingContext === 'undefined' || !(gl instanceof WebGL2RenderingContext)) throw new TypeError('alchemy-ao/three: the renderer must be a WebGLRenderer on a WebGL2 context');
     const [w, h] = checkSize(width, height, 'size');
-    this.ao = createAOOnly(gl, { width: w, height: h, normalEncoding: 'unit', depthEncoding: 'view-z' });
+    this.ao = this.createObscurance(w, h);
     this.settings = settings;
     this.configuration = settings.values;
     this.prepass = new WebGLRenderTarget(w, h, { count: 2, depthBuffer: true, minFilter: NearestFilter, magFilter: NearestFilter, generateMipmaps: false });
@@ -145,11 +146,21 @@ export class ThreeAO {
 
   /**
    * Renders the scene with AO into `target` (null: the canvas), cleared first when `clear`.
-   * Throws after dispose.
+   * Throws after dispose. While the context is lost it draws nothing; after it is restored,
+   * three re-creates its own objects and this its passes.
    */
   render(target: WebGLRenderTarget | null, clear = true): void {
     if (this.disposed) throw new Error('alchemy-ao/three: render after dispose');
     const { renderer, configuration: c } = this;
+    const gl = renderer.getContext();
+    if (gl.isContextLost()) return;
+    const last = this.aoTexture.sourceTexture as WebGLTexture | null;
+    if (last && !gl.isTexture(last)) {
+      // The context was lost and restored since the last frame: the passes' objects went with
+      // it (deleting them now would be a GL error), so they are made again, as at creation.
+      this.ao = this.createObscurance(this.prepass.width, this.prepass.height);
+      this.aoTexture.sourceTexture = null;
+    }
     const autoClear = renderer.autoClear;
     renderer.autoClear = false;
     // three's state cache may not be the context's state (another renderer or library drew on
@@ -199,6 +210,10 @@ export class ThreeAO {
     this.hidden.dispose();
     this.composite.dispose();
     this.quad.geometry.dispose();
+  }
+
+  private createObscurance(width: number, height: number): AOOnly {
+    return createAOOnly(this.renderer.getContext() as WebGL2RenderingContext, { width, height, normalEncoding: 'unit', depthEncoding: 'view-z' });
   }
 
   /** The pre-pass and the obscurance; leaves the AO texture in `aoTexture`. */

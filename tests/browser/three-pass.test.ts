@@ -27,12 +27,14 @@ type Probes = { corner: number; openFloor: number };
 interface Api {
   revision: string;
   setup(options: Setup): Promise<void>;
+  useComposer(composer: NonNullable<Setup['composer']>): void;
   configure(patch: Record<string, unknown>): string | null;
   probes(patch?: Record<string, unknown>): Probes;
   plain(): number;
   checksum(): number;
   frame(): void;
   glError(): number;
+  loseAndRestoreContext(): Promise<void>;
   resize(width: number, height: number): void;
   live(): GlLive;
   capabilities(): { logarithmicDepthBuffer: boolean; reversedDepthBuffer: boolean };
@@ -61,7 +63,7 @@ async function aoAt(call: Awaited<ReturnType<typeof openThreePage>>['call'], pat
   return { corner: on.corner / off.corner, openFloor: on.openFloor / off.openFloor, on, off };
 }
 
-function suite(label: string, composers: Setup['composer'][], serve: () => { url: string }, full: boolean, revision?: string) {
+function suite(label: string, composers: NonNullable<Setup['composer']>[], serve: () => { url: string }, full: boolean, revision?: string) {
   describe(label, () => {
     let opened: Awaited<ReturnType<typeof openThreePage>>;
     beforeAll(async () => {
@@ -75,6 +77,8 @@ function suite(label: string, composers: Setup['composer'][], serve: () => { url
 
     for (const composer of composers) {
       describe(`${composer === 'three' ? "three's EffectComposer (AlchemyAOPass)" : "pmndrs postprocessing's EffectComposer (AlchemyAOPostPass)"}`, () => {
+        // Every setup below builds this composer unless it names one.
+        beforeAll(() => opened.call((api, c: NonNullable<Setup['composer']>) => api.useComposer(c), composer));
         it('multiply: an open floor stays within 0.02 of unoccluded; the inside corner is darker than the floor beside it', async () => {
           await opened.call((api, c: Setup['composer']) => api.setup({ composer: c }), composer);
           const ao = await aoAt(opened.call);
@@ -110,97 +114,106 @@ function suite(label: string, composers: Setup['composer'][], serve: () => { url
           expect(Math.abs(inverted.corner - (1 - direct.corner)), JSON.stringify({ inverted, direct })).toBeLessThanOrEqual(2 / 255);
           expect(Math.abs(inverted.openFloor - (1 - direct.openFloor)), JSON.stringify({ inverted, direct })).toBeLessThanOrEqual(2 / 255);
         });
-      });
-    }
+        it("hands three its state back: three's own render of the scene after the pass equals the one before", async () => {
+          const { before, after, glError } = await opened.call(async (api) => {
+            await api.setup({ lights: 'both', textured: true });
+            const before = api.plain();
+            api.probes({ mode: 'multiply', displayMode: 'combined' });
+            api.probes({ mode: 'indirect', displayMode: 'split' });
+            api.probes({ mode: 'multiply', displayMode: 'ao' });
+            return { before, after: api.plain(), glError: api.glError() };
+          });
+          expect(glError).toBe(0);
+          expect(after).toBe(before);
+          // Inside the pass too: its frame after the AO samples the app's texture, not one of ours.
+          const ao = await aoAt(opened.call);
+          expect(ao.openFloor, JSON.stringify(ao)).toBeGreaterThan(0.98);
+        });
 
-    it("hands three its state back: three's own render of the scene after the pass equals the one before", async () => {
-      const { before, after, glError } = await opened.call(async (api) => {
-        await api.setup({ composer: 'three', lights: 'both', textured: true });
-        const before = api.plain();
-        api.probes({ mode: 'multiply', displayMode: 'combined' });
-        api.probes({ mode: 'indirect', displayMode: 'split' });
-        api.probes({ mode: 'multiply', displayMode: 'ao' });
-        return { before, after: api.plain(), glError: api.glError() };
-      });
-      expect(glError).toBe(0);
-      expect(after).toBe(before);
-      // Inside the pass too: its frame after the AO samples the app's texture, not one of ours.
-      const ao = await aoAt(opened.call);
-      expect(ao.openFloor, JSON.stringify(ao)).toBeGreaterThan(0.98);
-    });
+        it('orthographic camera: the same floor and corner', async () => {
+          await opened.call((api) => api.setup({ camera: 'orthographic' }));
+          const ao = await aoAt(opened.call);
+          expect(ao.openFloor, JSON.stringify(ao)).toBeGreaterThan(0.98);
+          expect(ao.corner, JSON.stringify(ao)).toBeLessThan(ao.openFloor - 0.2);
+        });
 
-    it('orthographic camera: the same floor and corner', async () => {
-      await opened.call((api) => api.setup({ composer: 'three', camera: 'orthographic' }));
-      const ao = await aoAt(opened.call);
-      expect(ao.openFloor, JSON.stringify(ao)).toBeGreaterThan(0.98);
-      expect(ao.corner, JSON.stringify(ao)).toBeLessThan(ao.openFloor - 0.2);
-    });
+        if (!full) return;
 
-    if (!full) return;
+        for (const depth of ['logarithmicDepthBuffer', 'reversedDepthBuffer'] as const) {
+          it(`${depth}: the same AO as a standard depth buffer`, async () => {
+            await opened.call((api) => api.setup({}));
+            const standard = await aoAt(opened.call);
+            await opened.call((api, d: string) => api.setup({ [d]: true }), depth);
+            const capabilities = await opened.call((api) => api.capabilities());
+            // three turns a reversed depth buffer on only where EXT_clip_control exists: SwiftShader has it.
+            expect(capabilities[depth], 'three has it on').toBe(true);
+            const ao = await aoAt(opened.call);
+            expect(Math.abs(ao.corner - standard.corner), JSON.stringify({ ao, standard })).toBeLessThan(0.02);
+            expect(ao.openFloor, JSON.stringify(ao)).toBeGreaterThan(0.98);
+          });
+        }
 
-    for (const depth of ['logarithmicDepthBuffer', 'reversedDepthBuffer'] as const) {
-      it(`${depth}: the same AO as a standard depth buffer`, async () => {
-        await opened.call((api) => api.setup({ composer: 'three' }));
-        const standard = await aoAt(opened.call);
-        await opened.call((api, d: string) => api.setup({ composer: 'three', [d]: true }), depth);
-        const capabilities = await opened.call((api) => api.capabilities());
-        // three turns a reversed depth buffer on only where EXT_clip_control exists: SwiftShader has it.
-        expect(capabilities[depth], 'three has it on').toBe(true);
-        const ao = await aoAt(opened.call);
-        expect(Math.abs(ao.corner - standard.corner), JSON.stringify({ ao, standard })).toBeLessThan(0.02);
-        expect(ao.openFloor, JSON.stringify(ao)).toBeGreaterThan(0.98);
-      });
-    }
+        it('skinned, instanced and morphed meshes occlude where three draws them (the pre-pass uses their transforms)', async () => {
+          const floor: Record<string, number> = {};
+          for (const kind of ['mesh', 'instanced', 'morphed', 'skinned'] as const) {
+            await opened.call((api, k: Setup['neighbour']) => api.setup({ neighbour: k }), kind);
+            floor[kind] = (await aoAt(opened.call)).openFloor;
+          }
+          expect(floor.mesh, JSON.stringify(floor)).toBeLessThan(0.9);
+          for (const kind of ['instanced', 'morphed', 'skinned']) expect(Math.abs(floor[kind]! - floor.mesh!), `${kind}: ${JSON.stringify(floor)}`).toBeLessThan(0.02);
+        });
 
-    it('skinned, instanced and morphed meshes occlude where three draws them (the pre-pass uses their transforms)', async () => {
-      const floor: Record<string, number> = {};
-      for (const kind of ['mesh', 'instanced', 'morphed', 'skinned'] as const) {
-        await opened.call((api, k: Setup['neighbour']) => api.setup({ composer: 'three', neighbour: k }), kind);
-        floor[kind] = (await aoAt(opened.call)).openFloor;
-      }
-      expect(floor.mesh, JSON.stringify(floor)).toBeLessThan(0.9);
-      for (const kind of ['instanced', 'morphed', 'skinned']) expect(Math.abs(floor[kind]! - floor.mesh!), `${kind}: ${JSON.stringify(floor)}`).toBeLessThan(0.02);
-    });
+        it('resize: AO at the new size, corner and floor as before, no GL error', async () => {
+          await opened.call((api) => api.setup({}));
+          const before = await aoAt(opened.call);
+          await opened.call((api) => api.resize(200, 150));
+          const after = await aoAt(opened.call);
+          expect(after.openFloor, JSON.stringify(after)).toBeGreaterThan(0.98);
+          expect(after.corner, JSON.stringify({ before, after })).toBeLessThan(after.openFloor - 0.2);
+          expect(await opened.call((api) => api.glError())).toBe(0);
+        });
 
-    it('resize: AO at the new size, corner and floor as before, no GL error', async () => {
-      await opened.call((api) => api.setup({ composer: 'three' }));
-      const before = await aoAt(opened.call);
-      await opened.call((api) => api.resize(200, 150));
-      const after = await aoAt(opened.call);
-      expect(after.openFloor, JSON.stringify(after)).toBeGreaterThan(0.98);
-      expect(after.corner, JSON.stringify({ before, after })).toBeLessThan(after.openFloor - 0.2);
-      expect(await opened.call((api) => api.glError())).toBe(0);
-    });
+        it('a lost and restored context: nothing drawn while lost, the same AO after, no GL error', async () => {
+          await opened.call((api) => api.setup({}));
+          const before = await aoAt(opened.call);
+          await opened.call((api) => api.loseAndRestoreContext());
+          const after = await aoAt(opened.call);
+          expect(Math.abs(after.corner - before.corner), JSON.stringify({ before, after })).toBeLessThan(0.01);
+          expect(after.openFloor).toBeGreaterThan(0.98);
+          expect(await opened.call((api) => api.glError())).toBe(0);
+        });
 
-    it('transparent objects neither cast nor receive AO unless asked (configuration.transparent)', async () => {
-      // A fully transparent upright panel behind the open-floor probe: drawn, it changes nothing.
-      await opened.call((api) => api.setup({ composer: 'three' }));
-      const without = await aoAt(opened.call);
-      await opened.call((api) => api.setup({ composer: 'three', transparentSlab: true }));
-      const ignored = await aoAt(opened.call);
-      expect(Math.abs(ignored.on.openFloor - without.on.openFloor), JSON.stringify({ ignored, without })).toBeLessThanOrEqual(1 / 255);
-      const asOpaque = await aoAt(opened.call, { transparent: true });
-      expect(asOpaque.openFloor, JSON.stringify(asOpaque)).toBeLessThan(ignored.openFloor - 0.05);
-    });
+        it('transparent objects neither cast nor receive AO unless asked (configuration.transparent)', async () => {
+          // A fully transparent upright panel behind the open-floor probe: drawn, it changes nothing.
+          await opened.call((api) => api.setup({}));
+          const without = await aoAt(opened.call);
+          await opened.call((api) => api.setup({ transparentSlab: true }));
+          const ignored = await aoAt(opened.call);
+          expect(Math.abs(ignored.on.openFloor - without.on.openFloor), JSON.stringify({ ignored, without })).toBeLessThanOrEqual(1 / 255);
+          const asOpaque = await aoAt(opened.call, { transparent: true });
+          expect(asOpaque.openFloor, JSON.stringify(asOpaque)).toBeLessThan(ignored.openFloor - 0.05);
+        });
 
-    for (const mode of ['multiply', 'indirect'] as const) {
-      it(`dispose (${mode}) deletes every GL object the pass created`, async () => {
-        const { baseline, alive, after } = await opened.call(async (api, m: string) => {
-          await api.setup({ composer: 'three', lights: 'both' });
-          api.plain();
-          const baseline = api.live();
-          api.probes({ mode: m, displayMode: 'combined' });
-          api.probes({ mode: m, displayMode: 'split' });
-          const alive = api.live();
-          api.disposePass();
-          // A patched material keeps the program three compiled for it until the material goes:
-          // release the app's materials and draw again, so each has only its own program back.
-          api.disposeMaterials();
-          api.plain();
-          return { baseline, alive, after: api.live() };
-        }, mode);
-        expect(Object.values(alive).reduce((a, b) => a + b, 0)).toBeGreaterThan(Object.values(baseline).reduce((a, b) => a + b, 0) + 5);
-        expect(after).toEqual(baseline);
+        for (const mode of ['multiply', 'indirect'] as const) {
+          it(`dispose (${mode}) deletes every GL object the pass created`, async () => {
+            const { baseline, alive, after } = await opened.call(async (api, m: string) => {
+              await api.setup({ lights: 'both' });
+              api.plain();
+              const baseline = api.live();
+              api.probes({ mode: m, displayMode: 'combined' });
+              api.probes({ mode: m, displayMode: 'split' });
+              const alive = api.live();
+              api.disposePass();
+              // A patched material keeps the program three compiled for it until the material goes:
+              // release the app's materials and draw again, so each has only its own program back.
+              api.disposeMaterials();
+              api.plain();
+              return { baseline, alive, after: api.live() };
+            }, mode);
+            expect(Object.values(alive).reduce((a, b) => a + b, 0)).toBeGreaterThan(Object.values(baseline).reduce((a, b) => a + b, 0) + 5);
+            expect(after).toEqual(baseline);
+          });
+        }
       });
     }
 

@@ -11,7 +11,8 @@ import { buildRoom, orbitCamera, orbitEye, ROOM } from 'alchemy-ao';
 import { AlchemyAOPass, type AOConfiguration } from 'alchemy-ao/three';
 
 export interface Setup {
-  composer: 'three' | 'pmndrs';
+  /** Which composer; the one useComposer named when left out. */
+  composer?: 'three' | 'pmndrs';
   camera?: 'perspective' | 'orthographic';
   lights?: 'ambient' | 'directional' | 'both';
   logarithmicDepthBuffer?: boolean;
@@ -130,8 +131,13 @@ const invert = {
   fragmentShader: 'uniform sampler2D tDiffuse; uniform sampler2D inputBuffer; varying vec2 vUv; void main() { gl_FragColor = vec4(1.0 - texture2D(INPUT, vUv).rgb, 1.0); }',
 };
 
+let defaultComposer: NonNullable<Setup['composer']> = 'three';
+
 const api = {
   revision: THREE.REVISION,
+  useComposer(composer: NonNullable<Setup['composer']>) {
+    defaultComposer = composer;
+  },
   async setup(options: Setup) {
     api.dispose();
     const width = options.width ?? 256;
@@ -147,7 +153,7 @@ const api = {
     scene = roomScene(options.lights ?? 'ambient', options.transparentSlab ?? false, options.textured ?? false, options.neighbour);
     camera = makeCamera(options.camera, width / height);
     const define = (name: string) => ({ ...invert, fragmentShader: invert.fragmentShader.replace('INPUT', name) });
-    if (options.composer === 'three') {
+    if ((options.composer ?? defaultComposer) === 'three') {
       const c = new EffectComposer(renderer);
       c.setPixelRatio(1);
       c.setSize(width, height);
@@ -214,6 +220,19 @@ const api = {
     return { corner: api.read('corner'), openFloor: api.read('openFloor') };
   },
   glError: () => renderer!.getContext().getError(),
+  /** Loses the context and restores it (WEBGL_lose_context); resolves once three has restored it. */
+  async loseAndRestoreContext() {
+    const gl = renderer!.getContext();
+    const extension = gl.getExtension('WEBGL_lose_context')!;
+    const restored = new Promise<void>((resolve) => canvas.addEventListener('webglcontextrestored', () => setTimeout(resolve, 0), { once: true }));
+    const lost = new Promise<void>((resolve) => canvas.addEventListener('webglcontextlost', () => resolve(), { once: true }));
+    extension.loseContext();
+    await lost;
+    // A frame while lost draws nothing and throws nothing.
+    composer!.render();
+    extension.restoreContext();
+    await restored;
+  },
   capabilities: () => ({ logarithmicDepthBuffer: renderer!.capabilities.logarithmicDepthBuffer, reversedDepthBuffer: (renderer!.capabilities as { reversedDepthBuffer?: boolean }).reversedDepthBuffer === true }),
   current: (name: string) => (pass!.configuration as unknown as Record<string, unknown>)[name],
   resize(width: number, height: number) {
