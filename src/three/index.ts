@@ -42,15 +42,18 @@ export class ComposerAO {
     return this.settings.values;
   }
 
+  /** Applies a named preset's AO and filter settings, whole or not at all. */
   setPreset(name: PresetName): void {
     this.settings.setPreset(name);
   }
 
+  /** The drawing-buffer size to render at (the composers pass it). */
   setSize(width: number, height: number): void {
     this.size = [width, height];
     this.ao?.setSize(width, height);
   }
 
+  /** Renders the scene with AO into `target` (null: the canvas); the GL work is created on the first call. */
   render(renderer: WebGLRenderer, target: WebGLRenderTarget | null, clear: boolean): void {
     if (this.ao && this.ao.renderer !== renderer) throw new Error('alchemy-ao/three: the pass was first rendered with another WebGLRenderer; make one pass per renderer');
     this.ao ??= new ThreeAO(renderer, this.scene, this.camera, this.size[0], this.size[1], this.settings);
@@ -59,6 +62,7 @@ export class ComposerAO {
     this.ao.render(target, clear);
   }
 
+  /** Deletes the GL work; a later render creates it again. */
   dispose(): void {
     this.ao?.dispose();
     this.ao = undefined;
@@ -98,18 +102,22 @@ export class AlchemyAOPass extends Pass {
     this.work.camera = camera;
   }
 
+  /** Applies a named preset's AO and filter settings (`PRESETS`), whole or not at all. */
   setPreset(name: PresetName): void {
     this.work.setPreset(name);
   }
 
+  /** Called by the composer with the drawing-buffer size. */
   override setSize(width: number, height: number): void {
     this.work.setSize(width, height);
   }
 
+  /** Called by the composer: the scene with AO into the read buffer, or the canvas when last. */
   override render(renderer: WebGLRenderer, _writeBuffer: WebGLRenderTarget, readBuffer: WebGLRenderTarget): void {
     this.work.render(renderer, this.renderToScreen ? null : readBuffer, this.clear);
   }
 
+  /** Deletes every GL object the pass created and gives patched materials their shaders back. */
   override dispose(): void {
     this.work.dispose();
   }

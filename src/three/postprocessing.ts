@@ -12,6 +12,7 @@ import type { PresetName } from 'alchemy-ao';
 import { ComposerAO } from './index.js';
 import type { AOConfiguration } from './settings.js';
 
+/** Renders `scene` from `camera` with AO, in place of postprocessing's RenderPass; the same configuration as AlchemyAOPass. */
 export class AlchemyAOPostPass extends Pass {
   private readonly work: ComposerAO;
   /** Whether the input buffer is cleared first (as RenderPass's clearPass). */
@@ -23,24 +24,29 @@ export class AlchemyAOPostPass extends Pass {
     this.needsSwap = false;
   }
 
+  /** The AO and filter settings of alchemy-ao's schema, and mode, displayMode, transparent. */
   get configuration(): AOConfiguration {
     return this.work.configuration;
   }
 
+  /** Applies a named preset's AO and filter settings (`PRESETS`), whole or not at all. */
   setPreset(name: PresetName): void {
     this.work.setPreset(name);
   }
 
+  /** Called by the composer with the drawing-buffer size. */
   override setSize(width: number, height: number): void {
     this.work.setSize(width, height);
   }
 
+  /** Called by the composer: the scene with AO into the input buffer, or the canvas when last. */
   override render(renderer: WebGLRenderer, inputBuffer: WebGLRenderTarget | null): void {
     this.work.scene = this.scene;
     this.work.camera = this.camera;
     this.work.render(renderer, this.renderToScreen ? null : inputBuffer, this.clear);
   }
 
+  /** Deletes every GL object the pass created and gives patched materials their shaders back. */
   override dispose(): void {
     this.work.dispose();
     super.dispose();

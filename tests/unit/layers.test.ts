@@ -1,6 +1,7 @@
 /**
  * The layering, read from the imports themselves: the library imports nothing outside src/ and
- * shaders/; pages that run in a browser reach the library through its public entry only; the
+ * shaders/ but its runtime dependencies; the three.js entries (src/three/) sit on the core's
+ * public entry and three's packages, and the core never imports them; pages that run in a browser reach the library through its public entry only; the
  * instruments (tests/, study/, bench/, cli/) share code through harness/ and never import each
  * other; nothing but tests imports tests/. A type-only import is erased at build and counts for
  * nothing here.
@@ -43,7 +44,7 @@ export function importsOf(file: string, text: string): Import[] {
 /** The top-level folder an import lands in ('pkg:name' for a package, 'alchemy-ao' for the public entry). */
 function target(imp: Import): string {
   const s = imp.specifier;
-  if (s === 'alchemy-ao') return 'alchemy-ao';
+  if (s === 'alchemy-ao' || s.startsWith('alchemy-ao/')) return 'alchemy-ao';
   if (!s.startsWith('.')) return `pkg:${s.startsWith('@') ? s.split('/').slice(0, 2).join('/') : s.split('/')[0]!}`;
   const path = relative(repoRoot, resolve(dirname(imp.file), s.replace(/\?raw$/, '')));
   return path.split(/[\\/]/)[0]!;
@@ -60,6 +61,14 @@ export function violation(file: string, imp: Import): string | undefined {
   const to = target({ ...imp, file: join(repoRoot, file) });
   const where = `${file} imports '${imp.specifier}'`;
   if (from === 'src') {
+    const intoThree = to === 'src' && /^src[\\/]three[\\/]/.test(relative(repoRoot, resolve(dirname(join(repoRoot, file)), imp.specifier)));
+    if (/^src[\\/]three[\\/]/.test(file)) {
+      // The three.js entries sit on the core's public entry, as an app does, and on three's packages.
+      if (to === 'alchemy-ao' || to === 'shaders' || intoThree) return undefined;
+      if (to.startsWith('pkg:') && ['three', 'postprocessing'].includes(to.slice(4))) return undefined;
+      return `${where}: the three.js entries import 'alchemy-ao', three, postprocessing and their own files only`;
+    }
+    if (intoThree) return `${where}: the core never imports the three.js entries`;
     if (to === 'src' || to === 'shaders') return undefined;
     if (to.startsWith('pkg:') && to.slice(4) in packageJson.dependencies) return undefined;
     return `${where}: the library imports only src/, shaders/ and its runtime dependencies`;
@@ -93,6 +102,10 @@ describe('the layering', () => {
     expect(check('src/pipeline.ts', "import { App } from '../demo/app.js';")).toHaveLength(1);
     expect(check('src/pipeline.ts', "import { rmse } from '../harness/metrics.js';")).toHaveLength(1);
     expect(check('src/pipeline.ts', "import GUI from 'lil-gui';")).toHaveLength(1);
+    expect(check('src/pipeline.ts', "import * as THREE from 'three';")).toHaveLength(1);
+    expect(check('src/pipeline.ts', "import { ThreeAO } from './three/three-ao.js';")).toHaveLength(1);
+    expect(check('src/three/three-ao.ts', "import { createAOOnly } from '../ao-only.js';")).toHaveLength(1);
+    expect(check('src/three/three-ao.ts', "import { createAOOnly } from 'alchemy-ao';")).toHaveLength(0);
     expect(check('demo/main.ts', "import { createPipeline } from '../src/pipeline.js';")).toHaveLength(1);
     expect(check('demo/main.ts', "import { exposeTestApi } from '../harness/in-page/test-api.js';")).toHaveLength(1);
     expect(check('bench/run.ts', "import { groundTruth } from '../study/view.js';")).toHaveLength(1);
