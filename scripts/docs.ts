@@ -1,12 +1,14 @@
 /**
  * The generated documentation: docs/study.md, docs/performance.md and docs/parameters.md, the
- * README's generated blocks (parameters, the headline study and bench tables), and the tuned
+ * README's generated blocks (parameters, the headline study and bench tables), docs/three.md's
+ * blocks (the pass's settings, its bench rows), and the tuned
  * presets (src/tuned-presets.ts), from the schema and from the last runs' JSON kept in docs/data/.
  *
  *   npm run docs:generate                                    regenerate everything from docs/data/
  *   npm run docs:generate -- --study study/out/study.json    first take a finished study run
  *   npm run docs:generate -- --bench bench/out/bench.json    first take a finished bench run
  *       [--bench-note TEXT]                                  with a note on how it was run
+ *   npm run docs:generate -- --peers study/out/peers.json    first take a finished study:peers run
  *
  * tests/unit/docs.test.ts fails when a generated file is stale. Every table names its run: the
  * date, the machine and the browser, in one header line.
@@ -15,6 +17,8 @@ import { existsSync, readFileSync, writeFileSync } from 'node:fs';
 import { dirname, join } from 'node:path';
 import { fileURLToPath } from 'node:url';
 import { describeRange, paramNames, schema, type ParamSpec } from '../src/params.js';
+import { PASS_SETTINGS } from '../src/three/pass-settings.js';
+import { comparisonPage, figurePanels, FIGURE_SCENES, paretoSvg, type FrameTimes, type PeersData } from './comparison.js';
 import { decodePng, encodePng, sideBySide } from '../harness/png.js';
 import { SCENE_CLASSES, classOf, type SceneClass } from '../study/configurations.js';
 import { parseArgs } from '../harness/args.js';
@@ -355,7 +359,7 @@ Regenerate: \`npm run study\`, then \`npm run docs:generate -- --study study/out
 
 // ---- performance ------------------------------------------------------------------------------
 
-const HEADLINE = ['gtao N=16 bilateral', 'gtao N=16 bilateral, half resolution', 'alchemy N=16 bilateral', 'N8AO default', 'N8AO 8 samples', 'three GTAOPass', 'three SAOPass', 'three SSAOPass', 'plain render'];
+const HEADLINE = ['gtao N=16 bilateral', 'gtao N=16 bilateral, half resolution', 'alchemy N=16 bilateral', 'alchemy-ao/three multiply', 'alchemy-ao/three indirect', 'N8AO default', 'N8AO 8 samples', 'three GTAOPass', 'three SAOPass', 'three SSAOPass', 'plain render'];
 
 function mainSize(bench: BenchData): string {
   return bench.rows.some((r) => r.size === '1280x720') ? '1280x720' : bench.rows[0]?.size ?? '';
@@ -375,6 +379,24 @@ function benchLine(r: BenchRow, withScene: boolean): string[] {
   const resampling = r.passes.downsample && r.passes.upsample ? f1(r.passes.downsample.median + r.passes.upsample.median) : '';
   const filter = r.filter && r.filter !== 'none' ? f1(r.passes[r.filter]?.median) : '';
   return [...(withScene ? [`${r.scene} ${r.size}`] : []), r.config, f1(r.passes.gbuffer?.median), spread(ao), filter, resampling, f1(r.passes.shading?.median), spread(r.gpuFrame), f4(r.rmse)];
+}
+
+/** docs/three.md's settings table: the pass's own settings, from src/three/settings.ts. */
+export function threeSettingsTable(): string {
+  return table(
+    ['setting', 'default', 'values', 'what it does'],
+    Object.entries(PASS_SETTINGS).map(([name, spec]) => [`\`${name}\``, String(spec.value), 'options' in spec ? spec.options.map((o) => `\`${o}\``).join(', ') : 'true / false', spec.doc]),
+  );
+}
+
+/** The rows of the pass and of the peers it replaces, from the bench run: same scene, camera and composer. */
+const THREE_ROWS = ['alchemy-ao/three multiply', 'alchemy-ao/three indirect', 'N8AO default', 'three GTAOPass', 'plain render'];
+export function threeBenchTable(bench: BenchData): string {
+  const size = mainSize(bench);
+  const rows = THREE_ROWS.flatMap((config) => bench.rows.filter((r) => r.scene === 'room' && r.size === size && r.config === config));
+  if (!rows.length) return 'The last bench run has no three.js rows: `npm run bench`, then `npm run docs:generate -- --bench bench/out/bench.json`.';
+  const body = table(['configuration (the room, ' + size.replace('x', ' x ') + ')', 'GPU ms per frame', 'RMSE of the AO vs ray-traced'], rows.map((r) => [r.config, f1(r.gpuFrame?.median ?? r.wallFrame.median), f4(r.rmse)]));
+  return `${runLine('Bench run', bench.date, bench.machine, bench.renderer, bench.browser)} Whole frames (scene, AO, output pass), on SwiftShader: only the ratios carry over to a GPU. Both modes compute the same obscurance, so their AO has the same RMSE; they differ in what the frame does with it.\n\n${body}`;
 }
 
 export function performancePage(bench: BenchData): string {
@@ -397,8 +419,9 @@ has it): alchemy-ao at N = 8, 16 and 32 with every filter and at half resolution
 spaces, the two kernel storages, a floor pass that does nothing but N depth reads (as a loop,
 and unrolled), and the peers a user would pick instead (three.js GTAOPass, SAOPass and
 SSAOPass, N8AO at its default and at 8 samples) in three's EffectComposer, at their own
-defaults, on the same geometry and camera. Each AO image gets its RMSE against the ray-traced
-truth (cosine AO bounded at r = 1).
+defaults, on the same geometry and camera, beside alchemy-ao's own three.js pass in both its
+modes (\`alchemy-ao/three multiply\` and \`indirect\`, [three.md](three.md)). Each AO image gets
+its RMSE against the ray-traced truth (cosine AO bounded at r = 1).
 
 Every configuration of a size runs a few frames, then the next one, and the whole sequence
 repeats: a stall of the machine lands on one round of every row rather than on all of one row's
@@ -435,8 +458,28 @@ export function replaceBlock(text: string, name: string, body: string): string {
   const end = `<!-- ${name}:end -->`;
   const a = text.indexOf(start);
   const b = text.indexOf(end);
-  if (a < 0 || b < a) throw new Error(`README.md has no ${name} markers`);
+  if (a < 0 || b < a) throw new Error(`no ${name} markers (<!-- ${name}:start --> ... <!-- ${name}:end -->)`);
   return `${text.slice(0, a + start.length)}\n${body}\n${text.slice(b)}`;
+}
+
+/** The bench's whole-frame ms per configuration on the room, for the comparison's time axis. */
+function frameTimes(bench: BenchData): FrameTimes {
+  const size = mainSize(bench);
+  const ms = Object.fromEntries(bench.rows.filter((r) => r.scene === 'room' && r.size === size).map((r) => [r.config, r.gpuFrame?.median ?? r.wallFrame.median]));
+  return { size, ms, line: runLine('bench run', bench.date, bench.machine, bench.renderer, bench.browser).replace(/\.$/, '') };
+}
+
+/** A peers run's side-by-side figures (docs/comparison-<scene>.png) from its images. */
+function writeComparisonFigures(peers: PeersData, runDir: string): string[] {
+  const written: string[] = [];
+  for (const scene of FIGURE_SCENES) {
+    const panels = figurePanels(peers, scene);
+    if (!panels) continue;
+    const file = join(repoRoot, 'docs', `comparison-${scene}.png`);
+    writeFileSync(file, encodePng(sideBySide(panels.files.map((f) => decodePng(readFileSync(join(runDir, f)))))));
+    written.push(file);
+  }
+  return written;
 }
 
 /** Every generated file's path and expected content, from docs/data/ and the schema. */
@@ -447,7 +490,22 @@ export function generated(): { file: string; content: string }[] {
   readme = replaceBlock(readme, 'params', parametersSummary());
   readme = replaceBlock(readme, 'study', studyHeadline(study));
   readme = replaceBlock(readme, 'bench', benchHeadline(bench));
+  let three = readFileSync(join(repoRoot, 'docs/three.md'), 'utf8');
+  three = replaceBlock(three, 'three-settings', threeSettingsTable());
+  three = replaceBlock(three, 'three-bench', threeBenchTable(bench));
+  const comparison: { file: string; content: string }[] = [];
+  if (existsSync(join(DATA, 'peers.json'))) {
+    const peers = JSON.parse(readFileSync(join(DATA, 'peers.json'), 'utf8')) as PeersData;
+    const times = frameTimes(bench);
+    const figures = FIGURE_SCENES.map((scene) => `comparison-${scene}.png`).filter((f) => existsSync(join(repoRoot, 'docs', f)));
+    comparison.push(
+      { file: 'docs/comparison.md', content: comparisonPage(peers, times, runLine('Peers run', peers.date, peers.machine, peers.renderer, peers.browser), figures) },
+      { file: 'docs/comparison-pareto.svg', content: paretoSvg(peers, times) },
+    );
+  }
   return [
+    ...comparison,
+    { file: 'docs/three.md', content: three },
     { file: 'README.md', content: readme },
     { file: 'docs/parameters.md', content: `# Parameters\n\n<!-- Generated by scripts/docs.ts from src/params.ts: edit the schema, not this page. -->\n\nEvery setting of the schema (\`src/params.ts\`): its default, its range and what it does. A\nsetting outside its range is refused with a RangeError that names it. Lengths in scene units\nhave no upper bound: scenes come in any unit.\n\n${parametersTable()}\n` },
     { file: 'docs/study.md', content: studyPage(study) },
@@ -466,7 +524,13 @@ if (process.argv[1] === fileURLToPath(import.meta.url)) {
     for (const file of writeWorstViews(trimmed, dirname(studyRun))) console.log(`wrote ${file}`);
   }
   if (benchRun) writeFileSync(join(DATA, 'bench.json'), `${JSON.stringify(trimBench(benchRun, option('bench-note')), null, 1)}\n`);
+  const peersRun = option('peers');
+  if (peersRun) {
+    const peers = JSON.parse(readFileSync(peersRun, 'utf8')) as PeersData;
+    writeFileSync(join(DATA, 'peers.json'), `${JSON.stringify(peers, null, 1)}\n`);
+    for (const file of writeComparisonFigures(peers, dirname(peersRun))) console.log(`wrote ${file}`);
+  }
   if (!existsSync(join(DATA, 'study.json')) || !existsSync(join(DATA, 'bench.json'))) throw new Error('docs/data/ needs study.json and bench.json: pass --study and --bench once');
   for (const { file, content } of generated()) writeFileSync(join(repoRoot, file), content);
-  console.log('wrote README.md (generated blocks), docs/parameters.md, docs/study.md, docs/performance.md, src/tuned-presets.ts');
+  console.log('wrote README.md (generated blocks), docs/three.md (generated blocks), docs/comparison.md (with a peers run), docs/parameters.md, docs/study.md, docs/performance.md, src/tuned-presets.ts');
 }

@@ -1,12 +1,13 @@
 /**
  * The README's figures, rendered headless from the demo (npm run figures): each figure is a row
- * of demo views at the same camera, written to docs/. Rerun after a change to the image.
+ * of demo views at the same camera, written to docs/; docs/three-modes.png is a row of the
+ * three.js example's views instead. Rerun after a change to the image.
  */
 import { mkdirSync, writeFileSync } from 'node:fs';
 import { join } from 'node:path';
 import { openDemo } from '../harness/demo-page.js';
-import { encodePng, sideBySide, type Image } from '../harness/png.js';
-import { launchBrowser, startDemoServer } from '../harness/browser.js';
+import { decodePng, encodePng, sideBySide, type Image } from '../harness/png.js';
+import { launchBrowser, openPage, startDemoServer } from '../harness/browser.js';
 import { repoRoot } from '../harness/paths.js';
 
 interface Figure {
@@ -27,6 +28,9 @@ const FIGURES: Figure[] = [
   { file: 'filters.png', size: { width: 240, height: 180 }, panels: ['none', 'bilateral2d', 'bilateral', 'gaussian', 'box'].map((filter) => ({ ...AO, filter })) },
 ];
 
+// examples/three, a lit and shadowed room: AO over the whole frame, AO on indirect light only
+// (the sunlit floor keeps its sunlight), and the obscurance itself.
+const THREE_FIGURES = [{ file: 'three-modes.png', size: { width: 480, height: 270 }, queries: ['mode=multiply', 'mode=indirect', 'display=ao'] }];
 
 const server = await startDemoServer();
 const browser = await launchBrowser();
@@ -40,6 +44,18 @@ try {
       images.push(await demo.canvas());
       if (demo.problems.errors.length) throw new Error(demo.problems.errors.join('\n'));
       await demo.close();
+    }
+    writeFileSync(join(repoRoot, 'docs', figure.file), encodePng(sideBySide(images)));
+    console.log(`wrote docs/${figure.file}`);
+  }
+  for (const figure of THREE_FIGURES.filter((f) => !only || f.file === only)) {
+    const images: Image[] = [];
+    for (const query of figure.queries) {
+      const { page, problems } = await openPage(browser.browser, `${server.url}/examples/three/index.html?${query}&size=${figure.size.width}x${figure.size.height}`, figure.size);
+      await page.waitForFunction(() => 'example' in window, { timeout: 120_000 });
+      images.push(decodePng(Buffer.from(await (await page.$('canvas'))!.screenshot())));
+      if (problems.errors.length) throw new Error(problems.errors.join('\n'));
+      await page.close();
     }
     writeFileSync(join(repoRoot, 'docs', figure.file), encodePng(sideBySide(images)));
     console.log(`wrote docs/${figure.file}`);

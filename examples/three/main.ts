@@ -2,7 +2,7 @@
 // OutputPass. The select switches between AO multiplied over the frame (what a post-process AO
 // does) and AO on indirect light only (three's lit materials take it as their ambient-occlusion
 // term: the sunlit floor keeps its sunlight). Query: ?mode=indirect, ?display=ao|off|split,
-// ?ortho (an orthographic camera), ?test (256 x 256).
+// ?ortho (an orthographic camera), ?test (256 x 256), ?size=WxH.
 import * as THREE from 'three';
 import { EffectComposer } from 'three/addons/postprocessing/EffectComposer.js';
 import { OutputPass } from 'three/addons/postprocessing/OutputPass.js';
@@ -11,8 +11,9 @@ import { AlchemyAOPass, DISPLAY_MODES, MODES, type DisplayMode, type Mode } from
 
 const canvas = document.getElementById('canvas') as HTMLCanvasElement;
 const query = new URLSearchParams(location.search);
-// ?test: the size the browser tests render at (SwiftShader draws on the CPU).
-if (query.has('test')) canvas.width = canvas.height = 256;
+// ?test: the size the browser tests render at (SwiftShader draws on the CPU); ?size=WxH any other.
+const size = query.has('test') ? [256, 256] : /^(\d+)x(\d+)$/.exec(query.get('size') ?? '')?.slice(1).map(Number);
+if (size) [canvas.width, canvas.height] = size as [number, number];
 const { width, height } = canvas;
 const renderer = new THREE.WebGLRenderer({ canvas, antialias: false, preserveDrawingBuffer: true });
 renderer.setPixelRatio(1);
@@ -35,6 +36,8 @@ const sun = new THREE.DirectionalLight(0xfff2dd, 2.2);
 sun.position.set(6, 10, 5);
 sun.castShadow = true;
 sun.shadow.mapSize.set(1024, 1024);
+sun.shadow.bias = -0.0005;
+sun.shadow.normalBias = 0.03;
 Object.assign(sun.shadow.camera, { left: -8, right: 8, top: 8, bottom: -8, near: 1, far: 30 });
 scene.add(sun);
 
