@@ -25,70 +25,121 @@ const canvas = document.getElementById('canvas') as HTMLCanvasElement;
 let renderer: THREE.WebGLRenderer | undefined;
 let composer: EffectComposer | undefined;
 let aoOnly: (() => void) | undefined;
+/** Applies a peer's own settings (the study's tuning) to the pass in the composer. */
+let configure: ((settings: Record<string, number>) => void) | undefined;
 
-function roomScene(): THREE.Scene {
-  const room = buildRoom();
+function sceneOf(positions: Float32Array, normals: Float32Array | undefined, indices: Uint32Array): THREE.Scene {
   const geometry = new THREE.BufferGeometry();
-  geometry.setAttribute('position', new THREE.BufferAttribute(room.positions, 3));
-  geometry.setAttribute('normal', new THREE.BufferAttribute(room.normals, 3));
-  geometry.setIndex(new THREE.BufferAttribute(new Uint32Array(room.groups.flatMap((g) => Array.from(g.indices))), 1));
+  geometry.setAttribute('position', new THREE.BufferAttribute(positions, 3));
+  if (normals && normals.length === positions.length) geometry.setAttribute('normal', new THREE.BufferAttribute(normals, 3));
+  else geometry.computeVertexNormals();
+  geometry.setIndex(new THREE.BufferAttribute(indices, 1));
   const scene = new THREE.Scene();
   scene.add(new THREE.Mesh(geometry, new THREE.MeshLambertMaterial({ color: 0xcccccc, side: THREE.DoubleSide })));
   scene.add(new THREE.AmbientLight(0xffffff, 0.6), new THREE.DirectionalLight(0xffffff, 0.8));
   return scene;
 }
 
+function roomScene(): THREE.Scene {
+  const room = buildRoom();
+  return sceneOf(room.positions, room.normals, new Uint32Array(room.groups.flatMap((g) => Array.from(g.indices))));
+}
+
+/** The renderer and the peer's composer for `scene` seen by `camera`. */
+function build(width: number, height: number, peer: Peer, scene: THREE.Scene, camera: THREE.PerspectiveCamera) {
+  composer?.dispose();
+  renderer?.dispose();
+  canvas.width = width;
+  canvas.height = height;
+  renderer = new THREE.WebGLRenderer({ canvas, antialias: false });
+  renderer.setPixelRatio(1);
+  renderer.setSize(width, height, false);
+  composer = new EffectComposer(renderer);
+  composer.setPixelRatio(1);
+  composer.setSize(width, height);
+  // N8AOPass renders the scene itself ("N8AOPass replaces RenderPass", its README), and so does
+  // AlchemyAOPass; the others post-process a RenderPass's frame.
+  const rendersScene = peer.startsWith('N8AO') || peer.startsWith('alchemy-ao');
+  if (!rendersScene) composer.addPass(new RenderPass(scene, camera));
+  aoOnly = undefined;
+  configure = undefined;
+  if (peer === 'three GTAOPass') {
+    const pass = new GTAOPass(scene, camera, width, height);
+    composer.addPass(pass);
+    aoOnly = () => (pass.output = GTAOPass.OUTPUT.Denoise);
+    configure = (settings) => pass.updateGtaoMaterial(settings);
+  } else if (peer === 'three SAOPass') {
+    const pass = new SAOPass(scene, camera, new THREE.Vector2(width, height));
+    composer.addPass(pass);
+    aoOnly = () => (pass.params.output = SAOPass.OUTPUT.SAO);
+    configure = (settings) => Object.assign(pass.params, settings);
+  } else if (peer === 'three SSAOPass') {
+    const pass = new SSAOPass(scene, camera, width, height);
+    composer.addPass(pass);
+    aoOnly = () => (pass.output = SSAOPass.OUTPUT.Blur);
+    configure = (settings) => Object.assign(pass, settings);
+  } else if (peer.startsWith('N8AO')) {
+    const pass = new N8AOPass(scene, camera, width, height);
+    // OutputPass encodes the frame after it: N8AO's own gamma correction would encode it twice
+    // (its README: turn it off when a later pass corrects), and its AO would read too light.
+    pass.configuration.gammaCorrection = false;
+    if (peer === 'N8AO 8 samples') {
+      pass.configuration.aoSamples = 8;
+      pass.configuration.denoiseSamples = 4;
+    }
+    composer.addPass(pass);
+    aoOnly = () => (pass.configuration.renderMode = 1);
+    configure = (settings) => Object.assign(pass.configuration, settings);
+  } else if (peer.startsWith('alchemy-ao')) {
+    const pass = new AlchemyAOPass(scene, camera, width, height);
+    pass.configuration.mode = peer.endsWith('indirect') ? 'indirect' : 'multiply';
+    composer.addPass(pass);
+    aoOnly = () => (pass.configuration.displayMode = 'ao');
+    configure = (settings) => Object.assign(pass.configuration, settings);
+  }
+  composer.addPass(new OutputPass());
+}
+
+const fromBase64 = <T>(text: string, Type: new (buffer: ArrayBuffer) => T): T => new Type(Uint8Array.from(atob(text), (c) => c.charCodeAt(0)).buffer);
+let viewScene: THREE.Scene | undefined;
+
 const api = {
   peers: () => [...PEERS],
+  /** The bench: the built-in room from its default orbit. */
   setup(width: number, height: number, peer: Peer) {
-    composer?.dispose();
-    renderer?.dispose();
-    canvas.width = width;
-    canvas.height = height;
-    renderer = new THREE.WebGLRenderer({ canvas, antialias: false });
-    renderer.setPixelRatio(1);
-    renderer.setSize(width, height, false);
     const scene = roomScene();
     // The same camera as alchemy-ao's bench: the room's default orbit, its near and far.
     const ours = orbitCamera(ROOM.orbit, width / height, 10);
     const camera = new THREE.PerspectiveCamera(ROOM.orbit.fovY, width / height, ours.near, ours.far);
     camera.position.fromArray(orbitEye(ROOM.orbit) as unknown as number[]);
     camera.lookAt(...ROOM.orbit.target);
-    composer = new EffectComposer(renderer);
-    composer.setPixelRatio(1);
-    composer.setSize(width, height);
-    // N8AOPass renders the scene itself ("N8AOPass replaces RenderPass", its README), and so does
-    // AlchemyAOPass; the others post-process a RenderPass's frame.
-    const rendersScene = peer.startsWith('N8AO') || peer.startsWith('alchemy-ao');
-    if (!rendersScene) composer.addPass(new RenderPass(scene, camera));
-    aoOnly = undefined;
-    if (peer === 'three GTAOPass') {
-      const pass = new GTAOPass(scene, camera, width, height);
-      composer.addPass(pass);
-      aoOnly = () => (pass.output = GTAOPass.OUTPUT.Denoise);
-    } else if (peer === 'three SAOPass') {
-      const pass = new SAOPass(scene, camera, new THREE.Vector2(width, height));
-      composer.addPass(pass);
-      aoOnly = () => (pass.params.output = SAOPass.OUTPUT.SAO);
-    } else if (peer === 'three SSAOPass') {
-      const pass = new SSAOPass(scene, camera, width, height);
-      composer.addPass(pass);
-      aoOnly = () => (pass.output = SSAOPass.OUTPUT.Blur);
-    } else if (peer.startsWith('N8AO')) {
-      const pass = new N8AOPass(scene, camera, width, height);
-      if (peer === 'N8AO 8 samples') {
-        pass.configuration.aoSamples = 8;
-        pass.configuration.denoiseSamples = 4;
-      }
-      composer.addPass(pass);
-      aoOnly = () => (pass.configuration.renderMode = 1);
-    } else if (peer.startsWith('alchemy-ao')) {
-      const pass = new AlchemyAOPass(scene, camera, width, height);
-      pass.configuration.mode = peer.endsWith('indirect') ? 'indirect' : 'multiply';
-      composer.addPass(pass);
-      aoOnly = () => (pass.configuration.displayMode = 'ao');
-    }
-    composer.addPass(new OutputPass());
+    build(width, height, peer, scene, camera);
+  },
+  /** The study: a mesh (little-endian base64 arrays), kept for every view of it that follows. */
+  loadMesh(positions: string, normals: string, indices: string) {
+    viewScene = sceneOf(fromBase64(positions, Float32Array), fromBase64(normals, Float32Array), fromBase64(indices, Uint32Array));
+  },
+  /**
+   * The study: the loaded mesh seen exactly as the study's view sees it (its view and projection
+   * matrices, column-major; near, far, field of view and aspect read back from the projection,
+   * which three's peers read), through `peer`, showing its AO alone.
+   */
+  setupView(width: number, height: number, peer: Peer, view: number[], projection: number[]) {
+    const p = projection;
+    const near = p[14]! / (p[10]! - 1);
+    const far = p[14]! / (p[10]! + 1);
+    const camera = new THREE.PerspectiveCamera((2 * Math.atan(1 / p[5]!) * 180) / Math.PI, p[5]! / p[0]!, near, far);
+    const world = new THREE.Matrix4().fromArray(view).invert();
+    world.decompose(camera.position, camera.quaternion, camera.scale);
+    camera.updateMatrixWorld(true);
+    build(width, height, peer, viewScene!, camera);
+    aoOnly?.();
+  },
+  /** The peer's AO-only image with `settings` (its own names), PNG base64. */
+  async aoWith(settings: Record<string, number>) {
+    configure?.(settings);
+    composer!.render();
+    return canvasToPngBase64(canvas);
   },
   async run(frames: number, warmup: number) {
     const gl = renderer!.getContext() as WebGL2RenderingContext;

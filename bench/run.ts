@@ -321,7 +321,8 @@ function targets(): { name: string; value: number; limit: number; met: boolean }
     add(`frame (${half}) / N8AO default frame`, frame(half)! / n8ao, 0.25);
   }
   // "Below every other peer": against the fastest of them.
-  const others = PEERS.filter((p) => p !== 'plain render' && p !== 'N8AO default').flatMap((p) => (frame(p) ? [{ p, ms: frame(p)! }] : []));
+  // alchemy-ao's own three.js pass is not a peer: it is the rows above, in three's composer.
+  const others = PEERS.filter((p) => p !== 'plain render' && p !== 'N8AO default' && !p.startsWith('alchemy-ao')).flatMap((p) => (frame(p) ? [{ p, ms: frame(p)! }] : []));
   if (others.length) {
     const fastest = others.reduce((a, b) => (b.ms < a.ms ? b : a));
     add(`frame (${full}) / fastest other peer (${fastest.p})`, frame(full)! / fastest.ms, 1);
