@@ -53,6 +53,7 @@ try {
     for (const query of figure.queries) {
       const { page, problems } = await openPage(browser.browser, `${server.url}/examples/three/index.html?${query}&size=${figure.size.width}x${figure.size.height}`, figure.size);
       await page.waitForFunction(() => 'example' in window, { timeout: 120_000 });
+      await page.evaluate(() => document.getElementById('controls')?.remove());
       images.push(decodePng(Buffer.from(await (await page.$('canvas'))!.screenshot())));
       if (problems.errors.length) throw new Error(problems.errors.join('\n'));
       await page.close();

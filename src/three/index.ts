@@ -56,6 +56,8 @@ export class ComposerAO {
   /** Renders the scene with AO into `target` (null: the canvas); the GL work is created on the first call. */
   render(renderer: WebGLRenderer, target: WebGLRenderTarget | null, clear: boolean): void {
     if (this.ao && this.ao.renderer !== renderer) throw new Error('alchemy-ao/three: the pass was first rendered with another WebGLRenderer; make one pass per renderer');
+    // A lost context has no extensions to build on: wait for it to come back.
+    if (!this.ao && renderer.getContext().isContextLost()) return;
     this.ao ??= new ThreeAO(renderer, this.scene, this.camera, this.size[0], this.size[1], this.settings);
     this.ao.scene = this.scene;
     this.ao.camera = this.camera;

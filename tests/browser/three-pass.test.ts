@@ -35,6 +35,7 @@ interface Api {
   frame(): void;
   glError(): number;
   loseAndRestoreContext(): Promise<void>;
+  disposeAfterRestore(): void;
   resize(width: number, height: number): void;
   live(): GlLive;
   capabilities(): { logarithmicDepthBuffer: boolean; reversedDepthBuffer: boolean };
@@ -181,6 +182,7 @@ function suite(label: string, composers: NonNullable<Setup['composer']>[], serve
           expect(Math.abs(after.corner - before.corner), JSON.stringify({ before, after })).toBeLessThan(0.01);
           expect(after.openFloor).toBeGreaterThan(0.98);
           expect(await opened.call((api) => api.glError())).toBe(0);
+          await opened.call((api) => api.disposeAfterRestore());
         });
 
         it('transparent objects neither cast nor receive AO unless asked (configuration.transparent)', async () => {

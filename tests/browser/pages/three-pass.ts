@@ -187,9 +187,11 @@ const api = {
   frame() {
     composer!.render();
   },
-  /** three's own render of the scene to the canvas, and a checksum of every pixel. */
+  /** three's own render of the scene to the canvas (cleared first), and a checksum of every pixel. */
   plain(): number {
     renderer!.setRenderTarget(null);
+    // Cleared first: pmndrs' composer turns the renderer's autoClear off for good.
+    renderer!.clear();
     renderer!.render(scene, camera);
     return api.checksum();
   },
@@ -225,13 +227,26 @@ const api = {
     const gl = renderer!.getContext();
     const extension = gl.getExtension('WEBGL_lose_context')!;
     const restored = new Promise<void>((resolve) => canvas.addEventListener('webglcontextrestored', () => setTimeout(resolve, 0), { once: true }));
-    const lost = new Promise<void>((resolve) => canvas.addEventListener('webglcontextlost', () => resolve(), { once: true }));
+    // Resolved a task after the event, once every listener (three's preventDefault among them)
+    // has run: a restore asked for during the dispatch is ignored.
+    const lost = new Promise<void>((resolve) => canvas.addEventListener('webglcontextlost', () => setTimeout(resolve, 0), { once: true }));
     extension.loseContext();
     await lost;
     // A frame while lost draws nothing and throws nothing.
     composer!.render();
     extension.restoreContext();
     await restored;
+  },
+  /**
+   * Disposes everything after a restored context and clears GL's error flag: three deletes each
+   * render target and geometry made before the loss twice, once through the listener of the
+   * renderer state it had before the restore, whose objects went with the lost context, and GL
+   * answers those deletes with INVALID_OPERATION. That is three's, and must not land on the next test.
+   */
+  disposeAfterRestore() {
+    const gl = renderer!.getContext();
+    api.dispose();
+    while (gl.getError() !== gl.NO_ERROR);
   },
   capabilities: () => ({ logarithmicDepthBuffer: renderer!.capabilities.logarithmicDepthBuffer, reversedDepthBuffer: (renderer!.capabilities as { reversedDepthBuffer?: boolean }).reversedDepthBuffer === true }),
   current: (name: string) => (pass!.configuration as unknown as Record<string, unknown>)[name],
