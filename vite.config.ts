@@ -68,7 +68,9 @@ export default defineConfig(({ mode }) => ({
           copyPublicDir: false,
           sourcemap: true,
           lib: { entry: { index: ENTRIES['alchemy-ao'], three: ENTRIES['alchemy-ao/three'], 'three-postprocessing': ENTRIES['alchemy-ao/three/postprocessing'] }, formats: ['es'], fileName: (_format, name) => `${name}.js` },
-          rollupOptions: { external: (id: string) => external.some((d) => id === d || id.startsWith(`${d}/`)) },
+          // Chunks without a hash: dist/ is not emptied (the types and the CLI build land there
+          // too), so a hashed chunk of an earlier build would stay beside the new one.
+          rollupOptions: { external: (id: string) => external.some((d) => id === d || id.startsWith(`${d}/`)), output: { chunkFileNames: '[name]-shared.js' } },
         }
       : mode === 'render-page'
         ? { outDir: fileURLToPath(new URL('./dist/cli/render', import.meta.url)), emptyOutDir: true }
