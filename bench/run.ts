@@ -36,6 +36,7 @@ import { groundTruthAt, pointsAt } from '../harness/truth/reference.js';
 import { launchBrowser, openPage, startDemoServer, withoutKnownSceneNoise } from '../harness/browser.js';
 import { repoRoot, sharedModelsDir } from '../harness/paths.js';
 import { PEERS as PEER_NAMES } from './peer-names.js';
+import { ratioTable, type PeersData } from '../scripts/comparison.js';
 
 /** Exported as types only (scripts/docs.ts reads bench.json with them). */
 export interface Stat {
@@ -357,4 +358,13 @@ for (const r of rows) {
 }
 console.log('\n| target | value | limit | met |\n|---|---|---|---|');
 for (const t of targetList) console.log(`| ${t.name} | ${t.value.toFixed(3)} | ${Number.isFinite(t.limit) ? `<= ${t.limit}` : '-'} | ${Number.isFinite(t.limit) ? (t.met ? 'yes' : 'no') : '-'} |`);
+// Quality per millisecond, as docs/comparison.md gives it: each tuned peer's held-out error from
+// the last peers study (docs/data/peers.json) against this run's frame times.
+const peersFile = join(repoRoot, 'docs/data/peers.json');
+const mainSize = rows.some((r) => r.size === '1280x720') ? '1280x720' : `${sizes[0]![0]}x${sizes[0]![1]}`;
+if (existsSync(peersFile) && rows.some((r) => r.config === 'alchemy-ao/three multiply')) {
+  const frameMs = Object.fromEntries(rows.filter((r) => r.scene === 'room' && r.size === mainSize).map((r) => [r.config, r.gpuFrame?.median ?? r.wallFrame.median]));
+  console.log(`\nQuality per ms: held-out RMSE from ${peersFile}, frame times (room ${mainSize}) from this run\n`);
+  console.log(ratioTable(JSON.parse(readFileSync(peersFile, 'utf8')) as PeersData, { size: mainSize, ms: frameMs, line: 'this run' }));
+}
 console.log(`\nwrote ${join(outDir, 'bench.json')} (${rows.length} rows)`);

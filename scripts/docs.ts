@@ -366,11 +366,11 @@ function mainSize(bench: BenchData): string {
 }
 
 /** The README's bench table: whole-frame GPU ms and RMSE, ours against the peers at their defaults. */
-export function benchHeadline(bench: BenchData): string {
+export function benchHeadline(bench: BenchData, compared = false): string {
   const size = mainSize(bench);
   const rows = HEADLINE.flatMap((config) => bench.rows.filter((r) => r.scene === 'room' && r.size === size && r.config === config));
   const body = table(['configuration (the room, ' + size.replace('x', ' x ') + ')', 'GPU ms per frame', 'RMSE vs ray-traced'], rows.map((r) => [r.config, f1(r.gpuFrame?.median ?? r.wallFrame.median), f4(r.rmse)]));
-  return `${body}\n\nOn SwiftShader, a CPU renderer: on a GPU every number is far smaller and only ratios carry over${bench.note ? ` (${bench.note.charAt(0).toLowerCase()}${bench.note.slice(1).replace(/\.$/, '')})` : ''}. The peers run at their own defaults, not tuned against the truth, so the RMSE column says how far each default is from cosine AO at r = 1, not which algorithm is better: tuned from outside, N8AO and three's SSAOPass came as close as this project's Alchemy, and closer inside buildings; a comparison with every peer tuned as alchemy-ao is has not been run yet. The run, every pass and configuration: [docs/performance.md](docs/performance.md).`;
+  return `${body}\n\nOn SwiftShader, a CPU renderer: on a GPU every number is far smaller and only ratios carry over${bench.note ? ` (${bench.note.charAt(0).toLowerCase()}${bench.note.slice(1).replace(/\.$/, '')})` : ''}. The peers run at their own defaults here, so the RMSE column says how far each default is from cosine AO at r = 1, not which algorithm is better${compared ? ': every peer tuned against the truth as alchemy-ao is, scored on held-out views, is [docs/comparison.md](docs/comparison.md)' : ''}. The run, every pass and configuration: [docs/performance.md](docs/performance.md).`;
 }
 
 function benchLine(r: BenchRow, withScene: boolean): string[] {
@@ -421,7 +421,10 @@ and unrolled), and the peers a user would pick instead (three.js GTAOPass, SAOPa
 SSAOPass, N8AO at its default and at 8 samples) in three's EffectComposer, at their own
 defaults, on the same geometry and camera, beside alchemy-ao's own three.js pass in both its
 modes (\`alchemy-ao/three multiply\` and \`indirect\`, [three.md](three.md)). Each AO image gets
-its RMSE against the ray-traced truth (cosine AO bounded at r = 1).
+its RMSE against the ray-traced truth (cosine AO bounded at r = 1), read as linear light after
+three's OutputPass (N8AO's own gamma correction is off, as its README asks when a later pass
+encodes: with it on, its AO was encoded twice and read too light). Every peer tuned against the
+truth on held-out views: [comparison.md](comparison.md).
 
 Every configuration of a size runs a few frames, then the next one, and the whole sequence
 repeats: a stall of the machine lands on one round of every row rather than on all of one row's
@@ -489,7 +492,7 @@ export function generated(): { file: string; content: string }[] {
   let readme = readFileSync(join(repoRoot, 'README.md'), 'utf8');
   readme = replaceBlock(readme, 'params', parametersSummary());
   readme = replaceBlock(readme, 'study', studyHeadline(study));
-  readme = replaceBlock(readme, 'bench', benchHeadline(bench));
+  readme = replaceBlock(readme, 'bench', benchHeadline(bench, existsSync(join(DATA, 'peers.json'))));
   let three = readFileSync(join(repoRoot, 'docs/three.md'), 'utf8');
   three = replaceBlock(three, 'three-settings', threeSettingsTable());
   three = replaceBlock(three, 'three-bench', threeBenchTable(bench));
