@@ -2,7 +2,8 @@
  * The study's references and metrics on frames the demo renders headless (small, few rays):
  * the ray-traced ground truth of the open plane is 1 everywhere; in the room it is darker at the
  * inside corner than on the open floor; RMSE of a configuration against itself is 0 and against
- * another above 0; SSIM of an image with itself is 1.
+ * another above 0; SSIM of an image with itself is 1. The study and the peers study run end to
+ * end in their quick forms.
  */
 import { execFile } from 'node:child_process';
 import { existsSync, mkdtempSync, readFileSync, rmSync } from 'node:fs';
@@ -110,6 +111,37 @@ describe('npm run study -- --quick', () => {
       expect(report).toContain('<h2>Auto-tune against the ray-traced truth</h2>');
       expect(report).toContain('new Chart(');
       expect(existsSync(join(out, 'chart.umd.js'))).toBe(true);
+    } finally {
+      rmSync(out, { recursive: true, force: true });
+    }
+  }, 300_000);
+});
+
+describe('npm run study:peers -- --quick', () => {
+  it('tunes every peer on the training views, scores it and alchemy-ao on the held-out view, and keeps the images', async () => {
+    const out = mkdtempSync(join(tmpdir(), 'alchemy-ao-peers-'));
+    try {
+      await new Promise<void>((resolve, reject) =>
+        execFile('npx', ['tsx', 'study/peers.ts', '--quick', '--out', out], { cwd: repoRoot, timeout: 300_000 }, (error, _stdout, stderr) => (error ? reject(new Error(`${error.message}\n${stderr}`)) : resolve())),
+      );
+      const run = JSON.parse(readFileSync(join(out, 'peers.json'), 'utf8')) as {
+        peers: { name: string; gridSize: number; trainingByClass: Record<string, number>; defaultTrainingByClass: Record<string, number>; heldOut: { rmseDefault: number; rmseTuned: number; image: string; truth: string }[] }[];
+        ours: { name: string; rmse: number; image?: string }[];
+      };
+      expect(run.peers.map((p) => p.name)).toEqual(['N8AO', 'three GTAOPass', 'three SSAOPass', 'three SAOPass']);
+      const worst = (byClass: Record<string, number>) => Math.max(...Object.values(byClass));
+      for (const p of run.peers) {
+        expect(p.gridSize, p.name).toBeGreaterThanOrEqual(2);
+        expect(worst(p.trainingByClass), p.name).toBeGreaterThan(0);
+        expect(p.heldOut).toHaveLength(1);
+        for (const h of p.heldOut) {
+          for (const v of [h.rmseDefault, h.rmseTuned]) expect(v > 0 && v < 1, `${p.name} ${v}`).toBe(true);
+          expect(existsSync(join(out, h.image)) && existsSync(join(out, h.truth))).toBe(true);
+        }
+      }
+      expect(run.ours.map((o) => o.name)).toEqual(['alchemy-ao (defaults: GTAO)', 'alchemy-ao (tuned: gtao)', 'alchemy-ao (Alchemy at the defaults)']);
+      for (const o of run.ours) expect(o.rmse > 0 && o.rmse < 1, o.name).toBe(true);
+      expect(existsSync(join(out, run.ours[0]!.image!))).toBe(true);
     } finally {
       rmSync(out, { recursive: true, force: true });
     }
