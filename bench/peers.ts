@@ -93,6 +93,9 @@ function build(width: number, height: number, peer: Peer, scene: THREE.Scene, ca
   } else if (peer.startsWith('alchemy-ao')) {
     const pass = new AlchemyAOPass(scene, camera, width, height);
     pass.configuration.mode = peer.endsWith('indirect') ? 'indirect' : 'multiply';
+    // Its cheaper settings, for the comparison's quality per millisecond.
+    if (peer.endsWith('half resolution')) pass.configuration.resolution = 'half';
+    if (peer.endsWith('N=8')) pass.configuration.samples = 8;
     composer.addPass(pass);
     aoOnly = () => (pass.configuration.displayMode = 'ao');
     configure = (settings) => Object.assign(pass.configuration, settings);

@@ -48,8 +48,11 @@ const BENCH_OF: Record<string, string> = {
   'three GTAOPass': 'three GTAOPass',
   'three SSAOPass': 'three SSAOPass',
   'three SAOPass': 'three SAOPass',
-  // Only the defaults are timed through the three pass; the other entries have no time of their own.
+  // alchemy-ao's entries as the bench times them through its three pass; the tuned preset and
+  // Alchemy have no time of their own there.
   'alchemy-ao (defaults: GTAO)': 'alchemy-ao/three multiply',
+  'alchemy-ao (half resolution)': 'alchemy-ao/three half resolution',
+  'alchemy-ao (N = 8)': 'alchemy-ao/three N=8',
 };
 
 interface Entry {
@@ -194,9 +197,8 @@ the time ratio (the target: at most 0.5).
 ${ratioTable(data, times)}
 
 ${dominated.length ? `Peers that beat every alchemy-ao entry on both error and time: ${dominated.map(baseName).join(', ')}.` : 'No tuned peer has both a lower worst-class error and a lower frame time than every alchemy-ao entry.'}
-Only alchemy-ao's defaults are timed here (its three.js pass in the same composer as the peers);
-its cheaper configurations (half resolution, fewer samples: [performance.md](performance.md)) are
-not yet scored on these held-out views, so a ratio is an upper bound of what it needs.
+alchemy-ao is timed as its three.js pass in the same composer as the peers, at its defaults, at
+half resolution and at N = 8; the peers at their defaults only, so their points are one per peer.
 
 ## The held-out views side by side
 

@@ -97,9 +97,12 @@ export const PEER_SPECS: PeerSpec[] = [
 ];
 
 /** alchemy-ao through the same page: its defaults and its tuned GTAO preset (src/tuned-presets.ts). */
-const OUR_DEFAULTS = { technique: schema.technique.value, range: schema.range.value, slices: schema.slices.value, thinOccluder: schema.thinOccluder.value };
+const OUR_DEFAULTS = { technique: schema.technique.value, range: schema.range.value, slices: schema.slices.value, thinOccluder: schema.thinOccluder.value, samples: schema.samples.value, resolution: schema.resolution.value };
 export const OURS: { name: string; settings: Settings }[] = [
   { name: 'alchemy-ao (defaults: GTAO)', settings: OUR_DEFAULTS },
+  // Its cheaper settings, timed by the bench as alchemy-ao/three half resolution and N=8.
+  { name: 'alchemy-ao (half resolution)', settings: { ...OUR_DEFAULTS, resolution: 'half' } },
+  { name: 'alchemy-ao (N = 8)', settings: { ...OUR_DEFAULTS, samples: 8 } },
   { name: 'alchemy-ao (tuned: gtao)', settings: { ...OUR_DEFAULTS, ...TUNED_PRESETS['tuned: gtao'] } },
   { name: 'alchemy-ao (Alchemy at the defaults)', settings: { ...OUR_DEFAULTS, technique: 'alchemy' } },
 ];

@@ -139,7 +139,7 @@ describe('npm run study:peers -- --quick', () => {
           expect(existsSync(join(out, h.image)) && existsSync(join(out, h.truth))).toBe(true);
         }
       }
-      expect(run.ours.map((o) => o.name)).toEqual(['alchemy-ao (defaults: GTAO)', 'alchemy-ao (tuned: gtao)', 'alchemy-ao (Alchemy at the defaults)']);
+      expect(run.ours.map((o) => o.name)).toEqual(['alchemy-ao (defaults: GTAO)', 'alchemy-ao (half resolution)', 'alchemy-ao (N = 8)', 'alchemy-ao (tuned: gtao)', 'alchemy-ao (Alchemy at the defaults)']);
       for (const o of run.ours) expect(o.rmse > 0 && o.rmse < 1, o.name).toBe(true);
       expect(existsSync(join(out, run.ours[0]!.image!))).toBe(true);
     } finally {
