@@ -114,3 +114,19 @@ describe('the library build strips shader comments', async () => {
     }
   });
 });
+
+describe('the shaders three compiles (shaders/three/)', () => {
+  const dir = join(shaderDir, 'three');
+  const files = readdirSync(dir).filter((f) => f.endsWith('.glsl'));
+  it('are the pre-pass and the composite, each stage', () => {
+    expect(files.sort()).toEqual(['composite.frag.glsl', 'composite.vert.glsl', 'prepass.frag.glsl', 'prepass.vert.glsl']);
+  });
+  for (const file of files) {
+    it(`${file}: opens with a header that says what it does, and leaves #version to three`, () => {
+      const text = readFileSync(join(dir, file), 'utf8');
+      expect(text.split('\n')[0]).toMatch(/^\/\/ alchemy-ao\/three, .+: /);
+      expect(text).not.toMatch(/^\s*#version/m);
+      expect(text).toMatch(/void main\(\)/);
+    });
+  }
+});
