@@ -67,6 +67,8 @@ interface Original {
  */
 export class IndirectPatcher {
   private readonly patched = new Map<Material, Original>();
+  /** The materials this frame wants patched: kept between frames, so update allocates nothing once the scene is steady. */
+  private readonly wanted = new Set<Material>();
   private readonly chunk: string;
 
   constructor(readonly uniforms: IndirectUniforms) {
@@ -75,15 +77,19 @@ export class IndirectPatcher {
 
   /** Patches the lit materials of `scene`'s meshes (transparent ones only when `transparent`), and unpatches the ones that no longer qualify. */
   update(scene: Object3D, transparent: boolean): void {
-    const wanted = new Set<Material>();
+    const { wanted } = this;
+    wanted.clear();
+    const want = (m: Material) => {
+      if (receivesIndirectAO(m) && (transparent || !m.transparent)) wanted.add(m);
+    };
     scene.traverseVisible((object) => {
       const material = (object as Object3D & { isMesh?: boolean; material?: Material | Material[] }).material;
       if (!(object as { isMesh?: boolean }).isMesh || !material) return;
-      for (const m of Array.isArray(material) ? material : [material]) {
-        if (receivesIndirectAO(m) && (transparent || !m.transparent)) wanted.add(m);
-      }
+      if (Array.isArray(material)) for (const m of material) want(m);
+      else want(material);
     });
-    for (const material of [...this.patched.keys()]) if (!wanted.has(material)) this.unpatch(material);
+    // Deleting the entry being visited is safe in a Map's iteration.
+    for (const material of this.patched.keys()) if (!wanted.has(material)) this.unpatch(material);
     for (const material of wanted) if (!this.patched.has(material)) this.patch(material);
   }
 
@@ -94,7 +100,7 @@ export class IndirectPatcher {
 
   /** Gives every patched material its own shader back. */
   clear(): void {
-    for (const material of [...this.patched.keys()]) this.unpatch(material);
+    for (const material of this.patched.keys()) this.unpatch(material);
   }
 
   private patch(material: Material): void {

@@ -78,7 +78,10 @@ export class ThreeAO {
   private readonly aoTexture = new ExternalTexture();
   private readonly uniforms: IndirectUniforms = { alchemyAOMap: { value: this.aoTexture }, alchemyAOSplit: { value: NOWHERE } };
   private patcher: IndirectPatcher | undefined;
-  private readonly swapped: [Drawable, Material | Material[]][] = [];
+  // Per-frame bookkeeping kept between frames, so a frame allocates nothing per object.
+  private readonly swappedObjects: Drawable[] = [];
+  private readonly swappedMaterials: (Material | Material[])[] = [];
+  private readonly swappedArrays: Material[][] = [];
   private readonly toggled = new Set<Material>();
   private readonly clearColor = new Color();
   private disposed = false;
@@ -225,14 +228,26 @@ export class ThreeAO {
     const shadowAutoUpdate = renderer.shadowMap.autoUpdate;
     renderer.getClearColor(this.clearColor);
     const clearAlpha = renderer.getClearAlpha();
+    // Points, lines and sprites are not surfaces; transparent and invisible materials are not
+    // where the depth says.
+    const prepassOf = (m: Material, mesh: boolean) => (!mesh || !m.visible || !m.colorWrite || (m.transparent && !transparent) ? this.hidden : this.prepassMaterials[m.side]);
+    const { swappedObjects, swappedMaterials, swappedArrays } = this;
     scene.traverse((object: Drawable) => {
       const original = object.material;
       if (!original) return;
-      // Points, lines and sprites are not surfaces; transparent and invisible materials are not
-      // where the depth says.
-      const swap = (m: Material) => (object.isMesh !== true || !m.visible || !m.colorWrite || (m.transparent && !transparent) ? this.hidden : this.prepassMaterials[m.side]);
-      object.material = Array.isArray(original) ? original.map(swap) : swap(original);
-      this.swapped.push([object, original]);
+      const mesh = object.isMesh === true;
+      if (Array.isArray(original)) {
+        // A group's material list: one reused array per multi-material object.
+        const k = swappedObjects.length;
+        const list = (swappedArrays[k] ??= []);
+        list.length = original.length;
+        for (let i = 0; i < original.length; i++) list[i] = prepassOf(original[i]!, mesh);
+        object.material = list;
+      } else {
+        object.material = prepassOf(original, mesh);
+      }
+      swappedObjects.push(object);
+      swappedMaterials.push(original);
     });
     if (background !== undefined) (scene as unknown as { background: unknown }).background = null;
     if (overrideMaterial !== undefined) (scene as unknown as { overrideMaterial: Material | null }).overrideMaterial = null;
@@ -244,8 +259,9 @@ export class ThreeAO {
       renderer.clear(true, true, true);
       renderer.render(scene, this.camera);
     } finally {
-      for (const [object, original] of this.swapped) object.material = original;
-      this.swapped.length = 0;
+      for (let i = 0; i < swappedObjects.length; i++) swappedObjects[i]!.material = swappedMaterials[i]!;
+      swappedObjects.length = 0;
+      swappedMaterials.length = 0;
       if (background !== undefined) (scene as unknown as { background: unknown }).background = background;
       if (overrideMaterial !== undefined) (scene as unknown as { overrideMaterial: Material | null }).overrideMaterial = overrideMaterial;
       renderer.shadowMap.autoUpdate = shadowAutoUpdate;
@@ -290,15 +306,16 @@ export class ThreeAO {
 
   /** Hides every visible material that `hide` picks (material.visible, so children stay); returns how many. */
   private toggleMaterials(hide: (m: Material) => boolean): number {
+    const toggle = (m: Material) => {
+      if (m.visible && hide(m)) {
+        m.visible = false;
+        this.toggled.add(m);
+      }
+    };
     this.scene.traverse((object: Drawable) => {
       const material = object.material;
-      if (!material) return;
-      for (const m of Array.isArray(material) ? material : [material]) {
-        if (m.visible && hide(m)) {
-          m.visible = false;
-          this.toggled.add(m);
-        }
-      }
+      if (Array.isArray(material)) for (const m of material) toggle(m);
+      else if (material) toggle(material);
     });
     return this.toggled.size;
   }
