@@ -14,11 +14,11 @@ import { SAOPass } from 'three/examples/jsm/postprocessing/SAOPass.js';
 import { SSAOPass } from 'three/examples/jsm/postprocessing/SSAOPass.js';
 import { OutputPass } from 'three/examples/jsm/postprocessing/OutputPass.js';
 import { N8AOPass } from 'n8ao';
-import { AlchemyAOPass } from 'alchemy-ao/three';
+import { AlchemyAOPass, toBufferGeometry } from 'alchemy-ao/three';
 import { buildRoom, createGpuTimer, orbitCamera, orbitEye, ROOM } from 'alchemy-ao';
 import { canvasToPngBase64 } from '../harness/in-page/encode.js';
 import { settleTimer } from '../harness/in-page/timing.js';
-import { PEERS, type Peer } from './peer-names.js';
+import { isOurs, OUR_THREE_ROWS, PEERS, type Peer } from './peer-names.js';
 
 
 const canvas = document.getElementById('canvas') as HTMLCanvasElement;
@@ -28,21 +28,11 @@ let aoOnly: (() => void) | undefined;
 /** Applies a peer's own settings (the study's tuning) to the pass in the composer. */
 let configure: ((settings: Record<string, number>) => void) | undefined;
 
-function sceneOf(positions: Float32Array, normals: Float32Array | undefined, indices: Uint32Array): THREE.Scene {
-  const geometry = new THREE.BufferGeometry();
-  geometry.setAttribute('position', new THREE.BufferAttribute(positions, 3));
-  if (normals && normals.length === positions.length) geometry.setAttribute('normal', new THREE.BufferAttribute(normals, 3));
-  else geometry.computeVertexNormals();
-  geometry.setIndex(new THREE.BufferAttribute(indices, 1));
+function sceneOf(mesh: Parameters<typeof toBufferGeometry>[0]): THREE.Scene {
   const scene = new THREE.Scene();
-  scene.add(new THREE.Mesh(geometry, new THREE.MeshLambertMaterial({ color: 0xcccccc, side: THREE.DoubleSide })));
+  scene.add(new THREE.Mesh(toBufferGeometry(mesh), new THREE.MeshLambertMaterial({ color: 0xcccccc, side: THREE.DoubleSide })));
   scene.add(new THREE.AmbientLight(0xffffff, 0.6), new THREE.DirectionalLight(0xffffff, 0.8));
   return scene;
-}
-
-function roomScene(): THREE.Scene {
-  const room = buildRoom();
-  return sceneOf(room.positions, room.normals, new Uint32Array(room.groups.flatMap((g) => Array.from(g.indices))));
 }
 
 /** The renderer and the peer's composer for `scene` seen by `camera`. */
@@ -59,7 +49,7 @@ function build(width: number, height: number, peer: Peer, scene: THREE.Scene, ca
   composer.setSize(width, height);
   // N8AOPass renders the scene itself ("N8AOPass replaces RenderPass", its README), and so does
   // AlchemyAOPass; the others post-process a RenderPass's frame.
-  const rendersScene = peer.startsWith('N8AO') || peer.startsWith('alchemy-ao');
+  const rendersScene = peer.startsWith('N8AO') || isOurs(peer);
   if (!rendersScene) composer.addPass(new RenderPass(scene, camera));
   aoOnly = undefined;
   configure = undefined;
@@ -90,12 +80,9 @@ function build(width: number, height: number, peer: Peer, scene: THREE.Scene, ca
     composer.addPass(pass);
     aoOnly = () => (pass.configuration.renderMode = 1);
     configure = (settings) => Object.assign(pass.configuration, settings);
-  } else if (peer.startsWith('alchemy-ao')) {
+  } else if (isOurs(peer)) {
     const pass = new AlchemyAOPass(scene, camera, width, height);
-    pass.configuration.mode = peer.endsWith('indirect') ? 'indirect' : 'multiply';
-    // Its cheaper settings, for the comparison's quality per millisecond.
-    if (peer.endsWith('half resolution')) pass.configuration.resolution = 'half';
-    if (peer.endsWith('N=8')) pass.configuration.samples = 8;
+    Object.assign(pass.configuration, OUR_THREE_ROWS[peer]);
     composer.addPass(pass);
     aoOnly = () => (pass.configuration.displayMode = 'ao');
     configure = (settings) => Object.assign(pass.configuration, settings);
@@ -110,7 +97,7 @@ const api = {
   peers: () => [...PEERS],
   /** The bench: the built-in room from its default orbit. */
   setup(width: number, height: number, peer: Peer) {
-    const scene = roomScene();
+    const scene = sceneOf(buildRoom());
     // The same camera as alchemy-ao's bench: the room's default orbit, its near and far.
     const ours = orbitCamera(ROOM.orbit, width / height, 10);
     const camera = new THREE.PerspectiveCamera(ROOM.orbit.fovY, width / height, ours.near, ours.far);
@@ -120,7 +107,7 @@ const api = {
   },
   /** The study: a mesh (little-endian base64 arrays), kept for every view of it that follows. */
   loadMesh(positions: string, normals: string, indices: string) {
-    viewScene = sceneOf(fromBase64(positions, Float32Array), fromBase64(normals, Float32Array), fromBase64(indices, Uint32Array));
+    viewScene = sceneOf({ positions: fromBase64(positions, Float32Array), normals: fromBase64(normals, Float32Array), groups: [{ material: 0, indices: fromBase64(indices, Uint32Array) }] });
   },
   /**
    * The study: the loaded mesh seen exactly as the study's view sees it (its view and projection

@@ -35,7 +35,7 @@ import { rmse, srgbToLinear } from '../harness/metrics.js';
 import { groundTruthAt, pointsAt } from '../harness/truth/reference.js';
 import { launchBrowser, openPage, startDemoServer, withoutKnownSceneNoise } from '../harness/browser.js';
 import { repoRoot, sharedModelsDir } from '../harness/paths.js';
-import { PEERS as PEER_NAMES } from './peer-names.js';
+import { isOurs, PEERS as PEER_NAMES } from './peer-names.js';
 import { ratioTable, type PeersData } from '../scripts/comparison.js';
 
 /** Exported as types only (scripts/docs.ts reads bench.json with them). */
@@ -323,7 +323,7 @@ function targets(): { name: string; value: number; limit: number; met: boolean }
   }
   // "Below every other peer": against the fastest of them.
   // alchemy-ao's own three.js pass is not a peer: it is the rows above, in three's composer.
-  const others = PEERS.filter((p) => p !== 'plain render' && p !== 'N8AO default' && !p.startsWith('alchemy-ao')).flatMap((p) => (frame(p) ? [{ p, ms: frame(p)! }] : []));
+  const others = PEERS.filter((p) => p !== 'plain render' && p !== 'N8AO default' && !isOurs(p)).flatMap((p) => (frame(p) ? [{ p, ms: frame(p)! }] : []));
   if (others.length) {
     const fastest = others.reduce((a, b) => (b.ms < a.ms ? b : a));
     add(`frame (${full}) / fastest other peer (${fastest.p})`, frame(full)! / fastest.ms, 1);

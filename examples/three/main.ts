@@ -7,7 +7,7 @@ import * as THREE from 'three';
 import { EffectComposer } from 'three/addons/postprocessing/EffectComposer.js';
 import { OutputPass } from 'three/addons/postprocessing/OutputPass.js';
 import { buildRoom, orbitEye, ROOM } from 'alchemy-ao';
-import { AlchemyAOPass, DISPLAY_MODES, MODES, type DisplayMode, type Mode } from 'alchemy-ao/three';
+import { AlchemyAOPass, DISPLAY_MODES, MODES, toBufferGeometry, type DisplayMode, type Mode } from 'alchemy-ao/three';
 
 const canvas = document.getElementById('canvas') as HTMLCanvasElement;
 const query = new URLSearchParams(location.search);
@@ -22,10 +22,7 @@ renderer.shadowMap.enabled = true;
 
 // The built-in room as three geometry, in a lit material, with a sky and a sun that casts shadows.
 const room = buildRoom();
-const geometry = new THREE.BufferGeometry();
-geometry.setAttribute('position', new THREE.BufferAttribute(room.positions, 3));
-geometry.setAttribute('normal', new THREE.BufferAttribute(room.normals, 3));
-geometry.setIndex(new THREE.BufferAttribute(new Uint32Array(room.groups.flatMap((g) => Array.from(g.indices))), 1));
+const geometry = toBufferGeometry(room);
 const scene = new THREE.Scene();
 scene.background = new THREE.Color(0x20242c);
 const mesh = new THREE.Mesh(geometry, new THREE.MeshStandardMaterial({ color: 0xd8d4cc, roughness: 0.9, side: THREE.DoubleSide }));

@@ -15,6 +15,7 @@ import { createConfiguration, type AOConfiguration, type Configuration } from '.
 import { ThreeAO } from './three-ao.js';
 
 export { ThreeAO } from './three-ao.js';
+export { toBufferGeometry } from './geometry.js';
 export { PASS_SETTINGS, AO_SETTING_NAMES, MODES, DISPLAY_MODES, type AOConfiguration, type AOSettingName, type Mode, type DisplayMode } from './settings.js';
 export { patchAomapChunk, receivesIndirectAO } from './indirect.js';
 export { THREE_RANGE } from './webgl-texture.js';

@@ -118,16 +118,13 @@ describe('npm pack', () => {
       import { EffectComposer as ThreeComposer } from 'three/addons/postprocessing/EffectComposer.js';
       import { EffectComposer } from 'postprocessing';
       import { buildRoom, orbitEye, ROOM } from 'alchemy-ao';
-      import { AlchemyAOPass } from 'alchemy-ao/three';
+      import { AlchemyAOPass, toBufferGeometry } from 'alchemy-ao/three';
       import { AlchemyAOPostPass } from 'alchemy-ao/three/postprocessing';
       const canvas = document.getElementById('c');
       const renderer = new THREE.WebGLRenderer({ canvas, preserveDrawingBuffer: true });
       renderer.setSize(128, 128, false);
       const room = buildRoom();
-      const geometry = new THREE.BufferGeometry();
-      geometry.setAttribute('position', new THREE.BufferAttribute(room.positions, 3));
-      geometry.setAttribute('normal', new THREE.BufferAttribute(room.normals, 3));
-      geometry.setIndex(new THREE.BufferAttribute(new Uint32Array(room.groups.flatMap((g) => Array.from(g.indices))), 1));
+      const geometry = toBufferGeometry(room);
       const scene = new THREE.Scene();
       scene.add(new THREE.Mesh(geometry, new THREE.MeshLambertMaterial({ side: THREE.DoubleSide })), new THREE.AmbientLight(0xffffff, 2));
       const camera = new THREE.PerspectiveCamera(ROOM.orbit.fovY, 1, 0.5, 40);

@@ -26,6 +26,12 @@ async function frame(query: Record<string, string | number>) {
   return { demo, buffers: { depth: await demo.target('depth'), normal: await demo.target('normal'), view: camera.view, projection: camera.projection } };
 }
 
+/** Runs a study script in its quick form, writing to `out`; rejects with its stderr. */
+const runQuick = (script: string, out: string) =>
+  new Promise<void>((resolve, reject) =>
+    execFile('npx', ['tsx', script, '--quick', '--out', out], { cwd: repoRoot, timeout: 300_000 }, (error, _stdout, stderr) => (error ? reject(new Error(`${error.message}\n${stderr}`)) : resolve())),
+  );
+
 const channel0 = (data: Float32Array) => Float32Array.from({ length: data.length / 4 }, (_, i) => data[i * 4]!);
 
 describe('the study: references and metrics', () => {
@@ -75,9 +81,7 @@ describe('npm run study -- --quick', () => {
   it('writes study.json, study.csv, every image and report.html for the quick subset', async () => {
     const out = mkdtempSync(join(tmpdir(), 'alchemy-ao-study-'));
     try {
-      await new Promise<void>((resolve, reject) =>
-        execFile('npx', ['tsx', 'study/run.ts', '--quick', '--out', out], { cwd: repoRoot, timeout: 300_000 }, (error, _stdout, stderr) => (error ? reject(new Error(`${error.message}\n${stderr}`)) : resolve())),
-      );
+      await runQuick('study/run.ts', out);
       const study = JSON.parse(readFileSync(join(out, 'study.json'), 'utf8')) as {
         cells: { study: string; rmseTruth: number; rmseSampled: number; ssimTruth: number; ssimShaded: number; image: string; diff: string; truth: string }[];
         tuned: Record<string, { technique: string; sampler: string; trainingRmse: number; defaultTrainingRmse: number; trainingByClass: Record<string, number>; defaultTrainingByClass: Record<string, number> }>;
@@ -121,9 +125,7 @@ describe('npm run study:peers -- --quick', () => {
   it('tunes every peer on the training views, scores it and alchemy-ao on the held-out view, and keeps the images', async () => {
     const out = mkdtempSync(join(tmpdir(), 'alchemy-ao-peers-'));
     try {
-      await new Promise<void>((resolve, reject) =>
-        execFile('npx', ['tsx', 'study/peers.ts', '--quick', '--out', out], { cwd: repoRoot, timeout: 300_000 }, (error, _stdout, stderr) => (error ? reject(new Error(`${error.message}\n${stderr}`)) : resolve())),
-      );
+      await runQuick('study/peers.ts', out);
       const run = JSON.parse(readFileSync(join(out, 'peers.json'), 'utf8')) as {
         peers: { name: string; gridSize: number; trainingByClass: Record<string, number>; defaultTrainingByClass: Record<string, number>; heldOut: { rmseDefault: number; rmseTuned: number; image: string; truth: string }[] }[];
         ours: { name: string; rmse: number; image?: string }[];

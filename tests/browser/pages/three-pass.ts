@@ -8,7 +8,7 @@ import * as THREE from 'three';
 import { EffectComposer } from 'three/addons/postprocessing/EffectComposer.js';
 import { ShaderPass } from 'three/addons/postprocessing/ShaderPass.js';
 import { buildRoom, orbitCamera, orbitEye, ROOM } from 'alchemy-ao';
-import { AlchemyAOPass, type AOConfiguration } from 'alchemy-ao/three';
+import { AlchemyAOPass, toBufferGeometry, type AOConfiguration } from 'alchemy-ao/three';
 
 export interface Setup {
   /** Which composer; the one useComposer named when left out. */
@@ -40,10 +40,7 @@ const materials: THREE.Material[] = [];
 
 function roomScene(lights: Setup['lights'], slab: boolean, textured: boolean, neighbour: Setup['neighbour']): THREE.Scene {
   const room = buildRoom();
-  const geometry = new THREE.BufferGeometry();
-  geometry.setAttribute('position', new THREE.BufferAttribute(room.positions, 3));
-  geometry.setAttribute('normal', new THREE.BufferAttribute(room.normals, 3));
-  geometry.setIndex(new THREE.BufferAttribute(new Uint32Array(room.groups.flatMap((g) => Array.from(g.indices))), 1));
+  const geometry = toBufferGeometry(room);
   const s = new THREE.Scene();
   const material = new THREE.MeshLambertMaterial({ color: new THREE.Color().setScalar(0.5), side: THREE.DoubleSide });
   materials.push(material);
