@@ -45,6 +45,12 @@ describe('the comparison page', () => {
     const page = comparisonPage(run(0.2, 0.08), { ...times, ms: { 'N8AO default': 100, 'alchemy-ao/three multiply': 400 } }, 'run line', []);
     expect(page).toContain('Peers that beat every alchemy-ao entry on both error and time: N8AO.');
   });
+  it('judges dominance against the timed alchemy-ao entries only', () => {
+    const data = run(0.2, 0.08);
+    data.ours.push({ name: 'alchemy-ao (tuned: gtao)', scene: 'room', camera: 2, rmse: 0.3 }, { name: 'alchemy-ao (tuned: gtao)', scene: 'sibenik', camera: 2, rmse: 0.3 });
+    const page = comparisonPage(data, { ...times, ms: { 'N8AO default': 100, 'alchemy-ao/three multiply': 400 } }, 'run line', []);
+    expect(page).toContain('Peers that beat every alchemy-ao entry on both error and time: N8AO.');
+  });
   it('plots one panel per class with a point per tuned peer and alchemy-ao entry', () => {
     const svg = paretoSvg(run(0.05, 0.08), times);
     expect(svg.startsWith('<svg')).toBe(true);
