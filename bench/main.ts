@@ -25,7 +25,6 @@ import {
   type Params,
 } from 'alchemy-ao';
 import { canvasToPngBase64 } from '../harness/in-page/encode.js';
-import { createObscuranceProbe } from '../harness/in-page/obscurance-probe.js';
 import { byLabel, settleTimer } from '../harness/in-page/timing.js';
 import floorFragment from './floor.frag.glsl?raw';
 
@@ -38,7 +37,8 @@ const idle = () => new Promise((resolve) => setTimeout(resolve, 0));
 
 let state: { scene: GpuScene; camera: Camera; pipeline: ReturnType<typeof createPipeline> } | undefined;
 /** The obscurance the frame shades with, for the RMSE column (from the public obscurance stage). */
-const probe = createObscuranceProbe(gl);
+/** Frames to render before reading what a configuration shows: one, or with temporal accumulation a still camera's converged history (2 / alpha frames). */
+const framesToShow = (params: Params) => (params.temporal ? Math.ceil(2 / params.temporalBlend) : 1);
 
 async function time(frames: number, warmup: number, draw: () => void): Promise<{ passes: Record<string, number[]>; wall: number[] }> {
   for (let i = 0; i < warmup; i++) draw();
@@ -126,12 +126,12 @@ const api = {
     }
     return { pixels, z, n, view: Array.from(camera.view), projection: Array.from(camera.projection), width: pipeline.width, height: pipeline.height };
   },
-  /** The obscurance the frame shades with, at the same pixels as gbufferSamples. */
+  /** The obscurance the frame shades with, at the same pixels as gbufferSamples (with temporal accumulation, once its history has filled). */
   aoSamples(patch: Partial<Params>, stride: number) {
     const { scene, camera, pipeline } = state!;
     const params = withParams(defaultParams(), patch);
-    pipeline.render(scene, camera, params);
-    const ao = probe.read(pipeline, camera, params);
+    for (let i = 0; i < framesToShow(params); i++) pipeline.render(scene, camera, params);
+    const ao = pipeline.readObscurance();
     const out: number[] = [];
     for (let y = stride >> 1; y < pipeline.height; y += stride) for (let x = stride >> 1; x < pipeline.width; x += stride) out.push(ao[(y * pipeline.width + x) * 4]!);
     return out;
@@ -139,7 +139,8 @@ const api = {
   /** The current frame's obscurance as the shading pass shows it (aoBlurred view), PNG base64. */
   async aoImage(patch: Partial<Params>) {
     const { scene, camera, pipeline } = state!;
-    pipeline.render(scene, camera, withParams(defaultParams(), { ...patch, debugView: 'aoBlurred' }));
+    const params = withParams(defaultParams(), { ...patch, debugView: 'aoBlurred' });
+    for (let i = 0; i < framesToShow(params); i++) pipeline.render(scene, camera, params);
     return canvasToPngBase64(canvas);
   },
 };

@@ -11,6 +11,7 @@ import { mat4, vec4 } from 'gl-matrix';
 import {
   assertNoGlError,
   boundingSphere,
+  buildMover,
   buildPlane,
   createGpuScene,
   createGpuTimer,
@@ -19,6 +20,7 @@ import {
   filesFetch,
   FILES_ORIGIN,
   loadObj,
+  moverModel,
   orbitAround,
   orbitCamera,
   pickObj,
@@ -49,6 +51,8 @@ interface SceneRecord {
   radius: number;
   orbit: OrbitState;
   probes: BuiltinScene['probes'];
+  /** The built-in room: the one scene the mover is placed for. */
+  room: boolean;
 }
 
 export interface AppEvents {
@@ -85,6 +89,10 @@ export interface App {
   project(point: readonly [number, number, number]): [number, number];
   probes(): BuiltinScene['probes'];
   readonly lost: boolean;
+  /** The room's moving object (buildMover): drawn in the built-in room only, while true. */
+  mover: boolean;
+  /** The mover's clock, seconds; undefined (the default) follows the page's clock. */
+  moverTime: number | undefined;
 }
 
 export const ROOM_URL = `./models/room/${ROOM_FILES.obj}`;
@@ -102,7 +110,7 @@ function createSceneSlot(gl: WebGL2RenderingContext, events: AppEvents) {
   const loadModel = async (url: string, builtin?: BuiltinScene, fetchFn?: typeof fetch): Promise<boolean> => {
     try {
       const { mesh, images } = await loadObj(url, { ...(events.progress ? { onProgress: events.progress } : {}), ...(fetchFn ? { fetch: fetchFn } : {}) });
-      adopt({ label: mesh.name, mesh, images, radius: boundingSphere(mesh.bounds).radius, orbit: builtin?.orbit ?? orbitAround(mesh.bounds), probes: builtin?.probes ?? {} });
+      adopt({ label: mesh.name, mesh, images, radius: boundingSphere(mesh.bounds).radius, orbit: builtin?.orbit ?? orbitAround(mesh.bounds), probes: builtin?.probes ?? {}, room: builtin === ROOM });
       return true;
     } catch (error) {
       events.message('error', `${(error as Error).message}${current ? ` (still showing ${current.label})` : ''}`);
@@ -153,7 +161,7 @@ function watchContext(canvas: HTMLCanvasElement, events: AppEvents, restore: () 
 /** The ways a scene arrives; each resolves to the orbit that frames it, or undefined when it failed (the old scene stays). */
 function createLoaders(scene: ReturnType<typeof createSceneSlot>, events: AppEvents) {
   const inMemory = (label: string, mesh: MeshData, orbit: OrbitState, probes: BuiltinScene['probes'] = {}) => {
-    scene.adopt({ label, mesh, images: new Map(), radius: boundingSphere(mesh.bounds).radius, orbit, probes });
+    scene.adopt({ label, mesh, images: new Map(), radius: boundingSphere(mesh.bounds).radius, orbit, probes, room: false });
     return orbit;
   };
   const fromUrl = async (url: string, builtin?: BuiltinScene, fetchFn?: typeof fetch) => ((await scene.loadModel(url, builtin, fetchFn)) ? scene.current!.orbit : undefined);
@@ -190,22 +198,34 @@ export async function createApp(canvas: HTMLCanvasElement, initial: Partial<Para
     if (next) orbit = next;
     return next !== undefined;
   };
+  let mover = false;
+  let moverTime: number | undefined;
+  /** The mover's GPU copy, made the first time it is shown (again after a context loss). */
+  let moverGpu: GpuScene | undefined;
   const contextState = watchContext(canvas, events, () => {
     gpu = createGpu(gl, canvas);
     scene.reupload();
+    moverGpu = undefined;
   });
+  /** What a frame draws: the scene, and in the room the mover placed at its time. */
+  const objects = (record: SceneRecord): GpuScene | GpuScene[] => {
+    if (!mover || !record.room) return record.gpu;
+    moverGpu ??= createGpuScene(gl, buildMover());
+    moverModel(moverTime ?? performance.now() / 1000, moverGpu.model);
+    return [record.gpu, moverGpu];
+  };
 
   /** One frame; a program that fails to build for these settings falls back to the last good ones. */
   const renderFrame = (record: SceneRecord) => {
     try {
-      gpu.pipeline.render(record.gpu, app.camera(), params, undefined, gpu.timer);
+      gpu.pipeline.render(objects(record), app.camera(), params, undefined, gpu.timer);
       lastGood = params;
     } catch (error) {
       // A driver's loop or uniform limit: say so, go back to the last settings that rendered.
       if (!(error instanceof ShaderError) || params === lastGood) throw error;
       events.message('error', `${error.message.split('\n')[0]} (settings reverted)`);
       params = lastGood;
-      gpu.pipeline.render(record.gpu, app.camera(), params, undefined, gpu.timer);
+      gpu.pipeline.render(objects(record), app.camera(), params, undefined, gpu.timer);
     }
   };
 
@@ -234,6 +254,18 @@ export async function createApp(canvas: HTMLCanvasElement, initial: Partial<Para
     },
     get timer() {
       return gpu.timer;
+    },
+    get mover() {
+      return mover;
+    },
+    set mover(on) {
+      mover = on;
+    },
+    get moverTime() {
+      return moverTime;
+    },
+    set moverTime(seconds) {
+      moverTime = seconds;
     },
     setParams(patch) {
       params = withParams(params, patch);

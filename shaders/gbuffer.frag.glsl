@@ -5,7 +5,13 @@
 //   location 1, RGBA8:        rgb unit view-space normal, facing the camera (chunks/normal.glsl);
 //                             a Blinn-Phong exponent n (log scale, the same chunk)
 //   location 2, SRGB8_ALPHA8: rgb albedo = Kd * diffuse map (linear; the target encodes sRGB), a = Ks
+//   location 3, RGBA16F (MOTION 1 only): rg = this frame's texture coordinate minus last frame's
+//                             for the surface point drawn here (the camera's motion and the
+//                             object's), b = its view z last frame; what the temporal pass reads
+//                             history with. Both clip positions are interpolated and divided here,
+//                             not at the vertices: the divide is not linear across a triangle.
 // Faces seen from behind get their normal flipped, so open meshes (walls, a teapot) shade both sides.
+// Defines: MOTION.
 precision highp float;
 precision highp int;
 
@@ -14,6 +20,12 @@ precision highp int;
 in vec3 vViewPosition;
 in vec3 vViewNormal;
 in vec2 vUV;
+#if MOTION
+in vec4 vClip;
+in vec4 vPreviousClip;
+in float vPreviousViewZ;
+layout(location = 3) out vec4 oMotion;
+#endif
 
 uniform vec3 uDiffuse;
 uniform sampler2D uDiffuseMap;
@@ -30,4 +42,7 @@ void main() {
   oDepth = vViewPosition.z;
   oNormal = vec4(normal_encode(n), normal_encodeShininess(uShininess));
   oAlbedo = vec4(uDiffuse * texture(uDiffuseMap, vUV).rgb, uSpecular);
+#if MOTION
+  oMotion = vec4(0.5 * (vClip.xy / vClip.w - vPreviousClip.xy / vPreviousClip.w), vPreviousViewZ, 0.0);
+#endif
 }

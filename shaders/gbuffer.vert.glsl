@@ -3,6 +3,10 @@
 // G-buffer pass, vertex stage (SPEC section 1, pass 1).
 // In: model-space position, normal, UV. Out: view-space position and normal (normal matrix =
 // inverse transpose of the model-view's upper 3x3), clip-space position.
+// MOTION 1 (temporal accumulation): also the vertex's clip position now and one frame ago,
+// through last frame's camera and the object's last model matrix, and its view z then: the
+// fragment stage turns them into a motion vector (gbuffer.frag.glsl).
+// Defines: MOTION.
 
 layout(location = 0) in vec3 aPosition; // locations fixed here and in src/scene/gpu.ts ATTRIBUTES
 layout(location = 1) in vec3 aNormal;
@@ -11,6 +15,13 @@ layout(location = 2) in vec2 aUV;
 uniform mat4 uModelView;
 uniform mat3 uNormalMatrix;
 uniform mat4 uProjection;
+#if MOTION
+uniform mat4 uPreviousModelView;
+uniform mat4 uPreviousProjection;
+out vec4 vClip;
+out vec4 vPreviousClip;
+out float vPreviousViewZ;
+#endif
 
 out vec3 vViewPosition;
 out vec3 vViewNormal;
@@ -22,4 +33,10 @@ void main() {
   vViewNormal = uNormalMatrix * aNormal;
   vUV = aUV;
   gl_Position = uProjection * viewPosition;
+#if MOTION
+  vec4 previousView = uPreviousModelView * vec4(aPosition, 1.0);
+  vClip = gl_Position;
+  vPreviousClip = uPreviousProjection * previousView;
+  vPreviousViewZ = previousView.z;
+#endif
 }

@@ -40,7 +40,8 @@
 // Samples: SLICE_COUNT directions pi / S apart, at phi_i = pi (i + u) / S, and STEP_COUNT steps
 // each way at distances ((j + u') / STEP_COUNT)^2 of the projected radius, at least a pixel away.
 // u and u' are strata of a 4 x 4 tile: u = (b + 1/2) / 16 with b the pixel's entry in the Bayer
-// matrix, u' the same for 7 b mod 16. A slice's value depends on its angle to the normal's tilt
+// matrix, u' the same for 7 b mod 16, both shifted by the frame's jitter (mod 1) when frames
+// accumulate. A slice's value depends on its angle to the normal's tilt
 // (|n_p| and gamma change with phi), so S slices alone are a coarse quadrature of the integral over
 // phi; stratified over the tile, the 16 pixels take 16 S evenly spaced directions, which the 4 x 4
 // filter averages. A step off screen or on background leaves the horizon as it is.
@@ -56,6 +57,7 @@ precision highp int;
 uniform float uRadius;       // r, scene units
 uniform vec2 uRangeFade;     // (a, b) of the range weight g(d) = clamp(a - b d, 0, 1)
 uniform float uThinOccluder; // the thickness heuristic's blend, [0, 1)
+uniform vec2 uJitter;        // the frame's shift of both strata (0 for a still image; temporal accumulation: src/uniforms.ts)
 
 out vec2 oObscurance;
 
@@ -102,8 +104,8 @@ void main() {
   vec3 e2 = cross(V, e1);
   ivec2 pixel = ivec2(gl_FragCoord.xy) & 3;
   int b = BAYER[pixel.y * 4 + pixel.x];
-  float u = (float(b) + 0.5) / 16.0;
-  float uStep = (float((7 * b) & 15) + 0.5) / 16.0;
+  float u = fract((float(b) + 0.5) / 16.0 + uJitter.x);
+  float uStep = fract((float((7 * b) & 15) + 0.5) / 16.0 + uJitter.y);
 
   float visibility = 0.0;
   for (int i = 0; i < SLICE_COUNT; i++) {

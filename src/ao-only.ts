@@ -4,13 +4,18 @@
  * texture the app multiplies into its own ambient term. Perspective and orthographic
  * projections both work; without normals they are reconstructed from depth.
  *
- *   app depth (+ normals) -> prepare (view z, normal) -> AO -> filter -> ao texture
+ *   app depth (+ normals) -> prepare (view z, normal) -> AO -> filter [-> temporal] -> ao texture
+ *
+ * With the `temporal` setting the app passes its view matrix too, and the history is reprojected
+ * through depth and last frame's camera (no motion vectors here: a moving object's trail is
+ * left to the neighbourhood clamp).
  */
 import { mat4 } from 'gl-matrix';
 import { createFullscreenTriangle } from './gl/fullscreen.js';
 import { createResources } from './gl/resources.js';
 import { createTargets, type TargetSpec } from './gl/targets.js';
 import { createObscuranceStage, OBSCURANCE_TARGETS } from './obscurance.js';
+import { createTemporalStage, TEMPORAL_TARGETS } from './temporal.js';
 import { defaultParams, withParams, type Params } from './params.js';
 import { createFullscreenPass } from './passes/fullscreen-pass.js';
 import type { Output } from './passes/types.js';
@@ -21,6 +26,7 @@ export const AO_ONLY_TARGETS = {
   depth: { format: 'r32f', doc: 'view-space z from the app depth buffer; 0 = background' },
   normal: { format: 'normal8', doc: 'rgb unit view-space normal (packed, as the G-buffer\'s), from the app or reconstructed from depth' },
   ...OBSCURANCE_TARGETS,
+  ...TEMPORAL_TARGETS,
 } as const satisfies Record<string, TargetSpec>;
 
 export interface AOOnlyInputs {
@@ -30,6 +36,8 @@ export interface AOOnlyInputs {
   normal?: WebGLTexture;
   /** The projection the app rendered `depth` with (column-major, as gl-matrix and three.js store it). */
   projection: ArrayLike<number>;
+  /** World -> view (column-major, rigid): needed with the `temporal` setting, to carry last frame's obscurance into this one. */
+  view?: ArrayLike<number>;
 }
 
 export interface AOOnlyOptions {
@@ -48,6 +56,8 @@ export interface AOOnlyOptions {
 export interface AOOnly {
   /** Renders the obscurance of `inputs` with `params` (a patch over the defaults); returns the texture whose r channel holds it (1 = unoccluded). */
   render(inputs: AOOnlyInputs, params?: Partial<Params>): WebGLTexture;
+  /** Temporal accumulation starts again at the next frame: call it on a camera cut. */
+  resetHistory(): void;
   /** Resizes the targets to the app's depth texture; does nothing when unchanged. */
   resize(width: number, height: number): void;
   /** Reads a target back (tests, the study): 4 floats per pixel, rows bottom-up. */
@@ -113,6 +123,7 @@ export function createAOOnly(gl: WebGL2RenderingContext, options: AOOnlyOptions)
     uniforms: ({ depth, normal, projection }) => ({ uSourceDepth: depth, ...(normal ? { uSourceNormal: normal } : {}), uProjection: projection, ...projectionConstants(projection, constants) }),
   });
   const obscurance = createObscuranceStage(gl, triangle, targets);
+  const temporal = createTemporalStage(gl, triangle, targets);
   const projection = mat4.create();
   const view = mat4.create();
   const defaults = defaultParams();
@@ -136,11 +147,19 @@ export function createAOOnly(gl: WebGL2RenderingContext, options: AOOnlyOptions)
         params = withParams(defaults, patch);
         lastPatch = copyPatch(patch);
       }
+      if (params.temporal && (!inputs.view || inputs.view.length !== 16)) throw new TypeError("alchemy-ao: AOOnly.render with 'temporal' needs input 'view', the world -> view matrix (16 numbers, column-major)");
       for (let i = 0; i < 16; i++) projection[i] = inputs.projection[i]!;
+      if (inputs.view) for (let i = 0; i < 16; i++) view[i] = inputs.view[i]!;
       const camera = { view, projection, near: 0, far: 0 };
-      const frame = { params, camera };
+      if (!params.temporal) temporal.reset();
+      const frame = { params, camera, jitter: params.temporal ? temporal.begin(camera, params) : 0 };
       prepare.render({ depth: inputs.depth, ...(inputs.normal ? { normal: inputs.normal } : {}), projection, output: { framebuffer: prepareFramebuffer, width: targets.width, height: targets.height } }, frame);
-      const { ao } = obscurance.render({ depth: targets.textures.depth, normal: targets.textures.normal }, frame);
+      const t = targets.textures;
+      let { ao, raw } = obscurance.render({ depth: t.depth, normal: t.normal }, frame);
+      if (params.temporal) {
+        ao = t[temporal.render({ ao, raw, depth: t.depth, normal: t.normal }, frame)];
+        temporal.end(camera, []);
+      }
       gl.bindFramebuffer(gl.FRAMEBUFFER, null);
       return ao;
     },
@@ -148,8 +167,10 @@ export function createAOOnly(gl: WebGL2RenderingContext, options: AOOnlyOptions)
       checkSize('AOOnly.resize', width, height);
       targets.resize(width, height);
     },
+    resetHistory: () => temporal.reset(),
     readTarget: (name) => targets.read(name),
     dispose() {
+      temporal.dispose();
       prepare.dispose();
       obscurance.dispose();
       triangle.dispose();

@@ -240,6 +240,20 @@ export const schema = {
     // neighbour's weight at 24 degrees, for creases that must stay crisp.
     doc: 'Separable bilateral only: exponent on the normals\' dot product in the blur weight; 0 ignores normals (and reads none).',
   },
+  temporal: {
+    kind: 'boolean', group: 'blur', value: false,
+    label: 'temporal',
+    // Off by default: one frame then depends on nothing before it (the study's references, the
+    // screenshot tests, apps that render one still). docs/temporal.md measures what it buys.
+    doc: 'Temporal accumulation: the kernel turns every frame, and the filtered obscurance is blended with last frame\'s, reprojected through motion vectors (the camera\'s and each object\'s), rejected where depth or normal disagree and clamped to this frame\'s neighbourhood.',
+  },
+  temporalBlend: {
+    kind: 'number', group: 'blur', value: 0.1, min: 0.02, max: 1, step: 0.01, symbol: 'alpha',
+    label: 'temporal blend alpha',
+    // A tenth: about ten frames of memory, so a still camera converges within a third of a second
+    // at 30 fps and a history that the clamp lets through fades as fast.
+    doc: 'With temporal: the weight of the newest frame once the history has filled (a running mean over the first 1 / alpha frames, then exponential); 1 keeps no history.',
+  },
   // --- shading (SPEC section 1, pass 4) ---------------------------------------------------
   aoEnabled: {
     kind: 'boolean', group: 'shading', value: true,

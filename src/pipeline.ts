@@ -2,10 +2,11 @@
  * The frame, as data and then as code. TARGETS declares every texture the frame writes (format
  * and what each channel holds, in which space); render() runs the passes in order:
  *
- *   G-buffer -> AO (Alchemy or Crytek) -> filter (H then V when separable) -> shade
+ *   G-buffer -> AO (GTAO, Alchemy or Crytek) -> filter (H then V when separable) [-> temporal] -> shade
  *
  * At half resolution the AO and filter run on a downsampled G-buffer and are upsampled before
- * shading; with AO off neither runs. The middle two are the obscurance stage
+ * shading; with AO off neither runs. With temporal accumulation the G-buffer also writes motion
+ * vectors and the filtered obscurance is blended with the last frame's (src/temporal.ts). The middle two are the obscurance stage
  * (src/obscurance.ts), which the AO-only mode (src/ao-only.ts) shares. The demo's overlay is
  * drawn in the DOM, over the canvas.
  *
@@ -19,18 +20,20 @@ import { createResources } from './gl/resources.js';
 import { createConstantTexture, createTargets, type TargetSpec } from './gl/targets.js';
 import { createObscuranceStage, OBSCURANCE_TARGETS } from './obscurance.js';
 import type { Params } from './params.js';
-import { createGBufferPass } from './passes/gbuffer.js';
+import { createGBufferPass, objectsOf, type SceneInput } from './passes/gbuffer.js';
 import { createShadingPass } from './passes/shading.js';
+import { createTemporalStage, TEMPORAL_TARGETS } from './temporal.js';
 import type { Frame, Output } from './passes/types.js';
 import type { Camera } from './scene/camera.js';
-import type { GpuScene } from './scene/gpu.js';
 
 export const TARGETS = {
   depth: { format: 'r32f', doc: 'view-space z, negative in front of the camera; 0 = background' },
   normal: { format: 'normal8', doc: 'rgb unit view-space normal facing the camera, packed (12-bit octahedral); a Blinn-Phong exponent, log scale' },
   albedo: { format: 'srgba8', doc: 'rgb albedo (Kd x diffuse map), stored sRGB, read linear; a specular intensity' },
   zbuffer: { format: 'depth24', doc: 'hardware depth for the G-buffer depth test only' },
+  motion: { format: 'rgba16f', doc: 'temporal only: rg this frame\'s texture coordinate minus last frame\'s for the surface drawn here, b its view z last frame' },
   ...OBSCURANCE_TARGETS,
+  ...TEMPORAL_TARGETS,
 } as const satisfies Record<string, TargetSpec>;
 
 export type TargetName = keyof typeof TARGETS;
@@ -39,10 +42,15 @@ export interface Pipeline {
   /** Resizes every target; does nothing when the size is unchanged. */
   resize(width: number, height: number): void;
   /**
-   * Renders one frame of `scene` seen by `camera` into `output` (default: the canvas). With a
-   * `timer`, each pass is timed on the GPU under its name.
+   * Renders one frame of `scene` (one GpuScene, or several objects each placed by its own model
+   * matrix) seen by `camera` into `output` (default: the canvas). With a `timer`, each pass is
+   * timed on the GPU under its name.
    */
-  render(scene: GpuScene, camera: Camera, params: Params, output?: Output, timer?: GpuTimer): void;
+  render(scene: SceneInput, camera: Camera, params: Params, output?: Output, timer?: GpuTimer): void;
+  /** Temporal accumulation starts again at the next frame: call it on a camera cut. */
+  resetHistory(): void;
+  /** Reads the obscurance the last frame shaded with (r of 4 floats per pixel, rows bottom-up; 1 everywhere with AO off). */
+  readObscurance(): Float32Array;
   /**
    * Reads a target back as 4 floats per pixel, rows bottom-up (GL order). It stalls the GPU:
    * for tests and tools, not for every frame.
@@ -63,10 +71,14 @@ export function createPipeline(gl: WebGL2RenderingContext, width: number, height
   const targets = createTargets(gl, resources, TARGETS);
   targets.resize(width, height);
   const gbufferFramebuffer = targets.framebuffer(['depth', 'normal', 'albedo'], 'zbuffer');
+  const gbufferMotionFramebuffer = targets.framebuffer(['depth', 'normal', 'albedo', 'motion'], 'zbuffer');
   const triangle = createFullscreenTriangle(gl);
   const gbuffer = createGBufferPass(gl);
   const obscurance = createObscuranceStage(gl, triangle, targets);
   const shading = createShadingPass(gl, triangle);
+  const temporal = createTemporalStage(gl, triangle, targets);
+  /** Which target the last frame shaded with (undefined: none, AO off). */
+  let shadedWith: TargetName | undefined;
   const into = (framebuffer: WebGLFramebuffer | null): Output => ({ framebuffer, width: targets.width, height: targets.height });
   // With AO off no AO or filter pass runs; the shading pass (and the AO debug views) read this
   // 1 x 1 texture of obscurance 1 instead.
@@ -91,15 +103,31 @@ export function createPipeline(gl: WebGL2RenderingContext, width: number, height
     },
     render(scene, camera, params, output = into(null), timer) {
       const t = targets.textures;
-      const frame: Frame = { params, camera };
+      const accumulate = params.temporal && params.aoEnabled;
+      if (!accumulate) temporal.reset();
+      const frame: Frame = { params, camera, jitter: accumulate ? temporal.begin(camera, params) : 0 };
       try {
         timer?.begin('gbuffer');
-        gbuffer.render({ scene, output: into(gbufferFramebuffer) }, frame);
+        if (accumulate) gbuffer.render({ scene, output: into(gbufferMotionFramebuffer), motion: temporal.motion }, frame);
+        else gbuffer.render({ scene, output: into(gbufferFramebuffer) }, frame);
         timer?.end();
-        const { ao, raw } = params.aoEnabled ? obscurance.render({ depth: t.depth, normal: t.normal }, frame, timer) : noObscurance;
+        let { ao, raw } = noObscurance;
+        shadedWith = undefined;
+        if (params.aoEnabled) {
+          const result = obscurance.render({ depth: t.depth, normal: t.normal }, frame, timer);
+          ({ ao, raw } = result);
+          shadedWith = result.target;
+          if (accumulate) {
+            timer?.begin('temporal');
+            shadedWith = temporal.render({ ao, raw, depth: t.depth, normal: t.normal, motion: t.motion }, frame);
+            ao = t[shadedWith as 'history0' | 'history1'];
+            timer?.end();
+          }
+        }
         timer?.begin('shading');
         shading.render({ depth: t.depth, normal: t.normal, albedo: t.albedo, ao, aoRaw: raw, output }, frame);
         timer?.end();
+        if (accumulate) temporal.end(camera, objectsOf(scene));
         timer?.endFrame();
       } catch (error) {
         // A pass that throws (a shader that will not build) must not leave a query open.
@@ -107,8 +135,14 @@ export function createPipeline(gl: WebGL2RenderingContext, width: number, height
         throw error;
       }
     },
+    resetHistory: () => temporal.reset(),
     readTarget: (name) => targets.read(name),
+    readObscurance() {
+      if (shadedWith) return targets.read(shadedWith);
+      return new Float32Array(targets.width * targets.height * 4).fill(1);
+    },
     dispose() {
+      temporal.dispose();
       gbuffer.dispose();
       obscurance.dispose();
       shading.dispose();

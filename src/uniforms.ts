@@ -103,16 +103,39 @@ export function gtaoLayout(params: Params): { slices: number; steps: number } {
   return { slices: params.slices, steps: Math.min(GTAO_MAX_STEPS, Math.max(1, Math.round(params.samples / (2 * params.slices)))) };
 }
 
+/**
+ * Frame `jitter`'s offset of the sampling pattern, in [0, 1)^2, for temporal accumulation: the
+ * R2 sequence (Roberts, "The Unreasonable Effectiveness of Quasirandom Sequences", 2018), the
+ * additive recurrence on the plastic number, whose first n points spread evenly over the square
+ * for every n, so the frames a history holds see evenly spread patterns however long it is.
+ * Frame 0 is (0, 0): without temporal accumulation the pattern is the one a still image has.
+ */
+export function temporalJitter(jitter: number, out: [number, number] = [0, 0]): [number, number] {
+  out[0] = (jitter * 0.7548776662466927) % 1;
+  out[1] = (jitter * 0.5698402909980532) % 1;
+  return out;
+}
+
+/** The kernel estimators' per-frame turn of the noise tile, (cos, sin) of 2 pi times the jitter's first coordinate. */
+export function noiseTurn(jitter: number, out: [number, number] = [1, 0]): [number, number] {
+  const angle = 2 * Math.PI * temporalJitter(jitter, out)[0];
+  out[0] = Math.cos(angle);
+  out[1] = Math.sin(angle);
+  return out;
+}
+
 /** Scalar uniforms of the GTAO pass. */
 export interface GtaoUniforms {
   uRadius: number;
   uRangeFade: [number, number];
   uThinOccluder: number;
+  /** The frame's shift of the slice and step strata (temporalJitter). */
+  uJitter: [number, number];
 }
 
-/** The GTAO pass's uniforms for these settings (its slices and steps are #defines: gtaoLayout; `fade` as for alchemyUniforms). */
-export function gtaoUniforms(params: Params, fade?: [number, number]): GtaoUniforms {
-  return { uRadius: params.radius, uRangeFade: rangeFade(params, fade), uThinOccluder: params.thinOccluder };
+/** The GTAO pass's uniforms for these settings (its slices and steps are #defines: gtaoLayout; `fade` and `jitter` receive their vectors, as for alchemyUniforms). */
+export function gtaoUniforms(params: Params, fade?: [number, number], frameJitter = 0, jitter?: [number, number]): GtaoUniforms {
+  return { uRadius: params.radius, uRangeFade: rangeFade(params, fade), uThinOccluder: params.thinOccluder, uJitter: temporalJitter(frameJitter, jitter) };
 }
 
 /**

@@ -4,9 +4,10 @@
  * only then). Buffers come back base64-encoded. It drives the demo app and the public API; it
  * reaches into nothing else.
  */
-import { assertNoGlError, buildCrease, CREASE, buildRoom, describeContext, createAOOnly, createGBufferPass, createResources, createTargets, TARGETS, createGpuScene, createPipeline, createRandom, FILTERS, paramNames, schema, stateToQuery, TECHNIQUES, withParams, type ParamSpec, type Params, type TargetName } from 'alchemy-ao';
+import { assertNoGlError, buildCrease, CREASE, buildRoom, cameraPath, type CameraPath, type OrbitState, describeContext, createAOOnly, createGBufferPass, createResources, createTargets, TARGETS, createGpuScene, createPipeline, createRandom, FILTERS, paramNames, schema, stateToQuery, TECHNIQUES, withParams, type ParamSpec, type Params, type TargetName } from 'alchemy-ao';
 import type { App } from '../../demo/app.js';
 import { base64ToBytes, bytesToBase64 } from './encode.js';
+import { reprojectedChange, type FlickerFrame } from '../flicker.js';
 import { rmse } from '../metrics.js';
 import { createObscuranceProbe, type ObscuranceProbe } from './obscurance-probe.js';
 import { byLabel, settleTimer, spread } from './timing.js';
@@ -107,6 +108,8 @@ function readingApi(app: App, capture: Capture) {
       gl.readPixels(0, 0, gl.drawingBufferWidth, gl.drawingBufferHeight, gl.RGBA, gl.UNSIGNED_BYTE, pixels);
       return { width: gl.drawingBufferWidth, height: gl.drawingBufferHeight, data: bytesToBase64(pixels) };
     },
+    /** Reads a pipeline target as the last frame left it (no render): 4 floats per pixel, rows bottom-up. */
+    readTarget: (name: Exclude<TargetName, 'zbuffer'>) => ({ ...size(), data: bytesToBase64(app.pipeline.readTarget(name)) }),
     /** Renders and reads a pipeline target: 4 floats per pixel, rows bottom-up. */
     renderAndReadTarget: (name: Exclude<TargetName, 'zbuffer'>) => {
       app.render();
@@ -133,6 +136,72 @@ function readingApi(app: App, capture: Capture) {
       const { png, json } = await capture(app);
       const head = new Uint8Array(await png.slice(0, 8).arrayBuffer());
       return { type: png.type, size: png.size, signature: Array.from(head), json };
+    },
+  };
+}
+
+/** Temporal accumulation: the pipeline's own obscurance over a sequence of frames, and its flicker along a camera path. */
+function temporalApi(app: App) {
+  const size = () => ({ width: app.pipeline.width, height: app.pipeline.height });
+  /** The frame just rendered, as the flicker measure reads it. */
+  const readFrame = (): FlickerFrame => {
+    const camera = app.camera();
+    return { ...size(), depth: app.pipeline.readTarget('depth'), normal: app.pipeline.readTarget('normal'), ao: app.pipeline.readObscurance(), view: [...camera.view], projection: [...camera.projection] };
+  };
+  return {
+    resetHistory: () => app.pipeline.resetHistory(),
+    /** Shows or hides the room's mover; `time` fixes its clock (seconds), undefined lets it follow the page's. */
+    setMover: (on: boolean, time?: number) => {
+      app.mover = on;
+      app.moverTime = time;
+    },
+    /** Renders `frames` frames and reads the obscurance the last one shaded with (the pipeline's own, temporal history included). */
+    renderAndReadPipelineObscurance: (frames = 1) => {
+      for (let i = 0; i < frames; i++) app.render();
+      return { ...size(), data: bytesToBase64(app.pipeline.readObscurance()) };
+    },
+    /** Resizes the canvas (the next frame resizes the pipeline). */
+    setCanvasSize: (width: number, height: number) => {
+      const canvas = app.gl.canvas as HTMLCanvasElement;
+      [canvas.width, canvas.height] = [width, height];
+    },
+    /**
+     * The flicker along a camera path from the current orbit, per settings patch: a fresh history,
+     * `warmup` frames still at the path's start (so an accumulating configuration starts as it would
+     * after the camera rested), then the path frame by frame; the RMS change of obscurance at the
+     * points consecutive frames both see (harness/flicker.ts). The orbit is put back.
+     */
+    flicker: (path: CameraPath, frames: number, patches: Partial<Params>[], warmup = 16) => {
+      const start: OrbitState = structuredClone(app.orbit);
+      const params = app.params;
+      try {
+        return patches.map((patch) => {
+          app.setParams(patch);
+          app.pipeline.resetHistory();
+          app.orbit = start;
+          for (let i = 0; i < warmup; i++) app.render();
+          let previous: FlickerFrame | undefined;
+          let sum = 0;
+          let count = 0;
+          let pixels = 0;
+          for (let frame = 0; frame < frames; frame++) {
+            app.orbit = cameraPath(path, start, frame);
+            app.render();
+            const current = readFrame();
+            if (previous) {
+              const change = reprojectedChange(previous, current);
+              sum += change.sum;
+              count += change.count;
+              pixels += current.width * current.height;
+            }
+            previous = current;
+          }
+          return { rms: count ? Math.sqrt(sum / count) : 0, points: count, coverage: pixels ? count / pixels : 0 };
+        });
+      } finally {
+        app.orbit = start;
+        app.setParams(params);
+      }
     },
   };
 }
@@ -309,6 +378,7 @@ export function exposeTestApi(app: App, canvas: HTMLCanvasElement, messages: { l
     ...loadingApi(app, canvas),
     ...readingApi(app, capture),
     ...timingApi(app),
+    ...temporalApi(app),
     ...lifetimeApi(app, canvas),
     messages: () => messages.list(),
   };

@@ -14,6 +14,10 @@ uniform vec4 uKernelPoints[SAMPLE_COUNT];
 uniform sampler2D uKernel;
 #endif
 uniform sampler2D uNoise;
+// (cos, sin) of the frame's turn of every tile vector: (1, 0) for a still image; with temporal
+// accumulation successive frames turn the kernel by the R2 sequence (src/uniforms.ts), so the
+// history averages rotations the tile alone never shows.
+uniform vec2 uNoiseTurn;
 
 vec4 kernel_point(int i) {
 #if KERNEL_IN_UNIFORMS
@@ -26,7 +30,8 @@ vec4 kernel_point(int i) {
 // The noise tile's unit vector at this pixel, (cos, sin) of its rotation angle. uNoise repeats, so
 // the tile is read at gl_FragCoord / NOISE_SIZE with no integer modulo.
 vec2 kernel_rotation() {
-  return texture(uNoise, gl_FragCoord.xy / float(NOISE_SIZE)).xy;
+  vec2 v = texture(uNoise, gl_FragCoord.xy / float(NOISE_SIZE)).xy;
+  return vec2(v.x * uNoiseTurn.x - v.y * uNoiseTurn.y, v.x * uNoiseTurn.y + v.y * uNoiseTurn.x);
 }
 
 // TBN by Gram-Schmidt from the normal and the noise tile's vector at this pixel: the kernel turns

@@ -4,7 +4,7 @@
  */
 import { decodeNormalBytes } from './normal-encoding.js';
 
-export type TargetFormat = 'r8' | 'r32f' | 'rg32f' | 'srgba8' | 'normal8' | 'depth24';
+export type TargetFormat = 'r8' | 'r32f' | 'rg32f' | 'rgba16f' | 'rgba32f' | 'srgba8' | 'normal8' | 'depth24';
 
 export interface FormatInfo {
   internalFormat: number;
@@ -22,6 +22,8 @@ export const FORMATS: Readonly<Record<TargetFormat, FormatInfo>> = {
   r8: { internalFormat: 0x8229 /* R8 */, format: 0x1903 /* RED */, type: 0x1401 /* UNSIGNED_BYTE */, float: false },
   r32f: { internalFormat: 0x822e /* R32F */, format: 0x1903 /* RED */, type: 0x1406 /* FLOAT */, float: true },
   rg32f: { internalFormat: 0x8230 /* RG32F */, format: 0x8227 /* RG */, type: 0x1406 /* FLOAT */, float: true },
+  rgba16f: { internalFormat: 0x881a /* RGBA16F */, format: 0x1908 /* RGBA */, type: 0x140b /* HALF_FLOAT */, float: true },
+  rgba32f: { internalFormat: 0x8814 /* RGBA32F */, format: 0x1908 /* RGBA */, type: 0x1406 /* FLOAT */, float: true },
   // Linear values in, sRGB-encoded storage: 8 bits without banding in the darks.
   srgba8: { internalFormat: 0x8c43 /* SRGB8_ALPHA8 */, format: 0x1908 /* RGBA */, type: 0x1401 /* UNSIGNED_BYTE */, float: false },
   // RGBA8 holding a packed unit normal (rgb) and a material byte (a): shaders/chunks/normal.glsl.

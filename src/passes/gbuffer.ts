@@ -1,55 +1,82 @@
 /**
  * G-buffer pass (SPEC section 1, pass 1): rasterises the scene once into view-space depth,
- * view-space normal and albedo + specular (shaders/gbuffer.*.glsl say what each channel holds).
+ * view-space normal and albedo + specular (shaders/gbuffer.*.glsl say what each channel holds),
+ * and, for temporal accumulation, a motion vector per pixel: where the surface drawn there was on
+ * screen one frame ago, through last frame's camera and each object's last model matrix.
  */
 import { mat3, mat4 } from 'gl-matrix';
-import { createProgram } from '../gl/program.js';
+import { createProgramSlot } from '../gl/program.js';
 import { createResources } from '../gl/resources.js';
+import type { Camera } from '../scene/camera.js';
 import type { GpuScene } from '../scene/gpu.js';
 import { bindOutput, type Output, type Pass } from './types.js';
 import vertex from '../../shaders/gbuffer.vert.glsl?raw';
 import fragment from '../../shaders/gbuffer.frag.glsl?raw';
 
-export interface GBufferInputs {
-  scene: GpuScene;
-  output: Output;
+/** What the G-buffer draws: one scene, or several objects each placed by its own model matrix. */
+export type SceneInput = GpuScene | readonly GpuScene[];
+
+/** Last frame, for motion vectors: its camera, and each object's model matrix then. */
+export interface MotionInputs {
+  camera: Camera;
+  /** The object's model matrix as last frame drew it (its own `previousModel` where the app set one). */
+  previousModel(scene: GpuScene): mat4;
 }
+
+export interface GBufferInputs {
+  scene: SceneInput;
+  /** Three colour targets (depth, normal, albedo), or four with `motion` (and a motion target). */
+  output: Output;
+  motion?: MotionInputs;
+}
+
+/** The objects of a scene input, as a list. */
+export const objectsOf = (scene: SceneInput): readonly GpuScene[] => ('draws' in scene ? [scene as GpuScene] : (scene as readonly GpuScene[]));
 
 const CLEAR_DEPTH = new Float32Array([0, 0, 0, 0]); // z = 0 marks background
 const CLEAR_ZERO = new Float32Array([0, 0, 0, 0]);
 const CLEAR_FAR = new Float32Array([1]);
+const WITH_MOTION = Object.freeze({ MOTION: true });
+const WITHOUT_MOTION = Object.freeze({ MOTION: false });
 
-/** Creates the G-buffer pass: it rasterises a scene into the pipeline's depth, normal and albedo targets. */
+/** Creates the G-buffer pass: it rasterises a scene into the pipeline's depth, normal and albedo targets (and motion, when asked). */
 export function createGBufferPass(gl: WebGL2RenderingContext): Pass<GBufferInputs> {
   const resources = createResources(gl);
-  const program = createProgram(gl, resources, { name: 'gbuffer', vertex, fragment });
+  const slot = createProgramSlot(gl, resources, { name: 'gbuffer', vertex, fragment });
   const modelView = mat4.create();
+  const previousModelView = mat4.create();
   const normalMatrix = mat3.create();
   return {
-    render({ scene, output }, { camera }) {
+    render({ scene, output, motion }, { camera }) {
+      const program = slot.get(motion ? WITH_MOTION : WITHOUT_MOTION);
       bindOutput(gl, output);
       gl.clearBufferfv(gl.COLOR, 0, CLEAR_DEPTH);
       gl.clearBufferfv(gl.COLOR, 1, CLEAR_ZERO);
       gl.clearBufferfv(gl.COLOR, 2, CLEAR_ZERO);
+      if (motion) gl.clearBufferfv(gl.COLOR, 3, CLEAR_ZERO);
       gl.clearBufferfv(gl.DEPTH, 0, CLEAR_FAR);
       gl.enable(gl.DEPTH_TEST);
       gl.depthFunc(gl.LESS);
       // Both faces: open meshes (the room's walls, the teapot) are seen from behind.
       gl.disable(gl.CULL_FACE);
-      mat4.multiply(modelView, camera.view, scene.model);
-      mat3.normalFromMat4(normalMatrix, modelView);
-      for (const draw of scene.draws) {
-        program.use({
-          uModelView: modelView,
-          uNormalMatrix: normalMatrix,
-          uProjection: camera.projection,
-          uDiffuse: draw.material.diffuse,
-          uDiffuseMap: draw.diffuseMap,
-          uSpecular: draw.material.specular,
-          uShininess: draw.material.shininess,
-        });
-        gl.bindVertexArray(draw.vertexArray);
-        gl.drawElements(gl.TRIANGLES, draw.count, gl.UNSIGNED_INT, draw.offset);
+      for (const object of objectsOf(scene)) {
+        mat4.multiply(modelView, camera.view, object.model);
+        mat3.normalFromMat4(normalMatrix, modelView);
+        if (motion) mat4.multiply(previousModelView, motion.camera.view, motion.previousModel(object));
+        for (const draw of object.draws) {
+          const uniforms = {
+            uModelView: modelView,
+            uNormalMatrix: normalMatrix,
+            uProjection: camera.projection,
+            uDiffuse: draw.material.diffuse,
+            uDiffuseMap: draw.diffuseMap,
+            uSpecular: draw.material.specular,
+            uShininess: draw.material.shininess,
+          };
+          program.use(motion ? { ...uniforms, uPreviousModelView: previousModelView, uPreviousProjection: motion.camera.projection } : uniforms);
+          gl.bindVertexArray(draw.vertexArray);
+          gl.drawElements(gl.TRIANGLES, draw.count, gl.UNSIGNED_INT, draw.offset);
+        }
       }
       gl.bindVertexArray(null);
       gl.disable(gl.DEPTH_TEST);

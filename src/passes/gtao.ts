@@ -14,6 +14,7 @@ export function createGtaoPass(gl: WebGL2RenderingContext, triangle: FullscreenT
   // Written in place each frame: the program keeps its own copy to compare against.
   const projection = { uToTexture: new Float32Array(8), uToView: new Float32Array(8) };
   const fade: [number, number] = [0, 0];
+  const jitter: [number, number] = [0, 0];
   return createFullscreenPass<GtaoInputs>(gl, triangle, {
     name: 'gtao',
     fragment,
@@ -22,6 +23,6 @@ export function createGtaoPass(gl: WebGL2RenderingContext, triangle: FullscreenT
       const { slices, steps } = gtaoLayout(params);
       return { SLICE_COUNT: slices, STEP_COUNT: steps };
     },
-    uniforms: ({ depth, normal }, { params, camera }) => ({ ...gtaoUniforms(params, fade), ...projectionConstants(camera.projection, projection), uDepth: depth, uNormal: normal }),
+    uniforms: ({ depth, normal }, { params, camera, jitter: frame = 0 }) => ({ ...gtaoUniforms(params, fade, frame, jitter), ...projectionConstants(camera.projection, projection), uDepth: depth, uNormal: normal }),
   });
 }

@@ -10,7 +10,7 @@ import { createProgramSlot } from '../gl/program.js';
 import { createResources } from '../gl/resources.js';
 import { createKernel } from '../sampling/kernel.js';
 import { createNoise, NOISE_SIZE } from '../sampling/noise.js';
-import { projectionConstants } from '../uniforms.js';
+import { noiseTurn, projectionConstants } from '../uniforms.js';
 import { bindOutput, type Frame, type Output, type Pass } from './types.js';
 
 export interface KernelPassInputs {
@@ -58,6 +58,7 @@ export function createKernelPass(gl: WebGL2RenderingContext, triangle: Fullscree
   let kernel: Float32Array = new Float32Array(0);
   let noiseSeed = -1;
   const projection = { uToTexture: new Float32Array(8), uToView: new Float32Array(8) };
+  const turn: [number, number] = [1, 0];
   return {
     render({ depth, normal, output }, frame) {
       const { params } = frame;
@@ -73,7 +74,7 @@ export function createKernelPass(gl: WebGL2RenderingContext, triangle: Fullscree
       }
       const program = slot.get({ ...spec.defines?.(frame), SAMPLE_COUNT: params.samples, NOISE_SIZE, KERNEL_IN_UNIFORMS: inUniforms });
       bindOutput(gl, output);
-      program.use({ ...spec.uniforms(frame), ...projectionConstants(frame.camera.projection, projection), uDepth: depth, uNormal: normal, ...(inUniforms ? { uKernelPoints: kernel } : { uKernel: kernelTexture }), uNoise: noiseTexture });
+      program.use({ ...spec.uniforms(frame), ...projectionConstants(frame.camera.projection, projection), uDepth: depth, uNormal: normal, ...(inUniforms ? { uKernelPoints: kernel } : { uKernel: kernelTexture }), uNoise: noiseTexture, uNoiseTurn: noiseTurn(frame.jitter ?? 0, turn) });
       triangle.draw();
     },
     dispose: () => resources.dispose(),

@@ -13,6 +13,11 @@ export interface Output {
 export interface Frame {
   params: Params;
   camera: Camera;
+  /**
+   * Which frame of the temporal sequence this is: the AO passes turn their sampling pattern by
+   * it (src/uniforms.ts temporalJitter). 0 or absent: the same pattern every frame.
+   */
+  jitter?: number;
 }
 
 /** One pass: render its inputs into an output; dispose deletes everything it created. */

@@ -106,3 +106,36 @@ export const CREASE: BuiltinScene = {
   orbit: { target: [0, 0.5, 1], distance: 7, azimuth: 15, elevation: 30, fovY: 50 },
   probes: { crease: [0, 0, 0.02], away: [0, 0, 3] },
 };
+
+/**
+ * The room's moving object: a 1 m cube that slides along the back wall, 0.3 m from it, for
+ * temporal accumulation to follow (its motion vectors) and for the study to score against a
+ * ray-traced truth per frame (a trail left behind shows up there as error). Built at the origin;
+ * `moverModel` places it at a time.
+ */
+export function buildMover(): MeshData {
+  const b = new MeshBuilder('mover');
+  const orange = b.material(material('mover', [0.85, 0.45, 0.15], 0.2, 48));
+  b.box(orange, [0, 0.5, 0], [0.5, 0.5, 0.5]);
+  return b.build();
+}
+
+/** Seconds the mover takes to cross the room and come back. */
+export const MOVER_PERIOD = 8;
+
+/**
+ * The mover's model matrix at `seconds` (column-major, written into `out`): across x in [-1.5, 1.5]
+ * and back along the back wall (clear of the boxes and the column there), turning slowly about y, so both its faces and its contact with
+ * floor and wall move.
+ */
+export function moverModel<T extends { [index: number]: number }>(seconds: number, out: T = new Float32Array(16) as unknown as T): T {
+  const phase = (2 * Math.PI * seconds) / MOVER_PERIOD;
+  const x = 1.5 * Math.sin(phase);
+  const z = -ROOM_HALF + 0.3 + 0.5 * Math.SQRT2;
+  const yaw = 0.25 * phase;
+  const c = Math.cos(yaw);
+  const s = Math.sin(yaw);
+  const m = [c, 0, -s, 0, 0, 1, 0, 0, s, 0, c, 0, x, 0, z, 1];
+  for (let i = 0; i < 16; i++) out[i] = m[i]!;
+  return out;
+}

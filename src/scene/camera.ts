@@ -66,3 +66,32 @@ export function orbitAround(bounds: Bounds): OrbitState {
   const { center, radius } = boundingSphere(bounds);
   return { target: center, distance: radius * 2.2, azimuth: 30, elevation: 25, fovY: 50 };
 }
+
+/** The camera paths temporal stability is measured along (the study) and shown with (the demo). */
+export const CAMERA_PATHS = ['orbit', 'dolly', 'strafe'] as const;
+export type CameraPath = (typeof CAMERA_PATHS)[number];
+
+/** Frames in one pass along a camera path. */
+export const CAMERA_PATH_FRAMES = 32;
+
+/**
+ * The orbit state `frame` steps along a slow camera path from `start`: an orbit turns 0.5 degrees
+ * a frame about the target, a dolly moves 0.5% of the way to the target a frame, a strafe slides
+ * eye and target sideways by 0.4% of the distance a frame. Slow enough that a frame moves the
+ * image by a few pixels, as a person walking or turning does at 60 frames a second.
+ */
+export function cameraPath(path: CameraPath, start: OrbitState, frame: number): OrbitState {
+  switch (path) {
+    case 'orbit':
+      return { ...start, azimuth: start.azimuth + 0.5 * frame };
+    case 'dolly':
+      return { ...start, distance: start.distance * 0.995 ** frame };
+    case 'strafe': {
+      const az = (start.azimuth * Math.PI) / 180;
+      const step = 0.004 * start.distance * frame;
+      // The camera's right vector: horizontal, perpendicular to the view direction.
+      const right = [Math.cos(az), 0, -Math.sin(az)] as const;
+      return { ...start, target: [start.target[0] + right[0] * step, start.target[1], start.target[2] + right[2] * step] };
+    }
+  }
+}

@@ -19,8 +19,15 @@ export interface Draw {
 
 export interface GpuScene {
   readonly mesh: MeshData;
-  /** Model -> world. */
+  /** Model -> world. Change its elements to move the object; the pipeline reads them each frame. */
   readonly model: mat4;
+  /**
+   * Model -> world one frame ago, for the motion vectors of temporal accumulation. Leave it unset
+   * and the pipeline uses the matrix it drew the object with last frame; set it where the app
+   * knows better (a fixed-step simulation between rendered frames, an object that teleported:
+   * set it equal to `model`).
+   */
+  previousModel?: mat4;
   readonly draws: readonly Draw[];
   /** Deletes the buffers, vertex array and textures. */
   dispose(): void;

@@ -207,3 +207,35 @@ export function meshFromArrays(arrays: MeshArrays): MeshData {
     warnings: filled > 0 && arrays.normals ? [`${name}: computed normals for ${filled} of ${vertexCount} vertices`] : [],
   };
 }
+
+/**
+ * Several meshes as one, each moved by its column-major model matrix (rigid or uniformly scaled:
+ * normals are turned by the matrix's 3 x 3), materials kept per part. For tools that need the
+ * world-space geometry of a frame (the study's ray tracer); the renderer draws each part with its
+ * own matrix instead.
+ */
+export function mergeMeshes(name: string, parts: readonly { mesh: MeshData; model?: ArrayLike<number> }[]): MeshData {
+  const count = parts.reduce((n, p) => n + p.mesh.positions.length / 3, 0);
+  const positions = new Float32Array(count * 3);
+  const normals = new Float32Array(count * 3);
+  const uvs = new Float32Array(count * 2);
+  const groups: MeshGroup[] = [];
+  const materials: MaterialData[] = [];
+  let vertex = 0;
+  for (const { mesh, model } of parts) {
+    const m = model ?? [1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1];
+    for (let i = 0; i < mesh.positions.length / 3; i++) {
+      const [x, y, z] = [mesh.positions[3 * i]!, mesh.positions[3 * i + 1]!, mesh.positions[3 * i + 2]!];
+      const [nx, ny, nz] = [mesh.normals[3 * i]!, mesh.normals[3 * i + 1]!, mesh.normals[3 * i + 2]!];
+      for (let c = 0; c < 3; c++) {
+        positions[3 * (vertex + i) + c] = m[c]! * x + m[4 + c]! * y + m[8 + c]! * z + m[12 + c]!;
+        normals[3 * (vertex + i) + c] = m[c]! * nx + m[4 + c]! * ny + m[8 + c]! * nz;
+      }
+    }
+    uvs.set(mesh.uvs, vertex * 2);
+    for (const group of mesh.groups) groups.push({ material: materials.length + group.material, indices: group.indices.map((index) => index + vertex) });
+    materials.push(...mesh.materials);
+    vertex += mesh.positions.length / 3;
+  }
+  return { name, positions, normals, uvs, groups, materials, bounds: computeBounds(positions), warnings: [] };
+}

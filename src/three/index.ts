@@ -48,6 +48,11 @@ export class ComposerAO {
     this.settings.setPreset(name);
   }
 
+  /** With `temporal` on: the next frame starts a new history (a camera cut). */
+  resetHistory(): void {
+    this.ao?.resetHistory();
+  }
+
   /** The drawing-buffer size to render at (the composers pass it). */
   setSize(width: number, height: number): void {
     this.size = [width, height];
@@ -108,6 +113,11 @@ export class AlchemyAOPass extends Pass {
   /** Applies a named preset's AO and filter settings (`PRESETS`), whole or not at all. */
   setPreset(name: PresetName): void {
     this.work.setPreset(name);
+  }
+
+  /** With `temporal` on: the next frame starts a new history (call it on a camera cut). */
+  resetHistory(): void {
+    this.work.resetHistory();
   }
 
   /** Called by the composer with the drawing-buffer size. */

@@ -34,6 +34,11 @@ export class AlchemyAOPostPass extends Pass {
     this.work.setPreset(name);
   }
 
+  /** With `temporal` on: the next frame starts a new history (call it on a camera cut). */
+  resetHistory(): void {
+    this.work.resetHistory();
+  }
+
   /** Called by the composer with the drawing-buffer size. */
   override setSize(width: number, height: number): void {
     this.work.setSize(width, height);

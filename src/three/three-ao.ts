@@ -139,6 +139,11 @@ export class ThreeAO {
     this.settings.setPreset(name);
   }
 
+  /** With `temporal` on: the next frame starts a new history (call it on a camera cut). */
+  resetHistory(): void {
+    this.ao.resetHistory();
+  }
+
   /** Resizes the pre-pass and the AO targets (drawing-buffer pixels); does nothing when unchanged. */
   setSize(width: number, height: number): void {
     const [w, h] = checkSize(width, height, 'setSize');
@@ -272,7 +277,7 @@ export class ThreeAO {
     const normals = webglTextureOf(renderer, normal!);
     renderer.resetState();
     try {
-      this.aoTexture.sourceTexture = this.ao.render({ depth, normal: normals, projection: this.camera.projectionMatrix.elements }, this.settings.patch);
+      this.aoTexture.sourceTexture = this.ao.render({ depth, normal: normals, projection: this.camera.projectionMatrix.elements, view: this.camera.matrixWorldInverse.elements }, this.settings.patch);
     } finally {
       renderer.resetState();
     }

@@ -1,0 +1,109 @@
+/**
+ * Temporal stability, measured: the obscurance at a fixed surface point of a static scene does
+ * not depend on the camera (the ray-traced truth does not), so any change of it from one frame to
+ * the next is error. For two frames, each point seen in the later one is carried back into the
+ * earlier one through its depth and both cameras, the earlier obscurance is read there with four
+ * bilinear taps, and the change is counted only where all four taps saw the same surface (view z
+ * within 1% plus twice the local depth step, world normals within 18 degrees): points visible in
+ * both. Pure arithmetic over read-back arrays, so Node and a page run the same code.
+ */
+import { mat4 } from 'gl-matrix';
+
+/** One frame as read back: 4 floats per pixel, rows bottom-up (GL order). */
+export interface FlickerFrame {
+  width: number;
+  height: number;
+  /** View z in channel 0 (0 = background). */
+  depth: Float32Array;
+  /** The decoded unit view-space normal in channels 0-2. */
+  normal: Float32Array;
+  /** Obscurance in channel 0. */
+  ao: Float32Array;
+  view: ArrayLike<number>;
+  projection: ArrayLike<number>;
+}
+
+/** The sum of squared changes and how many points it holds. */
+export interface Change {
+  sum: number;
+  count: number;
+}
+
+function worldNormal(view: ArrayLike<number>, normal: Float32Array, i: number, out: number[]): void {
+  // The view is rigid: its inverse rotation is its transpose (world = R^T n).
+  const [x, y, z] = [normal[4 * i]!, normal[4 * i + 1]!, normal[4 * i + 2]!];
+  for (let c = 0; c < 3; c++) out[c] = view[c * 4]! * x + view[c * 4 + 1]! * y + view[c * 4 + 2]! * z;
+}
+
+/** The smaller depth step from pixel (x, y) to its neighbours along x or y (the surface's slope, not a silhouette's jump). */
+function slope(frame: FlickerFrame, x: number, y: number): number {
+  const { width, height, depth } = frame;
+  const z = depth[4 * (y * width + x)]!;
+  const step = (dx: number, dy: number) => {
+    const step = (s: number) => {
+      const qx = x + s * dx;
+      const qy = y + s * dy;
+      if (qx < 0 || qy < 0 || qx >= width || qy >= height) return Infinity;
+      const q = depth[4 * (qy * width + qx)]!;
+      return q < 0 ? Math.abs(q - z) : Infinity;
+    };
+    return Math.min(step(1), step(-1));
+  };
+  const s = Math.max(step(1, 0), step(0, 1));
+  return Number.isFinite(s) ? s : 0;
+}
+
+/** The change of obscurance from `earlier` to `later` at the points `later` sees that `earlier` saw too. */
+export function reprojectedChange(earlier: FlickerFrame, later: FlickerFrame): Change {
+  const { width, height } = later;
+  const p = later.projection;
+  const inverse = mat4.invert(mat4.create(), later.view as mat4)!;
+  // later's view space -> earlier's view space, then earlier's clip space.
+  const toEarlierView = mat4.multiply(mat4.create(), earlier.view as mat4, inverse);
+  const toEarlierClip = mat4.multiply(mat4.create(), earlier.projection as mat4, toEarlierView);
+  const nLater = [0, 0, 0];
+  const nEarlier = [0, 0, 0];
+  let sum = 0;
+  let count = 0;
+  for (let y = 0; y < height; y++) {
+    for (let x = 0; x < width; x++) {
+      const i = y * width + x;
+      const z = later.depth[4 * i]!;
+      if (z >= 0) continue;
+      // The view position of the pixel centre at view z (any projection whose w row is (0, 0, m23, m33)).
+      const ndcX = ((x + 0.5) / width) * 2 - 1;
+      const ndcY = ((y + 0.5) / height) * 2 - 1;
+      const w = p[11]! * z + p[15]!;
+      const px = (ndcX * w - p[8]! * z - p[12]!) / p[0]!;
+      const py = (ndcY * w - p[9]! * z - p[13]!) / p[5]!;
+      const c = toEarlierClip;
+      const cw = c[3]! * px + c[7]! * py + c[11]! * z + c[15]!;
+      const u = (((c[0]! * px + c[4]! * py + c[8]! * z + c[12]!) / cw) * 0.5 + 0.5) * earlier.width - 0.5;
+      const v = (((c[1]! * px + c[5]! * py + c[9]! * z + c[13]!) / cw) * 0.5 + 0.5) * earlier.height - 0.5;
+      const zEarlier = toEarlierView[2]! * px + toEarlierView[6]! * py + toEarlierView[10]! * z + toEarlierView[14]!;
+      const x0 = Math.floor(u);
+      const y0 = Math.floor(v);
+      if (x0 < 0 || y0 < 0 || x0 + 1 >= earlier.width || y0 + 1 >= earlier.height) continue;
+      const tolerance = 0.01 * Math.abs(zEarlier) + 2 * slope(later, x, y);
+      worldNormal(later.view, later.normal, i, nLater);
+      let value = 0;
+      let same = true;
+      for (let k = 0; k < 4 && same; k++) {
+        const qx = x0 + (k & 1);
+        const qy = y0 + (k >> 1);
+        const q = qy * earlier.width + qx;
+        const zq = earlier.depth[4 * q]!;
+        worldNormal(earlier.view, earlier.normal, q, nEarlier);
+        same = zq < 0 && Math.abs(zq - zEarlier) <= tolerance && nLater[0]! * nEarlier[0]! + nLater[1]! * nEarlier[1]! + nLater[2]! * nEarlier[2]! > 0.95;
+        const wx = k & 1 ? u - x0 : 1 - (u - x0);
+        const wy = k >> 1 ? v - y0 : 1 - (v - y0);
+        value += wx * wy * Math.min(1, earlier.ao[4 * q]!);
+      }
+      if (!same) continue;
+      const d = Math.min(1, later.ao[4 * i]!) - value;
+      sum += d * d;
+      count++;
+    }
+  }
+  return { sum, count };
+}

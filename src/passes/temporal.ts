@@ -1,0 +1,51 @@
+/** Temporal accumulation pass: reprojected, rejected, clamped and blended history (shaders/temporal.frag.glsl). */
+import { mat3, mat4 } from 'gl-matrix';
+import type { FullscreenTriangle } from '../gl/fullscreen.js';
+import type { Camera } from '../scene/camera.js';
+import { projectionConstants } from '../uniforms.js';
+import { createFullscreenPass } from './fullscreen-pass.js';
+import type { Output, Pass } from './types.js';
+import fragment from '../../shaders/temporal.frag.glsl?raw';
+
+export interface TemporalPassInputs {
+  /** This frame's filtered obscurance (r), full size. */
+  ao: WebGLTexture;
+  /** This frame's raw obscurance (r) and view z (g), at the AO's own resolution. */
+  raw: WebGLTexture;
+  depth: WebGLTexture;
+  normal: WebGLTexture;
+  /** The G-buffer's motion vectors; without them the history is reprojected through depth and `previous`. */
+  motion?: WebGLTexture;
+  /** Last frame's output; undefined on the first frame after a reset. */
+  history?: WebGLTexture;
+  /** Last frame's camera. */
+  previous: Camera;
+  output: Output;
+}
+
+/** Creates the temporal pass. */
+export function createTemporalPass(gl: WebGL2RenderingContext, triangle: FullscreenTriangle): Pass<TemporalPassInputs> {
+  const projection = { uToTexture: new Float32Array(8), uToView: new Float32Array(8) };
+  const viewToWorld = mat3.create();
+  const inverseView = mat4.create();
+  const reproject = mat4.create();
+  const previousViewZ = new Float32Array(4);
+  return createFullscreenPass<TemporalPassInputs>(gl, triangle, {
+    name: 'temporal',
+    fragment,
+    defines: ({ motion }) => ({ HAS_MOTION: motion !== undefined }),
+    uniforms: ({ ao, raw, depth, normal, motion, history, previous }, { params, camera }) => {
+      // The view is rigid, so its inverse rotation is its transpose.
+      mat3.fromMat4(viewToWorld, camera.view);
+      mat3.transpose(viewToWorld, viewToWorld);
+      const common = { uDepth: depth, uNormal: normal, uAO: ao, uAORaw: raw, uHistory: history ?? ao, uViewToWorld: viewToWorld, uBlend: params.temporalBlend, uHasHistory: history ? 1 : 0 };
+      if (motion) return { ...common, uMotion: motion };
+      // This frame's view space -> world -> last frame's view and clip spaces.
+      mat4.invert(inverseView, camera.view);
+      mat4.multiply(reproject, previous.view, inverseView);
+      for (let c = 0; c < 4; c++) previousViewZ[c] = reproject[c * 4 + 2]!;
+      mat4.multiply(reproject, previous.projection, reproject);
+      return { ...common, ...projectionConstants(camera.projection, projection), uReproject: reproject, uPreviousViewZ: previousViewZ };
+    },
+  });
+}

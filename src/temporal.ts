@@ -1,0 +1,119 @@
+/**
+ * The temporal stage: the state temporal accumulation keeps between frames, around the pass that
+ * blends it (src/passes/temporal.ts). It holds two history targets (each frame reads one and
+ * writes the other), last frame's camera, each object's last model matrix (for the G-buffer's
+ * motion vectors) and the frame count that turns the AO passes' sampling pattern.
+ *
+ * The history restarts (no frame reads it) after a resize, a change of any setting that changes
+ * the obscurance, and reset(): an app calls that on a camera cut, which the depth and normal tests
+ * would otherwise catch only where the new view's surfaces differ. A change of projection (a zoom,
+ * or near and far following the camera, as the demo's orbit does) keeps it: the motion vectors go
+ * through last frame's projection.
+ *
+ *   begin(camera, params)  -> the jitter this frame's AO passes use
+ *   motion                 -> what the G-buffer needs for motion vectors
+ *   render(inputs, frame)  -> the accumulated obscurance
+ *   end(camera, objects)   -> remembers the camera and the objects' matrices
+ */
+import { mat4 } from 'gl-matrix';
+import type { FullscreenTriangle } from './gl/fullscreen.js';
+import type { Targets, TargetSpec } from './gl/targets.js';
+import { paramNames, schema, type ParamName, type Params } from './params.js';
+import type { MotionInputs } from './passes/gbuffer.js';
+import { createTemporalPass } from './passes/temporal.js';
+import type { Frame, Output } from './passes/types.js';
+import type { Camera } from './scene/camera.js';
+import type { GpuScene } from './scene/gpu.js';
+
+export const TEMPORAL_TARGETS = {
+  history0: { format: 'rgba32f', doc: 'temporal history (written on even frames): r obscurance, g frames accumulated, b view z, a packed world normal (shaders/temporal.frag.glsl)' },
+  history1: { format: 'rgba32f', doc: 'temporal history (written on odd frames), as history0' },
+} as const satisfies Record<string, TargetSpec>;
+
+type HistoryTarget = keyof typeof TEMPORAL_TARGETS;
+
+/** The settings whose change makes the history another estimate's: every AO and filter setting but the blend itself. */
+const OBSCURANCE_SETTINGS: readonly ParamName[] = paramNames.filter((name) => (schema[name].group === 'ao' || schema[name].group === 'blur') && name !== 'temporalBlend');
+
+export interface TemporalInputs {
+  ao: WebGLTexture;
+  raw: WebGLTexture;
+  depth: WebGLTexture;
+  normal: WebGLTexture;
+  motion?: WebGLTexture;
+}
+
+export interface TemporalStage {
+  /** Starts a frame: decides whether the history restarts; returns the AO passes' jitter for it. */
+  begin(camera: Camera, params: Params): number;
+  /** Last frame's camera and each object's last model matrix, for the G-buffer's motion vectors. */
+  readonly motion: MotionInputs;
+  /** Blends this frame's obscurance into the history; returns the target that holds the result. */
+  render(inputs: TemporalInputs, frame: Frame): HistoryTarget;
+  /** Ends a frame: remembers the camera and the objects' model matrices. */
+  end(camera: Camera, objects: readonly GpuScene[]): void;
+  /** The next frame starts a new history (a camera cut). */
+  reset(): void;
+  /** Deletes the pass's program (the targets are the owner's). */
+  dispose(): void;
+}
+
+function copyCamera(to: Camera, from: Camera): void {
+  mat4.copy(to.view, from.view);
+  mat4.copy(to.projection, from.projection);
+  to.near = from.near;
+  to.far = from.far;
+}
+
+/** Creates the temporal stage over targets its caller owns (they must include TEMPORAL_TARGETS). */
+export function createTemporalStage(gl: WebGL2RenderingContext, triangle: FullscreenTriangle, targets: Targets<HistoryTarget | (string & {})>): TemporalStage {
+  const t = targets.textures as Record<HistoryTarget, WebGLTexture>;
+  const framebuffer = { history0: targets.framebuffer(['history0']), history1: targets.framebuffer(['history1']) };
+  const pass = createTemporalPass(gl, triangle);
+  const previous: Camera = { view: mat4.create(), projection: mat4.create(), near: 0, far: 0 };
+  /** The objects' model matrices as the last frame drew them. */
+  const models = new WeakMap<GpuScene, mat4>();
+  let frames = 0;
+  let valid = false;
+  let size = { width: 0, height: 0 };
+  let settings: Params | undefined;
+  const sameSettings = (a: Params, b: Params) => a === b || OBSCURANCE_SETTINGS.every((name) => a[name] === b[name]);
+  const motion: MotionInputs = {
+    camera: previous,
+    previousModel: (object) => object.previousModel ?? models.get(object) ?? object.model,
+  };
+  return {
+    motion,
+    begin(camera, params) {
+      if (!valid || size.width !== targets.width || size.height !== targets.height || !settings || !sameSettings(settings, params)) {
+        valid = false;
+        // With no last frame, last frame's camera is this one: motion is zero where nothing moves.
+        copyCamera(previous, camera);
+      }
+      size = { width: targets.width, height: targets.height };
+      settings = params;
+      return frames;
+    },
+    render(inputs, frame) {
+      const write: HistoryTarget = frames % 2 === 0 ? 'history0' : 'history1';
+      const read: HistoryTarget = write === 'history0' ? 'history1' : 'history0';
+      const output: Output = { framebuffer: framebuffer[write], width: targets.width, height: targets.height };
+      pass.render({ ...inputs, ...(valid ? { history: t[read] } : {}), previous, output }, frame);
+      return write;
+    },
+    end(camera, objects) {
+      copyCamera(previous, camera);
+      for (const object of objects) {
+        const model = models.get(object);
+        if (model) mat4.copy(model, object.model);
+        else models.set(object, mat4.clone(object.model));
+      }
+      frames++;
+      valid = true;
+    },
+    reset() {
+      valid = false;
+    },
+    dispose: () => pass.dispose(),
+  };
+}

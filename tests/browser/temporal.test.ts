@@ -1,0 +1,206 @@
+/**
+ * Temporal accumulation (src/temporal.ts, shaders/temporal.frag.glsl): the G-buffer's motion
+ * vectors carry every pixel back to where its surface was one frame ago, for the camera's motion
+ * and a moving object's alike; a disocclusion takes no history; a still camera converges; the
+ * history restarts where it must; and without the setting nothing of it leaks into a frame.
+ */
+import { mat4, vec4 } from 'gl-matrix';
+import { describe, expect, it } from 'vitest';
+import { moverModel } from '../../src/scene/builtin.js';
+import type { FloatImage } from '../../harness/demo-page.js';
+import { rmse } from '../../harness/metrics.js';
+import { useBrowser } from './demo.js';
+
+const session = useBrowser();
+const SIZE = { width: 128, height: 96 };
+
+type Answer = { width: number; height: number; data: string };
+const decode = ({ width, height, data }: Answer): FloatImage => {
+  const bytes = Buffer.from(data, 'base64');
+  return { width, height, data: new Float32Array(bytes.buffer, bytes.byteOffset, bytes.byteLength / 4) };
+};
+type Matrices = { view: number[]; projection: number[] };
+
+/** The world position of pixel i of a frame (view z in depth), through its camera. */
+function worldOf(depth: FloatImage, camera: Matrices, i: number): vec4 | undefined {
+  const z = depth.data[4 * i]!;
+  if (z >= 0) return undefined;
+  const x = i % depth.width;
+  const y = Math.floor(i / depth.width);
+  const p = camera.projection;
+  const w = p[11]! * z + p[15]!;
+  const px = ((((x + 0.5) / depth.width) * 2 - 1) * w - p[8]! * z - p[12]!) / p[0]!;
+  const py = ((((y + 0.5) / depth.height) * 2 - 1) * w - p[9]! * z - p[13]!) / p[5]!;
+  return vec4.transformMat4(vec4.create(), [px, py, z, 1], mat4.invert(mat4.create(), camera.view as unknown as mat4)!);
+}
+
+/** Whether world point `w` lies on the mover at `seconds` (its 1 m cube, within 2 cm). */
+function onMover(w: vec4, seconds: number): boolean {
+  const o = vec4.transformMat4(vec4.create(), w, mat4.invert(mat4.create(), moverModel(seconds, mat4.create()))!);
+  const e = 0.02;
+  return Math.abs(o[0]) <= 0.5 + e && o[1] >= -e && o[1] <= 1 + e && Math.abs(o[2]) <= 0.5 + e;
+}
+
+/** Texture coordinate of world point `w` through `camera`, and its view z. */
+function project(w: vec4, camera: Matrices): { u: number; v: number; z: number } {
+  const view = vec4.transformMat4(vec4.create(), w, camera.view as unknown as mat4);
+  const clip = vec4.transformMat4(vec4.create(), view, camera.projection as unknown as mat4);
+  return { u: (clip[0] / clip[3]) * 0.5 + 0.5, v: (clip[1] / clip[3]) * 0.5 + 0.5, z: view[2] };
+}
+
+// A view of the back wall, where the mover slides.
+const WALL_VIEW = { target: [0, 1, -5], distance: 7, azimuth: 10, elevation: 20 };
+
+describe('motion vectors', () => {
+  it('carry each pixel to where its surface was last frame, within a tenth of a texel, for the camera and the mover', async () => {
+    const demo = await session.open({}, SIZE);
+    await demo.call('setParams', { temporal: true });
+    await demo.call('setOrbit', WALL_VIEW);
+    await demo.call('setMover', true, 1.0);
+    await demo.call('render', 2);
+    const before = await demo.call<Matrices>('camera');
+    await demo.call('setOrbit', { azimuth: 13, distance: 6.8 });
+    await demo.call('setMover', true, 1.25);
+    await demo.call('render', 1);
+    const after = await demo.call<Matrices>('camera');
+    const depth = decode(await demo.call<Answer>('readTarget', 'depth'));
+    const motion = decode(await demo.call<Answer>('readTarget', 'motion'));
+    const errors: number[] = [];
+    const depthErrors: number[] = [];
+    let moverPixels = 0;
+    for (let i = 0; i < SIZE.width * SIZE.height; i++) {
+      const world = worldOf(depth, after, i);
+      if (!world) continue;
+      // Where the surface point was: the mover's points moved with it, the rest stayed.
+      let previous = world;
+      if (onMover(world, 1.25)) {
+        moverPixels++;
+        const object = vec4.transformMat4(vec4.create(), world, mat4.invert(mat4.create(), moverModel(1.25, mat4.create()))!);
+        previous = vec4.transformMat4(vec4.create(), object, moverModel(1.0, mat4.create()));
+      }
+      const now = project(world, after);
+      const then = project(previous, before);
+      const du = (motion.data[4 * i]! - (now.u - then.u)) * SIZE.width;
+      const dv = (motion.data[4 * i + 1]! - (now.v - then.v)) * SIZE.height;
+      errors.push(Math.hypot(du, dv));
+      // Half-float storage: 11 significant bits.
+      depthErrors.push(Math.abs(motion.data[4 * i + 2]! - then.z) / Math.abs(then.z));
+    }
+    expect(moverPixels, 'the mover is in view').toBeGreaterThan(100);
+    expect(errors.length).toBeGreaterThan(SIZE.width * SIZE.height * 0.5);
+    // Silhouette pixels where the 2 cm test and the raster disagree are few; all others are exact.
+    errors.sort((a, b) => a - b);
+    expect(errors[Math.floor(errors.length * 0.995)]!, 'texels, 99.5th percentile').toBeLessThan(0.1);
+    depthErrors.sort((a, b) => a - b);
+    expect(depthErrors[Math.floor(depthErrors.length * 0.995)]!, 'last frame\'s view z, relative').toBeLessThan(1e-3);
+  });
+});
+
+describe('history', () => {
+  it('is not taken where the mover uncovered the wall and floor, and is kept where the surface stayed', async () => {
+    const demo = await session.open({}, SIZE);
+    await demo.call('setParams', { temporal: true });
+    await demo.call('setOrbit', WALL_VIEW);
+    await demo.call('setMover', true, 0);
+    await demo.call('render', 3);
+    const depthBefore = decode(await demo.call<Answer>('readTarget', 'depth'));
+    const camera = await demo.call<Matrices>('camera');
+    // The mover jumps 0.57 m along the wall between two frames.
+    await demo.call('setMover', true, 0.5);
+    const history = decode(await demo.call<Answer>('renderAndReadPipelineObscurance', 1));
+    const depthAfter = decode(await demo.call<Answer>('readTarget', 'depth'));
+    const uncovered: number[] = [];
+    const stayed: number[] = [];
+    for (let i = 0; i < SIZE.width * SIZE.height; i++) {
+      const was = worldOf(depthBefore, camera, i);
+      const is = worldOf(depthAfter, camera, i);
+      if (!was || !is) continue;
+      const frames = history.data[4 * i + 1]!;
+      if (onMover(was, 0) && !onMover(is, 0.5)) uncovered.push(frames);
+      else if (!onMover(was, 0) && !onMover(is, 0.5)) stayed.push(frames);
+    }
+    expect(uncovered.length, 'pixels the mover uncovered').toBeGreaterThan(30);
+    // Inside the uncovered region no tap matches; at its rim some of the four bilinear taps do.
+    const fresh = uncovered.filter((n) => n === 1).length / uncovered.length;
+    expect(fresh, 'uncovered pixels that start a new history').toBeGreaterThan(0.85);
+    expect(uncovered.reduce((a, b) => a + b, 0) / uncovered.length, 'frames an uncovered pixel holds, on average').toBeLessThan(1.3);
+    const kept = stayed.filter((n) => n === 4).length / stayed.length;
+    expect(kept, 'static pixels whose history of 3 frames continues').toBeGreaterThan(0.97);
+  });
+
+  it('restarts after resetHistory, a resize and a change of an AO setting, and not for a change of the blend', async () => {
+    const demo = await session.open({}, SIZE);
+    await demo.call('setParams', { temporal: true });
+    const frames = async (render = 1) => {
+      const image = decode(await demo.call<Answer>('renderAndReadPipelineObscurance', render));
+      return Math.max(...Array.from({ length: image.width * image.height }, (_, i) => image.data[4 * i + 1]!));
+    };
+    expect(await frames(3)).toBe(3);
+    await demo.call('resetHistory');
+    expect(await frames()).toBe(1);
+    await demo.call('setParams', { temporalBlend: 0.2 });
+    expect(await frames()).toBe(2);
+    await demo.call('setParams', { radius: 0.8 });
+    expect(await frames()).toBe(1);
+    await demo.call('setCanvasSize', 96, 64);
+    expect(await frames()).toBe(1);
+    await demo.call('setParams', { temporal: false });
+    await demo.call('render', 1);
+    await demo.call('setParams', { temporal: true });
+    expect(await frames(), 'a frame without accumulation ends the history').toBe(1);
+  });
+});
+
+describe('a still camera', () => {
+  it('averages the sampling noise away: unfiltered, 8 frames at N = 16 are closer to the 576-sample reference than one frame at N = 64', async () => {
+    // Alchemy's estimator is a mean over its kernel, so frames whose kernels turn by the R2
+    // sequence are independent estimates of the same sum: 8 of N = 16 hold twice N = 64's points.
+    const demo = await session.open({ technique: 'alchemy', filter: 'none' }, SIZE);
+    await demo.call('setParams', { samples: 576 });
+    const reference = decode(await demo.call<Answer>('renderAndReadPipelineObscurance', 1));
+    const depth = decode(await demo.call<Answer>('readTarget', 'depth'));
+    const masked = Float32Array.from({ length: SIZE.width * SIZE.height }, (_, i) => (depth.data[4 * i]! < 0 ? Math.min(1, reference.data[4 * i]!) : NaN));
+    const score = async (patch: Record<string, unknown>, frames: number) => {
+      await demo.call('setParams', patch);
+      await demo.call('resetHistory');
+      const ao = decode(await demo.call<Answer>('renderAndReadPipelineObscurance', frames));
+      return rmse(masked, ao.data.map((v) => Math.min(1, v)), 4);
+    };
+    const single16 = await score({ samples: 16, temporal: false }, 1);
+    const single64 = await score({ samples: 64, temporal: false }, 1);
+    const accumulated = await score({ samples: 16, temporal: true }, 8);
+    expect(single64, 'N = 64 against N = 16').toBeLessThan(single16);
+    expect(accumulated, '8 frames of N = 16 against one of N = 64').toBeLessThan(single64);
+  });
+
+  it('without temporal accumulation, renders the same frame twice, bit for bit', async () => {
+    const demo = await session.open({ technique: 'alchemy' }, SIZE);
+    const a = decode(await demo.call<Answer>('renderAndReadPipelineObscurance', 1));
+    const b = decode(await demo.call<Answer>('renderAndReadPipelineObscurance', 1));
+    expect(Buffer.from(a.data.buffer).equals(Buffer.from(b.data.buffer))).toBe(true);
+  });
+
+  it('with it, turns the pattern every frame (both kernel estimators and GTAO) and stays at 1 on the open plane', async () => {
+    for (const technique of ['gtao', 'alchemy', 'crytek']) {
+      const demo = await session.open({ technique, temporal: 'true', filter: 'none' }, SIZE);
+      const a = decode(await demo.call<Answer>('renderAndReadTarget', 'aoRaw'));
+      const b = decode(await demo.call<Answer>('renderAndReadTarget', 'aoRaw'));
+      expect(Buffer.from(a.data.buffer).equals(Buffer.from(b.data.buffer)), `${technique}: the raw AO changes between frames`).toBe(false);
+    }
+    const plane = await session.open({ scene: 'plane', temporal: 'true' }, SIZE);
+    await plane.call('render', 8);
+    await plane.call('setOrbit', { azimuth: 24 });
+    const ao = decode(await plane.call<Answer>('renderAndReadPipelineObscurance', 4));
+    const depth = decode(await plane.call<Answer>('readTarget', 'depth'));
+    const values = Array.from({ length: SIZE.width * SIZE.height }, (_, i) => i).filter((i) => depth.data[4 * i]! < 0).map((i) => ao.data[4 * i]!);
+    expect(values.filter((v) => Math.abs(Math.min(1, v) - 1) < 0.02).length / values.length).toBeGreaterThan(0.99);
+  });
+
+  it('accumulates at half resolution too', async () => {
+    const demo = await session.open({ temporal: 'true', resolution: 'half' }, SIZE);
+    await demo.call('resetHistory');
+    const image = decode(await demo.call<Answer>('renderAndReadPipelineObscurance', 3));
+    const frames = Array.from({ length: image.width * image.height }, (_, i) => image.data[4 * i + 1]!);
+    expect(Math.max(...frames)).toBe(3);
+  });
+});
