@@ -9,7 +9,7 @@ export const OUR_THREE_ROWS = {
   'alchemy-ao/three N=8': { samples: 8 },
 } as const;
 
-export const PEERS = ['plain render', 'three GTAOPass', 'three SAOPass', 'three SSAOPass', 'N8AO default', 'N8AO 8 samples', ...(Object.keys(OUR_THREE_ROWS) as (keyof typeof OUR_THREE_ROWS)[])] as const;
+export const PEERS = ['plain render', 'three GTAOPass', 'three SAOPass', 'three SSAOPass', 'N8AO default', 'N8AO 8 samples', 'pmndrs SSAOEffect', ...(Object.keys(OUR_THREE_ROWS) as (keyof typeof OUR_THREE_ROWS)[])] as const;
 export type Peer = (typeof PEERS)[number];
 
 /** Whether a row is alchemy-ao's own three pass rather than a peer. */

@@ -1,7 +1,8 @@
 /**
  * The peers a user would pick instead of alchemy-ao, on the same geometry and camera as
  * bench/main.ts: three.js GTAOPass, SAOPass and SSAOPass, and N8AO, each in three's
- * EffectComposer after a RenderPass, at their own defaults; and alchemy-ao's own three.js pass
+ * EffectComposer after a RenderPass, and pmndrs postprocessing's SSAOEffect in its own composer
+ * (after its RenderPass and NormalPass), at their own defaults; and alchemy-ao's own three.js pass
  * (alchemy-ao/three) in both its modes, in the same composer on the same three scene. Timed as whole frames (GPU timer
  * query around composer.render, and readPixels-synced wall time), because their passes are not
  * ours to split. window.alchemyPeers is what bench/run.ts calls.
@@ -14,6 +15,7 @@ import { SAOPass } from 'three/examples/jsm/postprocessing/SAOPass.js';
 import { SSAOPass } from 'three/examples/jsm/postprocessing/SSAOPass.js';
 import { OutputPass } from 'three/examples/jsm/postprocessing/OutputPass.js';
 import { N8AOPass } from 'n8ao';
+import { BlendFunction, EffectComposer as PmndrsComposer, EffectPass, NormalPass, RenderPass as PmndrsRenderPass, SSAOEffect } from 'postprocessing';
 import { AlchemyAOPass, toBufferGeometry } from 'alchemy-ao/three';
 import { buildRoom, createGpuTimer, orbitCamera, orbitEye, ROOM } from 'alchemy-ao';
 import { canvasToPngBase64 } from '../harness/in-page/encode.js';
@@ -24,6 +26,10 @@ import { isOurs, OUR_THREE_ROWS, PEERS, type Peer } from './peer-names.js';
 const canvas = document.getElementById('canvas') as HTMLCanvasElement;
 let renderer: THREE.WebGLRenderer | undefined;
 let composer: EffectComposer | undefined;
+/** pmndrs postprocessing's composer, for its SSAOEffect (which runs in no other). */
+let pmndrs: PmndrsComposer | undefined;
+/** One frame through whichever composer the peer runs in. */
+const renderFrame = () => (pmndrs ? pmndrs.render() : composer!.render());
 let aoOnly: (() => void) | undefined;
 /** Applies a peer's own settings (the study's tuning) to the pass in the composer. */
 let configure: ((settings: Record<string, number>) => void) | undefined;
@@ -38,6 +44,8 @@ function sceneOf(mesh: Parameters<typeof toBufferGeometry>[0]): THREE.Scene {
 /** The renderer and the peer's composer for `scene` seen by `camera`. */
 function build(width: number, height: number, peer: Peer, scene: THREE.Scene, camera: THREE.PerspectiveCamera) {
   composer?.dispose();
+  pmndrs?.dispose();
+  pmndrs = undefined;
   renderer?.dispose();
   canvas.width = width;
   canvas.height = height;
@@ -49,10 +57,38 @@ function build(width: number, height: number, peer: Peer, scene: THREE.Scene, ca
   composer.setSize(width, height);
   // N8AOPass renders the scene itself ("N8AOPass replaces RenderPass", its README), and so does
   // AlchemyAOPass; the others post-process a RenderPass's frame.
-  const rendersScene = peer.startsWith('N8AO') || isOurs(peer);
+  const rendersScene = peer.startsWith('N8AO') || isOurs(peer) || peer === 'pmndrs SSAOEffect';
   if (!rendersScene) composer.addPass(new RenderPass(scene, camera));
   aoOnly = undefined;
   configure = undefined;
+  if (peer === 'pmndrs SSAOEffect') {
+    // Its own composer, as its documentation sets it up: the scene, its normals, the effect
+    // (which multiplies the frame by its AO); the last pass encodes the output as three's
+    // OutputPass does for the others.
+    pmndrs = new PmndrsComposer(renderer);
+    pmndrs.setSize(width, height, false);
+    pmndrs.addPass(new PmndrsRenderPass(scene, camera));
+    const normals = new NormalPass(scene, camera);
+    pmndrs.addPass(normals);
+    const ssao = new SSAOEffect(camera, normals.texture);
+    pmndrs.addPass(new EffectPass(camera, ssao));
+    // AO alone: the effect's output replaces the frame, and the frame's luminance (which by
+    // default lightens the AO on bright surfaces) plays no part.
+    aoOnly = () => {
+      ssao.blendMode.blendFunction = BlendFunction.SET;
+      // (Its type declaration says boolean; the setter takes the uniform's number.)
+      (ssao as unknown as { luminanceInfluence: number }).luminanceInfluence = 0;
+    };
+    configure = (settings) => {
+      const { worldProximityThreshold, worldProximityFalloff, bias, fade, ...rest } = settings;
+      Object.assign(ssao, rest);
+      if (worldProximityThreshold !== undefined) ssao.ssaoMaterial.worldProximityThreshold = worldProximityThreshold;
+      if (worldProximityFalloff !== undefined) ssao.ssaoMaterial.worldProximityFalloff = worldProximityFalloff;
+      if (bias !== undefined) ssao.ssaoMaterial.bias = bias;
+      if (fade !== undefined) ssao.ssaoMaterial.fade = fade;
+    };
+    return;
+  }
   if (peer === 'three GTAOPass') {
     const pass = new GTAOPass(scene, camera, width, height);
     composer.addPass(pass);
@@ -128,7 +164,7 @@ const api = {
   /** The peer's AO-only image with `settings` (its own names), PNG base64. */
   async aoWith(settings: Record<string, number>) {
     configure?.(settings);
-    composer!.render();
+    renderFrame();
     return canvasToPngBase64(canvas);
   },
   async run(frames: number, warmup: number) {
@@ -139,7 +175,7 @@ const api = {
     const pixel = new Uint8Array(4);
     const draw = () => {
       timer.begin('frame');
-      composer!.render();
+      renderFrame();
       timer.end();
       timer.endFrame();
     };
@@ -160,7 +196,7 @@ const api = {
   /** The peer's AO-only output, PNG base64 (the plain render: its frame). */
   async aoImage() {
     aoOnly?.();
-    composer!.render();
+    renderFrame();
     return canvasToPngBase64(canvas);
   },
 };

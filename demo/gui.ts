@@ -4,7 +4,7 @@
  * a tooltip. No range or default is written here; a length's slider follows the scene's size.
  */
 import GUI, { type Controller } from 'lil-gui';
-import { paramNames, schema, PRESET_NAMES, type NumberParam, type ParamGroup, type ParamName, type ParamSpec, type Params, type PresetName } from 'alchemy-ao';
+import { paramNames, schema, PRESET_NAMES, type CameraPath, type NumberParam, type ParamGroup, type ParamName, type ParamSpec, type Params, type PresetName } from 'alchemy-ao';
 import { demoSettings, type DemoScene } from './settings.js';
 
 const FOLDERS: Record<ParamGroup, string> = { ao: 'Ambient obscurance', blur: 'Filter', shading: 'Shading', view: 'View' };
@@ -15,6 +15,10 @@ export interface PanelActions {
   preset(name: PresetName): void;
   openFiles(): void;
   screenshot(): void;
+  /** Shows or hides the room's moving object. */
+  mover(on: boolean): void;
+  /** Starts `path`, or stops the one playing; returns whether one is playing now. */
+  playPath(path: CameraPath): boolean;
 }
 
 export interface Panel {
@@ -83,6 +87,14 @@ export function createPanel(params: Params, scene: DemoScene, sceneRadius: numbe
   const sceneSpec = demoSettings.scene;
   const sceneController = folder(sceneSpec.group).add(model, 'scene', [...sceneSpec.options]).name(sceneSpec.label).onChange((name: DemoScene) => actions.scene(name));
   sceneController.domElement.title = sceneSpec.doc;
+  const { mover, cameraPath } = demoSettings;
+  const motion = { mover: mover.value, cameraPath: cameraPath.value as CameraPath, play: () => undefined as unknown };
+  const moverController = folder(mover.group).add(motion, 'mover').name(mover.label).onChange((on: boolean) => actions.mover(on));
+  moverController.domElement.title = mover.doc;
+  folder(cameraPath.group).add(motion, 'cameraPath', [...cameraPath.options]).name(cameraPath.label).domElement.title = cameraPath.doc;
+  const play = folder(cameraPath.group).add(motion, 'play').name('play camera path');
+  motion.play = () => play.name(actions.playPath(motion.cameraPath) ? 'stop camera path' : 'play camera path');
+  play.domElement.title = 'Plays the chosen camera path forth and back (again to stop); turn temporal on and off while it plays.';
   return {
     refresh(next) {
       for (const name of paramNames) model[name] = structuredClone(next[name]);

@@ -4,7 +4,7 @@
  * headless tests' in-page API (harness/in-page/test-api.ts) so they can set parameters, render
  * and read buffers back; the interactive page never loads it.
  */
-import { describeContext, orbitRotate, orbitZoom, PRESETS, type ParamName, type Params } from 'alchemy-ao';
+import { cameraPath, CAMERA_PATH_FRAMES, describeContext, orbitRotate, orbitZoom, PRESETS, type CameraPath, type OrbitState, type ParamName, type Params } from 'alchemy-ao';
 import { createApp, type App } from './app.js';
 import { createPanel } from './gui.js';
 import { createHud, createMessages } from './hud.js';
@@ -126,12 +126,28 @@ function syncUrl(app: App) {
   }, 500);
 }
 
+/** A camera path playing: where it started and how many frames it has run. */
+interface Playing {
+  path: CameraPath;
+  start: OrbitState;
+  frame: number;
+}
+
+/** The camera one frame further along the path, forth for CAMERA_PATH_FRAMES frames and back again. */
+function stepPath(app: App, playing: Playing) {
+  const period = 2 * CAMERA_PATH_FRAMES;
+  const t = playing.frame % period;
+  app.orbit = cameraPath(playing.path, playing.start, t < CAMERA_PATH_FRAMES ? t : period - t);
+  playing.frame++;
+}
+
 /** The animation loop: render, refresh the panel when the app reverted a setting, update the overlay. */
-function runLoop(app: App, panel: ReturnType<typeof createPanel>, hud: ReturnType<typeof createHud>) {
+function runLoop(app: App, panel: ReturnType<typeof createPanel>, hud: ReturnType<typeof createHud>, motion: { playing?: Playing }) {
   let previous = 0;
   let shown = app.params;
   const frame = (now: number) => {
     try {
+      if (motion.playing) stepPath(app, motion.playing);
       app.render();
       // The app may have changed the settings itself (a shader that failed to build reverts them).
       if (app.params !== shown) panel.refresh((shown = app.params));
@@ -160,6 +176,7 @@ function startInteractive(app: App, openFiles: () => void, fitScene: { current?:
     }
     panel.refresh(app.params);
   };
+  const motion: { playing?: Playing } = {};
   const panel = createPanel(app.params, shownScene, app.sceneRadius, {
     change: (name: ParamName, value: unknown) => apply({ [name]: value } as Partial<Params>),
     scene: (name) => {
@@ -168,6 +185,17 @@ function startInteractive(app: App, openFiles: () => void, fitScene: { current?:
     },
     preset: (name) => apply(PRESETS[name]),
     openFiles,
+    mover: (on) => {
+      app.mover = on;
+    },
+    playPath: (path) => {
+      if (motion.playing) {
+        // Stopping puts the camera back where the path started.
+        app.orbit = motion.playing.start;
+        motion.playing = undefined;
+      } else motion.playing = { path, start: app.orbit, frame: 0 };
+      return motion.playing !== undefined;
+    },
     screenshot: () => {
       captureScreenshot(app)
         .then(({ png, json }) => {
@@ -180,7 +208,7 @@ function startInteractive(app: App, openFiles: () => void, fitScene: { current?:
   fitScene.current = (radius) => panel.fitScene(radius);
   attachControls(app);
   syncUrl(app);
-  runLoop(app, panel, hud);
+  runLoop(app, panel, hud, motion);
 }
 
 async function main() {

@@ -45,6 +45,8 @@ const table = (head: readonly string[], rows: readonly (readonly string[])[]) =>
 /** The bench configuration whose frame time stands for each entry (peers at their defaults: tuning moves radii, not sample counts). */
 const BENCH_OF: Record<string, string> = {
   N8AO: 'N8AO default',
+  'N8AO (8 samples)': 'N8AO 8 samples',
+  'pmndrs SSAOEffect': 'pmndrs SSAOEffect',
   'three GTAOPass': 'three GTAOPass',
   'three SSAOPass': 'three SSAOPass',
   'three SAOPass': 'three SAOPass',
@@ -159,8 +161,9 @@ ${runLine}
 
 - **The truth.** The study's ray-traced AO: cosine-weighted visibility bounded at the scene's
   radius r, ${data.rays} rays per pixel, on the study's ${scenes.length} scenes at ${data.size.width} x ${data.size.height} (r per scene: ${Object.entries(data.radii).map(([s, r]) => `${s} ${r}`).join(', ')}).
-- **The peers** (three.js GTAOPass, SAOPass and SSAOPass, N8AO) run in three's EffectComposer on
-  the study's own meshes, through the study's own view and projection matrices, and show their
+- **The peers** (three.js GTAOPass, SAOPass and SSAOPass and N8AO, at its defaults and at its
+  8-sample setting, in three's EffectComposer; pmndrs postprocessing's SSAOEffect in its own, after
+  its NormalPass) run on the study's own meshes, through the study's own view and projection matrices, and show their
   AO alone (\`bench/peers.html\`, the bench's page). alchemy-ao's three.js pass runs through the
   same page, so both sides share the harness.
 - **The tuning** is alchemy-ao's: each peer's own parameters span a grid around r (radius at
@@ -170,8 +173,9 @@ ${runLine}
   (the third camera), which no tuning saw. alchemy-ao's tuned preset came from its own study the
   same way (\`npm run study\`), at two radii rather than one, a harder test than the peers got.
 - **Time** is the bench's whole frame on the built-in room at ${times.size.replace('x', ' x ')} (${times.line}): each
-  peer at its defaults (the tuning changes radii and weights, not sample counts), alchemy-ao as
-  its three.js pass in the same composer.
+  peer at its defaults (the tuning changes radii and weights, not sample counts; N8AO's 8-sample
+  setting is its cheaper point, tuned on its own), alchemy-ao as its three.js pass in the same
+  composer.
 
 ## Held-out RMSE per scene class
 

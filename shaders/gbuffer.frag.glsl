@@ -8,8 +8,10 @@
 //   location 3, RGBA16F (MOTION 1 only): rg = this frame's texture coordinate minus last frame's
 //                             for the surface point drawn here (the camera's motion and the
 //                             object's), b = its view z last frame; what the temporal pass reads
-//                             history with. Both clip positions are interpolated and divided here,
-//                             not at the vertices: the divide is not linear across a triangle.
+//                             history with. This frame's coordinate is the pixel centre itself;
+//                             last frame's clip position is interpolated and divided here, not at
+//                             the vertices (the divide is not linear across a triangle), and its
+//                             view z follows from its clip z (z_clip = m22 z + m32, any projection).
 // Faces seen from behind get their normal flipped, so open meshes (walls, a teapot) shade both sides.
 // Defines: MOTION.
 precision highp float;
@@ -21,9 +23,9 @@ in vec3 vViewPosition;
 in vec3 vViewNormal;
 in vec2 vUV;
 #if MOTION
-in vec4 vClip;
 in vec4 vPreviousClip;
-in float vPreviousViewZ;
+uniform vec2 uInverseSize;           // 1 / the target's size
+uniform vec2 uPreviousDepthRow;      // (m22, m32) of last frame's projection
 layout(location = 3) out vec4 oMotion;
 #endif
 
@@ -43,6 +45,7 @@ void main() {
   oNormal = vec4(normal_encode(n), normal_encodeShininess(uShininess));
   oAlbedo = vec4(uDiffuse * texture(uDiffuseMap, vUV).rgb, uSpecular);
 #if MOTION
-  oMotion = vec4(0.5 * (vClip.xy / vClip.w - vPreviousClip.xy / vPreviousClip.w), vPreviousViewZ, 0.0);
+  vec2 previousUV = vPreviousClip.xy / vPreviousClip.w * 0.5 + 0.5;
+  oMotion = vec4(gl_FragCoord.xy * uInverseSize - previousUV, (vPreviousClip.z - uPreviousDepthRow.y) / uPreviousDepthRow.x, 0.0);
 #endif
 }

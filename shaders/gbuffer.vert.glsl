@@ -3,9 +3,9 @@
 // G-buffer pass, vertex stage (SPEC section 1, pass 1).
 // In: model-space position, normal, UV. Out: view-space position and normal (normal matrix =
 // inverse transpose of the model-view's upper 3x3), clip-space position.
-// MOTION 1 (temporal accumulation): also the vertex's clip position now and one frame ago,
-// through last frame's camera and the object's last model matrix, and its view z then: the
-// fragment stage turns them into a motion vector (gbuffer.frag.glsl).
+// MOTION 1 (temporal accumulation): also the vertex's clip position one frame ago, through last
+// frame's camera and the object's last model matrix: the fragment stage turns it into a motion
+// vector (gbuffer.frag.glsl).
 // Defines: MOTION.
 
 layout(location = 0) in vec3 aPosition; // locations fixed here and in src/scene/gpu.ts ATTRIBUTES
@@ -16,11 +16,8 @@ uniform mat4 uModelView;
 uniform mat3 uNormalMatrix;
 uniform mat4 uProjection;
 #if MOTION
-uniform mat4 uPreviousModelView;
-uniform mat4 uPreviousProjection;
-out vec4 vClip;
+uniform mat4 uPreviousModelViewProjection; // last frame's projection x view x this object's model
 out vec4 vPreviousClip;
-out float vPreviousViewZ;
 #endif
 
 out vec3 vViewPosition;
@@ -34,9 +31,6 @@ void main() {
   vUV = aUV;
   gl_Position = uProjection * viewPosition;
 #if MOTION
-  vec4 previousView = uPreviousModelView * vec4(aPosition, 1.0);
-  vClip = gl_Position;
-  vPreviousClip = uPreviousProjection * previousView;
-  vPreviousViewZ = previousView.z;
+  vPreviousClip = uPreviousModelViewProjection * vec4(aPosition, 1.0);
 #endif
 }

@@ -15,12 +15,12 @@
 // and last frame's camera (a static scene). The history is read there with four bilinear taps,
 // each kept only if it saw the same surface:
 //   its view z within tolerance of the point's view z last frame (1% of it, plus twice the depth
-//   step to the flatter neighbour along each screen axis, so grazing floors pass and silhouettes
-//   do not), and
+//   step one pixel makes on the surface's own plane, |P| s tan(angle of n to the view ray) with s
+//   a pixel's angular size, so a grazing floor passes while a silhouette's jump does not), and
 //   its world-space normal within about 25 degrees of the point's (cos > 0.9).
 // The kept taps' weights are renormalised; the history's frame count is weighed by the kept
 // weight, so a partly disoccluded pixel restarts partly. The history is then clamped to the range
-// of this frame's raw obscurance over the 3 x 3 texels around the pixel (the unfiltered, noisy
+// of this frame's raw obscurance over the pixel and its four neighbours (the unfiltered, noisy
 // estimate: the range a value of this frame could take), which removes what no surface here can
 // hold (a moving object's trail), and blended with this frame's filtered obscurance:
 //
@@ -68,14 +68,6 @@ vec3 temporal_unpackNormal(float packed) {
   return normalize(n);
 }
 
-// The smaller depth step from `pixel` to its neighbours along `axis`: the surface's own slope,
-// not a silhouette's jump, wherever one side lies on the same surface.
-float temporal_slope(ivec2 pixel, ivec2 axis, float z, ivec2 last) {
-  float a = texelFetch(uDepth, clamp(pixel + axis, ivec2(0), last), 0).r;
-  float b = texelFetch(uDepth, clamp(pixel - axis, ivec2(0), last), 0).r;
-  return min(depth_isBackground(a) ? 1e9 : abs(a - z), depth_isBackground(b) ? 1e9 : abs(b - z));
-}
-
 void main() {
   ivec2 pixel = ivec2(gl_FragCoord.xy);
   float z = texelFetch(uDepth, pixel, 0).r;
@@ -87,36 +79,46 @@ void main() {
   vec2 size = vec2(sizeI);
   vec2 uv = (vec2(pixel) + 0.5) / size;
   float current = texelFetch(uAO, pixel, 0).r;
-  vec3 n = normalize(uViewToWorld * gbuffer_normalAt(uv));
+  vec3 viewNormal = gbuffer_normalAt(uv);
+  vec3 n = normalize(uViewToWorld * viewNormal);
   float packedNormal = temporal_packNormal(n);
 
-  // The clamp's range: this frame's raw estimates around the pixel (at the AO's own resolution),
-  // and the filtered value itself.
+  // The clamp's range: this frame's raw estimates at the pixel and its four neighbours (at the
+  // AO's own resolution), and the filtered value itself.
   ivec2 rawSize = textureSize(uAORaw, 0);
   ivec2 rawPixel = ivec2(uv * vec2(rawSize));
   float lo = current;
   float hi = current;
-  for (int dy = -1; dy <= 1; dy++) {
-    for (int dx = -1; dx <= 1; dx++) {
-      vec2 raw = texelFetch(uAORaw, clamp(rawPixel + ivec2(dx, dy), ivec2(0), rawSize - 1), 0).rg;
-      if (depth_isBackground(raw.g)) continue;
-      lo = min(lo, raw.r);
-      hi = max(hi, raw.r);
-    }
+  for (int k = 0; k < 5; k++) {
+    ivec2 offset = k == 0 ? ivec2(0) : k == 1 ? ivec2(1, 0) : k == 2 ? ivec2(-1, 0) : k == 3 ? ivec2(0, 1) : ivec2(0, -1);
+    vec2 raw = texelFetch(uAORaw, clamp(rawPixel + offset, ivec2(0), rawSize - 1), 0).rg;
+    if (depth_isBackground(raw.g)) continue;
+    lo = min(lo, raw.r);
+    hi = max(hi, raw.r);
   }
+  // Five draws span less of the noise's range than the 4 x 4 tile's sixteen: widened by half.
+  float spread = 0.25 * (hi - lo);
+  lo -= spread;
+  hi += spread;
 
+  vec4 P = vec4(gbuffer_viewPositionAt(uv, z), 1.0);
 #if HAS_MOTION
   vec4 motion = texelFetch(uMotion, pixel, 0);
   vec2 previousUV = uv - motion.xy;
   float previousZ = motion.z;
 #else
-  vec4 P = vec4(gbuffer_viewPositionAt(uv, z), 1.0);
   vec4 clip = uReproject * P;
   vec2 previousUV = clip.xy / clip.w * 0.5 + 0.5;
   float previousZ = dot(uPreviousViewZ, P);
 #endif
   ivec2 last = sizeI - 1;
-  float tolerance = 0.01 * abs(previousZ) + 2.0 * max(temporal_slope(pixel, ivec2(1, 0), z, last), temporal_slope(pixel, ivec2(0, 1), z, last));
+  // A pixel's footprint at P (w / (m00 / 2) / width: perspective and orthographic alike), and the
+  // depth it spans on the surface's plane, from the angle between the normal and the view ray.
+  float w = uToTexture[1].z * z + uToTexture[1].w;
+  float footprint = w / (uToTexture[0].x * size.x);
+  vec3 ray = uToTexture[1].z != 0.0 ? normalize(P.xyz) : vec3(0.0, 0.0, -1.0);
+  float c = max(abs(dot(viewNormal, ray)), 0.05);
+  float tolerance = 0.01 * abs(previousZ) + 2.0 * footprint * sqrt(max(1.0 - c * c, 0.0)) / c;
 
   vec2 texel = previousUV * size - 0.5;
   vec2 base = floor(texel);

@@ -20,6 +20,7 @@ export {
   type ParamGroup,
   type NumberParam,
   type EnumParam,
+  type BooleanParam,
   type DebugView,
   type Technique,
 } from './params.js';

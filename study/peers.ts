@@ -2,8 +2,8 @@
  * npm run study:peers: the AO a user would pick instead of alchemy-ao, tuned against the same
  * ray-traced truth as alchemy-ao's own auto-tune, on the study's scenes and cameras.
  *
- * Each peer (three.js GTAOPass, SAOPass and SSAOPass, N8AO) runs in three's EffectComposer on the
- * study's meshes, seen through the study's own view and projection matrices at the study's size
+ * Each peer (three.js GTAOPass, SAOPass and SSAOPass, N8AO at its defaults and at 8 samples, in
+ * three's EffectComposer; pmndrs postprocessing's SSAOEffect in its own) runs on the study's meshes, seen through the study's own view and projection matrices at the study's size
  * (bench/peers.html, as the bench uses it), and shows its AO alone. Its own parameters span a
  * grid around the scene's radius r (the radius the truth integrates over); the setting whose
  * worst scene class (interiors, rooms, objects) is lowest on the training views is chosen, as
@@ -64,6 +64,28 @@ export const PEER_SPECS: PeerSpec[] = [
     page: 'N8AO default',
     defaults: { aoRadius: 5, distanceFalloff: 1, intensity: 5 },
     grid: (r, quick) => product(quick ? { aoRadius: scaled(r, [1]), distanceFalloff: [1], intensity: [1, 5] } : { aoRadius: scaled(r, [0.5, 1, 2]), distanceFalloff: [0.25, 1, 4], intensity: [1, 2, 3, 5] }),
+  },
+  {
+    // N8AO's cheaper mode (the bench's 'N8AO 8 samples'), tuned on its own over the same grid.
+    name: 'N8AO (8 samples)',
+    page: 'N8AO 8 samples',
+    defaults: { aoRadius: 5, distanceFalloff: 1, intensity: 5 },
+    grid: (r, quick) => product(quick ? { aoRadius: scaled(r, [1]), distanceFalloff: [1], intensity: [1, 5] } : { aoRadius: scaled(r, [0.5, 1, 2]), distanceFalloff: [0.25, 1, 4], intensity: [1, 2, 3, 5] }),
+  },
+  {
+    name: 'pmndrs SSAOEffect',
+    page: 'pmndrs SSAOEffect',
+    defaults: { radius: 0.1825, intensity: 1, bias: 0.025, fade: 0.01 },
+    // Its radius is a fraction of the screen, not a length, so it is spanned as such; its world
+    // proximity threshold (beyond which an occluder counts less) at 0.5, 1 and 2 r, the falloff
+    // half of it.
+    grid: (r, quick) => {
+      const proximity = (f: number) => ({ worldProximityThreshold: Number((f * r).toPrecision(3)), worldProximityFalloff: Number((0.5 * f * r).toPrecision(3)) });
+      const radii = quick ? [0.1] : [0.05, 0.1, 0.18, 0.3];
+      const intensities = quick ? [1, 2] : [1, 2, 4];
+      const factors = quick ? [1] : [0.5, 1, 2];
+      return radii.flatMap((radius) => intensities.flatMap((intensity) => factors.map((f) => ({ radius, intensity, ...proximity(f) }))));
+    },
   },
   {
     name: 'three GTAOPass',

@@ -21,14 +21,12 @@ import { join, resolve } from 'node:path';
 import type { Params } from '../src/params.js';
 import { boundingSphere } from '../src/scene/mesh.js';
 import { parseArgs } from '../harness/args.js';
-import { openDemo } from '../harness/demo-page.js';
-import { launchBrowser, startDemoServer, withoutKnownSceneNoise } from '../harness/browser.js';
 import { machineInfo } from '../harness/machine.js';
-import { repoRoot, sharedModelsDir } from '../harness/paths.js';
+import { repoRoot } from '../harness/paths.js';
 import { candidates, classOf, configurations, onGridEdge, radiusScales, TUNE_VARIANTS, tuneGrid, type Candidate, type SceneClass, type TuneGrid } from './configurations.js';
 import { writeReport, type StudyCell, type SummaryRow, type TuneResult } from './report.js';
 import { isTraining, studyScenes } from './scenes.js';
-import { openView, scoreConfigurations, scoreInPage, writeObscurance, type View, type ViewOptions } from './view.js';
+import { openStudyBrowser, openView, scoreConfigurations, scoreInPage, writeObscurance, type View, type ViewOptions } from './view.js';
 
 /** Two significant digits: a radius a person can read and type. */
 const roundRadius = (r: number) => Number(r.toPrecision(2));
@@ -149,15 +147,9 @@ async function main() {
   let tuned: TuneResult['tuned'] = {};
   let renderer = '';
   let browserVersion = '';
-  const shared = sharedModelsDir();
-  const server = await startDemoServer(shared ? [shared] : []);
-  const browser = await launchBrowser();
-  const open = (query: Record<string, string | number>) => openDemo(browser.browser, server.url, query, options.size);
-  const closeChecked = async (view: View) => {
-    const errors = withoutKnownSceneNoise(view.demo.problems.errors);
-    await view.demo.close();
-    if (errors.length) throw new Error(errors.join('\n'));
-  };
+  const session = await openStudyBrowser(options.size);
+  const open = (query: Record<string, string | number>) => session.open(query);
+  const closeChecked = (view: View) => session.closeChecked(view.demo);
   const radiusOf = (scene: (typeof scenes)[number], mesh: ReturnType<(typeof scenes)[number]['mesh']>) => scene.radius ?? roundRadius(0.1 * boundingSphere(mesh.bounds).radius);
   try {
     for (const scene of scenes) {
@@ -204,8 +196,7 @@ async function main() {
     }
   } finally {
     process.stderr.write('\n');
-    await browser.close();
-    await server.close();
+    await session.close();
   }
   const summary = summarise(cells);
   printSummary(summary, tuned, heldOut);

@@ -8,7 +8,9 @@ import { join } from 'node:path';
 import { PNG } from 'pngjs';
 import { defaultParams, type Params } from '../src/params.js';
 import { boundingSphere, type MeshData } from '../src/scene/mesh.js';
-import type { DemoPage } from '../harness/demo-page.js';
+import { openDemo, type DemoPage } from '../harness/demo-page.js';
+import { launchBrowser, startDemoServer, withoutKnownSceneNoise } from '../harness/browser.js';
+import { sharedModelsDir } from '../harness/paths.js';
 import { differenceImage, linearToSrgb, luma, rmse, srgbToLinear } from '../harness/metrics.js';
 import { structuralSimilarity } from '../harness/ssim.js';
 import { groundTruth } from '../harness/truth/reference.js';
@@ -181,4 +183,27 @@ export async function writeObscurance(view: View, patch: Partial<Params>, option
 export async function scoreInPage(view: View, patches: readonly Partial<Params>[]): Promise<number[]> {
   const truth = Buffer.from(view.truth.buffer, view.truth.byteOffset, view.truth.byteLength).toString('base64');
   return view.demo.call<number[]>('rmseBatch', truth, patches.map((patch) => settingsOf({ radius: view.radius, ...patch })));
+}
+
+/** A study's browser: the demo served (with ../shared/models when there), pages opened at the study's size, and each closed with its page errors checked. */
+export async function openStudyBrowser(size: { width: number; height: number }) {
+  const shared = sharedModelsDir();
+  const server = await startDemoServer(shared ? [shared] : []);
+  const browser = await launchBrowser();
+  return {
+    server,
+    browser,
+    /** Opens the demo in test mode with `query`, at `at` (default: the study's size). */
+    open: (query: Record<string, string | number>, at = size) => openDemo(browser.browser, server.url, query, at),
+    /** Closes a page; throws with its errors if it had any beyond the known scene warnings. */
+    async closeChecked(demo: DemoPage) {
+      const errors = withoutKnownSceneNoise(demo.problems.errors);
+      await demo.close();
+      if (errors.length) throw new Error(errors.join('\n'));
+    },
+    async close() {
+      await browser.close();
+      await server.close();
+    },
+  };
 }

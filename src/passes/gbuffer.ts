@@ -45,11 +45,20 @@ export function createGBufferPass(gl: WebGL2RenderingContext): Pass<GBufferInput
   const slot = createProgramSlot(gl, resources, { name: 'gbuffer', vertex, fragment });
   const modelView = mat4.create();
   const previousModelView = mat4.create();
+  const previousClip = mat4.create();
+  const inverseSize = new Float32Array(2);
+  const previousDepthRow = new Float32Array(2);
   const normalMatrix = mat3.create();
   return {
     render({ scene, output, motion }, { camera }) {
       const program = slot.get(motion ? WITH_MOTION : WITHOUT_MOTION);
       bindOutput(gl, output);
+      if (motion) {
+        inverseSize[0] = 1 / output.width;
+        inverseSize[1] = 1 / output.height;
+        previousDepthRow[0] = motion.camera.projection[10]!;
+        previousDepthRow[1] = motion.camera.projection[14]!;
+      }
       gl.clearBufferfv(gl.COLOR, 0, CLEAR_DEPTH);
       gl.clearBufferfv(gl.COLOR, 1, CLEAR_ZERO);
       gl.clearBufferfv(gl.COLOR, 2, CLEAR_ZERO);
@@ -62,7 +71,11 @@ export function createGBufferPass(gl: WebGL2RenderingContext): Pass<GBufferInput
       for (const object of objectsOf(scene)) {
         mat4.multiply(modelView, camera.view, object.model);
         mat3.normalFromMat4(normalMatrix, modelView);
-        if (motion) mat4.multiply(previousModelView, motion.camera.view, motion.previousModel(object));
+        if (motion) {
+          // Folded on the CPU once per object: the vertex stage adds one matrix, the fragment stage one varying.
+          mat4.multiply(previousModelView, motion.camera.view, motion.previousModel(object));
+          mat4.multiply(previousClip, motion.camera.projection, previousModelView);
+        }
         for (const draw of object.draws) {
           const uniforms = {
             uModelView: modelView,
@@ -73,7 +86,7 @@ export function createGBufferPass(gl: WebGL2RenderingContext): Pass<GBufferInput
             uSpecular: draw.material.specular,
             uShininess: draw.material.shininess,
           };
-          program.use(motion ? { ...uniforms, uPreviousModelView: previousModelView, uPreviousProjection: motion.camera.projection } : uniforms);
+          program.use(motion ? { ...uniforms, uPreviousModelViewProjection: previousClip, uInverseSize: inverseSize, uPreviousDepthRow: previousDepthRow } : uniforms);
           gl.bindVertexArray(draw.vertexArray);
           gl.drawElements(gl.TRIANGLES, draw.count, gl.UNSIGNED_INT, draw.offset);
         }

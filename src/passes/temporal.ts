@@ -39,13 +39,14 @@ export function createTemporalPass(gl: WebGL2RenderingContext, triangle: Fullscr
       mat3.fromMat4(viewToWorld, camera.view);
       mat3.transpose(viewToWorld, viewToWorld);
       const common = { uDepth: depth, uNormal: normal, uAO: ao, uAORaw: raw, uHistory: history ?? ao, uViewToWorld: viewToWorld, uBlend: params.temporalBlend, uHasHistory: history ? 1 : 0 };
-      if (motion) return { ...common, uMotion: motion };
+      projectionConstants(camera.projection, projection);
+      if (motion) return { ...common, ...projection, uMotion: motion };
       // This frame's view space -> world -> last frame's view and clip spaces.
       mat4.invert(inverseView, camera.view);
       mat4.multiply(reproject, previous.view, inverseView);
       for (let c = 0; c < 4; c++) previousViewZ[c] = reproject[c * 4 + 2]!;
       mat4.multiply(reproject, previous.projection, reproject);
-      return { ...common, ...projectionConstants(camera.projection, projection), uReproject: reproject, uPreviousViewZ: previousViewZ };
+      return { ...common, ...projection, uReproject: reproject, uPreviousViewZ: previousViewZ };
     },
   });
 }

@@ -2,8 +2,8 @@
  * The study's references and metrics on frames the demo renders headless (small, few rays):
  * the ray-traced ground truth of the open plane is 1 everywhere; in the room it is darker at the
  * inside corner than on the open floor; RMSE of a configuration against itself is 0 and against
- * another above 0; SSIM of an image with itself is 1. The study and the peers study run end to
- * end in their quick forms.
+ * another above 0; SSIM of an image with itself is 1. The study, the peers study and the temporal
+ * study run end to end in their quick forms.
  */
 import { execFile } from 'node:child_process';
 import { existsSync, mkdtempSync, readFileSync, rmSync } from 'node:fs';
@@ -130,7 +130,7 @@ describe('npm run study:peers -- --quick', () => {
         peers: { name: string; gridSize: number; trainingByClass: Record<string, number>; defaultTrainingByClass: Record<string, number>; heldOut: { rmseDefault: number; rmseTuned: number; image: string; truth: string }[] }[];
         ours: { name: string; rmse: number; image?: string }[];
       };
-      expect(run.peers.map((p) => p.name)).toEqual(['N8AO', 'three GTAOPass', 'three SSAOPass', 'three SAOPass']);
+      expect(run.peers.map((p) => p.name)).toEqual(['N8AO', 'N8AO (8 samples)', 'pmndrs SSAOEffect', 'three GTAOPass', 'three SSAOPass', 'three SAOPass']);
       const worst = (byClass: Record<string, number>) => Math.max(...Object.values(byClass));
       for (const p of run.peers) {
         expect(p.gridSize, p.name).toBeGreaterThanOrEqual(2);
@@ -144,6 +144,37 @@ describe('npm run study:peers -- --quick', () => {
       expect(run.ours.map((o) => o.name)).toEqual(['alchemy-ao (defaults: GTAO)', 'alchemy-ao (half resolution)', 'alchemy-ao (N = 8)', 'alchemy-ao (tuned: gtao)', 'alchemy-ao (Alchemy at the defaults)']);
       for (const o of run.ours) expect(o.rmse > 0 && o.rmse < 1, o.name).toBe(true);
       expect(existsSync(join(out, run.ours[0]!.image!))).toBe(true);
+    } finally {
+      rmSync(out, { recursive: true, force: true });
+    }
+  }, 300_000);
+});
+
+describe('npm run study:temporal -- --quick', () => {
+  it('measures flicker on every path for every configuration, convergence, the moving object and the cost', async () => {
+    const out = mkdtempSync(join(tmpdir(), 'alchemy-ao-temporal-'));
+    try {
+      await runQuick('study/temporal.ts', out);
+      const run = JSON.parse(readFileSync(join(out, 'temporal.json'), 'utf8')) as {
+        configs: { label: string }[];
+        flicker: { path: string; label: string; rms: number; coverage: number }[];
+        still: { technique: string; label: string; rmseReference: number; rmseTruth: number }[];
+        moving: { label: string; rmse: number; trailPixels: number }[];
+        cost: { label: string; ms: number; passes: Record<string, number> }[];
+      };
+      expect(run.flicker).toHaveLength(3 * run.configs.length);
+      for (const f of run.flicker) {
+        expect(f.rms, `${f.path} ${f.label}`).toBeGreaterThan(0);
+        expect(f.coverage, `${f.path} ${f.label}`).toBeGreaterThan(0.2);
+      }
+      // The one property that must hold even on the quick run's tiny frames: accumulation steadies the frame.
+      const mean = (label: string) => run.flicker.filter((f) => f.label === label).reduce((a, f) => a + f.rms, 0) / 3;
+      expect(mean('temporal')).toBeLessThan(mean('defaults'));
+      expect(run.still.map((s) => s.label)).toContain('N = 16, temporal, 8 frames');
+      for (const s of run.still) expect(s.rmseTruth > 0 && s.rmseTruth < 1 && s.rmseReference >= 0, JSON.stringify(s)).toBe(true);
+      expect(run.moving.map((m) => m.label)).toEqual(['defaults', 'temporal', 'half resolution', 'half resolution, temporal']);
+      for (const m of run.moving) expect(m.rmse > 0 && m.rmse < 1 && m.trailPixels > 0, JSON.stringify(m)).toBe(true);
+      expect(run.cost.find((c) => c.label === 'temporal')!.passes).toHaveProperty('temporal');
     } finally {
       rmSync(out, { recursive: true, force: true });
     }

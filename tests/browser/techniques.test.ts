@@ -231,4 +231,26 @@ describe('the panel', () => {
       await page.close();
     }
   });
+
+  it('plays a camera path and stops it where it started, and shows the moving object', async () => {
+    const { page, problems } = await openPage(session.browser, `${inject('baseUrl')}/?scene=room`, { width: 480, height: 360 });
+    try {
+      await page.waitForSelector('.lil-gui .lil-controller', { timeout: 120_000 });
+      const names = await page.$$eval('.lil-gui .lil-controller .lil-name', (nodes) => nodes.map((n) => n.textContent ?? ''));
+      expect(names).toEqual(expect.arrayContaining(['moving object', 'camera path', 'play camera path']));
+      const camera = () => page.evaluate(() => new URLSearchParams(location.search).get('camera'));
+      const click = (name: string) => page.evaluate((label) => ([...document.querySelectorAll('.lil-gui .lil-controller')].find((c) => c.querySelector('.lil-name')?.textContent === label)!.querySelector('button, input') as HTMLElement).click(), name);
+      // The URL follows the camera twice a second.
+      await new Promise((resolve) => setTimeout(resolve, 1200));
+      const start = await camera();
+      await click('moving object');
+      await click('play camera path');
+      await page.waitForFunction((before) => new URLSearchParams(location.search).get('camera') !== before, { timeout: 60_000 }, start);
+      await click('stop camera path');
+      await page.waitForFunction((before) => new URLSearchParams(location.search).get('camera') === before, { timeout: 60_000 }, start);
+      expect(problems.errors).toEqual([]);
+    } finally {
+      await page.close();
+    }
+  });
 });

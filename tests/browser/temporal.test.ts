@@ -121,10 +121,12 @@ describe('history', () => {
     }
     expect(uncovered.length, 'pixels the mover uncovered').toBeGreaterThan(30);
     // Inside the uncovered region no tap matches; at its rim some of the four bilinear taps do.
-    const fresh = uncovered.filter((n) => n === 1).length / uncovered.length;
+    // Frame counts are weighted by the kept bilinear weight, so a tap a few hundredths of a texel
+    // off (the motion vectors' precision) on a rejected neighbour takes a few hundredths off.
+    const fresh = uncovered.filter((n) => n < 1.5).length / uncovered.length;
     expect(fresh, 'uncovered pixels that start a new history').toBeGreaterThan(0.85);
     expect(uncovered.reduce((a, b) => a + b, 0) / uncovered.length, 'frames an uncovered pixel holds, on average').toBeLessThan(1.3);
-    const kept = stayed.filter((n) => n === 4).length / stayed.length;
+    const kept = stayed.filter((n) => n > 3.5).length / stayed.length;
     expect(kept, 'static pixels whose history of 3 frames continues').toBeGreaterThan(0.97);
   });
 
@@ -133,7 +135,7 @@ describe('history', () => {
     await demo.call('setParams', { temporal: true });
     const frames = async (render = 1) => {
       const image = decode(await demo.call<Answer>('renderAndReadPipelineObscurance', render));
-      return Math.max(...Array.from({ length: image.width * image.height }, (_, i) => image.data[4 * i + 1]!));
+      return Math.round(Math.max(...Array.from({ length: image.width * image.height }, (_, i) => image.data[4 * i + 1]!)) * 100) / 100;
     };
     expect(await frames(3)).toBe(3);
     await demo.call('resetHistory');
@@ -201,6 +203,6 @@ describe('a still camera', () => {
     await demo.call('resetHistory');
     const image = decode(await demo.call<Answer>('renderAndReadPipelineObscurance', 3));
     const frames = Array.from({ length: image.width * image.height }, (_, i) => image.data[4 * i + 1]!);
-    expect(Math.max(...frames)).toBe(3);
+    expect(Math.max(...frames)).toBeCloseTo(3, 2);
   });
 });

@@ -107,6 +107,17 @@ function suite(label: string, composers: NonNullable<Setup['composer']>[], serve
           expect(Math.abs(ambient.corner - ambientMultiplied.corner), JSON.stringify({ ambient, ambientMultiplied })).toBeLessThan(0.02);
         });
 
+        it('temporal: a still camera settles (the corner changes while the history fills, then holds), floor and corner as without', async () => {
+          await opened.call((api, c: Setup['composer']) => api.setup({ composer: c, configuration: { temporal: true } }), composer);
+          const corners = await opened.call((api) => Array.from({ length: 24 }, () => api.probes({ temporal: true, displayMode: 'combined' }).corner));
+          expect(Math.max(...corners.slice(0, 4)) - Math.min(...corners.slice(0, 4)), JSON.stringify(corners)).toBeGreaterThan(0);
+          expect(Math.abs(corners[23]! - corners[22]!), JSON.stringify(corners)).toBeLessThanOrEqual(2 / 255);
+          const ao = await aoAt(opened.call, { temporal: true });
+          expect(ao.openFloor, JSON.stringify(ao)).toBeGreaterThan(0.98);
+          expect(ao.corner, JSON.stringify(ao)).toBeLessThan(ao.openFloor - 0.2);
+          expect(await opened.call((api) => api.glError())).toBe(0);
+        });
+
         it('the composer runs its next pass on our output (an inverting pass after ours)', async () => {
           await opened.call((api, c: Setup['composer']) => api.setup({ composer: c, invertAfter: true }), composer);
           const inverted = await opened.call((api) => api.probes({ displayMode: 'combined' }));
