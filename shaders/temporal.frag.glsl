@@ -15,13 +15,14 @@
 // and last frame's camera (a static scene). The history is read there with four bilinear taps,
 // each kept only if it saw the same surface:
 //   its view z within tolerance of the point's view z last frame (1% of it, plus twice the depth
-//   step one pixel makes on the surface's own plane, |P| s tan(angle of n to the view ray) with s
-//   a pixel's angular size, so a grazing floor passes while a silhouette's jump does not), and
+//   step one pixel makes on the surface's own plane, f tan(angle of n to the view ray) with f a
+//   pixel's footprint at P's depth, so a grazing floor passes while a silhouette's jump does not), and
 //   its world-space normal within about 25 degrees of the point's (cos > 0.9).
 // The kept taps' weights are renormalised; the history's frame count is weighed by the kept
 // weight, so a partly disoccluded pixel restarts partly. The history is then clamped to the range
-// of this frame's raw obscurance over the pixel and its four neighbours (the unfiltered, noisy
-// estimate: the range a value of this frame could take), which removes what no surface here can
+// of this frame's raw obscurance over the pixel and its four neighbours, widened by half (the
+// unfiltered, noisy estimate: the range a value of this frame could take; five draws see less of
+// it than nine, and nine cost half as much again for no steadier a frame), which removes what no surface here can
 // hold (a moving object's trail), and blended with this frame's filtered obscurance:
 //
 //   alpha = max(uBlend, 1 / (n + 1)),  ao = mix(clamp(history, lo, hi), current, alpha),

@@ -82,8 +82,9 @@ export const PEER_SPECS: PeerSpec[] = [
     grid: (r, quick) => {
       const proximity = (f: number) => ({ worldProximityThreshold: Number((f * r).toPrecision(3)), worldProximityFalloff: Number((0.5 * f * r).toPrecision(3)) });
       const radii = quick ? [0.1] : [0.05, 0.1, 0.18, 0.3];
-      const intensities = quick ? [1, 2] : [1, 2, 4];
-      const factors = quick ? [1] : [0.5, 1, 2];
+      // Widened where a first run chose the end: intensity 4 and 2 r.
+      const intensities = quick ? [1, 2] : [1, 2, 4, 8];
+      const factors = quick ? [1] : [0.5, 1, 2, 4];
       return radii.flatMap((radius) => intensities.flatMap((intensity) => factors.map((f) => ({ radius, intensity, ...proximity(f) }))));
     },
   },

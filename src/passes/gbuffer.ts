@@ -36,28 +36,37 @@ export const objectsOf = (scene: SceneInput): readonly GpuScene[] => ('draws' in
 const CLEAR_DEPTH = new Float32Array([0, 0, 0, 0]); // z = 0 marks background
 const CLEAR_ZERO = new Float32Array([0, 0, 0, 0]);
 const CLEAR_FAR = new Float32Array([1]);
-const WITH_MOTION = Object.freeze({ MOTION: true });
-const WITHOUT_MOTION = Object.freeze({ MOTION: false });
+/** The three programs: no motion; an object that moved (motion per vertex); one that stayed (motion from its view position). */
+const PLAIN = Object.freeze({ MOTION: 0 });
+const MOVED = Object.freeze({ MOTION: 1 });
+const STAYED = Object.freeze({ MOTION: 2 });
 
 /** Creates the G-buffer pass: it rasterises a scene into the pipeline's depth, normal and albedo targets (and motion, when asked). */
 export function createGBufferPass(gl: WebGL2RenderingContext): Pass<GBufferInputs> {
   const resources = createResources(gl);
-  const slot = createProgramSlot(gl, resources, { name: 'gbuffer', vertex, fragment });
+  const source = { name: 'gbuffer', vertex, fragment };
+  // One slot per variant: a frame with one moving object among static ones switches between two
+  // programs per draw, and a single slot would rebuild at each switch.
+  const slots = { plain: createProgramSlot(gl, resources, source), moved: createProgramSlot(gl, resources, source), stayed: createProgramSlot(gl, resources, source) };
   const modelView = mat4.create();
   const previousModelView = mat4.create();
   const previousClip = mat4.create();
+  const inverseView = mat4.create();
+  const viewToPreviousClip = mat4.create();
   const inverseSize = new Float32Array(2);
   const previousDepthRow = new Float32Array(2);
   const normalMatrix = mat3.create();
   return {
     render({ scene, output, motion }, { camera }) {
-      const program = slot.get(motion ? WITH_MOTION : WITHOUT_MOTION);
       bindOutput(gl, output);
       if (motion) {
         inverseSize[0] = 1 / output.width;
         inverseSize[1] = 1 / output.height;
         previousDepthRow[0] = motion.camera.projection[10]!;
         previousDepthRow[1] = motion.camera.projection[14]!;
+        mat4.invert(inverseView, camera.view);
+        mat4.multiply(viewToPreviousClip, motion.camera.view, inverseView);
+        mat4.multiply(viewToPreviousClip, motion.camera.projection, viewToPreviousClip);
       }
       gl.clearBufferfv(gl.COLOR, 0, CLEAR_DEPTH);
       gl.clearBufferfv(gl.COLOR, 1, CLEAR_ZERO);
@@ -71,11 +80,15 @@ export function createGBufferPass(gl: WebGL2RenderingContext): Pass<GBufferInput
       for (const object of objectsOf(scene)) {
         mat4.multiply(modelView, camera.view, object.model);
         mat3.normalFromMat4(normalMatrix, modelView);
-        if (motion) {
+        const previous = motion?.previousModel(object);
+        const moved = previous !== undefined && !mat4.exactEquals(previous, object.model);
+        if (moved) {
           // Folded on the CPU once per object: the vertex stage adds one matrix, the fragment stage one varying.
-          mat4.multiply(previousModelView, motion.camera.view, motion.previousModel(object));
-          mat4.multiply(previousClip, motion.camera.projection, previousModelView);
+          mat4.multiply(previousModelView, motion!.camera.view, previous);
+          mat4.multiply(previousClip, motion!.camera.projection, previousModelView);
         }
+        const program = !motion ? slots.plain.get(PLAIN) : moved ? slots.moved.get(MOVED) : slots.stayed.get(STAYED);
+        const motionUniforms = !motion ? undefined : moved ? { uPreviousModelViewProjection: previousClip, uInverseSize: inverseSize, uPreviousDepthRow: previousDepthRow } : { uViewToPreviousClip: viewToPreviousClip, uInverseSize: inverseSize, uPreviousDepthRow: previousDepthRow };
         for (const draw of object.draws) {
           const uniforms = {
             uModelView: modelView,
@@ -86,7 +99,7 @@ export function createGBufferPass(gl: WebGL2RenderingContext): Pass<GBufferInput
             uSpecular: draw.material.specular,
             uShininess: draw.material.shininess,
           };
-          program.use(motion ? { ...uniforms, uPreviousModelViewProjection: previousClip, uInverseSize: inverseSize, uPreviousDepthRow: previousDepthRow } : uniforms);
+          program.use(motionUniforms ? { ...uniforms, ...motionUniforms } : uniforms);
           gl.bindVertexArray(draw.vertexArray);
           gl.drawElements(gl.TRIANGLES, draw.count, gl.UNSIGNED_INT, draw.offset);
         }

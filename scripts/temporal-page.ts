@@ -1,0 +1,198 @@
+/**
+ * docs/temporal.md and the README's temporal line, from a study:temporal run (docs/data/temporal.json)
+ * and, where the bench timed accumulation, the bench's rows. Pure functions of the data, so
+ * tests/unit/docs.test.ts can hold the page to its run.
+ */
+import type { CostRow, FlickerRow, MovingRow, StillRow } from '../study/temporal.js';
+
+export interface TemporalData {
+  date: string;
+  quick: boolean;
+  size: { width: number; height: number };
+  rays: number;
+  pathFrames: number;
+  renderer: string;
+  browser?: string;
+  machine?: { cpus?: number; cpuModel?: string; memoryGiB?: number; node?: string };
+  seconds: number;
+  configs: { label: string; patch: Record<string, unknown> }[];
+  flicker: FlickerRow[];
+  still: StillRow[];
+  moving: MovingRow[];
+  cost: CostRow[];
+}
+
+/** A bench frame time by configuration name (GPU ms, else wall ms), where the bench has one. */
+export type BenchFrame = (config: string) => number | undefined;
+
+const mean = (values: readonly number[]) => values.reduce((a, b) => a + b, 0) / Math.max(1, values.length);
+const table = (head: readonly string[], rows: readonly (readonly string[])[]) => [`| ${head.join(' | ')} |`, `|${head.map(() => '---').join('|')}|`, ...rows.map((r) => `| ${r.join(' | ')} |`)].join('\n');
+const f4 = (x: number) => x.toFixed(4);
+const ratio = (x: number) => `${x.toFixed(2)}x`;
+
+/** Mean flicker of a configuration over every scene and path (or one scene). */
+export function meanFlicker(data: TemporalData, label: string, scene?: string): number {
+  return mean(data.flicker.filter((f) => f.label === label && (!scene || f.scene === scene)).map((f) => f.rms));
+}
+
+/** The mean still-camera error of one entry over the scenes. */
+function stillMean(data: TemporalData, technique: string, label: string, key: 'rmseReference' | 'rmseTruth'): number {
+  return mean(data.still.filter((s) => s.technique === technique && s.label === label).map((s) => s[key]));
+}
+
+export interface TemporalTarget {
+  name: string;
+  value: number;
+  limit: number;
+  met: boolean;
+}
+
+/** The issue's four targets, each as measured. */
+export function temporalTargets(data: TemporalData, bench?: BenchFrame): TemporalTarget[] {
+  const out: TemporalTarget[] = [];
+  const flicker = meanFlicker(data, 'temporal') / meanFlicker(data, 'defaults');
+  out.push({ name: 'flicker with accumulation, against the defaults without (mean over scenes and paths)', value: flicker, limit: 0.3, met: flicker <= 0.3 });
+  for (const technique of ['gtao', 'alchemy']) {
+    const accumulated = stillMean(data, technique, 'N = 16, temporal, 8 frames', 'rmseReference');
+    const n64 = stillMean(data, technique, 'N = 64, one frame', 'rmseReference');
+    out.push({ name: `${technique === 'gtao' ? 'GTAO' : 'Alchemy'}: RMSE against the 576-sample reference after 8 frames at N = 16, against one frame at N = 64`, value: accumulated / n64, limit: 1, met: accumulated <= n64 });
+  }
+  const moving = (label: string) => data.moving.find((m) => m.label === label);
+  const withTemporal = moving('temporal');
+  const without = moving('defaults');
+  if (withTemporal && without) out.push({ name: 'moving object: RMSE against the per-frame truth, with accumulation against without', value: withTemporal.rmse / without.rmse, limit: 1.05, met: withTemporal.rmse <= 1.05 * without.rmse });
+  const costOf = (label: string) => mean(data.cost.filter((c) => c.label === label).map((c) => c.ms));
+  const cost = costOf('temporal') / costOf('defaults');
+  out.push({ name: 'GPU frame time with accumulation against without (study views, mean)', value: cost, limit: 1.15, met: cost <= 1.15 });
+  const benchWith = bench?.('gtao N=16 bilateral, temporal');
+  const benchWithout = bench?.('gtao N=16 bilateral');
+  if (benchWith && benchWithout) out.push({ name: 'frame time with accumulation against without (bench, room 1280 x 720)', value: benchWith / benchWithout, limit: 1.15, met: benchWith <= 1.15 * benchWithout });
+  return out;
+}
+
+/** The README's temporal table: flicker and frame time of the defaults and the same with accumulation, and one line. */
+export function temporalHeadline(data: TemporalData): string {
+  const costOf = (label: string) => mean(data.cost.filter((c) => c.label === label).map((c) => c.ms));
+  const base = meanFlicker(data, 'defaults');
+  const rows = data.configs.filter((c) => !c.label.startsWith('Alchemy')).map((c) => [c.label, f4(meanFlicker(data, c.label)), ratio(meanFlicker(data, c.label) / base), ratio(costOf(c.label) / costOf('defaults'))]);
+  const moving = data.moving.find((m) => m.label === 'temporal');
+  const still = data.moving.find((m) => m.label === 'defaults');
+  const movingLine = moving && still ? ` With an object moving through the room, the error against each frame's ray-traced truth is ${ratio(moving.rmse / still.rmse)} that without.` : '';
+  return `${table(['configuration', 'flicker (RMS change a frame)', 'against the defaults', 'GPU time against the defaults'], rows)}\n\nFlicker: the change of obscurance at fixed surface points between consecutive frames along slow camera paths through the study's static scenes (every change is error). Temporal accumulation (\`temporal: true\`) is off by default.${movingLine} Method, convergence and cost: [docs/temporal.md](docs/temporal.md).`;
+}
+
+/** docs/temporal.md. */
+export function temporalPage(data: TemporalData, runLine: string, bench?: BenchFrame): string {
+  const labels = data.configs.map((c) => c.label);
+  const scenes = [...new Set(data.flicker.map((f) => f.scene))];
+  const paths = [...new Set(data.flicker.map((f) => f.path))];
+  const base = meanFlicker(data, 'defaults');
+  const flickerTable = table(
+    ['configuration', ...paths, 'mean', 'against the defaults', ...scenes],
+    labels.map((label) => {
+      const byPath = paths.map((path) => mean(data.flicker.filter((f) => f.label === label && f.path === path).map((f) => f.rms)));
+      const all = meanFlicker(data, label);
+      return [label, ...byPath.map(f4), f4(all), ratio(all / base), ...scenes.map((scene) => f4(meanFlicker(data, label, scene)))];
+    }),
+  );
+  const stillTable = table(
+    ['technique', 'entry', 'RMSE against the thesis reference', 'RMSE against the ray-traced truth'],
+    ['gtao', 'alchemy'].flatMap((technique) =>
+      [...new Set(data.still.filter((s) => s.technique === technique).map((s) => s.label))].map((label) => [technique === 'gtao' ? 'GTAO' : 'Alchemy', label, f4(stillMean(data, technique, label, 'rmseReference')), f4(stillMean(data, technique, label, 'rmseTruth'))]),
+    ),
+  );
+  const movingTable = table(
+    ['configuration', 'RMSE against each frame\'s truth', 'on the trail', 'trail pixels'],
+    data.moving.map((m) => [m.label, f4(m.rmse), f4(m.trailRmse), String(m.trailPixels)]),
+  );
+  const costLabels = [...new Set(data.cost.map((c) => c.label))];
+  const costTable = table(
+    ['configuration', 'GPU ms a frame (mean over the views)', 'temporal pass', 'against the defaults'],
+    costLabels.map((label) => {
+      const rows = data.cost.filter((c) => c.label === label);
+      const ms = mean(rows.map((c) => c.ms));
+      return [label, ms.toFixed(1), mean(rows.map((c) => c.passes.temporal ?? 0)).toFixed(1), ratio(ms / mean(data.cost.filter((c) => c.label === 'defaults').map((c) => c.ms)))];
+    }),
+  );
+  const targets = temporalTargets(data, bench);
+  const targetTable = table(['target', 'measured', 'limit', 'met'], targets.map((t) => [t.name, t.value.toFixed(2), t.limit.toFixed(2), t.met ? 'yes' : 'no']));
+  return `# Temporal stability
+
+<!-- Generated by scripts/docs.ts from docs/data/temporal.json (npm run study:temporal): edit the generator, not this page. -->
+
+${runLine}
+
+Ray-traced AO at a surface point does not depend on the camera; screen-space AO does, and a
+fixed 4 x 4 noise tile dragged across moving surfaces shows as shimmer. In a static scene every
+change of the obscurance at a surface point from one frame to the next is error, and
+\`npm run study:temporal\` measures it.
+
+## Method
+
+- **Flicker.** From the first camera of each of the study's scenes, ${data.pathFrames} frames along
+  each of three slow paths (\`cameraPath\` in \`src/scene/camera.ts\`: an orbit of 0.5 degrees a
+  frame, a dolly of 0.5% of the distance a frame, a strafe of 0.4% of the distance a frame), at
+  ${data.size.width} x ${data.size.height}. Each frame's points are carried back into the frame
+  before through depth and both cameras; the earlier obscurance is read there with four bilinear
+  taps, and the change counts only where all four taps saw the same surface (view z within 1%
+  plus twice the local depth step, normals within 18 degrees). The number is the RMS change over
+  every such point and frame pair (\`harness/flicker.ts\`, tested on hand-made frames in
+  \`tests/unit/flicker.test.ts\`). An accumulating configuration first rests at the path's start
+  for 16 frames, as it would after the camera stood still.
+- **Still camera.** On the same views, the error after one frame and after 8 and 32 frames of
+  accumulation, against the thesis' reference (the same settings at 576 samples, 256 for GTAO,
+  unfiltered: sampling error alone) and against the ray-traced truth (${data.rays} rays).
+- **Moving object.** The room's mover (\`buildMover\`) slides along the back wall in front of a
+  still camera at up to 8 cm a frame; each frame, at half the size above, is scored against a
+  ray-traced truth traced for that frame's geometry, over the whole image and over its trail (where the mover was in the last
+  6 frames and is no longer), where a history that outlived its surface shows.
+- **Cost.** GPU milliseconds of all the frame's passes (timer queries), with and without.
+
+## Targets
+
+${targetTable}
+
+## Flicker (RMS change between consecutive frames; lower is steadier)
+
+${flickerTable}
+
+## Still camera: convergence
+
+${stillTable}
+
+Against the thesis' reference the filter's blur is most of the error of a filtered frame (the
+reference is unfiltered), so one frame at N = 64 gains little on N = 16 for Alchemy; for GTAO the
+longer march of N = 64 (16 steps a side against 4) finds occluders that no number of
+4-step frames finds, since a horizon is a maximum, not a mean. Against the ray-traced truth,
+accumulation changes little: its gain is steadiness, not bias.
+
+## Moving object
+
+${movingTable}
+
+## Cost
+
+${costTable}
+
+The price is the G-buffer's fourth target (the motion vector: for a static object one matrix per
+fragment, for one that moved a matrix per vertex and one more varying) and the temporal pass (about a dozen reads a pixel: the motion vector, four history texels, five
+raw estimates, the normal and the filtered value). Both are per pixel and do not grow with N or
+the radius, while the AO pass's cost does; on SwiftShader, where every texture read costs CPU
+time, they weigh more against the AO pass than a GPU's texture caches make them.
+
+## How it works
+
+\`temporal: true\` turns each frame's sampling pattern by the R2 sequence (the kernel's rotation
+for Alchemy and Crytek; the slice and step strata for GTAO), and blends the filtered obscurance
+with last frame's, carried to this frame by the G-buffer's motion vectors (the camera's motion and
+each object's: \`GpuScene.model\` as last drawn, or \`previousModel\` where the app sets it). A
+history texel is kept only where its view z and world normal match the surface's, and is clamped
+to the range of this frame's raw obscurance around the pixel, which removes what no surface here
+can hold (a mover's trail). The blend is a running mean over the first 1 / alpha frames and
+exponential after (\`temporalBlend\`). It restarts on a resize, a change of any AO or filter
+setting, and \`pipeline.resetHistory()\` (a camera cut); at half resolution it accumulates the
+upsampled obscurance at full size. The AO-only mode and the three.js pass take the camera's view
+matrix and reproject through depth (no per-object motion there: the clamp handles a mover).
+Shader: \`shaders/temporal.frag.glsl\`; tests: \`tests/browser/temporal.test.ts\`.
+`;
+}
