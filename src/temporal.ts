@@ -75,7 +75,8 @@ export function createTemporalStage(gl: WebGL2RenderingContext, triangle: Fullsc
   const models = new WeakMap<GpuScene, mat4>();
   let frames = 0;
   let valid = false;
-  let size = { width: 0, height: 0 };
+  let width = 0;
+  let height = 0;
   let settings: Params | undefined;
   const sameSettings = (a: Params, b: Params) => a === b || OBSCURANCE_SETTINGS.every((name) => a[name] === b[name]);
   const motion: MotionInputs = {
@@ -85,12 +86,13 @@ export function createTemporalStage(gl: WebGL2RenderingContext, triangle: Fullsc
   return {
     motion,
     begin(camera, params) {
-      if (!valid || size.width !== targets.width || size.height !== targets.height || !settings || !sameSettings(settings, params)) {
+      if (!valid || width !== targets.width || height !== targets.height || !settings || !sameSettings(settings, params)) {
         valid = false;
         // With no last frame, last frame's camera is this one: motion is zero where nothing moves.
         copyCamera(previous, camera);
       }
-      size = { width: targets.width, height: targets.height };
+      width = targets.width;
+      height = targets.height;
       settings = params;
       return frames;
     },
