@@ -81,6 +81,15 @@ export function temporalHeadline(data: TemporalData): string {
   return `${table(['configuration', 'flicker (RMS change a frame)', 'against the defaults', 'GPU time against the defaults'], rows)}\n\nFlicker: the change of obscurance at fixed surface points between consecutive frames along slow camera paths through the study's static scenes (every change is error). Temporal accumulation (\`temporal: true\`) is off by default.${movingLine} Method, convergence and cost: [docs/temporal.md](docs/temporal.md).`;
 }
 
+/** What the trail column says: whether a history outlived its surface there. */
+function trailLine(data: TemporalData): string {
+  const on = data.moving.find((m) => m.label === 'temporal');
+  const off = data.moving.find((m) => m.label === 'defaults');
+  if (!on || !off) return '';
+  const trail = on.trailRmse <= off.trailRmse ? 'no higher than without: the history the mover leaves behind is rejected or clamped before it shows' : 'higher than without: part of the history the mover leaves behind survives the rejection and the clamp';
+  return `On the trail, with accumulation the error is ${ratio(on.trailRmse / off.trailRmse)} that without, ${trail}; over the whole frame it is ${ratio(on.rmse / off.rmse)}.`;
+}
+
 /** docs/temporal.md. */
 export function temporalPage(data: TemporalData, runLine: string, bench?: BenchFrame): string {
   const labels = data.configs.map((c) => c.label);
@@ -170,15 +179,17 @@ accumulation changes little: its gain is steadiness, not bias.
 
 ${movingTable}
 
+${trailLine(data)}
+
 ## Cost
 
 ${costTable}
 
 The price is the G-buffer's fourth target (the motion vector: for a static object one matrix per
 fragment, for one that moved a matrix per vertex and one more varying) and the temporal pass (about a dozen reads a pixel: the motion vector, four history texels, five
-raw estimates, the normal and the filtered value). Both are per pixel and do not grow with N or
-the radius, while the AO pass's cost does; on SwiftShader, where every texture read costs CPU
-time, they weigh more against the AO pass than a GPU's texture caches make them.
+raw estimates, the normal and the filtered value). The pass is per pixel and does not grow with N
+or the radius, while the AO pass's cost does; on SwiftShader, where every texture read costs CPU
+time, it weighs more against the AO pass than a GPU's texture caches make it.
 
 ## How it works
 
