@@ -14,11 +14,12 @@ import { repoRoot } from '../harness/paths.js';
 /**
  * Minified + gzip bytes allowed for dist/index.js, and for the parse worker. Both hold the PLY
  * reader (ASCII and binary) since models parse in the worker and parsePly is public; the index
- * holds three estimators (GTAO, Alchemy, Crytek) and their shaders. `three` is every file of the
+ * holds three estimators (GTAO, Alchemy, Crytek) and their shaders, and temporal accumulation
+ * (its pass, the G-buffer's motion vectors, the camera paths), which took it past 30 KiB. `three` is every file of the
  * three.js entries together (alchemy-ao/three, alchemy-ao/three/postprocessing and their shared
  * chunk): what a three app adds on top of the core.
  */
-export const BUDGET = { index: 30 * 1024, worker: 26 * 1024, three: 8 * 1024 } as const;
+export const BUDGET = { index: 35 * 1024, worker: 26 * 1024, three: 8 * 1024 } as const;
 
 function files(dir: string): string[] {
   return readdirSync(dir).flatMap((name) => {

@@ -189,7 +189,11 @@ The price is the G-buffer's fourth target (the motion vector: for a static objec
 fragment, for one that moved a matrix per vertex and one more varying) and the temporal pass (about a dozen reads a pixel: the motion vector, four history texels, five
 raw estimates, the normal and the filtered value). The pass is per pixel and does not grow with N
 or the radius, while the AO pass's cost does; on SwiftShader, where every texture read costs CPU
-time, it weighs more against the AO pass than a GPU's texture caches make it.
+time, it weighs more against the AO pass than a GPU's texture caches make it. The study's views
+are small and many of their scenes heavy, so the G-buffer's vertex work dominates their frames;
+the bench's room at 1280 x 720 is fragment-bound, and there both additions show in full (the
+targets above). Not done yet: a frame in which no object moved could skip the motion target and
+reproject through depth alone, as the AO-only mode does.
 
 ## How it works
 

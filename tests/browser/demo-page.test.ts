@@ -139,7 +139,7 @@ describe('the demo page', () => {
 
   it('says which extension is missing when the context lacks EXT_color_buffer_float', async () => {
     const hide = hideExtension('EXT_color_buffer_float');
-    await expect(session.open({}, undefined, hide)).rejects.toThrow(/lacks EXT_color_buffer_float, needed to render to the float targets \(depth, aoRaw/);
+    await expect(session.open({}, undefined, hide)).rejects.toThrow(/lacks EXT_color_buffer_float, needed to render to the float targets \(depth, motion, aoRaw/);
   });
 
   it('renders the same image after the context is lost and restored', async () => {
