@@ -135,6 +135,18 @@ export function ratioTable(data: PeersData, times: FrameTimes): string {
   return table(['peer (tuned)', 'worst class', 'frame ms', "alchemy-ao's fastest at equal or lower error", 'worst class', 'frame ms', 'time ratio', '<= 0.5'], ratioRows);
 }
 
+/** Where the time target is missed: the peers for which alchemy-ao's fastest entry at equal or lower error takes more than half the peer's time. */
+function slower(data: PeersData, times: FrameTimes): string {
+  const ours = entries(data).filter((e) => e.kind === 'ours' && msOf(times, e) !== undefined);
+  const missed = entries(data)
+    .filter((e) => e.kind === 'peer tuned' && msOf(times, e) !== undefined)
+    .filter((peer) => {
+      const matches = ours.filter((o) => worstClass(data, o) <= worstClass(data, peer));
+      return matches.length === 0 || Math.min(...matches.map((o) => msOf(times, o)!)) > 0.5 * msOf(times, peer)!;
+    });
+  return missed.length ? `Where the time target is missed: for ${missed.map(baseName).join(', ')}, alchemy-ao's fastest entry at equal or lower worst-class error takes more than half the peer's frame time (the table above).\n\n` : '';
+}
+
 export const FIGURE_SCENES = ['sibenik', 'cornell_box', 'dragon'];
 
 export function comparisonPage(data: PeersData, times: FrameTimes, runLine: string, figures: readonly string[]): string {
@@ -202,8 +214,9 @@ the time ratio (the target: at most 0.5).
 ${ratioTable(data, times)}
 
 ${dominated.length ? `Peers that beat every alchemy-ao entry on both error and time: ${dominated.map(baseName).join(', ')}.` : 'No tuned peer has both a lower worst-class error and a lower frame time than every alchemy-ao entry.'}
-alchemy-ao is timed as its three.js pass in the same composer as the peers, at its defaults, at
-half resolution and at N = 8; the peers at their defaults only, so their points are one per peer.
+
+${slower(data, times)}alchemy-ao is timed as its three.js pass in the same composer as the peers, at its defaults, at
+half resolution and at N = 8; each peer at its defaults, and N8AO also at its 8-sample setting.
 
 ## The held-out views side by side
 
