@@ -8,6 +8,7 @@
  * both. Pure arithmetic over read-back arrays, so Node and a page run the same code.
  */
 import { mat4 } from 'gl-matrix';
+import { viewPosition } from './projection.js';
 
 /** One frame as read back: 4 floats per pixel, rows bottom-up (GL order). */
 export interface FlickerFrame {
@@ -70,12 +71,7 @@ export function reprojectedChange(earlier: FlickerFrame, later: FlickerFrame): C
       const i = y * width + x;
       const z = later.depth[4 * i]!;
       if (z >= 0) continue;
-      // The view position of the pixel centre at view z (any projection whose w row is (0, 0, m23, m33)).
-      const ndcX = ((x + 0.5) / width) * 2 - 1;
-      const ndcY = ((y + 0.5) / height) * 2 - 1;
-      const w = p[11]! * z + p[15]!;
-      const px = (ndcX * w - p[8]! * z - p[12]!) / p[0]!;
-      const py = (ndcY * w - p[9]! * z - p[13]!) / p[5]!;
+      const [px, py] = viewPosition(p, [(x + 0.5) / width, (y + 0.5) / height], z);
       const c = toEarlierClip;
       const cw = c[3]! * px + c[7]! * py + c[11]! * z + c[15]!;
       const u = (((c[0]! * px + c[4]! * py + c[8]! * z + c[12]!) / cw) * 0.5 + 0.5) * earlier.width - 0.5;

@@ -78,7 +78,12 @@ export function createTemporalStage(gl: WebGL2RenderingContext, triangle: Fullsc
   let width = 0;
   let height = 0;
   let settings: Params | undefined;
-  const sameSettings = (a: Params, b: Params) => a === b || OBSCURANCE_SETTINGS.every((name) => a[name] === b[name]);
+  // A loop, not every(): it runs each frame, and a callback would be a closure per call.
+  const sameSettings = (a: Params, b: Params) => {
+    if (a === b) return true;
+    for (const name of OBSCURANCE_SETTINGS) if (a[name] !== b[name]) return false;
+    return true;
+  };
   const motion: MotionInputs = {
     camera: previous,
     previousModel: (object) => object.previousModel ?? models.get(object) ?? object.model,

@@ -20,7 +20,6 @@
  */
 import { mkdirSync, writeFileSync } from 'node:fs';
 import { join, resolve } from 'node:path';
-import { mat4, vec4 } from 'gl-matrix';
 import { buildMover, buildRoom, moverModel } from '../src/scene/builtin.js';
 import { CAMERA_PATH_FRAMES, CAMERA_PATHS } from '../src/scene/camera.js';
 import { boundingSphere, mergeMeshes } from '../src/scene/mesh.js';
@@ -28,6 +27,7 @@ import type { Params } from '../src/params.js';
 import { parseArgs } from '../harness/args.js';
 import type { DemoPage, FloatImage } from '../harness/demo-page.js';
 import { machineInfo } from '../harness/machine.js';
+import { moverMask } from '../harness/mover.js';
 import { rmse } from '../harness/metrics.js';
 import { repoRoot } from '../harness/paths.js';
 import { groundTruth } from '../harness/truth/reference.js';
@@ -92,28 +92,6 @@ async function still(demo: DemoPage, truth: Float32Array, radius: number, scene:
   }
   await demo.call('setParams', { technique: 'gtao', samples: 16, slices: 2, filter: 'bilateral', temporal: false });
   return rows;
-}
-
-/** Which pixels of a frame (seen by `camera`, view z in `depth`) lie on the mover at `seconds`. */
-function moverMask(depth: FloatImage, camera: { view: number[]; projection: number[] }, seconds: number): Uint8Array {
-  const inverseView = mat4.invert(mat4.create(), camera.view as unknown as mat4)!;
-  const toObject = mat4.invert(mat4.create(), moverModel(seconds, mat4.create()))!;
-  const p = camera.projection;
-  const mask = new Uint8Array(depth.width * depth.height);
-  const point = vec4.create();
-  for (let i = 0; i < mask.length; i++) {
-    const z = depth.data[4 * i]!;
-    if (z >= 0) continue;
-    const x = i % depth.width;
-    const y = Math.floor(i / depth.width);
-    const w = p[11]! * z + p[15]!;
-    vec4.set(point, ((((x + 0.5) / depth.width) * 2 - 1) * w - p[8]! * z - p[12]!) / p[0]!, ((((y + 0.5) / depth.height) * 2 - 1) * w - p[9]! * z - p[13]!) / p[5]!, z, 1);
-    vec4.transformMat4(point, point, inverseView);
-    vec4.transformMat4(point, point, toObject);
-    const e = 0.02;
-    mask[i] = Math.abs(point[0]) <= 0.5 + e && point[1] >= -e && point[1] <= 1 + e && Math.abs(point[2]) <= 0.5 + e ? 1 : 0;
-  }
-  return mask;
 }
 
 /** The moving-object scene: the room's mover in front of a still camera, each frame against its own ray-traced truth. */

@@ -7,6 +7,7 @@
 import { mat4, vec4 } from 'gl-matrix';
 import { describe, expect, it } from 'vitest';
 import { moverModel } from '../../src/scene/builtin.js';
+import { onMover, worldAt } from '../../harness/mover.js';
 import type { FloatImage } from '../../harness/demo-page.js';
 import { rmse } from '../../harness/metrics.js';
 import { useBrowser } from './demo.js';
@@ -20,26 +21,6 @@ const decode = ({ width, height, data }: Answer): FloatImage => {
   return { width, height, data: new Float32Array(bytes.buffer, bytes.byteOffset, bytes.byteLength / 4) };
 };
 type Matrices = { view: number[]; projection: number[] };
-
-/** The world position of pixel i of a frame (view z in depth), through its camera. */
-function worldOf(depth: FloatImage, camera: Matrices, i: number): vec4 | undefined {
-  const z = depth.data[4 * i]!;
-  if (z >= 0) return undefined;
-  const x = i % depth.width;
-  const y = Math.floor(i / depth.width);
-  const p = camera.projection;
-  const w = p[11]! * z + p[15]!;
-  const px = ((((x + 0.5) / depth.width) * 2 - 1) * w - p[8]! * z - p[12]!) / p[0]!;
-  const py = ((((y + 0.5) / depth.height) * 2 - 1) * w - p[9]! * z - p[13]!) / p[5]!;
-  return vec4.transformMat4(vec4.create(), [px, py, z, 1], mat4.invert(mat4.create(), camera.view as unknown as mat4)!);
-}
-
-/** Whether world point `w` lies on the mover at `seconds` (its 1 m cube, within 2 cm). */
-function onMover(w: vec4, seconds: number): boolean {
-  const o = vec4.transformMat4(vec4.create(), w, mat4.invert(mat4.create(), moverModel(seconds, mat4.create()))!);
-  const e = 0.02;
-  return Math.abs(o[0]) <= 0.5 + e && o[1] >= -e && o[1] <= 1 + e && Math.abs(o[2]) <= 0.5 + e;
-}
 
 /** Texture coordinate of world point `w` through `camera`, and its view z. */
 function project(w: vec4, camera: Matrices): { u: number; v: number; z: number } {
@@ -69,7 +50,7 @@ describe('motion vectors', () => {
     const depthErrors: number[] = [];
     let moverPixels = 0;
     for (let i = 0; i < SIZE.width * SIZE.height; i++) {
-      const world = worldOf(depth, after, i);
+      const world = worldAt(depth, after, i);
       if (!world) continue;
       // Where the surface point was: the mover's points moved with it, the rest stayed.
       let previous = world;
@@ -112,8 +93,8 @@ describe('history', () => {
     const uncovered: number[] = [];
     const stayed: number[] = [];
     for (let i = 0; i < SIZE.width * SIZE.height; i++) {
-      const was = worldOf(depthBefore, camera, i);
-      const is = worldOf(depthAfter, camera, i);
+      const was = worldAt(depthBefore, camera, i);
+      const is = worldAt(depthAfter, camera, i);
       if (!was || !is) continue;
       const frames = history.data[4 * i + 1]!;
       if (onMover(was, 0) && !onMover(is, 0.5)) uncovered.push(frames);
