@@ -4,6 +4,7 @@
  * shaders/downsample.frag.glsl and shaders/upsample.frag.glsl.
  */
 import type { FullscreenTriangle } from '../gl/fullscreen.js';
+import { projectionConstants } from '../uniforms.js';
 import { createFullscreenPass } from './fullscreen-pass.js';
 import type { Output, Pass } from './types.js';
 import downsampleFragment from '../../shaders/downsample.frag.glsl?raw';
@@ -26,11 +27,12 @@ export interface UpsampleInputs {
 
 /** Creates the pass that subsamples the G-buffer's depth and normal to half size. */
 export function createDownsamplePass(gl: WebGL2RenderingContext, triangle: FullscreenTriangle): Pass<DownsampleInputs> {
+  const projection = { uToTexture: new Float32Array(8), uToView: new Float32Array(8) };
   return createFullscreenPass<DownsampleInputs>(gl, triangle, {
     name: 'downsample',
     fragment: downsampleFragment,
     defines: () => ({}),
-    uniforms: ({ depth, normal }) => ({ uDepth: depth, uNormal: normal }),
+    uniforms: ({ depth, normal }, { camera }) => ({ uDepth: depth, uNormal: normal, ...projectionConstants(camera.projection, projection) }),
   });
 }
 

@@ -228,6 +228,22 @@ describe('GTAO', () => {
     expect(Math.abs(mean(raw) - 1), `raw mean ${mean(raw).toFixed(4)}`).toBeLessThan(0.005);
   });
 
+  it('leaves an open plane at 1 at half resolution too: the half-size depth lies on the plane', async () => {
+    // The downsample keeps one texel of each 2 x 2 block; read back at the half-size texel's centre
+    // with that texel's depth, a plane seen at a grazing angle became a zig-zag whose teeth the
+    // horizon search counted as occluders (a few hundredths over the far floor).
+    // The 4 pixels at the image's edge are left out: there the filter repeats the edge texel, so
+    // its taps no longer balance the 4 x 4 tile's strata (a guard band removes that edge too).
+    const demo = await session.open({ scene: 'plane', technique: 'gtao', resolution: 'half' });
+    const depth = await demo.target('depth');
+    const image = await demo.target('ao');
+    const ao: number[] = [];
+    for (let y = 4; y < image.height - 4; y++) for (let x = 4; x < image.width - 4; x++) if (depth.data[4 * (y * image.width + x)]! < 0) ao.push(image.data[4 * (y * image.width + x)]!);
+    expect(ao.length).toBeGreaterThan(20000);
+    const off = ao.filter((v) => Math.abs(v - 1) > 0.02).length;
+    expect(off, `${off} of ${ao.length} pixels more than 0.02 from 1`).toBeLessThanOrEqual(ao.length / 1000);
+  });
+
   it('gives 1/2 in a 90-degree crease and 1 a radius away, with the range and without', async () => {
     // N = 64, 4 slices: the march's steps find the wall's horizon closely enough that what is
     // left is the horizon it misses between steps (the estimate converges to 1/2 from above).
