@@ -10,7 +10,9 @@
 // VIEW selects a debug view at compile time (VIEW_* defines, generated from the schema's
 // DEBUG_VIEWS): a CPU renderer such as SwiftShader pays for every branch a uniform could take,
 // so the final image's program holds only the final image's code and reads.
-// In: G-buffer (uDepth, uNormal, uAlbedo), uAO (after the blur), uAORaw (before it; aoRaw view).
+// In: G-buffer (uDepth, uNormal, uAlbedo), uAO (after the blur), uAORaw (before it; aoRaw view),
+// all the G-buffer's size; the output is smaller by the guard band uGuard on every side
+// (src/guard-band.ts), so output pixel p reads texel p + uGuard.
 // Unfiltered GTAO can exceed 1 by its quadrature noise (gtao.frag.glsl); the AO is read clamped.
 precision highp float;
 precision highp int;
@@ -29,6 +31,7 @@ uniform vec3 uLightColor;
 uniform vec3 uLightDirection; // view space, unit, towards the light
 uniform vec3 uBackground;     // linear RGB
 uniform float uFar;           // the camera's far distance, to scale the depth and position views
+uniform float uGuard;         // pixels the G-buffer reaches past the output on every side
 
 out vec4 oColor;
 
@@ -42,7 +45,7 @@ vec3 blinnPhong(vec3 P, vec3 n, vec3 albedo, float ks, float shininess, float ao
 }
 
 void main() {
-  vec2 uv = gl_FragCoord.xy / vec2(textureSize(uDepth, 0));
+  vec2 uv = (gl_FragCoord.xy + uGuard) / vec2(textureSize(uDepth, 0));
   float z = gbuffer_depthAt(uv);
   if (depth_isBackground(z)) {
 #if VIEW == VIEW_FINAL || VIEW == VIEW_ALBEDO

@@ -2,6 +2,7 @@
  * alchemy-ao: screen-space ambient occlusion for WebGL2 (GTAO, Alchemy AO, Crytek SSAO). The public API, and nothing else.
  */
 export { createPipeline, TARGETS, type Pipeline, type TargetName } from './pipeline.js';
+export { guardBandCamera, guardPixels, viewportRegion } from './guard-band.js';
 export {
   schema,
   defaultParams,
@@ -35,7 +36,7 @@ export { createFullscreenPass, type FullscreenPassSpec } from './passes/fullscre
 export { createShadingPass, type ShadingInputs } from './passes/shading.js';
 export type { Output, Frame, Pass } from './passes/types.js';
 export { createFullscreenTriangle, type FullscreenTriangle } from './gl/fullscreen.js';
-export { createTargets, type Targets, type TargetSpec, type TargetFormat } from './gl/targets.js';
+export { createTargets, type Targets, type TargetSpec, type Rect, type TargetFormat } from './gl/targets.js';
 export { createResources, type Resources } from './gl/resources.js';
 export { MissingExtensionError, assertNoGlError, describeContext } from './gl/context.js';
 export { ShaderError } from './gl/program.js';

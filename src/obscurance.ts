@@ -7,7 +7,7 @@
  *   half: depth + normal -> downsample -> AO -> filter, all at half size -> depth-aware upsample -> ao
  */
 import type { FullscreenTriangle } from './gl/fullscreen.js';
-import type { Targets, TargetSpec } from './gl/targets.js';
+import type { Rect, Targets, TargetSpec } from './gl/targets.js';
 import type { GpuTimer } from './gl/timer.js';
 import type { Filter } from './params.js';
 import { createAlchemyPass } from './passes/alchemy.js';
@@ -36,6 +36,12 @@ export interface ObscuranceInputs {
   depth: WebGLTexture;
   /** Unit view-space normal, packed (RGBA8: shaders/chunks/normal.glsl). */
   normal: WebGLTexture;
+  /**
+   * Where in the full-size targets the obscurance is needed (default: everywhere): with a guard
+   * band, the viewport. The AO and the filter run over it and the few pixels around it the filter
+   * reads; the depth and normals are read everywhere.
+   */
+  region?: Rect;
 }
 
 export interface ObscuranceResult {
@@ -66,7 +72,25 @@ export function createObscuranceStage(
   const names = Object.keys(OBSCURANCE_TARGETS).filter((name) => name !== 'depthHalf' && name !== 'normalHalf') as ObscuranceTarget[];
   const framebuffer = Object.fromEntries(names.map((name) => [name, targets.framebuffer([name])])) as Record<ObscuranceTarget, WebGLFramebuffer>;
   const halfGBuffer = targets.framebuffer(['depthHalf', 'normalHalf']);
-  const output = (name: ObscuranceTarget): Output => ({ framebuffer: framebuffer[name], ...targets.sizeOf(name) });
+  const output = (name: ObscuranceTarget, region?: Rect): Output => ({ framebuffer: framebuffer[name], ...targets.sizeOf(name), region });
+  /** The region, kept: a frame allocates none. */
+  const around: Rect = { x: 0, y: 0, width: 0, height: 0 };
+  const halfAround: Rect = { x: 0, y: 0, width: 0, height: 0 };
+  /**
+   * `region` (in full-size pixels) scaled by 1 / `scale` and widened by `margin` pixels on every
+   * side, within a target of `size`. The margin is what the filter reads beyond a pixel: the
+   * separable filter's paired taps reach blurRadius + 1 texels, the 2D bilateral blurRadius, the
+   * box 2, and at half resolution the upsample one more.
+   */
+  const widen = (out: Rect, region: Rect, scale: number, margin: number, size: { width: number; height: number }): Rect => {
+    const x0 = Math.max(0, Math.floor(region.x / scale) - margin);
+    const y0 = Math.max(0, Math.floor(region.y / scale) - margin);
+    out.x = x0;
+    out.y = y0;
+    out.width = Math.min(size.width, Math.ceil((region.x + region.width) / scale) + margin) - x0;
+    out.height = Math.min(size.height, Math.ceil((region.y + region.height) / scale) + margin) - y0;
+    return out;
+  };
   const passes = {
     alchemy: createAlchemyPass(gl, triangle),
     crytek: createCrytekPass(gl, triangle),
@@ -79,20 +103,20 @@ export function createObscuranceStage(
   };
 
   /** Runs the chosen filter on `raw` (the AO pass's output) and returns the texture that holds the result. */
-  const filter = (name: Filter, raw: ObscuranceTarget, blurH: ObscuranceTarget, out: ObscuranceTarget, { depth, normal }: ObscuranceInputs, frame: Frame): ObscuranceTarget => {
+  const filter = (name: Filter, raw: ObscuranceTarget, blurH: ObscuranceTarget, out: ObscuranceTarget, { depth, normal }: ObscuranceInputs, frame: Frame, region: Rect | undefined): ObscuranceTarget => {
     switch (name) {
       case 'none':
         return raw;
       case 'bilateral':
       case 'gaussian': {
         const edgeAware = name === 'bilateral';
-        passes.separable.render({ ao: t[raw], aoLinear: linear[raw], normal, direction: 'horizontal', edgeAware, output: output(blurH) }, frame);
-        passes.separable.render({ ao: t[blurH], aoLinear: linear[blurH], normal, direction: 'vertical', edgeAware, output: output(out) }, frame);
+        passes.separable.render({ ao: t[raw], aoLinear: linear[raw], normal, direction: 'horizontal', edgeAware, output: output(blurH, region) }, frame);
+        passes.separable.render({ ao: t[blurH], aoLinear: linear[blurH], normal, direction: 'vertical', edgeAware, output: output(out, region) }, frame);
         return out;
       }
       case 'bilateral2d':
       case 'box':
-        passes[name].render({ ao: t[raw], depth, output: output(out) }, frame);
+        passes[name].render({ ao: t[raw], depth, output: output(out, region) }, frame);
         return out;
     }
   };
@@ -100,27 +124,31 @@ export function createObscuranceStage(
   return {
     render(inputs, frame, timer) {
       const { params } = frame;
+      const margin = params.blurRadius + 2;
       if (params.resolution === 'full') {
+        const region = inputs.region && widen(around, inputs.region, 1, margin, targets.sizeOf('aoRaw'));
         timer?.begin(params.technique);
-        passes[params.technique].render({ ...inputs, output: output('aoRaw') }, frame);
+        passes[params.technique].render({ ...inputs, output: output('aoRaw', region) }, frame);
         timer?.end();
         timer?.begin(params.filter);
-        const ao = filter(params.filter, 'aoRaw', 'aoBlurH', 'ao', inputs, frame);
+        const ao = filter(params.filter, 'aoRaw', 'aoBlurH', 'ao', inputs, frame, region);
         timer?.end();
         return { ao: t[ao], raw: t.aoRaw, target: ao === 'aoRaw' ? 'aoRaw' : 'ao' };
       }
       timer?.begin('downsample');
+      // All of it: the AO reads the half-size depth wherever its samples fall, guard band included.
       passes.downsample.render({ ...inputs, output: { framebuffer: halfGBuffer, ...targets.sizeOf('depthHalf') } }, frame);
       timer?.end();
       const halfInputs = { depth: t.depthHalf, normal: t.normalHalf };
+      const halfRegion = inputs.region && widen(halfAround, inputs.region, 2, margin + 1, targets.sizeOf('aoRawHalf'));
       timer?.begin(params.technique);
-      passes[params.technique].render({ ...halfInputs, output: output('aoRawHalf') }, frame);
+      passes[params.technique].render({ ...halfInputs, output: output('aoRawHalf', halfRegion) }, frame);
       timer?.end();
       timer?.begin(params.filter);
-      const filtered = filter(params.filter, 'aoRawHalf', 'aoBlurHHalf', 'aoHalf', halfInputs, frame);
+      const filtered = filter(params.filter, 'aoRawHalf', 'aoBlurHHalf', 'aoHalf', halfInputs, frame, halfRegion);
       timer?.end();
       timer?.begin('upsample');
-      passes.upsample.render({ depth: inputs.depth, aoHalf: t[filtered], output: output('ao') }, frame);
+      passes.upsample.render({ depth: inputs.depth, aoHalf: t[filtered], output: output('ao', inputs.region) }, frame);
       timer?.end();
       return { ao: t.ao, raw: t.aoRawHalf, target: 'ao' };
     },

@@ -17,6 +17,11 @@ interface ParamBase {
   compileTime?: boolean;
   /** The techniques that read it, where not every one does (the panel greys it out for the others). */
   techniques?: readonly Technique[];
+  /**
+   * Read by the full pipeline only: the AO-only mode and the three.js passes take a depth buffer
+   * the app (or three) drew, and refuse a value other than the default.
+   */
+  pipelineOnly?: boolean;
 }
 
 export interface NumberParam extends ParamBase {
@@ -100,6 +105,15 @@ export const schema = {
     // Full by default: the reference images and the study measure the estimator itself. Half
     // costs a fraction as much (docs/performance.md); the study reports its error.
     doc: 'half: the AO and its filter run at half width and height on a subsampled G-buffer, then a depth-aware upsample brings the obscurance back to full size.',
+  },
+  guardBand: {
+    kind: 'number', group: 'ao', value: 0, min: 0, max: 0.5, step: 0.01, pipelineOnly: true,
+    label: 'guard band',
+    // Off by default until the study finds it pays for its pixels (docs/study.md, 'guard band').
+    // The band's width is a fraction of the height, not of r: how far past the edge an occluder
+    // can lie and still count is the projected radius, which is largest for the nearest surfaces,
+    // so no fixed count of r covers every view.
+    doc: 'The G-buffer is drawn this fraction of the viewport\'s height past every edge (rounded to whole 4-pixel tiles), so occluders just off screen count; the AO and its filter still run only over the viewport (SAO\'s guard band). The full pipeline only: the AO-only mode and the three.js passes read a depth buffer the size of the viewport.',
   },
   kernelStorage: {
     kind: 'enum', group: 'ao', techniques: KERNEL_TECHNIQUES, value: 'texture', options: ['texture', 'uniforms'], compileTime: true,

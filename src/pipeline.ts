@@ -17,13 +17,15 @@
 import { createFullscreenTriangle } from './gl/fullscreen.js';
 import type { GpuTimer } from './gl/timer.js';
 import { createResources } from './gl/resources.js';
-import { createConstantTexture, createTargets, type TargetSpec } from './gl/targets.js';
+import { createConstantTexture, createTargets, type Rect, type TargetSpec } from './gl/targets.js';
+import { guardBandCamera, guardPixels, viewportRegion } from './guard-band.js';
 import { createObscuranceStage, OBSCURANCE_TARGETS } from './obscurance.js';
 import type { Params } from './params.js';
 import { createGBufferPass, objectsOf, type SceneInput } from './passes/gbuffer.js';
 import { createShadingPass } from './passes/shading.js';
 import { createTemporalStage, TEMPORAL_TARGETS } from './temporal.js';
 import type { Frame, Output } from './passes/types.js';
+import { mat4 } from 'gl-matrix';
 import type { Camera } from './scene/camera.js';
 
 export const TARGETS = {
@@ -39,7 +41,7 @@ export const TARGETS = {
 export type TargetName = keyof typeof TARGETS;
 
 export interface Pipeline {
-  /** Resizes every target; does nothing when the size is unchanged. */
+  /** Resizes every target to a viewport of width x height (plus the guard band); does nothing when the size is unchanged. */
   resize(width: number, height: number): void;
   /**
    * Renders one frame of `scene` (one GpuScene, or several objects each placed by its own model
@@ -49,16 +51,23 @@ export interface Pipeline {
   render(scene: SceneInput, camera: Camera, params: Params, output?: Output, timer?: GpuTimer): void;
   /** Temporal accumulation starts again at the next frame: call it on a camera cut. */
   resetHistory(): void;
-  /** Reads the obscurance the last frame shaded with (r of 4 floats per pixel, rows bottom-up; 1 everywhere with AO off). */
+  /** Reads the obscurance the last frame shaded with, over the viewport (r of 4 floats per pixel, rows bottom-up; 1 everywhere with AO off). */
   readObscurance(): Float32Array;
   /**
-   * Reads a target back as 4 floats per pixel, rows bottom-up (GL order). It stalls the GPU:
-   * for tests and tools, not for every frame.
+   * Reads a target back over the viewport (its guard band left out) as 4 floats per pixel, rows
+   * bottom-up (GL order). It stalls the GPU: for tests and tools, not for every frame.
    */
   readTarget(name: Exclude<TargetName, 'zbuffer'>): Float32Array;
+  /** The viewport's size: the frame drawn into the output. */
   readonly width: number;
   readonly height: number;
-  /** The view-space z target (R32F, 0 = background), for passes an app adds after the G-buffer. */
+  /**
+   * Pixels the last frame's G-buffer reached past the viewport on every side (the `guardBand`
+   * setting): its targets are (width + 2 guard) x (height + 2 guard), the viewport at (guard,
+   * guard), drawn with `guardBandCamera`'s projection. 0 without a band.
+   */
+  readonly guard: number;
+  /** The view-space z target (R32F, 0 = background; with its guard band), for passes an app adds after the G-buffer. */
   readonly depthTexture: WebGLTexture;
   /** The view-space normal target (RGBA8, a packed unit normal: shaders/chunks/normal.glsl), likewise. */
   readonly normalTexture: WebGLTexture;
@@ -70,6 +79,13 @@ export function createPipeline(gl: WebGL2RenderingContext, width: number, height
   const resources = createResources(gl);
   const targets = createTargets(gl, resources, TARGETS);
   targets.resize(width, height);
+  /** The viewport, and the band the targets reach past it on every side. */
+  const viewport = { width, height };
+  let guard = 0;
+  /** The widened camera and the viewport's place in the targets, kept: a frame allocates neither. */
+  const bandCamera: Camera = { view: mat4.create(), projection: mat4.create(), near: 0, far: 0 };
+  const region: Rect = { x: 0, y: 0, width, height };
+  const halfRegion: Rect = { x: 0, y: 0, width, height };
   const gbufferFramebuffer = targets.framebuffer(['depth', 'normal', 'albedo'], 'zbuffer');
   const gbufferMotionFramebuffer = targets.framebuffer(['depth', 'normal', 'albedo', 'motion'], 'zbuffer');
   const triangle = createFullscreenTriangle(gl);
@@ -80,6 +96,11 @@ export function createPipeline(gl: WebGL2RenderingContext, width: number, height
   /** Which target the last frame shaded with (undefined: none, AO off). */
   let shadedWith: TargetName | undefined;
   const into = (framebuffer: WebGLFramebuffer | null): Output => ({ framebuffer, width: targets.width, height: targets.height });
+  /** The viewport's part of a target: half-size targets hold it at half the offset and size. */
+  const viewportOf = (name: TargetName): Rect => {
+    if ((TARGETS[name] as TargetSpec).scale !== 'half') return viewportRegion(region, guard, viewport.width, viewport.height);
+    return viewportRegion(halfRegion, guard / 2, Math.ceil(viewport.width / 2), Math.ceil(viewport.height / 2));
+  };
   // With AO off no AO or filter pass runs; the shading pass (and the AO debug views) read this
   // 1 x 1 texture of obscurance 1 instead.
   const unoccluded = createConstantTexture(gl, resources, 255);
@@ -87,10 +108,13 @@ export function createPipeline(gl: WebGL2RenderingContext, width: number, height
 
   return {
     get width() {
-      return targets.width;
+      return viewport.width;
     },
     get height() {
-      return targets.height;
+      return viewport.height;
+    },
+    get guard() {
+      return guard;
     },
     get depthTexture() {
       return targets.textures.depth;
@@ -99,10 +123,20 @@ export function createPipeline(gl: WebGL2RenderingContext, width: number, height
       return targets.textures.normal;
     },
     resize(w, h) {
-      targets.resize(w, h);
+      targets.resize(w + 2 * guard, h + 2 * guard);
+      viewport.width = w;
+      viewport.height = h;
     },
-    render(scene, camera, params, output = into(null), timer) {
+    render(scene, viewCamera, params, output = { framebuffer: null, ...viewport }, timer) {
       const t = targets.textures;
+      const band = guardPixels(params.guardBand, viewport.height);
+      if (band !== guard) {
+        targets.resize(viewport.width + 2 * band, viewport.height + 2 * band);
+        guard = band;
+      }
+      // Every pass sees the widened camera; only the shading pass maps the viewport back.
+      const camera = guardBandCamera(bandCamera, viewCamera, guard, viewport.width, viewport.height);
+      const inside = guard > 0 ? viewportRegion(region, guard, viewport.width, viewport.height) : undefined;
       const accumulate = params.temporal && params.aoEnabled;
       if (!accumulate) temporal.reset();
       const frame: Frame = { params, camera, jitter: accumulate ? temporal.begin(camera, params) : 0 };
@@ -114,18 +148,18 @@ export function createPipeline(gl: WebGL2RenderingContext, width: number, height
         let { ao, raw } = noObscurance;
         shadedWith = undefined;
         if (params.aoEnabled) {
-          const result = obscurance.render({ depth: t.depth, normal: t.normal }, frame, timer);
+          const result = obscurance.render({ depth: t.depth, normal: t.normal, region: inside }, frame, timer);
           ({ ao, raw } = result);
           shadedWith = result.target;
           if (accumulate) {
             timer?.begin('temporal');
-            shadedWith = temporal.render({ ao, raw, depth: t.depth, normal: t.normal, motion: t.motion }, frame);
+            shadedWith = temporal.render({ ao, raw, depth: t.depth, normal: t.normal, motion: t.motion, region: inside }, frame);
             ao = t[shadedWith as 'history0' | 'history1'];
             timer?.end();
           }
         }
         timer?.begin('shading');
-        shading.render({ depth: t.depth, normal: t.normal, albedo: t.albedo, ao, aoRaw: raw, output }, frame);
+        shading.render({ depth: t.depth, normal: t.normal, albedo: t.albedo, ao, aoRaw: raw, guard, output }, frame);
         timer?.end();
         if (accumulate) temporal.end(camera, objectsOf(scene));
         timer?.endFrame();
@@ -136,10 +170,10 @@ export function createPipeline(gl: WebGL2RenderingContext, width: number, height
       }
     },
     resetHistory: () => temporal.reset(),
-    readTarget: (name) => targets.read(name),
+    readTarget: (name) => targets.read(name, viewportOf(name)),
     readObscurance() {
-      if (shadedWith) return targets.read(shadedWith);
-      return new Float32Array(targets.width * targets.height * 4).fill(1);
+      if (shadedWith) return targets.read(shadedWith, viewportOf(shadedWith));
+      return new Float32Array(viewport.width * viewport.height * 4).fill(1);
     },
     dispose() {
       temporal.dispose();

@@ -17,7 +17,7 @@
  */
 import { mat4 } from 'gl-matrix';
 import type { FullscreenTriangle } from './gl/fullscreen.js';
-import type { Targets, TargetSpec } from './gl/targets.js';
+import type { Rect, Targets, TargetSpec } from './gl/targets.js';
 import { paramNames, schema, type ParamName, type Params } from './params.js';
 import type { MotionInputs } from './passes/gbuffer.js';
 import { createTemporalPass } from './passes/temporal.js';
@@ -41,6 +41,8 @@ export interface TemporalInputs {
   depth: WebGLTexture;
   normal: WebGLTexture;
   motion?: WebGLTexture;
+  /** Where the obscurance is needed (default: everywhere): with a guard band, the viewport. */
+  region?: Rect;
 }
 
 export interface TemporalStage {
@@ -104,7 +106,9 @@ export function createTemporalStage(gl: WebGL2RenderingContext, triangle: Fullsc
     render(inputs, frame) {
       const write: HistoryTarget = frames % 2 === 0 ? 'history0' : 'history1';
       const read: HistoryTarget = write === 'history0' ? 'history1' : 'history0';
-      const output: Output = { framebuffer: framebuffer[write], width: targets.width, height: targets.height };
+      // With a region, the history outside it keeps what it last held: after a restart nothing
+      // (frame count 0), so a pixel that moves in from the guard band starts a new history.
+      const output: Output = { framebuffer: framebuffer[write], width: targets.width, height: targets.height, region: inputs.region };
       pass.render({ ...inputs, ...(valid ? { history: t[read] } : {}), previous, output }, frame);
       return write;
     },

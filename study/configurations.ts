@@ -35,6 +35,8 @@ export function configurations(quick: boolean, only?: string): Configuration[] {
   for (const technique of ['alchemy', 'crytek', 'gtao'] as const) for (const range of [0, 1, 2]) out.push({ study: 'range', label: `${technique}, R = ${range}`, patch: { technique, samples: 16, range } });
   // What more samples buy GTAO (its cost per sample differs from the kernel estimators').
   for (const samples of [8, 16, 32]) out.push({ study: 'gtao samples', label: `gtao N=${samples}`, patch: { technique: 'gtao', samples } });
+  // The guard band: occluders past the screen's edge, at the defaults, full and half resolution.
+  for (const resolution of ['full', 'half'] as const) for (const guardBand of [0, 0.05, 0.1, 0.2]) out.push({ study: 'guard band', label: `${resolution === 'half' ? 'half resolution, ' : ''}guard band ${guardBand}`, patch: { samples: 16, resolution, guardBand } });
   return only ? out.filter((c) => c.study.toLowerCase().includes(only.toLowerCase())) : out;
 }
 

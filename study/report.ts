@@ -24,8 +24,12 @@ export interface StudyCell {
   ssimTruth: number;
   /** SSIM of the final shaded image's luma against the frame shaded with the truth. */
   ssimShaded: number;
+  /** Against the truth over the pixels within a tenth of the image's height of its edge, where off-screen occluders count. */
+  rmseEdge: number;
   /** AO and filter GPU ms: the sum of the passes' medians. */
   ms: number;
+  /** The whole frame's GPU ms (G-buffer and shading too): the sum of every pass's median. */
+  frameMs: number;
   /** Every pass's GPU ms over the timed frames: median, min and max. */
   passes: Record<string, { median: number; min: number; max: number }>;
   image: string;
@@ -57,7 +61,7 @@ export interface TuneResult {
 }
 
 /** One configuration's means over the views it was scored on. */
-export type SummaryRow = Pick<StudyCell, 'study' | 'label' | 'rmseTruth' | 'rmseFalloff' | 'rmseShaded' | 'rmseSampled' | 'ssimTruth' | 'ssimShaded' | 'ms'> & { views: number };
+export type SummaryRow = Pick<StudyCell, 'study' | 'label' | 'rmseTruth' | 'rmseFalloff' | 'rmseShaded' | 'rmseSampled' | 'ssimTruth' | 'ssimShaded' | 'ms'> & Partial<Pick<StudyCell, 'rmseEdge' | 'frameMs'>> & { views: number };
 
 export function writeReport(file: string, meta: Record<string, unknown>, cells: StudyCell[], tune?: TuneResult, summary: SummaryRow[] = []): void {
   // chart.js exports no path to its UMD build: find the package, then the file beside its entry.

@@ -95,7 +95,7 @@ function summarise(cells: readonly StudyCell[]): SummaryRow[] {
     const [study, label] = key.split('\u0000') as [string, string];
     const group = cells.filter((c) => c.study === study && c.label === label);
     const of = (pick: (c: StudyCell) => number) => mean(group.map(pick));
-    return { study, label, views: group.length, rmseTruth: of((c) => c.rmseTruth), rmseFalloff: of((c) => c.rmseFalloff), rmseShaded: of((c) => c.rmseShaded), rmseSampled: of((c) => c.rmseSampled), ssimTruth: of((c) => c.ssimTruth), ssimShaded: of((c) => c.ssimShaded), ms: of((c) => c.ms) };
+    return { study, label, views: group.length, rmseTruth: of((c) => c.rmseTruth), rmseEdge: of((c) => c.rmseEdge), rmseFalloff: of((c) => c.rmseFalloff), rmseShaded: of((c) => c.rmseShaded), rmseSampled: of((c) => c.rmseSampled), ssimTruth: of((c) => c.ssimTruth), ssimShaded: of((c) => c.ssimShaded), ms: of((c) => c.ms), frameMs: of((c) => c.frameMs) };
   });
 }
 
@@ -113,7 +113,7 @@ function printSummary(summary: readonly SummaryRow[], tuned: TuneResult['tuned']
 function writeOutputs(outDir: string, meta: Record<string, unknown>, cells: StudyCell[], tune: TuneResult, summary: SummaryRow[]) {
   writeFileSync(join(outDir, 'study.json'), `${JSON.stringify({ ...meta, ...tune, summary, cells }, null, 2)}\n`);
   writeFileSync(join(outDir, 'tuned.json'), `${JSON.stringify(tune.tuned, null, 2)}\n`);
-  const columns = ['scene', 'camera', 'study', 'label', 'rmseTruth', 'rmseFalloff', 'rmseShaded', 'rmseSampled', 'ssimTruth', 'ssimShaded', 'ms'] as const;
+  const columns = ['scene', 'camera', 'study', 'label', 'rmseTruth', 'rmseEdge', 'rmseFalloff', 'rmseShaded', 'rmseSampled', 'ssimTruth', 'ssimShaded', 'ms', 'frameMs'] as const;
   writeFileSync(join(outDir, 'study.csv'), `${columns.join(',')}\n${cells.map((c) => columns.map((k) => JSON.stringify(c[k])).join(',')).join('\n')}\n`);
   writeReport(join(outDir, 'report.html'), meta, cells, tune, summary);
 }

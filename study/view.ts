@@ -41,6 +41,19 @@ export interface View {
   prefix: string;
 }
 
+/**
+ * `values` (GL rows) with NaN everywhere but the pixels within a tenth of the image's height of
+ * its edge: the band where an occluder off screen can matter for the radii the study uses.
+ */
+export function edgeOnly(values: Float32Array, width: number, height: number): Float32Array {
+  const band = Math.round(height / 10);
+  return values.map((v, i) => {
+    const x = i % width;
+    const y = Math.floor(i / width);
+    return x < band || y < band || x >= width - band || y >= height - band ? v : NaN;
+  });
+}
+
 /** A grey PNG of per-pixel values (GL rows, NaN black), scaled by `scale`. */
 export function writeGrey(file: string, values: ArrayLike<number>, width: number, height: number, scale = 1): void {
   const png = new PNG({ width, height });
@@ -114,6 +127,7 @@ export async function scoreConfigurations(view: View, configs: readonly Configur
     return channel0((await demo.obscurance()).data);
   };
   const { shadedTruth, unoccluded } = await shadedReference(view);
+  const edgeTruth = edgeOnly(truth, width, height);
   // The thesis' reference: the same settings at 576 samples, unfiltered, keyed by every setting
   // that changes the image (sample space included).
   const sampledReferences = new Map<string, Float32Array>();
@@ -142,6 +156,7 @@ export async function scoreConfigurations(view: View, configs: readonly Configur
     // Medians after a warm-up: the first frame of a new N also pays for its shader's JIT.
     const passes = config.off ? {} : await demo.call<Record<string, { median: number; min: number; max: number }>>('timePasses', 1, options.quick ? 2 : 5, true);
     const ms = Object.entries(passes).filter(([k]) => k !== 'gbuffer' && k !== 'shading').reduce((sum, [, v]) => sum + v.median, 0);
+    const frameMs = Object.values(passes).reduce((sum, v) => sum + v.median, 0);
     const id = `${view.prefix}-${config.study.replace(/\W+/g, '')}-${config.label.replace(/\W+/g, '_')}`;
     writeGrey(join(options.outDir, 'images', `${id}.png`), mask(result), width, height);
     writeGrey(join(options.outDir, 'images', `${id}-diff.png`), differenceImage(truth, result), width, height, 4);
@@ -152,12 +167,14 @@ export async function scoreConfigurations(view: View, configs: readonly Configur
       label: config.label,
       params: settingsOf(patch),
       rmseTruth: rmse(truth, result),
+      rmseEdge: rmse(edgeTruth, result),
       rmseFalloff: rmse(view.falloffTruth, result),
       rmseShaded: rmse(shadedTruth, finalImage),
       ssimShaded: structuralSimilarity(luma(shadedTruth), luma(finalImage), width, height),
       rmseSampled: rmse(sampledReferences.get(referenceKey)!, result),
       ssimTruth: structuralSimilarity(truth, result, width, height),
       ms,
+      frameMs,
       passes,
       image: `images/${id}.png`,
       diff: `images/${id}-diff.png`,

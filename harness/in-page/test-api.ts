@@ -350,9 +350,18 @@ function lifetimeApi(app: App, canvas: HTMLCanvasElement) {
       const fresh = createAOOnly(gl, size);
       fresh.render({ depth, projection }, { radius: 0.1 });
       const expected = meanOf(fresh);
+      // A setting only the full pipeline has is refused, and the next frame is the last good one's.
+      let refused = '';
+      try {
+        aoOnly.render({ depth, projection }, { ...patch, guardBand: 0.1 });
+      } catch (error) {
+        refused = String(error);
+      }
+      aoOnly.render({ depth, projection }, patch);
+      const afterRefusal = meanOf(aoOnly);
       for (const d of [aoOnly, fresh, gbuffer, scene, resources]) d.dispose();
       assertNoGlError(gl, 'the AO-only renders');
-      return { before, after, expected };
+      return { before, after, expected, refused, afterRefusal };
     },
     /** Loses the context through WEBGL_lose_context and waits until the app has rebuilt it. */
     loseAndRestoreContext: async () => {

@@ -5,10 +5,11 @@
 import { FORMATS, type TargetFormat } from './formats.js';
 
 /**
- * Reads `texture` (of `format`, `width` x `height`) through `framebuffer`, which it attaches the
- * texture to and detaches again: 4 floats per pixel, rows bottom-up (GL order).
+ * Reads `width` x `height` texels of `texture` (of `format`) from texel (x, y) through
+ * `framebuffer`, which it attaches the texture to and detaches again: 4 floats per pixel, rows
+ * bottom-up (GL order).
  */
-export function readTexture(gl: WebGL2RenderingContext, framebuffer: WebGLFramebuffer, texture: WebGLTexture, format: TargetFormat, width: number, height: number): Float32Array {
+export function readTexture(gl: WebGL2RenderingContext, framebuffer: WebGLFramebuffer, texture: WebGLTexture, format: TargetFormat, width: number, height: number, x = 0, y = 0): Float32Array {
   const info = FORMATS[format];
   gl.bindFramebuffer(gl.FRAMEBUFFER, framebuffer);
   gl.framebufferTexture2D(gl.FRAMEBUFFER, gl.COLOR_ATTACHMENT0, gl.TEXTURE_2D, texture, 0);
@@ -16,10 +17,10 @@ export function readTexture(gl: WebGL2RenderingContext, framebuffer: WebGLFrameb
   let out: Float32Array;
   if (info.float) {
     out = new Float32Array(width * height * 4);
-    gl.readPixels(0, 0, width, height, gl.RGBA, gl.FLOAT, out);
+    gl.readPixels(x, y, width, height, gl.RGBA, gl.FLOAT, out);
   } else {
     const bytes = new Uint8Array(width * height * 4);
-    gl.readPixels(0, 0, width, height, gl.RGBA, gl.UNSIGNED_BYTE, bytes);
+    gl.readPixels(x, y, width, height, gl.RGBA, gl.UNSIGNED_BYTE, bytes);
     out = info.decode ? info.decode(bytes) : Float32Array.from(bytes, (b) => b / 255);
   }
   gl.framebufferTexture2D(gl.FRAMEBUFFER, gl.COLOR_ATTACHMENT0, gl.TEXTURE_2D, null, 0);

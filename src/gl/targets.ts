@@ -25,6 +25,14 @@ export interface TargetSpec {
   scale?: 'full' | 'half';
 }
 
+/** A rectangle of pixels: its lower-left corner (GL order) and its size. */
+export interface Rect {
+  x: number;
+  y: number;
+  width: number;
+  height: number;
+}
+
 /** The size of a target of `spec` in a frame of width x height. */
 export function targetSize(spec: TargetSpec, width: number, height: number): { width: number; height: number } {
   return spec.scale === 'half' ? { width: Math.ceil(width / 2), height: Math.ceil(height / 2) } : { width, height };
@@ -44,9 +52,10 @@ export interface Targets<Name extends string> {
   resize(width: number, height: number): boolean;
   /**
    * Reads a colour target back as 4 floats per pixel, rows bottom-up (GL order): float formats
-   * as stored, 8-bit ones divided by 255. For tests and the study; it stalls the GPU.
+   * as stored, 8-bit ones divided by 255. With `rect`, only that part (in the target's own
+   * texels). For tests and the study; it stalls the GPU.
    */
-  read(name: Name): Float32Array;
+  read(name: Name, rect?: Rect): Float32Array;
 }
 
 const STATUS: Record<number, string> = {
@@ -148,12 +157,12 @@ export function createTargets<Name extends string>(
       if (width > 0) checkComplete(gl, fbo, label);
       return fbo;
     },
-    read(name) {
+    read(name, rect) {
       const format = specs[name].format;
       if (FORMATS[format].depth) throw new Error(`alchemy-ao: target '${name}' is a depth buffer and cannot be read as colour`);
       readBuffer ??= resources.framebuffer();
-      const size = targetSize(specs[name], width, height);
-      return readTexture(gl, readBuffer, textures[name], format, size.width, size.height);
+      const { x, y, width: w, height: h } = rect ?? { x: 0, y: 0, ...targetSize(specs[name], width, height) };
+      return readTexture(gl, readBuffer, textures[name], format, w, h, x, y);
     },
     resize(w, h) {
       if (w === width && h === height) return false;

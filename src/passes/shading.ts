@@ -17,6 +17,8 @@ export interface ShadingInputs {
   ao: WebGLTexture;
   /** The obscurance before the filter, for the aoRaw view. */
   aoRaw: WebGLTexture;
+  /** Pixels the G-buffer reaches past the output on every side (the guard band); 0 = the same size. */
+  guard?: number;
   output: Output;
 }
 
@@ -36,7 +38,7 @@ const VIEW_READS: Record<DebugView, readonly string[]> = {
 
 /** The record the view's program declares: the uniform check in src/gl/program.ts holds it to exactly that. */
 function shadingRecord(view: DebugView, all: Record<string, unknown>): Record<string, unknown> {
-  const record: Record<string, unknown> = { uToTexture: all.uToTexture, uToView: all.uToView, uDepth: all.uDepth };
+  const record: Record<string, unknown> = { uToTexture: all.uToTexture, uToView: all.uToView, uDepth: all.uDepth, uGuard: all.uGuard };
   for (const name of VIEW_READS[view]) record[name] = all[name];
   return record;
 }
@@ -49,6 +51,6 @@ export function createShadingPass(gl: WebGL2RenderingContext, triangle: Fullscre
     fragment,
     // One program per debug view (VIEW): the final image's holds only what it reads.
     defines: (_, { params }) => ({ ...VIEW_DEFINES, VIEW: debugViewIndex(params.debugView) }),
-    uniforms: ({ depth, normal, albedo, ao, aoRaw }, { params, camera }) => shadingRecord(params.debugView, { ...shadingUniforms(params, camera, projection), uDepth: depth, uNormal: normal, uAlbedo: albedo, uAO: ao, uAORaw: aoRaw }),
+    uniforms: ({ depth, normal, albedo, ao, aoRaw, guard }, { params, camera }) => shadingRecord(params.debugView, { ...shadingUniforms(params, camera, projection), uDepth: depth, uNormal: normal, uAlbedo: albedo, uAO: ao, uAORaw: aoRaw, uGuard: guard ?? 0 }),
   });
 }

@@ -1,4 +1,5 @@
 /** What every pass shares: where it draws and the frame it draws for. */
+import type { Rect } from '../gl/targets.js';
 import type { Params } from '../params.js';
 import type { Camera } from '../scene/camera.js';
 
@@ -7,6 +8,12 @@ export interface Output {
   framebuffer: WebGLFramebuffer | null;
   width: number;
   height: number;
+  /**
+   * The part of it to draw (default: all of it). A full-screen pass draws only there; its
+   * fragments keep their window coordinates, so a shader's texture coordinate
+   * (gl_FragCoord / size) is the same as when it draws the whole target.
+   */
+  region?: Rect;
 }
 
 /** The per-frame settings every pass reads from. */
@@ -30,5 +37,7 @@ export interface Pass<Inputs> {
 
 export function bindOutput(gl: WebGL2RenderingContext, output: Output): void {
   gl.bindFramebuffer(gl.FRAMEBUFFER, output.framebuffer);
-  gl.viewport(0, 0, output.width, output.height);
+  const region = output.region;
+  if (region) gl.viewport(region.x, region.y, region.width, region.height);
+  else gl.viewport(0, 0, output.width, output.height);
 }

@@ -10,8 +10,8 @@ import { DISPLAY_MODES, MODES, PASS_SETTINGS } from './pass-settings.js';
 
 type Schema = typeof schema;
 /** The schema settings the pass reads: those of its AO and filter groups. */
-export type AOSettingName = { [K in ParamName]: Schema[K]['group'] extends 'ao' | 'blur' ? K : never }[ParamName];
-export const AO_SETTING_NAMES = paramNames.filter((name) => schema[name].group === 'ao' || schema[name].group === 'blur') as AOSettingName[];
+export type AOSettingName = { [K in ParamName]: Schema[K]['group'] extends 'ao' | 'blur' ? (Schema[K] extends { pipelineOnly: true } ? never : K) : never }[ParamName];
+export const AO_SETTING_NAMES = paramNames.filter((name) => (schema[name].group === 'ao' || schema[name].group === 'blur') && !(schema[name] as { pipelineOnly?: boolean }).pipelineOnly) as AOSettingName[];
 
 export { MODES, DISPLAY_MODES, PASS_SETTINGS } from './pass-settings.js';
 
@@ -43,6 +43,9 @@ function validateSetting(name: string, value: unknown): void {
   if (name === 'transparent') {
     if (typeof value !== 'boolean') throw new TypeError(`alchemy-ao/three: configuration.transparent must be true or false, got ${JSON.stringify(value)}`);
     return;
+  }
+  if (Object.prototype.hasOwnProperty.call(schema, name) && (schema[name as ParamName] as { pipelineOnly?: boolean }).pipelineOnly) {
+    throw new TypeError(`alchemy-ao/three: configuration.${name} is the full pipeline's setting: the pass reads the depth three draws at the viewport's size`);
   }
   if (!(AO_SETTING_NAMES as string[]).includes(name)) {
     const hint = N8AO_NAMES[name] ? ` (N8AO's name; here: ${N8AO_NAMES[name]})` : '';

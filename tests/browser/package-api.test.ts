@@ -59,10 +59,13 @@ describe('the examples: the AO-only mode in a plain WebGL2 + twgl app (examples/
 describe('AO-only settings', () => {
   it('sees a patch object changed in place: the next render uses the new value', async () => {
     const demo = await session.open();
-    const { before, after, expected } = await demo.call<{ before: number; after: number; expected: number }>('aoOnlyPatchInPlace');
+    const { before, after, expected, refused, afterRefusal } = await demo.call<{ before: number; after: number; expected: number; refused: string; afterRefusal: number }>('aoOnlyPatchInPlace');
     // r 1 -> 0.1: much less of the room's corners is occluded.
     expect(after - before, JSON.stringify({ before, after, expected })).toBeGreaterThan(0.01);
     expect(after).toBeCloseTo(expected, 6);
+    // The guard band is the full pipeline's: the AO-only mode says so and keeps its settings.
+    expect(refused).toMatch(/RangeError: alchemy-ao: AOOnly.render setting 'guardBand' = 0.1 is the full pipeline's/);
+    expect(afterRefusal).toBeCloseTo(after, 6);
   });
 });
 

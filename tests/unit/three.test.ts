@@ -59,6 +59,9 @@ describe('the pass configuration', () => {
     expect(() => ((values as unknown as Record<string, unknown>).halfRes = true)).toThrow(/N8AO's name; here: resolution: 'half'/);
     expect(() => ((values as unknown as Record<string, unknown>).displayMode = 'debug')).toThrow(/'combined', 'ao', 'off', 'split'/);
     expect(() => ((values as unknown as Record<string, unknown>).transparent = 1)).toThrow(/true or false/);
+    // The guard band needs a G-buffer drawn past the viewport; three draws the pre-pass at its size.
+    expect(AO_SETTING_NAMES).not.toContain('guardBand');
+    expect(() => ((values as unknown as Record<string, unknown>).guardBand = 0.1)).toThrow(/guardBand is the full pipeline's setting/);
     expect(() => delete (values as unknown as Record<string, unknown>).radius).toThrow(/cannot be deleted/);
     expect(values.radius).toBe(schema.radius.value);
     expect(patch).toEqual({});
