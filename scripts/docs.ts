@@ -163,6 +163,34 @@ function perSceneTable(study: StudyData, name: string, labels?: readonly string[
   );
 }
 
+/**
+ * The guard band's section of the study page: RMSE per scene, and over the pixels near the edge
+ * and the whole frame's GPU time beside the band's width (empty for a run without the study).
+ */
+function guardBandSection(study: StudyData): string {
+  const rows = study.summary.filter((r) => r.study === 'guard band');
+  if (!rows.length) return '';
+  const cost = table(
+    ['configuration', 'RMSE vs truth', 'within a tenth of the height of the edge', 'frame GPU ms', 'AO + filter ms'],
+    rows.map((r) => [r.label, f4(r.rmseTruth), r.rmseEdge === undefined ? '' : f4(r.rmseEdge), r.frameMs === undefined ? '' : f1(r.frameMs), f1(r.ms)]),
+  );
+  return `
+## Guard band
+
+The G-buffer drawn past the viewport by a fraction of its height on every side (\`guardBand\`;
+SAO's guard band), so that occluders just off screen count; the AO and its filter still run only
+over the viewport. The defaults otherwise, on camera 0 of each scene. The frame's GPU time is
+every pass's (the larger G-buffer included); the edge column scores only the pixels within a
+tenth of the image's height of its edge, where the band can change anything.
+
+${perSceneTable(study, 'guard band')}
+
+Means over the scenes:
+
+${cost}
+`;
+}
+
 /** Per tuned variant: held-out RMSE of the defaults and of the tuned settings, by scene. */
 function heldOutRows(study: StudyData, key: string) {
   const t = study.tuned[key]!;
@@ -330,7 +358,7 @@ ${perSceneTable(study, 'B: kernel size')}
 ${perSceneTable(study, 'filters')}
 
 ${perSceneTable(study, 'resolution')}
-
+${guardBandSection(study)}
 ## Auto-tune against the truth
 
 Grid search per technique, sample space and sampler (N = 16, the default filter, settings

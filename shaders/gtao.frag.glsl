@@ -58,6 +58,7 @@ uniform float uRadius;       // r, scene units
 uniform vec2 uRangeFade;     // (a, b) of the range weight g(d) = clamp(a - b d, 0, 1)
 uniform float uThinOccluder; // the thickness heuristic's blend, [0, 1)
 uniform vec2 uJitter;        // the frame's shift of both strata (0 for a still image; temporal accumulation: src/uniforms.ts)
+uniform float uPower;        // the estimate's exponent (1 = the paper's; see the end)
 
 out vec2 oObscurance;
 
@@ -139,5 +140,10 @@ void main() {
   // lies above or below it (at grazing angles by tens of percent), and the filter's average of
   // them is what converges; clamping each first would bias the average low. The R8 target after
   // the filter and the shading pass clamp.
-  oObscurance = vec2(max(visibility / float(SLICE_COUNT), 0.0), z);
+  //
+  // Raised to uPower (XeGTAO's final value power): each horizon is the highest of a few samples,
+  // so the march misses part of it between steps and the estimate errs open; a power above 1
+  // darkens in proportion to what is occluded already, leaving an open plane (1) as it is.
+  float estimate = max(visibility / float(SLICE_COUNT), 0.0);
+  oObscurance = vec2(uPower == 1.0 ? estimate : pow(estimate, uPower), z);
 }

@@ -16,7 +16,7 @@ import { createResources } from './gl/resources.js';
 import { createTargets, type TargetSpec } from './gl/targets.js';
 import { createObscuranceStage, OBSCURANCE_TARGETS } from './obscurance.js';
 import { createTemporalStage, TEMPORAL_TARGETS } from './temporal.js';
-import { defaultParams, paramNames, schema, withParams, type Params } from './params.js';
+import { defaultParams, PIPELINE_ONLY_NAMES, withParams, type Params, type PipelineOnlyName } from './params.js';
 import { createFullscreenPass } from './passes/fullscreen-pass.js';
 import type { Output } from './passes/types.js';
 import { projectionConstants } from './uniforms.js';
@@ -76,8 +76,8 @@ interface PrepareInputs {
 }
 
 const NO_PATCH: Partial<Params> = Object.freeze({});
-/** The settings only the full pipeline reads (src/params.ts `pipelineOnly`). */
-const PIPELINE_ONLY = paramNames.filter((name) => (schema[name] as { pipelineOnly?: boolean }).pipelineOnly);
+/** The full pipeline's own settings, as this mode runs them: off. */
+const NO_PIPELINE = Object.freeze(Object.fromEntries(PIPELINE_ONLY_NAMES.map((name) => [name, 0]))) as Pick<Params, PipelineOnlyName>;
 
 /** Whether two patches hold the same settings (colour arrays compared by channel). Runs each frame, so it allocates nothing. */
 function samePatch(a: Partial<Params>, b: Partial<Params>): boolean {
@@ -146,11 +146,12 @@ export function createAOOnly(gl: WebGL2RenderingContext, options: AOOnlyOptions)
       // value against a copy, so a patch changed in place is seen, and a steady one costs no
       // validation per frame.
       if (lastPatch === undefined || !samePatch(patch, lastPatch)) {
-        const next = withParams(defaults, patch);
-        for (const name of PIPELINE_ONLY) {
-          if (next[name] !== defaults[name]) throw new RangeError(`alchemy-ao: AOOnly.render setting '${name}' = ${String(next[name])} is the full pipeline's (it needs a G-buffer drawn past the viewport, and the AO-only mode reads your depth as it is); leave it at ${String(defaults[name])}`);
+        // The pipeline's own settings do not apply here: their defaults are ignored, and a patch
+        // that asks for one is refused.
+        for (const name of PIPELINE_ONLY_NAMES) {
+          if (name in patch && patch[name] !== 0) throw new RangeError(`alchemy-ao: AOOnly.render setting '${name}' = ${String(patch[name])} is the full pipeline's (it needs a G-buffer drawn past the viewport, and the AO-only mode reads your depth as it is); leave it out or at 0`);
         }
-        params = next;
+        params = { ...withParams(defaults, patch), ...NO_PIPELINE };
         lastPatch = copyPatch(patch);
       }
       if (params.temporal && (!inputs.view || inputs.view.length !== 16)) throw new TypeError("alchemy-ao: AOOnly.render with 'temporal' needs input 'view', the world -> view matrix (16 numbers, column-major)");

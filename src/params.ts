@@ -107,12 +107,13 @@ export const schema = {
     doc: 'half: the AO and its filter run at half width and height on a subsampled G-buffer, then a depth-aware upsample brings the obscurance back to full size.',
   },
   guardBand: {
-    kind: 'number', group: 'ao', value: 0, min: 0, max: 0.5, step: 0.01, pipelineOnly: true,
+    kind: 'number', group: 'ao', value: 0.05, min: 0, max: 0.5, step: 0.01, pipelineOnly: true,
     label: 'guard band',
-    // Off by default until the study finds it pays for its pixels (docs/study.md, 'guard band').
-    // The band's width is a fraction of the height, not of r: how far past the edge an occluder
-    // can lie and still count is the projected radius, which is largest for the nearest surfaces,
-    // so no fixed count of r covers every view.
+    // A twentieth of the height: the study finds most of a four times wider band's gain inside
+    // buildings at a quarter of its extra G-buffer pixels, and nothing worse anywhere (an object
+    // seen whole is unchanged). The band is a fraction of the height, not of r: how far past the
+    // edge an occluder can lie and still count is the projected radius, largest for the nearest
+    // surfaces, so no fixed count of r covers every view.
     doc: 'The G-buffer is drawn this fraction of the viewport\'s height past every edge (rounded to whole 4-pixel tiles), so occluders just off screen count; the AO and its filter still run only over the viewport (SAO\'s guard band). The full pipeline only: the AO-only mode and the three.js passes read a depth buffer the size of the viewport.',
   },
   kernelStorage: {
@@ -160,6 +161,15 @@ export const schema = {
     // Off: depth buffers show only front faces, and most of what a room or a building holds is
     // thicker than its radius.
     doc: "GTAO only: Jimenez et al.'s thickness heuristic, how far a horizon falls back towards a lower sample behind it; 0 treats every occluder as solid, higher values let light pass behind thin ones.",
+  },
+  gtaoPower: {
+    kind: 'number', group: 'ao', techniques: ['gtao'], value: 1, min: 0.5, max: 4, step: 0.05,
+    label: 'GTAO power',
+    // 1: the estimate as the paper integrates it. A horizon is the highest of a few samples, so
+    // between steps it is missed and the estimate errs open in every scene class; XeGTAO raises
+    // its result to a power for the same reason (its "final value power"), tuned against its
+    // ray tracer. The study tunes this one against its own.
+    doc: 'GTAO only: the visibility raised to this power (XeGTAO\'s final value power); above 1 darkens what the horizon march, finding each horizon from a few steps, leaves too open. 1 = the paper\'s estimate.',
   },
   relativeToRadius: {
     kind: 'boolean', group: 'ao', techniques: KERNEL_TECHNIQUES, value: true,
@@ -247,11 +257,12 @@ export const schema = {
     doc: 'Separable bilateral only: relative depth difference at which a neighbour\'s weight falls to 1/e.',
   },
   blurNormalPower: {
-    kind: 'number', group: 'blur', value: 0, min: 0, max: 64, step: 1,
+    kind: 'number', group: 'blur', value: 8, min: 0, max: 64, step: 1,
     label: 'normal power',
-    // 0, as SAO and the Alchemy paper's own filter: depth alone finds silhouettes, and normals
-    // cost two more reads per tap pair (a large share of the filter's cost). 8 halves a
-    // neighbour's weight at 24 degrees, for creases that must stay crisp.
+    // 8 halves a neighbour's weight at 24 degrees. Depth alone (0, SAO's and the Alchemy paper's
+    // filter) finds silhouettes but not creases, where the depth runs on continuously: the blur
+    // then spreads a crease's dark line over both faces, which the study finds to be much of the
+    // error inside buildings (ribs, mouldings, cornices). It costs two more reads per tap pair.
     doc: 'Separable bilateral only: exponent on the normals\' dot product in the blur weight; 0 ignores normals (and reads none).',
   },
   temporal: {
@@ -325,6 +336,10 @@ type ValueOf<S> = S extends { kind: 'number' }
 export type Params = { -readonly [K in ParamName]: ValueOf<Schema[K]> };
 
 export const paramNames = Object.keys(schema) as ParamName[];
+
+/** The settings only the full pipeline reads (`pipelineOnly`): the AO-only mode and the three.js passes have none of them. */
+export type PipelineOnlyName = { [K in ParamName]: Schema[K] extends { pipelineOnly: true } ? K : never }[ParamName];
+export const PIPELINE_ONLY_NAMES = paramNames.filter((name) => (schema[name] as { pipelineOnly?: boolean }).pipelineOnly) as PipelineOnlyName[];
 
 /** A fresh object of every default. */
 export function defaultParams(): Params {

@@ -129,13 +129,14 @@ export interface GtaoUniforms {
   uRadius: number;
   uRangeFade: [number, number];
   uThinOccluder: number;
+  uPower: number;
   /** The frame's shift of the slice and step strata (temporalJitter). */
   uJitter: [number, number];
 }
 
 /** The GTAO pass's uniforms for these settings (its slices and steps are #defines: gtaoLayout; `fade` and `jitter` receive their vectors, as for alchemyUniforms). */
 export function gtaoUniforms(params: Params, fade?: [number, number], frameJitter = 0, jitter?: [number, number]): GtaoUniforms {
-  return { uRadius: params.radius, uRangeFade: rangeFade(params, fade), uThinOccluder: params.thinOccluder, uJitter: temporalJitter(frameJitter, jitter) };
+  return { uRadius: params.radius, uRangeFade: rangeFade(params, fade), uThinOccluder: params.thinOccluder, uPower: params.gtaoPower, uJitter: temporalJitter(frameJitter, jitter) };
 }
 
 /**

@@ -35,6 +35,14 @@ export function configurations(quick: boolean, only?: string): Configuration[] {
   for (const technique of ['alchemy', 'crytek', 'gtao'] as const) for (const range of [0, 1, 2]) out.push({ study: 'range', label: `${technique}, R = ${range}`, patch: { technique, samples: 16, range } });
   // What more samples buy GTAO (its cost per sample differs from the kernel estimators').
   for (const samples of [8, 16, 32]) out.push({ study: 'gtao samples', label: `gtao N=${samples}`, patch: { technique: 'gtao', samples } });
+  // The defaults piece by piece: without the guard band and the filter's normal weight, then with each.
+  out.push({ study: 'defaults', label: 'no guard band, no normal weight', patch: { samples: 16, guardBand: 0, blurNormalPower: 0 } });
+  out.push({ study: 'defaults', label: 'normal weight, no guard band', patch: { samples: 16, guardBand: 0 } });
+  out.push({ study: 'defaults', label: 'the defaults', patch: { samples: 16 } });
+  // The separable bilateral's normal weight: creases the depth weight lets the blur cross.
+  for (const blurNormalPower of [0, 4, 8, 16]) out.push({ study: 'blur normal power', label: `normal power ${blurNormalPower}`, patch: { samples: 16, blurNormalPower } });
+  // GTAO's power (XeGTAO's final value power) at the default range and the truth's own.
+  for (const range of [1, 2]) for (const gtaoPower of [1, 1.25, 1.5, 2]) out.push({ study: 'gtao power', label: `gtao, R = ${range}, power ${gtaoPower}`, patch: { technique: 'gtao', samples: 16, range, gtaoPower } });
   // The guard band: occluders past the screen's edge, at the defaults, full and half resolution.
   for (const resolution of ['full', 'half'] as const) for (const guardBand of [0, 0.05, 0.1, 0.2]) out.push({ study: 'guard band', label: `${resolution === 'half' ? 'half resolution, ' : ''}guard band ${guardBand}`, patch: { samples: 16, resolution, guardBand } });
   return only ? out.filter((c) => c.study.toLowerCase().includes(only.toLowerCase())) : out;
@@ -49,8 +57,8 @@ export function configurations(quick: boolean, only?: string): Configuration[] {
  */
 export function tuneGrid(quick: boolean) {
   return quick
-    ? { samplers: ['random'] as const, sigma: [0.125, 0.5], k: [2, 4], beta: [0.002], p: [1, 2], cb: [0.02], range: [0, 2], gtaoRange: [1, 2], slices: [2], thin: [0] }
-    : { samplers: ['random'] as const, sigma: [0.125, 0.25, 0.5], k: [2, 4, 6], beta: [0.002], p: [1, 2, 3], cb: [0.02, 0.05], range: [0, 2], gtaoRange: [1.5, 2, 2.5, 3], slices: [1, 2, 3], thin: [0, 0.2] };
+    ? { samplers: ['random'] as const, sigma: [0.125, 0.5], k: [2, 4], beta: [0.002], p: [1, 2], cb: [0.02], range: [0, 2], gtaoRange: [1, 2], slices: [2], thin: [0], gtaoPower: [1, 2], normalPower: [0] }
+    : { samplers: ['random'] as const, sigma: [0.125, 0.25, 0.5], k: [2, 4, 6], beta: [0.002], p: [1, 2, 3], cb: [0.02, 0.05], range: [0, 2], gtaoRange: [1, 1.5, 2], slices: [1, 2], thin: [0], gtaoPower: [1, 1.25, 1.5, 2], normalPower: [0, 8] };
 }
 export type TuneGrid = ReturnType<typeof tuneGrid>;
 
@@ -89,7 +97,7 @@ export function candidates(grid: TuneGrid): Candidate[] {
       out.push({ technique: variant.name, sampler, patch: base, baseline: true });
       if (variant.patch.technique === 'alchemy') for (const intensity of grid.sigma) for (const contrast of grid.k) for (const bias of grid.beta) for (const range of grid.range) out.push({ technique: variant.name, sampler, patch: { ...base, intensity, contrast, bias, range } });
       else if (variant.patch.technique === 'crytek') for (const crytekPower of grid.p) for (const crytekBias of grid.cb) for (const range of grid.range) out.push({ technique: variant.name, sampler, patch: { ...base, crytekPower, crytekBias, range } });
-      else for (const range of grid.gtaoRange) for (const slices of grid.slices) for (const thinOccluder of grid.thin) out.push({ technique: variant.name, sampler, patch: { ...base, range, slices, thinOccluder } });
+      else for (const range of grid.gtaoRange) for (const slices of grid.slices) for (const thinOccluder of grid.thin) for (const gtaoPower of grid.gtaoPower) for (const blurNormalPower of grid.normalPower) out.push({ technique: variant.name, sampler, patch: { ...base, range, slices, thinOccluder, gtaoPower, blurNormalPower } });
     }
   }
   return out;
@@ -98,7 +106,7 @@ export function candidates(grid: TuneGrid): Candidate[] {
 /** The axes of the grid a technique's candidates vary. */
 function axesOf(grid: TuneGrid, technique: Partial<Params>['technique']): [keyof Params, readonly number[]][] {
   if (technique === 'crytek') return [['crytekPower', grid.p], ['crytekBias', grid.cb], ['range', grid.range]];
-  if (technique === 'gtao') return [['range', grid.gtaoRange], ['slices', grid.slices], ['thinOccluder', grid.thin]];
+  if (technique === 'gtao') return [['range', grid.gtaoRange], ['slices', grid.slices], ['thinOccluder', grid.thin], ['gtaoPower', grid.gtaoPower], ['blurNormalPower', grid.normalPower]];
   return [['intensity', grid.sigma], ['contrast', grid.k], ['bias', grid.beta], ['range', grid.range]];
 }
 

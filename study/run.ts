@@ -95,7 +95,9 @@ function summarise(cells: readonly StudyCell[]): SummaryRow[] {
     const [study, label] = key.split('\u0000') as [string, string];
     const group = cells.filter((c) => c.study === study && c.label === label);
     const of = (pick: (c: StudyCell) => number) => mean(group.map(pick));
-    return { study, label, views: group.length, rmseTruth: of((c) => c.rmseTruth), rmseEdge: of((c) => c.rmseEdge), rmseFalloff: of((c) => c.rmseFalloff), rmseShaded: of((c) => c.rmseShaded), rmseSampled: of((c) => c.rmseSampled), ssimTruth: of((c) => c.ssimTruth), ssimShaded: of((c) => c.ssimShaded), ms: of((c) => c.ms), frameMs: of((c) => c.frameMs) };
+    // Over the views where it is defined (the edge RMSE is not for an object seen whole).
+    const ofDefined = (pick: (c: StudyCell) => number | null | undefined) => mean(group.map(pick).filter((v): v is number => typeof v === 'number' && Number.isFinite(v)));
+    return { study, label, views: group.length, rmseTruth: of((c) => c.rmseTruth), rmseEdge: ofDefined((c) => c.rmseEdge), rmseFalloff: of((c) => c.rmseFalloff), rmseShaded: of((c) => c.rmseShaded), rmseSampled: of((c) => c.rmseSampled), ssimTruth: of((c) => c.ssimTruth), ssimShaded: of((c) => c.ssimShaded), ms: of((c) => c.ms), frameMs: of((c) => c.frameMs) };
   });
 }
 

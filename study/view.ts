@@ -167,7 +167,8 @@ export async function scoreConfigurations(view: View, configs: readonly Configur
       label: config.label,
       params: settingsOf(patch),
       rmseTruth: rmse(truth, result),
-      rmseEdge: rmse(edgeTruth, result),
+      // null (in the JSON) where no foreground reaches the edge: an object seen whole.
+      rmseEdge: edgeTruth.some((v) => !Number.isNaN(v)) ? rmse(edgeTruth, result) : NaN,
       rmseFalloff: rmse(view.falloffTruth, result),
       rmseShaded: rmse(shadedTruth, finalImage),
       ssimShaded: structuralSimilarity(luma(shadedTruth), luma(finalImage), width, height),

@@ -4,14 +4,14 @@
  * N8AO's is, that refuses a bad value when it is set, so the frame keeps its last good setting.
  */
 import { ShaderChunk } from 'three';
-import { PRESETS, paramNames, schema, validateParam, type ParamName, type Params, type PresetName } from 'alchemy-ao';
+import { PIPELINE_ONLY_NAMES, PRESETS, paramNames, schema, validateParam, type ParamName, type Params, type PipelineOnlyName, type PresetName } from 'alchemy-ao';
 import { patchAomapChunk } from './indirect.js';
 import { DISPLAY_MODES, MODES, PASS_SETTINGS } from './pass-settings.js';
 
 type Schema = typeof schema;
 /** The schema settings the pass reads: those of its AO and filter groups. */
-export type AOSettingName = { [K in ParamName]: Schema[K]['group'] extends 'ao' | 'blur' ? (Schema[K] extends { pipelineOnly: true } ? never : K) : never }[ParamName];
-export const AO_SETTING_NAMES = paramNames.filter((name) => (schema[name].group === 'ao' || schema[name].group === 'blur') && !(schema[name] as { pipelineOnly?: boolean }).pipelineOnly) as AOSettingName[];
+export type AOSettingName = Exclude<{ [K in ParamName]: Schema[K]['group'] extends 'ao' | 'blur' ? K : never }[ParamName], PipelineOnlyName>;
+export const AO_SETTING_NAMES = paramNames.filter((name) => (schema[name].group === 'ao' || schema[name].group === 'blur') && !(PIPELINE_ONLY_NAMES as string[]).includes(name)) as AOSettingName[];
 
 export { MODES, DISPLAY_MODES, PASS_SETTINGS } from './pass-settings.js';
 
@@ -44,7 +44,7 @@ function validateSetting(name: string, value: unknown): void {
     if (typeof value !== 'boolean') throw new TypeError(`alchemy-ao/three: configuration.transparent must be true or false, got ${JSON.stringify(value)}`);
     return;
   }
-  if (Object.prototype.hasOwnProperty.call(schema, name) && (schema[name as ParamName] as { pipelineOnly?: boolean }).pipelineOnly) {
+  if ((PIPELINE_ONLY_NAMES as string[]).includes(name)) {
     throw new TypeError(`alchemy-ao/three: configuration.${name} is the full pipeline's setting: the pass reads the depth three draws at the viewport's size`);
   }
   if (!(AO_SETTING_NAMES as string[]).includes(name)) {

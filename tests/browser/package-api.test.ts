@@ -64,7 +64,7 @@ describe('AO-only settings', () => {
     expect(after - before, JSON.stringify({ before, after, expected })).toBeGreaterThan(0.01);
     expect(after).toBeCloseTo(expected, 6);
     // The guard band is the full pipeline's: the AO-only mode says so and keeps its settings.
-    expect(refused).toMatch(/RangeError: alchemy-ao: AOOnly.render setting 'guardBand' = 0.1 is the full pipeline's/);
+    expect(refused).toMatch(/RangeError: alchemy-ao: AOOnly.render setting .guardBand. = 0.1 is the full pipeline.s/);
     expect(afterRefusal).toBeCloseTo(after, 6);
   });
 });

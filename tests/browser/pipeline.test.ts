@@ -266,6 +266,28 @@ describe('GTAO', () => {
     }
   });
 
+  it('raises its estimate to gtaoPower pixel by pixel, so an open plane stays at 1', async () => {
+    const demo = await session.open({ technique: 'gtao', radius: 0.5, filter: 'none' }, { width: 128, height: 96 });
+    await demo.call('loadCrease');
+    const plain = await demo.target('aoRaw');
+    await demo.call('setParams', { gtaoPower: 2 });
+    const squared = await demo.target('aoRaw');
+    let worst = 0;
+    let occluded = 0;
+    for (let i = 0; i < plain.data.length; i += 4) {
+      worst = Math.max(worst, Math.abs(squared.data[i]! - plain.data[i]! ** 2));
+      if (plain.data[i]! < 0.9) occluded++;
+    }
+    expect(occluded, 'the crease is in view').toBeGreaterThan(100);
+    expect(worst).toBeLessThan(1e-4);
+    // The plane's raw values scatter about 1 (the slices' quadrature), and a power spreads that
+    // scatter: at 1.5 the filter still brings it back to 1 (at 2, about 0.1% of pixels stray).
+    const flat = await session.open({ scene: 'plane', technique: 'gtao', gtaoPower: 1.5 });
+    const ao = foreground(await flat.target('ao'), await flat.target('depth'));
+    const off = ao.filter((v) => Math.abs(v - 1) > 0.02).length;
+    expect(off, `${off} of ${ao.length} pixels more than 0.02 from 1`).toBeLessThanOrEqual(ao.length / 1000);
+  });
+
   it('rises monotonically from the crease: nearer the wall is never lighter', async () => {
     const demo = await session.open({ technique: 'gtao', radius: 0.5 });
     await demo.call('loadCrease');

@@ -34,7 +34,8 @@ const WALL_VIEW = { target: [0, 1, -5], distance: 7, azimuth: 10, elevation: 20 
 
 describe('motion vectors', () => {
   it('carry each pixel to where its surface was last frame, within a tenth of a texel, for the camera and the mover', async () => {
-    const demo = await session.open({}, SIZE);
+    // Without a guard band, the G-buffer's texture coordinates (the motion target's units) are the viewport's.
+    const demo = await session.open({ guardBand: 0 }, SIZE);
     await demo.call('setParams', { temporal: true });
     await demo.call('setOrbit', WALL_VIEW);
     await demo.call('setMover', true, 1.0);
