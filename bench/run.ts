@@ -134,9 +134,9 @@ const configs: { config: string; patch: Partial<Params>; samples?: number; filte
   // GTAO, the default technique, at each N with and without its filter, and at half resolution.
   ...SAMPLES.flatMap((samples) => (['none', 'bilateral'] as const).map((filter) => ({ config: `gtao N=${samples} ${filter}`, patch: { technique: 'gtao' as const, samples, filter }, samples, filter }))),
   ...(['none', 'bilateral'] as const).map((filter) => ({ config: `gtao N=16 ${filter}, half resolution`, patch: { technique: 'gtao' as const, samples: 16, filter, resolution: 'half' as const }, samples: 16, filter })),
-  // The guard band's cost: a larger G-buffer (the AO and filter still run over the viewport).
-  { config: 'gtao N=16 bilateral, guard band 0.1', patch: { technique: 'gtao' as const, samples: 16, filter: 'bilateral' as const, guardBand: 0.1 }, samples: 16, filter: 'bilateral' },
-  { config: 'gtao N=16 bilateral, half resolution, guard band 0.1', patch: { technique: 'gtao' as const, samples: 16, filter: 'bilateral' as const, resolution: 'half' as const, guardBand: 0.1 }, samples: 16, filter: 'bilateral' },
+  // What the defaults' guard band and the filter's normal weight cost: the defaults without each.
+  { config: 'gtao N=16 bilateral, no guard band', patch: { technique: 'gtao' as const, samples: 16, filter: 'bilateral' as const, guardBand: 0 }, samples: 16, filter: 'bilateral' },
+  { config: 'gtao N=16 bilateral, no guard band, no normal weight', patch: { technique: 'gtao' as const, samples: 16, filter: 'bilateral' as const, guardBand: 0, blurNormalPower: 0 }, samples: 16, filter: 'bilateral' },
   // Temporal accumulation's cost: the motion target and the temporal pass, beside the same rows without.
   { config: 'gtao N=16 bilateral, temporal', patch: { technique: 'gtao' as const, samples: 16, filter: 'bilateral' as const, temporal: true }, samples: 16, filter: 'bilateral' },
   { config: 'gtao N=16 bilateral, half resolution, temporal', patch: { technique: 'gtao' as const, samples: 16, filter: 'bilateral' as const, resolution: 'half' as const, temporal: true }, samples: 16, filter: 'bilateral' },

@@ -429,6 +429,31 @@ export function threeBenchTable(bench: BenchData): string {
   return `${runLine('Bench run', bench.date, bench.machine, bench.renderer, bench.browser)} Whole frames (scene, AO, output pass), on SwiftShader: only the ratios carry over to a GPU. Both modes compute the same obscurance, so their AO has the same RMSE; they differ in what the frame does with it.\n\n${body}`;
 }
 
+/** The rows that price the defaults' guard band and normal weight against the defaults without them. */
+const DEFAULT_PIECES = ['gtao N=16 bilateral, no guard band, no normal weight', 'gtao N=16 bilateral, no guard band', 'gtao N=16 bilateral'];
+
+/** What each extra millisecond of the defaults buys on the room: frame time and RMSE beside the defaults without their two additions. */
+function defaultsCost(bench: BenchData, size: string): string {
+  const rows = DEFAULT_PIECES.map((config) => bench.rows.find((r) => r.scene === 'room' && r.size === size && r.config === config));
+  if (rows.some((r) => !r)) return '';
+  const ms = (r: (typeof rows)[number]) => r!.gpuFrame?.median ?? r!.wallFrame.median;
+  const base = rows[0]!;
+  const body = table(
+    ['configuration', 'GPU frame ms', 'extra ms', 'RMSE vs ray-traced', 'RMSE change'],
+    rows.map((r) => [r!.config, f1(ms(r)), f1(ms(r) - ms(base)), f4(r!.rmse), r!.rmse === undefined || base.rmse === undefined ? '' : (r!.rmse - base.rmse).toFixed(4)]),
+  );
+  return `## What the defaults' additions cost
+
+The defaults filter with the normal weight (\`blurNormalPower\` ${schema.blurNormalPower.value}) and draw a guard band
+(\`guardBand\` ${schema.guardBand.value}); below, the same frame without either and without the band alone. The
+room is one view, whose edges hold little: what the two buy inside buildings is in
+[study.md](study.md) (the defaults piece by piece, per scene).
+
+${body}
+
+`;
+}
+
 export function performancePage(bench: BenchData): string {
   const size = mainSize(bench);
   const head = ['configuration', 'G-buffer', 'AO', 'filter', 'resampling', 'shading', 'GPU frame', 'RMSE'];
@@ -471,7 +496,7 @@ GPU ms, median (min-max); RMSE against the ray-traced truth.
 
 ${main}
 
-${rest}## Targets
+${defaultsCost(bench, size)}${rest}## Targets
 
 Same-run ratios the project holds itself to:
 

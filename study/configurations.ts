@@ -40,11 +40,11 @@ export function configurations(quick: boolean, only?: string): Configuration[] {
   out.push({ study: 'defaults', label: 'normal weight, no guard band', patch: { samples: 16, guardBand: 0 } });
   out.push({ study: 'defaults', label: 'the defaults', patch: { samples: 16 } });
   // The separable bilateral's normal weight: creases the depth weight lets the blur cross.
-  for (const blurNormalPower of [0, 4, 8, 16]) out.push({ study: 'blur normal power', label: `normal power ${blurNormalPower}`, patch: { samples: 16, blurNormalPower } });
+  for (const blurNormalPower of quick ? [0, 8] : [0, 4, 8, 16]) out.push({ study: 'blur normal power', label: `normal power ${blurNormalPower}`, patch: { samples: 16, blurNormalPower } });
   // GTAO's power (XeGTAO's final value power) at the default range and the truth's own.
-  for (const range of [1, 2]) for (const gtaoPower of [1, 1.25, 1.5, 2]) out.push({ study: 'gtao power', label: `gtao, R = ${range}, power ${gtaoPower}`, patch: { technique: 'gtao', samples: 16, range, gtaoPower } });
+  for (const range of quick ? [2] : [1, 2]) for (const gtaoPower of quick ? [1, 2] : [1, 1.25, 1.5, 2]) out.push({ study: 'gtao power', label: `gtao, R = ${range}, power ${gtaoPower}`, patch: { technique: 'gtao', samples: 16, range, gtaoPower } });
   // The guard band: occluders past the screen's edge, at the defaults, full and half resolution.
-  for (const resolution of ['full', 'half'] as const) for (const guardBand of [0, 0.05, 0.1, 0.2]) out.push({ study: 'guard band', label: `${resolution === 'half' ? 'half resolution, ' : ''}guard band ${guardBand}`, patch: { samples: 16, resolution, guardBand } });
+  for (const resolution of quick ? (['full'] as const) : (['full', 'half'] as const)) for (const guardBand of quick ? [0, 0.1] : [0, 0.05, 0.1, 0.2]) out.push({ study: 'guard band', label: `${resolution === 'half' ? 'half resolution, ' : ''}guard band ${guardBand}`, patch: { samples: 16, resolution, guardBand } });
   return only ? out.filter((c) => c.study.toLowerCase().includes(only.toLowerCase())) : out;
 }
 

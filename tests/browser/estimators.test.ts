@@ -55,7 +55,8 @@ function compare(g: GBuffer, gpu: Float32Array, params: Params, settings: Estima
 describe('the AO shaders against SPEC evaluated on the CPU', () => {
   for (const [label, patch] of CASES) {
     it(`${label}: agrees to 1/255, and the formula with a sign, a factor or an exponent wrong does not`, async () => {
-      const params = withParams(defaultParams(), { ...patch, filter: 'none' });
+      // No guard band: the CPU evaluates the estimator on the viewport's G-buffer, through the viewport's projection.
+      const params = withParams(defaultParams(), { ...patch, filter: 'none', guardBand: 0 });
       const demo = await session.open({});
       await demo.call('setParams', params);
       const depth = await demo.target('depth');

@@ -27,7 +27,7 @@ const NEAR_WALL = Array.from({ length: 9 }, (_, i) => [-0.4 + 0.1 * i, 0, 0.12] 
 
 describe('guard band', () => {
   it('an occluder just off screen darkens the floor beside it as it does when in view', async () => {
-    const demo = await session.open({ technique: 'gtao', radius: 0.5 }, SIZE);
+    const demo = await session.open({ technique: 'gtao', radius: 0.5, guardBand: 0 }, SIZE);
     await demo.call('loadCrease');
     await demo.call('setOrbit', FLOOR_VIEW);
     // The wall is off screen, the floor beside it on screen near the top edge.
@@ -52,7 +52,7 @@ describe('guard band', () => {
   it('leaves the viewport\'s middle as it is without a band: the same obscurance and the same pixels', async () => {
     // In the middle half of the room's view every kernel lies on screen (r = 1 m is under 30
     // pixels there), so the band changes nothing but where the targets' pixels sit.
-    const demo = await session.open({}, SIZE);
+    const demo = await session.open({ guardBand: 0 }, SIZE);
     const without = await demo.target('ao');
     const canvasWithout = await demo.canvas();
     await demo.call('setParams', { guardBand: 0.2 });
