@@ -163,6 +163,20 @@ function perSceneTable(study: StudyData, name: string, labels?: readonly string[
   );
 }
 
+/** The defaults piece by piece, the filter's normal weight and GTAO's power (empty for a run without them). */
+function piecesSection(study: StudyData): string {
+  if (!study.perScene['defaults']) return '';
+  const optional = (name: string, text: string) => (study.perScene[name] ? `\n${text}\n\n${perSceneTable(study, name)}\n` : '');
+  return `
+## The defaults, piece by piece
+
+GTAO at N = 16 without the guard band and without the filter's normal weight (the defaults
+before this study found them), with the normal weight, and with both (the defaults):
+
+${perSceneTable(study, 'defaults')}
+${optional('blur normal power', "The separable bilateral's normal weight (`blurNormalPower`): a crease's dark line, where the depth runs on continuously and the depth weight lets the blur cross, keeps to its own faces.")}${optional('gtao power', "GTAO's estimate raised to a power (`gtaoPower`, XeGTAO's final value power) at the truth's own range R = 1 and the default R = 2: it darkens what the march leaves too open, and the auto-tune weighs it against every scene class.")}`;
+}
+
 /**
  * The guard band's section of the study page: RMSE per scene, and over the pixels near the edge
  * and the whole frame's GPU time beside the band's width (empty for a run without the study).
@@ -358,7 +372,7 @@ ${perSceneTable(study, 'B: kernel size')}
 ${perSceneTable(study, 'filters')}
 
 ${perSceneTable(study, 'resolution')}
-${guardBandSection(study)}
+${piecesSection(study)}${guardBandSection(study)}
 ## Auto-tune against the truth
 
 Grid search per technique, sample space and sampler (N = 16, the default filter, settings
