@@ -6,14 +6,19 @@
  *
  * At half resolution the AO and filter run on a downsampled G-buffer and are upsampled before
  * shading; with AO off neither runs. With temporal accumulation the G-buffer also writes motion
- * vectors and the filtered obscurance is blended with the last frame's (src/temporal.ts). The middle two are the obscurance stage
- * (src/obscurance.ts), which the AO-only mode (src/ao-only.ts) shares. The demo's overlay is
- * drawn in the DOM, over the canvas.
+ * vectors and the filtered obscurance is blended with the last frame's (src/temporal.ts). The
+ * middle two are the obscurance stage (src/obscurance.ts), which the AO-only mode
+ * (src/ao-only.ts) shares. The demo's overlay is drawn in the DOM, over the canvas.
+ *
+ * With a guard band (src/guard-band.ts) every target is larger than the viewport by the band on
+ * each side and every pass sees a widened projection; the AO, filter and temporal passes draw
+ * only the viewport and what the filter reads, and the shading pass maps the viewport back.
  *
  * The pipeline owns the targets, the shared full-screen triangle and the passes, and deletes all
  * of them in dispose(). It never touches the canvas beyond drawing into it, and never listens to
  * its events: after a context loss, the app creates a new pipeline.
  */
+import { mat4 } from 'gl-matrix';
 import { createFullscreenTriangle } from './gl/fullscreen.js';
 import type { GpuTimer } from './gl/timer.js';
 import { createResources } from './gl/resources.js';
@@ -25,7 +30,6 @@ import { createGBufferPass, objectsOf, type SceneInput } from './passes/gbuffer.
 import { createShadingPass } from './passes/shading.js';
 import { createTemporalStage, TEMPORAL_TARGETS } from './temporal.js';
 import type { Frame, Output } from './passes/types.js';
-import { mat4 } from 'gl-matrix';
 import type { Camera } from './scene/camera.js';
 
 export const TARGETS = {
