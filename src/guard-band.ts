@@ -10,17 +10,18 @@
  */
 import { mat4 } from 'gl-matrix';
 import type { Rect } from './gl/targets.js';
+import { NOISE_SIZE } from './sampling/noise.js';
 import type { Camera } from './scene/camera.js';
 
 const scale = mat4.create();
 
 /**
- * The band for a viewport `height` pixels high and a `guardBand` fraction of it: whole 4-pixel
- * tiles, so that the AO passes' 4 x 4 noise tile and the half-resolution grid fall on the
+ * The band for a viewport `height` pixels high and a `guardBand` fraction of it: whole noise
+ * tiles (NOISE_SIZE pixels, even), so that the AO passes' 4 x 4 noise tile and the half-resolution grid fall on the
  * viewport's pixels as they do without a band.
  */
 export function guardPixels(guardBand: number, height: number): number {
-  return 4 * Math.round((guardBand * height) / 4);
+  return NOISE_SIZE * Math.round((guardBand * height) / NOISE_SIZE);
 }
 
 /** Where the viewport lies in a target with a band of `guard` pixels. */

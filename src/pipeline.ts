@@ -85,6 +85,8 @@ export function createPipeline(gl: WebGL2RenderingContext, width: number, height
   targets.resize(width, height);
   /** The viewport, and the band the targets reach past it on every side. */
   const viewport = { width, height };
+  /** The default output, the canvas at the viewport's size: kept, so a frame builds none. */
+  const canvas: Output = { framebuffer: null, width, height };
   let guard = 0;
   /** The widened camera and the viewport's place in the targets, kept: a frame allocates neither. */
   const bandCamera: Camera = { view: mat4.create(), projection: mat4.create(), near: 0, far: 0 };
@@ -128,10 +130,10 @@ export function createPipeline(gl: WebGL2RenderingContext, width: number, height
     },
     resize(w, h) {
       targets.resize(w + 2 * guard, h + 2 * guard);
-      viewport.width = w;
-      viewport.height = h;
+      viewport.width = canvas.width = w;
+      viewport.height = canvas.height = h;
     },
-    render(scene, viewCamera, params, output = { framebuffer: null, ...viewport }, timer) {
+    render(scene, viewCamera, params, output = canvas, timer) {
       const t = targets.textures;
       const band = guardPixels(params.guardBand, viewport.height);
       if (band !== guard) {

@@ -60,6 +60,15 @@ export function hideExtension(extension: string): (page: Page) => Promise<void> 
   };
 }
 
+/** A float image as the test API answers it (base64 of 4 floats per pixel). */
+export type FloatAnswer = { width: number; height: number; data: string };
+
+/** Decodes a test-API answer that carries floats (renderAndReadPipelineObscurance, readTarget). */
+export function decodeFloats({ width, height, data }: FloatAnswer): FloatImage {
+  const bytes = Buffer.from(data, 'base64');
+  return { width, height, data: new Float32Array(bytes.buffer, bytes.byteOffset, bytes.byteLength / 4) };
+}
+
 /** Channel 0 at GL pixel (x, y), averaged over a (2k+1)^2 window. */
 export function sample(image: FloatImage, x: number, y: number, k = 1): number {
   let sum = 0;

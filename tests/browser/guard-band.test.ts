@@ -6,16 +6,11 @@
  */
 import { describe, expect, it } from 'vitest';
 import type { FloatImage } from '../../harness/demo-page.js';
-import { foreground, mean, sample, useBrowser } from './demo.js';
+import { decodeFloats, foreground, mean, sample, useBrowser, type FloatAnswer } from './demo.js';
 
 const session = useBrowser();
 const SIZE = { width: 160, height: 120 };
 
-type Answer = { width: number; height: number; data: string };
-const decode = ({ width, height, data }: Answer): FloatImage => {
-  const bytes = Buffer.from(data, 'base64');
-  return { width, height, data: new Float32Array(bytes.buffer, bytes.byteOffset, bytes.byteLength / 4) };
-};
 
 /** Looking down at the crease's floor; the wall (z = 0) rises just past the top edge. */
 const FLOOR_VIEW = { target: [0, 0, 1.25], distance: 4, azimuth: 0, elevation: 75, fovY: 30 };
@@ -82,7 +77,7 @@ describe('guard band', () => {
     const demo = await session.open({ scene: 'plane', technique: 'gtao', guardBand: 0.1 }, SIZE);
     for (const patch of [{}, { resolution: 'half' }, { temporal: true }, { resolution: 'half', temporal: true }, { technique: 'alchemy' }, { filter: 'bilateral2d' }, { filter: 'box' }]) {
       await demo.call('setParams', { resolution: 'full', temporal: false, technique: 'gtao', filter: 'bilateral', ...patch });
-      const pipelineAO = decode(await demo.call<Answer>('renderAndReadPipelineObscurance', 3));
+      const pipelineAO = decodeFloats(await demo.call<FloatAnswer>('renderAndReadPipelineObscurance', 3));
       const ao = foreground(pipelineAO, await demo.target('depth'));
       expect(ao.length, JSON.stringify(patch)).toBeGreaterThan(SIZE.width * SIZE.height * 0.5);
       const off = ao.filter((v) => Math.abs(v - 1) > 0.02).length;

@@ -8,18 +8,12 @@ import { mat4, vec4 } from 'gl-matrix';
 import { describe, expect, it } from 'vitest';
 import { moverModel } from '../../src/scene/builtin.js';
 import { onMover, worldAt } from '../../harness/mover.js';
-import type { FloatImage } from '../../harness/demo-page.js';
 import { rmse } from '../../harness/metrics.js';
-import { useBrowser } from './demo.js';
+import { decodeFloats, useBrowser, type FloatAnswer } from './demo.js';
 
 const session = useBrowser();
 const SIZE = { width: 128, height: 96 };
 
-type Answer = { width: number; height: number; data: string };
-const decode = ({ width, height, data }: Answer): FloatImage => {
-  const bytes = Buffer.from(data, 'base64');
-  return { width, height, data: new Float32Array(bytes.buffer, bytes.byteOffset, bytes.byteLength / 4) };
-};
 type Matrices = { view: number[]; projection: number[] };
 
 /** Texture coordinate of world point `w` through `camera`, and its view z. */
@@ -45,8 +39,8 @@ describe('motion vectors', () => {
     await demo.call('setMover', true, 1.25);
     await demo.call('render', 1);
     const after = await demo.call<Matrices>('camera');
-    const depth = decode(await demo.call<Answer>('readTarget', 'depth'));
-    const motion = decode(await demo.call<Answer>('readTarget', 'motion'));
+    const depth = decodeFloats(await demo.call<FloatAnswer>('readTarget', 'depth'));
+    const motion = decodeFloats(await demo.call<FloatAnswer>('readTarget', 'motion'));
     const errors: number[] = [];
     const depthErrors: number[] = [];
     let moverPixels = 0;
@@ -85,12 +79,12 @@ describe('history', () => {
     await demo.call('setOrbit', WALL_VIEW);
     await demo.call('setMover', true, 0);
     await demo.call('render', 3);
-    const depthBefore = decode(await demo.call<Answer>('readTarget', 'depth'));
+    const depthBefore = decodeFloats(await demo.call<FloatAnswer>('readTarget', 'depth'));
     const camera = await demo.call<Matrices>('camera');
     // The mover jumps 0.57 m along the wall between two frames.
     await demo.call('setMover', true, 0.5);
-    const history = decode(await demo.call<Answer>('renderAndReadPipelineObscurance', 1));
-    const depthAfter = decode(await demo.call<Answer>('readTarget', 'depth'));
+    const history = decodeFloats(await demo.call<FloatAnswer>('renderAndReadPipelineObscurance', 1));
+    const depthAfter = decodeFloats(await demo.call<FloatAnswer>('readTarget', 'depth'));
     const uncovered: number[] = [];
     const stayed: number[] = [];
     for (let i = 0; i < SIZE.width * SIZE.height; i++) {
@@ -116,7 +110,7 @@ describe('history', () => {
     const demo = await session.open({}, SIZE);
     await demo.call('setParams', { temporal: true });
     const frames = async (render = 1) => {
-      const image = decode(await demo.call<Answer>('renderAndReadPipelineObscurance', render));
+      const image = decodeFloats(await demo.call<FloatAnswer>('renderAndReadPipelineObscurance', render));
       return Math.round(Math.max(...Array.from({ length: image.width * image.height }, (_, i) => image.data[4 * i + 1]!)) * 100) / 100;
     };
     expect(await frames(3)).toBe(3);
@@ -141,13 +135,13 @@ describe('a still camera', () => {
     // sequence are independent estimates of the same sum: 8 of N = 16 hold twice N = 64's points.
     const demo = await session.open({ technique: 'alchemy', filter: 'none' }, SIZE);
     await demo.call('setParams', { samples: 576 });
-    const reference = decode(await demo.call<Answer>('renderAndReadPipelineObscurance', 1));
-    const depth = decode(await demo.call<Answer>('readTarget', 'depth'));
+    const reference = decodeFloats(await demo.call<FloatAnswer>('renderAndReadPipelineObscurance', 1));
+    const depth = decodeFloats(await demo.call<FloatAnswer>('readTarget', 'depth'));
     const masked = Float32Array.from({ length: SIZE.width * SIZE.height }, (_, i) => (depth.data[4 * i]! < 0 ? Math.min(1, reference.data[4 * i]!) : NaN));
     const score = async (patch: Record<string, unknown>, frames: number) => {
       await demo.call('setParams', patch);
       await demo.call('resetHistory');
-      const ao = decode(await demo.call<Answer>('renderAndReadPipelineObscurance', frames));
+      const ao = decodeFloats(await demo.call<FloatAnswer>('renderAndReadPipelineObscurance', frames));
       return rmse(masked, ao.data.map((v) => Math.min(1, v)), 4);
     };
     const single16 = await score({ samples: 16, temporal: false }, 1);
@@ -159,23 +153,23 @@ describe('a still camera', () => {
 
   it('without temporal accumulation, renders the same frame twice, bit for bit', async () => {
     const demo = await session.open({ technique: 'alchemy' }, SIZE);
-    const a = decode(await demo.call<Answer>('renderAndReadPipelineObscurance', 1));
-    const b = decode(await demo.call<Answer>('renderAndReadPipelineObscurance', 1));
+    const a = decodeFloats(await demo.call<FloatAnswer>('renderAndReadPipelineObscurance', 1));
+    const b = decodeFloats(await demo.call<FloatAnswer>('renderAndReadPipelineObscurance', 1));
     expect(Buffer.from(a.data.buffer).equals(Buffer.from(b.data.buffer))).toBe(true);
   });
 
   it('with it, turns the pattern every frame (both kernel estimators and GTAO) and stays at 1 on the open plane', async () => {
     for (const technique of ['gtao', 'alchemy', 'crytek']) {
       const demo = await session.open({ technique, temporal: 'true', filter: 'none' }, SIZE);
-      const a = decode(await demo.call<Answer>('renderAndReadTarget', 'aoRaw'));
-      const b = decode(await demo.call<Answer>('renderAndReadTarget', 'aoRaw'));
+      const a = decodeFloats(await demo.call<FloatAnswer>('renderAndReadTarget', 'aoRaw'));
+      const b = decodeFloats(await demo.call<FloatAnswer>('renderAndReadTarget', 'aoRaw'));
       expect(Buffer.from(a.data.buffer).equals(Buffer.from(b.data.buffer)), `${technique}: the raw AO changes between frames`).toBe(false);
     }
     const plane = await session.open({ scene: 'plane', temporal: 'true' }, SIZE);
     await plane.call('render', 8);
     await plane.call('setOrbit', { azimuth: 24 });
-    const ao = decode(await plane.call<Answer>('renderAndReadPipelineObscurance', 4));
-    const depth = decode(await plane.call<Answer>('readTarget', 'depth'));
+    const ao = decodeFloats(await plane.call<FloatAnswer>('renderAndReadPipelineObscurance', 4));
+    const depth = decodeFloats(await plane.call<FloatAnswer>('readTarget', 'depth'));
     const values = Array.from({ length: SIZE.width * SIZE.height }, (_, i) => i).filter((i) => depth.data[4 * i]! < 0).map((i) => ao.data[4 * i]!);
     expect(values.filter((v) => Math.abs(Math.min(1, v) - 1) < 0.02).length / values.length).toBeGreaterThan(0.99);
   });
@@ -183,7 +177,7 @@ describe('a still camera', () => {
   it('accumulates at half resolution too', async () => {
     const demo = await session.open({ temporal: 'true', resolution: 'half' }, SIZE);
     await demo.call('resetHistory');
-    const image = decode(await demo.call<Answer>('renderAndReadPipelineObscurance', 3));
+    const image = decodeFloats(await demo.call<FloatAnswer>('renderAndReadPipelineObscurance', 3));
     const frames = Array.from({ length: image.width * image.height }, (_, i) => image.data[4 * i + 1]!);
     expect(Math.max(...frames)).toBeCloseTo(3, 2);
   });
