@@ -4,7 +4,8 @@
  * present) are read; other properties are skipped; faces are index lists, fan-triangulated.
  * Every error is a {@link ModelError}: with the line for the header and ASCII data, with the
  * byte offset for binary data. A count the data cannot hold is refused before anything is
- * allocated, so a damaged header never runs away with memory or time.
+ * allocated, and every row must take room in the file (an element with rows but no properties is
+ * refused), so the work is bounded by the file's size whatever its header claims.
  */
 import { computeBounds, defaultMaterial, dropZeroAreaTriangles, fillMissingNormals, firstNonFinite, type MeshData } from './mesh.js';
 import { ModelError } from './obj.js';
@@ -24,6 +25,8 @@ interface Element {
   name: string;
   count: number;
   properties: Property[];
+  /** The header line that declares it, for errors. */
+  line: number;
 }
 
 interface Header {
@@ -43,13 +46,17 @@ function parseHeader(text: string, file: string): Header {
     const at = i + 1;
     if (words[0] === 'end_header') {
       if (format !== 'ascii' && format !== 'binary_little_endian' && format !== 'binary_big_endian') throw new ModelError(file, 2, `format '${format}' is not a PLY format (ascii, binary_little_endian, binary_big_endian)`);
+      // A row of no properties takes no bytes, so no size check could bound how many there are.
+      const empty = elements.find((e) => e.count > 0 && e.properties.length === 0);
+      if (empty) throw new ModelError(file, empty.line, `element '${empty.name}' has ${empty.count} rows but no properties`);
       return { format, elements, lines: at };
     }
     if (words[0] === 'format') format = words[1] ?? '';
     else if (words[0] === 'element') {
       const count = Number(words[2]);
-      if (!Number.isInteger(count) || count < 0) throw new ModelError(file, at, `element '${words[1]}' has a bad count '${words[2]}'`);
-      elements.push({ name: words[1] ?? '', count, properties: [] });
+      // isSafeInteger, not isInteger: 1e300 is an integer, and no loop may run to it.
+      if (!Number.isSafeInteger(count) || count < 0) throw new ModelError(file, at, `element '${words[1]}' has a bad count '${words[2]}'`);
+      elements.push({ name: words[1] ?? '', count, properties: [], line: at });
     } else if (words[0] === 'property') {
       const element = elements[elements.length - 1];
       if (!element) throw new ModelError(file, at, 'property before any element');

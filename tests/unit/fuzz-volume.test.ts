@@ -81,4 +81,23 @@ describe(`${CASES.toLocaleString('en')} mutated files per format`, () => {
     expect(parsePly(base, 'f.ply').groups[0]!.indices.length).toBe(9);
     fc.assert(fc.property(mutatedBytes(base), (bytes) => bounded(() => parsePly(bytes, 'f.ply'))), { numRuns: CASES, seed: 14 });
   }, 120_000);
+  it('PLY, binary, with extra elements in the header: none, huge or negative counts, no properties, lists', () => {
+    const base = binaryPly([[0, 0, 0], [1, 0, 0], [1, 1, 0], [0, 1, 1]], [[0, 1, 2], [0, 1, 2, 3]]);
+    const text = new TextDecoder('latin1').decode(base);
+    const split = text.indexOf('element face');
+    const count = fc.oneof(fc.constantFrom('0', '1', '4', '255', '1e300', '9007199254740993', '1000000000', '-1', '2.5', 'NaN', 'Infinity', '0x10'), fc.nat().map(String));
+    const type = fc.constantFrom('char', 'uchar', 'short', 'int', 'uint', 'float', 'double', 'int8', 'float64', 'bogus');
+    const property = fc.oneof(type.map((t) => `property ${t} p`), fc.tuple(type, type).map(([c, t]) => `property list ${c} ${t} l`));
+    const element = fc.tuple(fc.constantFrom('pad', 'vertex', 'face', 'edge', 'material'), count, fc.array(property, { maxLength: 3 })).map(([name, n, props]) => [`element ${name} ${n}`, ...props].join('\n'));
+    const withElements = fc.tuple(fc.array(element, { minLength: 1, maxLength: 3 }), fc.boolean(), fc.uint8Array({ maxLength: 64 })).map(([elements, before, tail]) => {
+      const extra = `${elements.join('\n')}\n`;
+      const head = before ? text.slice(0, split) + extra + text.slice(split) : text.replace('end_header', `${extra}end_header`);
+      const bytes = Uint8Array.from(head, (c) => c.charCodeAt(0));
+      const out = new Uint8Array(bytes.length + tail.length);
+      out.set(bytes);
+      out.set(tail, bytes.length);
+      return out;
+    });
+    fc.assert(fc.property(withElements, (bytes) => bounded(() => parsePly(bytes, 'f.ply'))), { numRuns: CASES, seed: 15 });
+  }, 120_000);
 });

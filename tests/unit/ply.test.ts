@@ -40,6 +40,22 @@ describe('the PLY reader', () => {
     // A count no file could hold is refused before anything is allocated.
     expect(() => parsePly(`${header(1e12, 1)}0 0 0\n`, 'f.ply')).toThrow(/f\.ply:\d+: element 'vertex' promises 1000000000000 rows/);
   });
+  it('refuses an element with rows but no properties, and counts past 2^53, at once (they would loop with no bytes to read)', () => {
+    const padded = (count: string) => {
+      const bytes = binaryPly([[0, 0, 0], [1, 0, 0], [0, 1, 0]], [[0, 1, 2]]);
+      const text = new TextDecoder('latin1').decode(bytes).replace('element face', `element pad ${count}\nelement face`);
+      return Uint8Array.from(text, (c) => c.charCodeAt(0));
+    };
+    for (const [count, message] of [['1e300', /pad\.ply:7: element 'pad' has a bad count '1e300'/], ['9007199254740993', /bad count/], ['1000000000', /pad\.ply:7: element 'pad' has 1000000000 rows but no properties/]] as const) {
+      const started = performance.now();
+      expect(() => parsePly(padded(count), 'pad.ply')).toThrow(message);
+      expect(performance.now() - started).toBeLessThan(1000);
+    }
+    // The ASCII path refuses it the same way.
+    expect(() => parsePly(`${header(3, 1, 'element pad 5\n')}0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n`, 'pad.ply')).toThrow(/pad\.ply:\d+: element 'pad' has 5 rows but no properties/);
+    // Zero rows of nothing is harmless.
+    expect(parsePly(padded('0'), 'pad.ply').groups[0]!.indices.length).toBe(3);
+  });
   it('reads binary PLY, little- and big-endian, with the same mesh as the ASCII file', () => {
     const ascii = parsePly(`${header(4, 1)}0 0 0\n1 0 0\n1 1 0\n0 1 0\n4 0 1 2 3\n`, 'quad.ply');
     for (const endian of ['little', 'big'] as const) {
