@@ -107,14 +107,23 @@ function createSceneSlot(gl: WebGL2RenderingContext, events: AppEvents) {
     for (const warning of record.mesh.warnings) events.message('warning', warning);
     events.sceneChanged?.(record.label, record.radius);
   };
+  // The load in flight: a new one abandons it, so a page holds one parse worker at most however
+  // many files are dropped.
+  let pending: AbortController | undefined;
   const loadModel = async (url: string, builtin?: BuiltinScene, fetchFn?: typeof fetch): Promise<boolean> => {
+    pending?.abort(new Error('another model was asked for'));
+    const controller = (pending = new AbortController());
     try {
-      const { mesh, images } = await loadObj(url, { ...(events.progress ? { onProgress: events.progress } : {}), ...(fetchFn ? { fetch: fetchFn } : {}) });
+      const { mesh, images } = await loadObj(url, { signal: controller.signal, ...(events.progress ? { onProgress: events.progress } : {}), ...(fetchFn ? { fetch: fetchFn } : {}) });
+      if (controller.signal.aborted) return false;
       adopt({ label: mesh.name, mesh, images, radius: boundingSphere(mesh.bounds).radius, orbit: builtin?.orbit ?? orbitAround(mesh.bounds), probes: builtin?.probes ?? {}, room: builtin === ROOM });
       return true;
     } catch (error) {
-      events.message('error', `${(error as Error).message}${current ? ` (still showing ${current.label})` : ''}`);
+      // The load a newer one replaced says nothing: the newer one reports.
+      if (!controller.signal.aborted) events.message('error', `${(error as Error).message}${current ? ` (still showing ${current.label})` : ''}`);
       return false;
+    } finally {
+      if (pending === controller) pending = undefined;
     }
   };
   return {

@@ -27,32 +27,68 @@ export interface LoadOptions {
   onProgress?: (progress: LoadProgress) => void;
   /** Parse on the calling thread instead of a worker (where workers are unavailable, this is the default). */
   mainThread?: boolean;
+  /** Abandons the load: fetches stop, the parse worker is terminated, and the promise rejects with an AbortError. */
+  signal?: AbortSignal;
+  /**
+   * How long the parse worker may take before it is terminated and the load fails with a
+   * ModelError (default: 20 s plus 2 s per MB, far above what a healthy file of that size takes).
+   */
+  parseTimeoutMs?: number;
+  /** Where the files the model names may come from (see {@link ReferencePolicy}); default 'folder'. */
+  references?: ReferencePolicy;
 }
+
+/** The parse worker's time limit for a file of `bytes` (see LoadOptions.parseTimeoutMs). */
+export const defaultParseTimeout = (bytes: number) => 20_000 + (bytes / 1e6) * 2_000;
+
+const aborted = (signal: AbortSignal | undefined) => new DOMException(`the load was abandoned${signal?.reason instanceof Error ? ` (${signal.reason.message})` : ''}`, 'AbortError');
 
 /** Parses a request on the calling thread: what the worker does, where there is none. */
 const parseHere = (request: ParseRequest): MeshData => ('obj' in request ? parseObj(request.obj) : parsePly(request.ply.bytes, request.ply.file));
 
+const requestFile = (request: ParseRequest) => ('obj' in request ? request.obj.objFile : request.ply.file);
+const requestBytes = (request: ParseRequest) => ('obj' in request ? request.obj.obj.length + (request.obj.mtl ?? []).reduce((n, m) => n + m.text.length, 0) : request.ply.bytes.length);
+
 /**
  * Parses in a module worker, so that a large model (Sibenik is 6.7 MB of OBJ text, the full
  * dragon 34 MB of PLY) does not block the page while it is read. Falls back to the calling
- * thread where there is no Worker (Node) or it cannot start.
+ * thread where there is no Worker (Node) or it cannot start. The worker is terminated when it
+ * answers, when `signal` aborts, or after `timeoutMs`: the parsers are bounded by their input's
+ * size, and the limit stands behind them so that no page is left with a worker spinning.
  */
-export function parseOffThread(request: ParseRequest): Promise<MeshData> {
+export function parseOffThread(request: ParseRequest, options: { signal?: AbortSignal; timeoutMs?: number } = {}): Promise<MeshData> {
+  const { signal } = options;
+  if (signal?.aborted) return Promise.reject(aborted(signal));
   let worker: Worker;
   try {
     worker = new Worker(new URL('./parse-worker.ts', import.meta.url), { type: 'module', name: 'alchemy-ao model parser' });
   } catch {
     return Promise.resolve().then(() => parseHere(request));
   }
+  const timeoutMs = options.timeoutMs ?? defaultParseTimeout(requestBytes(request));
   return new Promise<MeshData>((resolve, reject) => {
-    worker.onmessage = (event: MessageEvent<{ mesh?: MeshData; error?: { file: string; line: number; reason: string } }>) => {
+    const finish = () => {
       worker.terminate();
+      clearTimeout(timer);
+      signal?.removeEventListener('abort', onAbort);
+    };
+    const onAbort = () => {
+      finish();
+      reject(aborted(signal));
+    };
+    const timer = setTimeout(() => {
+      finish();
+      reject(new ModelError(requestFile(request), 0, `parsing took longer than ${(timeoutMs / 1000).toFixed(1)} s and was stopped`));
+    }, timeoutMs);
+    signal?.addEventListener('abort', onAbort, { once: true });
+    worker.onmessage = (event: MessageEvent<{ mesh?: MeshData; error?: { file: string; line: number; reason: string } }>) => {
+      finish();
       const { mesh, error } = event.data;
       if (mesh) resolve(mesh);
       else reject(new ModelError(error!.file, error!.line, error!.reason));
     };
     worker.onerror = (event) => {
-      worker.terminate();
+      finish();
       // A worker that failed to start (a bundler that did not emit it): parse here instead.
       event.preventDefault();
       try {
@@ -75,62 +111,138 @@ const baseName = (path: string) => {
   }
 };
 
-async function fetchOk(url: string, doFetch: typeof fetch): Promise<Response> {
+/**
+ * Where the files a model names (its MTL libraries, their textures) may come from:
+ * - 'folder' (the default): the model's own folder and the folders below it, on its origin;
+ * - 'origin': anywhere on the model's origin;
+ * - 'any': any http(s), data: or blob: URL, for apps that load models whose textures live elsewhere.
+ * A model file is data someone else wrote: without an opt-in it cannot make the page fetch another
+ * host (a local service, a cloud metadata address) or a file beside the app.
+ */
+export type ReferencePolicy = 'folder' | 'origin' | 'any';
+
+/** Whether `target` is a URL the model at `model` may name under `policy`. */
+export function referenceAllowed(target: URL, model: URL, policy: ReferencePolicy): boolean {
+  if (policy === 'any') return ['http:', 'https:', 'data:', 'blob:'].includes(target.protocol) || target.origin === model.origin;
+  if (target.origin !== model.origin || target.protocol !== model.protocol || target.username !== '' || target.password !== '') return false;
+  if (policy === 'origin') return true;
+  const folder = model.pathname.slice(0, model.pathname.lastIndexOf('/') + 1);
+  // URL parsing has already folded '.' and '..' segments, escaped ones ('%2e%2e') included.
+  return target.pathname.startsWith(folder);
+}
+
+/** A name the model gives (an mtllib or a map_Kd), where it gave it. */
+interface Reference {
+  name: string;
+  file: string;
+  line: number;
+}
+
+/**
+ * The URL a reference is fetched from, or undefined with a warning when the policy refuses it.
+ * A refused name's file name beside the model is tried instead: absolute paths of the machine
+ * that exported the file (`C:\textures\wall.png`) are the common case, and the file name alone
+ * can never leave the model's folder.
+ */
+function resolveReference(ref: Reference, model: URL, policy: ReferencePolicy, warnings: string[]): URL[] {
+  let target: URL | undefined;
+  try {
+    target = new URL(ref.name, model);
+  } catch {
+    target = undefined;
+  }
+  if (target && referenceAllowed(target, model, policy)) return [target];
+  const fallback = new URL(encodeURIComponent(baseName(ref.name.replace(/\\/g, '/'))), model);
+  warnings.push(`${ref.file}:${ref.line}: '${ref.name}' ${target ? `resolves to ${target.href}, outside the model's ${policy === 'origin' ? 'origin' : 'folder'}` : 'is not a URL'}; not fetched (LoadOptions.references 'origin' or 'any' allows it)${baseName(fallback.pathname) ? `, looking for ${baseName(fallback.pathname)} beside the model instead` : ''}`);
+  return baseName(fallback.pathname) ? [fallback] : [];
+}
+
+async function fetchOk(url: string, doFetch: typeof fetch, signal?: AbortSignal): Promise<Response> {
   let response: Response;
   try {
-    response = await doFetch(url);
+    response = await doFetch(url, signal ? { signal } : undefined);
   } catch (error) {
+    if (signal?.aborted) throw aborted(signal);
     throw new ModelError(baseName(url), 0, `could not be fetched (${(error as Error).message})`);
   }
   if (!response.ok) throw new ModelError(baseName(url), 0, `could not be fetched (HTTP ${response.status})`);
   return response;
 }
 
-const fetchText = async (url: string, doFetch: typeof fetch) => (await fetchOk(url, doFetch)).text();
+/**
+ * The `mtllib` names of an OBJ with their lines, read without parsing the rest (that happens
+ * off the main thread). Lines end at \n alone, as the OBJ parser reads them: a U+2028 inside a
+ * name is part of the name.
+ */
+function mtllibReferences(text: string, file: string): Reference[] {
+  const out: Reference[] = [];
+  const lines = text.split('\n');
+  for (let i = 0; i < lines.length; i++) {
+    const m = /^[ \t]*mtllib[ \t]+([^\r]+?)[ \t]*\r?$/.exec(lines[i]!);
+    if (m) for (const name of m[1]!.split(/[ \t]+/)) out.push({ name, file, line: i + 1 });
+  }
+  return out;
+}
 
-/** The `mtllib` names of an OBJ, read without parsing the rest (that happens off the main thread). */
-function mtllibNames(text: string): string[] {
-  return [...text.matchAll(/^[ \t]*mtllib[ \t]+(.+?)[ \t]*\r?$/gm)].flatMap((m) => m[1]!.split(/\s+/));
+/** Where an MTL names `map` as a diffuse map (the first such line), for warnings. */
+function mapReference(map: string, mtl: readonly { text: string; file: string }[]): Reference {
+  for (const { text, file } of mtl) {
+    const lines = text.split('\n');
+    for (let i = 0; i < lines.length; i++) if (/^[ \t]*map_Kd[ \t]/.test(lines[i]!) && lines[i]!.replace(/\\/g, '/').includes(map)) return { name: map, file, line: i + 1 };
+  }
+  return { name: map, file: mtl[0]?.file ?? '?', line: 0 };
 }
 
 /**
  * Loads the OBJ (or PLY, ASCII or binary, by its extension) at `url`. MTL files are looked up
  * by the OBJ's `mtllib` names, then by the OBJ's own name with .mtl (Sibenik's OBJ names a file
- * that does not exist); texture paths are resolved against the MTL's URL.
+ * that does not exist); texture paths are resolved against the OBJ's URL. Every name the model
+ * gives is checked against `options.references` (default: the model's own folder) before it is
+ * fetched.
  */
 export async function loadObj(url: string, options: LoadOptions = {}): Promise<LoadedModel> {
   const doFetch = options.fetch ?? fetch.bind(globalThis);
+  const { signal } = options;
+  const policy = options.references ?? 'folder';
+  if (policy !== 'folder' && policy !== 'origin' && policy !== 'any') throw new RangeError(`alchemy-ao: loadObj option 'references' = '${String(policy)}' is not one of 'folder', 'origin', 'any'`);
   const progress = (stage: string, done: number, total: number) => options.onProgress?.({ stage, done, total });
   const objFile = baseName(url);
   const absolute = new URL(url, globalThis.location?.href ?? 'http://localhost/');
-  const parse = (request: ParseRequest) => (typeof Worker === 'undefined' || options.mainThread ? parseHere(request) : parseOffThread(request));
+  const parse = (request: ParseRequest) => {
+    if (signal?.aborted) return Promise.reject(aborted(signal));
+    if (typeof Worker === 'undefined' || options.mainThread) return parseHere(request);
+    return parseOffThread(request, { ...(signal ? { signal } : {}), ...(options.parseTimeoutMs !== undefined ? { timeoutMs: options.parseTimeoutMs } : {}) });
+  };
   progress(`fetching ${objFile}`, 0, 1);
   // Stanford PLY (the scanned models' own format): geometry only, no materials or textures.
   if (/\.ply$/i.test(objFile)) {
-    const bytes = new Uint8Array(await (await fetchOk(absolute.href, doFetch)).arrayBuffer());
+    const bytes = new Uint8Array(await (await fetchOk(absolute.href, doFetch, signal)).arrayBuffer());
     progress(`parsing ${objFile}`, 1, 2);
     const mesh = await parse({ ply: { bytes, file: objFile } });
     progress('done', 1, 1);
     return { mesh, images: new Map() };
   }
-  const objText = await fetchText(absolute.href, doFetch);
-  const materialLibraries = mtllibNames(objText);
+  const objText = await (await fetchOk(absolute.href, doFetch, signal)).text();
+  const materialLibraries = mtllibReferences(objText, objFile);
 
   const warnings: string[] = [];
   const mtl: { text: string; file: string }[] = [];
   const missing: string[] = [];
-  const tryMtl = async (name: string) => {
-    try {
-      mtl.push({ text: await fetchText(new URL(name, absolute).href, doFetch), file: name });
-      return true;
-    } catch {
-      return false;
+  const tryMtl = async (ref: Reference) => {
+    for (const target of resolveReference(ref, absolute, policy, warnings)) {
+      try {
+        mtl.push({ text: await (await fetchOk(target.href, doFetch, signal)).text(), file: ref.name });
+        return true;
+      } catch (error) {
+        if (signal?.aborted) throw error;
+      }
     }
+    return false;
   };
-  for (const name of materialLibraries) if (!(await tryMtl(name))) missing.push(name);
+  for (const ref of materialLibraries) if (!(await tryMtl(ref))) missing.push(ref.name);
   const ownName = `${objFile.replace(/\.obj$/i, '')}.mtl`;
   if (mtl.length === 0 && materialLibraries.length > 0) {
-    if (!materialLibraries.includes(ownName) && (await tryMtl(ownName))) warnings.push(`${objFile}: mtllib ${missing.join(', ')} not found; used ${ownName}`);
+    if (!missing.includes(ownName) && (await tryMtl({ name: ownName.replace(/[%#?]/g, encodeURIComponent), file: objFile, line: 0 }))) warnings.push(`${objFile}: mtllib ${missing.join(', ')} not found; used ${ownName}`);
     else warnings.push(`${objFile}: mtllib ${missing.join(', ')} not found; every material is grey`);
   } else if (missing.length > 0) {
     warnings.push(`${objFile}: mtllib ${missing.join(', ')} not found`);
@@ -145,15 +257,18 @@ export async function loadObj(url: string, options: LoadOptions = {}): Promise<L
   for (const map of maps) {
     progress(`texture ${map}`, done, maps.length);
     // Map paths are relative to the MTL, which sits beside the OBJ in every layout we load.
-    const textureUrl = new URL(map, absolute);
-    try {
-      const response = await doFetch(textureUrl.href);
-      if (!response.ok) throw new Error(`HTTP ${response.status}`);
-      // OBJ's v runs bottom-up; flip on decode so texture row 0 is v = 0.
-      images.set(map, await createImageBitmap(await response.blob(), { imageOrientation: 'flipY' }));
-    } catch (error) {
-      mesh.warnings.push(`${map}: texture could not be loaded (${(error as Error).message}); using the material colour`);
+    let reason = 'not found';
+    for (const target of resolveReference(mapReference(map, mtl), absolute, policy, mesh.warnings)) {
+      try {
+        const response = await fetchOk(target.href, doFetch, signal);
+        // OBJ's v runs bottom-up; flip on decode so texture row 0 is v = 0.
+        images.set(map, await createImageBitmap(await response.blob(), { imageOrientation: 'flipY' }));
+      } catch (error) {
+        if (signal?.aborted) throw error;
+        reason = error instanceof ModelError ? error.reason.replace(/^could not be fetched \((.*)\)$/, '$1') : (error as Error).message;
+      }
     }
+    if (!images.has(map)) mesh.warnings.push(`${map}: texture could not be loaded (${reason}); using the material colour`);
     done++;
   }
   progress('done', 1, 1);
