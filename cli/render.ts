@@ -10,13 +10,14 @@
  * Exit status: 0 rendered (and within tolerance), 1 the render drifted from the reference past
  * --tolerance (RMSE over RGB in [0, 1]; a difference image is written), 2 bad input or no Chrome.
  */
-import { existsSync, readFileSync, realpathSync, writeFileSync } from 'node:fs';
+import { existsSync, readFileSync, realpathSync, statSync, writeFileSync } from 'node:fs';
 import { createServer, type Server } from 'node:http';
 import { mkdtempSync, rmSync } from 'node:fs';
 import { tmpdir } from 'node:os';
-import { dirname, extname, join, normalize, resolve, sep } from 'node:path';
+import { dirname, extname, isAbsolute, join, relative, resolve, sep } from 'node:path';
 import { fileURLToPath } from 'node:url';
 import { chromeFlags, findChrome } from '../harness/chrome.js';
+import { paramNames } from '../src/params.js';
 
 const USAGE = `usage: alchemy-ao render <scene.obj|scene.ply> --out <file.png> [--width N] [--height N]
          [--camera tx,ty,tz,distance,azimuth,elevation,fov] [--<setting> <value> ...]
@@ -25,6 +26,12 @@ Settings are the parameter schema's names (README "Parameters"), e.g. --techniqu
 --radius 0.5 --debugView aoRaw. Exit 0: ok; 1: drifted past --tolerance; 2: bad input.`;
 
 const CLI_OPTIONS = new Set(['out', 'width', 'height', 'compare', 'tolerance', 'diff', 'chrome']);
+/** Everything else a flag may name: the schema's settings and the camera (the page's URL state). */
+const STATE_OPTIONS = new Set<string>([...paramNames, 'camera']);
+/** The largest frame the CLI asks for; the page refuses what its GPU cannot hold with a message. */
+const MAX_SIZE = 16384;
+/** How long the page may take to load the model and render before the CLI gives up. */
+const PAGE_TIMEOUT_MS = 120_000;
 
 class UsageError extends Error {}
 
@@ -53,6 +60,7 @@ export function parseArgs(argv: readonly string[]): RenderArgs {
       continue;
     }
     const [key, inline] = arg.slice(2).split(/=(.*)/s) as [string, string | undefined];
+    if (!CLI_OPTIONS.has(key) && !STATE_OPTIONS.has(key)) throw new UsageError(`unknown option --${key} (options: ${[...CLI_OPTIONS].map((o) => `--${o}`).join(', ')}, --camera, or a setting of the schema such as --radius)`);
     const value = inline ?? rest[++i];
     if (value === undefined) throw new UsageError(`--${key} needs a value`);
     named[key] = value;
@@ -63,6 +71,7 @@ export function parseArgs(argv: readonly string[]): RenderArgs {
     if (named[key] === undefined) return fallback;
     const value = Number(named[key]);
     if (!Number.isFinite(value) || value <= 0 || (integer && !Number.isInteger(value))) throw new UsageError(`--${key} must be a positive ${integer ? 'integer' : 'number'}, got '${named[key]}'`);
+    if (integer && value > MAX_SIZE) throw new UsageError(`--${key} ${value} is larger than ${MAX_SIZE}`);
     return value;
   };
   const state = Object.fromEntries(Object.entries(named).filter(([key]) => !CLI_OPTIONS.has(key)));
@@ -81,21 +90,82 @@ export function parseArgs(argv: readonly string[]): RenderArgs {
 
 const TYPES: Record<string, string> = { '.html': 'text/html', '.js': 'text/javascript', '.png': 'image/png', '.jpg': 'image/jpeg', '.obj': 'text/plain', '.mtl': 'text/plain', '.ply': 'application/octet-stream' };
 
-/** Serves the render page at /page/, the model's folder at /model/ and the reference at /ref.png. */
+/** `path` inside `root` (both real paths), or the same. */
+const inside = (root: string, path: string) => {
+  const rel = relative(root, path);
+  return rel === '' || (!rel.startsWith('..') && !isAbsolute(rel));
+};
+
+/**
+ * The real path of a regular file `name` names under `root`, or undefined: a folder, a missing
+ * file, a name that leaves the root, and a symbolic link that points out of it (the test is on
+ * the real path, not the text) are all "not found".
+ */
+function fileUnder(root: string, name: string): string | undefined {
+  try {
+    const real = realpathSync(resolve(root, name));
+    return inside(root, real) && statSync(real).isFile() ? real : undefined;
+  } catch {
+    return undefined;
+  }
+}
+
+/**
+ * Serves the render page at /page/, the model's folder at /model/ and the reference at /ref.png;
+ * everything else, folders and links out of those folders included, is a 404. No request can
+ * crash it.
+ */
 function serve(pageDir: string, modelDir: string, reference?: string): Promise<{ server: Server; url: string }> {
+  const roots = [['/page/', realpathSync(pageDir)], ['/model/', realpathSync(modelDir)]] as const;
   const server = createServer((req, res) => {
-    const path = decodeURIComponent((req.url ?? '/').split('?')[0]!);
-    let file: string | undefined;
-    if (path === '/ref.png' && reference) file = reference;
-    for (const [prefix, root] of [['/page/', pageDir], ['/model/', modelDir]] as const) {
-      if (!path.startsWith(prefix)) continue;
-      const candidate = normalize(join(root, path.slice(prefix.length) || 'index.html'));
-      if (candidate.startsWith(root + sep) || candidate === root) file = candidate;
+    try {
+      const path = decodeURIComponent((req.url ?? '/').split('?')[0]!);
+      let file: string | undefined;
+      if (path === '/ref.png' && reference) file = reference;
+      for (const [prefix, root] of roots) if (path.startsWith(prefix)) file = fileUnder(root, path.slice(prefix.length) || 'index.html');
+      if (!file) return void res.writeHead(404).end();
+      res.writeHead(200, { 'content-type': TYPES[extname(file).toLowerCase()] ?? 'application/octet-stream' }).end(readFileSync(file));
+    } catch {
+      if (!res.headersSent) res.writeHead(404);
+      res.end();
     }
-    if (!file || !existsSync(file)) return void res.writeHead(404).end();
-    res.writeHead(200, { 'content-type': TYPES[extname(file).toLowerCase()] ?? 'application/octet-stream' }).end(readFileSync(file));
   });
-  return new Promise((resolveServer) => server.listen(0, '127.0.0.1', () => resolveServer({ server, url: `http://127.0.0.1:${(server.address() as { port: number }).port}` })));
+  return new Promise((resolveServer, reject) => {
+    server.once('error', reject);
+    server.listen(0, '127.0.0.1', () => resolveServer({ server, url: `http://127.0.0.1:${(server.address() as { port: number }).port}` }));
+  });
+}
+
+/**
+ * The model's own references, checked on disk before a browser starts: an `mtllib` (or an MTL's
+ * `map_Kd`) that names a folder, or a file whose real path lies outside the model's folder (by
+ * '..' or by a symbolic link), stops the render with the file and line. Names that are URLs, and
+ * files that are simply missing, are the page's to report: it refuses the one and warns of the
+ * other.
+ */
+export function checkReferences(model: string): void {
+  if (!/\.obj$/i.test(model)) return;
+  const root = realpathSync(dirname(model));
+  const check = (text: string, file: string, directive: RegExp, onFile?: (path: string) => void) => {
+    text.split('\n').forEach((line, i) => {
+      const m = directive.exec(line);
+      if (!m) return;
+      const names = /^[ \t]*mtllib/.test(line) ? m[1]!.trim().split(/[ \t]+/) : [m[1]!.trim().replace(/\\/g, '/').split(/[ \t]+/).pop()!];
+      for (const name of names) {
+        if (/^[a-z][a-z0-9+.-]*:|^\/\//i.test(name) && !/^[a-z]:\//i.test(name)) continue;
+        let real: string;
+        try {
+          real = realpathSync(resolve(root, name));
+        } catch {
+          continue;
+        }
+        if (!inside(root, real)) throw new UsageError(`${file}:${i + 1}: '${name}' is ${real}, outside the model's folder ${root}; refused`);
+        if (statSync(real).isDirectory()) throw new UsageError(`${file}:${i + 1}: '${name}' is a folder, not a file`);
+        onFile?.(real);
+      }
+    });
+  };
+  check(readFileSync(model, 'utf8'), model.split(sep).pop()!, /^[ \t]*mtllib[ \t]+([^\r]+)/, (mtl) => check(readFileSync(mtl, 'utf8'), mtl.split(sep).pop()!, /^[ \t]*map_Kd[ \t]+([^\r]+)/));
 }
 
 interface PageResult {
@@ -108,7 +178,9 @@ interface PageResult {
 
 export async function render(args: RenderArgs, log: (line: string) => void = console.error): Promise<number> {
   if (!existsSync(args.obj)) throw new UsageError(`${args.obj}: no such file`);
+  if (!statSync(args.obj).isFile()) throw new UsageError(`${args.obj}: is a folder, not a model file`);
   if (args.compare && !existsSync(args.compare)) throw new UsageError(`${args.compare}: no such file`);
+  checkReferences(args.obj);
   const pageDir = resolve(dirname(fileURLToPath(import.meta.url)), 'render');
   if (!existsSync(join(pageDir, 'index.html'))) throw new Error(`the render page is missing from ${pageDir} (run npm run build:cli)`);
   let puppeteer: typeof import('puppeteer-core');
@@ -117,16 +189,41 @@ export async function render(args: RenderArgs, log: (line: string) => void = con
   } catch {
     throw new UsageError("alchemy-ao render needs puppeteer-core: npm install --save-dev puppeteer-core");
   }
-  const { server, url } = await serve(pageDir, dirname(args.obj), args.compare);
-  const profile = mkdtempSync(join(tmpdir(), 'alchemy-ao-render-'));
-  const browser = await puppeteer.default.launch({ executablePath: findChrome(args.chrome), headless: true, args: [...chromeFlags, `--user-data-dir=${profile}`] });
+  // Everything made from here on is undone on every way out: a return, a throw, or a signal.
+  const cleanups: (() => unknown)[] = [];
+  const cleanUp = async () => {
+    for (const undo of cleanups.splice(0).reverse()) {
+      try {
+        await undo();
+      } catch {
+        // Undoing the rest matters more than why one undo failed.
+      }
+    }
+  };
+  const onSignal = (signal: NodeJS.Signals) => void cleanUp().then(() => process.exit(signal === 'SIGINT' ? 130 : 143));
+  process.once('SIGINT', onSignal);
+  process.once('SIGTERM', onSignal);
+  cleanups.push(() => {
+    process.off('SIGINT', onSignal);
+    process.off('SIGTERM', onSignal);
+  });
   try {
+    const { server, url } = await serve(pageDir, dirname(args.obj), args.compare);
+    cleanups.push(() => server.close());
+    const profile = mkdtempSync(join(tmpdir(), 'alchemy-ao-render-'));
+    cleanups.push(() => rmSync(profile, { recursive: true, force: true }));
+    const browser = await puppeteer.default.launch({ executablePath: findChrome(args.chrome), headless: true, args: [...chromeFlags, `--user-data-dir=${profile}`] });
+    cleanups.push(() => browser.close());
     const page = await browser.newPage();
     const pageErrors: string[] = [];
     page.on('pageerror', (error) => pageErrors.push(String(error)));
     const query = new URLSearchParams({ ...args.state, obj: `${url}/model/${encodeURIComponent(args.obj.split(sep).pop()!)}`, w: String(args.width), h: String(args.height), ...(args.compare ? { compare: `${url}/ref.png` } : {}) });
     await page.goto(`${url}/page/index.html?${query}`);
-    await page.waitForFunction(() => 'alchemyRender' in window, { timeout: 300_000 });
+    try {
+      await page.waitForFunction(() => 'alchemyRender' in window, { timeout: PAGE_TIMEOUT_MS });
+    } catch {
+      throw new UsageError(`the page did not finish loading ${args.obj.split(sep).pop()} and rendering within ${PAGE_TIMEOUT_MS / 1000} s${pageErrors.length ? `: ${pageErrors.join('; ')}` : ''}`);
+    }
     const result = await page.evaluate(() => (window as unknown as { alchemyRender: PageResult }).alchemyRender);
     if (result.error || pageErrors.length) throw new UsageError([result.error, ...pageErrors].filter(Boolean).join('; '));
     for (const warning of result.warnings ?? []) log(`warning: ${warning}`);
@@ -144,9 +241,7 @@ export async function render(args: RenderArgs, log: (line: string) => void = con
     }
     return 0;
   } finally {
-    await browser.close();
-    server.close();
-    rmSync(profile, { recursive: true, force: true });
+    await cleanUp();
   }
 }
 
@@ -158,7 +253,8 @@ export async function main(argv: readonly string[]): Promise<number> {
   try {
     return await render(parseArgs(argv));
   } catch (error) {
-    console.error(`alchemy-ao: ${(error as Error).message}`);
+    // Library errors carry the prefix already: say it once.
+    console.error(`alchemy-ao: ${(error as Error).message.replace(/^(alchemy-ao: )+/, '')}`);
     if (error instanceof UsageError) console.error(USAGE);
     return 2;
   }

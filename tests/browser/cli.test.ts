@@ -4,7 +4,8 @@
  * setting with exit 2 and a message that names it.
  */
 import { execFile, execFileSync } from 'node:child_process';
-import { existsSync, mkdtempSync, readFileSync, rmSync } from 'node:fs';
+import { existsSync, mkdirSync, mkdtempSync, readdirSync, readFileSync, rmSync, symlinkSync, writeFileSync } from 'node:fs';
+import { createServer } from 'node:http';
 import { tmpdir } from 'node:os';
 import { join } from 'node:path';
 import { afterAll, beforeAll, describe, expect, it } from 'vitest';
@@ -67,5 +68,70 @@ describe('alchemy-ao render', () => {
     expect(missing.output).toMatch(/nope\.obj: no such file/);
     expect((await run()).code).toBe(2);
     expect((await run('--help')).code).toBe(0);
+  });
+
+  const QUAD = 'v 0 0 0\nv 1 0 0\nv 1 1 0\nv 0 1 0\nf 1 2 3 4\n';
+  const profiles = () => readdirSync(tmpdir()).filter((name) => name.startsWith('alchemy-ao-render-')).length;
+
+  it('refuses what a model names outside its folder, a folder as its MTL, or a folder as the model, with exit 2 and no profile left behind', async () => {
+    const folder = join(work, 'refs');
+    mkdirSync(join(folder, 'sub'), { recursive: true });
+    writeFileSync(join(work, 'secret.mtl'), 'newmtl a\nKd 1 0 0\n');
+    symlinkSync(join(work, 'secret.mtl'), join(folder, 'link.mtl'));
+    writeFileSync(join(folder, 'folder.obj'), `mtllib sub\n${QUAD}`);
+    writeFileSync(join(folder, 'link.obj'), `# a link out of the folder\nmtllib link.mtl\n${QUAD}`);
+    writeFileSync(join(folder, 'up.obj'), `mtllib ../secret.mtl\n${QUAD}`);
+    const before = profiles();
+    const asFolder = await run('render', join(folder, 'folder.obj'), '--out', join(work, 'r.png'));
+    expect(asFolder.code, asFolder.output).toBe(2);
+    expect(asFolder.output).toMatch(/folder\.obj:1: 'sub' is a folder, not a file/);
+    const link = await run('render', join(folder, 'link.obj'), '--out', join(work, 'r.png'));
+    expect(link.code, link.output).toBe(2);
+    expect(link.output).toMatch(/link\.obj:2: 'link\.mtl' is .*secret\.mtl, outside the model's folder .*; refused/);
+    const up = await run('render', join(folder, 'up.obj'), '--out', join(work, 'r.png'));
+    expect(up.code, up.output).toBe(2);
+    expect(up.output).toMatch(/up\.obj:1: '\.\.\/secret\.mtl' is .*outside the model's folder/);
+    const model = await run('render', folder, '--out', join(work, 'r.png'));
+    expect(model.code, model.output).toBe(2);
+    expect(model.output).toMatch(/refs: is a folder, not a model file/);
+    expect(profiles()).toBe(before);
+  });
+
+  it('never fetches an MTL a model names on another server, and says so', async () => {
+    let requests = 0;
+    const other = createServer((_req, res) => {
+      requests++;
+      res.end('newmtl a\nKd 1 0 0\n');
+    });
+    await new Promise<void>((resolve) => other.listen(0, '127.0.0.1', resolve));
+    try {
+      const port = (other.address() as { port: number }).port;
+      writeFileSync(join(work, 'remote.obj'), `mtllib http://127.0.0.1:${port}/evil.mtl\nusemtl a\n${QUAD}`);
+      const result = await run('render', join(work, 'remote.obj'), '--out', join(work, 'remote.png'), '--width', '64', '--height', '64');
+      expect(result.code, result.output).toBe(0);
+      expect(result.output).toMatch(/warning: remote\.obj:1: 'http:\/\/127\.0\.0\.1:\d+\/evil\.mtl' resolves to .*outside the model's folder; not fetched/);
+      expect(requests).toBe(0);
+    } finally {
+      other.close();
+    }
+  });
+
+  it('a PLY element with rows but no properties fails at once with exit 2 and the parser\'s message', async () => {
+    const started = Date.now();
+    const result = await run('render', join(repoRoot, 'tests/fixtures/pad-element.ply'), '--out', join(work, 'pad.png'), '--width', '64', '--height', '64');
+    expect(result.code, result.output).toBe(2);
+    expect(result.output).toMatch(/pad-element\.ply:7: element 'pad' has a bad count '1e300'/);
+    // A browser's start included; the parse itself is immediate (the unit and page tests time it).
+    expect(Date.now() - started).toBeLessThan(60_000);
+  });
+
+  it('refuses flags it does not know and sizes past its limit, naming them once', async () => {
+    const unknown = await run('render', room, '--out', join(work, 'x.png'), '--w', '64');
+    expect(unknown.code).toBe(2);
+    expect(unknown.output).toMatch(/unknown option --w \(options: --out/);
+    const huge = await run('render', room, '--out', join(work, 'x.png'), '--width', '100000');
+    expect(huge.code).toBe(2);
+    expect(huge.output).toMatch(/--width 100000 is larger than 16384/);
+    expect(huge.output).not.toMatch(/alchemy-ao: alchemy-ao:/);
   });
 });
