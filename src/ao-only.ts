@@ -12,6 +12,8 @@
  */
 import { mat4 } from 'gl-matrix';
 import { createFullscreenTriangle } from './gl/fullscreen.js';
+import { checkInputTexture } from './gl/input-texture.js';
+import { buildOwned, checkFrameSize, createLifecycle } from './gl/lifecycle.js';
 import { createResources } from './gl/resources.js';
 import { createTargets, type TargetSpec } from './gl/targets.js';
 import { createObscuranceStage, OBSCURANCE_TARGETS } from './obscurance.js';
@@ -98,39 +100,66 @@ function samePatch(a: Partial<Params>, b: Partial<Params>): boolean {
 /** A copy the caller cannot change afterwards. */
 const copyPatch = (patch: Partial<Params>): Partial<Params> => Object.fromEntries(Object.entries(patch).map(([k, v]) => [k, Array.isArray(v) ? [...v] : v])) as Partial<Params>;
 
-function checkSize(what: string, width: unknown, height: unknown) {
-  for (const [name, value] of [['width', width], ['height', height]] as const) {
-    if (typeof value !== 'number') throw new TypeError(`alchemy-ao: ${what} option '${name}' must be a number, got ${String(value)}`);
-    if (!Number.isInteger(value) || value < 1 || value > 16384) throw new RangeError(`alchemy-ao: ${what} option '${name}' = ${value} must be an integer in [1, 16384]`);
-  }
+/**
+ * Why 16 numbers cannot be a projection, or undefined: every entry finite and the matrix
+ * invertible (a 0-height canvas gives an infinite aspect and a matrix of determinant 0).
+ */
+export function projectionProblem(m: ArrayLike<number>): string | undefined {
+  for (let i = 0; i < 16; i++) if (typeof m[i] !== 'number' || !Number.isFinite(m[i])) return `entry ${i} is ${String(m[i])}, not a finite number`;
+  const det = mat4.determinant(m as unknown as mat4);
+  if (!Number.isFinite(det) || det === 0) return 'it is singular (determinant 0): no view position can be recovered from it (a canvas of height 0 gives such a matrix)';
+  return undefined;
 }
 
-/** Creates the AO-only mode for an app that renders its own frame; see the module comment. Throws TypeError or RangeError for bad options. */
+/**
+ * Creates the AO-only mode for an app that renders its own frame; see the module comment.
+ * Throws TypeError or RangeError for bad options (a size past the context's largest texture
+ * included, before anything is made), ContextLostError on a lost context; a create that fails
+ * deletes what it made.
+ */
 export function createAOOnly(gl: WebGL2RenderingContext, options: AOOnlyOptions): AOOnly {
-  checkSize('createAOOnly', options?.width, options?.height);
+  if (!gl || typeof gl.isContextLost !== 'function') throw new TypeError('alchemy-ao: createAOOnly needs a WebGL2RenderingContext');
+  const resources = createResources(gl);
+  checkFrameSize(gl, 'createAOOnly option', options?.width, options?.height);
   const encoding = options.normalEncoding ?? 'unit';
   if (encoding !== 'unit' && encoding !== 'signed') throw new RangeError(`alchemy-ao: createAOOnly option 'normalEncoding' = '${String(encoding)}' is not one of 'unit', 'signed'`);
   const depthEncoding = options.depthEncoding ?? 'hardware';
   if (depthEncoding !== 'hardware' && depthEncoding !== 'view-z') throw new RangeError(`alchemy-ao: createAOOnly option 'depthEncoding' = '${String(depthEncoding)}' is not one of 'hardware', 'view-z'`);
-  const resources = createResources(gl);
-  const targets = createTargets(gl, resources, AO_ONLY_TARGETS);
-  targets.resize(options.width, options.height);
-  const prepareFramebuffer = targets.framebuffer(['depth', 'normal']);
-  const triangle = createFullscreenTriangle(gl);
   const constants = { uToTexture: new Float32Array(8), uToView: new Float32Array(8) };
-  const prepare = createFullscreenPass<PrepareInputs>(gl, triangle, {
-    name: 'prepare-depth',
-    fragment: prepareFragment,
-    defines: ({ normal }) => ({ DEPTH_IS_VIEW_Z: depthEncoding === 'view-z', HAS_NORMALS: normal !== undefined, NORMALS_UNIT_ENCODED: encoding === 'unit' }),
-    uniforms: ({ depth, normal, projection }) => ({ uSourceDepth: depth, ...(normal ? { uSourceNormal: normal } : {}), uProjection: projection, ...projectionConstants(projection, constants) }),
+  const { value: parts, dispose } = buildOwned((own) => {
+    own(resources);
+    const targets = createTargets(gl, resources, AO_ONLY_TARGETS);
+    targets.resize(options.width, options.height);
+    const triangle = own(createFullscreenTriangle(gl));
+    return {
+      targets,
+      triangle,
+      prepareFramebuffer: targets.framebuffer(['depth', 'normal']),
+      scratch: resources.framebuffer(),
+      prepare: own(
+        createFullscreenPass<PrepareInputs>(gl, triangle, {
+          name: 'prepare-depth',
+          fragment: prepareFragment,
+          defines: ({ normal }) => ({ DEPTH_IS_VIEW_Z: depthEncoding === 'view-z', HAS_NORMALS: normal !== undefined, NORMALS_UNIT_ENCODED: encoding === 'unit' }),
+          uniforms: ({ depth, normal, projection }) => ({ uSourceDepth: depth, ...(normal ? { uSourceNormal: normal } : {}), uProjection: projection, ...projectionConstants(projection, constants) }),
+        }),
+      ),
+      obscurance: own(createObscuranceStage(gl, triangle, targets)),
+      temporal: own(createTemporalStage(gl, triangle, targets)),
+    };
   });
-  const obscurance = createObscuranceStage(gl, triangle, targets);
-  const temporal = createTemporalStage(gl, triangle, targets);
+  const { targets, prepareFramebuffer, scratch, prepare, obscurance, temporal } = parts;
+  const life = createLifecycle(gl, 'AOOnly', targets.textures.depth);
   const projection = mat4.create();
   const view = mat4.create();
   const defaults = defaultParams();
   let lastPatch: Partial<Params> | undefined;
   let params = defaults;
+  // The inputs checked last (textures, and the projection by value): checked again only when one
+  // changes or the size does, so a steady frame costs three comparisons.
+  let checkedDepth: unknown;
+  let checkedNormal: unknown;
+  const checkedProjection = new Float32Array(16).fill(NaN);
 
   return {
     get width() {
@@ -140,12 +169,29 @@ export function createAOOnly(gl: WebGL2RenderingContext, options: AOOnlyOptions)
       return targets.height;
     },
     render(inputs, patch = NO_PATCH) {
+      life.check('render');
       if (!inputs || !inputs.depth) throw new TypeError('alchemy-ao: AOOnly.render needs { depth, projection }');
       if (!inputs.projection || inputs.projection.length !== 16) throw new TypeError('alchemy-ao: AOOnly.render input \'projection\' must be 16 numbers (a column-major mat4)');
+      let changed = false;
+      for (let i = 0; i < 16; i++) if (inputs.projection[i] !== checkedProjection[i]) changed = true;
+      if (changed) {
+        const problem = projectionProblem(inputs.projection);
+        if (problem) throw new RangeError(`alchemy-ao: AOOnly.render input 'projection': ${problem}`);
+        for (let i = 0; i < 16; i++) checkedProjection[i] = inputs.projection[i]!;
+      }
+      if (inputs.depth !== checkedDepth) {
+        checkInputTexture(gl, scratch, targets.textures.depth, inputs.depth, depthEncoding === 'view-z' ? 'view-z' : 'depth', 'depth');
+        checkedDepth = inputs.depth;
+      }
+      if (inputs.normal !== undefined && inputs.normal !== checkedNormal) {
+        checkInputTexture(gl, scratch, targets.textures.depth, inputs.normal, 'normal', 'normal');
+        checkedNormal = inputs.normal;
+      }
       // The defaults with this patch, validated again only when a setting changed: compared by
       // value against a copy, so a patch changed in place is seen, and a steady one costs no
       // validation per frame.
       if (lastPatch === undefined || !samePatch(patch, lastPatch)) {
+        if (typeof patch !== 'object' || patch === null) throw new TypeError(`alchemy-ao: AOOnly.render settings must be an object (a patch over the defaults), got ${patch === null ? 'null' : typeof patch}`);
         // The pipeline's own settings do not apply here: their defaults are ignored, and a patch
         // that asks for one is refused.
         for (const name of PIPELINE_ONLY_NAMES) {
@@ -171,17 +217,22 @@ export function createAOOnly(gl: WebGL2RenderingContext, options: AOOnlyOptions)
       return ao;
     },
     resize(width, height) {
-      checkSize('AOOnly.resize', width, height);
-      targets.resize(width, height);
+      life.check('resize');
+      checkFrameSize(gl, 'AOOnly.resize', width, height);
+      // The inputs must now be of the new size: checked again at the next frame.
+      if (targets.resize(width, height)) checkedDepth = checkedNormal = undefined;
     },
-    resetHistory: () => temporal.reset(),
-    readTarget: (name) => targets.read(name),
+    resetHistory: () => {
+      life.check('resetHistory');
+      temporal.reset();
+    },
+    readTarget: (name) => {
+      life.check('readTarget');
+      if (typeof name !== 'string' || !(name in AO_ONLY_TARGETS)) throw new RangeError(`alchemy-ao: AOOnly.readTarget('${String(name)}'): no such target (targets: ${Object.keys(AO_ONLY_TARGETS).join(', ')})`);
+      return targets.read(name);
+    },
     dispose() {
-      temporal.dispose();
-      prepare.dispose();
-      obscurance.dispose();
-      triangle.dispose();
-      resources.dispose();
+      if (life.end()) dispose();
     },
   };
 }

@@ -7,6 +7,7 @@ export {
   schema,
   defaultParams,
   validateParam,
+  validateParams,
   withParams,
   paramNames,
   PIPELINE_ONLY_NAMES,
@@ -41,6 +42,7 @@ export { createFullscreenTriangle, type FullscreenTriangle } from './gl/fullscre
 export { createTargets, type Targets, type TargetSpec, type Rect, type TargetFormat } from './gl/targets.js';
 export { createResources, type Resources } from './gl/resources.js';
 export { MissingExtensionError, assertNoGlError, describeContext } from './gl/context.js';
+export { ContextLostError, DisposedError } from './gl/lifecycle.js';
 export { ShaderError } from './gl/program.js';
 export type { SamplerName } from './sampling/kernel.js';
 export { createRandom } from './sampling/prng.js';

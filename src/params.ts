@@ -392,11 +392,12 @@ export function validateParam(name: string, value: unknown): void {
       }
       return;
     case 'color':
-      if (!Array.isArray(value) || value.length !== 3 || value.some((c) => typeof c !== 'number' || Number.isNaN(c))) {
-        throw new TypeError(`alchemy-ao: option '${name}' must be an [r, g, b] array of numbers, got ${shown}`);
-      }
-      if (value.some((c: number) => c < 0 || c > 1)) {
-        throw new RangeError(`alchemy-ao: option '${name}' = ${shown} has a channel outside [0, 1]`);
+      // Indexed, not .some(): a sparse array's holes are skipped by .some() and would pass.
+      if (!Array.isArray(value) || value.length !== 3) throw new TypeError(`alchemy-ao: option '${name}' must be an [r, g, b] array of numbers, got ${shown}`);
+      for (let i = 0; i < 3; i++) {
+        const c: unknown = value[i];
+        if (typeof c !== 'number' || Number.isNaN(c)) throw new TypeError(`alchemy-ao: option '${name}' must be an [r, g, b] array of numbers, got ${shown} (channel ${i} is ${c === undefined ? 'missing' : String(c)})`);
+        if (c < 0 || c > 1) throw new RangeError(`alchemy-ao: option '${name}' = ${shown} has a channel outside [0, 1]`);
       }
       return;
   }
@@ -407,10 +408,54 @@ export function validateParam(name: string, value: unknown): void {
  * modified, so a rejected patch leaves the caller's settings (and the frame) as they were.
  */
 export function withParams(base: Params, patch: Partial<Params>): Params {
+  if (typeof patch !== 'object' || patch === null || Array.isArray(patch)) throw new TypeError(`alchemy-ao: withParams needs a patch object of settings, got ${patch === null ? 'null' : Array.isArray(patch) ? 'an array' : typeof patch}`);
   for (const [name, value] of Object.entries(patch)) validateParam(name, value);
   const next = { ...base, ...patch } as Params;
   for (const name of paramNames) {
     if (schema[name].kind === 'color') (next as Record<string, unknown>)[name] = [...(next[name] as number[])];
   }
   return next;
+}
+
+/**
+ * Checks a whole Params object (one an app built by hand rather than with withParams): every
+ * setting present and valid. Throws the first problem, naming the setting.
+ */
+export function validateParams(params: Params): void {
+  if (typeof params !== 'object' || params === null) throw new TypeError(`alchemy-ao: params must be an object of settings (defaultParams(), withParams()), got ${params === null ? 'null' : typeof params}`);
+  for (const name of paramNames) {
+    if (!(name in params)) throw new TypeError(`alchemy-ao: params lacks '${name}' (build it with withParams(defaultParams(), patch))`);
+    validateParam(name, params[name]);
+  }
+}
+
+/**
+ * Remembers the last Params object a renderer validated, field by field, so that a frame with the
+ * same settings costs a comparison (no allocation) and any change, in place or a new object, is
+ * validated before it reaches a shader.
+ */
+export function createParamsCheck(): (params: Params) => void {
+  const seen = {} as Record<ParamName, unknown>;
+  let valid = false;
+  return (params) => {
+    if (valid && typeof params === 'object' && params !== null) {
+      let same = true;
+      for (const name of paramNames) {
+        const a = params[name];
+        const b = seen[name];
+        if (Array.isArray(a)) {
+          if (!Array.isArray(b) || a[0] !== b[0] || a[1] !== b[1] || a[2] !== b[2] || a.length !== b.length) same = false;
+        } else if (a !== b) same = false;
+        if (!same) break;
+      }
+      if (same) return;
+    }
+    valid = false;
+    validateParams(params);
+    for (const name of paramNames) {
+      const value = params[name];
+      seen[name] = Array.isArray(value) ? [...value] : value;
+    }
+    valid = true;
+  };
 }

@@ -21,11 +21,12 @@
 import { mat4 } from 'gl-matrix';
 import { createFullscreenTriangle } from './gl/fullscreen.js';
 import type { GpuTimer } from './gl/timer.js';
+import { buildOwned, checkFrameSize, createLifecycle } from './gl/lifecycle.js';
 import { createResources } from './gl/resources.js';
 import { createConstantTexture, createTargets, type Rect, type TargetSpec } from './gl/targets.js';
 import { guardBandCamera, guardPixels, viewportRegion } from './guard-band.js';
 import { createObscuranceStage, OBSCURANCE_TARGETS } from './obscurance.js';
-import type { Params } from './params.js';
+import { createParamsCheck, type Params } from './params.js';
 import { createGBufferPass, objectsOf, type SceneInput } from './passes/gbuffer.js';
 import { createShadingPass } from './passes/shading.js';
 import { createTemporalStage, TEMPORAL_TARGETS } from './temporal.js';
@@ -79,10 +80,36 @@ export interface Pipeline {
   dispose(): void;
 }
 
+/**
+ * Creates the pipeline for a viewport of width x height. Throws RangeError for a size the context
+ * cannot hold (before anything is made), ContextLostError on a lost context, and
+ * MissingExtensionError without EXT_color_buffer_float; a create that fails deletes what it made.
+ */
 export function createPipeline(gl: WebGL2RenderingContext, width: number, height: number): Pipeline {
+  if (!gl || typeof gl.isContextLost !== 'function') throw new TypeError('alchemy-ao: createPipeline needs a WebGL2RenderingContext');
   const resources = createResources(gl);
-  const targets = createTargets(gl, resources, TARGETS);
-  targets.resize(width, height);
+  checkFrameSize(gl, 'createPipeline', width, height);
+  const { value: parts, dispose: disposeParts } = buildOwned((own) => {
+    own(resources);
+    const targets = createTargets(gl, resources, TARGETS);
+    targets.resize(width, height);
+    const triangle = own(createFullscreenTriangle(gl));
+    return {
+      targets,
+      gbufferFramebuffer: targets.framebuffer(['depth', 'normal', 'albedo'], 'zbuffer'),
+      gbufferMotionFramebuffer: targets.framebuffer(['depth', 'normal', 'albedo', 'motion'], 'zbuffer'),
+      gbuffer: own(createGBufferPass(gl)),
+      obscurance: own(createObscuranceStage(gl, triangle, targets)),
+      shading: own(createShadingPass(gl, triangle)),
+      temporal: own(createTemporalStage(gl, triangle, targets)),
+      // With AO off no AO or filter pass runs; the shading pass (and the AO debug views) read
+      // this 1 x 1 texture of obscurance 1 instead.
+      unoccluded: createConstantTexture(gl, resources, 255),
+    };
+  });
+  const { targets, gbufferFramebuffer, gbufferMotionFramebuffer, gbuffer, obscurance, shading, temporal, unoccluded } = parts;
+  const life = createLifecycle(gl, 'Pipeline', targets.textures.depth);
+  const checkParams = createParamsCheck();
   /** The viewport, and the band the targets reach past it on every side. */
   const viewport = { width, height };
   /** The default output, the canvas at the viewport's size: kept, so a frame builds none. */
@@ -92,13 +119,6 @@ export function createPipeline(gl: WebGL2RenderingContext, width: number, height
   const bandCamera: Camera = { view: mat4.create(), projection: mat4.create(), near: 0, far: 0 };
   const region: Rect = { x: 0, y: 0, width, height };
   const halfRegion: Rect = { x: 0, y: 0, width, height };
-  const gbufferFramebuffer = targets.framebuffer(['depth', 'normal', 'albedo'], 'zbuffer');
-  const gbufferMotionFramebuffer = targets.framebuffer(['depth', 'normal', 'albedo', 'motion'], 'zbuffer');
-  const triangle = createFullscreenTriangle(gl);
-  const gbuffer = createGBufferPass(gl);
-  const obscurance = createObscuranceStage(gl, triangle, targets);
-  const shading = createShadingPass(gl, triangle);
-  const temporal = createTemporalStage(gl, triangle, targets);
   /** Which target the last frame shaded with (undefined: none, AO off). */
   let shadedWith: TargetName | undefined;
   const into = (framebuffer: WebGLFramebuffer | null): Output => ({ framebuffer, width: targets.width, height: targets.height });
@@ -107,9 +127,10 @@ export function createPipeline(gl: WebGL2RenderingContext, width: number, height
     if ((TARGETS[name] as TargetSpec).scale !== 'half') return viewportRegion(region, guard, viewport.width, viewport.height);
     return viewportRegion(halfRegion, guard / 2, Math.ceil(viewport.width / 2), Math.ceil(viewport.height / 2));
   };
-  // With AO off no AO or filter pass runs; the shading pass (and the AO debug views) read this
-  // 1 x 1 texture of obscurance 1 instead.
-  const unoccluded = createConstantTexture(gl, resources, 255);
+  const readable = (name: unknown, operation: string): TargetName => {
+    if (typeof name !== 'string' || !(name in TARGETS) || name === 'zbuffer') throw new RangeError(`alchemy-ao: Pipeline.${operation}('${String(name)}'): no such colour target (targets: ${Object.keys(TARGETS).filter((n) => n !== 'zbuffer').join(', ')})`);
+    return name as TargetName;
+  };
   const noObscurance = { ao: unoccluded, raw: unoccluded };
 
   return {
@@ -129,14 +150,20 @@ export function createPipeline(gl: WebGL2RenderingContext, width: number, height
       return targets.textures.normal;
     },
     resize(w, h) {
+      life.check('resize');
+      checkFrameSize(gl, 'Pipeline.resize', w, h);
+      checkFrameSize(gl, 'Pipeline.resize (with its guard band)', w + 2 * guard, h + 2 * guard);
       targets.resize(w + 2 * guard, h + 2 * guard);
       viewport.width = canvas.width = w;
       viewport.height = canvas.height = h;
     },
     render(scene, viewCamera, params, output = canvas, timer) {
+      life.check('render');
+      checkParams(params);
       const t = targets.textures;
       const band = guardPixels(params.guardBand, viewport.height);
       if (band !== guard) {
+        checkFrameSize(gl, 'Pipeline.render (the guard band widens the targets)', viewport.width + 2 * band, viewport.height + 2 * band);
         targets.resize(viewport.width + 2 * band, viewport.height + 2 * band);
         guard = band;
       }
@@ -175,19 +202,23 @@ export function createPipeline(gl: WebGL2RenderingContext, width: number, height
         throw error;
       }
     },
-    resetHistory: () => temporal.reset(),
-    readTarget: (name) => targets.read(name, viewportOf(name)),
+    resetHistory: () => {
+      life.check('resetHistory');
+      temporal.reset();
+    },
+    readTarget: (name) => {
+      life.check('readTarget');
+      const target = readable(name, 'readTarget');
+      return targets.read(target as Exclude<TargetName, 'zbuffer'>, viewportOf(target));
+    },
     readObscurance() {
+      life.check('readObscurance');
       if (shadedWith) return targets.read(shadedWith, viewportOf(shadedWith));
       return new Float32Array(viewport.width * viewport.height * 4).fill(1);
     },
     dispose() {
-      temporal.dispose();
-      gbuffer.dispose();
-      obscurance.dispose();
-      shading.dispose();
-      triangle.dispose();
-      resources.dispose();
+      if (!life.end()) return;
+      disposeParts();
     },
   };
 }

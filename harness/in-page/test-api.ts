@@ -70,6 +70,29 @@ function loadingApi(app: App, canvas: HTMLCanvasElement) {
         window.Worker = NativeWorker;
       }
     },
+    /** Starts a load of every URL at once (as a user dropping file after file would); answers each result and the most parse workers alive at one time. */
+    loadAtOnce: async (urls: string[]) => {
+      const NativeWorker = window.Worker;
+      let live = 0;
+      let most = 0;
+      window.Worker = class extends NativeWorker {
+        constructor(script: string | URL, options?: WorkerOptions) {
+          super(script, options);
+          most = Math.max(most, ++live);
+        }
+        override terminate() {
+          live--;
+          super.terminate();
+        }
+      };
+      try {
+        const started = performance.now();
+        const results = await Promise.all(urls.map((url) => app.loadUrl(url)));
+        return { results, mostWorkers: most, liveWorkers: live, ms: performance.now() - started };
+      } finally {
+        window.Worker = NativeWorker;
+      }
+    },
     /** Fetches each URL into a File and drops them all on the canvas. */
     dropFiles: async (urls: string[]) => {
       const transfer = new DataTransfer();
@@ -362,6 +385,170 @@ function lifetimeApi(app: App, canvas: HTMLCanvasElement) {
       for (const d of [aoOnly, fresh, gbuffer, scene, resources]) d.dispose();
       assertNoGlError(gl, 'the AO-only renders');
       return { before, after, expected, refused, afterRefusal };
+    },
+    /**
+     * Careless and hostile calls to the public API, each caught: what each threw (its name and
+     * message, or 'no error'), with the GL error state after all of them and the live GL objects
+     * around twenty creates that fail half-way.
+     */
+    hostileInputs: () => {
+      const { gl } = app;
+      const outcome = (run: () => unknown): string => {
+        try {
+          run();
+          return 'no error';
+        } catch (error) {
+          return `${(error as Error).name}: ${(error as Error).message}`;
+        }
+      };
+      const texture = (setup: (t: WebGLTexture) => void) => {
+        const t = gl.createTexture()!;
+        gl.bindTexture(gl.TEXTURE_2D, t);
+        setup(t);
+        gl.bindTexture(gl.TEXTURE_2D, null);
+        return t;
+      };
+      const nearest = () => {
+        gl.texParameteri(gl.TEXTURE_2D, gl.TEXTURE_MIN_FILTER, gl.NEAREST);
+        gl.texParameteri(gl.TEXTURE_2D, gl.TEXTURE_MAG_FILTER, gl.NEAREST);
+      };
+      const depthOf = (size: number, filter: number = gl.NEAREST) => texture(() => {
+        gl.texStorage2D(gl.TEXTURE_2D, 1, gl.DEPTH_COMPONENT24, size, size);
+        gl.texParameteri(gl.TEXTURE_2D, gl.TEXTURE_MIN_FILTER, filter);
+        gl.texParameteri(gl.TEXTURE_2D, gl.TEXTURE_MAG_FILTER, filter);
+      });
+      const depth = depthOf(32);
+      const projection = app.camera().projection;
+      const ao = createAOOnly(gl, { width: 32, height: 32 });
+      const viewZ = createAOOnly(gl, { width: 32, height: 32, depthEncoding: 'view-z' });
+      const other = document.createElement('canvas').getContext('webgl2')!;
+      const foreign = other.createTexture()!;
+      other.bindTexture(other.TEXTURE_2D, foreign);
+      const deleted = depthOf(32);
+      gl.deleteTexture(deleted);
+      const zeroHeight = [...projection];
+      zeroHeight[0] = 0;
+      const max = gl.getParameter(gl.MAX_TEXTURE_SIZE) as number;
+      const pipeline = createPipeline(gl, 32, 32);
+      const scene = createGpuScene(gl, buildRoom());
+      const params = withParams(app.params, { guardBand: 0 });
+      const out: Record<string, string> = {
+        good: outcome(() => ao.render({ depth, projection })),
+        nanProjection: outcome(() => ao.render({ depth, projection: [...projection].map((v, i) => (i === 5 ? NaN : v)) })),
+        zeroHeightProjection: outcome(() => ao.render({ depth, projection: zeroHeight })),
+        zeroProjection: outcome(() => ao.render({ depth, projection: new Array(16).fill(0) })),
+        linearDepth: outcome(() => ao.render({ depth: depthOf(32, gl.LINEAR), projection })),
+        mipmapFilterDepth: outcome(() => ao.render({ depth: texture(() => gl.texStorage2D(gl.TEXTURE_2D, 1, gl.DEPTH_COMPONENT24, 32, 32)), projection })),
+        deletedDepth: outcome(() => ao.render({ depth: deleted, projection })),
+        foreignDepth: outcome(() => ao.render({ depth: foreign, projection })),
+        colourAsDepth: outcome(() => ao.render({ depth: texture(() => (gl.texStorage2D(gl.TEXTURE_2D, 1, gl.RGBA8, 32, 32), nearest())), projection })),
+        noStorageDepth: outcome(() => ao.render({ depth: texture(nearest), projection })),
+        otherSizeDepth: outcome(() => ao.render({ depth: depthOf(16), projection })),
+        integerViewZ: outcome(() => viewZ.render({ depth: texture(() => (gl.texStorage2D(gl.TEXTURE_2D, 1, gl.R32I, 32, 32), nearest())), projection })),
+        byteViewZ: outcome(() => viewZ.render({ depth: texture(() => (gl.texStorage2D(gl.TEXTURE_2D, 1, gl.R8, 32, 32), nearest())), projection })),
+        goodAfterBad: outcome(() => ao.render({ depth, projection })),
+        pipelineZero: outcome(() => createPipeline(gl, 0, 0)),
+        pipelineResizeZero: outcome(() => pipeline.resize(0, 0)),
+        aoOnlyTooLarge: outcome(() => createAOOnly(gl, { width: max * 2, height: 8 })),
+        aoOnlyResizeTooLarge: outcome(() => ao.resize(max + 1, 8)),
+        sizeAfterRefusedResize: `${ao.width} x ${ao.height}`,
+        techniqueFoo: outcome(() => pipeline.render(scene, app.camera(), { ...params, technique: 'foo' as never })),
+        samples100000: outcome(() => pipeline.render(scene, app.camera(), { ...params, samples: 100000 })),
+        nanRadius: outcome(() => pipeline.render(scene, app.camera(), { ...params, radius: NaN })),
+        missingSetting: outcome(() => pipeline.render(scene, app.camera(), { ...params, filter: undefined } as never)),
+        inPlaceChange: outcome(() => {
+          const mutable = { ...params };
+          pipeline.render(scene, app.camera(), mutable);
+          mutable.samples = 100000;
+          pipeline.render(scene, app.camera(), mutable);
+        }),
+        goodParams: outcome(() => pipeline.render(scene, app.camera(), params)),
+        readTargetNope: outcome(() => pipeline.readTarget('nope' as never)),
+        aoOnlyReadTargetNope: outcome(() => ao.readTarget('nope' as never)),
+        withParamsUndefined: outcome(() => withParams(app.params, undefined as never)),
+        sparseAmbient: outcome(() => withParams(app.params, { ambient: new Array(3) as never })),
+      };
+      const glError = gl.getError();
+      scene.dispose();
+      out.disposedScene = outcome(() => pipeline.render(scene, app.camera(), params));
+      pipeline.dispose();
+      ao.dispose();
+      out.pipelineRenderAfterDispose = outcome(() => pipeline.render(scene, app.camera(), params));
+      out.pipelineResizeAfterDispose = outcome(() => pipeline.resize(16, 16));
+      out.pipelineReadAfterDispose = outcome(() => pipeline.readTarget('depth'));
+      out.aoOnlyRenderAfterDispose = outcome(() => ao.render({ depth, projection }));
+      out.aoOnlyResizeAfterDispose = outcome(() => ao.resize(16, 16));
+      out.disposeTwice = outcome(() => (pipeline.dispose(), ao.dispose()));
+      viewZ.dispose();
+      gl.deleteTexture(depth);
+
+      // Twenty creates that fail after they have made textures and framebuffers: the k-th
+      // framebuffer completeness check reports INCOMPLETE_ATTACHMENT.
+      const before = glLive();
+      const proto = WebGL2RenderingContext.prototype;
+      const check = proto.checkFramebufferStatus;
+      const failures: string[] = [];
+      for (let k = 0; k < 20; k++) {
+        let calls = 0;
+        proto.checkFramebufferStatus = function (this: WebGL2RenderingContext, target: number) {
+          return calls++ === k % 6 ? this.FRAMEBUFFER_INCOMPLETE_ATTACHMENT : check.call(this, target);
+        };
+        try {
+          failures.push(outcome(() => (k % 2 === 0 ? createPipeline(gl, 32, 32) : createAOOnly(gl, { width: 32, height: 32 }))));
+        } finally {
+          proto.checkFramebufferStatus = check;
+        }
+      }
+      return { outcomes: out, glError, failures, before, afterFailures: glLive() };
+    },
+    /** Loses the context; every create and render of the package then throws ContextLostError, and so do objects made before the loss once it is restored. */
+    acrossContextLoss: async () => {
+      const { gl } = app;
+      const extension = gl.getExtension('WEBGL_lose_context')!;
+      const outcome = (run: () => unknown): string => {
+        try {
+          run();
+          return 'no error';
+        } catch (error) {
+          return `${(error as Error).name}: ${(error as Error).message}`;
+        }
+      };
+      const pipeline = createPipeline(gl, 32, 32);
+      const ao = createAOOnly(gl, { width: 32, height: 32 });
+      const room = buildRoom();
+      const scene = createGpuScene(gl, room);
+      const params = withParams(app.params, { guardBand: 0 });
+      const depth = gl.createTexture();
+      const event = (name: string) => new Promise((resolve) => canvas.addEventListener(name, resolve, { once: true }));
+      const lost = event('webglcontextlost');
+      extension.loseContext();
+      await lost;
+      const whileLost = {
+        createPipeline: outcome(() => createPipeline(gl, 32, 32)),
+        createAOOnly: outcome(() => createAOOnly(gl, { width: 32, height: 32 })),
+        createGpuScene: outcome(() => createGpuScene(gl, room)),
+        pipelineRender: outcome(() => pipeline.render(scene, app.camera(), params)),
+        pipelineResize: outcome(() => pipeline.resize(40, 40)),
+        aoOnlyRender: outcome(() => ao.render({ depth: depth!, projection: app.camera().projection })),
+      };
+      await new Promise((resolve) => setTimeout(resolve, 0));
+      const restored = event('webglcontextrestored');
+      extension.restoreContext();
+      await restored;
+      const afterRestore = {
+        pipelineRender: outcome(() => pipeline.render(scene, app.camera(), params)),
+        aoOnlyRender: outcome(() => ao.render({ depth: depth!, projection: app.camera().projection })),
+        freshPipeline: outcome(() => {
+          const fresh = createPipeline(gl, 32, 32);
+          const freshScene = createGpuScene(gl, room);
+          fresh.render(freshScene, app.camera(), params);
+          fresh.dispose();
+          freshScene.dispose();
+        }),
+      };
+      pipeline.dispose();
+      ao.dispose();
+      return { whileLost, afterRestore, glError: gl.getError() };
     },
     /** Loses the context through WEBGL_lose_context and waits until the app has rebuilt it. */
     loseAndRestoreContext: async () => {

@@ -2,6 +2,8 @@
  * Every GL object a module creates goes through a tracker, and the module's dispose() is one
  * call to the tracker's dispose(): nothing is listed twice by hand, so nothing is forgotten.
  */
+import { assertContext } from './lifecycle.js';
+
 /** Any object a context creates and deletes. */
 export type GlObject = WebGLTexture | WebGLFramebuffer | WebGLBuffer | WebGLVertexArrayObject | WebGLProgram | WebGLQuery;
 
@@ -32,8 +34,13 @@ function must<T>(object: T | null, what: string): T {
   return object;
 }
 
-/** Creates an empty record of GL objects for `gl`; everything made through it goes in its dispose(). */
+/**
+ * Creates an empty record of GL objects for `gl`; everything made through it goes in its
+ * dispose(). Every create of the package starts here, so on a lost context every create throws
+ * ContextLostError before it makes anything.
+ */
 export function createResources(gl: WebGL2RenderingContext): Resources {
+  assertContext(gl, 'create');
   const alive = new Map<GlObject, Kind>();
   const track = <T extends GlObject>(object: T, kind: Kind): T => {
     alive.set(object, kind);

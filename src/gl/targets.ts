@@ -4,6 +4,7 @@
  * whenever its attachments' storage changes.
  */
 import { requireExtension } from './context.js';
+import { checkFrameSize } from './lifecycle.js';
 import { FORMATS, type TargetFormat } from './formats.js';
 import { readTexture } from './readback.js';
 import type { Resources } from './resources.js';
@@ -166,14 +167,18 @@ export function createTargets<Name extends string>(
     },
     resize(w, h) {
       if (w === width && h === height) return false;
-      if (!(w >= 1 && h >= 1 && Number.isInteger(w) && Number.isInteger(h))) {
-        throw new RangeError(`alchemy-ao: target size must be positive integers, got ${w} x ${h}`);
-      }
+      checkFrameSize(gl, 'target', w, h);
       specifyStorage(gl, specs, textures, w, h);
+      try {
+        for (const { fbo, label } of framebuffers) checkComplete(gl, fbo, label);
+      } catch (error) {
+        // The size that failed is not kept: the targets go back to the last one that worked.
+        if (width > 0) specifyStorage(gl, specs, textures, width, height);
+        throw error;
+      }
       width = w;
       height = h;
       for (const name of names) sizes[name] = targetSize(specs[name], w, h);
-      for (const { fbo, label } of framebuffers) checkComplete(gl, fbo, label);
       return true;
     },
   };

@@ -4,6 +4,7 @@
  * and, for temporal accumulation, a motion vector per pixel: where the surface drawn there was on
  * screen one frame ago, through last frame's camera and each object's last model matrix.
  */
+import { DisposedError } from '../gl/lifecycle.js';
 import { mat3, mat4 } from 'gl-matrix';
 import { createProgramSlot } from '../gl/program.js';
 import { createResources } from '../gl/resources.js';
@@ -78,6 +79,7 @@ export function createGBufferPass(gl: WebGL2RenderingContext): Pass<GBufferInput
       // Both faces: open meshes (the room's walls, the teapot) are seen from behind.
       gl.disable(gl.CULL_FACE);
       for (const object of objectsOf(scene)) {
+        if (object.disposed) throw new DisposedError('GpuScene', 'render (drawn by the pipeline)');
         mat4.multiply(modelView, camera.view, object.model);
         mat3.normalFromMat4(normalMatrix, modelView);
         const previous = motion?.previousModel(object);

@@ -29,6 +29,8 @@ export interface GpuScene {
    */
   previousModel?: mat4;
   readonly draws: readonly Draw[];
+  /** True once dispose() ran: the pipeline refuses to draw it (DisposedError). */
+  readonly disposed: boolean;
   /** Deletes the buffers, vertex array and textures. */
   dispose(): void;
 }
@@ -96,5 +98,17 @@ export function createGpuScene(gl: WebGL2RenderingContext, mesh: MeshData, image
       diffuseMap: (material.diffuseMap && maps.get(material.diffuseMap)) || white,
     };
   });
-  return { mesh, model, draws, dispose: () => resources.dispose() };
+  let disposed = false;
+  return {
+    mesh,
+    model,
+    draws,
+    get disposed() {
+      return disposed;
+    },
+    dispose() {
+      disposed = true;
+      resources.dispose();
+    },
+  };
 }

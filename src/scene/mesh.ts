@@ -173,6 +173,36 @@ export interface MeshArrays {
   name?: string;
 }
 
+/** The default material with an app's fields over it, each checked (a colour of three numbers in [0, 1], numbers >= 0, a string map). */
+function checkedMaterial(name: string, material: Partial<MaterialData> | undefined): MaterialData {
+  const out = defaultMaterial(name);
+  if (material === undefined) return out;
+  const where = `alchemy-ao: meshFromArrays '${name}': material`;
+  if (typeof material !== 'object' || material === null) throw new TypeError(`${where} must be an object, got ${material === null ? 'null' : typeof material}`);
+  const known = ['name', 'diffuse', 'specular', 'shininess', 'diffuseMap'];
+  for (const key of Object.keys(material)) if (!known.includes(key)) throw new TypeError(`${where} has no field '${key}' (fields: ${known.join(', ')})`);
+  const { diffuse, specular, shininess, diffuseMap } = material;
+  if (material.name !== undefined) {
+    if (typeof material.name !== 'string') throw new TypeError(`${where}.name must be a string`);
+    out.name = material.name;
+  }
+  if (diffuse !== undefined) {
+    if (!Array.isArray(diffuse) || diffuse.length !== 3) throw new TypeError(`${where}.diffuse must be [r, g, b]`);
+    for (let c = 0; c < 3; c++) if (typeof diffuse[c] !== 'number' || !(diffuse[c]! >= 0 && diffuse[c]! <= 1)) throw new RangeError(`${where}.diffuse[${c}] = ${String(diffuse[c])} must be a number in [0, 1]`);
+    out.diffuse = [diffuse[0]!, diffuse[1]!, diffuse[2]!];
+  }
+  for (const [key, value] of [['specular', specular], ['shininess', shininess]] as const) {
+    if (value === undefined) continue;
+    if (typeof value !== 'number' || !Number.isFinite(value) || value < 0) throw new RangeError(`${where}.${key} = ${String(value)} must be a finite number >= 0`);
+    out[key] = value;
+  }
+  if (diffuseMap !== undefined) {
+    if (typeof diffuseMap !== 'string') throw new TypeError(`${where}.diffuseMap must be a string (the name in the ImageMap)`);
+    out.diffuseMap = diffuseMap;
+  }
+  return out;
+}
+
 /**
  * Mesh data from plain arrays, checked: a wrong length is a TypeError, an index out of range or
  * a non-finite coordinate a RangeError, each naming the array and the position.
@@ -184,10 +214,17 @@ export function meshFromArrays(arrays: MeshArrays): MeshData {
   const bad = positions.findIndex((v) => !Number.isFinite(v));
   if (bad >= 0) throw new RangeError(`alchemy-ao: meshFromArrays '${name}': positions[${bad}] is ${positions[bad]}`);
   const vertexCount = positions.length / 3;
-  const indices = arrays.indices ? Uint32Array.from(arrays.indices) : Uint32Array.from({ length: vertexCount }, (_, i) => i);
-  if (indices.length % 3 !== 0) throw new TypeError(`alchemy-ao: meshFromArrays '${name}': indices must hold 3 per triangle, got ${indices.length}`);
-  const outOfRange = indices.findIndex((i) => i >= vertexCount);
-  if (outOfRange >= 0) throw new RangeError(`alchemy-ao: meshFromArrays '${name}': indices[${outOfRange}] = ${indices[outOfRange]} but there are ${vertexCount} vertices`);
+  // Checked as given, before the Uint32 copy: the copy would turn -1 into 4294967295, 1.9 into
+  // 1, NaN into 0 and 2^32 + 2 into 2, and a wrong index would pass as another.
+  const given = arrays.indices;
+  if (given) {
+    if (given.length % 3 !== 0) throw new TypeError(`alchemy-ao: meshFromArrays '${name}': indices must hold 3 per triangle, got ${given.length}`);
+    for (let k = 0; k < given.length; k++) {
+      const i = given[k];
+      if (typeof i !== 'number' || !Number.isInteger(i) || i < 0 || i >= vertexCount) throw new RangeError(`alchemy-ao: meshFromArrays '${name}': indices[${k}] = ${String(i)} is not a vertex index (an integer in [0, ${vertexCount - 1}])`);
+    }
+  }
+  const indices = given ? Uint32Array.from(given) : Uint32Array.from({ length: vertexCount }, (_, i) => i);
   const check = (array: ArrayLike<number> | undefined, size: number, what: string) => {
     if (array && array.length !== vertexCount * size) throw new TypeError(`alchemy-ao: meshFromArrays '${name}': ${what} must hold ${size} numbers per vertex (${vertexCount * size}), got ${array.length}`);
   };
@@ -202,7 +239,7 @@ export function meshFromArrays(arrays: MeshArrays): MeshData {
     normals,
     uvs: arrays.uvs ? Float32Array.from(arrays.uvs) : new Float32Array(vertexCount * 2),
     groups,
-    materials: [{ ...defaultMaterial(name), ...arrays.material }],
+    materials: [checkedMaterial(name, arrays.material)],
     bounds: computeBounds(positions),
     warnings: filled > 0 && arrays.normals ? [`${name}: computed normals for ${filled} of ${vertexCount} vertices`] : [],
   };

@@ -106,7 +106,81 @@ describe('safety', () => {
   });
 });
 
+describe('careless and hostile callers', () => {
+  it('every bad input the app hands over throws a named error where it is cheap to check, and a good frame follows', async () => {
+    const demo = await session.open({}, undefined, (p) => p.evaluateOnNewDocument(installGlCounter).then(() => undefined));
+    const { outcomes: o, glError, failures, before, afterFailures } = await demo.call<{ outcomes: Record<string, string>; glError: number; failures: string[]; before: GlLive; afterFailures: GlLive }>('hostileInputs');
+    expect(o.good).toBe('no error');
+    expect(o.nanProjection).toMatch(/^RangeError: .*input 'projection': entry 5 is NaN/);
+    expect(o.zeroHeightProjection).toMatch(/^RangeError: .*'projection': it is singular/);
+    expect(o.zeroProjection).toMatch(/^RangeError: .*'projection': it is singular/);
+    expect(o.linearDepth).toMatch(/^TypeError: .*input 'depth': is LINEAR-filtered/);
+    expect(o.mipmapFilterDepth).toMatch(/^TypeError: .*'depth': has a mipmap minification filter/);
+    expect(o.deletedDepth).toMatch(/^TypeError: .*'depth': is not a live texture of this context/);
+    expect(o.foreignDepth).toMatch(/^TypeError: .*'depth': is not a live texture of this context/);
+    expect(o.colourAsDepth).toMatch(/^TypeError: .*'depth': not a format .*expected a depth texture/);
+    expect(o.noStorageDepth).toMatch(/^TypeError: .*'depth': (not a format|it has no storage)/);
+    expect(o.otherSizeDepth).toMatch(/^TypeError: .*'depth': its size is not the size the AO was created or resized to/);
+    expect(o.integerViewZ).toMatch(/^TypeError: .*'depth': is an integer texture/);
+    expect(o.byteViewZ).toMatch(/^TypeError: .*'depth': must be a float texture/);
+    expect(o.goodAfterBad).toBe('no error');
+    expect(o.pipelineZero).toMatch(/^RangeError: .*createPipeline width = 0 must be a whole number of pixels/);
+    expect(o.pipelineResizeZero).toMatch(/^RangeError: .*Pipeline\.resize width = 0/);
+    expect(o.aoOnlyTooLarge).toMatch(/^RangeError: .*width = \d+ is larger than this context's largest texture \(\d+ pixels\)/);
+    expect(o.aoOnlyResizeTooLarge).toMatch(/^RangeError: .*AOOnly\.resize width = \d+ is larger than/);
+    expect(o.sizeAfterRefusedResize).toBe('32 x 32');
+    expect(o.techniqueFoo).toMatch(/^RangeError: .*'technique' = 'foo' is not one of/);
+    expect(o.samples100000).toMatch(/^RangeError: .*'samples' = 100000 is outside/);
+    expect(o.nanRadius).toMatch(/^TypeError: .*'radius' must be a number, got NaN/);
+    expect(o.missingSetting).toMatch(/^TypeError: .*'filter'/);
+    expect(o.inPlaceChange).toMatch(/^RangeError: .*'samples' = 100000/);
+    expect(o.goodParams).toBe('no error');
+    expect(o.readTargetNope).toMatch(/^RangeError: .*Pipeline\.readTarget\('nope'\): no such colour target \(targets: depth, normal/);
+    expect(o.aoOnlyReadTargetNope).toMatch(/^RangeError: .*AOOnly\.readTarget\('nope'\)/);
+    expect(o.withParamsUndefined).toMatch(/^TypeError: .*withParams needs a patch object of settings, got undefined/);
+    expect(o.sparseAmbient).toMatch(/^TypeError: .*'ambient' must be an \[r, g, b\] array of numbers.*channel 0 is missing/);
+    expect(glError).toBe(0);
+    expect(o.disposedScene).toMatch(/^DisposedError: .*GpuScene/);
+    for (const key of ['pipelineRenderAfterDispose', 'pipelineResizeAfterDispose', 'pipelineReadAfterDispose', 'aoOnlyRenderAfterDispose', 'aoOnlyResizeAfterDispose']) expect(o[key], key).toMatch(/^DisposedError: alchemy-ao: (Pipeline|AOOnly)\.\w+\(\) after (Pipeline|AOOnly)\.dispose\(\)/);
+    expect(o.disposeTwice).toBe('no error');
+    // Twenty creates that failed half-way left nothing behind.
+    expect(failures.every((f) => /framebuffer \[.*\] is not complete: INCOMPLETE_ATTACHMENT/.test(f)), failures.join('\n')).toBe(true);
+    expect(afterFailures).toEqual(before);
+  });
+
+  it('while the context is lost every create and render throws ContextLostError, and so do objects made before it, once restored', async () => {
+    const demo = await session.open();
+    const { whileLost, afterRestore, glError } = await demo.call<{ whileLost: Record<string, string>; afterRestore: Record<string, string>; glError: number }>('acrossContextLoss');
+    for (const [key, outcome] of Object.entries(whileLost)) expect(outcome, key).toMatch(/^ContextLostError: alchemy-ao: .*the WebGL context is lost/);
+    expect(afterRestore.pipelineRender).toMatch(/^ContextLostError: .*Pipeline\.render: this Pipeline was made before the context was lost and restored/);
+    expect(afterRestore.aoOnlyRender).toMatch(/^ContextLostError: .*AOOnly\.render: this AOOnly was made before/);
+    expect(afterRestore.freshPipeline).toBe('no error');
+    expect(glError).toBe(0);
+    demo.problems.errors = demo.problems.errors.filter((e) => !/context/i.test(e));
+  });
+});
+
 describe('bad input in the browser', () => {
+  it('a PLY element with rows but no properties is a ModelError from the parse worker within a second, the scene kept', async () => {
+    const demo = await session.open();
+    const before = await demo.call<string>('sceneLabel');
+    const { results, ms, liveWorkers } = await demo.call<{ results: boolean[]; ms: number; liveWorkers: number }>('loadAtOnce', ['/tests/fixtures/pad-element.ply']);
+    expect(results).toEqual([false]);
+    expect(ms).toBeLessThan(1000);
+    expect(liveWorkers).toBe(0);
+    expect((await demo.call<string[]>('messages')).join('\n')).toMatch(/error: pad-element\.ply:7: element 'pad' has a bad count '1e300' \(still showing /);
+    expect(await demo.call<string>('sceneLabel')).toBe(before);
+  });
+  it('a load started while another parses abandons it: one parse worker at a time, the last model shown', async () => {
+    const demo = await session.open();
+    const { results, mostWorkers, liveWorkers } = await demo.call<{ results: boolean[]; mostWorkers: number; liveWorkers: number }>('loadAtOnce', ['/tests/fixtures/box-binary.ply', '/tests/fixtures/box-binary.ply', '/tests/fixtures/box-binary.ply']);
+    expect(results).toEqual([false, false, true]);
+    expect(mostWorkers).toBe(1);
+    expect(liveWorkers).toBe(0);
+    expect((await demo.call<string[]>('messages')).join('\n')).not.toMatch(/abandoned/);
+    // The abandoned loads' fetches were cancelled on purpose.
+    demo.problems.errors = demo.problems.errors.filter((e) => !/requestfailed: .*box-binary\.ply/.test(e));
+  });
   it('a missing texture becomes the material colour, with a warning that names it', async () => {
     const demo = await session.open();
     expect(await demo.call('loadUrl', '/tests/fixtures/missing-texture.obj')).toBe(true);
