@@ -39,13 +39,30 @@ export const UNNAMED_MATERIAL = '__alchemy_ao_default__';
 export const materialToken = (i: number) => `alchemy_ao_material_${i}`;
 const TOKEN = /^alchemy_ao_material_(\d+)$/;
 
+/**
+ * A material name as `newmtl` and `usemtl` give it: the rest of the line after the keyword, with
+ * spaces and tabs (only) trimmed. One rule on both sides, so a name with any other character in
+ * it (U+2028, which JavaScript's regular expressions and trim() take for a line end, a
+ * no-break space, two spaces in a row) names the same material in the OBJ and in the MTL.
+ */
+const MATERIAL_LINE = { newmtl: /^[ \t]*newmtl(?:[ \t]+([^\r\n]*?))?[ \t]*\r?$/, usemtl: /^[ \t]*usemtl(?:[ \t]+([^\r\n]*?))?[ \t]*\r?$/ };
+function materialName(line: string, keyword: 'newmtl' | 'usemtl'): string | undefined {
+  const m = MATERIAL_LINE[keyword].exec(line);
+  return m ? (m[1] ?? '') : undefined;
+}
+
 /** Rewrites `newmtl` names to tokens (so any name a user can write is safe in the loader), and returns the names by token. */
 function tokenizeMaterials(source: string): { text: string; names: string[] } {
   const names: string[] = [];
-  const text = source.replace(/^([ \t]*newmtl[ \t]+)(.*?)[ \t]*$/gm, (_line, head: string, name: string) => {
-    names.push(name);
-    return `${head}${materialToken(names.length - 1)}`;
-  });
+  const text = source
+    .split('\n')
+    .map((line) => {
+      const name = materialName(line, 'newmtl');
+      if (name === undefined || name === '') return line;
+      names.push(name);
+      return `newmtl ${materialToken(names.length - 1)}${line.endsWith('\r') ? '\r' : ''}`;
+    })
+    .join('\n');
   return { text, names };
 }
 
@@ -75,7 +92,7 @@ function resolveIndex(field: string, count: number, file: string, line: number, 
   const index = Number(field);
   const absolute = index < 0 ? count + index + 1 : index;
   if (index === 0 || absolute < 1 || absolute > count) {
-    throw new ModelError(file, line, `face ${what} index ${field} is out of range (${count} ${what}s defined so far)`);
+    throw new ModelError(file, line, `face ${what} index ${field} is out of range (${count} ${what === 'vertex' ? 'vertices' : `${what}s`} defined so far)`);
   }
   return absolute;
 }
@@ -93,10 +110,12 @@ export function prepareObj(source: string, file: string): PreparedObj {
   let sawMaterial = false;
   let facesWithoutMaterial = false;
   const materials: string[] = [];
+  // A Map, not indexOf: a file with 10^5 distinct names must not take 10^10 comparisons.
+  const tokens = new Map<string, string>();
   const tokenOf = (name: string) => {
-    let i = materials.indexOf(name);
-    if (i < 0) i = materials.push(name) - 1;
-    return materialToken(i);
+    let token = tokens.get(name);
+    if (token === undefined) tokens.set(name, (token = materialToken(materials.push(name) - 1)));
+    return token;
   };
   for (let i = 0; i < lines.length; i++) {
     const lineNo = i + 1;
@@ -134,7 +153,7 @@ export function prepareObj(source: string, file: string): PreparedObj {
       }
       case 'usemtl':
         sawMaterial = true;
-        out.push(`usemtl ${tokenOf(fields.join(' ') || UNNAMED_MATERIAL)}`);
+        out.push(`usemtl ${tokenOf(materialName(lines[i]!, 'usemtl') || UNNAMED_MATERIAL)}`);
         break;
       case 'mtllib':
         if (fields.length === 0) throw new ModelError(file, lineNo, 'mtllib names no file');

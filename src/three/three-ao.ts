@@ -41,7 +41,7 @@ import {
   type Side,
   type WebGLRenderer,
 } from 'three';
-import { createAOOnly, type AOOnly, type PresetName } from 'alchemy-ao';
+import { createAOOnly, DisposedError, type AOOnly, type PresetName } from 'alchemy-ao';
 import { IndirectPatcher, type IndirectUniforms } from './indirect.js';
 import { createConfiguration, type AOConfiguration, type Configuration } from './settings.js';
 import { webglTextureOf } from './webgl-texture.js';
@@ -146,6 +146,7 @@ export class ThreeAO {
 
   /** Resizes the pre-pass and the AO targets (drawing-buffer pixels); does nothing when unchanged. */
   setSize(width: number, height: number): void {
+    if (this.disposed) throw new DisposedError('AlchemyAOPass', 'setSize');
     const [w, h] = checkSize(width, height, 'setSize');
     if (w === this.prepass.width && h === this.prepass.height) return;
     this.prepass.setSize(w, h);
@@ -158,7 +159,7 @@ export class ThreeAO {
    * three re-creates its own objects and this its passes.
    */
   render(target: WebGLRenderTarget | null, clear = true): void {
-    if (this.disposed) throw new Error('alchemy-ao/three: render after dispose');
+    if (this.disposed) throw new DisposedError('AlchemyAOPass', 'render');
     const { renderer, configuration: c } = this;
     const gl = renderer.getContext();
     if (gl.isContextLost()) return;

@@ -87,7 +87,7 @@ describe('OBJ through webgl-obj-loader', () => {
     it('an index out of range', () => {
       const error = errorOf(() => parse('v 0 0 0\nv 1 0 0\nv 0 1 0\n# comment\nf 1 2 9\n'));
       expect([error.file, error.line]).toEqual(['test.obj', 5]);
-      expect(error.message).toMatch(/^test\.obj:5: face vertex index 9 is out of range \(3 vertexs? defined so far\)/);
+      expect(error.message).toMatch(/^test\.obj:5: face vertex index 9 is out of range \(3 vertices defined so far\)/);
       expect(errorOf(() => parse('v 0 0 0\nf 0 1 1\n')).line).toBe(2);
       expect(errorOf(() => parse('v 0 0 0\nf -2 1 1\n')).line).toBe(2);
     });
@@ -163,7 +163,15 @@ describe.skipIf(!shared || !existsSync(sharedFile('sibenik')))('shared model: Si
 
 describe('names and shapes a user can write', () => {
   const quad = 'v 0 0 0\nv 1 0 0\nv 1 1 0\nv 0 1 0\n';
-  it.each(['constructor', '__proto__', 'toString', 'hasOwnProperty', 'valueOf', 'a b'])('loads a material named %j, with its MTL colour', (name) => {
+  it('interns 100,000 distinct material names in linear time', () => {
+    const names = Array.from({ length: 100_000 }, (_, i) => `m${i}`);
+    const obj = `${quad}${names.map((n) => `usemtl ${n}\nf 1 2 3\n`).join('')}`;
+    const started = performance.now();
+    const mesh = parseObj({ obj, objFile: 'many.obj' });
+    expect(mesh.groups.length).toBe(100_000);
+    expect(performance.now() - started).toBeLessThan(5_000);
+  });
+  it.each(['constructor', '__proto__', 'toString', 'hasOwnProperty', 'valueOf', 'a b', 'a\u2028b', 'a  b', 'a\u00a0b', 'a\u2029b'])('loads a material named %j, with its MTL colour', (name) => {
     const mesh = parseObj({ obj: `mtllib m.mtl\n${quad}usemtl ${name}\nf 1 2 3\nusemtl plain\nf 1 3 4\n`, objFile: 'names.obj', mtl: [{ text: `newmtl ${name}\nKd 1 0 0\nnewmtl plain\nKd 0 0 1\n`, file: 'm.mtl' }] });
     expect(mesh.materials.map((m) => m.name)).toEqual([name, 'plain']);
     expect(mesh.materials[0]!.diffuse).toEqual([1, 0, 0]);
