@@ -6,7 +6,11 @@
 import { createResources } from './resources.js';
 import vertex from '../../shaders/fullscreen.vert.glsl?raw';
 
-export { vertex as fullscreenVertex };
+/**
+ * The vertex shader's source. A const of type string, not a re-export of the `?raw` import, so
+ * the published declarations name no `.glsl?raw` module (an app's compiler cannot resolve one).
+ */
+export const fullscreenVertex: string = vertex;
 
 export interface FullscreenTriangle {
   /** Draws the triangle with whatever program and framebuffer are bound. */

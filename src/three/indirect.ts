@@ -12,13 +12,25 @@
  */
 import { REVISION, ShaderChunk, type IUniform, type Material, type Object3D, type Texture, type WebGLProgramParametersWithUniforms, type WebGLRenderer } from 'three';
 
-/** The uniforms every patched material shares (one object each, so a new value reaches all of them). */
+/** The uniforms every patched material reads. */
 export interface IndirectUniforms {
   /** The obscurance, full frame size, r = A. */
   alchemyAOMap: IUniform<Texture | null>;
   /** Window x from which on no AO applies (the split display mode); -1 = none anywhere, so a patched material drawn by any other render is unoccluded. */
   alchemyAOSplit: IUniform<number>;
 }
+
+/** No AO anywhere: what the split uniform holds between a pass's renders. */
+export const NOWHERE = -1;
+
+/**
+ * One pair of uniform objects for every patched material of every pass. three keeps the uniforms
+ * a program was first compiled with and reuses that program for a material whose cache key comes
+ * back (a mode switched back, a pass disposed and made again): had each pass its own objects, the
+ * program would read the first pass's texture for ever. Each pass writes its obscurance here just
+ * before it draws and clears it after (`IndirectPatcher.draw`).
+ */
+const SHARED: IndirectUniforms = { alchemyAOMap: { value: null }, alchemyAOSplit: { value: NOWHERE } };
 
 const AO_LINE = /^([ \t]*)float\s+ambientOcclusion\s*=\s*([^;]+);/m;
 const GUARD = /#ifdef\s+USE_AOMAP/;
@@ -61,21 +73,36 @@ interface Original {
   own: { onBeforeCompile: boolean; customProgramCacheKey: boolean };
 }
 
+/** A material's patch, shared by every pass that wants it patched: removed when the last lets go. */
+interface Patch {
+  original: Original;
+  owners: Set<IndirectPatcher>;
+}
+
+/** Which materials carry the patch, across all passes of this copy of the package. */
+const PATCHES = new WeakMap<Material, Patch>();
+
+/** The uniforms three keeps for `material` in `renderer` (those of its current program), if it has drawn it. */
+function keptUniforms(renderer: WebGLRenderer, material: Material): Record<string, unknown> | undefined {
+  return (renderer.properties.get(material) as { uniforms?: Record<string, unknown> }).uniforms;
+}
+
 /**
  * Patches and unpatches materials. A patched material keeps the app's own onBeforeCompile (run
- * first) and program cache key (extended), and gets both back when unpatched.
+ * first) and program cache key (extended), and gets both back when the last pass that wants it
+ * patched lets go (a mode switch, dispose). Nothing of the patch outlives that.
  */
 export class IndirectPatcher {
-  private readonly patched = new Map<Material, Original>();
+  private readonly mine = new Set<Material>();
   /** The materials this frame wants patched: kept between frames, so update allocates nothing once the scene is steady. */
   private readonly wanted = new Set<Material>();
   private readonly chunk: string;
 
-  constructor(readonly uniforms: IndirectUniforms) {
+  constructor(private readonly renderer: WebGLRenderer) {
     this.chunk = patchAomapChunk(ShaderChunk.aomap_fragment);
   }
 
-  /** Patches the lit materials of `scene`'s meshes (transparent ones only when `transparent`), and unpatches the ones that no longer qualify. */
+  /** Patches the lit materials of `scene`'s meshes (transparent ones only when `transparent`), and lets go of the ones that no longer qualify. */
   update(scene: Object3D, transparent: boolean): void {
     const { wanted } = this;
     wanted.clear();
@@ -88,51 +115,90 @@ export class IndirectPatcher {
       if (Array.isArray(material)) for (const m of material) want(m);
       else want(material);
     });
-    // Deleting the entry being visited is safe in a Map's iteration.
-    for (const material of this.patched.keys()) if (!wanted.has(material)) this.unpatch(material);
-    for (const material of wanted) if (!this.patched.has(material)) this.patch(material);
+    // Deleting the entry being visited is safe in a Set's iteration.
+    for (const material of this.mine) if (!wanted.has(material)) this.release(material);
+    for (const material of wanted) if (!this.mine.has(material)) this.acquire(material);
   }
 
-  /** How many materials carry the patch now. */
+  /** Runs `render` with `texture` as the obscurance of every patched material, applied left of window x `split`. */
+  draw(texture: Texture, split: number, render: () => void): void {
+    SHARED.alchemyAOMap.value = texture;
+    SHARED.alchemyAOSplit.value = split;
+    try {
+      render();
+    } finally {
+      SHARED.alchemyAOSplit.value = NOWHERE;
+      SHARED.alchemyAOMap.value = null;
+    }
+  }
+
+  /** How many materials this patcher holds patched now. */
   get size(): number {
-    return this.patched.size;
+    return this.mine.size;
   }
 
-  /** Gives every patched material its own shader back. */
+  /** Lets go of every material (each gets its own shader back once no other pass holds it). */
   clear(): void {
-    for (const material of this.patched.keys()) this.unpatch(material);
+    for (const material of this.mine) this.release(material);
   }
 
-  private patch(material: Material): void {
-    const has = (key: string) => Object.prototype.hasOwnProperty.call(material, key);
-    const original: Original = {
-      onBeforeCompile: material.onBeforeCompile,
-      customProgramCacheKey: material.customProgramCacheKey,
-      own: { onBeforeCompile: has('onBeforeCompile'), customProgramCacheKey: has('customProgramCacheKey') },
-    };
-    const { chunk, uniforms } = this;
-    material.onBeforeCompile = function (this: Material, shader: WebGLProgramParametersWithUniforms, renderer: WebGLRenderer) {
-      original.onBeforeCompile.call(this, shader, renderer);
-      if (!shader.fragmentShader.includes('#include <aomap_fragment>')) return;
-      shader.uniforms.alchemyAOMap = uniforms.alchemyAOMap;
-      shader.uniforms.alchemyAOSplit = uniforms.alchemyAOSplit;
-      shader.fragmentShader = DECLARATIONS + shader.fragmentShader.replace('#include <aomap_fragment>', chunk);
-    };
-    material.customProgramCacheKey = function (this: Material) {
-      return `${original.customProgramCacheKey.call(this)}|alchemy-ao indirect`;
-    };
-    material.needsUpdate = true;
-    this.patched.set(material, original);
+  private acquire(material: Material): void {
+    let patch = PATCHES.get(material);
+    if (!patch) {
+      patch = { original: install(material, this.chunk), owners: new Set() };
+      PATCHES.set(material, patch);
+      // three reuses a program it compiled for this material before (this cache key, an earlier
+      // patch) with the uniforms of whatever program it compiled last: put ours there too, so the
+      // reused program finds them.
+      const kept = keptUniforms(this.renderer, material);
+      if (kept) Object.assign(kept, SHARED);
+    }
+    patch.owners.add(this);
+    this.mine.add(material);
   }
 
-  private unpatch(material: Material): void {
-    const original = this.patched.get(material)!;
-    const m = material as unknown as Record<string, unknown>;
-    if (original.own.onBeforeCompile) material.onBeforeCompile = original.onBeforeCompile;
-    else delete m.onBeforeCompile;
-    if (original.own.customProgramCacheKey) material.customProgramCacheKey = original.customProgramCacheKey;
-    else delete m.customProgramCacheKey;
-    material.needsUpdate = true;
-    this.patched.delete(material);
+  private release(material: Material): void {
+    this.mine.delete(material);
+    const patch = PATCHES.get(material);
+    if (!patch) return;
+    patch.owners.delete(this);
+    if (patch.owners.size > 0) return;
+    PATCHES.delete(material);
+    uninstall(material, patch.original);
+    const kept = keptUniforms(this.renderer, material);
+    if (kept) {
+      delete kept.alchemyAOMap;
+      delete kept.alchemyAOSplit;
+    }
   }
+}
+
+function install(material: Material, chunk: string): Original {
+  const has = (key: string) => Object.prototype.hasOwnProperty.call(material, key);
+  const original: Original = {
+    onBeforeCompile: material.onBeforeCompile,
+    customProgramCacheKey: material.customProgramCacheKey,
+    own: { onBeforeCompile: has('onBeforeCompile'), customProgramCacheKey: has('customProgramCacheKey') },
+  };
+  material.onBeforeCompile = function (this: Material, shader: WebGLProgramParametersWithUniforms, renderer: WebGLRenderer) {
+    original.onBeforeCompile.call(this, shader, renderer);
+    if (!shader.fragmentShader.includes('#include <aomap_fragment>')) return;
+    shader.uniforms.alchemyAOMap = SHARED.alchemyAOMap;
+    shader.uniforms.alchemyAOSplit = SHARED.alchemyAOSplit;
+    shader.fragmentShader = DECLARATIONS + shader.fragmentShader.replace('#include <aomap_fragment>', chunk);
+  };
+  material.customProgramCacheKey = function (this: Material) {
+    return `${original.customProgramCacheKey.call(this)}|alchemy-ao indirect`;
+  };
+  material.needsUpdate = true;
+  return original;
+}
+
+function uninstall(material: Material, original: Original): void {
+  const m = material as unknown as Record<string, unknown>;
+  if (original.own.onBeforeCompile) material.onBeforeCompile = original.onBeforeCompile;
+  else delete m.onBeforeCompile;
+  if (original.own.customProgramCacheKey) material.customProgramCacheKey = original.customProgramCacheKey;
+  else delete m.customProgramCacheKey;
+  material.needsUpdate = true;
 }

@@ -42,7 +42,7 @@ import {
   type WebGLRenderer,
 } from 'three';
 import { createAOOnly, DisposedError, type AOOnly, type PresetName } from 'alchemy-ao';
-import { IndirectPatcher, type IndirectUniforms } from './indirect.js';
+import { IndirectPatcher, NOWHERE, type IndirectUniforms } from './indirect.js';
 import { createConfiguration, type AOConfiguration, type Configuration } from './settings.js';
 import { webglTextureOf } from './webgl-texture.js';
 import prepassVertex from '../../shaders/three/prepass.vert.glsl?raw';
@@ -52,8 +52,7 @@ import compositeFragment from '../../shaders/three/composite.frag.glsl?raw';
 
 type Drawable = Object3D & { isMesh?: boolean; material?: Material | Material[] };
 
-/** Anything that reads as "no AO anywhere" for the split uniform. */
-const NOWHERE = -1;
+/** Anything that reads as "AO everywhere" for the split uniform. */
 const EVERYWHERE = 1e9;
 
 function checkSize(width: unknown, height: unknown, where: string): [number, number] {
@@ -76,6 +75,7 @@ export class ThreeAO {
   private readonly quad: Mesh;
   private readonly quadCamera = new OrthographicCamera();
   private readonly aoTexture = new ExternalTexture();
+  /** The composite's uniforms (multiply and the AO display); patched materials read the patcher's shared pair. */
   private readonly uniforms: IndirectUniforms = { alchemyAOMap: { value: this.aoTexture }, alchemyAOSplit: { value: NOWHERE } };
   private patcher: IndirectPatcher | undefined;
   // Per-frame bookkeeping kept between frames, so a frame allocates nothing per object.
@@ -186,11 +186,9 @@ export class ThreeAO {
       }
       const split = c.displayMode === 'off' ? NOWHERE : c.displayMode === 'split' ? (target ? target.width : renderer.domElement.width) / 2 : EVERYWHERE;
       if (c.mode === 'indirect') {
-        this.patcher ??= new IndirectPatcher(this.uniforms);
+        this.patcher ??= new IndirectPatcher(renderer);
         this.patcher.update(this.scene, c.transparent);
-        this.uniforms.alchemyAOSplit.value = split;
-        renderer.render(this.scene, this.camera);
-        this.uniforms.alchemyAOSplit.value = NOWHERE;
+        this.patcher.draw(this.aoTexture, split, () => renderer.render(this.scene, this.camera));
         return;
       }
       this.patcher?.clear();

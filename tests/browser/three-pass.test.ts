@@ -42,6 +42,7 @@ interface Api {
   current(name: string): unknown;
   disposePass(): void;
   disposeMaterials(): void;
+  indirectLifecycle(): Promise<{ diffs: Record<string, number | number[]>; glError: number; baseline: GlLive; after: GlLive }>;
 }
 
 /** One page per file: opening it costs more than a setup. */
@@ -205,6 +206,14 @@ function suite(label: string, composers: NonNullable<Setup['composer']>[], serve
           expect(Math.abs(ignored.on.openFloor - without.on.openFloor), JSON.stringify({ ignored, without })).toBeLessThanOrEqual(1 / 255);
           const asOpaque = await aoAt(opened.call, { transparent: true });
           expect(asOpaque.openFloor, JSON.stringify(asOpaque)).toBeLessThan(ignored.openFloor - 0.05);
+        });
+
+        it('indirect survives the lifecycle: mode switched back 5 times, the pass disposed and made again 5 times, two passes over one scene, a material replaced and recompiled: each frame a fresh pass\'s, no GL error, no GL object left over', async () => {
+          await opened.call((api) => api.setup({ lights: 'both', configuration: { mode: 'indirect' } }));
+          const { diffs, glError, baseline, after } = await opened.call((api) => api.indirectLifecycle());
+          for (const [what, values] of Object.entries(diffs)) for (const d of [values].flat()) expect(d, `${what}: ${JSON.stringify(diffs)}`).toBeLessThanOrEqual(1);
+          expect(glError).toBe(0);
+          expect(after).toEqual(baseline);
         });
 
         for (const mode of ['multiply', 'indirect'] as const) {

@@ -264,6 +264,104 @@ const api = {
     pass = undefined;
     composer = undefined;
   },
+  /**
+   * Indirect mode through an app's lifecycle, each frame compared with the first frame of a fresh
+   * pass: the mode switched back and forth, the pass disposed and made again, a second pass over
+   * the same scene, the material replaced and given needsUpdate. Answers the largest channel
+   * difference (0-255) of each frame, the GL error, and the live GL objects at the start (after one
+   * switch, so every program a switch needs exists) and after the switches and re-creations.
+   */
+  async indirectLifecycle() {
+    const gl = renderer!.getContext();
+    const pixels = () => {
+      const p = new Uint8Array(canvas.width * canvas.height * 4);
+      gl.readPixels(0, 0, canvas.width, canvas.height, gl.RGBA, gl.UNSIGNED_BYTE, p);
+      return p;
+    };
+    const maxDiff = (a: Uint8Array, b: Uint8Array) => {
+      let m = 0;
+      for (let i = 0; i < a.length; i++) m = Math.max(m, Math.abs(a[i]! - b[i]!));
+      return m;
+    };
+    const indirect = () => {
+      pass!.configuration.mode = 'indirect';
+      composer!.render();
+      return pixels();
+    };
+    const multiply = () => {
+      pass!.configuration.mode = 'multiply';
+      composer!.render();
+    };
+    const fresh = indirect();
+    multiply();
+    indirect();
+    const baseline = api.live();
+    const diffs = { toggle: [] as number[], recreate: [] as number[], twoPasses: [] as number[], replaced: 0, needsUpdate: 0 };
+    for (let i = 0; i < 5; i++) {
+      multiply();
+      diffs.toggle.push(maxDiff(indirect(), fresh));
+    }
+    for (let i = 0; i < 5; i++) {
+      await api.replacePass();
+      diffs.recreate.push(maxDiff(indirect(), fresh));
+    }
+    // The last pass as the baseline's was: one switch made (three builds what a mode draws lazily).
+    multiply();
+    indirect();
+    const afterCycles = api.live();
+    // A second composer and pass over the same scene, drawn in turn with the first.
+    const first = { composer: composer!, pass: pass! };
+    await api.replacePass(true);
+    const second = { composer: composer!, pass: pass! };
+    for (let i = 0; i < 3; i++) {
+      for (const which of [first, second]) {
+        composer = which.composer;
+        pass = which.pass;
+        diffs.twoPasses.push(maxDiff(indirect(), fresh));
+      }
+    }
+    second.pass.dispose();
+    second.composer.dispose();
+    composer = first.composer;
+    pass = first.pass;
+    // The app replaces a material, and marks one for recompiling.
+    const mesh = scene.children.find((o) => (o as THREE.Mesh).isMesh) as THREE.Mesh;
+    const old = mesh.material as THREE.Material;
+    mesh.material = old.clone();
+    materials.push(mesh.material as THREE.Material);
+    old.dispose();
+    diffs.replaced = maxDiff(indirect(), fresh);
+    (mesh.material as THREE.Material).needsUpdate = true;
+    diffs.needsUpdate = maxDiff(indirect(), fresh);
+    return { diffs, glError: gl.getError(), baseline, after: afterCycles };
+  },
+  /** Disposes the pass and puts a new one where it was (a GUI toggle, a remount, a hot reload); with `beside`, keeps it and makes a second composer with a second pass instead. */
+  async replacePass(beside = false) {
+    const width = canvas.width;
+    const height = canvas.height;
+    if (!beside) pass!.dispose();
+    if (defaultComposer === 'three') {
+      const c = beside ? new EffectComposer(renderer!) : (composer as EffectComposer);
+      if (beside) {
+        c.setPixelRatio(1);
+        c.setSize(width, height);
+      } else c.removePass(pass as unknown as AlchemyAOPass);
+      const p = new AlchemyAOPass(scene, camera, width, height);
+      c.insertPass(p, 0);
+      composer = c;
+      pass = p;
+    } else {
+      const pp = await import('postprocessing');
+      const { AlchemyAOPostPass } = await import('alchemy-ao/three/postprocessing');
+      const c = beside ? new pp.EffectComposer(renderer!, { frameBufferType: THREE.HalfFloatType }) : (composer as unknown as InstanceType<typeof pp.EffectComposer>);
+      if (!beside) c.removePass(pass as unknown as InstanceType<typeof pp.Pass>);
+      const p = new AlchemyAOPostPass(scene, camera, width, height);
+      c.addPass(p, 0);
+      c.setSize(width, height, false);
+      composer = c;
+      pass = p;
+    }
+  },
   /** The scene's materials, released (and so their programs). */
   disposeMaterials() {
     for (const m of materials.splice(0)) m.dispose();
