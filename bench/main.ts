@@ -3,27 +3,9 @@
  * window.alchemyBench to time alchemy-ao's passes (GPU timer queries, and readPixels-synced wall
  * time per frame) and the floor pass beside them.
  */
-import {
-  boundingSphere,
-  buildRoom,
-  createFullscreenPass,
-  createFullscreenTriangle,
-  createGpuScene,
-  createGpuTimer,
-  createPipeline,
-  createResources,
-  createTargets,
-  defaultParams,
-  describeContext,
-  loadObj,
-  orbitAround,
-  orbitCamera,
-  ROOM,
-  withParams,
-  type Camera,
-  type GpuScene,
-  type Params,
-} from 'alchemy-ao';
+import { boundingSphere, createFullscreenPass, createFullscreenTriangle, createGpuScene, createGpuTimer, createPipeline, defaultParams, describeContext, withParams, type Camera, type GpuScene, type Params } from 'alchemy-ao';
+import { buildRoom, loadObj, orbitAround, orbitCamera, ROOM } from 'alchemy-ao/scene';
+import { createResources, createTargets } from 'alchemy-ao/internals';
 import { canvasToPngBase64 } from '../harness/in-page/encode.js';
 import { byLabel, settleTimer } from '../harness/in-page/timing.js';
 import floorFragment from './floor.frag.glsl?raw';

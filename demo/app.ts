@@ -8,37 +8,8 @@
  * build leaves the last good settings in place.
  */
 import { mat4, vec4 } from 'gl-matrix';
-import {
-  assertNoGlError,
-  boundingSphere,
-  buildMover,
-  buildPlane,
-  createGpuScene,
-  createGpuTimer,
-  createPipeline,
-  defaultParams,
-  filesFetch,
-  FILES_ORIGIN,
-  loadObj,
-  moverModel,
-  orbitAround,
-  orbitCamera,
-  pickObj,
-  PLANE,
-  ROOM,
-  ROOM_FILES,
-  ShaderError,
-  withParams,
-  type BuiltinScene,
-  type Camera,
-  type GpuScene,
-  type GpuTimer,
-  type LoadProgress,
-  type MeshData,
-  type OrbitState,
-  type Params,
-  type Pipeline,
-} from 'alchemy-ao';
+import { assertNoGlError, boundingSphere, createGpuScene, createGpuTimer, createPipeline, defaultParams, ShaderError, withParams, type Camera, type GpuScene, type GpuTimer, type MeshData, type Params, type Pipeline } from 'alchemy-ao';
+import { buildMover, buildPlane, filesFetch, FILES_ORIGIN, loadObj, moverModel, orbitAround, orbitCamera, pickObj, PLANE, ROOM, ROOM_FILES, type BuiltinScene, type LoadProgress, type OrbitState } from 'alchemy-ao/scene';
 import type { DemoScene } from './settings.js';
 
 /** A scene as the app keeps it: CPU data (to rebuild after a context loss) and its GPU copy. */

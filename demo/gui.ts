@@ -4,7 +4,8 @@
  * a tooltip. No range or default is written here; a length's slider follows the scene's size.
  */
 import GUI, { type Controller } from 'lil-gui';
-import { paramNames, schema, PRESET_NAMES, type CameraPath, type NumberParam, type ParamGroup, type ParamName, type ParamSpec, type Params, type PresetName } from 'alchemy-ao';
+import { paramNames, schema, PRESET_NAMES, type NumberParam, type ParamGroup, type ParamName, type ParamSpec, type Params, type PresetName } from 'alchemy-ao';
+import { type CameraPath } from 'alchemy-ao/scene';
 import { demoSettings, type DemoScene } from './settings.js';
 
 const FOLDERS: Record<ParamGroup, string> = { ao: 'Ambient obscurance', blur: 'Filter', shading: 'Shading', view: 'View' };

@@ -4,7 +4,8 @@
  * headless tests' in-page API (harness/in-page/test-api.ts) so they can set parameters, render
  * and read buffers back; the interactive page never loads it.
  */
-import { cameraPath, CAMERA_PATH_FRAMES, describeContext, orbitRotate, orbitZoom, PRESETS, type CameraPath, type OrbitState, type ParamName, type Params } from 'alchemy-ao';
+import { describeContext, PRESETS, type ParamName, type Params } from 'alchemy-ao';
+import { cameraPath, CAMERA_PATH_FRAMES, orbitRotate, orbitZoom, type CameraPath, type OrbitState } from 'alchemy-ao/scene';
 import { createApp, type App } from './app.js';
 import { createPanel } from './gui.js';
 import { createHud, createMessages } from './hud.js';

@@ -2,7 +2,8 @@
  * The demo's own settings: what it shows, beside the library's schema (src/params.ts). Declared
  * in the schema's form, so the panel and the URL treat them like the library's settings.
  */
-import { CAMERA_PATHS, type BooleanParam, type EnumParam } from 'alchemy-ao';
+import { type BooleanParam, type EnumParam } from 'alchemy-ao';
+import { CAMERA_PATHS } from 'alchemy-ao/scene';
 
 export const DEMO_SCENES = ['room', 'plane'] as const;
 export type DemoScene = (typeof DEMO_SCENES)[number];

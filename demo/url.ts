@@ -3,7 +3,8 @@
  * demo's own: ?scene=room|plane, ?obj=URL to load a model, and ?test&frames=N&w=256&h=256 for
  * headless tests.
  */
-import { stateFromQuery, stateToQuery, type OrbitState, type Params } from 'alchemy-ao';
+import { type Params } from 'alchemy-ao';
+import { stateFromQuery, stateToQuery, type OrbitState } from 'alchemy-ao/scene';
 import { DEMO_SCENES, demoSettings, type DemoScene } from './settings.js';
 
 export interface DemoOptions {

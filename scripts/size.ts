@@ -12,14 +12,47 @@ import { transform } from 'esbuild';
 import { repoRoot } from '../harness/paths.js';
 
 /**
- * Minified + gzip bytes allowed for dist/index.js, and for the parse worker. Both hold the PLY
- * reader (ASCII and binary) since models parse in the worker and parsePly is public; the index
- * holds three estimators (GTAO, Alchemy, Crytek) and their shaders, and temporal accumulation
- * (its pass, the G-buffer's motion vectors, the camera paths), which took it past 30 KiB. `three` is every file of the
- * three.js entries together (alchemy-ao/three, alchemy-ao/three/postprocessing and their shared
- * chunk): what a three app adds on top of the core.
+ * Minified + gzip bytes allowed for each part of dist/: the core (dist/index.js and the chunks it
+ * shares with the other entries: three estimators and their shaders, temporal accumulation, the
+ * schema), the scene entry (OBJ, MTL and PLY loading, the built-in scenes, orbit cameras), its
+ * parse worker (webgl-obj-loader and both parsers), and the three.js entries together.
  */
-export const BUDGET = { index: 35 * 1024, worker: 26 * 1024, three: 8 * 1024 } as const;
+export const BUDGET = { index: 32 * 1024, scene: 14 * 1024, worker: 26 * 1024, three: 8 * 1024 } as const;
+
+/**
+ * What an app's own bundle grows by, minified and gzipped by its bundler (Vite), in a fresh project
+ * that installed the packed tarball: AlchemyAOPass over three alone, and createAOOnly in a plain
+ * WebGL2 app. The first is N8AO's habit to beat (it adds about 100 KiB).
+ */
+export const APP_BUDGET = { three: 28 * 1024, aoOnly: 24 * 1024 } as const;
+
+/**
+ * Bundles `main` with Vite in `app` (a folder with node_modules) and answers the JavaScript it
+ * emitted: the files, their gzip bytes together, and the bundler's warnings.
+ */
+export async function bundleCost(app: string, main: string): Promise<{ gzip: number; files: string[]; warnings: string[] }> {
+  const { build } = await import('vite');
+  const { mkdirSync, writeFileSync, rmSync } = await import('node:fs');
+  const root = join(app, `bundle-${Math.random().toString(36).slice(2)}`);
+  mkdirSync(root);
+  writeFileSync(join(root, 'index.html'), '<!doctype html><script type="module" src="./main.js"></script>');
+  writeFileSync(join(root, 'main.js'), main);
+  const warnings: string[] = [];
+  const note = (message: string) => void warnings.push(message);
+  try {
+    await build({
+      root,
+      configFile: false,
+      logLevel: 'warn',
+      customLogger: { info() {}, warn: note, warnOnce: note, error: note, clearScreen() {}, hasWarned: false, hasErrorLogged: () => false },
+      build: { outDir: join(root, 'dist'), rollupOptions: { onwarn: (warning) => note(String(warning.message ?? warning)) } },
+    });
+    const emitted = files(join(root, 'dist'));
+    return { gzip: emitted.reduce((n, f) => n + gzipSync(readFileSync(f)).length, 0), files: emitted.map((f) => relative(root, f)), warnings };
+  } finally {
+    rmSync(root, { recursive: true, force: true });
+  }
+}
 
 function files(dir: string): string[] {
   return readdirSync(dir).flatMap((name) => {

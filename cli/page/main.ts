@@ -5,7 +5,8 @@
  */
 import { canvasToPngBase64 } from '../../harness/in-page/encode.js';
 import { rmse } from '../../harness/metrics.js';
-import { boundingSphere, createGpuScene, createPipeline, defaultParams, loadObj, orbitAround, orbitCamera, stateFromQuery, withParams } from 'alchemy-ao';
+import { boundingSphere, createGpuScene, createPipeline, defaultParams, withParams } from 'alchemy-ao';
+import { loadObj, orbitAround, orbitCamera, stateFromQuery } from 'alchemy-ao/scene';
 
 const query = new URLSearchParams(location.search);
 const canvas = document.getElementById('canvas') as HTMLCanvasElement;

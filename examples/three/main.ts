@@ -6,7 +6,7 @@
 import * as THREE from 'three';
 import { EffectComposer } from 'three/addons/postprocessing/EffectComposer.js';
 import { OutputPass } from 'three/addons/postprocessing/OutputPass.js';
-import { buildRoom, orbitEye, ROOM } from 'alchemy-ao';
+import { buildRoom, orbitEye, ROOM } from 'alchemy-ao/scene';
 import { AlchemyAOPass, DISPLAY_MODES, MODES, toBufferGeometry, type DisplayMode, type Mode } from 'alchemy-ao/three';
 
 const canvas = document.getElementById('canvas') as HTMLCanvasElement;

@@ -3,7 +3,8 @@
 // multiplies that into its ambient term. ?ortho switches to an orthographic camera.
 import * as twgl from 'twgl.js';
 import { mat4, vec4 } from 'gl-matrix';
-import { buildRoom, createAOOnly, orbitCamera, ROOM } from 'alchemy-ao';
+import { createAOOnly } from 'alchemy-ao';
+import { buildRoom, orbitCamera, ROOM } from 'alchemy-ao/scene';
 
 const canvas = document.getElementById('canvas') as HTMLCanvasElement;
 const gl = canvas.getContext('webgl2', { preserveDrawingBuffer: true })!;

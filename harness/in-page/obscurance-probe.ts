@@ -8,7 +8,8 @@
  * changes the band itself needs the pipeline to draw its G-buffer again first.
  */
 import { mat4 } from 'gl-matrix';
-import { createFullscreenTriangle, createObscuranceStage, createResources, createTargets, guardBandCamera, OBSCURANCE_TARGETS, viewportRegion, type Camera, type Params, type Pipeline } from 'alchemy-ao';
+import { createFullscreenTriangle, guardBandCamera, viewportRegion, type Camera, type Params, type Pipeline } from 'alchemy-ao';
+import { createObscuranceStage, createResources, createTargets, OBSCURANCE_TARGETS } from 'alchemy-ao/internals';
 
 export interface ObscuranceProbe {
   /** Runs the stage on the pipeline's last G-buffer; returns the obscurance (4 floats a pixel, channel 0), rows bottom-up. */

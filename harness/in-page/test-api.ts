@@ -4,7 +4,9 @@
  * only then). Buffers come back base64-encoded. It drives the demo app and the public API; it
  * reaches into nothing else.
  */
-import { assertNoGlError, buildCrease, CREASE, buildRoom, cameraPath, type CameraPath, type OrbitState, describeContext, createAOOnly, createGBufferPass, createResources, createTargets, TARGETS, createGpuScene, createPipeline, createRandom, FILTERS, paramNames, schema, stateToQuery, TECHNIQUES, withParams, type ParamSpec, type Params, type TargetName } from 'alchemy-ao';
+import { assertNoGlError, describeContext, createAOOnly, createGBufferPass, TARGETS, createGpuScene, createPipeline, createRandom, FILTERS, paramNames, schema, TECHNIQUES, withParams, type ParamSpec, type Params, type TargetName } from 'alchemy-ao';
+import { buildCrease, CREASE, buildRoom, cameraPath, type CameraPath, type OrbitState, stateToQuery } from 'alchemy-ao/scene';
+import { createResources, createTargets } from 'alchemy-ao/internals';
 import type { App } from '../../demo/app.js';
 import { base64ToBytes, bytesToBase64 } from './encode.js';
 import { reprojectedChange, type FlickerFrame } from '../flicker.js';

@@ -62,6 +62,15 @@ export function createLifecycle(gl: WebGL2RenderingContext, what: string, witnes
 
 /** Anything with a dispose(). */
 export interface Disposable {
+  /** Deletes what it made. */
+  dispose(): void;
+}
+
+/** What buildOwned made, and the way to undo it. */
+export interface Owned<T> {
+  /** What `build` returned. */
+  value: T;
+  /** Disposes every part, newest first. */
   dispose(): void;
 }
 
@@ -71,7 +80,7 @@ export interface Disposable {
  * on, so a failed create leaves the context as it found it. The returned dispose() disposes them
  * all the same way.
  */
-export function buildOwned<T>(build: (own: <D extends Disposable>(part: D) => D) => T): { value: T; dispose(): void } {
+export function buildOwned<T>(build: (own: <D extends Disposable>(part: D) => D) => T): Owned<T> {
   const parts: Disposable[] = [];
   const dispose = () => {
     for (const part of parts.splice(0).reverse()) part.dispose();

@@ -1,7 +1,7 @@
 /**
  * Program creation: includes and defines resolved (src/gl/include.ts), compile and link errors
- * thrown with numbered source, and a uniform record that must match the GLSL exactly, because
- * twgl's setters silently skip a name the program does not have.
+ * thrown with numbered source, and a uniform record that must match the GLSL exactly (a setter
+ * table, like twgl's createUniformSetters, silently skips a name the program does not have).
  *
  * Uniforms are uploaded only when they change: a program keeps its uniform values between draws,
  * so each one remembers what it last sent (numbers as is, vectors and matrices as a copy) and
@@ -9,7 +9,6 @@
  * the program is made; a draw only binds their textures, since texture units are shared by every
  * program (and the app) and cannot be assumed to hold what this program left there.
  */
-import * as twgl from 'twgl.js';
 import { injectDefines, numberLines, resolveIncludes, unrollLoops, type Defines } from './include.js';
 import type { Resources } from './resources.js';
 import { chunks } from './shaders.js';
@@ -71,10 +70,43 @@ const SAMPLER_TARGETS: Readonly<Record<number, number>> = {
   0x8dc1 /* SAMPLER_2D_ARRAY */: 0x8c1a /* TEXTURE_2D_ARRAY */,
 };
 
-/** Active uniform names (arrays by their base name), and the texture target of each sampler. */
-function activeUniforms(gl: WebGL2RenderingContext, program: WebGLProgram): { names: Set<string>; samplers: Map<string, number> } {
+type Setter = (value: unknown) => void;
+
+/**
+ * The upload of one non-sampler uniform, by its GLSL type: a scalar as a number (or boolean), a
+ * vector, matrix or array as a flat array of numbers. The types the package's shaders use;
+ * another is a ShaderError when the program is made, not a silent skip at draw time.
+ */
+function setterFor(gl: WebGL2RenderingContext, type: number, location: WebGLUniformLocation, name: string): Setter {
+  type Flat = Float32List & Int32List & Uint32List;
+  const flat = (value: unknown) => value as Flat;
+  switch (type) {
+    case gl.FLOAT: return (v) => (typeof v === 'number' ? gl.uniform1f(location, v) : gl.uniform1fv(location, flat(v)));
+    case gl.FLOAT_VEC2: return (v) => gl.uniform2fv(location, flat(v));
+    case gl.FLOAT_VEC3: return (v) => gl.uniform3fv(location, flat(v));
+    case gl.FLOAT_VEC4: return (v) => gl.uniform4fv(location, flat(v));
+    case gl.INT:
+    case gl.BOOL: return (v) => (typeof v === 'number' || typeof v === 'boolean' ? gl.uniform1i(location, Number(v)) : gl.uniform1iv(location, flat(v)));
+    case gl.INT_VEC2:
+    case gl.BOOL_VEC2: return (v) => gl.uniform2iv(location, flat(v));
+    case gl.INT_VEC3:
+    case gl.BOOL_VEC3: return (v) => gl.uniform3iv(location, flat(v));
+    case gl.INT_VEC4:
+    case gl.BOOL_VEC4: return (v) => gl.uniform4iv(location, flat(v));
+    case gl.UNSIGNED_INT: return (v) => (typeof v === 'number' ? gl.uniform1ui(location, v) : gl.uniform1uiv(location, flat(v)));
+    case gl.UNSIGNED_INT_VEC2: return (v) => gl.uniform2uiv(location, flat(v));
+    case gl.FLOAT_MAT2: return (v) => gl.uniformMatrix2fv(location, false, flat(v));
+    case gl.FLOAT_MAT3: return (v) => gl.uniformMatrix3fv(location, false, flat(v));
+    case gl.FLOAT_MAT4: return (v) => gl.uniformMatrix4fv(location, false, flat(v));
+    default: throw new ShaderError(`uniform ${name}: GLSL type 0x${type.toString(16)} has no setter here`);
+  }
+}
+
+/** Active uniform names (arrays by their base name), the texture target of each sampler, and a setter for each other uniform. */
+function activeUniforms(gl: WebGL2RenderingContext, program: WebGLProgram): { names: Set<string>; samplers: Map<string, number>; setters: Map<string, Setter> } {
   const names = new Set<string>();
   const samplers = new Map<string, number>();
+  const setters = new Map<string, Setter>();
   const count = gl.getProgramParameter(program, gl.ACTIVE_UNIFORMS) as number;
   for (let i = 0; i < count; i++) {
     const info = gl.getActiveUniform(program, i);
@@ -85,9 +117,12 @@ function activeUniforms(gl: WebGL2RenderingContext, program: WebGLProgram): { na
     if (target !== undefined) {
       if (info.size > 1) throw new ShaderError(`uniform ${name}: arrays of samplers are not supported`);
       samplers.set(name, target);
+      continue;
     }
+    const location = gl.getUniformLocation(program, info.name);
+    if (location) setters.set(name, setterFor(gl, info.type, location, name));
   }
-  return { names, samplers };
+  return { names, samplers, setters };
 }
 
 /**
@@ -133,8 +168,7 @@ export function createProgram(gl: WebGL2RenderingContext, resources: Resources, 
     throw new ShaderError(`${source.name} failed to link:\n${log}`);
   }
   resources.program(program);
-  const setters = twgl.createUniformSetters(gl, program) as Record<string, (value: unknown) => void>;
-  const { names: uniforms, samplers } = activeUniforms(gl, program);
+  const { names: uniforms, samplers, setters } = activeUniforms(gl, program);
   // One texture unit per sampler, set once: the program keeps it.
   const units = new Map<string, { unit: number; target: number }>();
   gl.useProgram(program);
@@ -174,7 +208,7 @@ export function createProgram(gl: WebGL2RenderingContext, resources: Resources, 
         }
         const previous = last.get(name);
         if (unchanged(value, previous)) continue;
-        setters[name]!(value);
+        setters.get(name)!(value);
         last.set(name, remembered(value, previous));
       }
     },

@@ -23,7 +23,9 @@ export interface LoadProgress {
 }
 
 export interface LoadOptions {
+  /** The fetch every file goes through (default: the page's); `filesFetch` answers from picked files. */
   fetch?: typeof fetch;
+  /** Called as each file is fetched and parsed. */
   onProgress?: (progress: LoadProgress) => void;
   /** Parse on the calling thread instead of a worker (where workers are unavailable, this is the default). */
   mainThread?: boolean;

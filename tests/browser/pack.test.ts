@@ -10,7 +10,7 @@ import { tmpdir } from 'node:os';
 import { extname, join } from 'node:path';
 import { build } from 'vite';
 import { afterAll, beforeAll, describe, expect, it } from 'vitest';
-import { BUDGET, measure } from '../../scripts/size.js';
+import { APP_BUDGET, BUDGET, bundleCost, measure } from '../../scripts/size.js';
 import { openPage } from '../../harness/browser.js';
 import { repoRoot } from '../../harness/paths.js';
 import { useBrowser } from './demo.js';
@@ -73,16 +73,30 @@ describe('npm pack', () => {
     expect(manifest.dependencies).not.toHaveProperty('three');
   });
 
-  it(`stays within its size budget (minified + gzip: index ${BUDGET.index / 1024} KiB, worker ${BUDGET.worker / 1024} KiB, the three.js entries ${BUDGET.three / 1024} KiB)`, async () => {
+  it(`stays within its size budget (minified + gzip: the core ${BUDGET.index / 1024} KiB, the scene entry ${BUDGET.scene / 1024} KiB, its parse worker ${BUDGET.worker / 1024} KiB, the three.js entries ${BUDGET.three / 1024} KiB)`, async () => {
     const sizes = await measure();
-    const index = sizes.find((s) => s.file === 'index.js')!;
+    const sum = (pattern: RegExp) => sizes.filter((s) => pattern.test(s.file)).reduce((n, s) => n + s.minGzip, 0);
     const worker = sizes.find((s) => s.file.startsWith('assets/parse-worker'))!;
-    const three = sizes.filter((s) => /^three[-.]/.test(s.file));
-    expect(index.minGzip, JSON.stringify(sizes)).toBeLessThanOrEqual(BUDGET.index);
+    expect(sum(/^(index|[a-z]+-shared)\.js$/) - sum(/^three-shared\.js$/), JSON.stringify(sizes)).toBeLessThanOrEqual(BUDGET.index);
+    expect(sum(/^scene\.js$/), JSON.stringify(sizes)).toBeLessThanOrEqual(BUDGET.scene);
     expect(worker.minGzip, JSON.stringify(sizes)).toBeLessThanOrEqual(BUDGET.worker);
-    expect(three.length).toBeGreaterThanOrEqual(2);
-    expect(three.reduce((sum, s) => sum + s.minGzip, 0), JSON.stringify(three)).toBeLessThanOrEqual(BUDGET.three);
+    expect(sum(/^three[-.]/), JSON.stringify(sizes)).toBeLessThanOrEqual(BUDGET.three);
   });
+
+  it(`costs an app what it uses: a three.js app adds at most ${APP_BUDGET.three / 1024} KiB for AlchemyAOPass, a plain WebGL2 app at most ${APP_BUDGET.aoOnly / 1024} KiB for createAOOnly, neither with a worker file or an eval`, async () => {
+    const three = createApp('three-only', { three: THREE_VERSION });
+    const base = await bundleCost(three, `import * as THREE from 'three'; window.x = [THREE.WebGLRenderer, THREE.Scene];`);
+    const withPass = await bundleCost(three, `import * as THREE from 'three'; import { AlchemyAOPass } from 'alchemy-ao/three'; window.x = [THREE.WebGLRenderer, THREE.Scene, AlchemyAOPass];`);
+    const plain = createApp('plain', {});
+    const aoOnly = await bundleCost(plain, `import { createAOOnly } from 'alchemy-ao'; window.x = createAOOnly;`);
+    const report = JSON.stringify({ base, withPass, aoOnly });
+    for (const cost of [withPass, aoOnly]) {
+      expect(cost.files.filter((f) => /worker/i.test(f)), report).toEqual([]);
+      expect(cost.warnings.filter((w) => /eval/i.test(w)), report).toEqual([]);
+    }
+    expect(withPass.gzip - base.gzip, report).toBeLessThanOrEqual(APP_BUDGET.three);
+    expect(aoOnly.gzip, report).toBeLessThanOrEqual(APP_BUDGET.aoOnly);
+  }, 300_000);
 
   it('installs into a fresh project, bundles with Vite there, and renders AO in Chromium', async () => {
     const app = createApp('app', {});
@@ -91,7 +105,8 @@ describe('npm pack', () => {
     expect(files).toContain('dist/cli/render/index.html');
     const result = await runApp<{ min: number; error: number; triangles: number | string }>(
       app,
-      `import { createPipeline, createGpuScene, buildRoom, orbitCamera, ROOM, defaultParams, loadObj } from 'alchemy-ao';
+      `import { createPipeline, createGpuScene, defaultParams } from 'alchemy-ao';
+import { buildRoom, orbitCamera, ROOM, loadObj } from 'alchemy-ao/scene';
       const gl = document.getElementById('c').getContext('webgl2');
       const pipeline = createPipeline(gl, 128, 128);
       const scene = createGpuScene(gl, buildRoom());
@@ -117,7 +132,7 @@ describe('npm pack', () => {
       `import * as THREE from 'three';
       import { EffectComposer as ThreeComposer } from 'three/addons/postprocessing/EffectComposer.js';
       import { EffectComposer } from 'postprocessing';
-      import { buildRoom, orbitEye, ROOM } from 'alchemy-ao';
+      import { buildRoom, orbitEye, ROOM } from 'alchemy-ao/scene';
       import { AlchemyAOPass, toBufferGeometry } from 'alchemy-ao/three';
       import { AlchemyAOPostPass } from 'alchemy-ao/three/postprocessing';
       const canvas = document.getElementById('c');
@@ -157,6 +172,35 @@ describe('npm pack', () => {
     for (const [corner, floor] of [result.three, result.pmndrs] as [number, number][]) {
       expect(floor, JSON.stringify(result)).toBeGreaterThan(0.9);
       expect(corner, JSON.stringify(result)).toBeLessThan(floor - 0.15);
+    }
+  }, 300_000);
+});
+
+describe('the published types', () => {
+  it('compile as users compile them: strict, no skipLibCheck, moduleResolution bundler and node16, every entry', () => {
+    const app = createApp('typed', { three: THREE_VERSION, postprocessing: POSTPROCESSING_VERSION, '@types/three': devVersion('@types/three') });
+    writeFileSync(
+      join(app, 'main.ts'),
+      `import { createAOOnly, createPipeline, defaultParams, ContextLostError, type Params } from 'alchemy-ao';
+      import { loadObj, buildRoom, orbitCamera, type LoadOptions } from 'alchemy-ao/scene';
+      import { createTargets } from 'alchemy-ao/internals';
+      import { AlchemyAOPass } from 'alchemy-ao/three';
+      import { AlchemyAOPostPass } from 'alchemy-ao/three/postprocessing';
+      const params: Params = defaultParams();
+      const options: LoadOptions = { references: 'folder' };
+      export const all = [createAOOnly, createPipeline, ContextLostError, params, options, loadObj, buildRoom, orbitCamera, createTargets, AlchemyAOPass, AlchemyAOPostPass];
+      `,
+    );
+    const tsc = join(repoRoot, 'node_modules/typescript/bin/tsc');
+    for (const [module, moduleResolution] of [['esnext', 'bundler'], ['node16', 'node16']] as const) {
+      writeFileSync(join(app, 'tsconfig.json'), JSON.stringify({ compilerOptions: { strict: true, skipLibCheck: false, noEmit: true, target: 'ES2022', lib: ['ES2022', 'DOM'], module, moduleResolution, types: [] }, files: ['main.ts'] }));
+      let output = '';
+      try {
+        execFileSync(process.execPath, [tsc, '-p', join(app, 'tsconfig.json')], { cwd: app, encoding: 'utf8', stdio: 'pipe' });
+      } catch (error) {
+        output = `${(error as { stdout?: string }).stdout ?? ''}${(error as { stderr?: string }).stderr ?? ''}`;
+      }
+      expect(output, moduleResolution).toBe('');
     }
   }, 300_000);
 });

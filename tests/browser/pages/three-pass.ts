@@ -7,7 +7,7 @@
 import * as THREE from 'three';
 import { EffectComposer } from 'three/addons/postprocessing/EffectComposer.js';
 import { ShaderPass } from 'three/addons/postprocessing/ShaderPass.js';
-import { buildRoom, orbitCamera, orbitEye, ROOM } from 'alchemy-ao';
+import { buildRoom, orbitCamera, orbitEye, ROOM } from 'alchemy-ao/scene';
 import { AlchemyAOPass, toBufferGeometry, type AOConfiguration } from 'alchemy-ao/three';
 
 export interface Setup {
