@@ -4,9 +4,11 @@
 // which is how skinned, morphed, instanced and batched meshes get the same vertices here as in
 // the frame, and a logarithmic depth buffer the same depth.
 // Out: vAlchemyPosition (view space), vAlchemyNormal (view space, not normalised: zero length
-// where the geometry has no normals, and the fragment stage then takes the face's normal).
+// where the geometry has no normals, and the fragment stage then takes the face's normal), and
+// for alpha-tested materials three's map and alpha-map coordinates (uv_vertex).
 
 #include <common>
+#include <uv_pars_vertex>
 #include <batching_pars_vertex>
 #include <morphtarget_pars_vertex>
 #include <skinning_pars_vertex>
@@ -17,6 +19,7 @@ out vec3 vAlchemyPosition;
 out vec3 vAlchemyNormal;
 
 void main() {
+  #include <uv_vertex>
   #include <batching_vertex>
   #include <beginnormal_vertex>
   #include <morphinstance_vertex>

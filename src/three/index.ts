@@ -14,7 +14,7 @@ import type { PresetName } from 'alchemy-ao';
 import { createConfiguration, type AOConfiguration, type Configuration } from './settings.js';
 import { ThreeAO } from './three-ao.js';
 
-export { ThreeAO } from './three-ao.js';
+export { ThreeAO, type AOUserData } from './three-ao.js';
 export { toBufferGeometry } from './geometry.js';
 export { PASS_SETTINGS, AO_SETTING_NAMES, MODES, DISPLAY_MODES, type AOConfiguration, type AOSettingName, type Mode, type DisplayMode } from './settings.js';
 export { patchAomapChunk, receivesIndirectAO } from './indirect.js';

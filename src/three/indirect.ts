@@ -102,18 +102,18 @@ export class IndirectPatcher {
     this.chunk = patchAomapChunk(ShaderChunk.aomap_fragment);
   }
 
-  /** Patches the lit materials of `scene`'s meshes (transparent ones only when `transparent`), and lets go of the ones that no longer qualify. */
-  update(scene: Object3D, transparent: boolean): void {
+  /** Patches the lit materials of `scene`'s meshes that `receives` picks, and lets go of the ones that no longer qualify. */
+  update(scene: Object3D, receives: (object: Object3D, material: Material) => boolean): void {
     const { wanted } = this;
     wanted.clear();
-    const want = (m: Material) => {
-      if (receivesIndirectAO(m) && (transparent || !m.transparent)) wanted.add(m);
-    };
     scene.traverseVisible((object) => {
       const material = (object as Object3D & { isMesh?: boolean; material?: Material | Material[] }).material;
       if (!(object as { isMesh?: boolean }).isMesh || !material) return;
-      if (Array.isArray(material)) for (const m of material) want(m);
-      else want(material);
+      if (!Array.isArray(material)) {
+        if (receivesIndirectAO(material) && receives(object, material)) wanted.add(material);
+        return;
+      }
+      for (const m of material) if (receivesIndirectAO(m) && receives(object, m)) wanted.add(m);
     });
     // Deleting the entry being visited is safe in a Set's iteration.
     for (const material of this.mine) if (!wanted.has(material)) this.release(material);

@@ -4,8 +4,15 @@
  *   pre-pass (three renders view z + normal of the opaque meshes, with their own skinning,
  *   morphs, instancing, clipping and log depth) -> obscurance (alchemy-ao's AO-only mode)
  *   -> the frame:
- *        multiply: opaque objects -> x A (blended) -> transparent objects
- *        indirect: every object, lit materials reading A as their ambient-occlusion term
+ *        multiply: what receives AO -> x A (blended) -> what does not (transparent, flagged)
+ *        indirect: what receives AO, lit materials reading A as their ambient-occlusion term
+ *                  -> what does not (flagged objects), with no AO
+ *
+ * Per object, `userData` may say `cannotReceiveAO` (it occludes but is drawn after the AO, as in
+ * N8AO), `cannotCastAO` (left out of the pre-pass and drawn after the AO: with one depth layer its
+ * pixels hold no AO of their own) or `treatAsOpaque` (a transparent object that casts and
+ * receives, as in N8AO). Alpha-tested materials (alphaTest with a map or an alphaMap) cut their
+ * shape in the pre-pass as in the frame.
  *
  * GL state: alchemy-ao's passes issue their own GL calls, so three's state cache is reset before
  * and after them (`renderer.resetState()`), and everything three's render reads (render target,
@@ -20,6 +27,7 @@ import {
   DoubleSide,
   BackSide,
   FrontSide,
+  Matrix3,
   DstColorFactor,
   ExternalTexture,
   FloatType,
@@ -39,6 +47,7 @@ import {
   type Material,
   type Object3D,
   type Side,
+  type Texture,
   type WebGLRenderer,
 } from 'three';
 import { createAOOnly, DisposedError, type AOOnly, type PresetName } from 'alchemy-ao';
@@ -51,6 +60,16 @@ import compositeVertex from '../../shaders/three/composite.vert.glsl?raw';
 import compositeFragment from '../../shaders/three/composite.frag.glsl?raw';
 
 type Drawable = Object3D & { isMesh?: boolean; material?: Material | Material[] };
+
+/** What an object's `userData` may say about AO (N8AO's names where N8AO has the setting). */
+export interface AOUserData {
+  /** It occludes what is around it, but is drawn after the AO and receives none (N8AO's name). */
+  cannotReceiveAO?: boolean;
+  /** Left out of the pre-pass, so it occludes nothing; drawn after the AO, so it receives none either (one depth layer: its pixels hold no AO of their own). */
+  cannotCastAO?: boolean;
+  /** A transparent object that casts and receives AO as an opaque one does (N8AO's name). */
+  treatAsOpaque?: boolean;
+}
 
 /** Anything that reads as "AO everywhere" for the split uniform. */
 const EVERYWHERE = 1e9;
@@ -82,7 +101,8 @@ export class ThreeAO {
   private readonly swappedObjects: Drawable[] = [];
   private readonly swappedMaterials: (Material | Material[])[] = [];
   private readonly swappedArrays: Material[][] = [];
-  private readonly toggled = new Set<Material>();
+  /** The pre-pass material of each alpha-tested material seen (its own map, alpha map and threshold). */
+  private readonly cutouts = new Map<Material, ShaderMaterial>();
   private readonly clearColor = new Color();
   private disposed = false;
 
@@ -106,8 +126,7 @@ export class ThreeAO {
     normal.type = UnsignedByteType;
     viewZ.format = RedFormat;
     viewZ.type = FloatType;
-    const prepassMaterial = (side: Side) => new ShaderMaterial({ name: 'alchemy-ao prepass', glslVersion: GLSL3, vertexShader: prepassVertex, fragmentShader: prepassFragment, side });
-    this.prepassMaterials = { [FrontSide]: prepassMaterial(FrontSide), [BackSide]: prepassMaterial(BackSide), [DoubleSide]: prepassMaterial(DoubleSide) } as Record<Side, ShaderMaterial>;
+    this.prepassMaterials = { [FrontSide]: this.makePrepassMaterial(FrontSide), [BackSide]: this.makePrepassMaterial(BackSide), [DoubleSide]: this.makePrepassMaterial(DoubleSide) } as Record<Side, ShaderMaterial>;
     this.composite = new ShaderMaterial({
       name: 'alchemy-ao composite',
       vertexShader: compositeVertex,
@@ -186,21 +205,25 @@ export class ThreeAO {
       }
       const split = c.displayMode === 'off' ? NOWHERE : c.displayMode === 'split' ? (target ? target.width : renderer.domElement.width) / 2 : EVERYWHERE;
       if (c.mode === 'indirect') {
+        // Transparent materials are not patched (unless asked), so they take no AO in the same
+        // render; flagged objects are drawn after it, with none.
         this.patcher ??= new IndirectPatcher(renderer);
-        this.patcher.update(this.scene, c.transparent);
-        this.patcher.draw(this.aoTexture, split, () => renderer.render(this.scene, this.camera));
+        this.patcher.update(this.scene, (object, material) => !this.isLate(object, material, true));
+        let late = 0;
+        this.patcher.draw(this.aoTexture, split, () => {
+          late = this.withMaterials((object, material) => (this.isLate(object, material, false) ? this.hidden : undefined), () => renderer.render(this.scene, this.camera));
+        });
+        if (late > 0) this.renderLate(false);
         return;
       }
       this.patcher?.clear();
-      // multiply: the opaque frame, times A, then what is transparent over it.
-      const transparentHidden = c.transparent ? 0 : this.toggleMaterials((m) => m.transparent);
-      renderer.render(this.scene, this.camera);
-      this.restoreToggled();
+      // multiply: what receives AO, times A, then what does not over it.
+      const late = this.withMaterials((object, material) => (this.isLate(object, material, true) ? this.hidden : undefined), () => renderer.render(this.scene, this.camera));
       if (split !== NOWHERE) {
         this.uniforms.alchemyAOSplit.value = split;
         this.drawComposite(true);
       }
-      if (transparentHidden > 0) this.renderTransparent();
+      if (late > 0) this.renderLate(true);
     } finally {
       renderer.autoClear = autoClear;
     }
@@ -215,8 +238,14 @@ export class ThreeAO {
     this.prepass.dispose();
     for (const material of Object.values(this.prepassMaterials)) material.dispose();
     this.hidden.dispose();
+    for (const cutout of this.cutouts.values()) cutout.dispose();
+    this.cutouts.clear();
     this.composite.dispose();
     this.quad.geometry.dispose();
+  }
+
+  private makePrepassMaterial(side: Side): ShaderMaterial {
+    return new ShaderMaterial({ name: 'alchemy-ao prepass', glslVersion: GLSL3, vertexShader: prepassVertex, fragmentShader: prepassFragment, side });
   }
 
   private createObscurance(width: number, height: number): AOOnly {
@@ -233,26 +262,8 @@ export class ThreeAO {
     renderer.getClearColor(this.clearColor);
     const clearAlpha = renderer.getClearAlpha();
     // Points, lines and sprites are not surfaces; transparent and invisible materials are not
-    // where the depth says.
-    const prepassOf = (m: Material, mesh: boolean) => (!mesh || !m.visible || !m.colorWrite || (m.transparent && !transparent) ? this.hidden : this.prepassMaterials[m.side]);
-    const { swappedObjects, swappedMaterials, swappedArrays } = this;
-    scene.traverse((object: Drawable) => {
-      const original = object.material;
-      if (!original) return;
-      const mesh = object.isMesh === true;
-      if (Array.isArray(original)) {
-        // A group's material list: one reused array per multi-material object.
-        const k = swappedObjects.length;
-        const list = (swappedArrays[k] ??= []);
-        list.length = original.length;
-        for (let i = 0; i < original.length; i++) list[i] = prepassOf(original[i]!, mesh);
-        object.material = list;
-      } else {
-        object.material = prepassOf(original, mesh);
-      }
-      swappedObjects.push(object);
-      swappedMaterials.push(original);
-    });
+    // where the depth says; objects flagged cannotCastAO occlude nothing.
+    const prepassOf = (object: Drawable, m: Material) => (this.casts(object, m) ? this.prepassMaterial(m) : this.hidden);
     if (background !== undefined) (scene as unknown as { background: unknown }).background = null;
     if (overrideMaterial !== undefined) (scene as unknown as { overrideMaterial: Material | null }).overrideMaterial = null;
     // The frame's render updates the shadow maps; the pre-pass has no use for them.
@@ -261,11 +272,8 @@ export class ThreeAO {
       renderer.setRenderTarget(this.prepass);
       renderer.setClearColor(0x000000, 0);
       renderer.clear(true, true, true);
-      renderer.render(scene, this.camera);
+      this.withMaterials(prepassOf, () => renderer.render(scene, this.camera));
     } finally {
-      for (let i = 0; i < swappedObjects.length; i++) swappedObjects[i]!.material = swappedMaterials[i]!;
-      swappedObjects.length = 0;
-      swappedMaterials.length = 0;
       if (background !== undefined) (scene as unknown as { background: unknown }).background = background;
       if (overrideMaterial !== undefined) (scene as unknown as { overrideMaterial: Material | null }).overrideMaterial = overrideMaterial;
       renderer.shadowMap.autoUpdate = shadowAutoUpdate;
@@ -290,42 +298,110 @@ export class ThreeAO {
     this.uniforms.alchemyAOSplit.value = NOWHERE;
   }
 
-  /** After the AO: the transparent objects alone, over the opaque frame and against its depth. */
-  private renderTransparent(): void {
+  /** After the AO: what takes none (transparent and flagged objects) alone, over the frame and against its depth. */
+  private renderLate(transparentLate: boolean): void {
     const { renderer, scene } = this;
     const background = (scene as { background?: unknown }).background;
     const shadowAutoUpdate = renderer.shadowMap.autoUpdate;
-    this.toggleMaterials((m) => !m.transparent);
     if (background !== undefined) (scene as unknown as { background: unknown }).background = null;
-    // The shadow maps are the opaque render's: with the opaque objects hidden they would lose their casters.
+    // The shadow maps are the first render's: with the other objects hidden they would lose their casters.
     renderer.shadowMap.autoUpdate = false;
     try {
-      renderer.render(scene, this.camera);
+      this.withMaterials((object, material) => (this.isLate(object, material, transparentLate) ? undefined : this.hidden), () => renderer.render(scene, this.camera));
     } finally {
-      this.restoreToggled();
       if (background !== undefined) (scene as unknown as { background: unknown }).background = background;
       renderer.shadowMap.autoUpdate = shadowAutoUpdate;
     }
   }
 
-  /** Hides every visible material that `hide` picks (material.visible, so children stay); returns how many. */
-  private toggleMaterials(hide: (m: Material) => boolean): number {
-    const toggle = (m: Material) => {
-      if (m.visible && hide(m)) {
-        m.visible = false;
-        this.toggled.add(m);
-      }
-    };
+  /**
+   * Runs `render` with the material of every object that has one replaced by `choose(object,
+   * material)` (undefined keeps it; a multi-material list is chosen item by item), and puts every
+   * material back after, whatever happens. Per object, not per material, so a material shared by a
+   * flagged and an unflagged object is drawn as each needs. Returns how many were replaced.
+   */
+  private withMaterials(choose: (object: Drawable, material: Material) => Material | undefined, render: () => void): number {
+    const { swappedObjects, swappedMaterials, swappedArrays } = this;
+    let replaced = 0;
     this.scene.traverse((object: Drawable) => {
-      const material = object.material;
-      if (Array.isArray(material)) for (const m of material) toggle(m);
-      else if (material) toggle(material);
+      const original = object.material;
+      if (!original) return;
+      if (Array.isArray(original)) {
+        // A group's material list: one reused array per multi-material object.
+        const list = (swappedArrays[swappedObjects.length] ??= []);
+        list.length = original.length;
+        let changed = false;
+        for (let i = 0; i < original.length; i++) {
+          const chosen = choose(object, original[i]!);
+          list[i] = chosen ?? original[i]!;
+          if (chosen) changed = true;
+        }
+        if (!changed) return;
+        object.material = list;
+      } else {
+        const chosen = choose(object, original);
+        if (!chosen) return;
+        object.material = chosen;
+      }
+      replaced++;
+      swappedObjects.push(object);
+      swappedMaterials.push(original);
     });
-    return this.toggled.size;
+    try {
+      render();
+    } finally {
+      for (let i = 0; i < swappedObjects.length; i++) swappedObjects[i]!.material = swappedMaterials[i]!;
+      swappedObjects.length = 0;
+      swappedMaterials.length = 0;
+    }
+    return replaced;
   }
 
-  private restoreToggled(): void {
-    for (const m of this.toggled) m.visible = true;
-    this.toggled.clear();
+  /** Whether `material` on `object` is drawn after the AO, with none (transparent ones only when `transparentLate`). */
+  private isLate(object: Drawable, material: Material, transparentLate: boolean): boolean {
+    const flags = object.userData as AOUserData;
+    if (flags.cannotReceiveAO === true || flags.cannotCastAO === true) return true;
+    return transparentLate && material.transparent && !this.configuration.transparent && flags.treatAsOpaque !== true;
+  }
+
+  /** Whether `material` on `object` is in the pre-pass, so that it occludes. */
+  private casts(object: Drawable, material: Material): boolean {
+    if (object.isMesh !== true || !material.visible || !material.colorWrite) return false;
+    const flags = object.userData as AOUserData;
+    if (flags.cannotCastAO === true) return false;
+    return !material.transparent || this.configuration.transparent || flags.treatAsOpaque === true;
+  }
+
+  /** The pre-pass material for `material`: the shared one for its side, or its own when it is alpha-tested with a map or an alpha map. */
+  private prepassMaterial(material: Material): ShaderMaterial {
+    const m = material as Material & { map?: Texture | null; alphaMap?: Texture | null };
+    const map = m.map ?? null;
+    const alphaMap = m.alphaMap ?? null;
+    if (!(material.alphaTest > 0) || (!map && !alphaMap)) return this.prepassMaterials[material.side];
+    let cutout = this.cutouts.get(material);
+    if (!cutout) {
+      cutout = this.makePrepassMaterial(material.side);
+      Object.assign(cutout.uniforms, { map: { value: null }, mapTransform: { value: new Matrix3() }, alphaMap: { value: null }, alphaMapTransform: { value: new Matrix3() }, alphaTest: { value: 0 }, uOpacity: { value: 1 } });
+      this.cutouts.set(material, cutout);
+    }
+    const c = cutout as ShaderMaterial & { map?: Texture | null; alphaMap?: Texture | null };
+    // three turns USE_MAP / USE_ALPHAMAP / USE_ALPHATEST on from these, as for its own materials.
+    if (c.map !== map || c.alphaMap !== alphaMap || c.side !== material.side) {
+      c.map = map;
+      c.alphaMap = alphaMap;
+      c.side = material.side;
+      c.needsUpdate = true;
+    }
+    c.alphaTest = material.alphaTest;
+    const u = cutout.uniforms as Record<string, { value: unknown }>;
+    for (const [texture, name] of [[map, 'map'], [alphaMap, 'alphaMap']] as const) {
+      u[name]!.value = texture;
+      if (!texture) continue;
+      if (texture.matrixAutoUpdate) texture.updateMatrix();
+      (u[`${name}Transform`]!.value as Matrix3).copy(texture.matrix);
+    }
+    u.alphaTest!.value = material.alphaTest;
+    u.uOpacity!.value = material.opacity;
+    return cutout;
   }
 }

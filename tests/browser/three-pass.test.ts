@@ -208,6 +208,39 @@ function suite(label: string, composers: NonNullable<Setup['composer']>[], serve
           expect(asOpaque.openFloor, JSON.stringify(asOpaque)).toBeLessThan(ignored.openFloor - 0.05);
         });
 
+        it('alpha-tested cut-outs occlude only where they are solid', async () => {
+          const floor: Record<string, number> = {};
+          for (const kind of [undefined, 'cutoutClear', 'cutoutSolid', 'mesh'] as const) {
+            await opened.call((api, k: Setup['neighbour']) => api.setup({ ...(k ? { neighbour: k } : {}) }), kind);
+            floor[kind ?? 'none'] = (await aoAt(opened.call)).openFloor;
+          }
+          expect(Math.abs(floor.cutoutClear! - floor.none!), JSON.stringify(floor)).toBeLessThan(0.02);
+          expect(Math.abs(floor.cutoutSolid! - floor.mesh!), JSON.stringify(floor)).toBeLessThan(0.02);
+          expect(floor.cutoutSolid!, JSON.stringify(floor)).toBeLessThan(0.9);
+        });
+
+        it('per object (userData): cannotCastAO occludes nothing, cannotReceiveAO occludes but takes none, treatAsOpaque makes a transparent object cast', async () => {
+          const floorWith = async (setup: Setup, patch: Record<string, unknown> = {}) => {
+            await opened.call((api, o: Setup) => api.setup(o), setup);
+            return aoAt(opened.call, patch);
+          };
+          const none = await floorWith({});
+          const block = await floorWith({ neighbour: 'mesh' });
+          const notCasting = await floorWith({ neighbour: 'mesh', neighbourUserData: { cannotCastAO: true } });
+          const notReceiving = await floorWith({ neighbour: 'mesh', neighbourUserData: { cannotReceiveAO: true } });
+          const report = JSON.stringify({ none, block, notCasting, notReceiving });
+          expect(Math.abs(notCasting.openFloor - none.openFloor), report).toBeLessThan(0.02);
+          expect(Math.abs(notReceiving.openFloor - block.openFloor), report).toBeLessThan(0.02);
+          for (const mode of ['multiply', 'indirect'] as const) {
+            const room = await floorWith({ configuration: { mode }, roomUserData: { cannotReceiveAO: true } }, { mode });
+            expect(room.corner, `${mode}: ${JSON.stringify(room)}`).toBeGreaterThan(0.99);
+          }
+          const ignored = await floorWith({ transparentSlab: true });
+          const opaque = await floorWith({ transparentSlab: true, slabUserData: { treatAsOpaque: true } });
+          expect(opaque.openFloor, JSON.stringify({ ignored, opaque })).toBeLessThan(ignored.openFloor - 0.05);
+          expect(await opened.call((api) => api.glError())).toBe(0);
+        });
+
         it('indirect survives the lifecycle: mode switched back 5 times, the pass disposed and made again 5 times, two passes over one scene, a material replaced and recompiled: each frame a fresh pass\'s, no GL error, no GL object left over', async () => {
           await opened.call((api) => api.setup({ lights: 'both', configuration: { mode: 'indirect' } }));
           const { diffs, glError, baseline, after } = await opened.call((api) => api.indirectLifecycle());

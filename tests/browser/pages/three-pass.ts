@@ -21,8 +21,16 @@ export interface Setup {
   invertAfter?: boolean;
   /** A fully transparent panel just behind the open floor. */
   transparentSlab?: boolean;
-  /** A block behind the open-floor probe, put there by the object's position, an instance matrix, a morph target or a bone. */
-  neighbour?: 'mesh' | 'instanced' | 'morphed' | 'skinned';
+  /**
+   * A block behind the open-floor probe, put there by the object's position, an instance matrix, a
+   * morph target or a bone; or an alpha-tested panel there whose alpha map is clear everywhere
+   * (cut away whole) or solid.
+   */
+  neighbour?: 'mesh' | 'instanced' | 'morphed' | 'skinned' | 'cutoutClear' | 'cutoutSolid';
+  /** userData flags (AOUserData) of the neighbour, the room and the transparent panel. */
+  neighbourUserData?: Record<string, boolean>;
+  roomUserData?: Record<string, boolean>;
+  slabUserData?: Record<string, boolean>;
   /** The room's material takes a white texture: a pass that leaves three's texture bindings stale shows another texture there. */
   textured?: boolean;
   configuration?: Partial<AOConfiguration>;
@@ -38,7 +46,7 @@ let composer: { render(): void; setSize(w: number, h: number): void; dispose(): 
 let pass: { configuration: AOConfiguration; dispose(): void } | undefined;
 const materials: THREE.Material[] = [];
 
-function roomScene(lights: Setup['lights'], slab: boolean, textured: boolean, neighbour: Setup['neighbour']): THREE.Scene {
+function roomScene(lights: Setup['lights'], slab: boolean, textured: boolean, neighbour: Setup['neighbour'], flags: Pick<Setup, 'neighbourUserData' | 'roomUserData' | 'slabUserData'> = {}): THREE.Scene {
   const room = buildRoom();
   const geometry = toBufferGeometry(room);
   const s = new THREE.Scene();
@@ -51,7 +59,9 @@ function roomScene(lights: Setup['lights'], slab: boolean, textured: boolean, ne
     material.map = white;
     material.addEventListener('dispose', () => white.dispose());
   }
-  s.add(new THREE.Mesh(geometry, material));
+  const roomMesh = new THREE.Mesh(geometry, material);
+  Object.assign(roomMesh.userData, flags.roomUserData ?? {});
+  s.add(roomMesh);
   if (lights !== 'directional') s.add(new THREE.AmbientLight(0xffffff, Math.PI));
   if (lights !== 'ambient') {
     const sun = new THREE.DirectionalLight(0xffffff, 2);
@@ -66,9 +76,14 @@ function roomScene(lights: Setup['lights'], slab: boolean, textured: boolean, ne
     const panel = new THREE.Mesh(new THREE.BoxGeometry(2, 1.2, 0.05), glass);
     const [x, , z] = ROOM.probes.openFloor!;
     panel.position.set(x, 0.6, z - 0.3);
+    Object.assign(panel.userData, flags.slabUserData ?? {});
     s.add(panel);
   }
-  if (neighbour) s.add(block(neighbour));
+  if (neighbour) {
+    const object = block(neighbour);
+    Object.assign(object.userData, flags.neighbourUserData ?? {});
+    s.add(object);
+  }
   return s;
 }
 
@@ -79,7 +94,16 @@ function block(kind: NonNullable<Setup['neighbour']>): THREE.Object3D {
   const geometry = new THREE.BoxGeometry(1.5, 0.8, 0.1);
   const material = new THREE.MeshLambertMaterial({ color: new THREE.Color().setScalar(0.5) });
   materials.push(material);
-  if (kind === 'mesh') {
+  if (kind === 'cutoutClear' || kind === 'cutoutSolid') {
+    // three reads an alpha map's green channel; 4 x 4 texels of one value.
+    const alpha = new THREE.DataTexture(new Uint8Array(4 * 16).fill(kind === 'cutoutSolid' ? 255 : 0), 4, 4);
+    alpha.needsUpdate = true;
+    material.alphaMap = alpha;
+    material.alphaTest = 0.5;
+    material.side = THREE.DoubleSide;
+    material.addEventListener('dispose', () => alpha.dispose());
+  }
+  if (kind === 'mesh' || kind === 'cutoutClear' || kind === 'cutoutSolid') {
     const mesh = new THREE.Mesh(geometry, material);
     mesh.position.copy(at);
     return mesh;
@@ -147,7 +171,7 @@ const api = {
     // Linear output, no tone mapping: a pixel is the light it holds.
     renderer.outputColorSpace = THREE.LinearSRGBColorSpace;
     renderer.toneMapping = THREE.NoToneMapping;
-    scene = roomScene(options.lights ?? 'ambient', options.transparentSlab ?? false, options.textured ?? false, options.neighbour);
+    scene = roomScene(options.lights ?? 'ambient', options.transparentSlab ?? false, options.textured ?? false, options.neighbour, options);
     camera = makeCamera(options.camera, width / height);
     const define = (name: string) => ({ ...invert, fragmentShader: invert.fragmentShader.replace('INPUT', name) });
     if ((options.composer ?? defaultComposer) === 'three') {
