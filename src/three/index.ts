@@ -29,6 +29,7 @@ export class ComposerAO {
   private readonly settings: Configuration = createConfiguration();
   private ao: ThreeAO | undefined;
   private size: [number, number];
+  private readonly watch = new RenderPassWatch();
 
   constructor(
     public scene: Object3D,
@@ -67,13 +68,80 @@ export class ComposerAO {
     this.ao ??= new ThreeAO(renderer, this.scene, this.camera, this.size[0], this.size[1], this.settings);
     this.ao.scene = this.scene;
     this.ao.camera = this.camera;
-    this.ao.render(target, clear);
+    this.watch.before(renderer, this.scene, this.camera);
+    try {
+      this.ao.render(target, clear);
+    } finally {
+      this.watch.after();
+    }
   }
 
   /** Deletes the GL work; a later render creates it again. */
   dispose(): void {
+    this.watch.stop();
     this.ao?.dispose();
     this.ao = undefined;
+  }
+}
+
+/** How many frames the watch looks for a RenderPass in front of the pass before it lets go. */
+const WATCH_FRAMES = 3;
+
+/**
+ * Says once, on the console, when something drew the pass's scene with its camera in the render
+ * just before the pass's own (a RenderPass left in front of it in the composer): the pass draws
+ * the scene itself, so the frame pays for it twice. It watches through the scene's
+ * onBeforeRender for the first few frames only, chaining the app's own, and gives it back after.
+ */
+class RenderPassWatch {
+  private scene: Object3D | undefined;
+  private restore: (() => void) | undefined;
+  /** renderer.info.render.frame after the last render of the scene that was not the pass's. */
+  private foreignFrame = -1;
+  private inside = false;
+  private frames = 0;
+  private done = false;
+
+  before(renderer: WebGLRenderer, scene: Object3D, camera: Camera): void {
+    if (this.done) return;
+    if (this.scene !== scene) this.install(scene, camera);
+    // three counts every render() in info.render.frame: equal means nothing was drawn in between.
+    if (renderer.info.render.frame === this.foreignFrame) {
+      console.warn('alchemy-ao/three: the scene was drawn with this camera just before the pass ran (a RenderPass in front of it?). AlchemyAOPass and AlchemyAOPostPass draw the scene themselves, in place of a RenderPass: remove the RenderPass, or every frame draws the scene twice.');
+      this.stop();
+      return;
+    }
+    if (++this.frames > WATCH_FRAMES) this.stop();
+    else this.inside = true;
+  }
+
+  after(): void {
+    this.inside = false;
+  }
+
+  /** Gives the scene its own onBeforeRender back; the watch is over. */
+  stop(): void {
+    this.restore?.();
+    this.restore = undefined;
+    this.done = true;
+  }
+
+  private install(scene: Object3D, camera: Camera): void {
+    this.restore?.();
+    this.scene = scene;
+    const own = Object.prototype.hasOwnProperty.call(scene, 'onBeforeRender');
+    const original = scene.onBeforeRender;
+    const watch = this;
+    scene.onBeforeRender = function (this: Object3D, ...args: Parameters<Object3D['onBeforeRender']>) {
+      const [renderer, , seenBy] = args as unknown as [WebGLRenderer, unknown, Camera];
+      // Called before render() counts itself: that render will be frame + 1.
+      if (!watch.inside && seenBy === camera) watch.foreignFrame = renderer.info.render.frame + 1;
+      return original.apply(this, args);
+    };
+    this.restore = () => {
+      if (own) scene.onBeforeRender = original;
+      else delete (scene as unknown as Record<string, unknown>).onBeforeRender;
+    };
   }
 }
 

@@ -42,6 +42,8 @@ interface Api {
   current(name: string): unknown;
   disposePass(): void;
   disposeMaterials(): void;
+  warnings(): string[];
+  sceneHooked(): boolean;
   indirectLifecycle(): Promise<{ diffs: Record<string, number | number[]>; glError: number; baseline: GlLive; after: GlLive }>;
 }
 
@@ -206,6 +208,22 @@ function suite(label: string, composers: NonNullable<Setup['composer']>[], serve
           expect(Math.abs(ignored.on.openFloor - without.on.openFloor), JSON.stringify({ ignored, without })).toBeLessThanOrEqual(1 / 255);
           const asOpaque = await aoAt(opened.call, { transparent: true });
           expect(asOpaque.openFloor, JSON.stringify(asOpaque)).toBeLessThan(ignored.openFloor - 0.05);
+        });
+
+        it('warns once on the console when a RenderPass sits in front of the pass, never without one, and gives the scene its onBeforeRender back', async () => {
+          const run = (first: boolean) =>
+            opened.call(async (api, f: boolean) => {
+              await api.setup({ renderPassFirst: f });
+              api.warnings();
+              for (let i = 0; i < 6; i++) api.frame();
+              return { warnings: api.warnings(), hooked: api.sceneHooked() };
+            }, first);
+          const withRenderPass = await run(true);
+          expect(withRenderPass.warnings.filter((w) => /RenderPass/.test(w)), JSON.stringify(withRenderPass)).toHaveLength(1);
+          expect(withRenderPass.hooked).toBe(false);
+          const without = await run(false);
+          expect(without.warnings, JSON.stringify(without)).toEqual([]);
+          expect(without.hooked).toBe(false);
         });
 
         it('alpha-tested cut-outs occlude only where they are solid', async () => {

@@ -7,6 +7,7 @@
 import * as THREE from 'three';
 import { EffectComposer } from 'three/addons/postprocessing/EffectComposer.js';
 import { ShaderPass } from 'three/addons/postprocessing/ShaderPass.js';
+import { RenderPass } from 'three/addons/postprocessing/RenderPass.js';
 import { buildRoom, orbitCamera, orbitEye, ROOM } from 'alchemy-ao/scene';
 import { AlchemyAOPass, toBufferGeometry, type AOConfiguration } from 'alchemy-ao/three';
 
@@ -34,11 +35,20 @@ export interface Setup {
   /** The room's material takes a white texture: a pass that leaves three's texture bindings stale shows another texture there. */
   textured?: boolean;
   configuration?: Partial<AOConfiguration>;
+  /** A RenderPass of the composer's own in front of ours, as an app that kept it would have. */
+  renderPassFirst?: boolean;
   width?: number;
   height?: number;
 }
 
 const canvas = document.getElementById('canvas') as HTMLCanvasElement;
+/** Every console warning, for the tests that expect one (or none). */
+const warnings: string[] = [];
+const warn = console.warn.bind(console);
+console.warn = (...args: unknown[]) => {
+  warnings.push(args.map(String).join(' '));
+  warn(...args);
+};
 let renderer: THREE.WebGLRenderer | undefined;
 let scene: THREE.Scene;
 let camera: THREE.Camera;
@@ -179,6 +189,7 @@ const api = {
       c.setPixelRatio(1);
       c.setSize(width, height);
       const p = new AlchemyAOPass(scene, camera, width, height);
+      if (options.renderPassFirst) c.addPass(new RenderPass(scene, camera));
       c.addPass(p);
       if (options.invertAfter) c.addPass(new ShaderPass(define('tDiffuse')));
       composer = c;
@@ -188,6 +199,7 @@ const api = {
       const { AlchemyAOPostPass } = await import('alchemy-ao/three/postprocessing');
       const c = new pp.EffectComposer(renderer, { frameBufferType: THREE.HalfFloatType });
       const p = new AlchemyAOPostPass(scene, camera, width, height);
+      if (options.renderPassFirst) c.addPass(new pp.RenderPass(scene, camera));
       c.addPass(p);
       if (options.invertAfter) c.addPass(new pp.ShaderPass(new THREE.ShaderMaterial(define('inputBuffer')), 'inputBuffer'));
       c.setSize(width, height, false);
@@ -243,6 +255,10 @@ const api = {
     return { corner: api.read('corner'), openFloor: api.read('openFloor') };
   },
   glError: () => renderer!.getContext().getError(),
+  /** The console warnings since the last call. */
+  warnings: () => warnings.splice(0),
+  /** Whether the scene carries an onBeforeRender of its own (the app's, or something left behind). */
+  sceneHooked: () => Object.prototype.hasOwnProperty.call(scene, 'onBeforeRender'),
   /** Loses the context and restores it (WEBGL_lose_context); resolves once three has restored it. */
   async loseAndRestoreContext() {
     const gl = renderer!.getContext();
