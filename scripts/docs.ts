@@ -429,7 +429,12 @@ function benchLine(r: BenchRow, withScene: boolean): string[] {
 export function threeSettingsTable(): string {
   return table(
     ['setting', 'default', 'values', 'what it does'],
-    Object.entries(PASS_SETTINGS).map(([name, spec]) => [`\`${name}\``, String(spec.value), 'options' in spec ? spec.options.map((o) => `\`${o}\``).join(', ') : 'true / false', spec.doc]),
+    Object.entries(PASS_SETTINGS).map(([name, spec]) => [
+      `\`${name}\``,
+      Array.isArray(spec.value) ? `[${spec.value.join(', ')}]` : String(spec.value),
+      'options' in spec ? spec.options.map((o) => `\`${o}\``).join(', ') : 'min' in spec ? `[${spec.min}, ${spec.max}]` : Array.isArray(spec.value) ? 'RGB, each in [0, 1]' : 'true / false',
+      spec.doc,
+    ]),
   );
 }
 

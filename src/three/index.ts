@@ -11,12 +11,12 @@
 import type { Camera, Object3D, WebGLRenderer, WebGLRenderTarget } from 'three';
 import { Pass } from 'three/addons/postprocessing/Pass.js';
 import type { PresetName } from 'alchemy-ao';
-import { createConfiguration, type AOConfiguration, type Configuration } from './settings.js';
+import { createConfiguration, displayModeOf, type AOConfiguration, type Configuration, type DisplayMode, type QualityMode } from './settings.js';
 import { ThreeAO } from './three-ao.js';
 
 export { ThreeAO, type AOUserData } from './three-ao.js';
 export { toBufferGeometry } from './geometry.js';
-export { PASS_SETTINGS, AO_SETTING_NAMES, MODES, DISPLAY_MODES, type AOConfiguration, type AOSettingName, type Mode, type DisplayMode } from './settings.js';
+export { PASS_SETTINGS, AO_SETTING_NAMES, MODES, DISPLAY_MODES, QUALITY_MODES, displayModeOf, type QualityMode, type AOConfiguration, type AOSettingName, type Mode, type DisplayMode } from './settings.js';
 export { patchAomapChunk, receivesIndirectAO } from './indirect.js';
 export { THREE_RANGE } from './webgl-texture.js';
 export { PRESETS, PRESET_NAMES, type PresetName } from 'alchemy-ao';
@@ -52,6 +52,16 @@ export class ComposerAO {
   /** With `temporal` on: the next frame starts a new history (a camera cut). */
   resetHistory(): void {
     this.ao?.resetHistory();
+  }
+
+  /** Sets `displayMode` by our name or N8AO's ('Combined', 'AO', 'No AO', 'Split'). */
+  setDisplayMode(mode: DisplayMode | 'Combined' | 'AO' | 'No AO' | 'Split'): void {
+    this.settings.values.displayMode = displayModeOf(mode);
+  }
+
+  /** N8AO's quality levels ('Performance', 'Low', 'Medium', 'High', 'Ultra': QUALITY_MODES). */
+  setQualityMode(level: QualityMode): void {
+    this.settings.setQualityMode(level);
   }
 
   /** The drawing-buffer size to render at (the composers pass it). */
@@ -186,6 +196,16 @@ export class AlchemyAOPass extends Pass {
   /** With `temporal` on: the next frame starts a new history (call it on a camera cut). */
   resetHistory(): void {
     this.work.resetHistory();
+  }
+
+  /** Sets `displayMode` by our name or N8AO's ('Combined', 'AO', 'No AO', 'Split'): N8AO's setDisplayMode. */
+  setDisplayMode(mode: DisplayMode | 'Combined' | 'AO' | 'No AO' | 'Split'): void {
+    this.work.setDisplayMode(mode);
+  }
+
+  /** N8AO's quality levels ('Performance', 'Low', 'Medium', 'High', 'Ultra': QUALITY_MODES): N8AO's setQualityMode. */
+  setQualityMode(level: QualityMode): void {
+    this.work.setQualityMode(level);
   }
 
   /** Called by the composer with the drawing-buffer size. */

@@ -18,6 +18,8 @@ export interface IndirectUniforms {
   alchemyAOMap: IUniform<Texture | null>;
   /** Window x from which on no AO applies (the split display mode); -1 = none anywhere, so a patched material drawn by any other render is unoccluded. */
   alchemyAOSplit: IUniform<number>;
+  /** The power on the obscurance (the pass's strength setting). */
+  alchemyAOStrength: IUniform<number>;
 }
 
 /** No AO anywhere: what the split uniform holds between a pass's renders. */
@@ -30,7 +32,7 @@ export const NOWHERE = -1;
  * program would read the first pass's texture for ever. Each pass writes its obscurance here just
  * before it draws and clears it after (`IndirectPatcher.draw`).
  */
-const SHARED: IndirectUniforms = { alchemyAOMap: { value: null }, alchemyAOSplit: { value: NOWHERE } };
+const SHARED: IndirectUniforms = { alchemyAOMap: { value: null }, alchemyAOSplit: { value: NOWHERE }, alchemyAOStrength: { value: 1 } };
 
 const AO_LINE = /^([ \t]*)float\s+ambientOcclusion\s*=\s*([^;]+);/m;
 const GUARD = /#ifdef\s+USE_AOMAP/;
@@ -51,14 +53,14 @@ export function patchAomapChunk(chunk: string, revision: string = REVISION): str
     `${indent}#else`,
     `${indent}float ambientOcclusion = 1.0;`,
     `${indent}#endif`,
-    `${indent}if (gl_FragCoord.x < alchemyAOSplit) ambientOcclusion *= texelFetch(alchemyAOMap, ivec2(gl_FragCoord.xy), 0).r;`,
+    `${indent}if (gl_FragCoord.x < alchemyAOSplit) ambientOcclusion *= pow(max(texelFetch(alchemyAOMap, ivec2(gl_FragCoord.xy), 0).r, 1e-8), alchemyAOStrength);`,
   ].join('\n');
   // The guard goes, so the code after the AO line runs for every patched material; the guard's
   // #endif then closes an #if 1 that stands in for it.
   return chunk.replace(GUARD, '#if 1').replace(whole, replacement);
 }
 
-const DECLARATIONS = 'uniform sampler2D alchemyAOMap;\nuniform float alchemyAOSplit;\n';
+const DECLARATIONS = 'uniform sampler2D alchemyAOMap;\nuniform float alchemyAOSplit;\nuniform float alchemyAOStrength;\n';
 
 /** Whether three gives this material an aoMap term: its lit materials. */
 export function receivesIndirectAO(material: Material): boolean {
@@ -120,10 +122,11 @@ export class IndirectPatcher {
     for (const material of wanted) if (!this.mine.has(material)) this.acquire(material);
   }
 
-  /** Runs `render` with `texture` as the obscurance of every patched material, applied left of window x `split`. */
-  draw(texture: Texture, split: number, render: () => void): void {
+  /** Runs `render` with `texture` as the obscurance of every patched material, raised to `strength`, applied left of window x `split`. */
+  draw(texture: Texture, split: number, strength: number, render: () => void): void {
     SHARED.alchemyAOMap.value = texture;
     SHARED.alchemyAOSplit.value = split;
+    SHARED.alchemyAOStrength.value = strength;
     try {
       render();
     } finally {
@@ -166,10 +169,7 @@ export class IndirectPatcher {
     PATCHES.delete(material);
     uninstall(material, patch.original);
     const kept = keptUniforms(this.renderer, material);
-    if (kept) {
-      delete kept.alchemyAOMap;
-      delete kept.alchemyAOSplit;
-    }
+    if (kept) for (const name of Object.keys(SHARED)) delete kept[name];
   }
 }
 
@@ -185,6 +185,7 @@ function install(material: Material, chunk: string): Original {
     if (!shader.fragmentShader.includes('#include <aomap_fragment>')) return;
     shader.uniforms.alchemyAOMap = SHARED.alchemyAOMap;
     shader.uniforms.alchemyAOSplit = SHARED.alchemyAOSplit;
+    shader.uniforms.alchemyAOStrength = SHARED.alchemyAOStrength;
     shader.fragmentShader = DECLARATIONS + shader.fragmentShader.replace('#include <aomap_fragment>', chunk);
   };
   material.customProgramCacheKey = function (this: Material) {

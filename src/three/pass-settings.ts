@@ -1,6 +1,6 @@
 /**
- * The three.js pass's own settings, declared once: their values, defaults and docs. The GUI-free
- * half of settings.ts, so the docs generator reads it without loading the package.
+ * The three.js pass's own settings, declared once: their values, defaults and docs. The half of
+ * settings.ts that imports neither three nor the package, so the docs generator reads it alone.
  */
 export const MODES = ['multiply', 'indirect'] as const;
 export const DISPLAY_MODES = ['combined', 'ao', 'off', 'split'] as const;
@@ -18,6 +18,18 @@ export const PASS_SETTINGS = {
     value: 'combined' as (typeof DISPLAY_MODES)[number],
     doc: 'combined: the frame with AO. ao: the obscurance alone (1 = white). off: the frame without AO (the pass skips its work). split: AO on the left half only.',
   },
+  strength: {
+    // 1 leaves the estimate as the technique made it: its calibration is the study's.
+    value: 1,
+    min: 0,
+    max: 8,
+    doc: "A power on the obscurance, A^strength, whatever the technique (what N8AO's intensity does): 2 darkens what is occluded, 0.5 lightens it, 0 turns AO off; an open surface (A = 1) stays as it is.",
+  },
+  color: {
+    // Black: plain AO, which darkens towards black as light would.
+    value: [0, 0, 0] as [number, number, number],
+    doc: "Linear RGB, each in [0, 1]: the colour occlusion fades to (N8AO's color), the frame becoming frame x mix(color, 1, A) in the multiply mode and the AO display. Indirect mode darkens three's own ambient-occlusion term, which has no colour, and refuses any colour but black.",
+  },
   transparent: {
     // A transparent surface is not where the depth buffer says it is, and the surface behind it
     // shows through: neither should be darkened by it.
@@ -26,3 +38,15 @@ export const PASS_SETTINGS = {
   },
 } as const;
 
+/**
+ * N8AO's quality levels (setQualityMode), as settings of ours: the sample count (GTAO's steps per
+ * slice side, the kernel techniques' samples), GTAO's slices, and the resolution. Medium is the
+ * defaults.
+ */
+export const QUALITY_MODES = {
+  Performance: { samples: 8, slices: 1, resolution: 'half' },
+  Low: { samples: 8, slices: 1, resolution: 'full' },
+  Medium: { samples: 16, slices: 2, resolution: 'full' },
+  High: { samples: 32, slices: 3, resolution: 'full' },
+  Ultra: { samples: 64, slices: 4, resolution: 'full' },
+} as const;

@@ -10,7 +10,7 @@ import type { Camera, Object3D, Scene, WebGLRenderer, WebGLRenderTarget } from '
 import { Pass } from 'postprocessing';
 import type { PresetName } from 'alchemy-ao';
 import { ComposerAO } from './index.js';
-import type { AOConfiguration } from './settings.js';
+import type { AOConfiguration, DisplayMode, QualityMode } from './settings.js';
 
 /** Renders `scene` from `camera` with AO, in place of postprocessing's RenderPass; the same configuration as AlchemyAOPass. */
 export class AlchemyAOPostPass extends Pass {
@@ -37,6 +37,16 @@ export class AlchemyAOPostPass extends Pass {
   /** With `temporal` on: the next frame starts a new history (call it on a camera cut). */
   resetHistory(): void {
     this.work.resetHistory();
+  }
+
+  /** Sets `displayMode` by our name or N8AO's ('Combined', 'AO', 'No AO', 'Split'): N8AO's setDisplayMode. */
+  setDisplayMode(mode: DisplayMode | 'Combined' | 'AO' | 'No AO' | 'Split'): void {
+    this.work.setDisplayMode(mode);
+  }
+
+  /** N8AO's quality levels ('Performance', 'Low', 'Medium', 'High', 'Ultra': QUALITY_MODES): N8AO's setQualityMode. */
+  setQualityMode(level: QualityMode): void {
+    this.work.setQualityMode(level);
   }
 
   /** Called by the composer with the drawing-buffer size. */

@@ -6,18 +6,31 @@
 import { ShaderChunk } from 'three';
 import { PIPELINE_ONLY_NAMES, PRESETS, paramNames, schema, validateParam, type ParamName, type Params, type PipelineOnlyName, type PresetName } from 'alchemy-ao';
 import { patchAomapChunk } from './indirect.js';
-import { DISPLAY_MODES, MODES, PASS_SETTINGS } from './pass-settings.js';
+import { DISPLAY_MODES, MODES, PASS_SETTINGS, QUALITY_MODES } from './pass-settings.js';
 
 type Schema = typeof schema;
 /** The schema settings the pass reads: those of its AO and filter groups. */
 export type AOSettingName = Exclude<{ [K in ParamName]: Schema[K]['group'] extends 'ao' | 'blur' ? K : never }[ParamName], PipelineOnlyName>;
 export const AO_SETTING_NAMES = paramNames.filter((name) => (schema[name].group === 'ao' || schema[name].group === 'blur') && !(PIPELINE_ONLY_NAMES as string[]).includes(name)) as AOSettingName[];
 
-export { MODES, DISPLAY_MODES, PASS_SETTINGS } from './pass-settings.js';
+export { MODES, DISPLAY_MODES, PASS_SETTINGS, QUALITY_MODES } from './pass-settings.js';
+
+export type QualityMode = keyof typeof QUALITY_MODES;
 
 export type Mode = (typeof MODES)[number];
 export type DisplayMode = (typeof DISPLAY_MODES)[number];
-export type AOConfiguration = Pick<Params, AOSettingName> & { mode: Mode; displayMode: DisplayMode; transparent: boolean };
+export type AOConfiguration = Pick<Params, AOSettingName> & { mode: Mode; displayMode: DisplayMode; transparent: boolean; strength: number; color: [number, number, number] };
+
+/** N8AO's display mode names (its setDisplayMode), as ours. */
+const N8AO_DISPLAY_MODES: Record<string, DisplayMode> = { Combined: 'combined', AO: 'ao', 'No AO': 'off', Split: 'split' };
+
+/** A display mode by our name or N8AO's ('Combined', 'AO', 'No AO', 'Split'). */
+export function displayModeOf(name: string): DisplayMode {
+  if ((DISPLAY_MODES as readonly string[]).includes(name)) return name as DisplayMode;
+  const mode = N8AO_DISPLAY_MODES[name];
+  if (mode) return mode;
+  throw new RangeError(`alchemy-ao/three: no display mode ${JSON.stringify(name)} (ours: ${DISPLAY_MODES.map((m) => `'${m}'`).join(', ')}; N8AO's: ${Object.keys(N8AO_DISPLAY_MODES).map((m) => `'${m}'`).join(', ')}${name === 'Split AO' ? "; N8AO's 'Split AO' has no counterpart here" : ''})`);
+}
 
 /** N8AO's setting names, so a configuration copied from N8AO gets told what ours are called. */
 const N8AO_NAMES: Record<string, string> = {
@@ -28,20 +41,39 @@ const N8AO_NAMES: Record<string, string> = {
   renderMode: 'displayMode',
   denoiseRadius: 'blurRadius',
   denoiseSamples: 'blurRadius',
-  intensity: "intensity (technique 'alchemy'), or a technique with no intensity at all ('gtao')",
+  intensity: "strength (a power on the AO under every technique); intensity is Alchemy AO's sigma",
   gammaCorrection: 'nothing (the pass writes linear light; the composer output pass encodes it)',
 };
 
-function validateSetting(name: string, value: unknown): void {
+/**
+ * Checks one setting against what the pass holds now (`current`): its type and range, and for a
+ * setting only some techniques read, that the current technique is one of them (a value that
+ * changes nothing is refused rather than kept).
+ */
+function validateSetting(name: string, value: unknown, current: AOConfiguration): void {
   if (name === 'mode' || name === 'displayMode') {
     const options: readonly string[] = PASS_SETTINGS[name].options;
     if (typeof value !== 'string' || !options.includes(value)) throw new RangeError(`alchemy-ao/three: configuration.${name} = ${JSON.stringify(value)} is not one of ${options.map((o) => `'${o}'`).join(', ')}`);
     // A three whose shader chunk cannot take the patch refuses the mode here, and the frame stays in multiply.
-    if (name === 'mode' && value === 'indirect') patchAomapChunk(ShaderChunk.aomap_fragment);
+    if (name === 'mode' && value === 'indirect') {
+      patchAomapChunk(ShaderChunk.aomap_fragment);
+      if (current.color.some((c) => c !== 0)) throw new RangeError(`alchemy-ao/three: configuration.mode = 'indirect' with color [${current.color.join(', ')}]: indirect mode darkens three's own ambient-occlusion term, which has no colour; set color to [0, 0, 0] first`);
+    }
     return;
   }
   if (name === 'transparent') {
     if (typeof value !== 'boolean') throw new TypeError(`alchemy-ao/three: configuration.transparent must be true or false, got ${JSON.stringify(value)}`);
+    return;
+  }
+  if (name === 'strength') {
+    const { min, max } = PASS_SETTINGS.strength;
+    if (typeof value !== 'number' || !(value >= min && value <= max)) throw new RangeError(`alchemy-ao/three: configuration.strength = ${JSON.stringify(value)} must be a number in [${min}, ${max}]`);
+    return;
+  }
+  if (name === 'color') {
+    const ok = Array.isArray(value) && value.length === 3 && [0, 1, 2].every((i) => typeof value[i] === 'number' && value[i] >= 0 && value[i] <= 1);
+    if (!ok) throw new RangeError(`alchemy-ao/three: configuration.color = ${JSON.stringify(value)} must be [r, g, b], each a number in [0, 1] (linear)`);
+    if (current.mode === 'indirect' && (value as number[]).some((c) => c !== 0)) throw new RangeError("alchemy-ao/three: configuration.color: indirect mode darkens three's own ambient-occlusion term, which has no colour; use mode 'multiply' for a coloured AO");
     return;
   }
   if ((PIPELINE_ONLY_NAMES as string[]).includes(name)) {
@@ -52,6 +84,11 @@ function validateSetting(name: string, value: unknown): void {
     throw new TypeError(`alchemy-ao/three: configuration has no setting '${name}'${hint}; known: ${[...AO_SETTING_NAMES, ...Object.keys(PASS_SETTINGS)].join(', ')}`);
   }
   validateParam(name, value);
+  const techniques = (schema[name as ParamName] as { techniques?: readonly string[] }).techniques;
+  if (techniques && !techniques.includes(current.technique)) {
+    const hint = name === 'intensity' ? "; for a stronger or weaker AO under any technique (N8AO's intensity) set strength" : '';
+    throw new TypeError(`alchemy-ao/three: configuration.${name} is read by technique ${techniques.map((t) => `'${t}'`).join(' or ')} only, and the technique is '${current.technique}': it would change nothing (set technique first)${hint}`);
+  }
 }
 
 export interface Configuration {
@@ -61,6 +98,8 @@ export interface Configuration {
   readonly patch: Partial<Params>;
   /** Applies a named preset (its AO and filter settings; the rest stay). */
   setPreset(name: PresetName): void;
+  /** Applies an N8AO quality level (QUALITY_MODES): samples, GTAO's slices where GTAO runs, resolution. */
+  setQualityMode(level: QualityMode): void;
 }
 
 export function createConfiguration(): Configuration {
@@ -69,14 +108,19 @@ export function createConfiguration(): Configuration {
     mode: PASS_SETTINGS.mode.value,
     displayMode: PASS_SETTINGS.displayMode.value,
     transparent: PASS_SETTINGS.transparent.value as boolean,
-  };
+    strength: PASS_SETTINGS.strength.value as number,
+    color: [...PASS_SETTINGS.color.value] as [number, number, number],
+  } as AOConfiguration;
   const patch: Partial<Params> = {};
   const proxy = new Proxy(values, {
-    set(target, key, value) {
+    set(target, key, given) {
       if (typeof key !== 'string') return false;
-      validateSetting(key, value);
+      // A three Color (or any { r, g, b }) is taken for a colour, as N8AO takes one.
+      const value = key === 'color' && given && typeof given === 'object' && !Array.isArray(given) && 'r' in given ? [given.r, given.g, given.b] : given;
+      validateSetting(key, value, target);
       if ((AO_SETTING_NAMES as string[]).includes(key)) (patch as Record<string, unknown>)[key] = value;
-      (target as Record<string, unknown>)[key] = value;
+      // A colour is copied: the caller's array changed later must not change the frame unchecked.
+      (target as Record<string, unknown>)[key] = key === 'color' ? [...(value as number[])] : value;
       return true;
     },
     deleteProperty(_target, key) {
@@ -88,10 +132,26 @@ export function createConfiguration(): Configuration {
     patch,
     setPreset(name) {
       if (!Object.prototype.hasOwnProperty.call(PRESETS, name)) throw new RangeError(`alchemy-ao/three: no preset '${String(name)}' (known: ${Object.keys(PRESETS).join(', ')})`);
-      const preset = PRESETS[name] as Partial<Params>;
-      // Checked as a whole first, so a preset is applied entirely or not at all.
-      for (const [key, value] of Object.entries(preset)) validateSetting(key, value);
-      for (const [key, value] of Object.entries(preset)) (proxy as Record<string, unknown>)[key] = value;
+      // What of the preset the pass reads: its AO and filter settings (not the full pipeline's
+      // guard band, nor the shading), and of those what the preset's technique reads.
+      const technique = (PRESETS[name] as Partial<Params>).technique ?? values.technique;
+      const applies = ([key]: [string, unknown]) => {
+        if (!(AO_SETTING_NAMES as string[]).includes(key)) return false;
+        const techniques = (schema[key as ParamName] as { techniques?: readonly string[] }).techniques;
+        return !techniques || techniques.includes(technique);
+      };
+      const preset = Object.entries(PRESETS[name] as Partial<Params>).filter(applies);
+      // The technique first, then every value checked against it, so a preset is applied entirely or not at all.
+      const after = { ...values, technique } as AOConfiguration;
+      for (const [key, value] of preset) validateSetting(key, value, after);
+      for (const [key, value] of preset.sort(([a], [b]) => Number(b === 'technique') - Number(a === 'technique'))) (proxy as Record<string, unknown>)[key] = value;
+    },
+    setQualityMode(level) {
+      if (!Object.prototype.hasOwnProperty.call(QUALITY_MODES, level)) throw new RangeError(`alchemy-ao/three: no quality mode ${JSON.stringify(level)} (known: ${Object.keys(QUALITY_MODES).map((m) => `'${m}'`).join(', ')})`);
+      const { samples, slices, resolution } = QUALITY_MODES[level];
+      proxy.samples = samples;
+      proxy.resolution = resolution;
+      if (values.technique === 'gtao') proxy.slices = slices;
     },
   };
 }

@@ -32,6 +32,7 @@ import {
   ExternalTexture,
   FloatType,
   GLSL3,
+  LinearSRGBColorSpace,
   Mesh,
   MeshBasicMaterial,
   NearestFilter,
@@ -52,7 +53,7 @@ import {
 } from 'three';
 import { createAOOnly, DisposedError, type AOOnly, type PresetName } from 'alchemy-ao';
 import { IndirectPatcher, NOWHERE, type IndirectUniforms } from './indirect.js';
-import { createConfiguration, type AOConfiguration, type Configuration } from './settings.js';
+import { createConfiguration, displayModeOf, type AOConfiguration, type Configuration, type DisplayMode, type QualityMode } from './settings.js';
 import { webglTextureOf } from './webgl-texture.js';
 import prepassVertex from '../../shaders/three/prepass.vert.glsl?raw';
 import prepassFragment from '../../shaders/three/prepass.frag.glsl?raw';
@@ -95,7 +96,7 @@ export class ThreeAO {
   private readonly quadCamera = new OrthographicCamera();
   private readonly aoTexture = new ExternalTexture();
   /** The composite's uniforms (multiply and the AO display); patched materials read the patcher's shared pair. */
-  private readonly uniforms: IndirectUniforms = { alchemyAOMap: { value: this.aoTexture }, alchemyAOSplit: { value: NOWHERE } };
+  private readonly uniforms: IndirectUniforms & { alchemyAOColor: { value: Color } } = { alchemyAOMap: { value: this.aoTexture }, alchemyAOSplit: { value: NOWHERE }, alchemyAOStrength: { value: 1 }, alchemyAOColor: { value: new Color(0, 0, 0) } };
   private patcher: IndirectPatcher | undefined;
   // Per-frame bookkeeping kept between frames, so a frame allocates nothing per object.
   private readonly swappedObjects: Drawable[] = [];
@@ -163,6 +164,16 @@ export class ThreeAO {
     this.ao.resetHistory();
   }
 
+  /** Sets `displayMode` by our name or N8AO's ('Combined', 'AO', 'No AO', 'Split'). */
+  setDisplayMode(mode: DisplayMode | 'Combined' | 'AO' | 'No AO' | 'Split'): void {
+    this.configuration.displayMode = displayModeOf(mode);
+  }
+
+  /** N8AO's quality levels ('Performance', 'Low', 'Medium', 'High', 'Ultra': QUALITY_MODES). */
+  setQualityMode(level: QualityMode): void {
+    this.settings.setQualityMode(level);
+  }
+
   /** Resizes the pre-pass and the AO targets (drawing-buffer pixels); does nothing when unchanged. */
   setSize(width: number, height: number): void {
     if (this.disposed) throw new DisposedError('AlchemyAOPass', 'setSize');
@@ -210,7 +221,7 @@ export class ThreeAO {
         this.patcher ??= new IndirectPatcher(renderer);
         this.patcher.update(this.scene, (object, material) => !this.isLate(object, material, true));
         let late = 0;
-        this.patcher.draw(this.aoTexture, split, () => {
+        this.patcher.draw(this.aoTexture, split, c.strength, () => {
           late = this.withMaterials((object, material) => (this.isLate(object, material, false) ? this.hidden : undefined), () => renderer.render(this.scene, this.camera));
         });
         if (late > 0) this.renderLate(false);
@@ -292,6 +303,10 @@ export class ThreeAO {
 
   /** The full-screen triangle over the current target: blended (frame x A) or as A itself. */
   private drawComposite(multiply: boolean): void {
+    const { strength, color } = this.configuration;
+    this.uniforms.alchemyAOStrength.value = strength;
+    // Linear components as given: the composite works in linear light.
+    this.uniforms.alchemyAOColor.value.setRGB(color[0], color[1], color[2], LinearSRGBColorSpace);
     if (!multiply) this.uniforms.alchemyAOSplit.value = EVERYWHERE;
     this.composite.blending = multiply ? CustomBlending : NoBlending;
     this.renderer.render(this.quad, this.quadCamera);

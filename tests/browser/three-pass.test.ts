@@ -13,10 +13,13 @@
  * - transparent objects neither cast nor receive AO unless asked;
  * - the configuration refuses bad values and keeps the last good one.
  */
+import { readFileSync } from 'node:fs';
+import { join } from 'node:path';
 import type { Page } from 'puppeteer';
 import { afterAll, beforeAll, describe, expect, inject, it } from 'vitest';
 import { openPage, startDemoServer, type DemoServer } from '../../harness/browser.js';
 import { installGlCounter, type GlLive } from '../../harness/in-page/gl-counter.js';
+import { repoRoot } from '../../harness/paths.js';
 import { THREE_RANGE } from '../../src/three/webgl-texture.js';
 import type { Setup } from './pages/three-pass.js';
 import { useBrowser } from './demo.js';
@@ -43,6 +46,9 @@ interface Api {
   disposePass(): void;
   disposeMaterials(): void;
   warnings(): string[];
+  runSnippet(code: string): Promise<{ error?: string; configuration?: Record<string, unknown>; glError?: number }>;
+  setDisplayMode(mode: string): void;
+  read(probe: string): number;
   sceneHooked(): boolean;
   indirectLifecycle(): Promise<{ diffs: Record<string, number | number[]>; glError: number; baseline: GlLive; after: GlLive }>;
 }
@@ -226,6 +232,19 @@ function suite(label: string, composers: NonNullable<Setup['composer']>[], serve
           expect(without.hooked).toBe(false);
         });
 
+        it('strength and color act under every technique: A^2 at strength 2, white with a white colour', async () => {
+          await opened.call((api) => api.setup({}));
+          const ao = await opened.call((api) => ({ one: api.probes({ displayMode: 'ao' }), two: api.probes({ strength: 2 }), white: api.probes({ strength: 1, color: [1, 1, 1] }) }));
+          expect(Math.abs(ao.two.corner - ao.one.corner ** 2), JSON.stringify(ao)).toBeLessThan(0.02);
+          expect(ao.one.corner, JSON.stringify(ao)).toBeLessThan(0.8);
+          expect(ao.white.corner, JSON.stringify(ao)).toBeGreaterThan(0.99);
+          // Indirect mode raises the term three's materials read to the same power.
+          await opened.call((api) => api.setup({ configuration: { mode: 'indirect' } }));
+          const one = await aoAt(opened.call, { mode: 'indirect' });
+          const two = await aoAt(opened.call, { mode: 'indirect', strength: 2 });
+          expect(Math.abs(two.corner - one.corner ** 2), JSON.stringify({ one, two })).toBeLessThan(0.03);
+        });
+
         it('alpha-tested cut-outs occlude only where they are solid', async () => {
           const floor: Record<string, number> = {};
           for (const kind of [undefined, 'cutoutClear', 'cutoutSolid', 'mesh'] as const) {
@@ -289,6 +308,37 @@ function suite(label: string, composers: NonNullable<Setup['composer']>[], serve
         }
       });
     }
+
+    it("the README's diff from N8AO: N8AO's example runs with N8AO, and with the diff applied runs here, each setting where N8AO put it", async () => {
+      const readme = readFileSync(join(repoRoot, 'README.md'), 'utf8');
+      const diff = /```diff\n([\s\S]*?)```/.exec(readme)![1]!;
+      // One side of the diff, as code an app runs (its imports are the page's).
+      const side = (keep: string) => diff.split('\n').filter((l) => l[0] === ' ' || l[0] === keep).map((l) => l.slice(1)).filter((l) => !/^import /.test(l)).join('\n');
+      await opened.call((api) => api.setup({ composer: 'three' }));
+      const n8ao = await opened.call((api, code: string) => api.runSnippet(code), side('-'));
+      expect(n8ao.error, side('-')).toBeUndefined();
+      const ours = await opened.call((api, code: string) => api.runSnippet(code), side('+'));
+      expect(ours.error, side('+')).toBeUndefined();
+      expect(ours.glError).toBe(0);
+      expect(ours.configuration).toMatchObject({ radius: 2, range: 1, strength: 5, color: [0, 0, 0], samples: 16, displayMode: 'split' });
+    });
+
+    it('setDisplayMode takes N8AO\'s names: No AO is the frame without AO, AO the obscurance', async () => {
+      await opened.call((api) => api.setup({ composer: 'three' }));
+      const result = await opened.call((api) => {
+        api.setDisplayMode('No AO');
+        api.frame();
+        const noAO = api.read('corner');
+        const off = api.probes({ displayMode: 'off' }).corner;
+        api.setDisplayMode('AO');
+        api.frame();
+        const ao = api.read('corner');
+        const expected = api.probes({ displayMode: 'ao' }).corner;
+        return { noAO, off, ao, expected };
+      });
+      expect(result.noAO).toBe(result.off);
+      expect(result.ao).toBe(result.expected);
+    });
 
     it('refuses a bad setting with an error that names it, and keeps the last good value', async () => {
       await opened.call((api) => api.setup({ composer: 'three' }));

@@ -6,7 +6,8 @@
 import { REVISION, ShaderChunk } from 'three';
 import { describe, expect, it } from 'vitest';
 import { patchAomapChunk } from '../../src/three/indirect.js';
-import { AO_SETTING_NAMES, createConfiguration, PASS_SETTINGS } from '../../src/three/settings.js';
+import { AO_SETTING_NAMES, createConfiguration, displayModeOf, PASS_SETTINGS } from '../../src/three/settings.js';
+import { PRESETS, PRESET_NAMES } from '../../src/presets.js';
 import { schema } from '../../src/params.js';
 
 /** The chunk as each three of the range runs it (its build strips the source's comments). */
@@ -22,7 +23,7 @@ describe("the indirect-only rewrite of three's aomap_fragment", () => {
       const patched = patchAomapChunk(chunk, pkg);
       expect(patched.startsWith(chunk.slice(0, chunk.indexOf('#ifdef USE_AOMAP')) + '#if 1')).toBe(true);
       expect(patched).toMatch(/#ifdef USE_AOMAP\n\s*float ambientOcclusion = \( texture2D\( aoMap, vAoMapUv \)\.r - 1\.0 \) \* aoMapIntensity \+ 1\.0;\n\s*#else\n\s*float ambientOcclusion = 1\.0;\n\s*#endif/);
-      expect(patched).toMatch(/if \(gl_FragCoord\.x < alchemyAOSplit\) ambientOcclusion \*= texelFetch\(alchemyAOMap, ivec2\(gl_FragCoord\.xy\), 0\)\.r;/);
+      expect(patched).toMatch(/if \(gl_FragCoord\.x < alchemyAOSplit\) ambientOcclusion \*= pow\(max\(texelFetch\(alchemyAOMap, ivec2\(gl_FragCoord\.xy\), 0\)\.r, 1e-8\), alchemyAOStrength\);/);
       // Every line of three's after the AO term is still there, in order: the light it reaches is three's.
       const tail = chunk.slice(chunk.indexOf('reflectedLight.indirectDiffuse'));
       expect(tail).toMatch(/indirectSpecular \*= computeSpecularOcclusion/);
@@ -68,6 +69,34 @@ describe('the pass configuration', () => {
     values.radius = 0.25;
     values.mode = 'indirect';
     expect(patch).toEqual({ radius: 0.25 });
+  });
+  it('applies every listed preset, each with the settings its technique reads (never the full pipeline\'s)', () => {
+    for (const name of PRESET_NAMES) {
+      const { values, setPreset } = createConfiguration();
+      expect(() => setPreset(name), name).not.toThrow();
+      if ('technique' in PRESETS[name]) expect(values.technique, name).toBe((PRESETS[name] as { technique: string }).technique);
+    }
+  });
+  it("refuses a setting its technique does not read; strength and color act under every technique", () => {
+    const { values, patch } = createConfiguration();
+    expect(values.technique).toBe('gtao');
+    expect(() => (values.intensity = 3)).toThrow(/intensity is read by technique 'alchemy' only, and the technique is 'gtao'.*set strength/);
+    expect(patch).toEqual({});
+    values.technique = 'alchemy';
+    values.intensity = 3;
+    expect(patch).toMatchObject({ technique: 'alchemy', intensity: 3 });
+    values.strength = 2;
+    expect(() => (values.strength = -1)).toThrow(/strength = -1 must be a number in \[0, 8\]/);
+    values.color = { r: 1, g: 0, b: 0 } as never;
+    expect(values.color).toEqual([1, 0, 0]);
+    expect(() => (values.color = [2, 0, 0])).toThrow(/each a number in \[0, 1\]/);
+    expect(() => (values.mode = 'indirect')).toThrow(/three's own ambient-occlusion term, which has no colour/);
+    values.color = [0, 0, 0];
+    values.mode = 'indirect';
+    expect(() => (values.color = [0.5, 0, 0])).toThrow(/no colour/);
+    expect(displayModeOf('No AO')).toBe('off');
+    expect(displayModeOf('Combined')).toBe('combined');
+    expect(() => displayModeOf('Split AO')).toThrow(/'Split AO' has no counterpart/);
   });
   it('applies a preset whole or not at all', () => {
     const { values, setPreset, patch } = createConfiguration();

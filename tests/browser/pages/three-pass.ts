@@ -255,6 +255,29 @@ const api = {
     return { corner: api.read('corner'), openFloor: api.read('openFloor') };
   },
   glError: () => renderer!.getContext().getError(),
+  /**
+   * Runs a snippet as an app's setup code, with THREE, N8AOPass, AlchemyAOPass, scene, camera, an
+   * empty three EffectComposer, width and height in scope; it must leave a pass in `n8aopass`.
+   * Renders a frame and answers the error, if any, and the pass's configuration.
+   */
+  async runSnippet(code: string) {
+    const { N8AOPass } = await import('n8ao');
+    const c = new EffectComposer(renderer!);
+    c.setPixelRatio(1);
+    c.setSize(canvas.width, canvas.height);
+    try {
+      const made = new Function('THREE', 'N8AOPass', 'AlchemyAOPass', 'scene', 'camera', 'composer', 'width', 'height', `${code}\nreturn n8aopass;`)(THREE, N8AOPass, AlchemyAOPass, scene, camera, c, canvas.width, canvas.height) as { configuration: Record<string, unknown>; dispose(): void };
+      c.render();
+      const configuration = JSON.parse(JSON.stringify(made.configuration)) as Record<string, unknown>;
+      made.dispose();
+      return { configuration, glError: renderer!.getContext().getError() };
+    } catch (error) {
+      return { error: String((error as Error).message) };
+    } finally {
+      c.dispose();
+    }
+  },
+  setDisplayMode: (mode: string) => (pass as unknown as { setDisplayMode(m: string): void }).setDisplayMode(mode),
   /** The console warnings since the last call. */
   warnings: () => warnings.splice(0),
   /** Whether the scene carries an onBeforeRender of its own (the app's, or something left behind). */
