@@ -43,6 +43,8 @@ const N8AO_NAMES: Record<string, string> = {
   denoiseSamples: 'blurRadius',
   intensity: "strength (a power on the AO under every technique); intensity is Alchemy AO's sigma",
   gammaCorrection: 'nothing (the pass writes linear light; the composer output pass encodes it)',
+  screenSpaceRadius: 'nothing (radius is always in world units)',
+  transparencyAware: 'transparent (and userData.treatAsOpaque per object)',
 };
 
 /**
