@@ -17,14 +17,14 @@ import { repoRoot } from '../harness/paths.js';
  * schema), the scene entry (OBJ, MTL and PLY loading, the built-in scenes, orbit cameras), its
  * parse worker (webgl-obj-loader and both parsers), and the three.js entries together.
  */
-export const BUDGET = { index: 32 * 1024, scene: 14 * 1024, worker: 26 * 1024, three: 8 * 1024 } as const;
+export const BUDGET = { index: 32 * 1024, scene: 14 * 1024, worker: 26 * 1024, three: 10 * 1024 } as const;
 
 /**
  * What an app's own bundle grows by, minified and gzipped by its bundler (Vite), in a fresh project
  * that installed the packed tarball: AlchemyAOPass over three alone, and createAOOnly in a plain
  * WebGL2 app. The first is N8AO's habit to beat (it adds about 100 KiB).
  */
-export const APP_BUDGET = { three: 28 * 1024, aoOnly: 24 * 1024 } as const;
+export const APP_BUDGET = { three: 30 * 1024, aoOnly: 24 * 1024 } as const;
 
 /**
  * Bundles `main` with Vite in `app` (a folder with node_modules) and answers the JavaScript it

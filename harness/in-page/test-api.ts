@@ -273,6 +273,16 @@ function randomValue(name: (typeof paramNames)[number], random: () => number): u
   }
 }
 
+/** What `run` threw, as its name and message, or 'no error'. */
+function outcome(run: () => unknown): string {
+  try {
+    run();
+    return 'no error';
+  } catch (error) {
+    return `${(error as Error).name}: ${(error as Error).message}`;
+  }
+}
+
 /** Lifetimes and long runs: GL object counts around create / render / dispose, a soak, a context loss. Needs harness/in-page/gl-counter.ts installed. */
 function lifetimeApi(app: App, canvas: HTMLCanvasElement) {
   return {
@@ -395,14 +405,6 @@ function lifetimeApi(app: App, canvas: HTMLCanvasElement) {
      */
     hostileInputs: () => {
       const { gl } = app;
-      const outcome = (run: () => unknown): string => {
-        try {
-          run();
-          return 'no error';
-        } catch (error) {
-          return `${(error as Error).name}: ${(error as Error).message}`;
-        }
-      };
       const texture = (setup: (t: WebGLTexture) => void) => {
         const t = gl.createTexture()!;
         gl.bindTexture(gl.TEXTURE_2D, t);
@@ -507,14 +509,6 @@ function lifetimeApi(app: App, canvas: HTMLCanvasElement) {
     acrossContextLoss: async () => {
       const { gl } = app;
       const extension = gl.getExtension('WEBGL_lose_context')!;
-      const outcome = (run: () => unknown): string => {
-        try {
-          run();
-          return 'no error';
-        } catch (error) {
-          return `${(error as Error).name}: ${(error as Error).message}`;
-        }
-      };
       const pipeline = createPipeline(gl, 32, 32);
       const ao = createAOOnly(gl, { width: 32, height: 32 });
       const room = buildRoom();

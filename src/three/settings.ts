@@ -49,8 +49,8 @@ const N8AO_NAMES: Record<string, string> = {
 
 /**
  * Checks one setting against what the pass holds now (`current`): its type and range, and for a
- * setting only some techniques read, that the current technique is one of them (a value that
- * changes nothing is refused rather than kept).
+ * setting only some techniques read, that a change of it is one the current technique reads (a
+ * change that would do nothing is refused rather than kept).
  */
 function validateSetting(name: string, value: unknown, current: AOConfiguration): void {
   if (name === 'mode' || name === 'displayMode') {
@@ -87,7 +87,9 @@ function validateSetting(name: string, value: unknown, current: AOConfiguration)
   }
   validateParam(name, value);
   const techniques = (schema[name as ParamName] as { techniques?: readonly string[] }).techniques;
-  if (techniques && !techniques.includes(current.technique)) {
+  // A value the pass already holds changes nothing either way (a whole configuration copied in,
+  // a preset's shared settings): only a change the technique would ignore is refused.
+  if (techniques && !techniques.includes(current.technique) && value !== (current as unknown as Record<string, unknown>)[name]) {
     const hint = name === 'intensity' ? "; for a stronger or weaker AO under any technique (N8AO's intensity) set strength" : '';
     throw new TypeError(`alchemy-ao/three: configuration.${name} is read by technique ${techniques.map((t) => `'${t}'`).join(' or ')} only, and the technique is '${current.technique}': it would change nothing (set technique first)${hint}`);
   }

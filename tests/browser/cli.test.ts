@@ -118,8 +118,11 @@ describe('alchemy-ao render', () => {
 
   it('a PLY element with rows but no properties fails at once with exit 2 and the parser\'s message', async () => {
     const started = Date.now();
+    const before = profiles();
     const result = await run('render', join(repoRoot, 'tests/fixtures/pad-element.ply'), '--out', join(work, 'pad.png'), '--width', '64', '--height', '64');
     expect(result.code, result.output).toBe(2);
+    // It failed inside the page, after Chrome started: the profile went with it.
+    expect(profiles()).toBe(before);
     expect(result.output).toMatch(/pad-element\.ply:7: element 'pad' has a bad count '1e300'/);
     // A browser's start included; the parse itself is immediate (the unit and page tests time it).
     expect(Date.now() - started).toBeLessThan(60_000);

@@ -82,6 +82,8 @@ describe('the pass configuration', () => {
     expect(values.technique).toBe('gtao');
     expect(() => (values.intensity = 3)).toThrow(/intensity is read by technique 'alchemy' only, and the technique is 'gtao'.*set strength/);
     expect(patch).toEqual({});
+    // The value it already holds changes nothing either way, and is taken (a configuration copied in whole).
+    values.intensity = schema.intensity.value;
     values.technique = 'alchemy';
     values.intensity = 3;
     expect(patch).toMatchObject({ technique: 'alchemy', intensity: 3 });
