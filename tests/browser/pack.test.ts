@@ -66,9 +66,10 @@ describe('npm pack', () => {
     const core = bundled.filter((f) => !threeFiles.includes(f));
     expect(threeFiles.length).toBeGreaterThanOrEqual(2);
     expect(importsOf(core)).toEqual(Object.keys(manifest.dependencies).sort());
-    // The three.js entries import the core by its name (one copy of it in the app), three, and pmndrs postprocessing.
-    expect(importsOf(threeFiles)).toEqual(['alchemy-ao', 'postprocessing', 'three']);
-    for (const peer of ['three', 'postprocessing']) expect(manifest.peerDependenciesMeta[peer]?.optional, peer).toBe(true);
+    // The three.js entries import the core by its name (one copy of it in the app), three, pmndrs
+    // postprocessing, and (the react-three-fiber component) react and @react-three/postprocessing.
+    expect(importsOf(threeFiles)).toEqual(['@react-three/postprocessing', 'alchemy-ao', 'postprocessing', 'react', 'three']);
+    for (const peer of ['three', 'postprocessing', 'react', '@react-three/fiber', '@react-three/postprocessing']) expect(manifest.peerDependenciesMeta[peer]?.optional, peer).toBe(true);
     expect(manifest.dependencies).not.toHaveProperty('lil-gui');
     expect(manifest.dependencies).not.toHaveProperty('three');
   });

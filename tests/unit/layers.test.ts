@@ -66,7 +66,9 @@ export function violation(file: string, imp: Import): string | undefined {
       // The three.js entries sit on the core's public entry, as an app does, and on three's packages.
       if (to === 'alchemy-ao' || to === 'shaders' || intoThree) return undefined;
       if (to.startsWith('pkg:') && ['three', 'postprocessing'].includes(to.slice(4))) return undefined;
-      return `${where}: the three.js entries import 'alchemy-ao', three, postprocessing and their own files only`;
+      // The react-three-fiber component, alone, imports react and @react-three's packages.
+      if (/^src[\\/]three[\\/]react\.ts$/.test(file) && to.startsWith('pkg:') && ['react', '@react-three/postprocessing', '@react-three/fiber'].includes(to.slice(4))) return undefined;
+      return `${where}: the three.js entries import 'alchemy-ao', three, postprocessing and their own files only (and src/three/react.ts react and @react-three's)`;
     }
     if (intoThree) return `${where}: the core never imports the three.js entries`;
     if (to === 'src' || to === 'shaders') return undefined;
@@ -106,6 +108,9 @@ describe('the layering', () => {
     expect(check('src/pipeline.ts', "import { ThreeAO } from './three/three-ao.js';")).toHaveLength(1);
     expect(check('src/three/three-ao.ts', "import { createAOOnly } from '../ao-only.js';")).toHaveLength(1);
     expect(check('src/three/three-ao.ts', "import { createAOOnly } from 'alchemy-ao';")).toHaveLength(0);
+    expect(check('src/three/react.ts', "import { useMemo } from 'react';")).toHaveLength(0);
+    expect(check('src/three/three-ao.ts', "import { useMemo } from 'react';")).toHaveLength(1);
+    expect(check('src/pipeline.ts', "import { useMemo } from 'react';")).toHaveLength(1);
     expect(check('demo/main.ts', "import { createPipeline } from '../src/pipeline.js';")).toHaveLength(1);
     expect(check('demo/main.ts', "import { exposeTestApi } from '../harness/in-page/test-api.js';")).toHaveLength(1);
     expect(check('bench/run.ts', "import { groundTruth } from '../study/view.js';")).toHaveLength(1);
