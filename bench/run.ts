@@ -58,7 +58,7 @@ export interface Row {
   /** Wall ms per readPixels-synced frame. */
   wallFrame: Stat;
   image?: string;
-  /** RMSE of the frame's obscurance against the ray-traced reference (SPEC section 6), over the sampled foreground pixels. */
+  /** RMSE of the frame's obscurance against the ray-traced reference (Rouabeh 2018, §4.5), over the sampled foreground pixels. */
   rmse?: number;
 }
 

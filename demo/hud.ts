@@ -1,5 +1,5 @@
 /**
- * The on-frame overlay (SPEC section 1, pass 5): technique and parameters, renderer, vendor and
+ * The on-frame overlay (Rouabeh 2018, §4.3-4.4, pass 5): technique and parameters, renderer, vendor and
  * browser strings, frame time and FPS, GPU milliseconds per pass (EXT_disjoint_timer_query_webgl2
  * where present), and a small history graph. Text only (textContent), so nothing from a file
  * name or an MTL reaches the page as HTML.

@@ -1,5 +1,5 @@
 /**
- * The AO estimators of SPEC sections 3 and 4, evaluated on the CPU in double precision from a
+ * The AO estimators of McGuire et al. (HPG 2011) and Mittring (2007), evaluated on the CPU in double precision from a
  * G-buffer the GPU wrote, the kernel and the noise tile: an independent reading of the formulas,
  * to check the shaders against. It shares no code with the shaders' projection constants: it
  * projects with the matrix itself (harness/projection.ts).

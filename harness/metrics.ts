@@ -3,7 +3,7 @@
  * renderer's page. Pure functions over arrays, no Node or DOM, so the same code scores an image
  * in Node and in a page.
  *
- * RMSE is SPEC section 6's sqrt(sum (ref - res)^2 / n) over the foreground: pixels where the
+ * RMSE is the thesis' (Rouabeh 2018, §4.5) sqrt(sum (ref - res)^2 / n) over the foreground: pixels where the
  * reference is NaN (background) are left out.
  */
 

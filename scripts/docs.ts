@@ -330,7 +330,7 @@ export function studyPage(study: StudyData): string {
 
 ${runLine('Study run', study.date, study.machine, study.renderer, study.browser)} ${study.size.width} x ${study.size.height}, ${study.rays} stratified rays per pixel for the truth, ${Math.round(study.seconds / 60)} minutes.
 
-\`npm run study\` runs the thesis' comparative study (SPEC section 6) as one command
+\`npm run study\` runs the thesis' comparative study (Rouabeh 2018, §4.5) as one command
 (\`study/run.ts\`). For every scene and camera it renders the G-buffer headless and ray-traces a
 ground truth against the scene's real triangles (\`harness/truth/\`): cosine-weighted AO with
 rays bounded at r, and the same weighed by the Alchemy paper's falloff rho(t) = u t / max(u, t)^2

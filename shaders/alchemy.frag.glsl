@@ -3,7 +3,7 @@
 // Alchemy screen-space ambient obscurance.
 //
 // McGuire, Osman, Bukowski, Hennessy, "The Alchemy Screen-Space Ambient Obscurance Algorithm",
-// HPG 2011, eq. (9-10); SPEC.md sections 2-3:
+// HPG 2011, eq. (9-10); Rouabeh 2018, §4.3.3, §4.4.2.2:
 //
 //   A(P) = max(0, 1 - (2 sigma / N) * sum_i w_i * g(|v_i|) * max(0, v_i . n + z_P beta) / (v_i . v_i + epsilon)) ^ k
 //

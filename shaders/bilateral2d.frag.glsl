@@ -1,13 +1,13 @@
 #version 300 es
 #define SHADER_NAME bilateral-2d
-// The thesis' bilateral filter (SPEC section 5; Tomasi and Manduchi 1998): one pass, a 2D nested
+// The thesis' bilateral filter (Rouabeh 2018, §2.6, §4.3.5; Tomasi and Manduchi 1998): one pass, a 2D nested
 // loop, with the range term on the obscurance itself rather than on depth:
 //
 //   BF[A]_p = 1 / W_p * sum_q G_ss(|p - q|) G_sr(|A_p - A_q|) A_q,   W_p = sum_q G_ss G_sr
 //
 // G_ss is the separable Gaussian table uWeights (weight of offset (dx, dy) = w[|dx|] w[|dy|]),
 // G_sr(d) = exp(-d^2 / (2 sigma_r^2)). Kept for the study; the separable depth-aware bilateral
-// is the stronger design (SPEC section 5).
+// is the stronger design (Rouabeh 2018, §2.6, §4.3.5).
 // In: uAO, uDepth (for the background mask). Out: filtered obscurance; background = 1.
 // Defines: BLUR_RADIUS (R: the window is (2R + 1)^2 taps).
 precision highp float;

@@ -1,6 +1,6 @@
 #version 300 es
 #define SHADER_NAME box-blur
-// The thesis' 4x4 box filter (SPEC section 5): the mean over the NOISE_SIZE x NOISE_SIZE block
+// The thesis' 4x4 box filter (Rouabeh 2018, §2.6, §4.3.5): the mean over the NOISE_SIZE x NOISE_SIZE block
 // around the pixel (offsets -NOISE_SIZE/2 .. NOISE_SIZE/2 - 1), the size of the noise tile, so
 // every rotation of the kernel is averaged exactly once:
 //

@@ -1,7 +1,7 @@
 #version 300 es
 #define SHADER_NAME crytek-ssao
 // Crytek SSAO in its normal-oriented hemisphere form (Mittring, "Finding Next Gen: CryEngine 2",
-// SIGGRAPH 2007 course; the StarCraft II variant, Filion and McNaughton 2008); SPEC.md section 4:
+// SIGGRAPH 2007 course; the StarCraft II variant, Filion and McNaughton 2008); Mittring 2007; Rouabeh 2018, §4.3.4:
 //
 //   AO(P) = (1 - (1/N) * sum_i w_i * occluded_i * range_i * g(|z_P - z(Q_i)|)) ^ p
 //

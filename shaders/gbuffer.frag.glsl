@@ -1,6 +1,6 @@
 #version 300 es
 #define SHADER_NAME gbuffer
-// G-buffer pass, fragment stage (SPEC section 1, pass 1): one MRT write per pixel.
+// G-buffer pass, fragment stage (Rouabeh 2018, §4.3-4.4, pass 1): one MRT write per pixel.
 //   location 0, R32F:         view-space z (negative in front of the camera; cleared to 0 = background)
 //   location 1, RGBA8:        rgb unit view-space normal, facing the camera (chunks/normal.glsl);
 //                             a Blinn-Phong exponent n (log scale, the same chunk)

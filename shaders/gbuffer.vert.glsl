@@ -1,6 +1,6 @@
 #version 300 es
 #define SHADER_NAME gbuffer
-// G-buffer pass, vertex stage (SPEC section 1, pass 1).
+// G-buffer pass, vertex stage (Rouabeh 2018, §4.3-4.4, pass 1).
 // In: model-space position, normal, UV. Out: view-space position and normal (normal matrix =
 // inverse transpose of the model-view's upper 3x3), clip-space position.
 // MOTION 1 (temporal accumulation, an object that moved): also the vertex's clip position one

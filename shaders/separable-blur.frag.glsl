@@ -2,7 +2,7 @@
 #define SHADER_NAME separable-blur
 // Separable blur of the obscurance, one direction per run (horizontal, then vertical).
 //
-// EDGE_AWARE 0, the thesis' separable Gaussian (SPEC section 5):
+// EDGE_AWARE 0, the thesis' separable Gaussian (Rouabeh 2018, §2.6, §4.3.5):
 //   B(p) = sum_q G(|p - q|; sigma) A(q)
 // EDGE_AWARE 1, the depth-aware bilateral of the Alchemy paper (section 4) and SAO:
 //   B(p) = sum_q G * Wz * Wn * A(q) / sum_q G * Wz * Wn

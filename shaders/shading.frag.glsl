@@ -1,6 +1,6 @@
 #version 300 es
 #define SHADER_NAME shading
-// Deferred Blinn-Phong with obscurance on the ambient term (SPEC section 1, pass 4):
+// Deferred Blinn-Phong with obscurance on the ambient term (Rouabeh 2018, §4.3-4.4, pass 4):
 //
 //   I = AO * Ka + Id * Kd * max(N.L, 0) + Is * Ks * max(H.N, 0)^n
 //

@@ -41,7 +41,7 @@ export interface NumberParam extends ParamBase {
   length?: boolean;
   step: number;
   integer?: boolean;
-  /** The symbol used in SPEC.md and the shaders, e.g. "sigma". */
+  /** The symbol the papers and the shaders use, e.g. "sigma". */
   symbol?: string;
 }
 
@@ -78,7 +78,7 @@ export const FILTERS = ['none', 'bilateral2d', 'bilateral', 'gaussian', 'box'] a
 export type Filter = (typeof FILTERS)[number];
 
 export const schema = {
-  // --- ambient obscurance (SPEC section 3) -----------------------------------------------
+  // --- ambient obscurance (McGuire et al., HPG 2011) -----------------------------------------------
   technique: {
     kind: 'enum', group: 'ao', value: 'gtao', options: TECHNIQUES, compileTime: true,
     label: 'technique',
@@ -201,7 +201,7 @@ export const schema = {
   epsilon: {
     kind: 'number', group: 'ao', techniques: ['alchemy'], value: 1e-4, min: 1e-6, max: Infinity, sliderMax: 0.01, step: 1e-6, symbol: 'epsilon',
     label: 'epsilon',
-    // SPEC section 3: small against v.v at the kernel's smallest distance (0.1 r)^2.
+    // McGuire et al., HPG 2011: small against v.v at the kernel's smallest distance (0.1 r)^2.
     doc: 'Guards the division by v.v against zero (squared scene units, or a multiple of r^2 with "relative to r").',
   },
   crytekBias: {
@@ -279,7 +279,7 @@ export const schema = {
     // at 30 fps and a history that the clamp lets through fades as fast.
     doc: 'With temporal: the weight of the newest frame once the history has filled (a running mean over the first 1 / alpha frames, then exponential); 1 keeps no history.',
   },
-  // --- shading (SPEC section 1, pass 4) ---------------------------------------------------
+  // --- shading (Rouabeh 2018, §4.3-4.4, pass 4) ---------------------------------------------------
   aoEnabled: {
     kind: 'boolean', group: 'shading', value: true,
     label: 'AO on',

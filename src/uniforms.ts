@@ -45,7 +45,7 @@ export function rangeFade(params: Params, out: [number, number] = [0, 0]): [numb
   return out;
 }
 
-/** Scalar uniforms of the Alchemy pass (SPEC section 3). */
+/** Scalar uniforms of the Alchemy pass (McGuire et al., HPG 2011). */
 export interface AlchemyUniforms {
   uRadius: number;
   uBias: number;
@@ -61,7 +61,7 @@ export function alchemyUniforms(params: Params, fade?: [number, number]): Alchem
   return {
     uRadius: params.radius,
     uBias: params.bias,
-    // SPEC section 3's 2 sigma / N; relative to r, sigma r and epsilon r^2 (the sum scales as 1 / r).
+    // McGuire et al., HPG 2011's 2 sigma / N; relative to r, sigma r and epsilon r^2 (the sum scales as 1 / r).
     uIntensityScale: (2 * params.intensity * lengthUnit(params)) / params.samples,
     uContrast: params.contrast,
     // Relative to r, epsilon r^2 vanishes with r: the floor keeps v.v + epsilon > 0 at r = 0,
@@ -71,7 +71,7 @@ export function alchemyUniforms(params: Params, fade?: [number, number]): Alchem
   };
 }
 
-/** Scalar uniforms of the Crytek pass (SPEC section 4). */
+/** Scalar uniforms of the Crytek pass (Mittring 2007; Rouabeh 2018, §4.3.4). */
 export interface CrytekUniforms {
   uRadius: number;
   uDepthBias: number;

@@ -1,5 +1,5 @@
 /**
- * What the study measures: the configurations of each study (SPEC section 6 and beyond), and the
+ * What the study measures: the configurations of each study (Rouabeh 2018, §4.5 and beyond), and the
  * auto-tune's grid of candidates per technique and sampler. Every configuration is a patch over
  * the defaults; harness/settings.ts turns one into the full settings a cell records.
  */

@@ -1,5 +1,5 @@
 /**
- * npm run study: the thesis' comparative study (SPEC section 6) as one command. For each scene
+ * npm run study: the thesis' comparative study (Rouabeh 2018, §4.5) as one command. For each scene
  * and camera it renders the G-buffer headless, ray-traces the ground truth once (cached), renders
  * each configuration, and scores its obscurance against two references: the ray-traced ground
  * truth (the error of the screen-space approximation itself) and the same settings at 576

@@ -30,7 +30,7 @@ export interface ReferenceOptions {
   /**
    * How a ray that hits within r occludes. 'none' (default): fully, the cosine-weighted ambient
    * occlusion XeGTAO and GTAO compare against. 'alchemy': by the Alchemy paper's falloff
-   * rho(t) = u t / max(u, t)^2 of the hit distance t (SPEC section 3), with u = r / 10 (the
+   * rho(t) = u t / max(u, t)^2 of the hit distance t (McGuire et al., HPG 2011), with u = r / 10 (the
    * spec gives no u; a tenth of the radius puts the peak of rho near contact).
    */
   falloff?: 'none' | 'alchemy';

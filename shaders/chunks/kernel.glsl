@@ -6,7 +6,7 @@
 // points are the uniform array uKernelPoints (a fetch-free read; WebGL2 guarantees room for
 // N <= 64 beside the other uniforms); 0: the SAMPLE_COUNT x 1 RGBA32F texture uKernel (any N).
 // uNoise: NOISE_SIZE x NOISE_SIZE RG32F, a unit vector in the tangent plane per texel, tiled over
-// the screen (SPEC section 2).
+// the screen (Rouabeh 2018, §4.3.3, §4.4.2.2).
 
 #if KERNEL_IN_UNIFORMS
 uniform vec4 uKernelPoints[SAMPLE_COUNT];

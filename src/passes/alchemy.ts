@@ -1,4 +1,4 @@
-/** Alchemy AO pass (SPEC sections 2-3; the equation is in shaders/alchemy.frag.glsl). */
+/** Alchemy AO pass (Rouabeh 2018, §4.3.3; McGuire et al., HPG 2011; the equation is in shaders/alchemy.frag.glsl). */
 import type { FullscreenTriangle } from '../gl/fullscreen.js';
 import type { Defines } from '../gl/include.js';
 import { schema, type Params } from '../params.js';

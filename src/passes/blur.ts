@@ -1,5 +1,5 @@
 /**
- * The AO filters (SPEC section 5), each a full-screen pass over the raw obscurance:
+ * The AO filters (Rouabeh 2018, §2.6, §4.3.5), each a full-screen pass over the raw obscurance:
  * - separable: Gaussian (edgeAware false) or depth- and normal-aware bilateral (true), one
  *   direction per render, so the pipeline runs it twice;
  * - bilateral2d: the thesis' one-pass 2D bilateral with the range term on the AO;

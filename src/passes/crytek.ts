@@ -1,4 +1,4 @@
-/** Crytek SSAO pass, normal-oriented hemisphere form (SPEC section 4; shaders/crytek.frag.glsl). */
+/** Crytek SSAO pass, normal-oriented hemisphere form (Mittring 2007; Rouabeh 2018, §4.3.4; shaders/crytek.frag.glsl). */
 import type { FullscreenTriangle } from '../gl/fullscreen.js';
 import { crytekUniforms } from '../uniforms.js';
 import { createKernelPass, type KernelPassInputs } from './kernel-pass.js';

@@ -1,5 +1,5 @@
 /**
- * G-buffer pass (SPEC section 1, pass 1): rasterises the scene once into view-space depth,
+ * G-buffer pass (Rouabeh 2018, §4.3-4.4, pass 1): rasterises the scene once into view-space depth,
  * view-space normal and albedo + specular (shaders/gbuffer.*.glsl say what each channel holds),
  * and, for temporal accumulation, a motion vector per pixel: where the surface drawn there was on
  * screen one frame ago, through last frame's camera and each object's last model matrix.

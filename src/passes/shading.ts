@@ -1,5 +1,5 @@
 /**
- * Shading pass (SPEC section 1, pass 4): Blinn-Phong with the AO on the ambient term, or one of
+ * Shading pass (Rouabeh 2018, §4.3-4.4, pass 4): Blinn-Phong with the AO on the ambient term, or one of
  * the debug views (shaders/shading.frag.glsl).
  */
 import type { FullscreenTriangle } from '../gl/fullscreen.js';

@@ -1,6 +1,6 @@
 /**
  * Sample kernels: N points in the tangent-space unit hemisphere around the shaded point, z along
- * the surface normal (SPEC section 2). With sampleSpace 'hemisphere' the AO pass scales them by
+ * the surface normal (Rouabeh 2018, §4.3.3, §4.4.2.2). With sampleSpace 'hemisphere' the AO pass scales them by
  * the world-space radius r and rotates them into view space with a per-pixel TBN matrix; with
  * 'screen' (Alchemy only) it takes their xy as offsets on a disk of radius r facing the camera,
  * turned by the per-pixel rotation, and ignores z and w (the disk form has no weights).
@@ -10,7 +10,7 @@
  */
 import { createRandom, type Random } from './prng.js';
 
-/** The sampling patterns (SPEC section 2, plus Hammersley). */
+/** The sampling patterns (Rouabeh 2018, §4.3.3, §4.4.2.2, plus Hammersley). */
 export const SAMPLER_NAMES = ['random', 'uniform', 'stratified', 'cosine', 'hammersley'] as const;
 export type SamplerName = (typeof SAMPLER_NAMES)[number];
 

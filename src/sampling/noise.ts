@@ -1,5 +1,5 @@
 /**
- * The 4x4 rotation-noise tile (SPEC section 2): random unit vectors in the tangent plane (z = 0),
+ * The 4x4 rotation-noise tile (Rouabeh 2018, §4.3.3, §4.4.2.2): random unit vectors in the tangent plane (z = 0),
  * tiled over the screen. Per pixel the AO pass builds its TBN basis from the normal and this
  * vector by Gram-Schmidt, which rotates the kernel about the normal and trades banding for a
  * 4x4-periodic noise that the blur removes.

@@ -1,6 +1,6 @@
 /**
  * The shaders against the formulas: the GPU's unfiltered obscurance at a few hundred pixels of
- * the room, beside SPEC's Alchemy (both sample spaces), Crytek and GTAO evaluated on the CPU in double
+ * the room, beside the paper's Alchemy (both sample spaces), Crytek and GTAO evaluated on the CPU in double
  * precision (harness/estimators.ts) from the same G-buffer, kernel and noise. They must agree to
  * 1/255; and a dropped factor, a flipped sign or an exponent off by one must not.
  */
@@ -52,7 +52,7 @@ function compare(g: GBuffer, gpu: Float32Array, params: Params, settings: Estima
   return { scored, ambiguous, worst, outside };
 }
 
-describe('the AO shaders against SPEC evaluated on the CPU', () => {
+describe("the AO shaders against the papers' estimators evaluated on the CPU", () => {
   for (const [label, patch] of CASES) {
     it(`${label}: agrees to 1/255, and the formula with a sign, a factor or an exponent wrong does not`, async () => {
       // No guard band: the CPU evaluates the estimator on the viewport's G-buffer, through the viewport's projection.

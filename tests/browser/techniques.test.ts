@@ -1,5 +1,5 @@
 /**
- * Every technique of the thesis' study, switchable live (SPEC sections 2, 4, 5): each
+ * Every technique of the thesis' study, switchable live (Rouabeh 2018, §4.3-4.5): each
  * combination renders, combinations that must differ do, each filter behaves as a filter, and
  * the page's state survives a trip through its URL.
  */

@@ -1,5 +1,5 @@
 /**
- * Each sampling pattern's defining property (SPEC section 2): the lattice and stratified kernels
+ * Each sampling pattern's defining property (Rouabeh 2018, §4.3.3, §4.4.2.2): the lattice and stratified kernels
  * put exactly one point in each of N equal-measure strata, the cosine kernel has mean cos(theta)
  * 2/3 and weights whose mean is 1, uniform-direction kernels have mean cos(theta) 1/2, and every
  * pattern is stable for a seed. Tolerances are fitted to N: 4 standard errors.
