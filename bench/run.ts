@@ -36,7 +36,7 @@ import { groundTruthAt, pointsAt } from '../harness/truth/reference.js';
 import { launchBrowser, openPage, startDemoServer, withoutKnownSceneNoise } from '../harness/browser.js';
 import { repoRoot, sharedModelsDir } from '../harness/paths.js';
 import { isOurs, PEERS as PEER_NAMES } from './peer-names.js';
-import { ratioTable, type PeersData } from '../scripts/comparison.js';
+import { ratioTable, type PeersData } from '../harness/comparison.js';
 
 /** Exported as types only (scripts/docs.ts reads bench.json with them). */
 export interface Stat {

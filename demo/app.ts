@@ -11,6 +11,7 @@ import { mat4, vec4 } from 'gl-matrix';
 import { assertNoGlError, boundingSphere, createGpuScene, createGpuTimer, createPipeline, defaultParams, ShaderError, withParams, type Camera, type GpuScene, type GpuTimer, type MeshData, type Params, type Pipeline } from 'alchemy-ao';
 import { buildMover, buildPlane, filesFetch, FILES_ORIGIN, loadObj, moverModel, orbitAround, orbitCamera, pickObj, PLANE, ROOM, ROOM_FILES, type BuiltinScene, type LoadProgress, type OrbitState } from 'alchemy-ao/scene';
 import type { DemoScene } from './settings.js';
+import type { App as DemoApp } from '../harness/in-page/demo-app.js';
 
 /** A scene as the app keeps it: CPU data (to rebuild after a context loss) and its GPU copy. */
 interface SceneRecord {
@@ -33,38 +34,8 @@ export interface AppEvents {
   sceneChanged?(label: string, radius: number): void;
 }
 
-export interface App {
-  readonly gl: WebGL2RenderingContext;
-  readonly params: Params;
-  readonly sceneLabel: string;
-  /** The current scene's bounding-sphere radius, scene units. */
-  readonly sceneRadius: number;
-  orbit: OrbitState;
-  readonly pipeline: Pipeline;
-  /** Validates and applies a patch; throws (and changes nothing) when a value is invalid. */
-  setParams(patch: Partial<Params>): void;
-  /** Loads a built-in scene; on failure the current scene stays. */
-  loadBuiltin(name: DemoScene): Promise<void>;
-  /** Loads an OBJ by URL; on failure the current scene stays and the error is reported. */
-  loadUrl(url: string): Promise<boolean>;
-  /** Loads an OBJ (with its MTL and textures) from picked or dropped files. */
-  loadFiles(files: readonly File[]): Promise<boolean>;
-  /** Shows a mesh built in memory, framed by its bounds. */
-  loadMesh(mesh: MeshData, label: string, orbit?: OrbitState): void;
-  /** GPU time per pass of the latest measured frame (empty without timer queries). */
-  readonly timer: GpuTimer;
-  camera(): Camera;
-  /** Renders one frame and returns its CPU time in ms. Throws on a GL error in `checked` mode. */
-  render(): number;
-  /** Window-space pixel (x right, y up, GL order) of a world-space point of the current scene. */
-  project(point: readonly [number, number, number]): [number, number];
-  probes(): BuiltinScene['probes'];
-  readonly lost: boolean;
-  /** The room's moving object (buildMover): drawn in the built-in room only, while true. */
-  mover: boolean;
-  /** The mover's clock, seconds; undefined (the default) follows the page's clock. */
-  moverTime: number | undefined;
-}
+/** The demo app: the interface the in-page test API drives, with this demo's scenes. */
+export type App = DemoApp<DemoScene>;
 
 export const ROOM_URL = `./models/room/${ROOM_FILES.obj}`;
 

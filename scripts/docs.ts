@@ -19,7 +19,7 @@ import { dirname, join } from 'node:path';
 import { fileURLToPath } from 'node:url';
 import { describeRange, paramNames, schema, type ParamSpec } from '../src/params.js';
 import { PASS_SETTINGS } from '../src/three/pass-settings.js';
-import { comparisonPage, figurePanels, FIGURE_SCENES, paretoSvg, type FrameTimes, type PeersData } from './comparison.js';
+import { comparisonPage, figurePanels, FIGURE_SCENES, paretoSvg, type FrameTimes, type PeersData } from '../harness/comparison.js';
 import { temporalHeadline, temporalPage, type TemporalData } from './temporal-page.js';
 import { decodePng, encodePng, sideBySide } from '../harness/png.js';
 import { SCENE_CLASSES, classOf, type SceneClass } from '../study/configurations.js';

@@ -7,7 +7,7 @@
 import { assertNoGlError, describeContext, createAOOnly, createGBufferPass, TARGETS, createGpuScene, createPipeline, createRandom, FILTERS, paramNames, schema, TECHNIQUES, withParams, type ParamSpec, type Params, type TargetName } from 'alchemy-ao';
 import { buildCrease, CREASE, buildRoom, cameraPath, type CameraPath, type OrbitState, stateToQuery } from 'alchemy-ao/scene';
 import { createResources, createTargets } from 'alchemy-ao/internals';
-import type { App } from '../../demo/app.js';
+import type { App } from './demo-app.js';
 import { base64ToBytes, bytesToBase64 } from './encode.js';
 import { reprojectedChange, type FlickerFrame } from '../flicker.js';
 import { rmse } from '../metrics.js';

@@ -4,7 +4,7 @@
  * and the check that no peer beats every alchemy-ao entry on both error and time.
  */
 import { describe, expect, it } from 'vitest';
-import { comparisonPage, paretoSvg, type FrameTimes, type PeersData } from '../../scripts/comparison.js';
+import { comparisonPage, paretoSvg, type FrameTimes, type PeersData } from '../../harness/comparison.js';
 
 const held = (rmse: Record<string, number>, tuned: Record<string, number>) => Object.keys(rmse).map((scene) => ({ scene, camera: 2, rmseDefault: rmse[scene]!, rmseTuned: tuned[scene]!, image: `images/${scene}-peer.png`, truth: `images/${scene}-truth.png` }));
 

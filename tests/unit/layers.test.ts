@@ -15,6 +15,8 @@ interface Import {
   file: string;
   specifier: string;
   dynamic: boolean;
+  /** `import type`: erased at build, so it counts only where even a type must not run back up. */
+  typeOnly?: boolean;
 }
 
 const ROOTS = ['src', 'demo', 'harness', 'tests', 'study', 'bench', 'cli', 'scripts', 'examples'];
@@ -27,15 +29,14 @@ function sourceFiles(dir: string): string[] {
   });
 }
 
-/** Every runtime import of a source text: static imports and re-exports (not `import type`), and dynamic import(). */
+/** Every import of a source text: static imports and re-exports (type-only ones marked), and dynamic import(). */
 export function importsOf(file: string, text: string): Import[] {
   const out: Import[] = [];
   const code = text.replace(/\/\*[\s\S]*?\*\//g, '').replace(/^\s*\/\/.*$/gm, '');
   for (const m of code.matchAll(/^\s*(import|export)\s+(type\s+)?([^'";]*?\s+from\s+)?['"]([^'"]+)['"]/gm)) {
-    if (m[2]) continue;
     // `import { type A, type B } from` is type-only too.
-    if (m[3] && /^\s*\{[^}]*\}\s+from\s+$/.test(m[3]) && m[3].replace(/\s+from\s+$/, '').replace(/[{}\s]/g, '').split(',').filter(Boolean).every((name) => name.startsWith('type'))) continue;
-    out.push({ file, specifier: m[4]!, dynamic: false });
+    const typeOnly = Boolean(m[2]) || Boolean(m[3] && /^\s*\{[^}]*\}\s+from\s+$/.test(m[3]) && m[3].replace(/\s+from\s+$/, '').replace(/[{}\s]/g, '').split(',').filter(Boolean).every((name) => name.startsWith('type')));
+    out.push({ file, specifier: m[4]!, dynamic: false, ...(typeOnly ? { typeOnly } : {}) });
   }
   for (const m of code.matchAll(/\bimport\(\s*['"]([^'"]+)['"]\s*\)/g)) out.push({ file, specifier: m[1]!, dynamic: true });
   return out;
@@ -60,6 +61,10 @@ export function violation(file: string, imp: Import): string | undefined {
   const from = file.split(/[\\/]/)[0]!;
   const to = target({ ...imp, file: join(repoRoot, file) });
   const where = `${file} imports '${imp.specifier}'`;
+  // The harness is below the demo: not even the demo's types may reach into it from there.
+  if (imp.typeOnly) return from === 'harness' && to === 'demo' ? `${where}: the harness imports nothing of the demo, types included (declare what it needs below both)` : undefined;
+  // scripts/ generate docs and assets from the instruments' output: nothing below them imports them.
+  if (to === 'scripts' && !['scripts', 'tests'].includes(from)) return `${where}: scripts/ are generators at the top; share code through harness/ instead`;
   if (from === 'src') {
     const intoThree = to === 'src' && /^src[\\/]three[\\/]/.test(relative(repoRoot, resolve(dirname(join(repoRoot, file)), imp.specifier)));
     if (/^src[\\/]three[\\/]/.test(file)) {
@@ -116,7 +121,11 @@ describe('the layering', () => {
     expect(check('bench/run.ts', "import { groundTruth } from '../study/view.js';")).toHaveLength(1);
     expect(check('harness/browser.ts', "import { render } from '../cli/render.js';")).toHaveLength(1);
     // What is allowed: a type-only import, the test API loaded dynamically, a pure library module in Node.
-    expect(check('harness/in-page/test-api.ts', "import type { App } from '../../demo/app.js';")).toHaveLength(0);
+    // The two arrows that once ran back up: the bench importing a generator, the harness the demo's type.
+    expect(check('bench/run.ts', "import { ratioTable } from '../scripts/comparison.js';")).toHaveLength(1);
+    expect(check('harness/in-page/test-api.ts', "import type { App } from '../../demo/app.js';")).toHaveLength(1);
+    expect(check('demo/app.ts', "import type { App } from '../harness/in-page/demo-app.js';")).toHaveLength(0);
+    expect(check('tests/unit/docs.test.ts', "import { generated } from '../../scripts/docs.js';")).toHaveLength(0);
     expect(check('demo/main.ts', "const m = await import('../harness/in-page/test-api.js');")).toHaveLength(0);
     expect(check('study/run.ts', "import { boundingSphere } from '../src/scene/mesh.js';")).toHaveLength(0);
   });
