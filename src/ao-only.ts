@@ -159,7 +159,8 @@ export function createAOOnly(gl: WebGL2RenderingContext, options: AOOnlyOptions)
   // changes or the size does, so a steady frame costs three comparisons.
   let checkedDepth: unknown;
   let checkedNormal: unknown;
-  const checkedProjection = new Float32Array(16).fill(NaN);
+  // Float64: three hands over plain (double) arrays, which a Float32 copy would never equal again.
+  const checkedProjection = new Float64Array(16).fill(NaN);
 
   return {
     get width() {

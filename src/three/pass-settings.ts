@@ -41,12 +41,13 @@ export const PASS_SETTINGS = {
 /**
  * N8AO's quality levels (setQualityMode), as settings of ours: the sample count (GTAO's steps per
  * slice side, the kernel techniques' samples), GTAO's slices, and the resolution. Medium is the
- * defaults.
+ * schema's defaults (setQualityMode reads them there, so they are written once); each other
+ * level says what it changes.
  */
 export const QUALITY_MODES = {
   Performance: { samples: 8, slices: 1, resolution: 'half' },
-  Low: { samples: 8, slices: 1, resolution: 'full' },
-  Medium: { samples: 16, slices: 2, resolution: 'full' },
-  High: { samples: 32, slices: 3, resolution: 'full' },
-  Ultra: { samples: 64, slices: 4, resolution: 'full' },
-} as const;
+  Low: { samples: 8, slices: 1 },
+  Medium: {},
+  High: { samples: 32, slices: 3 },
+  Ultra: { samples: 64, slices: 4 },
+} as const satisfies Record<string, { samples?: number; slices?: number; resolution?: 'full' | 'half' }>;

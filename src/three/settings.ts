@@ -152,7 +152,7 @@ export function createConfiguration(): Configuration {
     },
     setQualityMode(level) {
       if (!Object.prototype.hasOwnProperty.call(QUALITY_MODES, level)) throw new RangeError(`alchemy-ao/three: no quality mode ${JSON.stringify(level)} (known: ${Object.keys(QUALITY_MODES).map((m) => `'${m}'`).join(', ')})`);
-      const { samples, slices, resolution } = QUALITY_MODES[level];
+      const { samples, slices, resolution } = { samples: schema.samples.value, slices: schema.slices.value, resolution: schema.resolution.value, ...QUALITY_MODES[level] } as Pick<Params, 'samples' | 'slices' | 'resolution'>;
       proxy.samples = samples;
       proxy.resolution = resolution;
       if (values.technique === 'gtao') proxy.slices = slices;

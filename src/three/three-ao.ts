@@ -104,6 +104,8 @@ export class ThreeAO {
   private readonly swappedArrays: Material[][] = [];
   /** The pre-pass material of each alpha-tested material seen (its own map, alpha map and threshold). */
   private readonly cutouts = new Map<Material, ShaderMaterial>();
+  /** How each cut-out goes: on its material's dispose event, or the pass's dispose. */
+  private readonly cutoutReleases = new Map<Material, () => void>();
   private readonly clearColor = new Color();
   private disposed = false;
 
@@ -249,8 +251,9 @@ export class ThreeAO {
     this.prepass.dispose();
     for (const material of Object.values(this.prepassMaterials)) material.dispose();
     this.hidden.dispose();
-    for (const cutout of this.cutouts.values()) cutout.dispose();
-    this.cutouts.clear();
+    // Each release disposes its cut-out and takes its listener off the app's material.
+    for (const release of [...this.cutoutReleases.values()]) release();
+    this.cutoutReleases.clear();
     this.composite.dispose();
     this.quad.geometry.dispose();
   }
@@ -395,9 +398,18 @@ export class ThreeAO {
     if (!(material.alphaTest > 0) || (!map && !alphaMap)) return this.prepassMaterials[material.side];
     let cutout = this.cutouts.get(material);
     if (!cutout) {
-      cutout = this.makePrepassMaterial(material.side);
-      Object.assign(cutout.uniforms, { map: { value: null }, mapTransform: { value: new Matrix3() }, alphaMap: { value: null }, alphaMapTransform: { value: new Matrix3() }, alphaTest: { value: 0 }, uOpacity: { value: 1 } });
-      this.cutouts.set(material, cutout);
+      const made = this.makePrepassMaterial(material.side);
+      Object.assign(made.uniforms, { map: { value: null }, mapTransform: { value: new Matrix3() }, alphaMap: { value: null }, alphaMapTransform: { value: new Matrix3() }, alphaTest: { value: 0 }, uOpacity: { value: 1 } });
+      // The app's material goes, and its cut-out with it: an app that replaces materials leaves none behind.
+      const release = () => {
+        made.dispose();
+        this.cutouts.delete(material);
+        this.cutoutReleases.delete(material);
+        material.removeEventListener('dispose', release);
+      };
+      material.addEventListener('dispose', release);
+      this.cutouts.set(material, (cutout = made));
+      this.cutoutReleases.set(material, release);
     }
     const c = cutout as ShaderMaterial & { map?: Texture | null; alphaMap?: Texture | null };
     // three turns USE_MAP / USE_ALPHAMAP / USE_ALPHATEST on from these, as for its own materials.
@@ -409,14 +421,18 @@ export class ThreeAO {
     }
     c.alphaTest = material.alphaTest;
     const u = cutout.uniforms as Record<string, { value: unknown }>;
-    for (const [texture, name] of [[map, 'map'], [alphaMap, 'alphaMap']] as const) {
-      u[name]!.value = texture;
-      if (!texture) continue;
-      if (texture.matrixAutoUpdate) texture.updateMatrix();
-      (u[`${name}Transform`]!.value as Matrix3).copy(texture.matrix);
-    }
+    setMap(u.map!, u.mapTransform!, map);
+    setMap(u.alphaMap!, u.alphaMapTransform!, alphaMap);
     u.alphaTest!.value = material.alphaTest;
     u.uOpacity!.value = material.opacity;
     return cutout;
   }
+}
+
+/** Points a cut-out's map uniform (and its transform, as three's own refreshTransformUniform does) at `texture`. */
+function setMap(uniform: { value: unknown }, transform: { value: unknown }, texture: Texture | null): void {
+  uniform.value = texture;
+  if (!texture) return;
+  if (texture.matrixAutoUpdate) texture.updateMatrix();
+  (transform.value as Matrix3).copy(texture.matrix);
 }

@@ -100,6 +100,16 @@ describe('the pass configuration', () => {
     expect(displayModeOf('Combined')).toBe('combined');
     expect(() => displayModeOf('Split AO')).toThrow(/'Split AO' has no counterpart/);
   });
+  it("takes N8AO's quality levels: Medium is the schema's defaults, the others change samples, slices and resolution", () => {
+    const { values, setQualityMode } = createConfiguration();
+    setQualityMode('Ultra');
+    expect([values.samples, values.slices, values.resolution]).toEqual([64, 4, 'full']);
+    setQualityMode('Performance');
+    expect([values.samples, values.slices, values.resolution]).toEqual([8, 1, 'half']);
+    setQualityMode('Medium');
+    expect([values.samples, values.slices, values.resolution]).toEqual([schema.samples.value, schema.slices.value, schema.resolution.value]);
+    expect(() => setQualityMode('Insane' as never)).toThrow(/no quality mode "Insane" \(known: 'Performance'/);
+  });
   it('applies a preset whole or not at all', () => {
     const { values, setPreset, patch } = createConfiguration();
     setPreset('thesis: Crytek');
