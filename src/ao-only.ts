@@ -7,8 +7,9 @@
  *   app depth (+ normals) -> prepare (view z, normal) -> AO -> filter [-> temporal] -> ao texture
  *
  * With the `temporal` setting the app passes its view matrix too, and the history is reprojected
- * through depth and last frame's camera (no motion vectors here: a moving object's trail is
- * left to the neighbourhood clamp).
+ * through depth and last frame's camera; an app that draws motion vectors (as the full pipeline's
+ * G-buffer does) passes them instead, so a moving object's history follows it rather than being
+ * left to the neighbourhood clamp.
  */
 import { mat4 } from 'gl-matrix';
 import { createFullscreenTriangle } from './gl/fullscreen.js';
@@ -16,8 +17,7 @@ import { checkInputTexture } from './gl/input-texture.js';
 import { buildOwned, checkFrameSize, createLifecycle } from './gl/lifecycle.js';
 import { createResources } from './gl/resources.js';
 import { createTargets, type TargetSpec } from './gl/targets.js';
-import { createObscuranceStage, OBSCURANCE_TARGETS } from './obscurance.js';
-import { createTemporalStage, TEMPORAL_TARGETS } from './temporal.js';
+import { AO_FRAME_TARGETS, createAOFrame } from './ao-frame.js';
 import { defaultParams, PIPELINE_ONLY_NAMES, withParams, type Params, type PipelineOnlyName } from './params.js';
 import { createFullscreenPass } from './passes/fullscreen-pass.js';
 import type { Output } from './passes/types.js';
@@ -27,8 +27,7 @@ import prepareFragment from '../shaders/prepare.frag.glsl?raw';
 export const AO_ONLY_TARGETS = {
   depth: { format: 'r32f', doc: 'view-space z from the app depth buffer; 0 = background' },
   normal: { format: 'normal8', doc: 'rgb unit view-space normal (packed, as the G-buffer\'s), from the app or reconstructed from depth' },
-  ...OBSCURANCE_TARGETS,
-  ...TEMPORAL_TARGETS,
+  ...AO_FRAME_TARGETS,
 } as const satisfies Record<string, TargetSpec>;
 
 export interface AOOnlyInputs {
@@ -40,6 +39,12 @@ export interface AOOnlyInputs {
   projection: ArrayLike<number>;
   /** World -> view (column-major, rigid): needed with the `temporal` setting, to carry last frame's obscurance into this one. */
   view?: ArrayLike<number>;
+  /**
+   * Optional, with `temporal`: per pixel, rg = this frame's texture coordinate minus last frame's
+   * for the surface drawn there, b = that surface's view z last frame (a float texture, RGBA16F or
+   * RGBA32F, NEAREST, the AO's size). Without it the history is reprojected through depth.
+   */
+  motion?: WebGLTexture;
 }
 
 export interface AOOnlyOptions {
@@ -64,6 +69,8 @@ export interface AOOnly {
   resize(width: number, height: number): void;
   /** Reads a target back (tests, the study): 4 floats per pixel, rows bottom-up. */
   readTarget(name: keyof typeof AO_ONLY_TARGETS): Float32Array;
+  /** Reads back the obscurance the last render returned (in r of 4 floats per pixel, rows bottom-up), whichever target holds it; all 1 before the first. */
+  readObscurance(): Float32Array;
   readonly width: number;
   readonly height: number;
   /** Deletes every GL object this created. The app's textures are the app's. */
@@ -144,14 +151,14 @@ export function createAOOnly(gl: WebGL2RenderingContext, options: AOOnlyOptions)
           uniforms: ({ depth, normal, projection }) => ({ uSourceDepth: depth, ...(normal ? { uSourceNormal: normal } : {}), uProjection: projection, ...projectionConstants(projection, constants) }),
         }),
       ),
-      obscurance: own(createObscuranceStage(gl, triangle, targets)),
-      temporal: own(createTemporalStage(gl, triangle, targets)),
+      aoFrame: own(createAOFrame(gl, triangle, targets)),
     };
   });
-  const { targets, prepareFramebuffer, scratch, prepare, obscurance, temporal } = parts;
+  const { targets, prepareFramebuffer, scratch, prepare, aoFrame } = parts;
   const life = createLifecycle(gl, 'AOOnly', targets.textures.depth);
   const projection = mat4.create();
   const view = mat4.create();
+  const camera = { view, projection, near: 0, far: 0 };
   const defaults = defaultParams();
   let lastPatch: Partial<Params> | undefined;
   let params = defaults;
@@ -159,8 +166,11 @@ export function createAOOnly(gl: WebGL2RenderingContext, options: AOOnlyOptions)
   // changes or the size does, so a steady frame costs three comparisons.
   let checkedDepth: unknown;
   let checkedNormal: unknown;
+  let checkedMotion: unknown;
   // Float64: three hands over plain (double) arrays, which a Float32 copy would never equal again.
   const checkedProjection = new Float64Array(16).fill(NaN);
+  /** The target the last render returned. */
+  let returned: keyof typeof AO_ONLY_TARGETS | undefined;
 
   return {
     get width() {
@@ -188,6 +198,10 @@ export function createAOOnly(gl: WebGL2RenderingContext, options: AOOnlyOptions)
         checkInputTexture(gl, scratch, targets.textures.depth, inputs.normal, 'normal', 'normal');
         checkedNormal = inputs.normal;
       }
+      if (inputs.motion !== undefined && inputs.motion !== checkedMotion) {
+        checkInputTexture(gl, scratch, targets.textures.depth, inputs.motion, 'motion', 'motion');
+        checkedMotion = inputs.motion;
+      }
       // The defaults with this patch, validated again only when a setting changed: compared by
       // value against a copy, so a patch changed in place is seen, and a steady one costs no
       // validation per frame.
@@ -204,16 +218,11 @@ export function createAOOnly(gl: WebGL2RenderingContext, options: AOOnlyOptions)
       if (params.temporal && (!inputs.view || inputs.view.length !== 16)) throw new TypeError("alchemy-ao: AOOnly.render with 'temporal' needs input 'view', the world -> view matrix (16 numbers, column-major)");
       for (let i = 0; i < 16; i++) projection[i] = inputs.projection[i]!;
       if (inputs.view) for (let i = 0; i < 16; i++) view[i] = inputs.view[i]!;
-      const camera = { view, projection, near: 0, far: 0 };
-      if (!params.temporal) temporal.reset();
-      const frame = { params, camera, jitter: params.temporal ? temporal.begin(camera, params) : 0 };
+      const frame = aoFrame.begin(camera, params);
       prepare.render({ depth: inputs.depth, ...(inputs.normal ? { normal: inputs.normal } : {}), projection, output: { framebuffer: prepareFramebuffer, width: targets.width, height: targets.height } }, frame);
       const t = targets.textures;
-      let { ao, raw } = obscurance.render({ depth: t.depth, normal: t.normal }, frame);
-      if (params.temporal) {
-        ao = t[temporal.render({ ao, raw, depth: t.depth, normal: t.normal }, frame)];
-        temporal.end(camera, []);
-      }
+      const { ao, target } = aoFrame.render({ depth: t.depth, normal: t.normal, ...(inputs.motion ? { motion: inputs.motion } : {}) }, frame);
+      returned = target;
       gl.bindFramebuffer(gl.FRAMEBUFFER, null);
       return ao;
     },
@@ -221,16 +230,20 @@ export function createAOOnly(gl: WebGL2RenderingContext, options: AOOnlyOptions)
       life.check('resize');
       checkFrameSize(gl, 'AOOnly.resize', width, height);
       // The inputs must now be of the new size: checked again at the next frame.
-      if (targets.resize(width, height)) checkedDepth = checkedNormal = undefined;
+      if (targets.resize(width, height)) checkedDepth = checkedNormal = checkedMotion = returned = undefined;
     },
     resetHistory: () => {
       life.check('resetHistory');
-      temporal.reset();
+      aoFrame.reset();
     },
     readTarget: (name) => {
       life.check('readTarget');
       if (typeof name !== 'string' || !(name in AO_ONLY_TARGETS)) throw new RangeError(`alchemy-ao: AOOnly.readTarget('${String(name)}'): no such target (targets: ${Object.keys(AO_ONLY_TARGETS).join(', ')})`);
       return targets.read(name);
+    },
+    readObscurance() {
+      life.check('readObscurance');
+      return returned ? targets.read(returned) : new Float32Array(targets.width * targets.height * 4).fill(1);
     },
     dispose() {
       if (life.end()) dispose();

@@ -1,11 +1,12 @@
 /**
  * alchemy-ao/internals: the pieces the pipeline and the AO-only mode are built from, for tools
  * that measure them one by one (this repository's tests, study and bench) or an app that
- * assembles its own frame: render targets, the GL object record, and the obscurance and temporal
- * stages. Less stable than the public entry: names and signatures here follow the pipeline.
+ * assembles its own frame: render targets, the GL object record, the AO frame both modes run, and
+ * the obscurance and temporal stages it is made of. Less stable than the public entry: names and signatures here follow the pipeline.
  */
 export { createTargets, type Targets, type TargetSpec, type Rect, type TargetFormat } from './gl/targets.js';
 export { createResources, type Resources } from './gl/resources.js';
+export { createAOFrame, AO_FRAME_TARGETS, type AOFrame, type AOFrameInputs, type AOFrameResult } from './ao-frame.js';
 export { createObscuranceStage, OBSCURANCE_TARGETS, type ObscuranceStage, type ObscuranceInputs, type ObscuranceResult } from './obscurance.js';
 export { createTemporalStage, TEMPORAL_TARGETS, type TemporalStage, type TemporalInputs } from './temporal.js';
 export { buildOwned, checkFrameSize, createLifecycle, type Lifecycle, type Disposable, type Owned } from './gl/lifecycle.js';

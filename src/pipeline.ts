@@ -6,9 +6,9 @@
  *
  * At half resolution the AO and filter run on a downsampled G-buffer and are upsampled before
  * shading; with AO off neither runs. With temporal accumulation the G-buffer also writes motion
- * vectors and the filtered obscurance is blended with the last frame's (src/temporal.ts). The
- * middle two are the obscurance stage (src/obscurance.ts), which the AO-only mode
- * (src/ao-only.ts) shares. The demo's overlay is drawn in the DOM, over the canvas.
+ * vectors and the filtered obscurance is blended with the last frame's (src/temporal.ts).
+ * Everything between the G-buffer and the shading is the AO frame (src/ao-frame.ts), which the
+ * AO-only mode (src/ao-only.ts) runs too. The demo's overlay is drawn in the DOM, over the canvas.
  *
  * With a guard band (src/guard-band.ts) every target is larger than the viewport by the band on
  * each side and every pass sees a widened projection; the AO, filter and temporal passes draw
@@ -25,12 +25,11 @@ import { buildOwned, checkFrameSize, createLifecycle } from './gl/lifecycle.js';
 import { createResources } from './gl/resources.js';
 import { createConstantTexture, createTargets, type Rect, type TargetSpec } from './gl/targets.js';
 import { guardBandCamera, guardPixels, viewportRegion } from './guard-band.js';
-import { createObscuranceStage, OBSCURANCE_TARGETS } from './obscurance.js';
+import { AO_FRAME_TARGETS, createAOFrame } from './ao-frame.js';
 import { createParamsCheck, type Params } from './params.js';
 import { createGBufferPass, objectsOf, type SceneInput } from './passes/gbuffer.js';
 import { createShadingPass } from './passes/shading.js';
-import { createTemporalStage, TEMPORAL_TARGETS } from './temporal.js';
-import type { Frame, Output } from './passes/types.js';
+import type { Output } from './passes/types.js';
 import type { Camera } from './scene/camera.js';
 
 export const TARGETS = {
@@ -39,8 +38,7 @@ export const TARGETS = {
   albedo: { format: 'srgba8', doc: 'rgb albedo (Kd x diffuse map), stored sRGB, read linear; a specular intensity' },
   zbuffer: { format: 'depth24', doc: 'hardware depth for the G-buffer depth test only' },
   motion: { format: 'rgba16f', doc: 'temporal only: rg this frame\'s texture coordinate minus last frame\'s for the surface drawn here, b its view z last frame' },
-  ...OBSCURANCE_TARGETS,
-  ...TEMPORAL_TARGETS,
+  ...AO_FRAME_TARGETS,
 } as const satisfies Record<string, TargetSpec>;
 
 export type TargetName = keyof typeof TARGETS;
@@ -99,15 +97,14 @@ export function createPipeline(gl: WebGL2RenderingContext, width: number, height
       gbufferFramebuffer: targets.framebuffer(['depth', 'normal', 'albedo'], 'zbuffer'),
       gbufferMotionFramebuffer: targets.framebuffer(['depth', 'normal', 'albedo', 'motion'], 'zbuffer'),
       gbuffer: own(createGBufferPass(gl)),
-      obscurance: own(createObscuranceStage(gl, triangle, targets)),
+      aoFrame: own(createAOFrame(gl, triangle, targets)),
       shading: own(createShadingPass(gl, triangle)),
-      temporal: own(createTemporalStage(gl, triangle, targets)),
       // With AO off no AO or filter pass runs; the shading pass (and the AO debug views) read
       // this 1 x 1 texture of obscurance 1 instead.
       unoccluded: createConstantTexture(gl, resources, 255),
     };
   });
-  const { targets, gbufferFramebuffer, gbufferMotionFramebuffer, gbuffer, obscurance, shading, temporal, unoccluded } = parts;
+  const { targets, gbufferFramebuffer, gbufferMotionFramebuffer, gbuffer, aoFrame, shading, unoccluded } = parts;
   const life = createLifecycle(gl, 'Pipeline', targets.textures.depth);
   const checkParams = createParamsCheck();
   /** The viewport, and the band the targets reach past it on every side. */
@@ -170,31 +167,23 @@ export function createPipeline(gl: WebGL2RenderingContext, width: number, height
       // Every pass sees the widened camera; only the shading pass maps the viewport back.
       const camera = guardBandCamera(bandCamera, viewCamera, guard, viewport.width, viewport.height);
       const inside = guard > 0 ? viewportRegion(region, guard, viewport.width, viewport.height) : undefined;
-      const accumulate = params.temporal && params.aoEnabled;
-      if (!accumulate) temporal.reset();
-      const frame: Frame = { params, camera, jitter: accumulate ? temporal.begin(camera, params) : 0 };
+      const frame = aoFrame.begin(camera, params);
+      const motion = aoFrame.motion;
       try {
         timer?.begin('gbuffer');
-        if (accumulate) gbuffer.render({ scene, output: into(gbufferMotionFramebuffer), motion: temporal.motion }, frame);
+        if (motion) gbuffer.render({ scene, output: into(gbufferMotionFramebuffer), motion }, frame);
         else gbuffer.render({ scene, output: into(gbufferFramebuffer) }, frame);
         timer?.end();
         let { ao, raw } = noObscurance;
         shadedWith = undefined;
         if (params.aoEnabled) {
-          const result = obscurance.render({ depth: t.depth, normal: t.normal, region: inside }, frame, timer);
+          const result = aoFrame.render({ depth: t.depth, normal: t.normal, ...(motion ? { motion: t.motion, objects: objectsOf(scene) } : {}), region: inside }, frame, timer);
           ({ ao, raw } = result);
           shadedWith = result.target;
-          if (accumulate) {
-            timer?.begin('temporal');
-            shadedWith = temporal.render({ ao, raw, depth: t.depth, normal: t.normal, motion: t.motion, region: inside }, frame);
-            ao = t[shadedWith as 'history0' | 'history1'];
-            timer?.end();
-          }
         }
         timer?.begin('shading');
         shading.render({ depth: t.depth, normal: t.normal, albedo: t.albedo, ao, aoRaw: raw, guard, output }, frame);
         timer?.end();
-        if (accumulate) temporal.end(camera, objectsOf(scene));
         timer?.endFrame();
       } catch (error) {
         // A pass that throws (a shader that will not build) must not leave a query open.
@@ -204,7 +193,7 @@ export function createPipeline(gl: WebGL2RenderingContext, width: number, height
     },
     resetHistory: () => {
       life.check('resetHistory');
-      temporal.reset();
+      aoFrame.reset();
     },
     readTarget: (name) => {
       life.check('readTarget');

@@ -10,7 +10,7 @@
  * or near and far following the camera, as the demo's orbit does) keeps it: the motion vectors go
  * through last frame's projection.
  *
- *   begin(camera, params)  -> the jitter this frame's AO passes use
+ *   begin(camera, params)  -> this frame's index in the sequence (the AO passes' Frame.frameIndex)
  *   motion                 -> what the G-buffer needs for motion vectors
  *   render(inputs, frame)  -> the accumulated obscurance
  *   end(camera, objects)   -> remembers the camera and the objects' matrices
@@ -46,7 +46,7 @@ export interface TemporalInputs {
 }
 
 export interface TemporalStage {
-  /** Starts a frame: decides whether the history restarts; returns the AO passes' jitter for it. */
+  /** Starts a frame: decides whether the history restarts; returns its index in the sequence (Frame.frameIndex). */
   begin(camera: Camera, params: Params): number;
   /** Last frame's camera and each object's last model matrix, for the G-buffer's motion vectors. */
   readonly motion: MotionInputs;

@@ -104,21 +104,24 @@ export function gtaoLayout(params: Params): { slices: number; steps: number } {
 }
 
 /**
- * Frame `jitter`'s offset of the sampling pattern, in [0, 1)^2, for temporal accumulation: the
+ * The sampling pattern's offset for frame `frameIndex` of a temporal sequence, in [0, 1)^2: the
  * R2 sequence (Roberts, "The Unreasonable Effectiveness of Quasirandom Sequences", 2018), the
  * additive recurrence on the plastic number, whose first n points spread evenly over the square
  * for every n, so the frames a history holds see evenly spread patterns however long it is.
  * Frame 0 is (0, 0): without temporal accumulation the pattern is the one a still image has.
  */
-export function temporalJitter(jitter: number, out: [number, number] = [0, 0]): [number, number] {
-  out[0] = (jitter * 0.7548776662466927) % 1;
-  out[1] = (jitter * 0.5698402909980532) % 1;
+export function temporalJitter(frameIndex: number, out: [number, number] = [0, 0]): [number, number] {
+  out[0] = (frameIndex * 0.7548776662466927) % 1;
+  out[1] = (frameIndex * 0.5698402909980532) % 1;
   return out;
 }
 
-/** The kernel estimators' per-frame turn of the noise tile, (cos, sin) of 2 pi times the jitter's first coordinate. */
-export function noiseTurn(jitter: number, out: [number, number] = [1, 0]): [number, number] {
-  const angle = 2 * Math.PI * temporalJitter(jitter, out)[0];
+/**
+ * The kernel estimators' use of the same offset: the noise tile turned by 2 pi times its first
+ * coordinate, as (cos, sin). (GTAO shifts its slice and step strata by both coordinates.)
+ */
+export function noiseTurn(frameIndex: number, out: [number, number] = [1, 0]): [number, number] {
+  const angle = 2 * Math.PI * temporalJitter(frameIndex, out)[0];
   out[0] = Math.cos(angle);
   out[1] = Math.sin(angle);
   return out;
@@ -135,8 +138,8 @@ export interface GtaoUniforms {
 }
 
 /** The GTAO pass's uniforms for these settings (its slices and steps are #defines: gtaoLayout; `fade` and `jitter` receive their vectors, as for alchemyUniforms). */
-export function gtaoUniforms(params: Params, fade?: [number, number], frameJitter = 0, jitter?: [number, number]): GtaoUniforms {
-  return { uRadius: params.radius, uRangeFade: rangeFade(params, fade), uThinOccluder: params.thinOccluder, uPower: params.gtaoPower, uJitter: temporalJitter(frameJitter, jitter) };
+export function gtaoUniforms(params: Params, fade?: [number, number], frameIndex = 0, jitter?: [number, number]): GtaoUniforms {
+  return { uRadius: params.radius, uRangeFade: rangeFade(params, fade), uThinOccluder: params.thinOccluder, uPower: params.gtaoPower, uJitter: temporalJitter(frameIndex, jitter) };
 }
 
 /**

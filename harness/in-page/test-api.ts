@@ -399,6 +399,66 @@ function lifetimeApi(app: App, canvas: HTMLCanvasElement) {
       return { before, after, expected, refused, afterRefusal };
     },
     /**
+     * The full pipeline and the AO-only mode on the same depth and normals: the pipeline renders
+     * the app's scene and view `frames` times (the guard band off, which the AO-only mode lacks);
+     * its view-z and decoded normal targets (and, with temporal accumulation, each frame's motion
+     * vectors) go to an AO-only instance as a view-z depth and signed normals, rendered as often
+     * with the same settings. Returns the largest and mean difference
+     * of the obscurance each shaded with, over the viewport, and the pipeline's mean.
+     */
+    sameObscurance: (patch: Partial<Params>, frames: number) => {
+      const { gl } = app;
+      const width = 64;
+      const height = 64;
+      const params = withParams(app.params, { ...patch, guardBand: 0 });
+      const camera = app.camera();
+      const pipeline = createPipeline(gl, width, height);
+      const scene = createGpuScene(gl, buildRoom());
+      const aoOnly = createAOOnly(gl, { width, height, depthEncoding: 'view-z', normalEncoding: 'signed' });
+      const texture = (data: Float32Array) => {
+        const t = gl.createTexture()!;
+        gl.bindTexture(gl.TEXTURE_2D, t);
+        gl.texStorage2D(gl.TEXTURE_2D, 1, gl.RGBA32F, width, height);
+        gl.texSubImage2D(gl.TEXTURE_2D, 0, 0, 0, width, height, gl.RGBA, gl.FLOAT, data);
+        gl.texParameteri(gl.TEXTURE_2D, gl.TEXTURE_MIN_FILTER, gl.NEAREST);
+        gl.texParameteri(gl.TEXTURE_2D, gl.TEXTURE_MAG_FILTER, gl.NEAREST);
+        gl.bindTexture(gl.TEXTURE_2D, null);
+        return t;
+      };
+      let depth: WebGLTexture | undefined;
+      let normal: WebGLTexture | undefined;
+      let motion: WebGLTexture | undefined;
+      for (let frame = 0; frame < frames; frame++) {
+        pipeline.render(scene, camera, params);
+        if (!depth) depth = texture(pipeline.readTarget('depth'));
+        if (!normal) normal = texture(pipeline.readTarget('normal'));
+        // The G-buffer's motion vectors, where it drew them: frame by frame (each frame's differ
+        // from the last by the interpolation's rounding only, but they are its own).
+        if (params.temporal) {
+          if (motion) gl.deleteTexture(motion);
+          motion = texture(pipeline.readTarget('motion'));
+        }
+        aoOnly.render({ depth, normal, projection: camera.projection, view: camera.view, ...(motion ? { motion } : {}) }, params);
+      }
+      const a = pipeline.readObscurance();
+      const b = aoOnly.readObscurance();
+      let max = 0;
+      let sum = 0;
+      let mean = 0;
+      for (let i = 0; i < a.length; i += 4) {
+        const d = Math.abs(a[i]! - b[i]!);
+        max = Math.max(max, d);
+        sum += d;
+        mean += a[i]!;
+      }
+      for (const d of [pipeline, scene, aoOnly]) d.dispose();
+      gl.deleteTexture(depth!);
+      gl.deleteTexture(normal!);
+      if (motion) gl.deleteTexture(motion);
+      assertNoGlError(gl, 'the pipeline and the AO-only mode on the same inputs');
+      return { max, mean: sum / (a.length / 4), pipelineMean: mean / (a.length / 4) };
+    },
+    /**
      * Careless and hostile calls to the public API, each caught: what each threw (its name and
      * message, or 'no error'), with the GL error state after all of them and the live GL objects
      * around twenty creates that fail half-way.
@@ -450,6 +510,8 @@ function lifetimeApi(app: App, canvas: HTMLCanvasElement) {
         otherSizeDepth: outcome(() => ao.render({ depth: depthOf(16), projection })),
         integerViewZ: outcome(() => viewZ.render({ depth: texture(() => (gl.texStorage2D(gl.TEXTURE_2D, 1, gl.R32I, 32, 32), nearest())), projection })),
         byteViewZ: outcome(() => viewZ.render({ depth: texture(() => (gl.texStorage2D(gl.TEXTURE_2D, 1, gl.R8, 32, 32), nearest())), projection })),
+        byteMotion: outcome(() => ao.render({ depth, projection, motion: texture(() => (gl.texStorage2D(gl.TEXTURE_2D, 1, gl.RGBA8, 32, 32), nearest())) })),
+        linearMotion: outcome(() => ao.render({ depth, projection, motion: texture(() => (gl.texStorage2D(gl.TEXTURE_2D, 1, gl.RGBA16F, 32, 32), gl.texParameteri(gl.TEXTURE_2D, gl.TEXTURE_MIN_FILTER, gl.LINEAR))) })),
         goodAfterBad: outcome(() => ao.render({ depth, projection })),
         pipelineZero: outcome(() => createPipeline(gl, 0, 0)),
         pipelineResizeZero: outcome(() => pipeline.resize(0, 0)),

@@ -13,7 +13,9 @@ export type InputRole =
   /** A float colour texture whose r is view z (R16F/R32F/RGBA16F/RGBA32F). */
   | 'view-z'
   /** A normalised or float colour texture (RGBA8, RGBA16F, ...), xyz the view-space normal. */
-  | 'normal';
+  | 'normal'
+  /** A float colour texture (RGBA16F/RGBA32F): rg the texture-coordinate motion, b last frame's view z. */
+  | 'motion';
 
 const STATUS: Record<number, string> = {
   0x8cd6: 'not a format that can be attached this way, or it has no storage (texImage2D / texStorage2D was never called)',
@@ -49,7 +51,7 @@ export function checkInputTexture(gl: WebGL2RenderingContext, scratch: WebGLFram
   if (!is2d) fail('is not a 2D texture');
   const mips: number[] = [gl.NEAREST_MIPMAP_NEAREST, gl.NEAREST_MIPMAP_LINEAR, gl.LINEAR_MIPMAP_NEAREST, gl.LINEAR_MIPMAP_LINEAR];
   if (mips.includes(min)) fail('has a mipmap minification filter (the default); set TEXTURE_MIN_FILTER to NEAREST: without mip levels the texture is incomplete and reads as 0');
-  if (role !== 'normal' && (min !== gl.NEAREST || mag !== gl.NEAREST)) fail('is LINEAR-filtered; depth must be NEAREST (a depth texture is incomplete with LINEAR, and depths between texels mean nothing)');
+  if (role !== 'normal' && (min !== gl.NEAREST || mag !== gl.NEAREST)) fail(`is LINEAR-filtered; ${role === 'motion' ? 'motion vectors' : 'depth'} must be NEAREST (a depth texture is incomplete with LINEAR, and values between texels mean nothing)`);
   if (role === 'depth' && compare !== gl.NONE) fail('has TEXTURE_COMPARE_MODE set (a shadow-map sampler); set it to NONE');
 
   const previous = gl.getParameter(gl.FRAMEBUFFER_BINDING) as WebGLFramebuffer | null;
@@ -64,9 +66,10 @@ export function checkInputTexture(gl: WebGL2RenderingContext, scratch: WebGLFram
   gl.framebufferTexture2D(gl.FRAMEBUFFER, referenceAt, gl.TEXTURE_2D, null, 0);
   gl.bindFramebuffer(gl.FRAMEBUFFER, previous);
   if (status !== gl.FRAMEBUFFER_COMPLETE) {
-    const expected = role === 'depth' ? 'a depth texture (DEPTH_COMPONENT16/24/32F)' : role === 'view-z' ? 'a float texture (R32F)' : 'a colour texture (RGBA8)';
+    const expected = role === 'depth' ? 'a depth texture (DEPTH_COMPONENT16/24/32F)' : role === 'view-z' ? 'a float texture (R32F)' : role === 'motion' ? 'a float texture (RGBA16F)' : 'a colour texture (RGBA8)';
     fail(`${STATUS[status] ?? `framebuffer status 0x${status.toString(16)}`}; expected ${expected} of the AO's size`);
   }
   if (type === gl.INT || type === gl.UNSIGNED_INT) fail('is an integer texture; a sampler2D cannot read it');
   if (role === 'view-z' && type !== gl.FLOAT) fail("must be a float texture (R32F or R16F) holding view z with depthEncoding 'view-z'");
+  if (role === 'motion' && type !== gl.FLOAT) fail('must be a float texture (RGBA16F or RGBA32F): motion vectors are fractions of a texel');
 }

@@ -23,6 +23,6 @@ export function createGtaoPass(gl: WebGL2RenderingContext, triangle: FullscreenT
       const { slices, steps } = gtaoLayout(params);
       return { SLICE_COUNT: slices, STEP_COUNT: steps };
     },
-    uniforms: ({ depth, normal }, { params, camera, jitter: frame = 0 }) => ({ ...gtaoUniforms(params, fade, frame, jitter), ...projectionConstants(camera.projection, projection), uDepth: depth, uNormal: normal }),
+    uniforms: ({ depth, normal }, { params, camera, frameIndex = 0 }) => ({ ...gtaoUniforms(params, fade, frameIndex, jitter), ...projectionConstants(camera.projection, projection), uDepth: depth, uNormal: normal }),
   });
 }

@@ -21,10 +21,11 @@ export interface Frame {
   params: Params;
   camera: Camera;
   /**
-   * Which frame of the temporal sequence this is: the AO passes turn their sampling pattern by
-   * it (src/uniforms.ts temporalJitter). 0 or absent: the same pattern every frame.
+   * Which frame of the temporal sequence this is (src/ao-frame.ts counts them): the AO passes
+   * offset their sampling pattern by the R2 sequence at this index (src/uniforms.ts
+   * temporalJitter). 0 or absent: the same pattern every frame.
    */
-  jitter?: number;
+  frameIndex?: number;
 }
 
 /** One pass: render its inputs into an output; dispose deletes everything it created. */

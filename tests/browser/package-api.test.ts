@@ -69,6 +69,23 @@ describe('AO-only settings', () => {
   });
 });
 
+describe('one AO frame: the full pipeline and the AO-only mode run the same code after their inputs', () => {
+  it('given the same depth and normals (and motion vectors), both shade with the same obscurance within 1/255, for every technique, with temporal accumulation off and on, at full and half resolution', async () => {
+    const demo = await session.open();
+    for (const technique of ['gtao', 'alchemy', 'crytek'] as const) {
+      for (const [temporal, frames] of [[false, 1], [true, 4]] as const) {
+        for (const resolution of ['full', 'half'] as const) {
+          const label = `${technique}, temporal ${temporal}, ${resolution}`;
+          const { max, mean, pipelineMean } = await demo.call<{ max: number; mean: number; pipelineMean: number }>('sameObscurance', { technique, temporal, resolution }, frames);
+          // Not a vacuous match: the room's corners are occluded in both.
+          expect(pipelineMean, label).toBeLessThan(0.98);
+          expect(max, `${label}: mean difference ${mean}`).toBeLessThanOrEqual(1 / 255);
+        }
+      }
+    }
+  });
+});
+
 describe('lifetime', () => {
   it('dispose deletes every GL object the pipeline, a scene and the AO-only mode created, and adds no context listener', async () => {
     const demo = await session.open({}, undefined, (p) => p.evaluateOnNewDocument(installGlCounter).then(() => undefined));
@@ -120,6 +137,8 @@ describe('careless and hostile callers', () => {
     expect(o.foreignDepth).toMatch(/^TypeError: .*'depth': is not a live texture of this context/);
     expect(o.colourAsDepth).toMatch(/^TypeError: .*'depth': not a format .*expected a depth texture/);
     expect(o.noStorageDepth).toMatch(/^TypeError: .*'depth': (not a format|it has no storage)/);
+    expect(o.byteMotion).toMatch(/^TypeError: .*'motion': must be a float texture/);
+    expect(o.linearMotion).toMatch(/^TypeError: .*'motion': is LINEAR-filtered; motion vectors must be NEAREST/);
     expect(o.otherSizeDepth).toMatch(/^TypeError: .*'depth': its size is not the size the AO was created or resized to/);
     expect(o.integerViewZ).toMatch(/^TypeError: .*'depth': is an integer texture/);
     expect(o.byteViewZ).toMatch(/^TypeError: .*'depth': must be a float texture/);

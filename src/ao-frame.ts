@@ -1,0 +1,106 @@
+/**
+ * The AO frame: what the full pipeline and the AO-only mode both run once they hold a view-space
+ * depth and normal, in one place.
+ *
+ *   begin(camera, params) -> the Frame every pass reads (and, with accumulation, motion inputs)
+ *   render(inputs, frame) -> obscurance stage (AO -> filter [-> resample]) [-> temporal blend]
+ *
+ * `begin` comes before the G-buffer because the G-buffer's motion vectors need last frame's
+ * camera and matrices, which the temporal stage keeps; everything after the G-buffer is the one
+ * `render` call. The caller owns the targets (they must include AO_FRAME_TARGETS) and only says
+ * where the depth and normal are.
+ */
+import type { FullscreenTriangle } from './gl/fullscreen.js';
+import type { Rect, Targets, TargetSpec } from './gl/targets.js';
+import type { GpuTimer } from './gl/timer.js';
+import { createObscuranceStage, OBSCURANCE_TARGETS } from './obscurance.js';
+import type { Params } from './params.js';
+import type { MotionInputs } from './passes/gbuffer.js';
+import type { Frame } from './passes/types.js';
+import type { Camera } from './scene/camera.js';
+import type { GpuScene } from './scene/gpu.js';
+import { createTemporalStage, TEMPORAL_TARGETS } from './temporal.js';
+
+export const AO_FRAME_TARGETS = { ...OBSCURANCE_TARGETS, ...TEMPORAL_TARGETS } as const satisfies Record<string, TargetSpec>;
+
+type AOFrameTarget = keyof typeof AO_FRAME_TARGETS;
+
+export interface AOFrameInputs {
+  /** View-space z (R32F), 0 = background. */
+  depth: WebGLTexture;
+  /** Unit view-space normal, packed (RGBA8: shaders/chunks/normal.glsl). */
+  normal: WebGLTexture;
+  /** The G-buffer's motion vectors, where it drew them (the pipeline); without them the history is reprojected through depth alone. */
+  motion?: WebGLTexture;
+  /** Where the obscurance is needed (default: everywhere): with a guard band, the viewport. */
+  region?: Rect;
+  /** The objects drawn this frame, whose model matrices the next frame's motion vectors start from. */
+  objects?: readonly GpuScene[];
+}
+
+export interface AOFrameResult {
+  /** The obscurance the frame uses, full size, in r. */
+  ao: WebGLTexture;
+  /** The obscurance before the filter (half size at half resolution), for the aoRaw view. */
+  raw: WebGLTexture;
+  /** Which target `ao` is. */
+  target: 'ao' | 'aoRaw' | keyof typeof TEMPORAL_TARGETS;
+}
+
+export interface AOFrame {
+  /**
+   * Starts a frame seen by `camera` with `params`: decides whether temporal accumulation runs
+   * (`temporal` with AO on) and whether its history restarts, and answers the Frame the G-buffer
+   * and the AO passes read. Without accumulation the history is dropped.
+   */
+  begin(camera: Camera, params: Params): Frame;
+  /** What the G-buffer needs to draw motion vectors for the frame begun last, or undefined when it does not accumulate. */
+  readonly motion: MotionInputs | undefined;
+  /** The obscurance of `inputs` for `frame`: AO, filter, and (accumulating) the blend with the history, which it then remembers. */
+  render(inputs: AOFrameInputs, frame: Frame, timer?: GpuTimer): AOFrameResult;
+  /** The next frame starts a new history (a camera cut). */
+  reset(): void;
+  /** Deletes the passes' programs (the targets are the owner's). */
+  dispose(): void;
+}
+
+const NO_OBJECTS: readonly GpuScene[] = [];
+
+/** Creates the AO frame over targets its caller owns; see the module comment. */
+export function createAOFrame(gl: WebGL2RenderingContext, triangle: FullscreenTriangle, targets: Targets<AOFrameTarget | (string & {})>): AOFrame {
+  const t = targets.textures as Record<AOFrameTarget, WebGLTexture>;
+  const obscurance = createObscuranceStage(gl, triangle, targets);
+  let temporal;
+  try {
+    temporal = createTemporalStage(gl, triangle, targets);
+  } catch (error) {
+    obscurance.dispose();
+    throw error;
+  }
+  const stage = temporal;
+  let accumulating = false;
+  return {
+    begin(camera, params) {
+      accumulating = params.temporal && params.aoEnabled;
+      if (!accumulating) stage.reset();
+      return { params, camera, frameIndex: accumulating ? stage.begin(camera, params) : 0 };
+    },
+    get motion() {
+      return accumulating ? stage.motion : undefined;
+    },
+    render(inputs, frame, timer) {
+      const result: AOFrameResult = obscurance.render(inputs, frame, timer);
+      if (!accumulating) return result;
+      timer?.begin('temporal');
+      const target = stage.render({ ao: result.ao, raw: result.raw, depth: inputs.depth, normal: inputs.normal, motion: inputs.motion, region: inputs.region }, frame);
+      timer?.end();
+      stage.end(frame.camera, inputs.objects ?? NO_OBJECTS);
+      return { ao: t[target], raw: result.raw, target };
+    },
+    reset: () => stage.reset(),
+    dispose() {
+      obscurance.dispose();
+      stage.dispose();
+    },
+  };
+}
