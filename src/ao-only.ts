@@ -21,7 +21,7 @@ import { AO_FRAME_TARGETS, createAOFrame } from './ao-frame.js';
 import { defaultParams, PIPELINE_ONLY_NAMES, withParams, type Params, type PipelineOnlyName } from './params.js';
 import { createFullscreenPass } from './passes/fullscreen-pass.js';
 import type { Output } from './passes/types.js';
-import { projectionConstants } from './uniforms.js';
+import { projectionConstants, createProjectionConstants } from './uniforms.js';
 import prepareFragment from '../shaders/prepare.frag.glsl?raw';
 
 export const AO_ONLY_TARGETS = {
@@ -132,7 +132,7 @@ export function createAOOnly(gl: WebGL2RenderingContext, options: AOOnlyOptions)
   if (encoding !== 'unit' && encoding !== 'signed') throw new RangeError(`alchemy-ao: createAOOnly option 'normalEncoding' = '${String(encoding)}' is not one of 'unit', 'signed'`);
   const depthEncoding = options.depthEncoding ?? 'hardware';
   if (depthEncoding !== 'hardware' && depthEncoding !== 'view-z') throw new RangeError(`alchemy-ao: createAOOnly option 'depthEncoding' = '${String(depthEncoding)}' is not one of 'hardware', 'view-z'`);
-  const constants = { uToTexture: new Float32Array(8), uToView: new Float32Array(8) };
+  const constants = createProjectionConstants();
   const { value: parts, dispose } = buildOwned((own) => {
     own(resources);
     const targets = createTargets(gl, resources, AO_ONLY_TARGETS);

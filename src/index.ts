@@ -25,6 +25,9 @@ export {
   type PipelineOnlyName,
   type ParamSpec,
   type ParamGroup,
+  OBSCURANCE_GROUPS,
+  isObscuranceSetting,
+  type ObscuranceGroup,
   type NumberParam,
   type EnumParam,
   type BooleanParam,
@@ -39,7 +42,7 @@ export { createGtaoPass, type GtaoInputs } from './passes/gtao.js';
 export { createSeparableBlurPass, createBilateral2dPass, createBoxBlurPass, type SeparableBlurInputs, type FilterInputs } from './passes/blur.js';
 export { createFullscreenPass, type FullscreenPassSpec } from './passes/fullscreen-pass.js';
 export { createShadingPass, type ShadingInputs } from './passes/shading.js';
-export type { Output, Frame, Pass } from './passes/types.js';
+export type { Output, Frame, Pass, AOPassInputs } from './passes/types.js';
 export type { Camera } from './scene/camera.js';
 export type { Rect, TargetSpec, TargetFormat } from './gl/targets.js';
 export { createFullscreenTriangle, type FullscreenTriangle } from './gl/fullscreen.js';

@@ -1,22 +1,28 @@
 /**
  * User settings are not GPU constants: these pure functions turn the schema's values, the camera
  * and the viewport into exactly what each shader reads (XeGTAO's settings -> constants step).
- * They allocate nothing the caller cannot reuse and are unit-tested in Node.
+ * Each writes into a record or vector the caller keeps, and they are unit-tested in Node.
  */
 import { mat3, vec3, type mat4 } from 'gl-matrix';
 import { DEBUG_VIEWS, type DebugView, type Params } from './params.js';
 import { gaussianWeights, pairedTaps } from './sampling/gaussian.js';
 import type { Camera } from './scene/camera.js';
 
+/** The uniforms shaders/chunks/projection.glsl reads: view space to texture coordinates and back. */
+export interface ProjectionConstants {
+  uToTexture: Float32Array;
+  uToView: Float32Array;
+}
+
+/** A record for projectionConstants to write into: a pass makes one and fills it every frame. */
+export const createProjectionConstants = (): ProjectionConstants => ({ uToTexture: new Float32Array(8), uToView: new Float32Array(8) });
+
 /**
- * The kernel passes' projection to and from texture coordinates (shaders/chunks/projection.glsl
- * derives them), written into `out` (two 8-float arrays) so a frame allocates nothing. Valid for
- * projections whose w row is (0, 0, m23, m33): perspective and orthographic.
+ * The projection to and from texture coordinates (shaders/chunks/projection.glsl derives them),
+ * written into `out`. Valid for projections whose w row is (0, 0, m23, m33): perspective and
+ * orthographic.
  */
-export function projectionConstants(
-  projection: mat4,
-  out: { uToTexture: Float32Array; uToView: Float32Array } = { uToTexture: new Float32Array(8), uToView: new Float32Array(8) },
-): { uToTexture: Float32Array; uToView: Float32Array } {
+export function projectionConstants(projection: mat4, out: ProjectionConstants = createProjectionConstants()): ProjectionConstants {
   const m = projection; // column-major: m[c * 4 + r]
   const { uToTexture: toTexture, uToView: toView } = out;
   // Element by element: this runs every frame, and an array literal would be a fresh allocation.

@@ -3,11 +3,12 @@ import type { FullscreenTriangle } from '../gl/fullscreen.js';
 import type { Defines } from '../gl/include.js';
 import { schema, type Params } from '../params.js';
 import { alchemyUniforms, enumDefines } from '../uniforms.js';
-import { createKernelPass, type KernelPassInputs } from './kernel-pass.js';
-import type { Pass } from './types.js';
+import { createKernelPass } from './kernel-pass.js';
+import type { AOPassInputs, Pass } from './types.js';
 import fragment from '../../shaders/alchemy.frag.glsl?raw';
 
-export type AlchemyInputs = KernelPassInputs;
+/** What every AO estimator reads (passes/types.ts). */
+export type AlchemyInputs = AOPassInputs;
 
 /** SAMPLE_SPACE's #defines for each option, built once (the frame asks for them every draw). */
 const SAMPLE_SPACE_DEFINES = Object.fromEntries(schema.sampleSpace.options.map((space) => [space, Object.freeze(enumDefines('SAMPLE_SPACE', schema.sampleSpace.options, space))])) as Record<Params['sampleSpace'], Defines>;

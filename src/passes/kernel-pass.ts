@@ -10,14 +10,8 @@ import { createProgramSlot } from '../gl/program.js';
 import { createResources } from '../gl/resources.js';
 import { createKernel } from '../sampling/kernel.js';
 import { createNoise, NOISE_SIZE } from '../sampling/noise.js';
-import { noiseTurn, projectionConstants } from '../uniforms.js';
-import { bindOutput, type Frame, type Output, type Pass } from './types.js';
-
-export interface KernelPassInputs {
-  depth: WebGLTexture;
-  normal: WebGLTexture;
-  output: Output;
-}
+import { noiseTurn, projectionConstants, createProjectionConstants } from '../uniforms.js';
+import { bindOutput, type AOPassInputs, type Frame, type Pass } from './types.js';
 
 export interface KernelPassSpec {
   name: string;
@@ -48,7 +42,7 @@ export const UNIFORM_KERNEL_LIMIT = 64;
  * to UNIFORM_KERNEL_LIMIT points (the texture above it: WebGL2 guarantees only 224 fragment
  * uniform vectors, and the study runs N = 576).
  */
-export function createKernelPass(gl: WebGL2RenderingContext, triangle: FullscreenTriangle, spec: KernelPassSpec): Pass<KernelPassInputs> {
+export function createKernelPass(gl: WebGL2RenderingContext, triangle: FullscreenTriangle, spec: KernelPassSpec): Pass<AOPassInputs> {
   const resources = createResources(gl);
   const slot = createProgramSlot(gl, resources, { name: spec.name, vertex: fullscreenVertex, fragment: spec.fragment });
   const kernelTexture = resources.texture();
@@ -57,7 +51,7 @@ export function createKernelPass(gl: WebGL2RenderingContext, triangle: Fullscree
   const uploaded = { sampler: '', samples: 0, seed: -1 };
   let kernel: Float32Array = new Float32Array(0);
   let noiseSeed = -1;
-  const projection = { uToTexture: new Float32Array(8), uToView: new Float32Array(8) };
+  const projection = createProjectionConstants();
   const turn: [number, number] = [1, 0];
   return {
     render({ depth, normal, output }, frame) {

@@ -4,7 +4,7 @@
  * shaders/downsample.frag.glsl and shaders/upsample.frag.glsl.
  */
 import type { FullscreenTriangle } from '../gl/fullscreen.js';
-import { projectionConstants } from '../uniforms.js';
+import { projectionConstants, createProjectionConstants } from '../uniforms.js';
 import { createFullscreenPass } from './fullscreen-pass.js';
 import type { Output, Pass } from './types.js';
 import downsampleFragment from '../../shaders/downsample.frag.glsl?raw';
@@ -27,7 +27,7 @@ export interface UpsampleInputs {
 
 /** Creates the pass that subsamples the G-buffer's depth and normal to half size. */
 export function createDownsamplePass(gl: WebGL2RenderingContext, triangle: FullscreenTriangle): Pass<DownsampleInputs> {
-  const projection = { uToTexture: new Float32Array(8), uToView: new Float32Array(8) };
+  const projection = createProjectionConstants();
   return createFullscreenPass<DownsampleInputs>(gl, triangle, {
     name: 'downsample',
     fragment: downsampleFragment,

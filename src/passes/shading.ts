@@ -4,7 +4,7 @@
  */
 import type { FullscreenTriangle } from '../gl/fullscreen.js';
 import type { DebugView } from '../params.js';
-import { debugViewDefines, debugViewIndex, shadingUniforms } from '../uniforms.js';
+import { debugViewDefines, debugViewIndex, shadingUniforms, createProjectionConstants } from '../uniforms.js';
 import { createFullscreenPass } from './fullscreen-pass.js';
 import type { Output, Pass } from './types.js';
 import fragment from '../../shaders/shading.frag.glsl?raw';
@@ -29,7 +29,7 @@ const VIEW_READS: Record<DebugView, readonly string[]> = {
   final: ['uNormal', 'uAlbedo', 'uAO', 'uAOEnabled', 'uAmbient', 'uLightColor', 'uLightDirection', 'uBackground'],
   aoBlurred: ['uAO'],
   aoRaw: ['uAORaw'],
-  aoOnly: ['uNormal', 'uAO', 'uAOEnabled', 'uAmbient', 'uLightColor', 'uLightDirection'],
+  clay: ['uNormal', 'uAO', 'uAOEnabled', 'uAmbient', 'uLightColor', 'uLightDirection'],
   positions: ['uFar'],
   normals: ['uNormal'],
   albedo: ['uAlbedo', 'uBackground'],
@@ -45,7 +45,7 @@ function shadingRecord(view: DebugView, all: Record<string, unknown>): Record<st
 
 /** Creates the Blinn-Phong shading pass, which also draws the debug views. */
 export function createShadingPass(gl: WebGL2RenderingContext, triangle: FullscreenTriangle): Pass<ShadingInputs> {
-  const projection = { uToTexture: new Float32Array(8), uToView: new Float32Array(8) };
+  const projection = createProjectionConstants();
   return createFullscreenPass<ShadingInputs>(gl, triangle, {
     name: 'shading',
     fragment,

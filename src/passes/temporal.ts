@@ -2,7 +2,7 @@
 import { mat3, mat4 } from 'gl-matrix';
 import type { FullscreenTriangle } from '../gl/fullscreen.js';
 import type { Camera } from '../scene/camera.js';
-import { projectionConstants } from '../uniforms.js';
+import { projectionConstants, createProjectionConstants } from '../uniforms.js';
 import { createFullscreenPass } from './fullscreen-pass.js';
 import type { Output, Pass } from './types.js';
 import fragment from '../../shaders/temporal.frag.glsl?raw';
@@ -25,7 +25,7 @@ export interface TemporalPassInputs {
 
 /** Creates the temporal pass. */
 export function createTemporalPass(gl: WebGL2RenderingContext, triangle: FullscreenTriangle): Pass<TemporalPassInputs> {
-  const projection = { uToTexture: new Float32Array(8), uToView: new Float32Array(8) };
+  const projection = createProjectionConstants();
   const viewToWorld = mat3.create();
   const inverseView = mat4.create();
   const reproject = mat4.create();

@@ -28,6 +28,15 @@ export interface Frame {
   frameIndex?: number;
 }
 
+/** What every AO estimator reads (GTAO, Alchemy, Crytek): a view-space depth and normal, and where it draws. */
+export interface AOPassInputs {
+  /** View-space z (R32F), 0 = background. */
+  depth: WebGLTexture;
+  /** Unit view-space normal, packed (RGBA8: shaders/chunks/normal.glsl). */
+  normal: WebGLTexture;
+  output: Output;
+}
+
 /** One pass: render its inputs into an output; dispose deletes everything it created. */
 export interface Pass<Inputs> {
   /** Draws into `inputs.output` for this frame's settings and camera. */
