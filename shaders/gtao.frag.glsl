@@ -48,7 +48,7 @@
 //
 // In:  uDepth, uNormal (G-buffer). Out: r = visibility, 1 = unoccluded (at or above 1 where nothing occludes: see the end),
 // g = view z (as alchemy.frag.glsl). Background = (1, 0).
-// Defines: SLICE_COUNT, STEP_COUNT.
+// Defines: SLICE_COUNT, STEP_COUNT, NOISE_SIZE (the tile's side, src/sampling/noise.ts).
 precision highp float;
 precision highp int;
 
@@ -65,8 +65,13 @@ out vec2 oObscurance;
 const float PI = 3.14159265358979;
 const float HALF_PI = 1.57079632679490;
 
-// The 4 x 4 ordered-dither (Bayer) matrix: 16 strata, one per pixel of the noise tile.
-const int BAYER[16] = int[16](0, 8, 2, 10, 12, 4, 14, 6, 3, 11, 1, 9, 15, 7, 13, 5);
+// The 4 x 4 ordered-dither (Bayer) matrix: 16 strata, one per pixel of the noise tile, whose
+// side the kernel estimators, the box filter and the guard band's rounding share.
+#if NOISE_SIZE != 4
+#error "the Bayer matrix below is 4 x 4: NOISE_SIZE must be 4"
+#endif
+const int TILE_PIXELS = NOISE_SIZE * NOISE_SIZE;
+const int BAYER[TILE_PIXELS] = int[TILE_PIXELS](0, 8, 2, 10, 12, 4, 14, 6, 3, 11, 1, 9, 15, 7, 13, 5);
 
 // Cosine-weighted integral of the arc from V to horizon angle h, for a normal at angle gamma: the
 // closed form above, integral over [0, h] of cos(theta - gamma) |sin theta| d theta.
@@ -103,10 +108,10 @@ void main() {
   // An orthonormal basis of the plane normal to V (V is never far from +z inside a frustum).
   vec3 e1 = normalize(cross(vec3(0.0, 1.0, 0.0), V));
   vec3 e2 = cross(V, e1);
-  ivec2 pixel = ivec2(gl_FragCoord.xy) & 3;
-  int b = BAYER[pixel.y * 4 + pixel.x];
-  float u = fract((float(b) + 0.5) / 16.0 + uJitter.x);
-  float uStep = fract((float((7 * b) & 15) + 0.5) / 16.0 + uJitter.y);
+  ivec2 pixel = ivec2(gl_FragCoord.xy) % NOISE_SIZE;
+  int b = BAYER[pixel.y * NOISE_SIZE + pixel.x];
+  float u = fract((float(b) + 0.5) / float(TILE_PIXELS) + uJitter.x);
+  float uStep = fract((float((7 * b) % TILE_PIXELS) + 0.5) / float(TILE_PIXELS) + uJitter.y);
 
   float visibility = 0.0;
   for (int i = 0; i < SLICE_COUNT; i++) {

@@ -55,14 +55,14 @@ void main() {
 #endif
     return;
   }
-  vec3 P = gbuffer_viewPositionAt(uv, z);
+  vec3 P = projection_viewPosition(uv, z);
 
   vec3 color;
 #if VIEW == VIEW_AO_BLURRED
   color = vec3(texture(uAO, uv).r);
 #elif VIEW == VIEW_AO_RAW
   color = vec3(texture(uAORaw, uv).r);
-#elif VIEW == VIEW_AO_ONLY
+#elif VIEW == VIEW_CLAY
   float ao = mix(1.0, min(texture(uAO, uv).r, 1.0), uAOEnabled);
   color = color_linearToSrgb(blinnPhong(P, gbuffer_normalAt(uv), vec3(0.8), 0.0, 1.0, ao));
 #elif VIEW == VIEW_POSITIONS

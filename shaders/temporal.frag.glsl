@@ -102,7 +102,7 @@ void main() {
   lo -= spread;
   hi += spread;
 
-  vec4 P = vec4(gbuffer_viewPositionAt(uv, z), 1.0);
+  vec4 P = vec4(projection_viewPosition(uv, z), 1.0);
 #if HAS_MOTION
   vec4 motion = texelFetch(uMotion, pixel, 0);
   vec2 previousUV = uv - motion.xy;

@@ -2,8 +2,8 @@
 //
 // uDepth (R32F) holds view z (chunks/depth.glsl: negative in front of the camera, 0 =
 // background). uNormal (RGBA8) holds the unit view-space normal, packed (chunks/normal.glsl),
-// and the Blinn-Phong exponent. View-space positions are not stored: gbuffer_viewPositionAt
-// reconstructs them exactly from z and the projection (chunks/projection.glsl).
+// and the Blinn-Phong exponent. View-space positions are not stored: projection_viewPosition
+// (chunks/projection.glsl) reconstructs them exactly from z and the projection.
 //
 // The reads take a texel centre's texture coordinate. The targets are nearest-filtered and
 // clamped, so texture() returns exactly that texel; on SwiftShader it is cheaper than a
@@ -38,7 +38,3 @@ bool gbuffer_pixel(out vec2 size, out vec2 uv, out float z) {
   return !depth_isBackground(z);
 }
 
-// The view-space position at texture coordinate `uv`, whose view z is `z`.
-vec3 gbuffer_viewPositionAt(vec2 uv, float z) {
-  return projection_viewPosition(uv, z);
-}
