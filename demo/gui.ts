@@ -8,7 +8,7 @@ import { paramNames, schema, PRESET_NAMES, type NumberParam, type ParamGroup, ty
 import { type CameraPath } from 'alchemy-ao/scene';
 import { demoSettings, type DemoScene } from './settings.js';
 
-const FOLDERS: Record<ParamGroup, string> = { ao: 'Ambient obscurance', blur: 'Filter', shading: 'Shading', view: 'View' };
+const FOLDERS: Record<ParamGroup, string> = { ao: 'Ambient obscurance', blur: 'Filter', temporal: 'Temporal accumulation', shading: 'Shading', view: 'View' };
 
 export interface PanelActions {
   change(name: ParamName, value: unknown): void;
@@ -26,14 +26,14 @@ export interface Panel {
   /** Shows `params` (after a change that did not come from the panel). */
   refresh(params: Params): void;
   /** Fits the length sliders to a scene of this bounding radius. */
-  fitScene(radius: number): void;
+  fitScene(boundingRadius: number): void;
   dispose(): void;
 }
 
-/** The slider's upper end: the schema's max, or for an unbounded setting its sliderMax (times the scene's radius for a length). */
-function sliderMax(spec: NumberParam, sceneRadius: number): number {
+/** The slider's upper end: the schema's max, or for an unbounded setting its sliderMax (times the scene's bounding radius for a length). */
+function sliderMax(spec: NumberParam, boundingRadius: number): number {
   if (Number.isFinite(spec.max)) return spec.max;
-  return (spec.sliderMax ?? 1) * (spec.length ? sceneRadius : 1);
+  return (spec.sliderMax ?? 1) * (spec.length ? boundingRadius : 1);
 }
 
 /** A length's slider moves in steps of at most a thousandth of its range, so a small scene still gets a smooth slider. */
@@ -102,9 +102,9 @@ export function createPanel(params: Params, scene: DemoScene, sceneRadius: numbe
       for (const controller of controllers) controller.updateDisplay();
       showTechnique(next.technique);
     },
-    fitScene(radius) {
+    fitScene(boundingRadius) {
       for (const { controller, spec } of lengths) {
-        const max = sliderMax(spec, radius);
+        const max = sliderMax(spec, boundingRadius);
         controller.max(max).step(sliderStep(spec, max)).updateDisplay();
       }
     },

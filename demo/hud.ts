@@ -4,7 +4,7 @@
  * where present), and a small history graph. Text only (textContent), so nothing from a file
  * name or an MTL reaches the page as HTML.
  */
-import { paramNames, schema, type Params } from 'alchemy-ao';
+import { isObscuranceSetting, paramNames, schema, type Params } from 'alchemy-ao';
 
 export interface HudFrame {
   params: Params;
@@ -22,7 +22,7 @@ export interface Hud {
 /** The HUD's parameter lines: every AO and filter setting, as the schema labels them. */
 export function describeParams(params: Params): string[] {
   return paramNames
-    .filter((name) => schema[name].group === 'ao' || schema[name].group === 'blur')
+    .filter(isObscuranceSetting)
     .map((name) => {
       const value = params[name];
       return `${schema[name].label} = ${typeof value === 'number' ? Number(value.toPrecision(4)) : String(value)}`;

@@ -6,7 +6,14 @@
 import { SAMPLER_NAMES } from './sampling/kernel.js';
 
 /** Which part of the frame a parameter belongs to (a folder in the panel, a block in the docs). */
-export type ParamGroup = 'ao' | 'blur' | 'shading' | 'view';
+export type ParamGroup = 'ao' | 'blur' | 'temporal' | 'shading' | 'view';
+
+/**
+ * The groups whose settings make the obscurance (the estimator, its filter, its accumulation):
+ * what the AO-only mode and the three.js passes take, what a preset sets and the overlay lists.
+ */
+export const OBSCURANCE_GROUPS = ['ao', 'blur', 'temporal'] as const satisfies readonly ParamGroup[];
+export type ObscuranceGroup = (typeof OBSCURANCE_GROUPS)[number];
 
 interface ParamBase {
   label: string;
@@ -65,7 +72,7 @@ export interface ColorParam extends ParamBase {
 export type ParamSpec = NumberParam | EnumParam | BooleanParam | ColorParam;
 
 /** Debug views: what the shading pass writes to the screen. */
-export const DEBUG_VIEWS = ['final', 'aoBlurred', 'aoRaw', 'aoOnly', 'positions', 'normals', 'albedo', 'depth'] as const;
+export const DEBUG_VIEWS = ['final', 'aoBlurred', 'aoRaw', 'clay', 'positions', 'normals', 'albedo', 'depth'] as const;
 export type DebugView = (typeof DEBUG_VIEWS)[number];
 
 export const TECHNIQUES = ['alchemy', 'crytek', 'gtao'] as const;
@@ -175,7 +182,7 @@ export const schema = {
     kind: 'boolean', group: 'ao', techniques: KERNEL_TECHNIQUES, value: true,
     label: 'relative to r',
     // Alchemy's sum has units of 1 / length: with sigma in scene units, settings made for a 12 m
-    // room blacken a 15 cm bunny (study: RMSE 0.44 against the truth, worse than no AO). Relative
+    // room blacken a 15 cm bunny (further from the truth than no AO at all: docs/study.md). Relative
     // to r, one setting fits every scale, and at r = 1 nothing changes.
     doc: 'Measure sigma, epsilon and the Crytek depth bias relative to r (sigma r, epsilon r^2, bias r), so one setting gives the same image of a scene at any scale. Off: absolute scene units, as in the thesis.',
   },
@@ -266,14 +273,14 @@ export const schema = {
     doc: 'Separable bilateral only: exponent on the normals\' dot product in the blur weight; 0 ignores normals (and reads none).',
   },
   temporal: {
-    kind: 'boolean', group: 'blur', value: false,
+    kind: 'boolean', group: 'temporal', value: false,
     label: 'temporal',
     // Off by default: one frame then depends on nothing before it (the study's references, the
     // screenshot tests, apps that render one still). docs/temporal.md measures what it buys.
     doc: 'Temporal accumulation: the kernel turns every frame, and the filtered obscurance is blended with last frame\'s, reprojected through motion vectors (the camera\'s and each object\'s), rejected where depth or normal disagree and clamped to this frame\'s neighbourhood.',
   },
   temporalBlend: {
-    kind: 'number', group: 'blur', value: 0.1, min: 0.02, max: 1, step: 0.01, symbol: 'alpha',
+    kind: 'number', group: 'temporal', value: 0.1, min: 0.02, max: 1, step: 0.01, symbol: 'alpha',
     label: 'temporal blend alpha',
     // A tenth: about ten frames of memory, so a still camera converges within a third of a second
     // at 30 fps and a history that the clamp lets through fades as fast.
@@ -315,11 +322,14 @@ export const schema = {
     kind: 'enum', group: 'view', value: 'final', options: DEBUG_VIEWS,
     label: 'debug view',
     // The shaded frame; the rest show each buffer of the pipeline.
-    doc: 'Which buffer is shown: the final frame, the AO before or after the blur, or a G-buffer channel.',
+    doc: 'Which buffer is shown: the final frame, the AO after or before the filter, clay (every surface one light grey, lit as the frame is, with the AO on its ambient term), or a G-buffer channel.',
   },
 } as const satisfies Record<string, ParamSpec>;
 
 export type Schema = typeof schema;
+
+/** Whether a setting is one of OBSCURANCE_GROUPS'. */
+export const isObscuranceSetting = (name: ParamName): boolean => (OBSCURANCE_GROUPS as readonly ParamGroup[]).includes(schema[name].group);
 export type ParamName = keyof Schema;
 
 type ValueOf<S> = S extends { kind: 'number' }

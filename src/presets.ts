@@ -3,16 +3,17 @@
  * reproduced from the panel or the URL, and `default`, which puts every AO and filter setting
  * back to the schema's defaults. A preset is a patch: what it does not name stays as it is.
  */
-import { defaultParams, paramNames, schema, type Params } from './params.js';
+import { defaultParams, isObscuranceSetting, paramNames, type Params } from './params.js';
 import { TUNED_PRESETS } from './tuned-presets.js';
 
-function defaultsOf(groups: readonly string[]): Partial<Params> {
+/** Every AO, filter and temporal setting at its default. */
+function obscuranceDefaults(): Partial<Params> {
   const params = defaultParams();
-  return Object.fromEntries(paramNames.filter((name) => groups.includes(schema[name].group)).map((name) => [name, params[name]])) as Partial<Params>;
+  return Object.fromEntries(paramNames.filter(isObscuranceSetting).map((name) => [name, params[name]])) as Partial<Params>;
 }
 
 export const PRESETS = {
-  default: defaultsOf(['ao', 'blur']),
+  default: obscuranceDefaults(),
   // npm run study's auto-tune (src/tuned-presets.ts, generated from its output): per technique,
   // the setting whose worst scene class is closest to the ray-traced truth over the training
   // views at several radii. Their held-out scores against the defaults are in docs/study.md.

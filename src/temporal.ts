@@ -32,8 +32,8 @@ export const TEMPORAL_TARGETS = {
 
 type HistoryTarget = keyof typeof TEMPORAL_TARGETS;
 
-/** The settings whose change makes the history another estimate's: every AO and filter setting but the blend itself. */
-const OBSCURANCE_SETTINGS: readonly ParamName[] = paramNames.filter((name) => (schema[name].group === 'ao' || schema[name].group === 'blur') && name !== 'temporalBlend');
+/** The settings whose change makes the history another estimate's: every AO and filter setting (not the accumulation's own). */
+const OBSCURANCE_SETTINGS: readonly ParamName[] = paramNames.filter((name) => schema[name].group === 'ao' || schema[name].group === 'blur');
 
 export interface TemporalInputs {
   ao: WebGLTexture;

@@ -52,6 +52,7 @@ import {
   type WebGLRenderer,
 } from 'three';
 import { createAOOnly, DisposedError, type AOOnly, type PresetName } from 'alchemy-ao';
+import { checkFrameSize } from 'alchemy-ao/internals';
 import { IndirectPatcher, NOWHERE, type IndirectUniforms } from './indirect.js';
 import { createConfiguration, displayModeOf, type AOConfiguration, type Configuration, type DisplayMode, type QualityMode } from './settings.js';
 import { webglTextureOf } from './webgl-texture.js';
@@ -75,11 +76,15 @@ export interface AOUserData {
 /** Anything that reads as "AO everywhere" for the split uniform. */
 const EVERYWHERE = 1e9;
 
-function checkSize(width: unknown, height: unknown, where: string): [number, number] {
-  for (const [name, value] of [['width', width], ['height', height]] as const) {
-    if (typeof value !== 'number' || !Number.isFinite(value) || value < 1) throw new RangeError(`alchemy-ao/three: ${where} ${name} = ${String(value)} must be a number >= 1`);
-  }
-  return [Math.round(width as number), Math.round(height as number)];
+/**
+ * The drawing-buffer size three hands over (CSS pixels times the pixel ratio, so not always whole),
+ * rounded to pixels and checked as the core checks its own (checkFrameSize).
+ */
+function checkSize(gl: WebGL2RenderingContext, where: string, width: unknown, height: unknown): [number, number] {
+  const pixels = (value: unknown) => (typeof value === 'number' ? Math.round(value) : value);
+  const [w, h] = [pixels(width), pixels(height)];
+  checkFrameSize(gl, `AlchemyAOPass ${where}`, w, h);
+  return [w as number, h as number];
 }
 
 /** The scene from the camera with AO, into a render target or the canvas; see the module comment. */
@@ -98,7 +103,7 @@ export class ThreeAO {
   /** The composite's uniforms (multiply and the AO display); patched materials read the patcher's shared pair. */
   private readonly uniforms: IndirectUniforms & { alchemyAOColor: { value: Color } } = { alchemyAOMap: { value: this.aoTexture }, alchemyAOSplit: { value: NOWHERE }, alchemyAOStrength: { value: 1 }, alchemyAOColor: { value: new Color(0, 0, 0) } };
   private patcher: IndirectPatcher | undefined;
-  // Per-frame bookkeeping kept between frames, so a frame allocates nothing per object.
+  // Per-frame bookkeeping kept between frames rather than made again for every object.
   private readonly swappedObjects: Drawable[] = [];
   private readonly swappedMaterials: (Material | Material[])[] = [];
   private readonly swappedArrays: Material[][] = [];
@@ -119,7 +124,7 @@ export class ThreeAO {
   ) {
     const gl = renderer.getContext();
     if (typeof WebGL2RenderingContext === 'undefined' || !(gl instanceof WebGL2RenderingContext)) throw new TypeError('alchemy-ao/three: the renderer must be a WebGLRenderer on a WebGL2 context');
-    const [w, h] = checkSize(width, height, 'size');
+    const [w, h] = checkSize(gl, 'size', width, height);
     this.ao = this.createObscurance(w, h);
     this.settings = settings;
     this.configuration = settings.values;
@@ -179,7 +184,7 @@ export class ThreeAO {
   /** Resizes the pre-pass and the AO targets (drawing-buffer pixels); does nothing when unchanged. */
   setSize(width: number, height: number): void {
     if (this.disposed) throw new DisposedError('AlchemyAOPass', 'setSize');
-    const [w, h] = checkSize(width, height, 'setSize');
+    const [w, h] = checkSize(this.renderer.getContext() as WebGL2RenderingContext, 'setSize', width, height);
     if (w === this.prepass.width && h === this.prepass.height) return;
     this.prepass.setSize(w, h);
     this.ao.resize(w, h);
