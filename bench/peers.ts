@@ -21,7 +21,7 @@ import { createGpuTimer } from 'alchemy-ao';
 import { buildRoom, orbitCamera, orbitEye, ROOM } from 'alchemy-ao/scene';
 import { canvasToPngBase64 } from '../harness/in-page/encode.js';
 import { settleTimer } from '../harness/in-page/timing.js';
-import { isOurs, OUR_THREE_ROWS, PEERS, type Peer } from './peer-names.js';
+import { isOurs, OUR_THREE_ROWS, PEERS, type Peer } from '../harness/peer-names.js';
 
 
 const canvas = document.getElementById('canvas') as HTMLCanvasElement;

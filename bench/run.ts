@@ -35,7 +35,7 @@ import { rmse, srgbToLinear } from '../harness/metrics.js';
 import { groundTruthAt, pointsAt } from '../harness/truth/reference.js';
 import { launchBrowser, openPage, startDemoServer, withoutKnownSceneNoise } from '../harness/browser.js';
 import { repoRoot, sharedModelsDir } from '../harness/paths.js';
-import { isOurs, PEERS as PEER_NAMES } from './peer-names.js';
+import { isOurs, PEERS as PEER_NAMES } from '../harness/peer-names.js';
 import { ratioTable, type PeersData } from '../harness/comparison.js';
 
 /** Exported as types only (scripts/docs.ts reads bench.json with them). */

@@ -20,7 +20,7 @@ interface SceneRecord {
   images: Map<string, ImageBitmap>;
   gpu: GpuScene;
   /** Bounding-sphere radius, scene units: the camera's clip range and the panel's length sliders follow it. */
-  radius: number;
+  boundingRadius: number;
   orbit: OrbitState;
   probes: BuiltinScene['probes'];
   /** The built-in room: the one scene the mover is placed for. */
@@ -31,7 +31,7 @@ export interface AppEvents {
   message(kind: 'error' | 'warning' | 'info', text: string): void;
   progress?(progress: LoadProgress): void;
   /** A new scene replaced the old one. */
-  sceneChanged?(label: string, radius: number): void;
+  sceneChanged?(label: string, boundingRadius: number): void;
 }
 
 /** The demo app: the interface the in-page test API drives, with this demo's scenes. */
@@ -47,7 +47,7 @@ function createSceneSlot(gl: WebGL2RenderingContext, events: AppEvents) {
     current?.gpu.dispose();
     current = { ...record, gpu };
     for (const warning of record.mesh.warnings) events.message('warning', warning);
-    events.sceneChanged?.(record.label, record.radius);
+    events.sceneChanged?.(record.label, record.boundingRadius);
   };
   // The load in flight: a new one abandons it, so a page holds one parse worker at most however
   // many files are dropped.
@@ -58,7 +58,7 @@ function createSceneSlot(gl: WebGL2RenderingContext, events: AppEvents) {
     try {
       const { mesh, images } = await loadObj(url, { signal: controller.signal, ...(events.progress ? { onProgress: events.progress } : {}), ...(fetchFn ? { fetch: fetchFn } : {}) });
       if (controller.signal.aborted) return false;
-      adopt({ label: mesh.name, mesh, images, radius: boundingSphere(mesh.bounds).radius, orbit: builtin?.orbit ?? orbitAround(mesh.bounds), probes: builtin?.probes ?? {}, room: builtin === ROOM });
+      adopt({ label: mesh.name, mesh, images, boundingRadius: boundingSphere(mesh.bounds).radius, orbit: builtin?.orbit ?? orbitAround(mesh.bounds), probes: builtin?.probes ?? {}, room: builtin === ROOM });
       return true;
     } catch (error) {
       // The load a newer one replaced says nothing: the newer one reports.
@@ -112,7 +112,7 @@ function watchContext(canvas: HTMLCanvasElement, events: AppEvents, restore: () 
 /** The ways a scene arrives; each resolves to the orbit that frames it, or undefined when it failed (the old scene stays). */
 function createLoaders(scene: ReturnType<typeof createSceneSlot>, events: AppEvents) {
   const inMemory = (label: string, mesh: MeshData, orbit: OrbitState, probes: BuiltinScene['probes'] = {}) => {
-    scene.adopt({ label, mesh, images: new Map(), radius: boundingSphere(mesh.bounds).radius, orbit, probes, room: false });
+    scene.adopt({ label, mesh, images: new Map(), boundingRadius: boundingSphere(mesh.bounds).radius, orbit, probes, room: false });
     return orbit;
   };
   const fromUrl = async (url: string, builtin?: BuiltinScene, fetchFn?: typeof fetch) => ((await scene.loadModel(url, builtin, fetchFn)) ? scene.current!.orbit : undefined);
@@ -189,7 +189,7 @@ export async function createApp(canvas: HTMLCanvasElement, initial: Partial<Para
       return scene.current?.label ?? 'no scene';
     },
     get sceneRadius() {
-      return scene.current?.radius ?? 10;
+      return scene.current?.boundingRadius ?? 10;
     },
     get orbit() {
       return orbit;

@@ -166,7 +166,7 @@ function runLoop(app: App, panel: ReturnType<typeof createPanel>, hud: ReturnTyp
 }
 
 /** The page a person uses: overlay, panel, controls, URL and the loop. */
-function startInteractive(app: App, openFiles: () => void, fitScene: { current?: (radius: number) => void }) {
+function startInteractive(app: App, openFiles: () => void, fitScene: { current?: (boundingRadius: number) => void }) {
   const info = describeContext(app.gl);
   const hud = createHud(document.getElementById('hud')!, { renderer: info.renderer, vendor: info.vendor, browser: navigator.userAgent.replace(/^.*\) (?=\S+\/[\d.]+ \S+\/[\d.]+$)/, '') });
   const apply = (next: Partial<Params>) => {
@@ -206,7 +206,7 @@ function startInteractive(app: App, openFiles: () => void, fitScene: { current?:
         .catch((error: unknown) => messages.show('error', String(error)));
     },
   });
-  fitScene.current = (radius) => panel.fitScene(radius);
+  fitScene.current = (boundingRadius) => panel.fitScene(boundingRadius);
   attachControls(app);
   syncUrl(app);
   runLoop(app, panel, hud, motion);
@@ -214,7 +214,7 @@ function startInteractive(app: App, openFiles: () => void, fitScene: { current?:
 
 async function main() {
   sizeCanvas(options);
-  const fitScene: { current?: (radius: number) => void } = {};
+  const fitScene: { current?: (boundingRadius: number) => void } = {};
   const app = await createApp(
     canvas,
     patch,
@@ -224,7 +224,7 @@ async function main() {
       progress: ({ stage, done, total }) => {
         progress.textContent = stage === 'done' ? '' : `loading: ${stage} (${done}/${total})`;
       },
-      sceneChanged: (_label, radius) => fitScene.current?.(radius),
+      sceneChanged: (_label, boundingRadius) => fitScene.current?.(boundingRadius),
     },
     options.test,
     options.scene,

@@ -5,6 +5,7 @@
  * calls this; tests/unit/docs.test.ts fails when the page is stale.
  */
 import type { SceneClass } from '../study/configurations.js';
+import type { Peer } from './peer-names.js';
 
 export interface PeersData {
   date: string;
@@ -42,8 +43,11 @@ const f4 = (x: number | undefined) => (x === undefined || Number.isNaN(x) ? '' :
 const f1 = (x: number | undefined) => (x === undefined ? '' : x.toFixed(1));
 const table = (head: readonly string[], rows: readonly (readonly string[])[]) => [`| ${head.join(' | ')} |`, `|${head.map(() => '---').join('|')}|`, ...rows.map((r) => `| ${r.join(' | ')} |`)].join('\n');
 
-/** The bench configuration whose frame time stands for each entry (peers at their defaults: tuning moves radii, not sample counts). */
-const BENCH_OF: Record<string, string> = {
+/**
+ * The bench row whose frame time stands for each entry (peers at their defaults: tuning moves
+ * radii, not sample counts), named from the bench's own list so a renamed row fails to compile.
+ */
+const BENCH_OF: Record<string, Peer> = {
   N8AO: 'N8AO default',
   'N8AO (8 samples)': 'N8AO 8 samples',
   'pmndrs SSAOEffect': 'pmndrs SSAOEffect',

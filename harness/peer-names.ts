@@ -1,4 +1,4 @@
-/** The bench's peers, by the names its table shows: bench/peers.ts builds each, bench/run.ts runs them. */
+/** The bench's peers, by the names its table shows: bench/peers.ts builds each, bench/run.ts runs them, harness/comparison.ts reads their times. */
 
 /** alchemy-ao's own three.js pass in the same composer as the peers (not a peer): each row's settings. */
 export const OUR_THREE_ROWS = {

@@ -68,12 +68,12 @@ export function createObscuranceStage(
 ): ObscuranceStage {
   const t = targets.textures as Record<ObscuranceTarget, WebGLTexture>;
   const linear = targets.linear as Record<ObscuranceTarget, boolean>;
-  // Every framebuffer up front: a frame allocates nothing, whichever settings it switches to.
+  // Every framebuffer up front: a frame creates no GL object, whichever settings it switches to.
   const names = Object.keys(OBSCURANCE_TARGETS).filter((name) => name !== 'depthHalf' && name !== 'normalHalf') as ObscuranceTarget[];
   const framebuffer = Object.fromEntries(names.map((name) => [name, targets.framebuffer([name])])) as Record<ObscuranceTarget, WebGLFramebuffer>;
   const halfGBuffer = targets.framebuffer(['depthHalf', 'normalHalf']);
   const output = (name: ObscuranceTarget, region?: Rect): Output => ({ framebuffer: framebuffer[name], ...targets.sizeOf(name), region });
-  /** The region, kept: a frame allocates none. */
+  /** The widened regions, kept between frames and written in place. */
   const around: Rect = { x: 0, y: 0, width: 0, height: 0 };
   const halfAround: Rect = { x: 0, y: 0, width: 0, height: 0 };
   /**

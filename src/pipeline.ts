@@ -109,10 +109,10 @@ export function createPipeline(gl: WebGL2RenderingContext, width: number, height
   const checkParams = createParamsCheck();
   /** The viewport, and the band the targets reach past it on every side. */
   const viewport = { width, height };
-  /** The default output, the canvas at the viewport's size: kept, so a frame builds none. */
+  /** The default output, the canvas at the viewport's size, kept with the viewport's size. */
   const canvas: Output = { framebuffer: null, width, height };
   let guard = 0;
-  /** The widened camera and the viewport's place in the targets, kept: a frame allocates neither. */
+  /** The widened camera and the viewport's place in the targets, kept between frames and written in place. */
   const bandCamera: Camera = { view: mat4.create(), projection: mat4.create(), near: 0, far: 0 };
   const region: Rect = { x: 0, y: 0, width, height };
   const halfRegion: Rect = { x: 0, y: 0, width, height };

@@ -35,7 +35,7 @@ type Settings = Record<string, number | string | boolean>;
 /** A peer: the page's name for it, its defaults, and its grid around the radius r. */
 export interface PeerSpec {
   name: string;
-  /** The page's peer (bench/peer-names.ts). */
+  /** The page's peer (harness/peer-names.ts). */
   page: string;
   /** What its own defaults are, as the grid's names (documentation; the page starts from them). */
   defaults: Settings;
