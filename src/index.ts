@@ -14,6 +14,8 @@ export {
   withParams,
   paramNames,
   PIPELINE_ONLY_NAMES,
+  AO_SETTING_NAMES,
+  type AOSettingName,
   describeRange,
   DEBUG_VIEWS,
   TECHNIQUES,

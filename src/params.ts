@@ -351,6 +351,10 @@ export const paramNames = Object.keys(schema) as ParamName[];
 export type PipelineOnlyName = { [K in ParamName]: Schema[K] extends { pipelineOnly: true } ? K : never }[ParamName];
 export const PIPELINE_ONLY_NAMES = paramNames.filter((name) => (schema[name] as { pipelineOnly?: boolean }).pipelineOnly) as PipelineOnlyName[];
 
+/** The settings an app's AO takes (the AO-only mode's patch, the three.js passes' configuration): OBSCURANCE_GROUPS' less the full pipeline's own. */
+export type AOSettingName = Exclude<{ [K in ParamName]: Schema[K]['group'] extends ObscuranceGroup ? K : never }[ParamName], PipelineOnlyName>;
+export const AO_SETTING_NAMES = paramNames.filter((name) => isObscuranceSetting(name) && !(PIPELINE_ONLY_NAMES as string[]).includes(name)) as AOSettingName[];
+
 /** A fresh object of every default. */
 export function defaultParams(): Params {
   const out: Record<string, unknown> = {};

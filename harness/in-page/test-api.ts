@@ -5,7 +5,7 @@
  * reaches into nothing else.
  */
 import { assertNoGlError, describeContext, createAOOnly, createGBufferPass, TARGETS, createGpuScene, createPipeline, createRandom, FILTERS, paramNames, schema, TECHNIQUES, withParams, type ParamSpec, type Params, type TargetName } from 'alchemy-ao';
-import { buildCrease, CREASE, buildRoom, cameraPath, type CameraPath, type OrbitState, stateToQuery } from 'alchemy-ao/scene';
+import { buildCrease, CREASE, buildRoom, cameraPath, settingsJson, settingsSnippet, type CameraPath, type OrbitState, type SnippetTarget, stateToQuery } from 'alchemy-ao/scene';
 import { createResources, createTargets } from 'alchemy-ao/internals';
 import type { App } from './demo-app.js';
 import { base64ToBytes, bytesToBase64 } from './encode.js';
@@ -29,6 +29,9 @@ function stateApi(app: App) {
       app.orbit = { ...app.orbit, ...next };
     },
     query: () => stateToQuery(app.params, app.orbit),
+    /** The take-home forms of the current settings, as the panel's copy buttons make them. */
+    snippet: (target: SnippetTarget) => settingsSnippet(app.params, target),
+    settingsJson: () => settingsJson(app.params, app.orbit),
     sceneLabel: () => app.sceneLabel,
     renderer: () => describeContext(app.gl).renderer,
     camera: () => {

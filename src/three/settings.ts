@@ -4,14 +4,12 @@
  * N8AO's is, that refuses a bad value when it is set, so the frame keeps its last good setting.
  */
 import { ShaderChunk } from 'three';
-import { isObscuranceSetting, PIPELINE_ONLY_NAMES, PRESETS, paramNames, schema, validateParam, type ObscuranceGroup, type ParamName, type Params, type PipelineOnlyName, type PresetName } from 'alchemy-ao';
+import { AO_SETTING_NAMES, PIPELINE_ONLY_NAMES, PRESETS, schema, validateParam, type AOSettingName, type ParamName, type Params, type PresetName } from 'alchemy-ao';
 import { patchAomapChunk } from './indirect.js';
 import { DISPLAY_MODES, MODES, PASS_SETTINGS, QUALITY_MODES } from './pass-settings.js';
 
-type Schema = typeof schema;
-/** The schema settings the pass reads: those of its AO and filter groups. */
-export type AOSettingName = Exclude<{ [K in ParamName]: Schema[K]['group'] extends ObscuranceGroup ? K : never }[ParamName], PipelineOnlyName>;
-export const AO_SETTING_NAMES = paramNames.filter((name) => isObscuranceSetting(name) && !(PIPELINE_ONLY_NAMES as string[]).includes(name)) as AOSettingName[];
+/** The schema settings the pass reads (src/params.ts). */
+export { AO_SETTING_NAMES, type AOSettingName } from 'alchemy-ao';
 
 export { MODES, DISPLAY_MODES, PASS_SETTINGS, QUALITY_MODES } from './pass-settings.js';
 

@@ -56,6 +56,29 @@ describe('the examples: the AO-only mode in a plain WebGL2 + twgl app (examples/
   }
 });
 
+describe('take it home: the demo\'s settings as code', () => {
+  it('the AlchemyAOPass snippet, pasted into the three.js example, gives its pass the demo\'s settings', async () => {
+    const demo = await session.open();
+    const chosen = { technique: 'alchemy', sampleSpace: 'hemisphere', samples: 24, radius: 0.4, intensity: 0.3, contrast: 2, filter: 'box', temporal: true, temporalBlend: 0.2 } as const;
+    await demo.call('setParams', chosen);
+    const snippet = await demo.call<string>('snippet', 'three');
+    const { page, problems } = await openExample('three', '?test&display=ao');
+    try {
+      const configuration = await page.evaluate((code) => {
+        const pass = (window as unknown as { example: { pass: { configuration: Record<string, unknown> } } }).example.pass;
+        new Function('ao', code)(pass);
+        return { ...pass.configuration };
+      }, snippet);
+      for (const [name, value] of Object.entries(chosen)) expect(configuration[name], `${name} in\n${snippet}`).toEqual(value);
+      // The guard band is the full pipeline's alone, and the pass would refuse it: left out.
+      expect(snippet).not.toMatch(/guardBand/);
+      expect(problems.errors).toEqual([]);
+    } finally {
+      await page.close();
+    }
+  });
+});
+
 describe('AO-only settings', () => {
   it('sees a patch object changed in place: the next render uses the new value', async () => {
     const demo = await session.open();

@@ -1,0 +1,51 @@
+/**
+ * The settings on screen in forms an app takes home: the AO patch itself (what differs from the
+ * defaults, and only what the technique reads), as JSON and as code for AlchemyAOPass and
+ * createAOOnly. The demo's copy buttons call these; a browser test pastes the three.js snippet
+ * into the three.js example and reads the same settings back.
+ */
+import { AO_SETTING_NAMES, defaultParams, paramNames, schema, type ParamName, type ParamSpec, type Params } from './params.js';
+
+/** Whether `technique` reads setting `name` (a setting without a technique list is read by all). */
+const reads = (name: ParamName, technique: Params['technique']) => (schema[name] as ParamSpec).techniques?.includes(technique) ?? true;
+
+const same = (a: unknown, b: unknown) => JSON.stringify(a) === JSON.stringify(b);
+
+/**
+ * The AO settings of `params` that differ from the defaults and that its technique reads, with
+ * `technique` first: a pass that refuses a change its technique does not read (AlchemyAOPass)
+ * takes them in this order.
+ */
+export function aoPatch(params: Params): Partial<Params> {
+  const defaults = defaultParams();
+  const patch: Record<string, unknown> = {};
+  if (params.technique !== defaults.technique) patch.technique = params.technique;
+  for (const name of AO_SETTING_NAMES) {
+    if (name === 'technique' || !reads(name, params.technique) || same(params[name], defaults[name])) continue;
+    patch[name] = structuredClone(params[name]);
+  }
+  return patch as Partial<Params>;
+}
+
+/** A JavaScript literal of the patch, one setting a line (numbers as the shortest text that reads back exactly). */
+function literal(patch: Partial<Params>, indent: string): string {
+  const entries = Object.entries(patch).map(([name, value]) => `${indent}  ${name}: ${JSON.stringify(value).replace(/"/g, "'")},`);
+  return entries.length ? `{\n${entries.join('\n')}\n${indent}}` : '{}';
+}
+
+export type SnippetTarget = 'three' | 'aoOnly';
+
+/** Code that applies `params`' AO settings to an AlchemyAOPass named `ao` ('three') or passes them to createAOOnly's render ('aoOnly'). */
+export function settingsSnippet(params: Params, target: SnippetTarget): string {
+  const patch = aoPatch(params);
+  const note = Object.keys(patch).length ? '// alchemy-ao settings: those that differ from the defaults' : '// alchemy-ao at its defaults: nothing to set';
+  if (target === 'three') return `${note}\nObject.assign(ao.configuration, ${literal(patch, '')});\n`;
+  return `${note}\nconst settings = ${literal(patch, '')};\nconst obscurance = ao.render({ depth, projection }, settings); // each frame\n`;
+}
+
+/** The settings (every one that differs from the defaults, shading and view included) and the camera, as the demo's JSON. */
+export function settingsJson(params: Params, camera?: unknown): string {
+  const defaults = defaultParams();
+  const settings = Object.fromEntries(paramNames.filter((name) => !same(params[name], defaults[name])).map((name) => [name, params[name]]));
+  return `${JSON.stringify(camera === undefined ? { settings } : { settings, camera }, null, 2)}\n`;
+}
