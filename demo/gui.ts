@@ -20,13 +20,23 @@ export interface PanelActions {
   mover(on: boolean): void;
   /** Starts `path`, or stops the one playing; returns whether one is playing now. */
   playPath(path: CameraPath): boolean;
+  /** Lists every setting in the overlay too, or goes back to its few lines. */
+  overlayDetail(on: boolean): void;
+  /** Copies the current settings to the clipboard: as a link, as JSON, or as code for the three.js pass or the AO-only mode. */
+  copy(form: TakeHome): void;
 }
+
+/** The forms the settings are copied in. */
+export const TAKE_HOME = { link: 'copy link to this view', json: 'copy settings as JSON', three: 'copy AlchemyAOPass snippet', aoOnly: 'copy createAOOnly snippet' } as const;
+export type TakeHome = keyof typeof TAKE_HOME;
 
 export interface Panel {
   /** Shows `params` (after a change that did not come from the panel). */
   refresh(params: Params): void;
   /** Fits the length sliders to a scene of this bounding radius. */
   fitScene(boundingRadius: number): void;
+  /** Shows the overlay switch's state (after the H key changed it). */
+  showOverlayDetail(on: boolean): void;
   dispose(): void;
 }
 
@@ -96,11 +106,22 @@ export function createPanel(params: Params, scene: DemoScene, sceneRadius: numbe
   const play = folder(cameraPath.group).add(motion, 'play').name('play camera path');
   motion.play = () => play.name(actions.playPath(motion.cameraPath) ? 'stop camera path' : 'play camera path');
   play.domElement.title = 'Plays the chosen camera path forth and back (again to stop); turn temporal on and off while it plays.';
+  const overlay = { detail: false };
+  const overlayController = folder('view').add(overlay, 'detail').name('overlay: all settings (H)').onChange((on: boolean) => actions.overlayDetail(on));
+  overlayController.domElement.title = 'The overlay in the corner shows technique, frame and GPU times and the renderer; this adds every AO setting and the browser strings.';
+  const home = gui.addFolder('Take it home');
+  const copies = Object.fromEntries(Object.keys(TAKE_HOME).map((form) => [form, () => actions.copy(form as TakeHome)]));
+  for (const [form, label] of Object.entries(TAKE_HOME)) home.add(copies, form).name(label);
+  home.controllers[0]!.domElement.title = 'A link that opens this page with these settings and this camera.';
   return {
     refresh(next) {
       for (const name of paramNames) model[name] = structuredClone(next[name]);
       for (const controller of controllers) controller.updateDisplay();
       showTechnique(next.technique);
+    },
+    showOverlayDetail(on) {
+      overlay.detail = on;
+      overlayController.updateDisplay();
     },
     fitScene(boundingRadius) {
       for (const { controller, spec } of lengths) {

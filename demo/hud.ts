@@ -1,8 +1,10 @@
 /**
- * The on-frame overlay (Rouabeh 2018, §4.3-4.4, pass 5): technique and parameters, renderer, vendor and
- * browser strings, frame time and FPS, GPU milliseconds per pass (EXT_disjoint_timer_query_webgl2
- * where present), and a small history graph. Text only (textContent), so nothing from a file
- * name or an MTL reaches the page as HTML.
+ * The on-frame overlay (Rouabeh 2018, §4.3-4.4, pass 5): what the thesis put on its frame, in one
+ * corner: technique and scene, frame time and FPS, GPU milliseconds per pass
+ * (EXT_disjoint_timer_query_webgl2 where present) with a small history graph, and the renderer.
+ * The full settings (every AO, filter and temporal value), the vendor and browser strings are
+ * there on demand (the H key, or the panel's switch), never by default: the panel shows them
+ * already. Text only (textContent), so nothing from a file name or an MTL reaches the page as HTML.
  */
 import { isObscuranceSetting, paramNames, schema, type Params } from 'alchemy-ao';
 
@@ -17,9 +19,11 @@ export interface HudFrame {
 
 export interface Hud {
   update(frame: HudFrame): void;
+  /** Whether the overlay lists every setting and the browser strings too. */
+  detailed: boolean;
 }
 
-/** The HUD's parameter lines: every AO and filter setting, as the schema labels them. */
+/** The overlay's parameter lines: every AO, filter and temporal setting, as the schema labels them. */
 export function describeParams(params: Params): string[] {
   return paramNames
     .filter(isObscuranceSetting)
@@ -30,18 +34,41 @@ export function describeParams(params: Params): string[] {
 }
 
 const HISTORY = 120;
+/** The compact overlay's width in characters: a renderer string longer than this is cut. */
+const WIDTH = 46;
+
+const cut = (line: string, width = WIDTH) => (line.length > width ? `${line.slice(0, width - 1)}…` : line);
+
+/**
+ * GPU time per pass in lines of at most WIDTH characters: `gtao 1.52  bilateral 0.40 ...`.
+ */
+function passLines(gpu: ReadonlyMap<string, number>): string[] {
+  const lines: string[] = [];
+  let line = '';
+  for (const [pass, ms] of gpu) {
+    const item = `${pass} ${ms.toFixed(2)}`;
+    if (line && line.length + 2 + item.length > WIDTH) {
+      lines.push(line);
+      line = '';
+    }
+    line = line ? `${line}  ${item}` : item;
+  }
+  if (line) lines.push(line);
+  return lines;
+}
 
 export function createHud(element: HTMLElement, strings: { renderer: string; vendor: string; browser: string }): Hud {
   const text = document.createElement('div');
   const graph = document.createElement('canvas');
-  graph.width = HISTORY * 2;
-  graph.height = 40;
+  graph.width = HISTORY;
+  graph.height = 20;
   graph.style.display = 'block';
-  graph.style.marginTop = '4px';
+  graph.style.marginTop = '3px';
   element.replaceChildren(text, graph);
   const context = graph.getContext('2d');
   const history: number[] = [];
   let smoothed = 0;
+  let detailed = false;
 
   const draw = () => {
     if (!context) return;
@@ -62,24 +89,26 @@ export function createHud(element: HTMLElement, strings: { renderer: string; ven
   };
 
   return {
+    get detailed() {
+      return detailed;
+    },
+    set detailed(on: boolean) {
+      detailed = on;
+    },
     update({ params, frameMs, gpu, sceneLabel }) {
       // An exponential average: steady enough to read, quick enough to follow a change.
       smoothed = smoothed === 0 ? frameMs : smoothed * 0.9 + frameMs * 0.1;
       const gpuTotal = [...gpu.values()].reduce((a, b) => a + b, 0);
       history.push(gpu.size ? gpuTotal : frameMs);
       if (history.length > HISTORY) history.shift();
-      const timing = gpu.size
-        ? [`GPU ${gpuTotal.toFixed(2)} ms: ${[...gpu].map(([pass, ms]) => `${pass} ${ms.toFixed(2)}`).join(', ')}`]
-        : ['GPU timer queries unavailable: graph shows frame time'];
-      text.textContent = [
-        `alchemy-ao | ${params.technique} | ${sceneLabel}`,
-        `${(1000 / smoothed).toFixed(1)} fps | ${smoothed.toFixed(1)} ms/frame`,
+      const timing = gpu.size ? [`GPU ${gpuTotal.toFixed(2)} ms`, ...passLines(gpu)] : ['no GPU timer: graph = frame time'];
+      const compact = [
+        cut(`${params.technique} · ${sceneLabel}`),
+        `${smoothed.toFixed(1)} ms · ${(1000 / smoothed).toFixed(0)} fps`,
         ...timing,
-        `${strings.renderer} | ${strings.vendor}`,
-        strings.browser,
-        '',
-        ...describeParams(params),
-      ].join('\n');
+        cut(strings.renderer),
+      ];
+      text.textContent = (detailed ? [...compact, strings.vendor, strings.browser, '', ...describeParams(params), '', 'H: fewer lines'] : [...compact, 'H: all settings']).join('\n');
       draw();
     },
   };

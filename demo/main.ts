@@ -5,9 +5,9 @@
  * and read buffers back; the interactive page never loads it.
  */
 import { describeContext, PRESETS, type ParamName, type Params } from 'alchemy-ao';
-import { cameraPath, CAMERA_PATH_FRAMES, orbitRotate, orbitZoom, type CameraPath, type OrbitState } from 'alchemy-ao/scene';
+import { cameraPath, CAMERA_PATH_FRAMES, orbitRotate, orbitZoom, settingsJson, settingsSnippet, type CameraPath, type OrbitState } from 'alchemy-ao/scene';
 import { createApp, type App } from './app.js';
-import { createPanel } from './gui.js';
+import { createPanel, TAKE_HOME, type TakeHome } from './gui.js';
 import { createHud, createMessages } from './hud.js';
 import type { DemoScene } from './settings.js';
 import { parseQuery, toQuery, type DemoOptions } from './url.js';
@@ -142,6 +142,27 @@ function stepPath(app: App, playing: Playing) {
   playing.frame++;
 }
 
+/** The settings in one of the take-home forms (the panel's copy buttons). */
+function takeHome(app: Pick<App, 'params' | 'orbit'>, form: TakeHome, page: Location = location): string {
+  switch (form) {
+    case 'link':
+      return `${page.origin}${page.pathname}?${[toQuery(app.params, app.orbit, shownScene), options.obj ? `obj=${encodeURIComponent(options.obj)}` : ''].filter(Boolean).join('&')}`;
+    case 'json':
+      return settingsJson(app.params, app.orbit);
+    case 'three':
+    case 'aoOnly':
+      return settingsSnippet(app.params, form);
+  }
+}
+
+/** Copies a take-home form to the clipboard; where the page may not write it (no permission, not a secure context), shows the text to copy by hand. */
+function copySettings(app: App, form: TakeHome) {
+  const text = takeHome(app, form);
+  const shown = () => messages.show('info', `${TAKE_HOME[form]}: the clipboard is not available here; select and copy:\n${text}`, 60000);
+  if (!navigator.clipboard) return shown();
+  navigator.clipboard.writeText(text).then(() => messages.show('info', `${TAKE_HOME[form].replace(/^copy /, 'copied ')}`), shown);
+}
+
 /** The animation loop: render, refresh the panel when the app reverted a setting, update the overlay. */
 function runLoop(app: App, panel: ReturnType<typeof createPanel>, hud: ReturnType<typeof createHud>, motion: { playing?: Playing }) {
   let previous = 0;
@@ -197,6 +218,10 @@ function startInteractive(app: App, openFiles: () => void, fitScene: { current?:
       } else motion.playing = { path, start: app.orbit, frame: 0 };
       return motion.playing !== undefined;
     },
+    overlayDetail: (on) => {
+      hud.detailed = on;
+    },
+    copy: (form) => copySettings(app, form),
     screenshot: () => {
       captureScreenshot(app)
         .then(({ png, json }) => {
@@ -207,6 +232,12 @@ function startInteractive(app: App, openFiles: () => void, fitScene: { current?:
     },
   });
   fitScene.current = (boundingRadius) => panel.fitScene(boundingRadius);
+  window.addEventListener('keydown', (event) => {
+    if (event.key !== 'h' && event.key !== 'H') return;
+    if (event.target instanceof HTMLInputElement || event.target instanceof HTMLTextAreaElement) return;
+    hud.detailed = !hud.detailed;
+    panel.showOverlayDetail(hud.detailed);
+  });
   attachControls(app);
   syncUrl(app);
   runLoop(app, panel, hud, motion);

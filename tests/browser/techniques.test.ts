@@ -6,6 +6,7 @@
 import { describe, expect, inject, it } from 'vitest';
 import { defaultParams, FILTERS, paramNames, SAMPLERS, schema, TECHNIQUES, withParams } from '../../src/params.js';
 import { toQuery } from '../../demo/url.js';
+import { PNG } from 'pngjs';
 import { openPage } from '../../harness/browser.js';
 import type { FloatImage } from '../../harness/demo-page.js';
 import { foreground, hideExtension, mean, sample, variance, useBrowser } from './demo.js';
@@ -228,6 +229,57 @@ describe('the panel', () => {
         select.dispatchEvent(new Event('change'));
       });
       await page.waitForFunction(() => new URLSearchParams(location.search).get('technique') === 'crytek', { timeout: 30_000 });
+      expect(problems.errors).toEqual([]);
+    } finally {
+      await page.close();
+    }
+  });
+
+  it('keeps the overlay to one corner, at most 15% of the canvas (measured from screenshots with and without it); H or the panel switch adds every setting', async () => {
+    const width = 1280;
+    const height = 800;
+    const { page, problems } = await openPage(session.browser, `${inject('baseUrl')}/?scene=room`, { width, height });
+    try {
+      await page.waitForFunction(() => (document.getElementById('hud')?.textContent ?? '').includes(' fps'), { timeout: 120_000 });
+      const hud = () => page.evaluate(() => document.getElementById('hud')!.textContent ?? '');
+      // The page redraws the same still frame each time: two screenshots differ where the overlay is.
+      const shot = async () => PNG.sync.read(Buffer.from(await page.screenshot({ type: 'png' })));
+      const shown = await shot();
+      await page.evaluate(() => {
+        document.getElementById('hud')!.style.visibility = 'hidden';
+        return new Promise((resolve) => requestAnimationFrame(() => requestAnimationFrame(resolve)));
+      });
+      const hidden = await shot();
+      let [x0, y0, x1, y1] = [width, height, -1, -1];
+      for (let y = 0; y < height; y++) {
+        for (let x = 0; x < width; x++) {
+          const i = (y * width + x) * 4;
+          const d = Math.abs(shown.data[i]! - hidden.data[i]!) + Math.abs(shown.data[i + 1]! - hidden.data[i + 1]!) + Math.abs(shown.data[i + 2]! - hidden.data[i + 2]!);
+          if (d <= 6) continue;
+          x0 = Math.min(x0, x);
+          y0 = Math.min(y0, y);
+          x1 = Math.max(x1, x);
+          y1 = Math.max(y1, y);
+        }
+      }
+      const box = { x0, y0, x1, y1, share: ((x1 - x0 + 1) * (y1 - y0 + 1)) / (width * height) };
+      expect(x1, 'the overlay shows').toBeGreaterThan(x0);
+      expect(box.share, JSON.stringify(box)).toBeLessThanOrEqual(0.15);
+      expect(Math.min(x0, y0), `in the top-left corner: ${JSON.stringify(box)}`).toBeLessThan(20);
+      const compact = await hud();
+      expect(compact).toMatch(/gtao · /);
+      expect(compact).toMatch(/ms · \d+ fps/);
+      expect(compact).not.toMatch(/radius r =/);
+      await page.evaluate(() => {
+        document.getElementById('hud')!.style.visibility = '';
+      });
+      await page.keyboard.press('h');
+      await page.waitForFunction(() => (document.getElementById('hud')?.textContent ?? '').includes('radius r ='), { timeout: 30_000 });
+      const checked = () => page.evaluate(() => ([...document.querySelectorAll('.lil-gui .lil-controller')].find((c) => c.querySelector('.lil-name')?.textContent === 'overlay: all settings (H)')!.querySelector('input') as HTMLInputElement).checked);
+      expect(await checked()).toBe(true);
+      // The panel's switch turns it back.
+      await page.evaluate(() => ([...document.querySelectorAll('.lil-gui .lil-controller')].find((c) => c.querySelector('.lil-name')?.textContent === 'overlay: all settings (H)')!.querySelector('input') as HTMLInputElement).click());
+      await page.waitForFunction(() => !(document.getElementById('hud')?.textContent ?? '').includes('radius r ='), { timeout: 30_000 });
       expect(problems.errors).toEqual([]);
     } finally {
       await page.close();
