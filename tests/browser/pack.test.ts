@@ -5,13 +5,13 @@
  */
 import { execFileSync } from 'node:child_process';
 import { mkdtempSync, mkdirSync, readFileSync, rmSync, writeFileSync } from 'node:fs';
-import { createServer } from 'node:http';
 import { tmpdir } from 'node:os';
-import { extname, join } from 'node:path';
+import { join } from 'node:path';
 import { build } from 'vite';
 import { afterAll, beforeAll, describe, expect, it } from 'vitest';
 import { APP_BUDGET, BUDGET, bundleCost, measure } from '../../scripts/size.js';
 import { openPage } from '../../harness/browser.js';
+import { serveFolder } from '../../harness/static-server.js';
 import { repoRoot } from '../../harness/paths.js';
 import { useBrowser } from './demo.js';
 
@@ -216,7 +216,9 @@ function createApp(name: string, dependencies: Record<string, string>): string {
   const app = join(work, name);
   mkdirSync(app);
   writeFileSync(join(app, 'package.json'), JSON.stringify({ name: 'consumer', private: true, type: 'module', dependencies: { 'alchemy-ao': `file:${tarball}`, ...dependencies } }));
-  execFileSync('npm', ['install', '--no-audit', '--no-fund', '--prefer-offline', '--ignore-scripts'], { cwd: app, stdio: 'pipe' });
+  // A timeout of its own: a synchronous child blocks the event loop, so the test's would never fire
+  // (an install stalled on npm's cache lock once held the whole suite).
+  execFileSync('npm', ['install', '--no-audit', '--no-fund', '--prefer-offline', '--ignore-scripts'], { cwd: app, stdio: 'pipe', timeout: 240_000 });
   return app;
 }
 
@@ -225,21 +227,8 @@ async function runApp<T>(app: string, main: string): Promise<T> {
   writeFileSync(join(app, 'index.html'), '<!doctype html><link rel="icon" href="data:,"><canvas id="c" width="128" height="128"></canvas><script type="module" src="./main.js"></script>');
   writeFileSync(join(app, 'main.js'), main);
   await build({ root: app, configFile: false, logLevel: 'error', build: { outDir: join(app, 'dist') } });
-  const types: Record<string, string> = { '.html': 'text/html', '.js': 'text/javascript' };
-  const server = createServer((req, res) => {
-    const path = join(app, 'dist', (req.url ?? '/').split('?')[0] === '/' ? 'index.html' : req.url!.split('?')[0]!);
-    let body: Buffer;
-    try {
-      body = readFileSync(path);
-    } catch {
-      res.writeHead(404).end();
-      return;
-    }
-    res.writeHead(200, { 'content-type': types[extname(path)] ?? 'application/octet-stream' }).end(body);
-  });
-  await new Promise<void>((resolve) => server.listen(0, '127.0.0.1', resolve));
-  const port = (server.address() as { port: number }).port;
-  const { page, problems } = await openPage(session.browser, `http://127.0.0.1:${port}/`, { width: 128, height: 128 });
+  const server = await serveFolder(join(app, 'dist'));
+  const { page, problems } = await openPage(session.browser, `${server.url}/`, { width: 128, height: 128 });
   try {
     await page.waitForFunction(() => 'result' in window, { timeout: 120_000 });
     const result = await page.evaluate(() => (window as unknown as { result: T }).result);
@@ -247,6 +236,6 @@ async function runApp<T>(app: string, main: string): Promise<T> {
     return result as T;
   } finally {
     await page.close();
-    server.close();
+    await server.close();
   }
 }
