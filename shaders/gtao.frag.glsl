@@ -53,6 +53,7 @@ precision highp float;
 precision highp int;
 
 #include <gbuffer>
+#include <slice>
 
 uniform float uRadius;       // r, scene units
 uniform vec2 uRangeFade;     // (a, b) of the range weight g(d) = clamp(a - b d, 0, 1)
@@ -61,23 +62,6 @@ uniform vec2 uJitter;        // the frame's shift of both strata (0 for a still 
 uniform float uPower;        // the estimate's exponent (1 = the paper's; see the end)
 
 out vec2 oObscurance;
-
-const float PI = 3.14159265358979;
-const float HALF_PI = 1.57079632679490;
-
-// The 4 x 4 ordered-dither (Bayer) matrix: 16 strata, one per pixel of the noise tile, whose
-// side the kernel estimators, the box filter and the guard band's rounding share.
-#if NOISE_SIZE != 4
-#error "the Bayer matrix below is 4 x 4: NOISE_SIZE must be 4"
-#endif
-const int TILE_PIXELS = NOISE_SIZE * NOISE_SIZE;
-const int BAYER[TILE_PIXELS] = int[TILE_PIXELS](0, 8, 2, 10, 12, 4, 14, 6, 3, 11, 1, 9, 15, 7, 13, 5);
-
-// Cosine-weighted integral of the arc from V to horizon angle h, for a normal at angle gamma: the
-// closed form above, integral over [0, h] of cos(theta - gamma) |sin theta| d theta.
-float gtao_arc(float h, float gamma, float cosGamma, float sinGamma) {
-  return 0.25 * (cosGamma + 2.0 * h * sinGamma - cos(2.0 * h - gamma));
-}
 
 // One step of the march: the highest sin E after the sample at texture coordinate st (n is P's
 // normal, unit; sin E is scaled by 1 / |n_p| per slice, after the march).
@@ -108,38 +92,29 @@ void main() {
   // An orthonormal basis of the plane normal to V (V is never far from +z inside a frustum).
   vec3 e1 = normalize(cross(vec3(0.0, 1.0, 0.0), V));
   vec3 e2 = cross(V, e1);
-  ivec2 pixel = ivec2(gl_FragCoord.xy) % NOISE_SIZE;
-  int b = BAYER[pixel.y * NOISE_SIZE + pixel.x];
-  float u = fract((float(b) + 0.5) / float(TILE_PIXELS) + uJitter.x);
-  float uStep = fract((float((7 * b) % TILE_PIXELS) + 0.5) / float(TILE_PIXELS) + uJitter.y);
+  vec3 strata = slice_strata(uJitter);
+  float u = strata.x;
+  float uStep = strata.y;
 
   float visibility = 0.0;
   for (int i = 0; i < SLICE_COUNT; i++) {
     // The slice's tangent T at azimuth phi about V, and the screen direction P + e T moves along.
     float phi = PI * (float(i) + u) / float(SLICE_COUNT);
-    vec3 T = cos(phi) * e1 + sin(phi) * e2;
-    vec2 dst = (T.xy * uToTexture[0].xy + T.z * uToTexture[0].zw) * w - (P.xy * uToTexture[0].xy + P.z * uToTexture[0].zw + uToTexture[1].xy) * (uToTexture[1].z * T.z);
-    vec2 d = normalize(dst * size);
-    vec3 axis = cross(T, V);
-    vec3 np = n - axis * dot(n, axis);
-    float npLength = length(np);
-    float cosGamma = clamp(dot(np, V) / max(npLength, 1e-12), -1.0, 1.0);
-    float gamma = (dot(np, T) < 0.0 ? -1.0 : 1.0) * acos(cosGamma);
-    float sinGamma = sin(gamma);
+    Slice slice = slice_at(phi, e1, e2, P, n, V, w, size);
     float horizon1 = 0.0;
     float horizon0 = 0.0;
     // A plain loop, not unrolled: inside the slice loop, SwiftShader fails to build the program
     // once 16 steps are unrolled, and a GPU's compiler unrolls a constant bound itself.
     for (int j = 0; j < STEP_COUNT; j++) {
       float t = (float(j) + uStep) / float(STEP_COUNT);
-      vec2 offset = d * max(t * t * radiusPixels, 1.0) / size;
+      vec2 offset = slice.d * max(t * t * radiusPixels, 1.0) / size;
       horizon1 = gtao_step(horizon1, uv + offset, size, P, n);
       horizon0 = gtao_step(horizon0, uv - offset, size, P, n);
     }
-    float invLength = 1.0 / max(npLength, 1e-12);
-    float h1 = gamma + HALF_PI - asin(min(horizon1 * invLength, 1.0));
-    float h0 = gamma - HALF_PI + asin(min(horizon0 * invLength, 1.0));
-    visibility += npLength * (gtao_arc(h0, gamma, cosGamma, sinGamma) + gtao_arc(h1, gamma, cosGamma, sinGamma));
+    float invLength = 1.0 / max(slice.npLength, 1e-12);
+    float h1 = slice.gamma + HALF_PI - asin(min(horizon1 * invLength, 1.0));
+    float h0 = slice.gamma - HALF_PI + asin(min(horizon0 * invLength, 1.0));
+    visibility += slice.npLength * (slice_arc(h0, slice) + slice_arc(h1, slice));
   }
   // Not clamped at 1: a pixel's few slices give a quadrature sample of the integral over phi that
   // lies above or below it (at grazing angles by tens of percent), and the filter's average of

@@ -1,0 +1,69 @@
+// The slices the horizon-family estimators (GTAO, the visibility bitmask) integrate over: the
+// half-planes through the view vector V, their angles and strata, and the cosine-weighted
+// integral of an arc within one. shaders/gtao.frag.glsl derives them; this chunk holds them once.
+//
+// Angles in a slice are measured from V, positive towards its tangent T; gamma is the signed
+// angle of the normal projected into the slice, n_p. The cosine-weighted visibility of the arc
+// from V to angle h (the slice's share of A(P) = 1/pi integral V (n . w) dw, with the |sin|
+// Jacobian of slicing about V) has the closed form
+//
+//   a(h) = integral over [0, h] of cos(theta - gamma) sin(theta) d theta
+//        = (cos gamma + 2 h sin gamma - cos(2 h - gamma)) / 4,
+//
+// and the arc [h0, h1] (h0 <= 0 <= h1) integrates to a(h0) + a(h1) (Jimenez et al. 2016).
+//
+// Needs: uToTexture (chunks/projection.glsl); NOISE_SIZE (the tile's side, src/sampling/noise.ts).
+
+const float PI = 3.14159265358979;
+const float HALF_PI = 1.57079632679490;
+
+// The 4 x 4 ordered-dither (Bayer) matrix: 16 strata, one per pixel of the noise tile, whose
+// side the kernel estimators, the box filter and the guard band's rounding share.
+#if NOISE_SIZE != 4
+#error "the Bayer matrix below is 4 x 4: NOISE_SIZE must be 4"
+#endif
+const int TILE_PIXELS = NOISE_SIZE * NOISE_SIZE;
+const int BAYER[TILE_PIXELS] = int[TILE_PIXELS](0, 8, 2, 10, 12, 4, 14, 6, 3, 11, 1, 9, 15, 7, 13, 5);
+
+// The pixel's strata: u for the slice angles, u' for the step distances, u'' for a third pattern
+// (the bitmask's sector grid). Each is (b + 1/2) / 16 for a permutation of the pixel's Bayer entry
+// b, shifted by the frame's jitter (mod 1) when frames accumulate.
+vec3 slice_strata(vec2 jitter) {
+  ivec2 pixel = ivec2(gl_FragCoord.xy) % NOISE_SIZE;
+  int b = BAYER[pixel.y * NOISE_SIZE + pixel.x];
+  float u = fract((float(b) + 0.5) / float(TILE_PIXELS) + jitter.x);
+  float uStep = fract((float((7 * b) % TILE_PIXELS) + 0.5) / float(TILE_PIXELS) + jitter.y);
+  float uThird = fract((float((11 * b + 5) % TILE_PIXELS) + 0.5) / float(TILE_PIXELS) + jitter.x + jitter.y);
+  return vec3(u, uStep, uThird);
+}
+
+// One slice of P (view position, normal n, view vector V, w = P's clip w, size in pixels).
+struct Slice {
+  vec3 T;          // the slice's unit tangent, normal to V
+  vec2 d;          // the unit screen direction (pixels) that P + e T moves along
+  float npLength;  // |n_p|
+  float gamma;     // n_p's signed angle from V
+  float cosGamma;
+  float sinGamma;
+};
+
+// The slice at azimuth phi about V, in the orthonormal basis (e1, e2) of the plane normal to V.
+Slice slice_at(float phi, vec3 e1, vec3 e2, vec3 P, vec3 n, vec3 V, float w, vec2 size) {
+  Slice s;
+  s.T = cos(phi) * e1 + sin(phi) * e2;
+  vec3 T = s.T;
+  vec2 dst = (T.xy * uToTexture[0].xy + T.z * uToTexture[0].zw) * w - (P.xy * uToTexture[0].xy + P.z * uToTexture[0].zw + uToTexture[1].xy) * (uToTexture[1].z * T.z);
+  s.d = normalize(dst * size);
+  vec3 axis = cross(T, V);
+  vec3 np = n - axis * dot(n, axis);
+  s.npLength = length(np);
+  s.cosGamma = clamp(dot(np, V) / max(s.npLength, 1e-12), -1.0, 1.0);
+  s.gamma = (dot(np, T) < 0.0 ? -1.0 : 1.0) * acos(s.cosGamma);
+  s.sinGamma = sin(s.gamma);
+  return s;
+}
+
+// a(h) above: the cosine-weighted integral of the arc from V to horizon angle h.
+float slice_arc(float h, Slice s) {
+  return 0.25 * (s.cosGamma + 2.0 * h * s.sinGamma - cos(2.0 * h - s.gamma));
+}
