@@ -1,5 +1,5 @@
 /**
- * The AO estimators of McGuire et al. (HPG 2011) and Mittring (2007), evaluated on the CPU in double precision from a
+ * The AO estimators (McGuire et al., HPG 2011; Mittring 2007; Jimenez et al. 2016; Therrien et al. 2023), evaluated on the CPU in double precision from a
  * G-buffer the GPU wrote, the kernel and the noise tile: an independent reading of the formulas,
  * to check the shaders against. It shares no code with the shaders' projection constants: it
  * projects with the matrix itself (harness/projection.ts).
@@ -8,6 +8,9 @@
  *   Crytek:   A = clamp(1 - (1 / N) sum_i w_i [z(Q_i) >= z(S_i) + bias] smoothstep(0, 1, r / dz_i) g(dz_i), 0, 1)^p,  dz_i = |z_P - z(Q_i)|
  *   GTAO:     A = (1 / S) sum_slices |n_p| (a(h0) + a(h1)),  a(h) = (cos gamma + 2 h sin gamma - cos(2 h - gamma)) / 4,
  *             h1 = gamma + pi/2 - E1, h0 = gamma - pi/2 + E0, sin E = max over the march of g(|v|) (v . n) / (|v| |n_p|)
+ *   bitmask:  A = (1 / S) sum_slices |n_p| sum over unmarked sectors k of (A(theta_k+1) - A(theta_k)),  A(theta) = sign(theta) a(theta),
+ *             theta_k = gamma - pi/2 + k pi / 32; a sample marks the sectors between its front face's angle and that of
+ *             its front face pushed back by t r along its view ray (Therrien et al. 2023)
  *
  * with g(d) the range weight: 1 up to 3/4 R r, falling linearly to 0 at R r (none when R = 0).
  * GTAO's horizons come from its march (shaders/gtao.frag.glsl): slice i at azimuth pi (i + u) / S
@@ -23,7 +26,7 @@
  * depth test's threshold, can go either way in single precision: the pixel is then reported as
  * ambiguous instead of scored, so a comparison never rests on rounding.
  */
-import { GTAO_MAX_STEPS } from '../src/uniforms.js';
+import { SLICE_MAX_STEPS } from '../src/uniforms.js';
 import { toTexture, viewPosition, type Vec3 } from './projection.js';
 
 export interface GBuffer {
@@ -38,7 +41,7 @@ export interface GBuffer {
 }
 
 export interface EstimatorSettings {
-  technique: 'alchemy' | 'crytek' | 'gtao';
+  technique: 'alchemy' | 'crytek' | 'gtao' | 'bitmask';
   sampleSpace: 'screen' | 'hemisphere';
   samples: number;
   radius: number;
@@ -52,6 +55,8 @@ export interface EstimatorSettings {
   range: number;
   slices: number;
   thinOccluder: number;
+  /** The bitmask's thickness, in units of r. */
+  thickness: number;
 }
 
 /** xyz and w per kernel point (N x 4), and (cos, sin) per noise texel (4 x 4 x 2, row-major). */
@@ -86,9 +91,17 @@ function texelOf(st: readonly number[], width: number, height: number): [number,
   return [Math.floor(texel[0]!), Math.floor(texel[1]!)];
 }
 
-/** GTAO at pixel (x, y) of a perspective or orthographic view. */
-function evaluateGtao(g: GBuffer, p: EstimatorSettings, x: number, y: number, P: Vec3, n: Vec3): number | 'ambiguous' {
-  const { width, height, projection: m } = g;
+/** One slice of pixel (x, y): its screen direction d, |n_p| and gamma (shaders/chunks/slice.glsl). */
+interface SliceGeometry {
+  d: readonly [number, number];
+  npLength: number;
+  gamma: number;
+  cosGamma: number;
+}
+
+/** What the slice estimators (GTAO, bitmask) share at pixel (x, y): the strata, the layout and each slice's geometry. */
+function slicesOf(g: GBuffer, p: EstimatorSettings, x: number, y: number, P: Vec3, n: Vec3) {
+  const { width, projection: m } = g;
   const ortho = m[11] === 0;
   const V = ortho ? ([0, 0, 1] as Vec3) : normalize([-P[0], -P[1], -P[2]]);
   const w = m[11]! * P[2] + m[15]!;
@@ -96,48 +109,109 @@ function evaluateGtao(g: GBuffer, p: EstimatorSettings, x: number, y: number, P:
   const e1 = normalize(cross([0, 1, 0], V));
   const e2 = cross(V, e1);
   const b = BAYER[(y & 3) * 4 + (x & 3)]!;
-  const u = (b + 0.5) / 16;
-  const uStep = (((7 * b) & 15) + 0.5) / 16;
-  const steps = Math.min(GTAO_MAX_STEPS, Math.max(1, Math.round(p.samples / (2 * p.slices))));
-  let visibility = 0;
-  for (let i = 0; i < p.slices; i++) {
-    const phi = (Math.PI * (i + u)) / p.slices;
+  const strata = { u: (b + 0.5) / 16, uStep: (((7 * b) & 15) + 0.5) / 16, uThird: (((11 * b + 5) & 15) + 0.5) / 16 };
+  const steps = Math.min(SLICE_MAX_STEPS, Math.max(1, Math.round(p.samples / (2 * p.slices))));
+  const slice = (i: number): SliceGeometry => {
+    const phi = (Math.PI * (i + strata.u)) / p.slices;
     const T: Vec3 = [0, 1, 2].map((c) => Math.cos(phi) * e1[c]! + Math.sin(phi) * e2[c]!) as Vec3;
     // The screen direction of P + e T, from the projection matrix itself (harness/projection.ts).
     // A step small against P (the projection bends at second order), large against rounding.
     const e = 1e-7 * (1 + Math.hypot(...P));
     const ahead = toTexture(m, [P[0] + e * T[0], P[1] + e * T[1], P[2] + e * T[2]]).st;
     const here = toTexture(m, P).st;
-    const screen = [(ahead[0] - here[0]) * width, (ahead[1] - here[1]) * height];
+    const screen = [(ahead[0] - here[0]) * width, (ahead[1] - here[1]) * g.height];
     const length = Math.hypot(screen[0]!, screen[1]!);
-    const d = [screen[0]! / length, screen[1]! / length] as const;
     const axis = cross(T, V);
     const np = sub(n, axis.map((c) => c * dot(n, axis)) as Vec3);
     const npLength = Math.hypot(...np);
     const cosGamma = Math.min(1, Math.max(-1, dot(np, V) / npLength));
-    const gamma = (dot(np, T) < 0 ? -1 : 1) * Math.acos(cosGamma);
+    return { d: [screen[0]! / length, screen[1]! / length], npLength, cosGamma, gamma: (dot(np, T) < 0 ? -1 : 1) * Math.acos(cosGamma) };
+  };
+  /** The sample `pixels` along side `sign` of the slice: its view position, or 'ambiguous', or undefined off screen or on background. */
+  const sample = (s: SliceGeometry, pixels: number, sign: number): Vec3 | 'ambiguous' | undefined => {
+    const st = [(x + 0.5) / width + (sign * s.d[0] * pixels) / width, (y + 0.5) / g.height + (sign * s.d[1] * pixels) / g.height];
+    const texel = texelOf(st, width, g.height);
+    if (texel === 'ambiguous' || !texel) return texel;
+    const zq = g.depth[texel[1] * width + texel[0]]!;
+    if (zq >= 0) return undefined;
+    return viewPosition(m, [(texel[0] + 0.5) / width, (texel[1] + 0.5) / g.height], zq);
+  };
+  /** The step distances in pixels, nearest first. */
+  const distances = Array.from({ length: steps }, (_, j) => Math.max(((j + strata.uStep) / steps) ** 2 * radiusPixels, 1));
+  return { strata, slice, sample, distances, ortho };
+}
+
+/** a(h): the cosine-weighted integral of a slice's arc from V to angle h (chunks/slice.glsl). */
+const arc = (h: number, s: SliceGeometry) => (s.cosGamma + 2 * h * Math.sin(s.gamma) - Math.cos(2 * h - s.gamma)) / 4;
+
+/** GTAO at pixel (x, y) of a perspective or orthographic view. */
+function evaluateGtao(g: GBuffer, p: EstimatorSettings, x: number, y: number, P: Vec3, n: Vec3): number | 'ambiguous' {
+  const { slice, sample, distances } = slicesOf(g, p, x, y, P, n);
+  let visibility = 0;
+  for (let i = 0; i < p.slices; i++) {
+    const s = slice(i);
     const horizon = [0, 0]; // the highest sin E (times |n_p|) on the -d and the +d side
-    for (let j = 0; j < steps; j++) {
-      const t = (j + uStep) / steps;
-      const pixels = Math.max(t * t * radiusPixels, 1);
+    for (const pixels of distances) {
       for (const side of [0, 1]) {
-        const sign = side === 0 ? -1 : 1;
-        const st = [(x + 0.5) / width + (sign * d[0] * pixels) / width, (y + 0.5) / height + (sign * d[1] * pixels) / height];
-        const texel = texelOf(st, width, height);
-        if (texel === 'ambiguous') return 'ambiguous';
-        if (!texel) continue;
-        const zq = g.depth[texel[1] * width + texel[0]]!;
-        if (zq >= 0) continue;
-        const v = sub(viewPosition(m, [(texel[0] + 0.5) / width, (texel[1] + 0.5) / height], zq), P);
+        const Q = sample(s, pixels, side === 0 ? -1 : 1);
+        if (Q === 'ambiguous') return 'ambiguous';
+        if (!Q) continue;
+        const v = sub(Q, P);
         const dist = Math.hypot(...v);
         const e = (rangeWeight(p, dist) * Math.max(0, dot(v, n))) / Math.max(dist, 1e-12);
         horizon[side] = e > horizon[side]! ? e : horizon[side]! + (e - horizon[side]!) * p.thinOccluder;
       }
     }
-    const h1 = gamma + Math.PI / 2 - Math.asin(Math.min(horizon[1]! / npLength, 1));
-    const h0 = gamma - Math.PI / 2 + Math.asin(Math.min(horizon[0]! / npLength, 1));
-    const arc = (h: number) => (cosGamma + 2 * h * Math.sin(gamma) - Math.cos(2 * h - gamma)) / 4;
-    visibility += npLength * (arc(h0) + arc(h1));
+    const h1 = s.gamma + Math.PI / 2 - Math.asin(Math.min(horizon[1]! / s.npLength, 1));
+    const h0 = s.gamma - Math.PI / 2 + Math.asin(Math.min(horizon[0]! / s.npLength, 1));
+    visibility += s.npLength * (arc(h0, s) + arc(h1, s));
+  }
+  return Math.max(0, visibility / p.slices);
+}
+
+/** Sectors per slice of the visibility bitmask (shaders/bitmask.frag.glsl). */
+const SECTORS = 32;
+
+/**
+ * The visibility bitmask at pixel (x, y): each slice's hemisphere alpha = theta - gamma in
+ * [-pi/2, pi/2] as SECTORS sectors, each sample marking those between the angles of its front
+ * face and of its front face pushed back by t along its view ray, both ends rounded at the
+ * pixel's offset o; the unmarked sectors' exact cosine-weighted shares summed.
+ */
+function evaluateBitmask(g: GBuffer, p: EstimatorSettings, x: number, y: number, P: Vec3, n: Vec3): number | 'ambiguous' {
+  const { strata, slice, sample, distances, ortho } = slicesOf(g, p, x, y, P, n);
+  const thickness = p.thickness * p.radius;
+  let visibility = 0;
+  for (let i = 0; i < p.slices; i++) {
+    const s = slice(i);
+    const marked = new Array<boolean>(SECTORS).fill(false);
+    // Elevation above P's tangent plane within the slice, the range weight applied to sin E.
+    const elevation = (X: Vec3, weight: number) => {
+      const v = sub(X, P);
+      return Math.asin(Math.min((weight * Math.max(0, dot(v, n))) / Math.max(Math.hypot(...v), 1e-12) / s.npLength, 1));
+    };
+    for (const pixels of distances) {
+      for (const side of [-1, 1]) {
+        const Q = sample(s, pixels, side);
+        if (Q === 'ambiguous') return 'ambiguous';
+        if (!Q) continue;
+        const weight = rangeWeight(p, Math.hypot(...sub(Q, P)));
+        const ray = ortho ? ([0, 0, -1] as Vec3) : normalize(Q);
+        const front = elevation(Q, weight);
+        const back = elevation([Q[0] + thickness * ray[0], Q[1] + thickness * ray[1], Q[2] + thickness * ray[2]], weight);
+        // In sectors from alpha = -pi/2: side +1 at alpha = pi/2 - E, side -1 at E - pi/2.
+        const at = (E: number) => ((side > 0 ? Math.PI - E : E) * SECTORS) / Math.PI;
+        const ends = [at(front), at(back)].sort((a, b) => a - b).map((e) => e + strata.uThird);
+        // An end within a hair of a sector boundary rounds either way in single precision.
+        if (ends.some((e) => Math.abs(e - Math.round(e)) < 1e-3) && ends[1]! - ends[0]! > 1e-6) return 'ambiguous';
+        for (let k = Math.floor(ends[0]!); k < Math.min(SECTORS, Math.floor(ends[1]!)); k++) marked[k] = true;
+      }
+    }
+    const A = (theta: number) => Math.sign(theta) * arc(theta, s);
+    for (let k = 0; k < SECTORS; k++) {
+      const theta = s.gamma - Math.PI / 2 + (k * Math.PI) / SECTORS;
+      if (!marked[k]) visibility += s.npLength * (A(theta + Math.PI / SECTORS) - A(theta));
+    }
   }
   return Math.max(0, visibility / p.slices);
 }
@@ -154,6 +228,7 @@ export function evaluate(g: GBuffer, s: Samples, p: EstimatorSettings, x: number
   const noiseAt = ((y % s.noiseSize) * s.noiseSize + (x % s.noiseSize)) * 2;
   const rotation = [s.noise[noiseAt]!, s.noise[noiseAt + 1]!] as const;
   if (p.technique === 'gtao') return evaluateGtao(g, p, x, y, P, n);
+  if (p.technique === 'bitmask') return evaluateBitmask(g, p, x, y, P, n);
   const unit = p.relativeToRadius ? p.radius : 1;
   // The tangent basis the hemisphere turns by: Gram-Schmidt from n and the noise vector.
   let t = sub([rotation[0], rotation[1], 0], n.map((c) => c * dot([rotation[0], rotation[1], 0], n)) as Vec3);

@@ -19,6 +19,8 @@ export {
   describeRange,
   DEBUG_VIEWS,
   TECHNIQUES,
+  KERNEL_TECHNIQUES,
+  SLICE_TECHNIQUES,
   SAMPLERS,
   FILTERS,
   type Filter,
@@ -41,6 +43,7 @@ export { createTemporalPass, type TemporalPassInputs } from './passes/temporal.j
 export { createAlchemyPass, type AlchemyInputs } from './passes/alchemy.js';
 export { createCrytekPass, type CrytekInputs } from './passes/crytek.js';
 export { createGtaoPass, type GtaoInputs } from './passes/gtao.js';
+export { createBitmaskPass, type BitmaskInputs } from './passes/bitmask.js';
 export { createSeparableBlurPass, createBilateral2dPass, createBoxBlurPass, type SeparableBlurInputs, type FilterInputs } from './passes/blur.js';
 export { createFullscreenPass, type FullscreenPassSpec } from './passes/fullscreen-pass.js';
 export { createShadingPass, type ShadingInputs } from './passes/shading.js';

@@ -3,7 +3,7 @@
  * depth and normal, the chosen AO estimator writes raw obscurance, and the chosen filter turns
  * it into the obscurance the frame uses.
  *
- *   full: depth + normal -> AO (Alchemy, Crytek or GTAO) -> aoRaw -> filter (H then V when separable) -> ao
+ *   full: depth + normal -> AO (Alchemy, Crytek, GTAO or bitmask) -> aoRaw -> filter (H then V when separable) -> ao
  *   half: depth + normal -> downsample -> AO -> filter, all at half size -> depth-aware upsample -> ao
  */
 import type { FullscreenTriangle } from './gl/fullscreen.js';
@@ -14,6 +14,7 @@ import { createAlchemyPass } from './passes/alchemy.js';
 import { createBilateral2dPass, createBoxBlurPass, createSeparableBlurPass } from './passes/blur.js';
 import { createCrytekPass } from './passes/crytek.js';
 import { createGtaoPass } from './passes/gtao.js';
+import { createBitmaskPass } from './passes/bitmask.js';
 import { createDownsamplePass, createUpsamplePass } from './passes/resample.js';
 import type { Frame, Output } from './passes/types.js';
 
@@ -95,6 +96,7 @@ export function createObscuranceStage(
     alchemy: createAlchemyPass(gl, triangle),
     crytek: createCrytekPass(gl, triangle),
     gtao: createGtaoPass(gl, triangle),
+    bitmask: createBitmaskPass(gl, triangle),
     separable: createSeparableBlurPass(gl, triangle),
     bilateral2d: createBilateral2dPass(gl, triangle),
     box: createBoxBlurPass(gl, triangle),

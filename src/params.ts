@@ -75,10 +75,13 @@ export type ParamSpec = NumberParam | EnumParam | BooleanParam | ColorParam;
 export const DEBUG_VIEWS = ['final', 'aoBlurred', 'aoRaw', 'clay', 'positions', 'normals', 'albedo', 'depth'] as const;
 export type DebugView = (typeof DEBUG_VIEWS)[number];
 
-export const TECHNIQUES = ['alchemy', 'crytek', 'gtao'] as const;
+export const TECHNIQUES = ['alchemy', 'crytek', 'gtao', 'bitmask'] as const;
 /** An AO estimator: the `technique` setting's options. */
 export type Technique = (typeof TECHNIQUES)[number];
-const KERNEL_TECHNIQUES = ['alchemy', 'crytek'] as const;
+/** The estimators that read a sample kernel and a noise tile. */
+export const KERNEL_TECHNIQUES = ['alchemy', 'crytek'] as const;
+/** The estimators that march screen-space slices (chunks/slice.glsl): GTAO's horizons and the visibility bitmask's sectors. */
+export const SLICE_TECHNIQUES = ['gtao', 'bitmask'] as const;
 export const SAMPLERS = SAMPLER_NAMES;
 /** none; the thesis' 2D bilateral; the separable depth/normal bilateral; separable Gaussian; 4x4 box. */
 export const FILTERS = ['none', 'bilateral2d', 'bilateral', 'gaussian', 'box'] as const;
@@ -92,7 +95,7 @@ export const schema = {
     // GTAO estimates the cosine-weighted visibility the ray-traced truth measures, and the study
     // finds it closest to that truth in every scene class, interiors most of all (docs/study.md).
     // Alchemy, the algorithm this project is named after, and Crytek stay for comparison.
-    doc: 'Screen-space AO estimator: Alchemy ambient obscurance (McGuire et al. 2011), Crytek SSAO (Mittring 2007), or horizon-based GTAO (Jimenez et al. 2016).',
+    doc: 'Screen-space AO estimator: Alchemy ambient obscurance (McGuire et al. 2011), Crytek SSAO (Mittring 2007), horizon-based GTAO (Jimenez et al. 2016), or the visibility bitmask (Therrien et al. 2023), which counts occupied sectors of each slice instead of keeping a horizon, so thin occluders let light pass and accumulated frames converge.',
   },
   sampler: {
     kind: 'enum', group: 'ao', techniques: KERNEL_TECHNIQUES, value: 'random', options: SAMPLERS,
@@ -153,14 +156,14 @@ export const schema = {
     // occluders out between 3 r / 4 and r, the truth's own bound; the study finds 2 closer to the
     // truth for GTAO (its march finds fewer occluders than the truth's rays, and a wider range
     // makes up part of it) and no worse for Alchemy.
-    doc: 'Halo suppression: an occluder farther than R r from the shaded point counts nothing, its weight falling linearly from 1 at 3/4 R r (all three techniques; Crytek keeps its own depth-range check beside it). 0 = no limit, the estimators as their papers and the thesis wrote them.',
+    doc: 'Halo suppression: an occluder farther than R r from the shaded point counts nothing, its weight falling linearly from 1 at 3/4 R r (every technique; Crytek keeps its own depth-range check beside it). 0 = no limit, the estimators as their papers and the thesis wrote them.',
   },
   slices: {
-    kind: 'number', group: 'ao', techniques: ['gtao'], value: 2, min: 1, max: 16, step: 1, integer: true, compileTime: true,
-    label: 'GTAO slices',
+    kind: 'number', group: 'ao', techniques: SLICE_TECHNIQUES, value: 2, min: 1, max: 16, step: 1, integer: true, compileTime: true,
+    label: 'slices',
     // Two slices of N / 4 steps each side: the per-pixel rotation and the 4 x 4 blur make them
     // eight directions per tile, and longer marches find the broad occluders of rooms.
-    doc: 'GTAO only: screen-space directions per pixel; each marches N / (2 slices) steps each way (at least 1, at most 16), so N stays the number of depth reads up to 32 per slice.',
+    doc: 'GTAO and bitmask: screen-space directions per pixel; each marches N / (2 slices) steps each way (at least 1, at most 16), so N stays the number of depth reads up to 32 per slice.',
   },
   thinOccluder: {
     kind: 'number', group: 'ao', techniques: ['gtao'], value: 0, min: 0, max: 0.95, step: 0.05,
@@ -168,6 +171,13 @@ export const schema = {
     // Off: depth buffers show only front faces, and most of what a room or a building holds is
     // thicker than its radius.
     doc: "GTAO only: Jimenez et al.'s thickness heuristic, how far a horizon falls back towards a lower sample behind it; 0 treats every occluder as solid, higher values let light pass behind thin ones.",
+  },
+  thickness: {
+    kind: 'number', group: 'ao', techniques: ['bitmask'], value: 1, min: 0, minExclusive: true, max: 16, step: 0.05, symbol: 't',
+    label: 'bitmask thickness t',
+    // Relative to r, as the other lengths: one setting then fits a scene at any scale. The study
+    // sweeps it (docs/study.md).
+    doc: 'Bitmask only: how far behind its visible face each sample occludes, in units of r; light passes behind anything thinner. Large values approach GTAO\'s solid height field.',
   },
   gtaoPower: {
     kind: 'number', group: 'ao', techniques: ['gtao'], value: 1, min: 0.5, max: 4, step: 0.05,

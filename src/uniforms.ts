@@ -98,15 +98,15 @@ export function crytekUniforms(params: Params, fade?: [number, number]): CrytekU
 }
 
 /**
- * Most steps per side of a GTAO slice: the march is unrolled, and SwiftShader fails to build the
+ * Most steps per side of a slice (GTAO, bitmask): the march is unrolled, and SwiftShader fails to build the
  * program well before 32 steps (2 x 32 inlined reads per slice); past a radius of a few dozen
  * pixels more slices buy more than longer marches anyway.
  */
-export const GTAO_MAX_STEPS = 16;
+export const SLICE_MAX_STEPS = 16;
 
-/** GTAO's slices and steps per side for N depth reads: N / (2 slices) steps, at least 1 and at most GTAO_MAX_STEPS. */
-export function gtaoLayout(params: Params): { slices: number; steps: number } {
-  return { slices: params.slices, steps: Math.min(GTAO_MAX_STEPS, Math.max(1, Math.round(params.samples / (2 * params.slices)))) };
+/** The slice estimators' slices and steps per side for N depth reads: N / (2 slices) steps, at least 1 and at most SLICE_MAX_STEPS. */
+export function sliceLayout(params: Params): { slices: number; steps: number } {
+  return { slices: params.slices, steps: Math.min(SLICE_MAX_STEPS, Math.max(1, Math.round(params.samples / (2 * params.slices)))) };
 }
 
 /**
@@ -143,9 +143,24 @@ export interface GtaoUniforms {
   uJitter: [number, number];
 }
 
-/** The GTAO pass's uniforms for these settings (its slices and steps are #defines: gtaoLayout; `fade` and `jitter` receive their vectors, as for alchemyUniforms). */
+/** The GTAO pass's uniforms for these settings (its slices and steps are #defines: sliceLayout; `fade` and `jitter` receive their vectors, as for alchemyUniforms). */
 export function gtaoUniforms(params: Params, fade?: [number, number], frameIndex = 0, jitter?: [number, number]): GtaoUniforms {
   return { uRadius: params.radius, uRangeFade: rangeFade(params, fade), uThinOccluder: params.thinOccluder, uPower: params.gtaoPower, uJitter: temporalJitter(frameIndex, jitter) };
+}
+
+/** Scalar uniforms of the visibility-bitmask pass. */
+export interface BitmaskUniforms {
+  uRadius: number;
+  uRangeFade: [number, number];
+  /** The thickness t in scene units (the setting is relative to r). */
+  uThickness: number;
+  /** The frame's shift of the slice, step and sector strata (temporalJitter). */
+  uJitter: [number, number];
+}
+
+/** The bitmask pass's uniforms (its slices and steps are #defines: sliceLayout; `fade` and `jitter` receive their vectors). */
+export function bitmaskUniforms(params: Params, fade?: [number, number], frameIndex = 0, jitter?: [number, number]): BitmaskUniforms {
+  return { uRadius: params.radius, uRangeFade: rangeFade(params, fade), uThickness: params.thickness * params.radius, uJitter: temporalJitter(frameIndex, jitter) };
 }
 
 /**

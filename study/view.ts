@@ -6,7 +6,7 @@
 import { writeFileSync } from 'node:fs';
 import { join } from 'node:path';
 import { PNG } from 'pngjs';
-import { defaultParams, type Params } from '../src/params.js';
+import { defaultParams, SLICE_TECHNIQUES, type Params } from '../src/params.js';
 import { boundingSphere, type MeshData } from '../src/scene/mesh.js';
 import { openDemo, type DemoPage } from '../harness/demo-page.js';
 import { launchBrowser, startDemoServer, withoutKnownSceneNoise } from '../harness/browser.js';
@@ -142,9 +142,10 @@ export async function scoreConfigurations(view: View, configs: readonly Configur
       step(`${view.prefix} ${config.label}`);
       continue;
     }
-    // GTAO's reference is 8 slices of 16 steps a side, 256 reads: its march is capped at 16 steps
-    // (src/uniforms.ts), and SwiftShader fails to build the program with 16 slices of them.
-    const referencePatch = { ...patch, filter: 'none', resolution: 'full', ...(settingsOf(patch).technique === 'gtao' ? { samples: 256, slices: 8 } : { samples: 576 }) } as const;
+    // The slice estimators' reference is 8 slices of 16 steps a side, 256 reads: the march is
+    // capped at 16 steps (src/uniforms.ts), and SwiftShader fails to build the program with 16
+    // slices of them.
+    const referencePatch = { ...patch, filter: 'none', resolution: 'full', ...((SLICE_TECHNIQUES as readonly string[]).includes(settingsOf(patch).technique ?? '') ? { samples: 256, slices: 8 } : { samples: 576 }) } as const;
     const referenceKey = imageKey(referencePatch);
     if (!sampledReferences.has(referenceKey)) sampledReferences.set(referenceKey, mask(await obscurance(referencePatch)));
     const result = config.off ? new Float32Array(width * height).fill(1) : await obscurance(patch);

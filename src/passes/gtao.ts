@@ -1,6 +1,6 @@
 /** GTAO pass: horizon-based cosine-weighted visibility (Jimenez et al. 2016; shaders/gtao.frag.glsl). */
 import type { FullscreenTriangle } from '../gl/fullscreen.js';
-import { gtaoLayout, gtaoUniforms, projectionConstants, createProjectionConstants } from '../uniforms.js';
+import { sliceLayout, gtaoUniforms, projectionConstants, createProjectionConstants } from '../uniforms.js';
 import { createFullscreenPass } from './fullscreen-pass.js';
 import type { AOPassInputs, Pass } from './types.js';
 import { NOISE_SIZE } from '../sampling/noise.js';
@@ -20,7 +20,7 @@ export function createGtaoPass(gl: WebGL2RenderingContext, triangle: FullscreenT
     fragment,
     // Only the layout is compiled in: N and the kernel settings rebuild nothing unless the steps change.
     defines: (_inputs, { params }) => {
-      const { slices, steps } = gtaoLayout(params);
+      const { slices, steps } = sliceLayout(params);
       return { SLICE_COUNT: slices, STEP_COUNT: steps, NOISE_SIZE };
     },
     uniforms: ({ depth, normal }, { params, camera, frameIndex = 0 }) => ({ ...gtaoUniforms(params, fade, frameIndex, jitter), ...projectionConstants(camera.projection, projection), uDepth: depth, uNormal: normal }),

@@ -4,7 +4,7 @@
  * N8AO's is, that refuses a bad value when it is set, so the frame keeps its last good setting.
  */
 import { ShaderChunk } from 'three';
-import { AO_SETTING_NAMES, PIPELINE_ONLY_NAMES, PRESETS, schema, validateParam, type AOSettingName, type ParamName, type Params, type PresetName } from 'alchemy-ao';
+import { AO_SETTING_NAMES, PIPELINE_ONLY_NAMES, PRESETS, SLICE_TECHNIQUES, schema, validateParam, type AOSettingName, type ParamName, type Params, type PresetName } from 'alchemy-ao';
 import { patchAomapChunk } from './indirect.js';
 import { DISPLAY_MODES, MODES, PASS_SETTINGS, QUALITY_MODES } from './pass-settings.js';
 
@@ -153,7 +153,7 @@ export function createConfiguration(): Configuration {
       const { samples, slices, resolution } = { samples: schema.samples.value, slices: schema.slices.value, resolution: schema.resolution.value, ...QUALITY_MODES[level] } as Pick<Params, 'samples' | 'slices' | 'resolution'>;
       proxy.samples = samples;
       proxy.resolution = resolution;
-      if (values.technique === 'gtao') proxy.slices = slices;
+      if ((SLICE_TECHNIQUES as readonly string[]).includes(values.technique)) proxy.slices = slices;
     },
   };
 }

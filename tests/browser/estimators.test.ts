@@ -1,6 +1,6 @@
 /**
  * The shaders against the formulas: the GPU's unfiltered obscurance at a few hundred pixels of
- * the room, beside the paper's Alchemy (both sample spaces), Crytek and GTAO evaluated on the CPU in double
+ * the room, beside the papers' Alchemy (both sample spaces), Crytek, GTAO and the visibility bitmask evaluated on the CPU in double
  * precision (harness/estimators.ts) from the same G-buffer, kernel and noise. They must agree to
  * 1/255; and a dropped factor, a flipped sign or an exponent off by one must not.
  */
@@ -26,6 +26,8 @@ const CASES: [string, Partial<Params>][] = [
   ['Crytek, range R = 1.5', { technique: 'crytek', range: 1.5 }],
   ['GTAO', { technique: 'gtao' }],
   ['GTAO, 3 slices, N = 24, thin occluders 0.5, no range limit', { technique: 'gtao', slices: 3, samples: 24, thinOccluder: 0.5, range: 0 }],
+  ['visibility bitmask', { technique: 'bitmask' }],
+  ['visibility bitmask, 3 slices, N = 24, thickness 0.3 r, no range limit', { technique: 'bitmask', slices: 3, samples: 24, thickness: 0.3, range: 0 }],
 ];
 
 /** Scores the GPU's raw obscurance against the evaluator with `settings` at the grid's pixels. */
@@ -81,8 +83,10 @@ describe("the AO shaders against the papers' estimators evaluated on the CPU", (
           ? [['beta with its sign flipped', { bias: -params.bias }], ['sigma halved', { intensity: params.intensity / 2 }], ['k off by one', { contrast: params.contrast + 1 }]]
           : params.technique === 'crytek'
             ? [params.range > 0 ? ['the range halved', { range: params.range / 2 }] : ['the depth bias with its sign flipped', { crytekBias: -params.crytekBias }], ['the count halved', { samples: params.samples / 2 }], ['p off by one', { crytekPower: params.crytekPower + 1 }]]
-            : [['one slice more', { slices: params.slices + 1 }], ['the radius halved', { radius: params.radius / 2 }], params.thinOccluder > 0 ? ['the thickness heuristic off', { thinOccluder: 0 }] : ['the range halved', { range: params.range / 2 }]];
-      if (params.range > 0 && params.technique !== 'gtao') mutations.push(['the range doubled', { range: params.range * 2 }]);
+            : params.technique === 'bitmask'
+              ? [['the thickness halved', { thickness: params.thickness / 2 }], ['the thickness with its sign flipped (pushed towards the eye)', { thickness: -params.thickness }], ['one slice more', { slices: params.slices + 1 }], ['the radius halved', { radius: params.radius / 2 }]]
+              : [['one slice more', { slices: params.slices + 1 }], ['the radius halved', { radius: params.radius / 2 }], params.thinOccluder > 0 ? ['the thickness heuristic off', { thinOccluder: 0 }] : ['the range halved', { range: params.range / 2 }]];
+      if (params.range > 0 && params.technique !== 'gtao' && params.technique !== 'bitmask') mutations.push(['the range doubled', { range: params.range * 2 }]);
       for (const [what, change] of mutations) {
         const wrong = compare(g, raw.data, params, { ...settings, ...change });
         expect(wrong.outside, `${what}: ${JSON.stringify(wrong)}`).toBeGreaterThan(wrong.scored / 10);

@@ -1,7 +1,7 @@
 import { mat4, vec3 } from 'gl-matrix';
 import { describe, expect, it } from 'vitest';
 import { defaultParams, withParams } from '../../src/params.js';
-import { alchemyUniforms, bilateral2dUniforms, debugViewIndex, crytekUniforms, GTAO_MAX_STEPS, gtaoLayout, lightDirectionWorld, projectionConstants, rangeFade, separableBlurUniforms, shadingUniforms } from '../../src/uniforms.js';
+import { alchemyUniforms, bilateral2dUniforms, debugViewIndex, crytekUniforms, SLICE_MAX_STEPS, sliceLayout, lightDirectionWorld, projectionConstants, rangeFade, separableBlurUniforms, shadingUniforms } from '../../src/uniforms.js';
 import { gaussianWeights, pairedTaps } from '../../src/sampling/gaussian.js';
 import { orbitCamera, orbitEye } from '../../src/scene/camera.js';
 
@@ -146,11 +146,11 @@ describe('the range weight and the GTAO layout', () => {
     expect(rangeFade(withParams(params, { range: 0 }))).toEqual([1, 0]);
   });
 
-  it('splits N into slices x steps each way, at least one step and at most GTAO_MAX_STEPS', () => {
-    const layout = (samples: number, slices: number) => gtaoLayout(withParams(defaultParams(), { samples, slices }));
+  it('splits N into slices x steps each way, at least one step and at most SLICE_MAX_STEPS', () => {
+    const layout = (samples: number, slices: number) => sliceLayout(withParams(defaultParams(), { samples, slices }));
     expect(layout(16, 2)).toEqual({ slices: 2, steps: 4 });
     expect(layout(16, 4)).toEqual({ slices: 4, steps: 2 });
     expect(layout(4, 16)).toEqual({ slices: 16, steps: 1 });
-    expect(layout(576, 2)).toEqual({ slices: 2, steps: GTAO_MAX_STEPS });
+    expect(layout(576, 2)).toEqual({ slices: 2, steps: SLICE_MAX_STEPS });
   });
 });

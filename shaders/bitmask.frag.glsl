@@ -1,0 +1,141 @@
+#version 300 es
+#define SHADER_NAME bitmask
+// Visibility-bitmask ambient occlusion (Therrien, Levesque, Gilet, "Screen Space Indirect
+// Lighting with Visibility Bitmask", 2023, arXiv 2301.11376), estimating the same cosine-weighted
+// visibility as GTAO and the study's ray tracer,
+//
+//   A(P) = 1/pi * integral over the hemisphere around n of V(P, w) (n . w) dw,
+//
+// over the same slices (chunks/slice.glsl: half-planes through the view vector V at azimuths
+// phi, the normal projected into each at signed angle gamma). Where GTAO keeps one horizon per
+// side (the highest sample, so everything below it counts as occluded: every occluder is
+// infinitely thick), each slice here keeps a mask of SECTORS sectors of the hemisphere
+// alpha = theta - gamma in [-pi/2, pi/2] (alpha from n_p; -pi/2 and pi/2 the tangent plane on
+// either side). A sample Q marks the sectors between its front face and its front face pushed
+// back along its view ray by the thickness t (uThickness, scene units): the angles, from n_p, of
+// Q and of Q + t ray_Q, each from its elevation E above P's tangent plane within the slice,
+// sin E = (v . n) / (|v| |n_p|) as in GTAO (so a neighbour on P's own plane marks nothing).
+// Light passes behind an object thinner than t, and each sample adds its own sectors: occlusion
+// is a union of what the samples saw, not a maximum, so samples jittered across frames
+// accumulate towards what dense steps would find.
+//
+// Each sector k, theta in [theta_k, theta_k+1] with theta_k = gamma - pi/2 + k pi / SECTORS,
+// weighs its exact cosine-weighted share of the slice, w_k = A(theta_k+1) - A(theta_k), where
+// A(theta) = sign(theta) a(theta) is the integral from V with the |sin theta| Jacobian (a(h) of
+// chunks/slice.glsl), so the visible sectors sum to the same quantity GTAO integrates and an
+// empty mask to exactly the open plane's value:
+//
+//   A(P) ~= (1 / S) * sum over the S slices of |n_p| * (sum over the unmarked sectors k of w_k).
+//
+// A sample's interval [x0, x1] (in sectors) marks sectors floor(x0 + o) to floor(x1 + o) - 1, o
+// the pixel's third stratum (jittered per frame): rounding both ends at a random offset marks, on
+// average, exactly the interval's length, where rounding outwards would always err towards
+// occlusion. Bounded like the truth (its rays stop at r): a sample at distance d is weighted by
+// the range weight g(d) on both elevations (XeGTAO's falloff, as GTAO), so a far sample's
+// interval shrinks onto the tangent plane and marks nothing at g = 0. Steps, slices and strata
+// are GTAO's (gtao.frag.glsl).
+//
+// In:  uDepth, uNormal (G-buffer). Out: r = visibility, 1 = unoccluded, g = view z (as
+// alchemy.frag.glsl). Background = (1, 0).
+// Defines: SLICE_COUNT, STEP_COUNT, NOISE_SIZE.
+precision highp float;
+precision highp int;
+
+#include <gbuffer>
+#include <slice>
+
+uniform float uRadius;       // r, scene units
+uniform vec2 uRangeFade;     // (a, b) of the range weight g(d) = clamp(a - b d, 0, 1)
+uniform float uThickness;    // t, scene units: how far behind its front face a sample occludes
+uniform vec2 uJitter;        // the frame's shift of the strata (0 for a still image)
+
+out vec2 oObscurance;
+
+const int SECTORS = 32;
+
+// Sectors [first, last) as bits (first, last in 0..SECTORS).
+uint bitmask_range(int first, int last) {
+  uint below = last >= SECTORS ? 0xffffffffu : (1u << uint(last)) - 1u;
+  uint under = first >= SECTORS ? 0xffffffffu : (1u << uint(first)) - 1u;
+  return first >= last ? 0u : below & ~under;
+}
+
+// The elevation angle E of view-space point X above P's tangent plane, within the slice of
+// |n_p| = npLength, weighted by the range weight g (sin E scaled by g), in [0, pi/2].
+float bitmask_elevation(vec3 X, vec3 P, vec3 n, float g, float invLength) {
+  vec3 v = X - P;
+  float sinE = g * max(0.0, dot(v, n)) / max(length(v), 1e-12);
+  return asin(min(sinE * invLength, 1.0));
+}
+
+// The sectors sample at texture coordinate st marks, on the side `side` (+1: towards T, alpha
+// from n_p towards the tangent at +pi/2; -1: the other), with sector offset o.
+uint bitmask_sample(vec2 st, vec2 size, vec3 P, vec3 n, float invLength, float side, float o) {
+  vec2 q = projection_texelCentre(st, size);
+  float zq = gbuffer_depthAt(q);
+  if (!projection_onScreen(st) || depth_isBackground(zq)) return 0u;
+  vec3 Q = projection_viewPosition(q, zq);
+  float g = clamp(uRangeFade.x - uRangeFade.y * length(Q - P), 0.0, 1.0);
+  // Back along the view ray: away from the eye at the origin, or along -z for an orthographic camera.
+  vec3 ray = uToTexture[1].z != 0.0 ? normalize(Q) : vec3(0.0, 0.0, -1.0);
+  float front = bitmask_elevation(Q, P, n, g, invLength);
+  float back = bitmask_elevation(Q + uThickness * ray, P, n, g, invLength);
+  // Elevation E on side +1 is alpha = pi/2 - E; on side -1, alpha = E - pi/2. In sectors from alpha = -pi/2:
+  float scale = float(SECTORS) / PI;
+  float a = side > 0.0 ? (PI - min(front, back)) * scale : max(front, back) * scale;
+  float b = side > 0.0 ? (PI - max(front, back)) * scale : min(front, back) * scale;
+  float x0 = min(a, b);
+  float x1 = max(a, b);
+  return bitmask_range(int(floor(x0 + o)), int(floor(x1 + o)));
+}
+
+// The cosine-weighted visibility of the slice's unmarked sectors: sum of w_k over them.
+float bitmask_visible(uint mask, Slice s) {
+  float visible = 0.0;
+  float width = PI / float(SECTORS);
+  float theta = s.gamma - HALF_PI;
+  float previous = sign(theta) * slice_arc(theta, s);
+  for (int k = 0; k < SECTORS; k++) {
+    float next = theta + width;
+    float at = sign(next) * slice_arc(next, s);
+    if ((mask & (1u << uint(k))) == 0u) visible += at - previous;
+    previous = at;
+    theta = next;
+  }
+  return visible;
+}
+
+void main() {
+  vec2 size, uv;
+  float z;
+  if (!gbuffer_pixel(size, uv, z)) {
+    oObscurance = vec2(1.0, 0.0);
+    return;
+  }
+  vec3 P = projection_viewPosition(uv, z);
+  vec3 n = gbuffer_normalAt(uv);
+  vec3 V = uToTexture[1].z != 0.0 ? normalize(-P) : vec3(0.0, 0.0, 1.0);
+  float w = uToTexture[1].z * z + uToTexture[1].w;
+  float radiusPixels = uRadius * uToTexture[0].x / w * size.x;
+  vec3 e1 = normalize(cross(vec3(0.0, 1.0, 0.0), V));
+  vec3 e2 = cross(V, e1);
+  vec3 strata = slice_strata(uJitter);
+
+  float visibility = 0.0;
+  for (int i = 0; i < SLICE_COUNT; i++) {
+    float phi = PI * (float(i) + strata.x) / float(SLICE_COUNT);
+    Slice slice = slice_at(phi, e1, e2, P, n, V, w, size);
+    float invLength = 1.0 / max(slice.npLength, 1e-12);
+    uint mask = 0u;
+    for (int j = 0; j < STEP_COUNT; j++) {
+      float t = (float(j) + strata.y) / float(STEP_COUNT);
+      vec2 offset = slice.d * max(t * t * radiusPixels, 1.0) / size;
+      mask |= bitmask_sample(uv + offset, size, P, n, invLength, 1.0, strata.z);
+      mask |= bitmask_sample(uv - offset, size, P, n, invLength, -1.0, strata.z);
+    }
+    visibility += slice.npLength * bitmask_visible(mask, slice);
+  }
+  // Not clamped at 1, for GTAO's reason (gtao.frag.glsl): the filter's average of the slices'
+  // quadrature is what converges.
+  oObscurance = vec2(max(visibility / float(SLICE_COUNT), 0.0), z);
+}
