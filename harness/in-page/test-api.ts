@@ -5,7 +5,7 @@
  * reaches into nothing else.
  */
 import { assertNoGlError, describeContext, createAOOnly, createGBufferPass, TARGETS, createGpuScene, createPipeline, createRandom, FILTERS, paramNames, schema, TECHNIQUES, withParams, type ParamSpec, type Params, type TargetName } from 'alchemy-ao';
-import { buildCrease, CREASE, buildRoom, cameraPath, settingsJson, settingsSnippet, type CameraPath, type OrbitState, type SnippetTarget, stateToQuery } from 'alchemy-ao/scene';
+import { buildCrease, CREASE, buildPole, POLE, buildRoom, cameraPath, settingsJson, settingsSnippet, type CameraPath, type OrbitState, type SnippetTarget, stateToQuery } from 'alchemy-ao/scene';
 import { createResources, createTargets } from 'alchemy-ao/internals';
 import type { App } from './demo-app.js';
 import { base64ToBytes, bytesToBase64 } from './encode.js';
@@ -44,6 +44,10 @@ function stateApi(app: App) {
     loadCrease: () => {
       app.loadMesh(buildCrease(), 'crease', CREASE.orbit);
       return CREASE.probes;
+    },
+    /** A thin pole `gap` in front of a wall (buildPole), framed head-on. */
+    loadPole: (gap: number, width: number) => {
+      app.loadMesh(buildPole(gap, width), 'pole', POLE.orbit);
     },
     /** The built-in room with every length multiplied by `scale`, framed by the room's own orbit scaled alike. */
     loadScaledRoom: (scale: number, orbit: App['orbit']) => {

@@ -108,6 +108,26 @@ export const CREASE: BuiltinScene = {
 };
 
 /**
+ * A wall with a thin pole standing in front of it: the wall is the plane z = 0 facing +z, the
+ * pole a square column `width` wide whose back face lies `gap` in front of the wall. Farther from
+ * the wall than r, the pole occludes none of it for the ray-traced truth (whose rays stop at r),
+ * yet on screen it stands beside wall pixels: what a screen-space estimator darkens there is halo.
+ */
+export function buildPole(gap: number, width: number): MeshData {
+  const b = new MeshBuilder('pole');
+  const grey = b.material(material('pole', [0.8, 0.8, 0.8], 0.05, 16));
+  b.quad(grey, [-10, -10, 0], [20, 0, 0], [0, 20, 0], 0.5);
+  b.box(grey, [0, 0, gap + width / 2], [width / 2, 3, width / 2]);
+  return b.build();
+}
+
+/** The pole's framing: head-on, from 4 m in front of the wall. */
+export const POLE: BuiltinScene = {
+  orbit: { target: [0, 0, 0], distance: 4, azimuth: 0, elevation: 0, fovY: 40 },
+  probes: {},
+};
+
+/**
  * The room's moving object: a 1 m cube that slides along the back wall, 0.3 m from it, for
  * temporal accumulation to follow (its motion vectors) and for the study to score against a
  * ray-traced truth per frame (a trail left behind shows up there as error). Built at the origin;

@@ -9,7 +9,7 @@ export { parseObj, prepareObj, parseMtl, ModelError, type ObjInput } from './obj
 export { loadObj, referenceAllowed, defaultParseTimeout, type LoadedModel, type LoadProgress, type LoadOptions, type ReferencePolicy } from './load.js';
 export { parsePly } from './ply.js';
 export { filesFetch, pickObj, FILES_ORIGIN } from './files.js';
-export { buildRoom, buildPlane, buildCrease, buildMover, moverModel, MOVER_PERIOD, ROOM, ROOM_FILES, PLANE, CREASE, type BuiltinScene } from './builtin.js';
+export { buildRoom, buildPlane, buildCrease, buildPole, buildMover, moverModel, MOVER_PERIOD, ROOM, ROOM_FILES, PLANE, CREASE, POLE, type BuiltinScene } from './builtin.js';
 export { orbitCamera, orbitRotate, orbitZoom, orbitEye, orbitAround, cameraPath, CAMERA_PATHS, CAMERA_PATH_FRAMES, type CameraPath, type OrbitState } from './camera.js';
 export { stateToQuery, stateFromQuery, parseCamera, formatCamera } from '../url-state.js';
 export { aoPatch, settingsSnippet, settingsJson, type SnippetTarget } from '../take-home.js';

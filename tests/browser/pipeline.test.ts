@@ -301,3 +301,68 @@ describe('GTAO', () => {
     expect(along[along.length - 1]! - along[0]!).toBeGreaterThan(0.3);
   });
 });
+
+describe('the visibility bitmask', () => {
+  it('leaves an open plane at 1: the filtered visibility within 0.02 on 99.9% of pixels, its mean within 0.005', async () => {
+    const demo = await session.open({ scene: 'plane', technique: 'bitmask' });
+    const depth = await demo.target('depth');
+    const ao = foreground(await demo.target('ao'), depth);
+    const raw = foreground(await demo.target('aoRaw'), depth);
+    expect(ao.length).toBeGreaterThan(20000);
+    const off = ao.filter((v) => Math.abs(v - 1) > 0.02).length;
+    expect(off, `${off} of ${ao.length} pixels more than 0.02 from 1`).toBeLessThanOrEqual(ao.length / 1000);
+    expect(Math.abs(mean(raw) - 1), `raw mean ${mean(raw).toFixed(4)}`).toBeLessThan(0.005);
+  });
+
+  it('gives 1/2 in a 90-degree crease (the analytic value of a wedge) and 1 a radius away', async () => {
+    // As GTAO's test: N = 64 in 4 slices; the wall is solid, and a thickness of 4 r holds it so.
+    const demo = await session.open({ technique: 'bitmask', samples: 64, slices: 4, thickness: 4 });
+    const probes = await demo.call<Record<string, [number, number, number]>>('loadCrease');
+    for (const range of [0, 1.4]) {
+      await demo.call('setParams', { radius: 0.5, range });
+      const raw = await demo.target('aoRaw');
+      const ao = await demo.target('ao');
+      const along: number[] = [];
+      for (let i = 0; i < 40; i++) {
+        const [x, y] = await demo.call<[number, number]>('project', [-1 + i / 20, 0, 0.005]);
+        along.push(sample(raw, x, y));
+      }
+      expect(Math.abs(mean(along) - 0.5), `R = ${range}: at the crease ${mean(along).toFixed(3)}`).toBeLessThan(0.04);
+      const away = await demo.call<[number, number]>('project', probes.away);
+      expect(sample(ao, away[0], away[1]), `R = ${range}: 3 m out`).toBeGreaterThan(0.98);
+    }
+  });
+
+  it('lets light pass behind a thin pole: the wall beside it stays within 0.02 of its ray-traced value (1), where GTAO darkens a halo', async () => {
+    // r = 0.5; the pole, 4 cm wide, stands 0.6 (1.2 r) in front of the wall: no ray of length r
+    // from the wall reaches it, so the truth is 1 on the whole wall. The range (R = 2) gives it
+    // full weight in both estimators; the bitmask's thickness is the pole's own (0.08 r).
+    const demo = await session.open({ radius: 0.5 });
+    await demo.call('loadPole', 0.6, 0.04);
+    /** The mean obscurance of the wall pixels within 24 pixels of the pole in their row, over the middle half of the rows. */
+    const besideThePole = async (patch: Record<string, unknown>) => {
+      await demo.call('setParams', patch);
+      const depth = await demo.target('depth');
+      const ao = await demo.target('ao');
+      const { width, height } = depth;
+      const values: number[] = [];
+      for (let y = Math.floor(height / 4); y < Math.floor((3 * height) / 4); y++) {
+        const z = (x: number) => depth.data[(y * width + x) * 4]!;
+        const pole: number[] = [];
+        for (let x = 0; x < width; x++) if (z(x) > -3.8 && z(x) < 0) pole.push(x);
+        if (!pole.length) continue;
+        for (let x = 0; x < width; x++) {
+          const near = Math.min(...pole.map((p) => Math.abs(p - x)));
+          if (z(x) < -3.9 && near <= 24) values.push(ao.data[(y * width + x) * 4]!);
+        }
+      }
+      return values;
+    };
+    const bitmask = await besideThePole({ technique: 'bitmask', thickness: 0.08 });
+    const gtao = await besideThePole({ technique: 'gtao' });
+    expect(bitmask.length, 'wall pixels beside the pole').toBeGreaterThan(1000);
+    expect(1 - mean(bitmask), `bitmask: mean ${mean(bitmask).toFixed(3)}`).toBeLessThanOrEqual(0.02);
+    // The same scene is a fair test: GTAO's height field makes the pole a wall.
+    expect(1 - mean(gtao), `gtao: mean ${mean(gtao).toFixed(3)}`).toBeGreaterThan(0.05);
+  });
+});
