@@ -3,7 +3,7 @@
  * alchemy-ao render: renders an OBJ or PLY headless with any setting of the schema, and compares the
  * result with a reference image, for screenshot regression in a user's CI.
  *
- *   alchemy-ao render scene.obj|scene.ply --out ao.png [--width 512] [--height 512]
+ *   alchemy-ao render scene.obj|scene.ply|scene.gltf|scene.glb --out ao.png [--width 512] [--height 512]
  *       [--camera tx,ty,tz,distance,azimuth,elevation,fov] [--<setting> <value> ...]
  *       [--compare ref.png [--tolerance 0.01] [--diff diff.png]] [--chrome PATH]
  *
@@ -19,7 +19,7 @@ import { fileURLToPath } from 'node:url';
 import { chromeFlags, findChrome } from '../harness/chrome.js';
 import { paramNames } from '../src/params.js';
 
-const USAGE = `usage: alchemy-ao render <scene.obj|scene.ply> --out <file.png> [--width N] [--height N]
+const USAGE = `usage: alchemy-ao render <scene.obj|scene.ply|scene.gltf|scene.glb> --out <file.png> [--width N] [--height N]
          [--camera tx,ty,tz,distance,azimuth,elevation,fov] [--<setting> <value> ...]
          [--compare <ref.png> [--tolerance T] [--diff <diff.png>]] [--chrome <path>]
 Settings are the parameter schema's names (README "Parameters"), e.g. --technique crytek
@@ -88,7 +88,7 @@ export function parseArgs(argv: readonly string[]): RenderArgs {
   };
 }
 
-const TYPES: Record<string, string> = { '.html': 'text/html', '.js': 'text/javascript', '.png': 'image/png', '.jpg': 'image/jpeg', '.obj': 'text/plain', '.mtl': 'text/plain', '.ply': 'application/octet-stream' };
+const TYPES: Record<string, string> = { '.html': 'text/html', '.js': 'text/javascript', '.png': 'image/png', '.jpg': 'image/jpeg', '.obj': 'text/plain', '.mtl': 'text/plain', '.ply': 'application/octet-stream', '.gltf': 'model/gltf+json', '.glb': 'model/gltf-binary', '.bin': 'application/octet-stream' };
 
 /** `path` inside `root` (both real paths), or the same. */
 const inside = (root: string, path: string) => {
@@ -144,6 +144,7 @@ function serve(pageDir: string, modelDir: string, reference?: string): Promise<{
  * other.
  */
 export function checkReferences(model: string): void {
+  if (/\.gltf$/i.test(model)) return checkGltfReferences(model);
   if (!/\.obj$/i.test(model)) return;
   const root = realpathSync(dirname(model));
   const check = (text: string, file: string, directive: RegExp, onFile?: (path: string) => void) => {
@@ -166,6 +167,32 @@ export function checkReferences(model: string): void {
     });
   };
   check(readFileSync(model, 'utf8'), model.split(sep).pop()!, /^[ \t]*mtllib[ \t]+([^\r]+)/, (mtl) => check(readFileSync(mtl, 'utf8'), mtl.split(sep).pop()!, /^[ \t]*map_Kd[ \t]+([^\r]+)/));
+}
+
+/** A .gltf's buffers and images, checked as an OBJ's references are (a GLB carries its own; the page reads what it names). */
+function checkGltfReferences(model: string): void {
+  const root = realpathSync(dirname(model));
+  const file = model.split(sep).pop()!;
+  let json: { buffers?: { uri?: unknown }[]; images?: { uri?: unknown }[] };
+  try {
+    json = JSON.parse(readFileSync(model, 'utf8')) as typeof json;
+  } catch (error) {
+    throw new UsageError(`${file}: is not glTF JSON (${(error as Error).message})`);
+  }
+  for (const [kind, list] of [['buffer', json.buffers], ['image', json.images]] as const) {
+    (Array.isArray(list) ? list : []).forEach((entry, i) => {
+      const uri = entry?.uri;
+      if (typeof uri !== 'string' || /^[a-z][a-z0-9+.-]*:|^\/\//i.test(uri)) return;
+      let real: string;
+      try {
+        real = realpathSync(resolve(root, decodeURIComponent(uri)));
+      } catch {
+        return;
+      }
+      if (!inside(root, real)) throw new UsageError(`${file}: ${kind} ${i} '${uri}' is ${real}, outside the model's folder ${root}; refused`);
+      if (statSync(real).isDirectory()) throw new UsageError(`${file}: ${kind} ${i} '${uri}' is a folder, not a file`);
+    });
+  }
 }
 
 interface PageResult {

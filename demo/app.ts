@@ -9,7 +9,7 @@
  */
 import { mat4, vec4 } from 'gl-matrix';
 import { assertNoGlError, boundingSphere, createGpuScene, createGpuTimer, createPipeline, defaultParams, ShaderError, withParams, type Camera, type GpuScene, type GpuTimer, type MeshData, type Params, type Pipeline } from 'alchemy-ao';
-import { buildMover, buildPlane, filesFetch, FILES_ORIGIN, loadObj, moverModel, orbitAround, orbitCamera, pickObj, PLANE, ROOM, ROOM_FILES, type BuiltinScene, type LoadProgress, type OrbitState } from 'alchemy-ao/scene';
+import { buildMover, buildPlane, filesFetch, FILES_ORIGIN, loadModel as loadModelFile, moverModel, orbitAround, orbitCamera, pickModel, PLANE, ROOM, ROOM_FILES, type BuiltinScene, type LoadProgress, type OrbitState } from 'alchemy-ao/scene';
 import type { DemoScene } from './settings.js';
 import type { App as DemoApp } from '../harness/in-page/demo-app.js';
 
@@ -56,7 +56,7 @@ function createSceneSlot(gl: WebGL2RenderingContext, events: AppEvents) {
     pending?.abort(new Error('another model was asked for'));
     const controller = (pending = new AbortController());
     try {
-      const { mesh, images } = await loadObj(url, { signal: controller.signal, ...(events.progress ? { onProgress: events.progress } : {}), ...(fetchFn ? { fetch: fetchFn } : {}) });
+      const { mesh, images } = await loadModelFile(url, { signal: controller.signal, ...(events.progress ? { onProgress: events.progress } : {}), ...(fetchFn ? { fetch: fetchFn } : {}) });
       if (controller.signal.aborted) return false;
       adopt({ label: mesh.name, mesh, images, boundingRadius: boundingSphere(mesh.bounds).radius, orbit: builtin?.orbit ?? orbitAround(mesh.bounds), probes: builtin?.probes ?? {}, room: builtin === ROOM });
       return true;
@@ -122,7 +122,7 @@ function createLoaders(scene: ReturnType<typeof createSceneSlot>, events: AppEve
     async files(files: readonly File[]) {
       let obj: File;
       try {
-        obj = pickObj(files);
+        obj = pickModel(files);
       } catch (error) {
         events.message('error', (error as Error).message);
         return undefined;

@@ -91,7 +91,7 @@ function attachFiles(app: App): () => void {
   const input = document.createElement('input');
   input.type = 'file';
   input.multiple = true;
-  input.accept = '.obj,.ply,.mtl,image/*';
+  input.accept = '.obj,.ply,.mtl,.gltf,.glb,.bin,image/*';
   input.addEventListener('change', () => void load([...(input.files ?? [])]));
   return () => input.click();
 }

@@ -14,10 +14,29 @@ import { repoRoot } from '../harness/paths.js';
 /**
  * Minified + gzip bytes allowed for each part of dist/: the core (dist/index.js and the chunks it
  * shares with the other entries: three estimators and their shaders, temporal accumulation, the
- * schema), the scene entry (OBJ, MTL and PLY loading, the built-in scenes, orbit cameras), its
- * parse worker (webgl-obj-loader and both parsers), and the three.js entries together.
+ * schema), the scene entry (OBJ, MTL, PLY and glTF loading, the built-in scenes, orbit cameras)
+ * beyond the core, its OBJ/PLY parse worker (webgl-obj-loader and both parsers), its glTF worker
+ * (glTF-Transform with the meshopt decoder: fetched only by a page that loads a glTF), and the
+ * three.js entries together. Each counts what its entry loads (staticClosure), not every file.
  */
-export const BUDGET = { index: 32 * 1024, scene: 14 * 1024, worker: 26 * 1024, three: 10 * 1024 } as const;
+export const BUDGET = { index: 32 * 1024, scene: 14 * 1024, worker: 26 * 1024, gltfWorker: 80 * 1024, three: 10 * 1024 } as const;
+
+/**
+ * The files an entry of dist/ loads before it runs: itself and the chunks it imports statically,
+ * transitively (a dynamic import() is loaded only when called: the scene entry's main-thread
+ * parsers, for a page without workers).
+ */
+export function staticClosure(dist: string, entries: readonly string[]): Set<string> {
+  const out = new Set<string>();
+  const visit = (file: string) => {
+    if (out.has(file)) return;
+    out.add(file);
+    const source = readFileSync(join(dist, file), 'utf8');
+    for (const m of source.matchAll(/(?:from|import)\s*"\.\/([\w.-]+\.js)"/g)) visit(m[1]!);
+  };
+  entries.forEach(visit);
+  return out;
+}
 
 /**
  * What an app's own bundle grows by, minified and gzipped by its bundler (Vite), in a fresh project

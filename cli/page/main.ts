@@ -6,7 +6,7 @@
 import { canvasToPngBase64 } from '../../harness/in-page/encode.js';
 import { rmse } from '../../harness/metrics.js';
 import { boundingSphere, createGpuScene, createPipeline, defaultParams, withParams } from 'alchemy-ao';
-import { loadObj, orbitAround, orbitCamera, stateFromQuery } from 'alchemy-ao/scene';
+import { loadModel, orbitAround, orbitCamera, stateFromQuery } from 'alchemy-ao/scene';
 
 const query = new URLSearchParams(location.search);
 const canvas = document.getElementById('canvas') as HTMLCanvasElement;
@@ -28,7 +28,7 @@ async function main() {
   canvas.height = Number(query.get('h') ?? 512);
   const gl = canvas.getContext('webgl2', { antialias: false, preserveDrawingBuffer: true });
   if (!gl) throw new Error('this Chrome has no WebGL2');
-  const { mesh, images } = await loadObj(query.get('obj') ?? '');
+  const { mesh, images } = await loadModel(query.get('obj') ?? '');
   const params = withParams(defaultParams(), patch);
   const camera = orbitCamera(orbit ?? orbitAround(mesh.bounds), canvas.width / canvas.height, boundingSphere(mesh.bounds).radius);
   const pipeline = createPipeline(gl, canvas.width, canvas.height);

@@ -63,6 +63,7 @@ function stateApi(app: App) {
 function loadingApi(app: App, canvas: HTMLCanvasElement) {
   return {
     loadUrl: (url: string) => app.loadUrl(url),
+    loadBuiltin: (name: string) => app.loadBuiltin(name),
     /** Loads `url` and counts the replies of the workers it started (the OBJ parser answers once). */
     loadUrlCountingWorkers: async (url: string) => {
       const NativeWorker = window.Worker;

@@ -1,6 +1,6 @@
 /**
- * Loading a model from files the user picked or dropped (an OBJ, its MTL and textures, several
- * at once): a fetch over those files, so loadObj reads them exactly as it reads URLs.
+ * Loading a model from files the user picked or dropped (an OBJ with its MTL and textures, a
+ * glTF with its .bin and images, several at once): a fetch over those files, so loadObj reads them exactly as it reads URLs.
  */
 
 /** The origin the picked files appear under; never fetched over the network. */
@@ -24,10 +24,13 @@ export function filesFetch(files: readonly File[]): typeof fetch {
   }) as typeof fetch;
 }
 
-/** The model (an OBJ or a PLY) among the picked files, or an error that says what was picked instead. */
-export function pickObj(files: readonly File[]): File {
-  const models = files.filter((f) => /\.(obj|ply)$/i.test(f.name));
-  if (models.length === 0) throw new Error(`no .obj or .ply among the ${files.length} picked file(s): ${files.map((f) => f.name).join(', ') || 'none'}`);
-  if (models.length > 1) throw new Error(`pick one model (.obj or .ply) at a time (got ${models.map((f) => f.name).join(', ')})`);
+/** The model (an OBJ, a PLY, a glTF or a GLB) among the picked files, or an error that says what was picked instead. */
+export function pickModel(files: readonly File[]): File {
+  const models = files.filter((f) => /\.(obj|ply|gltf|glb)$/i.test(f.name));
+  if (models.length === 0) throw new Error(`no .obj, .ply, .gltf or .glb among the ${files.length} picked file(s): ${files.map((f) => f.name).join(', ') || 'none'}`);
+  if (models.length > 1) throw new Error(`pick one model (.obj, .ply, .gltf or .glb) at a time (got ${models.map((f) => f.name).join(', ')})`);
   return models[0]!;
 }
+
+/** The name this had when it picked OBJ and PLY alone. */
+export const pickObj = pickModel;

@@ -1,12 +1,13 @@
 /**
- * Fetching a model: the OBJ, its MTL libraries and their diffuse maps. Parsing is
- * src/scene/obj.ts; this file only finds and fetches files and decodes images, so a missing MTL
- * or texture is a warning with a fallback, and a missing or broken OBJ a {@link ModelError}.
+ * Fetching a model: the OBJ, its MTL libraries and their diffuse maps; a PLY; a glTF or GLB and
+ * the buffers and images it names. Parsing is src/scene/obj.ts, ply.ts and gltf.ts, in the parse
+ * worker; this file only finds and fetches files and decodes images, so a missing MTL or texture
+ * is a warning with a fallback, and a missing or broken model a {@link ModelError}.
  */
+import type { GltfImage } from './gltf.js';
 import type { MeshData } from './mesh.js';
-import { ModelError, parseObj, type ObjInput } from './obj.js';
-import type { ParseRequest } from './parse-worker.js';
-import { parsePly } from './ply.js';
+import { ModelError, type ObjInput } from './obj.js';
+import { requestFile, type ParseRequest, type ParseResult } from './parse.js';
 
 export interface LoadedModel {
   mesh: MeshData;
@@ -45,11 +46,15 @@ export const defaultParseTimeout = (bytes: number) => 20_000 + (bytes / 1e6) * 2
 
 const aborted = (signal: AbortSignal | undefined) => new DOMException(`the load was abandoned${signal?.reason instanceof Error ? ` (${signal.reason.message})` : ''}`, 'AbortError');
 
-/** Parses a request on the calling thread: what the worker does, where there is none. */
-const parseHere = (request: ParseRequest): MeshData => ('obj' in request ? parseObj(request.obj) : parsePly(request.ply.bytes, request.ply.file));
+/** Parses a request on the calling thread: what the worker does, where there is none (loaded only then). */
+const parseHere = async (request: ParseRequest): Promise<ParseResult> => (await import('./parse.js')).parseRequest(request);
 
-const requestFile = (request: ParseRequest) => ('obj' in request ? request.obj.objFile : request.ply.file);
-const requestBytes = (request: ParseRequest) => ('obj' in request ? request.obj.obj.length + (request.obj.mtl ?? []).reduce((n, m) => n + m.text.length, 0) : request.ply.bytes.length);
+const requestBytes = (request: ParseRequest) =>
+  'obj' in request
+    ? request.obj.obj.length + (request.obj.mtl ?? []).reduce((n, m) => n + m.text.length, 0)
+    : 'ply' in request
+      ? request.ply.bytes.length
+      : (request.gltf.glb?.length ?? 0) + Object.values(request.gltf.resources).reduce((n, r) => n + r.length, 0);
 
 /**
  * Parses in a module worker, so that a large model (Sibenik is 6.7 MB of OBJ text, the full
@@ -58,17 +63,19 @@ const requestBytes = (request: ParseRequest) => ('obj' in request ? request.obj.
  * answers, when `signal` aborts, or after `timeoutMs`: the parsers are bounded by their input's
  * size, and the limit stands behind them so that no page is left with a worker spinning.
  */
-export function parseOffThread(request: ParseRequest, options: { signal?: AbortSignal; timeoutMs?: number } = {}): Promise<MeshData> {
+export function parseOffThread(request: ParseRequest, options: { signal?: AbortSignal; timeoutMs?: number } = {}): Promise<ParseResult> {
   const { signal } = options;
   if (signal?.aborted) return Promise.reject(aborted(signal));
   let worker: Worker;
   try {
-    worker = new Worker(new URL('./parse-worker.ts', import.meta.url), { type: 'module', name: 'alchemy-ao model parser' });
+    // Two workers, each its own literal so that bundlers emit both: glTF's reader is large, and a
+    // page that loads OBJ or PLY never fetches it.
+    worker = 'gltf' in request ? new Worker(new URL('./gltf-worker.ts', import.meta.url), { type: 'module', name: 'alchemy-ao glTF parser' }) : new Worker(new URL('./parse-worker.ts', import.meta.url), { type: 'module', name: 'alchemy-ao model parser' });
   } catch {
     return Promise.resolve().then(() => parseHere(request));
   }
   const timeoutMs = options.timeoutMs ?? defaultParseTimeout(requestBytes(request));
-  return new Promise<MeshData>((resolve, reject) => {
+  return new Promise<ParseResult>((resolve, reject) => {
     const finish = () => {
       worker.terminate();
       clearTimeout(timer);
@@ -83,21 +90,17 @@ export function parseOffThread(request: ParseRequest, options: { signal?: AbortS
       reject(new ModelError(requestFile(request), 0, `parsing took longer than ${(timeoutMs / 1000).toFixed(1)} s and was stopped`));
     }, timeoutMs);
     signal?.addEventListener('abort', onAbort, { once: true });
-    worker.onmessage = (event: MessageEvent<{ mesh?: MeshData; error?: { file: string; line: number; reason: string } }>) => {
+    worker.onmessage = (event: MessageEvent<{ mesh?: MeshData; images?: GltfImage[]; error?: { file: string; line: number; reason: string } }>) => {
       finish();
-      const { mesh, error } = event.data;
-      if (mesh) resolve(mesh);
+      const { mesh, images, error } = event.data;
+      if (mesh) resolve(images ? { mesh, images } : { mesh });
       else reject(new ModelError(error!.file, error!.line, error!.reason));
     };
     worker.onerror = (event) => {
       finish();
       // A worker that failed to start (a bundler that did not emit it): parse here instead.
       event.preventDefault();
-      try {
-        resolve(parseHere(request));
-      } catch (error) {
-        reject(error);
-      }
+      parseHere(request).then(resolve, reject);
     };
     worker.postMessage(request);
   });
@@ -195,18 +198,87 @@ function mapReference(map: string, mtl: readonly { text: string; file: string }[
   return { name: map, file: mtl[0]?.file ?? '?', line: 0 };
 }
 
+/** The JSON chunk of a GLB (its first chunk), read without the rest: what the loader needs to find the files it names. */
+function glbJson(bytes: Uint8Array, file: string): GltfJson {
+  const view = new DataView(bytes.buffer, bytes.byteOffset, bytes.byteLength);
+  if (bytes.length < 20 || view.getUint32(0, true) !== 0x46546c67) throw new ModelError(file, 0, 'is not a GLB (no glTF magic in its first 4 bytes)');
+  const length = view.getUint32(12, true);
+  if (view.getUint32(16, true) !== 0x4e4f534a || 20 + length > bytes.length) throw new ModelError(file, 0, 'is a GLB whose first chunk is not its JSON, or is cut short');
+  return parseJson(new TextDecoder().decode(bytes.subarray(20, 20 + length)), file);
+}
+
+/** The part of a glTF's JSON the loader reads: the URIs of its buffers and images. */
+interface GltfJson {
+  buffers?: { uri?: string }[];
+  images?: { uri?: string }[];
+}
+
+function parseJson(text: string, file: string): GltfJson {
+  try {
+    const json = JSON.parse(text) as unknown;
+    if (typeof json !== 'object' || json === null || Array.isArray(json)) throw new Error('not a JSON object');
+    return json as GltfJson;
+  } catch (error) {
+    throw new ModelError(file, 0, `is not glTF JSON (${(error as Error).message})`);
+  }
+}
+
 /**
- * Loads the OBJ (or PLY, ASCII or binary, by its extension) at `url`. MTL files are looked up
+ * A glTF or GLB: its JSON read here for the buffers and images it names, each checked against
+ * the reference policy and fetched (a missing buffer is a ModelError, a missing image a warning
+ * and the material colour), then parsed in the worker (src/scene/gltf.ts).
+ */
+async function loadGltf(model: URL, file: string, doFetch: typeof fetch, policy: ReferencePolicy, parse: (request: ParseRequest) => Promise<ParseResult>, progress: (stage: string, done: number, total: number) => void, signal?: AbortSignal): Promise<LoadedModel> {
+  const bytes = new Uint8Array(await (await fetchOk(model.href, doFetch, signal)).arrayBuffer());
+  const glb = /\.glb$/i.test(file);
+  const json = glb ? glbJson(bytes, file) : parseJson(new TextDecoder().decode(bytes), file);
+  const warnings: string[] = [];
+  const resources: Record<string, Uint8Array> = {};
+  const named = [...(json.buffers ?? []).map((b, i) => ({ uri: b.uri, what: `buffer ${i}`, required: true })), ...(json.images ?? []).map((b, i) => ({ uri: b.uri, what: `image ${i}`, required: false }))].filter((r): r is { uri: string; what: string; required: boolean } => typeof r.uri === 'string' && !r.uri.startsWith('data:'));
+  let done = 0;
+  for (const { uri, what, required } of named) {
+    progress(`fetching ${uri}`, done++, named.length);
+    let reason = 'not found';
+    for (const target of resolveReference({ name: uri, file: `${file} (${what})`, line: 0 }, model, policy, warnings)) {
+      try {
+        resources[uri] = new Uint8Array(await (await fetchOk(target.href, doFetch, signal)).arrayBuffer());
+      } catch (error) {
+        if (signal?.aborted) throw error;
+        reason = error instanceof ModelError ? error.reason.replace(/^could not be fetched \((.*)\)$/, '$1') : (error as Error).message;
+      }
+    }
+    if (resources[uri]) continue;
+    if (required) throw new ModelError(file, 0, `its ${what} '${uri}' could not be loaded (${reason})`);
+    warnings.push(`${file}: ${what} '${uri}' could not be loaded (${reason}); its materials use their colour`);
+  }
+  progress(`parsing ${file}`, 1, 2);
+  const { mesh, images = [] } = await parse({ gltf: { file, ...(glb ? { glb: bytes } : { json }), resources, warnings } });
+  const decoded = new Map<string, ImageBitmap>();
+  for (const image of images) {
+    try {
+      // glTF's texture coordinates start at the image's top row: decoded as stored, row 0 is v = 0.
+      decoded.set(image.name, await createImageBitmap(new Blob([image.bytes as Uint8Array<ArrayBuffer>], { type: image.mimeType })));
+    } catch (error) {
+      mesh.warnings.push(`${file}: texture '${image.name}' could not be decoded (${(error as Error).message}); using the material colour`);
+    }
+  }
+  progress('done', 1, 1);
+  return { mesh, images: decoded };
+}
+
+/**
+ * Loads the model at `url`, by its extension: OBJ (with its MTL files and textures), PLY (ASCII
+ * or binary), or glTF 2.0 / GLB (with the buffers and images it names). MTL files are looked up
  * by the OBJ's `mtllib` names, then by the OBJ's own name with .mtl (Sibenik's OBJ names a file
  * that does not exist); texture paths are resolved against the OBJ's URL. Every name the model
  * gives is checked against `options.references` (default: the model's own folder) before it is
  * fetched.
  */
-export async function loadObj(url: string, options: LoadOptions = {}): Promise<LoadedModel> {
+export async function loadModel(url: string, options: LoadOptions = {}): Promise<LoadedModel> {
   const doFetch = options.fetch ?? fetch.bind(globalThis);
   const { signal } = options;
   const policy = options.references ?? 'folder';
-  if (policy !== 'folder' && policy !== 'origin' && policy !== 'any') throw new RangeError(`alchemy-ao: loadObj option 'references' = '${String(policy)}' is not one of 'folder', 'origin', 'any'`);
+  if (policy !== 'folder' && policy !== 'origin' && policy !== 'any') throw new RangeError(`alchemy-ao: loadModel option 'references' = '${String(policy)}' is not one of 'folder', 'origin', 'any'`);
   const progress = (stage: string, done: number, total: number) => options.onProgress?.({ stage, done, total });
   const objFile = baseName(url);
   const absolute = new URL(url, globalThis.location?.href ?? 'http://localhost/');
@@ -220,10 +292,11 @@ export async function loadObj(url: string, options: LoadOptions = {}): Promise<L
   if (/\.ply$/i.test(objFile)) {
     const bytes = new Uint8Array(await (await fetchOk(absolute.href, doFetch, signal)).arrayBuffer());
     progress(`parsing ${objFile}`, 1, 2);
-    const mesh = await parse({ ply: { bytes, file: objFile } });
+    const { mesh } = await parse({ ply: { bytes, file: objFile } });
     progress('done', 1, 1);
     return { mesh, images: new Map() };
   }
+  if (/\.(gltf|glb)$/i.test(objFile)) return loadGltf(absolute, objFile, doFetch, policy, parse, progress, signal);
   const objText = await (await fetchOk(absolute.href, doFetch, signal)).text();
   const materialLibraries = mtllibReferences(objText, objFile);
 
@@ -252,7 +325,7 @@ export async function loadObj(url: string, options: LoadOptions = {}): Promise<L
 
   progress(`parsing ${objFile}`, 1, 2);
   const input: ObjInput = { obj: objText, objFile, mtl, warnings };
-  const mesh = await parse({ obj: input });
+  const { mesh } = await parse({ obj: input });
   const maps = [...new Set(mesh.materials.flatMap((m) => (m.diffuseMap ? [m.diffuseMap] : [])))];
   const images = new Map<string, ImageBitmap>();
   let done = 0;
@@ -276,3 +349,6 @@ export async function loadObj(url: string, options: LoadOptions = {}): Promise<L
   progress('done', 1, 1);
   return { mesh, images };
 }
+
+/** The name this loader had when it read OBJ alone; it reads every format loadModel does. */
+export const loadObj = loadModel;

@@ -47,6 +47,33 @@ describe('alchemy-ao render', () => {
     expect(decodePng(readFileSync(out)).width).toBe(96);
   });
 
+  it('renders a glTF with its .bin and texture, and a GLB, as it renders an OBJ; refuses a glTF buffer outside the model\'s folder', async () => {
+    for (const name of ['boxes.gltf', 'boxes.glb']) {
+      const out = join(work, `${name}.png`);
+      const { code, output } = await run('render', join(repoRoot, 'tests/fixtures/gltf', name), '--out', out, '--width', '96', '--height', '96', '--debugView', 'albedo');
+      expect(code, output).toBe(0);
+      const image = decodePng(readFileSync(out));
+      // The checker's red and blue both reach the image: the texture came with the model.
+      let red = 0;
+      let blue = 0;
+      for (let i = 0; i < image.data.length; i += 4) {
+        if (image.data[i]! > 2 * image.data[i + 2]!) red++;
+        if (image.data[i + 2]! > 2 * image.data[i]!) blue++;
+      }
+      expect(red, name).toBeGreaterThan(100);
+      expect(blue, name).toBeGreaterThan(100);
+    }
+    const folder = join(work, 'escape', 'model');
+    mkdirSync(folder, { recursive: true });
+    const json = JSON.parse(readFileSync(join(repoRoot, 'tests/fixtures/gltf/boxes.gltf'), 'utf8'));
+    json.buffers[0].uri = '../boxes.bin';
+    writeFileSync(join(work, 'escape', 'boxes.bin'), readFileSync(join(repoRoot, 'tests/fixtures/gltf/boxes.bin')));
+    writeFileSync(join(folder, 'escape.gltf'), JSON.stringify(json));
+    const refused = await run('render', join(folder, 'escape.gltf'), '--out', join(work, 'escape.png'));
+    expect(refused.code).toBe(2);
+    expect(refused.output).toMatch(/escape\.gltf: buffer 0 '\.\.\/boxes\.bin' is .*, outside the model's folder .*; refused/);
+  });
+
   it('exits 0 against its own output, and 1 with a difference image when the AO drifts', async () => {
     const reference = join(work, 'ref.png');
     expect((await run('render', room, '--out', reference, '--width', '128', '--height', '128')).code).toBe(0);

@@ -9,7 +9,7 @@ import { tmpdir } from 'node:os';
 import { join } from 'node:path';
 import { build } from 'vite';
 import { afterAll, beforeAll, describe, expect, it } from 'vitest';
-import { APP_BUDGET, BUDGET, bundleCost, measure } from '../../scripts/size.js';
+import { APP_BUDGET, BUDGET, bundleCost, measure, staticClosure } from '../../scripts/size.js';
 import { openPage } from '../../harness/browser.js';
 import { serveFolder } from '../../harness/static-server.js';
 import { repoRoot } from '../../harness/paths.js';
@@ -74,14 +74,19 @@ describe('npm pack', () => {
     expect(manifest.dependencies).not.toHaveProperty('three');
   });
 
-  it(`stays within its size budget (minified + gzip: the core ${BUDGET.index / 1024} KiB, the scene entry ${BUDGET.scene / 1024} KiB, its parse worker ${BUDGET.worker / 1024} KiB, the three.js entries ${BUDGET.three / 1024} KiB)`, async () => {
-    const sizes = await measure();
-    const sum = (pattern: RegExp) => sizes.filter((s) => pattern.test(s.file)).reduce((n, s) => n + s.minGzip, 0);
-    const worker = sizes.find((s) => s.file.startsWith('assets/parse-worker'))!;
-    expect(sum(/^(index|[a-z]+-shared)\.js$/) - sum(/^three-shared\.js$/), JSON.stringify(sizes)).toBeLessThanOrEqual(BUDGET.index);
-    expect(sum(/^scene\.js$/), JSON.stringify(sizes)).toBeLessThanOrEqual(BUDGET.scene);
-    expect(worker.minGzip, JSON.stringify(sizes)).toBeLessThanOrEqual(BUDGET.worker);
-    expect(sum(/^three[-.]/), JSON.stringify(sizes)).toBeLessThanOrEqual(BUDGET.three);
+  it(`stays within its size budget (minified + gzip: the core ${BUDGET.index / 1024} KiB, the scene entry beyond it ${BUDGET.scene / 1024} KiB, its parse worker ${BUDGET.worker / 1024} KiB, its glTF worker ${BUDGET.gltfWorker / 1024} KiB, the three.js entries ${BUDGET.three / 1024} KiB)`, async () => {
+    const dist = join(repoRoot, 'dist');
+    const sizes = await measure(dist);
+    const sizeOf = (files: Iterable<string>) => [...files].reduce((n, f) => n + sizes.find((s) => s.file === f)!.minGzip, 0);
+    const core = staticClosure(dist, ['index.js']);
+    const scene = [...staticClosure(dist, ['scene.js'])].filter((f) => !core.has(f));
+    const three = [...staticClosure(dist, ['three.js', 'three-postprocessing.js', 'three-react.js'])].filter((f) => !core.has(f));
+    const report = JSON.stringify({ sizes, core: [...core], scene, three });
+    expect(sizeOf(core), report).toBeLessThanOrEqual(BUDGET.index);
+    expect(sizeOf(scene), report).toBeLessThanOrEqual(BUDGET.scene);
+    expect(sizes.find((s) => s.file.startsWith('assets/parse-worker'))!.minGzip, report).toBeLessThanOrEqual(BUDGET.worker);
+    expect(sizes.find((s) => s.file.startsWith('assets/gltf-worker'))!.minGzip, report).toBeLessThanOrEqual(BUDGET.gltfWorker);
+    expect(sizeOf(three), report).toBeLessThanOrEqual(BUDGET.three);
   });
 
   it(`costs an app what it uses: a three.js app adds at most ${APP_BUDGET.three / 1024} KiB for AlchemyAOPass, a plain WebGL2 app at most ${APP_BUDGET.aoOnly / 1024} KiB for createAOOnly, neither with a worker file or an eval`, async () => {

@@ -7,11 +7,13 @@ import { describe, expect, inject, it } from 'vitest';
 import { defaultParams, FILTERS, paramNames, SAMPLERS, schema, TECHNIQUES, withParams } from '../../src/params.js';
 import { toQuery } from '../../demo/url.js';
 import { PNG } from 'pngjs';
+import type { Image } from '../../harness/demo-page.js';
 import { openPage } from '../../harness/browser.js';
 import type { FloatImage } from '../../harness/demo-page.js';
 import { foreground, hideExtension, mean, sample, variance, useBrowser } from './demo.js';
 
 const session = useBrowser();
+const digest = (image: Image) => Buffer.from(image.data).toString('base64');
 
 const bytes = (image: FloatImage) => Buffer.from(image.data.buffer, image.data.byteOffset, image.data.byteLength);
 
@@ -181,7 +183,7 @@ describe('the page state', () => {
     expect(await demo.call('sceneLabel')).toBe('room');
     expect(await demo.call('dropFiles', ['/models/room/room.mtl'])).toBe(false);
     const messages = (await demo.call<string[]>('messages')).join('\n');
-    expect(messages).toMatch(/error: no \.obj or \.ply among the 1 picked file\(s\): room\.mtl/);
+    expect(messages).toMatch(/error: no \.obj, \.ply, \.gltf or \.glb among the 1 picked file\(s\): room\.mtl/);
     expect(messages).not.toMatch(/texture could not be loaded|not found/);
     // The dropped room's texture made it: the floor is not the flat material colour.
     await demo.call('setParams', { debugView: 'albedo' });
@@ -201,6 +203,45 @@ describe('the page state', () => {
     const ao = foreground(await demo.target('aoRaw'), depth);
     expect(ao.length).toBeGreaterThan(5000);
     expect(Math.min(...ao)).toBeLessThan(0.7);
+  });
+
+  it('loads glTF and GLB (tests/fixtures/gltf, written by scripts/generate-gltf.ts) by URL and by drop, with their base-colour texture; a broken GLB is a named error and the last scene stays', async () => {
+    const demo = await session.open({ scene: 'plane' });
+    /** The scene shows the checker texture (red and blue albedo both present) and AO where the boxes meet the floor. */
+    const shown = async () => {
+      await demo.call('setParams', { debugView: 'albedo' });
+      const depth = await demo.target('depth');
+      const albedo = await demo.target('albedo');
+      await demo.call('setParams', { debugView: 'final' });
+      let red = 0;
+      let blue = 0;
+      for (let i = 0; i < depth.data.length; i += 4) {
+        if (depth.data[i]! >= 0) continue;
+        const [r, , b] = [albedo.data[i]!, albedo.data[i + 1]!, albedo.data[i + 2]!];
+        if (r > 2 * b) red++;
+        if (b > 2 * r) blue++;
+      }
+      const ao = foreground(await demo.target('aoRaw'), depth);
+      return { red, blue, darkest: Math.min(...ao) };
+    };
+    for (const [how, files] of [['url', ['/tests/fixtures/gltf/boxes.gltf']], ['drop', ['/tests/fixtures/gltf/boxes.gltf', '/tests/fixtures/gltf/boxes.bin', '/tests/fixtures/gltf/checker.png']], ['drop', ['/tests/fixtures/gltf/boxes.glb']], ['url', ['/tests/fixtures/gltf/boxes.glb']]] as const) {
+      await demo.call('loadBuiltin', 'plane');
+      const ok = how === 'url' ? await demo.call<boolean>('loadUrl', files[0]) : await demo.call<boolean>('dropFiles', files);
+      const label = `${how} ${files[0]}`;
+      expect(ok, label).toBe(true);
+      expect(await demo.call('sceneLabel'), label).toBe('boxes');
+      const { red, blue, darkest } = await shown();
+      expect(red, `${label}: the checker's red`).toBeGreaterThan(200);
+      expect(blue, `${label}: the checker's blue`).toBeGreaterThan(200);
+      expect(darkest, `${label}: AO where a box meets the floor`).toBeLessThan(0.8);
+    }
+    const before = await demo.canvas();
+    expect(await demo.call('dropFiles', ['/tests/fixtures/gltf/broken.glb'])).toBe(false);
+    const messages = (await demo.call<string[]>('messages')).join('\n');
+    expect(messages).toMatch(/error: broken\.glb: is not a glTF this reader can read .*\(still showing boxes\)/);
+    expect(await demo.call('sceneLabel')).toBe('boxes');
+    expect(digest(await demo.canvas())).toBe(digest(before));
+    expect(messages).not.toMatch(/texture could not|could not be loaded/);
   });
 
   it('saves a screenshot as PNG with a JSON of the state that reopens it', async () => {

@@ -158,8 +158,8 @@ describe('a still camera', () => {
     expect(Buffer.from(a.data.buffer).equals(Buffer.from(b.data.buffer))).toBe(true);
   });
 
-  it('with it, turns the pattern every frame (both kernel estimators and GTAO) and stays at 1 on the open plane', async () => {
-    for (const technique of ['gtao', 'alchemy', 'crytek']) {
+  it('with it, turns the pattern every frame (both kernel estimators and both slice estimators) and stays at 1 on the open plane', async () => {
+    for (const technique of ['gtao', 'bitmask', 'alchemy', 'crytek']) {
       const demo = await session.open({ technique, temporal: 'true', filter: 'none' }, SIZE);
       const a = decodeFloats(await demo.call<FloatAnswer>('renderAndReadTarget', 'aoRaw'));
       const b = decodeFloats(await demo.call<FloatAnswer>('renderAndReadTarget', 'aoRaw'));

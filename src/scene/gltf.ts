@@ -1,0 +1,166 @@
+/**
+ * glTF 2.0 and GLB, read by glTF-Transform (@gltf-transform/core: a maintained, dependency-free
+ * reader of the whole specification, with its extensions package for meshopt-compressed and
+ * quantized meshes), turned into the MeshData every scene becomes:
+ * each mesh node's triangles in world space (its node's matrix applied), base colour as the
+ * diffuse colour and its texture as the diffuse map. It runs in the parse worker: the main thread
+ * has fetched every file the model names (src/scene/load.ts checks each against the reference
+ * policy first), so nothing here touches the network.
+ */
+import { WebIO, type Document, type Material, type Texture } from '@gltf-transform/core';
+import { EXTMeshoptCompression, KHRMaterialsUnlit, KHRMeshQuantization, KHRTextureTransform } from '@gltf-transform/extensions';
+import { MeshoptDecoder } from 'meshoptimizer/decoder';
+import { computeBounds, defaultMaterial, fillMissingNormals, type MaterialData, type MeshData, type MeshGroup } from './mesh.js';
+import { ModelError } from './obj.js';
+
+/** What the parse worker is handed for a glTF model: the GLB's bytes or the .gltf's JSON, and every external file it names, by the URI it names it with. */
+export interface GltfInput {
+  file: string;
+  glb?: Uint8Array;
+  json?: unknown;
+  resources: Record<string, Uint8Array>;
+  /** Problems already met while fetching (a texture that could not be loaded). */
+  warnings: string[];
+}
+
+/** A base-colour texture's encoded image, by the name the materials' diffuseMap gives it. */
+export interface GltfImage {
+  name: string;
+  bytes: Uint8Array;
+  mimeType: string;
+}
+
+/** The texture a material reads, and its name (its URI, else its name, else its index). */
+function textureName(texture: Texture, index: number): string {
+  return texture.getURI() || texture.getName() || `texture ${index}`;
+}
+
+/**
+ * A glTF material as Blinn-Phong: base colour as diffuse (linear, as glTF stores it), a
+ * specular term and exponent from the roughness (a rough surface a dull, broad highlight).
+ */
+function toMaterial(material: Material | null, textures: Map<Texture, string>, index: number): MaterialData {
+  if (!material) return defaultMaterial();
+  const [r, g, b] = material.getBaseColorFactor();
+  const roughness = Math.min(1, Math.max(0.05, material.getRoughnessFactor()));
+  const out: MaterialData = { name: material.getName() || `material ${index}`, diffuse: [r, g, b].map((c) => Math.min(1, Math.max(0, c))) as [number, number, number], specular: 0.5 * (1 - roughness), shininess: Math.min(512, 2 / roughness ** 4 - 2) };
+  const texture = material.getBaseColorTexture();
+  if (texture) out.diffuseMap = textures.get(texture);
+  return out;
+}
+
+/** The glTF's triangles in world space, with its materials and base-colour images. */
+function toMesh(document: Document, file: string, warnings: string[]): { mesh: MeshData; images: GltfImage[] } {
+  const root = document.getRoot();
+  const textures = new Map<Texture, string>();
+  const images: GltfImage[] = [];
+  const taken = new Set<string>();
+  root.listTextures().forEach((texture, i) => {
+    // Unique: two textures an exporter gave one name must not share an image.
+    let name = textureName(texture, i);
+    if (taken.has(name)) name = `${name} (texture ${i})`;
+    taken.add(name);
+    textures.set(texture, name);
+    const bytes = texture.getImage();
+    if (bytes && root.listMaterials().some((m) => m.getBaseColorTexture() === texture)) images.push({ name, bytes: bytes.slice(), mimeType: texture.getMimeType() || 'image/png' });
+  });
+  const materials: MaterialData[] = [];
+  const materialIndex = new Map<Material | null, number>();
+  const indexOf = (material: Material | null) => {
+    let i = materialIndex.get(material);
+    if (i === undefined) {
+      i = materials.length;
+      materials.push(toMaterial(material, textures, i));
+      materialIndex.set(material, i);
+    }
+    return i;
+  };
+  const positions: number[] = [];
+  const normals: number[] = [];
+  const uvs: number[] = [];
+  const groups = new Map<number, number[]>();
+  const scene = root.getDefaultScene() ?? root.listScenes()[0];
+  if (!scene) throw new ModelError(file, 0, 'holds no scene');
+  const p = [0, 0, 0];
+  const n = [0, 0, 0];
+  const t = [0, 0];
+  let skipped = 0;
+  scene.traverse((node) => {
+    const mesh = node.getMesh();
+    if (!mesh) return;
+    const m = node.getWorldMatrix();
+    // Normals turn by the inverse transpose of the matrix's 3 x 3 (its cofactors, up to scale).
+    const c = [
+      m[5] * m[10] - m[6] * m[9], m[6] * m[8] - m[4] * m[10], m[4] * m[9] - m[5] * m[8],
+      m[9] * m[2] - m[10] * m[1], m[10] * m[0] - m[8] * m[2], m[8] * m[1] - m[9] * m[0],
+      m[1] * m[6] - m[2] * m[5], m[2] * m[4] - m[0] * m[6], m[0] * m[5] - m[1] * m[4],
+    ];
+    const flip = m[0] * c[0]! + m[1] * c[1]! + m[2] * c[2]! < 0;
+    for (const primitive of mesh.listPrimitives()) {
+      if (primitive.getMode() !== 4) {
+        skipped++;
+        continue;
+      }
+      const position = primitive.getAttribute('POSITION');
+      if (!position) throw new ModelError(file, 0, `mesh '${mesh.getName()}' has a primitive without POSITION`);
+      const normal = primitive.getAttribute('NORMAL');
+      const uv = primitive.getAttribute('TEXCOORD_0');
+      const base = positions.length / 3;
+      const count = position.getCount();
+      for (let i = 0; i < count; i++) {
+        position.getElement(i, p);
+        positions.push(m[0] * p[0]! + m[4] * p[1]! + m[8] * p[2]! + m[12], m[1] * p[0]! + m[5] * p[1]! + m[9] * p[2]! + m[13], m[2] * p[0]! + m[6] * p[1]! + m[10] * p[2]! + m[14]);
+        if (normal) {
+          normal.getElement(i, n);
+          const x = c[0]! * n[0]! + c[1]! * n[1]! + c[2]! * n[2]!;
+          const y = c[3]! * n[0]! + c[4]! * n[1]! + c[5]! * n[2]!;
+          const z = c[6]! * n[0]! + c[7]! * n[1]! + c[8]! * n[2]!;
+          const l = Math.hypot(x, y, z) || 1;
+          normals.push(x / l, y / l, z / l);
+        } else normals.push(NaN, NaN, NaN);
+        if (uv) {
+          uv.getElement(i, t);
+          uvs.push(t[0]!, t[1]!);
+        } else uvs.push(0, 0);
+      }
+      const indices = primitive.getIndices();
+      const list = groups.get(indexOf(primitive.getMaterial())) ?? [];
+      groups.set(indexOf(primitive.getMaterial()), list);
+      const triangles = indices ? indices.getCount() : count;
+      for (let i = 0; i + 2 < triangles; i += 3) {
+        const [a, b, d] = indices ? [indices.getScalar(i), indices.getScalar(i + 1), indices.getScalar(i + 2)] : [i, i + 1, i + 2];
+        // A mirroring matrix turns the winding around; keep it counter-clockwise.
+        if (flip) list.push(base + a, base + d, base + b);
+        else list.push(base + a, base + b, base + d);
+      }
+    }
+  });
+  if (skipped) warnings.push(`${file}: ${skipped} primitive(s) of points or lines left out (only triangles are drawn)`);
+  if (positions.length === 0) throw new ModelError(file, 0, 'holds no triangles in its scene');
+  const meshGroups: MeshGroup[] = [...groups].filter(([, list]) => list.length > 0).map(([material, list]) => ({ material, indices: Uint32Array.from(list) }));
+  const out = { positions: Float32Array.from(positions), normals: Float32Array.from(normals), uvs: Float32Array.from(uvs) };
+  const filled = fillMissingNormals(out.positions, out.normals, meshGroups);
+  if (filled) warnings.push(`${file}: computed normals for ${filled} of ${positions.length / 3} vertices`);
+  for (let i = 0; i < out.positions.length; i++) if (!Number.isFinite(out.positions[i]!)) throw new ModelError(file, 0, `vertex ${Math.floor(i / 3)} has a coordinate that is not a finite number`);
+  return { mesh: { name: file.replace(/\.(gltf|glb)$/i, ''), ...out, groups: meshGroups, materials: materials.length ? materials : [defaultMaterial()], bounds: computeBounds(out.positions), warnings }, images };
+}
+
+/** Reads a glTF model handed over by the main thread (see GltfInput); a broken one is a ModelError naming the file and what is wrong. */
+export async function parseGltf(input: GltfInput): Promise<{ mesh: MeshData; images: GltfImage[] }> {
+  const { file } = input;
+  await MeshoptDecoder.ready;
+  // The extensions that change how geometry or the base colour is read (compressed and quantized
+  // meshes, texture transforms, unlit materials); others a file merely uses are dropped, and one
+  // it requires that is not here fails with its name.
+  const io = new WebIO().registerExtensions([EXTMeshoptCompression, KHRMeshQuantization, KHRTextureTransform, KHRMaterialsUnlit]).registerDependencies({ 'meshopt.decoder': MeshoptDecoder });
+  let document: Document;
+  try {
+    const json = input.glb ? await io.binaryToJSON(input.glb) : { json: input.json as never, resources: {} };
+    document = await io.readJSON({ json: json.json, resources: { ...json.resources, ...(input.resources as Record<string, Uint8Array<ArrayBuffer>>) } });
+  } catch (error) {
+    const reason = (error as Error).message;
+    if (/draco/i.test(reason)) throw new ModelError(file, 0, 'uses KHR_draco_mesh_compression, which this reader does not decode (meshopt-compressed and quantized meshes it does); re-export it without Draco or with EXT_meshopt_compression');
+    throw new ModelError(file, 0, `is not a glTF this reader can read (${reason})`);
+  }
+  return toMesh(document, file, [...input.warnings]);
+}

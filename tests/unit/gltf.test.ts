@@ -1,0 +1,96 @@
+/**
+ * glTF and GLB: the fixtures are what their generator writes, the reader turns them into the
+ * scene they describe (node transforms applied, materials and the base-colour texture kept), the
+ * loader fetches only what the reference policy allows, and a broken file is a ModelError that
+ * names it.
+ */
+import { readFileSync, readdirSync } from 'node:fs';
+import { join } from 'node:path';
+import { describe, expect, it } from 'vitest';
+import { parseGltf, type GltfInput } from '../../src/scene/gltf.js';
+import { loadModel } from '../../src/scene/load.js';
+import { ModelError } from '../../src/scene/obj.js';
+import { triangleCount } from '../../src/scene/mesh.js';
+import { GLTF_FIXTURES, gltfFixtureFiles } from '../../scripts/generate-gltf.js';
+
+const fixture = (name: string) => new Uint8Array(readFileSync(join(GLTF_FIXTURES, name)));
+
+/** A fetch over the fixture folder that records what was asked for. */
+function recordingFetch() {
+  const asked: string[] = [];
+  const fetch: typeof globalThis.fetch = (async (input: RequestInfo | URL) => {
+    const url = new URL(typeof input === 'string' ? input : input instanceof URL ? input.href : input.url);
+    asked.push(url.href);
+    const name = decodeURIComponent(url.pathname.replace(/^\/models\//, ''));
+    try {
+      return new Response(fixture(name));
+    } catch {
+      return new Response(null, { status: 404 });
+    }
+  }) as typeof globalThis.fetch;
+  return { fetch, asked };
+}
+
+describe('glTF and GLB', () => {
+  it('the committed fixtures are what scripts/generate-gltf.ts writes (npm run generate)', async () => {
+    const files = await gltfFixtureFiles();
+    expect(readdirSync(GLTF_FIXTURES).sort()).toEqual(Object.keys(files).sort());
+    for (const [name, bytes] of Object.entries(files)) expect(Buffer.from(fixture(name)).equals(Buffer.from(bytes)), name).toBe(true);
+  });
+
+  for (const form of ['gltf', 'glb'] as const) {
+    it(`reads the ${form === 'gltf' ? '.gltf (with its .bin and .png)' : '.glb'} as the scene it describes: node transforms applied, materials and the base-colour texture kept`, async () => {
+      const input: GltfInput = form === 'glb' ? { file: 'boxes.glb', glb: fixture('boxes.glb'), resources: {}, warnings: [] } : { file: 'boxes.gltf', json: JSON.parse(readFileSync(join(GLTF_FIXTURES, 'boxes.gltf'), 'utf8')), resources: { 'boxes.bin': fixture('boxes.bin'), 'checker.png': fixture('checker.png') }, warnings: [] };
+      const { mesh, images } = await parseGltf(input);
+      expect(mesh.positions.length / 3).toBe(72);
+      expect(triangleCount(mesh)).toBe(36);
+      // The floor's top at 0, the unit box's top at 1; the turned half-size box (centre x 0.9,
+      // turned 45 degrees) reaches 0.9 + 0.25 sqrt 2 along x.
+      expect(mesh.bounds.min[1]).toBeCloseTo(-0.1, 6);
+      expect(mesh.bounds.max[1]).toBeCloseTo(1, 6);
+      let maxX = -Infinity;
+      for (let i = 0; i < mesh.positions.length; i += 3) if (mesh.positions[i + 1]! > 0.01 && mesh.positions[i]! > 0) maxX = Math.max(maxX, mesh.positions[i]!);
+      expect(maxX).toBeCloseTo(0.9 + 0.25 * Math.SQRT2, 5);
+      for (let i = 0; i < mesh.normals.length; i += 3) expect(Math.hypot(mesh.normals[i]!, mesh.normals[i + 1]!, mesh.normals[i + 2]!)).toBeCloseTo(1, 5);
+      const floor = mesh.materials.find((m) => m.name === 'floor')!;
+      const box = mesh.materials.find((m) => m.name === 'box')!;
+      // A .gltf's texture goes by its file name, an embedded one by its name.
+      const map = form === 'gltf' ? 'checker.png' : 'checker';
+      expect(floor.diffuseMap).toBe(map);
+      expect(box.diffuse).toEqual([0.6, 0.6, 0.6]);
+      expect(images.map((i) => [i.name, i.mimeType])).toEqual([[map, 'image/png']]);
+      expect(Buffer.from(images[0]!.bytes).equals(Buffer.from(fixture('checker.png')))).toBe(true);
+    });
+  }
+
+  it('loads a .gltf by URL through the loader: fetches its .bin and image beside it, and nothing the policy refuses', async () => {
+    const { fetch, asked } = recordingFetch();
+    const { mesh } = await loadModel('http://example.test/models/boxes.gltf', { fetch, mainThread: true });
+    expect(triangleCount(mesh)).toBe(36);
+    expect(asked).toEqual(['http://example.test/models/boxes.gltf', 'http://example.test/models/boxes.bin', 'http://example.test/models/checker.png']);
+    // A buffer named outside the model's folder is not fetched; its file name beside the model is tried instead.
+    const json = JSON.parse(readFileSync(join(GLTF_FIXTURES, 'boxes.gltf'), 'utf8'));
+    json.buffers[0].uri = '../../secret/boxes.bin';
+    const escaping = recordingFetch();
+    const patched = (async (input: RequestInfo | URL) => (String(input).endsWith('escape.gltf') ? new Response(JSON.stringify(json)) : escaping.fetch(input))) as typeof globalThis.fetch;
+    const loaded = await loadModel('http://example.test/models/escape.gltf', { fetch: patched, mainThread: true });
+    expect(escaping.asked).not.toContain('http://example.test/secret/boxes.bin');
+    expect(loaded.mesh.warnings.join('\n')).toMatch(/'\.\.\/\.\.\/secret\/boxes\.bin' resolves to http:\/\/example\.test\/secret\/boxes\.bin, outside the model's folder; not fetched/);
+  });
+
+  it('a broken file is a ModelError that names it and says what is wrong', async () => {
+    const { fetch } = recordingFetch();
+    await expect(loadModel('http://example.test/models/broken.glb', { fetch, mainThread: true })).rejects.toThrow(ModelError);
+    await expect(loadModel('http://example.test/models/broken.glb', { fetch, mainThread: true })).rejects.toThrow(/^broken\.glb: is not a glTF this reader can read/);
+    const notJson = (async () => new Response('{ "asset": ')) as typeof globalThis.fetch;
+    await expect(loadModel('http://example.test/models/x.gltf', { fetch: notJson, mainThread: true })).rejects.toThrow(/^x\.gltf: is not glTF JSON/);
+    const notGlb = (async () => new Response(new Uint8Array(64))) as typeof globalThis.fetch;
+    await expect(loadModel('http://example.test/models/x.glb', { fetch: notGlb, mainThread: true })).rejects.toThrow(/^x\.glb: is not a GLB \(no glTF magic/);
+    // A missing buffer is fatal; a missing image is a warning and the material colour.
+    const noBin = (async (input: RequestInfo | URL) => (String(input).endsWith('.bin') ? new Response(null, { status: 404 }) : fetch(input))) as typeof globalThis.fetch;
+    await expect(loadModel('http://example.test/models/boxes.gltf', { fetch: noBin, mainThread: true })).rejects.toThrow(/^boxes\.gltf: its buffer 0 'boxes\.bin' could not be loaded \(HTTP 404\)/);
+    const noPng = (async (input: RequestInfo | URL) => (String(input).endsWith('.png') ? new Response(null, { status: 404 }) : fetch(input))) as typeof globalThis.fetch;
+    const { mesh } = await loadModel('http://example.test/models/boxes.gltf', { fetch: noPng, mainThread: true });
+    expect(mesh.warnings.join('\n')).toMatch(/boxes\.gltf: image 0 'checker\.png' could not be loaded \(HTTP 404\); its materials use their colour/);
+  });
+});
