@@ -162,5 +162,10 @@ export async function parseGltf(input: GltfInput): Promise<{ mesh: MeshData; ima
     if (/draco/i.test(reason)) throw new ModelError(file, 0, 'uses KHR_draco_mesh_compression, which this reader does not decode (meshopt-compressed and quantized meshes it does); re-export it without Draco or with EXT_meshopt_compression');
     throw new ModelError(file, 0, `is not a glTF this reader can read (${reason})`);
   }
-  return toMesh(document, file, [...input.warnings]);
+  try {
+    return toMesh(document, file, [...input.warnings]);
+  } catch (error) {
+    if (error instanceof ModelError) throw error;
+    throw new ModelError(file, 0, `could not be turned into triangles (${(error as Error).message})`);
+  }
 }

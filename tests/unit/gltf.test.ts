@@ -6,6 +6,7 @@
  */
 import { readFileSync, readdirSync } from 'node:fs';
 import { join } from 'node:path';
+import fc from 'fast-check';
 import { describe, expect, it } from 'vitest';
 import { parseGltf, type GltfInput } from '../../src/scene/gltf.js';
 import { loadModel } from '../../src/scene/load.js';
@@ -93,4 +94,40 @@ describe('glTF and GLB', () => {
     const { mesh } = await loadModel('http://example.test/models/boxes.gltf', { fetch: noPng, mainThread: true });
     expect(mesh.warnings.join('\n')).toMatch(/boxes\.gltf: image 0 'checker\.png' could not be loaded \(HTTP 404\); its materials use their colour/);
   });
+
+  it('a mutated GLB or glTF JSON either reads or is a ModelError, in bounded time, never another error', async () => {
+    const glb = fixture('boxes.glb');
+    const json = readFileSync(join(GLTF_FIXTURES, 'boxes.gltf'), 'utf8');
+    const resources = { 'boxes.bin': fixture('boxes.bin'), 'checker.png': fixture('checker.png') };
+    const outcome = async (run: () => Promise<unknown>) => {
+      const started = performance.now();
+      try {
+        await run();
+      } catch (error) {
+        if (!(error instanceof ModelError)) throw error;
+      }
+      return performance.now() - started;
+    };
+    await fc.assert(
+      fc.asyncProperty(fc.array(fc.tuple(fc.nat(glb.length - 1), fc.integer({ min: 0, max: 255 })), { minLength: 1, maxLength: 8 }), fc.nat(glb.length), async (edits, cut) => {
+        const bytes = glb.slice(0, Math.max(20, cut));
+        for (const [at, value] of edits) if (at < bytes.length) bytes[at] = value;
+        expect(await outcome(() => parseGltf({ file: 'fuzz.glb', glb: bytes, resources: {}, warnings: [] }))).toBeLessThan(2000);
+      }),
+      { numRuns: 300, seed: 29 },
+    );
+    await fc.assert(
+      fc.asyncProperty(fc.nat(json.length), fc.string({ maxLength: 12 }), async (at, insert) => {
+        const text = json.slice(0, at) + insert + json.slice(at + insert.length);
+        let parsed: unknown;
+        try {
+          parsed = JSON.parse(text);
+        } catch {
+          return;
+        }
+        expect(await outcome(() => parseGltf({ file: 'fuzz.gltf', json: parsed, resources, warnings: [] }))).toBeLessThan(2000);
+      }),
+      { numRuns: 300, seed: 29 },
+    );
+  }, 120_000);
 });
