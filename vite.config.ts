@@ -18,7 +18,7 @@ const external = [...dependencies, ...Object.keys(manifest.peerDependencies), 'a
 // Pre-bundled for the dev server: the demo's panel.
 const demoOnly = ['lil-gui'];
 // Pre-bundled for the dev server only: the examples' three.js is a dev dependency, never a package one.
-const devOnly = ['twgl.js', 'react', 'react-dom', '@react-three/fiber', '@react-three/postprocessing', 'three', 'n8ao', 'postprocessing', 'three/addons/postprocessing/Pass.js', 'three/examples/jsm/postprocessing/Pass.js', 'three/examples/jsm/postprocessing/EffectComposer.js', 'three/examples/jsm/postprocessing/RenderPass.js', 'three/examples/jsm/postprocessing/GTAOPass.js', 'three/examples/jsm/postprocessing/SAOPass.js', 'three/examples/jsm/postprocessing/SSAOPass.js', 'three/examples/jsm/postprocessing/OutputPass.js'];
+const devOnly = ['three-mesh-bvh', 'twgl.js', 'react', 'react-dom', '@react-three/fiber', '@react-three/postprocessing', 'three', 'n8ao', 'postprocessing', 'three/addons/postprocessing/Pass.js', 'three/examples/jsm/postprocessing/Pass.js', 'three/examples/jsm/postprocessing/EffectComposer.js', 'three/examples/jsm/postprocessing/RenderPass.js', 'three/examples/jsm/postprocessing/GTAOPass.js', 'three/examples/jsm/postprocessing/SAOPass.js', 'three/examples/jsm/postprocessing/SSAOPass.js', 'three/examples/jsm/postprocessing/OutputPass.js'];
 
 /** The package's entry points by the names an app imports them with (exact names: 'alchemy-ao' must not swallow 'alchemy-ao/three'). */
 export const ENTRIES = { 'alchemy-ao': 'src/index.ts', 'alchemy-ao/scene': 'src/scene/index.ts', 'alchemy-ao/internals': 'src/internals.ts', 'alchemy-ao/three': 'src/three/index.ts', 'alchemy-ao/three/postprocessing': 'src/three/postprocessing.ts', 'alchemy-ao/three/react': 'src/three/react.ts' } as const;
@@ -49,6 +49,9 @@ const glslForLibrary: Plugin = {
 
 export default defineConfig(({ mode }) => ({
   base: './',
+  // Where the dev server keeps its pre-bundled dependencies: ALCHEMY_VITE_CACHE gives a run its
+  // own (a long study beside a test run in another checkout that shares node_modules).
+  ...(process.env.ALCHEMY_VITE_CACHE ? { cacheDir: process.env.ALCHEMY_VITE_CACHE } : {}),
   plugins: mode === 'lib' || mode === 'render-page' ? [glslForLibrary] : [],
   // `vite build --mode render-page`: the page the command-line renderer drives, into dist/cli/render.
   ...(mode === 'render-page' ? { root: fileURLToPath(new URL('./cli/page', import.meta.url)) } : {}),

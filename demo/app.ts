@@ -153,6 +153,8 @@ export async function createApp(canvas: HTMLCanvasElement, initial: Partial<Para
   let moverTime: number | undefined;
   /** The mover's GPU copy, made the first time it is shown (again after a context loss). */
   let moverGpu: GpuScene | undefined;
+  /** The mover's mesh on the CPU, for the ray-traced truth. */
+  let moverMesh: MeshData | undefined;
   const contextState = watchContext(canvas, events, () => {
     gpu = createGpu(gl, canvas);
     scene.reupload();
@@ -241,6 +243,13 @@ export async function createApp(canvas: HTMLCanvasElement, initial: Partial<Para
       return [((clip[0] / clip[3]) * 0.5 + 0.5) * canvas.width, ((clip[1] / clip[3]) * 0.5 + 0.5) * canvas.height];
     },
     probes: () => scene.current?.probes ?? {},
+    sceneGeometry() {
+      const record = scene.current;
+      if (!record) return undefined;
+      if (!mover || !record.room || !moverGpu) return { mesh: record.mesh };
+      moverMesh ??= buildMover();
+      return { mesh: record.mesh, parts: [{ mesh: moverMesh, model: Array.from(moverGpu.model) }] };
+    },
   };
   await app.loadBuiltin(firstScene);
   if (initialOrbit) orbit = initialOrbit;

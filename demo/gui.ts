@@ -24,7 +24,15 @@ export interface PanelActions {
   overlayDetail(on: boolean): void;
   /** Copies the current settings to the clipboard: as a link, as JSON, or as code for the three.js pass or the AO-only mode. */
   copy(form: TakeHome): void;
+  /** Starts tracing the ray-traced truth for the view on screen, or cancels the trace running. */
+  traceTruth(): void;
+  /** What is drawn over the canvas once a truth is traced. */
+  showTruth(show: TruthView): void;
 }
+
+/** The views of a traced truth: none over the frame, the truth itself, or ours minus the truth. */
+export const TRUTH_VIEWS = ['ours', 'truth', 'difference'] as const;
+export type TruthView = (typeof TRUTH_VIEWS)[number];
 
 /** The forms the settings are copied in. */
 export const TAKE_HOME = { link: 'copy link to this view', json: 'copy settings as JSON', three: 'copy AlchemyAOPass snippet', aoOnly: 'copy createAOOnly snippet' } as const;
@@ -37,6 +45,8 @@ export interface Panel {
   fitScene(boundingRadius: number): void;
   /** Shows the overlay switch's state (after the H key changed it). */
   showOverlayDetail(on: boolean): void;
+  /** Shows the trace's state: its button's label, the view, and the RMSE line. */
+  showTruthState(state: { running: boolean; view: TruthView; rmse: string }): void;
   dispose(): void;
 }
 
@@ -109,6 +119,13 @@ export function createPanel(params: Params, scene: DemoScene, sceneRadius: numbe
   const overlay = { detail: false };
   const overlayController = folder('view').add(overlay, 'detail').name('overlay: all settings (H)').onChange((on: boolean) => actions.overlayDetail(on));
   overlayController.domElement.title = 'The overlay in the corner shows technique, frame and GPU times and the renderer; this adds every AO setting and the browser strings.';
+  const truthFolder = gui.addFolder('Ray-traced truth');
+  const truth = { trace: () => actions.traceTruth(), show: 'ours' as TruthView, rmse: 'not traced yet' };
+  const traceButton = truthFolder.add(truth, 'trace').name('trace the truth for this view (T)');
+  traceButton.domElement.title = "Ray-traces the AO the study scores against (cosine-weighted rays bounded at r, against the scene's own triangles) for the view on screen, in workers: a preview first, then 256 rays per point. Moving the camera abandons it.";
+  const showController = truthFolder.add(truth, 'show', [...TRUTH_VIEWS]).name('show').onChange((view: TruthView) => actions.showTruth(view));
+  showController.domElement.title = 'ours: the frame as it is; truth: the ray-traced AO; difference: ours minus the truth (blue where ours is darker, red where lighter, full colour at 0.25).';
+  const rmseController = truthFolder.add(truth, 'rmse').name('RMSE').disable();
   const home = gui.addFolder('Take it home');
   const copies = Object.fromEntries(Object.keys(TAKE_HOME).map((form) => [form, () => actions.copy(form as TakeHome)]));
   for (const [form, label] of Object.entries(TAKE_HOME)) home.add(copies, form).name(label);
@@ -118,6 +135,13 @@ export function createPanel(params: Params, scene: DemoScene, sceneRadius: numbe
       for (const name of paramNames) model[name] = structuredClone(next[name]);
       for (const controller of controllers) controller.updateDisplay();
       showTechnique(next.technique);
+    },
+    showTruthState({ running, view, rmse }) {
+      traceButton.name(running ? 'cancel the trace (T)' : 'trace the truth for this view (T)');
+      truth.show = view;
+      truth.rmse = rmse;
+      showController.updateDisplay();
+      rmseController.updateDisplay();
     },
     showOverlayDetail(on) {
       overlay.detail = on;

@@ -15,6 +15,8 @@ export interface HudFrame {
   /** GPU ms per pass of the latest measured frame; empty without timer queries. */
   gpu: ReadonlyMap<string, number>;
   sceneLabel: string;
+  /** The ray-traced truth's line (its progress, or the RMSE against it), when one was traced. */
+  truth?: string;
 }
 
 export interface Hud {
@@ -95,7 +97,7 @@ export function createHud(element: HTMLElement, strings: { renderer: string; ven
     set detailed(on: boolean) {
       detailed = on;
     },
-    update({ params, frameMs, gpu, sceneLabel }) {
+    update({ params, frameMs, gpu, sceneLabel, truth }) {
       // An exponential average: steady enough to read, quick enough to follow a change.
       smoothed = smoothed === 0 ? frameMs : smoothed * 0.9 + frameMs * 0.1;
       const gpuTotal = [...gpu.values()].reduce((a, b) => a + b, 0);
@@ -107,6 +109,7 @@ export function createHud(element: HTMLElement, strings: { renderer: string; ven
         `${smoothed.toFixed(1)} ms · ${(1000 / smoothed).toFixed(0)} fps`,
         ...timing,
         cut(strings.renderer),
+        ...(truth ? [cut(truth)] : []),
       ];
       text.textContent = (detailed ? [...compact, strings.vendor, strings.browser, '', ...describeParams(params), '', 'H: fewer lines'] : [...compact, 'H: all settings']).join('\n');
       draw();

@@ -4,10 +4,11 @@
  * headless tests' in-page API (harness/in-page/test-api.ts) so they can set parameters, render
  * and read buffers back; the interactive page never loads it.
  */
-import { describeContext, PRESETS, type ParamName, type Params } from 'alchemy-ao';
+import { AO_SETTING_NAMES, describeContext, PRESETS, type ParamName, type Params } from 'alchemy-ao';
 import { cameraPath, CAMERA_PATH_FRAMES, orbitRotate, orbitZoom, settingsJson, settingsSnippet, type CameraPath, type OrbitState } from 'alchemy-ao/scene';
 import { createApp, type App } from './app.js';
-import { createPanel, TAKE_HOME, type TakeHome } from './gui.js';
+import { createPanel, TAKE_HOME, type TakeHome, type TruthView } from './gui.js';
+import { createTruthTracer, drawTruth, type TruthImage } from './truth.js';
 import { createHud, createMessages } from './hud.js';
 import type { DemoScene } from './settings.js';
 import { parseQuery, toQuery, type DemoOptions } from './url.js';
@@ -163,8 +164,81 @@ function copySettings(app: App, form: TakeHome) {
   navigator.clipboard.writeText(text).then(() => messages.show('info', `${TAKE_HOME[form].replace(/^copy /, 'copied ')}`), shown);
 }
 
+/** The ray-traced truth on the page: its tracer, the last image, what is shown, and the overlay's line. */
+interface TruthState {
+  /** Called each frame: a trace or a shown truth is abandoned once the camera, the scene or a setting changed. */
+  follow(): void;
+  toggle(): void;
+  show(view: TruthView): void;
+  readonly line: string | undefined;
+}
+
+function createTruthState(app: App, panel: () => ReturnType<typeof createPanel>): TruthState {
+  const tracer = createTruthTracer(app, () => app.sceneGeometry());
+  const overlay = document.getElementById('truth') as HTMLCanvasElement;
+  let image: TruthImage | undefined;
+  let view: TruthView = 'ours';
+  let line: string | undefined;
+  /** What the traced view was: a change of camera, scene or settings makes it another view. */
+  let tracedFor = '';
+  // The view and what makes the obscurance (the debug view and the shading do not).
+  const viewKey = () => JSON.stringify([app.sceneLabel, app.orbit, app.mover, app.params.guardBand, ...AO_SETTING_NAMES.map((name) => app.params[name])]);
+  const refresh = () => {
+    overlay.style.display = image && view !== 'ours' ? 'block' : 'none';
+    if (image && view !== 'ours') drawTruth(overlay, image, view);
+    const rmse = image ? `${image.rmse.toFixed(4)}${image.final ? '' : ` (preview, ${image.rays} rays)`}` : 'not traced yet';
+    panel().showTruthState({ running: tracer.running, view, rmse });
+  };
+  const drop = (why: string) => {
+    tracer.cancel();
+    image = undefined;
+    line = why;
+    refresh();
+  };
+  return {
+    get line() {
+      return line;
+    },
+    follow() {
+      if ((tracer.running || image) && viewKey() !== tracedFor) drop('truth: the view changed; trace again (T)');
+    },
+    toggle() {
+      if (tracer.running) return drop('truth: cancelled');
+      tracedFor = viewKey();
+      image = undefined;
+      line = 'truth: tracing...';
+      if (view === 'ours') view = 'difference';
+      refresh();
+      const started = performance.now();
+      void tracer
+        .trace(
+          (pass) => {
+            image = pass;
+            line = `truth ${pass.final ? '' : 'preview '}(${pass.rays} rays): RMSE ${pass.rmse.toFixed(4)}`;
+            refresh();
+          },
+          (done, total) => {
+            line = `truth: tracing ${Math.round((100 * done) / total)}%${image ? `, preview RMSE ${image.rmse.toFixed(4)}` : ''}`;
+          },
+        )
+        .then((final) => {
+          if (final) line = `truth (${final.rays} rays, ${((performance.now() - started) / 1000).toFixed(1)} s): RMSE ${final.rmse.toFixed(4)}`;
+          refresh();
+        })
+        .catch((error: unknown) => {
+          drop(`truth: ${(error as Error).message}`);
+          messages.show('error', `tracing the truth failed: ${(error as Error).message}`);
+        });
+    },
+    show(next) {
+      view = next;
+      refresh();
+    },
+  };
+}
+
 /** The animation loop: render, refresh the panel when the app reverted a setting, update the overlay. */
-function runLoop(app: App, panel: ReturnType<typeof createPanel>, hud: ReturnType<typeof createHud>, motion: { playing?: Playing }) {
+function runLoop(app: App, panel: ReturnType<typeof createPanel>, hud: ReturnType<typeof createHud>, motion: { playing?: Playing }, truth: TruthState) {
   let previous = 0;
   let shown = app.params;
   const frame = (now: number) => {
@@ -174,7 +248,8 @@ function runLoop(app: App, panel: ReturnType<typeof createPanel>, hud: ReturnTyp
       // The app may have changed the settings itself (a shader that failed to build reverts them).
       if (app.params !== shown) panel.refresh((shown = app.params));
       // Frame time as the interval between frames: what a user feels, GPU work included.
-      if (previous > 0) hud.update({ params: app.params, frameMs: now - previous, gpu: app.timer.latest(), sceneLabel: app.sceneLabel });
+      truth.follow();
+      if (previous > 0) hud.update({ params: app.params, frameMs: now - previous, gpu: app.timer.latest(), sceneLabel: app.sceneLabel, ...(truth.line ? { truth: truth.line } : {}) });
       previous = now;
     } catch (error) {
       messages.show('error', (error as Error).message);
@@ -199,6 +274,7 @@ function startInteractive(app: App, openFiles: () => void, fitScene: { current?:
     panel.refresh(app.params);
   };
   const motion: { playing?: Playing } = {};
+  const truth = createTruthState(app, () => panel);
   const panel = createPanel(app.params, shownScene, app.sceneRadius, {
     change: (name: ParamName, value: unknown) => apply({ [name]: value } as Partial<Params>),
     scene: (name) => {
@@ -222,6 +298,8 @@ function startInteractive(app: App, openFiles: () => void, fitScene: { current?:
       hud.detailed = on;
     },
     copy: (form) => copySettings(app, form),
+    traceTruth: () => truth.toggle(),
+    showTruth: (view) => truth.show(view),
     screenshot: () => {
       captureScreenshot(app)
         .then(({ png, json }) => {
@@ -233,14 +311,15 @@ function startInteractive(app: App, openFiles: () => void, fitScene: { current?:
   });
   fitScene.current = (boundingRadius) => panel.fitScene(boundingRadius);
   window.addEventListener('keydown', (event) => {
-    if (event.key !== 'h' && event.key !== 'H') return;
     if (event.target instanceof HTMLInputElement || event.target instanceof HTMLTextAreaElement) return;
+    if (event.key === 't' || event.key === 'T') return truth.toggle();
+    if (event.key !== 'h' && event.key !== 'H') return;
     hud.detailed = !hud.detailed;
     panel.showOverlayDetail(hud.detailed);
   });
   attachControls(app);
   syncUrl(app);
-  runLoop(app, panel, hud, motion);
+  runLoop(app, panel, hud, motion, truth);
 }
 
 async function main() {
@@ -267,7 +346,7 @@ async function main() {
   if (options.test) {
     // Loaded only here, so the interactive page's bundle carries none of the test API.
     const { exposeTestApi } = await import('../harness/in-page/test-api.js');
-    exposeTestApi(app, canvas, messages, captureScreenshot);
+    exposeTestApi(app, canvas, messages, captureScreenshot, (traced) => createTruthTracer(traced, () => traced.sceneGeometry()));
     for (let i = 0; i < options.frames; i++) app.render();
     Object.assign(window, { alchemyReady: true });
     return;

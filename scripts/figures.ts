@@ -9,6 +9,8 @@ import { openDemo } from '../harness/demo-page.js';
 import { decodePng, encodePng, sideBySide, type Image } from '../harness/png.js';
 import { launchBrowser, openPage, startDemoServer } from '../harness/browser.js';
 import { repoRoot } from '../harness/paths.js';
+import { base64ToBytes } from '../harness/in-page/encode.js';
+import { truthColour } from '../demo/truth.js';
 
 interface Figure {
   file: string;
@@ -47,6 +49,27 @@ try {
     }
     writeFileSync(join(repoRoot, 'docs', figure.file), encodePng(sideBySide(images)));
     console.log(`wrote docs/${figure.file}`);
+  }
+  // The demo's "trace the truth" on the room's default view: the truth, ours, and the difference.
+  if (!only || only === 'truth.png') {
+    const demo = await openDemo(browser.browser, server.url, {}, { width: 320, height: 240 });
+    const traced = await demo.call<{ width: number; height: number; truth: string; ours: string }>('traceTruth');
+    const floats = (base64: string) => new Float32Array(base64ToBytes(base64).slice().buffer);
+    const image = { truth: floats(traced.truth), ours: floats(traced.ours) };
+    const panel = (show: 'truth' | 'ours' | 'difference'): Image => {
+      const data = new Uint8Array(traced.width * traced.height * 4);
+      for (let y = 0; y < traced.height; y++) {
+        for (let x = 0; x < traced.width; x++) {
+          const [r, g, b, a] = truthColour(image, y * traced.width + x, show);
+          // The background black, as the demo's frame shows it behind the overlay.
+          data.set(a ? [r, g, b, 255] : [13, 14, 17, 255], ((traced.height - 1 - y) * traced.width + x) * 4);
+        }
+      }
+      return { width: traced.width, height: traced.height, data };
+    };
+    writeFileSync(join(repoRoot, 'docs', 'truth.png'), encodePng(sideBySide([panel('truth'), panel('ours'), panel('difference')])));
+    await demo.close();
+    console.log('wrote docs/truth.png');
   }
   for (const figure of THREE_FIGURES.filter((f) => !only || f.file === only)) {
     const images: Image[] = [];

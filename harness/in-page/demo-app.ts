@@ -38,4 +38,6 @@ export interface App<Scene extends string = string> {
   mover: boolean;
   /** The mover's clock, seconds; undefined (the default) follows the page's clock. */
   moverTime: number | undefined;
+  /** What the last frame drew, in world space: the scene's mesh, and the mover placed where it was drawn. */
+  sceneGeometry(): { mesh: MeshData; parts?: { mesh: MeshData; model: ArrayLike<number> }[] } | undefined;
 }

@@ -15,6 +15,8 @@ import { createObscuranceProbe, type ObscuranceProbe } from './obscurance-probe.
 import { byLabel, settleTimer, spread } from './timing.js';
 
 type Capture = (app: App) => Promise<{ png: Blob; json: string }>;
+/** The demo's truth tracer over an app (demo/truth.ts createTruthTracer), handed in by the demo so this module imports nothing of it. */
+export type TracerFactory = (app: App) => { trace(onPass: (pass: { rays: number; rmse: number }) => void, onProgress: (done: number, total: number) => void): Promise<{ width: number; height: number; stride: number; rays: number; rmse: number; truth: Float32Array; ours: Float32Array } | undefined> };
 type GlLive = () => Record<string, number>;
 const glLive: GlLive = () => (window as unknown as { __glLive: GlLive }).__glLive();
 const contextListeners = () => (window as unknown as { __contextListeners: number }).__contextListeners;
@@ -113,6 +115,19 @@ function loadingApi(app: App, canvas: HTMLCanvasElement) {
       const loaded = new Promise((resolve) => canvas.addEventListener('alchemy-files-loaded', resolve, { once: true }));
       canvas.dispatchEvent(new DragEvent('drop', { dataTransfer: transfer, bubbles: true, cancelable: true }));
       return loaded.then((event) => (event as CustomEvent<boolean>).detail);
+    },
+  };
+}
+
+/** The demo's ray-traced truth for the view on screen (demo/truth.ts), to its final pass. */
+function truthApi(app: App, tracer: TracerFactory) {
+  return {
+    traceTruth: async () => {
+      const passes: { rays: number; rmse: number; ms: number }[] = [];
+      const started = performance.now();
+      const final = await tracer(app).trace((pass) => passes.push({ rays: pass.rays, rmse: pass.rmse, ms: performance.now() - started }), () => undefined);
+      if (!final) throw new Error('the trace was abandoned');
+      return { width: final.width, height: final.height, stride: final.stride, rays: final.rays, rmse: final.rmse, truth: bytesToBase64(new Uint8Array(final.truth.buffer)), ours: bytesToBase64(new Uint8Array(final.ours.buffer)), passes };
     },
   };
 }
@@ -634,8 +649,9 @@ function lifetimeApi(app: App, canvas: HTMLCanvasElement) {
 }
 
 /** Installs window.alchemyTest over the demo app. */
-export function exposeTestApi(app: App, canvas: HTMLCanvasElement, messages: { list(): string[] }, capture: Capture): void {
+export function exposeTestApi(app: App, canvas: HTMLCanvasElement, messages: { list(): string[] }, capture: Capture, tracer: TracerFactory): void {
   const api = {
+    ...truthApi(app, tracer),
     ...stateApi(app),
     ...loadingApi(app, canvas),
     ...readingApi(app, capture),

@@ -1,0 +1,162 @@
+/**
+ * "Trace the truth": the ray-traced AO the study scores against (harness/truth/raytrace.ts:
+ * cosine-weighted rays bounded at r against the scene's own triangles), for the view on screen,
+ * in workers, progressively: a coarse preview first (every few pixels, 16 rays), then the truth
+ * itself (256 rays, the study's seed), at most about 320 pixels along the longer side. Then the
+ * truth, or the difference from the obscurance the frame shades with, drawn over the canvas, and
+ * the RMSE between the two. Moving the camera or changing the scene abandons a trace.
+ */
+import type { MeshData, Params } from 'alchemy-ao';
+import { mergeMeshes } from '../src/scene/mesh.js';
+import { pointsAt, viewSpaceGeometry } from '../harness/truth/points.js';
+import { rmse } from '../harness/metrics.js';
+import type { App } from './app.js';
+
+/** The passes: a preview, then the study's truth. */
+const PASSES = [
+  { rays: 16, seed: 101, coarsen: 4 },
+  { rays: 256, seed: 1, coarsen: 1 },
+] as const;
+
+/** The longest side the truth is traced at, in points. */
+const MAX_SIDE = 320;
+
+export interface TruthImage {
+  /** Points across and down (the canvas divided by `stride`). */
+  width: number;
+  height: number;
+  /** Canvas pixels per point: point (x, y) lies at pixel (x stride + stride / 2, y stride + stride / 2). */
+  stride: number;
+  rays: number;
+  /** AO per point (rows bottom-up, NaN on background). */
+  truth: Float32Array;
+  /** The frame's obscurance at the same points. */
+  ours: Float32Array;
+  /** RMSE of ours against the truth over the foreground. */
+  rmse: number;
+  /** Whether this is the final pass (the study's truth) rather than a preview. */
+  final: boolean;
+}
+
+export interface TruthTracer {
+  /** Traces the view on screen; resolves with the final image, or undefined when abandoned. */
+  trace(onPass: (image: TruthImage) => void, onProgress: (done: number, total: number) => void): Promise<TruthImage | undefined>;
+  cancel(): void;
+  readonly running: boolean;
+}
+
+/** What the frame draws, in world space: the scene, and the mover where it is shown. */
+export type SceneGeometry = () => { mesh: MeshData; parts?: { mesh: MeshData; model: ArrayLike<number> }[] } | undefined;
+
+export function createTruthTracer(app: App, geometry: SceneGeometry, workerCount = Math.max(1, Math.min(4, (navigator.hardwareConcurrency || 2) - 1))): TruthTracer {
+  let workers: Worker[] = [];
+  let generation = 0;
+  const stop = () => {
+    for (const worker of workers) worker.terminate();
+    workers = [];
+  };
+  return {
+    get running() {
+      return workers.length > 0;
+    },
+    cancel() {
+      generation++;
+      stop();
+    },
+    async trace(onPass, onProgress) {
+      this.cancel();
+      const mine = ++generation;
+      const scene = geometry();
+      if (!scene) return undefined;
+      app.render();
+      const pipeline = app.pipeline;
+      const { width, height } = pipeline;
+      const depth = pipeline.readTarget('depth');
+      const normal = pipeline.readTarget('normal');
+      const ours = pipeline.readObscurance();
+      const camera = app.camera();
+      const params: Params = app.params;
+      const mesh = scene.parts?.length ? mergeMeshes('traced', [{ mesh: scene.mesh }, ...scene.parts]) : scene.mesh;
+      const base = Math.max(1, Math.ceil(Math.max(width, height) / MAX_SIDE));
+      const geometryView = viewSpaceGeometry(mesh, camera.view);
+      let last: TruthImage | undefined;
+      for (const pass of PASSES) {
+        const stride = base * pass.coarsen;
+        const w = Math.floor(width / stride);
+        const h = Math.floor(height / stride);
+        const pixels = Array.from({ length: w * h }, (_, i) => ({ x: (i % w) * stride + Math.floor(stride / 2), y: Math.floor(i / w) * stride + Math.floor(stride / 2) }));
+        const at = (i: number) => pixels[i]!.y * width + pixels[i]!.x;
+        const { points, normals } = pointsAt(pixels, width, height, (i) => depth[at(i) * 4]!, (i) => normal.subarray(at(i) * 4, at(i) * 4 + 3), camera.projection);
+        stop();
+        workers = Array.from({ length: workerCount }, () => new Worker(new URL('./truth-worker.ts', import.meta.url), { type: 'module', name: 'alchemy-ao truth' }));
+        for (const worker of workers) worker.postMessage({ init: { geometry: geometryView, points, normals } });
+        const truth = new Float32Array(w * h);
+        // Rows in small bands, handed to whichever worker is free, so progress is even.
+        const band = Math.max(1, Math.ceil(2000 / Math.max(1, w)));
+        const ranges: [number, number][] = [];
+        for (let y = 0; y < h; y += band) ranges.push([y * w, Math.min(h, y + band) * w]);
+        let done = 0;
+        const finished = await new Promise<boolean>((resolve) => {
+          let next = 0;
+          const feed = (worker: Worker) => {
+            const range = ranges[next++];
+            if (!range) return;
+            worker.postMessage({ trace: { id: mine, options: { radius: params.radius, rays: pass.rays, seed: pass.seed }, start: range[0], end: range[1] } });
+          };
+          for (const worker of workers) {
+            worker.onmessage = (event: MessageEvent<{ id: number; start: number; ao: Float32Array }>) => {
+              if (generation !== mine) return resolve(false);
+              truth.set(event.data.ao, event.data.start);
+              done++;
+              onProgress(done, ranges.length);
+              if (done === ranges.length) resolve(true);
+              else feed(worker);
+            };
+            worker.onerror = () => resolve(false);
+            feed(worker);
+          }
+          if (ranges.length === 0) resolve(true);
+        });
+        if (!finished || generation !== mine) {
+          if (generation === mine) stop();
+          return undefined;
+        }
+        const oursAt = Float32Array.from({ length: w * h }, (_, i) => (Number.isNaN(truth[i]!) ? NaN : Math.min(1, ours[at(i) * 4]!)));
+        last = { width: w, height: h, stride, rays: pass.rays, truth, ours: oursAt, rmse: rmse(truth, oursAt), final: pass === PASSES[PASSES.length - 1] };
+        onPass(last);
+      }
+      stop();
+      return last;
+    },
+  };
+}
+
+/**
+ * A traced image's colour at point i: the truth (or ours) in grey, or the difference ours - truth
+ * as a diverging map (blue where ours is darker than the truth, red where lighter, full colour at
+ * 0.25); transparent on background.
+ */
+export function truthColour(image: Pick<TruthImage, 'truth' | 'ours'>, i: number, show: 'truth' | 'ours' | 'difference'): [number, number, number, number] {
+  const t = image.truth[i]!;
+  if (Number.isNaN(t)) return [0, 0, 0, 0];
+  if (show !== 'difference') {
+    const v = Math.round(Math.min(1, Math.max(0, show === 'truth' ? t : image.ours[i]!)) * 255);
+    return [v, v, v, 255];
+  }
+  const d = Math.max(-1, Math.min(1, (image.ours[i]! - t) / 0.25));
+  const white = Math.round(255 * (1 - Math.abs(d)));
+  return d > 0 ? [255, white, white, 255] : [white, white, 255, 255];
+}
+
+/** Draws a traced image into a 2D canvas of its own size (rows bottom-up in the image, top-down on the canvas). */
+export function drawTruth(canvas: HTMLCanvasElement, image: TruthImage, show: 'truth' | 'difference'): void {
+  canvas.width = image.width;
+  canvas.height = image.height;
+  const context = canvas.getContext('2d');
+  if (!context) return;
+  const pixels = context.createImageData(image.width, image.height);
+  for (let y = 0; y < image.height; y++) {
+    for (let x = 0; x < image.width; x++) pixels.data.set(truthColour(image, y * image.width + x, show), ((image.height - 1 - y) * image.width + x) * 4);
+  }
+  context.putImageData(pixels, 0, 0);
+}

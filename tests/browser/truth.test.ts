@@ -1,0 +1,76 @@
+/**
+ * The demo's "trace the truth" (demo/truth.ts): the ray-traced AO of the study, for the view on
+ * screen. Its final pass is the study's truth for that view (the same tracer, rays and seed, at
+ * the same points); the page keeps drawing while it traces; moving the camera abandons it.
+ */
+import { describe, expect, inject, it } from 'vitest';
+import { openPage } from '../../harness/browser.js';
+import { rmse } from '../../harness/metrics.js';
+import { groundTruth } from '../../harness/truth/reference.js';
+import { buildRoom } from '../../src/scene/builtin.js';
+import { base64ToBytes } from '../../harness/in-page/encode.js';
+import { useBrowser } from './demo.js';
+
+const session = useBrowser();
+const floats = (base64: string) => new Float32Array(base64ToBytes(base64).slice().buffer);
+
+describe('trace the truth', () => {
+  it("for the room's default view, its final pass is the study's ray-traced truth for that view (RMSE under 0.005), after a quicker preview, and its RMSE is ours against it", async () => {
+    const demo = await session.open();
+    const traced = await demo.call<{ width: number; height: number; stride: number; rays: number; rmse: number; truth: string; ours: string; passes: { rays: number; rmse: number; ms: number }[] }>('traceTruth');
+    expect([traced.width, traced.height, traced.stride, traced.rays]).toEqual([256, 256, 1, 256]);
+    expect(traced.passes.map((p) => p.rays)).toEqual([16, 256]);
+    expect(traced.passes[0]!.ms).toBeLessThan(traced.passes[1]!.ms);
+    const depth = await demo.target('depth');
+    const normal = await demo.target('normal');
+    const { view, projection } = await demo.call<{ view: number[]; projection: number[] }>('camera');
+    const { radius } = await demo.call<{ radius: number }>('params');
+    const study = await groundTruth({ depth, normal, view, projection }, buildRoom(), { radius, rays: 256, seed: 1 });
+    const truth = floats(traced.truth);
+    expect(rmse(study.ao, truth), 'against the study').toBeLessThan(0.005);
+    expect(traced.rmse).toBeCloseTo(rmse(study.ao, floats(traced.ours)), 4);
+    // Not vacuous: the room's corners are occluded, and ours is not the truth.
+    expect(truth.filter((v) => v < 0.7).length).toBeGreaterThan(500);
+    expect(traced.rmse).toBeGreaterThan(0.01);
+  });
+
+  it('keeps the page drawing while it traces (a frame at least every 200 ms), shows the difference and the RMSE, and abandons the trace when the camera moves', async () => {
+    const { page, problems } = await openPage(session.browser, `${inject('baseUrl')}/?scene=room`, { width: 256, height: 256 });
+    try {
+      await page.waitForFunction(() => (document.getElementById('hud')?.textContent ?? '').includes(' fps'), { timeout: 120_000 });
+      const hud = () => page.evaluate(() => document.getElementById('hud')!.textContent ?? '');
+      // The longest gap between animation frames from the key press to the final pass.
+      const longest = await page.evaluate(
+        () =>
+          new Promise<number>((resolve) => {
+            let last = performance.now();
+            let worst = 0;
+            const frame = (now: number) => {
+              worst = Math.max(worst, now - last);
+              last = now;
+              if (/truth \(256 rays/.test(document.getElementById('hud')!.textContent ?? '')) resolve(worst);
+              else requestAnimationFrame(frame);
+            };
+            window.dispatchEvent(new KeyboardEvent('keydown', { key: 't' }));
+            requestAnimationFrame(frame);
+          }),
+      );
+      expect(longest, 'the longest frame gap while tracing, ms').toBeLessThanOrEqual(200);
+      expect(await hud()).toMatch(/truth \(256 rays, [\d.]+ s\): RMSE 0\.\d{4}/);
+      expect(await page.evaluate(() => getComputedStyle(document.getElementById('truth')!).display)).toBe('block');
+      const rmseShown = await page.evaluate(() => ([...document.querySelectorAll('.lil-gui .lil-controller')].find((c) => c.querySelector('.lil-name')?.textContent === 'RMSE')!.querySelector('input') as HTMLInputElement).value);
+      expect(rmseShown).toMatch(/^0\.\d{4}$/);
+      // Trace again, then move the camera: the trace is dropped and the frame shows again.
+      await page.evaluate(() => window.dispatchEvent(new KeyboardEvent('keydown', { key: 't' })));
+      await page.mouse.move(128, 128);
+      await page.mouse.down();
+      await page.mouse.move(160, 140, { steps: 4 });
+      await page.mouse.up();
+      await page.waitForFunction(() => /view changed/.test(document.getElementById('hud')!.textContent ?? ''), { timeout: 30_000 });
+      expect(await page.evaluate(() => getComputedStyle(document.getElementById('truth')!).display)).toBe('none');
+      expect(problems.errors).toEqual([]);
+    } finally {
+      await page.close();
+    }
+  });
+});
