@@ -6,8 +6,7 @@
  * truth, or the difference from the obscurance the frame shades with, drawn over the canvas, and
  * the RMSE between the two. Moving the camera or changing the scene abandons a trace.
  */
-import type { MeshData, Params } from 'alchemy-ao';
-import { mergeMeshes } from '../src/scene/mesh.js';
+import { mergeMeshes, type MeshData, type Params } from 'alchemy-ao';
 import { pointsAt, viewSpaceGeometry } from '../harness/truth/points.js';
 import { rmse } from '../harness/metrics.js';
 import type { App } from './app.js';
