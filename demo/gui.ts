@@ -28,6 +28,8 @@ export interface PanelActions {
   traceTruth(): void;
   /** What is drawn over the canvas once a truth is traced. */
   showTruth(show: TruthView): void;
+  /** Scores the study's grid for the technique on screen against the traced truth and applies the closest, or cancels the tuning running. */
+  tuneForView(): void;
 }
 
 /** The views of a traced truth: none over the frame, the truth itself, or ours minus the truth. */
@@ -46,7 +48,7 @@ export interface Panel {
   /** Shows the overlay switch's state (after the H key changed it). */
   showOverlayDetail(on: boolean): void;
   /** Shows the trace's state: its button's label, the view, and the RMSE line. */
-  showTruthState(state: { running: boolean; view: TruthView; rmse: string }): void;
+  showTruthState(state: { running: boolean; tuning: boolean; view: TruthView; rmse: string }): void;
   dispose(): void;
 }
 
@@ -120,12 +122,14 @@ export function createPanel(params: Params, scene: DemoScene, sceneRadius: numbe
   const overlayController = folder('view').add(overlay, 'detail').name('overlay: all settings (H)').onChange((on: boolean) => actions.overlayDetail(on));
   overlayController.domElement.title = 'The overlay in the corner shows technique, frame and GPU times and the renderer; this adds every AO setting and the browser strings.';
   const truthFolder = gui.addFolder('Ray-traced truth');
-  const truth = { trace: () => actions.traceTruth(), show: 'ours' as TruthView, rmse: 'not traced yet' };
+  const truth = { trace: () => actions.traceTruth(), tune: () => actions.tuneForView(), show: 'ours' as TruthView, rmse: 'not traced yet' };
   const traceButton = truthFolder.add(truth, 'trace').name('trace the truth for this view (T)');
   traceButton.domElement.title = "Ray-traces the AO the study scores against (cosine-weighted rays bounded at r, against the scene's own triangles) for the view on screen, in workers: a preview first, then 256 rays per point. Moving the camera abandons it.";
   const showController = truthFolder.add(truth, 'show', [...TRUTH_VIEWS]).name('show').onChange((view: TruthView) => actions.showTruth(view));
   showController.domElement.title = 'ours: the frame as it is; truth: the ray-traced AO; difference: ours minus the truth (blue where ours is darker, red where lighter, full colour at 0.25).';
   const rmseController = truthFolder.add(truth, 'rmse').name('RMSE').disable();
+  const tuneButton = truthFolder.add(truth, 'tune').name('tune for this view (U)');
+  tuneButton.domElement.title = "Scores the study's auto-tune grid for the technique on screen against the traced truth, one setting a frame, and applies the closest (your settings count as one, so it is never further).";
   const home = gui.addFolder('Take it home');
   const copies = Object.fromEntries(Object.keys(TAKE_HOME).map((form) => [form, () => actions.copy(form as TakeHome)]));
   for (const [form, label] of Object.entries(TAKE_HOME)) home.add(copies, form).name(label);
@@ -136,8 +140,9 @@ export function createPanel(params: Params, scene: DemoScene, sceneRadius: numbe
       for (const controller of controllers) controller.updateDisplay();
       showTechnique(next.technique);
     },
-    showTruthState({ running, view, rmse }) {
+    showTruthState({ running, tuning, view, rmse }) {
       traceButton.name(running ? 'cancel the trace (T)' : 'trace the truth for this view (T)');
+      tuneButton.name(tuning ? 'cancel the tuning (U)' : 'tune for this view (U)');
       truth.show = view;
       truth.rmse = rmse;
       showController.updateDisplay();

@@ -8,7 +8,8 @@ import { AO_SETTING_NAMES, describeContext, PRESETS, type ParamName, type Params
 import { cameraPath, CAMERA_PATH_FRAMES, orbitRotate, orbitZoom, settingsJson, settingsSnippet, type CameraPath, type OrbitState } from 'alchemy-ao/scene';
 import { createApp, type App } from './app.js';
 import { createPanel, TAKE_HOME, type TakeHome, type TruthView } from './gui.js';
-import { createTruthTracer, drawTruth, type TruthImage } from './truth.js';
+import { createTruthTracer, drawTruth, rescore, type TruthImage } from './truth.js';
+import { tuneForView } from './tune.js';
 import { createHud, createMessages } from './hud.js';
 import type { DemoScene } from './settings.js';
 import { parseQuery, toQuery, type DemoOptions } from './url.js';
@@ -164,11 +165,12 @@ function copySettings(app: App, form: TakeHome) {
   navigator.clipboard.writeText(text).then(() => messages.show('info', `${TAKE_HOME[form].replace(/^copy /, 'copied ')}`), shown);
 }
 
-/** The ray-traced truth on the page: its tracer, the last image, what is shown, and the overlay's line. */
+/** The ray-traced truth on the page: its tracer, the last image, what is shown, the tuning, and the overlay's line. */
 interface TruthState {
-  /** Called each frame: a trace or a shown truth is abandoned once the camera, the scene or a setting changed. */
+  /** Called each frame: a new view abandons the trace and its image; new AO settings re-score ours against it. */
   follow(): void;
   toggle(): void;
+  tune(): void;
   show(view: TruthView): void;
   readonly line: string | undefined;
 }
@@ -179,18 +181,21 @@ function createTruthState(app: App, panel: () => ReturnType<typeof createPanel>)
   let image: TruthImage | undefined;
   let view: TruthView = 'ours';
   let line: string | undefined;
-  /** What the traced view was: a change of camera, scene or settings makes it another view. */
+  let tuning: AbortController | undefined;
+  // What the truth depends on (scene, camera, mover, r), and what ours does besides (every AO setting).
+  const truthKey = () => JSON.stringify([app.sceneLabel, app.orbit, app.mover, app.params.radius]);
+  const oursKey = () => JSON.stringify([app.params.guardBand, ...AO_SETTING_NAMES.map((name) => app.params[name])]);
   let tracedFor = '';
-  // The view and what makes the obscurance (the debug view and the shading do not).
-  const viewKey = () => JSON.stringify([app.sceneLabel, app.orbit, app.mover, app.params.guardBand, ...AO_SETTING_NAMES.map((name) => app.params[name])]);
+  let scoredFor = '';
+  const rmseText = (traced: TruthImage) => `${traced.rmse.toFixed(4)}${traced.final ? '' : ` (preview, ${traced.rays} rays)`}`;
   const refresh = () => {
     overlay.style.display = image && view !== 'ours' ? 'block' : 'none';
     if (image && view !== 'ours') drawTruth(overlay, image, view);
-    const rmse = image ? `${image.rmse.toFixed(4)}${image.final ? '' : ` (preview, ${image.rays} rays)`}` : 'not traced yet';
-    panel().showTruthState({ running: tracer.running, view, rmse });
+    panel().showTruthState({ running: tracer.running, tuning: tuning !== undefined, view, rmse: image ? rmseText(image) : 'not traced yet' });
   };
   const drop = (why: string) => {
     tracer.cancel();
+    tuning?.abort();
     image = undefined;
     line = why;
     refresh();
@@ -200,11 +205,20 @@ function createTruthState(app: App, panel: () => ReturnType<typeof createPanel>)
       return line;
     },
     follow() {
-      if ((tracer.running || image) && viewKey() !== tracedFor) drop('truth: the view changed; trace again (T)');
+      if (tuning) return;
+      if ((tracer.running || image) && truthKey() !== tracedFor) return drop('truth: the view changed; trace again (T)');
+      if (image && oursKey() !== scoredFor) {
+        scoredFor = oursKey();
+        image = rescore(app, image);
+        line = `truth (${image.rays} rays): RMSE ${image.rmse.toFixed(4)} for these settings`;
+        refresh();
+      }
     },
     toggle() {
+      if (tuning) return;
       if (tracer.running) return drop('truth: cancelled');
-      tracedFor = viewKey();
+      tracedFor = truthKey();
+      scoredFor = oursKey();
       image = undefined;
       line = 'truth: tracing...';
       if (view === 'ours') view = 'difference';
@@ -228,6 +242,33 @@ function createTruthState(app: App, panel: () => ReturnType<typeof createPanel>)
         .catch((error: unknown) => {
           drop(`truth: ${(error as Error).message}`);
           messages.show('error', `tracing the truth failed: ${(error as Error).message}`);
+        });
+    },
+    tune() {
+      if (tuning) {
+        tuning.abort();
+        return;
+      }
+      if (!image?.final || tracer.running) {
+        messages.show('info', 'trace the truth for this view first (T): tuning scores each setting against it');
+        return;
+      }
+      const traced = image;
+      const controller = (tuning = new AbortController());
+      refresh();
+      void tuneForView(app, traced, (done, total, best) => (line = `tuning ${app.params.technique}: ${done}/${total}, best RMSE ${best.toFixed(4)}`), controller.signal)
+        .then((result) => {
+          tuning = undefined;
+          scoredFor = '';
+          if (result) messages.show('info', `tuned ${result.best.technique} for this view: RMSE ${result.rmse.toFixed(4)} (the settings before: ${result.before.toFixed(4)}), over ${result.scored} settings of the study's grid`);
+          else line = 'tuning: cancelled, settings kept';
+          panel().refresh(app.params);
+          refresh();
+        })
+        .catch((error: unknown) => {
+          tuning = undefined;
+          messages.show('error', `tuning failed: ${(error as Error).message}`);
+          refresh();
         });
     },
     show(next) {
@@ -299,6 +340,7 @@ function startInteractive(app: App, openFiles: () => void, fitScene: { current?:
     },
     copy: (form) => copySettings(app, form),
     traceTruth: () => truth.toggle(),
+    tuneForView: () => truth.tune(),
     showTruth: (view) => truth.show(view),
     screenshot: () => {
       captureScreenshot(app)
@@ -313,6 +355,7 @@ function startInteractive(app: App, openFiles: () => void, fitScene: { current?:
   window.addEventListener('keydown', (event) => {
     if (event.target instanceof HTMLInputElement || event.target instanceof HTMLTextAreaElement) return;
     if (event.key === 't' || event.key === 'T') return truth.toggle();
+    if (event.key === 'u' || event.key === 'U') return truth.tune();
     if (event.key !== 'h' && event.key !== 'H') return;
     hud.detailed = !hud.detailed;
     panel.showOverlayDetail(hud.detailed);
@@ -346,7 +389,7 @@ async function main() {
   if (options.test) {
     // Loaded only here, so the interactive page's bundle carries none of the test API.
     const { exposeTestApi } = await import('../harness/in-page/test-api.js');
-    exposeTestApi(app, canvas, messages, captureScreenshot, (traced) => createTruthTracer(traced, () => traced.sceneGeometry()));
+    exposeTestApi(app, canvas, messages, captureScreenshot, { tracer: (traced) => createTruthTracer(traced, () => traced.sceneGeometry()), tune: (tuned, image) => tuneForView(tuned, image, () => undefined) });
     for (let i = 0; i < options.frames; i++) app.render();
     Object.assign(window, { alchemyReady: true });
     return;

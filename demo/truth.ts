@@ -130,6 +130,16 @@ export function createTruthTracer(app: App, geometry: SceneGeometry, workerCount
   };
 }
 
+/** The obscurance the app's last frame shaded with, at a traced image's points, and its RMSE against the truth. */
+export function rescore(app: App, image: TruthImage): TruthImage {
+  const ours = app.pipeline.readObscurance();
+  const width = app.pipeline.width;
+  const half = Math.floor(image.stride / 2);
+  const at = (i: number) => (Math.floor(i / image.width) * image.stride + half) * width + (i % image.width) * image.stride + half;
+  const oursAt = Float32Array.from({ length: image.truth.length }, (_, i) => (Number.isNaN(image.truth[i]!) ? NaN : Math.min(1, ours[at(i) * 4]!)));
+  return { ...image, ours: oursAt, rmse: rmse(image.truth, oursAt) };
+}
+
 /**
  * A traced image's colour at point i: the truth (or ours) in grey, or the difference ours - truth
  * as a diverging map (blue where ours is darker than the truth, red where lighter, full colour at

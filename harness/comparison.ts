@@ -4,7 +4,7 @@
  * alchemy-ao's own auto-tune is, scored on the held-out views, beside frame time. scripts/docs.ts
  * calls this; tests/unit/docs.test.ts fails when the page is stale.
  */
-import type { SceneClass } from '../study/configurations.js';
+import type { SceneClass } from './tuning.js';
 import type { Peer } from './peer-names.js';
 
 export interface PeersData {

@@ -15,8 +15,22 @@ import { createObscuranceProbe, type ObscuranceProbe } from './obscurance-probe.
 import { byLabel, settleTimer, spread } from './timing.js';
 
 type Capture = (app: App) => Promise<{ png: Blob; json: string }>;
-/** The demo's truth tracer over an app (demo/truth.ts createTruthTracer), handed in by the demo so this module imports nothing of it. */
-export type TracerFactory = (app: App) => { trace(onPass: (pass: { rays: number; rmse: number }) => void, onProgress: (done: number, total: number) => void): Promise<{ width: number; height: number; stride: number; rays: number; rmse: number; truth: Float32Array; ours: Float32Array } | undefined> };
+/** A traced truth, as demo/truth.ts makes one. */
+interface TracedImage {
+  width: number;
+  height: number;
+  stride: number;
+  rays: number;
+  rmse: number;
+  truth: Float32Array;
+  ours: Float32Array;
+  final: boolean;
+}
+/** The demo's truth tracer and tuning over an app (demo/truth.ts, demo/tune.ts), handed in by the demo so this module imports nothing of it. */
+export interface TruthTools {
+  tracer(app: App): { trace(onPass: (pass: TracedImage) => void, onProgress: (done: number, total: number) => void): Promise<TracedImage | undefined> };
+  tune(app: App, image: TracedImage): Promise<{ rmse: number; before: number; scored: number } | undefined>;
+}
 type GlLive = () => Record<string, number>;
 const glLive: GlLive = () => (window as unknown as { __glLive: GlLive }).__glLive();
 const contextListeners = () => (window as unknown as { __contextListeners: number }).__contextListeners;
@@ -119,15 +133,24 @@ function loadingApi(app: App, canvas: HTMLCanvasElement) {
   };
 }
 
-/** The demo's ray-traced truth for the view on screen (demo/truth.ts), to its final pass. */
-function truthApi(app: App, tracer: TracerFactory) {
+/** The demo's ray-traced truth for the view on screen (demo/truth.ts), to its final pass, and the tuning against it (demo/tune.ts). */
+function truthApi(app: App, truth: TruthTools) {
+  let last: TracedImage | undefined;
   return {
     traceTruth: async () => {
       const passes: { rays: number; rmse: number; ms: number }[] = [];
       const started = performance.now();
-      const final = await tracer(app).trace((pass) => passes.push({ rays: pass.rays, rmse: pass.rmse, ms: performance.now() - started }), () => undefined);
+      const final = await truth.tracer(app).trace((pass) => passes.push({ rays: pass.rays, rmse: pass.rmse, ms: performance.now() - started }), () => undefined);
       if (!final) throw new Error('the trace was abandoned');
+      last = final;
       return { width: final.width, height: final.height, stride: final.stride, rays: final.rays, rmse: final.rmse, truth: bytesToBase64(new Uint8Array(final.truth.buffer)), ours: bytesToBase64(new Uint8Array(final.ours.buffer)), passes };
+    },
+    /** Tunes against the last traced truth; answers the RMSE before and after, and the settings it applied. */
+    tuneForView: async () => {
+      if (!last) throw new Error('traceTruth first');
+      const result = await truth.tune(app, last);
+      if (!result) throw new Error('the tuning was abandoned');
+      return { before: result.before, rmse: result.rmse, scored: result.scored, params: structuredClone(app.params) };
     },
   };
 }
@@ -649,9 +672,9 @@ function lifetimeApi(app: App, canvas: HTMLCanvasElement) {
 }
 
 /** Installs window.alchemyTest over the demo app. */
-export function exposeTestApi(app: App, canvas: HTMLCanvasElement, messages: { list(): string[] }, capture: Capture, tracer: TracerFactory): void {
+export function exposeTestApi(app: App, canvas: HTMLCanvasElement, messages: { list(): string[] }, capture: Capture, truth: TruthTools): void {
   const api = {
-    ...truthApi(app, tracer),
+    ...truthApi(app, truth),
     ...stateApi(app),
     ...loadingApi(app, canvas),
     ...readingApi(app, capture),

@@ -1,7 +1,8 @@
 /**
  * The demo's "trace the truth" (demo/truth.ts): the ray-traced AO of the study, for the view on
  * screen. Its final pass is the study's truth for that view (the same tracer, rays and seed, at
- * the same points); the page keeps drawing while it traces; moving the camera abandons it.
+ * the same points); tuning against it never ends further from it; the page keeps drawing while it
+ * traces; moving the camera abandons it.
  */
 import { describe, expect, inject, it } from 'vitest';
 import { openPage } from '../../harness/browser.js';
@@ -32,6 +33,13 @@ describe('trace the truth', () => {
     // Not vacuous: the room's corners are occluded, and ours is not the truth.
     expect(truth.filter((v) => v < 0.7).length).toBeGreaterThan(500);
     expect(traced.rmse).toBeGreaterThan(0.01);
+    // Tune for this view: the study's grid for GTAO, scored against that truth; the frame's own
+    // settings are a candidate, so the result is at least as close as the defaults.
+    const tuned = await demo.call<{ before: number; rmse: number; scored: number; params: Record<string, unknown> }>('tuneForView');
+    expect(tuned.before).toBeCloseTo(traced.rmse, 6);
+    expect(tuned.scored).toBeGreaterThan(20);
+    expect(tuned.rmse).toBeLessThanOrEqual(tuned.before);
+    expect(tuned.params.technique).toBe('gtao');
   });
 
   it('keeps the page drawing while it traces (a frame at least every 200 ms), shows the difference and the RMSE, and abandons the trace when the camera moves', async () => {

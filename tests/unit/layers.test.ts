@@ -84,9 +84,9 @@ export function violation(file: string, imp: Import): string | undefined {
   if (inPage(file) && to === 'src') return `${where}: a page reaches the library through 'alchemy-ao', its public entry`;
   if (from === 'demo') {
     if (to === 'harness' && imp.dynamic && /harness\/in-page\/test-api\.js$/.test(imp.specifier)) return undefined;
-    // The truth the page traces is the study's own: its ray tracer, points and metric, which run in
-    // a page as they run in Node.
-    if (to === 'harness' && /^\.\.\/harness\/(truth\/(raytrace|points)|metrics)\.js$/.test(imp.specifier)) return undefined;
+    // The truth the page traces is the study's own: its ray tracer, points, metric and auto-tune
+    // grid, which run in a page as they run in Node.
+    if (to === 'harness' && /^\.\.\/harness\/(truth\/(raytrace|points)|metrics|tuning)\.js$/.test(imp.specifier)) return undefined;
     if (to === 'alchemy-ao' || to === 'demo' || to.startsWith('pkg:')) return undefined;
     return `${where}: the demo imports the package's public entry and its own files (the study's truth and metric from harness/, and the test API, dynamically, in test mode)`;
   }
