@@ -10,6 +10,7 @@ import { mergeMeshes, type MeshData, type Params } from 'alchemy-ao';
 import { pointsAt, viewSpaceGeometry } from '../harness/truth/points.js';
 import { rmse } from '../harness/metrics.js';
 import type { App } from './app.js';
+import { truthColour } from './truth-colour.js';
 
 /** The passes: a preview, then the study's truth. */
 const PASSES = [
@@ -138,23 +139,6 @@ export function rescore(app: App, image: TruthImage): TruthImage {
   const at = (i: number) => (Math.floor(i / image.width) * image.stride + half) * width + (i % image.width) * image.stride + half;
   const oursAt = Float32Array.from({ length: image.truth.length }, (_, i) => (Number.isNaN(image.truth[i]!) ? NaN : Math.min(1, ours[at(i) * 4]!)));
   return { ...image, ours: oursAt, rmse: rmse(image.truth, oursAt) };
-}
-
-/**
- * A traced image's colour at point i: the truth (or ours) in grey, or the difference ours - truth
- * as a diverging map (blue where ours is darker than the truth, red where lighter, full colour at
- * 0.25); transparent on background.
- */
-export function truthColour(image: Pick<TruthImage, 'truth' | 'ours'>, i: number, show: 'truth' | 'ours' | 'difference'): [number, number, number, number] {
-  const t = image.truth[i]!;
-  if (Number.isNaN(t)) return [0, 0, 0, 0];
-  if (show !== 'difference') {
-    const v = Math.round(Math.min(1, Math.max(0, show === 'truth' ? t : image.ours[i]!)) * 255);
-    return [v, v, v, 255];
-  }
-  const d = Math.max(-1, Math.min(1, (image.ours[i]! - t) / 0.25));
-  const white = Math.round(255 * (1 - Math.abs(d)));
-  return d > 0 ? [255, white, white, 255] : [white, white, 255, 255];
 }
 
 /** Draws a traced image into a 2D canvas of its own size (rows bottom-up in the image, top-down on the canvas). */

@@ -10,7 +10,7 @@ import { decodePng, encodePng, sideBySide, type Image } from '../harness/png.js'
 import { launchBrowser, openPage, startDemoServer } from '../harness/browser.js';
 import { repoRoot } from '../harness/paths.js';
 import { base64ToBytes } from '../harness/in-page/encode.js';
-import { truthColour } from '../demo/truth.js';
+import { truthColour } from '../demo/truth-colour.js';
 
 interface Figure {
   file: string;
