@@ -106,36 +106,26 @@ float bitmask_visible(uint mask, Slice s) {
 }
 
 void main() {
-  vec2 size, uv;
-  float z;
-  if (!gbuffer_pixel(size, uv, z)) {
+  SlicePixel p;
+  if (!slice_pixel(p, uRadius, uJitter)) {
     oObscurance = vec2(1.0, 0.0);
     return;
   }
-  vec3 P = projection_viewPosition(uv, z);
-  vec3 n = gbuffer_normalAt(uv);
-  vec3 V = uToTexture[1].z != 0.0 ? normalize(-P) : vec3(0.0, 0.0, 1.0);
-  float w = uToTexture[1].z * z + uToTexture[1].w;
-  float radiusPixels = uRadius * uToTexture[0].x / w * size.x;
-  vec3 e1 = normalize(cross(vec3(0.0, 1.0, 0.0), V));
-  vec3 e2 = cross(V, e1);
-  vec3 strata = slice_strata(uJitter);
-
   float visibility = 0.0;
   for (int i = 0; i < SLICE_COUNT; i++) {
-    float phi = PI * (float(i) + strata.x) / float(SLICE_COUNT);
-    Slice slice = slice_at(phi, e1, e2, P, n, V, w, size);
+    float phi = PI * (float(i) + p.strata.x) / float(SLICE_COUNT);
+    Slice slice = slice_at(phi, p.e1, p.e2, p.P, p.n, p.V, p.w, p.size);
     float invLength = 1.0 / max(slice.npLength, 1e-12);
     uint mask = 0u;
     for (int j = 0; j < STEP_COUNT; j++) {
-      float t = (float(j) + strata.y) / float(STEP_COUNT);
-      vec2 offset = slice.d * max(t * t * radiusPixels, 1.0) / size;
-      mask |= bitmask_sample(uv + offset, size, P, n, invLength, 1.0, strata.z);
-      mask |= bitmask_sample(uv - offset, size, P, n, invLength, -1.0, strata.z);
+      float t = (float(j) + p.strata.y) / float(STEP_COUNT);
+      vec2 offset = slice.d * max(t * t * p.radiusPixels, 1.0) / p.size;
+      mask |= bitmask_sample(p.uv + offset, p.size, p.P, p.n, invLength, 1.0, p.strata.z);
+      mask |= bitmask_sample(p.uv - offset, p.size, p.P, p.n, invLength, -1.0, p.strata.z);
     }
     visibility += slice.npLength * bitmask_visible(mask, slice);
   }
   // Not clamped at 1, for GTAO's reason (gtao.frag.glsl): the filter's average of the slices'
   // quadrature is what converges.
-  oObscurance = vec2(max(visibility / float(SLICE_COUNT), 0.0), z);
+  oObscurance = vec2(max(visibility / float(SLICE_COUNT), 0.0), p.z);
 }

@@ -76,38 +76,30 @@ float gtao_step(float horizon, vec2 st, vec2 size, vec3 P, vec3 n) {
 }
 
 void main() {
-  vec2 size, uv;
-  float z;
-  if (!gbuffer_pixel(size, uv, z)) {
+  SlicePixel p;
+  if (!slice_pixel(p, uRadius, uJitter)) {
     oObscurance = vec2(1.0, 0.0);
     return;
   }
-  vec3 P = projection_viewPosition(uv, z);
-  vec3 n = gbuffer_normalAt(uv);
-  // m23 = 0 for an orthographic projection: every view ray is parallel to +z.
-  vec3 V = uToTexture[1].z != 0.0 ? normalize(-P) : vec3(0.0, 0.0, 1.0);
-  // r in pixels at P's depth: d st / d x = (m00 / 2) / w (chunks/projection.glsl).
-  float w = uToTexture[1].z * z + uToTexture[1].w;
-  float radiusPixels = uRadius * uToTexture[0].x / w * size.x;
-  // An orthonormal basis of the plane normal to V (V is never far from +z inside a frustum).
-  vec3 e1 = normalize(cross(vec3(0.0, 1.0, 0.0), V));
-  vec3 e2 = cross(V, e1);
-  vec3 strata = slice_strata(uJitter);
-  float u = strata.x;
-  float uStep = strata.y;
+  vec2 size = p.size;
+  vec2 uv = p.uv;
+  vec3 P = p.P;
+  vec3 n = p.n;
+  float u = p.strata.x;
+  float uStep = p.strata.y;
 
   float visibility = 0.0;
   for (int i = 0; i < SLICE_COUNT; i++) {
     // The slice's tangent T at azimuth phi about V, and the screen direction P + e T moves along.
     float phi = PI * (float(i) + u) / float(SLICE_COUNT);
-    Slice slice = slice_at(phi, e1, e2, P, n, V, w, size);
+    Slice slice = slice_at(phi, p.e1, p.e2, P, n, p.V, p.w, size);
     float horizon1 = 0.0;
     float horizon0 = 0.0;
     // A plain loop, not unrolled: inside the slice loop, SwiftShader fails to build the program
     // once 16 steps are unrolled, and a GPU's compiler unrolls a constant bound itself.
     for (int j = 0; j < STEP_COUNT; j++) {
       float t = (float(j) + uStep) / float(STEP_COUNT);
-      vec2 offset = slice.d * max(t * t * radiusPixels, 1.0) / size;
+      vec2 offset = slice.d * max(t * t * p.radiusPixels, 1.0) / size;
       horizon1 = gtao_step(horizon1, uv + offset, size, P, n);
       horizon0 = gtao_step(horizon0, uv - offset, size, P, n);
     }
@@ -125,5 +117,5 @@ void main() {
   // so the march misses part of it between steps and the estimate errs open; a power above 1
   // darkens in proportion to what is occluded already, leaving an open plane (1) as it is.
   float estimate = max(visibility / float(SLICE_COUNT), 0.0);
-  oObscurance = vec2(uPower == 1.0 ? estimate : pow(estimate, uPower), z);
+  oObscurance = vec2(uPower == 1.0 ? estimate : pow(estimate, uPower), p.z);
 }

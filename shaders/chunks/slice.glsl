@@ -12,7 +12,8 @@
 //
 // and the arc [h0, h1] (h0 <= 0 <= h1) integrates to a(h0) + a(h1) (Jimenez et al. 2016).
 //
-// Needs: uToTexture (chunks/projection.glsl); NOISE_SIZE (the tile's side, src/sampling/noise.ts).
+// Needs: chunks/gbuffer.glsl and uToTexture (chunks/projection.glsl); NOISE_SIZE (the tile's
+// side, src/sampling/noise.ts).
 
 const float PI = 3.14159265358979;
 const float HALF_PI = 1.57079632679490;
@@ -66,4 +67,37 @@ Slice slice_at(float phi, vec3 e1, vec3 e2, vec3 P, vec3 n, vec3 V, float w, vec
 // a(h) above: the cosine-weighted integral of the arc from V to horizon angle h.
 float slice_arc(float h, Slice s) {
   return 0.25 * (s.cosGamma + 2.0 * h * s.sinGamma - cos(2.0 * h - s.gamma));
+}
+
+// What both estimators know of the pixel they shade before the slices: its G-buffer point, the
+// view vector, r in pixels, the basis the slices turn in, and the strata.
+struct SlicePixel {
+  vec2 size;
+  vec2 uv;
+  float z;
+  vec3 P;
+  vec3 n;
+  vec3 V;
+  float w;           // P's clip w
+  float radiusPixels;
+  vec3 e1;           // e1, e2: an orthonormal basis of the plane normal to V
+  vec3 e2;
+  vec3 strata;       // slice_strata
+};
+
+// The pixel's setup for radius r (scene units); false on background.
+bool slice_pixel(out SlicePixel p, float radius, vec2 jitter) {
+  if (!gbuffer_pixel(p.size, p.uv, p.z)) return false;
+  p.P = projection_viewPosition(p.uv, p.z);
+  p.n = gbuffer_normalAt(p.uv);
+  // m23 = 0 for an orthographic projection: every view ray is parallel to +z.
+  p.V = uToTexture[1].z != 0.0 ? normalize(-p.P) : vec3(0.0, 0.0, 1.0);
+  // r in pixels at P's depth: d st / d x = (m00 / 2) / w (chunks/projection.glsl).
+  p.w = uToTexture[1].z * p.z + uToTexture[1].w;
+  p.radiusPixels = radius * uToTexture[0].x / p.w * p.size.x;
+  // V is never far from +z inside a frustum, so y is never parallel to it.
+  p.e1 = normalize(cross(vec3(0.0, 1.0, 0.0), p.V));
+  p.e2 = cross(p.V, p.e1);
+  p.strata = slice_strata(jitter);
+  return true;
 }

@@ -213,58 +213,62 @@ describe.each(schema.sampleSpace.options)('Alchemy AO, %s samples', (sampleSpace
 // GTAO's closed forms (shaders/gtao.frag.glsl, Jimenez et al. 2016 eq. 10): the visible arc's
 // cosine-weighted integral is exact where the horizons are, so an open plane gives 1 and a point
 // in a 90-degree crease 1/2, up to what the march and the depth buffer's precision miss.
-describe('GTAO', () => {
-  it('leaves an open plane at 1: the filtered visibility within 0.02 on 99.9% of pixels, its mean within 0.005', async () => {
-    // A pixel's two slices are a coarse quadrature of the integral over the slice angle (at
-    // grazing angles one slice reads well above 1, the other below), so the raw value is not 1
-    // pixel by pixel; over the 4 x 4 tile the slices are stratified, and the filter's average is.
-    const demo = await session.open({ scene: 'plane', technique: 'gtao' });
-    const depth = await demo.target('depth');
-    const ao = foreground(await demo.target('ao'), depth);
-    const raw = foreground(await demo.target('aoRaw'), depth);
-    expect(ao.length).toBeGreaterThan(20000);
-    const off = ao.filter((v) => Math.abs(v - 1) > 0.02).length;
-    expect(off, `${off} of ${ao.length} pixels more than 0.02 from 1`).toBeLessThanOrEqual(ao.length / 1000);
-    expect(Math.abs(mean(raw) - 1), `raw mean ${mean(raw).toFixed(4)}`).toBeLessThan(0.005);
-  });
+describe('the slice estimators: GTAO, and the visibility bitmask where it shares a property', () => {
+  // Both slice estimators (GTAO and the visibility bitmask, its wall held solid by a thickness of 4 r).
+  for (const [technique, patch] of [['gtao', {}], ['bitmask', { thickness: 4 }]] as const) {
+    it(`${technique}: leaves an open plane at 1: the filtered visibility within 0.02 on 99.9% of pixels, its mean within 0.005`, async () => {
+      // A pixel's two slices are a coarse quadrature of the integral over the slice angle (at
+      // grazing angles one slice reads well above 1, the other below), so the raw value is not 1
+      // pixel by pixel; over the 4 x 4 tile the slices are stratified, and the filter's average is.
+      const demo = await session.open({ scene: 'plane', technique, ...patch });
+      const depth = await demo.target('depth');
+      const ao = foreground(await demo.target('ao'), depth);
+      const raw = foreground(await demo.target('aoRaw'), depth);
+      expect(ao.length).toBeGreaterThan(20000);
+      const off = ao.filter((v) => Math.abs(v - 1) > 0.02).length;
+      expect(off, `${off} of ${ao.length} pixels more than 0.02 from 1`).toBeLessThanOrEqual(ao.length / 1000);
+      expect(Math.abs(mean(raw) - 1), `raw mean ${mean(raw).toFixed(4)}`).toBeLessThan(0.005);
+    });
 
-  it('leaves an open plane at 1 at half resolution too: the half-size depth lies on the plane', async () => {
-    // The downsample keeps one texel of each 2 x 2 block; read back at the half-size texel's centre
-    // with that texel's depth, a plane seen at a grazing angle became a zig-zag whose teeth the
-    // horizon search counted as occluders (a few hundredths over the far floor).
-    // The 4 pixels at the image's edge are left out: there the filter repeats the edge texel, so
-    // its taps no longer balance the 4 x 4 tile's strata (a guard band removes that edge too).
-    const demo = await session.open({ scene: 'plane', technique: 'gtao', resolution: 'half' });
-    const depth = await demo.target('depth');
-    const image = await demo.target('ao');
-    const ao: number[] = [];
-    for (let y = 4; y < image.height - 4; y++) for (let x = 4; x < image.width - 4; x++) if (depth.data[4 * (y * image.width + x)]! < 0) ao.push(image.data[4 * (y * image.width + x)]!);
-    expect(ao.length).toBeGreaterThan(20000);
-    const off = ao.filter((v) => Math.abs(v - 1) > 0.02).length;
-    expect(off, `${off} of ${ao.length} pixels more than 0.02 from 1`).toBeLessThanOrEqual(ao.length / 1000);
-  });
+    it(`${technique}: leaves an open plane at 1 at half resolution too: the half-size depth lies on the plane`, async () => {
+      // The downsample keeps one texel of each 2 x 2 block; read back at the half-size texel's centre
+      // with that texel's depth, a plane seen at a grazing angle became a zig-zag whose teeth the
+      // horizon search counted as occluders (a few hundredths over the far floor).
+      // The 4 pixels at the image's edge are left out: there the filter repeats the edge texel, so
+      // its taps no longer balance the 4 x 4 tile's strata (a guard band removes that edge too).
+      const demo = await session.open({ scene: 'plane', technique, ...patch, resolution: 'half' });
+      const depth = await demo.target('depth');
+      const image = await demo.target('ao');
+      const ao: number[] = [];
+      for (let y = 4; y < image.height - 4; y++) for (let x = 4; x < image.width - 4; x++) if (depth.data[4 * (y * image.width + x)]! < 0) ao.push(image.data[4 * (y * image.width + x)]!);
+      expect(ao.length).toBeGreaterThan(20000);
+      const off = ao.filter((v) => Math.abs(v - 1) > 0.02).length;
+      expect(off, `${off} of ${ao.length} pixels more than 0.02 from 1`).toBeLessThanOrEqual(ao.length / 1000);
+    });
 
-  it('gives 1/2 in a 90-degree crease and 1 a radius away, with the range and without', async () => {
-    // N = 64, 4 slices: the march's steps find the wall's horizon closely enough that what is
-    // left is the horizon it misses between steps (the estimate converges to 1/2 from above).
-    const demo = await session.open({ technique: 'gtao', samples: 64, slices: 4 });
-    const probes = await demo.call<Record<string, [number, number, number]>>('loadCrease');
-    // R = 1.4: full weight out to 1.05 r, so the wall counts as the truth's rays bounded at r see it.
-    for (const range of [0, 1.4]) {
-      await demo.call('setParams', { radius: 0.5, range });
-      const raw = await demo.target('aoRaw');
-      const ao = await demo.target('ao');
-      // Along the crease, 5 mm out, over 40 pixels: every stratum of the tile.
-      const along: number[] = [];
-      for (let i = 0; i < 40; i++) {
-        const [x, y] = await demo.call<[number, number]>('project', [-1 + i / 20, 0, 0.005]);
-        along.push(sample(raw, x, y));
+    it(`${technique}: gives 1/2 in a 90-degree crease (the analytic value of a wedge) and 1 a radius away, with the range and without`, async () => {
+      // N = 64, 4 slices: the march's steps find the wall's horizon closely enough that what is
+      // left is the horizon it misses between steps (the estimate converges to 1/2 from above).
+      const demo = await session.open({ technique, samples: 64, slices: 4, ...patch });
+      const probes = await demo.call<Record<string, [number, number, number]>>('loadCrease');
+      // R = 1.4: full weight out to 1.05 r, so the wall counts as the truth's rays bounded at r see it.
+      for (const range of [0, 1.4]) {
+        await demo.call('setParams', { radius: 0.5, range });
+        const raw = await demo.target('aoRaw');
+        const ao = await demo.target('ao');
+        // Along the crease, 5 mm out, over 40 pixels: every stratum of the tile.
+        const along: number[] = [];
+        for (let i = 0; i < 40; i++) {
+          const [x, y] = await demo.call<[number, number]>('project', [-1 + i / 20, 0, 0.005]);
+          along.push(sample(raw, x, y));
+        }
+        expect(Math.abs(mean(along) - 0.5), `R = ${range}: at the crease ${mean(along).toFixed(3)}`).toBeLessThan(0.04);
+        const away = await demo.call<[number, number]>('project', probes.away);
+        expect(sample(ao, away[0], away[1]), `R = ${range}: 3 m out`).toBeGreaterThan(0.98);
       }
-      expect(Math.abs(mean(along) - 0.5), `R = ${range}: at the crease ${mean(along).toFixed(3)}`).toBeLessThan(0.04);
-      const away = await demo.call<[number, number]>('project', probes.away);
-      expect(sample(ao, away[0], away[1]), `R = ${range}: 3 m out`).toBeGreaterThan(0.98);
-    }
-  });
+    });
+
+  }
 
   it('raises its estimate to gtaoPower pixel by pixel, so an open plane stays at 1', async () => {
     const demo = await session.open({ technique: 'gtao', radius: 0.5, filter: 'none' }, { width: 128, height: 96 });
@@ -303,36 +307,6 @@ describe('GTAO', () => {
 });
 
 describe('the visibility bitmask', () => {
-  it('leaves an open plane at 1: the filtered visibility within 0.02 on 99.9% of pixels, its mean within 0.005', async () => {
-    const demo = await session.open({ scene: 'plane', technique: 'bitmask' });
-    const depth = await demo.target('depth');
-    const ao = foreground(await demo.target('ao'), depth);
-    const raw = foreground(await demo.target('aoRaw'), depth);
-    expect(ao.length).toBeGreaterThan(20000);
-    const off = ao.filter((v) => Math.abs(v - 1) > 0.02).length;
-    expect(off, `${off} of ${ao.length} pixels more than 0.02 from 1`).toBeLessThanOrEqual(ao.length / 1000);
-    expect(Math.abs(mean(raw) - 1), `raw mean ${mean(raw).toFixed(4)}`).toBeLessThan(0.005);
-  });
-
-  it('gives 1/2 in a 90-degree crease (the analytic value of a wedge) and 1 a radius away', async () => {
-    // As GTAO's test: N = 64 in 4 slices; the wall is solid, and a thickness of 4 r holds it so.
-    const demo = await session.open({ technique: 'bitmask', samples: 64, slices: 4, thickness: 4 });
-    const probes = await demo.call<Record<string, [number, number, number]>>('loadCrease');
-    for (const range of [0, 1.4]) {
-      await demo.call('setParams', { radius: 0.5, range });
-      const raw = await demo.target('aoRaw');
-      const ao = await demo.target('ao');
-      const along: number[] = [];
-      for (let i = 0; i < 40; i++) {
-        const [x, y] = await demo.call<[number, number]>('project', [-1 + i / 20, 0, 0.005]);
-        along.push(sample(raw, x, y));
-      }
-      expect(Math.abs(mean(along) - 0.5), `R = ${range}: at the crease ${mean(along).toFixed(3)}`).toBeLessThan(0.04);
-      const away = await demo.call<[number, number]>('project', probes.away);
-      expect(sample(ao, away[0], away[1]), `R = ${range}: 3 m out`).toBeGreaterThan(0.98);
-    }
-  });
-
   it('lets light pass behind a thin pole: the wall beside it stays within 0.02 of its ray-traced value (1), where GTAO darkens a halo', async () => {
     // r = 0.5; the pole, 4 cm wide, stands 0.6 (1.2 r) in front of the wall: no ray of length r
     // from the wall reaches it, so the truth is 1 on the whole wall. The range (R = 2) gives it
