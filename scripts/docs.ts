@@ -163,7 +163,7 @@ function perSceneTable(study: StudyData, name: string, labels?: readonly string[
   );
 }
 
-/** The defaults piece by piece, the filter's normal weight and GTAO's power (empty for a run without them). */
+/** The defaults piece by piece, the filter's normal weight, GTAO's power and the bitmask's thickness and N (empty for a run without them). */
 function piecesSection(study: StudyData): string {
   if (!study.perScene['defaults']) return '';
   const optional = (name: string, text: string) => (study.perScene[name] ? `\n${text}\n\n${perSceneTable(study, name)}\n` : '');
@@ -174,7 +174,7 @@ GTAO at N = 16 without the guard band and without the filter's normal weight (th
 before this study found them), with the normal weight, and with both (the defaults):
 
 ${perSceneTable(study, 'defaults')}
-${optional('blur normal power', "The separable bilateral's normal weight (`blurNormalPower`): a crease's dark line, where the depth runs on continuously and the depth weight lets the blur cross, keeps to its own faces.")}${optional('gtao power', "GTAO's estimate raised to a power (`gtaoPower`, XeGTAO's final value power) at the truth's own range R = 1 and the default R = 2: it darkens what the march leaves too open, and the auto-tune weighs it against every scene class.")}`;
+${optional('blur normal power', "The separable bilateral's normal weight (`blurNormalPower`): a crease's dark line, where the depth runs on continuously and the depth weight lets the blur cross, keeps to its own faces.")}${optional('gtao power', "GTAO's estimate raised to a power (`gtaoPower`, XeGTAO's final value power) at the truth's own range R = 1 and the default R = 2: it darkens what the march leaves too open, and the auto-tune weighs it against every scene class.")}${optional('bitmask thickness', "The visibility bitmask (`technique: 'bitmask'`) at N = 16, by its thickness t in units of r: how far behind its visible face each sample occludes. Small values let light pass behind thin objects and, in scenes of thick walls, leak; large ones approach GTAO's height field.")}${optional('bitmask samples', 'The visibility bitmask at the default thickness, by N (the same slices and steps as GTAO at that N).')}`;
 }
 
 /**
@@ -290,7 +290,7 @@ export function writeWorstViews(study: StudyData, runDir: string): string[] {
 
 /** The README's study table: RMSE against the ray-traced truth per scene for the headline configurations. */
 export function studyHeadline(study: StudyData): string {
-  return `${perSceneTable(study, 'techniques', ['gtao', 'alchemy', 'alchemy, hemisphere samples', 'crytek', 'AO off'])}\n\nRMSE of the obscurance against ray-traced AO (lower is better) at the defaults (GTAO; the others with the same shared settings), N = 16, each scene at its own radius. The run, the settings tuned against the truth at several radii and every other study: [docs/study.md](docs/study.md).`;
+  return `${perSceneTable(study, 'techniques', ['gtao', 'bitmask', 'alchemy', 'alchemy, hemisphere samples', 'crytek', 'AO off'])}\n\nRMSE of the obscurance against ray-traced AO (lower is better) at the defaults (GTAO; the others with the same shared settings), N = 16, each scene at its own radius. The run, the settings tuned against the truth at several radii and every other study: [docs/study.md](docs/study.md).`;
 }
 
 export function studyPage(study: StudyData): string {
