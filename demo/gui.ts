@@ -4,7 +4,7 @@
  * a tooltip. No range or default is written here; a length's slider follows the scene's size.
  */
 import GUI, { type Controller } from 'lil-gui';
-import { paramNames, schema, PRESET_NAMES, type NumberParam, type ParamGroup, type ParamName, type ParamSpec, type Params, type PresetName } from 'alchemy-ao';
+import { PARAM_DOCS, paramNames, schema, PRESET_NAMES, type NumberParam, type ParamGroup, type ParamName, type ParamSpec, type Params, type PresetName } from 'alchemy-ao';
 import { type CameraPath } from 'alchemy-ao/scene';
 import { demoSettings, type DemoScene } from './settings.js';
 
@@ -94,7 +94,7 @@ export function createPanel(params: Params, scene: DemoScene, sceneRadius: numbe
     const spec: ParamSpec = schema[name];
     const controller = addController(folder(spec.group), model, name, spec, sceneRadius);
     controller.name(spec.label + (spec.compileTime ? ' *' : ''));
-    controller.domElement.title = spec.doc + (spec.compileTime ? ' (* rebuilds a shader)' : '');
+    controller.domElement.title = PARAM_DOCS[name] + (spec.compileTime ? ' (* rebuilds a shader)' : '');
     // Sliders report every step; recompiling a shader per step would stall the tab.
     if (spec.compileTime && spec.kind === 'number') controller.onFinishChange((value: unknown) => actions.change(name, value));
     else controller.onChange((value: unknown) => actions.change(name, Array.isArray(value) ? [...value] : value));

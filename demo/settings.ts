@@ -27,4 +27,4 @@ export const demoSettings = {
     // The study's slowest, most common motion.
     doc: "The path 'play camera path' plays: one of the study's slow paths (docs/temporal.md), forth and back, to see the flicker with and without temporal accumulation.",
   },
-} as const satisfies Record<string, EnumParam | BooleanParam>;
+} as const satisfies Record<string, (EnumParam | BooleanParam) & { doc: string }>;

@@ -7,10 +7,11 @@
  * the RMSE between the two. Moving the camera or changing the scene abandons a trace.
  */
 import { mergeMeshes, type MeshData, type Params } from 'alchemy-ao';
-import { pointsAt, viewSpaceGeometry } from '../harness/truth/points.js';
+import { viewSpaceGeometry } from '../harness/truth/points.js';
 import { rmse } from '../harness/metrics.js';
 import type { App } from './app.js';
 import { truthColour } from './truth-colour.js';
+import { gridOf, type TruthFrame, type TruthMessage } from './truth-grid.js';
 
 /** The passes: a preview, then the study's truth. */
 const PASSES = [
@@ -71,25 +72,25 @@ export function createTruthTracer(app: App, geometry: SceneGeometry, workerCount
       app.render();
       const pipeline = app.pipeline;
       const { width, height } = pipeline;
-      const depth = pipeline.readTarget('depth');
-      const normal = pipeline.readTarget('normal');
+      // Only the readbacks happen here; the workers place the points and trace them.
+      const depth4 = pipeline.readTarget('depth');
+      const normal4 = pipeline.readTarget('normal');
       const ours = pipeline.readObscurance();
+      const depth = Float32Array.from({ length: width * height }, (_, i) => depth4[i * 4]!);
+      const normal = Float32Array.from({ length: width * height * 3 }, (_, i) => normal4[Math.floor(i / 3) * 4 + (i % 3)]!);
       const camera = app.camera();
       const params: Params = app.params;
       const mesh = scene.parts?.length ? mergeMeshes('traced', [{ mesh: scene.mesh }, ...scene.parts]) : scene.mesh;
       const base = Math.max(1, Math.ceil(Math.max(width, height) / MAX_SIDE));
+      workers = Array.from({ length: workerCount }, () => new Worker(new URL('./truth-worker.ts', import.meta.url), { type: 'module', name: 'alchemy-ao truth' }));
       const geometryView = viewSpaceGeometry(mesh, camera.view);
+      for (const worker of workers) worker.postMessage({ scene: { geometry: geometryView } } satisfies TruthMessage);
       let last: TruthImage | undefined;
       for (const pass of PASSES) {
         const stride = base * pass.coarsen;
-        const w = Math.floor(width / stride);
-        const h = Math.floor(height / stride);
-        const pixels = Array.from({ length: w * h }, (_, i) => ({ x: (i % w) * stride + Math.floor(stride / 2), y: Math.floor(i / w) * stride + Math.floor(stride / 2) }));
-        const at = (i: number) => pixels[i]!.y * width + pixels[i]!.x;
-        const { points, normals } = pointsAt(pixels, width, height, (i) => depth[at(i) * 4]!, (i) => normal.subarray(at(i) * 4, at(i) * 4 + 3), camera.projection);
-        stop();
-        workers = Array.from({ length: workerCount }, () => new Worker(new URL('./truth-worker.ts', import.meta.url), { type: 'module', name: 'alchemy-ao truth' }));
-        for (const worker of workers) worker.postMessage({ init: { geometry: geometryView, points, normals } });
+        const { w, h, pixel } = gridOf(width, height, stride);
+        const frame: TruthFrame = { width, height, stride, depth, normal, projection: Array.from(camera.projection) };
+        for (const worker of workers) worker.postMessage({ frame } satisfies TruthMessage);
         const truth = new Float32Array(w * h);
         // Rows in small bands, handed to whichever worker is free, so progress is even.
         const band = Math.max(1, Math.ceil(2000 / Math.max(1, w)));
@@ -101,7 +102,7 @@ export function createTruthTracer(app: App, geometry: SceneGeometry, workerCount
           const feed = (worker: Worker) => {
             const range = ranges[next++];
             if (!range) return;
-            worker.postMessage({ trace: { id: mine, options: { radius: params.radius, rays: pass.rays, seed: pass.seed }, start: range[0], end: range[1] } });
+            worker.postMessage({ trace: { id: mine, options: { radius: params.radius, rays: pass.rays, seed: pass.seed }, start: range[0], end: range[1] } } satisfies TruthMessage);
           };
           for (const worker of workers) {
             worker.onmessage = (event: MessageEvent<{ id: number; start: number; ao: Float32Array }>) => {
@@ -121,6 +122,7 @@ export function createTruthTracer(app: App, geometry: SceneGeometry, workerCount
           if (generation === mine) stop();
           return undefined;
         }
+        const at = (i: number) => pixel(i).y * width + pixel(i).x;
         const oursAt = Float32Array.from({ length: w * h }, (_, i) => (Number.isNaN(truth[i]!) ? NaN : Math.min(1, ours[at(i) * 4]!)));
         last = { width: w, height: h, stride, rays: pass.rays, truth, ours: oursAt, rmse: rmse(truth, oursAt), final: pass === PASSES[PASSES.length - 1] };
         onPass(last);

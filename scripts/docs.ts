@@ -18,6 +18,7 @@ import { existsSync, readFileSync, writeFileSync } from 'node:fs';
 import { dirname, join } from 'node:path';
 import { fileURLToPath } from 'node:url';
 import { describeRange, paramNames, schema, type ParamSpec } from '../src/params.js';
+import { PARAM_DOCS } from '../src/param-docs.js';
 import { PASS_SETTINGS } from '../src/three/pass-settings.js';
 import { comparisonPage, figurePanels, FIGURE_SCENES, paretoSvg, type FrameTimes, type PeersData } from '../harness/comparison.js';
 import { temporalHeadline, temporalPage, type TemporalData } from './temporal-page.js';
@@ -132,7 +133,7 @@ export function parametersTable(): string {
     ['parameter', 'group', 'default', 'range', 'what it does'],
     paramNames.map((name) => {
       const spec: ParamSpec = schema[name];
-      return [nameOf(name, spec), spec.group, defaultOf(spec), rangeOf(spec), `${spec.doc}${spec.compileTime ? ' Rebuilds a shader.' : ''}`];
+      return [nameOf(name, spec), spec.group, defaultOf(spec), rangeOf(spec), `${PARAM_DOCS[name]}${spec.compileTime ? ' Rebuilds a shader.' : ''}`];
     }),
   );
 }

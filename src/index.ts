@@ -38,6 +38,7 @@ export {
   type DebugView,
   type Technique,
 } from './params.js';
+export { PARAM_DOCS } from './param-docs.js';
 export { createGBufferPass, type GBufferInputs, type SceneInput, type MotionInputs } from './passes/gbuffer.js';
 export { createTemporalPass, type TemporalPassInputs } from './passes/temporal.js';
 export { createAlchemyPass, type AlchemyInputs } from './passes/alchemy.js';

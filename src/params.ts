@@ -1,7 +1,9 @@
 /**
  * The one parameter schema. Every user-facing setting is declared here exactly once, with its
- * default, range, label and documentation; defaults, validation, the lil-gui panel, the HUD and
- * the README table are all derived from it. No other file writes a default.
+ * default, range and label; defaults, validation, the lil-gui panel, the HUD and the README table
+ * are all derived from it. No other file writes a default. Each setting's sentence of
+ * documentation is in src/param-docs.ts, keyed by these names (its type requires one for every
+ * setting), so that an app's bundle, which validates but never explains, carries none of the prose.
  */
 import { SAMPLER_NAMES } from './sampling/kernel.js';
 
@@ -17,8 +19,6 @@ export type ObscuranceGroup = (typeof OBSCURANCE_GROUPS)[number];
 
 interface ParamBase {
   label: string;
-  /** One sentence a user reads in the panel tooltip and the README. */
-  doc: string;
   group: ParamGroup;
   /** True when a change rebuilds a program (a loop bound or a #define), not just a uniform. */
   compileTime?: boolean;
@@ -95,26 +95,22 @@ export const schema = {
     // GTAO estimates the cosine-weighted visibility the ray-traced truth measures, and the study
     // finds it closest to that truth in every scene class, interiors most of all (docs/study.md).
     // Alchemy, the algorithm this project is named after, and Crytek stay for comparison.
-    doc: 'Screen-space AO estimator: Alchemy ambient obscurance (McGuire et al. 2011), Crytek SSAO (Mittring 2007), horizon-based GTAO (Jimenez et al. 2016), or the visibility bitmask (Therrien et al. 2023), which counts occupied sectors of each slice instead of keeping a horizon, so thin occluders let light pass and accumulated frames converge.',
   },
   sampler: {
     kind: 'enum', group: 'ao', techniques: KERNEL_TECHNIQUES, value: 'random', options: SAMPLERS,
     label: 'sampler',
     // The original Alchemy choice; the study compares the others against it.
-    doc: 'How the N kernel points are placed: random, a uniform lattice, stratified, cosine-weighted (importance-weighted back to the uniform estimator), or Hammersley.',
   },
   samples: {
     kind: 'number', group: 'ao', value: 16, min: 4, max: 576, step: 1, integer: true, compileTime: true, symbol: 'N',
     label: 'samples N',
     // The paper used 12; 16 leaves noise that a 4x4-tile blur removes, at interactive cost.
-    doc: 'Kernel points per pixel (a #define: changing it rebuilds the AO program).',
   },
   resolution: {
     kind: 'enum', group: 'ao', value: 'full', options: ['full', 'half'],
     label: 'AO resolution',
     // Full by default: the reference images and the study measure the estimator itself. Half
     // costs a fraction as much (docs/performance.md); the study reports its error.
-    doc: 'half: the AO and its filter run at half width and height on a subsampled G-buffer, then a depth-aware upsample brings the obscurance back to full size.',
   },
   guardBand: {
     kind: 'number', group: 'ao', value: 0.05, min: 0, max: 0.5, step: 0.01, pipelineOnly: true,
@@ -124,14 +120,12 @@ export const schema = {
     // seen whole is unchanged). The band is a fraction of the height, not of r: how far past the
     // edge an occluder can lie and still count is the projected radius, largest for the nearest
     // surfaces, so no fixed count of r covers every view.
-    doc: 'The G-buffer is drawn this fraction of the viewport\'s height past every edge (rounded to whole 4-pixel tiles), so occluders just off screen count; the AO and its filter still run only over the viewport (SAO\'s guard band). The full pipeline only: the AO-only mode and the three.js passes read a depth buffer the size of the viewport.',
   },
   kernelStorage: {
     kind: 'enum', group: 'ao', techniques: KERNEL_TECHNIQUES, value: 'texture', options: ['texture', 'uniforms'], compileTime: true,
     label: 'kernel storage',
     // The texture: any N with one fetch per sample, and the faster of the two on SwiftShader
     // (docs/performance.md). On a GPU both are cheap beside the depth reads.
-    doc: 'Where the AO pass reads its kernel: texture = the N x 1 RGBA32F texture, one fetch per sample; uniforms = a uniform array for N <= 64 (the texture above, where WebGL2 guarantees too few uniform vectors).',
   },
   sampleSpace: {
     kind: 'enum', group: 'ao', techniques: ['alchemy'], value: 'screen', options: ['screen', 'hemisphere'], compileTime: true,
@@ -139,13 +133,11 @@ export const schema = {
     // Screen: the sampling of McGuire et al.'s paper, and the cheaper of the two (no 3D rotation
     // or projection per sample; docs/performance.md). Hemisphere: the thesis' form, which the
     // study compares it with.
-    doc: 'Alchemy only: where the kernel points lie. screen = a disk of radius r facing the camera, read at the points\' projections (McGuire et al. 2011); hemisphere = the normal-oriented hemisphere of radius r, each point projected (the thesis).',
   },
   radius: {
     kind: 'number', group: 'ao', value: 1, min: 0, minExclusive: true, max: Infinity, length: true, sliderMax: 0.5, step: 0.001, symbol: 'r',
     label: 'radius r',
     // A metre: the size of the room's furniture, so creases and contact read at a glance.
-    doc: 'World-space sampling radius, in scene units: any positive length, so a scene in millimetres or kilometres takes its own (the panel\'s slider follows the loaded scene\'s size).',
   },
   range: {
     kind: 'number', group: 'ao', value: 2, min: 0, max: 100, step: 0.05, symbol: 'R',
@@ -156,28 +148,24 @@ export const schema = {
     // occluders out between 3 r / 4 and r, the truth's own bound; the study finds 2 closer to the
     // truth for GTAO (its march finds fewer occluders than the truth's rays, and a wider range
     // makes up part of it) and no worse for Alchemy.
-    doc: 'Halo suppression: an occluder farther than R r from the shaded point counts nothing, its weight falling linearly from 1 at 3/4 R r (every technique; Crytek keeps its own depth-range check beside it). 0 = no limit, the estimators as their papers and the thesis wrote them.',
   },
   slices: {
     kind: 'number', group: 'ao', techniques: SLICE_TECHNIQUES, value: 2, min: 1, max: 16, step: 1, integer: true, compileTime: true,
     label: 'slices',
     // Two slices of N / 4 steps each side: the per-pixel rotation and the 4 x 4 blur make them
     // eight directions per tile, and longer marches find the broad occluders of rooms.
-    doc: 'GTAO and bitmask: screen-space directions per pixel; each marches N / (2 slices) steps each way (at least 1, at most 16), so N stays the number of depth reads up to 32 per slice.',
   },
   thinOccluder: {
     kind: 'number', group: 'ao', techniques: ['gtao'], value: 0, min: 0, max: 0.95, step: 0.05,
     label: 'GTAO thin occluders',
     // Off: depth buffers show only front faces, and most of what a room or a building holds is
     // thicker than its radius.
-    doc: "GTAO only: Jimenez et al.'s thickness heuristic, how far a horizon falls back towards a lower sample behind it; 0 treats every occluder as solid, higher values let light pass behind thin ones.",
   },
   thickness: {
     kind: 'number', group: 'ao', techniques: ['bitmask'], value: 1, min: 0, minExclusive: true, max: 16, step: 0.05, symbol: 't',
     label: 'bitmask thickness t',
     // Relative to r, as the other lengths: one setting then fits a scene at any scale. The study
     // sweeps it (docs/study.md).
-    doc: 'Bitmask only: how far behind its visible face each sample occludes, in units of r; light passes behind anything thinner. Large values approach GTAO\'s solid height field.',
   },
   gtaoPower: {
     kind: 'number', group: 'ao', techniques: ['gtao'], value: 1, min: 0.5, max: 4, step: 0.05,
@@ -186,7 +174,6 @@ export const schema = {
     // between steps it is missed and the estimate errs open in every scene class; XeGTAO raises
     // its result to a power for the same reason (its "final value power"), tuned against its
     // ray tracer. The study tunes this one against its own.
-    doc: 'GTAO only: the visibility raised to this power (XeGTAO\'s final value power); above 1 darkens what the horizon march, finding each horizon from a few steps, leaves too open. 1 = the paper\'s estimate.',
   },
   relativeToRadius: {
     kind: 'boolean', group: 'ao', techniques: KERNEL_TECHNIQUES, value: true,
@@ -194,64 +181,54 @@ export const schema = {
     // Alchemy's sum has units of 1 / length: with sigma in scene units, settings made for a 12 m
     // room blacken a 15 cm bunny (further from the truth than no AO at all: docs/study.md). Relative
     // to r, one setting fits every scale, and at r = 1 nothing changes.
-    doc: 'Measure sigma, epsilon and the Crytek depth bias relative to r (sigma r, epsilon r^2, bias r), so one setting gives the same image of a scene at any scale. Off: absolute scene units, as in the thesis.',
   },
   bias: {
     kind: 'number', group: 'ao', techniques: ['alchemy'], value: 0.005, min: 0, max: 0.1, step: 0.0005, symbol: 'beta',
     label: 'bias beta',
     // The thesis' value: enough to hide depth-precision self-occlusion on flat floors.
-    doc: 'Depth bias; the estimator subtracts z_P * beta, so it grows with distance.',
   },
   intensity: {
     kind: 'number', group: 'ao', techniques: ['alchemy'], value: 0.5, min: 0, max: Infinity, sliderMax: 2, step: 0.001, symbol: 'sigma',
     label: 'intensity sigma',
     // With r = 1 and k = 2, the built-in room's floor-wall crease reads about 0.5, as
     // cosine-weighted AO of a 90-degree crease does. (The thesis' study used 0.05 with r = 0.5, k = 6.)
-    doc: 'Intensity scale of the obscurance sum: a length (scene units), or a multiple of r with "relative to r".',
   },
   contrast: {
     kind: 'number', group: 'ao', techniques: ['alchemy'], value: 2, min: 0.1, max: 10, step: 0.1, symbol: 'k',
     label: 'contrast k',
     // Deepens creases without greying open floor; the thesis' study used 6.
-    doc: 'Exponent applied to the obscurance.',
   },
   epsilon: {
     kind: 'number', group: 'ao', techniques: ['alchemy'], value: 1e-4, min: 1e-6, max: Infinity, sliderMax: 0.01, step: 1e-6, symbol: 'epsilon',
     label: 'epsilon',
     // McGuire et al., HPG 2011: small against v.v at the kernel's smallest distance (0.1 r)^2.
-    doc: 'Guards the division by v.v against zero (squared scene units, or a multiple of r^2 with "relative to r").',
   },
   crytekBias: {
     kind: 'number', group: 'ao', techniques: ['crytek'], value: 0.02, min: 0, max: Infinity, sliderMax: 0.5, step: 0.001,
     label: 'Crytek depth bias',
     // 2 cm: above the depth error of a flat floor seen at a grazing angle, below any real crease.
-    doc: 'Crytek only: a sample counts as occluded when the surface is this far in front of it (scene units, or a multiple of r with "relative to r").',
   },
   crytekPower: {
     kind: 'number', group: 'ao', techniques: ['crytek'], value: 2, min: 0.1, max: 10, step: 0.1, symbol: 'p',
     label: 'Crytek power',
     // Matches the Alchemy default's contrast k; the thesis used 3 with r = 0.1.
-    doc: 'Crytek only: exponent applied to the unoccluded fraction.',
   },
   seed: {
     kind: 'number', group: 'ao', techniques: KERNEL_TECHNIQUES, value: 1, min: 0, max: 2147483647, step: 1, integer: true,
     label: 'seed',
     // Any fixed value: the point is that one seed gives one image.
-    doc: 'Seed of the kernel and noise PRNG; the same seed renders the same image.',
   },
   // --- blur ---------------------------------------------------------------------------------
   filter: {
     kind: 'enum', group: 'blur', value: 'bilateral', options: FILTERS,
     label: 'filter',
     // The Alchemy paper's choice: keeps AO from bleeding across depth edges.
-    doc: "Denoising filter on the raw AO: none; the thesis' 2D bilateral (range on AO); a separable depth- and normal-aware bilateral; a separable Gaussian; the 4x4 box.",
   },
   blurRadius: {
     kind: 'number', group: 'blur', value: 2, min: 1, max: 8, step: 1, integer: true, compileTime: true,
     label: 'blur radius',
     // With sigma 1.7 a radius of 2 spans the 4-pixel noise tile and cancels it exactly (see
     // blurSigma), in 3 reads per direction: the default that keeps the blur under a quarter of the AO pass.
-    doc: "Taps either side of the centre, per direction for the separable filters and per axis for the 2D bilateral (a #define). The thesis' Gaussian kernel size 8 is radius 4.",
   },
   blurSigma: {
     kind: 'number', group: 'blur', value: 1.7, min: 0.5, max: 8, step: 0.1, symbol: 'sigma_s',
@@ -259,19 +236,16 @@ export const schema = {
     // At radius 2, sigma = 2 / sqrt(2 ln 2) = 1.70 makes G(2) = G(0) / 2, so the 5 taps' response
     // at the noise tile's period of 4 pixels, G(0) + 2 G(1) cos(pi/2) + 2 G(2) cos(pi), is 0: the
     // tile's pattern is removed exactly, in each direction. (The thesis used sigma_s 3 at radius 4.)
-    doc: "Spatial standard deviation of the Gaussian and bilateral filters, in pixels (the thesis' Gaussian 'strength').",
   },
   blurRangeSigma: {
     kind: 'number', group: 'blur', value: 0.3, min: 0.01, max: 10, step: 0.01, symbol: 'sigma_r',
     label: 'range sigma_r',
     // A neighbour 0.3 away in AO keeps 60% weight: small noise averages out, a hard contact edge survives.
-    doc: "2D bilateral only: standard deviation of the range term on AO differences. The thesis' 3 makes it flat, i.e. a Gaussian.",
   },
   blurDepthTolerance: {
     kind: 'number', group: 'blur', value: 0.02, min: 0.001, max: 1, step: 0.001,
     label: 'depth tolerance',
     // 2% of the depth: neighbours on the same surface pass, a silhouette edge does not.
-    doc: 'Separable bilateral only: relative depth difference at which a neighbour\'s weight falls to 1/e.',
   },
   blurNormalPower: {
     kind: 'number', group: 'blur', value: 8, min: 0, max: 64, step: 1,
@@ -280,59 +254,50 @@ export const schema = {
     // filter) finds silhouettes but not creases, where the depth runs on continuously: the blur
     // then spreads a crease's dark line over both faces, which the study finds to be much of the
     // error inside buildings (ribs, mouldings, cornices). It costs two more reads per tap pair.
-    doc: 'Separable bilateral only: exponent on the normals\' dot product in the blur weight; 0 ignores normals (and reads none).',
   },
   temporal: {
     kind: 'boolean', group: 'temporal', value: false,
     label: 'temporal',
     // Off by default: one frame then depends on nothing before it (the study's references, the
     // screenshot tests, apps that render one still). docs/temporal.md measures what it buys.
-    doc: 'Temporal accumulation: the kernel turns every frame, and the filtered obscurance is blended with last frame\'s, reprojected through motion vectors (the camera\'s and each object\'s), rejected where depth or normal disagree and clamped to this frame\'s neighbourhood.',
   },
   temporalBlend: {
     kind: 'number', group: 'temporal', value: 0.1, min: 0.02, max: 1, step: 0.01, symbol: 'alpha',
     label: 'temporal blend alpha',
     // A tenth: about ten frames of memory, so a still camera converges within a third of a second
     // at 30 fps and a history that the clamp lets through fades as fast.
-    doc: 'With temporal: the weight of the newest frame once the history has filled (a running mean over the first 1 / alpha frames, then exponential); 1 keeps no history.',
   },
   // --- shading (Rouabeh 2018, §4.3-4.4, pass 4) ---------------------------------------------------
   aoEnabled: {
     kind: 'boolean', group: 'shading', value: true,
     label: 'AO on',
     // The point of the project; off shows what the ambient term looks like without it.
-    doc: 'Multiply the ambient term by the AO (off: ambient is unoccluded).',
   },
   ambient: {
     kind: 'color', group: 'shading', value: [0.58, 0.6, 0.64],
     label: 'ambient Ka',
     // A strong, slightly blue sky term, stronger than the key light, so the AO shapes the image.
-    doc: 'Ambient light colour, multiplied by the albedo and the AO.',
   },
   lightColor: {
     kind: 'color', group: 'shading', value: [0.5, 0.47, 0.42],
     label: 'light colour',
     // A warm key light, weaker than the ambient so the AO stays visible.
-    doc: 'Directional light colour (Id = Is), multiplied by Kd and Ks.',
   },
   lightAzimuth: {
     kind: 'number', group: 'shading', value: 35, min: -180, max: 180, step: 1,
     label: 'light azimuth',
     // From the front right, so the room's back wall is lit.
-    doc: 'Direction the light comes from, degrees about the world up axis.',
   },
   lightElevation: {
     kind: 'number', group: 'shading', value: 55, min: -90, max: 90, step: 1,
     label: 'light elevation',
     // High enough that the floor is lit, low enough to model the objects.
-    doc: 'Angle of the light above the horizon, degrees.',
   },
   // --- view -----------------------------------------------------------------------------------
   debugView: {
     kind: 'enum', group: 'view', value: 'final', options: DEBUG_VIEWS,
     label: 'debug view',
     // The shaded frame; the rest show each buffer of the pipeline.
-    doc: 'Which buffer is shown: the final frame, the AO after or before the filter, clay (every surface one light grey, lit as the frame is, with the AO on its ambient term), or a G-buffer channel.',
   },
 } as const satisfies Record<string, ParamSpec>;
 

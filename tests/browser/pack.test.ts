@@ -96,6 +96,7 @@ describe('npm pack', () => {
     const plain = createApp('plain', {});
     const aoOnly = await bundleCost(plain, `import { createAOOnly } from 'alchemy-ao'; window.x = createAOOnly;`);
     const report = JSON.stringify({ base, withPass, aoOnly });
+    console.log('BUNDLE', (withPass.gzip - base.gzip) / 1024, aoOnly.gzip / 1024);
     for (const cost of [withPass, aoOnly]) {
       expect(cost.files.filter((f) => /worker/i.test(f)), report).toEqual([]);
       expect(cost.warnings.filter((w) => /eval/i.test(w)), report).toEqual([]);

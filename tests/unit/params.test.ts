@@ -2,6 +2,7 @@ import { readFileSync } from 'node:fs';
 import { join } from 'node:path';
 import { describe, expect, it } from 'vitest';
 import { defaultParams, paramNames, schema, validateParam, withParams, type ParamSpec } from '../../src/params.js';
+import { PARAM_DOCS } from '../../src/param-docs.js';
 import { repoRoot } from '../../harness/paths.js';
 
 describe('the parameter schema', () => {
@@ -17,7 +18,7 @@ describe('the parameter schema', () => {
         if (!Number.isFinite(spec.max)) expect(spec.sliderMax, `${name} sliderMax`).toBeGreaterThan(spec.min);
       }
       expect(spec.label.length, name).toBeGreaterThan(0);
-      expect(spec.doc.length, name).toBeGreaterThan(10);
+      expect(PARAM_DOCS[name].length, name).toBeGreaterThan(10);
     }
   });
 
