@@ -1,11 +1,13 @@
 /**
  * Writes the glTF fixtures (scripts/gltf-fixtures.ts) to tests/fixtures/gltf/: boxes.gltf with
  * boxes.bin and checker.png beside it, boxes.glb with everything inside, and broken.glb (that GLB
- * cut short). Run by `npm run generate`.
+ * cut short), and boxes-meshopt.glb (its data meshopt-compressed). Run by `npm run generate`.
  */
 import { mkdirSync, writeFileSync } from 'node:fs';
 import { join } from 'node:path';
 import { NodeIO } from '@gltf-transform/core';
+import { EXTMeshoptCompression } from '@gltf-transform/extensions';
+import { MeshoptEncoder } from 'meshoptimizer/encoder';
 import { repoRoot } from '../harness/paths.js';
 import { fixtureDocument } from './gltf-fixtures.js';
 
@@ -18,7 +20,12 @@ export async function gltfFixtureFiles(): Promise<Record<string, Uint8Array>> {
   const glb = await io.writeBinary(fixtureDocument('boxes.bin', 'checker.png'));
   // The GLB cut off inside its binary chunk: the header says more bytes than the file holds.
   const broken = glb.slice(0, glb.length - 1000);
-  return { 'boxes.gltf': new TextEncoder().encode(`${JSON.stringify(json, null, 2)}\n`), ...resources, 'boxes.glb': glb, 'broken.glb': broken };
+  // The same scene with its vertex and index data meshopt-compressed (EXT_meshopt_compression, required).
+  await MeshoptEncoder.ready;
+  const compressed = fixtureDocument('boxes.bin', 'checker.png');
+  compressed.createExtension(EXTMeshoptCompression).setRequired(true).setEncoderOptions({ method: EXTMeshoptCompression.EncoderMethod.QUANTIZE });
+  const meshopt = await new NodeIO().registerExtensions([EXTMeshoptCompression]).registerDependencies({ 'meshopt.encoder': MeshoptEncoder }).writeBinary(compressed);
+  return { 'boxes.gltf': new TextEncoder().encode(`${JSON.stringify(json, null, 2)}\n`), ...resources, 'boxes.glb': glb, 'broken.glb': broken, 'boxes-meshopt.glb': meshopt };
 }
 
 if (process.argv[1]?.endsWith('generate-gltf.ts')) {

@@ -64,6 +64,16 @@ describe('glTF and GLB', () => {
     });
   }
 
+  it('reads a meshopt-compressed GLB (EXT_meshopt_compression, required) as the same scene', async () => {
+    const plain = await parseGltf({ file: 'boxes.glb', glb: fixture('boxes.glb'), resources: {}, warnings: [] });
+    const { mesh } = await parseGltf({ file: 'boxes-meshopt.glb', glb: fixture('boxes-meshopt.glb'), resources: {}, warnings: [] });
+    expect(triangleCount(mesh)).toBe(36);
+    expect(mesh.positions.length).toBe(plain.mesh.positions.length);
+    let worst = 0;
+    for (let i = 0; i < mesh.positions.length; i++) worst = Math.max(worst, Math.abs(mesh.positions[i]! - plain.mesh.positions[i]!));
+    expect(worst).toBeLessThan(1e-3);
+  });
+
   it('loads a .gltf by URL through the loader: fetches its .bin and image beside it, and nothing the policy refuses', async () => {
     const { fetch, asked } = recordingFetch();
     const { mesh } = await loadModel('http://example.test/models/boxes.gltf', { fetch, mainThread: true });
