@@ -61,7 +61,9 @@ describe('npm pack', () => {
       }
       return [...imported].sort();
     };
-    const bundled = files.filter((f) => /^dist\/.*\.js$/.test(f) && !f.startsWith('dist/cli/'));
+    // The workers under dist/assets/ carry their dependencies inside (and their error messages name
+    // other packages): only the entries and their chunks import packages.
+    const bundled = files.filter((f) => /^dist\/.*\.js$/.test(f) && !f.startsWith('dist/cli/') && !f.startsWith('dist/assets/'));
     const threeFiles = bundled.filter((f) => /^dist\/three[-.]/.test(f));
     const core = bundled.filter((f) => !threeFiles.includes(f));
     expect(threeFiles.length).toBeGreaterThanOrEqual(2);
@@ -96,7 +98,6 @@ describe('npm pack', () => {
     const plain = createApp('plain', {});
     const aoOnly = await bundleCost(plain, `import { createAOOnly } from 'alchemy-ao'; window.x = createAOOnly;`);
     const report = JSON.stringify({ base, withPass, aoOnly });
-    console.log('BUNDLE', (withPass.gzip - base.gzip) / 1024, aoOnly.gzip / 1024);
     for (const cost of [withPass, aoOnly]) {
       expect(cost.files.filter((f) => /worker/i.test(f)), report).toEqual([]);
       expect(cost.warnings.filter((w) => /eval/i.test(w)), report).toEqual([]);
