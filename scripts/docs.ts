@@ -19,7 +19,7 @@ import { dirname, join } from 'node:path';
 import { fileURLToPath } from 'node:url';
 import { describeRange, paramNames, schema, type ParamSpec } from '../src/params.js';
 import { PARAM_DOCS } from '../src/param-docs.js';
-import { PASS_SETTINGS } from '../src/three/pass-settings.js';
+import { PASS_SETTINGS, QUALITY_MODES } from '../src/three/pass-settings.js';
 import { comparisonPage, figurePanels, FIGURE_SCENES, paretoSvg, type FrameTimes, type PeersData } from '../harness/comparison.js';
 import { temporalHeadline, temporalPage, type TemporalData } from './temporal-page.js';
 import { decodePng, encodePng, sideBySide } from '../harness/png.js';
@@ -434,6 +434,24 @@ function benchLine(r: BenchRow, withScene: boolean): string[] {
   return [...(withScene ? [`${r.scene} ${r.size}`] : []), r.config, f1(r.passes.gbuffer?.median), spread(ao), filter, resampling, f1(r.passes.shading?.median), spread(r.gpuFrame), f4(r.rmse)];
 }
 
+/**
+ * docs/three.md's quality table: each level of setQualityMode, what it sets, its error against the
+ * ray-traced truth per scene class and its AO + filter time, from the study's 'quality modes' rows.
+ */
+export function qualityModesTable(study: StudyData): string {
+  const rows = study.perScene['quality modes'];
+  if (!rows) return 'No study run with the quality levels yet: `npm run study -- --study quality --merge docs/data/study.json`.';
+  const classes = Object.keys(SCENE_CLASSES) as (keyof typeof SCENE_CLASSES)[];
+  const classMean = (label: string, c: keyof typeof SCENE_CLASSES) => {
+    const values = SCENE_CLASSES[c].map((scene) => rows[label]?.[scene]).filter((v): v is number => v !== undefined);
+    return values.length ? values.reduce((a, b) => a + b, 0) / values.length : undefined;
+  };
+  return `${table(
+    ['level', 'sets', ...classes.map((c) => `RMSE, ${c}`), 'AO + filter ms'],
+    Object.entries(QUALITY_MODES).map(([level, patch]) => [level, Object.entries(patch).map(([k, v]) => `${k} ${String(v)}`).join(', ') || 'the defaults', ...classes.map((c) => f4(classMean(level, c))), f1(study.summary.find((r) => r.study === 'quality modes' && r.label === level)?.ms)]),
+  )}\n\nRMSE of the obscurance against ray-traced AO on each scene's first camera at its own radius, averaged per class; milliseconds of the AO and filter passes on the study's renderer (${study.renderer.replace(/^ANGLE \((.*)\)$/, '$1').split(',')[1]?.trim() ?? study.renderer}), for comparing the levels with each other. The full pipeline with the defaults (GTAO) otherwise; the pass runs the same estimator.`;
+}
+
 /** docs/three.md's settings table: the pass's own settings, from src/three/settings.ts. */
 export function threeSettingsTable(): string {
   return table(
@@ -579,6 +597,7 @@ export function generated(): { file: string; content: string }[] {
   let three = readFileSync(join(repoRoot, 'docs/three.md'), 'utf8');
   three = replaceBlock(three, 'three-settings', threeSettingsTable());
   three = replaceBlock(three, 'three-bench', threeBenchTable(bench));
+  three = replaceBlock(three, 'three-quality', qualityModesTable(study));
   const comparison: { file: string; content: string }[] = [];
   if (existsSync(join(DATA, 'peers.json'))) {
     const peers = JSON.parse(readFileSync(join(DATA, 'peers.json'), 'utf8')) as PeersData;

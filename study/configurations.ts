@@ -4,6 +4,7 @@
  * the defaults; harness/settings.ts turns one into the full settings a cell records.
  */
 import { FILTERS, SAMPLERS, type Params } from '../src/params.js';
+import { QUALITY_MODES } from '../src/three/pass-settings.js';
 
 export { candidates, classOf, onGridEdge, radiusScales, SCENE_CLASSES, TUNE_VARIANTS, tuneGrid, type Candidate, type SceneClass, type TuneGrid, type TuneVariant } from '../harness/tuning.js';
 
@@ -38,6 +39,8 @@ export function configurations(quick: boolean, only?: string): Configuration[] {
   for (const technique of ['alchemy', 'crytek', 'gtao', 'bitmask'] as const) for (const range of [0, 1, 2]) out.push({ study: 'range', label: `${technique}, R = ${range}`, patch: { technique, samples: 16, range } });
   // What more samples buy GTAO (its cost per sample differs from the kernel estimators').
   for (const samples of [8, 16, 32]) out.push({ study: 'gtao samples', label: `gtao N=${samples}`, patch: { technique: 'gtao', samples } });
+  // The three.js pass's quality levels (its setQualityMode, N8AO's names) on the defaults, for their cost and error.
+  for (const [level, patch] of Object.entries(QUALITY_MODES)) out.push({ study: 'quality modes', label: level, patch: { samples: 16, ...patch } });
   // The bitmask's thickness (in r) and what more samples buy it (at the default range).
   for (const thickness of quick ? [0.25, 1] : [0.1, 0.25, 0.5, 1, 2, 4]) out.push({ study: 'bitmask thickness', label: `bitmask, thickness ${thickness}`, patch: { technique: 'bitmask', samples: 16, thickness } });
   for (const samples of [8, 16, 32]) out.push({ study: 'bitmask samples', label: `bitmask N=${samples}`, patch: { technique: 'bitmask', samples } });

@@ -12,11 +12,12 @@
  *   npm run study                 every scene found, studies A (samplers), B (N), filters, techniques
  *   npm run study -- --quick      the room only, 64 x 64, few rays: the subset npm test runs
  *   npm run study -- --scene room --study filters --out DIR
+ *   npm run study -- --study quality --merge docs/data/study.json --out DIR   (one study, into an earlier run)
  *
  * Writes DIR/study.json, DIR/study.csv, DIR/tuned.json, PNGs of every AO and difference image,
  * and DIR/report.html (default study/out/). scripts/docs.ts turns study.json into docs/study.md.
  */
-import { mkdirSync, writeFileSync } from 'node:fs';
+import { mkdirSync, readFileSync, writeFileSync } from 'node:fs';
 import { join, resolve } from 'node:path';
 import type { Params } from '../src/params.js';
 import { boundingSphere } from '../src/scene/mesh.js';
@@ -200,9 +201,23 @@ async function main() {
     process.stderr.write('\n');
     await session.close();
   }
+  const meta = { date: new Date().toISOString(), quick, size: options.size, rays: options.rays, renderer, browser: browserVersion, machine: machineInfo(), radii, radiusScales: scales, seconds: Math.round((Date.now() - started) / 1000) };
+  // --merge FILE: this run's studies replace theirs in an earlier run's study.json, which keeps the
+  // rest (its other studies, its auto-tune and its meta), so one study can be rerun or added alone.
+  const merge = option('merge');
+  if (merge) {
+    const earlier = JSON.parse(readFileSync(resolve(merge), 'utf8')) as typeof meta & TuneResult & { cells: StudyCell[] };
+    const ran = new Set(cells.map((c) => c.study));
+    const all = [...earlier.cells.filter((c) => !ran.has(c.study)), ...cells];
+    const summary = summarise(all);
+    printSummary(summary.filter((r) => ran.has(r.study)), {}, []);
+    const { cells: _cells, summary: _summary, tuned: earlierTuned, heldOut: earlierHeldOut, ...earlierMeta } = earlier as typeof earlier & { summary: unknown };
+    writeOutputs(outDir, { ...earlierMeta, merged: { date: meta.date, studies: [...ran], seconds: meta.seconds } }, all, { tuned: earlierTuned, heldOut: earlierHeldOut }, summary);
+    console.log(`wrote ${outDir}: ${merge}'s run with ${[...ran].join(', ')} from this one, ${all.length} cells`);
+    return;
+  }
   const summary = summarise(cells);
   printSummary(summary, tuned, heldOut);
-  const meta = { date: new Date().toISOString(), quick, size: options.size, rays: options.rays, renderer, browser: browserVersion, machine: machineInfo(), radii, radiusScales: scales, seconds: Math.round((Date.now() - started) / 1000) };
   writeOutputs(outDir, meta, cells, { tuned, heldOut }, summary);
   console.log(`wrote ${outDir}: ${cells.length} cells, report.html`);
 }
