@@ -12,7 +12,7 @@
  *   npm run study                 every scene found, studies A (samplers), B (N), filters, techniques
  *   npm run study -- --quick      the room only, 64 x 64, few rays: the subset npm test runs
  *   npm run study -- --scene room --study filters --out DIR
- *   npm run study -- --study quality --merge docs/data/study.json --out DIR   (one study, into an earlier run)
+ *   npm run study -- --study quality --merge study/out/study.json --out DIR   (one study, into an earlier run's)
  *
  * Writes DIR/study.json, DIR/study.csv, DIR/tuned.json, PNGs of every AO and difference image,
  * and DIR/report.html (default study/out/). scripts/docs.ts turns study.json into docs/study.md.
