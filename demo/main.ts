@@ -8,7 +8,7 @@ import { AO_SETTING_NAMES, describeContext, PRESETS, type ParamName, type Params
 import { cameraPath, CAMERA_PATH_FRAMES, orbitRotate, orbitZoom, settingsJson, settingsSnippet, type CameraPath, type OrbitState } from 'alchemy-ao/scene';
 import { createApp, type App } from './app.js';
 import { createPanel, TAKE_HOME, type TakeHome, type TruthView } from './gui.js';
-import { createTruthTracer, drawTruth, rescore, type TruthImage } from './truth.js';
+import { createTruthTracer, drawTruth, rescore, type ReadbackSlot, type TruthImage } from './truth.js';
 import { tuneForView } from './tune.js';
 import { createHud, createMessages } from './hud.js';
 import type { DemoScene } from './settings.js';
@@ -176,7 +176,11 @@ interface TruthState {
 }
 
 function createTruthState(app: App, panel: () => ReturnType<typeof createPanel>): TruthState {
-  const tracer = createTruthTracer(app, () => app.sceneGeometry());
+  const tracer = createTruthTracer(app, () => app.sceneGeometry(), atFrameStart);
+  // The tracer's workers load the ray tracer once the page is idle, not when T is pressed.
+  const idle = (window as { requestIdleCallback?: (run: () => void, options: { timeout: number }) => void }).requestIdleCallback;
+  if (idle) idle(() => tracer.warm(), { timeout: 3000 });
+  else setTimeout(() => tracer.warm(), 1000);
   const overlay = document.getElementById('truth') as HTMLCanvasElement;
   let image: TruthImage | undefined;
   let view: TruthView = 'ours';
@@ -278,12 +282,27 @@ function createTruthState(app: App, panel: () => ReturnType<typeof createPanel>)
   };
 }
 
+/** Readbacks the loop runs at the start of its next frame, before it draws. */
+const readbacks: (() => void)[] = [];
+const atFrameStart: ReadbackSlot = (read) =>
+  new Promise((resolve, reject) =>
+    readbacks.push(() => {
+      try {
+        resolve(read());
+      } catch (error) {
+        reject(error);
+      }
+    }),
+  );
+
 /** The animation loop: render, refresh the panel when the app reverted a setting, update the overlay. */
 function runLoop(app: App, panel: ReturnType<typeof createPanel>, hud: ReturnType<typeof createHud>, motion: { playing?: Playing }, truth: TruthState) {
   let previous = 0;
   let shown = app.params;
   const frame = (now: number) => {
     try {
+      // Readbacks asked for since the last frame, before this one draws (demo/truth.ts ReadbackSlot).
+      for (const read of readbacks.splice(0)) read();
       if (motion.playing) stepPath(app, motion.playing);
       app.render();
       // The app may have changed the settings itself (a shader that failed to build reverts them).

@@ -1,18 +1,25 @@
 /** The colours of a traced truth (demo/truth.ts), apart so a Node script can draw them too (scripts/figures.ts). */
 
 /**
- * A traced image's colour at point i: the truth (or ours) in grey, or the difference ours - truth
- * as a diverging map (blue where ours is darker than the truth, red where lighter, full colour at
- * 0.25); transparent on background.
+ * Writes a traced image's colour at point i into `out` at `at` (RGBA bytes): the truth (or ours)
+ * in grey, or the difference ours - truth as a diverging map (blue where ours is darker than the
+ * truth, red where lighter, full colour at 0.25); transparent on background. In place: a page
+ * draws a whole image of them in one frame.
  */
-export function truthColour(image: { truth: Float32Array; ours: Float32Array }, i: number, show: 'truth' | 'ours' | 'difference'): [number, number, number, number] {
+export function writeTruthColour(out: Uint8Array | Uint8ClampedArray, at: number, image: { truth: Float32Array; ours: Float32Array }, i: number, show: 'truth' | 'ours' | 'difference'): void {
   const t = image.truth[i]!;
-  if (Number.isNaN(t)) return [0, 0, 0, 0];
+  if (Number.isNaN(t)) {
+    out[at] = out[at + 1] = out[at + 2] = out[at + 3] = 0;
+    return;
+  }
+  out[at + 3] = 255;
   if (show !== 'difference') {
-    const v = Math.round(Math.min(1, Math.max(0, show === 'truth' ? t : image.ours[i]!)) * 255);
-    return [v, v, v, 255];
+    out[at] = out[at + 1] = out[at + 2] = Math.round(Math.min(1, Math.max(0, show === 'truth' ? t : image.ours[i]!)) * 255);
+    return;
   }
   const d = Math.max(-1, Math.min(1, (image.ours[i]! - t) / 0.25));
   const white = Math.round(255 * (1 - Math.abs(d)));
-  return d > 0 ? [255, white, white, 255] : [white, white, 255, 255];
+  out[at] = d > 0 ? 255 : white;
+  out[at + 1] = white;
+  out[at + 2] = d > 0 ? white : 255;
 }

@@ -10,7 +10,7 @@ import { mergeMeshes, type MeshData, type Params } from 'alchemy-ao';
 import { viewSpaceGeometry } from '../harness/truth/points.js';
 import { rmse } from '../harness/metrics.js';
 import type { App } from './app.js';
-import { truthColour } from './truth-colour.js';
+import { writeTruthColour } from './truth-colour.js';
 import { gridOf, type TruthFrame, type TruthMessage } from './truth-grid.js';
 
 /** The passes: a preview, then the study's truth. */
@@ -43,46 +43,86 @@ export interface TruthTracer {
   /** Traces the view on screen; resolves with the final image, or undefined when abandoned. */
   trace(onPass: (image: TruthImage) => void, onProgress: (done: number, total: number) => void): Promise<TruthImage | undefined>;
   cancel(): void;
+  /**
+   * Starts the workers (they load the ray tracer) ahead of the first trace, so that pressing T
+   * costs the page only the readbacks; a page calls it once it is idle.
+   */
+  warm(): void;
   readonly running: boolean;
 }
 
 /** What the frame draws, in world space: the scene, and the mover where it is shown. */
 export type SceneGeometry = () => { mesh: MeshData; parts?: { mesh: MeshData; model: ArrayLike<number> }[] } | undefined;
 
-export function createTruthTracer(app: App, geometry: SceneGeometry, workerCount = Math.max(1, Math.min(4, (navigator.hardwareConcurrency || 2) - 1))): TruthTracer {
+/**
+ * Runs `read` where a readback costs the page least: the interactive page's loop runs it at the
+ * start of a frame, before it draws, when the GPU has finished the last one; without a loop (the
+ * test mode) it runs at the next animation frame.
+ */
+export type ReadbackSlot = <T>(read: () => T) => Promise<T>;
+
+const nextAnimationFrame: ReadbackSlot = (read) => new Promise((resolve, reject) => requestAnimationFrame(() => {
+  try {
+    resolve(read());
+  } catch (error) {
+    reject(error);
+  }
+}));
+
+export function createTruthTracer(app: App, geometry: SceneGeometry, readback: ReadbackSlot = nextAnimationFrame, workerCount = Math.max(1, Math.min(4, (navigator.hardwareConcurrency || 2) - 1))): TruthTracer {
+  /** The workers, kept between traces (a cancelled trace's are terminated: they may be mid-range). */
   let workers: Worker[] = [];
+  let running = false;
   let generation = 0;
+  const pool = () => {
+    if (workers.length === 0) workers = Array.from({ length: workerCount }, () => new Worker(new URL('./truth-worker.ts', import.meta.url), { type: 'module', name: 'alchemy-ao truth' }));
+    return workers;
+  };
   const stop = () => {
     for (const worker of workers) worker.terminate();
     workers = [];
+    running = false;
   };
   return {
     get running() {
-      return workers.length > 0;
+      return running;
     },
+    warm: () => void pool(),
     cancel() {
       generation++;
-      stop();
+      if (running) stop();
     },
     async trace(onPass, onProgress) {
       this.cancel();
       const mine = ++generation;
       const scene = geometry();
       if (!scene) return undefined;
-      app.render();
+      running = true;
+      // Started now if not warmed: they load while the page reads the frame back.
+      pool();
+      // The last frame drawn, read back (the G-buffer's depth and normals, and the obscurance it
+      // shaded with), one readback a frame and each before the frame draws: a readback waits for
+      // the GPU, and right after a frame was submitted it would wait for all of it.
       const pipeline = app.pipeline;
       const { width, height } = pipeline;
-      // Only the readbacks happen here; the workers place the points and trace them.
-      const depth4 = pipeline.readTarget('depth');
-      const normal4 = pipeline.readTarget('normal');
-      const ours = pipeline.readObscurance();
-      const depth = Float32Array.from({ length: width * height }, (_, i) => depth4[i * 4]!);
-      const normal = Float32Array.from({ length: width * height * 3 }, (_, i) => normal4[Math.floor(i / 3) * 4 + (i % 3)]!);
       const camera = app.camera();
       const params: Params = app.params;
+      const depth4 = await readback(() => pipeline.readTarget('depth'));
+      if (generation !== mine) return undefined;
+      const normal4 = await readback(() => pipeline.readTarget('normal'));
+      if (generation !== mine) return undefined;
+      const ours = await readback(() => pipeline.readObscurance());
+      if (generation !== mine) return undefined;
+      const depth = new Float32Array(width * height);
+      const normal = new Float32Array(width * height * 3);
+      for (let i = 0; i < width * height; i++) {
+        depth[i] = depth4[i * 4]!;
+        normal[i * 3] = normal4[i * 4]!;
+        normal[i * 3 + 1] = normal4[i * 4 + 1]!;
+        normal[i * 3 + 2] = normal4[i * 4 + 2]!;
+      }
       const mesh = scene.parts?.length ? mergeMeshes('traced', [{ mesh: scene.mesh }, ...scene.parts]) : scene.mesh;
       const base = Math.max(1, Math.ceil(Math.max(width, height) / MAX_SIDE));
-      workers = Array.from({ length: workerCount }, () => new Worker(new URL('./truth-worker.ts', import.meta.url), { type: 'module', name: 'alchemy-ao truth' }));
       const geometryView = viewSpaceGeometry(mesh, camera.view);
       for (const worker of workers) worker.postMessage({ scene: { geometry: geometryView } } satisfies TruthMessage);
       let last: TruthImage | undefined;
@@ -127,7 +167,7 @@ export function createTruthTracer(app: App, geometry: SceneGeometry, workerCount
         last = { width: w, height: h, stride, rays: pass.rays, truth, ours: oursAt, rmse: rmse(truth, oursAt), final: pass === PASSES[PASSES.length - 1] };
         onPass(last);
       }
-      stop();
+      running = false;
       return last;
     },
   };
@@ -151,7 +191,7 @@ export function drawTruth(canvas: HTMLCanvasElement, image: TruthImage, show: 't
   if (!context) return;
   const pixels = context.createImageData(image.width, image.height);
   for (let y = 0; y < image.height; y++) {
-    for (let x = 0; x < image.width; x++) pixels.data.set(truthColour(image, y * image.width + x, show), ((image.height - 1 - y) * image.width + x) * 4);
+    for (let x = 0; x < image.width; x++) writeTruthColour(pixels.data, ((image.height - 1 - y) * image.width + x) * 4, image, y * image.width + x, show);
   }
   context.putImageData(pixels, 0, 0);
 }

@@ -10,7 +10,7 @@ import { decodePng, encodePng, sideBySide, type Image } from '../harness/png.js'
 import { launchBrowser, openPage, startDemoServer } from '../harness/browser.js';
 import { repoRoot } from '../harness/paths.js';
 import { base64ToBytes } from '../harness/in-page/encode.js';
-import { truthColour } from '../demo/truth-colour.js';
+import { writeTruthColour } from '../demo/truth-colour.js';
 
 interface Figure {
   file: string;
@@ -60,9 +60,10 @@ try {
       const data = new Uint8Array(traced.width * traced.height * 4);
       for (let y = 0; y < traced.height; y++) {
         for (let x = 0; x < traced.width; x++) {
-          const [r, g, b, a] = truthColour(image, y * traced.width + x, show);
-          // The background black, as the demo's frame shows it behind the overlay.
-          data.set(a ? [r, g, b, 255] : [13, 14, 17, 255], ((traced.height - 1 - y) * traced.width + x) * 4);
+          const at = ((traced.height - 1 - y) * traced.width + x) * 4;
+          writeTruthColour(data, at, image, y * traced.width + x, show);
+          // The background as the demo's page shows it behind the overlay.
+          if (data[at + 3] === 0) data.set([13, 14, 17, 255], at);
         }
       }
       return { width: traced.width, height: traced.height, data };
