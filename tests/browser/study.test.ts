@@ -87,17 +87,17 @@ describe('npm run study -- --quick', () => {
         tuned: Record<string, { technique: string; sampler: string; trainingRmse: number; defaultTrainingRmse: number; trainingByClass: Record<string, number>; defaultTrainingByClass: Record<string, number> }>;
         heldOut: { rmseDefault: number; rmseTuned: number; image: string; truth: string }[];
       };
-      expect(new Set(study.cells.map((c) => c.study))).toEqual(new Set(['A: samplers', 'B: kernel size', 'filters', 'techniques', 'resolution', 'range', 'gtao samples', 'defaults', 'blur normal power', 'gtao power', 'guard band']));
+      expect(new Set(study.cells.map((c) => c.study))).toEqual(new Set(['A: samplers', 'B: kernel size', 'filters', 'techniques', 'resolution', 'range', 'quality modes', 'gtao samples', 'bitmask thickness', 'bitmask samples', 'defaults', 'blur normal power', 'gtao power', 'guard band']));
       // The auto-tune chose per technique and sampler from its grid, which holds the defaults,
       // so its worst scene class is never worse than theirs on the training views; and it
       // scored each choice on the held-out camera, keeping the tuned image there.
-      expect(Object.keys(study.tuned).sort()).toEqual(['alchemy, hemisphere/random', 'alchemy/random', 'crytek/random', 'gtao/random']);
+      expect(Object.keys(study.tuned).sort()).toEqual(['alchemy, hemisphere/random', 'alchemy/random', 'bitmask/random', 'crytek/random', 'gtao/random']);
       const worst = (byClass: Record<string, number>) => Math.max(...Object.values(byClass));
       for (const t of Object.values(study.tuned)) {
         expect(t.trainingRmse).toBeGreaterThan(0);
         expect(worst(t.trainingByClass)).toBeLessThanOrEqual(worst(t.defaultTrainingByClass));
       }
-      expect(study.heldOut.length).toBe(4);
+      expect(study.heldOut.length).toBe(5);
       for (const h of study.heldOut) {
         expect(h.rmseTuned).toBeGreaterThan(0);
         expect(existsSync(join(out, h.image)) && existsSync(join(out, h.truth))).toBe(true);

@@ -4,7 +4,7 @@
  * the page's state survives a trip through its URL.
  */
 import { describe, expect, inject, it } from 'vitest';
-import { defaultParams, FILTERS, paramNames, SAMPLERS, schema, TECHNIQUES, withParams } from '../../src/params.js';
+import { defaultParams, FILTERS, KERNEL_TECHNIQUES, paramNames, SAMPLERS, schema, TECHNIQUES, withParams } from '../../src/params.js';
 import { toQuery } from '../../demo/url.js';
 import { PNG } from 'pngjs';
 import type { Image } from '../../harness/demo-page.js';
@@ -22,8 +22,9 @@ describe('every technique x sampler x filter', () => {
     const demo = await session.open({ samples: 8 }, { width: 96, height: 96 });
     const raw = new Map<string, Buffer>();
     for (const technique of TECHNIQUES) {
-      // GTAO marches screen directions and reads no kernel: one sampler stands for all.
-      const samplers = technique === 'gtao' ? (['random'] as const) : SAMPLERS;
+      // The slice estimators march screen directions and read no kernel: one sampler stands for all.
+      const kernel = (KERNEL_TECHNIQUES as readonly string[]).includes(technique);
+      const samplers = kernel ? SAMPLERS : (['random'] as const);
       for (const sampler of samplers) {
         let none: Buffer | undefined;
         for (const filter of FILTERS) {
@@ -40,7 +41,7 @@ describe('every technique x sampler x filter', () => {
           else expect(shown.equals(none!), `${technique}/${sampler}: ${filter} changes the image`).toBe(false);
         }
       }
-      if (technique === 'gtao') continue;
+      if (!kernel) continue;
       expect(raw.get(`${technique}/uniform`)!.equals(raw.get(`${technique}/random`)!), `${technique}: uniform vs random`).toBe(false);
       expect(raw.get(`${technique}/cosine`)!.equals(raw.get(`${technique}/random`)!), `${technique}: cosine vs random`).toBe(false);
     }
