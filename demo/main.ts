@@ -191,6 +191,10 @@ function createTruthState(app: App, panel: () => ReturnType<typeof createPanel>)
   const oursKey = () => JSON.stringify([app.params.guardBand, ...AO_SETTING_NAMES.map((name) => app.params[name])]);
   let tracedFor = '';
   let scoredFor = '';
+  let seenParams: Params | undefined;
+  let seenOrbit: OrbitState | undefined;
+  let seenMover: boolean | undefined;
+  let seenScene: string | undefined;
   const rmseText = (traced: TruthImage) => `${traced.rmse.toFixed(4)}${traced.final ? '' : ` (preview, ${traced.rays} rays)`}`;
   const refresh = () => {
     overlay.style.display = image && view !== 'ours' ? 'block' : 'none';
@@ -210,6 +214,13 @@ function createTruthState(app: App, panel: () => ReturnType<typeof createPanel>)
     },
     follow() {
       if (tuning) return;
+      // The keys are built only when the settings or the orbit object changed (both are replaced,
+      // never changed in place), not every frame.
+      if (app.params === seenParams && app.orbit === seenOrbit && app.mover === seenMover && app.sceneLabel === seenScene) return;
+      seenParams = app.params;
+      seenOrbit = app.orbit;
+      seenMover = app.mover;
+      seenScene = app.sceneLabel;
       if ((tracer.running || image) && truthKey() !== tracedFor) return drop('truth: the view changed; trace again (T)');
       if (image && oursKey() !== scoredFor) {
         scoredFor = oursKey();
@@ -264,6 +275,7 @@ function createTruthState(app: App, panel: () => ReturnType<typeof createPanel>)
         .then((result) => {
           tuning = undefined;
           scoredFor = '';
+          seenParams = undefined;
           if (result) messages.show('info', `tuned ${result.best.technique} for this view: RMSE ${result.rmse.toFixed(4)} (the settings before: ${result.before.toFixed(4)}), over ${result.scored} settings of the study's grid`);
           else line = 'tuning: cancelled, settings kept';
           panel().refresh(app.params);

@@ -128,7 +128,7 @@ export function createTruthTracer(app: App, geometry: SceneGeometry, readback: R
       let last: TruthImage | undefined;
       for (const pass of PASSES) {
         const stride = base * pass.coarsen;
-        const { w, h, pixel } = gridOf(width, height, stride);
+        const { w, h } = gridOf(width, height, stride);
         const frame: TruthFrame = { width, height, stride, depth, normal, projection: Array.from(camera.projection) };
         for (const worker of workers) worker.postMessage({ frame } satisfies TruthMessage);
         const truth = new Float32Array(w * h);
@@ -162,9 +162,7 @@ export function createTruthTracer(app: App, geometry: SceneGeometry, readback: R
           if (generation === mine) stop();
           return undefined;
         }
-        const at = (i: number) => pixel(i).y * width + pixel(i).x;
-        const oursAt = Float32Array.from({ length: w * h }, (_, i) => (Number.isNaN(truth[i]!) ? NaN : Math.min(1, ours[at(i) * 4]!)));
-        last = { width: w, height: h, stride, rays: pass.rays, truth, ours: oursAt, rmse: rmse(truth, oursAt), final: pass === PASSES[PASSES.length - 1] };
+        last = scoreAt(ours, width, { width: w, height: h, stride, rays: pass.rays, truth, final: pass === PASSES[PASSES.length - 1] });
         onPass(last);
       }
       running = false;
@@ -173,14 +171,19 @@ export function createTruthTracer(app: App, geometry: SceneGeometry, readback: R
   };
 }
 
+/** A traced image with `ours` (a read-back obscurance, 4 floats per pixel, a frame `width` wide) at its points, and its RMSE against the truth. */
+function scoreAt(ours: Float32Array, width: number, image: Omit<TruthImage, 'ours' | 'rmse'>): TruthImage {
+  const { pixel } = gridOf(width, image.height * image.stride, image.stride);
+  const oursAt = Float32Array.from({ length: image.truth.length }, (_, i) => {
+    const { x, y } = pixel(i);
+    return Number.isNaN(image.truth[i]!) ? NaN : Math.min(1, ours[(y * width + x) * 4]!);
+  });
+  return { ...image, ours: oursAt, rmse: rmse(image.truth, oursAt) };
+}
+
 /** The obscurance the app's last frame shaded with, at a traced image's points, and its RMSE against the truth. */
 export function rescore(app: App, image: TruthImage): TruthImage {
-  const ours = app.pipeline.readObscurance();
-  const width = app.pipeline.width;
-  const half = Math.floor(image.stride / 2);
-  const at = (i: number) => (Math.floor(i / image.width) * image.stride + half) * width + (i % image.width) * image.stride + half;
-  const oursAt = Float32Array.from({ length: image.truth.length }, (_, i) => (Number.isNaN(image.truth[i]!) ? NaN : Math.min(1, ours[at(i) * 4]!)));
-  return { ...image, ours: oursAt, rmse: rmse(image.truth, oursAt) };
+  return scoreAt(app.pipeline.readObscurance(), app.pipeline.width, image);
 }
 
 /** Draws a traced image into a 2D canvas of its own size (rows bottom-up in the image, top-down on the canvas). */

@@ -221,7 +221,7 @@ export function createAOOnly(gl: WebGL2RenderingContext, options: AOOnlyOptions)
       const frame = aoFrame.begin(camera, params);
       prepare.render({ depth: inputs.depth, ...(inputs.normal ? { normal: inputs.normal } : {}), projection, output: { framebuffer: prepareFramebuffer, width: targets.width, height: targets.height } }, frame);
       const t = targets.textures;
-      const { ao, target } = aoFrame.render({ depth: t.depth, normal: t.normal, ...(inputs.motion ? { motion: inputs.motion } : {}) }, frame);
+      const { ao, target } = aoFrame.render({ depth: t.depth, normal: t.normal, motion: inputs.motion }, frame);
       returned = target;
       gl.bindFramebuffer(gl.FRAMEBUFFER, null);
       return ao;

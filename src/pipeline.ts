@@ -177,7 +177,7 @@ export function createPipeline(gl: WebGL2RenderingContext, width: number, height
         let { ao, raw } = noObscurance;
         shadedWith = undefined;
         if (params.aoEnabled) {
-          const result = aoFrame.render({ depth: t.depth, normal: t.normal, ...(motion ? { motion: t.motion, objects: objectsOf(scene) } : {}), region: inside }, frame, timer);
+          const result = aoFrame.render({ depth: t.depth, normal: t.normal, motion: motion && t.motion, objects: motion && objectsOf(scene), region: inside }, frame, timer);
           ({ ao, raw } = result);
           shadedWith = result.target;
         }
