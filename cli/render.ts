@@ -236,7 +236,10 @@ export async function render(args: RenderArgs, log: (line: string) => void = con
   });
   try {
     const { server, url } = await serve(pageDir, dirname(args.obj), args.compare);
-    cleanups.push(() => server.close());
+    cleanups.push(() => {
+      server.close();
+      server.closeAllConnections();
+    });
     const profile = mkdtempSync(join(tmpdir(), 'alchemy-ao-render-'));
     cleanups.push(() => rmSync(profile, { recursive: true, force: true }));
     const browser = await puppeteer.default.launch({ executablePath: findChrome(args.chrome), headless: true, args: [...chromeFlags, `--user-data-dir=${profile}`] });

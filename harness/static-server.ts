@@ -35,5 +35,12 @@ export async function serveFolder(folder: string): Promise<{ url: string; close(
   });
   await new Promise<void>((resolve) => server.listen(0, '127.0.0.1', resolve));
   const { port } = server.address() as { port: number };
-  return { url: `http://127.0.0.1:${port}`, close: () => new Promise<void>((resolve) => server.close(() => resolve())) };
+  // Chromium keeps its sockets to a host open (and may hold one preconnected with no request on it)
+  // after the page that used them has closed; close() alone waits for every one of them to end.
+  const close = () =>
+    new Promise<void>((resolve) => {
+      server.close(() => resolve());
+      server.closeAllConnections();
+    });
+  return { url: `http://127.0.0.1:${port}`, close };
 }

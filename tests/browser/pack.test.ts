@@ -181,7 +181,7 @@ import { buildRoom, orbitCamera, ROOM, loadObj } from 'alchemy-ao/scene';
       expect(floor, JSON.stringify(result)).toBeGreaterThan(0.9);
       expect(corner, JSON.stringify(result)).toBeLessThan(floor - 0.15);
     }
-  }, 480_000);
+  }, 300_000);
 });
 
 describe('the published types', () => {
