@@ -8,7 +8,7 @@ import { AO_SETTING_NAMES, describeContext, PRESETS, type ParamName, type Params
 import { cameraPath, CAMERA_PATH_FRAMES, orbitRotate, orbitZoom, settingsJson, settingsSnippet, type CameraPath, type OrbitState } from 'alchemy-ao/scene';
 import { createApp, type App } from './app.js';
 import { createPanel, TAKE_HOME, type TakeHome, type TruthView } from './gui.js';
-import { createTruthTracer, drawTruth, rescore, type ReadbackSlot, type TruthImage } from './truth.js';
+import { createTruthTracer, drawTruth, rescore, type TruthImage } from './truth.js';
 import { tuneForView } from './tune.js';
 import { createHud, createMessages } from './hud.js';
 import type { DemoScene } from './settings.js';
@@ -176,7 +176,7 @@ interface TruthState {
 }
 
 function createTruthState(app: App, panel: () => ReturnType<typeof createPanel>): TruthState {
-  const tracer = createTruthTracer(app, () => app.sceneGeometry(), atFrameStart);
+  const tracer = createTruthTracer(app, () => app.sceneGeometry());
   // The tracer's workers load the ray tracer once the page is idle, not when T is pressed.
   const idle = (window as { requestIdleCallback?: (run: () => void, options: { timeout: number }) => void }).requestIdleCallback;
   if (idle) idle(() => tracer.warm(), { timeout: 3000 });
@@ -223,10 +223,17 @@ function createTruthState(app: App, panel: () => ReturnType<typeof createPanel>)
       seenScene = app.sceneLabel;
       if ((tracer.running || image) && truthKey() !== tracedFor) return drop('truth: the view changed; trace again (T)');
       if (image && oursKey() !== scoredFor) {
-        scoredFor = oursKey();
-        image = rescore(app, image);
-        line = `truth (${image.rays} rays): RMSE ${image.rmse.toFixed(4)} for these settings`;
-        refresh();
+        const key = (scoredFor = oursKey());
+        const traced = image;
+        void rescore(app, traced)
+          .then((scored) => {
+            // A later trace, a dropped image or later settings make this score stale.
+            if (image !== traced || scoredFor !== key) return;
+            image = scored;
+            line = `truth (${scored.rays} rays): RMSE ${scored.rmse.toFixed(4)} for these settings`;
+            refresh();
+          })
+          .catch((error: unknown) => drop(`truth: ${(error as Error).message}`));
       }
     },
     toggle() {
@@ -294,27 +301,12 @@ function createTruthState(app: App, panel: () => ReturnType<typeof createPanel>)
   };
 }
 
-/** Readbacks the loop runs at the start of its next frame, before it draws. */
-const readbacks: (() => void)[] = [];
-const atFrameStart: ReadbackSlot = (read) =>
-  new Promise((resolve, reject) =>
-    readbacks.push(() => {
-      try {
-        resolve(read());
-      } catch (error) {
-        reject(error);
-      }
-    }),
-  );
-
 /** The animation loop: render, refresh the panel when the app reverted a setting, update the overlay. */
 function runLoop(app: App, panel: ReturnType<typeof createPanel>, hud: ReturnType<typeof createHud>, motion: { playing?: Playing }, truth: TruthState) {
   let previous = 0;
   let shown = app.params;
   const frame = (now: number) => {
     try {
-      // Readbacks asked for since the last frame, before this one draws (demo/truth.ts ReadbackSlot).
-      for (const read of readbacks.splice(0)) read();
       if (motion.playing) stepPath(app, motion.playing);
       app.render();
       // The app may have changed the settings itself (a shader that failed to build reverts them).

@@ -54,22 +54,7 @@ export interface TruthTracer {
 /** What the frame draws, in world space: the scene, and the mover where it is shown. */
 export type SceneGeometry = () => { mesh: MeshData; parts?: { mesh: MeshData; model: ArrayLike<number> }[] } | undefined;
 
-/**
- * Runs `read` where a readback costs the page least: the interactive page's loop runs it at the
- * start of a frame, before it draws, when the GPU has finished the last one; without a loop (the
- * test mode) it runs at the next animation frame.
- */
-export type ReadbackSlot = <T>(read: () => T) => Promise<T>;
-
-const nextAnimationFrame: ReadbackSlot = (read) => new Promise((resolve, reject) => requestAnimationFrame(() => {
-  try {
-    resolve(read());
-  } catch (error) {
-    reject(error);
-  }
-}));
-
-export function createTruthTracer(app: App, geometry: SceneGeometry, readback: ReadbackSlot = nextAnimationFrame, workerCount = Math.max(1, Math.min(4, (navigator.hardwareConcurrency || 2) - 1))): TruthTracer {
+export function createTruthTracer(app: App, geometry: SceneGeometry, workerCount = Math.max(1, Math.min(4, (navigator.hardwareConcurrency || 2) - 1))): TruthTracer {
   /** The workers, kept between traces (a cancelled trace's are terminated: they may be mid-range). */
   let workers: Worker[] = [];
   let running = false;
@@ -100,18 +85,14 @@ export function createTruthTracer(app: App, geometry: SceneGeometry, readback: R
       running = true;
       // Started now if not warmed: they load while the page reads the frame back.
       pool();
-      // The last frame drawn, read back (the G-buffer's depth and normals, and the obscurance it
-      // shaded with), one readback a frame and each before the frame draws: a readback waits for
-      // the GPU, and right after a frame was submitted it would wait for all of it.
+      // The last frame drawn (the G-buffer's depth and normals, and the obscurance it shaded
+      // with), read back without a stall: the copies queue behind the frame on the GPU, and the
+      // page draws on while they finish.
       const pipeline = app.pipeline;
       const { width, height } = pipeline;
       const camera = app.camera();
       const params: Params = app.params;
-      const depth4 = await readback(() => pipeline.readTarget('depth'));
-      if (generation !== mine) return undefined;
-      const normal4 = await readback(() => pipeline.readTarget('normal'));
-      if (generation !== mine) return undefined;
-      const ours = await readback(() => pipeline.readObscurance());
+      const [depth4, normal4, ours] = await Promise.all([pipeline.readTargetAsync('depth'), pipeline.readTargetAsync('normal'), pipeline.readObscuranceAsync()]);
       if (generation !== mine) return undefined;
       const depth = new Float32Array(width * height);
       const normal = new Float32Array(width * height * 3);
@@ -181,9 +162,11 @@ function scoreAt(ours: Float32Array, width: number, image: Omit<TruthImage, 'our
   return { ...image, ours: oursAt, rmse: rmse(image.truth, oursAt) };
 }
 
-/** The obscurance the app's last frame shaded with, at a traced image's points, and its RMSE against the truth. */
-export function rescore(app: App, image: TruthImage): TruthImage {
-  return scoreAt(app.pipeline.readObscurance(), app.pipeline.width, image);
+/** The obscurance the app's last frame shaded with (read without a stall), at a traced image's points, and its RMSE against the truth. */
+export async function rescore(app: App, image: TruthImage): Promise<TruthImage> {
+  const { pipeline } = app;
+  const width = pipeline.width;
+  return scoreAt(await pipeline.readObscuranceAsync(), width, image);
 }
 
 /** Draws a traced image into a 2D canvas of its own size (rows bottom-up in the image, top-down on the canvas). */

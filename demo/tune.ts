@@ -22,10 +22,10 @@ export interface TuneResult {
 }
 
 /** The RMSE against the truth of the frame `app` draws with `params`, at the traced points. */
-function scoreOf(app: App, params: Params, image: TruthImage): number {
+async function scoreOf(app: App, params: Params, image: TruthImage): Promise<number> {
   app.setParams(params);
   app.render();
-  return rescore(app, image).rmse;
+  return (await rescore(app, image)).rmse;
 }
 
 /**
@@ -40,7 +40,7 @@ export async function tuneForView(app: App, image: TruthImage, onProgress: (done
     .filter((c) => c.patch.technique === start.technique && (c.sampler === sampler || c.sampler === 'random') && (start.technique !== 'alchemy' || c.patch.sampleSpace === start.sampleSpace))
     .map((c) => ({ ...c.patch, samples, sampler }));
   const unique = [...new Map(patches.map((p) => [JSON.stringify(p), p])).values()];
-  const before = scoreOf(app, start, image);
+  const before = await scoreOf(app, start, image);
   let best = { params: start, rmse: before };
   let done = 0;
   try {
@@ -48,7 +48,7 @@ export async function tuneForView(app: App, image: TruthImage, onProgress: (done
       await new Promise((resolve) => requestAnimationFrame(resolve));
       if (signal?.aborted) return undefined;
       const params = withParams(start, patch);
-      const score = scoreOf(app, params, image);
+      const score = await scoreOf(app, params, image);
       if (score < best.rmse) best = { params, rmse: score };
       onProgress(++done, unique.length, best.rmse);
     }

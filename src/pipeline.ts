@@ -22,6 +22,7 @@ import { mat4 } from 'gl-matrix';
 import { createFullscreenTriangle } from './gl/fullscreen.js';
 import type { GpuTimer } from './gl/timer.js';
 import { buildOwned, checkFrameSize, createLifecycle } from './gl/lifecycle.js';
+import { readTextureAsync } from './gl/readback.js';
 import { createResources } from './gl/resources.js';
 import { createConstantTexture, createTargets, type Rect, type TargetSpec } from './gl/targets.js';
 import { guardBandCamera, guardPixels, viewportRegion } from './guard-band.js';
@@ -61,6 +62,14 @@ export interface Pipeline {
    * bottom-up (GL order). It stalls the GPU: for tests and tools, not for every frame.
    */
   readTarget(name: Exclude<TargetName, 'zbuffer'>): Float32Array;
+  /**
+   * readObscurance without the stall: the texels are those of the last frame, copied on the GPU's
+   * side; the promise resolves once the copy is done, and the page keeps drawing meanwhile. It
+   * rejects with ContextLostError when the context is lost first.
+   */
+  readObscuranceAsync(): Promise<Float32Array>;
+  /** readTarget without the stall, as readObscuranceAsync. */
+  readTargetAsync(name: Exclude<TargetName, 'zbuffer'>): Promise<Float32Array>;
   /** The viewport's size: the frame drawn into the output. */
   readonly width: number;
   readonly height: number;
@@ -129,6 +138,14 @@ export function createPipeline(gl: WebGL2RenderingContext, width: number, height
     return name as TargetName;
   };
   const noObscurance = { ao: unoccluded, raw: unoccluded };
+  /** The framebuffer the asynchronous reads attach their texture to, made by the first one. */
+  let asyncReads: WebGLFramebuffer | undefined;
+  const readAsync = (name: TargetName, operation: string): Promise<Float32Array> => {
+    const { x, y, width: w, height: h } = viewportOf(name);
+    asyncReads ??= resources.framebuffer();
+    return readTextureAsync(gl, asyncReads, targets.textures[name], TARGETS[name].format, w, h, x, y, `Pipeline.${operation}`);
+  };
+  const unoccludedViewport = () => new Float32Array(viewport.width * viewport.height * 4).fill(1);
 
   return {
     get width() {
@@ -203,7 +220,15 @@ export function createPipeline(gl: WebGL2RenderingContext, width: number, height
     readObscurance() {
       life.check('readObscurance');
       if (shadedWith) return targets.read(shadedWith, viewportOf(shadedWith));
-      return new Float32Array(viewport.width * viewport.height * 4).fill(1);
+      return unoccludedViewport();
+    },
+    readTargetAsync(name) {
+      life.check('readTargetAsync');
+      return readAsync(readable(name, 'readTargetAsync'), 'readTargetAsync');
+    },
+    readObscuranceAsync() {
+      life.check('readObscuranceAsync');
+      return shadedWith ? readAsync(shadedWith, 'readObscuranceAsync') : Promise.resolve(unoccludedViewport());
     },
     dispose() {
       if (!life.end()) return;

@@ -226,6 +226,27 @@ function temporalApi(app: App) {
       app.mover = on;
       app.moverTime = time;
     },
+    /**
+     * The asynchronous reads against the stalling ones: each target and the obscurance of one
+     * frame, read both ways; the async reads are started before a second frame (another view,
+     * another radius) is drawn and awaited after it, so they must hold the first frame's texels.
+     */
+    readAsyncAgainstSync: async () => {
+      const { pipeline } = app;
+      const names = ['depth', 'normal', 'albedo', 'aoRaw'] as const;
+      app.render();
+      const sync = [...names.map((name) => pipeline.readTarget(name)), pipeline.readObscurance()];
+      const pending = Promise.all([...names.map((name) => pipeline.readTargetAsync(name)), pipeline.readObscuranceAsync()]);
+      const [first, orbit] = [app.params, app.orbit];
+      app.setParams(withParams(first, { radius: first.radius * 0.5 }));
+      app.orbit = { ...orbit, azimuth: orbit.azimuth + 20 };
+      app.render();
+      const later = await pending;
+      const secondDiffers = pipeline.readTarget('depth').some((v, i) => v !== sync[0]![i]);
+      app.setParams(first);
+      app.orbit = orbit;
+      return { equal: later.map((data, i) => data.length === sync[i]!.length && data.every((v, j) => v === sync[i]![j])), secondDiffers, glError: app.gl.getError() };
+    },
     /** Renders `frames` frames and reads the obscurance the last one shaded with (the pipeline's own, temporal history included). */
     renderAndReadPipelineObscurance: (frames = 1) => {
       for (let i = 0; i < frames; i++) app.render();
@@ -624,10 +645,17 @@ function lifetimeApi(app: App, canvas: HTMLCanvasElement) {
       const params = withParams(app.params, { guardBand: 0 });
       const depth = gl.createTexture();
       const event = (name: string) => new Promise((resolve) => canvas.addEventListener(name, resolve, { once: true }));
+      pipeline.render(scene, app.camera(), params);
+      // A read still on its way when the context goes: it must reject, not hang or answer zeros.
+      const pendingRead = pipeline.readTargetAsync('depth').then(
+        () => 'resolved',
+        (error: Error) => `${error.name}: ${error.message}`,
+      );
       const lost = event('webglcontextlost');
       extension.loseContext();
       await lost;
       const whileLost = {
+        pendingRead: await pendingRead,
         createPipeline: outcome(() => createPipeline(gl, 32, 32)),
         createAOOnly: outcome(() => createAOOnly(gl, { width: 32, height: 32 })),
         createGpuScene: outcome(() => createGpuScene(gl, room)),

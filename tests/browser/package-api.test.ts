@@ -190,7 +190,7 @@ describe('careless and hostile callers', () => {
     expect(afterFailures).toEqual(before);
   });
 
-  it('while the context is lost every create and render throws ContextLostError, and so do objects made before it, once restored', async () => {
+  it('while the context is lost every create, render and read throws ContextLostError (a read still on its way rejects), and so do objects made before it, once restored', async () => {
     const demo = await session.open();
     const { whileLost, afterRestore, glError } = await demo.call<{ whileLost: Record<string, string>; afterRestore: Record<string, string>; glError: number }>('acrossContextLoss');
     for (const [key, outcome] of Object.entries(whileLost)) expect(outcome, key).toMatch(/^ContextLostError: alchemy-ao: .*the WebGL context is lost/);
@@ -199,6 +199,18 @@ describe('careless and hostile callers', () => {
     expect(afterRestore.freshPipeline).toBe('no error');
     expect(glError).toBe(0);
     demo.problems.errors = demo.problems.errors.filter((e) => !/context/i.test(e));
+  });
+});
+
+describe('reading back without a stall', () => {
+  it('readTargetAsync and readObscuranceAsync answer what readTarget and readObscurance answer, bit for bit, for the frame drawn when they were called', async () => {
+    const demo = await session.open({}, { width: 96, height: 64 });
+    const { equal, secondDiffers, glError } = await demo.call<{ equal: boolean[]; secondDiffers: boolean; glError: number }>('readAsyncAgainstSync');
+    // depth, normal, albedo, aoRaw, the obscurance shaded with: float, packed and 8-bit formats.
+    expect(equal).toEqual([true, true, true, true, true]);
+    // Not vacuous: the frame drawn before the reads were awaited is another view.
+    expect(secondDiffers).toBe(true);
+    expect(glError).toBe(0);
   });
 });
 

@@ -43,7 +43,7 @@ describe('trace the truth', () => {
     expect(tuned.params.technique).toBe('gtao');
   });
 
-  it('keeps the page drawing while it traces (19 frames in 20 within 200 ms, none past 400), shows the difference and the RMSE, and abandons the trace when the camera moves', async () => {
+  it('keeps the page drawing while it reads the frame back and traces (a frame at least every 200 ms), shows the difference and the RMSE, and abandons the trace when the camera moves', async () => {
     const { page, problems } = await openPage(session.browser, `${inject('baseUrl')}/?scene=room`, { width: 256, height: 256 });
     try {
       await page.waitForFunction(() => (document.getElementById('hud')?.textContent ?? '').includes(' fps'), { timeout: 120_000 });
@@ -51,35 +51,27 @@ describe('trace the truth', () => {
       // A few seconds after the page opened, as a person would press T: the tracer's workers load
       // the ray tracer once the page is idle (a press before that starts them, and waits for them).
       await new Promise((resolve) => setTimeout(resolve, 4000));
-      // The longest gap between animation frames from the key press to the final pass: while it
-      // reads the frame back (three readbacks, one a frame), and once the workers trace.
-      const { reading, tracing } = await page.evaluate(
+      // Every gap between animation frames from the key press to the final pass: the readbacks
+      // (which do not stall), the workers' tracing, and each pass's overlay.
+      const gaps = await page.evaluate(
         () =>
-          new Promise<{ reading: number; tracing: number[] }>((resolve) => {
+          new Promise<number[]>((resolve) => {
             let last = performance.now();
-            const gaps = { reading: 0, tracing: [] as number[] };
+            const gaps: number[] = [];
             const frame = (now: number) => {
-              const text = document.getElementById('hud')!.textContent ?? '';
-              if (/tracing \d+%|preview/.test(text)) gaps.tracing.push(now - last);
-              else gaps.reading = Math.max(gaps.reading, now - last);
+              gaps.push(now - last);
               last = now;
-              if (/truth \(256 rays/.test(text)) resolve(gaps);
+              if (/truth \(256 rays/.test(document.getElementById('hud')!.textContent ?? '')) resolve(gaps);
               else requestAnimationFrame(frame);
             };
             window.dispatchEvent(new KeyboardEvent('keydown', { key: 't' }));
             requestAnimationFrame(frame);
           }),
       );
-      // While the workers trace, the page draws at its usual rate: 19 frames in 20 within 200 ms,
-      // none past 400 (a pass's end redraws the overlay; on two cores the worker and SwiftShader
-      // share them).
-      const sorted = [...tracing].sort((a, b) => a - b);
-      const report = `${tracing.length} frames; 95th percentile ${sorted[Math.floor(sorted.length * 0.95)]?.toFixed(0)} ms, longest ${sorted[sorted.length - 1]?.toFixed(0)} ms`;
-      expect(tracing.length, report).toBeGreaterThan(20);
-      expect(sorted[Math.floor(sorted.length * 0.95)]!, report).toBeLessThanOrEqual(200);
-      expect(sorted[sorted.length - 1]!, report).toBeLessThanOrEqual(400);
-      // Each readback waits for the GPU (on SwiftShader, for its frame's rasterisation).
-      expect(reading, 'the longest frame gap while the frame is read back, ms').toBeLessThanOrEqual(400);
+      const sorted = [...gaps].sort((a, b) => a - b);
+      const report = `${gaps.length} frames; median ${sorted[Math.floor(sorted.length / 2)]?.toFixed(0)} ms, longest ${sorted[sorted.length - 1]?.toFixed(0)} ms`;
+      expect(gaps.length, report).toBeGreaterThan(20);
+      expect(sorted[sorted.length - 1]!, report).toBeLessThanOrEqual(200);
       expect(await hud()).toMatch(/truth \(256 rays, [\d.]+ s\): RMSE 0\.\d{4}/);
       expect(await page.evaluate(() => getComputedStyle(document.getElementById('truth')!).display)).toBe('block');
       const rmseShown = await page.evaluate(() => ([...document.querySelectorAll('.lil-gui .lil-controller')].find((c) => c.querySelector('.lil-name')?.textContent === 'RMSE')!.querySelector('input') as HTMLInputElement).value);
