@@ -1,15 +1,16 @@
 /**
  * Writes the glTF fixtures (scripts/gltf-fixtures.ts) to tests/fixtures/gltf/: boxes.gltf with
  * boxes.bin and checker.png beside it, boxes.glb with everything inside, and broken.glb (that GLB
- * cut short), and boxes-meshopt.glb (its data meshopt-compressed). Run by `npm run generate`.
+ * cut short), boxes-meshopt.glb (its data meshopt-compressed) and boxes-quantized.glb (its vertex
+ * data quantized: KHR_mesh_quantization). Run by `npm run generate`.
  */
 import { mkdirSync, writeFileSync } from 'node:fs';
 import { join } from 'node:path';
 import { NodeIO } from '@gltf-transform/core';
-import { EXTMeshoptCompression } from '@gltf-transform/extensions';
+import { EXTMeshoptCompression, KHRMeshQuantization } from '@gltf-transform/extensions';
 import { MeshoptEncoder } from 'meshoptimizer/encoder';
 import { repoRoot } from '../harness/paths.js';
-import { fixtureDocument } from './gltf-fixtures.js';
+import { fixtureDocument, quantizedDocument } from './gltf-fixtures.js';
 
 export const GLTF_FIXTURES = join(repoRoot, 'tests/fixtures/gltf');
 
@@ -25,7 +26,8 @@ export async function gltfFixtureFiles(): Promise<Record<string, Uint8Array>> {
   const compressed = fixtureDocument('boxes.bin', 'checker.png');
   compressed.createExtension(EXTMeshoptCompression).setRequired(true).setEncoderOptions({ method: EXTMeshoptCompression.EncoderMethod.QUANTIZE });
   const meshopt = await new NodeIO().registerExtensions([EXTMeshoptCompression]).registerDependencies({ 'meshopt.encoder': MeshoptEncoder }).writeBinary(compressed);
-  return { 'boxes.gltf': new TextEncoder().encode(`${JSON.stringify(json, null, 2)}\n`), ...resources, 'boxes.glb': glb, 'broken.glb': broken, 'boxes-meshopt.glb': meshopt };
+  const quantized = await new NodeIO().registerExtensions([KHRMeshQuantization]).writeBinary(quantizedDocument());
+  return { 'boxes.gltf': new TextEncoder().encode(`${JSON.stringify(json, null, 2)}\n`), ...resources, 'boxes.glb': glb, 'broken.glb': broken, 'boxes-meshopt.glb': meshopt, 'boxes-quantized.glb': quantized };
 }
 
 if (process.argv[1]?.endsWith('generate-gltf.ts')) {

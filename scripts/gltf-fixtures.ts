@@ -3,10 +3,11 @@
  * reads them with, so the files are what a well-behaved exporter writes): a floor with a
  * texture-mapped base colour (a red/blue checker, so a test can see the texture) and two boxes,
  * one placed by a node with a translation, a rotation and a scale. As .gltf with a separate .bin
- * and .png, and as one .glb. `npm run generate` writes them to tests/fixtures/gltf/;
+ * and .png, and as one .glb (and quantized, as another). `npm run generate` writes them to tests/fixtures/gltf/;
  * tests/unit/gltf.test.ts fails when the committed files differ from what this writes.
  */
 import { Document, type Material, type Node } from '@gltf-transform/core';
+import { KHRMeshQuantization } from '@gltf-transform/extensions';
 import { PNG } from 'pngjs';
 
 /** An 8 x 8 checker of 2 x 2 red and blue squares. */
@@ -72,5 +73,36 @@ export function fixtureDocument(binName: string, textureName: string): Document 
   // Half-size, turned 45 degrees about y, standing on the floor: the node's matrix must be applied.
   scene.addChild(box(document, grey, [0.5, 0.5, 0.5], 'turned box').setTranslation([0.9, 0.25, 0.6]).setRotation([0, Math.sin(Math.PI / 8), 0, Math.cos(Math.PI / 8)]).setScale([0.5, 0.5, 0.5]));
   document.getRoot().setDefaultScene(scene);
+  return document;
+}
+
+/**
+ * The fixture scene with its vertex data quantized as KHR_mesh_quantization allows (required):
+ * positions as 16-bit integers in millimetres, scaled back to metres by a node of their own;
+ * normals as normalized 8-bit and texture coordinates as normalized 16-bit integers. What a
+ * quantizing exporter (gltfpack, glTF-Transform's quantize) writes.
+ */
+export function quantizedDocument(): Document {
+  const document = fixtureDocument('boxes.bin', 'checker.png');
+  document.createExtension(KHRMeshQuantization).setRequired(true);
+  const buffer = document.getRoot().listBuffers()[0]!;
+  for (const node of document.getRoot().listNodes()) {
+    const mesh = node.getMesh();
+    if (!mesh) continue;
+    for (const primitive of mesh.listPrimitives()) {
+      const convert = (name: string, make: (values: Float32Array) => { array: Int16Array | Int8Array | Uint16Array; normalized: boolean }) => {
+        const old = primitive.getAttribute(name)!;
+        const { array, normalized } = make(old.getArray() as Float32Array);
+        primitive.setAttribute(name, document.createAccessor().setType(old.getType()).setArray(array).setNormalized(normalized).setBuffer(buffer));
+        old.dispose();
+      };
+      convert('POSITION', (v) => ({ array: Int16Array.from(v, (x) => Math.round(x * 1000)), normalized: false }));
+      convert('NORMAL', (v) => ({ array: Int8Array.from(v, (x) => Math.round(x * 127)), normalized: true }));
+      convert('TEXCOORD_0', (v) => ({ array: Uint16Array.from(v, (x) => Math.round(x * 65535)), normalized: true }));
+    }
+    // The millimetres back to metres: the mesh moves to a child node scaled by 1 / 1000.
+    node.addChild(document.createNode(`${node.getName()} (dequantized)`).setScale([0.001, 0.001, 0.001]).setMesh(mesh));
+    node.setMesh(null);
+  }
   return document;
 }

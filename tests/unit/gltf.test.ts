@@ -74,6 +74,23 @@ describe('glTF and GLB', () => {
     expect(worst).toBeLessThan(1e-3);
   });
 
+  it('reads a quantized GLB (KHR_mesh_quantization, required: 16-bit positions under a scaling node, normalized 8-bit normals and 16-bit texture coordinates) as the same scene', async () => {
+    const plain = await parseGltf({ file: 'boxes.glb', glb: fixture('boxes.glb'), resources: {}, warnings: [] });
+    const { mesh } = await parseGltf({ file: 'boxes-quantized.glb', glb: fixture('boxes-quantized.glb'), resources: {}, warnings: [] });
+    expect(triangleCount(mesh)).toBe(36);
+    const worst = (a: ArrayLike<number>, b: ArrayLike<number>) => {
+      expect(a.length).toBe(b.length);
+      let out = 0;
+      for (let i = 0; i < a.length; i++) out = Math.max(out, Math.abs(a[i]! - b[i]!));
+      return out;
+    };
+    // Half a millimetre of rounding, placed by the node's scale (without it the boxes would be a thousand times too big).
+    expect(worst(mesh.positions, plain.mesh.positions)).toBeLessThanOrEqual(0.0005 + 1e-6);
+    // The axis-aligned normals and the corner texture coordinates are exact in the integers' steps.
+    expect(worst(mesh.normals!, plain.mesh.normals!)).toBeLessThan(1e-6);
+    expect(worst(mesh.uvs!, plain.mesh.uvs!)).toBeLessThan(1e-6);
+  });
+
   it('loads a .gltf by URL through the loader: fetches its .bin and image beside it, and nothing the policy refuses', async () => {
     const { fetch, asked } = recordingFetch();
     const { mesh } = await loadModel('http://example.test/models/boxes.gltf', { fetch, mainThread: true });
