@@ -26,7 +26,7 @@
  * depth test's threshold, can go either way in single precision: the pixel is then reported as
  * ambiguous instead of scored, so a comparison never rests on rounding.
  */
-import { SLICE_MAX_STEPS } from '../src/uniforms.js';
+import { SLICE_MAX_STEPS } from '../src/techniques/slice/layout.js';
 import { toTexture, viewPosition, type Vec3 } from './projection.js';
 
 export interface GBuffer {

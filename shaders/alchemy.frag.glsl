@@ -39,7 +39,7 @@ precision highp int;
 
 uniform float uRadius;         // r, view-space units (= scene units: the view matrix is rigid)
 uniform float uBias;           // beta
-uniform float uIntensityScale; // 2 sigma / N (2 sigma r / N relative to r: src/uniforms.ts)
+uniform float uIntensityScale; // 2 sigma / N (2 sigma r / N relative to r: src/techniques/alchemy/uniforms.ts)
 uniform float uContrast;       // k
 uniform float uEpsilon;        // epsilon (epsilon r^2 relative to r)
 uniform vec2 uRangeFade;       // (a, b) of the range weight g(d) = clamp(a - b d, 0, 1)

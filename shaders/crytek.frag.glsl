@@ -23,7 +23,7 @@ precision highp int;
 #include <kernel>
 
 uniform float uRadius;     // r, scene units
-uniform float uDepthBias;  // scene units (the bias times r relative to r: src/uniforms.ts)
+uniform float uDepthBias;  // scene units (the bias times r relative to r: src/techniques/crytek/uniforms.ts)
 uniform float uPower;      // p
 uniform float uInvCount;   // 1 / N
 uniform vec2 uRangeFade;   // (a, b) of g(d) = clamp(a - b d, 0, 1)

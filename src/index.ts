@@ -41,10 +41,10 @@ export {
 export { PARAM_DOCS } from './param-docs.js';
 export { createGBufferPass, type GBufferInputs, type SceneInput, type MotionInputs } from './passes/gbuffer.js';
 export { createTemporalPass, type TemporalPassInputs } from './passes/temporal.js';
-export { createAlchemyPass, type AlchemyInputs } from './passes/alchemy.js';
-export { createCrytekPass, type CrytekInputs } from './passes/crytek.js';
-export { createGtaoPass, type GtaoInputs } from './passes/gtao.js';
-export { createBitmaskPass, type BitmaskInputs } from './passes/bitmask.js';
+export { createAlchemyPass, type AlchemyInputs } from './techniques/alchemy/pass.js';
+export { createCrytekPass, type CrytekInputs } from './techniques/crytek/pass.js';
+export { createGtaoPass, type GtaoInputs } from './techniques/gtao/pass.js';
+export { createBitmaskPass, type BitmaskInputs } from './techniques/bitmask/pass.js';
 export { createSeparableBlurPass, createBilateral2dPass, createBoxBlurPass, type SeparableBlurInputs, type FilterInputs } from './passes/blur.js';
 export { createFullscreenPass, type FullscreenPassSpec } from './passes/fullscreen-pass.js';
 export { createShadingPass, type ShadingInputs } from './passes/shading.js';

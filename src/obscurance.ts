@@ -10,13 +10,11 @@ import type { FullscreenTriangle } from './gl/fullscreen.js';
 import type { Rect, Targets, TargetSpec } from './gl/targets.js';
 import type { GpuTimer } from './gl/timer.js';
 import type { Filter } from './params.js';
-import { createAlchemyPass } from './passes/alchemy.js';
 import { createBilateral2dPass, createBoxBlurPass, createSeparableBlurPass } from './passes/blur.js';
-import { createCrytekPass } from './passes/crytek.js';
-import { createGtaoPass } from './passes/gtao.js';
-import { createBitmaskPass } from './passes/bitmask.js';
 import { createDownsamplePass, createUpsamplePass } from './passes/resample.js';
-import type { Frame, Output } from './passes/types.js';
+import type { AOPassInputs, Frame, Output, Pass } from './passes/types.js';
+import { TECHNIQUE_PASSES } from './techniques/passes.js';
+import { TECHNIQUES, type Technique } from './techniques/names.js';
 
 /** The targets the stage writes; their owner (pipeline or AO-only) allocates and sizes them. */
 export const OBSCURANCE_TARGETS = {
@@ -92,11 +90,8 @@ export function createObscuranceStage(
     out.height = Math.min(size.height, Math.ceil((region.y + region.height) / scale) + margin) - y0;
     return out;
   };
+  const estimators = Object.fromEntries(TECHNIQUES.map((technique) => [technique, TECHNIQUE_PASSES[technique](gl, triangle)])) as Record<Technique, Pass<AOPassInputs>>;
   const passes = {
-    alchemy: createAlchemyPass(gl, triangle),
-    crytek: createCrytekPass(gl, triangle),
-    gtao: createGtaoPass(gl, triangle),
-    bitmask: createBitmaskPass(gl, triangle),
     separable: createSeparableBlurPass(gl, triangle),
     bilateral2d: createBilateral2dPass(gl, triangle),
     box: createBoxBlurPass(gl, triangle),
@@ -130,7 +125,7 @@ export function createObscuranceStage(
       if (params.resolution === 'full') {
         const region = inputs.region && widen(around, inputs.region, 1, margin, targets.sizeOf('aoRaw'));
         timer?.begin(params.technique);
-        passes[params.technique].render({ ...inputs, output: output('aoRaw', region) }, frame);
+        estimators[params.technique].render({ ...inputs, output: output('aoRaw', region) }, frame);
         timer?.end();
         timer?.begin(params.filter);
         const ao = filter(params.filter, 'aoRaw', 'aoBlurH', 'ao', inputs, frame, region);
@@ -144,7 +139,7 @@ export function createObscuranceStage(
       const halfInputs = { depth: t.depthHalf, normal: t.normalHalf };
       const halfRegion = inputs.region && widen(halfAround, inputs.region, 2, margin + 1, targets.sizeOf('aoRawHalf'));
       timer?.begin(params.technique);
-      passes[params.technique].render({ ...halfInputs, output: output('aoRawHalf', halfRegion) }, frame);
+      estimators[params.technique].render({ ...halfInputs, output: output('aoRawHalf', halfRegion) }, frame);
       timer?.end();
       timer?.begin(params.filter);
       const filtered = filter(params.filter, 'aoRawHalf', 'aoBlurHHalf', 'aoHalf', halfInputs, frame, halfRegion);
@@ -155,7 +150,7 @@ export function createObscuranceStage(
       return { ao: t.ao, raw: t.aoRawHalf, target: 'ao' };
     },
     dispose() {
-      for (const pass of Object.values(passes)) pass.dispose();
+      for (const pass of [...Object.values(estimators), ...Object.values(passes)]) pass.dispose();
     },
   };
 }

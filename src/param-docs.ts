@@ -5,29 +5,22 @@
  * schema's names, so a setting without its sentence does not compile.
  */
 import type { ParamName } from './params.js';
+import { KERNEL_DOCS } from './techniques/kernel/docs.js';
+import { SLICE_DOCS } from './techniques/slice/docs.js';
+import { ALCHEMY_DOCS } from './techniques/alchemy/docs.js';
+import { CRYTEK_DOCS } from './techniques/crytek/docs.js';
+import { GTAO_DOCS } from './techniques/gtao/docs.js';
+import { BITMASK_DOCS } from './techniques/bitmask/docs.js';
 
 export const PARAM_DOCS: { readonly [K in ParamName]: string } = {
   technique: 'Screen-space AO estimator: Alchemy ambient obscurance (McGuire et al. 2011), Crytek SSAO (Mittring 2007), horizon-based GTAO (Jimenez et al. 2016), or the visibility bitmask (Therrien et al. 2023), which counts occupied sectors of each slice instead of keeping a horizon, so thin occluders let light pass and accumulated frames converge.',
-  sampler: 'How the N kernel points are placed: random, a uniform lattice, stratified, cosine-weighted (importance-weighted back to the uniform estimator), or Hammersley.',
   samples: 'Kernel points per pixel (a #define: changing it rebuilds the AO program).',
   resolution: 'half: the AO and its filter run at half width and height on a subsampled G-buffer, then a depth-aware upsample brings the obscurance back to full size.',
   guardBand: 'The G-buffer is drawn this fraction of the viewport\'s height past every edge (rounded to whole 4-pixel tiles), so occluders just off screen count; the AO and its filter still run only over the viewport (SAO\'s guard band). The full pipeline only: the AO-only mode and the three.js passes read a depth buffer the size of the viewport.',
-  kernelStorage: 'Where the AO pass reads its kernel: texture = the N x 1 RGBA32F texture, one fetch per sample; uniforms = a uniform array for N <= 64 (the texture above, where WebGL2 guarantees too few uniform vectors).',
-  sampleSpace: 'Alchemy only: where the kernel points lie. screen = a disk of radius r facing the camera, read at the points\' projections (McGuire et al. 2011); hemisphere = the normal-oriented hemisphere of radius r, each point projected (the thesis).',
   radius: 'World-space sampling radius, in scene units: any positive length, so a scene in millimetres or kilometres takes its own (the panel\'s slider follows the loaded scene\'s size).',
   range: 'Halo suppression: an occluder farther than R r from the shaded point counts nothing, its weight falling linearly from 1 at 3/4 R r (every technique; Crytek keeps its own depth-range check beside it). 0 = no limit, the estimators as their papers and the thesis wrote them.',
-  slices: 'GTAO and bitmask: screen-space directions per pixel; each marches N / (2 slices) steps each way (at least 1, at most 16), so N stays the number of depth reads up to 32 per slice.',
-  thinOccluder: "GTAO only: Jimenez et al.'s thickness heuristic, how far a horizon falls back towards a lower sample behind it; 0 treats every occluder as solid, higher values let light pass behind thin ones.",
-  thickness: 'Bitmask only: how far behind its visible face each sample occludes, in units of r; light passes behind anything thinner. Large values approach GTAO\'s solid height field.',
-  gtaoPower: 'GTAO only: the visibility raised to this power (XeGTAO\'s final value power); above 1 darkens what the horizon march, finding each horizon from a few steps, leaves too open. 1 = the paper\'s estimate.',
-  relativeToRadius: 'Measure sigma, epsilon and the Crytek depth bias relative to r (sigma r, epsilon r^2, bias r), so one setting gives the same image of a scene at any scale. Off: absolute scene units, as in the thesis.',
-  bias: 'Depth bias; the estimator subtracts z_P * beta, so it grows with distance.',
-  intensity: 'Intensity scale of the obscurance sum: a length (scene units), or a multiple of r with "relative to r".',
-  contrast: 'Exponent applied to the obscurance.',
-  epsilon: 'Guards the division by v.v against zero (squared scene units, or a multiple of r^2 with "relative to r").',
-  crytekBias: 'Crytek only: a sample counts as occluded when the surface is this far in front of it (scene units, or a multiple of r with "relative to r").',
-  crytekPower: 'Crytek only: exponent applied to the unoccluded fraction.',
-  seed: 'Seed of the kernel and noise PRNG; the same seed renders the same image.',
+  // Each estimator's own and its family's (src/techniques/<name>/docs.ts).
+  ...KERNEL_DOCS, ...SLICE_DOCS, ...ALCHEMY_DOCS, ...CRYTEK_DOCS, ...GTAO_DOCS, ...BITMASK_DOCS,
   filter: "Denoising filter on the raw AO: none; the thesis' 2D bilateral (range on AO); a separable depth- and normal-aware bilateral; a separable Gaussian; the 4x4 box.",
   blurRadius: "Taps either side of the centre, per direction for the separable filters and per axis for the 2D bilateral (a #define). The thesis' Gaussian kernel size 8 is radius 4.",
   blurSigma: "Spatial standard deviation of the Gaussian and bilateral filters, in pixels (the thesis' Gaussian 'strength').",

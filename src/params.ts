@@ -1,11 +1,15 @@
 /**
- * The one parameter schema. Every user-facing setting is declared here exactly once, with its
- * default, range and label; defaults, validation, the lil-gui panel, the HUD and the README table
- * are all derived from it. No other file writes a default. Each setting's sentence of
- * documentation is in src/param-docs.ts, keyed by these names (its type requires one for every
- * setting), so that an app's bundle, which validates but never explains, carries none of the prose.
+ * The one parameter schema. Every user-facing setting is declared exactly once, with its
+ * default, range and label: here, or, for an estimator's own settings, in its folder's
+ * settings.ts (src/techniques/<name>/), spread in here. Defaults, validation, the lil-gui panel,
+ * the HUD and the README table are all derived from it; no other file writes a default. Each
+ * setting's sentence of documentation is in src/param-docs.ts (or the folder's docs.ts), keyed by
+ * these names (its type requires one for every setting), so that an app's bundle, which validates
+ * but never explains, carries none of the prose.
  */
 import { SAMPLER_NAMES } from './sampling/kernel.js';
+import { TECHNIQUES, type Technique } from './techniques/names.js';
+import { ESTIMATOR_SETTINGS } from './techniques/settings.js';
 
 /** Which part of the frame a parameter belongs to (a folder in the panel, a block in the docs). */
 export type ParamGroup = 'ao' | 'blur' | 'temporal' | 'shading' | 'view';
@@ -75,13 +79,7 @@ export type ParamSpec = NumberParam | EnumParam | BooleanParam | ColorParam;
 export const DEBUG_VIEWS = ['final', 'aoBlurred', 'aoRaw', 'clay', 'positions', 'normals', 'albedo', 'depth'] as const;
 export type DebugView = (typeof DEBUG_VIEWS)[number];
 
-export const TECHNIQUES = ['alchemy', 'crytek', 'gtao', 'bitmask'] as const;
-/** An AO estimator: the `technique` setting's options. */
-export type Technique = (typeof TECHNIQUES)[number];
-/** The estimators that read a sample kernel and a noise tile. */
-export const KERNEL_TECHNIQUES = ['alchemy', 'crytek'] as const;
-/** The estimators that march screen-space slices (chunks/slice.glsl): GTAO's horizons and the visibility bitmask's sectors. */
-export const SLICE_TECHNIQUES = ['gtao', 'bitmask'] as const;
+export { TECHNIQUES, KERNEL_TECHNIQUES, SLICE_TECHNIQUES, type Technique } from './techniques/names.js';
 export const SAMPLERS = SAMPLER_NAMES;
 /** none; the thesis' 2D bilateral; the separable depth/normal bilateral; separable Gaussian; 4x4 box. */
 export const FILTERS = ['none', 'bilateral2d', 'bilateral', 'gaussian', 'box'] as const;
@@ -95,11 +93,6 @@ export const schema = {
     // GTAO estimates the cosine-weighted visibility the ray-traced truth measures, and the study
     // finds it closest to that truth in every scene class, interiors most of all (docs/study.md).
     // Alchemy, the algorithm this project is named after, and Crytek stay for comparison.
-  },
-  sampler: {
-    kind: 'enum', group: 'ao', techniques: KERNEL_TECHNIQUES, value: 'random', options: SAMPLERS,
-    label: 'sampler',
-    // The original Alchemy choice; the study compares the others against it.
   },
   samples: {
     kind: 'number', group: 'ao', value: 16, min: 4, max: 576, step: 1, integer: true, compileTime: true, symbol: 'N',
@@ -121,19 +114,6 @@ export const schema = {
     // edge an occluder can lie and still count is the projected radius, largest for the nearest
     // surfaces, so no fixed count of r covers every view.
   },
-  kernelStorage: {
-    kind: 'enum', group: 'ao', techniques: KERNEL_TECHNIQUES, value: 'texture', options: ['texture', 'uniforms'], compileTime: true,
-    label: 'kernel storage',
-    // The texture: any N with one fetch per sample, and the faster of the two on SwiftShader
-    // (docs/performance.md). On a GPU both are cheap beside the depth reads.
-  },
-  sampleSpace: {
-    kind: 'enum', group: 'ao', techniques: ['alchemy'], value: 'screen', options: ['screen', 'hemisphere'], compileTime: true,
-    label: 'sample space',
-    // Screen: the sampling of McGuire et al.'s paper, and the cheaper of the two (no 3D rotation
-    // or projection per sample; docs/performance.md). Hemisphere: the thesis' form, which the
-    // study compares it with.
-  },
   radius: {
     kind: 'number', group: 'ao', value: 1, min: 0, minExclusive: true, max: Infinity, length: true, sliderMax: 0.5, step: 0.001, symbol: 'r',
     label: 'radius r',
@@ -149,75 +129,8 @@ export const schema = {
     // truth for GTAO (its march finds fewer occluders than the truth's rays, and a wider range
     // makes up part of it) and no worse for Alchemy.
   },
-  slices: {
-    kind: 'number', group: 'ao', techniques: SLICE_TECHNIQUES, value: 2, min: 1, max: 16, step: 1, integer: true, compileTime: true,
-    label: 'slices',
-    // Two slices of N / 4 steps each side: the per-pixel rotation and the 4 x 4 blur make them
-    // eight directions per tile, and longer marches find the broad occluders of rooms.
-  },
-  thinOccluder: {
-    kind: 'number', group: 'ao', techniques: ['gtao'], value: 0, min: 0, max: 0.95, step: 0.05,
-    label: 'GTAO thin occluders',
-    // Off: depth buffers show only front faces, and most of what a room or a building holds is
-    // thicker than its radius.
-  },
-  thickness: {
-    kind: 'number', group: 'ao', techniques: ['bitmask'], value: 1, min: 0, minExclusive: true, max: 16, step: 0.05, symbol: 't',
-    label: 'bitmask thickness t',
-    // Relative to r, as the other lengths: one setting then fits a scene at any scale. The study
-    // sweeps it (docs/study.md).
-  },
-  gtaoPower: {
-    kind: 'number', group: 'ao', techniques: ['gtao'], value: 1, min: 0.5, max: 4, step: 0.05,
-    label: 'GTAO power',
-    // 1: the estimate as the paper integrates it. A horizon is the highest of a few samples, so
-    // between steps it is missed and the estimate errs open in every scene class; XeGTAO raises
-    // its result to a power for the same reason (its "final value power"), tuned against its
-    // ray tracer. The study tunes this one against its own.
-  },
-  relativeToRadius: {
-    kind: 'boolean', group: 'ao', techniques: KERNEL_TECHNIQUES, value: true,
-    label: 'relative to r',
-    // Alchemy's sum has units of 1 / length: with sigma in scene units, settings made for a 12 m
-    // room blacken a 15 cm bunny (further from the truth than no AO at all: docs/study.md). Relative
-    // to r, one setting fits every scale, and at r = 1 nothing changes.
-  },
-  bias: {
-    kind: 'number', group: 'ao', techniques: ['alchemy'], value: 0.005, min: 0, max: 0.1, step: 0.0005, symbol: 'beta',
-    label: 'bias beta',
-    // The thesis' value: enough to hide depth-precision self-occlusion on flat floors.
-  },
-  intensity: {
-    kind: 'number', group: 'ao', techniques: ['alchemy'], value: 0.5, min: 0, max: Infinity, sliderMax: 2, step: 0.001, symbol: 'sigma',
-    label: 'intensity sigma',
-    // With r = 1 and k = 2, the built-in room's floor-wall crease reads about 0.5, as
-    // cosine-weighted AO of a 90-degree crease does. (The thesis' study used 0.05 with r = 0.5, k = 6.)
-  },
-  contrast: {
-    kind: 'number', group: 'ao', techniques: ['alchemy'], value: 2, min: 0.1, max: 10, step: 0.1, symbol: 'k',
-    label: 'contrast k',
-    // Deepens creases without greying open floor; the thesis' study used 6.
-  },
-  epsilon: {
-    kind: 'number', group: 'ao', techniques: ['alchemy'], value: 1e-4, min: 1e-6, max: Infinity, sliderMax: 0.01, step: 1e-6, symbol: 'epsilon',
-    label: 'epsilon',
-    // McGuire et al., HPG 2011: small against v.v at the kernel's smallest distance (0.1 r)^2.
-  },
-  crytekBias: {
-    kind: 'number', group: 'ao', techniques: ['crytek'], value: 0.02, min: 0, max: Infinity, sliderMax: 0.5, step: 0.001,
-    label: 'Crytek depth bias',
-    // 2 cm: above the depth error of a flat floor seen at a grazing angle, below any real crease.
-  },
-  crytekPower: {
-    kind: 'number', group: 'ao', techniques: ['crytek'], value: 2, min: 0.1, max: 10, step: 0.1, symbol: 'p',
-    label: 'Crytek power',
-    // Matches the Alchemy default's contrast k; the thesis used 3 with r = 0.1.
-  },
-  seed: {
-    kind: 'number', group: 'ao', techniques: KERNEL_TECHNIQUES, value: 1, min: 0, max: 2147483647, step: 1, integer: true,
-    label: 'seed',
-    // Any fixed value: the point is that one seed gives one image.
-  },
+  // Each estimator's own settings and its family's (src/techniques/<name>/settings.ts).
+  ...ESTIMATOR_SETTINGS,
   // --- blur ---------------------------------------------------------------------------------
   filter: {
     kind: 'enum', group: 'blur', value: 'bilateral', options: FILTERS,

@@ -34,7 +34,7 @@ export function projectionConstants(projection: mat4, out: ProjectionConstants =
 }
 
 /** The unit the scale-dependent settings are measured in: r with relativeToRadius, else 1 scene unit. */
-const lengthUnit = (params: Params) => (params.relativeToRadius ? params.radius : 1);
+export const lengthUnit = (params: Params) => (params.relativeToRadius ? params.radius : 1);
 
 /**
  * The range weight w(d) = clamp(a - b d, 0, 1) of an occluder at distance d, as (a, b): 1 up to
@@ -49,64 +49,6 @@ export function rangeFade(params: Params, out: [number, number] = [0, 0]): [numb
     out[1] = 4 / (params.range * params.radius);
   }
   return out;
-}
-
-/** Scalar uniforms of the Alchemy pass (McGuire et al., HPG 2011). */
-export interface AlchemyUniforms {
-  uRadius: number;
-  uBias: number;
-  /** 2 sigma / N: the estimator's scale folded into one constant. */
-  uIntensityScale: number;
-  uContrast: number;
-  uEpsilon: number;
-  uRangeFade: [number, number];
-}
-
-/** The Alchemy pass's uniforms for these settings; `fade` receives uRangeFade, so a pass that keeps one allocates none per frame. */
-export function alchemyUniforms(params: Params, fade?: [number, number]): AlchemyUniforms {
-  return {
-    uRadius: params.radius,
-    uBias: params.bias,
-    // McGuire et al., HPG 2011's 2 sigma / N; relative to r, sigma r and epsilon r^2 (the sum scales as 1 / r).
-    uIntensityScale: (2 * params.intensity * lengthUnit(params)) / params.samples,
-    uContrast: params.contrast,
-    // Relative to r, epsilon r^2 vanishes with r: the floor keeps v.v + epsilon > 0 at r = 0,
-    // where every v is 0 (and the AO is 1, sigma r being 0 too).
-    uEpsilon: Math.max(params.epsilon * lengthUnit(params) ** 2, 1e-12),
-    uRangeFade: rangeFade(params, fade),
-  };
-}
-
-/** Scalar uniforms of the Crytek pass (Mittring 2007; Rouabeh 2018, §4.3.4). */
-export interface CrytekUniforms {
-  uRadius: number;
-  uDepthBias: number;
-  uPower: number;
-  uInvCount: number;
-  uRangeFade: [number, number];
-}
-
-/** The Crytek pass's uniforms for these settings (`fade` as for alchemyUniforms). */
-export function crytekUniforms(params: Params, fade?: [number, number]): CrytekUniforms {
-  return {
-    uRadius: params.radius,
-    uDepthBias: params.crytekBias * lengthUnit(params),
-    uPower: params.crytekPower,
-    uInvCount: 1 / params.samples,
-    uRangeFade: rangeFade(params, fade),
-  };
-}
-
-/**
- * Most steps per side of a slice (GTAO, bitmask): the march is unrolled, and SwiftShader fails to build the
- * program well before 32 steps (2 x 32 inlined reads per slice); past a radius of a few dozen
- * pixels more slices buy more than longer marches anyway.
- */
-export const SLICE_MAX_STEPS = 16;
-
-/** The slice estimators' slices and steps per side for N depth reads: N / (2 slices) steps, at least 1 and at most SLICE_MAX_STEPS. */
-export function sliceLayout(params: Params): { slices: number; steps: number } {
-  return { slices: params.slices, steps: Math.min(SLICE_MAX_STEPS, Math.max(1, Math.round(params.samples / (2 * params.slices)))) };
 }
 
 /**
@@ -131,36 +73,6 @@ export function noiseTurn(frameIndex: number, out: [number, number] = [1, 0]): [
   out[0] = Math.cos(angle);
   out[1] = Math.sin(angle);
   return out;
-}
-
-/** Scalar uniforms of the GTAO pass. */
-export interface GtaoUniforms {
-  uRadius: number;
-  uRangeFade: [number, number];
-  uThinOccluder: number;
-  uPower: number;
-  /** The frame's shift of the slice and step strata (temporalJitter). */
-  uJitter: [number, number];
-}
-
-/** The GTAO pass's uniforms for these settings (its slices and steps are #defines: sliceLayout; `fade` and `jitter` receive their vectors, as for alchemyUniforms). */
-export function gtaoUniforms(params: Params, fade?: [number, number], frameIndex = 0, jitter?: [number, number]): GtaoUniforms {
-  return { uRadius: params.radius, uRangeFade: rangeFade(params, fade), uThinOccluder: params.thinOccluder, uPower: params.gtaoPower, uJitter: temporalJitter(frameIndex, jitter) };
-}
-
-/** Scalar uniforms of the visibility-bitmask pass. */
-export interface BitmaskUniforms {
-  uRadius: number;
-  uRangeFade: [number, number];
-  /** The thickness t in scene units (the setting is relative to r). */
-  uThickness: number;
-  /** The frame's shift of the slice, step and sector strata (temporalJitter). */
-  uJitter: [number, number];
-}
-
-/** The bitmask pass's uniforms (its slices and steps are #defines: sliceLayout; `fade` and `jitter` receive their vectors). */
-export function bitmaskUniforms(params: Params, fade?: [number, number], frameIndex = 0, jitter?: [number, number]): BitmaskUniforms {
-  return { uRadius: params.radius, uRangeFade: rangeFade(params, fade), uThickness: params.thickness * params.radius, uJitter: temporalJitter(frameIndex, jitter) };
 }
 
 /**

@@ -44,7 +44,7 @@ export const TEMPORAL_CONFIGS: readonly { label: string; patch: Partial<Params> 
   { label: 'Alchemy, temporal', patch: { technique: 'alchemy', temporal: true } },
 ];
 
-/** The thesis' reference per technique: many samples, no filter (GTAO's march caps at 16 steps a side: src/uniforms.ts). */
+/** The thesis' reference per technique: many samples, no filter (GTAO's march caps at 16 steps a side: src/techniques/slice/layout.ts). */
 const REFERENCE: Record<'gtao' | 'alchemy', Partial<Params>> = { gtao: { samples: 256, slices: 8, filter: 'none' }, alchemy: { samples: 576, filter: 'none' } };
 
 /** What a still camera is scored with: one frame at N = 16 and N = 64, and N = 16 accumulated over 8 and 32 frames. */

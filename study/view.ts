@@ -143,7 +143,7 @@ export async function scoreConfigurations(view: View, configs: readonly Configur
       continue;
     }
     // The slice estimators' reference is 8 slices of 16 steps a side, 256 reads: the march is
-    // capped at 16 steps (src/uniforms.ts), and SwiftShader fails to build the program with 16
+    // capped at 16 steps (src/techniques/slice/layout.ts), and SwiftShader fails to build the program with 16
     // slices of them.
     const referencePatch = { ...patch, filter: 'none', resolution: 'full', ...((SLICE_TECHNIQUES as readonly string[]).includes(settingsOf(patch).technique ?? '') ? { samples: 256, slices: 8 } : { samples: 576 }) } as const;
     const referenceKey = imageKey(referencePatch);

@@ -1,4 +1,4 @@
-import { readFileSync } from 'node:fs';
+import { existsSync, readdirSync, readFileSync } from 'node:fs';
 import { join } from 'node:path';
 import { describe, expect, it } from 'vitest';
 import { defaultParams, paramNames, schema, validateParam, withParams, type ParamSpec } from '../../src/params.js';
@@ -22,10 +22,14 @@ describe('the parameter schema', () => {
     }
   });
 
-  it('writes a default only in src/params.ts, with a reason beside each', () => {
-    const source = readFileSync(join(repoRoot, 'src/params.ts'), 'utf8');
+  it('writes each default once, in src/params.ts or its estimator\'s settings.ts, with a reason beside it', () => {
+    const files = ['src/params.ts', ...readdirSync(join(repoRoot, 'src/techniques')).map((folder) => `src/techniques/${folder}/settings.ts`).filter((file) => existsSync(join(repoRoot, file)))];
+    const sources = files.map((file) => readFileSync(join(repoRoot, file), 'utf8'));
     for (const name of paramNames) {
-      const block = source.slice(source.indexOf(`  ${name}: {`));
+      const declaring = sources.filter((text) => text.includes(`\n  ${name}: {`));
+      expect(declaring.length, `${name} is declared once`).toBe(1);
+      const source = declaring[0]!;
+      const block = source.slice(source.indexOf(`\n  ${name}: {`) + 1);
       const body = block.slice(0, block.indexOf('\n  },'));
       expect(body, `${name} has a // reason comment`).toMatch(/\n\s*\/\/ \S/);
     }

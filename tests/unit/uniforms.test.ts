@@ -1,7 +1,10 @@
 import { mat4, vec3 } from 'gl-matrix';
 import { describe, expect, it } from 'vitest';
 import { defaultParams, withParams } from '../../src/params.js';
-import { alchemyUniforms, bilateral2dUniforms, debugViewIndex, crytekUniforms, SLICE_MAX_STEPS, sliceLayout, lightDirectionWorld, projectionConstants, rangeFade, separableBlurUniforms, shadingUniforms } from '../../src/uniforms.js';
+import { bilateral2dUniforms, debugViewIndex, lightDirectionWorld, projectionConstants, rangeFade, separableBlurUniforms, shadingUniforms } from '../../src/uniforms.js';
+import { alchemyUniforms } from '../../src/techniques/alchemy/uniforms.js';
+import { crytekUniforms } from '../../src/techniques/crytek/uniforms.js';
+import { SLICE_MAX_STEPS, sliceLayout } from '../../src/techniques/slice/layout.js';
 import { gaussianWeights, pairedTaps } from '../../src/sampling/gaussian.js';
 import { orbitCamera, orbitEye } from '../../src/scene/camera.js';
 

@@ -1,17 +1,17 @@
 /**
  * What the AO estimators that read a sample kernel and a per-pixel rotation share (Alchemy, in
  * either sample space, and Crytek): a kernel texture and a noise texture, re-uploaded only when
- * sampler, N or seed change, and a fragment shader whose loop bound N is a #define. alchemy.ts
- * and crytek.ts say which shader, which uniforms and which further #defines.
+ * sampler, N or seed change, and a fragment shader whose loop bound N is a #define. alchemy/pass.ts
+ * and crytek/pass.ts say which shader, which uniforms and which further #defines.
  */
-import { fullscreenVertex, type FullscreenTriangle } from '../gl/fullscreen.js';
-import type { Defines } from '../gl/include.js';
-import { createProgramSlot } from '../gl/program.js';
-import { createResources } from '../gl/resources.js';
-import { createKernel } from '../sampling/kernel.js';
-import { createNoise, NOISE_SIZE } from '../sampling/noise.js';
-import { noiseTurn, projectionConstants, createProjectionConstants } from '../uniforms.js';
-import { bindOutput, type AOPassInputs, type Frame, type Pass } from './types.js';
+import { fullscreenVertex, type FullscreenTriangle } from '../../gl/fullscreen.js';
+import type { Defines } from '../../gl/include.js';
+import { createProgramSlot } from '../../gl/program.js';
+import { createResources } from '../../gl/resources.js';
+import { createKernel } from '../../sampling/kernel.js';
+import { createNoise, NOISE_SIZE } from '../../sampling/noise.js';
+import { noiseTurn, projectionConstants, createProjectionConstants } from '../../uniforms.js';
+import { bindOutput, type AOPassInputs, type Frame, type Pass } from '../../passes/types.js';
 
 export interface KernelPassSpec {
   name: string;

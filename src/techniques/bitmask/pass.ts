@@ -1,10 +1,12 @@
 /** Visibility-bitmask pass: occupied sectors of GTAO's slices (Therrien et al. 2023; shaders/bitmask.frag.glsl). */
-import type { FullscreenTriangle } from '../gl/fullscreen.js';
-import { bitmaskUniforms, createProjectionConstants, projectionConstants, sliceLayout } from '../uniforms.js';
-import { createFullscreenPass } from './fullscreen-pass.js';
-import type { AOPassInputs, Pass } from './types.js';
-import { NOISE_SIZE } from '../sampling/noise.js';
-import fragment from '../../shaders/bitmask.frag.glsl?raw';
+import type { FullscreenTriangle } from '../../gl/fullscreen.js';
+import { createProjectionConstants, projectionConstants } from '../../uniforms.js';
+import { sliceLayout } from '../slice/layout.js';
+import { bitmaskUniforms } from './uniforms.js';
+import { createFullscreenPass } from '../../passes/fullscreen-pass.js';
+import type { AOPassInputs, Pass } from '../../passes/types.js';
+import { NOISE_SIZE } from '../../sampling/noise.js';
+import fragment from '../../../shaders/bitmask.frag.glsl?raw';
 
 /** What every AO estimator reads (passes/types.ts). */
 export type BitmaskInputs = AOPassInputs;

@@ -1,9 +1,9 @@
 /** Crytek SSAO pass, normal-oriented hemisphere form (Mittring 2007; Rouabeh 2018, §4.3.4; shaders/crytek.frag.glsl). */
-import type { FullscreenTriangle } from '../gl/fullscreen.js';
-import { crytekUniforms } from '../uniforms.js';
-import { createKernelPass } from './kernel-pass.js';
-import type { AOPassInputs, Pass } from './types.js';
-import fragment from '../../shaders/crytek.frag.glsl?raw';
+import type { FullscreenTriangle } from '../../gl/fullscreen.js';
+import { crytekUniforms } from './uniforms.js';
+import { createKernelPass } from '../kernel/pass.js';
+import type { AOPassInputs, Pass } from '../../passes/types.js';
+import fragment from '../../../shaders/crytek.frag.glsl?raw';
 
 /** What every AO estimator reads (passes/types.ts). */
 export type CrytekInputs = AOPassInputs;

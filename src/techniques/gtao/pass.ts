@@ -1,10 +1,12 @@
 /** GTAO pass: horizon-based cosine-weighted visibility (Jimenez et al. 2016; shaders/gtao.frag.glsl). */
-import type { FullscreenTriangle } from '../gl/fullscreen.js';
-import { sliceLayout, gtaoUniforms, projectionConstants, createProjectionConstants } from '../uniforms.js';
-import { createFullscreenPass } from './fullscreen-pass.js';
-import type { AOPassInputs, Pass } from './types.js';
-import { NOISE_SIZE } from '../sampling/noise.js';
-import fragment from '../../shaders/gtao.frag.glsl?raw';
+import type { FullscreenTriangle } from '../../gl/fullscreen.js';
+import { projectionConstants, createProjectionConstants } from '../../uniforms.js';
+import { sliceLayout } from '../slice/layout.js';
+import { gtaoUniforms } from './uniforms.js';
+import { createFullscreenPass } from '../../passes/fullscreen-pass.js';
+import type { AOPassInputs, Pass } from '../../passes/types.js';
+import { NOISE_SIZE } from '../../sampling/noise.js';
+import fragment from '../../../shaders/gtao.frag.glsl?raw';
 
 /** What every AO estimator reads (passes/types.ts). */
 export type GtaoInputs = AOPassInputs;

@@ -1,0 +1,7 @@
+/** One sentence for each of settings.ts' settings, as the panel, the README and docs/parameters.md show it (src/param-docs.ts gathers them). */
+import type { GTAO_SETTINGS } from './settings.js';
+
+export const GTAO_DOCS: { readonly [K in keyof typeof GTAO_SETTINGS]: string } = {
+  thinOccluder: "GTAO only: Jimenez et al.'s thickness heuristic, how far a horizon falls back towards a lower sample behind it; 0 treats every occluder as solid, higher values let light pass behind thin ones.",
+  gtaoPower: 'GTAO only: the visibility raised to this power (XeGTAO\'s final value power); above 1 darkens what the horizon march, finding each horizon from a few steps, leaves too open. 1 = the paper\'s estimate.',
+};

@@ -1,0 +1,18 @@
+/** Settings -> the GTAO shader's uniforms (shaders/gtao.frag.glsl). */
+import type { Params } from '../../params.js';
+import { rangeFade, temporalJitter } from '../../uniforms.js';
+
+/** Scalar uniforms of the GTAO pass. */
+export interface GtaoUniforms {
+  uRadius: number;
+  uRangeFade: [number, number];
+  uThinOccluder: number;
+  uPower: number;
+  /** The frame's shift of the slice and step strata (temporalJitter). */
+  uJitter: [number, number];
+}
+
+/** The GTAO pass's uniforms for these settings (its slices and steps are #defines: sliceLayout; `fade` and `jitter` receive their vectors, as for alchemyUniforms). */
+export function gtaoUniforms(params: Params, fade?: [number, number], frameIndex = 0, jitter?: [number, number]): GtaoUniforms {
+  return { uRadius: params.radius, uRangeFade: rangeFade(params, fade), uThinOccluder: params.thinOccluder, uPower: params.gtaoPower, uJitter: temporalJitter(frameIndex, jitter) };
+}
