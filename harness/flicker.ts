@@ -8,7 +8,7 @@
  * both. Pure arithmetic over read-back arrays, so Node and a page run the same code.
  */
 import { mat4 } from 'gl-matrix';
-import { viewPosition } from './projection.js';
+import { viewPosition } from '../src/techniques/projection.js';
 
 /** One frame as read back: 4 floats per pixel, rows bottom-up (GL order). */
 export interface FlickerFrame {

@@ -2,12 +2,12 @@
  * Which pixels of a frame lie on the room's mover (buildMover, placed by moverModel at a time):
  * what the temporal tests and the temporal study both need to tell the mover's pixels, and its
  * trail, from the room's. Points come from the frame's view z through its projection
- * (harness/projection.ts) and back to the mover's own space.
+ * (src/techniques/projection.ts) and back to the mover's own space.
  */
 import { mat4, vec4 } from 'gl-matrix';
 import { moverModel } from '../src/scene/builtin.js';
 import type { FloatImage } from './demo-page.js';
-import { viewPosition } from './projection.js';
+import { viewPosition } from '../src/techniques/projection.js';
 
 /** The world position of pixel i of a frame (view z in `depth`, GL rows) through its camera, or undefined on background. */
 export function worldAt(depth: FloatImage, camera: { view: ArrayLike<number>; projection: ArrayLike<number> }, i: number, inverseView = mat4.invert(mat4.create(), camera.view as mat4)!): vec4 | undefined {

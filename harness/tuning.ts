@@ -4,34 +4,28 @@
  * the truth it traced): each technique's axes, the candidates they make, and the scene classes a
  * default must serve.
  */
-import { KERNEL_TECHNIQUES, SAMPLERS, type Params, type Technique } from '../src/params.js';
+import { defaultParams, SAMPLERS, type Params } from '../src/params.js';
+import { TECHNIQUE_FAMILIES, TECHNIQUES } from '../src/techniques/names.js';
+import { TECHNIQUE_TUNING, type TuneAxis } from '../src/techniques/tuning.js';
 
 /**
- * The auto-tune's search space (N = 16, the default filter): per technique its own settings,
- * relative to r, and the range R for every technique; per kernel sampler for the kernel
- * estimators (the slice estimators read no kernel). The radius itself is not searched: it is part of the truth's
+ * The auto-tune's search space (N = 16, the default filter): per technique the axes its folder
+ * gives (src/techniques/<name>/tuning.ts), and per kernel sampler for the kernel estimators (the
+ * slice estimators read no kernel). The radius itself is not searched: it is part of the truth's
  * definition (rays bounded at r). Instead every candidate is scored at several radii per view
  * (RADIUS_SCALES times the scene's), so a setting that only fits one radius loses.
  */
 export function tuneGrid(quick: boolean) {
-  return quick
-    ? { samplers: ['random'] as const, sigma: [0.125, 0.5], k: [2, 4], beta: [0.002], p: [1, 2], cb: [0.02], range: [0, 2], gtaoRange: [1, 2], slices: [2], thin: [0], gtaoPower: [1, 2], thickness: [0.25, 1], normalPower: [0] }
-    : { samplers: ['random'] as const, sigma: [0.125, 0.25, 0.5], k: [2, 4, 6], beta: [0.002], p: [1, 2, 3], cb: [0.02, 0.05], range: [0, 2], gtaoRange: [1, 1.5, 2], slices: [1, 2], thin: [0], gtaoPower: [1, 1.25, 1.5, 2], thickness: [0.25, 0.5, 1, 2], normalPower: [0, 8] };
+  return { quick, samplers: ['random'] as const };
 }
 export type TuneGrid = ReturnType<typeof tuneGrid>;
 
 /** The radii each candidate is scored at, as multiples of the scene's radius. */
 export const radiusScales = (quick: boolean): readonly number[] => (quick ? [1] : [1, 2]);
 
-/** What the auto-tune tunes separately: each technique, and Alchemy in both of its sample spaces. */
-export const TUNE_VARIANTS = [
-  { name: 'alchemy', patch: { technique: 'alchemy', sampleSpace: 'screen' } },
-  { name: 'alchemy, hemisphere', patch: { technique: 'alchemy', sampleSpace: 'hemisphere' } },
-  { name: 'crytek', patch: { technique: 'crytek' } },
-  { name: 'gtao', patch: { technique: 'gtao' } },
-  { name: 'bitmask', patch: { technique: 'bitmask' } },
-] as const satisfies readonly { name: string; patch: Partial<Params> }[];
-export type TuneVariant = (typeof TUNE_VARIANTS)[number]['name'];
+/** What the auto-tune tunes separately: each technique's variants (Alchemy in both of its sample spaces). */
+export const TUNE_VARIANTS = TECHNIQUES.flatMap((technique) => TECHNIQUE_TUNING[technique].variants);
+export type TuneVariant = string;
 
 /** The study's scene classes: a default must serve the worst of them. */
 export const SCENE_CLASSES = { interiors: ['sibenik', 'sponza'], rooms: ['room', 'cornell_box'], objects: ['bunny', 'teapot', 'dragon'] } as const;
@@ -46,22 +40,11 @@ export interface Candidate {
   baseline?: boolean;
 }
 
-/**
- * The axes of the grid each technique's candidates vary, outermost first. A record over every
- * technique, so a new one cannot fall into another's branch: it does not compile without its own.
- */
-const AXES: Record<Technique, (grid: TuneGrid) => [keyof Params, readonly number[]][]> = {
-  alchemy: (grid) => [['intensity', grid.sigma], ['contrast', grid.k], ['bias', grid.beta], ['range', grid.range]],
-  crytek: (grid) => [['crytekPower', grid.p], ['crytekBias', grid.cb], ['range', grid.range]],
-  gtao: (grid) => [['range', grid.gtaoRange], ['slices', grid.slices], ['thinOccluder', grid.thin], ['gtaoPower', grid.gtaoPower], ['blurNormalPower', grid.normalPower]],
-  bitmask: (grid) => [['range', grid.gtaoRange], ['slices', grid.slices], ['thickness', grid.thickness], ['blurNormalPower', grid.normalPower]],
-};
-
-/** The axes of the grid a technique's candidates vary. */
-const axesOf = (grid: TuneGrid, technique: Partial<Params>['technique']): [keyof Params, readonly number[]][] => AXES[technique ?? 'gtao'](grid);
+/** The axes of the grid a technique's candidates vary (the defaults' technique when the patch names none). */
+const axesOf = (grid: TuneGrid, technique: Partial<Params>['technique']): readonly TuneAxis[] => TECHNIQUE_TUNING[technique ?? defaultParams().technique].axes(grid.quick);
 
 /** Every combination of the axes' values, the first axis outermost. */
-function product(axes: readonly [keyof Params, readonly number[]][]): Partial<Params>[] {
+function product(axes: readonly TuneAxis[]): Partial<Params>[] {
   return axes.reduce<Partial<Params>[]>((patches, [name, values]) => patches.flatMap((patch) => values.map((value) => ({ ...patch, [name]: value }))), [{}]);
 }
 
@@ -70,7 +53,7 @@ export function candidates(grid: TuneGrid): Candidate[] {
   const out: Candidate[] = [];
   for (const variant of TUNE_VARIANTS) {
     // Only the kernel estimators read a sampler.
-    const samplers = (KERNEL_TECHNIQUES as readonly string[]).includes(variant.patch.technique) ? grid.samplers : (['random'] as const);
+    const samplers = variant.patch.technique && TECHNIQUE_FAMILIES[variant.patch.technique] === 'kernel' ? grid.samplers : (['random'] as const);
     for (const sampler of samplers) {
       const base = { ...variant.patch, sampler, samples: 16 };
       out.push({ technique: variant.name, sampler, patch: base, baseline: true });

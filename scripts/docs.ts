@@ -17,7 +17,7 @@
 import { existsSync, readFileSync, writeFileSync } from 'node:fs';
 import { dirname, join } from 'node:path';
 import { fileURLToPath } from 'node:url';
-import { describeRange, paramNames, schema, type ParamSpec } from '../src/params.js';
+import { describeRange, paramNames, schema, TECHNIQUES, type ParamSpec } from '../src/params.js';
 import { PARAM_DOCS } from '../src/param-docs.js';
 import { PASS_SETTINGS, QUALITY_MODES } from '../src/three/pass-settings.js';
 import { comparisonPage, figurePanels, FIGURE_SCENES, paretoSvg, type FrameTimes, type PeersData } from '../harness/comparison.js';
@@ -432,7 +432,8 @@ export function benchHeadline(bench: BenchData, compared = false): string {
 
 function benchLine(r: BenchRow, withScene: boolean): string[] {
   const floor = Object.entries(r.passes).find(([k]) => k.startsWith('floor'))?.[1];
-  const ao = r.passes.gtao ?? r.passes.alchemy ?? r.passes.crytek ?? floor;
+  // The row's AO pass is timed under its technique's name.
+  const ao = TECHNIQUES.map((technique) => r.passes[technique]).find((pass) => pass !== undefined) ?? floor;
   const resampling = r.passes.downsample && r.passes.upsample ? f1(r.passes.downsample.median + r.passes.upsample.median) : '';
   const filter = r.filter && r.filter !== 'none' ? f1(r.passes[r.filter]?.median) : '';
   return [...(withScene ? [`${r.scene} ${r.size}`] : []), r.config, f1(r.passes.gbuffer?.median), spread(ao), filter, resampling, f1(r.passes.shading?.median), spread(r.gpuFrame), f4(r.rmse)];

@@ -5,7 +5,7 @@
  */
 import type { MeshData } from '../../src/scene/mesh.js';
 import type { FloatImage } from '../demo-page.js';
-import { viewPosition } from '../projection.js';
+import { viewPosition } from '../../src/techniques/projection.js';
 
 export interface FrameBuffers {
   depth: FloatImage;
@@ -25,7 +25,7 @@ export function gbufferPoints({ depth, normal, projection }: FrameBuffers): { po
 /**
  * View-space positions (NaN x for background) and normals at chosen pixels of a width x height
  * frame: the i-th point is pixels[i], with view z z(i) and normal n(i), placed by the matrix
- * itself in double precision (harness/projection.ts).
+ * itself in double precision (src/techniques/projection.ts).
  */
 export function pointsAt(
   pixels: readonly { x: number; y: number }[],

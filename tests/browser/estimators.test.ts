@@ -5,7 +5,7 @@
  * 1/255; and a dropped factor, a flipped sign or an exponent off by one must not.
  */
 import { describe, expect, it } from 'vitest';
-import { evaluate, type EstimatorSettings, type GBuffer } from '../../harness/estimators.js';
+import { evaluate, mutationsOf, type EstimatorSettings, type GBuffer } from '../../harness/estimators.js';
 import { defaultParams, withParams, type Params } from '../../src/params.js';
 import { createKernel } from '../../src/sampling/kernel.js';
 import { createNoise, NOISE_SIZE } from '../../src/sampling/noise.js';
@@ -78,15 +78,7 @@ describe("the AO shaders against the papers' estimators evaluated on the CPU", (
       expect(right.ambiguous, JSON.stringify(right)).toBeLessThan(right.scored / 10);
       expect(right.outside, `${JSON.stringify(right)}: pixels off by more than 1/255`).toBe(0);
       // The same check with the formula changed must fail, or it would not catch a wrong shader.
-      const mutations: [string, Partial<EstimatorSettings>][] =
-        params.technique === 'alchemy'
-          ? [['beta with its sign flipped', { bias: -params.bias }], ['sigma halved', { intensity: params.intensity / 2 }], ['k off by one', { contrast: params.contrast + 1 }]]
-          : params.technique === 'crytek'
-            ? [params.range > 0 ? ['the range halved', { range: params.range / 2 }] : ['the depth bias with its sign flipped', { crytekBias: -params.crytekBias }], ['the count halved', { samples: params.samples / 2 }], ['p off by one', { crytekPower: params.crytekPower + 1 }]]
-            : params.technique === 'bitmask'
-              ? [['the thickness halved', { thickness: params.thickness / 2 }], ['the thickness with its sign flipped (pushed towards the eye)', { thickness: -params.thickness }], ['one slice more', { slices: params.slices + 1 }], ['the radius halved', { radius: params.radius / 2 }]]
-              : [['one slice more', { slices: params.slices + 1 }], ['the radius halved', { radius: params.radius / 2 }], params.thinOccluder > 0 ? ['the thickness heuristic off', { thinOccluder: 0 }] : ['the range halved', { range: params.range / 2 }]];
-      if (params.range > 0 && params.technique !== 'gtao' && params.technique !== 'bitmask') mutations.push(['the range doubled', { range: params.range * 2 }]);
+      const mutations = mutationsOf(settings);
       for (const [what, change] of mutations) {
         const wrong = compare(g, raw.data, params, { ...settings, ...change });
         expect(wrong.outside, `${what}: ${JSON.stringify(wrong)}`).toBeGreaterThan(wrong.scored / 10);

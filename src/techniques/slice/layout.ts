@@ -9,6 +9,6 @@ import type { Params } from '../../params.js';
 export const SLICE_MAX_STEPS = 16;
 
 /** The slice estimators' slices and steps per side for N depth reads: N / (2 slices) steps, at least 1 and at most SLICE_MAX_STEPS. */
-export function sliceLayout(params: Params): { slices: number; steps: number } {
+export function sliceLayout(params: Pick<Params, 'samples' | 'slices'>): { slices: number; steps: number } {
   return { slices: params.slices, steps: Math.min(SLICE_MAX_STEPS, Math.max(1, Math.round(params.samples / (2 * params.slices)))) };
 }

@@ -1,7 +1,7 @@
 /**
  * The projection in double precision, from the matrix itself (never the shaders' folded
  * constants): the independent side of every check that reconstructs view-space positions
- * (the ray-traced truth's points, the CPU evaluation of the estimators). Valid for projections
+ * (the ray-traced truth's points, the estimators' CPU references beside this file). Valid for projections
  * whose w row is (0, 0, m23, m33): perspective and orthographic. `m` is column-major.
  */
 export type Vec3 = [number, number, number];

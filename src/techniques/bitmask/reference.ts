@@ -1,0 +1,65 @@
+/**
+ * The visibility bitmask's CPU reference (Therrien et al. 2023; shaders/bitmask.frag.glsl):
+ *
+ *   A = (1 / S) sum_slices |n_p| sum over unmarked sectors k of (A(theta_k+1) - A(theta_k)),  A(theta) = sign(theta) a(theta),
+ *   theta_k = gamma - pi/2 + k pi / 32
+ *
+ * where a sample marks the sectors between its front face's angle and that of its front face
+ * pushed back by t r along its view ray.
+ */
+import type { Vec3 } from '../projection.js';
+import { dot, normalize, rangeWeight, sub, type PixelContext, type TechniqueReference } from '../reference.js';
+import { arc, slicesOf } from '../slice/reference.js';
+
+/** Sectors per slice of the visibility bitmask (shaders/bitmask.frag.glsl). */
+const SECTORS = 32;
+
+/**
+ * The visibility bitmask at pixel (x, y): each slice's hemisphere alpha = theta - gamma in
+ * [-pi/2, pi/2] as SECTORS sectors, each sample marking those between the angles of its front
+ * face and of its front face pushed back by t along its view ray, both ends rounded at the
+ * pixel's offset o; the unmarked sectors' exact cosine-weighted shares summed.
+ */
+function evaluate(pixel: PixelContext): number | 'ambiguous' {
+  const { p, P, n } = pixel;
+  const { strata, slice, sample, distances, ortho } = slicesOf(pixel);
+  const thickness = p.thickness * p.radius;
+  let visibility = 0;
+  for (let i = 0; i < p.slices; i++) {
+    const s = slice(i);
+    const marked = new Array<boolean>(SECTORS).fill(false);
+    // Elevation above P's tangent plane within the slice, the range weight applied to sin E.
+    const elevation = (X: Vec3, weight: number) => {
+      const v = sub(X, P);
+      return Math.asin(Math.min((weight * Math.max(0, dot(v, n))) / Math.max(Math.hypot(...v), 1e-12) / s.npLength, 1));
+    };
+    for (const pixels of distances) {
+      for (const side of [-1, 1]) {
+        const Q = sample(s, pixels, side);
+        if (Q === 'ambiguous') return 'ambiguous';
+        if (!Q) continue;
+        const weight = rangeWeight(p, Math.hypot(...sub(Q, P)));
+        const ray = ortho ? ([0, 0, -1] as Vec3) : normalize(Q);
+        const front = elevation(Q, weight);
+        const back = elevation([Q[0] + thickness * ray[0], Q[1] + thickness * ray[1], Q[2] + thickness * ray[2]], weight);
+        // In sectors from alpha = -pi/2: side +1 at alpha = pi/2 - E, side -1 at E - pi/2.
+        const at = (E: number) => ((side > 0 ? Math.PI - E : E) * SECTORS) / Math.PI;
+        const ends = [at(front), at(back)].sort((a, b) => a - b).map((e) => e + strata.uThird);
+        // An end within a hair of a sector boundary rounds either way in single precision.
+        if (ends.some((e) => Math.abs(e - Math.round(e)) < 1e-3) && ends[1]! - ends[0]! > 1e-6) return 'ambiguous';
+        for (let k = Math.floor(ends[0]!); k < Math.min(SECTORS, Math.floor(ends[1]!)); k++) marked[k] = true;
+      }
+    }
+    const A = (theta: number) => Math.sign(theta) * arc(theta, s);
+    for (let k = 0; k < SECTORS; k++) {
+      const theta = s.gamma - Math.PI / 2 + (k * Math.PI) / SECTORS;
+      if (!marked[k]) visibility += s.npLength * (A(theta + Math.PI / SECTORS) - A(theta));
+    }
+  }
+  return Math.max(0, visibility / p.slices);
+}
+
+export const BITMASK_REFERENCE: TechniqueReference = {
+  evaluate,
+  mutations: (p) => [['the thickness halved', { thickness: p.thickness / 2 }], ['the thickness with its sign flipped (pushed towards the eye)', { thickness: -p.thickness }], ['one slice more', { slices: p.slices + 1 }], ['the radius halved', { radius: p.radius / 2 }]],
+};

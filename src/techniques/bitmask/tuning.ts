@@ -1,0 +1,18 @@
+/** The bitmask's auto-tune axes (R, slices, its thickness, the filter's normal weight), and its sweeps in the study. */
+import type { TechniqueTuning } from '../tuning.js';
+
+export const BITMASK_TUNING: TechniqueTuning = {
+  variants: [{ name: 'bitmask', patch: { technique: 'bitmask' } }],
+  axes: (quick) => [
+    ['range', quick ? [1, 2] : [1, 1.5, 2]],
+    ['slices', quick ? [2] : [1, 2]],
+    ['thickness', quick ? [0.25, 1] : [0.25, 0.5, 1, 2]],
+    ['blurNormalPower', quick ? [0] : [0, 8]],
+  ],
+  studies: (quick) => [
+    { study: 'techniques', label: 'bitmask', patch: { technique: 'bitmask', samples: 16 } },
+    // Its thickness (in r) and what more samples buy it (at the default range).
+    ...(quick ? [0.25, 1] : [0.1, 0.25, 0.5, 1, 2, 4]).map((thickness) => ({ study: 'bitmask thickness', label: `bitmask, thickness ${thickness}`, patch: { technique: 'bitmask', samples: 16, thickness } as const })),
+    ...[8, 16, 32].map((samples) => ({ study: 'bitmask samples', label: `bitmask N=${samples}`, patch: { technique: 'bitmask', samples } as const })),
+  ],
+};

@@ -1,0 +1,20 @@
+/** GTAO's auto-tune axes (R, slices, its thin-occluder fraction and power, the filter's normal weight), and its sweeps in the study. */
+import type { TechniqueTuning } from '../tuning.js';
+
+export const GTAO_TUNING: TechniqueTuning = {
+  variants: [{ name: 'gtao', patch: { technique: 'gtao' } }],
+  axes: (quick) => [
+    ['range', quick ? [1, 2] : [1, 1.5, 2]],
+    ['slices', quick ? [2] : [1, 2]],
+    ['thinOccluder', [0]],
+    ['gtaoPower', quick ? [1, 2] : [1, 1.25, 1.5, 2]],
+    ['blurNormalPower', quick ? [0] : [0, 8]],
+  ],
+  studies: (quick) => [
+    { study: 'techniques', label: 'gtao', patch: { technique: 'gtao', samples: 16 } },
+    // What more samples buy GTAO (its cost per sample differs from the kernel estimators').
+    ...[8, 16, 32].map((samples) => ({ study: 'gtao samples', label: `gtao N=${samples}`, patch: { technique: 'gtao', samples } as const })),
+    // Its power (XeGTAO's final value power) at the default range and the truth's own.
+    ...(quick ? [2] : [1, 2]).flatMap((range) => (quick ? [1, 2] : [1, 1.25, 1.5, 2]).map((gtaoPower) => ({ study: 'gtao power', label: `gtao, R = ${range}, power ${gtaoPower}`, patch: { technique: 'gtao', samples: 16, range, gtaoPower } as const }))),
+  ],
+};

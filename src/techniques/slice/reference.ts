@@ -1,0 +1,63 @@
+/**
+ * What the slice estimators' references (GTAO, bitmask) share at a pixel, as shaders/chunks/slice.glsl
+ * does it: slice i at azimuth pi (i + u) / S about V, marched along its screen direction, steps at
+ * ((j + u') / M)^2 of the projected radius, u and u' strata of the 4 x 4 Bayer matrix.
+ */
+import { cross, dot, normalize, sub, texelOf, type PixelContext } from '../reference.js';
+import { toTexture, viewPosition, type Vec3 } from '../projection.js';
+import { sliceLayout } from './layout.js';
+
+const BAYER = [0, 8, 2, 10, 12, 4, 14, 6, 3, 11, 1, 9, 15, 7, 13, 5];
+
+/** One slice of pixel (x, y): its screen direction d, |n_p| and gamma (shaders/chunks/slice.glsl). */
+export interface SliceGeometry {
+  d: readonly [number, number];
+  npLength: number;
+  gamma: number;
+  cosGamma: number;
+}
+
+/** What the slice estimators (GTAO, bitmask) share at pixel (x, y): the strata, the layout and each slice's geometry. */
+export function slicesOf({ g, p, x, y, P, n }: PixelContext) {
+  const { width, projection: m } = g;
+  const ortho = m[11] === 0;
+  const V = ortho ? ([0, 0, 1] as Vec3) : normalize([-P[0], -P[1], -P[2]]);
+  const w = m[11]! * P[2] + m[15]!;
+  const radiusPixels = ((p.radius * m[0]!) / 2 / w) * width;
+  const e1 = normalize(cross([0, 1, 0], V));
+  const e2 = cross(V, e1);
+  const b = BAYER[(y & 3) * 4 + (x & 3)]!;
+  const strata = { u: (b + 0.5) / 16, uStep: (((7 * b) & 15) + 0.5) / 16, uThird: (((11 * b + 5) & 15) + 0.5) / 16 };
+  const { steps } = sliceLayout(p);
+  const slice = (i: number): SliceGeometry => {
+    const phi = (Math.PI * (i + strata.u)) / p.slices;
+    const T: Vec3 = [0, 1, 2].map((c) => Math.cos(phi) * e1[c]! + Math.sin(phi) * e2[c]!) as Vec3;
+    // The screen direction of P + e T, from the projection matrix itself (harness/projection.ts).
+    // A step small against P (the projection bends at second order), large against rounding.
+    const e = 1e-7 * (1 + Math.hypot(...P));
+    const ahead = toTexture(m, [P[0] + e * T[0], P[1] + e * T[1], P[2] + e * T[2]]).st;
+    const here = toTexture(m, P).st;
+    const screen = [(ahead[0] - here[0]) * width, (ahead[1] - here[1]) * g.height];
+    const length = Math.hypot(screen[0]!, screen[1]!);
+    const axis = cross(T, V);
+    const np = sub(n, axis.map((c) => c * dot(n, axis)) as Vec3);
+    const npLength = Math.hypot(...np);
+    const cosGamma = Math.min(1, Math.max(-1, dot(np, V) / npLength));
+    return { d: [screen[0]! / length, screen[1]! / length], npLength, cosGamma, gamma: (dot(np, T) < 0 ? -1 : 1) * Math.acos(cosGamma) };
+  };
+  /** The sample `pixels` along side `sign` of the slice: its view position, or 'ambiguous', or undefined off screen or on background. */
+  const sample = (s: SliceGeometry, pixels: number, sign: number): Vec3 | 'ambiguous' | undefined => {
+    const st = [(x + 0.5) / width + (sign * s.d[0] * pixels) / width, (y + 0.5) / g.height + (sign * s.d[1] * pixels) / g.height];
+    const texel = texelOf(st, width, g.height);
+    if (texel === 'ambiguous' || !texel) return texel;
+    const zq = g.depth[texel[1] * width + texel[0]]!;
+    if (zq >= 0) return undefined;
+    return viewPosition(m, [(texel[0] + 0.5) / width, (texel[1] + 0.5) / g.height], zq);
+  };
+  /** The step distances in pixels, nearest first. */
+  const distances = Array.from({ length: steps }, (_, j) => Math.max(((j + strata.uStep) / steps) ** 2 * radiusPixels, 1));
+  return { strata, slice, sample, distances, ortho };
+}
+
+/** a(h): the cosine-weighted integral of a slice's arc from V to angle h (chunks/slice.glsl). */
+export const arc = (h: number, s: SliceGeometry) => (s.cosGamma + 2 * h * Math.sin(s.gamma) - Math.cos(2 * h - s.gamma)) / 4;
