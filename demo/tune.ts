@@ -7,7 +7,7 @@
  * estimate depends on, not its cost.
  */
 import { withParams, type Params } from 'alchemy-ao';
-import { candidates, tuneGrid } from '../harness/tuning.js';
+import { candidates, tuneGrid, TUNE_VARIANTS, type Candidate } from '../harness/tuning.js';
 import type { App } from './app.js';
 import { rescore, type TruthImage } from './truth.js';
 
@@ -20,6 +20,9 @@ export interface TuneResult {
   /** Candidates scored. */
   scored: number;
 }
+
+/** The settings that make a candidate's variant, as [name, value] pairs. */
+const variantOf = (candidate: Candidate) => Object.entries(TUNE_VARIANTS.find((v) => v.name === candidate.technique)!.patch) as [keyof Params, unknown][];
 
 /** The RMSE against the truth of the frame `app` draws with `params`, at the traced points. */
 async function scoreOf(app: App, params: Params, image: TruthImage): Promise<number> {
@@ -37,7 +40,8 @@ export async function tuneForView(app: App, image: TruthImage, onProgress: (done
   const start = app.params;
   const { samples, sampler } = start;
   const patches = candidates(tuneGrid(false))
-    .filter((c) => c.patch.technique === start.technique && (c.sampler === sampler || c.sampler === 'random') && (start.technique !== 'alchemy' || c.patch.sampleSpace === start.sampleSpace))
+    // The candidates of the variant the frame is in (a technique, or one of its modes: Alchemy's sample space).
+    .filter((c) => variantOf(c).every(([name, value]) => start[name] === value) && (c.sampler === sampler || c.sampler === 'random'))
     .map((c) => ({ ...c.patch, samples, sampler }));
   const unique = [...new Map(patches.map((p) => [JSON.stringify(p), p])).values()];
   const before = await scoreOf(app, start, image);

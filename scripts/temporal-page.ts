@@ -3,6 +3,8 @@
  * and, where the bench timed accumulation, the bench's rows. Pure functions of the data, so
  * tests/unit/docs.test.ts can hold the page to its run.
  */
+import { schema, TECHNIQUES, type Technique } from '../src/params.js';
+import { techniqueTitle } from '../src/techniques/names.js';
 import type { CostRow, FlickerRow, MovingRow, StillRow } from '../study/temporal.js';
 
 export interface TemporalData {
@@ -36,6 +38,9 @@ export function meanFlicker(data: TemporalData, label: string, scene?: string): 
 }
 
 /** The mean still-camera error of one entry over the scenes. */
+/** The techniques the run's still frames measured, the default first, then in TECHNIQUES' order. */
+const studied = (data: TemporalData): Technique[] => [...TECHNIQUES].sort((a, b) => Number(b === schema.technique.value) - Number(a === schema.technique.value)).filter((technique) => data.still.some((s) => s.technique === technique));
+
 function stillMean(data: TemporalData, technique: string, label: string, key: 'rmseReference' | 'rmseTruth'): number {
   return mean(data.still.filter((s) => s.technique === technique && s.label === label).map((s) => s[key]));
 }
@@ -52,10 +57,10 @@ export function temporalTargets(data: TemporalData, bench?: BenchFrame): Tempora
   const out: TemporalTarget[] = [];
   const flicker = meanFlicker(data, 'temporal') / meanFlicker(data, 'defaults');
   out.push({ name: 'flicker with accumulation, against the defaults without (mean over scenes and paths)', value: flicker, limit: 0.3, met: flicker <= 0.3 });
-  for (const technique of ['gtao', 'alchemy']) {
+  for (const technique of studied(data)) {
     const accumulated = stillMean(data, technique, 'N = 16, temporal, 8 frames', 'rmseReference');
     const n64 = stillMean(data, technique, 'N = 64, one frame', 'rmseReference');
-    out.push({ name: `${technique === 'gtao' ? 'GTAO' : 'Alchemy'}: RMSE against the 576-sample reference after 8 frames at N = 16, against one frame at N = 64`, value: accumulated / n64, limit: 1, met: accumulated <= n64 });
+    out.push({ name: `${techniqueTitle(technique)}: RMSE against the 576-sample reference after 8 frames at N = 16, against one frame at N = 64`, value: accumulated / n64, limit: 1, met: accumulated <= n64 });
   }
   const moving = (label: string) => data.moving.find((m) => m.label === label);
   const withTemporal = moving('temporal');
@@ -106,8 +111,8 @@ export function temporalPage(data: TemporalData, runLine: string, bench?: BenchF
   );
   const stillTable = table(
     ['technique', 'entry', 'RMSE against the thesis reference', 'RMSE against the ray-traced truth'],
-    ['gtao', 'alchemy'].flatMap((technique) =>
-      [...new Set(data.still.filter((s) => s.technique === technique).map((s) => s.label))].map((label) => [technique === 'gtao' ? 'GTAO' : 'Alchemy', label, f4(stillMean(data, technique, label, 'rmseReference')), f4(stillMean(data, technique, label, 'rmseTruth'))]),
+    studied(data).flatMap((technique) =>
+      [...new Set(data.still.filter((s) => s.technique === technique).map((s) => s.label))].map((label) => [techniqueTitle(technique), label, f4(stillMean(data, technique, label, 'rmseReference')), f4(stillMean(data, technique, label, 'rmseTruth'))]),
     ),
   );
   const movingTable = table(

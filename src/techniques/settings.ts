@@ -8,10 +8,10 @@ import { BITMASK_SETTINGS } from './bitmask/settings.js';
 import { CRYTEK_SETTINGS } from './crytek/settings.js';
 import { GTAO_SETTINGS } from './gtao/settings.js';
 import { KERNEL_SETTINGS } from './kernel/settings.js';
-import type { Technique, TECHNIQUE_FAMILIES } from './names.js';
+import type { Technique, TECHNIQUE_INFO } from './names.js';
 import { SLICE_SETTINGS } from './slice/settings.js';
 
-type Family = (typeof TECHNIQUE_FAMILIES)[Technique];
+type Family = (typeof TECHNIQUE_INFO)[Technique]['family'];
 const FAMILY_SETTINGS = { kernel: KERNEL_SETTINGS, slice: SLICE_SETTINGS } as const satisfies Record<Family, Record<string, ParamSpec>>;
 const TECHNIQUE_SETTINGS = { alchemy: ALCHEMY_SETTINGS, crytek: CRYTEK_SETTINGS, gtao: GTAO_SETTINGS, bitmask: BITMASK_SETTINGS } as const satisfies Record<Technique, Record<string, ParamSpec>>;
 
