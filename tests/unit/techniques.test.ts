@@ -1,0 +1,57 @@
+/**
+ * One folder per technique (src/techniques/names.ts): every technique has its folder with each
+ * of its parts and its shader, every folder is a technique or a family, and the settings each
+ * technique's folder declares are the ones the schema says that technique reads.
+ */
+import { existsSync, readdirSync, statSync } from 'node:fs';
+import { join } from 'node:path';
+import { describe, expect, it } from 'vitest';
+import { repoRoot } from '../../harness/paths.js';
+import { schema } from '../../src/params.js';
+import { TECHNIQUE_INFO, TECHNIQUES } from '../../src/techniques/names.js';
+import { TECHNIQUE_REFERENCES } from '../../src/techniques/references.js';
+import { TECHNIQUE_TUNING } from '../../src/techniques/tuning.js';
+import { ALCHEMY_SETTINGS } from '../../src/techniques/alchemy/settings.js';
+import { CRYTEK_SETTINGS } from '../../src/techniques/crytek/settings.js';
+import { GTAO_SETTINGS } from '../../src/techniques/gtao/settings.js';
+import { BITMASK_SETTINGS } from '../../src/techniques/bitmask/settings.js';
+
+const root = join(repoRoot, 'src/techniques');
+const PARTS = ['settings.ts', 'docs.ts', 'uniforms.ts', 'pass.ts', 'reference.ts', 'tuning.ts'];
+
+describe('one folder per technique', () => {
+  it('gives every technique its folder with each part, and its shader', () => {
+    for (const technique of TECHNIQUES) {
+      for (const part of PARTS) expect(existsSync(join(root, technique, part)), `${technique}/${part}`).toBe(true);
+      expect(existsSync(join(repoRoot, 'shaders', `${technique}.frag.glsl`)), technique).toBe(true);
+    }
+  });
+
+  it('has no folder that is neither a technique nor a family', () => {
+    const families = new Set(Object.values(TECHNIQUE_INFO).map((info) => info.family as string));
+    const folders = readdirSync(root).filter((name) => statSync(join(root, name)).isDirectory());
+    for (const folder of folders) expect((TECHNIQUES as readonly string[]).includes(folder) || families.has(folder), folder).toBe(true);
+  });
+
+  it("declares in each technique's folder exactly the settings only that technique reads", () => {
+    const own = { alchemy: ALCHEMY_SETTINGS, crytek: CRYTEK_SETTINGS, gtao: GTAO_SETTINGS, bitmask: BITMASK_SETTINGS };
+    for (const technique of TECHNIQUES) {
+      const readOnlyByIt = Object.entries(schema).filter(([, spec]) => {
+        const readers = (spec as { techniques?: readonly string[] }).techniques;
+        return readers?.length === 1 && readers[0] === technique;
+      });
+      expect(Object.keys(own[technique]).sort(), technique).toEqual(readOnlyByIt.map(([name]) => name).sort());
+    }
+  });
+
+  it('gives every technique a reference with formula changes to catch, and a tuning with a variant, axes and its row in the study', () => {
+    for (const technique of TECHNIQUES) {
+      const tuning = TECHNIQUE_TUNING[technique];
+      expect(tuning.variants.length, technique).toBeGreaterThan(0);
+      for (const variant of tuning.variants) expect(variant.patch.technique).toBe(technique);
+      expect(tuning.axes(false).length, technique).toBeGreaterThan(0);
+      expect(tuning.studies(true).some((s) => s.study === 'techniques' && s.label === technique), technique).toBe(true);
+      expect(TECHNIQUE_REFERENCES[technique].mutations({ ...Object.fromEntries(Object.entries(schema).map(([k, v]) => [k, v.value])), technique } as never).length, technique).toBeGreaterThanOrEqual(2);
+    }
+  });
+});
