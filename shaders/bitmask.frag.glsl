@@ -70,9 +70,9 @@ float bitmask_elevation(vec3 X, vec3 P, vec3 n, float g, float invLength) {
 
 // The sectors sample at texture coordinate st marks, on the side `side` (+1: towards T, alpha
 // from n_p towards the tangent at +pi/2; -1: the other), with sector offset o.
-uint bitmask_sample(vec2 st, vec2 size, vec3 P, vec3 n, float invLength, float side, float o) {
-  vec2 q = projection_texelCentre(st, size);
-  float zq = gbuffer_depthAt(q);
+uint bitmask_sample(vec2 st, float pixels, vec2 size, vec3 P, vec3 n, float invLength, float side, float o) {
+  vec2 q;
+  float zq = slice_sample(st, pixels, size, q);
   if (!projection_onScreen(st) || depth_isBackground(zq)) return 0u;
   vec3 Q = projection_viewPosition(q, zq);
   float g = clamp(uRangeFade.x - uRangeFade.y * length(Q - P), 0.0, 1.0);
@@ -119,9 +119,10 @@ void main() {
     uint mask = 0u;
     for (int j = 0; j < STEP_COUNT; j++) {
       float t = (float(j) + p.strata.y) / float(STEP_COUNT);
-      vec2 offset = slice.d * max(t * t * p.radiusPixels, 1.0) / p.size;
-      mask |= bitmask_sample(p.uv + offset, p.size, p.P, p.n, invLength, 1.0, p.strata.z);
-      mask |= bitmask_sample(p.uv - offset, p.size, p.P, p.n, invLength, -1.0, p.strata.z);
+      float pixels = max(t * t * p.radiusPixels, 1.0);
+      vec2 offset = slice.d * pixels / p.size;
+      mask |= bitmask_sample(p.uv + offset, pixels, p.size, p.P, p.n, invLength, 1.0, p.strata.z);
+      mask |= bitmask_sample(p.uv - offset, pixels, p.size, p.P, p.n, invLength, -1.0, p.strata.z);
     }
     visibility += slice.npLength * bitmask_visible(mask, slice);
   }

@@ -65,9 +65,9 @@ out vec2 oObscurance;
 
 // One step of the march: the highest sin E after the sample at texture coordinate st (n is P's
 // normal, unit; sin E is scaled by 1 / |n_p| per slice, after the march).
-float gtao_step(float horizon, vec2 st, vec2 size, vec3 P, vec3 n) {
-  vec2 q = projection_texelCentre(st, size);
-  float zq = gbuffer_depthAt(q);
+float gtao_step(float horizon, vec2 st, float pixels, vec2 size, vec3 P, vec3 n) {
+  vec2 q;
+  float zq = slice_sample(st, pixels, size, q);
   vec3 v = projection_viewPosition(q, zq) - P;
   float d = length(v);
   float e = clamp(uRangeFade.x - uRangeFade.y * d, 0.0, 1.0) * max(0.0, dot(v, n)) / max(d, 1e-12);
@@ -99,9 +99,10 @@ void main() {
     // once 16 steps are unrolled, and a GPU's compiler unrolls a constant bound itself.
     for (int j = 0; j < STEP_COUNT; j++) {
       float t = (float(j) + uStep) / float(STEP_COUNT);
-      vec2 offset = slice.d * max(t * t * p.radiusPixels, 1.0) / size;
-      horizon1 = gtao_step(horizon1, uv + offset, size, P, n);
-      horizon0 = gtao_step(horizon0, uv - offset, size, P, n);
+      float pixels = max(t * t * p.radiusPixels, 1.0);
+      vec2 offset = slice.d * pixels / size;
+      horizon1 = gtao_step(horizon1, uv + offset, pixels, size, P, n);
+      horizon0 = gtao_step(horizon0, uv - offset, pixels, size, P, n);
     }
     float invLength = 1.0 / max(slice.npLength, 1e-12);
     float h1 = slice.gamma + HALF_PI - asin(min(horizon1 * invLength, 1.0));

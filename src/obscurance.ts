@@ -14,7 +14,8 @@ import { createBilateral2dPass, createBoxBlurPass, createSeparableBlurPass } fro
 import { createDownsamplePass, createUpsamplePass } from './passes/resample.js';
 import type { AOPassInputs, Frame, Output, Pass } from './passes/types.js';
 import { TECHNIQUE_PASSES } from './techniques/passes.js';
-import { TECHNIQUES, type Technique } from './techniques/names.js';
+import { TECHNIQUE_INFO, TECHNIQUES, type Technique } from './techniques/names.js';
+import { createDepthMipChain } from './techniques/slice/depth-mips.js';
 
 /** The targets the stage writes; their owner (pipeline or AO-only) allocates and sizes them. */
 export const OBSCURANCE_TARGETS = {
@@ -91,6 +92,16 @@ export function createObscuranceStage(
     return out;
   };
   const estimators = Object.fromEntries(TECHNIQUES.map((technique) => [technique, TECHNIQUE_PASSES[technique](gl, triangle)])) as Record<Technique, Pass<AOPassInputs>>;
+  const depthMips = createDepthMipChain(gl, triangle);
+  /** The estimator's inputs: with `depthMips`, a slice estimator's far steps read the chain built from `depth` (of `size`) first. */
+  const estimatorInputs = (depth: WebGLTexture, normal: WebGLTexture, size: { width: number; height: number }, frame: Frame, timer: GpuTimer | undefined) => {
+    const { params } = frame;
+    if (!params.depthMips || TECHNIQUE_INFO[params.technique].family !== 'slice') return { depth, normal };
+    timer?.begin('depthMips');
+    const chain = depthMips.render(depth, size.width, size.height);
+    timer?.end();
+    return { depth, normal, depthMips: chain };
+  };
   const passes = {
     separable: createSeparableBlurPass(gl, triangle),
     bilateral2d: createBilateral2dPass(gl, triangle),
@@ -124,8 +135,9 @@ export function createObscuranceStage(
       const margin = params.blurRadius + 2;
       if (params.resolution === 'full') {
         const region = inputs.region && widen(around, inputs.region, 1, margin, targets.sizeOf('aoRaw'));
+        const aoInputs = estimatorInputs(inputs.depth, inputs.normal, targets.sizeOf('aoRaw'), frame, timer);
         timer?.begin(params.technique);
-        estimators[params.technique].render({ ...inputs, output: output('aoRaw', region) }, frame);
+        estimators[params.technique].render({ ...aoInputs, output: output('aoRaw', region) }, frame);
         timer?.end();
         timer?.begin(params.filter);
         const ao = filter(params.filter, 'aoRaw', 'aoBlurH', 'ao', inputs, frame, region);
@@ -138,8 +150,9 @@ export function createObscuranceStage(
       timer?.end();
       const halfInputs = { depth: t.depthHalf, normal: t.normalHalf };
       const halfRegion = inputs.region && widen(halfAround, inputs.region, 2, margin + 1, targets.sizeOf('aoRawHalf'));
+      const aoInputs = estimatorInputs(t.depthHalf, t.normalHalf, targets.sizeOf('depthHalf'), frame, timer);
       timer?.begin(params.technique);
-      estimators[params.technique].render({ ...halfInputs, output: output('aoRawHalf', halfRegion) }, frame);
+      estimators[params.technique].render({ ...aoInputs, output: output('aoRawHalf', halfRegion) }, frame);
       timer?.end();
       timer?.begin(params.filter);
       const filtered = filter(params.filter, 'aoRawHalf', 'aoBlurHHalf', 'aoHalf', halfInputs, frame, halfRegion);
@@ -150,7 +163,7 @@ export function createObscuranceStage(
       return { ao: t.ao, raw: t.aoRawHalf, target: 'ao' };
     },
     dispose() {
-      for (const pass of [...Object.values(estimators), ...Object.values(passes)]) pass.dispose();
+      for (const pass of [...Object.values(estimators), ...Object.values(passes), depthMips]) pass.dispose();
     },
   };
 }

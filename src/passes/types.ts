@@ -34,6 +34,8 @@ export interface AOPassInputs {
   depth: WebGLTexture;
   /** Unit view-space normal, packed (RGBA8: shaders/chunks/normal.glsl). */
   normal: WebGLTexture;
+  /** The depth MIP chain the slice estimators' far steps read with `depthMips` (src/techniques/slice/depth-mips.ts). */
+  depthMips?: WebGLTexture;
   output: Output;
 }
 

@@ -28,6 +28,9 @@ const CASES: [string, Partial<Params>][] = [
   ['GTAO, 3 slices, N = 24, thin occluders 0.5, no range limit', { technique: 'gtao', slices: 3, samples: 24, thinOccluder: 0.5, range: 0 }],
   ['visibility bitmask', { technique: 'bitmask' }],
   ['visibility bitmask, 3 slices, N = 24, thickness 0.3 r, no range limit', { technique: 'bitmask', slices: 3, samples: 24, thickness: 0.3, range: 0 }],
+  // Far steps from the depth MIP chain: r = 2 puts most of them past its first level's threshold.
+  ['GTAO, depth MIP chain, r = 2', { technique: 'gtao', depthMips: true, radius: 2 }],
+  ['visibility bitmask, depth MIP chain, r = 2', { technique: 'bitmask', depthMips: true, radius: 2 }],
 ];
 
 /** Scores the GPU's raw obscurance against the evaluator with `settings` at the grid's pixels. */

@@ -214,9 +214,15 @@ describe.each(schema.sampleSpace.options)('Alchemy AO, %s samples', (sampleSpace
 // cosine-weighted integral is exact where the horizons are, so an open plane gives 1 and a point
 // in a 90-degree crease 1/2, up to what the march and the depth buffer's precision miss.
 describe('the slice estimators: GTAO, and the visibility bitmask where it shares a property', () => {
-  // Both slice estimators (GTAO and the visibility bitmask, its wall held solid by a thickness of 4 r).
-  for (const [technique, patch] of [['gtao', {}], ['bitmask', { thickness: 4 }]] as const) {
-    it(`${technique}: leaves an open plane at 1: the filtered visibility within 0.02 on 99.9% of pixels, its mean within 0.005`, async () => {
+  // Both slice estimators (GTAO and the visibility bitmask, its wall held solid by a thickness of 4 r),
+  // and each with its far steps on the depth MIP chain, whose points are real G-buffer points.
+  for (const [label, technique, patch] of [
+    ['gtao', 'gtao', {}],
+    ['bitmask', 'bitmask', { thickness: 4 }],
+    ['gtao, depth MIP chain', 'gtao', { depthMips: 'true' }],
+    ['bitmask, depth MIP chain', 'bitmask', { thickness: 4, depthMips: 'true' }],
+  ] as const) {
+    it(`${label}: leaves an open plane at 1: the filtered visibility within 0.02 on 99.9% of pixels, its mean within 0.005`, async () => {
       // A pixel's two slices are a coarse quadrature of the integral over the slice angle (at
       // grazing angles one slice reads well above 1, the other below), so the raw value is not 1
       // pixel by pixel; over the 4 x 4 tile the slices are stratified, and the filter's average is.
@@ -230,7 +236,7 @@ describe('the slice estimators: GTAO, and the visibility bitmask where it shares
       expect(Math.abs(mean(raw) - 1), `raw mean ${mean(raw).toFixed(4)}`).toBeLessThan(0.005);
     });
 
-    it(`${technique}: leaves an open plane at 1 at half resolution too: the half-size depth lies on the plane`, async () => {
+    it(`${label}: leaves an open plane at 1 at half resolution too: the half-size depth lies on the plane`, async () => {
       // The downsample keeps one texel of each 2 x 2 block; read back at the half-size texel's centre
       // with that texel's depth, a plane seen at a grazing angle became a zig-zag whose teeth the
       // horizon search counted as occluders (a few hundredths over the far floor).
@@ -246,7 +252,7 @@ describe('the slice estimators: GTAO, and the visibility bitmask where it shares
       expect(off, `${off} of ${ao.length} pixels more than 0.02 from 1`).toBeLessThanOrEqual(ao.length / 1000);
     });
 
-    it(`${technique}: gives 1/2 in a 90-degree crease (the analytic value of a wedge) and 1 a radius away, with the range and without`, async () => {
+    it(`${label}: gives 1/2 in a 90-degree crease (the analytic value of a wedge) and 1 a radius away, with the range and without`, async () => {
       // N = 64, 4 slices: the march's steps find the wall's horizon closely enough that what is
       // left is the horizon it misses between steps (the estimate converges to 1/2 from above).
       const demo = await session.open({ technique, samples: 64, slices: 4, ...patch });

@@ -9,7 +9,7 @@
  */
 import type { Vec3 } from '../projection.js';
 import { dot, normalize, rangeWeight, sub, type PixelContext, type TechniqueReference } from '../reference.js';
-import { arc, slicesOf } from '../slice/reference.js';
+import { arc, slicesOf, withoutChain } from '../slice/reference.js';
 
 /** Sectors per slice of the visibility bitmask (shaders/bitmask.frag.glsl). */
 const SECTORS = 32;
@@ -61,5 +61,5 @@ function evaluate(pixel: PixelContext): number | 'ambiguous' {
 
 export const BITMASK_REFERENCE: TechniqueReference = {
   evaluate,
-  mutations: (p) => [['the thickness halved', { thickness: p.thickness / 2 }], ['the thickness with its sign flipped (pushed towards the eye)', { thickness: -p.thickness }], ['one slice more', { slices: p.slices + 1 }], ['the radius halved', { radius: p.radius / 2 }]],
+  mutations: (p) => [...withoutChain(p), ['the thickness halved', { thickness: p.thickness / 2 }], ['the thickness with its sign flipped (pushed towards the eye)', { thickness: -p.thickness }], ['one slice more', { slices: p.slices + 1 }], ['the radius halved', { radius: p.radius / 2 }]],
 };

@@ -8,7 +8,7 @@
  * pulling the horizon back by the thin-occluder fraction.
  */
 import { dot, rangeWeight, sub, type PixelContext, type TechniqueReference } from '../reference.js';
-import { arc, slicesOf } from '../slice/reference.js';
+import { arc, slicesOf, withoutChain } from '../slice/reference.js';
 
 /** GTAO at pixel (x, y) of a perspective or orthographic view. */
 function evaluate(pixel: PixelContext): number | 'ambiguous' {
@@ -38,5 +38,5 @@ function evaluate(pixel: PixelContext): number | 'ambiguous' {
 
 export const GTAO_REFERENCE: TechniqueReference = {
   evaluate,
-  mutations: (p) => [['one slice more', { slices: p.slices + 1 }], ['the radius halved', { radius: p.radius / 2 }], p.thinOccluder > 0 ? ['the thickness heuristic off', { thinOccluder: 0 }] : ['the range halved', { range: p.range / 2 }]],
+  mutations: (p) => [...withoutChain(p), ['one slice more', { slices: p.slices + 1 }], ['the radius halved', { radius: p.radius / 2 }], p.thinOccluder > 0 ? ['the thickness heuristic off', { thinOccluder: 0 }] : ['the range halved', { range: p.range / 2 }]],
 };

@@ -3,9 +3,9 @@
  * does it: slice i at azimuth pi (i + u) / S about V, marched along its screen direction, steps at
  * ((j + u') / M)^2 of the projected radius, u and u' strata of the 4 x 4 Bayer matrix.
  */
-import { cross, dot, normalize, sub, texelOf, type PixelContext } from '../reference.js';
+import { cross, dot, normalize, sub, texelOf, type EstimatorSettings, type PixelContext } from '../reference.js';
 import { toTexture, viewPosition, type Vec3 } from '../projection.js';
-import { sliceLayout } from './layout.js';
+import { DEPTH_MIP_LEVELS, DEPTH_MIP_OFFSET, depthMipLevel, depthMipSizes, sliceLayout } from './layout.js';
 
 const BAYER = [0, 8, 2, 10, 12, 4, 14, 6, 3, 11, 1, 9, 15, 7, 13, 5];
 
@@ -48,11 +48,32 @@ export function slicesOf({ g, p, x, y, P, n }: PixelContext) {
   /** The sample `pixels` along side `sign` of the slice: its view position, or 'ambiguous', or undefined off screen or on background. */
   const sample = (s: SliceGeometry, pixels: number, sign: number): Vec3 | 'ambiguous' | undefined => {
     const st = [(x + 0.5) / width + (sign * s.d[0] * pixels) / width, (y + 0.5) / g.height + (sign * s.d[1] * pixels) / g.height];
-    const texel = texelOf(st, width, g.height);
+    let texel = texelOf(st, width, g.height);
     if (texel === 'ambiguous' || !texel) return texel;
+    if (p.depthMips) {
+      // A step length within a hair of a level's threshold reads either level in single precision.
+      const exponent = Math.log2(pixels) - DEPTH_MIP_OFFSET;
+      if (exponent > -0.5 && exponent < DEPTH_MIP_LEVELS + 0.5 && Math.abs(exponent - Math.round(exponent)) < 1e-4) return 'ambiguous';
+      texel = mipPoint(texel, depthMipLevel(pixels));
+    }
     const zq = g.depth[texel[1] * width + texel[0]]!;
     if (zq >= 0) return undefined;
     return viewPosition(m, [(texel[0] + 0.5) / width, (texel[1] + 0.5) / g.height], zq);
+  };
+  /**
+   * The G-buffer pixel level `level` of the depth MIP chain keeps for the texel `pixel` falls in
+   * (shaders/depth-mips.frag.glsl): down the chain, each texel's corner of its 2x2 block on the
+   * rotated grid, clamped to the level below.
+   */
+  const mipSizes = [{ width, height: g.height }, ...depthMipSizes(width, g.height)];
+  const mipPoint = (pixel: [number, number], level: number): [number, number] => {
+    const size = mipSizes[level]!;
+    let t: [number, number] = [Math.min(pixel[0] >> level, size.width - 1), Math.min(pixel[1] >> level, size.height - 1)];
+    for (let k = level; k > 0; k--) {
+      const below = mipSizes[k - 1]!;
+      t = [Math.min(2 * t[0] + ((t[1] & 1) ^ 1), below.width - 1), Math.min(2 * t[1] + ((t[0] & 1) ^ 1), below.height - 1)];
+    }
+    return t;
   };
   /** The step distances in pixels, nearest first. */
   const distances = Array.from({ length: steps }, (_, j) => Math.max(((j + strata.uStep) / steps) ** 2 * radiusPixels, 1));
@@ -61,3 +82,6 @@ export function slicesOf({ g, p, x, y, P, n }: PixelContext) {
 
 /** a(h): the cosine-weighted integral of a slice's arc from V to angle h (chunks/slice.glsl). */
 export const arc = (h: number, s: SliceGeometry) => (s.cosGamma + 2 * h * Math.sin(s.gamma) - Math.cos(2 * h - s.gamma)) / 4;
+
+/** With the depth MIP chain on, the formula change that reads every step at full resolution instead. */
+export const withoutChain = (p: EstimatorSettings): [string, Partial<EstimatorSettings>][] => (p.depthMips ? [['the chain not read (every step at full resolution)', { depthMips: false }]] : []);
