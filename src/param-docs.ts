@@ -12,15 +12,18 @@ import { CRYTEK_DOCS } from './techniques/crytek/docs.js';
 import { GTAO_DOCS } from './techniques/gtao/docs.js';
 import { BITMASK_DOCS } from './techniques/bitmask/docs.js';
 
-export const PARAM_DOCS: { readonly [K in ParamName]: string } = {
+/**
+ * The shared settings' sentences; the estimators' are merged in below by a call marked pure. (An
+ * object spread may run getters, so an app's bundler keeps a bare spread, and every sentence it
+ * spreads, even where nothing reads PARAM_DOCS; an unused pure call it drops.)
+ */
+const SHARED_DOCS = {
   technique: 'Screen-space AO estimator: Alchemy ambient obscurance (McGuire et al. 2011), Crytek SSAO (Mittring 2007), horizon-based GTAO (Jimenez et al. 2016), or the visibility bitmask (Therrien et al. 2023), which counts occupied sectors of each slice instead of keeping a horizon, so thin occluders let light pass and accumulated frames converge.',
   samples: 'Kernel points per pixel (a #define: changing it rebuilds the AO program).',
   resolution: 'half: the AO and its filter run at half width and height on a subsampled G-buffer, then a depth-aware upsample brings the obscurance back to full size.',
   guardBand: 'The G-buffer is drawn this fraction of the viewport\'s height past every edge (rounded to whole 4-pixel tiles), so occluders just off screen count; the AO and its filter still run only over the viewport (SAO\'s guard band). The full pipeline only: the AO-only mode and the three.js passes read a depth buffer the size of the viewport.',
   radius: 'World-space sampling radius, in scene units: any positive length, so a scene in millimetres or kilometres takes its own (the panel\'s slider follows the loaded scene\'s size).',
   range: 'Halo suppression: an occluder farther than R r from the shaded point counts nothing, its weight falling linearly from 1 at 3/4 R r (every technique; Crytek keeps its own depth-range check beside it). 0 = no limit, the estimators as their papers and the thesis wrote them.',
-  // Each estimator's own and its family's (src/techniques/<name>/docs.ts).
-  ...KERNEL_DOCS, ...SLICE_DOCS, ...ALCHEMY_DOCS, ...CRYTEK_DOCS, ...GTAO_DOCS, ...BITMASK_DOCS,
   filter: "Denoising filter on the raw AO: none; the thesis' 2D bilateral (range on AO); a separable depth- and normal-aware bilateral; a separable Gaussian; the 4x4 box.",
   blurRadius: "Taps either side of the centre, per direction for the separable filters and per axis for the 2D bilateral (a #define). The thesis' Gaussian kernel size 8 is radius 4.",
   blurSigma: "Spatial standard deviation of the Gaussian and bilateral filters, in pixels (the thesis' Gaussian 'strength').",
@@ -36,3 +39,5 @@ export const PARAM_DOCS: { readonly [K in ParamName]: string } = {
   lightElevation: 'Angle of the light above the horizon, degrees.',
   debugView: 'Which buffer is shown: the final frame, the AO after or before the filter, clay (every surface one light grey, lit as the frame is, with the AO on its ambient term), or a G-buffer channel.',
 };
+
+export const PARAM_DOCS: { readonly [K in ParamName]: string } = /* @__PURE__ */ Object.assign({}, SHARED_DOCS, KERNEL_DOCS, SLICE_DOCS, ALCHEMY_DOCS, CRYTEK_DOCS, GTAO_DOCS, BITMASK_DOCS);

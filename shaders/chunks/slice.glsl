@@ -13,8 +13,8 @@
 // and the arc [h0, h1] (h0 <= 0 <= h1) integrates to a(h0) + a(h1) (Jimenez et al. 2016).
 //
 // Needs: chunks/gbuffer.glsl and uToTexture (chunks/projection.glsl); NOISE_SIZE (the tile's
-// side, src/sampling/noise.ts); DEPTH_MIPS (0 or 1) and, with it, DEPTH_MIP_LEVELS and
-// DEPTH_MIP_OFFSET (src/techniques/slice/layout.ts).
+// side, src/sampling/noise.ts); DEPTH_MIPS (0 or 1) and, with it, DEPTH_MIP_OFFSET
+// (src/techniques/slice/layout.ts).
 
 const float PI = 3.14159265358979;
 const float HALF_PI = 1.57079632679490;
@@ -111,6 +111,7 @@ bool slice_pixel(out SlicePixel p, float radius, vec2 jitter) {
 // and still a real surface point at its own pixel: no average invents a surface across a
 // silhouette, and a plane stays a plane. uDepthMips' level k - 1 is the chain's level k.
 uniform highp usampler2D uDepthMips;
+uniform int uDepthMipLevels;  // its levels: DEPTH_MIP_LEVELS (src/techniques/slice/layout.ts), fewer for a tiny frame
 #endif
 
 // The G-buffer point a step `pixels` from P reads at texture coordinate st: its view z, and its
@@ -118,7 +119,7 @@ uniform highp usampler2D uDepthMips;
 float slice_sample(vec2 st, float pixels, vec2 size, out vec2 q) {
 #if DEPTH_MIPS
   // A step 2^(k + DEPTH_MIP_OFFSET) pixels long or longer reads level k (XeGTAO's DepthMIPSamplingOffset).
-  int level = int(clamp(floor(log2(pixels) - float(DEPTH_MIP_OFFSET)), 0.0, float(DEPTH_MIP_LEVELS)));
+  int level = int(clamp(floor(log2(pixels) - float(DEPTH_MIP_OFFSET)), 0.0, float(uDepthMipLevels)));
   if (level > 0) {
     ivec2 texel = clamp(ivec2(floor(st * size)) >> level, ivec2(0), textureSize(uDepthMips, level - 1) - 1);
     uvec2 point = texelFetch(uDepthMips, texel, level - 1).rg;

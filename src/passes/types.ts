@@ -35,7 +35,7 @@ export interface AOPassInputs {
   /** Unit view-space normal, packed (RGBA8: shaders/chunks/normal.glsl). */
   normal: WebGLTexture;
   /** The depth MIP chain the slice estimators' far steps read with `depthMips` (src/techniques/slice/depth-mips.ts). */
-  depthMips?: WebGLTexture;
+  depthMips?: { texture: WebGLTexture; levels: number };
   output: Output;
 }
 

@@ -124,11 +124,11 @@ describe('lifetime', () => {
     expect(counts.length).toBeGreaterThan(5);
     // After the first frames have built what they need, the count does not move; except the
     // GPU timer's query pool, which grows with the GPU's lag up to its bound: MAX_PENDING_FRAMES
-    // + 1 frames of at most 7 timed passes (G-buffer, downsample, AO, two blur directions,
-    // upsample, shading).
+    // + 1 frames of at most 8 timed passes (G-buffer, downsample, depth MIP chain, AO, two blur
+    // directions, upsample, shading).
     const settled = counts.filter((c) => c.frame >= 250).map((c) => totalLive({ ...c.live, Query: 0 }));
     expect(Math.max(...settled) - Math.min(...settled), JSON.stringify(counts.map((c) => [c.frame, c.live]))).toBe(0);
-    for (const c of counts) expect(c.live.Query!).toBeLessThanOrEqual((MAX_PENDING_FRAMES + 1) * 7);
+    for (const c of counts) expect(c.live.Query!).toBeLessThanOrEqual((MAX_PENDING_FRAMES + 1) * 8);
   }, 600_000);
 });
 

@@ -1,7 +1,7 @@
 /** Visibility-bitmask pass: occupied sectors of GTAO's slices (Therrien et al. 2023; shaders/bitmask.frag.glsl). */
 import type { FullscreenTriangle } from '../../gl/fullscreen.js';
 import { createProjectionConstants, projectionConstants } from '../../uniforms.js';
-import { DEPTH_MIP_LEVELS, DEPTH_MIP_OFFSET, mipsOf, sliceLayout } from '../slice/layout.js';
+import { DEPTH_MIP_OFFSET, mipsOf, sliceLayout } from '../slice/layout.js';
 import { bitmaskUniforms } from './uniforms.js';
 import { createFullscreenPass } from '../../passes/fullscreen-pass.js';
 import type { AOPassInputs, Pass } from '../../passes/types.js';
@@ -22,8 +22,8 @@ export function createBitmaskPass(gl: WebGL2RenderingContext, triangle: Fullscre
     // The layout is GTAO's: the same slices and steps for the same N.
     defines: (_inputs, { params }) => {
       const { slices, steps } = sliceLayout(params);
-      return { SLICE_COUNT: slices, STEP_COUNT: steps, NOISE_SIZE, DEPTH_MIPS: params.depthMips, DEPTH_MIP_LEVELS, DEPTH_MIP_OFFSET };
+      return { SLICE_COUNT: slices, STEP_COUNT: steps, NOISE_SIZE, DEPTH_MIPS: params.depthMips, DEPTH_MIP_OFFSET };
     },
-    uniforms: ({ depth, normal, depthMips }, { params, camera, frameIndex = 0 }) => ({ ...bitmaskUniforms(params, fade, frameIndex, jitter), ...projectionConstants(camera.projection, projection), uDepth: depth, uNormal: normal, ...(params.depthMips ? { uDepthMips: mipsOf(depthMips) } : {}) }),
+    uniforms: ({ depth, normal, depthMips }, { params, camera, frameIndex = 0 }) => ({ ...bitmaskUniforms(params, fade, frameIndex, jitter), ...projectionConstants(camera.projection, projection), uDepth: depth, uNormal: normal, ...(params.depthMips ? mipsOf(depthMips) : {}) }),
   });
 }

@@ -1,7 +1,7 @@
 /** GTAO pass: horizon-based cosine-weighted visibility (Jimenez et al. 2016; shaders/gtao.frag.glsl). */
 import type { FullscreenTriangle } from '../../gl/fullscreen.js';
 import { projectionConstants, createProjectionConstants } from '../../uniforms.js';
-import { DEPTH_MIP_LEVELS, DEPTH_MIP_OFFSET, mipsOf, sliceLayout } from '../slice/layout.js';
+import { DEPTH_MIP_OFFSET, mipsOf, sliceLayout } from '../slice/layout.js';
 import { gtaoUniforms } from './uniforms.js';
 import { createFullscreenPass } from '../../passes/fullscreen-pass.js';
 import type { AOPassInputs, Pass } from '../../passes/types.js';
@@ -23,8 +23,8 @@ export function createGtaoPass(gl: WebGL2RenderingContext, triangle: FullscreenT
     // Only the layout is compiled in: N and the kernel settings rebuild nothing unless the steps change.
     defines: (_inputs, { params }) => {
       const { slices, steps } = sliceLayout(params);
-      return { SLICE_COUNT: slices, STEP_COUNT: steps, NOISE_SIZE, DEPTH_MIPS: params.depthMips, DEPTH_MIP_LEVELS, DEPTH_MIP_OFFSET };
+      return { SLICE_COUNT: slices, STEP_COUNT: steps, NOISE_SIZE, DEPTH_MIPS: params.depthMips, DEPTH_MIP_OFFSET };
     },
-    uniforms: ({ depth, normal, depthMips }, { params, camera, frameIndex = 0 }) => ({ ...gtaoUniforms(params, fade, frameIndex, jitter), ...projectionConstants(camera.projection, projection), uDepth: depth, uNormal: normal, ...(params.depthMips ? { uDepthMips: mipsOf(depthMips) } : {}) }),
+    uniforms: ({ depth, normal, depthMips }, { params, camera, frameIndex = 0 }) => ({ ...gtaoUniforms(params, fade, frameIndex, jitter), ...projectionConstants(camera.projection, projection), uDepth: depth, uNormal: normal, ...(params.depthMips ? mipsOf(depthMips) : {}) }),
   });
 }

@@ -14,9 +14,9 @@ export function sliceLayout(params: Pick<Params, 'samples' | 'slices'>): { slice
 }
 
 /** The depth MIP chain a slice pass was handed with `depthMips` on; the obscurance stage always builds one first. */
-export function mipsOf(depthMips: WebGLTexture | undefined): WebGLTexture {
+export function mipsOf(depthMips: { texture: WebGLTexture; levels: number } | undefined): { uDepthMips: WebGLTexture; uDepthMipLevels: number } {
   if (!depthMips) throw new Error('alchemy-ao: depthMips is on but the slice pass was given no depth MIP chain (createDepthMipChain builds it)');
-  return depthMips;
+  return { uDepthMips: depthMips.texture, uDepthMipLevels: depthMips.levels };
 }
 
 /** The depth MIP chain's levels beyond the G-buffer's own (src/techniques/slice/depth-mips.ts): a step 2^(k + DEPTH_MIP_OFFSET) pixels long reads level k, up to this. */
@@ -24,15 +24,21 @@ export const DEPTH_MIP_LEVELS = 4;
 /** The step length, as a power of 2 pixels, from which the chain's level 1 is read (XeGTAO's DepthMIPSamplingOffset; a #define of the slice passes). */
 export const DEPTH_MIP_OFFSET = 3.3;
 
-/** The chain's level sizes for a depth of width x height (index k - 1 for level k): half, rounded up, then GL's floor of each half, at least 1. */
+/**
+ * The chain's level sizes for a depth of width x height (index k - 1 for level k): half, rounded
+ * up, then GL's floor of each half, at least 1; fewer than DEPTH_MIP_LEVELS where the frame is so
+ * small that GL allows no more (a texture of largest side s has floor(log2 s) + 1 levels).
+ */
 export function depthMipSizes(width: number, height: number): { width: number; height: number }[] {
-  const sizes = [{ width: Math.max(1, Math.ceil(width / 2)), height: Math.max(1, Math.ceil(height / 2)) }];
-  while (sizes.length < DEPTH_MIP_LEVELS) {
+  const first = { width: Math.max(1, Math.ceil(width / 2)), height: Math.max(1, Math.ceil(height / 2)) };
+  const count = Math.min(DEPTH_MIP_LEVELS, Math.floor(Math.log2(Math.max(first.width, first.height))) + 1);
+  const sizes = [first];
+  while (sizes.length < count) {
     const last = sizes[sizes.length - 1]!;
     sizes.push({ width: Math.max(1, Math.floor(last.width / 2)), height: Math.max(1, Math.floor(last.height / 2)) });
   }
   return sizes;
 }
 
-/** The chain level a step `pixels` long reads (0: the G-buffer itself). */
-export const depthMipLevel = (pixels: number): number => Math.min(DEPTH_MIP_LEVELS, Math.max(0, Math.floor(Math.log2(pixels) - DEPTH_MIP_OFFSET)));
+/** The chain level a step `pixels` long reads (0: the G-buffer itself), of a chain of `levels` levels. */
+export const depthMipLevel = (pixels: number, levels: number): number => Math.min(levels, Math.max(0, Math.floor(Math.log2(pixels) - DEPTH_MIP_OFFSET)));

@@ -5,7 +5,7 @@
  */
 import { cross, dot, normalize, sub, texelOf, type EstimatorSettings, type PixelContext } from '../reference.js';
 import { toTexture, viewPosition, type Vec3 } from '../projection.js';
-import { DEPTH_MIP_LEVELS, DEPTH_MIP_OFFSET, depthMipLevel, depthMipSizes, sliceLayout } from './layout.js';
+import { DEPTH_MIP_OFFSET, depthMipLevel, depthMipSizes, sliceLayout } from './layout.js';
 
 const BAYER = [0, 8, 2, 10, 12, 4, 14, 6, 3, 11, 1, 9, 15, 7, 13, 5];
 
@@ -53,8 +53,8 @@ export function slicesOf({ g, p, x, y, P, n }: PixelContext) {
     if (p.depthMips) {
       // A step length within a hair of a level's threshold reads either level in single precision.
       const exponent = Math.log2(pixels) - DEPTH_MIP_OFFSET;
-      if (exponent > -0.5 && exponent < DEPTH_MIP_LEVELS + 0.5 && Math.abs(exponent - Math.round(exponent)) < 1e-4) return 'ambiguous';
-      texel = mipPoint(texel, depthMipLevel(pixels));
+      if (exponent > -0.5 && exponent < mipSizes.length - 0.5 && Math.abs(exponent - Math.round(exponent)) < 1e-4) return 'ambiguous';
+      texel = mipPoint(texel, depthMipLevel(pixels, mipSizes.length - 1));
     }
     const zq = g.depth[texel[1] * width + texel[0]]!;
     if (zq >= 0) return undefined;
