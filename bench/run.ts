@@ -134,6 +134,10 @@ const configs: { config: string; patch: Partial<Params>; samples?: number; filte
   // GTAO, the default technique, at each N with and without its filter, and at half resolution.
   ...SAMPLES.flatMap((samples) => (['none', 'bilateral'] as const).map((filter) => ({ config: `gtao N=${samples} ${filter}`, patch: { technique: 'gtao' as const, samples, filter }, samples, filter }))),
   ...(['none', 'bilateral'] as const).map((filter) => ({ config: `gtao N=16 ${filter}, half resolution`, patch: { technique: 'gtao' as const, samples: 16, filter, resolution: 'half' as const }, samples: 16, filter })),
+  // The depth MIP chain: its own pass, and what it saves GTAO's far steps at each N.
+  ...SAMPLES.map((samples) => ({ config: `gtao N=${samples} bilateral, depth MIP chain`, patch: { technique: 'gtao' as const, samples, filter: 'bilateral' as const, depthMips: true }, samples, filter: 'bilateral' })),
+  { config: 'bitmask N=16 bilateral', patch: { technique: 'bitmask' as const, samples: 16, filter: 'bilateral' as const }, samples: 16, filter: 'bilateral' },
+  { config: 'bitmask N=16 bilateral, depth MIP chain', patch: { technique: 'bitmask' as const, samples: 16, filter: 'bilateral' as const, depthMips: true }, samples: 16, filter: 'bilateral' },
   // What the defaults' guard band and the filter's normal weight cost: the defaults without each.
   { config: 'gtao N=16 bilateral, no guard band', patch: { technique: 'gtao' as const, samples: 16, filter: 'bilateral' as const, guardBand: 0 }, samples: 16, filter: 'bilateral' },
   { config: 'gtao N=16 bilateral, no guard band, no normal weight', patch: { technique: 'gtao' as const, samples: 16, filter: 'bilateral' as const, guardBand: 0, blurNormalPower: 0 }, samples: 16, filter: 'bilateral' },

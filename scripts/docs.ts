@@ -76,8 +76,9 @@ const thisMachine = (): NonNullable<BenchData['machine']> => machineInfo();
 
 /** A study run's study.json, trimmed to what the docs need. */
 function trimStudy(file: string): StudyData {
-  const run = JSON.parse(readFileSync(file, 'utf8')) as Omit<StudyData, 'perScene'> & { cells: StudyCell[] };
-  const perScene: StudyData['perScene'] = {};
+  const run = JSON.parse(readFileSync(file, 'utf8')) as Omit<StudyData, 'perScene'> & { cells: StudyCell[]; perScene?: StudyData['perScene'] };
+  // A run merged into the docs' trimmed form carries the other studies' means; its cells add its own.
+  const perScene: StudyData['perScene'] = { ...run.perScene };
   const sums = new Map<string, { sum: number; n: number }>();
   for (const c of run.cells) {
     const key = JSON.stringify([c.study, c.label, c.scene]);
@@ -164,7 +165,7 @@ function perSceneTable(study: StudyData, name: string, labels?: readonly string[
   );
 }
 
-/** The defaults piece by piece, the filter's normal weight, GTAO's power and the bitmask's thickness and N (empty for a run without them). */
+/** The defaults piece by piece, the filter's normal weight, GTAO's power, the bitmask's thickness and N, and the depth MIP chain (empty for a run without them). */
 function piecesSection(study: StudyData): string {
   if (!study.perScene['defaults']) return '';
   const optional = (name: string, text: string) => (study.perScene[name] ? `\n${text}\n\n${perSceneTable(study, name)}\n` : '');
@@ -175,7 +176,7 @@ GTAO at N = 16 without the guard band and without the filter's normal weight (th
 before this study found them), with the normal weight, and with both (the defaults):
 
 ${perSceneTable(study, 'defaults')}
-${optional('blur normal power', "The separable bilateral's normal weight (`blurNormalPower`): a crease's dark line, where the depth runs on continuously and the depth weight lets the blur cross, keeps to its own faces.")}${optional('gtao power', "GTAO's estimate raised to a power (`gtaoPower`, XeGTAO's final value power) at the truth's own range R = 1 and the default R = 2: it darkens what the march leaves too open, and the auto-tune weighs it against every scene class.")}${optional('bitmask thickness', "The visibility bitmask (`technique: 'bitmask'`) at N = 16, by its thickness t in units of r: how far behind its visible face each sample occludes. Small values let light pass behind thin objects and, in scenes of thick walls, leak; large ones approach GTAO's height field.")}${optional('bitmask samples', 'The visibility bitmask at the default thickness, by N (the same slices and steps as GTAO at that N).')}`;
+${optional('blur normal power', "The separable bilateral's normal weight (`blurNormalPower`): a crease's dark line, where the depth runs on continuously and the depth weight lets the blur cross, keeps to its own faces.")}${optional('gtao power', "GTAO's estimate raised to a power (`gtaoPower`, XeGTAO's final value power) at the truth's own range R = 1 and the default R = 2: it darkens what the march leaves too open, and the auto-tune weighs it against every scene class.")}${optional('bitmask thickness', "The visibility bitmask (`technique: 'bitmask'`) at N = 16, by its thickness t in units of r: how far behind its visible face each sample occludes. Small values let light pass behind thin objects and, in scenes of thick walls, leak; large ones approach GTAO's height field.")}${optional('bitmask samples', 'The visibility bitmask at the default thickness, by N (the same slices and steps as GTAO at that N).')}${optional('depth MIP chain', "The slice estimators with their far steps on the depth MIP chain (`depthMips`), at N = 16 and 32: each far step reads one real G-buffer point of a 2^k block instead of the point it lands on. Beside them, the same technique and N without it: `gtao` and `bitmask` in the first table, `gtao N=32` and `bitmask N=32` above.")}`;
 }
 
 /**

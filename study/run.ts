@@ -206,8 +206,19 @@ async function main() {
   // rest (its other studies, its auto-tune and its meta), so one study can be rerun or added alone.
   const merge = option('merge');
   if (merge) {
-    const earlier = JSON.parse(readFileSync(resolve(merge), 'utf8')) as typeof meta & TuneResult & { cells: StudyCell[] };
+    const earlier = JSON.parse(readFileSync(resolve(merge), 'utf8')) as typeof meta & TuneResult & { cells?: StudyCell[]; summary: ReturnType<typeof summarise>; perScene?: Record<string, unknown> };
     const ran = new Set(cells.map((c) => c.study));
+    if (!earlier.cells) {
+      // The docs' trimmed form (docs/data/study.json: summary rows and per-scene means, no cells):
+      // its other studies' rows and means are kept as they are, beside this run's cells.
+      const { summary: earlierSummary, perScene = {}, tuned: earlierTuned, heldOut: earlierHeldOut, ...earlierMeta } = earlier;
+      const summary = [...earlierSummary.filter((r) => !ran.has(r.study)), ...summarise(cells)];
+      printSummary(summarise(cells), {}, []);
+      const kept = Object.fromEntries(Object.entries(perScene).filter(([study]) => !ran.has(study)));
+      writeOutputs(outDir, { ...earlierMeta, perScene: kept, merged: { date: meta.date, studies: [...ran], seconds: meta.seconds } }, cells, { tuned: earlierTuned, heldOut: earlierHeldOut }, summary);
+      console.log(`wrote ${outDir}: ${merge}'s studies with ${[...ran].join(', ')} from this run (${cells.length} cells)`);
+      return;
+    }
     const all = [...earlier.cells.filter((c) => !ran.has(c.study)), ...cells];
     const summary = summarise(all);
     printSummary(summary.filter((r) => ran.has(r.study)), {}, []);

@@ -16,5 +16,7 @@ export const GTAO_TUNING: TechniqueTuning = {
     ...[8, 16, 32].map((samples) => ({ study: 'gtao samples', label: `gtao N=${samples}`, patch: { technique: 'gtao', samples } as const })),
     // Its power (XeGTAO's final value power) at the default range and the truth's own.
     ...(quick ? [2] : [1, 2]).flatMap((range) => (quick ? [1, 2] : [1, 1.25, 1.5, 2]).map((gtaoPower) => ({ study: 'gtao power', label: `gtao, R = ${range}, power ${gtaoPower}`, patch: { technique: 'gtao', samples: 16, range, gtaoPower } as const }))),
+    // The depth MIP chain for the far steps, at the default N and at twice it.
+    ...[16, 32].map((samples) => ({ study: 'depth MIP chain', label: `gtao N=${samples}, depth MIP chain`, patch: { technique: 'gtao', samples, depthMips: true } as const })),
   ],
 };
