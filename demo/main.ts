@@ -173,6 +173,8 @@ interface TruthState {
   tune(): void;
   show(view: TruthView): void;
   readonly line: string | undefined;
+  /** Whether the workers are tracing the view on screen (any change of the view abandons them). */
+  readonly tracing: boolean;
 }
 
 function createTruthState(app: App, panel: () => ReturnType<typeof createPanel>): TruthState {
@@ -211,6 +213,9 @@ function createTruthState(app: App, panel: () => ReturnType<typeof createPanel>)
   return {
     get line() {
       return line;
+    },
+    get tracing() {
+      return tracer.running;
     },
     follow() {
       if (tuning) return;
@@ -305,15 +310,28 @@ function createTruthState(app: App, panel: () => ReturnType<typeof createPanel>)
 function runLoop(app: App, panel: ReturnType<typeof createPanel>, hud: ReturnType<typeof createHud>, motion: { playing?: Playing }, truth: TruthState) {
   let previous = 0;
   let shown = app.params;
+  /** What the last drawn frame showed: while the workers trace it, an unchanged view is not drawn again. */
+  let drawn: { params: Params; orbit: OrbitState; width: number; height: number } | undefined;
+  let frameMs = 0;
   const frame = (now: number) => {
     try {
       if (motion.playing) stepPath(app, motion.playing);
-      app.render();
+      // A still view while the workers trace it is the frame already on screen: drawing it again
+      // would only take the CPU and GPU time the trace needs (any change of the view or the
+      // settings draws again, and a change of the view abandons the trace).
+      const canvas = app.gl.canvas as HTMLCanvasElement;
+      const still = truth.tracing && !app.mover && !motion.playing && drawn?.params === app.params && drawn.orbit === app.orbit && drawn.width === canvas.width && drawn.height === canvas.height;
+      if (!still) {
+        app.render();
+        drawn = { params: app.params, orbit: app.orbit, width: canvas.width, height: canvas.height };
+      }
       // The app may have changed the settings itself (a shader that failed to build reverts them).
       if (app.params !== shown) panel.refresh((shown = app.params));
       // Frame time as the interval between frames: what a user feels, GPU work included.
       truth.follow();
-      if (previous > 0) hud.update({ params: app.params, frameMs: now - previous, gpu: app.timer.latest(), sceneLabel: app.sceneLabel, ...(truth.line ? { truth: truth.line } : {}) });
+      // While a still view is not drawn, the overlay keeps the last drawn frames' time.
+      if (!still && previous > 0) frameMs = now - previous;
+      if (frameMs > 0) hud.update({ params: app.params, frameMs, gpu: app.timer.latest(), sceneLabel: app.sceneLabel, ...(truth.line ? { truth: truth.line } : {}) });
       previous = now;
     } catch (error) {
       messages.show('error', (error as Error).message);

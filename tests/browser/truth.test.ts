@@ -43,7 +43,7 @@ describe('trace the truth', () => {
     expect(tuned.params.technique).toBe('gtao');
   });
 
-  it('keeps the page drawing while it reads the frame back and traces (a frame at least every 200 ms), shows the difference and the RMSE, and abandons the trace when the camera moves', async () => {
+  it('keeps the page responsive while it reads the frame back and traces (an animation frame at least every 200 ms), shows the difference and the RMSE, and abandons the trace when the camera moves', async () => {
     const { page, problems } = await openPage(session.browser, `${inject('baseUrl')}/?scene=room`, { width: 256, height: 256 });
     try {
       await page.waitForFunction(() => (document.getElementById('hud')?.textContent ?? '').includes(' fps'), { timeout: 120_000 });
@@ -52,7 +52,8 @@ describe('trace the truth', () => {
       // the ray tracer once the page is idle (a press before that starts them, and waits for them).
       await new Promise((resolve) => setTimeout(resolve, 4000));
       // Every gap between animation frames from the key press to the final pass: the readbacks
-      // (which do not stall), the workers' tracing, and each pass's overlay.
+      // (which do not stall), the workers' tracing (the still view is not redrawn meanwhile), and
+      // each pass's overlay.
       const gaps = await page.evaluate(
         () =>
           new Promise<number[]>((resolve) => {
