@@ -311,19 +311,20 @@ function runLoop(app: App, panel: ReturnType<typeof createPanel>, hud: ReturnTyp
   let previous = 0;
   let shown = app.params;
   /** What the last drawn frame showed: while the workers trace it, an unchanged view is not drawn again. */
-  let drawn: { params: Params; orbit: OrbitState; width: number; height: number } | undefined;
+  let drawn: { params: Params; orbit: OrbitState; width: number; height: number; pipeline: App['pipeline'] } | undefined;
   let frameMs = 0;
   const frame = (now: number) => {
     try {
       if (motion.playing) stepPath(app, motion.playing);
       // A still view while the workers trace it is the frame already on screen: drawing it again
       // would only take the CPU and GPU time the trace needs (any change of the view or the
-      // settings draws again, and a change of the view abandons the trace).
+      // settings, or a pipeline made anew after a lost context, draws again; a change of the view
+      // abandons the trace).
       const canvas = app.gl.canvas as HTMLCanvasElement;
-      const still = truth.tracing && !app.mover && !motion.playing && drawn?.params === app.params && drawn.orbit === app.orbit && drawn.width === canvas.width && drawn.height === canvas.height;
+      const still = truth.tracing && !app.mover && !motion.playing && drawn?.params === app.params && drawn.orbit === app.orbit && drawn.width === canvas.width && drawn.height === canvas.height && drawn.pipeline === app.pipeline;
       if (!still) {
         app.render();
-        drawn = { params: app.params, orbit: app.orbit, width: canvas.width, height: canvas.height };
+        drawn = { params: app.params, orbit: app.orbit, width: canvas.width, height: canvas.height, pipeline: app.pipeline };
       }
       // The app may have changed the settings itself (a shader that failed to build reverts them).
       if (app.params !== shown) panel.refresh((shown = app.params));
