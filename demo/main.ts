@@ -311,7 +311,7 @@ function runLoop(app: App, panel: ReturnType<typeof createPanel>, hud: ReturnTyp
   let previous = 0;
   let shown = app.params;
   /** What the last drawn frame showed: while the workers trace it, an unchanged view is not drawn again. */
-  let drawn: { params: Params; orbit: OrbitState; width: number; height: number; pipeline: App['pipeline'] } | undefined;
+  const drawn: { params?: Params; orbit?: OrbitState; width: number; height: number; pipeline?: App['pipeline'] } = { width: 0, height: 0 };
   let frameMs = 0;
   const frame = (now: number) => {
     try {
@@ -321,10 +321,14 @@ function runLoop(app: App, panel: ReturnType<typeof createPanel>, hud: ReturnTyp
       // settings, or a pipeline made anew after a lost context, draws again; a change of the view
       // abandons the trace).
       const canvas = app.gl.canvas as HTMLCanvasElement;
-      const still = truth.tracing && !app.mover && !motion.playing && drawn?.params === app.params && drawn.orbit === app.orbit && drawn.width === canvas.width && drawn.height === canvas.height && drawn.pipeline === app.pipeline;
+      const still = truth.tracing && !app.mover && !motion.playing && drawn.params === app.params && drawn.orbit === app.orbit && drawn.width === canvas.width && drawn.height === canvas.height && drawn.pipeline === app.pipeline;
       if (!still) {
         app.render();
-        drawn = { params: app.params, orbit: app.orbit, width: canvas.width, height: canvas.height, pipeline: app.pipeline };
+        drawn.params = app.params;
+        drawn.orbit = app.orbit;
+        drawn.width = canvas.width;
+        drawn.height = canvas.height;
+        drawn.pipeline = app.pipeline;
       }
       // The app may have changed the settings itself (a shader that failed to build reverts them).
       if (app.params !== shown) panel.refresh((shown = app.params));

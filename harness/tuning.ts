@@ -4,7 +4,7 @@
  * the truth it traced): each technique's axes, the candidates they make, and the scene classes a
  * default must serve.
  */
-import { defaultParams, SAMPLERS, type Params } from '../src/params.js';
+import { SAMPLERS, schema, type Params } from '../src/params.js';
 import { TECHNIQUE_FAMILIES, TECHNIQUES } from '../src/techniques/names.js';
 import { TECHNIQUE_TUNING, type TuneAxis } from '../src/techniques/tuning.js';
 
@@ -41,7 +41,7 @@ export interface Candidate {
 }
 
 /** The axes of the grid a technique's candidates vary (the defaults' technique when the patch names none). */
-const axesOf = (grid: TuneGrid, technique: Partial<Params>['technique']): readonly TuneAxis[] => TECHNIQUE_TUNING[technique ?? defaultParams().technique].axes(grid.quick);
+const axesOf = (grid: TuneGrid, technique: Partial<Params>['technique']): readonly TuneAxis[] => TECHNIQUE_TUNING[technique ?? schema.technique.value].axes(grid.quick);
 
 /** Every combination of the axes' values, the first axis outermost. */
 function product(axes: readonly TuneAxis[]): Partial<Params>[] {

@@ -31,6 +31,7 @@ export {
   type ParamGroup,
   OBSCURANCE_GROUPS,
   isObscuranceSetting,
+  techniqueReads,
   type ObscuranceGroup,
   type NumberParam,
   type EnumParam,

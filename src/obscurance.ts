@@ -9,12 +9,12 @@
 import type { FullscreenTriangle } from './gl/fullscreen.js';
 import type { Rect, Targets, TargetSpec } from './gl/targets.js';
 import type { GpuTimer } from './gl/timer.js';
-import type { Filter } from './params.js';
+import { techniqueReads, type Filter } from './params.js';
 import { createBilateral2dPass, createBoxBlurPass, createSeparableBlurPass } from './passes/blur.js';
 import { createDownsamplePass, createUpsamplePass } from './passes/resample.js';
 import type { AOPassInputs, Frame, Output, Pass } from './passes/types.js';
 import { TECHNIQUE_PASSES } from './techniques/passes.js';
-import { TECHNIQUE_INFO, TECHNIQUES, type Technique } from './techniques/names.js';
+import { TECHNIQUES, type Technique } from './techniques/names.js';
 import { createDepthMipChain } from './techniques/slice/depth-mips.js';
 
 /** The targets the stage writes; their owner (pipeline or AO-only) allocates and sizes them. */
@@ -96,7 +96,7 @@ export function createObscuranceStage(
   /** The estimator's inputs: with `depthMips`, a slice estimator's far steps read the chain built from `depth` (of `size`) first. */
   const estimatorInputs = (depth: WebGLTexture, normal: WebGLTexture, size: { width: number; height: number }, frame: Frame, timer: GpuTimer | undefined) => {
     const { params } = frame;
-    if (!params.depthMips || TECHNIQUE_INFO[params.technique].family !== 'slice') return { depth, normal };
+    if (!params.depthMips || !techniqueReads('depthMips', params.technique)) return { depth, normal };
     timer?.begin('depthMips');
     const chain = depthMips.render(depth, size.width, size.height);
     timer?.end();

@@ -216,6 +216,9 @@ export const schema = {
 
 export type Schema = typeof schema;
 
+/** Whether `technique` reads the setting `name` (the schema's `techniques`; every technique where it names none). */
+export const techniqueReads = (name: ParamName, technique: Technique): boolean => (schema[name] as ParamSpec).techniques?.includes(technique) ?? true;
+
 /** Whether a setting is one of OBSCURANCE_GROUPS'. */
 export const isObscuranceSetting = (name: ParamName): boolean => (OBSCURANCE_GROUPS as readonly ParamGroup[]).includes(schema[name].group);
 export type ParamName = keyof Schema;

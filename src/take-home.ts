@@ -4,10 +4,9 @@
  * createAOOnly. The demo's copy buttons call these; a browser test pastes the three.js snippet
  * into the three.js example and reads the same settings back.
  */
-import { AO_SETTING_NAMES, defaultParams, paramNames, schema, type ParamName, type ParamSpec, type Params } from './params.js';
+import { AO_SETTING_NAMES, defaultParams, paramNames, schema, techniqueReads, type ParamName, type ParamSpec, type Params } from './params.js';
 
 /** Whether `technique` reads setting `name` (a setting without a technique list is read by all). */
-const reads = (name: ParamName, technique: Params['technique']) => (schema[name] as ParamSpec).techniques?.includes(technique) ?? true;
 
 const same = (a: unknown, b: unknown) => JSON.stringify(a) === JSON.stringify(b);
 
@@ -21,7 +20,7 @@ export function aoPatch(params: Params): Partial<Params> {
   const patch: Record<string, unknown> = {};
   if (params.technique !== defaults.technique) patch.technique = params.technique;
   for (const name of AO_SETTING_NAMES) {
-    if (name === 'technique' || !reads(name, params.technique) || same(params[name], defaults[name])) continue;
+    if (name === 'technique' || !techniqueReads(name, params.technique) || same(params[name], defaults[name])) continue;
     patch[name] = structuredClone(params[name]);
   }
   return patch as Partial<Params>;

@@ -4,7 +4,7 @@
  * N8AO's is, that refuses a bad value when it is set, so the frame keeps its last good setting.
  */
 import { ShaderChunk } from 'three';
-import { AO_SETTING_NAMES, PIPELINE_ONLY_NAMES, PRESETS, SLICE_TECHNIQUES, schema, validateParam, type AOSettingName, type ParamName, type Params, type PresetName } from 'alchemy-ao';
+import { AO_SETTING_NAMES, PIPELINE_ONLY_NAMES, PRESETS, SLICE_TECHNIQUES, schema, techniqueReads, validateParam, type AOSettingName, type ParamName, type Params, type PresetName } from 'alchemy-ao';
 import { patchAomapChunk } from './indirect.js';
 import { DISPLAY_MODES, MODES, PASS_SETTINGS, QUALITY_MODES } from './pass-settings.js';
 
@@ -137,11 +137,7 @@ export function createConfiguration(): Configuration {
       // What of the preset the pass reads: its AO and filter settings (not the full pipeline's
       // guard band, nor the shading), and of those what the preset's technique reads.
       const technique = (PRESETS[name] as Partial<Params>).technique ?? values.technique;
-      const applies = ([key]: [string, unknown]) => {
-        if (!(AO_SETTING_NAMES as string[]).includes(key)) return false;
-        const techniques = (schema[key as ParamName] as { techniques?: readonly string[] }).techniques;
-        return !techniques || techniques.includes(technique);
-      };
+      const applies = ([key]: [string, unknown]) => (AO_SETTING_NAMES as string[]).includes(key) && techniqueReads(key as ParamName, technique);
       const preset = Object.entries(PRESETS[name] as Partial<Params>).filter(applies);
       // The technique first, then every value checked against it, so a preset is applied entirely or not at all.
       const after = { ...values, technique } as AOConfiguration;

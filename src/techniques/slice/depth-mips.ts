@@ -9,14 +9,13 @@
 import { fullscreenVertex, type FullscreenTriangle } from '../../gl/fullscreen.js';
 import { createProgramSlot } from '../../gl/program.js';
 import { createResources } from '../../gl/resources.js';
-import { bindOutput } from '../../passes/types.js';
+import { bindOutput, type Output } from '../../passes/types.js';
 import { depthMipSizes } from './layout.js';
 import fragment from '../../../shaders/depth-mips.frag.glsl?raw';
 
-
 export interface DepthMipChain {
   /** Builds the chain from `depth` (R32F view z, width x height) and answers its texture and its levels (DEPTH_MIP_LEVELS unless the frame is tiny). */
-  render(depth: WebGLTexture, width: number, height: number): { texture: WebGLTexture; levels: number };
+  render(depth: WebGLTexture, width: number, height: number): { readonly texture: WebGLTexture; readonly levels: number };
   dispose(): void;
 }
 
@@ -25,28 +24,36 @@ export function createDepthMipChain(gl: WebGL2RenderingContext, triangle: Fullsc
   const fromDepth = createProgramSlot(gl, resources, { name: 'depth-mips', vertex: fullscreenVertex, fragment });
   const fromChain = createProgramSlot(gl, resources, { name: 'depth-mips', vertex: fullscreenVertex, fragment });
   const framebuffer = resources.framebuffer();
-  // Built now, not at the first frame that turns the chain on: a setting switched on later then
-  // costs no compile in the middle of a frame, and the pass holds the same GL objects throughout.
-  fromDepth.get({ FROM_DEPTH: 1 });
-  fromChain.get({ FROM_DEPTH: 0 });
+  // The #defines of the two programs, and the programs themselves, made now: a frame builds no
+  // record for them, and a setting switched on later costs no compile in the middle of a frame.
+  const FIRST = { FROM_DEPTH: 1 };
+  const LATER = { FROM_DEPTH: 0 };
+  fromDepth.get(FIRST);
+  fromChain.get(LATER);
   /** The chain's texture: storage is immutable, so a new size is a new texture (made at the first frame). */
   let texture: WebGLTexture = resources.texture();
-  /** The chain's level sizes (index k - 1 for level k), for the depth size it was made for. */
-  let sizes: { width: number; height: number }[] = [];
-  let madeFor = '';
+  /** Where each level is drawn (index k - 1 for level k), for the depth size the texture was made for. */
+  let outputs: Output[] = [];
+  let madeWidth = 0;
+  let madeHeight = 0;
+  /** What render answers, written when the texture is made again. */
+  const chain = { texture, levels: 0 };
   const allocate = (width: number, height: number) => {
-    if (madeFor !== '') {
+    if (madeWidth > 0) {
       resources.release(texture);
       texture = resources.texture();
     }
-    sizes = depthMipSizes(width, height);
+    const sizes = depthMipSizes(width, height);
+    outputs = sizes.map((size) => ({ framebuffer, ...size }));
     gl.bindTexture(gl.TEXTURE_2D, texture);
     gl.texStorage2D(gl.TEXTURE_2D, sizes.length, gl.RG32UI, sizes[0]!.width, sizes[0]!.height);
     // Integer textures are read with texelFetch only; NEAREST keeps them complete.
     gl.texParameteri(gl.TEXTURE_2D, gl.TEXTURE_MIN_FILTER, gl.NEAREST_MIPMAP_NEAREST);
     gl.texParameteri(gl.TEXTURE_2D, gl.TEXTURE_MAG_FILTER, gl.NEAREST);
     gl.bindTexture(gl.TEXTURE_2D, null);
-    madeFor = `${width}x${height}`;
+    [madeWidth, madeHeight] = [width, height];
+    chain.texture = texture;
+    chain.levels = sizes.length;
   };
   /** Restricts the levels the chain's texture may be sampled at, so a draw into one level never reads it. */
   const levels = (base: number, max: number) => {
@@ -57,25 +64,23 @@ export function createDepthMipChain(gl: WebGL2RenderingContext, triangle: Fullsc
   };
   return {
     render(depth, width, height) {
-      if (madeFor !== `${width}x${height}`) allocate(width, height);
-      const chain = texture;
-      for (let level = 1; level <= sizes.length; level++) {
-        gl.bindFramebuffer(gl.FRAMEBUFFER, framebuffer);
-        gl.framebufferTexture2D(gl.FRAMEBUFFER, gl.COLOR_ATTACHMENT0, gl.TEXTURE_2D, chain, level - 1);
-        bindOutput(gl, { framebuffer, ...sizes[level - 1]! });
+      if (width !== madeWidth || height !== madeHeight) allocate(width, height);
+      for (let level = 1; level <= outputs.length; level++) {
+        bindOutput(gl, outputs[level - 1]!);
+        gl.framebufferTexture2D(gl.FRAMEBUFFER, gl.COLOR_ATTACHMENT0, gl.TEXTURE_2D, texture, level - 1);
         if (level === 1) {
-          fromDepth.get({ FROM_DEPTH: 1 }).use({ uDepth: depth });
+          fromDepth.get(FIRST).use({ uDepth: depth });
         } else {
           // Only the level below may be bound for sampling while this one is drawn.
           levels(level - 2, level - 2);
-          fromChain.get({ FROM_DEPTH: 0 }).use({ uChain: chain });
+          fromChain.get(LATER).use({ uChain: texture });
         }
         triangle.draw();
       }
       gl.framebufferTexture2D(gl.FRAMEBUFFER, gl.COLOR_ATTACHMENT0, gl.TEXTURE_2D, null, 0);
       gl.bindFramebuffer(gl.FRAMEBUFFER, null);
-      levels(0, sizes.length - 1);
-      return { texture: chain, levels: sizes.length };
+      levels(0, outputs.length - 1);
+      return chain;
     },
     dispose: () => resources.dispose(),
   };

@@ -13,12 +13,6 @@ export function sliceLayout(params: Pick<Params, 'samples' | 'slices'>): { slice
   return { slices: params.slices, steps: Math.min(SLICE_MAX_STEPS, Math.max(1, Math.round(params.samples / (2 * params.slices)))) };
 }
 
-/** The depth MIP chain a slice pass was handed with `depthMips` on; the obscurance stage always builds one first. */
-export function mipsOf(depthMips: { texture: WebGLTexture; levels: number } | undefined): { uDepthMips: WebGLTexture; uDepthMipLevels: number } {
-  if (!depthMips) throw new Error('alchemy-ao: depthMips is on but the slice pass was given no depth MIP chain (createDepthMipChain builds it)');
-  return { uDepthMips: depthMips.texture, uDepthMipLevels: depthMips.levels };
-}
-
 /** The depth MIP chain's levels beyond the G-buffer's own (src/techniques/slice/depth-mips.ts): a step 2^(k + DEPTH_MIP_OFFSET) pixels long reads level k, up to this. */
 export const DEPTH_MIP_LEVELS = 4;
 /** The step length, as a power of 2 pixels, from which the chain's level 1 is read (XeGTAO's DepthMIPSamplingOffset; a #define of the slice passes). */

@@ -11,7 +11,7 @@ import { createFullscreenPass } from '../../passes/fullscreen-pass.js';
 import type { AOPassInputs, Pass } from '../../passes/types.js';
 import { NOISE_SIZE } from '../../sampling/noise.js';
 import { createProjectionConstants, projectionConstants } from '../../uniforms.js';
-import { DEPTH_MIP_OFFSET, mipsOf, sliceLayout } from './layout.js';
+import { DEPTH_MIP_OFFSET, sliceLayout } from './layout.js';
 
 export interface SlicePassSpec {
   name: string;
@@ -40,4 +40,10 @@ export function createSlicePass(gl: WebGL2RenderingContext, triangle: Fullscreen
       ...(params.depthMips ? mipsOf(depthMips) : {}),
     }),
   });
+}
+
+/** The depth MIP chain a slice pass was handed with `depthMips` on; the obscurance stage always builds one first. */
+function mipsOf(depthMips: { texture: WebGLTexture; levels: number } | undefined): { uDepthMips: WebGLTexture; uDepthMipLevels: number } {
+  if (!depthMips) throw new Error('alchemy-ao: depthMips is on but the slice pass was given no depth MIP chain (createDepthMipChain builds it)');
+  return { uDepthMips: depthMips.texture, uDepthMipLevels: depthMips.levels };
 }
