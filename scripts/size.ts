@@ -13,15 +13,16 @@ import { repoRoot } from '../harness/paths.js';
 
 /**
  * Minified + gzip bytes allowed for each part of dist/: the core (dist/index.js and the chunks it
- * shares with the other entries: three estimators and their shaders, temporal accumulation, the
+ * shares with the other entries: the estimators and their shaders, temporal accumulation, the
  * schema), the scene entry (OBJ, MTL, PLY and glTF loading, the built-in scenes, orbit cameras)
  * beyond the core, its OBJ/PLY parse worker (webgl-obj-loader and both parsers), its glTF worker
  * (glTF-Transform with the meshopt decoder: fetched only by a page that loads a glTF), and the
  * three.js entries together. Each counts what its entry loads (staticClosure), not every file.
  * The core's file holds everything it exports, the settings' prose (PARAM_DOCS) and all four
- * estimators included; an app's bundler keeps only what the app imports (APP_BUDGET).
+ * estimators and the slice estimators' depth MIP chain included; an app's bundler keeps only what
+ * the app imports (APP_BUDGET).
  */
-export const BUDGET = { index: 34 * 1024, scene: 14 * 1024, worker: 26 * 1024, gltfWorker: 80 * 1024, three: 10 * 1024 } as const;
+export const BUDGET = { index: 36 * 1024, scene: 14 * 1024, worker: 26 * 1024, gltfWorker: 80 * 1024, three: 10 * 1024 } as const;
 
 /**
  * The files an entry of dist/ loads before it runs: itself and the chunks it imports statically,
