@@ -5,7 +5,10 @@
  * earlier one through its depth and both cameras, the earlier obscurance is read there with four
  * bilinear taps, and the change is counted only where all four taps saw the same surface (view z
  * within 1% plus twice the local depth step, world normals within 18 degrees): points visible in
- * both. Pure arithmetic over read-back arrays, so Node and a page run the same code.
+ * both. The normal test also drops the points next to a crease or an edge, where a tap can land
+ * on the other face: the places an accumulated history is hardest to keep. With `creases: 'depth'` or `'faces'`
+ * the taps are matched by depth alone, as an app's reprojection through depth would, and those
+ * points count too (ChangeOptions). Pure arithmetic over read-back arrays, so Node and a page run the same code.
  */
 import { mat4 } from 'gl-matrix';
 import { viewPosition } from '../src/techniques/projection.js';
@@ -54,8 +57,21 @@ function slope(frame: FlickerFrame, x: number, y: number): number {
   return Number.isFinite(s) ? s : 0;
 }
 
+/**
+ * Which points a change is counted at, and how the earlier frame is read there. 'dropped' (the
+ * default): where all four taps match the point in depth and normal. 'depth': where all four match
+ * in depth alone, points beside creases included, read with all four taps (an app's reprojection
+ * through depth). 'faces': the same points, read with only the taps whose normal matches too,
+ * their weights renormalised: a still image with a jump across a crease reads as steady, where
+ * 'depth' charges the jump, blended by the sub-pixel shift, as change.
+ */
+export interface ChangeOptions {
+  creases?: 'dropped' | 'depth' | 'faces';
+}
+
 /** The change of obscurance from `earlier` to `later` at the points `later` sees that `earlier` saw too. */
-export function reprojectedChange(earlier: FlickerFrame, later: FlickerFrame): Change {
+export function reprojectedChange(earlier: FlickerFrame, later: FlickerFrame, { creases = 'dropped' }: ChangeOptions = {}): Change {
+  const normals = creases !== 'depth';
   const { width, height } = later;
   const p = later.projection;
   const inverse = mat4.invert(mat4.create(), later.view as mat4)!;
@@ -81,21 +97,29 @@ export function reprojectedChange(earlier: FlickerFrame, later: FlickerFrame): C
       const y0 = Math.floor(v);
       if (x0 < 0 || y0 < 0 || x0 + 1 >= earlier.width || y0 + 1 >= earlier.height) continue;
       const tolerance = 0.01 * Math.abs(zEarlier) + 2 * slope(later, x, y);
-      worldNormal(later.view, later.normal, i, nLater);
+      if (normals) worldNormal(later.view, later.normal, i, nLater);
       let value = 0;
+      let weight = 0;
       let same = true;
       for (let k = 0; k < 4 && same; k++) {
         const qx = x0 + (k & 1);
         const qy = y0 + (k >> 1);
         const q = qy * earlier.width + qx;
         const zq = earlier.depth[4 * q]!;
-        worldNormal(earlier.view, earlier.normal, q, nEarlier);
-        same = zq < 0 && Math.abs(zq - zEarlier) <= tolerance && nLater[0]! * nEarlier[0]! + nLater[1]! * nEarlier[1]! + nLater[2]! * nEarlier[2]! > 0.95;
-        const wx = k & 1 ? u - x0 : 1 - (u - x0);
-        const wy = k >> 1 ? v - y0 : 1 - (v - y0);
-        value += wx * wy * Math.min(1, earlier.ao[4 * q]!);
+        same = zq < 0 && Math.abs(zq - zEarlier) <= tolerance;
+        let face = true;
+        if (same && normals) {
+          worldNormal(earlier.view, earlier.normal, q, nEarlier);
+          face = nLater[0]! * nEarlier[0]! + nLater[1]! * nEarlier[1]! + nLater[2]! * nEarlier[2]! > 0.95;
+          if (creases === 'dropped') same = face;
+        }
+        if (!face) continue;
+        const w = (k & 1 ? u - x0 : 1 - (u - x0)) * (k >> 1 ? v - y0 : 1 - (v - y0));
+        value += w * Math.min(1, earlier.ao[4 * q]!);
+        weight += w;
       }
-      if (!same) continue;
+      if (!same || weight < 1e-6) continue;
+      value /= weight;
       const d = Math.min(1, later.ao[4 * i]!) - value;
       sum += d * d;
       count++;

@@ -5,6 +5,7 @@
  */
 import { schema, TECHNIQUES, type Technique } from '../src/params.js';
 import { techniqueTitle } from '../src/techniques/names.js';
+import { classOf, SCENE_CLASSES, type SceneClass } from '../harness/tuning.js';
 import type { CostRow, FlickerRow, MovingRow, StillRow } from '../study/temporal.js';
 
 export interface TemporalData {
@@ -32,9 +33,16 @@ const table = (head: readonly string[], rows: readonly (readonly string[])[]) =>
 const f4 = (x: number) => x.toFixed(4);
 const ratio = (x: number) => `${x.toFixed(2)}x`;
 
-/** Mean flicker of a configuration over every scene and path (or one scene). */
-export function meanFlicker(data: TemporalData, label: string, scene?: string): number {
-  return mean(data.flicker.filter((f) => f.label === label && (!scene || f.scene === scene)).map((f) => f.rms));
+/** Mean flicker of a configuration over every scene and path (or one scene), creases dropped by the normal test, kept by depth alone, or kept and read per face (NaN where the run did not measure them). */
+export function meanFlicker(data: TemporalData, label: string, scene?: string, creases: 'dropped' | 'depth' | 'faces' = 'dropped'): number {
+  const of = (f: FlickerRow) => (creases === 'depth' ? (f.rmsCreases ?? NaN) : creases === 'faces' ? (f.rmsFaces ?? NaN) : f.rms);
+  return mean(data.flicker.filter((f) => f.label === label && (!scene || f.scene === scene)).map(of));
+}
+
+/** The scene classes of the still views (study/configurations.ts), each class's scenes. */
+function classesOf(data: TemporalData): [SceneClass, string[]][] {
+  const scenes = [...new Set(data.still.map((s) => s.scene))];
+  return (Object.keys(SCENE_CLASSES) as SceneClass[]).map((c): [SceneClass, string[]] => [c, scenes.filter((scene) => classOf(scene) === c)]).filter(([, s]) => s.length > 0);
 }
 
 /** The mean still-camera error of one entry over the scenes. */
@@ -62,10 +70,29 @@ export function temporalTargets(data: TemporalData, bench?: BenchFrame): Tempora
     const n64 = stillMean(data, technique, 'N = 64, one frame', 'rmseReference');
     out.push({ name: `${techniqueTitle(technique)}: RMSE against the 576-sample reference after 8 frames at N = 16, against one frame at N = 64`, value: accumulated / n64, limit: 1, met: accumulated <= n64 });
   }
+  // Creases kept: the taps matched by depth alone, as reprojection through depth sees them; and
+  // the same points read per face, which does not charge a still jump across a crease as change.
+  for (const [on, off] of [['temporal', 'defaults'], ['bitmask, temporal', 'bitmask']] as const) {
+    for (const [creases, how] of [['depth', 'creases kept'], ['faces', 'creases kept, read per face']] as const) {
+      const kept = meanFlicker(data, on, undefined, creases) / meanFlicker(data, off, undefined, creases);
+      if (Number.isFinite(kept)) out.push({ name: `flicker with accumulation, ${how}: ${on} against ${off} (mean over scenes and paths)`, value: kept, limit: 0.4, met: kept <= 0.4 });
+    }
+  }
+  // Against the truth: 32 still frames against one, in the worst scene class.
+  for (const technique of studied(data)) {
+    const ratios = classesOf(data).map(([, scenes]) => {
+      const of = (label: string) => mean(data.still.filter((s) => s.technique === technique && s.label === label && scenes.includes(s.scene)).map((s) => s.rmseTruth));
+      return of('N = 16, temporal, 32 frames') / of('N = 16, one frame');
+    });
+    const worst = Math.max(...ratios);
+    if (Number.isFinite(worst)) out.push({ name: `${techniqueTitle(technique)}: RMSE against the ray-traced truth after 32 still frames, against one frame (worst scene class)`, value: worst, limit: 0.85, met: worst <= 0.85 });
+  }
   const moving = (label: string) => data.moving.find((m) => m.label === label);
-  const withTemporal = moving('temporal');
-  const without = moving('defaults');
-  if (withTemporal && without) out.push({ name: 'moving object: RMSE against the per-frame truth, with accumulation against without', value: withTemporal.rmse / without.rmse, limit: 1.05, met: withTemporal.rmse <= 1.05 * without.rmse });
+  for (const [on, off] of [['temporal', 'defaults'], ['bitmask, temporal', 'bitmask']] as const) {
+    const withTemporal = moving(on);
+    const without = moving(off);
+    if (withTemporal && without) out.push({ name: `moving object: RMSE against the per-frame truth, ${on} against ${off}`, value: withTemporal.rmse / without.rmse, limit: 1.05, met: withTemporal.rmse <= 1.05 * without.rmse });
+  }
   const costOf = (label: string) => mean(data.cost.filter((c) => c.label === label).map((c) => c.ms));
   const cost = costOf('temporal') / costOf('defaults');
   out.push({ name: 'GPU frame time with accumulation against without (study views, mean)', value: cost, limit: 1.15, met: cost <= 1.15 });
@@ -79,7 +106,7 @@ export function temporalTargets(data: TemporalData, bench?: BenchFrame): Tempora
 export function temporalHeadline(data: TemporalData): string {
   const costOf = (label: string) => mean(data.cost.filter((c) => c.label === label).map((c) => c.ms));
   const base = meanFlicker(data, 'defaults');
-  const rows = data.configs.filter((c) => !c.label.startsWith('Alchemy')).map((c) => [c.label, f4(meanFlicker(data, c.label)), ratio(meanFlicker(data, c.label) / base), ratio(costOf(c.label) / costOf('defaults'))]);
+  const rows = data.configs.filter((c) => c.patch.technique === undefined).map((c) => [c.label, f4(meanFlicker(data, c.label)), ratio(meanFlicker(data, c.label) / base), ratio(costOf(c.label) / costOf('defaults'))]);
   const moving = data.moving.find((m) => m.label === 'temporal');
   const still = data.moving.find((m) => m.label === 'defaults');
   const movingLine = moving && still ? ` With an object moving through the room, the error against each frame's ray-traced truth is ${ratio(moving.rmse / still.rmse)} that without.` : '';
@@ -101,12 +128,17 @@ export function temporalPage(data: TemporalData, runLine: string, bench?: BenchF
   const scenes = [...new Set(data.flicker.map((f) => f.scene))];
   const paths = [...new Set(data.flicker.map((f) => f.path))];
   const base = meanFlicker(data, 'defaults');
+  const baseKept = meanFlicker(data, 'defaults', undefined, 'depth');
+  const baseFaces = meanFlicker(data, 'defaults', undefined, 'faces');
+  const measuredKept = Number.isFinite(baseKept) && Number.isFinite(baseFaces);
   const flickerTable = table(
-    ['configuration', ...paths, 'mean', 'against the defaults', ...scenes],
+    ['configuration', ...paths, 'mean', 'against the defaults', ...(measuredKept ? ['creases kept', 'against the defaults', 'creases kept, per face', 'against the defaults'] : []), ...scenes],
     labels.map((label) => {
       const byPath = paths.map((path) => mean(data.flicker.filter((f) => f.label === label && f.path === path).map((f) => f.rms)));
       const all = meanFlicker(data, label);
-      return [label, ...byPath.map(f4), f4(all), ratio(all / base), ...scenes.map((scene) => f4(meanFlicker(data, label, scene)))];
+      const kept = meanFlicker(data, label, undefined, 'depth');
+      const faces = meanFlicker(data, label, undefined, 'faces');
+      return [label, ...byPath.map(f4), f4(all), ratio(all / base), ...(measuredKept ? [f4(kept), ratio(kept / baseKept), f4(faces), ratio(faces / baseFaces)] : []), ...scenes.map((scene) => f4(meanFlicker(data, label, scene)))];
     }),
   );
   const stillTable = table(
@@ -151,7 +183,12 @@ change of the obscurance at a surface point from one frame to the next is error,
   taps, and the change counts only where all four taps saw the same surface (view z within 1%
   plus twice the local depth step, normals within 18 degrees). The number is the RMS change over
   every such point and frame pair (\`harness/flicker.ts\`, tested on hand-made frames in
-  \`tests/unit/flicker.test.ts\`). An accumulating configuration first rests at the path's start
+  \`tests/unit/flicker.test.ts\`). The normal test also drops the points beside creases and
+  edges; the *creases kept* columns match the taps by depth alone, as an app reprojecting
+  through depth would, so those points count too, read with all four taps; *per face* counts the
+  same points but reads each from the taps on its own face. A still image whose obscurance jumps
+  across a crease reads as steady per face, while by depth alone the sub-pixel shift blends the
+  jump into the reading and charges it as change (the unit test holds both). An accumulating configuration first rests at the path's start
   for 16 frames, as it would after the camera stood still.
 - **Still camera.** On the same views, the error after one frame and after 8 and 32 frames of
   accumulation, against the thesis' reference (the same settings at 576 samples, 256 for GTAO,

@@ -18,8 +18,12 @@
 //   step one pixel makes on the surface's own plane, f tan(angle of n to the view ray) with f a
 //   pixel's footprint at P's depth, so a grazing floor passes while a silhouette's jump does not), and
 //   its world-space normal within about 25 degrees of the point's (cos > 0.9).
-// The kept taps' weights are renormalised; the history's frame count is weighed by the kept
-// weight, so a partly disoccluded pixel restarts partly. The history is then clamped to the range
+// The kept taps' weights are renormalised. The history's frame count (the kept taps' own, also
+// renormalised) is weighed by the weight of the taps that saw this surface at all, whichever face:
+// a partly disoccluded pixel restarts partly, while a pixel beside a crease, whose taps on the
+// other face are the same surface seen at another angle, keeps its count. Weighing it by the
+// kept weight k instead holds such a pixel at n = k (n + 1), 1 / (1 - k) - 1 frames however long
+// the camera moves: beside every crease the obscurance never settled. The history is then clamped to the range
 // of this frame's raw obscurance over the pixel and its four neighbours, widened by half (the
 // unfiltered, noisy estimate: the range a value of this frame could take; five draws see less of
 // it than nine, and nine cost half as much again for no steadier a frame), which removes what no surface here can
@@ -126,19 +130,21 @@ void main() {
   vec2 f = texel - base;
   vec2 kept = vec2(0.0); // (obscurance, frames), weighted
   float weight = 0.0;
+  float seen = 0.0;      // the weight of the taps at the surface's depth, whichever face
   for (int i = 0; i < 4; i++) {
     ivec2 o = ivec2(i & 1, i >> 1);
     ivec2 q = ivec2(base) + o;
     if (uHasHistory == 0.0 || any(lessThan(q, ivec2(0))) || any(greaterThan(q, last))) continue;
     vec4 h = texelFetch(uHistory, q, 0);
     float w = (o.x == 1 ? f.x : 1.0 - f.x) * (o.y == 1 ? f.y : 1.0 - f.y);
-    bool same = h.g > 0.0 && abs(h.b - previousZ) <= tolerance && dot(temporal_unpackNormal(h.a), n) > 0.9;
-    if (same) {
+    bool visible = h.g > 0.0 && abs(h.b - previousZ) <= tolerance;
+    if (visible) seen += w;
+    if (visible && dot(temporal_unpackNormal(h.a), n) > 0.9) {
       kept += w * h.rg;
       weight += w;
     }
   }
-  float frames = kept.y;
+  float frames = weight > 1e-3 ? kept.y / weight * seen : 0.0;
   float history = weight > 1e-3 ? clamp(kept.x / weight, lo, hi) : current;
   float alpha = weight > 1e-3 ? max(uBlend, 1.0 / (frames + 1.0)) : 1.0;
   oHistory = vec4(mix(history, current, alpha), min(frames + 1.0, 1024.0), z, packedNormal);

@@ -42,10 +42,12 @@ export const TEMPORAL_CONFIGS: readonly { label: string; patch: Partial<Params> 
   { label: 'half resolution, temporal', patch: { resolution: 'half', temporal: true } },
   { label: 'Alchemy', patch: { technique: 'alchemy' } },
   { label: 'Alchemy, temporal', patch: { technique: 'alchemy', temporal: true } },
+  { label: 'bitmask', patch: { technique: 'bitmask' } },
+  { label: 'bitmask, temporal', patch: { technique: 'bitmask', temporal: true } },
 ];
 
 /** The thesis' reference per technique: many samples, no filter (GTAO's march caps at 16 steps a side: src/techniques/slice/layout.ts). */
-const REFERENCE: Record<'gtao' | 'alchemy', Partial<Params>> = { gtao: { samples: 256, slices: 8, filter: 'none' }, alchemy: { samples: 576, filter: 'none' } };
+const REFERENCE: Record<'gtao' | 'bitmask' | 'alchemy', Partial<Params>> = { gtao: { samples: 256, slices: 8, filter: 'none' }, bitmask: { samples: 256, slices: 8, filter: 'none' }, alchemy: { samples: 576, filter: 'none' } };
 
 /** What a still camera is scored with: one frame at N = 16 and N = 64, and N = 16 accumulated over 8 and 32 frames. */
 const STILL: readonly { label: string; patch: Partial<Params>; frames: number }[] = [
@@ -65,7 +67,12 @@ const decode = ({ width, height, data }: Answer): FloatImage => {
 const channel0 = (image: FloatImage) => Float32Array.from({ length: image.width * image.height }, (_, i) => Math.min(1, image.data[4 * i]!));
 const mean = (values: readonly number[]) => values.reduce((a, b) => a + b, 0) / Math.max(1, values.length);
 
-export interface FlickerRow { scene: string; path: string; label: string; rms: number; coverage: number }
+/**
+ * One configuration's flicker along one path: with creases dropped by the normal test (rms), kept
+ * with the taps matched by depth alone (rmsCreases), and kept but read from each point's own face
+ * (rmsFaces): harness/flicker.ts. The last two are absent in runs from before they were measured.
+ */
+export interface FlickerRow { scene: string; path: string; label: string; rms: number; coverage: number; rmsCreases?: number; rmsFaces?: number }
 export interface StillRow { scene: string; technique: string; label: string; rmseReference: number; rmseTruth: number }
 export interface MovingRow { label: string; rmse: number; trailRmse: number; trailPixels: number; frames: number }
 export interface CostRow { scene: string; label: string; ms: number; passes: Record<string, number> }
@@ -80,7 +87,7 @@ async function cost(demo: DemoPage, patch: Partial<Params>, quick: boolean): Pro
 /** Still-camera convergence on an open view: each technique's entries against its reference and the truth. */
 async function still(demo: DemoPage, truth: Float32Array, radius: number, scene: string): Promise<StillRow[]> {
   const rows: StillRow[] = [];
-  for (const technique of ['gtao', 'alchemy'] as const) {
+  for (const technique of ['gtao', 'bitmask', 'alchemy'] as const) {
     await demo.call('setParams', { technique, radius, temporal: false, ...REFERENCE[technique] });
     const reference = channel0(decode(await demo.call<Answer>('renderAndReadPipelineObscurance', 1))).map((v, i) => (Number.isNaN(truth[i]!) ? NaN : v));
     for (const entry of STILL) {
@@ -118,7 +125,7 @@ async function moving(demo: DemoPage, options: ViewOptions, frames: number, step
     step(`mover truth ${k - trailFrames + 1}/${frames}`);
   }
   const rows: MovingRow[] = [];
-  for (const config of TEMPORAL_CONFIGS.filter((c) => c.patch.technique === undefined)) {
+  for (const config of TEMPORAL_CONFIGS.filter((c) => c.patch.technique === undefined || c.patch.technique === 'bitmask')) {
     await demo.call('setParams', { temporal: false, resolution: 'full', ...config.patch });
     await demo.call('resetHistory');
     // A settled history first: 2 / alpha frames of the mover moving towards frame 0.
@@ -183,8 +190,8 @@ async function main() {
       stillRows.push(...(await still(view.demo, view.truth, radius, scene.name)));
       step(`${scene.name} still camera`);
       for (const path of CAMERA_PATHS) {
-        const results = await view.demo.call<{ rms: number; coverage: number }[]>('flicker', path, pathFrames, TEMPORAL_CONFIGS.map((c) => ({ radius, temporal: false, resolution: 'full', technique: 'gtao', ...c.patch })), quick ? 4 : 16);
-        for (const [i, r] of results.entries()) flicker.push({ scene: scene.name, path, label: TEMPORAL_CONFIGS[i]!.label, rms: r.rms, coverage: r.coverage });
+        const results = await view.demo.call<{ rms: number; coverage: number; rmsCreases: number; rmsFaces: number }[]>('flicker', path, pathFrames, TEMPORAL_CONFIGS.map((c) => ({ radius, temporal: false, resolution: 'full', technique: 'gtao', ...c.patch })), quick ? 4 : 16);
+        for (const [i, r] of results.entries()) flicker.push({ scene: scene.name, path, label: TEMPORAL_CONFIGS[i]!.label, rms: r.rms, coverage: r.coverage, rmsCreases: r.rmsCreases, rmsFaces: r.rmsFaces });
         step(`${scene.name} ${path}`);
       }
       for (const config of TEMPORAL_CONFIGS) costs.push({ scene: scene.name, label: config.label, ...(await cost(view.demo, { radius, temporal: false, resolution: 'full', technique: 'gtao', ...config.patch }, quick)) });
@@ -204,7 +211,7 @@ async function main() {
   }
   const meta = { date: new Date().toISOString(), quick, size: options.size, rays: options.rays, pathFrames, renderer, browser: browserVersion, machine: machineInfo(), seconds: Math.round((Date.now() - started) / 1000) };
   writeFileSync(join(outDir, 'temporal.json'), `${JSON.stringify({ ...meta, configs: TEMPORAL_CONFIGS, flicker, still: stillRows, moving: movingRows, cost: costs }, null, 2)}\n`);
-  for (const label of TEMPORAL_CONFIGS.map((c) => c.label)) console.log(`flicker ${label.padEnd(28)} ${mean(flicker.filter((f) => f.label === label).map((f) => f.rms)).toFixed(4)}`);
+  for (const label of TEMPORAL_CONFIGS.map((c) => c.label)) console.log(`flicker ${label.padEnd(28)} ${mean(flicker.filter((f) => f.label === label).map((f) => f.rms)).toFixed(4)}, creases kept ${mean(flicker.filter((f) => f.label === label).map((f) => f.rmsCreases ?? NaN)).toFixed(4)}, per face ${mean(flicker.filter((f) => f.label === label).map((f) => f.rmsFaces ?? NaN)).toFixed(4)}`);
   for (const r of movingRows) console.log(`mover ${r.label.padEnd(28)} rmse ${r.rmse.toFixed(4)} trail ${r.trailRmse.toFixed(4)} (${r.trailPixels} px)`);
   console.log(`wrote ${join(outDir, 'temporal.json')}`);
 }

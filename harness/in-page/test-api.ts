@@ -261,7 +261,8 @@ function temporalApi(app: App) {
      * The flicker along a camera path from the current orbit, per settings patch: a fresh history,
      * `warmup` frames still at the path's start (so an accumulating configuration starts as it would
      * after the camera rested), then the path frame by frame; the RMS change of obscurance at the
-     * points consecutive frames both see (harness/flicker.ts). The orbit is put back.
+     * points consecutive frames both see (harness/flicker.ts), with creases dropped (rms), kept
+     * (rmsCreases: by depth alone) and kept but read per face (rmsFaces). The orbit is put back.
      */
     flicker: (path: CameraPath, frames: number, patches: Partial<Params>[], warmup = 16) => {
       const start: OrbitState = structuredClone(app.orbit);
@@ -276,6 +277,11 @@ function temporalApi(app: App) {
           let sum = 0;
           let count = 0;
           let pixels = 0;
+          // The same frames with creases kept: the taps matched by depth alone, and read per face (harness/flicker.ts).
+          let creaseSum = 0;
+          let creaseCount = 0;
+          let faceSum = 0;
+          let faceCount = 0;
           for (let frame = 0; frame < frames; frame++) {
             app.orbit = cameraPath(path, start, frame);
             app.render();
@@ -284,11 +290,17 @@ function temporalApi(app: App) {
               const change = reprojectedChange(previous, current);
               sum += change.sum;
               count += change.count;
+              const withCreases = reprojectedChange(previous, current, { creases: 'depth' });
+              creaseSum += withCreases.sum;
+              creaseCount += withCreases.count;
+              const perFace = reprojectedChange(previous, current, { creases: 'faces' });
+              faceSum += perFace.sum;
+              faceCount += perFace.count;
               pixels += current.width * current.height;
             }
             previous = current;
           }
-          return { rms: count ? Math.sqrt(sum / count) : 0, points: count, coverage: pixels ? count / pixels : 0 };
+          return { rms: count ? Math.sqrt(sum / count) : 0, points: count, coverage: pixels ? count / pixels : 0, rmsCreases: creaseCount ? Math.sqrt(creaseSum / creaseCount) : 0, rmsFaces: faceCount ? Math.sqrt(faceSum / faceCount) : 0, coverageCreases: pixels ? creaseCount / pixels : 0 };
         });
       } finally {
         app.orbit = start;

@@ -106,6 +106,45 @@ describe('history', () => {
     expect(kept, 'static pixels whose history of 3 frames continues').toBeGreaterThan(0.97);
   });
 
+  it('keeps accumulating beside creases while the camera moves, as on open surfaces', async () => {
+    // A pixel beside a crease reads some history taps from the other face: the same surface, not
+    // a disocclusion, so its frame count must grow as an open surface's does. (Weighing the count
+    // by the same-face taps alone held such pixels at about half an open pixel's count.)
+    const demo = await session.open({ guardBand: 0 }, SIZE);
+    await demo.call('setParams', { temporal: true });
+    const start = await demo.call<{ azimuth: number }>('orbit');
+    for (let k = 0; k < 24; k++) {
+      await demo.call('setOrbit', { azimuth: start.azimuth + 0.5 * k });
+      await demo.call('render', 1);
+    }
+    const history = decodeFloats(await demo.call<FloatAnswer>('renderAndReadPipelineObscurance', 1));
+    const depth = await demo.target('depth');
+    const normal = await demo.target('normal');
+    const { width, height } = depth;
+    const crease: number[] = [];
+    const open: number[] = [];
+    for (let y = 1; y < height - 1; y++) {
+      for (let x = 1; x < width - 1; x++) {
+        const i = y * width + x;
+        const z = depth.data[4 * i]!;
+        if (z >= 0) continue;
+        let bent = false;
+        let jump = false;
+        for (const j of [i - 1, i + 1, i - width, i + width]) {
+          const zj = depth.data[4 * j]!;
+          jump ||= zj >= 0 || Math.abs(zj - z) > 0.03 * Math.abs(z);
+          bent ||= normal.data[4 * i]! * normal.data[4 * j]! + normal.data[4 * i + 1]! * normal.data[4 * j + 1]! + normal.data[4 * i + 2]! * normal.data[4 * j + 2]! < 0.7;
+        }
+        if (jump) continue;
+        (bent ? crease : open).push(history.data[4 * i + 1]!);
+      }
+    }
+    const mean = (v: number[]) => v.reduce((a, b) => a + b, 0) / v.length;
+    expect(crease.length, 'crease pixels in view').toBeGreaterThan(50);
+    expect(mean(open), 'frames an open pixel holds').toBeGreaterThan(15);
+    expect(mean(crease), 'frames a crease pixel holds, against an open one').toBeGreaterThan(0.85 * mean(open));
+  });
+
   it('restarts after resetHistory, a resize and a change of an AO setting, and not for a change of the blend', async () => {
     const demo = await session.open({}, SIZE);
     await demo.call('setParams', { temporal: true });

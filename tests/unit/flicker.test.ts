@@ -62,4 +62,35 @@ describe('the flicker measure', () => {
     expect(kept).toBeLessThan(all * 0.7);
     expect(kept).toBeGreaterThan(all * 0.55);
   });
+
+  it('drops the points across a crease by their normals, keeps them by depth alone, and reads them per face', () => {
+    // The right half of both frames turns its normal 45 degrees about y at the same depth: a
+    // crease the depth test cannot see, where the obscurance also jumps.
+    const crease = (frame: FlickerFrame, eyeX: number) => {
+      for (let y = 0; y < H; y++) {
+        for (let x = 0; x < W; x++) {
+          const i = y * W + x;
+          const wx = eyeX + ((((x + 0.5) / W) * 2 - 1) * 5) / projection[0]!;
+          if (wx < 0.4) continue;
+          frame.normal[4 * i] = Math.SQRT1_2;
+          frame.normal[4 * i + 2] = Math.SQRT1_2;
+          frame.ao[4 * i] = frame.ao[4 * i]! - 0.3;
+        }
+      }
+      return frame;
+    };
+    const earlier = crease(wallFrame(0, smooth), 0);
+    const later = crease(wallFrame(0.1, smooth), 0.1);
+    const dropped = reprojectedChange(earlier, later);
+    const kept = reprojectedChange(earlier, later, { creases: 'depth' });
+    const faces = reprojectedChange(earlier, later, { creases: 'faces' });
+    // By depth alone the taps straddling the crease count, and read its still jump as change.
+    expect(kept.count).toBeGreaterThan(dropped.count);
+    expect(kept.count - dropped.count).toBeGreaterThan(H / 2);
+    expect(Math.sqrt(kept.sum / kept.count)).toBeGreaterThan(3 * Math.sqrt(dropped.sum / dropped.count));
+    expect(Math.sqrt(dropped.sum / dropped.count)).toBeLessThan(2e-3);
+    // Per face: the same points, each read from its own face's taps, and the still image steady.
+    expect(faces.count).toBe(kept.count);
+    expect(Math.sqrt(faces.sum / faces.count)).toBeLessThan(2e-3);
+  });
 });
