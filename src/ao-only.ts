@@ -11,7 +11,8 @@
  * G-buffer does) passes them instead, so a moving object's history follows it rather than being
  * left to the neighbourhood clamp.
  */
-import { mat4 } from 'gl-matrix';
+import type { mat4 } from 'gl-matrix';
+import { mat4Create, mat4Determinant } from './math.js';
 import { createFullscreenTriangle } from './gl/fullscreen.js';
 import { checkInputTexture } from './gl/input-texture.js';
 import { buildOwned, checkFrameSize, createLifecycle } from './gl/lifecycle.js';
@@ -113,7 +114,7 @@ const copyPatch = (patch: Partial<Params>): Partial<Params> => Object.fromEntrie
  */
 export function projectionProblem(m: ArrayLike<number>): string | undefined {
   for (let i = 0; i < 16; i++) if (typeof m[i] !== 'number' || !Number.isFinite(m[i])) return `entry ${i} is ${String(m[i])}, not a finite number`;
-  const det = mat4.determinant(m as unknown as mat4);
+  const det = mat4Determinant(m as unknown as mat4);
   if (!Number.isFinite(det) || det === 0) return 'it is singular (determinant 0): no view position can be recovered from it (a canvas of height 0 gives such a matrix)';
   return undefined;
 }
@@ -156,8 +157,8 @@ export function createAOOnly(gl: WebGL2RenderingContext, options: AOOnlyOptions)
   });
   const { targets, prepareFramebuffer, scratch, prepare, aoFrame } = parts;
   const life = createLifecycle(gl, 'AOOnly', targets.textures.depth);
-  const projection = mat4.create();
-  const view = mat4.create();
+  const projection = mat4Create();
+  const view = mat4Create();
   const camera = { view, projection, near: 0, far: 0 };
   const defaults = defaultParams();
   let lastPatch: Partial<Params> | undefined;

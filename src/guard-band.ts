@@ -8,12 +8,12 @@
  * size stays the same, and every pass that reconstructs positions from the G-buffer does so with
  * the widened projection and its own texture coordinates.
  */
-import { mat4 } from 'gl-matrix';
+import { mat4Create, mat4Multiply } from './math.js';
 import type { Rect } from './gl/targets.js';
 import { NOISE_SIZE } from './sampling/noise.js';
 import type { Camera } from './scene/camera.js';
 
-const scale = mat4.create();
+const scale = mat4Create();
 
 /**
  * The band for a viewport `height` pixels high and a `guardBand` fraction of it: whole noise
@@ -46,6 +46,8 @@ export function guardBandCamera(out: Camera, camera: Camera, guard: number, widt
   // Clip x and y shrink (rows 0 and 1 of the column-major matrix), so the wider view fits the target.
   const sx = width / (width + 2 * guard);
   const sy = height / (height + 2 * guard);
-  mat4.multiply(out.projection, mat4.set(scale, sx, 0, 0, 0, 0, sy, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1), camera.projection);
+  scale[0] = sx;
+  scale[5] = sy;
+  mat4Multiply(out.projection, scale, camera.projection);
   return out;
 }

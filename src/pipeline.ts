@@ -18,7 +18,7 @@
  * of them in dispose(). It never touches the canvas beyond drawing into it, and never listens to
  * its events: after a context loss, the app creates a new pipeline.
  */
-import { mat4 } from 'gl-matrix';
+import { mat4Create } from './math.js';
 import { createFullscreenTriangle } from './gl/fullscreen.js';
 import type { GpuTimer } from './gl/timer.js';
 import { buildOwned, checkFrameSize, createLifecycle } from './gl/lifecycle.js';
@@ -122,7 +122,7 @@ export function createPipeline(gl: WebGL2RenderingContext, width: number, height
   const canvas: Output = { framebuffer: null, width, height };
   let guard = 0;
   /** The widened camera and the viewport's place in the targets, kept between frames and written in place. */
-  const bandCamera: Camera = { view: mat4.create(), projection: mat4.create(), near: 0, far: 0 };
+  const bandCamera: Camera = { view: mat4Create(), projection: mat4Create(), near: 0, far: 0 };
   const region: Rect = { x: 0, y: 0, width, height };
   const halfRegion: Rect = { x: 0, y: 0, width, height };
   /** Which target the last frame shaded with (undefined: none, AO off). */

@@ -15,7 +15,8 @@
  *   render(inputs, frame)  -> the accumulated obscurance
  *   end(camera, objects)   -> remembers the camera and the objects' matrices
  */
-import { mat4 } from 'gl-matrix';
+import type { mat4 } from 'gl-matrix';
+import { mat4Clone, mat4Copy, mat4Create } from './math.js';
 import type { FullscreenTriangle } from './gl/fullscreen.js';
 import type { Rect, Targets, TargetSpec } from './gl/targets.js';
 import { paramNames, schema, type ParamName, type Params } from './params.js';
@@ -61,8 +62,8 @@ export interface TemporalStage {
 }
 
 function copyCamera(to: Camera, from: Camera): void {
-  mat4.copy(to.view, from.view);
-  mat4.copy(to.projection, from.projection);
+  mat4Copy(to.view, from.view);
+  mat4Copy(to.projection, from.projection);
   to.near = from.near;
   to.far = from.far;
 }
@@ -72,7 +73,7 @@ export function createTemporalStage(gl: WebGL2RenderingContext, triangle: Fullsc
   const t = targets.textures as Record<HistoryTarget, WebGLTexture>;
   const framebuffer = { history0: targets.framebuffer(['history0']), history1: targets.framebuffer(['history1']) };
   const pass = createTemporalPass(gl, triangle);
-  const previous: Camera = { view: mat4.create(), projection: mat4.create(), near: 0, far: 0 };
+  const previous: Camera = { view: mat4Create(), projection: mat4Create(), near: 0, far: 0 };
   /** The objects' model matrices as the last frame drew them. */
   const models = new WeakMap<GpuScene, mat4>();
   let frames = 0;
@@ -116,8 +117,8 @@ export function createTemporalStage(gl: WebGL2RenderingContext, triangle: Fullsc
       copyCamera(previous, camera);
       for (const object of objects) {
         const model = models.get(object);
-        if (model) mat4.copy(model, object.model);
-        else models.set(object, mat4.clone(object.model));
+        if (model) mat4Copy(model, object.model);
+        else models.set(object, mat4Clone(object.model));
       }
       frames++;
       valid = true;

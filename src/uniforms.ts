@@ -3,7 +3,8 @@
  * and the viewport into exactly what each shader reads (XeGTAO's settings -> constants step).
  * Each writes into a record or vector the caller keeps, and they are unit-tested in Node.
  */
-import { mat3, vec3, type mat4 } from 'gl-matrix';
+import type { vec3, mat4 } from 'gl-matrix';
+import { mat3Create, mat3FromMat4, vec3Normalize, vec3TransformMat3 } from './math.js';
 import { DEBUG_VIEWS, type DebugView, type Params } from './params.js';
 import { gaussianWeights, pairedTaps } from './sampling/gaussian.js';
 import type { Camera } from './scene/camera.js';
@@ -116,7 +117,7 @@ export function bilateral2dUniforms(params: Params): { uWeights: Float32Array; u
 export function lightDirectionWorld(azimuthDeg: number, elevationDeg: number): vec3 {
   const az = (azimuthDeg * Math.PI) / 180;
   const el = (elevationDeg * Math.PI) / 180;
-  return vec3.fromValues(Math.cos(el) * Math.sin(az), Math.sin(el), Math.cos(el) * Math.cos(az));
+  return new Float32Array([Math.cos(el) * Math.sin(az), Math.sin(el), Math.cos(el) * Math.cos(az)]) as vec3;
 }
 
 export interface ShadingUniforms {
@@ -143,14 +144,14 @@ export function debugViewIndex(view: DebugView): number {
  * allocates none per frame.
  */
 export function shadingUniforms(params: Params, camera: Camera, projection?: { uToTexture: Float32Array; uToView: Float32Array }): ShadingUniforms {
-  const toView = mat3.fromMat4(mat3.create(), camera.view);
-  const direction = vec3.transformMat3(vec3.create(), lightDirectionWorld(params.lightAzimuth, params.lightElevation), toView);
+  const toView = mat3FromMat4(mat3Create(), camera.view);
+  const direction = vec3TransformMat3(new Float32Array(3) as vec3, lightDirectionWorld(params.lightAzimuth, params.lightElevation), toView);
   return {
     ...projectionConstants(camera.projection, projection),
     uAOEnabled: params.aoEnabled ? 1 : 0,
     uAmbient: params.ambient,
     uLightColor: params.lightColor,
-    uLightDirection: vec3.normalize(direction, direction),
+    uLightDirection: vec3Normalize(direction, direction),
     uBackground: BACKGROUND,
     uFar: camera.far,
   };

@@ -5,7 +5,8 @@
  * screen one frame ago, through last frame's camera and each object's last model matrix.
  */
 import { DisposedError } from '../gl/lifecycle.js';
-import { mat3, mat4 } from 'gl-matrix';
+import type { mat4 } from 'gl-matrix';
+import { mat3Create, mat3NormalFromMat4, mat4Create, mat4ExactEquals, mat4Invert, mat4Multiply } from '../math.js';
 import { createProgramSlot } from '../gl/program.js';
 import { createResources } from '../gl/resources.js';
 import type { Camera } from '../scene/camera.js';
@@ -49,14 +50,14 @@ export function createGBufferPass(gl: WebGL2RenderingContext): Pass<GBufferInput
   // One slot per variant: a frame with one moving object among static ones switches between two
   // programs per draw, and a single slot would rebuild at each switch.
   const slots = { plain: createProgramSlot(gl, resources, source), moved: createProgramSlot(gl, resources, source), stayed: createProgramSlot(gl, resources, source) };
-  const modelView = mat4.create();
-  const previousModelView = mat4.create();
-  const previousClip = mat4.create();
-  const inverseView = mat4.create();
-  const viewToPreviousClip = mat4.create();
+  const modelView = mat4Create();
+  const previousModelView = mat4Create();
+  const previousClip = mat4Create();
+  const inverseView = mat4Create();
+  const viewToPreviousClip = mat4Create();
   const inverseSize = new Float32Array(2);
   const previousDepthRow = new Float32Array(2);
-  const normalMatrix = mat3.create();
+  const normalMatrix = mat3Create();
   return {
     render({ scene, output, motion }, { camera }) {
       bindOutput(gl, output);
@@ -65,9 +66,9 @@ export function createGBufferPass(gl: WebGL2RenderingContext): Pass<GBufferInput
         inverseSize[1] = 1 / output.height;
         previousDepthRow[0] = motion.camera.projection[10]!;
         previousDepthRow[1] = motion.camera.projection[14]!;
-        mat4.invert(inverseView, camera.view);
-        mat4.multiply(viewToPreviousClip, motion.camera.view, inverseView);
-        mat4.multiply(viewToPreviousClip, motion.camera.projection, viewToPreviousClip);
+        mat4Invert(inverseView, camera.view);
+        mat4Multiply(viewToPreviousClip, motion.camera.view, inverseView);
+        mat4Multiply(viewToPreviousClip, motion.camera.projection, viewToPreviousClip);
       }
       gl.clearBufferfv(gl.COLOR, 0, CLEAR_DEPTH);
       gl.clearBufferfv(gl.COLOR, 1, CLEAR_ZERO);
@@ -80,14 +81,14 @@ export function createGBufferPass(gl: WebGL2RenderingContext): Pass<GBufferInput
       gl.disable(gl.CULL_FACE);
       for (const object of objectsOf(scene)) {
         if (object.disposed) throw new DisposedError('GpuScene', 'render (drawn by the pipeline)');
-        mat4.multiply(modelView, camera.view, object.model);
-        mat3.normalFromMat4(normalMatrix, modelView);
+        mat4Multiply(modelView, camera.view, object.model);
+        mat3NormalFromMat4(normalMatrix, modelView);
         const previous = motion?.previousModel(object);
-        const moved = previous !== undefined && !mat4.exactEquals(previous, object.model);
+        const moved = previous !== undefined && !mat4ExactEquals(previous, object.model);
         if (moved) {
           // Folded on the CPU once per object: the vertex stage adds one matrix, the fragment stage one varying.
-          mat4.multiply(previousModelView, motion!.camera.view, previous);
-          mat4.multiply(previousClip, motion!.camera.projection, previousModelView);
+          mat4Multiply(previousModelView, motion!.camera.view, previous);
+          mat4Multiply(previousClip, motion!.camera.projection, previousModelView);
         }
         const program = !motion ? slots.plain.get(PLAIN) : moved ? slots.moved.get(MOVED) : slots.stayed.get(STAYED);
         const motionUniforms = !motion ? undefined : moved ? { uPreviousModelViewProjection: previousClip, uInverseSize: inverseSize, uPreviousDepthRow: previousDepthRow } : { uViewToPreviousClip: viewToPreviousClip, uInverseSize: inverseSize, uPreviousDepthRow: previousDepthRow };

@@ -1,5 +1,5 @@
 /** Temporal accumulation pass: reprojected, rejected, clamped and blended history (shaders/temporal.frag.glsl). */
-import { mat3, mat4 } from 'gl-matrix';
+import { mat3Create, mat3FromMat4, mat3Transpose, mat4Create, mat4Invert, mat4Multiply } from '../math.js';
 import type { FullscreenTriangle } from '../gl/fullscreen.js';
 import type { Camera } from '../scene/camera.js';
 import { projectionConstants, createProjectionConstants } from '../uniforms.js';
@@ -26,9 +26,9 @@ export interface TemporalPassInputs {
 /** Creates the temporal pass. */
 export function createTemporalPass(gl: WebGL2RenderingContext, triangle: FullscreenTriangle): Pass<TemporalPassInputs> {
   const projection = createProjectionConstants();
-  const viewToWorld = mat3.create();
-  const inverseView = mat4.create();
-  const reproject = mat4.create();
+  const viewToWorld = mat3Create();
+  const inverseView = mat4Create();
+  const reproject = mat4Create();
   const previousViewZ = new Float32Array(4);
   return createFullscreenPass<TemporalPassInputs>(gl, triangle, {
     name: 'temporal',
@@ -36,16 +36,16 @@ export function createTemporalPass(gl: WebGL2RenderingContext, triangle: Fullscr
     defines: ({ motion }) => ({ HAS_MOTION: motion !== undefined }),
     uniforms: ({ ao, raw, depth, normal, motion, history, previous }, { params, camera }) => {
       // The view is rigid, so its inverse rotation is its transpose.
-      mat3.fromMat4(viewToWorld, camera.view);
-      mat3.transpose(viewToWorld, viewToWorld);
+      mat3FromMat4(viewToWorld, camera.view);
+      mat3Transpose(viewToWorld, viewToWorld);
       const common = { uDepth: depth, uNormal: normal, uAO: ao, uAORaw: raw, uHistory: history ?? ao, uViewToWorld: viewToWorld, uBlend: params.temporalBlend, uHasHistory: history ? 1 : 0 };
       projectionConstants(camera.projection, projection);
       if (motion) return { ...common, ...projection, uMotion: motion };
       // This frame's view space -> world -> last frame's view and clip spaces.
-      mat4.invert(inverseView, camera.view);
-      mat4.multiply(reproject, previous.view, inverseView);
+      mat4Invert(inverseView, camera.view);
+      mat4Multiply(reproject, previous.view, inverseView);
       for (let c = 0; c < 4; c++) previousViewZ[c] = reproject[c * 4 + 2]!;
-      mat4.multiply(reproject, previous.projection, reproject);
+      mat4Multiply(reproject, previous.projection, reproject);
       return { ...common, ...projection, uReproject: reproject, uPreviousViewZ: previousViewZ };
     },
   });
