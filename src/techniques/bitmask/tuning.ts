@@ -1,4 +1,5 @@
 /** The bitmask's auto-tune axes (R, slices, its thickness, the filter's normal weight), and its sweeps in the study. */
+import { sliceLayoutStudies } from '../slice/tuning.js';
 import type { TechniqueTuning } from '../tuning.js';
 
 export const BITMASK_TUNING: TechniqueTuning = {
@@ -16,5 +17,7 @@ export const BITMASK_TUNING: TechniqueTuning = {
     ...[8, 16, 32].map((samples) => ({ study: 'bitmask samples', label: `bitmask N=${samples}`, patch: { technique: 'bitmask', samples } as const })),
     // The depth MIP chain for the far steps, at the default N and at twice it.
     ...[16, 32].map((samples) => ({ study: 'depth MIP chain', label: `bitmask N=${samples}, depth MIP chain`, patch: { technique: 'bitmask', samples, depthMips: true } as const })),
+    // Its N reads as few long marches or many short ones.
+    ...sliceLayoutStudies('bitmask', quick),
   ],
 };

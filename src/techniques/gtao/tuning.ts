@@ -1,4 +1,5 @@
 /** GTAO's auto-tune axes (R, slices, its thin-occluder fraction and power, the filter's normal weight), and its sweeps in the study. */
+import { sliceLayoutStudies } from '../slice/tuning.js';
 import type { TechniqueTuning } from '../tuning.js';
 
 export const GTAO_TUNING: TechniqueTuning = {
@@ -18,5 +19,7 @@ export const GTAO_TUNING: TechniqueTuning = {
     ...(quick ? [2] : [1, 2]).flatMap((range) => (quick ? [1, 2] : [1, 1.25, 1.5, 2]).map((gtaoPower) => ({ study: 'gtao power', label: `gtao, R = ${range}, power ${gtaoPower}`, patch: { technique: 'gtao', samples: 16, range, gtaoPower } as const }))),
     // The depth MIP chain for the far steps, at the default N and at twice it.
     ...[16, 32].map((samples) => ({ study: 'depth MIP chain', label: `gtao N=${samples}, depth MIP chain`, patch: { technique: 'gtao', samples, depthMips: true } as const })),
+    // Its N reads as few long marches or many short ones.
+    ...sliceLayoutStudies('gtao', quick),
   ],
 };
