@@ -13,8 +13,10 @@
  *
  *   npm run study:peers -- --out DIR     writes DIR/peers.json and DIR/images/*-peer-*.png
  *   npm run study:peers -- --quick       the room only, 64 x 64, a two-point grid per peer
+ *   npm run study:peers -- --ours --merge docs/data/peers.json --out DIR
+ *                                        alchemy-ao's entries alone, re-scored, beside that run's peers
  */
-import { mkdirSync, writeFileSync } from 'node:fs';
+import { mkdirSync, readFileSync, writeFileSync } from 'node:fs';
 import { join, resolve } from 'node:path';
 import { PNG } from 'pngjs';
 import { schema } from '../src/params.js';
@@ -128,6 +130,7 @@ export const OURS: { name: string; settings: Settings }[] = [
   { name: 'alchemy-ao (N = 8)', settings: { ...OUR_DEFAULTS, samples: 8 } },
   { name: 'alchemy-ao (tuned: gtao)', settings: { ...OUR_DEFAULTS, ...TUNED_PRESETS['tuned: gtao'] } },
   { name: 'alchemy-ao (Alchemy at the defaults)', settings: { ...OUR_DEFAULTS, technique: 'alchemy' } },
+  { name: 'alchemy-ao (bitmask at the defaults)', settings: { ...OUR_DEFAULTS, technique: 'bitmask' } },
 ];
 
 export interface PeerResult {
@@ -177,7 +180,11 @@ async function main() {
   const outDir = resolve(option('out') ?? join(repoRoot, 'study/out'));
   const options: ViewOptions = { outDir, size: quick ? { width: 64, height: 64 } : { width: 320, height: 240 }, rays: quick ? 64 : 256, quick };
   const only = option('peers');
-  const specs = only ? PEER_SPECS.filter((p) => only.split(',').some((n) => p.name.includes(n))) : PEER_SPECS;
+  // --ours: no peer is run; with --merge, an earlier run's peers stand beside the new scores.
+  const oursOnly = flag('ours');
+  const merge = option('merge');
+  if (merge && !oursOnly) throw new Error('--merge keeps an earlier run\'s peers: give it with --ours');
+  const specs = oursOnly ? [] : only ? PEER_SPECS.filter((p) => only.split(',').some((n) => p.name.includes(n))) : PEER_SPECS;
   const scenes = studyScenes(quick);
   mkdirSync(join(outDir, 'images'), { recursive: true });
   const shared = sharedModelsDir();
@@ -298,7 +305,13 @@ async function main() {
     peers: results,
     ours,
   };
-  writeFileSync(join(outDir, 'peers.json'), `${JSON.stringify(report, null, 1)}\n`);
+  if (merge) {
+    // The earlier run's peers, meta and date; this run's alchemy-ao entries, dated on their own.
+    const earlier = JSON.parse(readFileSync(resolve(merge), 'utf8')) as typeof report;
+    if (earlier.quick !== quick) throw new Error(`--merge ${merge}: a ${earlier.quick ? 'quick' : 'full'} run's peers cannot stand beside a ${quick ? 'quick' : 'full'} run's scores`);
+    const merged = { ...earlier, ours, oursRun: { date: report.date, seconds: report.seconds, renderer: report.renderer, browser: report.browser } };
+    writeFileSync(join(outDir, 'peers.json'), `${JSON.stringify(merged, null, 1)}\n`);
+  } else writeFileSync(join(outDir, 'peers.json'), `${JSON.stringify(report, null, 1)}\n`);
   for (const r of results) {
     const held = mean(r.heldOut.map((h) => h.rmseTuned));
     console.log(`${r.name}: chosen ${JSON.stringify(r.chosen)}${r.onGridEdge.length ? ` (grid edge: ${r.onGridEdge.join(', ')})` : ''}; training worst class ${worst(r.defaultTrainingByClass).toFixed(4)} -> ${worst(r.trainingByClass).toFixed(4)}; held out ${mean(r.heldOut.map((h) => h.rmseDefault)).toFixed(4)} -> ${held.toFixed(4)}`);
