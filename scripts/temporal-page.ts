@@ -214,8 +214,14 @@ ${stillTable}
 Against the thesis' reference the filter's blur is most of the error of a filtered frame (the
 reference is unfiltered), so one frame at N = 64 gains little on N = 16 for Alchemy; for GTAO the
 longer march of N = 64 (16 steps a side against 4) finds occluders that no number of
-4-step frames finds, since a horizon is a maximum, not a mean. Against the ray-traced truth,
-accumulation changes little: its gain is steadiness, not bias.
+4-step frames finds, since a horizon is a maximum, not a mean. The visibility bitmask fares the
+same: a slice's occluded sectors are the union of what its samples mark, and a union, like a
+maximum, is not a mean over the steps: an occluder a 4-step march lands on in one frame out of
+four is marked a quarter of the time, where a 16-step march marks it always, so turning the
+steps from frame to frame converges to the 4-step march's expectation, not to the 16-step
+answer (the study's slice layout sweep shows the same on one frame: eight slices of 4 steps
+score as two of 4, two of 16 far better). Against the ray-traced truth, accumulation changes
+little: its gain is steadiness, not bias.
 
 ## Moving object
 
