@@ -6,9 +6,10 @@
  * bilinear taps, and the change is counted only where all four taps saw the same surface (view z
  * within 1% plus twice the local depth step, world normals within 18 degrees): points visible in
  * both. The normal test also drops the points next to a crease or an edge, where a tap can land
- * on the other face: the places an accumulated history is hardest to keep. With `creases: 'depth'` or `'faces'`
- * the taps are matched by depth alone, as an app's reprojection through depth would, and those
- * points count too (ChangeOptions). Pure arithmetic over read-back arrays, so Node and a page run the same code.
+ * on the other face: the places an accumulated history is hardest to keep. With `creases:
+ * 'depth'` or `'faces'` (ChangeOptions) the taps are matched by depth alone, as an app's
+ * reprojection through depth would, and those points count too. Pure arithmetic over read-back
+ * arrays, so Node and a page run the same code.
  */
 import { mat4 } from 'gl-matrix';
 import { viewPosition } from '../src/techniques/projection.js';

@@ -122,6 +122,17 @@ function trailLine(data: TemporalData): string {
   return `On the trail, with accumulation the error is ${ratio(on.trailRmse / off.trailRmse)} that without, ${trail}; over the whole frame it is ${ratio(on.rmse / off.rmse)}.`;
 }
 
+/** What the creases-kept columns say: how much of the flicker beside creases accumulation removes, read both ways. */
+function creasesLine(data: TemporalData): string {
+  const of = (label: string, creases: 'depth' | 'faces') => meanFlicker(data, label, undefined, creases) / meanFlicker(data, 'defaults', undefined, creases);
+  const depth = of('temporal', 'depth');
+  const faces = of('temporal', 'faces');
+  if (!Number.isFinite(depth) || !Number.isFinite(faces)) return '';
+  const half = of('half resolution, temporal', 'depth');
+  const halfLine = Number.isFinite(half) ? ` At half resolution, whose depth-aware upsample softens the jump, accumulation leaves ${ratio(half)} by depth alone.` : '';
+  return `\nWith the points beside creases kept, accumulation leaves ${ratio(depth)} of the defaults' flicker read by depth alone and ${ratio(faces)} read per face: most of what the depth-alone reading charges there is the still jump between the faces' obscurance, blended by the sub-pixel shift, which accumulation does not change.${halfLine}\n`;
+}
+
 /** docs/temporal.md. */
 export function temporalPage(data: TemporalData, runLine: string, bench?: BenchFrame): string {
   const labels = data.configs.map((c) => c.label);
@@ -206,7 +217,7 @@ ${targetTable}
 ## Flicker (RMS change between consecutive frames; lower is steadier)
 
 ${flickerTable}
-
+${creasesLine(data)}
 ## Still camera: convergence
 
 ${stillTable}

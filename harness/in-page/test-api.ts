@@ -300,7 +300,7 @@ function temporalApi(app: App) {
             }
             previous = current;
           }
-          return { rms: count ? Math.sqrt(sum / count) : 0, points: count, coverage: pixels ? count / pixels : 0, rmsCreases: creaseCount ? Math.sqrt(creaseSum / creaseCount) : 0, rmsFaces: faceCount ? Math.sqrt(faceSum / faceCount) : 0, coverageCreases: pixels ? creaseCount / pixels : 0 };
+          return { rms: count ? Math.sqrt(sum / count) : 0, points: count, coverage: pixels ? count / pixels : 0, rmsCreases: creaseCount ? Math.sqrt(creaseSum / creaseCount) : 0, rmsFaces: faceCount ? Math.sqrt(faceSum / faceCount) : 0 };
         });
       } finally {
         app.orbit = start;
