@@ -15,9 +15,9 @@
 // back along its view ray by the thickness t (uThickness, scene units): the angles, from n_p, of
 // Q and of Q + t ray_Q, each from its elevation E above P's tangent plane within the slice,
 // sin E = (v . n) / (|v| |n_p|) as in GTAO (so a neighbour on P's own plane marks nothing).
-// Light passes behind an object thinner than t, and each sample adds its own sectors: occlusion
-// is a union of what the samples saw, not a maximum, so samples jittered across frames
-// accumulate towards what dense steps would find.
+// Light passes behind an object thinner than t. Occlusion is the union of what the samples mark:
+// like GTAO's maximum, not a mean over the steps, so a frame's short march misses what a long one
+// finds however its steps turn from frame to frame (docs/temporal.md measures it).
 //
 // Each sector k, theta in [theta_k, theta_k+1] with theta_k = gamma - pi/2 + k pi / SECTORS,
 // weighs its exact cosine-weighted share of the slice, w_k = A(theta_k+1) - A(theta_k), where
@@ -30,10 +30,16 @@
 // A sample's interval [x0, x1] (in sectors) marks sectors floor(x0 + o) to floor(x1 + o) - 1, o
 // the pixel's third stratum (jittered per frame): rounding both ends at a random offset marks, on
 // average, exactly the interval's length, where rounding outwards would always err towards
-// occlusion. Bounded like the truth (its rays stop at r): a sample at distance d is weighted by
-// the range weight g(d) on both elevations (XeGTAO's falloff, as GTAO), so a far sample's
-// interval shrinks onto the tangent plane and marks nothing at g = 0. Steps, slices and strata
-// are GTAO's (gtao.frag.glsl).
+// occlusion. Bounded as the truth is (its rays stop at r): the slab is cut to the ball
+// |X - P| <= rho, rho = R r (uBall; R the range setting, 1 the truth's own bound), and marks the
+// angles of the part inside, nothing where none is. Along the view ray X = Q + s ray that is
+//
+//   s^2 + 2 s (ray . v) + |v|^2 - rho^2 <= 0,  v = Q - P,  s in [0, t],
+//
+// so a slab that passes P at more than rho marks nothing, and one that enters the ball behind
+// its front face (a pole in front of the wall P lies on) marks only what lies within rho. GTAO
+// cannot cut a horizon so and fades it (XeGTAO's falloff); the slab is the thing the ray hits.
+// Steps, slices and strata are GTAO's (gtao.frag.glsl).
 //
 // In:  uDepth, uNormal (G-buffer). Out: r = visibility, 1 = unoccluded, g = view z (as
 // alchemy.frag.glsl). Background = (1, 0).
@@ -45,7 +51,7 @@ precision highp int;
 #include <slice>
 
 uniform float uRadius;       // r, scene units
-uniform vec2 uRangeFade;     // (a, b) of the range weight g(d) = clamp(a - b d, 0, 1)
+uniform float uBall;         // rho = R r, scene units: occluders count within it of P (0: no bound)
 uniform float uThickness;    // t, scene units: how far behind its front face a sample occludes
 uniform vec2 uJitter;        // the frame's shift of the strata (0 for a still image)
 
@@ -61,10 +67,10 @@ uint bitmask_range(int first, int last) {
 }
 
 // The elevation angle E of view-space point X above P's tangent plane, within the slice of
-// |n_p| = npLength, weighted by the range weight g (sin E scaled by g), in [0, pi/2].
-float bitmask_elevation(vec3 X, vec3 P, vec3 n, float g, float invLength) {
+// |n_p| = 1 / invLength, in [0, pi/2].
+float bitmask_elevation(vec3 X, vec3 P, vec3 n, float invLength) {
   vec3 v = X - P;
-  float sinE = g * max(0.0, dot(v, n)) / max(length(v), 1e-12);
+  float sinE = max(0.0, dot(v, n)) / max(length(v), 1e-12);
   return asin(min(sinE * invLength, 1.0));
 }
 
@@ -75,11 +81,23 @@ uint bitmask_sample(vec2 st, float pixels, vec2 size, vec3 P, vec3 n, float invL
   float zq = slice_sample(st, pixels, size, q);
   if (!projection_onScreen(st) || depth_isBackground(zq)) return 0u;
   vec3 Q = projection_viewPosition(q, zq);
-  float g = clamp(uRangeFade.x - uRangeFade.y * length(Q - P), 0.0, 1.0);
   // Back along the view ray: away from the eye at the origin, or along -z for an orthographic camera.
   vec3 ray = uToTexture[1].z != 0.0 ? normalize(Q) : vec3(0.0, 0.0, -1.0);
-  float front = bitmask_elevation(Q, P, n, g, invLength);
-  float back = bitmask_elevation(Q + uThickness * ray, P, n, g, invLength);
+  // The slab [0, t] along it, cut to the ball of radius uBall about P.
+  float s0 = 0.0;
+  float s1 = uThickness;
+  if (uBall > 0.0) {
+    vec3 v = Q - P;
+    float along = dot(ray, v);
+    float disc = along * along - (dot(v, v) - uBall * uBall);
+    if (disc <= 0.0) return 0u;
+    float root = sqrt(disc);
+    s0 = max(s0, -along - root);
+    s1 = min(s1, -along + root);
+    if (s0 >= s1) return 0u;
+  }
+  float front = bitmask_elevation(Q + s0 * ray, P, n, invLength);
+  float back = bitmask_elevation(Q + s1 * ray, P, n, invLength);
   // Elevation E on side +1 is alpha = pi/2 - E; on side -1, alpha = E - pi/2. In sectors from alpha = -pi/2:
   float scale = float(SECTORS) / PI;
   float a = side > 0.0 ? (PI - min(front, back)) * scale : max(front, back) * scale;

@@ -127,7 +127,8 @@ export const schema = {
     // metres in front of it, and without a range it darkens a halo around itself. 1 fades such
     // occluders out between 3 r / 4 and r, the truth's own bound; the study finds 2 closer to the
     // truth for GTAO (its march finds fewer occluders than the truth's rays, and a wider range
-    // makes up part of it) and no worse for Alchemy.
+    // makes up part of it) and no worse for Alchemy. The bitmask cuts its slabs at R r instead of
+    // fading them (shaders/bitmask.frag.glsl), and at N = 16 is closer to the truth at R = 2 too.
   },
   // Each estimator's own settings and its family's (src/techniques/<name>/settings.ts).
   ...ESTIMATOR_SETTINGS,

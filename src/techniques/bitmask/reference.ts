@@ -4,11 +4,11 @@
  *   A = (1 / S) sum_slices |n_p| sum over unmarked sectors k of (A(theta_k+1) - A(theta_k)),  A(theta) = sign(theta) a(theta),
  *   theta_k = gamma - pi/2 + k pi / 32
  *
- * where a sample marks the sectors between its front face's angle and that of its front face
- * pushed back by t r along its view ray.
+ * where a sample marks the sectors between the angles of the ends of its slab (its front face
+ * pushed back by up to t r along its view ray) cut to the ball of R r about P.
  */
 import type { Vec3 } from '../projection.js';
-import { dot, normalize, rangeWeight, sub, type PixelContext, type TechniqueReference } from '../reference.js';
+import { dot, normalize, sub, type PixelContext, type TechniqueReference } from '../reference.js';
 import { arc, slicesOf, withoutChain } from '../slice/reference.js';
 
 /** Sectors per slice of the visibility bitmask (shaders/bitmask.frag.glsl). */
@@ -28,23 +28,37 @@ function evaluate(pixel: PixelContext): number | 'ambiguous' {
   for (let i = 0; i < p.slices; i++) {
     const s = slice(i);
     const marked = new Array<boolean>(SECTORS).fill(false);
-    // Elevation above P's tangent plane within the slice, the range weight applied to sin E.
-    const elevation = (X: Vec3, weight: number) => {
+    // Elevation above P's tangent plane within the slice.
+    const elevation = (X: Vec3) => {
       const v = sub(X, P);
-      return Math.asin(Math.min((weight * Math.max(0, dot(v, n))) / Math.max(Math.hypot(...v), 1e-12) / s.npLength, 1));
+      return Math.asin(Math.min(Math.max(0, dot(v, n)) / Math.max(Math.hypot(...v), 1e-12) / s.npLength, 1));
     };
     for (const pixels of distances) {
       for (const side of [-1, 1]) {
         const Q = sample(s, pixels, side);
         if (Q === 'ambiguous') return 'ambiguous';
         if (!Q) continue;
-        const weight = rangeWeight(p, Math.hypot(...sub(Q, P)));
         const ray = ortho ? ([0, 0, -1] as Vec3) : normalize(Q);
-        const front = elevation(Q, weight);
-        const back = elevation([Q[0] + thickness * ray[0], Q[1] + thickness * ray[1], Q[2] + thickness * ray[2]], weight);
+        // The slab Q + s ray, s in [0, t r], cut to the ball |X - P| <= R r (no cut at R = 0).
+        let [s0, s1] = [0, thickness];
+        if (p.range > 0) {
+          const v = sub(Q, P);
+          const along = dot(ray, v);
+          const ball = p.range * p.radius;
+          const disc = along * along - (dot(v, v) - ball * ball);
+          // A slab that grazes the ball's surface is cut either way in single precision.
+          if (Math.abs(disc) < 1e-4 * ball * ball) return 'ambiguous';
+          if (disc <= 0) continue;
+          s0 = Math.max(s0, -along - Math.sqrt(disc));
+          s1 = Math.min(s1, -along + Math.sqrt(disc));
+          if (s0 >= s1) continue;
+        }
+        const at = (s: number): Vec3 => [Q[0] + s * ray[0], Q[1] + s * ray[1], Q[2] + s * ray[2]];
+        const front = elevation(at(s0));
+        const back = elevation(at(s1));
         // In sectors from alpha = -pi/2: side +1 at alpha = pi/2 - E, side -1 at E - pi/2.
-        const at = (E: number) => ((side > 0 ? Math.PI - E : E) * SECTORS) / Math.PI;
-        const ends = [at(front), at(back)].sort((a, b) => a - b).map((e) => e + strata.uThird);
+        const sector = (E: number) => ((side > 0 ? Math.PI - E : E) * SECTORS) / Math.PI;
+        const ends = [sector(front), sector(back)].sort((a, b) => a - b).map((e) => e + strata.uThird);
         // An end within a hair of a sector boundary rounds either way in single precision.
         if (ends.some((e) => Math.abs(e - Math.round(e)) < 1e-3) && ends[1]! - ends[0]! > 1e-6) return 'ambiguous';
         for (let k = Math.floor(ends[0]!); k < Math.min(SECTORS, Math.floor(ends[1]!)); k++) marked[k] = true;
@@ -61,5 +75,5 @@ function evaluate(pixel: PixelContext): number | 'ambiguous' {
 
 export const BITMASK_REFERENCE: TechniqueReference = {
   evaluate,
-  mutations: (p) => [...withoutChain(p), ['the thickness halved', { thickness: p.thickness / 2 }], ['the thickness with its sign flipped (pushed towards the eye)', { thickness: -p.thickness }], ['one slice more', { slices: p.slices + 1 }], ['the radius halved', { radius: p.radius / 2 }]],
+  mutations: (p) => [...withoutChain(p), ['the thickness halved', { thickness: p.thickness / 2 }], ['the thickness with its sign flipped (pushed towards the eye)', { thickness: -p.thickness }], ['one slice more', { slices: p.slices + 1 }], ['the radius halved', { radius: p.radius / 2 }], ...(p.range > 0 ? [['the ball at half its radius', { range: p.range / 2 }] as [string, Partial<typeof p>]] : [])],
 };
