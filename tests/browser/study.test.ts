@@ -141,7 +141,7 @@ describe('npm run study:peers -- --quick', () => {
           expect(existsSync(join(out, h.image)) && existsSync(join(out, h.truth))).toBe(true);
         }
       }
-      expect(run.ours.map((o) => o.name)).toEqual(['alchemy-ao (defaults: GTAO)', 'alchemy-ao (half resolution)', 'alchemy-ao (N = 8)', 'alchemy-ao (tuned: gtao)', 'alchemy-ao (Alchemy at the defaults)']);
+      expect(run.ours.map((o) => o.name)).toEqual(['alchemy-ao (defaults: GTAO)', 'alchemy-ao (half resolution)', 'alchemy-ao (N = 8)', 'alchemy-ao (tuned: gtao)', 'alchemy-ao (Alchemy at the defaults)', 'alchemy-ao (bitmask at the defaults)']);
       for (const o of run.ours) expect(o.rmse > 0 && o.rmse < 1, o.name).toBe(true);
       expect(existsSync(join(out, run.ours[0]!.image!))).toBe(true);
     } finally {
@@ -157,7 +157,7 @@ describe('npm run study:temporal -- --quick', () => {
       await runQuick('study/temporal.ts', out);
       const run = JSON.parse(readFileSync(join(out, 'temporal.json'), 'utf8')) as {
         configs: { label: string }[];
-        flicker: { path: string; label: string; rms: number; coverage: number }[];
+        flicker: { path: string; label: string; rms: number; coverage: number; rmsCreases: number; rmsFaces: number }[];
         still: { technique: string; label: string; rmseReference: number; rmseTruth: number }[];
         moving: { label: string; rmse: number; trailPixels: number }[];
         cost: { label: string; ms: number; passes: Record<string, number> }[];
@@ -166,13 +166,16 @@ describe('npm run study:temporal -- --quick', () => {
       for (const f of run.flicker) {
         expect(f.rms, `${f.path} ${f.label}`).toBeGreaterThan(0);
         expect(f.coverage, `${f.path} ${f.label}`).toBeGreaterThan(0.2);
+        // The creases-kept readings count more points, the same frames.
+        for (const v of [f.rmsCreases, f.rmsFaces]) expect(v, `${f.path} ${f.label}`).toBeGreaterThan(0);
       }
       // The one property that must hold even on the quick run's tiny frames: accumulation steadies the frame.
       const mean = (label: string) => run.flicker.filter((f) => f.label === label).reduce((a, f) => a + f.rms, 0) / 3;
       expect(mean('temporal')).toBeLessThan(mean('defaults'));
       expect(run.still.map((s) => s.label)).toContain('N = 16, temporal, 8 frames');
       for (const s of run.still) expect(s.rmseTruth > 0 && s.rmseTruth < 1 && s.rmseReference >= 0, JSON.stringify(s)).toBe(true);
-      expect(run.moving.map((m) => m.label)).toEqual(['defaults', 'temporal', 'half resolution', 'half resolution, temporal']);
+      expect(run.moving.map((m) => m.label)).toEqual(['defaults', 'temporal', 'half resolution', 'half resolution, temporal', 'bitmask', 'bitmask, temporal']);
+      expect(new Set(run.still.map((s) => s.technique))).toEqual(new Set(['gtao', 'bitmask', 'alchemy']));
       for (const m of run.moving) expect(m.rmse > 0 && m.rmse < 1 && m.trailPixels > 0, JSON.stringify(m)).toBe(true);
       expect(run.cost.find((c) => c.label === 'temporal')!.passes).toHaveProperty('temporal');
     } finally {
