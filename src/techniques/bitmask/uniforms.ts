@@ -13,7 +13,7 @@ export interface BitmaskUniforms {
   uJitter: [number, number];
 }
 
-/** The bitmask pass's uniforms (its slices and steps are #defines: sliceLayout; `jitter` receives its vector; it reads no fade). */
-export function bitmaskUniforms(params: Params, _fade?: [number, number], frameIndex = 0, jitter?: [number, number]): BitmaskUniforms {
+/** The bitmask pass's uniforms (its slices and steps are #defines: sliceLayout; `jitter` receives its vector). */
+export function bitmaskUniforms(params: Params, frameIndex = 0, jitter?: [number, number]): BitmaskUniforms {
   return { uRadius: params.radius, uBall: params.range * params.radius, uThickness: params.thickness * params.radius, uJitter: temporalJitter(frameIndex, jitter) };
 }

@@ -10,5 +10,7 @@ export type GtaoInputs = AOPassInputs;
 
 /** Creates the GTAO pass (raw visibility from view-space depth and normals). */
 export function createGtaoPass(gl: WebGL2RenderingContext, triangle: FullscreenTriangle): Pass<GtaoInputs> {
-  return createSlicePass(gl, triangle, { name: 'gtao', fragment, uniforms: gtaoUniforms });
+  // Its range fade, written in place each frame.
+  const fade: [number, number] = [0, 0];
+  return createSlicePass(gl, triangle, { name: 'gtao', fragment, uniforms: (params, frameIndex, jitter) => gtaoUniforms(params, fade, frameIndex, jitter) });
 }

@@ -3,7 +3,8 @@
  * the depth MIP chain as #defines (only the layout and the chain are compiled in, so N and the
  * other settings rebuild nothing unless the steps change), and the projection, the G-buffer and
  * the chain as uniforms. gtao/pass.ts and bitmask/pass.ts say which shader and which scalar
- * uniforms, written into a fade and a jitter vector the pass keeps.
+ * uniforms, the strata's jitter written into a vector the pass keeps (a technique that needs
+ * more keeps its own: GTAO's range fade).
  */
 import type { FullscreenTriangle } from '../../gl/fullscreen.js';
 import type { Params } from '../../params.js';
@@ -16,14 +17,13 @@ import { DEPTH_MIP_OFFSET, sliceLayout } from './layout.js';
 export interface SlicePassSpec {
   name: string;
   fragment: string;
-  /** The technique's scalar uniforms for this frame; `fade` and `jitter` receive their vectors. */
-  uniforms(params: Params, fade: [number, number], frameIndex: number, jitter: [number, number]): object;
+  /** The technique's scalar uniforms for this frame; `jitter` receives the strata's shift. */
+  uniforms(params: Params, frameIndex: number, jitter: [number, number]): object;
 }
 
 export function createSlicePass(gl: WebGL2RenderingContext, triangle: FullscreenTriangle, spec: SlicePassSpec): Pass<AOPassInputs> {
   // Written in place each frame: the program keeps its own copy to compare against.
   const projection = createProjectionConstants();
-  const fade: [number, number] = [0, 0];
   const jitter: [number, number] = [0, 0];
   return createFullscreenPass<AOPassInputs>(gl, triangle, {
     name: spec.name,
@@ -33,7 +33,7 @@ export function createSlicePass(gl: WebGL2RenderingContext, triangle: Fullscreen
       return { SLICE_COUNT: slices, STEP_COUNT: steps, NOISE_SIZE, DEPTH_MIPS: params.depthMips, DEPTH_MIP_OFFSET };
     },
     uniforms: ({ depth, normal, depthMips }, { params, camera, frameIndex = 0 }) => ({
-      ...spec.uniforms(params, fade, frameIndex, jitter),
+      ...spec.uniforms(params, frameIndex, jitter),
       ...projectionConstants(camera.projection, projection),
       uDepth: depth,
       uNormal: normal,
