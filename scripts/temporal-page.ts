@@ -53,6 +53,9 @@ function stillMean(data: TemporalData, technique: string, label: string, key: 'r
   return mean(data.still.filter((s) => s.technique === technique && s.label === label).map((s) => s[key]));
 }
 
+/** The accumulating configurations of study/temporal.ts, each beside the same without accumulation. */
+const ACCUMULATED = [['temporal', 'defaults'], ['bitmask, temporal', 'bitmask']] as const;
+
 export interface TemporalTarget {
   name: string;
   value: number;
@@ -63,19 +66,19 @@ export interface TemporalTarget {
 /** The issue's four targets, each as measured. */
 export function temporalTargets(data: TemporalData, bench?: BenchFrame): TemporalTarget[] {
   const out: TemporalTarget[] = [];
-  const flicker = meanFlicker(data, 'temporal') / meanFlicker(data, 'defaults');
-  out.push({ name: 'flicker with accumulation, against the defaults without (mean over scenes and paths)', value: flicker, limit: 0.3, met: flicker <= 0.3 });
+  /** A target as measured: met when the value is at most its limit; left out where the run did not measure it. */
+  const target = (name: string, value: number, limit: number) => void (Number.isFinite(value) && out.push({ name, value, limit, met: value <= limit }));
+  target('flicker with accumulation, against the defaults without (mean over scenes and paths)', meanFlicker(data, 'temporal') / meanFlicker(data, 'defaults'), 0.3);
   for (const technique of studied(data)) {
     const accumulated = stillMean(data, technique, 'N = 16, temporal, 8 frames', 'rmseReference');
     const n64 = stillMean(data, technique, 'N = 64, one frame', 'rmseReference');
-    out.push({ name: `${techniqueTitle(technique)}: RMSE against the 576-sample reference after 8 frames at N = 16, against one frame at N = 64`, value: accumulated / n64, limit: 1, met: accumulated <= n64 });
+    target(`${techniqueTitle(technique)}: RMSE against the 576-sample reference after 8 frames at N = 16, against one frame at N = 64`, accumulated / n64, 1);
   }
   // Creases kept: the taps matched by depth alone, as reprojection through depth sees them; and
   // the same points read per face, which does not charge a still jump across a crease as change.
-  for (const [on, off] of [['temporal', 'defaults'], ['bitmask, temporal', 'bitmask']] as const) {
+  for (const [on, off] of ACCUMULATED) {
     for (const [creases, how] of [['depth', 'creases kept'], ['faces', 'creases kept, read per face']] as const) {
-      const kept = meanFlicker(data, on, undefined, creases) / meanFlicker(data, off, undefined, creases);
-      if (Number.isFinite(kept)) out.push({ name: `flicker with accumulation, ${how}: ${on} against ${off} (mean over scenes and paths)`, value: kept, limit: 0.4, met: kept <= 0.4 });
+      target(`flicker with accumulation, ${how}: ${on} against ${off} (mean over scenes and paths)`, meanFlicker(data, on, undefined, creases) / meanFlicker(data, off, undefined, creases), 0.4);
     }
   }
   // Against the truth: 32 still frames against one, in the worst scene class.
@@ -84,21 +87,15 @@ export function temporalTargets(data: TemporalData, bench?: BenchFrame): Tempora
       const of = (label: string) => mean(data.still.filter((s) => s.technique === technique && s.label === label && scenes.includes(s.scene)).map((s) => s.rmseTruth));
       return of('N = 16, temporal, 32 frames') / of('N = 16, one frame');
     });
-    const worst = Math.max(...ratios);
-    if (Number.isFinite(worst)) out.push({ name: `${techniqueTitle(technique)}: RMSE against the ray-traced truth after 32 still frames, against one frame (worst scene class)`, value: worst, limit: 0.85, met: worst <= 0.85 });
+    target(`${techniqueTitle(technique)}: RMSE against the ray-traced truth after 32 still frames, against one frame (worst scene class)`, Math.max(...ratios), 0.85);
   }
-  const moving = (label: string) => data.moving.find((m) => m.label === label);
-  for (const [on, off] of [['temporal', 'defaults'], ['bitmask, temporal', 'bitmask']] as const) {
-    const withTemporal = moving(on);
-    const without = moving(off);
-    if (withTemporal && without) out.push({ name: `moving object: RMSE against the per-frame truth, ${on} against ${off}`, value: withTemporal.rmse / without.rmse, limit: 1.05, met: withTemporal.rmse <= 1.05 * without.rmse });
-  }
+  const moving = (label: string) => data.moving.find((m) => m.label === label)?.rmse ?? NaN;
+  for (const [on, off] of ACCUMULATED) target(`moving object: RMSE against the per-frame truth, ${on} against ${off}`, moving(on) / moving(off), 1.05);
   const costOf = (label: string) => mean(data.cost.filter((c) => c.label === label).map((c) => c.ms));
-  const cost = costOf('temporal') / costOf('defaults');
-  out.push({ name: 'GPU frame time with accumulation against without (study views, mean)', value: cost, limit: 1.15, met: cost <= 1.15 });
+  target('GPU frame time with accumulation against without (study views, mean)', costOf('temporal') / costOf('defaults'), 1.15);
   const benchWith = bench?.('gtao N=16 bilateral, temporal');
   const benchWithout = bench?.('gtao N=16 bilateral');
-  if (benchWith && benchWithout) out.push({ name: 'frame time with accumulation against without (bench, room 1280 x 720)', value: benchWith / benchWithout, limit: 1.15, met: benchWith <= 1.15 * benchWithout });
+  if (benchWith && benchWithout) target('frame time with accumulation against without (bench, room 1280 x 720)', benchWith / benchWithout, 1.15);
   return out;
 }
 
