@@ -6,9 +6,9 @@
  * bilinear taps, and the change is counted only where all four taps saw the same surface (view z
  * within 1% plus twice the local depth step, world normals within 18 degrees): points visible in
  * both. The normal test also drops the points next to a crease or an edge, where a tap can land
- * on the other face: the places an accumulated history is hardest to keep. With `creases:
- * 'depth'` or `'faces'` (ChangeOptions) the taps are matched by depth alone, as an app's
- * reprojection through depth would, and those points count too. Pure arithmetic over read-back
+ * on the other face: the places an accumulated history is hardest to keep; the 'depth' and
+ * 'faces' counts (Creases) match the taps by depth alone, as an app's reprojection through depth
+ * would, so those points count too. Pure arithmetic over read-back
  * arrays, so Node and a page run the same code.
  */
 import { mat4 } from 'gl-matrix';
@@ -59,20 +59,17 @@ function slope(frame: FlickerFrame, x: number, y: number): number {
 }
 
 /**
- * Which points a change is counted at, and how the earlier frame is read there. 'dropped' (the
- * default): where all four taps match the point in depth and normal. 'depth': where all four match
- * in depth alone, points beside creases included, read with all four taps (an app's reprojection
- * through depth). 'faces': the same points, read with only the taps whose normal matches too,
- * their weights renormalised: a still image with a jump across a crease reads as steady, where
- * 'depth' charges the jump, blended by the sub-pixel shift, as change.
+ * Which points a change is counted at, and how the earlier frame is read there. 'dropped': where
+ * all four taps match the point in depth and normal. 'depth': where all four match in depth
+ * alone, points beside creases included, read with all four taps (an app's reprojection through
+ * depth). 'faces': the same points, read with only the taps whose normal matches too, their
+ * weights renormalised: a still image with a jump across a crease reads as steady, where 'depth'
+ * charges the jump, blended by the sub-pixel shift, as change.
  */
-export interface ChangeOptions {
-  creases?: 'dropped' | 'depth' | 'faces';
-}
+export type Creases = 'dropped' | 'depth' | 'faces';
 
-/** The change of obscurance from `earlier` to `later` at the points `later` sees that `earlier` saw too. */
-export function reprojectedChange(earlier: FlickerFrame, later: FlickerFrame, { creases = 'dropped' }: ChangeOptions = {}): Change {
-  const normals = creases !== 'depth';
+/** The change of obscurance from `earlier` to `later` at the points `later` sees that `earlier` saw too, counted each of the three ways (one pass over the frame). */
+export function reprojectedChanges(earlier: FlickerFrame, later: FlickerFrame): Record<Creases, Change> {
   const { width, height } = later;
   const p = later.projection;
   const inverse = mat4.invert(mat4.create(), later.view as mat4)!;
@@ -81,8 +78,12 @@ export function reprojectedChange(earlier: FlickerFrame, later: FlickerFrame, { 
   const toEarlierClip = mat4.multiply(mat4.create(), earlier.projection as mat4, toEarlierView);
   const nLater = [0, 0, 0];
   const nEarlier = [0, 0, 0];
-  let sum = 0;
-  let count = 0;
+  const out: Record<Creases, Change> = { dropped: { sum: 0, count: 0 }, depth: { sum: 0, count: 0 }, faces: { sum: 0, count: 0 } };
+  const add = (change: Change, value: number, i: number) => {
+    const d = Math.min(1, later.ao[4 * i]!) - value;
+    change.sum += d * d;
+    change.count++;
+  };
   for (let y = 0; y < height; y++) {
     for (let x = 0; x < width; x++) {
       const i = y * width + x;
@@ -98,33 +99,36 @@ export function reprojectedChange(earlier: FlickerFrame, later: FlickerFrame, { 
       const y0 = Math.floor(v);
       if (x0 < 0 || y0 < 0 || x0 + 1 >= earlier.width || y0 + 1 >= earlier.height) continue;
       const tolerance = 0.01 * Math.abs(zEarlier) + 2 * slope(later, x, y);
-      if (normals) worldNormal(later.view, later.normal, i, nLater);
-      let value = 0;
-      let weight = 0;
-      let same = true;
-      for (let k = 0; k < 4 && same; k++) {
+      worldNormal(later.view, later.normal, i, nLater);
+      // All four taps (weights sum to 1), and the ones on the point's own face.
+      let all = 0;
+      let own = 0;
+      let ownWeight = 0;
+      let sameFace = true;
+      let visible = true;
+      for (let k = 0; k < 4 && visible; k++) {
         const qx = x0 + (k & 1);
         const qy = y0 + (k >> 1);
         const q = qy * earlier.width + qx;
         const zq = earlier.depth[4 * q]!;
-        same = zq < 0 && Math.abs(zq - zEarlier) <= tolerance;
-        let face = true;
-        if (same && normals) {
-          worldNormal(earlier.view, earlier.normal, q, nEarlier);
-          face = nLater[0]! * nEarlier[0]! + nLater[1]! * nEarlier[1]! + nLater[2]! * nEarlier[2]! > 0.95;
-          if (creases === 'dropped') same = face;
-        }
-        if (!face) continue;
+        visible = zq < 0 && Math.abs(zq - zEarlier) <= tolerance;
         const w = (k & 1 ? u - x0 : 1 - (u - x0)) * (k >> 1 ? v - y0 : 1 - (v - y0));
-        value += w * Math.min(1, earlier.ao[4 * q]!);
-        weight += w;
+        const ao = Math.min(1, earlier.ao[4 * q]!);
+        all += w * ao;
+        worldNormal(earlier.view, earlier.normal, q, nEarlier);
+        if (nLater[0]! * nEarlier[0]! + nLater[1]! * nEarlier[1]! + nLater[2]! * nEarlier[2]! > 0.95) {
+          own += w * ao;
+          ownWeight += w;
+        } else sameFace = false;
       }
-      if (!same || weight < 1e-6) continue;
-      value /= weight;
-      const d = Math.min(1, later.ao[4 * i]!) - value;
-      sum += d * d;
-      count++;
+      if (!visible) continue;
+      add(out.depth, all, i);
+      if (ownWeight > 1e-6) add(out.faces, own / ownWeight, i);
+      if (sameFace) add(out.dropped, all, i);
     }
   }
-  return { sum, count };
+  return out;
 }
+
+/** The change counted one way (default: creases dropped). */
+export const reprojectedChange = (earlier: FlickerFrame, later: FlickerFrame, creases: Creases = 'dropped'): Change => reprojectedChanges(earlier, later)[creases];

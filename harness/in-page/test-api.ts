@@ -9,7 +9,7 @@ import { buildCrease, CREASE, buildPole, POLE, buildRoom, cameraPath, settingsJs
 import { createResources, createTargets } from 'alchemy-ao/internals';
 import type { App } from './demo-app.js';
 import { base64ToBytes, bytesToBase64 } from './encode.js';
-import { reprojectedChange, type FlickerFrame } from '../flicker.js';
+import { reprojectedChanges, type FlickerFrame } from '../flicker.js';
 import { rmse } from '../metrics.js';
 import { createObscuranceProbe, type ObscuranceProbe } from './obscurance-probe.js';
 import { byLabel, settleTimer, spread } from './timing.js';
@@ -287,15 +287,13 @@ function temporalApi(app: App) {
             app.render();
             const current = readFrame();
             if (previous) {
-              const change = reprojectedChange(previous, current);
-              sum += change.sum;
-              count += change.count;
-              const withCreases = reprojectedChange(previous, current, { creases: 'depth' });
-              creaseSum += withCreases.sum;
-              creaseCount += withCreases.count;
-              const perFace = reprojectedChange(previous, current, { creases: 'faces' });
-              faceSum += perFace.sum;
-              faceCount += perFace.count;
+              const { dropped, depth, faces } = reprojectedChanges(previous, current);
+              sum += dropped.sum;
+              count += dropped.count;
+              creaseSum += depth.sum;
+              creaseCount += depth.count;
+              faceSum += faces.sum;
+              faceCount += faces.count;
               pixels += current.width * current.height;
             }
             previous = current;

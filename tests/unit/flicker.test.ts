@@ -82,8 +82,8 @@ describe('the flicker measure', () => {
     const earlier = crease(wallFrame(0, smooth), 0);
     const later = crease(wallFrame(0.1, smooth), 0.1);
     const dropped = reprojectedChange(earlier, later);
-    const kept = reprojectedChange(earlier, later, { creases: 'depth' });
-    const faces = reprojectedChange(earlier, later, { creases: 'faces' });
+    const kept = reprojectedChange(earlier, later, 'depth');
+    const faces = reprojectedChange(earlier, later, 'faces');
     // By depth alone the taps straddling the crease count, and read its still jump as change.
     expect(kept.count).toBeGreaterThan(dropped.count);
     expect(kept.count - dropped.count).toBeGreaterThan(H / 2);
