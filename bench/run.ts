@@ -26,6 +26,7 @@ import { existsSync, mkdirSync, readFileSync, writeFileSync } from 'node:fs';
 import { join, resolve } from 'node:path';
 import { PNG } from 'pngjs';
 import { FILTERS, type Params } from '../src/params.js';
+import { TECHNIQUES } from '../src/techniques/names.js';
 import { buildRoom } from '../src/scene/builtin.js';
 import type { MeshData } from '../src/scene/mesh.js';
 import { parseObj } from '../src/scene/obj.js';
@@ -362,7 +363,8 @@ console.log('| scene | size | configuration | G-buffer | AO | filter | resamplin
 console.log('|---|---|---|---|---|---|---|---|---|---|---|');
 for (const r of rows) {
   const floorPass = Object.entries(r.passes).find(([k]) => k.startsWith('floor'))?.[1];
-  const ao = r.passes.alchemy ?? floorPass;
+  // The AO pass is timed under its technique's name.
+  const ao = TECHNIQUES.map((t) => r.passes[t]).find(Boolean) ?? floorPass;
   const resampling = r.passes.downsample && r.passes.upsample ? `${(r.passes.downsample.median + r.passes.upsample.median).toFixed(1)}` : '-';
   console.log(`| ${r.scene} | ${r.size} | ${r.config} | ${ms(r.passes.gbuffer)} | ${ms(ao)} | ${r.filter && r.filter !== 'none' ? ms(r.passes[r.filter]) : '-'} | ${resampling} | ${ms(r.passes.shading)} | ${ms(r.gpuFrame)} | ${ms(r.wallFrame)} | ${r.rmse !== undefined ? r.rmse.toFixed(4) : '-'} |`);
 }

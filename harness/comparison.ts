@@ -61,6 +61,7 @@ const BENCH_OF: Record<string, Peer> = {
   'alchemy-ao (defaults: GTAO)': 'alchemy-ao/three multiply',
   'alchemy-ao (half resolution)': 'alchemy-ao/three half resolution',
   'alchemy-ao (N = 8)': 'alchemy-ao/three N=8',
+  'alchemy-ao (bitmask at the defaults)': 'alchemy-ao/three bitmask',
 };
 
 interface Entry {
@@ -222,7 +223,7 @@ ${ratioTable(data, times)}
 ${dominated.length ? `Peers that beat every alchemy-ao entry on both error and time: ${dominated.map(baseName).join(', ')}.` : 'No tuned peer has both a lower worst-class error and a lower frame time than every alchemy-ao entry.'}
 
 ${slower(data, times)}alchemy-ao is timed as its three.js pass in the same composer as the peers, at its defaults, at
-half resolution and at N = 8; each peer at its defaults, and N8AO also at its 8-sample setting.
+half resolution, at N = 8 and with the bitmask estimator; each peer at its defaults, and N8AO also at its 8-sample setting.
 
 ## The held-out views side by side
 

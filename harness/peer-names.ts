@@ -7,6 +7,8 @@ export const OUR_THREE_ROWS = {
   // Its cheaper settings, for the comparison's quality per millisecond.
   'alchemy-ao/three half resolution': { resolution: 'half' },
   'alchemy-ao/three N=8': { samples: 8 },
+  // The visibility bitmask at the defaults otherwise: what its closer estimate costs a frame.
+  'alchemy-ao/three bitmask': { technique: 'bitmask' },
 } as const;
 
 export const PEERS = ['plain render', 'three GTAOPass', 'three SAOPass', 'three SSAOPass', 'N8AO default', 'N8AO 8 samples', 'pmndrs SSAOEffect', ...(Object.keys(OUR_THREE_ROWS) as (keyof typeof OUR_THREE_ROWS)[])] as const;
