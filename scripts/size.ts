@@ -43,10 +43,11 @@ export function staticClosure(dist: string, entries: readonly string[]): Set<str
 
 /**
  * What an app's own bundle grows by, minified and gzipped by its bundler (Vite), in a fresh project
- * that installed the packed tarball: AlchemyAOPass over three alone, and createAOOnly in a plain
- * WebGL2 app. The first is N8AO's habit to beat (it adds about 100 KiB).
+ * that installed the packed tarball: AlchemyAOPass over three alone, createAOOnly in a plain
+ * WebGL2 app, and createAOOnlyWith given GTAO's estimator alone there. The first is N8AO's habit
+ * to beat (it adds about 100 KiB).
  */
-export const APP_BUDGET = { three: 30 * 1024, aoOnly: 24 * 1024 } as const;
+export const APP_BUDGET = { three: 30 * 1024, aoOnly: 24 * 1024, aoOnlyWith: 20 * 1024 } as const;
 
 /**
  * Bundles `main` with Vite in `app` (a folder with node_modules) and answers the JavaScript it

@@ -19,11 +19,31 @@ import type { MotionInputs } from './passes/gbuffer.js';
 import type { Frame } from './passes/types.js';
 import type { Camera } from './scene/camera.js';
 import type { GpuScene } from './scene/gpu.js';
-import { createTemporalStage, TEMPORAL_TARGETS } from './temporal.js';
+import type { Technique } from './techniques/names.js';
+import { EVERY_ESTIMATOR, type Estimator } from './techniques/passes.js';
+import { createTemporalStage, TEMPORAL_TARGETS, type TemporalStage } from './temporal.js';
 
 export const AO_FRAME_TARGETS = { ...OBSCURANCE_TARGETS, ...TEMPORAL_TARGETS } as const satisfies Record<string, TargetSpec>;
 
 type AOFrameTarget = keyof typeof AO_FRAME_TARGETS;
+
+/**
+ * What an AO frame can run: the estimators it may be asked for and, when given, temporal
+ * accumulation. Chosen at build time by an app that wants its bundle to hold only those
+ * (createAOOnlyWith); the pipeline, createAOOnly and the three.js passes take EVERY_FEATURE, so
+ * every setting can change at run time.
+ */
+export interface AOFeatures {
+  readonly estimators: readonly Estimator[];
+  /** Temporal accumulation (`temporalAccumulation`): without it the `temporal` setting is refused. */
+  readonly temporal?: typeof createTemporalStage;
+}
+
+/** Temporal accumulation, as AOFeatures takes it. */
+export const temporalAccumulation: typeof createTemporalStage = createTemporalStage;
+
+/** Every estimator and temporal accumulation. */
+export const EVERY_FEATURE: AOFeatures = { estimators: EVERY_ESTIMATOR, temporal: createTemporalStage };
 
 export interface AOFrameInputs {
   /** View-space z (R32F), 0 = background. */
@@ -60,19 +80,27 @@ export interface AOFrame {
   render(inputs: AOFrameInputs, frame: Frame, timer?: GpuTimer): AOFrameResult;
   /** The next frame starts a new history (a camera cut). */
   reset(): void;
+  /**
+   * Why `params` cannot run on this frame, or undefined: a technique it has no estimator for, or
+   * `temporal` without temporal accumulation. Its owners ask before a frame draws anything.
+   */
+  problem(params: Params): string | undefined;
   /** Deletes the passes' programs (the targets are the owner's). */
   dispose(): void;
 }
 
 const NO_OBJECTS: readonly GpuScene[] = [];
 
-/** Creates the AO frame over targets its caller owns; see the module comment. */
-export function createAOFrame(gl: WebGL2RenderingContext, triangle: FullscreenTriangle, targets: Targets<AOFrameTarget | (string & {})>): AOFrame {
+/**
+ * Creates the AO frame over targets its caller owns, with `features` (the obscurance targets
+ * always; the history targets too when it accumulates); see the module comment.
+ */
+export function createAOFrame(gl: WebGL2RenderingContext, triangle: FullscreenTriangle, targets: Targets<AOFrameTarget | (string & {})>, features: AOFeatures): AOFrame {
   const t = targets.textures as Record<AOFrameTarget, WebGLTexture>;
-  const obscurance = createObscuranceStage(gl, triangle, targets);
-  let temporal;
+  const obscurance = createObscuranceStage(gl, triangle, targets, features.estimators);
+  let temporal: TemporalStage | undefined;
   try {
-    temporal = createTemporalStage(gl, triangle, targets);
+    temporal = features.temporal?.(gl, triangle, targets);
   } catch (error) {
     obscurance.dispose();
     throw error;
@@ -80,27 +108,32 @@ export function createAOFrame(gl: WebGL2RenderingContext, triangle: FullscreenTr
   const stage = temporal;
   let accumulating = false;
   return {
+    problem(params) {
+      if (!obscurance.techniques.has(params.technique)) return `technique '${params.technique}' is not among this frame's estimators (${[...obscurance.techniques].join(', ')}): pass its estimator (e.g. ${params.technique}Estimator) in createAOOnlyWith's features`;
+      if (params.temporal && !stage) return "'temporal' needs temporal accumulation: pass temporalAccumulation in createAOOnlyWith's features";
+      return undefined;
+    },
     begin(camera, params) {
-      accumulating = params.temporal && params.aoEnabled;
-      if (!accumulating) stage.reset();
-      return { params, camera, frameIndex: accumulating ? stage.begin(camera, params) : 0 };
+      accumulating = params.temporal && params.aoEnabled && stage !== undefined;
+      if (!accumulating) stage?.reset();
+      return { params, camera, frameIndex: accumulating ? stage!.begin(camera, params) : 0 };
     },
     get motion() {
-      return accumulating ? stage.motion : undefined;
+      return accumulating ? stage!.motion : undefined;
     },
     render(inputs, frame, timer) {
       const result: AOFrameResult = obscurance.render(inputs, frame, timer);
       if (!accumulating) return result;
       timer?.begin('temporal');
-      const target = stage.render({ ao: result.ao, raw: result.raw, depth: inputs.depth, normal: inputs.normal, motion: inputs.motion, region: inputs.region }, frame);
+      const target = stage!.render({ ao: result.ao, raw: result.raw, depth: inputs.depth, normal: inputs.normal, motion: inputs.motion, region: inputs.region }, frame);
       timer?.end();
-      stage.end(frame.camera, inputs.objects ?? NO_OBJECTS);
+      stage!.end(frame.camera, inputs.objects ?? NO_OBJECTS);
       return { ao: t[target], raw: result.raw, target };
     },
-    reset: () => stage.reset(),
+    reset: () => stage?.reset(),
     dispose() {
       obscurance.dispose();
-      stage.dispose();
+      stage?.dispose();
     },
   };
 }

@@ -18,7 +18,8 @@ import { checkInputTexture } from './gl/input-texture.js';
 import { buildOwned, checkFrameSize, createLifecycle } from './gl/lifecycle.js';
 import { createResources } from './gl/resources.js';
 import { createTargets, type TargetSpec } from './gl/targets.js';
-import { AO_FRAME_TARGETS, createAOFrame } from './ao-frame.js';
+import { AO_FRAME_TARGETS, createAOFrame, EVERY_FEATURE, type AOFeatures } from './ao-frame.js';
+import { TEMPORAL_TARGETS } from './temporal.js';
 import { defaultParams, PIPELINE_ONLY_NAMES, withParams, type Params, type PipelineOnlyName } from './params.js';
 import { createFullscreenPass } from './passes/fullscreen-pass.js';
 import type { Output } from './passes/types.js';
@@ -120,13 +121,28 @@ export function projectionProblem(m: ArrayLike<number>): string | undefined {
 }
 
 /**
- * Creates the AO-only mode for an app that renders its own frame; see the module comment.
+ * Creates the AO-only mode for an app that renders its own frame, with every estimator and
+ * temporal accumulation (any setting can change at run time); see the module comment.
  * Throws TypeError or RangeError for bad options (a size past the context's largest texture
  * included, before anything is made), ContextLostError on a lost context; a create that fails
  * deletes what it made.
  */
 export function createAOOnly(gl: WebGL2RenderingContext, options: AOOnlyOptions): AOOnly {
+  return createAOOnlyWith(EVERY_FEATURE, gl, options);
+}
+
+/**
+ * createAOOnly with only the estimators (and, optionally, temporal accumulation) in `features`,
+ * so that an app's bundle holds only those: render refuses a `technique` it was not given, or
+ * `temporal` without `temporalAccumulation`, with the last frame's obscurance kept. Without
+ * temporal accumulation the history targets are not allocated either.
+ *
+ *   createAOOnlyWith({ estimators: [gtaoEstimator] }, gl, { width, height })
+ */
+export function createAOOnlyWith(features: AOFeatures, gl: WebGL2RenderingContext, options: AOOnlyOptions): AOOnly {
   if (!gl || typeof gl.isContextLost !== 'function') throw new TypeError('alchemy-ao: createAOOnly needs a WebGL2RenderingContext');
+  if (!features || !Array.isArray(features.estimators) || features.estimators.length === 0) throw new TypeError('alchemy-ao: createAOOnlyWith needs features { estimators: [...] } with at least one estimator (e.g. gtaoEstimator)');
+  const specs: Partial<typeof AO_ONLY_TARGETS> = features.temporal ? AO_ONLY_TARGETS : Object.fromEntries(Object.entries(AO_ONLY_TARGETS).filter(([name]) => !(name in TEMPORAL_TARGETS)));
   const resources = createResources(gl);
   checkFrameSize(gl, 'createAOOnly option', options?.width, options?.height);
   const encoding = options.normalEncoding ?? 'unit';
@@ -136,7 +152,8 @@ export function createAOOnly(gl: WebGL2RenderingContext, options: AOOnlyOptions)
   const constants = createProjectionConstants();
   const { value: parts, dispose } = buildOwned((own) => {
     own(resources);
-    const targets = createTargets(gl, resources, AO_ONLY_TARGETS);
+    // The history targets' names are in the type but, without accumulation, not allocated: no pass reads them then.
+    const targets = createTargets(gl, resources, specs as typeof AO_ONLY_TARGETS);
     targets.resize(options.width, options.height);
     const triangle = own(createFullscreenTriangle(gl));
     return {
@@ -152,7 +169,7 @@ export function createAOOnly(gl: WebGL2RenderingContext, options: AOOnlyOptions)
           uniforms: ({ depth, normal, projection }) => ({ uSourceDepth: depth, ...(normal ? { uSourceNormal: normal } : {}), uProjection: projection, ...projectionConstants(projection, constants) }),
         }),
       ),
-      aoFrame: own(createAOFrame(gl, triangle, targets)),
+      aoFrame: own(createAOFrame(gl, triangle, targets, features)),
     };
   });
   const { targets, prepareFramebuffer, scratch, prepare, aoFrame } = parts;
@@ -213,7 +230,10 @@ export function createAOOnly(gl: WebGL2RenderingContext, options: AOOnlyOptions)
         for (const name of PIPELINE_ONLY_NAMES) {
           if (name in patch && patch[name] !== 0) throw new RangeError(`alchemy-ao: AOOnly.render setting '${name}' = ${String(patch[name])} is the full pipeline's (it needs a G-buffer drawn past the viewport, and the AO-only mode reads your depth as it is); leave it out or at 0`);
         }
-        params = { ...withParams(defaults, patch), ...NO_PIPELINE };
+        const next = { ...withParams(defaults, patch), ...NO_PIPELINE };
+        const problem = aoFrame.problem(next);
+        if (problem) throw new RangeError(`alchemy-ao: AOOnly.render: ${problem}`);
+        params = next;
         lastPatch = copyPatch(patch);
       }
       if (params.temporal && (!inputs.view || inputs.view.length !== 16)) throw new TypeError("alchemy-ao: AOOnly.render with 'temporal' needs input 'view', the world -> view matrix (16 numbers, column-major)");
@@ -239,7 +259,7 @@ export function createAOOnly(gl: WebGL2RenderingContext, options: AOOnlyOptions)
     },
     readTarget: (name) => {
       life.check('readTarget');
-      if (typeof name !== 'string' || !(name in AO_ONLY_TARGETS)) throw new RangeError(`alchemy-ao: AOOnly.readTarget('${String(name)}'): no such target (targets: ${Object.keys(AO_ONLY_TARGETS).join(', ')})`);
+      if (typeof name !== 'string' || !(name in specs)) throw new RangeError(`alchemy-ao: AOOnly.readTarget('${String(name)}'): no such target (targets: ${Object.keys(specs).join(', ')})`);
       return targets.read(name);
     },
     readObscurance() {

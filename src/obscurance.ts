@@ -13,8 +13,8 @@ import { techniqueReads, type Filter } from './params.js';
 import { createBilateral2dPass, createBoxBlurPass, createSeparableBlurPass } from './passes/blur.js';
 import { createDownsamplePass, createUpsamplePass } from './passes/resample.js';
 import type { AOPassInputs, Frame, Output, Pass } from './passes/types.js';
-import { TECHNIQUE_PASSES } from './techniques/passes.js';
-import { TECHNIQUES, type Technique } from './techniques/names.js';
+import type { Estimator } from './techniques/passes.js';
+import type { Technique } from './techniques/names.js';
 import { createDepthMipChain } from './techniques/slice/depth-mips.js';
 
 /** The targets the stage writes; their owner (pipeline or AO-only) allocates and sizes them. */
@@ -54,17 +54,23 @@ export interface ObscuranceResult {
 }
 
 export interface ObscuranceStage {
+  /** The techniques it was given estimators for: render refuses any other. */
+  readonly techniques: ReadonlySet<Technique>;
   /** Renders AO, its filter and (at half resolution) the resampling; returns the textures that hold the result. */
   render(inputs: ObscuranceInputs, frame: Frame, timer?: GpuTimer): ObscuranceResult;
   /** Deletes the passes' programs and textures (the targets are the owner's). */
   dispose(): void;
 }
 
-/** Creates the obscurance stage over targets its caller owns (they must include OBSCURANCE_TARGETS). */
+/**
+ * Creates the obscurance stage over targets its caller owns (they must include OBSCURANCE_TARGETS),
+ * with the passes of `estimatorList` (one per technique; src/techniques/passes.ts).
+ */
 export function createObscuranceStage(
   gl: WebGL2RenderingContext,
   triangle: FullscreenTriangle,
   targets: Targets<ObscuranceTarget | (string & {})>,
+  estimatorList: readonly Estimator[],
 ): ObscuranceStage {
   const t = targets.textures as Record<ObscuranceTarget, WebGLTexture>;
   const linear = targets.linear as Record<ObscuranceTarget, boolean>;
@@ -91,7 +97,15 @@ export function createObscuranceStage(
     out.height = Math.min(size.height, Math.ceil((region.y + region.height) / scale) + margin) - y0;
     return out;
   };
-  const estimators = Object.fromEntries(TECHNIQUES.map((technique) => [technique, TECHNIQUE_PASSES[technique](gl, triangle)])) as Record<Technique, Pass<AOPassInputs>>;
+  const estimators: Partial<Record<Technique, Pass<AOPassInputs>>> = {};
+  for (const { technique, create } of estimatorList) estimators[technique] ??= create(gl, triangle);
+  const techniques: ReadonlySet<Technique> = new Set(Object.keys(estimators) as Technique[]);
+  /** The estimator's pass; the AO frame's owners refuse a missing technique before a frame starts (AOFrame.problem), so reaching here without one is a bug. */
+  const estimator = (technique: Technique): Pass<AOPassInputs> => {
+    const pass = estimators[technique];
+    if (!pass) throw new Error(`alchemy-ao: the obscurance stage has no '${technique}' estimator (it was given ${[...techniques].join(', ')})`);
+    return pass;
+  };
   const depthMips = createDepthMipChain(gl, triangle);
   /** The estimator's inputs: with `depthMips`, a slice estimator's far steps read the chain built from `depth` (of `size`) first. */
   const estimatorInputs = (depth: WebGLTexture, normal: WebGLTexture, size: { width: number; height: number }, frame: Frame, timer: GpuTimer | undefined) => {
@@ -130,6 +144,7 @@ export function createObscuranceStage(
   };
 
   return {
+    techniques,
     render(inputs, frame, timer) {
       const { params } = frame;
       const margin = params.blurRadius + 2;
@@ -137,7 +152,7 @@ export function createObscuranceStage(
         const region = inputs.region && widen(around, inputs.region, 1, margin, targets.sizeOf('aoRaw'));
         const aoInputs = estimatorInputs(inputs.depth, inputs.normal, targets.sizeOf('aoRaw'), frame, timer);
         timer?.begin(params.technique);
-        estimators[params.technique].render({ ...aoInputs, output: output('aoRaw', region) }, frame);
+        estimator(params.technique).render({ ...aoInputs, output: output('aoRaw', region) }, frame);
         timer?.end();
         timer?.begin(params.filter);
         const ao = filter(params.filter, 'aoRaw', 'aoBlurH', 'ao', inputs, frame, region);
@@ -152,7 +167,7 @@ export function createObscuranceStage(
       const halfRegion = inputs.region && widen(halfAround, inputs.region, 2, margin + 1, targets.sizeOf('aoRawHalf'));
       const aoInputs = estimatorInputs(t.depthHalf, t.normalHalf, targets.sizeOf('depthHalf'), frame, timer);
       timer?.begin(params.technique);
-      estimators[params.technique].render({ ...aoInputs, output: output('aoRawHalf', halfRegion) }, frame);
+      estimator(params.technique).render({ ...aoInputs, output: output('aoRawHalf', halfRegion) }, frame);
       timer?.end();
       timer?.begin(params.filter);
       const filtered = filter(params.filter, 'aoRawHalf', 'aoBlurHHalf', 'aoHalf', halfInputs, frame, halfRegion);

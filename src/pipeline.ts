@@ -26,7 +26,7 @@ import { readTextureAsync } from './gl/readback.js';
 import { createResources } from './gl/resources.js';
 import { createConstantTexture, createTargets, type Rect, type TargetSpec } from './gl/targets.js';
 import { guardBandCamera, guardPixels, viewportRegion } from './guard-band.js';
-import { AO_FRAME_TARGETS, createAOFrame } from './ao-frame.js';
+import { AO_FRAME_TARGETS, createAOFrame, EVERY_FEATURE } from './ao-frame.js';
 import { createParamsCheck, type Params } from './params.js';
 import { createGBufferPass, objectsOf, type SceneInput } from './passes/gbuffer.js';
 import { createShadingPass } from './passes/shading.js';
@@ -106,7 +106,7 @@ export function createPipeline(gl: WebGL2RenderingContext, width: number, height
       gbufferFramebuffer: targets.framebuffer(['depth', 'normal', 'albedo'], 'zbuffer'),
       gbufferMotionFramebuffer: targets.framebuffer(['depth', 'normal', 'albedo', 'motion'], 'zbuffer'),
       gbuffer: own(createGBufferPass(gl)),
-      aoFrame: own(createAOFrame(gl, triangle, targets)),
+      aoFrame: own(createAOFrame(gl, triangle, targets, EVERY_FEATURE)),
       shading: own(createShadingPass(gl, triangle)),
       // With AO off no AO or filter pass runs; the shading pass (and the AO debug views) read
       // this 1 x 1 texture of obscurance 1 instead.

@@ -8,7 +8,7 @@
  * changes the band itself needs the pipeline to draw its G-buffer again first.
  */
 import { mat4 } from 'gl-matrix';
-import { createFullscreenTriangle, guardBandCamera, viewportRegion, type Camera, type Params, type Pipeline } from 'alchemy-ao';
+import { createFullscreenTriangle, EVERY_ESTIMATOR, guardBandCamera, viewportRegion, type Camera, type Params, type Pipeline } from 'alchemy-ao';
 import { createObscuranceStage, createResources, createTargets, OBSCURANCE_TARGETS } from 'alchemy-ao/internals';
 
 export interface ObscuranceProbe {
@@ -21,7 +21,7 @@ export function createObscuranceProbe(gl: WebGL2RenderingContext): ObscurancePro
   const resources = createResources(gl);
   const targets = createTargets(gl, resources, OBSCURANCE_TARGETS);
   const triangle = createFullscreenTriangle(gl);
-  const stage = createObscuranceStage(gl, triangle, targets);
+  const stage = createObscuranceStage(gl, triangle, targets, EVERY_ESTIMATOR);
   const band: Camera = { view: mat4.create(), projection: mat4.create(), near: 0, far: 0 };
   return {
     read(pipeline, camera, params) {

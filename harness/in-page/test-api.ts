@@ -4,7 +4,7 @@
  * only then). Buffers come back base64-encoded. It drives the demo app and the public API; it
  * reaches into nothing else.
  */
-import { assertNoGlError, describeContext, createAOOnly, createGBufferPass, TARGETS, createGpuScene, createPipeline, createRandom, FILTERS, paramNames, schema, TECHNIQUES, withParams, type ParamSpec, type Params, type TargetName } from 'alchemy-ao';
+import { assertNoGlError, describeContext, createAOOnly, createAOOnlyWith, gtaoEstimator, createGBufferPass, TARGETS, createGpuScene, createPipeline, createRandom, FILTERS, paramNames, schema, TECHNIQUES, withParams, type ParamSpec, type Params, type TargetName } from 'alchemy-ao';
 import { buildCrease, CREASE, buildPole, POLE, buildRoom, cameraPath, settingsJson, settingsSnippet, type CameraPath, type OrbitState, type SnippetTarget, stateToQuery } from 'alchemy-ao/scene';
 import { createResources, createTargets } from 'alchemy-ao/internals';
 import type { App } from './demo-app.js';
@@ -474,6 +474,46 @@ function lifetimeApi(app: App, canvas: HTMLCanvasElement) {
       for (const d of [aoOnly, fresh, gbuffer, scene, resources]) d.dispose();
       assertNoGlError(gl, 'the AO-only renders');
       return { before, after, expected, refused, afterRefusal };
+    },
+    /**
+     * createAOOnlyWith given GTAO's estimator alone beside createAOOnly, over the room's hardware
+     * depth at 64 x 64: the largest difference of their obscurance at the defaults (GTAO), what it
+     * says to the bitmask, to `temporal` and to reading a history target, and the largest
+     * difference of its next frame from its last good one.
+     */
+    aoOnlyWith: () => {
+      const { gl } = app;
+      const size = { width: 64, height: 64 };
+      const resources = createResources(gl);
+      const targets = createTargets(gl, resources, { depth: TARGETS.depth, normal: TARGETS.normal, albedo: TARGETS.albedo, zbuffer: TARGETS.zbuffer });
+      targets.resize(size.width, size.height);
+      const scene = createGpuScene(gl, buildRoom());
+      const gbuffer = createGBufferPass(gl);
+      gbuffer.render({ scene, output: { framebuffer: targets.framebuffer(['depth', 'normal', 'albedo'], 'zbuffer'), ...size } }, { params: app.params, camera: app.camera() });
+      const inputs = { depth: targets.textures.zbuffer, projection: app.camera().projection };
+      const lean = createAOOnlyWith({ estimators: [gtaoEstimator] }, gl, size);
+      const full = createAOOnly(gl, size);
+      const largestDifference = (a: Float32Array, b: Float32Array) => a.reduce((m, x, i) => (i % 4 === 0 ? Math.max(m, Math.abs(x - b[i]!)) : m), 0);
+      lean.render(inputs);
+      full.render(inputs);
+      const good = lean.readObscurance();
+      const difference = largestDifference(good, full.readObscurance());
+      const refusal = (f: () => unknown) => {
+        try {
+          f();
+          return '';
+        } catch (error) {
+          return String(error);
+        }
+      };
+      const bitmask = refusal(() => lean.render(inputs, { technique: 'bitmask' }));
+      const temporal = refusal(() => lean.render(inputs, { temporal: true }));
+      const history = refusal(() => lean.readTarget('history0'));
+      lean.render(inputs);
+      const afterRefusals = largestDifference(lean.readObscurance(), good);
+      for (const d of [lean, full, gbuffer, scene, resources]) d.dispose();
+      assertNoGlError(gl, 'createAOOnlyWith');
+      return { difference, bitmask, temporal, history, afterRefusals };
     },
     /**
      * The full pipeline and the AO-only mode on the same depth and normals: the pipeline renders

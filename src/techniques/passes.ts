@@ -1,4 +1,9 @@
-/** Every estimator's pass, by technique: what the obscurance stage (src/obscurance.ts) creates and runs. */
+/**
+ * Every estimator's pass, by technique: what the obscurance stage (src/obscurance.ts) creates and
+ * runs. Each is also a value of its own (gtaoEstimator, ...), so that an app choosing its
+ * estimators at build time (createAOOnlyWith) bundles only those: the stage imports none of them,
+ * its caller hands it the list.
+ */
 import type { FullscreenTriangle } from '../gl/fullscreen.js';
 import type { AOPassInputs, Pass } from '../passes/types.js';
 import { createAlchemyPass } from './alchemy/pass.js';
@@ -7,9 +12,25 @@ import { createCrytekPass } from './crytek/pass.js';
 import { createGtaoPass } from './gtao/pass.js';
 import type { Technique } from './names.js';
 
-export const TECHNIQUE_PASSES: { readonly [T in Technique]: (gl: WebGL2RenderingContext, triangle: FullscreenTriangle) => Pass<AOPassInputs> } = {
-  alchemy: createAlchemyPass,
-  crytek: createCrytekPass,
-  gtao: createGtaoPass,
-  bitmask: createBitmaskPass,
+/** One AO estimator as the obscurance stage takes it: the technique it is and how to make its pass. */
+export interface Estimator<T extends Technique = Technique> {
+  readonly technique: T;
+  /** Makes its pass: called once, when the obscurance stage is created. */
+  readonly create: (gl: WebGL2RenderingContext, triangle: FullscreenTriangle) => Pass<AOPassInputs>;
+}
+
+export const alchemyEstimator: Estimator<'alchemy'> = { technique: 'alchemy', create: createAlchemyPass };
+export const crytekEstimator: Estimator<'crytek'> = { technique: 'crytek', create: createCrytekPass };
+export const gtaoEstimator: Estimator<'gtao'> = { technique: 'gtao', create: createGtaoPass };
+export const bitmaskEstimator: Estimator<'bitmask'> = { technique: 'bitmask', create: createBitmaskPass };
+
+/** Every technique's estimator: the compiler names a technique that lacks one. */
+export const TECHNIQUE_PASSES: { readonly [T in Technique]: Estimator<T> } = {
+  alchemy: alchemyEstimator,
+  crytek: crytekEstimator,
+  gtao: gtaoEstimator,
+  bitmask: bitmaskEstimator,
 };
+
+/** Every estimator, as the pipeline, createAOOnly and the three.js passes run them (any `technique` at run time). */
+export const EVERY_ESTIMATOR: readonly Estimator[] = /* @__PURE__ */ Object.freeze(/* @__PURE__ */ Object.values(TECHNIQUE_PASSES));

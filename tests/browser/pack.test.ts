@@ -91,19 +91,23 @@ describe('npm pack', () => {
     expect(sizeOf(three), report).toBeLessThanOrEqual(BUDGET.three);
   });
 
-  it(`costs an app what it uses: a three.js app adds at most ${APP_BUDGET.three / 1024} KiB for AlchemyAOPass, a plain WebGL2 app at most ${APP_BUDGET.aoOnly / 1024} KiB for createAOOnly, neither with a worker file or an eval`, async () => {
+  it(`costs an app what it uses: a three.js app adds at most ${APP_BUDGET.three / 1024} KiB for AlchemyAOPass, a plain WebGL2 app at most ${APP_BUDGET.aoOnly / 1024} KiB for createAOOnly and ${APP_BUDGET.aoOnlyWith / 1024} KiB for createAOOnlyWith GTAO alone, none with a worker file or an eval`, async () => {
     const three = createApp('three-only', { three: THREE_VERSION });
     const base = await bundleCost(three, `import * as THREE from 'three'; window.x = [THREE.WebGLRenderer, THREE.Scene];`);
     const withPass = await bundleCost(three, `import * as THREE from 'three'; import { AlchemyAOPass } from 'alchemy-ao/three'; window.x = [THREE.WebGLRenderer, THREE.Scene, AlchemyAOPass];`);
     const plain = createApp('plain', {});
     const aoOnly = await bundleCost(plain, `import { createAOOnly } from 'alchemy-ao'; window.x = createAOOnly;`);
-    const report = JSON.stringify({ base, withPass, aoOnly });
-    for (const cost of [withPass, aoOnly]) {
+    const aoOnlyWith = await bundleCost(plain, `import { createAOOnlyWith, gtaoEstimator } from 'alchemy-ao'; window.x = () => createAOOnlyWith({ estimators: [gtaoEstimator] }, null, {});`);
+    const report = JSON.stringify({ base, withPass, aoOnly, aoOnlyWith });
+    for (const cost of [withPass, aoOnly, aoOnlyWith]) {
       expect(cost.files.filter((f) => /worker/i.test(f)), report).toEqual([]);
       expect(cost.warnings.filter((w) => /eval/i.test(w)), report).toEqual([]);
     }
     expect(withPass.gzip - base.gzip, report).toBeLessThanOrEqual(APP_BUDGET.three);
     expect(aoOnly.gzip, report).toBeLessThanOrEqual(APP_BUDGET.aoOnly);
+    expect(aoOnlyWith.gzip, report).toBeLessThanOrEqual(APP_BUDGET.aoOnlyWith);
+    // What choosing at build time leaves out is real: the other three estimators and temporal accumulation.
+    expect(aoOnlyWith.gzip, report).toBeLessThan(aoOnly.gzip - 2 * 1024);
   }, 300_000);
 
   it('installs into a fresh project, bundles with Vite there, and renders AO in Chromium', async () => {

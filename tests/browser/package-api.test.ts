@@ -92,6 +92,19 @@ describe('AO-only settings', () => {
   });
 });
 
+describe('AO-only with the estimators an app chose at build time (createAOOnlyWith)', () => {
+  it('renders what createAOOnly renders with them, and refuses the others with the frame kept', async () => {
+    const demo = await session.open();
+    const r = await demo.call<{ difference: number; bitmask: string; temporal: string; history: string; afterRefusals: number }>('aoOnlyWith');
+    expect(r.difference, JSON.stringify(r)).toBe(0);
+    expect(r.bitmask).toMatch(/RangeError: alchemy-ao: AOOnly.render: technique 'bitmask' is not among this frame's estimators \(gtao\): pass its estimator \(e.g. bitmaskEstimator\)/);
+    expect(r.temporal).toMatch(/RangeError: alchemy-ao: AOOnly.render: 'temporal' needs temporal accumulation: pass temporalAccumulation/);
+    // Without accumulation the history targets are never allocated.
+    expect(r.history).toMatch(/RangeError: alchemy-ao: AOOnly.readTarget\('history0'\): no such target/);
+    expect(r.afterRefusals).toBe(0);
+  });
+});
+
 describe('one AO frame: the full pipeline and the AO-only mode run the same code after their inputs', () => {
   it('given the same depth and normals (and motion vectors), both shade with the same obscurance within 1/255, for every technique, with temporal accumulation off and on, at full and half resolution', async () => {
     const demo = await session.open();
