@@ -41,9 +41,18 @@
 // cannot cut a horizon so and fades it (XeGTAO's falloff); the slab is the thing the ray hits.
 // Steps, slices and strata are GTAO's (gtao.frag.glsl).
 //
-// In:  uDepth, uNormal (G-buffer). Out: r = visibility, 1 = unoccluded, g = view z (as
-// alchemy.frag.glsl). Background = (1, 0).
-// Defines: SLICE_COUNT, STEP_COUNT, NOISE_SIZE.
+//
+// Refining a still view (REFINE, src/obscurance.ts: accumulating, and nothing moved since the last
+// frame): the slices keep their angles and the sectors their grid from frame to frame, only the
+// steps move along each slice (the strata's second coordinate), and each slice's mask is ORed
+// into the one the last frame left (uMaskHistory, this very pixel: nothing moved). The union is
+// then the union of every frame's steps, so the frames converge on the dense march's occlusion of
+// these slices, which no mean of frames reaches (the union above is not a mean); the filter and
+// the 4 x 4 tile of slice angles still average the slices.
+//
+// In:  uDepth, uNormal (G-buffer); uMaskHistory (REFINE). Out: r = visibility, 1 = unoccluded,
+// g = view z (as alchemy.frag.glsl), background = (1, 0); with REFINE, oMasks: the slices' masks.
+// Defines: SLICE_COUNT, STEP_COUNT, NOISE_SIZE, REFINE.
 precision highp float;
 precision highp int;
 
@@ -55,7 +64,16 @@ uniform float uBall;         // rho = R r, scene units: occluders count within i
 uniform float uThickness;    // t, scene units: how far behind its front face a sample occludes
 uniform vec2 uJitter;        // the frame's shift of the strata (0 for a still image)
 
-out vec2 oObscurance;
+layout(location = 0) out vec2 oObscurance;
+
+#if REFINE
+#if SLICE_COUNT > 2
+#error "refining keeps two slices' masks (an rg32ui target): SLICE_COUNT must be at most 2"
+#endif
+uniform highp usampler2D uMaskHistory;  // last frame's masks of this pixel's slices (r, g)
+uniform float uHasMaskHistory;          // 0 on the first still frame: nothing to OR into
+layout(location = 1) out uvec2 oMasks;
+#endif
 
 const int SECTORS = 32;
 
@@ -125,10 +143,24 @@ float bitmask_visible(uint mask, Slice s) {
 
 void main() {
   SlicePixel p;
-  if (!slice_pixel(p, uRadius, uJitter)) {
+#if REFINE
+  // The slices' angles and the sector grid stay; the steps move.
+  vec2 jitter = vec2(0.0, uJitter.y);
+#else
+  vec2 jitter = uJitter;
+#endif
+  if (!slice_pixel(p, uRadius, jitter)) {
     oObscurance = vec2(1.0, 0.0);
+#if REFINE
+    oMasks = uvec2(0u);
+#endif
     return;
   }
+#if REFINE
+  p.strata.z = slice_strata(vec2(0.0)).z;
+  uvec2 history = uHasMaskHistory > 0.5 ? texelFetch(uMaskHistory, ivec2(gl_FragCoord.xy), 0).rg : uvec2(0u);
+  uvec2 masks = uvec2(0u);
+#endif
   float visibility = 0.0;
   for (int i = 0; i < SLICE_COUNT; i++) {
     float phi = PI * (float(i) + p.strata.x) / float(SLICE_COUNT);
@@ -142,8 +174,15 @@ void main() {
       mask |= bitmask_sample(p.uv + offset, pixels, p.size, p.P, p.n, invLength, 1.0, p.strata.z);
       mask |= bitmask_sample(p.uv - offset, pixels, p.size, p.P, p.n, invLength, -1.0, p.strata.z);
     }
+#if REFINE
+    mask |= history[i];
+    masks[i] = mask;
+#endif
     visibility += slice.npLength * bitmask_visible(mask, slice);
   }
+#if REFINE
+  oMasks = masks;
+#endif
   // Not clamped at 1, for GTAO's reason (gtao.frag.glsl): the filter's average of the slices'
   // quadrature is what converges.
   oObscurance = vec2(max(visibility / float(SLICE_COUNT), 0.0), p.z);

@@ -19,8 +19,8 @@ import type { MotionInputs } from './passes/gbuffer.js';
 import type { Frame } from './passes/types.js';
 import type { Camera } from './scene/camera.js';
 import type { GpuScene } from './scene/gpu.js';
-import type { Technique } from './techniques/names.js';
 import { EVERY_ESTIMATOR, type Estimator } from './techniques/passes.js';
+import { sliceLayout } from './techniques/slice/layout.js';
 import { createTemporalStage, TEMPORAL_TARGETS, type TemporalStage } from './temporal.js';
 
 export const AO_FRAME_TARGETS = { ...OBSCURANCE_TARGETS, ...TEMPORAL_TARGETS } as const satisfies Record<string, TargetSpec>;
@@ -107,6 +107,9 @@ export function createAOFrame(gl: WebGL2RenderingContext, triangle: FullscreenTr
   }
   const stage = temporal;
   let accumulating = false;
+  /** Whether the last frame refined a still view into masks[1 - write] (REFINE_TARGETS), and which this one writes. */
+  let refined = false;
+  let write: 0 | 1 = 0;
   return {
     problem(params) {
       if (!obscurance.techniques.has(params.technique)) return `technique '${params.technique}' is not among this frame's estimators (${[...obscurance.techniques].join(', ')}): pass its estimator (e.g. ${params.technique}Estimator) in createAOOnlyWith's features`;
@@ -115,14 +118,23 @@ export function createAOFrame(gl: WebGL2RenderingContext, triangle: FullscreenTr
     },
     begin(camera, params) {
       accumulating = params.temporal && params.aoEnabled && stage !== undefined;
-      if (!accumulating) stage?.reset();
+      if (!accumulating) {
+        stage?.reset();
+        refined = false;
+      }
       return { params, camera, frameIndex: accumulating ? stage!.begin(camera, params) : 0 };
     },
     get motion() {
       return accumulating ? stage!.motion : undefined;
     },
     render(inputs, frame, timer) {
-      const result: AOFrameResult = obscurance.render(inputs, frame, timer);
+      const { params } = frame;
+      // A still view refines: the estimator grows last frame's union of occluders (see
+      // REFINE_TARGETS); anything that moved, a cut or a change of settings starts it again.
+      const refining = accumulating && params.resolution === 'full' && sliceLayout(params).slices <= 2 && obscurance.refines(params.technique) && stage!.still(frame.camera, inputs.objects);
+      const result: AOFrameResult = obscurance.render(refining ? { ...inputs, refine: { write, hasHistory: refined } } : inputs, frame, timer);
+      if (refining) write = write === 0 ? 1 : 0;
+      refined = refining;
       if (!accumulating) return result;
       timer?.begin('temporal');
       const target = stage!.render({ ao: result.ao, raw: result.raw, depth: inputs.depth, normal: inputs.normal, motion: inputs.motion, region: inputs.region }, frame);
@@ -130,7 +142,10 @@ export function createAOFrame(gl: WebGL2RenderingContext, triangle: FullscreenTr
       stage!.end(frame.camera, inputs.objects ?? NO_OBJECTS);
       return { ao: t[target], raw: result.raw, target };
     },
-    reset: () => stage?.reset(),
+    reset: () => {
+      stage?.reset();
+      refined = false;
+    },
     dispose() {
       obscurance.dispose();
       stage?.dispose();

@@ -31,6 +31,18 @@ export const OBSCURANCE_TARGETS = {
 
 type ObscuranceTarget = keyof typeof OBSCURANCE_TARGETS;
 
+/**
+ * The visibility bitmask's sector masks while frames refine a still view (ObscuranceInputs.refine):
+ * each frame ORs the masks its steps mark into last frame's, so the union grows towards the dense
+ * march's. Allocated by an owner that accumulates; a stage over targets without them never refines.
+ */
+export const REFINE_TARGETS = {
+  masks0: { format: 'rg32ui', doc: "the visibility bitmask's sector masks of a still view, accumulated (r: slice 1, g: slice 2; written on even refining frames)" },
+  masks1: { format: 'rg32ui', doc: 'as masks0, written on odd refining frames' },
+} as const satisfies Record<string, TargetSpec>;
+
+type RefineTarget = keyof typeof REFINE_TARGETS;
+
 export interface ObscuranceInputs {
   /** View-space z (R32F), 0 = background. */
   depth: WebGLTexture;
@@ -42,6 +54,12 @@ export interface ObscuranceInputs {
    * reads; the depth and normals are read everywhere.
    */
   region?: Rect;
+  /**
+   * Refine a still view (the AO frame decides: the bitmask at full resolution, accumulating,
+   * nothing moved): the estimator ORs its masks into those of the frame before (when
+   * `hasHistory`) and writes them to masks0 (`write` 0) or masks1.
+   */
+  refine?: { write: 0 | 1; hasHistory: boolean };
 }
 
 export interface ObscuranceResult {
@@ -56,6 +74,8 @@ export interface ObscuranceResult {
 export interface ObscuranceStage {
   /** The techniques it was given estimators for: render refuses any other. */
   readonly techniques: ReadonlySet<Technique>;
+  /** Whether `technique` can refine a still view here: its estimator takes masks (Estimator.refines) and the targets include REFINE_TARGETS. */
+  refines(technique: Technique): boolean;
   /** Renders AO, its filter and (at half resolution) the resampling; returns the textures that hold the result. */
   render(inputs: ObscuranceInputs, frame: Frame, timer?: GpuTimer): ObscuranceResult;
   /** Deletes the passes' programs and textures (the targets are the owner's). */
@@ -78,6 +98,10 @@ export function createObscuranceStage(
   const names = Object.keys(OBSCURANCE_TARGETS).filter((name) => name !== 'depthHalf' && name !== 'normalHalf') as ObscuranceTarget[];
   const framebuffer = Object.fromEntries(names.map((name) => [name, targets.framebuffer([name])])) as Record<ObscuranceTarget, WebGLFramebuffer>;
   const halfGBuffer = targets.framebuffer(['depthHalf', 'normalHalf']);
+  // The AO pass's output with each mask target beside it, where the owner allocated them.
+  const masks = targets.textures as Partial<Record<RefineTarget, WebGLTexture>>;
+  const canRefine = masks.masks0 !== undefined && masks.masks1 !== undefined;
+  const refineFramebuffer = canRefine ? [targets.framebuffer(['aoRaw', 'masks0']), targets.framebuffer(['aoRaw', 'masks1'])] : [];
   const output = (name: ObscuranceTarget, region?: Rect): Output => ({ framebuffer: framebuffer[name], ...targets.sizeOf(name), region });
   /** The widened regions, kept between frames and written in place. */
   const around: Rect = { x: 0, y: 0, width: 0, height: 0 };
@@ -100,6 +124,7 @@ export function createObscuranceStage(
   const estimators: Partial<Record<Technique, Pass<AOPassInputs>>> = {};
   for (const { technique, create } of estimatorList) estimators[technique] ??= create(gl, triangle);
   const techniques: ReadonlySet<Technique> = new Set(Object.keys(estimators) as Technique[]);
+  const refining = new Set(estimatorList.filter((e) => e.refines).map((e) => e.technique));
   /** The estimator's pass; the AO frame's owners refuse a missing technique before a frame starts (AOFrame.problem), so reaching here without one is a bug. */
   const estimator = (technique: Technique): Pass<AOPassInputs> => {
     const pass = estimators[technique];
@@ -145,14 +170,19 @@ export function createObscuranceStage(
 
   return {
     techniques,
+    refines: (technique) => canRefine && refining.has(technique),
     render(inputs, frame, timer) {
       const { params } = frame;
       const margin = params.blurRadius + 2;
       if (params.resolution === 'full') {
         const region = inputs.region && widen(around, inputs.region, 1, margin, targets.sizeOf('aoRaw'));
         const aoInputs = estimatorInputs(inputs.depth, inputs.normal, targets.sizeOf('aoRaw'), frame, timer);
+        const refine = inputs.refine;
         timer?.begin(params.technique);
-        estimator(params.technique).render({ ...aoInputs, output: output('aoRaw', region) }, frame);
+        if (refine && canRefine && refining.has(params.technique)) {
+          const history = refine.write === 0 ? masks.masks1! : masks.masks0!;
+          estimator(params.technique).render({ ...aoInputs, refine: { history, hasHistory: refine.hasHistory }, output: { framebuffer: refineFramebuffer[refine.write]!, ...targets.sizeOf('aoRaw'), region } }, frame);
+        } else estimator(params.technique).render({ ...aoInputs, output: output('aoRaw', region) }, frame);
         timer?.end();
         timer?.begin(params.filter);
         const ao = filter(params.filter, 'aoRaw', 'aoBlurH', 'ao', inputs, frame, region);

@@ -27,6 +27,7 @@ import { createResources } from './gl/resources.js';
 import { createConstantTexture, createTargets, type Rect, type TargetSpec } from './gl/targets.js';
 import { guardBandCamera, guardPixels, viewportRegion } from './guard-band.js';
 import { AO_FRAME_TARGETS, createAOFrame, EVERY_FEATURE } from './ao-frame.js';
+import { REFINE_TARGETS } from './obscurance.js';
 import { createParamsCheck, type Params } from './params.js';
 import { createGBufferPass, objectsOf, type SceneInput } from './passes/gbuffer.js';
 import { createShadingPass } from './passes/shading.js';
@@ -40,6 +41,8 @@ export const TARGETS = {
   zbuffer: { format: 'depth24', doc: 'hardware depth for the G-buffer depth test only' },
   motion: { format: 'rgba16f', doc: 'temporal only: rg this frame\'s texture coordinate minus last frame\'s for the surface drawn here, b its view z last frame' },
   ...AO_FRAME_TARGETS,
+  // The pipeline knows what it draws, so a still view can refine (src/ao-frame.ts).
+  ...REFINE_TARGETS,
 } as const satisfies Record<string, TargetSpec>;
 
 export type TargetName = keyof typeof TARGETS;
@@ -134,7 +137,9 @@ export function createPipeline(gl: WebGL2RenderingContext, width: number, height
     return viewportRegion(halfRegion, guard / 2, Math.ceil(viewport.width / 2), Math.ceil(viewport.height / 2));
   };
   const readable = (name: unknown, operation: string): TargetName => {
-    if (typeof name !== 'string' || !(name in TARGETS) || name === 'zbuffer') throw new RangeError(`alchemy-ao: Pipeline.${operation}('${String(name)}'): no such colour target (targets: ${Object.keys(TARGETS).filter((n) => n !== 'zbuffer').join(', ')})`);
+    // Colour targets only: not the depth buffer, nor the bitmask's integer masks.
+    const colour = (n: string) => n in TARGETS && n !== 'zbuffer' && !(n in REFINE_TARGETS);
+    if (typeof name !== 'string' || !colour(name)) throw new RangeError(`alchemy-ao: Pipeline.${operation}('${String(name)}'): no such colour target (targets: ${Object.keys(TARGETS).filter(colour).join(', ')})`);
     return name as TargetName;
   };
   const noObscurance = { ao: unoccluded, raw: unoccluded };

@@ -53,6 +53,12 @@ export interface TemporalStage {
   readonly motion: MotionInputs;
   /** Blends this frame's obscurance into the history; returns the target that holds the result. */
   render(inputs: TemporalInputs, frame: Frame): HistoryTarget;
+  /**
+   * Whether nothing moved since the frame it remembers: its history holds, the camera is the same
+   * (view and projection, entry by entry) and the same objects are drawn with the same model
+   * matrices. Without `objects` (a caller that does not know what it draws) it cannot tell: false.
+   */
+  still(camera: Camera, objects: readonly GpuScene[] | undefined): boolean;
   /** Ends a frame: remembers the camera and the objects' model matrices. */
   end(camera: Camera, objects: readonly GpuScene[]): void;
   /** The next frame starts a new history (a camera cut). */
@@ -68,6 +74,12 @@ function copyCamera(to: Camera, from: Camera): void {
   to.far = from.far;
 }
 
+/** Whether two matrices are equal entry by entry. */
+function sameEntries(a: ArrayLike<number>, b: ArrayLike<number>): boolean {
+  for (let i = 0; i < 16; i++) if (a[i] !== b[i]) return false;
+  return true;
+}
+
 /** Creates the temporal stage over targets its caller owns (they must include TEMPORAL_TARGETS). */
 export function createTemporalStage(gl: WebGL2RenderingContext, triangle: FullscreenTriangle, targets: Targets<HistoryTarget | (string & {})>): TemporalStage {
   const t = targets.textures as Record<HistoryTarget, WebGLTexture>;
@@ -76,6 +88,8 @@ export function createTemporalStage(gl: WebGL2RenderingContext, triangle: Fullsc
   const previous: Camera = { view: mat4Create(), projection: mat4Create(), near: 0, far: 0 };
   /** The objects' model matrices as the last frame drew them. */
   const models = new WeakMap<GpuScene, mat4>();
+  /** The objects the last frame drew, in order. */
+  const drawn: GpuScene[] = [];
   let frames = 0;
   let valid = false;
   let width = 0;
@@ -113,8 +127,20 @@ export function createTemporalStage(gl: WebGL2RenderingContext, triangle: Fullsc
       pass.render({ ...inputs, ...(valid ? { history: t[read] } : {}), previous, output }, frame);
       return write;
     },
+    still(camera, objects) {
+      if (!valid || !objects || objects.length !== drawn.length) return false;
+      if (!sameEntries(camera.view, previous.view) || !sameEntries(camera.projection, previous.projection)) return false;
+      for (let i = 0; i < objects.length; i++) {
+        const object = objects[i]!;
+        const model = object.previousModel ?? models.get(object);
+        if (object !== drawn[i] || !model || !sameEntries(object.model, model)) return false;
+      }
+      return true;
+    },
     end(camera, objects) {
       copyCamera(previous, camera);
+      drawn.length = 0;
+      for (const object of objects) drawn.push(object);
       for (const object of objects) {
         const model = models.get(object);
         if (model) mat4Copy(model, object.model);

@@ -4,7 +4,7 @@
  */
 import { decodeNormalBytes } from './normal-encoding.js';
 
-export type TargetFormat = 'r8' | 'r32f' | 'rg32f' | 'rgba16f' | 'rgba32f' | 'srgba8' | 'normal8' | 'depth24';
+export type TargetFormat = 'r8' | 'r32f' | 'rg32f' | 'rgba16f' | 'rgba32f' | 'srgba8' | 'normal8' | 'depth24' | 'rg32ui';
 
 export interface FormatInfo {
   internalFormat: number;
@@ -14,6 +14,8 @@ export interface FormatInfo {
   float: boolean;
   /** A depth format: an attachment, never read back as colour. */
   depth?: boolean;
+  /** An unsigned-integer format (bit masks): read with texelFetch by a usampler, never filtered or read back as colour. */
+  integer?: boolean;
   /** For an 8-bit format whose bytes are not plain unorm values: what its texels read back as (4 floats each). */
   decode?: (bytes: Uint8Array) => Float32Array;
 }
@@ -30,4 +32,6 @@ export const FORMATS: Readonly<Record<TargetFormat, FormatInfo>> = {
   // Read back, it gives the decoded vector in rgb.
   normal8: { internalFormat: 0x8058 /* RGBA8 */, format: 0x1908 /* RGBA */, type: 0x1401 /* UNSIGNED_BYTE */, float: false, decode: decodeNormalBytes },
   depth24: { internalFormat: 0x81a6 /* DEPTH_COMPONENT24 */, format: 0x1902 /* DEPTH_COMPONENT */, type: 0x1405 /* UNSIGNED_INT */, float: false, depth: true },
+  // Two 32-bit masks a texel (colour-renderable in WebGL2 itself, no extension).
+  rg32ui: { internalFormat: 0x823c /* RG32UI */, format: 0x8228 /* RG_INTEGER */, type: 0x1405 /* UNSIGNED_INT */, float: false, integer: true },
 };

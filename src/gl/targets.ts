@@ -161,6 +161,7 @@ export function createTargets<Name extends string>(
     read(name, rect) {
       const format = specs[name].format;
       if (FORMATS[format].depth) throw new Error(`alchemy-ao: target '${name}' is a depth buffer and cannot be read as colour`);
+      if (FORMATS[format].integer) throw new Error(`alchemy-ao: target '${name}' holds integer bit masks and cannot be read as colour`);
       readBuffer ??= resources.framebuffer();
       const { x, y, width: w, height: h } = rect ?? { x: 0, y: 0, ...targetSize(specs[name], width, height) };
       return readTexture(gl, readBuffer, textures[name], format, w, h, x, y);

@@ -36,6 +36,12 @@ export interface AOPassInputs {
   normal: WebGLTexture;
   /** The depth MIP chain the slice estimators' far steps read with `depthMips` (src/techniques/slice/depth-mips.ts). */
   depthMips?: { texture: WebGLTexture; levels: number };
+  /**
+   * The visibility bitmask refining a still view (src/obscurance.ts): last frame's sector masks
+   * to OR into (read when `hasHistory`), and `output` has the masks' target as its second
+   * attachment. Other estimators never get it.
+   */
+  refine?: { history: WebGLTexture; hasHistory: boolean };
   output: Output;
 }
 

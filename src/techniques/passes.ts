@@ -17,12 +17,14 @@ export interface Estimator<T extends Technique = Technique> {
   readonly technique: T;
   /** Makes its pass: called once, when the obscurance stage is created. */
   readonly create: (gl: WebGL2RenderingContext, triangle: FullscreenTriangle) => Pass<AOPassInputs>;
+  /** Its pass takes AOPassInputs.refine: its occlusion is a union a still view's frames can grow (the bitmask's sector masks). */
+  readonly refines?: boolean;
 }
 
 export const alchemyEstimator: Estimator<'alchemy'> = { technique: 'alchemy', create: createAlchemyPass };
 export const crytekEstimator: Estimator<'crytek'> = { technique: 'crytek', create: createCrytekPass };
 export const gtaoEstimator: Estimator<'gtao'> = { technique: 'gtao', create: createGtaoPass };
-export const bitmaskEstimator: Estimator<'bitmask'> = { technique: 'bitmask', create: createBitmaskPass };
+export const bitmaskEstimator: Estimator<'bitmask'> = { technique: 'bitmask', create: createBitmaskPass, refines: true };
 
 /** Every technique's estimator: the compiler names a technique that lacks one. */
 export const TECHNIQUE_PASSES: { readonly [T in Technique]: Estimator<T> } = {

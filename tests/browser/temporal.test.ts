@@ -213,6 +213,62 @@ describe('a still camera', () => {
     expect(values.filter((v) => Math.abs(Math.min(1, v) - 1) < 0.02).length / values.length).toBeGreaterThan(0.99);
   });
 
+  it('refines with the visibility bitmask: the raw obscurance only darkens frame to frame, and 32 frames of N = 16 come close to one frame marching 4x the steps', async () => {
+    // A union of sector masks is not a mean: frames whose steps move along fixed slices, each
+    // ORed into the last, mark what a dense march of those slices marks.
+    const demo = await session.open({ technique: 'bitmask', filter: 'none' }, SIZE);
+    const raw = async () => decodeFloats(await demo.call<FloatAnswer>('renderAndReadTarget', 'aoRaw')).data;
+    const depth = decodeFloats(await demo.call<FloatAnswer>('readTarget', 'depth')).data;
+    const foreground = Array.from({ length: SIZE.width * SIZE.height }, (_, i) => i).filter((i) => depth[4 * i]! < 0);
+    const distance = (a: Float32Array, b: Float32Array) => Math.sqrt(foreground.reduce((sum, i) => sum + (a[4 * i]! - b[4 * i]!) ** 2, 0) / foreground.length);
+    const one = await raw();
+    await demo.call('setParams', { samples: 64 });
+    const dense = await raw();
+    await demo.call('setParams', { samples: 16, temporal: true });
+    await demo.call('resetHistory');
+    // The first frame after a restart has no last frame to compare with; the second starts the union.
+    await raw();
+    let last = await raw();
+    let brighter = 0;
+    for (let frame = 2; frame < 32; frame++) {
+      const next = await raw();
+      brighter = Math.max(brighter, ...foreground.map((i) => next[4 * i]! - last[4 * i]!));
+      last = next;
+    }
+    const report = JSON.stringify({ brighter, one: distance(one, dense), refined: distance(last, dense) });
+    expect(brighter, report).toBeLessThan(1e-6);
+    expect(distance(last, dense), report).toBeLessThan(0.5 * distance(one, dense));
+  });
+
+  it('stops refining the moment anything moves: the bitmask keeps no occluder that has gone', async () => {
+    // Masks grown while the mover stood still would darken the wall behind it for as long as the
+    // view stays; the frame the mover leaves must be as open there as a frame with no history.
+    const demo = await session.open({ technique: 'bitmask', filter: 'none' }, SIZE);
+    await demo.call('setParams', { temporal: true });
+    await demo.call('setOrbit', WALL_VIEW);
+    await demo.call('setMover', false);
+    await demo.call('resetHistory');
+    const without = decodeFloats(await demo.call<FloatAnswer>('renderAndReadTarget', 'aoRaw')).data;
+    await demo.call('setMover', true, 0);
+    await demo.call('resetHistory');
+    await demo.call('render', 12);
+    const refined = decodeFloats(await demo.call<FloatAnswer>('renderAndReadTarget', 'aoRaw')).data;
+    const depth = decodeFloats(await demo.call<FloatAnswer>('readTarget', 'depth'));
+    const camera = await demo.call<Matrices>('camera');
+    await demo.call('setMover', false);
+    const after = decodeFloats(await demo.call<FloatAnswer>('renderAndReadTarget', 'aoRaw')).data;
+    // Where the mover darkened the wall and floor beside it (not the mover itself).
+    const shadowed: number[] = [];
+    for (let i = 0; i < SIZE.width * SIZE.height; i++) {
+      const at = worldAt(depth, camera, i);
+      if (at && !onMover(at, 0) && refined[4 * i]! < without[4 * i]! - 0.2) shadowed.push(i);
+    }
+    const mean = (image: Float32Array) => shadowed.reduce((sum, i) => sum + image[4 * i]!, 0) / shadowed.length;
+    const report = JSON.stringify({ pixels: shadowed.length, without: mean(without), refined: mean(refined), after: mean(after) });
+    expect(shadowed.length, report).toBeGreaterThan(30);
+    expect(Math.abs(mean(after) - mean(without)), report).toBeLessThan(0.03);
+  });
+
   it('accumulates at half resolution too', async () => {
     const demo = await session.open({ temporal: 'true', resolution: 'half' }, SIZE);
     await demo.call('resetHistory');

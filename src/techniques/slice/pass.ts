@@ -1,6 +1,6 @@
 /**
- * What the slice estimators' passes share (GTAO, the visibility bitmask): the slice layout and
- * the depth MIP chain as #defines (only the layout and the chain are compiled in, so N and the
+ * What the slice estimators' passes share (GTAO, the visibility bitmask): the slice layout, the
+ * depth MIP chain and (the bitmask only) the refinement of a still view as #defines (only the layout and the chain are compiled in, so N and the
  * other settings rebuild nothing unless the steps change), and the projection, the G-buffer and
  * the chain as uniforms. gtao/pass.ts and bitmask/pass.ts say which shader and which scalar
  * uniforms, the strata's jitter written into a vector the pass keeps (a technique that needs
@@ -28,16 +28,17 @@ export function createSlicePass(gl: WebGL2RenderingContext, triangle: Fullscreen
   return createFullscreenPass<AOPassInputs>(gl, triangle, {
     name: spec.name,
     fragment: spec.fragment,
-    defines: (_inputs, { params }) => {
+    defines: ({ refine }, { params }) => {
       const { slices, steps } = sliceLayout(params);
-      return { SLICE_COUNT: slices, STEP_COUNT: steps, NOISE_SIZE, DEPTH_MIPS: params.depthMips, DEPTH_MIP_OFFSET };
+      return { SLICE_COUNT: slices, STEP_COUNT: steps, NOISE_SIZE, DEPTH_MIPS: params.depthMips, DEPTH_MIP_OFFSET, REFINE: refine !== undefined };
     },
-    uniforms: ({ depth, normal, depthMips }, { params, camera, frameIndex = 0 }) => ({
+    uniforms: ({ depth, normal, depthMips, refine }, { params, camera, frameIndex = 0 }) => ({
       ...spec.uniforms(params, frameIndex, jitter),
       ...projectionConstants(camera.projection, projection),
       uDepth: depth,
       uNormal: normal,
       ...(params.depthMips ? mipsOf(depthMips) : {}),
+      ...(refine ? { uMaskHistory: refine.history, uHasMaskHistory: refine.hasHistory ? 1 : 0 } : {}),
     }),
   });
 }
