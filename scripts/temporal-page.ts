@@ -222,14 +222,23 @@ ${stillTable}
 Against the thesis' reference the filter's blur is most of the error of a filtered frame (the
 reference is unfiltered), so one frame at N = 64 gains little on N = 16 for Alchemy; for GTAO the
 longer march of N = 64 (16 steps a side against 4) finds occluders that no number of
-4-step frames finds, since a horizon is a maximum, not a mean. The visibility bitmask fares the
-same: a slice's occluded sectors are the union of what its samples mark, and a union, like a
-maximum, is not a mean over the steps: an occluder a 4-step march lands on in one frame out of
-four is marked a quarter of the time, where a 16-step march marks it always, so turning the
-steps from frame to frame converges to the 4-step march's expectation, not to the 16-step
-answer (the study's slice layout sweep shows the same on one frame: eight slices of 4 steps
-score as two of 4, two of 16 far better). Against the ray-traced truth, accumulation changes
-little: its gain is steadiness, not bias.
+4-step frames finds, since a horizon is a maximum, not a mean: an occluder a 4-step march lands
+on in one frame out of four is found a quarter of the time, where a 16-step march finds it
+always, so turning the steps from frame to frame converges to the 4-step march's expectation,
+not to the 16-step answer (the study's slice layout sweep shows the same on one frame: eight
+slices of 4 steps score as two of 4, two of 16 far better). For GTAO and Alchemy, accumulation
+changes little against the ray-traced truth: its gain is steadiness, not bias.
+
+The visibility bitmask's occlusion is a union too, of the sectors its samples mark, but a union
+can be grown where a maximum of frames cannot be averaged: in a still view the pipeline keeps the
+slices' angles and the sector grid, moves only the steps, and ORs each frame's masks into the
+last frame's (\`shaders/bitmask.frag.glsl\`), so its frames converge on the dense march of those
+slices: after 8 frames it comes close to one frame of N = 64 against the 576-sample reference
+(the targets above), and against the truth it gains what the longer march gains. Where a dense march errs dark (the
+objects, whose thin parts a slab of the default thickness fills behind their silhouettes: N = 64
+in one frame errs there too), 32 frames err as it does. When the camera moves again the
+masks start afresh, and the frames that follow are lighter than the refined history, which the
+flicker table above counts against the bitmask with accumulation.
 
 ## Moving object
 

@@ -361,6 +361,23 @@ function outcome(run: () => unknown): string {
 }
 
 /** Lifetimes and long runs: GL object counts around create / render / dispose, a soak, a context loss. Needs harness/in-page/gl-counter.ts installed. */
+/** The room's hardware depth at `size` from the app's camera, drawn by the G-buffer pass into targets of the caller's own, which `dispose` deletes. */
+function roomDepth(app: App, size: { width: number; height: number }): { depth: WebGLTexture; dispose(): void } {
+  const { gl } = app;
+  const resources = createResources(gl);
+  const targets = createTargets(gl, resources, { depth: TARGETS.depth, normal: TARGETS.normal, albedo: TARGETS.albedo, zbuffer: TARGETS.zbuffer });
+  targets.resize(size.width, size.height);
+  const scene = createGpuScene(gl, buildRoom());
+  const gbuffer = createGBufferPass(gl);
+  gbuffer.render({ scene, output: { framebuffer: targets.framebuffer(['depth', 'normal', 'albedo'], 'zbuffer'), ...size } }, { params: app.params, camera: app.camera() });
+  return {
+    depth: targets.textures.zbuffer,
+    dispose() {
+      for (const d of [gbuffer, scene, resources]) d.dispose();
+    },
+  };
+}
+
 function lifetimeApi(app: App, canvas: HTMLCanvasElement) {
   return {
     /**
@@ -437,14 +454,7 @@ function lifetimeApi(app: App, canvas: HTMLCanvasElement) {
       const { gl } = app;
       app.render();
       const size = { width: 64, height: 64 };
-      // The room's hardware depth at 64 x 64, from the G-buffer pass into targets of this test's own.
-      const resources = createResources(gl);
-      const targets = createTargets(gl, resources, { depth: TARGETS.depth, normal: TARGETS.normal, albedo: TARGETS.albedo, zbuffer: TARGETS.zbuffer });
-      targets.resize(size.width, size.height);
-      const scene = createGpuScene(gl, buildRoom());
-      const gbuffer = createGBufferPass(gl);
-      gbuffer.render({ scene, output: { framebuffer: targets.framebuffer(['depth', 'normal', 'albedo'], 'zbuffer'), ...size } }, { params: app.params, camera: app.camera() });
-      const depth = targets.textures.zbuffer;
+      const { depth, dispose: disposeDepth } = roomDepth(app, size);
       const meanOf = (ao: ReturnType<typeof createAOOnly>) => {
         const data = ao.readTarget('ao');
         let sum = 0;
@@ -471,7 +481,8 @@ function lifetimeApi(app: App, canvas: HTMLCanvasElement) {
       }
       aoOnly.render({ depth, projection }, patch);
       const afterRefusal = meanOf(aoOnly);
-      for (const d of [aoOnly, fresh, gbuffer, scene, resources]) d.dispose();
+      for (const d of [aoOnly, fresh]) d.dispose();
+      disposeDepth();
       assertNoGlError(gl, 'the AO-only renders');
       return { before, after, expected, refused, afterRefusal };
     },
@@ -484,13 +495,8 @@ function lifetimeApi(app: App, canvas: HTMLCanvasElement) {
     aoOnlyWith: () => {
       const { gl } = app;
       const size = { width: 64, height: 64 };
-      const resources = createResources(gl);
-      const targets = createTargets(gl, resources, { depth: TARGETS.depth, normal: TARGETS.normal, albedo: TARGETS.albedo, zbuffer: TARGETS.zbuffer });
-      targets.resize(size.width, size.height);
-      const scene = createGpuScene(gl, buildRoom());
-      const gbuffer = createGBufferPass(gl);
-      gbuffer.render({ scene, output: { framebuffer: targets.framebuffer(['depth', 'normal', 'albedo'], 'zbuffer'), ...size } }, { params: app.params, camera: app.camera() });
-      const inputs = { depth: targets.textures.zbuffer, projection: app.camera().projection };
+      const { depth, dispose: disposeDepth } = roomDepth(app, size);
+      const inputs = { depth, projection: app.camera().projection };
       const lean = createAOOnlyWith({ estimators: [gtaoEstimator] }, gl, size);
       const full = createAOOnly(gl, size);
       const largestDifference = (a: Float32Array, b: Float32Array) => a.reduce((m, x, i) => (i % 4 === 0 ? Math.max(m, Math.abs(x - b[i]!)) : m), 0);
@@ -511,7 +517,8 @@ function lifetimeApi(app: App, canvas: HTMLCanvasElement) {
       const history = refusal(() => lean.readTarget('history0'));
       lean.render(inputs);
       const afterRefusals = largestDifference(lean.readObscurance(), good);
-      for (const d of [lean, full, gbuffer, scene, resources]) d.dispose();
+      for (const d of [lean, full]) d.dispose();
+      disposeDepth();
       assertNoGlError(gl, 'createAOOnlyWith');
       return { difference, bitmask, temporal, history, afterRefusals };
     },

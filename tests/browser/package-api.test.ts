@@ -108,9 +108,11 @@ describe('AO-only with the estimators an app chose at build time (createAOOnlyWi
 describe('one AO frame: the full pipeline and the AO-only mode run the same code after their inputs', () => {
   it('given the same depth and normals (and motion vectors), both shade with the same obscurance within 1/255, for every technique, with temporal accumulation off and on, at full and half resolution', async () => {
     const demo = await session.open();
-    for (const technique of ['gtao', 'alchemy', 'crytek'] as const) {
+    for (const technique of ['gtao', 'alchemy', 'crytek', 'bitmask'] as const) {
       for (const [temporal, frames] of [[false, 1], [true, 4]] as const) {
         for (const resolution of ['full', 'half'] as const) {
+          // The one difference, below: the pipeline refines the bitmask's still view.
+          if (technique === 'bitmask' && temporal && resolution === 'full') continue;
           const label = `${technique}, temporal ${temporal}, ${resolution}`;
           const { max, mean, pipelineMean } = await demo.call<{ max: number; mean: number; pipelineMean: number }>('sameObscurance', { technique, temporal, resolution }, frames);
           // Not a vacuous match: the room's corners are occluded in both.
@@ -119,6 +121,13 @@ describe('one AO frame: the full pipeline and the AO-only mode run the same code
         }
       }
     }
+  });
+
+  it('except that the pipeline, which knows nothing moved, refines the visibility bitmask of a still view, and the AO-only mode does not', async () => {
+    const demo = await session.open();
+    const { mean, pipelineMean } = await demo.call<{ max: number; mean: number; pipelineMean: number }>('sameObscurance', { technique: 'bitmask', temporal: true, resolution: 'full' }, 8);
+    // The pipeline's union of sector masks has grown over the frames; the AO-only mode's frames each start afresh.
+    expect(mean, JSON.stringify({ mean, pipelineMean })).toBeGreaterThan(1 / 255);
   });
 });
 
