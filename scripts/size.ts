@@ -19,10 +19,10 @@ import { repoRoot } from '../harness/paths.js';
  * (glTF-Transform with the meshopt decoder: fetched only by a page that loads a glTF), and the
  * three.js entries together. Each counts what its entry loads (staticClosure), not every file.
  * The core's file holds everything it exports, the settings' prose (PARAM_DOCS) and all four
- * estimators and the slice estimators' depth MIP chain included; an app's bundler keeps only what
- * the app imports (APP_BUDGET).
+ * estimators, the slice estimators' depth MIP chain and the bitmask's refinement of a still view
+ * included; an app's bundler keeps only what the app imports (APP_BUDGET).
  */
-export const BUDGET = { index: 36 * 1024, scene: 14 * 1024, worker: 26 * 1024, gltfWorker: 80 * 1024, three: 10 * 1024 } as const;
+export const BUDGET = { index: 37 * 1024, scene: 14 * 1024, worker: 26 * 1024, gltfWorker: 80 * 1024, three: 10 * 1024 } as const;
 
 /**
  * The files an entry of dist/ loads before it runs: itself and the chunks it imports statically,
@@ -47,7 +47,7 @@ export function staticClosure(dist: string, entries: readonly string[]): Set<str
  * WebGL2 app, and createAOOnlyWith given GTAO's estimator alone there. The first is N8AO's habit
  * to beat (it adds about 100 KiB).
  */
-export const APP_BUDGET = { three: 30 * 1024, aoOnly: 24 * 1024, aoOnlyWith: 20 * 1024 } as const;
+export const APP_BUDGET = { three: 31 * 1024, aoOnly: 25 * 1024, aoOnlyWith: 20 * 1024 } as const;
 
 /**
  * Bundles `main` with Vite in `app` (a folder with node_modules) and answers the JavaScript it
