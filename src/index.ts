@@ -4,7 +4,7 @@
  * orbit cameras are 'alchemy-ao/scene'; the stages and targets the pipeline is built from are
  * 'alchemy-ao/internals'. An app that imports only this entry bundles no model loader and no worker.
  */
-export { createPipeline, TARGETS, type Pipeline, type TargetName } from './pipeline.js';
+export { createPipeline, TARGETS, type Pipeline, type TargetName, type ColourTargetName } from './pipeline.js';
 export { guardBandCamera, guardPixels, viewportRegion } from './guard-band.js';
 export {
   schema,

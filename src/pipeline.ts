@@ -46,6 +46,8 @@ export const TARGETS = {
 } as const satisfies Record<string, TargetSpec>;
 
 export type TargetName = keyof typeof TARGETS;
+/** The targets that read back as colour: not the depth buffer, nor the bitmask's integer masks. */
+export type ColourTargetName = Exclude<TargetName, 'zbuffer' | keyof typeof REFINE_TARGETS>;
 
 export interface Pipeline {
   /** Resizes every target to a viewport of width x height (plus the guard band); does nothing when the size is unchanged. */
@@ -64,7 +66,7 @@ export interface Pipeline {
    * Reads a target back over the viewport (its guard band left out) as 4 floats per pixel, rows
    * bottom-up (GL order). It stalls the GPU: for tests and tools, not for every frame.
    */
-  readTarget(name: Exclude<TargetName, 'zbuffer'>): Float32Array;
+  readTarget(name: ColourTargetName): Float32Array;
   /**
    * readObscurance without the stall: the texels are those of the last frame, copied on the GPU's
    * side; the promise resolves once the copy is done, and the page keeps drawing meanwhile. It
@@ -72,7 +74,7 @@ export interface Pipeline {
    */
   readObscuranceAsync(): Promise<Float32Array>;
   /** readTarget without the stall, as readObscuranceAsync. */
-  readTargetAsync(name: Exclude<TargetName, 'zbuffer'>): Promise<Float32Array>;
+  readTargetAsync(name: ColourTargetName): Promise<Float32Array>;
   /** The viewport's size: the frame drawn into the output. */
   readonly width: number;
   readonly height: number;
@@ -220,7 +222,7 @@ export function createPipeline(gl: WebGL2RenderingContext, width: number, height
     readTarget: (name) => {
       life.check('readTarget');
       const target = readable(name, 'readTarget');
-      return targets.read(target as Exclude<TargetName, 'zbuffer'>, viewportOf(target));
+      return targets.read(target, viewportOf(target));
     },
     readObscurance() {
       life.check('readObscurance');

@@ -4,7 +4,7 @@
  * only then). Buffers come back base64-encoded. It drives the demo app and the public API; it
  * reaches into nothing else.
  */
-import { assertNoGlError, describeContext, createAOOnly, createAOOnlyWith, gtaoEstimator, createGBufferPass, TARGETS, createGpuScene, createPipeline, createRandom, FILTERS, paramNames, schema, TECHNIQUES, withParams, type ParamSpec, type Params, type TargetName } from 'alchemy-ao';
+import { assertNoGlError, describeContext, createAOOnly, createAOOnlyWith, gtaoEstimator, createGBufferPass, TARGETS, createGpuScene, createPipeline, createRandom, FILTERS, paramNames, schema, TECHNIQUES, withParams, type ParamSpec, type Params, type ColourTargetName } from 'alchemy-ao';
 import { buildCrease, CREASE, buildPole, POLE, buildRoom, cameraPath, settingsJson, settingsSnippet, type CameraPath, type OrbitState, type SnippetTarget, stateToQuery } from 'alchemy-ao/scene';
 import { createResources, createTargets } from 'alchemy-ao/internals';
 import type { App } from './demo-app.js';
@@ -180,9 +180,9 @@ function readingApi(app: App, capture: Capture) {
       return { width: gl.drawingBufferWidth, height: gl.drawingBufferHeight, data: bytesToBase64(pixels) };
     },
     /** Reads a pipeline target as the last frame left it (no render): 4 floats per pixel, rows bottom-up. */
-    readTarget: (name: Exclude<TargetName, 'zbuffer'>) => ({ ...size(), data: bytesToBase64(app.pipeline.readTarget(name)) }),
+    readTarget: (name: ColourTargetName) => ({ ...size(), data: bytesToBase64(app.pipeline.readTarget(name)) }),
     /** Renders and reads a pipeline target: 4 floats per pixel, rows bottom-up. */
-    renderAndReadTarget: (name: Exclude<TargetName, 'zbuffer'>) => {
+    renderAndReadTarget: (name: ColourTargetName) => {
       app.render();
       return { ...size(), data: bytesToBase64(app.pipeline.readTarget(name)) };
     },
@@ -654,6 +654,7 @@ function lifetimeApi(app: App, canvas: HTMLCanvasElement) {
         }),
         goodParams: outcome(() => pipeline.render(scene, app.camera(), params)),
         readTargetNope: outcome(() => pipeline.readTarget('nope' as never)),
+        readTargetMasks: outcome(() => pipeline.readTarget('masks0' as never)),
         aoOnlyReadTargetNope: outcome(() => ao.readTarget('nope' as never)),
         withParamsUndefined: outcome(() => withParams(app.params, undefined as never)),
         sparseAmbient: outcome(() => withParams(app.params, { ambient: new Array(3) as never })),
