@@ -42,17 +42,19 @@
 // Steps, slices and strata are GTAO's (gtao.frag.glsl).
 //
 //
-// Refining a still view (REFINE, src/obscurance.ts: accumulating, and nothing moved since the last
-// frame): the slices keep their angles and the sectors their grid from frame to frame, only the
-// steps move along each slice (the strata's second coordinate), and each slice's mask is ORed
-// into the one the last frame left (uMaskHistory, this very pixel: nothing moved). The union is
+// Refining a still view (REFINE: the pass keeps its masks, src/obscurance.ts; uStill: nothing
+// moved since the last frame): the slices keep their angles and the sectors their grid from frame
+// to frame, only the steps move along each slice (the strata's second coordinate), and each
+// slice's mask is ORed into the one the last frame left (uMaskHistory, this very pixel: nothing
+// moved). Stillness is a uniform, not a #define, so a view that stops or starts moving rebuilds
+// no program; while it moves the masks are this frame's alone. The union is
 // then the union of every frame's steps, so the frames converge on the dense march's occlusion of
 // these slices, which no mean of frames reaches (the union above is not a mean); the filter and
 // the 4 x 4 tile of slice angles still average the slices.
 //
 // In:  uDepth, uNormal (G-buffer); uMaskHistory (REFINE). Out: r = visibility, 1 = unoccluded,
 // g = view z (as alchemy.frag.glsl), background = (1, 0); with REFINE, oMasks: the slices' masks.
-// Defines: SLICE_COUNT, STEP_COUNT, NOISE_SIZE, REFINE.
+// Defines: SLICE_COUNT, STEP_COUNT, NOISE_SIZE, REFINE, REFINE_SLICES.
 precision highp float;
 precision highp int;
 
@@ -67,11 +69,12 @@ uniform vec2 uJitter;        // the frame's shift of the strata (0 for a still i
 layout(location = 0) out vec2 oObscurance;
 
 #if REFINE
-#if SLICE_COUNT > 2
-#error "refining keeps two slices' masks (an rg32ui target): SLICE_COUNT must be at most 2"
+#if SLICE_COUNT > REFINE_SLICES
+#error "the masks keep one slice a channel: SLICE_COUNT must be at most REFINE_SLICES"
 #endif
 uniform highp usampler2D uMaskHistory;  // last frame's masks of this pixel's slices (r, g)
-uniform float uHasMaskHistory;          // 0 on the first still frame: nothing to OR into
+uniform float uHasMaskHistory;          // 0 unless this frame and the last were still: nothing to OR into
+uniform float uStill;                   // 1: nothing moved since the last frame
 layout(location = 1) out uvec2 oMasks;
 #endif
 
@@ -143,11 +146,10 @@ float bitmask_visible(uint mask, Slice s) {
 
 void main() {
   SlicePixel p;
-#if REFINE
-  // The slices' angles and the sector grid stay; the steps move.
-  vec2 jitter = vec2(0.0, uJitter.y);
-#else
   vec2 jitter = uJitter;
+#if REFINE
+  // Still: the slices' angles and the sector grid stay; the steps move.
+  if (uStill > 0.5) jitter.x = 0.0;
 #endif
   if (!slice_pixel(p, uRadius, jitter)) {
     oObscurance = vec2(1.0, 0.0);
@@ -157,7 +159,7 @@ void main() {
     return;
   }
 #if REFINE
-  p.strata.z = slice_strata(vec2(0.0)).z;
+  if (uStill > 0.5) p.strata.z = slice_strata(vec2(0.0)).z;
   uvec2 history = uHasMaskHistory > 0.5 ? texelFetch(uMaskHistory, ivec2(gl_FragCoord.xy), 0).rg : uvec2(0u);
   uvec2 masks = uvec2(0u);
 #endif

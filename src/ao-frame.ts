@@ -20,7 +20,6 @@ import type { Frame } from './passes/types.js';
 import type { Camera } from './scene/camera.js';
 import type { GpuScene } from './scene/gpu.js';
 import { EVERY_ESTIMATOR, type Estimator } from './techniques/passes.js';
-import { sliceLayout } from './techniques/slice/layout.js';
 import { createTemporalStage, TEMPORAL_TARGETS, type TemporalStage } from './temporal.js';
 
 export const AO_FRAME_TARGETS = { ...OBSCURANCE_TARGETS, ...TEMPORAL_TARGETS } as const satisfies Record<string, TargetSpec>;
@@ -107,9 +106,10 @@ export function createAOFrame(gl: WebGL2RenderingContext, triangle: FullscreenTr
   }
   const stage = temporal;
   let accumulating = false;
-  /** Whether the last frame refined a still view into masks[1 - write] (REFINE_TARGETS), and which this one writes. */
+  /** Whether the last frame grew the masks of a still view (into the mask target this one reads: REFINE_TARGETS). */
   let refined = false;
-  let write: 0 | 1 = 0;
+  /** What the obscurance stage gets while the estimator keeps its masks, written in place each frame. */
+  const refine: { write: 0 | 1; hasHistory: boolean; still: boolean } = { write: 0, hasHistory: false, still: false };
   return {
     problem(params) {
       if (!obscurance.techniques.has(params.technique)) return `technique '${params.technique}' is not among this frame's estimators (${[...obscurance.techniques].join(', ')}): pass its estimator (e.g. ${params.technique}Estimator) in createAOOnlyWith's features`;
@@ -129,12 +129,18 @@ export function createAOFrame(gl: WebGL2RenderingContext, triangle: FullscreenTr
     },
     render(inputs, frame, timer) {
       const { params } = frame;
-      // A still view refines: the estimator grows last frame's union of occluders (see
-      // REFINE_TARGETS); anything that moved, a cut or a change of settings starts it again.
-      const refining = accumulating && params.resolution === 'full' && sliceLayout(params).slices <= 2 && obscurance.refines(params.technique) && stage!.still(frame.camera, inputs.objects);
-      const result: AOFrameResult = obscurance.render(refining ? { ...inputs, refine: { write, hasHistory: refined } } : inputs, frame, timer);
-      if (refining) write = write === 0 ? 1 : 0;
-      refined = refining;
+      // While it accumulates, an estimator that can keeps its masks every frame (so its program is
+      // the same whether the view moves or not); a still view grows last frame's union of
+      // occluders (see REFINE_TARGETS), and anything that moved, a cut or a change of settings
+      // starts it again.
+      const keeps = accumulating && obscurance.refines(params);
+      if (keeps) {
+        refine.still = stage!.still(frame.camera, inputs.objects);
+        refine.hasHistory = refine.still && refined;
+      }
+      const result: AOFrameResult = obscurance.render(keeps ? { ...inputs, refine } : inputs, frame, timer);
+      if (keeps) refine.write = refine.write === 0 ? 1 : 0;
+      refined = keeps && refine.still;
       if (!accumulating) return result;
       timer?.begin('temporal');
       const target = stage!.render({ ao: result.ao, raw: result.raw, depth: inputs.depth, normal: inputs.normal, motion: inputs.motion, region: inputs.region }, frame);

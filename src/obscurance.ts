@@ -9,13 +9,14 @@
 import type { FullscreenTriangle } from './gl/fullscreen.js';
 import type { Rect, Targets, TargetSpec } from './gl/targets.js';
 import type { GpuTimer } from './gl/timer.js';
-import { techniqueReads, type Filter } from './params.js';
+import { techniqueReads, type Filter, type Params } from './params.js';
 import { createBilateral2dPass, createBoxBlurPass, createSeparableBlurPass } from './passes/blur.js';
 import { createDownsamplePass, createUpsamplePass } from './passes/resample.js';
 import type { AOPassInputs, Frame, Output, Pass } from './passes/types.js';
 import type { Estimator } from './techniques/passes.js';
 import type { Technique } from './techniques/names.js';
 import { createDepthMipChain } from './techniques/slice/depth-mips.js';
+import { REFINE_MAX_SLICES, sliceLayout } from './techniques/slice/layout.js';
 
 /** The targets the stage writes; their owner (pipeline or AO-only) allocates and sizes them. */
 export const OBSCURANCE_TARGETS = {
@@ -32,9 +33,10 @@ export const OBSCURANCE_TARGETS = {
 type ObscuranceTarget = keyof typeof OBSCURANCE_TARGETS;
 
 /**
- * The visibility bitmask's sector masks while frames refine a still view (ObscuranceInputs.refine):
- * each frame ORs the masks its steps mark into last frame's, so the union grows towards the dense
- * march's. Allocated by an owner that accumulates; a stage over targets without them never refines.
+ * The visibility bitmask's sector masks (ObscuranceInputs.refine), one slice a channel (so at most
+ * REFINE_MAX_SLICES slices): in a still view each frame ORs the masks its steps mark into last
+ * frame's, so the union grows towards the dense march's. Allocated by an owner that knows when
+ * nothing moved (the pipeline); a stage over targets without them never refines.
  */
 export const REFINE_TARGETS = {
   masks0: { format: 'rg32ui', doc: "the visibility bitmask's sector masks of a still view, accumulated (r: slice 1, g: slice 2; written on even refining frames)" },
@@ -55,11 +57,11 @@ export interface ObscuranceInputs {
    */
   region?: Rect;
   /**
-   * Refine a still view (the AO frame decides: the bitmask at full resolution, accumulating,
-   * nothing moved): the estimator ORs its masks into those of the frame before (when
-   * `hasHistory`) and writes them to masks0 (`write` 0) or masks1.
+   * Keep the estimator's sector masks (only where `refines(params)`): it writes them to masks0
+   * (`write` 0) or masks1, and in a `still` view ORs them into those of the frame before (when
+   * `hasHistory`).
    */
-  refine?: { write: 0 | 1; hasHistory: boolean };
+  refine?: { write: 0 | 1; hasHistory: boolean; still: boolean };
 }
 
 export interface ObscuranceResult {
@@ -74,8 +76,12 @@ export interface ObscuranceResult {
 export interface ObscuranceStage {
   /** The techniques it was given estimators for: render refuses any other. */
   readonly techniques: ReadonlySet<Technique>;
-  /** Whether `technique` can refine a still view here: its estimator takes masks (Estimator.refines) and the targets include REFINE_TARGETS. */
-  refines(technique: Technique): boolean;
+  /**
+   * Whether frames with `params` can refine a still view here: the targets include REFINE_TARGETS,
+   * the technique's estimator keeps masks (Estimator.refines), at full resolution and with at most
+   * REFINE_MAX_SLICES slices.
+   */
+  refines(params: Params): boolean;
   /** Renders AO, its filter and (at half resolution) the resampling; returns the textures that hold the result. */
   render(inputs: ObscuranceInputs, frame: Frame, timer?: GpuTimer): ObscuranceResult;
   /** Deletes the passes' programs and textures (the targets are the owner's). */
@@ -125,6 +131,8 @@ export function createObscuranceStage(
   for (const { technique, create } of estimatorList) estimators[technique] ??= create(gl, triangle);
   const techniques: ReadonlySet<Technique> = new Set(Object.keys(estimators) as Technique[]);
   const refining = new Set(estimatorList.filter((e) => e.refines).map((e) => e.technique));
+  /** What the estimator reads beside its inputs while it keeps masks, written in place each frame. */
+  const maskInputs = { history: t.aoRaw, hasHistory: false, still: false };
   /** The estimator's pass; the AO frame's owners refuse a missing technique before a frame starts (AOFrame.problem), so reaching here without one is a bug. */
   const estimator = (technique: Technique): Pass<AOPassInputs> => {
     const pass = estimators[technique];
@@ -170,7 +178,7 @@ export function createObscuranceStage(
 
   return {
     techniques,
-    refines: (technique) => canRefine && refining.has(technique),
+    refines: (params) => canRefine && params.resolution === 'full' && refining.has(params.technique) && sliceLayout(params).slices <= REFINE_MAX_SLICES,
     render(inputs, frame, timer) {
       const { params } = frame;
       const margin = params.blurRadius + 2;
@@ -179,9 +187,11 @@ export function createObscuranceStage(
         const aoInputs = estimatorInputs(inputs.depth, inputs.normal, targets.sizeOf('aoRaw'), frame, timer);
         const refine = inputs.refine;
         timer?.begin(params.technique);
-        if (refine && canRefine && refining.has(params.technique)) {
-          const history = refine.write === 0 ? masks.masks1! : masks.masks0!;
-          estimator(params.technique).render({ ...aoInputs, refine: { history, hasHistory: refine.hasHistory }, output: { framebuffer: refineFramebuffer[refine.write]!, ...targets.sizeOf('aoRaw'), region } }, frame);
+        if (refine) {
+          maskInputs.history = refine.write === 0 ? masks.masks1! : masks.masks0!;
+          maskInputs.hasHistory = refine.hasHistory;
+          maskInputs.still = refine.still;
+          estimator(params.technique).render({ ...aoInputs, refine: maskInputs, output: { framebuffer: refineFramebuffer[refine.write]!, ...targets.sizeOf('aoRaw'), region } }, frame);
         } else estimator(params.technique).render({ ...aoInputs, output: output('aoRaw', region) }, frame);
         timer?.end();
         timer?.begin(params.filter);

@@ -16,7 +16,7 @@
  *   end(camera, objects)   -> remembers the camera and the objects' matrices
  */
 import type { mat4 } from 'gl-matrix';
-import { mat4Clone, mat4Copy, mat4Create } from './math.js';
+import { mat4Clone, mat4Copy, mat4Create, mat4ExactEquals } from './math.js';
 import type { FullscreenTriangle } from './gl/fullscreen.js';
 import type { Rect, Targets, TargetSpec } from './gl/targets.js';
 import { paramNames, schema, type ParamName, type Params } from './params.js';
@@ -74,12 +74,6 @@ function copyCamera(to: Camera, from: Camera): void {
   to.far = from.far;
 }
 
-/** Whether two matrices are equal entry by entry. */
-function sameEntries(a: ArrayLike<number>, b: ArrayLike<number>): boolean {
-  for (let i = 0; i < 16; i++) if (a[i] !== b[i]) return false;
-  return true;
-}
-
 /** Creates the temporal stage over targets its caller owns (they must include TEMPORAL_TARGETS). */
 export function createTemporalStage(gl: WebGL2RenderingContext, triangle: FullscreenTriangle, targets: Targets<HistoryTarget | (string & {})>): TemporalStage {
   const t = targets.textures as Record<HistoryTarget, WebGLTexture>;
@@ -129,11 +123,11 @@ export function createTemporalStage(gl: WebGL2RenderingContext, triangle: Fullsc
     },
     still(camera, objects) {
       if (!valid || !objects || objects.length !== drawn.length) return false;
-      if (!sameEntries(camera.view, previous.view) || !sameEntries(camera.projection, previous.projection)) return false;
+      if (!mat4ExactEquals(camera.view, previous.view) || !mat4ExactEquals(camera.projection, previous.projection)) return false;
       for (let i = 0; i < objects.length; i++) {
         const object = objects[i]!;
         const model = object.previousModel ?? models.get(object);
-        if (object !== drawn[i] || !model || !sameEntries(object.model, model)) return false;
+        if (object !== drawn[i] || !model || !mat4ExactEquals(object.model, model)) return false;
       }
       return true;
     },

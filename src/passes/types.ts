@@ -37,11 +37,12 @@ export interface AOPassInputs {
   /** The depth MIP chain the slice estimators' far steps read with `depthMips` (src/techniques/slice/depth-mips.ts). */
   depthMips?: { texture: WebGLTexture; levels: number };
   /**
-   * The visibility bitmask refining a still view (src/obscurance.ts): last frame's sector masks
-   * to OR into (read when `hasHistory`), and `output` has the masks' target as its second
-   * attachment. Other estimators never get it.
+   * The visibility bitmask keeping its sector masks (src/obscurance.ts): `output` has a mask
+   * target as its second attachment; in a `still` view the slices and the sector grid hold and the
+   * masks are ORed into last frame's (`history`, read when `hasHistory`). Other estimators never
+   * get it.
    */
-  refine?: { history: WebGLTexture; hasHistory: boolean };
+  refine?: { history: WebGLTexture; hasHistory: boolean; still: boolean };
   output: Output;
 }
 

@@ -10,6 +10,7 @@ import { moverModel } from '../../src/scene/builtin.js';
 import { onMover, worldAt } from '../../harness/mover.js';
 import { rmse } from '../../harness/metrics.js';
 import { decodeFloats, useBrowser, type FloatAnswer } from './demo.js';
+import { installGlCounter } from '../../harness/in-page/gl-counter.js';
 
 const session = useBrowser();
 const SIZE = { width: 128, height: 96 };
@@ -238,6 +239,19 @@ describe('a still camera', () => {
     const report = JSON.stringify({ brighter, one: distance(one, dense), refined: distance(last, dense) });
     expect(brighter, report).toBeLessThan(1e-6);
     expect(distance(last, dense), report).toBeLessThan(0.5 * distance(one, dense));
+  });
+
+  it('builds no program when the view stops or starts moving: stillness is a uniform of the bitmask, not a #define', async () => {
+    const demo = await session.open({ technique: 'bitmask', temporal: 'true' }, SIZE, (p) => p.evaluateOnNewDocument(installGlCounter).then(() => undefined));
+    const programs = async () => (await demo.page.evaluate(() => (window as unknown as { __glCreated: () => Record<string, number> }).__glCreated())).Program ?? 0;
+    await demo.call('render', 3);
+    const before = await programs();
+    for (const azimuth of [20, 21, 22]) {
+      await demo.call('setOrbit', { azimuth });
+      await demo.call('render', 1);
+    }
+    await demo.call('render', 3);
+    expect(await programs()).toBe(before);
   });
 
   it('stops refining the moment anything moves: the bitmask keeps no occluder that has gone', async () => {

@@ -1,8 +1,9 @@
 /**
  * What the slice estimators' passes share (GTAO, the visibility bitmask): the slice layout, the
- * depth MIP chain and (the bitmask only) the refinement of a still view as #defines (only the layout and the chain are compiled in, so N and the
- * other settings rebuild nothing unless the steps change), and the projection, the G-buffer and
- * the chain as uniforms. gtao/pass.ts and bitmask/pass.ts say which shader and which scalar
+ * depth MIP chain and (the bitmask only) whether it keeps sector masks as #defines (only those
+ * are compiled in, so N and the other settings rebuild nothing unless the steps change, and a
+ * view that stops or starts moving rebuilds nothing: stillness is a uniform), and the projection,
+ * the G-buffer, the chain and the masks as uniforms. gtao/pass.ts and bitmask/pass.ts say which shader and which scalar
  * uniforms, the strata's jitter written into a vector the pass keeps (a technique that needs
  * more keeps its own: GTAO's range fade).
  */
@@ -12,7 +13,7 @@ import { createFullscreenPass } from '../../passes/fullscreen-pass.js';
 import type { AOPassInputs, Pass } from '../../passes/types.js';
 import { NOISE_SIZE } from '../../sampling/noise.js';
 import { createProjectionConstants, projectionConstants } from '../../uniforms.js';
-import { DEPTH_MIP_OFFSET, sliceLayout } from './layout.js';
+import { DEPTH_MIP_OFFSET, REFINE_MAX_SLICES, sliceLayout } from './layout.js';
 
 export interface SlicePassSpec {
   name: string;
@@ -30,7 +31,7 @@ export function createSlicePass(gl: WebGL2RenderingContext, triangle: Fullscreen
     fragment: spec.fragment,
     defines: ({ refine }, { params }) => {
       const { slices, steps } = sliceLayout(params);
-      return { SLICE_COUNT: slices, STEP_COUNT: steps, NOISE_SIZE, DEPTH_MIPS: params.depthMips, DEPTH_MIP_OFFSET, REFINE: refine !== undefined };
+      return { SLICE_COUNT: slices, STEP_COUNT: steps, NOISE_SIZE, DEPTH_MIPS: params.depthMips, DEPTH_MIP_OFFSET, REFINE: refine !== undefined, REFINE_SLICES: REFINE_MAX_SLICES };
     },
     uniforms: ({ depth, normal, depthMips, refine }, { params, camera, frameIndex = 0 }) => ({
       ...spec.uniforms(params, frameIndex, jitter),
@@ -38,7 +39,7 @@ export function createSlicePass(gl: WebGL2RenderingContext, triangle: Fullscreen
       uDepth: depth,
       uNormal: normal,
       ...(params.depthMips ? mipsOf(depthMips) : {}),
-      ...(refine ? { uMaskHistory: refine.history, uHasMaskHistory: refine.hasHistory ? 1 : 0 } : {}),
+      ...(refine ? { uMaskHistory: refine.history, uHasMaskHistory: refine.hasHistory ? 1 : 0, uStill: refine.still ? 1 : 0 } : {}),
     }),
   });
 }
