@@ -13,8 +13,9 @@
 // alpha = theta - gamma in [-pi/2, pi/2] (alpha from n_p; -pi/2 and pi/2 the tangent plane on
 // either side). A sample Q marks the sectors between its front face and its front face pushed
 // back along its view ray by the thickness t (uThickness, scene units): the angles, from n_p, of
-// Q and of Q + t ray_Q, each from its elevation E above P's tangent plane within the slice,
-// sin E = (v . n) / (|v| |n_p|) as in GTAO (so a neighbour on P's own plane marks nothing).
+// Q and of Q + t ray_Q, each from its elevation E above P's tangent plane within the slice, in
+// [0, pi] from the tangent line of the side it was marched on, as in GTAO (chunks/slice.glsl:
+// past pi/2 it overhangs P; a neighbour on P's own plane marks nothing).
 // Light passes behind an object thinner than t. Occlusion is the union of what the samples mark:
 // like GTAO's maximum, not a mean over the steps, so a frame's short march misses what a long one
 // finds however its steps turn from frame to frame (docs/temporal.md measures it).
@@ -87,17 +88,16 @@ uint bitmask_range(int first, int last) {
   return first >= last ? 0u : below & ~under;
 }
 
-// The elevation angle E of view-space point X above P's tangent plane, within the slice of
-// |n_p| = 1 / invLength, in [0, pi/2].
-float bitmask_elevation(vec3 X, vec3 P, vec3 n, float invLength) {
-  vec3 v = X - P;
-  float sinE = max(0.0, dot(v, n)) / max(length(v), 1e-12);
-  return asin(min(sinE * invLength, 1.0));
+// The elevation angle E of view-space point X above P's tangent plane within the slice of
+// |n_p| = 1 / invLength, from the tangent line `tangent` of the side it was marched on, in [0, pi]
+// (chunks/slice.glsl: past pi/2 it overhangs P).
+float bitmask_elevation(vec3 X, vec3 P, vec3 n, float invLength, vec3 tangent) {
+  return slice_elevationAngle(slice_elevation(X - P, n, invLength, tangent));
 }
 
 // The sectors sample at texture coordinate st marks, on the side `side` (+1: towards T, alpha
 // from n_p towards the tangent at +pi/2; -1: the other), with sector offset o.
-uint bitmask_sample(vec2 st, float pixels, vec2 size, vec3 P, vec3 n, float invLength, float side, float o) {
+uint bitmask_sample(vec2 st, float pixels, vec2 size, vec3 P, vec3 n, float invLength, vec3 tangent, float side, float o) {
   vec2 q;
   float zq = slice_sample(st, pixels, size, q);
   if (!projection_onScreen(st) || depth_isBackground(zq)) return 0u;
@@ -117,8 +117,8 @@ uint bitmask_sample(vec2 st, float pixels, vec2 size, vec3 P, vec3 n, float invL
     s1 = min(s1, -along + root);
     if (s0 >= s1) return 0u;
   }
-  float front = bitmask_elevation(Q + s0 * ray, P, n, invLength);
-  float back = bitmask_elevation(Q + s1 * ray, P, n, invLength);
+  float front = bitmask_elevation(Q + s0 * ray, P, n, invLength, side * tangent);
+  float back = bitmask_elevation(Q + s1 * ray, P, n, invLength, side * tangent);
   // Elevation E on side +1 is alpha = pi/2 - E; on side -1, alpha = E - pi/2. In sectors from alpha = -pi/2:
   float scale = float(SECTORS) / PI;
   float a = side > 0.0 ? (PI - min(front, back)) * scale : max(front, back) * scale;
@@ -173,8 +173,8 @@ void main() {
       float t = (float(j) + p.strata.y) / float(STEP_COUNT);
       float pixels = max(t * t * p.radiusPixels, 1.0);
       vec2 offset = slice.d * pixels / p.size;
-      mask |= bitmask_sample(p.uv + offset, pixels, p.size, p.P, p.n, invLength, 1.0, p.strata.z);
-      mask |= bitmask_sample(p.uv - offset, pixels, p.size, p.P, p.n, invLength, -1.0, p.strata.z);
+      mask |= bitmask_sample(p.uv + offset, pixels, p.size, p.P, p.n, invLength, slice.tangent, 1.0, p.strata.z);
+      mask |= bitmask_sample(p.uv - offset, pixels, p.size, p.P, p.n, invLength, slice.tangent, -1.0, p.strata.z);
     }
 #if REFINE
     mask |= history[i];

@@ -24,18 +24,23 @@
 //
 // The horizons: the slice projects to the screen line through P's pixel along d = d st / d e of
 // P + e T; the march reads depth along +d and -d. A sample Q, v = Q - P, rises above P's tangent
-// plane by the elevation E with sin E = (v . n) / (|v| |n_p|), which is its angle above the
-// slice's tangent line when Q lies in the slice; so h1 = gamma + pi/2 - E1 and h0 = gamma - pi/2 +
-// E0 with E the highest elevation on each side. Measured from the tangent plane rather than as an
-// angle from V, a neighbour on the same plane has E = 0 exactly even though the texel centre it is
-// read at lies beside the slice (an angle from V would count that offset as occlusion, and it is
-// largest a pixel or two away, where every march starts).
+// plane by the elevation E within the slice, taken from the tangent line on its side and in
+// [0, pi] (chunks/slice.glsl, slice_elevation): past pi/2 it overhangs P, standing between V and
+// n_p (a table's edge over the floor, the far side of a sphere resting on it), and a horizon
+// there hides the arc around the normal, where the cosine weight is highest. With E the highest
+// elevation on each side, h1 = gamma + pi/2 - E1 and h0 = gamma - pi/2 + E0: signed angles from
+// V, each within the hemisphere (Jimenez et al. 2016, section 4), and neither past V, which P is
+// seen along. An unsigned sin E alone would put an overhang at its mirror image about n_p.
 //
 // Bounded like the truth (its rays stop at r): a sample at distance d lifts the horizon only by
-// its range weight g(d) = clamp(a - b d, 0, 1) (schema.range; alchemy.frag.glsl), sin E being
-// scaled by it (XeGTAO's falloff, on the elevation). The report's thickness heuristic: a sample
-// below the current horizon pulls it back by uThinOccluder, so that a thin object in front counts
-// less than a wall; 0 = plain maximum.
+// its range weight g(d) = clamp(a - b d, 0, 1) (schema.range; alchemy.frag.glsl), its elevation
+// measure being scaled by it towards its side's low horizon, n_p -+ pi/2 (XeGTAO's falloff). d
+// is taken with the view-z offset stretched by 1 + c (uDepthStretch: XeGTAO's thin occluder
+// compensation), so that a column far in front of P in depth fades before one beside it: a depth
+// buffer is a height field, infinitely thick behind every visible surface. The report's thickness
+// heuristic (a decay of the horizon, not XeGTAO's compensation): a sample below the current
+// horizon pulls it back by uThinOccluder, so that a thin object in front counts less than a wall;
+// 0 = plain maximum.
 //
 // Samples: SLICE_COUNT directions pi / S apart, at phi_i = pi (i + u) / S, and STEP_COUNT steps
 // each way at distances ((j + u') / STEP_COUNT)^2 of the projected radius, at least a pixel away.
@@ -58,19 +63,20 @@ precision highp int;
 uniform float uRadius;       // r, scene units
 uniform vec2 uRangeFade;     // (a, b) of the range weight g(d) = clamp(a - b d, 0, 1)
 uniform float uThinOccluder; // the thickness heuristic's blend, [0, 1)
+uniform float uDepthStretch; // 1 + c: a sample's view-z offset stretched before the range weight (XeGTAO's thin occluder compensation)
 uniform vec2 uJitter;        // the frame's shift of both strata (0 for a still image; temporal accumulation: src/uniforms.ts)
 uniform float uPower;        // the estimate's exponent (1 = the paper's; see the end)
 
 out vec2 oObscurance;
 
-// One step of the march: the highest sin E after the sample at texture coordinate st (n is P's
-// normal, unit; sin E is scaled by 1 / |n_p| per slice, after the march).
-float gtao_step(float horizon, vec2 st, float pixels, vec2 size, vec3 P, vec3 n) {
+// One step of the march: the highest elevation measure (slice_elevation) after the sample at
+// texture coordinate st, seen from the side whose tangent line is `tangent` (n is P's unit normal,
+// 1 / invLength = |n_p|).
+float gtao_step(float horizon, vec2 st, float pixels, vec2 size, vec3 P, vec3 n, float invLength, vec3 tangent) {
   vec2 q;
   float zq = slice_sample(st, pixels, size, q);
   vec3 v = projection_viewPosition(q, zq) - P;
-  float d = length(v);
-  float e = clamp(uRangeFade.x - uRangeFade.y * d, 0.0, 1.0) * max(0.0, dot(v, n)) / max(d, 1e-12);
+  float e = clamp(uRangeFade.x - uRangeFade.y * length(vec3(v.xy, v.z * uDepthStretch)), 0.0, 1.0) * slice_elevation(v, n, invLength, tangent);
   float next = e > horizon ? e : mix(horizon, e, uThinOccluder);
   return projection_onScreen(st) && !depth_isBackground(zq) ? next : horizon;
 }
@@ -93,6 +99,7 @@ void main() {
     // The slice's tangent T at azimuth phi about V, and the screen direction P + e T moves along.
     float phi = PI * (float(i) + u) / float(SLICE_COUNT);
     Slice slice = slice_at(phi, p.e1, p.e2, P, n, p.V, p.w, size);
+    float invLength = 1.0 / max(slice.npLength, 1e-12);
     float horizon1 = 0.0;
     float horizon0 = 0.0;
     // A plain loop, not unrolled: inside the slice loop, SwiftShader fails to build the program
@@ -101,12 +108,12 @@ void main() {
       float t = (float(j) + uStep) / float(STEP_COUNT);
       float pixels = max(t * t * p.radiusPixels, 1.0);
       vec2 offset = slice.d * pixels / size;
-      horizon1 = gtao_step(horizon1, uv + offset, pixels, size, P, n);
-      horizon0 = gtao_step(horizon0, uv - offset, pixels, size, P, n);
+      horizon1 = gtao_step(horizon1, uv + offset, pixels, size, P, n, invLength, slice.tangent);
+      horizon0 = gtao_step(horizon0, uv - offset, pixels, size, P, n, invLength, -slice.tangent);
     }
-    float invLength = 1.0 / max(slice.npLength, 1e-12);
-    float h1 = slice.gamma + HALF_PI - asin(min(horizon1 * invLength, 1.0));
-    float h0 = slice.gamma - HALF_PI + asin(min(horizon0 * invLength, 1.0));
+    // V itself is never occluded (P is seen along it), so neither horizon passes it.
+    float h1 = max(slice.gamma + HALF_PI - slice_elevationAngle(horizon1), 0.0);
+    float h0 = min(slice.gamma - HALF_PI + slice_elevationAngle(horizon0), 0.0);
     visibility += slice.npLength * (slice_arc(h0, slice) + slice_arc(h1, slice));
   }
   // Not clamped at 1: a pixel's few slices give a quadrature sample of the integral over phi that

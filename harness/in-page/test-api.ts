@@ -5,7 +5,7 @@
  * reaches into nothing else.
  */
 import { assertNoGlError, describeContext, createAOOnly, createAOOnlyWith, gtaoEstimator, createGBufferPass, TARGETS, createGpuScene, createPipeline, createRandom, FILTERS, paramNames, schema, TECHNIQUES, withParams, type ParamSpec, type Params, type ColourTargetName } from 'alchemy-ao';
-import { buildCrease, CREASE, buildPole, POLE, buildRoom, cameraPath, settingsJson, settingsSnippet, type CameraPath, type OrbitState, type SnippetTarget, stateToQuery } from 'alchemy-ao/scene';
+import { buildAnalytic, ANALYTIC, buildCrease, CREASE, buildPole, POLE, type AnalyticScene, buildRoom, cameraPath, settingsJson, settingsSnippet, type CameraPath, type OrbitState, type SnippetTarget, stateToQuery } from 'alchemy-ao/scene';
 import { createResources, createTargets } from 'alchemy-ao/internals';
 import type { App } from './demo-app.js';
 import { base64ToBytes, bytesToBase64 } from './encode.js';
@@ -64,6 +64,11 @@ function stateApi(app: App) {
     /** A thin pole `gap` in front of a wall (buildPole), framed head-on. */
     loadPole: (gap: number, width: number) => {
       app.loadMesh(buildPole(gap, width), 'pole', POLE.orbit);
+    },
+    /** One of the analytic scenes of the horizon tests (buildAnalytic), framed by its orbit; returns its probes. */
+    loadAnalytic: (name: AnalyticScene) => {
+      app.loadMesh(buildAnalytic(name), name, ANALYTIC[name].orbit);
+      return ANALYTIC[name].probes;
     },
     /** The built-in room with every length multiplied by `scale`, framed by the room's own orbit scaled alike. */
     loadScaledRoom: (scale: number, orbit: App['orbit']) => {

@@ -47,6 +47,7 @@ struct Slice {
   float gamma;     // n_p's signed angle from V
   float cosGamma;
   float sinGamma;
+  vec3 tangent;    // the tangent plane's line in the slice on T's side: n_p turned by pi/2 towards T
 };
 
 // The slice at azimuth phi about V, in the orthonormal basis (e1, e2) of the plane normal to V.
@@ -62,7 +63,33 @@ Slice slice_at(float phi, vec3 e1, vec3 e2, vec3 P, vec3 n, vec3 V, float w, vec
   s.cosGamma = clamp(dot(np, V) / max(s.npLength, 1e-12), -1.0, 1.0);
   s.gamma = (dot(np, T) < 0.0 ? -1.0 : 1.0) * acos(s.cosGamma);
   s.sinGamma = sin(s.gamma);
+  s.tangent = s.cosGamma * T - s.sinGamma * V;
   return s;
+}
+
+// A sample's elevation E above P's tangent plane within the slice, seen from one side of n_p: E
+// from that side's tangent line (`tangent`: +-Slice.tangent), in [0, pi]: below pi/2 it lies in
+// front of the normal, past pi/2 it overhangs P (between n_p and V, or beyond n_p from that side:
+// a table's edge over the floor, the far side of a sphere resting on it). sin E alone cannot tell
+// the two apart (sin E = sin(pi - E)), so the side of the normal is read from v . tangent. As a
+// horizon angle from V that is h = gamma +- (pi/2 - E), what Jimenez et al. 2016 and Therrien et
+// al. 2023 integrate. Returned as a measure that rises with E and costs no inverse sine: sin E in
+// front of the normal, 2 - sin E past it (slice_elevationAngle turns it back), so the highest
+// sample is still a maximum and a range weight scales it towards the side's low horizon (0).
+// sin E = (v . n) / (|v| |n_p|) is measured from the tangent plane rather than from V, so that a
+// neighbour on P's own plane has E = 0 exactly though the texel centre it is read at lies beside
+// the slice (an angle from V would count that offset as occlusion, largest a pixel or two away,
+// where every march starts).
+float slice_elevation(vec3 v, vec3 n, float invLength, vec3 tangent) {
+  float sinE = min(max(0.0, dot(v, n)) / max(length(v), 1e-12) * invLength, 1.0);
+  // On or under the plane it is under the tangent line of the side it was marched on (E = 0), where
+  // v . tangent says nothing: a slab's far end can lie beyond n_p from that line, under P.
+  return sinE > 0.0 && dot(v, tangent) < 0.0 ? 2.0 - sinE : sinE;
+}
+
+// E in [0, pi] from slice_elevation's measure m in [0, 2].
+float slice_elevationAngle(float m) {
+  return m <= 1.0 ? asin(m) : PI - asin(2.0 - m);
 }
 
 // a(h) above: the cosine-weighted integral of the arc from V to horizon angle h.

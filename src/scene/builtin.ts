@@ -159,3 +159,45 @@ export function moverModel<T extends { [index: number]: number }>(seconds: numbe
   for (let i = 0; i < 16; i++) out[i] = m[i]!;
   return out;
 }
+
+/**
+ * Scenes where an occluder stands between the view vector and the surface normal (the overhang a
+ * slice estimator must not mirror about the normal), for the horizon tests: each is a floor at
+ * y = 0 with something over or beside it, seen from in front and above, framed on the contact.
+ * `buildAnalytic` builds one by name; each one's orbit and probes are in ANALYTIC.
+ */
+export type AnalyticScene = 'overhang' | 'arch' | 'sphere' | 'step';
+
+/** The analytic scenes' framings, and a probe on the floor where each one's occluder overhangs it. */
+export const ANALYTIC: Record<AnalyticScene, BuiltinScene> = {
+  // A 2 m x 2 m slab 0.1 m thick, its underside 0.5 m over the floor: seen from the front and above,
+  // its front edge lies between the eye's ray and the normal of the floor under it.
+  overhang: { orbit: { target: [0, 0.3, 0.6], distance: 4.5, azimuth: 10, elevation: 28, fovY: 50 }, probes: { under: [0, 0, 0.5] } },
+  // Two 0.4 m pillars 1.6 m apart under a 0.3 m lintel 1.2 m up.
+  arch: { orbit: { target: [0, 0.6, 0], distance: 4.5, azimuth: 20, elevation: 22, fovY: 50 }, probes: { under: [0, 0, 0] } },
+  // A sphere of radius 0.5 resting on the floor: its lower half overhangs the floor around the contact.
+  sphere: { orbit: { target: [0, 0.35, 0], distance: 3.5, azimuth: 15, elevation: 30, fovY: 50 }, probes: { contact: [0, 0, 0.55] } },
+  // A 0.4 m step: the floor z > 0 at y = 0, the tread z < 0 at y = 0.4, the riser at z = 0 facing +z.
+  step: { orbit: { target: [0, 0.2, 0.3], distance: 4, azimuth: 25, elevation: 30, fovY: 50 }, probes: { foot: [0, 0, 0.05] } },
+};
+
+/** The analytic scene `name` (ANALYTIC says what each holds). */
+export function buildAnalytic(name: AnalyticScene): MeshData {
+  const b = new MeshBuilder(name);
+  const grey = b.material(material(name, [0.8, 0.8, 0.8], 0.05, 16));
+  if (name === 'step') {
+    b.quad(grey, [-20, 0, 20], [40, 0, 0], [0, 0, -20], 0.5);
+    b.quad(grey, [-20, 0, 0], [40, 0, 0], [0, 0.4, 0], 0.5);
+    b.quad(grey, [-20, 0.4, 0], [40, 0, 0], [0, 0, -20], 0.5);
+    return b.build();
+  }
+  b.quad(grey, [-20, 0, 20], [40, 0, 0], [0, 0, -40], 0.5);
+  if (name === 'overhang') b.box(grey, [0, 0.55, 0], [1, 0.05, 1]);
+  if (name === 'arch') {
+    b.box(grey, [-1, 0.6, 0], [0.2, 0.6, 0.2]);
+    b.box(grey, [1, 0.6, 0], [0.2, 0.6, 0.2]);
+    b.box(grey, [0, 1.35, 0], [1.2, 0.15, 0.2]);
+  }
+  if (name === 'sphere') b.sphere(grey, [0, 0.5, 0], 0.5, 48, 96);
+  return b.build();
+}

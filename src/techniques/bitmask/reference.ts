@@ -9,7 +9,7 @@
  */
 import type { Vec3 } from '../projection.js';
 import { dot, normalize, sub, type PixelContext, type TechniqueReference } from '../reference.js';
-import { arc, slicesOf, withoutChain } from '../slice/reference.js';
+import { arc, elevationAngle, elevationMeasure, slicesOf, withoutChain } from '../slice/reference.js';
 
 /** Sectors per slice of the visibility bitmask (shaders/bitmask.frag.glsl). */
 const SECTORS = 32;
@@ -28,11 +28,8 @@ function evaluate(pixel: PixelContext): number | 'ambiguous' {
   for (let i = 0; i < p.slices; i++) {
     const s = slice(i);
     const marked = new Array<boolean>(SECTORS).fill(false);
-    // Elevation above P's tangent plane within the slice.
-    const elevation = (X: Vec3) => {
-      const v = sub(X, P);
-      return Math.asin(Math.min(Math.max(0, dot(v, n)) / Math.max(Math.hypot(...v), 1e-12) / s.npLength, 1));
-    };
+    // Elevation above P's tangent plane within the slice, from the tangent line of the side marched, in [0, pi].
+    const elevation = (X: Vec3, side: number) => elevationAngle(elevationMeasure(sub(X, P), n, s, side));
     for (const pixels of distances) {
       for (const side of [-1, 1]) {
         const Q = sample(s, pixels, side);
@@ -54,8 +51,8 @@ function evaluate(pixel: PixelContext): number | 'ambiguous' {
           if (s0 >= s1) continue;
         }
         const at = (s: number): Vec3 => [Q[0] + s * ray[0], Q[1] + s * ray[1], Q[2] + s * ray[2]];
-        const front = elevation(at(s0));
-        const back = elevation(at(s1));
+        const front = elevation(at(s0), side);
+        const back = elevation(at(s1), side);
         // In sectors from alpha = -pi/2: side +1 at alpha = pi/2 - E, side -1 at E - pi/2.
         const sector = (E: number) => ((side > 0 ? Math.PI - E : E) * SECTORS) / Math.PI;
         const ends = [sector(front), sector(back)].sort((a, b) => a - b).map((e) => e + strata.uThird);

@@ -2,13 +2,15 @@
  * GTAO's CPU reference (Jimenez et al. 2016; shaders/gtao.frag.glsl):
  *
  *   A = (1 / S) sum_slices |n_p| (a(h0) + a(h1)),  a(h) = (cos gamma + 2 h sin gamma - cos(2 h - gamma)) / 4,
- *   h1 = gamma + pi/2 - E1, h0 = gamma - pi/2 + E0, sin E = max over the march of g(|v|) (v . n) / (|v| |n_p|)
+ *   h1 = max(gamma + pi/2 - E1, 0), h0 = min(gamma - pi/2 + E0, 0), E = the highest elevation on the side,
  *
- * each sample's elevation above P's tangent plane scaled by the range weight g, a lower sample
- * pulling the horizon back by the thin-occluder fraction.
+ * each sample's elevation above P's tangent plane (in [0, pi]: past pi/2 it overhangs P) as the
+ * shader's measure (sin E, or 2 - sin E past the normal) scaled by the range weight g of its
+ * distance with the view-z offset stretched by 1 + c (XeGTAO's thin occluder compensation), a lower
+ * sample pulling the horizon back by the thin-occluder fraction.
  */
-import { dot, rangeWeight, sub, type PixelContext, type TechniqueReference } from '../reference.js';
-import { arc, slicesOf, withoutChain } from '../slice/reference.js';
+import { rangeWeight, sub, type PixelContext, type TechniqueReference } from '../reference.js';
+import { arc, elevationAngle, elevationMeasure, slicesOf, withoutChain } from '../slice/reference.js';
 
 /** GTAO at pixel (x, y) of a perspective or orthographic view. */
 function evaluate(pixel: PixelContext): number | 'ambiguous' {
@@ -17,20 +19,19 @@ function evaluate(pixel: PixelContext): number | 'ambiguous' {
   let visibility = 0;
   for (let i = 0; i < p.slices; i++) {
     const s = slice(i);
-    const horizon = [0, 0]; // the highest sin E (times |n_p|) on the -d and the +d side
+    const horizon = [0, 0]; // the highest elevation measure on the -d and the +d side
     for (const pixels of distances) {
       for (const side of [0, 1]) {
         const Q = sample(s, pixels, side === 0 ? -1 : 1);
         if (Q === 'ambiguous') return 'ambiguous';
         if (!Q) continue;
         const v = sub(Q, P);
-        const dist = Math.hypot(...v);
-        const e = (rangeWeight(p, dist) * Math.max(0, dot(v, n))) / Math.max(dist, 1e-12);
+        const e = rangeWeight(p, Math.hypot(v[0], v[1], v[2] * (1 + p.gtaoThinCompensation))) * elevationMeasure(v, n, s, side === 0 ? -1 : 1);
         horizon[side] = e > horizon[side]! ? e : horizon[side]! + (e - horizon[side]!) * p.thinOccluder;
       }
     }
-    const h1 = s.gamma + Math.PI / 2 - Math.asin(Math.min(horizon[1]! / s.npLength, 1));
-    const h0 = s.gamma - Math.PI / 2 + Math.asin(Math.min(horizon[0]! / s.npLength, 1));
+    const h1 = Math.max(s.gamma + Math.PI / 2 - elevationAngle(horizon[1]!), 0);
+    const h0 = Math.min(s.gamma - Math.PI / 2 + elevationAngle(horizon[0]!), 0);
     visibility += s.npLength * (arc(h0, s) + arc(h1, s));
   }
   return Math.max(0, visibility / p.slices);
@@ -38,5 +39,5 @@ function evaluate(pixel: PixelContext): number | 'ambiguous' {
 
 export const GTAO_REFERENCE: TechniqueReference = {
   evaluate,
-  mutations: (p) => [...withoutChain(p), ['one slice more', { slices: p.slices + 1 }], ['the radius halved', { radius: p.radius / 2 }], p.thinOccluder > 0 ? ['the thickness heuristic off', { thinOccluder: 0 }] : ['the range halved', { range: p.range / 2 }]],
+  mutations: (p) => [...withoutChain(p), ['one slice more', { slices: p.slices + 1 }], ['the radius halved', { radius: p.radius / 2 }], p.thinOccluder > 0 ? ['the thickness heuristic off', { thinOccluder: 0 }] : ['the range halved', { range: p.range / 2 }], ...(p.gtaoThinCompensation > 0 ? [['the compensation off', { gtaoThinCompensation: 0 }] as [string, Partial<typeof p>]] : [])],
 };

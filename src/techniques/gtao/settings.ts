@@ -1,12 +1,20 @@
 import type { ParamSpec } from '../../params.js';
 
-/** GTAO's own settings (Jimenez et al. 2016): its thickness heuristic and the power of its visibility. */
+/** GTAO's own settings (Jimenez et al. 2016; XeGTAO): its two thickness models and the power of its visibility. */
 export const GTAO_SETTINGS = {
   thinOccluder: {
     kind: 'number', group: 'ao', techniques: ['gtao'], value: 0, min: 0, max: 0.95, step: 0.05,
-    label: 'GTAO thin occluders',
-    // Off: depth buffers show only front faces, and most of what a room or a building holds is
-    // thicker than its radius.
+    label: 'GTAO horizon decay',
+    // Jimenez et al.'s thickness heuristic: a sample below the horizon pulls it back by this
+    // fraction. Not XeGTAO's "thin occluder compensation", which is gtaoThinCompensation below.
+  },
+  gtaoThinCompensation: {
+    kind: 'number', group: 'ao', techniques: ['gtao'], value: 0, min: 0, max: 4, step: 0.05,
+    label: 'GTAO thin occluder compensation',
+    // XeGTAO's ThinOccluderCompensation: a sample's view-z offset from P is stretched by (1 + c)
+    // before the range weight, so what stands far in front of or behind P in depth (a column
+    // before an aisle) fades sooner than what lies beside it. A height field is infinitely thick
+    // behind every visible surface; this is the cheap answer to it. The study picks its value.
   },
   gtaoPower: {
     kind: 'number', group: 'ao', techniques: ['gtao'], value: 1, min: 0.5, max: 4, step: 0.05,

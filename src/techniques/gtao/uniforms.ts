@@ -7,6 +7,8 @@ export interface GtaoUniforms {
   uRadius: number;
   uRangeFade: [number, number];
   uThinOccluder: number;
+  /** 1 + c: the view-z stretch of a sample's offset before the range weight (XeGTAO's thin occluder compensation). */
+  uDepthStretch: number;
   uPower: number;
   /** The frame's shift of the slice and step strata (temporalJitter). */
   uJitter: [number, number];
@@ -14,5 +16,5 @@ export interface GtaoUniforms {
 
 /** The GTAO pass's uniforms for these settings (its slices and steps are #defines: sliceLayout; `fade` and `jitter` receive their vectors, as for alchemyUniforms). */
 export function gtaoUniforms(params: Params, fade?: [number, number], frameIndex = 0, jitter?: [number, number]): GtaoUniforms {
-  return { uRadius: params.radius, uRangeFade: rangeFade(params, fade), uThinOccluder: params.thinOccluder, uPower: params.gtaoPower, uJitter: temporalJitter(frameIndex, jitter) };
+  return { uRadius: params.radius, uRangeFade: rangeFade(params, fade), uThinOccluder: params.thinOccluder, uDepthStretch: 1 + params.gtaoThinCompensation, uPower: params.gtaoPower, uJitter: temporalJitter(frameIndex, jitter) };
 }

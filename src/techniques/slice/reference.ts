@@ -15,6 +15,8 @@ export interface SliceGeometry {
   npLength: number;
   gamma: number;
   cosGamma: number;
+  /** The tangent plane's line in the slice on T's side: n_p turned by pi/2 towards T. */
+  tangent: Vec3;
 }
 
 /** What the slice estimators (GTAO, bitmask) share at pixel (x, y): the strata, the layout and each slice's geometry. */
@@ -43,7 +45,9 @@ export function slicesOf({ g, p, x, y, P, n }: PixelContext) {
     const np = sub(n, axis.map((c) => c * dot(n, axis)) as Vec3);
     const npLength = Math.hypot(...np);
     const cosGamma = Math.min(1, Math.max(-1, dot(np, V) / npLength));
-    return { d: [screen[0]! / length, screen[1]! / length], npLength, cosGamma, gamma: (dot(np, T) < 0 ? -1 : 1) * Math.acos(cosGamma) };
+    const gamma = (dot(np, T) < 0 ? -1 : 1) * Math.acos(cosGamma);
+    const tangent = [0, 1, 2].map((c) => cosGamma * T[c]! - Math.sin(gamma) * V[c]!) as Vec3;
+    return { d: [screen[0]! / length, screen[1]! / length], npLength, cosGamma, gamma, tangent };
   };
   /** The sample `pixels` along side `sign` of the slice: its view position, or 'ambiguous', or undefined off screen or on background. */
   const sample = (s: SliceGeometry, pixels: number, sign: number): Vec3 | 'ambiguous' | undefined => {
@@ -79,6 +83,20 @@ export function slicesOf({ g, p, x, y, P, n }: PixelContext) {
   const distances = Array.from({ length: steps }, (_, j) => Math.max(((j + strata.uStep) / steps) ** 2 * radiusPixels, 1));
   return { strata, slice, sample, distances, ortho };
 }
+
+/**
+ * The elevation E in [0, pi] of v = Q - P above P's tangent plane within slice s, from the tangent
+ * line on side `side` (+1: towards T): sin E = (v . n) / (|v| |n_p|), and past the normal (v on the
+ * far side of n_p from that line, an overhang) E = pi - asin; on or under the plane E = 0. Returned as the shader's measure,
+ * sin E or 2 - sin E (chunks/slice.glsl).
+ */
+export function elevationMeasure(v: Vec3, n: Vec3, s: SliceGeometry, side: number): number {
+  const sinE = Math.min(Math.max(0, dot(v, n)) / Math.max(Math.hypot(...v), 1e-12) / s.npLength, 1);
+  return sinE > 0 && side * dot(v, s.tangent) < 0 ? 2 - sinE : sinE;
+}
+
+/** E from elevationMeasure's measure m. */
+export const elevationAngle = (m: number) => (m <= 1 ? Math.asin(m) : Math.PI - Math.asin(2 - m));
 
 /** a(h): the cosine-weighted integral of a slice's arc from V to angle h (chunks/slice.glsl). */
 export const arc = (h: number, s: SliceGeometry) => (s.cosGamma + 2 * h * Math.sin(s.gamma) - Math.cos(2 * h - s.gamma)) / 4;

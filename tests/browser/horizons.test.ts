@@ -1,0 +1,108 @@
+/**
+ * The slice estimators against what they estimate, computed by another algorithm: at a dense
+ * setting (16 slices, 16 steps a side), GTAO's raw obscurance must come close to the cosine-
+ * weighted visibility of the hemisphere against the G-buffer taken as a height field, and the
+ * bitmask's to the same with each texel a slab of thickness t r, both traced as rays on the CPU
+ * (harness/height-field.ts: rays and planes, no horizon, no sector). The scenes put an occluder
+ * between the view vector and the normal, where a horizon taken as an unsigned elevation above the
+ * tangent plane mirrors it about the normal: a slab over a floor, an arch, a sphere on a floor, a
+ * step; and the room at two of the study's cameras.
+ *
+ * Checked once each, by hand: the shaders' former elevation, asin(max(0, v . n) / |v| / |n_p|),
+ * which puts an occluder past the normal at its mirror image, fails the slab, the arch and the
+ * sphere here for both estimators (see RMSE_LIMIT).
+ */
+import { describe, expect, it } from 'vitest';
+import { bitmaskLimit, gtaoLimit, heightFieldVisibility, type HeightFieldOptions } from '../../harness/height-field.js';
+import type { GBuffer } from '../../harness/estimators.js';
+import type { AnalyticScene } from '../../src/scene/builtin.js';
+import { defaultParams, withParams, type Params } from '../../src/params.js';
+import { useBrowser } from './demo.js';
+
+const session = useBrowser();
+/** Every 11th pixel of every 11th row of the 256 x 256 frame. */
+const STRIDE = 11;
+/**
+ * How far the dense estimate may be from the traced limit, RMS over the scored pixels, and its
+ * mean signed difference. What remains at 16 x 16 is the march's own quadrature: steps a pixel or
+ * more apart, the slices' 16 directions at one pixel, the screen-space bound of the march (r at
+ * P's depth) against the ray's 3D bound.
+ */
+const RMSE_LIMIT = 0.05;
+const OCCLUDED_LIMIT: Record<string, number> = { gtao: 0.095, bitmask: 0.07 };
+const BIAS_LIMIT = 0.025;
+
+const DENSE: Partial<Params> = { slices: 16, samples: 512, radius: 1, range: 1, filter: 'none', guardBand: 0, temporal: false };
+
+type View = { label: string; analytic?: AnalyticScene; orbit?: Partial<{ azimuth: number; elevation: number }> };
+const VIEWS: View[] = [
+  { label: 'a slab over a floor', analytic: 'overhang' },
+  { label: 'an arch', analytic: 'arch' },
+  { label: 'a sphere on a floor', analytic: 'sphere' },
+  { label: 'a step', analytic: 'step' },
+  { label: 'the room, study camera 0', orbit: { azimuth: 28, elevation: 30 } },
+  { label: 'the room, study camera 2', orbit: { azimuth: 140, elevation: 40 } },
+];
+
+const ESTIMATORS: [string, Partial<Params>, (p: Params) => HeightFieldOptions][] = [
+  ['GTAO against the height field', { technique: 'gtao', thinOccluder: 0, gtaoPower: 1 }, (p) => gtaoLimit(p.radius, p.range)],
+  ['the bitmask against slabs of thickness t r', { technique: 'bitmask', thickness: 1 }, (p) => bitmaskLimit(p.radius, p.range, p.thickness)],
+];
+
+describe('the slice estimators at a dense setting against rays traced through the G-buffer', () => {
+  for (const [estimator, patch, limitOf] of ESTIMATORS) {
+    for (const view of VIEWS) {
+      it(`${estimator}: ${view.label}`, async () => {
+        const params = withParams(defaultParams(), { ...DENSE, ...patch });
+        const demo = await session.open({});
+        if (view.analytic) await demo.call('loadAnalytic', view.analytic);
+        if (view.orbit) await demo.call('setOrbit', view.orbit);
+        await demo.call('setParams', params);
+        const depth = await demo.target('depth');
+        const normal = await demo.target('normal');
+        const raw = await demo.target('aoRaw');
+        const { projection } = await demo.call<{ projection: number[] }>('camera');
+        const g: GBuffer = {
+          width: depth.width,
+          height: depth.height,
+          depth: Float64Array.from({ length: depth.width * depth.height }, (_, i) => depth.data[i * 4]!),
+          normal: Float64Array.from({ length: depth.width * depth.height * 3 }, (_, i) => normal.data[Math.floor(i / 3) * 4 + (i % 3)]!),
+          projection,
+        };
+        const limit = limitOf(params);
+        const dump: number[][] = [];
+        let scored = 0;
+        let squares = 0;
+        let signed = 0;
+        let occluded = 0;
+        let occludedSquares = 0;
+        for (let y = STRIDE >> 1; y < g.height; y += STRIDE) {
+          for (let x = STRIDE >> 1; x < g.width; x += STRIDE) {
+            const truth = heightFieldVisibility(g, x, y, limit);
+            if (truth === 'background') continue;
+            const ours = Math.min(1, raw.data[(y * g.width + x) * 4]!);
+            dump.push([x, y, ours, truth, g.depth[y * g.width + x]!, ...[0, 1, 2].map((c) => g.normal[(y * g.width + x) * 3 + c]!)]);
+            squares += (ours - truth) ** 2;
+            signed += ours - truth;
+            if (truth < 0.9) {
+              occluded++;
+              occludedSquares += (ours - truth) ** 2;
+            }
+            scored++;
+          }
+        }
+        const rmse = Math.sqrt(squares / scored);
+        const bias = signed / scored;
+        const rmseOccluded = Math.sqrt(occludedSquares / occluded);
+        const report = JSON.stringify({ scored, occluded, rmse: +rmse.toFixed(4), rmseOccluded: +rmseOccluded.toFixed(4), bias: +bias.toFixed(4) });
+        console.log(`${estimator}, ${view.label}: ${report}`);
+        if (process.env.HORIZON_DUMP) (await import('node:fs')).writeFileSync(`/tmp/hz-${estimator.slice(0, 4)}-${view.label.replace(/\W+/g, '_')}.json`, JSON.stringify({ w: g.width, h: g.height, dump, raw: Array.from({ length: g.width * g.height }, (_, i) => raw.data[i * 4]!), depth: Array.from(g.depth), normal: Array.from(g.normal), projection }));
+        // The view must hold occlusion for the comparison to mean anything.
+        expect(scored, report).toBeGreaterThan(200);
+        expect(occluded, report).toBeGreaterThan(scored / 20);
+        expect(rmse, report).toBeLessThan(RMSE_LIMIT);
+        expect(Math.abs(bias), report).toBeLessThan(BIAS_LIMIT);
+      });
+    }
+  }
+});
