@@ -3,12 +3,12 @@
  * of demo views at the same camera, written to docs/; docs/three-modes.png is a row of the
  * three.js example's views instead. Rerun after a change to the image.
  */
-import { mkdirSync, writeFileSync } from 'node:fs';
+import { existsSync, mkdirSync, writeFileSync } from 'node:fs';
 import { join } from 'node:path';
 import { openDemo } from '../harness/demo-page.js';
 import { decodePng, encodePng, sideBySide, type Image } from '../harness/png.js';
 import { launchBrowser, openPage, startDemoServer } from '../harness/browser.js';
-import { repoRoot } from '../harness/paths.js';
+import { repoRoot, sharedModelsDir } from '../harness/paths.js';
 import { base64ToBytes } from '../harness/in-page/encode.js';
 import { writeTruthColour } from '../demo/truth-colour.js';
 
@@ -50,9 +50,12 @@ try {
     writeFileSync(join(repoRoot, 'docs', figure.file), encodePng(sideBySide(images)));
     console.log(`wrote docs/${figure.file}`);
   }
-  // The demo's "trace the truth" on the room's default view: the truth, ours, and the difference.
-  if (!only || only === 'truth.png') {
-    const demo = await openDemo(browser.browser, server.url, {}, { width: 320, height: 240 });
+  // The demo's "trace the truth" on the room's default view and, with ../shared/models beside the
+  // checkout, the Cornell box's: the truth, ours, and the difference.
+  const cornell = sharedModelsDir() && join(sharedModelsDir()!, 'cornell_box', 'CornellBox-Original.obj');
+  const truthFigures: [string, Record<string, string | number>][] = [['truth.png', {}], ...(cornell && existsSync(cornell) ? [['truth-cornell.png', { obj: `/@fs${cornell}` }] as [string, Record<string, string>]] : [])];
+  for (const [file, query] of truthFigures.filter(([file]) => !only || only === file)) {
+    const demo = await openDemo(browser.browser, server.url, query, { width: 320, height: 240 });
     const traced = await demo.call<{ width: number; height: number; truth: string; ours: string }>('traceTruth');
     const floats = (base64: string) => new Float32Array(base64ToBytes(base64).slice().buffer);
     const image = { truth: floats(traced.truth), ours: floats(traced.ours) };
@@ -68,9 +71,10 @@ try {
       }
       return { width: traced.width, height: traced.height, data };
     };
-    writeFileSync(join(repoRoot, 'docs', 'truth.png'), encodePng(sideBySide([panel('truth'), panel('ours'), panel('difference')])));
+    writeFileSync(join(repoRoot, 'docs', file), encodePng(sideBySide([panel('truth'), panel('ours'), panel('difference')])));
+    if (demo.problems.errors.length) throw new Error(demo.problems.errors.join('\n'));
     await demo.close();
-    console.log('wrote docs/truth.png');
+    console.log(`wrote docs/${file}`);
   }
   for (const figure of THREE_FIGURES.filter((f) => !only || f.file === only)) {
     const images: Image[] = [];

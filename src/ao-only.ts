@@ -25,6 +25,7 @@ import { createFullscreenPass } from './passes/fullscreen-pass.js';
 import type { Output } from './passes/types.js';
 import { projectionConstants, createProjectionConstants } from './uniforms.js';
 import prepareFragment from '../shaders/prepare.frag.glsl?raw';
+import clampFragment from '../shaders/clamp.frag.glsl?raw';
 
 export const AO_ONLY_TARGETS = {
   depth: { format: 'r32f', doc: 'view-space z from the app depth buffer; 0 = background' },
@@ -170,9 +171,18 @@ export function createAOOnlyWith(features: AOFeatures, gl: WebGL2RenderingContex
         }),
       ),
       aoFrame: own(createAOFrame(gl, triangle, targets, features)),
+      aoFramebuffer: targets.framebuffer(['ao']),
+      clamp: own(
+        createFullscreenPass<{ ao: WebGLTexture; output: Output }>(gl, triangle, {
+          name: 'clamp',
+          fragment: clampFragment,
+          defines: () => ({}),
+          uniforms: ({ ao }) => ({ uAO: ao }),
+        }),
+      ),
     };
   });
-  const { targets, prepareFramebuffer, scratch, prepare, aoFrame } = parts;
+  const { targets, prepareFramebuffer, scratch, prepare, aoFrame, aoFramebuffer, clamp } = parts;
   const life = createLifecycle(gl, 'AOOnly', targets.textures.depth);
   const projection = mat4Create();
   const view = mat4Create();
@@ -244,8 +254,14 @@ export function createAOOnlyWith(features: AOFeatures, gl: WebGL2RenderingContex
       const t = targets.textures;
       const { ao, target } = aoFrame.render({ depth: t.depth, normal: t.normal, motion: inputs.motion }, frame);
       returned = target;
+      // Without a filter the frame ends on a float target, whose estimate may pass 1: the texture
+      // handed out holds [0, 1], as the app's ambient term expects ('ao' is unused this frame).
+      if (params.filter === 'none' && target !== 'ao') {
+        clamp.render({ ao, output: { framebuffer: aoFramebuffer, width: targets.width, height: targets.height } }, frame);
+        returned = 'ao';
+      }
       gl.bindFramebuffer(gl.FRAMEBUFFER, null);
-      return ao;
+      return returned === 'ao' ? t.ao : ao;
     },
     resize(width, height) {
       life.check('resize');

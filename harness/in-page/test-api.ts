@@ -492,6 +492,26 @@ function lifetimeApi(app: App, canvas: HTMLCanvasElement) {
       return { before, after, expected, refused, afterRefusal };
     },
     /**
+     * The AO-only mode without a filter, over the room's hardware depth at 64 x 64, for each slice
+     * estimator: the largest value of its raw target (the estimate, which may pass 1) and of the
+     * obscurance it hands out.
+     */
+    aoOnlyUnfiltered: () => {
+      const { gl } = app;
+      const size = { width: 64, height: 64 };
+      const { depth, dispose: disposeDepth } = roomDepth(app, size);
+      const aoOnly = createAOOnly(gl, size);
+      const largest = (data: Float32Array) => data.reduce((m, x, i) => (i % 4 === 0 ? Math.max(m, x) : m), -Infinity);
+      const result = (['gtao', 'bitmask'] as const).map((technique) => {
+        aoOnly.render({ depth, projection: app.camera().projection }, { technique, filter: 'none' });
+        return { technique, raw: largest(aoOnly.readTarget('aoRaw')), handedOut: largest(aoOnly.readObscurance()) };
+      });
+      aoOnly.dispose();
+      disposeDepth();
+      assertNoGlError(gl, 'the unfiltered AO-only renders');
+      return result;
+    },
+    /**
      * createAOOnlyWith given GTAO's estimator alone beside createAOOnly, over the room's hardware
      * depth at 64 x 64: the largest difference of their obscurance at the defaults (GTAO), what it
      * says to the bitmask, to `temporal` and to reading a history target, and the largest

@@ -11,6 +11,7 @@ import { join } from 'node:path';
 import { afterAll, beforeAll, describe, expect, it } from 'vitest';
 import { decodePng } from '../../harness/png.js';
 import { repoRoot } from '../../harness/paths.js';
+import { budget } from '../../harness/work-budget.js';
 
 const cli = join(repoRoot, 'dist/cli/alchemy-ao.js');
 const room = join(repoRoot, 'public/models/room/room.obj');
@@ -144,15 +145,21 @@ describe('alchemy-ao render', () => {
   });
 
   it('a PLY element with rows but no properties fails at once with exit 2 and the parser\'s message', async () => {
-    const started = Date.now();
+    // A good PLY's render through the same command sets the bound: Chrome's start, the parse, a frame.
+    let started = Date.now();
+    const good = await run('render', join(repoRoot, 'tests/fixtures/box-binary.ply'), '--out', join(work, 'good.png'), '--width', '64', '--height', '64');
+    expect(good.code, good.output).toBe(0);
+    const goodMs = Date.now() - started;
+    started = Date.now();
     const before = profiles();
     const result = await run('render', join(repoRoot, 'tests/fixtures/pad-element.ply'), '--out', join(work, 'pad.png'), '--width', '64', '--height', '64');
     expect(result.code, result.output).toBe(2);
     // It failed inside the page, after Chrome started: the profile went with it.
     expect(profiles()).toBe(before);
     expect(result.output).toMatch(/pad-element\.ply:7: element 'pad' has a bad count '1e300'/);
-    // A browser's start included; the parse itself is immediate (the unit and page tests time it).
-    expect(Date.now() - started).toBeLessThan(60_000);
+    // A browser's start included, no slower than the good file's render; the parse itself is
+    // immediate (the unit and page tests bound it).
+    expect(Date.now() - started, `the good file's render took ${goodMs} ms`).toBeLessThan(budget(goodMs, 2, 1000));
   });
 
   it('refuses flags it does not know and sizes past its limit, naming them once', async () => {

@@ -7,10 +7,6 @@
  * between the view vector and the normal, where a horizon taken as an unsigned elevation above the
  * tangent plane mirrors it about the normal: a slab over a floor, an arch, a sphere on a floor, a
  * step; and the room at two of the study's cameras.
- *
- * Checked once each, by hand: the shaders' former elevation, asin(max(0, v . n) / |v| / |n_p|),
- * which puts an occluder past the normal at its mirror image, fails the slab, the arch and the
- * sphere here for both estimators (see RMSE_LIMIT).
  */
 import { describe, expect, it } from 'vitest';
 import { bitmaskLimit, gtaoLimit, heightFieldVisibility, type HeightFieldOptions } from '../../harness/height-field.js';
@@ -23,10 +19,17 @@ const session = useBrowser();
 /** Every 11th pixel of every 11th row of the 256 x 256 frame. */
 const STRIDE = 11;
 /**
- * How far the dense estimate may be from the traced limit, RMS over the scored pixels, and its
- * mean signed difference. What remains at 16 x 16 is the march's own quadrature: steps a pixel or
- * more apart, the slices' 16 directions at one pixel, the screen-space bound of the march (r at
- * P's depth) against the ray's 3D bound.
+ * How far the dense estimate may be from the traced limit: RMS over the scored pixels, RMS over
+ * those the limit finds occluded (below 0.9: where a mirrored overhang shows, and an open floor
+ * does not dilute it), and the mean signed difference. What remains at 16 x 16 is the march's
+ * own quadrature: steps a pixel or more apart, the 16 directions of one pixel's slices, texel
+ * centres read beside the slice. GTAO's is the larger: a horizon is the highest of its steps, so
+ * a step that misses an occluder's top leaves it lower. The renders are deterministic, so the
+ * limits can sit close to what the estimators reach.
+ *
+ * Checked once with the former, mirroring elevation in both shaders: every view but the step
+ * then fails its occluded limit, for both estimators. The step is the control: nothing on it
+ * overhangs, and both formulas give the same there.
  */
 const RMSE_LIMIT = 0.05;
 const OCCLUDED_LIMIT: Record<string, number> = { gtao: 0.095, bitmask: 0.07 };
@@ -70,7 +73,6 @@ describe('the slice estimators at a dense setting against rays traced through th
           projection,
         };
         const limit = limitOf(params);
-        const dump: number[][] = [];
         let scored = 0;
         let squares = 0;
         let signed = 0;
@@ -81,7 +83,6 @@ describe('the slice estimators at a dense setting against rays traced through th
             const truth = heightFieldVisibility(g, x, y, limit);
             if (truth === 'background') continue;
             const ours = Math.min(1, raw.data[(y * g.width + x) * 4]!);
-            dump.push([x, y, ours, truth, g.depth[y * g.width + x]!, ...[0, 1, 2].map((c) => g.normal[(y * g.width + x) * 3 + c]!)]);
             squares += (ours - truth) ** 2;
             signed += ours - truth;
             if (truth < 0.9) {
@@ -96,11 +97,11 @@ describe('the slice estimators at a dense setting against rays traced through th
         const rmseOccluded = Math.sqrt(occludedSquares / occluded);
         const report = JSON.stringify({ scored, occluded, rmse: +rmse.toFixed(4), rmseOccluded: +rmseOccluded.toFixed(4), bias: +bias.toFixed(4) });
         console.log(`${estimator}, ${view.label}: ${report}`);
-        if (process.env.HORIZON_DUMP) (await import('node:fs')).writeFileSync(`/tmp/hz-${estimator.slice(0, 4)}-${view.label.replace(/\W+/g, '_')}.json`, JSON.stringify({ w: g.width, h: g.height, dump, raw: Array.from({ length: g.width * g.height }, (_, i) => raw.data[i * 4]!), depth: Array.from(g.depth), normal: Array.from(g.normal), projection }));
         // The view must hold occlusion for the comparison to mean anything.
         expect(scored, report).toBeGreaterThan(200);
         expect(occluded, report).toBeGreaterThan(scored / 20);
         expect(rmse, report).toBeLessThan(RMSE_LIMIT);
+        expect(rmseOccluded, report).toBeLessThan(OCCLUDED_LIMIT[params.technique]!);
         expect(Math.abs(bias), report).toBeLessThan(BIAS_LIMIT);
       });
     }

@@ -7,6 +7,7 @@ import { describe, expect, inject, it } from 'vitest';
 import { installGlCounter, totalLive, type GlLive } from '../../harness/in-page/gl-counter.js';
 import { MAX_PENDING_FRAMES } from '../../src/gl/timer.js';
 import { openPage } from '../../harness/browser.js';
+import { budget } from '../../harness/work-budget.js';
 import { useBrowser } from './demo.js';
 
 const session = useBrowser();
@@ -89,6 +90,18 @@ describe('AO-only settings', () => {
     // The guard band is the full pipeline's: the AO-only mode says so and keeps its settings.
     expect(refused).toMatch(/RangeError: alchemy-ao: AOOnly.render setting .guardBand. = 0.1 is the full pipeline.s/);
     expect(afterRefusal).toBeCloseTo(after, 6);
+  });
+});
+
+describe('AO-only without a filter', () => {
+  it('hands out obscurance in [0, 1] though the slice estimators raw quadrature passes 1', async () => {
+    const demo = await session.open();
+    const r = await demo.call<{ technique: string; raw: number; handedOut: number }[]>('aoOnlyUnfiltered');
+    for (const { technique, raw, handedOut } of r) {
+      // The raw target must pass 1 somewhere, or this would not test the clamp.
+      expect(raw, `${technique}: ${JSON.stringify(r)}`).toBeGreaterThan(1);
+      expect(handedOut, `${technique}: ${JSON.stringify(r)}`).toBeLessThanOrEqual(1);
+    }
   });
 });
 
@@ -239,12 +252,15 @@ describe('reading back without a stall', () => {
 });
 
 describe('bad input in the browser', () => {
-  it('a PLY element with rows but no properties is a ModelError from the parse worker within a second, the scene kept', async () => {
+  it('a PLY element with rows but no properties is a ModelError from the parse worker at once (no slower than a good file\'s load), the scene kept', async () => {
     const demo = await session.open();
+    // A good PLY through the same path first: its load (a worker's start, the parse, the upload) sets the bound.
+    const good = await demo.call<{ results: boolean[]; ms: number }>('loadAtOnce', ['/tests/fixtures/box-binary.ply']);
+    expect(good.results).toEqual([true]);
     const before = await demo.call<string>('sceneLabel');
     const { results, ms, liveWorkers } = await demo.call<{ results: boolean[]; ms: number; liveWorkers: number }>('loadAtOnce', ['/tests/fixtures/pad-element.ply']);
     expect(results).toEqual([false]);
-    expect(ms).toBeLessThan(1000);
+    expect(ms, `the good file's load took ${good.ms.toFixed(0)} ms`).toBeLessThan(budget(good.ms, 3, 250));
     expect(liveWorkers).toBe(0);
     expect((await demo.call<string[]>('messages')).join('\n')).toMatch(/error: pad-element\.ply:7: element 'pad' has a bad count '1e300' \(still showing /);
     expect(await demo.call<string>('sceneLabel')).toBe(before);

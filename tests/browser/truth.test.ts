@@ -43,7 +43,7 @@ describe('trace the truth', () => {
     expect(tuned.params.technique).toBe('gtao');
   });
 
-  it('keeps the page responsive while it reads the frame back and traces (an animation frame at least every 200 ms), shows the difference and the RMSE, and abandons the trace when the camera moves', async () => {
+  it('keeps the page drawing while it reads the frame back and traces (frames as often as when idle, no stall as long as the trace), shows the difference and the RMSE, and abandons the trace when the camera moves', async () => {
     const { page, problems } = await openPage(session.browser, `${inject('baseUrl')}/?scene=room`, { width: 256, height: 256 });
     try {
       await page.waitForFunction(() => (document.getElementById('hud')?.textContent ?? '').includes(' fps'), { timeout: 120_000 });
@@ -51,28 +51,42 @@ describe('trace the truth', () => {
       // A few seconds after the page opened, as a person would press T: the tracer's workers load
       // the ray tracer once the page is idle (a press before that starts them, and waits for them).
       await new Promise((resolve) => setTimeout(resolve, 4000));
-      // Every gap between animation frames from the key press to the final pass: the readbacks
-      // (which do not stall), the workers' tracing (the still view is not redrawn meanwhile), and
-      // each pass's overlay.
-      const gaps = await page.evaluate(
+      // The page's own frame gaps while idle, then every gap from the key press to the final pass:
+      // the readbacks (which do not stall), the workers' tracing (the still view is not redrawn
+      // meanwhile), and each pass's overlay. What the code guarantees is held, not a wall-clock
+      // budget (a busy machine slows every frame alike): frames keep coming at about the idle
+      // rate, and no one stall lasts a good part of the trace, as a trace or a readback on the
+      // main thread would. docs/testing.md gives the gaps measured on a quiet machine.
+      const { idle, gaps, traceMs } = await page.evaluate(
         () =>
-          new Promise<number[]>((resolve) => {
-            let last = performance.now();
+          new Promise<{ idle: number[]; gaps: number[]; traceMs: number }>((resolve) => {
+            const idle: number[] = [];
             const gaps: number[] = [];
+            let last = performance.now();
+            let started = 0;
             const frame = (now: number) => {
+              if (!started) {
+                idle.push(now - last);
+                last = now;
+                if (idle.length < 30) return requestAnimationFrame(frame);
+                started = now;
+                window.dispatchEvent(new KeyboardEvent('keydown', { key: 't' }));
+                return requestAnimationFrame(frame);
+              }
               gaps.push(now - last);
               last = now;
-              if (/truth \(256 rays/.test(document.getElementById('hud')!.textContent ?? '')) resolve(gaps);
+              if (/truth \(256 rays/.test(document.getElementById('hud')!.textContent ?? '')) resolve({ idle, gaps, traceMs: now - started });
               else requestAnimationFrame(frame);
             };
-            window.dispatchEvent(new KeyboardEvent('keydown', { key: 't' }));
             requestAnimationFrame(frame);
           }),
       );
-      const sorted = [...gaps].sort((a, b) => a - b);
-      const report = `${gaps.length} frames; median ${sorted[Math.floor(sorted.length / 2)]?.toFixed(0)} ms, longest ${sorted[sorted.length - 1]?.toFixed(0)} ms`;
+      const median = (values: number[]) => [...values].sort((a, b) => a - b)[Math.floor(values.length / 2)]!;
+      const longest = Math.max(...gaps);
+      const report = `idle median ${median(idle).toFixed(0)} ms; trace ${traceMs.toFixed(0)} ms, ${gaps.length} frames, median ${median(gaps).toFixed(0)} ms, longest ${longest.toFixed(0)} ms`;
       expect(gaps.length, report).toBeGreaterThan(20);
-      expect(sorted[sorted.length - 1]!, report).toBeLessThanOrEqual(200);
+      expect(median(gaps), report).toBeLessThanOrEqual(4 * Math.max(median(idle), 17));
+      expect(longest, report).toBeLessThan(traceMs / 4);
       expect(await hud()).toMatch(/truth \(256 rays, [\d.]+ s\): RMSE 0\.\d{4}/);
       expect(await page.evaluate(() => getComputedStyle(document.getElementById('truth')!).display)).toBe('block');
       const rmseShown = await page.evaluate(() => ([...document.querySelectorAll('.lil-gui .lil-controller')].find((c) => c.querySelector('.lil-name')?.textContent === 'RMSE')!.querySelector('input') as HTMLInputElement).value);

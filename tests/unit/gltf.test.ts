@@ -13,6 +13,7 @@ import { loadModel } from '../../src/scene/load.js';
 import { ModelError } from '../../src/scene/obj.js';
 import { triangleCount } from '../../src/scene/mesh.js';
 import { GLTF_FIXTURES, gltfFixtureFiles } from '../../scripts/generate-gltf.js';
+import { budget, timeOfAsync } from '../../harness/work-budget.js';
 
 const fixture = (name: string) => new Uint8Array(readFileSync(join(GLTF_FIXTURES, name)));
 
@@ -135,11 +136,13 @@ describe('glTF and GLB', () => {
       }
       return performance.now() - started;
     };
+    // Each case within many times what the intact file takes to read here and now (harness/work-budget.ts).
+    const bound = budget(await timeOfAsync(() => parseGltf({ file: 'boxes.glb', glb: glb.slice(), resources: {}, warnings: [] }), 5), 40, 200);
     await fc.assert(
       fc.asyncProperty(fc.array(fc.tuple(fc.nat(glb.length - 1), fc.integer({ min: 0, max: 255 })), { minLength: 1, maxLength: 8 }), fc.nat(glb.length), async (edits, cut) => {
         const bytes = glb.slice(0, Math.max(20, cut));
         for (const [at, value] of edits) if (at < bytes.length) bytes[at] = value;
-        expect(await outcome(() => parseGltf({ file: 'fuzz.glb', glb: bytes, resources: {}, warnings: [] }))).toBeLessThan(2000);
+        expect(await outcome(() => parseGltf({ file: 'fuzz.glb', glb: bytes, resources: {}, warnings: [] }))).toBeLessThan(bound);
       }),
       { numRuns: 300, seed: 29 },
     );
@@ -152,7 +155,7 @@ describe('glTF and GLB', () => {
         } catch {
           return;
         }
-        expect(await outcome(() => parseGltf({ file: 'fuzz.gltf', json: parsed, resources, warnings: [] }))).toBeLessThan(2000);
+        expect(await outcome(() => parseGltf({ file: 'fuzz.gltf', json: parsed, resources, warnings: [] }))).toBeLessThan(bound);
       }),
       { numRuns: 300, seed: 29 },
     );

@@ -9,6 +9,7 @@ import { readFileSync } from 'node:fs';
 import { join } from 'node:path';
 import { describe, expect, it } from 'vitest';
 import { ModelError, parseObj } from '../../src/scene/obj.js';
+import { budget, timeOf } from '../../harness/work-budget.js';
 import { repoRoot } from '../../harness/paths.js';
 
 const CUBE = `# a cube with normals and UVs
@@ -37,6 +38,23 @@ f 2 3 7 6
 const MTL = 'newmtl red\nKd 1 0 0\nnewmtl blue\nKd 0 0 1\nmap_Kd blue.png\n';
 const room = readFileSync(join(repoRoot, 'public/models/room/room.obj'), 'utf8').split('\n').slice(0, 400).join('\n');
 
+/**
+ * The bound on one case: many times what the room's first lines take to parse here and now (a
+ * mutation keeps a file's size within a few times), so a busy machine slows the bound with the
+ * parse and only a parse that loops on what a file promises fails (harness/work-budget.ts).
+ */
+const CASE_BOUND = budget(
+  timeOf(() => {
+    try {
+      parseObj({ obj: room, objFile: 'room.obj' });
+    } catch {
+      // Its first lines hold vertices and no face: refused, after reading them all.
+    }
+  }, 5),
+  40,
+  200,
+);
+
 function check(text: string, mtl = MTL): void {
   const lines = text.split(/\r?\n|\r/).length;
   const started = performance.now();
@@ -60,7 +78,7 @@ function check(text: string, mtl = MTL): void {
     expect(error.line).toBeLessThanOrEqual(lines);
     expect(error.message.startsWith('fuzz.obj')).toBe(true);
   }
-  expect(performance.now() - started).toBeLessThan(2000);
+  expect(performance.now() - started).toBeLessThan(CASE_BOUND);
 }
 
 /** Mutations a damaged or hand-edited file shows: lines lost, doubled, swapped, cut short, tokens replaced. */

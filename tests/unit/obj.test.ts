@@ -4,6 +4,7 @@ import { describe, expect, it } from 'vitest';
 import { ModelError, parseObj, prepareObj } from '../../src/scene/obj.js';
 import { triangleCount, type MeshData } from '../../src/scene/mesh.js';
 import { sharedModelsDir } from '../../harness/paths.js';
+import { budget, timeOf } from '../../harness/work-budget.js';
 
 const parse = (obj: string, mtl?: string) => parseObj({ obj, objFile: 'test.obj', ...(mtl ? { mtl: [{ text: mtl, file: 'test.mtl' }] } : {}) });
 
@@ -164,12 +165,14 @@ describe.skipIf(!shared || !existsSync(sharedFile('sibenik')))('shared model: Si
 describe('names and shapes a user can write', () => {
   const quad = 'v 0 0 0\nv 1 0 0\nv 1 1 0\nv 0 1 0\n';
   it('interns 100,000 distinct material names in linear time', () => {
-    const names = Array.from({ length: 100_000 }, (_, i) => `m${i}`);
-    const obj = `${quad}${names.map((n) => `usemtl ${n}\nf 1 2 3\n`).join('')}`;
-    const started = performance.now();
-    const mesh = parseObj({ obj, objFile: 'many.obj' });
-    expect(mesh.groups.length).toBe(100_000);
-    expect(performance.now() - started).toBeLessThan(5_000);
+    const file = (count: number) => `${quad}${Array.from({ length: count }, (_, i) => `usemtl m${i}\nf 1 2 3\n`).join('')}`;
+    const [small, large] = [file(10_000), file(100_000)];
+    let mesh: MeshData | undefined;
+    const smallMs = timeOf(() => parseObj({ obj: small, objFile: 'many.obj' }));
+    const largeMs = timeOf(() => (mesh = parseObj({ obj: large, objFile: 'many.obj' })), 1);
+    expect(mesh!.groups.length).toBe(100_000);
+    // Ten times the names: about ten times the time when linear, a hundred when quadratic.
+    expect(largeMs, `10,000 names ${smallMs.toFixed(0)} ms, 100,000 names ${largeMs.toFixed(0)} ms`).toBeLessThan(budget(smallMs, 30));
   });
   it.each(['constructor', '__proto__', 'toString', 'hasOwnProperty', 'valueOf', 'a b', 'a\u2028b', 'a  b', 'a\u00a0b', 'a\u2029b'])('loads a material named %j, with its MTL colour', (name) => {
     const mesh = parseObj({ obj: `mtllib m.mtl\n${quad}usemtl ${name}\nf 1 2 3\nusemtl plain\nf 1 3 4\n`, objFile: 'names.obj', mtl: [{ text: `newmtl ${name}\nKd 1 0 0\nnewmtl plain\nKd 0 0 1\n`, file: 'm.mtl' }] });

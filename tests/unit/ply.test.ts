@@ -4,6 +4,7 @@ import { describe, expect, it } from 'vitest';
 import { parsePly } from '../../src/scene/ply.js';
 import { sharedModelsDir } from '../../harness/paths.js';
 import { binaryPly } from './ply-files.js';
+import { budget, timeOf } from '../../harness/work-budget.js';
 
 const header = (vertices: number, faces: number, extra = '') =>
   `ply\nformat ascii 1.0\ncomment test\nelement vertex ${vertices}\nproperty float x\nproperty float y\nproperty float z\n${extra}element face ${faces}\nproperty list uchar int vertex_indices\nend_header\n`;
@@ -46,10 +47,13 @@ describe('the PLY reader', () => {
       const text = new TextDecoder('latin1').decode(bytes).replace('element face', `element pad ${count}\nelement face`);
       return Uint8Array.from(text, (c) => c.charCodeAt(0));
     };
+    // At once: within many times what the same file without the padding takes to read.
+    const plain = binaryPly([[0, 0, 0], [1, 0, 0], [0, 1, 0]], [[0, 1, 2]]);
+    const bound = budget(timeOf(() => parsePly(plain, 'plain.ply'), 5), 50);
     for (const [count, message] of [['1e300', /pad\.ply:7: element 'pad' has a bad count '1e300'/], ['9007199254740993', /bad count/], ['1000000000', /pad\.ply:7: element 'pad' has 1000000000 rows but no properties/]] as const) {
       const started = performance.now();
       expect(() => parsePly(padded(count), 'pad.ply')).toThrow(message);
-      expect(performance.now() - started).toBeLessThan(1000);
+      expect(performance.now() - started).toBeLessThan(bound);
     }
     // The ASCII path refuses it the same way.
     expect(() => parsePly(`${header(3, 1, 'element pad 5\n')}0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n`, 'pad.ply')).toThrow(/pad\.ply:\d+: element 'pad' has 5 rows but no properties/);
