@@ -34,7 +34,8 @@ const FIGURES: Figure[] = [
 // (the sunlit floor keeps its sunlight), and the obscurance itself.
 const THREE_FIGURES = [{ file: 'three-modes.png', size: { width: 480, height: 270 }, queries: ['mode=multiply', 'mode=indirect', 'display=ao'] }];
 
-const server = await startDemoServer();
+const shared = sharedModelsDir();
+const server = await startDemoServer(shared ? [shared] : []);
 const browser = await launchBrowser();
 try {
   mkdirSync(join(repoRoot, 'docs'), { recursive: true });
@@ -52,7 +53,7 @@ try {
   }
   // The demo's "trace the truth" on the room's default view and, with ../shared/models beside the
   // checkout, the Cornell box's: the truth, ours, and the difference.
-  const cornell = sharedModelsDir() && join(sharedModelsDir()!, 'cornell_box', 'CornellBox-Original.obj');
+  const cornell = shared && join(shared, 'cornell_box', 'CornellBox-Original.obj');
   const truthFigures: [string, Record<string, string | number>][] = [['truth.png', {}], ...(cornell && existsSync(cornell) ? [['truth-cornell.png', { obj: `/@fs${cornell}` }] as [string, Record<string, string>]] : [])];
   for (const [file, query] of truthFigures.filter(([file]) => !only || only === file)) {
     const demo = await openDemo(browser.browser, server.url, query, { width: 320, height: 240 });

@@ -9,5 +9,4 @@ export const TUNED_PRESETS = {
   'tuned: alchemy': { relativeToRadius: true, technique: 'alchemy', sampleSpace: 'screen', sampler: 'random', samples: 16, intensity: 0.125, contrast: 4, bias: 0.002, range: 0 },
   'tuned: alchemy, hemisphere': { relativeToRadius: true, technique: 'alchemy', sampleSpace: 'hemisphere', sampler: 'random', samples: 16, intensity: 0.125, contrast: 2, bias: 0.002, range: 0 },
   'tuned: crytek': { relativeToRadius: true, technique: 'crytek', sampler: 'random', samples: 16 },
-  'tuned: gtao': { technique: 'gtao', samples: 16, range: 1.5, slices: 2, thinOccluder: 0, gtaoPower: 1.5, blurNormalPower: 8 },
 } as const satisfies Record<string, Partial<Params>>;

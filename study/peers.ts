@@ -121,14 +121,17 @@ export const PEER_SPECS: PeerSpec[] = [
   },
 ];
 
-/** alchemy-ao through the same page: its defaults and its tuned GTAO preset (src/tuned-presets.ts). */
+/** alchemy-ao through the same page: its defaults, its cheaper settings and, where one ships, its tuned GTAO preset (src/tuned-presets.ts). */
 const OUR_DEFAULTS = { technique: schema.technique.value, range: schema.range.value, slices: schema.slices.value, thinOccluder: schema.thinOccluder.value, samples: schema.samples.value, resolution: schema.resolution.value };
 export const OURS: { name: string; settings: Settings }[] = [
   { name: 'alchemy-ao (defaults: GTAO)', settings: OUR_DEFAULTS },
   // Its cheaper settings, timed by the bench as alchemy-ao/three half resolution and N=8.
   { name: 'alchemy-ao (half resolution)', settings: { ...OUR_DEFAULTS, resolution: 'half' } },
   { name: 'alchemy-ao (N = 8)', settings: { ...OUR_DEFAULTS, samples: 8 } },
-  { name: 'alchemy-ao (tuned: gtao)', settings: { ...OUR_DEFAULTS, ...TUNED_PRESETS['tuned: gtao'] } },
+  // Where the last study shipped one: a tuned preset the held-out views scored worse than the defaults is left out.
+  ...Object.entries(TUNED_PRESETS as Record<string, Settings>)
+    .filter(([name]) => name === 'tuned: gtao')
+    .map(([name, preset]) => ({ name: `alchemy-ao (${name})`, settings: { ...OUR_DEFAULTS, ...preset } })),
   { name: 'alchemy-ao (Alchemy at the defaults)', settings: { ...OUR_DEFAULTS, technique: 'alchemy' } },
   { name: 'alchemy-ao (bitmask at the defaults)', settings: { ...OUR_DEFAULTS, technique: 'bitmask' } },
 ];

@@ -48,7 +48,7 @@ const VIEWS: View[] = [
 ];
 
 const ESTIMATORS: [string, Partial<Params>, (p: Params) => HeightFieldOptions][] = [
-  ['GTAO against the height field', { technique: 'gtao', thinOccluder: 0, gtaoPower: 1 }, (p) => gtaoLimit(p.radius, p.range)],
+  ['GTAO against the height field', { technique: 'gtao', thinOccluder: 0, gtaoThinCompensation: 0, gtaoPower: 1 }, (p) => gtaoLimit(p.radius, p.range)],
   ['the bitmask against slabs of thickness t r', { technique: 'bitmask', thickness: 1 }, (p) => bitmaskLimit(p.radius, p.range, p.thickness)],
 ];
 

@@ -16,6 +16,7 @@ import { groundTruth } from '../../harness/truth/reference.js';
 import { differenceImage, rmse } from '../../harness/metrics.js';
 import { structuralSimilarity } from '../../harness/ssim.js';
 import { sample, useBrowser } from './demo.js';
+import { TUNED_PRESETS } from '../../src/tuned-presets.js';
 
 const session = useBrowser();
 const SIZE = { width: 96, height: 96 };
@@ -141,7 +142,8 @@ describe('npm run study:peers -- --quick', () => {
           expect(existsSync(join(out, h.image)) && existsSync(join(out, h.truth))).toBe(true);
         }
       }
-      expect(run.ours.map((o) => o.name)).toEqual(['alchemy-ao (defaults: GTAO)', 'alchemy-ao (half resolution)', 'alchemy-ao (N = 8)', 'alchemy-ao (tuned: gtao)', 'alchemy-ao (Alchemy at the defaults)', 'alchemy-ao (bitmask at the defaults)']);
+      const tuned = 'tuned: gtao' in TUNED_PRESETS ? ['alchemy-ao (tuned: gtao)'] : [];
+      expect(run.ours.map((o) => o.name)).toEqual(['alchemy-ao (defaults: GTAO)', 'alchemy-ao (half resolution)', 'alchemy-ao (N = 8)', ...tuned, 'alchemy-ao (Alchemy at the defaults)', 'alchemy-ao (bitmask at the defaults)']);
       for (const o of run.ours) expect(o.rmse > 0 && o.rmse < 1, o.name).toBe(true);
       expect(existsSync(join(out, run.ours[0]!.image!))).toBe(true);
     } finally {

@@ -9,19 +9,20 @@ export const GTAO_SETTINGS = {
     // fraction. Not XeGTAO's "thin occluder compensation", which is gtaoThinCompensation below.
   },
   gtaoThinCompensation: {
-    kind: 'number', group: 'ao', techniques: ['gtao'], value: 0, min: 0, max: 4, step: 0.05,
+    kind: 'number', group: 'ao', techniques: ['gtao'], value: 0.35, min: 0, max: 4, step: 0.05,
     label: 'GTAO thin occluder compensation',
     // XeGTAO's ThinOccluderCompensation: a sample's view-z offset from P is stretched by (1 + c)
     // before the range weight, so what stands far in front of or behind P in depth (a column
     // before an aisle) fades sooner than what lies beside it. A height field is infinitely thick
-    // behind every visible surface; this is the cheap answer to it. The study picks its value.
+    // behind every visible surface; this is the cheap answer to it. Chosen with gtaoPower on the
+    // study's training views (docs/study.md): without it the interiors' columns turn into walls.
   },
   gtaoPower: {
-    kind: 'number', group: 'ao', techniques: ['gtao'], value: 1, min: 0.5, max: 4, step: 0.05,
+    kind: 'number', group: 'ao', techniques: ['gtao'], value: 1.1, min: 0.5, max: 4, step: 0.05,
     label: 'GTAO power',
-    // 1: the estimate as the paper integrates it. A horizon is the highest of a few samples, so
-    // between steps it is missed and the estimate errs open in every scene class; XeGTAO raises
-    // its result to a power for the same reason (its "final value power"), tuned against its
-    // ray tracer. The study tunes this one against its own.
+    // Slightly above the paper's 1: a horizon is the highest of a few samples, so between steps
+    // it is missed and the estimate errs open; XeGTAO raises its result to a power for the same
+    // reason (its "final value power"), tuned against its ray tracer. Chosen with the
+    // compensation above on the study's training views.
   },
 } as const satisfies Record<string, ParamSpec>;

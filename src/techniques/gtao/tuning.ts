@@ -8,8 +8,8 @@ export const GTAO_TUNING: TechniqueTuning = {
     ['range', quick ? [1, 2] : [1, 1.5, 2]],
     ['slices', quick ? [2] : [1, 2]],
     ['thinOccluder', [0]],
-    ['gtaoThinCompensation', quick ? [0, 1] : [0, 0.5, 1, 2]],
-    ['gtaoPower', quick ? [1, 2] : [1, 1.25, 1.5, 2]],
+    ['gtaoThinCompensation', quick ? [0, 0.35] : [0, 0.25, 0.35, 0.5, 1]],
+    ['gtaoPower', quick ? [1, 1.1] : [1, 1.1, 1.25, 1.5]],
     ['blurNormalPower', quick ? [0] : [0, 8]],
   ],
   studies: (quick) => [
