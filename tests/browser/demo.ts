@@ -5,6 +5,7 @@
 import puppeteer, { type Browser, type Page } from 'puppeteer';
 import { afterAll, afterEach, beforeAll, expect, inject } from 'vitest';
 import { openDemo, type DemoPage, type FloatImage } from '../../harness/demo-page.js';
+import type { GBuffer } from '../../harness/estimators.js';
 
 export interface BrowserSession {
   readonly browser: Browser;
@@ -97,3 +98,22 @@ export const variance = (values: readonly number[]) => {
   const m = mean(values);
   return values.reduce((a, b) => a + (b - m) * (b - m), 0) / values.length;
 };
+
+/**
+ * The frame's G-buffer as the CPU references read it (view z, view-space normals, the viewport's
+ * projection) and the raw obscurance beside it, read back from the demo's last frame.
+ */
+export async function readGBuffer(demo: DemoPage): Promise<{ g: GBuffer; raw: FloatImage }> {
+  const depth = await demo.target('depth');
+  const normal = await demo.target('normal');
+  const raw = await demo.target('aoRaw');
+  const { projection } = await demo.call<{ projection: number[] }>('camera');
+  const g: GBuffer = {
+    width: depth.width,
+    height: depth.height,
+    depth: Float64Array.from({ length: depth.width * depth.height }, (_, i) => depth.data[i * 4]!),
+    normal: Float64Array.from({ length: depth.width * depth.height * 3 }, (_, i) => normal.data[Math.floor(i / 3) * 4 + (i % 3)]!),
+    projection,
+  };
+  return { g, raw };
+}

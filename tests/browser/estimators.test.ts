@@ -9,7 +9,7 @@ import { evaluate, mutationsOf, type EstimatorSettings, type GBuffer } from '../
 import { defaultParams, withParams, type Params } from '../../src/params.js';
 import { createKernel } from '../../src/sampling/kernel.js';
 import { createNoise, NOISE_SIZE } from '../../src/sampling/noise.js';
-import { useBrowser } from './demo.js';
+import { readGBuffer, useBrowser } from './demo.js';
 
 const session = useBrowser();
 /** Every 13th pixel of every 13th row: about 400 of the 256 x 256 frame. */
@@ -65,17 +65,7 @@ describe("the AO shaders against the papers' estimators evaluated on the CPU", (
       const params = withParams(defaultParams(), { ...patch, filter: 'none', guardBand: 0 });
       const demo = await session.open({});
       await demo.call('setParams', params);
-      const depth = await demo.target('depth');
-      const normal = await demo.target('normal');
-      const raw = await demo.target('aoRaw');
-      const { projection } = await demo.call<{ projection: number[] }>('camera');
-      const g: GBuffer = {
-        width: depth.width,
-        height: depth.height,
-        depth: Float64Array.from({ length: depth.width * depth.height }, (_, i) => depth.data[i * 4]!),
-        normal: Float64Array.from({ length: depth.width * depth.height * 3 }, (_, i) => normal.data[Math.floor(i / 3) * 4 + (i % 3)]!),
-        projection,
-      };
+      const { g, raw } = await readGBuffer(demo);
       const settings: EstimatorSettings = { ...params };
       const right = compare(g, raw.data, params, settings);
       expect(right.scored, JSON.stringify(right)).toBeGreaterThan(200);

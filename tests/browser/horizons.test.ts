@@ -10,10 +10,9 @@
  */
 import { describe, expect, it } from 'vitest';
 import { bitmaskLimit, gtaoLimit, heightFieldVisibility, type HeightFieldOptions } from '../../harness/height-field.js';
-import type { GBuffer } from '../../harness/estimators.js';
 import type { AnalyticScene } from '../../src/scene/builtin.js';
 import { defaultParams, withParams, type Params } from '../../src/params.js';
-import { useBrowser } from './demo.js';
+import { readGBuffer, useBrowser } from './demo.js';
 
 const session = useBrowser();
 /** Every 11th pixel of every 11th row of the 256 x 256 frame. */
@@ -61,17 +60,7 @@ describe('the slice estimators at a dense setting against rays traced through th
         if (view.analytic) await demo.call('loadAnalytic', view.analytic);
         if (view.orbit) await demo.call('setOrbit', view.orbit);
         await demo.call('setParams', params);
-        const depth = await demo.target('depth');
-        const normal = await demo.target('normal');
-        const raw = await demo.target('aoRaw');
-        const { projection } = await demo.call<{ projection: number[] }>('camera');
-        const g: GBuffer = {
-          width: depth.width,
-          height: depth.height,
-          depth: Float64Array.from({ length: depth.width * depth.height }, (_, i) => depth.data[i * 4]!),
-          normal: Float64Array.from({ length: depth.width * depth.height * 3 }, (_, i) => normal.data[Math.floor(i / 3) * 4 + (i % 3)]!),
-          projection,
-        };
+        const { g, raw } = await readGBuffer(demo);
         const limit = limitOf(params);
         let scored = 0;
         let squares = 0;
