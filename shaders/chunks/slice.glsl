@@ -67,6 +67,9 @@ Slice slice_at(float phi, vec3 e1, vec3 e2, vec3 P, vec3 n, vec3 V, float w, vec
   return s;
 }
 
+// sin E below which a sample counts as on P's plane, whatever side of the normal it reads.
+const float SLICE_PLANE = 0.01;
+
 // A sample's elevation E above P's tangent plane within the slice, seen from one side of n_p: E
 // from that side's tangent line (`tangent`: +-Slice.tangent), in [0, pi]: below pi/2 it lies in
 // front of the normal, past pi/2 it overhangs P (between n_p and V, or beyond n_p from that side:
@@ -83,8 +86,11 @@ Slice slice_at(float phi, vec3 e1, vec3 e2, vec3 P, vec3 n, vec3 V, float w, vec
 float slice_elevation(vec3 v, vec3 n, float invLength, vec3 tangent) {
   float sinE = min(max(0.0, dot(v, n)) / max(length(v), 1e-12) * invLength, 1.0);
   // On or under the plane it is under the tangent line of the side it was marched on (E = 0), where
-  // v . tangent says nothing: a slab's far end can lie beyond n_p from that line, under P.
-  return sinE > 0.0 && dot(v, tangent) < 0.0 ? 2.0 - sinE : sinE;
+  // v . tangent says nothing: a slab's far end can lie beyond n_p from that line, under P. So it is
+  // within a hair of the plane (SLICE_PLANE: a neighbour on P's own plane read at a texel centre
+  // beside the slice, its depth rounded), where a sample marched on one side cannot lie beyond
+  // n_p unless the surface is seen edge-on.
+  return sinE > SLICE_PLANE && dot(v, tangent) < 0.0 ? 2.0 - sinE : sinE;
 }
 
 // E in [0, pi] from slice_elevation's measure m in [0, 2].

@@ -74,9 +74,12 @@ describe('guard band', () => {
   it('reads nothing the AO did not write: an open plane stays at 1 up to every edge, at full and half resolution and accumulated', async () => {
     // The targets' pixels outside the AO's region hold zeros from their allocation: a filter or
     // an upsample that read them would darken the viewport's edges.
+    // GTAO's power at 1: a power spreads the scatter of a pixel's slices about 1, which the filter
+    // averages back only where it has all its taps (tests/browser/pipeline.test.ts holds that);
+    // what is held here is the band's edges, at the estimate itself.
     const demo = await session.open({ scene: 'plane', technique: 'gtao', guardBand: 0.1 }, SIZE);
     for (const patch of [{}, { resolution: 'half' }, { temporal: true }, { resolution: 'half', temporal: true }, { technique: 'alchemy' }, { filter: 'bilateral2d' }, { filter: 'box' }]) {
-      await demo.call('setParams', { resolution: 'full', temporal: false, technique: 'gtao', filter: 'bilateral', ...patch });
+      await demo.call('setParams', { resolution: 'full', temporal: false, technique: 'gtao', gtaoPower: 1, filter: 'bilateral', ...patch });
       const pipelineAO = decodeFloats(await demo.call<FloatAnswer>('renderAndReadPipelineObscurance', 3));
       const ao = foreground(pipelineAO, await demo.target('depth'));
       expect(ao.length, JSON.stringify(patch)).toBeGreaterThan(SIZE.width * SIZE.height * 0.5);

@@ -277,7 +277,7 @@ describe('the slice estimators: GTAO, and the visibility bitmask where it shares
   }
 
   it('raises its estimate to gtaoPower pixel by pixel, so an open plane stays at 1', async () => {
-    const demo = await session.open({ technique: 'gtao', radius: 0.5, filter: 'none' }, { width: 128, height: 96 });
+    const demo = await session.open({ technique: 'gtao', radius: 0.5, filter: 'none', gtaoPower: 1 }, { width: 128, height: 96 });
     await demo.call('loadCrease');
     const plain = await demo.target('aoRaw');
     await demo.call('setParams', { gtaoPower: 2 });
@@ -339,10 +339,13 @@ describe('the visibility bitmask', () => {
       return values;
     };
     const bitmask = await besideThePole({ technique: 'bitmask', thickness: 0.08 });
-    const gtao = await besideThePole({ technique: 'gtao' });
+    // GTAO's plain height field: its thin occluder compensation (on by default) fades a pole this
+    // far in front of the wall in depth, which is what it is for.
+    const gtao = await besideThePole({ technique: 'gtao', gtaoThinCompensation: 0 });
     expect(bitmask.length, 'wall pixels beside the pole').toBeGreaterThan(1000);
     expect(1 - mean(bitmask), `bitmask: mean ${mean(bitmask).toFixed(3)}`).toBeLessThanOrEqual(0.02);
     // The same scene is a fair test: GTAO's height field makes the pole a wall.
     expect(1 - mean(gtao), `gtao: mean ${mean(gtao).toFixed(3)}`).toBeGreaterThan(0.05);
+
   });
 });

@@ -280,7 +280,9 @@ describe('a still camera', () => {
     const mean = (image: Float32Array) => shadowed.reduce((sum, i) => sum + image[4 * i]!, 0) / shadowed.length;
     const report = JSON.stringify({ pixels: shadowed.length, without: mean(without), refined: mean(refined), after: mean(after) });
     expect(shadowed.length, report).toBeGreaterThan(30);
-    expect(Math.abs(mean(after) - mean(without)), report).toBeLessThan(0.03);
+    // Within a frame's own jitter of the frame without history (the strata turn every frame); a
+    // rule that kept the masks would leave the mover's shadow, about 0.3 darker.
+    expect(Math.abs(mean(after) - mean(without)), report).toBeLessThan(0.05);
   });
 
   it('accumulates at half resolution too', async () => {

@@ -1,7 +1,7 @@
 /**
  * GTAO's CPU reference (Jimenez et al. 2016; shaders/gtao.frag.glsl):
  *
- *   A = (1 / S) sum_slices |n_p| (a(h0) + a(h1)),  a(h) = (cos gamma + 2 h sin gamma - cos(2 h - gamma)) / 4,
+ *   A = ((1 / S) sum_slices |n_p| (a(h0) + a(h1)))^power,  a(h) = (cos gamma + 2 h sin gamma - cos(2 h - gamma)) / 4,
  *   h1 = max(gamma + pi/2 - E1, 0), h0 = min(gamma - pi/2 + E0, 0), E = the highest elevation on the side,
  *
  * each sample's elevation above P's tangent plane (in [0, pi]: past pi/2 it overhangs P) as the
@@ -34,10 +34,12 @@ function evaluate(pixel: PixelContext): number | 'ambiguous' {
     const h0 = Math.min(s.gamma - Math.PI / 2 + elevationAngle(horizon[0]!), 0);
     visibility += s.npLength * (arc(h0, s) + arc(h1, s));
   }
-  return Math.max(0, visibility / p.slices);
+  // Raised to the power as the shader does (XeGTAO's final value power), unclamped.
+  const estimate = Math.max(0, visibility / p.slices);
+  return p.gtaoPower === 1 ? estimate : estimate ** p.gtaoPower;
 }
 
 export const GTAO_REFERENCE: TechniqueReference = {
   evaluate,
-  mutations: (p) => [...withoutChain(p), ['one slice more', { slices: p.slices + 1 }], ['the radius halved', { radius: p.radius / 2 }], p.thinOccluder > 0 ? ['the thickness heuristic off', { thinOccluder: 0 }] : ['the range halved', { range: p.range / 2 }], ...(p.gtaoThinCompensation > 0 ? [['the compensation off', { gtaoThinCompensation: 0 }] as [string, Partial<typeof p>]] : [])],
+  mutations: (p) => [...withoutChain(p), ['one slice more', { slices: p.slices + 1 }], ['the radius halved', { radius: p.radius / 2 }], p.thinOccluder > 0 ? ['the thickness heuristic off', { thinOccluder: 0 }] : ['the range halved', { range: p.range / 2 }], ...(p.gtaoThinCompensation > 0 && p.range > 0 ? [['the compensation four times as large', { gtaoThinCompensation: 4 * p.gtaoThinCompensation }] as [string, Partial<typeof p>]] : []), ...(p.gtaoPower !== 1 ? [['the power 1', { gtaoPower: 1 }] as [string, Partial<typeof p>]] : [])],
 };

@@ -84,15 +84,18 @@ export function slicesOf({ g, p, x, y, P, n }: PixelContext) {
   return { strata, slice, sample, distances, ortho };
 }
 
+/** sin E below which a sample counts as on P's plane (chunks/slice.glsl SLICE_PLANE). */
+const SLICE_PLANE = 0.01;
+
 /**
  * The elevation E in [0, pi] of v = Q - P above P's tangent plane within slice s, from the tangent
  * line on side `side` (+1: towards T): sin E = (v . n) / (|v| |n_p|), and past the normal (v on the
- * far side of n_p from that line, an overhang) E = pi - asin; on or under the plane E = 0. Returned as the shader's measure,
+ * far side of n_p from that line, an overhang) E = pi - asin; on, within a hair of, or under the plane E = 0. Returned as the shader's measure,
  * sin E or 2 - sin E (chunks/slice.glsl).
  */
 export function elevationMeasure(v: Vec3, n: Vec3, s: SliceGeometry, side: number): number {
   const sinE = Math.min(Math.max(0, dot(v, n)) / Math.max(Math.hypot(...v), 1e-12) / s.npLength, 1);
-  return sinE > 0 && side * dot(v, s.tangent) < 0 ? 2 - sinE : sinE;
+  return sinE > SLICE_PLANE && side * dot(v, s.tangent) < 0 ? 2 - sinE : sinE;
 }
 
 /** E from elevationMeasure's measure m. */
