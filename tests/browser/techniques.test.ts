@@ -256,11 +256,14 @@ describe('the page state', () => {
   });
 });
 
+// The page waits below have no limit of their own ({ timeout: 0 }): they wait for a property (a
+// control, the HUD's text, the URL) and the test's own timeout is the guard against a hang, so a
+// loaded machine that takes longer fails nothing that holds.
 describe('the panel', () => {
   it('has a control for every parameter of the schema, the presets and the file and screenshot actions', async () => {
     const { page, problems } = await openPage(session.browser, `${inject('baseUrl')}/?scene=plane`, { width: 900, height: 700 });
     try {
-      await page.waitForSelector('.lil-gui .lil-controller', { timeout: 120_000 });
+      await page.waitForSelector('.lil-gui .lil-controller', { timeout: 0 });
       const names = await page.$$eval('.lil-gui .lil-controller .lil-name', (nodes) => nodes.map((n) => n.textContent ?? ''));
       for (const name of paramNames) expect(names, name).toContain(schema[name].label + ('compileTime' in schema[name] && schema[name].compileTime ? ' *' : ''));
       expect(names).toEqual(expect.arrayContaining(['preset', 'open OBJ + MTL + textures...', 'save screenshot (PNG + JSON)']));
@@ -270,7 +273,7 @@ describe('the panel', () => {
         select.value = [...select.options].find((o) => o.textContent === 'thesis: Crytek')!.value;
         select.dispatchEvent(new Event('change'));
       });
-      await page.waitForFunction(() => new URLSearchParams(location.search).get('technique') === 'crytek', { timeout: 30_000 });
+      await page.waitForFunction(() => new URLSearchParams(location.search).get('technique') === 'crytek', { timeout: 0 });
       expect(problems.errors).toEqual([]);
     } finally {
       await page.close();
@@ -282,7 +285,7 @@ describe('the panel', () => {
     const height = 800;
     const { page, problems } = await openPage(session.browser, `${inject('baseUrl')}/?scene=room`, { width, height });
     try {
-      await page.waitForFunction(() => (document.getElementById('hud')?.textContent ?? '').includes(' fps'), { timeout: 120_000 });
+      await page.waitForFunction(() => (document.getElementById('hud')?.textContent ?? '').includes(' fps'), { timeout: 0 });
       const hud = () => page.evaluate(() => document.getElementById('hud')!.textContent ?? '');
       // The page redraws the same still frame each time: two screenshots differ where the overlay is.
       const shot = async () => PNG.sync.read(Buffer.from(await page.screenshot({ type: 'png' })));
@@ -316,12 +319,12 @@ describe('the panel', () => {
         document.getElementById('hud')!.style.visibility = '';
       });
       await page.keyboard.press('h');
-      await page.waitForFunction(() => (document.getElementById('hud')?.textContent ?? '').includes('radius r ='), { timeout: 30_000 });
+      await page.waitForFunction(() => (document.getElementById('hud')?.textContent ?? '').includes('radius r ='), { timeout: 0 });
       const checked = () => page.evaluate(() => ([...document.querySelectorAll('.lil-gui .lil-controller')].find((c) => c.querySelector('.lil-name')?.textContent === 'overlay: all settings (H)')!.querySelector('input') as HTMLInputElement).checked);
       expect(await checked()).toBe(true);
       // The panel's switch turns it back.
       await page.evaluate(() => ([...document.querySelectorAll('.lil-gui .lil-controller')].find((c) => c.querySelector('.lil-name')?.textContent === 'overlay: all settings (H)')!.querySelector('input') as HTMLInputElement).click());
-      await page.waitForFunction(() => !(document.getElementById('hud')?.textContent ?? '').includes('radius r ='), { timeout: 30_000 });
+      await page.waitForFunction(() => !(document.getElementById('hud')?.textContent ?? '').includes('radius r ='), { timeout: 0 });
       expect(problems.errors).toEqual([]);
     } finally {
       await page.close();
@@ -331,7 +334,7 @@ describe('the panel', () => {
   it('plays a camera path and stops it where it started, and shows the moving object', async () => {
     const { page, problems } = await openPage(session.browser, `${inject('baseUrl')}/?scene=room`, { width: 480, height: 360 });
     try {
-      await page.waitForSelector('.lil-gui .lil-controller', { timeout: 120_000 });
+      await page.waitForSelector('.lil-gui .lil-controller', { timeout: 0 });
       const names = await page.$$eval('.lil-gui .lil-controller .lil-name', (nodes) => nodes.map((n) => n.textContent ?? ''));
       expect(names).toEqual(expect.arrayContaining(['moving object', 'camera path', 'play camera path']));
       const camera = () => page.evaluate(() => new URLSearchParams(location.search).get('camera'));
@@ -341,9 +344,9 @@ describe('the panel', () => {
       const start = await camera();
       await click('moving object');
       await click('play camera path');
-      await page.waitForFunction((before) => new URLSearchParams(location.search).get('camera') !== before, { timeout: 60_000 }, start);
+      await page.waitForFunction((before) => new URLSearchParams(location.search).get('camera') !== before, { timeout: 0 }, start);
       await click('stop camera path');
-      await page.waitForFunction((before) => new URLSearchParams(location.search).get('camera') === before, { timeout: 60_000 }, start);
+      await page.waitForFunction((before) => new URLSearchParams(location.search).get('camera') === before, { timeout: 0 }, start);
       expect(problems.errors).toEqual([]);
     } finally {
       await page.close();
