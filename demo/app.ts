@@ -10,6 +10,7 @@
 import { mat4, vec4 } from 'gl-matrix';
 import { assertNoGlError, boundingSphere, createGpuScene, createGpuTimer, createPipeline, defaultParams, ShaderError, withParams, type Camera, type GpuScene, type GpuTimer, type MeshData, type Params, type Pipeline } from 'alchemy-ao';
 import { buildMover, buildPlane, filesFetch, FILES_ORIGIN, loadModel as loadModelFile, moverModel, orbitAround, orbitCamera, pickModel, PLANE, ROOM, ROOM_FILES, type BuiltinScene, type LoadProgress, type OrbitState } from 'alchemy-ao/scene';
+import { createRayScene, meshGeometry, packBvh, type RayScene } from 'alchemy-ao/raytraced';
 import type { DemoScene } from './settings.js';
 import type { App as DemoApp } from '../harness/in-page/demo-app.js';
 
@@ -155,11 +156,29 @@ export async function createApp(canvas: HTMLCanvasElement, initial: Partial<Para
   let moverGpu: GpuScene | undefined;
   /** The mover's mesh on the CPU, for the ray-traced truth. */
   let moverMesh: MeshData | undefined;
+  /** The ray scene of the scene shown, built the first time 'raytraced' draws it (again after a context loss). */
+  let rays: { mesh: MeshData; scene: RayScene } | undefined;
   const contextState = watchContext(canvas, events, () => {
     gpu = createGpu(gl, canvas);
     scene.reupload();
     moverGpu = undefined;
+    // Its textures went with the old context.
+    rays = undefined;
   });
+  /**
+   * With 'raytraced', the pipeline holds the BVH of the scene shown (the static scene: the mover is
+   * not in it, and gets its AO as a receiver only). Built on this thread: a few hundred
+   * milliseconds for the largest shipped scene, once per scene.
+   */
+  const traceable = (record: SceneRecord) => {
+    if (params.technique !== 'raytraced' || !params.aoEnabled || rays?.mesh === record.mesh) return;
+    const started = performance.now();
+    const next = createRayScene(gl, packBvh(meshGeometry(record.mesh)));
+    gpu.pipeline.setRayScene(next);
+    rays?.scene.dispose();
+    rays = { mesh: record.mesh, scene: next };
+    events.message('info', `ray-traced: ${record.label}'s BVH of ${next.triangleCount} triangles built in ${Math.round(performance.now() - started)} ms, ${(next.bytes / 2 ** 20).toFixed(1)} MiB of textures`);
+  };
   /** What a frame draws: the scene, and in the room the mover placed at its time. */
   const objects = (record: SceneRecord): GpuScene | GpuScene[] => {
     if (!mover || !record.room) return record.gpu;
@@ -170,6 +189,7 @@ export async function createApp(canvas: HTMLCanvasElement, initial: Partial<Para
 
   /** One frame; a program that fails to build for these settings falls back to the last good ones. */
   const renderFrame = (record: SceneRecord) => {
+    traceable(record);
     try {
       gpu.pipeline.render(objects(record), app.camera(), params, undefined, gpu.timer);
       lastGood = params;

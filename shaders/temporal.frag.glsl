@@ -55,6 +55,8 @@ uniform vec4 uPreviousViewZ; // this frame's view space -> last frame's view z (
 uniform mat3 uViewToWorld;
 uniform float uBlend;        // alpha, the weight of the newest frame once the history has filled
 uniform float uHasHistory;   // 0 on the first frame after a reset: nothing to read
+uniform float uConverge;     // 1: a still view of the ray tracer (see the end)
+uniform float uFrameCap;     // the most frames the history counts
 
 out vec4 oHistory;
 
@@ -147,5 +149,19 @@ void main() {
   float frames = weight > 1e-3 ? kept.y / weight * seen : 0.0;
   float history = weight > 1e-3 ? clamp(kept.x / weight, lo, hi) : current;
   float alpha = weight > 1e-3 ? max(uBlend, 1.0 / (frames + 1.0)) : 1.0;
-  oHistory = vec4(mix(history, current, alpha), min(frames + 1.0, 1024.0), z, packedNormal);
+  // The ray tracer in a still view: each frame's raw estimate is unbiased, so the history is their
+  // plain running mean (alpha = 1 / (n + 1)), neither clamped nor filtered, and converges to the
+  // truth itself as the frames grow; what it held from a moving view (at most 1 / uBlend frames:
+  // uFrameCap) fades as 1 / n. Nothing moved, so the history is this pixel's own texel: read
+  // through the four taps, the rounding of the reprojected position would blur it a little every
+  // frame, and over hundreds of frames that blur, not the rays, would set the error.
+  if (uConverge > 0.5) {
+    current = texelFetch(uAORaw, clamp(rawPixel, ivec2(0), rawSize - 1), 0).r;
+    vec4 own = texelFetch(uHistory, pixel, 0);
+    bool same = uHasHistory > 0.0 && own.g > 0.0 && abs(own.b - z) <= tolerance;
+    frames = same ? own.g : 0.0;
+    history = same ? own.r : current;
+    alpha = 1.0 / (frames + 1.0);
+  }
+  oHistory = vec4(mix(history, current, alpha), min(frames + 1.0, uFrameCap), z, packedNormal);
 }

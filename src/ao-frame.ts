@@ -19,7 +19,7 @@ import type { MotionInputs } from './passes/gbuffer.js';
 import type { Frame } from './passes/types.js';
 import type { Camera } from './scene/camera.js';
 import type { GpuScene } from './scene/gpu.js';
-import { EVERY_ESTIMATOR, type Estimator } from './techniques/passes.js';
+import { EVERY_ESTIMATOR, type Estimator, type RayTracedScene } from './techniques/passes.js';
 import { createTemporalStage, TEMPORAL_TARGETS, type TemporalStage } from './temporal.js';
 
 export const AO_FRAME_TARGETS = { ...OBSCURANCE_TARGETS, ...TEMPORAL_TARGETS } as const satisfies Record<string, TargetSpec>;
@@ -79,6 +79,8 @@ export interface AOFrame {
   render(inputs: AOFrameInputs, frame: Frame, timer?: GpuTimer): AOFrameResult;
   /** The next frame starts a new history (a camera cut). */
   reset(): void;
+  /** The scene the 'raytraced' technique traces (alchemy-ao/raytraced), or undefined to drop it. */
+  setRayScene(scene: RayTracedScene | undefined): void;
   /**
    * Why `params` cannot run on this frame, or undefined: a technique it has no estimator for, or
    * `temporal` without temporal accumulation. Its owners ask before a frame draws anything.
@@ -112,6 +114,10 @@ export function createAOFrame(gl: WebGL2RenderingContext, triangle: FullscreenTr
   const refine: { write: 0 | 1; hasHistory: boolean; still: boolean } = { write: 0, hasHistory: false, still: false };
   return {
     problem(params) {
+      if (params.technique === 'raytraced') {
+        const problem = obscurance.rayProblem();
+        if (problem) return problem;
+      }
       if (!obscurance.techniques.has(params.technique)) return `technique '${params.technique}' is not among this frame's estimators (${[...obscurance.techniques].join(', ')}): pass its estimator (e.g. ${params.technique}Estimator) in createAOOnlyWith's features`;
       if (params.temporal && !stage) return "'temporal' needs temporal accumulation: pass temporalAccumulation in createAOOnlyWith's features";
       return undefined;
@@ -143,7 +149,10 @@ export function createAOFrame(gl: WebGL2RenderingContext, triangle: FullscreenTr
       refined = keeps && refine.still;
       if (!accumulating) return result;
       timer?.begin('temporal');
-      const target = stage!.render({ ao: result.ao, raw: result.raw, depth: inputs.depth, normal: inputs.normal, motion: inputs.motion, region: inputs.region }, frame);
+      // The ray tracer's frames are unbiased estimates of the truth itself: in a still view they
+      // are averaged without limit, unfiltered and unclamped (TemporalInputs.converge).
+      const converge = params.technique === 'raytraced' && stage!.still(frame.camera, inputs.objects);
+      const target = stage!.render({ ao: result.ao, raw: result.raw, depth: inputs.depth, normal: inputs.normal, motion: inputs.motion, region: inputs.region, converge }, frame);
       timer?.end();
       stage!.end(frame.camera, inputs.objects ?? NO_OBJECTS);
       return { ao: t[target], raw: result.raw, target };
@@ -152,6 +161,7 @@ export function createAOFrame(gl: WebGL2RenderingContext, triangle: FullscreenTr
       stage?.reset();
       refined = false;
     },
+    setRayScene: (scene) => obscurance.setRayScene(scene),
     dispose() {
       obscurance.dispose();
       stage?.dispose();

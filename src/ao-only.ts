@@ -23,6 +23,7 @@ import { TEMPORAL_TARGETS } from './temporal.js';
 import { defaultParams, PIPELINE_ONLY_NAMES, withParams, type Params, type PipelineOnlyName } from './params.js';
 import { createFullscreenPass } from './passes/fullscreen-pass.js';
 import type { Output } from './passes/types.js';
+import type { RayTracedScene } from './techniques/passes.js';
 import { projectionConstants, createProjectionConstants } from './uniforms.js';
 import prepareFragment from '../shaders/prepare.frag.glsl?raw';
 import clampFragment from '../shaders/clamp.frag.glsl?raw';
@@ -68,6 +69,12 @@ export interface AOOnly {
   render(inputs: AOOnlyInputs, params?: Partial<Params>): WebGLTexture;
   /** Temporal accumulation starts again at the next frame: call it on a camera cut. */
   resetHistory(): void;
+  /**
+   * The static scene the 'raytraced' technique traces, in world space (createRayScene from
+   * alchemy-ao/raytraced), or undefined to drop it; render then needs `view` to place the rays.
+   * It stays the app's to dispose.
+   */
+  setRayScene(scene: RayTracedScene | undefined): void;
   /** Resizes the targets to the app's depth texture; does nothing when unchanged. */
   resize(width: number, height: number): void;
   /** Reads a target back (tests, the study): 4 floats per pixel, rows bottom-up. */
@@ -246,6 +253,12 @@ export function createAOOnlyWith(features: AOFeatures, gl: WebGL2RenderingContex
         params = next;
         lastPatch = copyPatch(patch);
       }
+      if (params.technique === 'raytraced') {
+        // The ray scene may have changed (or been disposed) since the settings were checked.
+        const problem = aoFrame.problem(params);
+        if (problem) throw new RangeError(`alchemy-ao: AOOnly.render: ${problem}`);
+        if (!inputs.view || inputs.view.length !== 16) throw new TypeError("alchemy-ao: AOOnly.render with 'raytraced' needs input 'view', the world -> view matrix (16 numbers, column-major): the rays are traced in world space");
+      }
       if (params.temporal && (!inputs.view || inputs.view.length !== 16)) throw new TypeError("alchemy-ao: AOOnly.render with 'temporal' needs input 'view', the world -> view matrix (16 numbers, column-major)");
       for (let i = 0; i < 16; i++) projection[i] = inputs.projection[i]!;
       if (inputs.view) for (let i = 0; i < 16; i++) view[i] = inputs.view[i]!;
@@ -272,6 +285,10 @@ export function createAOOnlyWith(features: AOFeatures, gl: WebGL2RenderingContex
     resetHistory: () => {
       life.check('resetHistory');
       aoFrame.reset();
+    },
+    setRayScene: (scene) => {
+      life.check('setRayScene');
+      aoFrame.setRayScene(scene);
     },
     readTarget: (name) => {
       life.check('readTarget');

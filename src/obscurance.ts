@@ -13,7 +13,7 @@ import { techniqueReads, type Filter, type Params } from './params.js';
 import { createBilateral2dPass, createBoxBlurPass, createSeparableBlurPass } from './passes/blur.js';
 import { createDownsamplePass, createUpsamplePass } from './passes/resample.js';
 import type { AOPassInputs, Frame, Output, Pass } from './passes/types.js';
-import type { Estimator } from './techniques/passes.js';
+import type { Estimator, RayTracedScene } from './techniques/passes.js';
 import type { Technique } from './techniques/names.js';
 import { createDepthMipChain } from './techniques/slice/depth-mips.js';
 import { REFINE_MAX_SLICES, sliceLayout } from './techniques/slice/layout.js';
@@ -84,6 +84,13 @@ export interface ObscuranceStage {
   refines(params: Params): boolean;
   /** Renders AO, its filter and (at half resolution) the resampling; returns the textures that hold the result. */
   render(inputs: ObscuranceInputs, frame: Frame, timer?: GpuTimer): ObscuranceResult;
+  /**
+   * The scene the ray tracer traces ('raytraced'), or undefined to drop it: its estimator's pass is
+   * made now (and the previous one's deleted). The scene itself stays the caller's.
+   */
+  setRayScene(scene: RayTracedScene | undefined): void;
+  /** Why 'raytraced' cannot run now (no ray scene, or a disposed one), or undefined. */
+  rayProblem(): string | undefined;
   /** Deletes the passes' programs and textures (the targets are the owner's). */
   dispose(): void;
 }
@@ -128,8 +135,13 @@ export function createObscuranceStage(
     return out;
   };
   const estimators: Partial<Record<Technique, Pass<AOPassInputs>>> = {};
+  for (const { technique } of estimatorList) {
+    if (technique === 'raytraced') throw new TypeError("alchemy-ao: the ray tracer's estimator comes with its ray scene: hand the scene to setRayScene rather than listing its estimator");
+  }
   for (const { technique, create } of estimatorList) estimators[technique] ??= create(gl, triangle);
-  const techniques: ReadonlySet<Technique> = new Set(Object.keys(estimators) as Technique[]);
+  // The ray tracer joins while a ray scene is set.
+  const techniques = new Set(Object.keys(estimators) as Technique[]);
+  let rayScene: RayTracedScene | undefined;
   const refining = new Set(estimatorList.filter((e) => e.refines).map((e) => e.technique));
   /** What the estimator reads beside its inputs while it keeps masks, written in place each frame. */
   const maskInputs = { history: t.aoRaw, hasHistory: false, still: false };
@@ -178,6 +190,25 @@ export function createObscuranceStage(
 
   return {
     techniques,
+    setRayScene(scene) {
+      if (scene === rayScene) return;
+      if (scene !== undefined && (typeof scene !== 'object' || scene === null || typeof scene.estimator?.create !== 'function')) throw new TypeError('alchemy-ao: setRayScene needs a ray scene (createRayScene from alchemy-ao/raytraced) or undefined');
+      if (scene && scene.gl !== gl) throw new Error('alchemy-ao: setRayScene: the ray scene was made on another WebGL context');
+      const pass = scene?.estimator.create(gl, triangle);
+      estimators.raytraced?.dispose();
+      delete estimators.raytraced;
+      techniques.delete('raytraced');
+      rayScene = scene;
+      if (pass) {
+        estimators.raytraced = pass;
+        techniques.add('raytraced');
+      }
+    },
+    rayProblem() {
+      if (!rayScene) return "technique 'raytraced' needs a ray scene: build one with packBvh and createRayScene (alchemy-ao/raytraced) and hand it to setRayScene";
+      if (rayScene.disposed) return "technique 'raytraced': its ray scene was disposed; hand setRayScene a new one";
+      return undefined;
+    },
     refines: (params) => canRefine && params.resolution === 'full' && refining.has(params.technique) && sliceLayout(params).slices <= REFINE_MAX_SLICES,
     render(inputs, frame, timer) {
       const { params } = frame;

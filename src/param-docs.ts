@@ -11,6 +11,7 @@ import { ALCHEMY_DOCS } from './techniques/alchemy/docs.js';
 import { CRYTEK_DOCS } from './techniques/crytek/docs.js';
 import { GTAO_DOCS } from './techniques/gtao/docs.js';
 import { BITMASK_DOCS } from './techniques/bitmask/docs.js';
+import { RAYTRACED_DOCS } from './techniques/raytraced/docs.js';
 
 /**
  * The shared settings' sentences; the estimators' are merged in below by a call marked pure. (An
@@ -18,7 +19,7 @@ import { BITMASK_DOCS } from './techniques/bitmask/docs.js';
  * spreads, even where nothing reads PARAM_DOCS; an unused pure call it drops.)
  */
 const SHARED_DOCS = {
-  technique: 'Screen-space AO estimator: Alchemy ambient obscurance (McGuire et al. 2011), Crytek SSAO (Mittring 2007), horizon-based GTAO (Jimenez et al. 2016), or the visibility bitmask (Therrien et al. 2023), which counts occupied sectors of each slice instead of keeping a horizon, so thin occluders let light pass and accumulated frames converge.',
+  technique: 'Screen-space AO estimator: Alchemy ambient obscurance (McGuire et al. 2011), Crytek SSAO (Mittring 2007), horizon-based GTAO (Jimenez et al. 2016), the visibility bitmask (Therrien et al. 2023), which counts occupied sectors of each slice instead of keeping a horizon, so thin occluders let light pass and accumulated frames converge; or ray-traced AO, rays against the scene\'s triangles (the definition itself, where the screen cannot see: it needs a ray scene, alchemy-ao/raytraced).',
   samples: 'Kernel points per pixel (a #define: changing it rebuilds the AO program).',
   resolution: 'half: the AO and its filter run at half width and height on a subsampled G-buffer, then a depth-aware upsample brings the obscurance back to full size.',
   guardBand: 'The G-buffer is drawn this fraction of the viewport\'s height past every edge (rounded to whole 4-pixel tiles), so occluders just off screen count; the AO and its filter still run only over the viewport (SAO\'s guard band). The full pipeline only: the AO-only mode and the three.js passes read a depth buffer the size of the viewport.',
@@ -40,4 +41,4 @@ const SHARED_DOCS = {
   debugView: 'Which buffer is shown: the final frame, the AO after or before the filter, clay (every surface one light grey, lit as the frame is, with the AO on its ambient term), or a G-buffer channel.',
 };
 
-export const PARAM_DOCS: { readonly [K in ParamName]: string } = /* @__PURE__ */ Object.assign({}, SHARED_DOCS, KERNEL_DOCS, SLICE_DOCS, ALCHEMY_DOCS, CRYTEK_DOCS, GTAO_DOCS, BITMASK_DOCS);
+export const PARAM_DOCS: { readonly [K in ParamName]: string } = /* @__PURE__ */ Object.assign({}, SHARED_DOCS, KERNEL_DOCS, SLICE_DOCS, ALCHEMY_DOCS, CRYTEK_DOCS, GTAO_DOCS, BITMASK_DOCS, RAYTRACED_DOCS);

@@ -8,7 +8,7 @@
  * but never explains, carries none of the prose.
  */
 import { SAMPLER_NAMES } from './sampling/kernel.js';
-import { TECHNIQUES, type Technique } from './techniques/names.js';
+import { SCREEN_TECHNIQUES, TECHNIQUES, type Technique } from './techniques/names.js';
 import { ESTIMATOR_SETTINGS } from './techniques/settings.js';
 
 /** Which part of the frame a parameter belongs to (a folder in the panel, a block in the docs). */
@@ -79,7 +79,7 @@ export type ParamSpec = NumberParam | EnumParam | BooleanParam | ColorParam;
 export const DEBUG_VIEWS = ['final', 'aoBlurred', 'aoRaw', 'clay', 'positions', 'normals', 'albedo', 'depth'] as const;
 export type DebugView = (typeof DEBUG_VIEWS)[number];
 
-export { TECHNIQUES, KERNEL_TECHNIQUES, SLICE_TECHNIQUES, type Technique } from './techniques/names.js';
+export { TECHNIQUES, KERNEL_TECHNIQUES, SLICE_TECHNIQUES, SCREEN_TECHNIQUES, type Technique } from './techniques/names.js';
 export const SAMPLERS = SAMPLER_NAMES;
 /** none; the thesis' 2D bilateral; the separable depth/normal bilateral; separable Gaussian; 4x4 box. */
 export const FILTERS = ['none', 'bilateral2d', 'bilateral', 'gaussian', 'box'] as const;
@@ -95,7 +95,7 @@ export const schema = {
     // Alchemy, the algorithm this project is named after, and Crytek stay for comparison.
   },
   samples: {
-    kind: 'number', group: 'ao', value: 16, min: 4, max: 576, step: 1, integer: true, compileTime: true, symbol: 'N',
+    kind: 'number', group: 'ao', techniques: SCREEN_TECHNIQUES, value: 16, min: 4, max: 576, step: 1, integer: true, compileTime: true, symbol: 'N',
     label: 'samples N',
     // The paper used 12; 16 leaves noise that a 4x4-tile blur removes, at interactive cost.
   },
@@ -120,7 +120,7 @@ export const schema = {
     // A metre: the size of the room's furniture, so creases and contact read at a glance.
   },
   range: {
-    kind: 'number', group: 'ao', value: 2, min: 0, max: 100, step: 0.05, symbol: 'R',
+    kind: 'number', group: 'ao', techniques: SCREEN_TECHNIQUES, value: 2, min: 0, max: 100, step: 0.05, symbol: 'R',
     label: 'range R',
     // The truth the study measures against counts an occluder only within r of the shaded point.
     // A column seen in front of a far wall lands inside the wall's screen-space kernel while lying

@@ -32,6 +32,7 @@ import { createParamsCheck, type Params } from './params.js';
 import { createGBufferPass, objectsOf, type SceneInput } from './passes/gbuffer.js';
 import { createShadingPass } from './passes/shading.js';
 import type { Output } from './passes/types.js';
+import type { RayTracedScene } from './techniques/passes.js';
 import type { Camera } from './scene/camera.js';
 
 export const TARGETS = {
@@ -60,6 +61,12 @@ export interface Pipeline {
   render(scene: SceneInput, camera: Camera, params: Params, output?: Output, timer?: GpuTimer): void;
   /** Temporal accumulation starts again at the next frame: call it on a camera cut. */
   resetHistory(): void;
+  /**
+   * The static scene the 'raytraced' technique traces, in world space (createRayScene from
+   * alchemy-ao/raytraced), or undefined to drop it. The pipeline never disposes it; a frame with
+   * 'raytraced' and no live ray scene throws before it draws anything.
+   */
+  setRayScene(scene: RayTracedScene | undefined): void;
   /** Reads the obscurance the last frame shaded with, over the viewport (r of 4 floats per pixel, rows bottom-up; 1 everywhere with AO off). */
   readObscurance(): Float32Array;
   /**
@@ -181,6 +188,10 @@ export function createPipeline(gl: WebGL2RenderingContext, width: number, height
     render(scene, viewCamera, params, output = canvas, timer) {
       life.check('render');
       checkParams(params);
+      if (params.aoEnabled && params.technique === 'raytraced') {
+        const problem = aoFrame.problem(params);
+        if (problem) throw new RangeError(`alchemy-ao: Pipeline.render: ${problem}`);
+      }
       const t = targets.textures;
       const band = guardPixels(params.guardBand, viewport.height);
       if (band !== guard) {
@@ -218,6 +229,10 @@ export function createPipeline(gl: WebGL2RenderingContext, width: number, height
     resetHistory: () => {
       life.check('resetHistory');
       aoFrame.reset();
+    },
+    setRayScene: (scene) => {
+      life.check('setRayScene');
+      aoFrame.setRayScene(scene);
     },
     readTarget: (name) => {
       life.check('readTarget');

@@ -29,7 +29,7 @@ import { machineInfo } from '../harness/machine.js';
 import { rmse, srgbToLinear } from '../harness/metrics.js';
 import { repoRoot, sharedModelsDir } from '../harness/paths.js';
 import { classOf, SCENE_CLASSES, type SceneClass } from './configurations.js';
-import { isTraining, studyScenes, type SceneSpec } from './scenes.js';
+import { isTraining, studyScenes, type SceneSpec } from '../harness/scenes.js';
 import { openView, writeGrey, type ViewOptions } from './view.js';
 
 type Settings = Record<string, number | string | boolean>;

@@ -26,7 +26,7 @@ import { machineInfo } from '../harness/machine.js';
 import { repoRoot } from '../harness/paths.js';
 import { candidates, classOf, configurations, onGridEdge, radiusScales, TUNE_VARIANTS, tuneGrid, type Candidate, type SceneClass, type TuneGrid } from './configurations.js';
 import { writeReport, type StudyCell, type SummaryRow, type TuneResult } from './report.js';
-import { isTraining, studyScenes } from './scenes.js';
+import { isTraining, studyScenes } from '../harness/scenes.js';
 import { openStudyBrowser, openView, scoreConfigurations, scoreInPage, writeObscurance, type View, type ViewOptions } from './view.js';
 
 /** Two significant digits: a radius a person can read and type. */

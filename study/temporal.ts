@@ -31,7 +31,7 @@ import { moverMask } from '../harness/mover.js';
 import { rmse } from '../harness/metrics.js';
 import { repoRoot } from '../harness/paths.js';
 import { groundTruth } from '../harness/truth/reference.js';
-import { studyScenes } from './scenes.js';
+import { studyScenes } from '../harness/scenes.js';
 import { openStudyBrowser, openView, type ViewOptions } from './view.js';
 
 /** The configurations compared: today's defaults and the same with accumulation, at both resolutions, and Alchemy. */

@@ -17,7 +17,7 @@ import { groundTruth } from '../harness/truth/reference.js';
 import { imageKey, settingsOf } from '../harness/settings.js';
 import type { Configuration } from './configurations.js';
 import type { StudyCell } from './report.js';
-import type { SceneSpec } from './scenes.js';
+import type { SceneSpec } from '../harness/scenes.js';
 
 export interface ViewOptions {
   outDir: string;

@@ -7,6 +7,7 @@
 import { assertNoGlError, describeContext, createAOOnly, createAOOnlyWith, gtaoEstimator, createGBufferPass, TARGETS, createGpuScene, createPipeline, createRandom, FILTERS, paramNames, schema, TECHNIQUES, withParams, type ParamSpec, type Params, type ColourTargetName } from 'alchemy-ao';
 import { buildAnalytic, ANALYTIC, buildCrease, CREASE, buildPole, POLE, type AnalyticScene, buildRoom, cameraPath, settingsJson, settingsSnippet, type CameraPath, type OrbitState, type SnippetTarget, stateToQuery } from 'alchemy-ao/scene';
 import { createResources, createTargets } from 'alchemy-ao/internals';
+import { createRayScene, meshGeometry, packBvh } from 'alchemy-ao/raytraced';
 import type { App } from './demo-app.js';
 import { base64ToBytes, bytesToBase64 } from './encode.js';
 import { reprojectedChanges, type FlickerFrame } from '../flicker.js';
@@ -397,6 +398,15 @@ function lifetimeApi(app: App, canvas: HTMLCanvasElement) {
       const pipeline = createPipeline(gl, 64, 64);
       const scene = createGpuScene(gl, buildRoom());
       const aoOnly = createAOOnly(gl, { width: 64, height: 64 });
+      // The ray tracer's scene, replaced once (a rebuild) before the frames, and both disposed.
+      const bvh = packBvh(meshGeometry(buildRoom()));
+      const firstRays = createRayScene(gl, bvh);
+      pipeline.setRayScene(firstRays);
+      aoOnly.setRayScene(firstRays);
+      const rays = createRayScene(gl, bvh);
+      pipeline.setRayScene(rays);
+      aoOnly.setRayScene(rays);
+      firstRays.dispose();
       const depth = gl.createTexture()!;
       gl.bindTexture(gl.TEXTURE_2D, depth);
       gl.texStorage2D(gl.TEXTURE_2D, 1, gl.DEPTH_COMPONENT24, 64, 64);
@@ -405,7 +415,7 @@ function lifetimeApi(app: App, canvas: HTMLCanvasElement) {
       for (const technique of TECHNIQUES) {
         for (const filter of FILTERS) {
           pipeline.render(scene, app.camera(), { ...app.params, technique, filter });
-          aoOnly.render({ depth, projection: app.camera().projection }, { technique, filter });
+          aoOnly.render({ depth, projection: app.camera().projection, view: app.camera().view }, { technique, filter });
         }
       }
       pipeline.resize(80, 48);
@@ -416,6 +426,7 @@ function lifetimeApi(app: App, canvas: HTMLCanvasElement) {
       pipeline.dispose();
       scene.dispose();
       aoOnly.dispose();
+      rays.dispose();
       gl.deleteTexture(depth);
       return { before, alive, after: glLive(), contextListeners: contextListeners() - listenersBefore };
     },

@@ -20,6 +20,7 @@ export const TECHNIQUE_INFO = {
   crytek: { family: 'kernel', title: 'Crytek' },
   gtao: { family: 'slice', title: 'GTAO' },
   bitmask: { family: 'slice', title: 'visibility bitmask' },
+  raytraced: { family: 'ray', title: 'ray-traced' },
 } as const;
 
 /** An AO estimator: the `technique` setting's options. */
@@ -29,10 +30,14 @@ export const TECHNIQUE_FAMILIES: { readonly [T in Technique]: (typeof TECHNIQUE_
 /** Each technique's name as prose and tables write it. */
 export const techniqueTitle = (technique: Technique): string => TECHNIQUE_INFO[technique].title;
 export type KernelTechnique = { [T in Technique]: (typeof TECHNIQUE_INFO)[T]['family'] extends 'kernel' ? T : never }[Technique];
-export type SliceTechnique = Exclude<Technique, KernelTechnique>;
+export type SliceTechnique = { [T in Technique]: (typeof TECHNIQUE_INFO)[T]['family'] extends 'slice' ? T : never }[Technique];
+/** The estimators that read only the frame's depth and normals (every one but the ray tracer, which reads the scene's triangles too). */
+export type ScreenTechnique = KernelTechnique | SliceTechnique;
 
 export const TECHNIQUES: readonly Technique[] = Object.freeze(Object.keys(TECHNIQUE_INFO) as Technique[]);
 /** The estimators that read a sample kernel and a noise tile. */
 export const KERNEL_TECHNIQUES: readonly KernelTechnique[] = Object.freeze(TECHNIQUES.filter((t): t is KernelTechnique => TECHNIQUE_FAMILIES[t] === 'kernel'));
 /** The estimators that march screen-space slices (chunks/slice.glsl): GTAO's horizons and the visibility bitmask's sectors. */
 export const SLICE_TECHNIQUES: readonly SliceTechnique[] = Object.freeze(TECHNIQUES.filter((t): t is SliceTechnique => TECHNIQUE_FAMILIES[t] === 'slice'));
+/** The screen-space estimators: their passes ship in the core (EVERY_ESTIMATOR); the ray tracer's comes with its ray scene (alchemy-ao/raytraced). */
+export const SCREEN_TECHNIQUES: readonly ScreenTechnique[] = Object.freeze(TECHNIQUES.filter((t): t is ScreenTechnique => TECHNIQUE_FAMILIES[t] !== 'ray'));

@@ -10,7 +10,7 @@ import { createAlchemyPass } from './alchemy/pass.js';
 import { createBitmaskPass } from './bitmask/pass.js';
 import { createCrytekPass } from './crytek/pass.js';
 import { createGtaoPass } from './gtao/pass.js';
-import type { Technique } from './names.js';
+import type { ScreenTechnique, Technique } from './names.js';
 
 /** One AO estimator as the obscurance stage takes it: the technique it is and how to make its pass. */
 export interface Estimator<T extends Technique = Technique> {
@@ -26,13 +26,27 @@ export const crytekEstimator: Estimator<'crytek'> = { technique: 'crytek', creat
 export const gtaoEstimator: Estimator<'gtao'> = { technique: 'gtao', create: createGtaoPass };
 export const bitmaskEstimator: Estimator<'bitmask'> = { technique: 'bitmask', create: createBitmaskPass, refines: true };
 
-/** Every technique's estimator: the compiler names a technique that lacks one. */
-export const TECHNIQUE_PASSES: { readonly [T in Technique]: Estimator<T> } = {
+/**
+ * Every screen-space technique's estimator: the compiler names one that lacks it. The ray tracer's
+ * is not here: it reads a BVH, so it comes with the ray scene that holds one (alchemy-ao/raytraced,
+ * RayScene.estimator), and an app that never builds one never bundles it.
+ */
+export const TECHNIQUE_PASSES: { readonly [T in ScreenTechnique]: Estimator<T> } = {
   alchemy: alchemyEstimator,
   crytek: crytekEstimator,
   gtao: gtaoEstimator,
   bitmask: bitmaskEstimator,
 };
 
-/** Every estimator, as the pipeline, createAOOnly and the three.js passes run them (any `technique` at run time). */
+/** Every screen-space estimator, as the pipeline, createAOOnly and the three.js passes run them (any such `technique` at run time; 'raytraced' once they are given a ray scene). */
 export const EVERY_ESTIMATOR: readonly Estimator[] = /* @__PURE__ */ Object.freeze(/* @__PURE__ */ Object.values(TECHNIQUE_PASSES));
+
+/**
+ * What the obscurance stage needs of a ray scene (alchemy-ao/raytraced createRayScene): the context
+ * its textures live on, the estimator that traces them, and whether it was disposed.
+ */
+export interface RayTracedScene {
+  readonly gl: WebGL2RenderingContext;
+  readonly estimator: Estimator<'raytraced'>;
+  readonly disposed: boolean;
+}

@@ -10,7 +10,7 @@
  * comparison never rests on rounding.
  */
 import type { Params } from '../params.js';
-import type { Technique } from './names.js';
+import type { ScreenTechnique } from './names.js';
 import type { Vec3 } from './projection.js';
 
 export interface GBuffer {
@@ -25,7 +25,7 @@ export interface GBuffer {
 }
 
 /** The settings the references read: the schema's, with the technique a plain name. */
-export type EstimatorSettings = Pick<Params, 'sampleSpace' | 'samples' | 'radius' | 'relativeToRadius' | 'bias' | 'intensity' | 'contrast' | 'epsilon' | 'crytekBias' | 'crytekPower' | 'range' | 'slices' | 'depthMips' | 'thinOccluder' | 'gtaoThinCompensation' | 'gtaoPower' | 'thickness'> & { technique: Technique };
+export type EstimatorSettings = Pick<Params, 'sampleSpace' | 'samples' | 'radius' | 'relativeToRadius' | 'bias' | 'intensity' | 'contrast' | 'epsilon' | 'crytekBias' | 'crytekPower' | 'range' | 'slices' | 'depthMips' | 'thinOccluder' | 'gtaoThinCompensation' | 'gtaoPower' | 'thickness'> & { technique: ScreenTechnique };
 
 /** xyz and w per kernel point (N x 4), and (cos, sin) per noise texel (4 x 4 x 2, row-major). */
 export interface Samples {

@@ -9,11 +9,12 @@ import { CRYTEK_SETTINGS } from './crytek/settings.js';
 import { GTAO_SETTINGS } from './gtao/settings.js';
 import { KERNEL_SETTINGS } from './kernel/settings.js';
 import type { Technique, TECHNIQUE_INFO } from './names.js';
+import { RAYTRACED_SETTINGS } from './raytraced/settings.js';
 import { SLICE_SETTINGS } from './slice/settings.js';
 
 type Family = (typeof TECHNIQUE_INFO)[Technique]['family'];
-const FAMILY_SETTINGS = { kernel: KERNEL_SETTINGS, slice: SLICE_SETTINGS } as const satisfies Record<Family, Record<string, ParamSpec>>;
-const TECHNIQUE_SETTINGS = { alchemy: ALCHEMY_SETTINGS, crytek: CRYTEK_SETTINGS, gtao: GTAO_SETTINGS, bitmask: BITMASK_SETTINGS } as const satisfies Record<Technique, Record<string, ParamSpec>>;
+const FAMILY_SETTINGS = { kernel: KERNEL_SETTINGS, slice: SLICE_SETTINGS, ray: {} } as const satisfies Record<Family, Record<string, ParamSpec>>;
+const TECHNIQUE_SETTINGS = { alchemy: ALCHEMY_SETTINGS, crytek: CRYTEK_SETTINGS, gtao: GTAO_SETTINGS, bitmask: BITMASK_SETTINGS, raytraced: RAYTRACED_SETTINGS } as const satisfies Record<Technique, Record<string, ParamSpec>>;
 
 /** The union of records as one record with all their keys. */
 type Merged<U> = (U extends unknown ? (record: U) => void : never) extends (record: infer I) => void ? I : never;

@@ -9,6 +9,7 @@ import { ALCHEMY_TUNING } from './alchemy/tuning.js';
 import { BITMASK_TUNING } from './bitmask/tuning.js';
 import { CRYTEK_TUNING } from './crytek/tuning.js';
 import { GTAO_TUNING } from './gtao/tuning.js';
+import { RAYTRACED_TUNING } from './raytraced/tuning.js';
 import type { Technique } from './names.js';
 
 /** One setting the auto-tune varies and the values it tries, outermost first. */
@@ -28,4 +29,5 @@ export const TECHNIQUE_TUNING: { readonly [T in Technique]: TechniqueTuning } = 
   crytek: CRYTEK_TUNING,
   gtao: GTAO_TUNING,
   bitmask: BITMASK_TUNING,
+  raytraced: RAYTRACED_TUNING,
 };

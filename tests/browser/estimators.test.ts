@@ -66,7 +66,7 @@ describe("the AO shaders against the papers' estimators evaluated on the CPU", (
       const demo = await session.open({});
       await demo.call('setParams', params);
       const { g, raw } = await readGBuffer(demo);
-      const settings: EstimatorSettings = { ...params };
+      const settings = { ...params } as EstimatorSettings;
       const right = compare(g, raw.data, params, settings);
       expect(right.scored, JSON.stringify(right)).toBeGreaterThan(200);
       expect(right.ambiguous, JSON.stringify(right)).toBeLessThan(right.scored / 10);

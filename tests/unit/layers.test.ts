@@ -76,6 +76,12 @@ export function violation(file: string, imp: Import): string | undefined {
       return `${where}: the three.js entries import 'alchemy-ao', three, postprocessing and their own files only (and src/three/react.ts react and @react-three's)`;
     }
     if (intoThree) return `${where}: the core never imports the three.js entries`;
+    // The ray tracer's entry: its BVH build alone imports three and three-mesh-bvh, and nothing
+    // outside its folder imports the build, the upload or the pass (the core's bundle stays without them).
+    const landing = relative(repoRoot, resolve(dirname(join(repoRoot, file)), imp.specifier.replace(/\?raw$/, '')));
+    const raytraced = /^src[\\/]techniques[\\/]raytraced[\\/]/;
+    if (/^src[\\/]techniques[\\/]raytraced[\\/]bvh\.ts$/.test(file) && to.startsWith('pkg:') && ['three', 'three-mesh-bvh'].includes(to.slice(4))) return undefined;
+    if (!raytraced.test(file) && raytraced.test(landing) && /(bvh|scene|pass|index)\.js$/.test(landing)) return `${where}: only alchemy-ao/raytraced reaches the ray tracer's build, upload and pass`;
     if (to === 'src' || to === 'shaders') return undefined;
     if (to.startsWith('pkg:') && to.slice(4) in packageJson.dependencies) return undefined;
     return `${where}: the library imports only src/, shaders/ and its runtime dependencies`;

@@ -8,13 +8,14 @@ import { join } from 'node:path';
 import { describe, expect, it } from 'vitest';
 import { repoRoot } from '../../harness/paths.js';
 import { schema } from '../../src/params.js';
-import { TECHNIQUE_INFO, TECHNIQUES } from '../../src/techniques/names.js';
+import { SCREEN_TECHNIQUES, TECHNIQUE_INFO, TECHNIQUES } from '../../src/techniques/names.js';
 import { TECHNIQUE_REFERENCES } from '../../src/techniques/references.js';
 import { TECHNIQUE_TUNING } from '../../src/techniques/tuning.js';
 import { ALCHEMY_SETTINGS } from '../../src/techniques/alchemy/settings.js';
 import { CRYTEK_SETTINGS } from '../../src/techniques/crytek/settings.js';
 import { GTAO_SETTINGS } from '../../src/techniques/gtao/settings.js';
 import { BITMASK_SETTINGS } from '../../src/techniques/bitmask/settings.js';
+import { RAYTRACED_SETTINGS } from '../../src/techniques/raytraced/settings.js';
 
 const root = join(repoRoot, 'src/techniques');
 const PARTS = ['settings.ts', 'docs.ts', 'uniforms.ts', 'pass.ts', 'reference.ts', 'tuning.ts'];
@@ -34,7 +35,7 @@ describe('one folder per technique', () => {
   });
 
   it("declares in each technique's folder exactly the settings only that technique reads", () => {
-    const own = { alchemy: ALCHEMY_SETTINGS, crytek: CRYTEK_SETTINGS, gtao: GTAO_SETTINGS, bitmask: BITMASK_SETTINGS };
+    const own = { alchemy: ALCHEMY_SETTINGS, crytek: CRYTEK_SETTINGS, gtao: GTAO_SETTINGS, bitmask: BITMASK_SETTINGS, raytraced: RAYTRACED_SETTINGS };
     for (const technique of TECHNIQUES) {
       const readOnlyByIt = Object.entries(schema).filter(([, spec]) => {
         const readers = (spec as { techniques?: readonly string[] }).techniques;
@@ -44,8 +45,8 @@ describe('one folder per technique', () => {
     }
   });
 
-  it('gives every technique a reference with formula changes to catch, and a tuning with a variant, axes and its row in the study', () => {
-    for (const technique of TECHNIQUES) {
+  it('gives every screen-space technique a reference with formula changes to catch, and a tuning with a variant, axes and its row in the study', () => {
+    for (const technique of SCREEN_TECHNIQUES) {
       const tuning = TECHNIQUE_TUNING[technique];
       expect(tuning.variants.length, technique).toBeGreaterThan(0);
       for (const variant of tuning.variants) expect(variant.patch.technique).toBe(technique);
@@ -53,5 +54,11 @@ describe('one folder per technique', () => {
       expect(tuning.studies(true).some((s) => s.study === 'techniques' && s.label === technique), technique).toBe(true);
       expect(TECHNIQUE_REFERENCES[technique].mutations({ ...Object.fromEntries(Object.entries(schema).map(([k, v]) => [k, v.value])), technique } as never).length, technique).toBeGreaterThanOrEqual(2);
     }
+  });
+
+  it('gives the ray tracer its row in the study and nothing to auto-tune (more rays are always closer to the truth)', () => {
+    expect(TECHNIQUE_TUNING.raytraced.variants).toEqual([]);
+    expect(TECHNIQUE_TUNING.raytraced.studies(true).some((s) => s.study === 'techniques' && s.label === 'raytraced')).toBe(true);
+    expect(TECHNIQUES.filter((t) => !(SCREEN_TECHNIQUES as readonly string[]).includes(t))).toEqual(['raytraced']);
   });
 });

@@ -1,5 +1,5 @@
 /**
- * The study's scenes and views: the built-in room always, and with ../shared/models beside the
+ * The study's scenes and views (and the tests' that run on the same scenes): the built-in room always, and with ../shared/models beside the
  * checkout the real scenes (Cornell box, Sibenik, Dabrovic Sponza, bunny, teapot, dragon), each
  * with three orbit cameras, outside the objects or inside the buildings.
  */
@@ -9,7 +9,7 @@ import { buildRoom } from '../src/scene/builtin.js';
 import type { MeshData } from '../src/scene/mesh.js';
 import { parseObj } from '../src/scene/obj.js';
 import { parsePly } from '../src/scene/ply.js';
-import { sharedModelsDir } from '../harness/paths.js';
+import { sharedModelsDir } from './paths.js';
 
 export interface SceneSpec {
   name: string;
