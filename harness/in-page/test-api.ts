@@ -619,6 +619,57 @@ function lifetimeApi(app: App, canvas: HTMLCanvasElement) {
       return { max, mean: sum / (a.length / 4), pipelineMean: mean / (a.length / 4) };
     },
     /**
+     * The ray tracer's refusals, each caught (its name and message, or 'no error'): 'raytraced'
+     * without a ray scene, with a disposed one, with one from another context, and createRayScene
+     * given something that is not a packed BVH; whether the canvas kept the last good frame
+     * (its pixels before and after, compared); the GL error state after all of them.
+     */
+    raytracedRefusals: () => {
+      const { gl } = app;
+      const pipeline = createPipeline(gl, 32, 32);
+      const aoOnly = createAOOnly(gl, { width: 32, height: 32 });
+      const scene = createGpuScene(gl, buildRoom());
+      const camera = app.camera();
+      const params = withParams(app.params, { guardBand: 0, technique: 'raytraced' });
+      const bvh = packBvh(meshGeometry(buildRoom()));
+      const pixels = () => {
+        const out = new Uint8Array(32 * 32 * 4);
+        gl.readPixels(0, 0, 32, 32, gl.RGBA, gl.UNSIGNED_BYTE, out);
+        return out;
+      };
+      const rays = createRayScene(gl, bvh);
+      pipeline.setRayScene(rays);
+      pipeline.render(scene, camera, params);
+      const good = pixels();
+      const depth = gl.createTexture()!;
+      gl.bindTexture(gl.TEXTURE_2D, depth);
+      gl.texStorage2D(gl.TEXTURE_2D, 1, gl.DEPTH_COMPONENT24, 32, 32);
+      gl.texParameteri(gl.TEXTURE_2D, gl.TEXTURE_MIN_FILTER, gl.NEAREST);
+      gl.texParameteri(gl.TEXTURE_2D, gl.TEXTURE_MAG_FILTER, gl.NEAREST);
+      const other = document.createElement('canvas').getContext('webgl2')!;
+      const foreign = createRayScene(other, bvh);
+      const out: Record<string, string> = {
+        none: outcome(() => (pipeline.setRayScene(undefined), pipeline.render(scene, camera, params))),
+        disposed: outcome(() => {
+          const gone = createRayScene(gl, bvh);
+          pipeline.setRayScene(gone);
+          gone.dispose();
+          pipeline.render(scene, camera, params);
+        }),
+        foreign: outcome(() => pipeline.setRayScene(foreign)),
+        notABvh: outcome(() => createRayScene(gl, { nodes: [1, 2, 3] } as never)),
+        shortNodes: outcome(() => createRayScene(gl, { ...bvh, nodes: bvh.nodes.subarray(8) })),
+        aoOnlyNone: outcome(() => aoOnly.render({ depth, projection: camera.projection, view: camera.view }, { technique: 'raytraced' })),
+        aoOnlyNoView: outcome(() => (aoOnly.setRayScene(rays), aoOnly.render({ depth, projection: camera.projection }, { technique: 'raytraced' }))),
+        aoOnlyGood: outcome(() => aoOnly.render({ depth, projection: camera.projection, view: camera.view }, { technique: 'raytraced' })),
+      };
+      const kept = pixels().every((v, i) => v === good[i]);
+      const error = gl.getError();
+      for (const d of [pipeline, aoOnly, scene, rays, foreign]) d.dispose();
+      gl.deleteTexture(depth);
+      return { out, kept, error };
+    },
+    /**
      * Careless and hostile calls to the public API, each caught: what each threw (its name and
      * message, or 'no error'), with the GL error state after all of them and the live GL objects
      * around twenty creates that fail half-way.

@@ -50,3 +50,10 @@ export interface RayTracedScene {
   readonly estimator: Estimator<'raytraced'>;
   readonly disposed: boolean;
 }
+
+/**
+ * How a pass that owns its context (the three.js passes) gets a ray scene: it calls this with its
+ * context when 'raytraced' first draws, and again after a context loss, and disposes what it got.
+ * alchemy-ao/raytraced's rayTracing(bvh) makes one.
+ */
+export type RaySceneSource = (gl: WebGL2RenderingContext) => RayTracedScene & { dispose(): void };

@@ -10,7 +10,7 @@
  */
 import type { Camera, Object3D, WebGLRenderer, WebGLRenderTarget } from 'three';
 import { Pass } from 'three/addons/postprocessing/Pass.js';
-import type { PresetName } from 'alchemy-ao';
+import type { PresetName, RaySceneSource } from 'alchemy-ao';
 import { createConfiguration, displayModeOf, type AOConfiguration, type Configuration, type DisplayMode, type QualityMode } from './settings.js';
 import { ThreeAO } from './three-ao.js';
 
@@ -30,6 +30,7 @@ export class ComposerAO {
   private ao: ThreeAO | undefined;
   private size: [number, number];
   private readonly watch = new RenderPassWatch();
+  private raySource: RaySceneSource | undefined;
 
   constructor(
     public scene: Object3D,
@@ -54,6 +55,13 @@ export class ComposerAO {
     this.ao?.resetHistory();
   }
 
+  /** The static scene 'raytraced' traces (ThreeAO.setRayScene), kept until the GL work exists. */
+  setRayScene(source: RaySceneSource | undefined): void {
+    if (source !== undefined && typeof source !== 'function') throw new TypeError('alchemy-ao/three: setRayScene needs rayTracing(bvh) from alchemy-ao/raytraced, or undefined');
+    this.raySource = source;
+    this.ao?.setRayScene(source);
+  }
+
   /** Sets `displayMode` by our name or N8AO's ('Combined', 'AO', 'No AO', 'Split'). */
   setDisplayMode(mode: DisplayMode | 'Combined' | 'AO' | 'No AO' | 'Split'): void {
     this.settings.values.displayMode = displayModeOf(mode);
@@ -75,7 +83,10 @@ export class ComposerAO {
     if (this.ao && this.ao.renderer !== renderer) throw new Error('alchemy-ao/three: the pass was first rendered with another WebGLRenderer; make one pass per renderer');
     // A lost context has no extensions to build on: wait for it to come back.
     if (!this.ao && renderer.getContext().isContextLost()) return;
-    this.ao ??= new ThreeAO(renderer, this.scene, this.camera, this.size[0], this.size[1], this.settings);
+    if (!this.ao) {
+      this.ao = new ThreeAO(renderer, this.scene, this.camera, this.size[0], this.size[1], this.settings);
+      this.ao.setRayScene(this.raySource);
+    }
     this.ao.scene = this.scene;
     this.ao.camera = this.camera;
     this.watch.before(renderer, this.scene, this.camera);
@@ -196,6 +207,15 @@ export class AlchemyAOPass extends Pass {
   /** With `temporal` on: the next frame starts a new history (call it on a camera cut). */
   resetHistory(): void {
     this.work.resetHistory();
+  }
+
+  /**
+   * The static scene `technique: 'raytraced'` traces, or undefined to drop it:
+   * `pass.setRayScene(rayTracing(packBvh(objectGeometry(scene))))` with alchemy-ao/raytraced.
+   * Uploaded when 'raytraced' first draws; rebuild it (a new source) when the static scene changes.
+   */
+  setRayScene(source: RaySceneSource | undefined): void {
+    this.work.setRayScene(source);
   }
 
   /** Sets `displayMode` by our name or N8AO's ('Combined', 'AO', 'No AO', 'Split'): N8AO's setDisplayMode. */

@@ -8,7 +8,7 @@
  */
 import type { Camera, Object3D, Scene, WebGLRenderer, WebGLRenderTarget } from 'three';
 import { Pass } from 'postprocessing';
-import type { PresetName } from 'alchemy-ao';
+import type { PresetName, RaySceneSource } from 'alchemy-ao';
 import { ComposerAO } from './index.js';
 import type { AOConfiguration, DisplayMode, QualityMode } from './settings.js';
 
@@ -37,6 +37,15 @@ export class AlchemyAOPostPass extends Pass {
   /** With `temporal` on: the next frame starts a new history (call it on a camera cut). */
   resetHistory(): void {
     this.work.resetHistory();
+  }
+
+  /**
+   * The static scene `technique: 'raytraced'` traces, or undefined to drop it:
+   * `pass.setRayScene(rayTracing(packBvh(objectGeometry(scene))))` with alchemy-ao/raytraced.
+   * Uploaded when 'raytraced' first draws; rebuild it (a new source) when the static scene changes.
+   */
+  setRayScene(source: RaySceneSource | undefined): void {
+    this.work.setRayScene(source);
   }
 
   /** Sets `displayMode` by our name or N8AO's ('Combined', 'AO', 'No AO', 'Split'): N8AO's setDisplayMode. */

@@ -51,7 +51,7 @@ import {
   type Texture,
   type WebGLRenderer,
 } from 'three';
-import { createAOOnly, DisposedError, type AOOnly, type PresetName } from 'alchemy-ao';
+import { createAOOnly, DisposedError, type AOOnly, type PresetName, type RaySceneSource } from 'alchemy-ao';
 import { checkFrameSize } from 'alchemy-ao/internals';
 import { IndirectPatcher, NOWHERE, type IndirectUniforms } from './indirect.js';
 import { createConfiguration, displayModeOf, type AOConfiguration, type Configuration, type DisplayMode, type QualityMode } from './settings.js';
@@ -113,6 +113,9 @@ export class ThreeAO {
   private readonly cutoutReleases = new Map<Material, () => void>();
   private readonly clearColor = new Color();
   private disposed = false;
+  /** Where the ray tracer's scene comes from (setRayScene), and the one made from it on this context. */
+  private raySource: RaySceneSource | undefined;
+  private rays: ReturnType<RaySceneSource> | undefined;
 
   constructor(
     readonly renderer: WebGLRenderer,
@@ -171,6 +174,20 @@ export class ThreeAO {
     this.ao.resetHistory();
   }
 
+  /**
+   * The static scene `technique: 'raytraced'` traces: rayTracing(packBvh(objectGeometry(scene)))
+   * from alchemy-ao/raytraced, or undefined to drop it. Uploaded when 'raytraced' first draws (and
+   * again after a context loss); the upload is deleted with the pass or the next source.
+   */
+  setRayScene(source: RaySceneSource | undefined): void {
+    if (this.disposed) throw new DisposedError('AlchemyAOPass', 'setRayScene');
+    if (source !== undefined && typeof source !== 'function') throw new TypeError('alchemy-ao/three: setRayScene needs rayTracing(bvh) from alchemy-ao/raytraced, or undefined');
+    this.ao.setRayScene(undefined);
+    if (!this.renderer.getContext().isContextLost()) this.rays?.dispose();
+    this.rays = undefined;
+    this.raySource = source;
+  }
+
   /** Sets `displayMode` by our name or N8AO's ('Combined', 'AO', 'No AO', 'Split'). */
   setDisplayMode(mode: DisplayMode | 'Combined' | 'AO' | 'No AO' | 'Split'): void {
     this.configuration.displayMode = displayModeOf(mode);
@@ -206,6 +223,11 @@ export class ThreeAO {
       // it (deleting them now would be a GL error), so they are made again, as at creation.
       this.ao = this.createObscurance(this.prepass.width, this.prepass.height);
       this.aoTexture.sourceTexture = null;
+      this.rays = undefined;
+    }
+    if (c.technique === 'raytraced' && this.raySource && !this.rays) {
+      this.rays = this.raySource(gl as WebGL2RenderingContext);
+      this.ao.setRayScene(this.rays);
     }
     const autoClear = renderer.autoClear;
     renderer.autoClear = false;
@@ -253,6 +275,7 @@ export class ThreeAO {
     this.disposed = true;
     this.patcher?.clear();
     this.ao.dispose();
+    if (!this.renderer.getContext().isContextLost()) this.rays?.dispose();
     this.prepass.dispose();
     for (const material of Object.values(this.prepassMaterials)) material.dispose();
     this.hidden.dispose();

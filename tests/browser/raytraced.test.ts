@@ -77,3 +77,20 @@ describe('ray-traced AO converges to the ray-traced truth', () => {
     }, 600_000);
   }
 });
+
+describe('the ray tracer refuses what it cannot trace, by name, and keeps the frame', () => {
+  it('without a ray scene, with a disposed one, with one from another context, and given something that is not a packed BVH', async () => {
+    const demo = await session.open({}, { width: 64, height: 64 });
+    const { out, kept, error } = await demo.call<{ out: Record<string, string>; kept: boolean; error: number }>('raytracedRefusals');
+    expect(out.none).toMatch(/^RangeError: .*Pipeline\.render: technique 'raytraced' needs a ray scene: build one with packBvh and createRayScene/);
+    expect(out.disposed).toMatch(/^RangeError: .*its ray scene was disposed/);
+    expect(out.foreign).toMatch(/^Error: .*made on another WebGL context/);
+    expect(out.notABvh).toMatch(/^TypeError: .*createRayScene needs a packed BVH/);
+    expect(out.shortNodes).toMatch(/^RangeError: .*nodes hold \d+ floats, not 8 for each of its \d+ nodes/);
+    expect(out.aoOnlyNone).toMatch(/^RangeError: .*AOOnly\.render: technique 'raytraced' needs a ray scene/);
+    expect(out.aoOnlyNoView).toMatch(/^TypeError: .*with 'raytraced' needs input 'view'/);
+    expect(out.aoOnlyGood).toBe('no error');
+    expect(kept, 'the canvas keeps the last good frame').toBe(true);
+    expect(error).toBe(0);
+  });
+});

@@ -37,6 +37,7 @@ interface Api {
   checksum(): number;
   frame(): void;
   glError(): number;
+  rayTrace(drop?: boolean): Promise<void>;
   loseAndRestoreContext(): Promise<void>;
   disposeAfterRestore(): void;
   resize(width: number, height: number): void;
@@ -125,6 +126,18 @@ function suite(label: string, composers: NonNullable<Setup['composer']>[], serve
           expect(ao.openFloor, JSON.stringify(ao)).toBeGreaterThan(0.98);
           expect(ao.corner, JSON.stringify(ao)).toBeLessThan(ao.openFloor - 0.2);
           expect(await opened.call((api) => api.glError())).toBe(0);
+        });
+
+        it("raytraced, given the BVH of the scene's meshes (objectGeometry): an open floor stays lit, the corner is darker, and dropping the ray scene leaves none of its GL objects", async () => {
+          await opened.call((api, c: Setup['composer']) => api.setup({ composer: c }), composer);
+          const baseline = await opened.call((api) => (api.frame(), api.live()));
+          await opened.call((api) => api.rayTrace());
+          const ao = await aoAt(opened.call, { technique: 'raytraced' });
+          expect(ao.openFloor, JSON.stringify(ao)).toBeGreaterThan(0.95);
+          expect(ao.corner, JSON.stringify(ao)).toBeLessThan(ao.openFloor - 0.2);
+          expect(await opened.call((api) => api.glError())).toBe(0);
+          // Back to GTAO and the ray scene dropped: its textures and its pass's program are gone.
+          expect(await opened.call((api) => (api.configure({ technique: 'gtao' }), api.rayTrace(true), api.frame(), api.live()))).toEqual(baseline);
         });
 
         it('the composer runs its next pass on our output (an inverting pass after ours)', async () => {

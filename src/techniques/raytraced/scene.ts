@@ -9,7 +9,7 @@
  */
 import { assertContext } from '../../gl/lifecycle.js';
 import { createResources } from '../../gl/resources.js';
-import type { Estimator, RayTracedScene } from '../passes.js';
+import type { Estimator, RaySceneSource, RayTracedScene } from '../passes.js';
 import type { Bounds } from '../../scene/mesh.js';
 import { MAX_BVH_DEPTH, type PackedBvh } from './bvh.js';
 import { createRaytracedPass } from './pass.js';
@@ -93,4 +93,13 @@ export function createRayScene(gl: WebGL2RenderingContext, bvh: PackedBvh): RayS
       if (!gl.isContextLost()) resources.dispose();
     },
   };
+}
+
+/**
+ * A packed BVH as a pass that owns its context takes it (the three.js passes' setRayScene): the
+ * upload runs on that context when 'raytraced' first draws, and again after a context loss.
+ */
+export function rayTracing(bvh: PackedBvh): RaySceneSource {
+  if (!bvh || !(bvh.nodes instanceof Float32Array)) throw new TypeError('alchemy-ao: rayTracing needs a packed BVH (packBvh)');
+  return (gl) => createRayScene(gl, bvh);
 }

@@ -10,6 +10,7 @@ import { ShaderPass } from 'three/addons/postprocessing/ShaderPass.js';
 import { RenderPass } from 'three/addons/postprocessing/RenderPass.js';
 import { buildRoom, orbitCamera, orbitEye, ROOM } from 'alchemy-ao/scene';
 import { AlchemyAOPass, toBufferGeometry, type AOConfiguration } from 'alchemy-ao/three';
+import type { RaySceneSource } from 'alchemy-ao';
 
 export interface Setup {
   /** Which composer; the one useComposer named when left out. */
@@ -53,7 +54,7 @@ let renderer: THREE.WebGLRenderer | undefined;
 let scene: THREE.Scene;
 let camera: THREE.Camera;
 let composer: { render(): void; setSize(w: number, h: number): void; dispose(): void } | undefined;
-let pass: { configuration: AOConfiguration; dispose(): void } | undefined;
+let pass: { configuration: AOConfiguration; dispose(): void; setRayScene(source: RaySceneSource | undefined): void } | undefined;
 const materials: THREE.Material[] = [];
 
 function roomScene(lights: Setup['lights'], slab: boolean, textured: boolean, neighbour: Setup['neighbour'], flags: Pick<Setup, 'neighbourUserData' | 'roomUserData' | 'slabUserData'> = {}): THREE.Scene {
@@ -255,6 +256,13 @@ const api = {
     return { corner: api.read('corner'), openFloor: api.read('openFloor') };
   },
   glError: () => renderer!.getContext().getError(),
+  /** Hands the pass the BVH of the room's meshes, as an app does for 'raytraced' (`drop`: takes it away). */
+  async rayTrace(drop = false) {
+    if (drop) return pass!.setRayScene(undefined);
+    const { objectGeometry, packBvh, rayTracing } = await import('alchemy-ao/raytraced');
+    scene.updateMatrixWorld();
+    pass!.setRayScene(rayTracing(packBvh(objectGeometry(scene))));
+  },
   /**
    * Runs a snippet as an app's setup code, with THREE, N8AOPass, AlchemyAOPass, scene, camera, an
    * empty three EffectComposer, width and height in scope; it must leave a pass in `n8aopass`.
