@@ -20,9 +20,14 @@ import { repoRoot } from '../harness/paths.js';
  * three.js entries together. Each counts what its entry loads (staticClosure), not every file.
  * The core's file holds everything it exports, the settings' prose (PARAM_DOCS) and all four
  * estimators, the slice estimators' depth MIP chain and the bitmask's refinement of a still view
- * included; an app's bundler keeps only what the app imports (APP_BUDGET).
+ * included; an app's bundler keeps only what the app imports (APP_BUDGET). The ray tracer's entry
+ * (its BVH's build and upload, its pass and shader) is counted beyond the core: an app without it
+ * carries only the technique's name, its two settings and the frame's setRayScene. (0.7 KiB in
+ * createAOOnly's bundle, 0.9 KiB in AlchemyAOPass's). The core's files sum to more than that adds:
+ * the modules it shares with the ray tracer's entry are a chunk of their own, and each file is
+ * gzipped alone.
  */
-export const BUDGET = { index: 37 * 1024, scene: 14 * 1024, worker: 26 * 1024, gltfWorker: 80 * 1024, three: 10 * 1024 } as const;
+export const BUDGET = { index: 40 * 1024, scene: 14 * 1024, worker: 26 * 1024, gltfWorker: 80 * 1024, three: 10 * 1024, raytraced: 5 * 1024 } as const;
 
 /**
  * The files an entry of dist/ loads before it runs: itself and the chunks it imports statically,
@@ -45,9 +50,11 @@ export function staticClosure(dist: string, entries: readonly string[]): Set<str
  * What an app's own bundle grows by, minified and gzipped by its bundler (Vite), in a fresh project
  * that installed the packed tarball: AlchemyAOPass over three alone, createAOOnly in a plain
  * WebGL2 app, and createAOOnlyWith given GTAO's estimator alone there. The first is N8AO's habit
- * to beat (it adds about 100 KiB).
+ * to beat (it adds about 100 KiB). `raytraced` is what alchemy-ao/raytraced adds to createAOOnly
+ * in a plain WebGL2 app: its own code and the three-mesh-bvh and three it builds the BVH with (a
+ * three.js app has three already).
  */
-export const APP_BUDGET = { three: 31 * 1024, aoOnly: 25 * 1024, aoOnlyWith: 20 * 1024 } as const;
+export const APP_BUDGET = { three: 32 * 1024, aoOnly: 26 * 1024, aoOnlyWith: 20 * 1024, raytraced: 56 * 1024 } as const;
 
 /**
  * Bundles `main` with Vite in `app` (a folder with node_modules) and answers the JavaScript it

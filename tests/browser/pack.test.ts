@@ -65,7 +65,11 @@ describe('npm pack', () => {
     // other packages): only the entries and their chunks import packages.
     const bundled = files.filter((f) => /^dist\/.*\.js$/.test(f) && !f.startsWith('dist/cli/') && !f.startsWith('dist/assets/'));
     const threeFiles = bundled.filter((f) => /^dist\/three[-.]/.test(f));
-    const core = bundled.filter((f) => !threeFiles.includes(f));
+    const rayFiles: string[] = bundled.filter((f) => f === 'dist/raytraced.js');
+    const core = bundled.filter((f) => !threeFiles.includes(f) && !rayFiles.includes(f));
+    // The ray tracer's entry builds its BVH with three-mesh-bvh (over three's BufferGeometry): optional peers it alone imports.
+    expect(importsOf(rayFiles)).toEqual(['three', 'three-mesh-bvh']);
+    expect(manifest.peerDependenciesMeta['three-mesh-bvh']?.optional).toBe(true);
     expect(threeFiles.length).toBeGreaterThanOrEqual(2);
     expect(importsOf(core)).toEqual(Object.keys(manifest.dependencies).sort());
     // The three.js entries import the core by its name (one copy of it in the app), three, pmndrs
@@ -76,14 +80,16 @@ describe('npm pack', () => {
     expect(manifest.dependencies).not.toHaveProperty('three');
   });
 
-  it(`stays within its size budget (minified + gzip: the core ${BUDGET.index / 1024} KiB, the scene entry beyond it ${BUDGET.scene / 1024} KiB, its parse worker ${BUDGET.worker / 1024} KiB, its glTF worker ${BUDGET.gltfWorker / 1024} KiB, the three.js entries ${BUDGET.three / 1024} KiB)`, async () => {
+  it(`stays within its size budget (minified + gzip: the core ${BUDGET.index / 1024} KiB, the scene entry beyond it ${BUDGET.scene / 1024} KiB, its parse worker ${BUDGET.worker / 1024} KiB, its glTF worker ${BUDGET.gltfWorker / 1024} KiB, the three.js entries ${BUDGET.three / 1024} KiB, the ray tracer's ${BUDGET.raytraced / 1024} KiB)`, async () => {
     const dist = join(repoRoot, 'dist');
     const sizes = await measure(dist);
     const sizeOf = (files: Iterable<string>) => [...files].reduce((n, f) => n + sizes.find((s) => s.file === f)!.minGzip, 0);
     const core = staticClosure(dist, ['index.js']);
     const scene = [...staticClosure(dist, ['scene.js'])].filter((f) => !core.has(f));
     const three = [...staticClosure(dist, ['three.js', 'three-postprocessing.js', 'three-react.js'])].filter((f) => !core.has(f));
-    const report = JSON.stringify({ sizes, core: [...core], scene, three });
+    const raytraced = [...staticClosure(dist, ['raytraced.js'])].filter((f) => !core.has(f));
+    const report = JSON.stringify({ sizes, core: [...core], scene, three, raytraced });
+    expect(sizeOf(raytraced), report).toBeLessThanOrEqual(BUDGET.raytraced);
     expect(sizeOf(core), report).toBeLessThanOrEqual(BUDGET.index);
     expect(sizeOf(scene), report).toBeLessThanOrEqual(BUDGET.scene);
     expect(sizes.find((s) => s.file.startsWith('assets/parse-worker'))!.minGzip, report).toBeLessThanOrEqual(BUDGET.worker);
@@ -135,6 +141,33 @@ import { buildRoom, orbitCamera, ROOM, loadObj } from 'alchemy-ao/scene';
     expect(result.error).toBe(0);
     expect(result.min).toBeLessThan(0.7);
     expect(result.triangles).toBe(1);
+  }, 300_000);
+
+  it(`alchemy-ao/raytraced: a plain WebGL2 app with three and three-mesh-bvh installs it, bundles, and traces AO (the corner dark, no GL error); it costs at most ${APP_BUDGET.raytraced / 1024} KiB beyond createAOOnly`, async () => {
+    const app = createApp('raytraced-app', { three: THREE_VERSION, 'three-mesh-bvh': devVersion('three-mesh-bvh') });
+    const result = await runApp<{ min: number; max: number; error: number; triangles: number }>(
+      app,
+      `import { createPipeline, createGpuScene, defaultParams, withParams } from 'alchemy-ao';
+      import { buildRoom, orbitCamera, ROOM } from 'alchemy-ao/scene';
+      import { createRayScene, meshGeometry, packBvh } from 'alchemy-ao/raytraced';
+      const gl = document.getElementById('c').getContext('webgl2');
+      const pipeline = createPipeline(gl, 128, 128);
+      const room = buildRoom();
+      const scene = createGpuScene(gl, room);
+      const rays = createRayScene(gl, packBvh(meshGeometry(room)));
+      pipeline.setRayScene(rays);
+      pipeline.render(scene, orbitCamera(ROOM.orbit, 1, 10), withParams(defaultParams(), { technique: 'raytraced', rays: 16, filter: 'none' }));
+      const ao = pipeline.readTarget('aoRaw');
+      let min = 1, max = 0; for (let i = 0; i < ao.length; i += 4) { min = Math.min(min, ao[i]); max = Math.max(max, ao[i]); }
+      window.result = { min, max, error: gl.getError(), triangles: rays.triangleCount };`,
+    );
+    expect(result.error).toBe(0);
+    expect(result.min).toBeLessThan(0.5);
+    expect(result.max).toBe(1);
+    expect(result.triangles).toBeGreaterThan(1000);
+    const aoOnly = await bundleCost(app, `import { createAOOnly } from 'alchemy-ao'; window.x = createAOOnly;`);
+    const traced = await bundleCost(app, `import { createAOOnly } from 'alchemy-ao'; import { createRayScene, packBvh } from 'alchemy-ao/raytraced'; window.x = [createAOOnly, createRayScene, packBvh];`);
+    expect(traced.gzip - aoOnly.gzip, JSON.stringify({ aoOnly, traced })).toBeLessThanOrEqual(APP_BUDGET.raytraced);
   }, 300_000);
 
   it('alchemy-ao/three: a three.js app with three and postprocessing installs, bundles and draws AO with both passes', async () => {
