@@ -6,6 +6,7 @@
 import { boundingSphere, createFullscreenPass, createFullscreenTriangle, createGpuScene, createGpuTimer, createPipeline, defaultParams, describeContext, withParams, type Camera, type GpuScene, type Params } from 'alchemy-ao';
 import { buildRoom, loadObj, orbitAround, orbitCamera, ROOM } from 'alchemy-ao/scene';
 import { createResources, createTargets } from 'alchemy-ao/internals';
+import { createRayScene, meshGeometry, packBvh, type RayScene } from 'alchemy-ao/raytraced';
 import { canvasToPngBase64 } from '../harness/in-page/encode.js';
 import { byLabel, settleTimer } from '../harness/in-page/timing.js';
 import floorFragment from './floor.frag.glsl?raw';
@@ -17,7 +18,7 @@ const pixel = new Uint8Array(4);
 const sync = () => gl.readPixels(0, 0, 1, 1, gl.RGBA, gl.UNSIGNED_BYTE, pixel);
 const idle = () => new Promise((resolve) => setTimeout(resolve, 0));
 
-let state: { scene: GpuScene; camera: Camera; pipeline: ReturnType<typeof createPipeline> } | undefined;
+let state: { scene: GpuScene; camera: Camera; pipeline: ReturnType<typeof createPipeline>; rays: RayScene } | undefined;
 /** The obscurance the frame shades with, for the RMSE column (from the public obscurance stage). */
 /** Frames to render before reading what a configuration shows: one, or with temporal accumulation a still camera's converged history (2 / alpha frames). */
 const framesToShow = (params: Params) => (params.temporal ? Math.ceil(2 / params.temporalBlend) : 1);
@@ -49,9 +50,18 @@ const api = {
     const camera = orbitCamera(orbit, width / height, boundingSphere(model.mesh.bounds).radius);
     state?.pipeline.dispose();
     state?.scene.dispose();
-    state = { scene: createGpuScene(gl, model.mesh, model.images), camera, pipeline: createPipeline(gl, width, height) };
+    state?.rays.dispose();
+    // The ray tracer's BVH, built on this thread as the demo builds it, and its upload, timed.
+    const started = performance.now();
+    const bvh = packBvh(meshGeometry(model.mesh));
+    const built = performance.now();
+    const rays = createRayScene(gl, bvh);
+    sync();
+    const uploaded = performance.now();
+    state = { scene: createGpuScene(gl, model.mesh, model.images), camera, pipeline: createPipeline(gl, width, height), rays };
+    state.pipeline.setRayScene(rays);
     const triangles = model.mesh.groups.reduce((sum, g) => sum + g.indices.length / 3, 0);
-    return { triangles };
+    return { triangles, bvh: { buildMs: built - started, uploadMs: uploaded - built, bytes: rays.bytes, nodes: rays.nodeCount } };
   },
   /** Times the full frame with these settings: GPU ms per pass, and wall ms per synced frame. */
   async run(patch: Partial<Params>, frames: number, warmup: number) {

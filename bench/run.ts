@@ -152,6 +152,9 @@ const configs: { config: string; patch: Partial<Params>; samples?: number; filte
     (['none', 'bilateral'] as const).map((filter) => ({ config: `alchemy N=${samples} ${filter}, half resolution`, patch: { technique: 'alchemy' as const, samples, filter, resolution: 'half' as const }, samples, filter })),
   ),
   { config: 'crytek N=16 bilateral', patch: { technique: 'crytek' as const, samples: 16, filter: 'bilateral' as const }, samples: 16, filter: 'bilateral' },
+  // The ray tracer: one frame at 1 and 4 rays a pixel, filtered, and 4 rays raw.
+  ...[1, 4].map((rays) => ({ config: `raytraced ${rays} ray${rays > 1 ? 's' : ''} bilateral`, patch: { technique: 'raytraced' as const, rays, filter: 'bilateral' as const }, filter: 'bilateral' })),
+  { config: 'raytraced 4 rays none', patch: { technique: 'raytraced' as const, rays: 4, filter: 'none' as const }, filter: 'none' },
   // The thesis' sampling, a normal-oriented hemisphere, against the default screen-space disk.
   ...(['none', 'bilateral'] as const).map((filter) => ({ config: `alchemy N=16 ${filter}, hemisphere samples`, patch: { technique: 'alchemy' as const, samples: 16, filter, sampleSpace: 'hemisphere' as const }, samples: 16, filter })),
   // The thesis' future-work question: is the kernel faster in a texture than in uniforms?
@@ -242,8 +245,8 @@ try {
     for (const scene of scenes) {
       const p = await open('index.html', 'alchemyBenchReady', 'alchemyBench', width, height);
       info = { ...info, ...(await p.call<Record<string, unknown>>('info')) };
-      const { triangles } = await p.call<{ triangles: number }>('setup', width, height, scene.url);
-      info = { ...info, [`${scene.name}Triangles`]: triangles };
+      const { triangles, bvh } = await p.call<{ triangles: number; bvh: { buildMs: number; uploadMs: number; bytes: number; nodes: number } }>('setup', width, height, scene.url);
+      info = { ...info, [`${scene.name}Triangles`]: triangles, [`${scene.name}Bvh`]: bvh };
       const truth = withRmse ? await reference(scene, width, height, p.call) : undefined;
       if (truth) truths.set(`${scene.name} ${width}x${height}`, truth);
       // Settle: a fresh page renders its first frames (shader JIT, the renderer's threads

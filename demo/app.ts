@@ -222,6 +222,9 @@ export async function createApp(canvas: HTMLCanvasElement, initial: Partial<Para
     get pipeline() {
       return gpu.pipeline;
     },
+    get rayScene() {
+      return rays?.scene;
+    },
     get lost() {
       return contextState.lost;
     },

@@ -4,7 +4,7 @@
  * the defaults; harness/settings.ts turns one into the full settings a cell records.
  */
 import { FILTERS, SAMPLERS, type Params } from '../src/params.js';
-import { TECHNIQUES } from '../src/techniques/names.js';
+import { SCREEN_TECHNIQUES, TECHNIQUES } from '../src/techniques/names.js';
 import { TECHNIQUE_TUNING } from '../src/techniques/tuning.js';
 import { QUALITY_MODES } from '../src/three/pass-settings.js';
 
@@ -31,7 +31,7 @@ export function configurations(quick: boolean, only?: string): Configuration[] {
   out.push({ study: 'techniques', label: 'AO off', patch: { samples: 16 }, off: true });
   for (const resolution of ['full', 'half'] as const) out.push({ study: 'resolution', label: `${resolution} resolution`, patch: { samples: 16, resolution } });
   // Halo suppression: each technique without a range limit (its paper's form) and at R = 1 and 2.
-  for (const technique of TECHNIQUES) for (const range of [0, 1, 2]) out.push({ study: 'range', label: `${technique}, R = ${range}`, patch: { technique, samples: 16, range } });
+  for (const technique of SCREEN_TECHNIQUES) for (const range of [0, 1, 2]) out.push({ study: 'range', label: `${technique}, R = ${range}`, patch: { technique, samples: 16, range } });
   // The three.js pass's quality levels (its setQualityMode, N8AO's names) on the defaults, for their cost and error.
   for (const [level, patch] of Object.entries(QUALITY_MODES)) out.push({ study: 'quality modes', label: level, patch: { samples: 16, ...patch } });
   // The defaults piece by piece: without the guard band and the filter's normal weight, then with each.

@@ -44,10 +44,25 @@ export const TEMPORAL_CONFIGS: readonly { label: string; patch: Partial<Params> 
   { label: 'Alchemy, temporal', patch: { technique: 'alchemy', temporal: true } },
   { label: 'bitmask', patch: { technique: 'bitmask' } },
   { label: 'bitmask, temporal', patch: { technique: 'bitmask', temporal: true } },
+  { label: 'ray-traced, 4 rays', patch: { technique: 'raytraced', rays: 4 } },
+  { label: 'ray-traced, 4 rays, temporal', patch: { technique: 'raytraced', rays: 4, temporal: true } },
 ];
 
-/** The thesis' reference per technique: many samples, no filter (GTAO's march caps at 16 steps a side: src/techniques/slice/layout.ts). */
-const REFERENCE: Record<'gtao' | 'bitmask' | 'alchemy', Partial<Params>> = { gtao: { samples: 256, slices: 8, filter: 'none' }, bitmask: { samples: 256, slices: 8, filter: 'none' }, alchemy: { samples: 576, filter: 'none' } };
+/**
+ * The thesis' reference per technique: many samples, no filter (GTAO's march caps at 16 steps a
+ * side: src/techniques/slice/layout.ts). The ray tracer's is its own 64 rays a pixel, unfiltered:
+ * its sampling error alone, as for the others.
+ */
+const REFERENCE: Record<'gtao' | 'bitmask' | 'alchemy' | 'raytraced', Partial<Params>> = { gtao: { samples: 256, slices: 8, filter: 'none' }, bitmask: { samples: 256, slices: 8, filter: 'none' }, alchemy: { samples: 576, filter: 'none' }, raytraced: { rays: 64, filter: 'none' } };
+
+/** The ray tracer's still camera: one frame at 1 and 4 rays, and 4 rays accumulated over 8, 32 and 128 frames (a still view averages them without limit). */
+const RAYTRACED_STILL: readonly { label: string; patch: Partial<Params>; frames: number }[] = [
+  { label: '1 ray, one frame', patch: { rays: 1 }, frames: 1 },
+  { label: '4 rays, one frame', patch: { rays: 4 }, frames: 1 },
+  { label: '4 rays, temporal, 8 frames', patch: { rays: 4, temporal: true }, frames: 8 },
+  { label: '4 rays, temporal, 32 frames', patch: { rays: 4, temporal: true }, frames: 32 },
+  { label: '4 rays, temporal, 128 frames', patch: { rays: 4, temporal: true }, frames: 128 },
+];
 
 /** What a still camera is scored with: one frame at N = 16 and N = 64, and N = 16 accumulated over 8 and 32 frames. */
 const STILL: readonly { label: string; patch: Partial<Params>; frames: number }[] = [
@@ -87,10 +102,10 @@ async function cost(demo: DemoPage, patch: Partial<Params>, quick: boolean): Pro
 /** Still-camera convergence on an open view: each technique's entries against its reference and the truth. */
 async function still(demo: DemoPage, truth: Float32Array, radius: number, scene: string): Promise<StillRow[]> {
   const rows: StillRow[] = [];
-  for (const technique of ['gtao', 'bitmask', 'alchemy'] as const) {
+  for (const technique of ['gtao', 'bitmask', 'alchemy', 'raytraced'] as const) {
     await demo.call('setParams', { technique, radius, temporal: false, ...REFERENCE[technique] });
     const reference = channel0(decode(await demo.call<Answer>('renderAndReadPipelineObscurance', 1))).map((v, i) => (Number.isNaN(truth[i]!) ? NaN : v));
-    for (const entry of STILL) {
+    for (const entry of technique === 'raytraced' ? RAYTRACED_STILL : STILL) {
       await demo.call('setParams', { technique, radius, samples: 16, slices: 2, filter: 'bilateral', temporal: false, ...entry.patch });
       await demo.call('resetHistory');
       const ao = channel0(decode(await demo.call<Answer>('renderAndReadPipelineObscurance', entry.frames)));

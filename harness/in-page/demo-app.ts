@@ -3,7 +3,7 @@
  * that the demo implements it (demo/app.ts) and the test API reads it without either importing
  * the other. Types only.
  */
-import type { Camera, GpuTimer, MeshData, Params, Pipeline } from 'alchemy-ao';
+import type { Camera, GpuTimer, MeshData, Params, Pipeline, RayTracedScene } from 'alchemy-ao';
 import type { BuiltinScene, OrbitState } from 'alchemy-ao/scene';
 
 /** `Scene`: the names of the built-in scenes the app offers. */
@@ -15,6 +15,8 @@ export interface App<Scene extends string = string> {
   readonly sceneRadius: number;
   orbit: OrbitState;
   readonly pipeline: Pipeline;
+  /** The ray scene the pipeline traces ('raytraced': built by the first frame that needs it), or undefined. */
+  readonly rayScene: RayTracedScene | undefined;
   /** Validates and applies a patch; throws (and changes nothing) when a value is invalid. */
   setParams(patch: Partial<Params>): void;
   /** Loads a built-in scene; on failure the current scene stays. */

@@ -8,12 +8,15 @@
  * changes the band itself needs the pipeline to draw its G-buffer again first.
  */
 import { mat4 } from 'gl-matrix';
-import { createFullscreenTriangle, EVERY_ESTIMATOR, guardBandCamera, viewportRegion, type Camera, type Params, type Pipeline } from 'alchemy-ao';
+import { createFullscreenTriangle, EVERY_ESTIMATOR, guardBandCamera, viewportRegion, type Camera, type Params, type Pipeline, type RayTracedScene } from 'alchemy-ao';
 import { createObscuranceStage, createResources, createTargets, OBSCURANCE_TARGETS } from 'alchemy-ao/internals';
 
 export interface ObscuranceProbe {
-  /** Runs the stage on the pipeline's last G-buffer; returns the obscurance (4 floats a pixel, channel 0), rows bottom-up. */
-  read(pipeline: Pipeline, camera: Camera, params: Params): Float32Array;
+  /**
+   * Runs the stage on the pipeline's last G-buffer; returns the obscurance (4 floats a pixel,
+   * channel 0), rows bottom-up. 'raytraced' traces `rays`, the scene the pipeline traced.
+   */
+  read(pipeline: Pipeline, camera: Camera, params: Params, rays?: RayTracedScene): Float32Array;
   dispose(): void;
 }
 
@@ -24,8 +27,9 @@ export function createObscuranceProbe(gl: WebGL2RenderingContext): ObscurancePro
   const stage = createObscuranceStage(gl, triangle, targets, EVERY_ESTIMATOR);
   const band: Camera = { view: mat4.create(), projection: mat4.create(), near: 0, far: 0 };
   return {
-    read(pipeline, camera, params) {
+    read(pipeline, camera, params, rays) {
       const { width, height, guard } = pipeline;
+      stage.setRayScene(rays);
       targets.resize(width + 2 * guard, height + 2 * guard);
       const region = viewportRegion({ x: 0, y: 0, width: 0, height: 0 }, guard, width, height);
       const { target } = stage.render({ depth: pipeline.depthTexture, normal: pipeline.normalTexture, region }, { params, camera: guardBandCamera(band, camera, guard, width, height) });

@@ -195,7 +195,7 @@ function readingApi(app: App, capture: Capture) {
     /** Renders and reads the obscurance the frame shades with (the AO stage's output for these settings). */
     renderAndReadObscurance: () => {
       app.render();
-      return { ...size(), data: bytesToBase64(probeFor().read(app.pipeline, app.camera(), app.params)) };
+      return { ...size(), data: bytesToBase64(probeFor().read(app.pipeline, app.camera(), app.params, app.rayScene)) };
     },
     /**
      * The study's auto-tune, scored in the page: for each settings patch, the RMSE of the
@@ -207,7 +207,7 @@ function readingApi(app: App, capture: Capture) {
       const truth = new Float32Array(bytes.buffer, bytes.byteOffset, bytes.byteLength / 4);
       app.render();
       const camera = app.camera();
-      return patches.map((patch) => rmse(truth, probeFor().read(app.pipeline, camera, withParams(app.params, patch)), 4));
+      return patches.map((patch) => rmse(truth, probeFor().read(app.pipeline, camera, withParams(app.params, patch), app.rayScene), 4));
     },
     screenshot: async () => {
       const { png, json } = await capture(app);

@@ -88,7 +88,7 @@ describe('npm run study -- --quick', () => {
         tuned: Record<string, { technique: string; sampler: string; trainingRmse: number; defaultTrainingRmse: number; trainingByClass: Record<string, number>; defaultTrainingByClass: Record<string, number> }>;
         heldOut: { rmseDefault: number; rmseTuned: number; image: string; truth: string }[];
       };
-      expect(new Set(study.cells.map((c) => c.study))).toEqual(new Set(['A: samplers', 'B: kernel size', 'filters', 'techniques', 'resolution', 'range', 'quality modes', 'gtao samples', 'bitmask thickness', 'bitmask samples', 'depth MIP chain', 'slice layout', 'defaults', 'blur normal power', 'gtao power', 'gtao thin compensation', 'guard band']));
+      expect(new Set(study.cells.map((c) => c.study))).toEqual(new Set(['A: samplers', 'B: kernel size', 'filters', 'techniques', 'resolution', 'range', 'quality modes', 'gtao samples', 'bitmask thickness', 'bitmask samples', 'depth MIP chain', 'slice layout', 'defaults', 'blur normal power', 'gtao power', 'gtao thin compensation', 'guard band', 'raytraced rays']));
       // The auto-tune chose per technique and sampler from its grid, which holds the defaults,
       // so its worst scene class is never worse than theirs on the training views; and it
       // scored each choice on the held-out camera, keeping the tuned image there.
@@ -177,7 +177,10 @@ describe('npm run study:temporal -- --quick', () => {
       expect(run.still.map((s) => s.label)).toContain('N = 16, temporal, 8 frames');
       for (const s of run.still) expect(s.rmseTruth > 0 && s.rmseTruth < 1 && s.rmseReference >= 0, JSON.stringify(s)).toBe(true);
       expect(run.moving.map((m) => m.label)).toEqual(['defaults', 'temporal', 'half resolution', 'half resolution, temporal', 'bitmask', 'bitmask, temporal']);
-      expect(new Set(run.still.map((s) => s.technique))).toEqual(new Set(['gtao', 'bitmask', 'alchemy']));
+      expect(new Set(run.still.map((s) => s.technique))).toEqual(new Set(['gtao', 'bitmask', 'alchemy', 'raytraced']));
+      // The ray tracer's still view averages without limit: 32 frames of 4 rays are closer to the truth than one.
+      const traced = (label: string) => run.still.filter((s) => s.technique === 'raytraced' && s.label === label).reduce((a, s) => a + s.rmseTruth, 0);
+      expect(traced('4 rays, temporal, 32 frames')).toBeLessThan(traced('4 rays, one frame'));
       for (const m of run.moving) expect(m.rmse > 0 && m.rmse < 1 && m.trailPixels > 0, JSON.stringify(m)).toBe(true);
       expect(run.cost.find((c) => c.label === 'temporal')!.passes).toHaveProperty('temporal');
     } finally {
