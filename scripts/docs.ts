@@ -140,10 +140,12 @@ export function parametersTable(): string {
 }
 
 /** The README's short form: name, default, range and label. */
+/** The README's table: every setting more than one technique reads (each technique's own are in docs/parameters.md). */
 export function parametersSummary(): string {
+  const shared = paramNames.filter((name) => ((schema[name] as ParamSpec).techniques?.length ?? 2) > 1);
   return table(
     ['parameter', 'default', 'range', ''],
-    paramNames.map((name) => {
+    shared.map((name) => {
       const spec: ParamSpec = schema[name];
       return [nameOf(name, spec), defaultOf(spec), rangeOf(spec), spec.label];
     }),
@@ -176,7 +178,7 @@ GTAO at N = 16 without the guard band and without the filter's normal weight (th
 before this study found them), with the normal weight, and with both (the defaults):
 
 ${perSceneTable(study, 'defaults')}
-${optional('blur normal power', "The separable bilateral's normal weight (`blurNormalPower`): a crease's dark line, where the depth runs on continuously and the depth weight lets the blur cross, keeps to its own faces.")}${optional('gtao power', "GTAO's estimate raised to a power (`gtaoPower`, XeGTAO's final value power) at the truth's own range R = 1 and the default R = 2: it darkens what the march leaves too open, and the auto-tune weighs it against every scene class.")}${optional('bitmask thickness', "The visibility bitmask (`technique: 'bitmask'`) at N = 16, by its thickness t in units of r: how far behind its visible face each sample occludes. Small values let light pass behind thin objects and, in scenes of thick walls, leak; large ones approach GTAO's height field.")}${optional('bitmask samples', 'The visibility bitmask at the default thickness, by N (the same slices and steps as GTAO at that N).')}${optional('depth MIP chain', "The slice estimators with their far steps on the depth MIP chain (`depthMips`), at N = 16 and 32: each far step reads one real G-buffer point of a 2^k block instead of the point it lands on. Beside them, the same technique and N without it: `gtao` and `bitmask` in the first table, `gtao N=32` and `bitmask N=32` above.")}${optional('slice layout', 'The slice estimators with their N reads spent as few slices of long marches or many slices of short ones (slices x steps a side, both sides: N = 16, 32 and 64). Two slices of 16 steps and eight of 4 read as much (N = 64); which of the two buys accuracy says whether the error of a frame is noise the 4 x 4 tile, the filter and accumulation average away (the slices turn per pixel and per frame) or a bias of the march itself.')}`;
+${optional('blur normal power', "The separable bilateral's normal weight (`blurNormalPower`): a crease's dark line, where the depth runs on continuously and the depth weight lets the blur cross, keeps to its own faces.")}${optional('gtao power', "GTAO's estimate raised to a power (`gtaoPower`, XeGTAO's final value power) at the truth's own range R = 1 and the default R = 2: it darkens what the march leaves too open, and the auto-tune weighs it against every scene class.")}${optional('bitmask thickness', "The visibility bitmask (`technique: 'bitmask'`) at N = 16, by its thickness t in units of r: how far behind its visible face each sample occludes. Small values let light pass behind thin objects and, in scenes of thick walls, leak; large ones approach GTAO's height field.")}${optional('bitmask samples', 'The visibility bitmask at the default thickness, by N (the same slices and steps as GTAO at that N).')}${optional('depth MIP chain', "The slice estimators with their far steps on the depth MIP chain (`depthMips`), at N = 16 and 32: each far step reads one real G-buffer point of a 2^k block instead of the point it lands on. Beside them, the same technique and N without it: `gtao` and `bitmask` in the first table, `gtao N=32` and `bitmask N=32` above.")}${optional('raytraced rays', 'The ray tracer (`technique: \'raytraced\'`) for one frame at 1, 4 and 16 rays a pixel, filtered: the error a moving view shows. A still view with `temporal` averages its frames without limit (docs/temporal.md has 8, 32 and 128 frames).')}${optional('slice layout', 'The slice estimators with their N reads spent as few slices of long marches or many slices of short ones (slices x steps a side, both sides: N = 16, 32 and 64). Two slices of 16 steps and eight of 4 read as much (N = 64); which of the two buys accuracy says whether the error of a frame is noise the 4 x 4 tile, the filter and accumulation average away (the slices turn per pixel and per frame) or a bias of the march itself.')}`;
 }
 
 /**
@@ -296,7 +298,7 @@ export function writeWorstViews(study: StudyData, runDir: string): string[] {
 
 /** The README's study table: RMSE against the ray-traced truth per scene for the headline configurations. */
 export function studyHeadline(study: StudyData): string {
-  return `${perSceneTable(study, 'techniques', ['gtao', 'bitmask', 'alchemy', 'alchemy, hemisphere samples', 'crytek', 'AO off'])}\n\nRMSE of the obscurance against ray-traced AO (lower is better) at the defaults (GTAO; the others with the same shared settings), N = 16, each scene at its own radius. The run, the settings tuned against the truth at several radii and every other study: [docs/study.md](docs/study.md).`;
+  return `${perSceneTable(study, 'techniques', ['gtao', 'bitmask', 'alchemy', 'alchemy, hemisphere samples', 'crytek', 'raytraced', 'AO off'])}\n\nRMSE of the obscurance against ray-traced AO (lower is better) at the defaults (GTAO; the others with the same shared settings), N = 16, each scene at its own radius; \`raytraced\` is one frame of 4 rays a pixel, filtered (a still view accumulates it towards 0). The run, the settings tuned against the truth at several radii and every other study: [docs/study.md](docs/study.md).`;
 }
 
 export function studyPage(study: StudyData): string {
@@ -417,7 +419,7 @@ Regenerate: \`npm run study\`, then \`npm run docs:generate -- --study study/out
 
 // ---- performance ------------------------------------------------------------------------------
 
-const HEADLINE = ['gtao N=16 bilateral', 'gtao N=16 bilateral, half resolution', 'alchemy N=16 bilateral', 'alchemy-ao/three multiply', 'alchemy-ao/three indirect', 'N8AO default', 'N8AO 8 samples', 'three GTAOPass', 'three SAOPass', 'three SSAOPass', 'plain render'];
+const HEADLINE = ['gtao N=16 bilateral', 'gtao N=16 bilateral, half resolution', 'raytraced 1 ray bilateral', 'raytraced 4 rays bilateral', 'alchemy N=16 bilateral', 'alchemy-ao/three multiply', 'alchemy-ao/three indirect', 'N8AO default', 'N8AO 8 samples', 'three GTAOPass', 'three SAOPass', 'three SSAOPass', 'plain render'];
 
 function mainSize(bench: BenchData): string {
   return bench.rows.some((r) => r.size === '1280x720') ? '1280x720' : bench.rows[0]?.size ?? '';

@@ -85,9 +85,10 @@ export function temporalTargets(data: TemporalData, bench?: BenchFrame): Tempora
   for (const technique of studied(data)) {
     const ratios = classesOf(data).map(([, scenes]) => {
       const of = (label: string) => mean(data.still.filter((s) => s.technique === technique && s.label === label && scenes.includes(s.scene)).map((s) => s.rmseTruth));
-      return of('N = 16, temporal, 32 frames') / of('N = 16, one frame');
+      return technique === 'raytraced' ? of('4 rays, temporal, 32 frames') / of('4 rays, one frame') : of('N = 16, temporal, 32 frames') / of('N = 16, one frame');
     });
-    target(`${techniqueTitle(technique)}: RMSE against the ray-traced truth after 32 still frames, against one frame (worst scene class)`, Math.max(...ratios), 0.85);
+    // The ray tracer's frames are unbiased estimates of the truth itself, so 32 of them must come far closer than one.
+    target(`${techniqueTitle(technique)}: RMSE against the ray-traced truth after 32 still frames, against one frame (worst scene class)`, Math.max(...ratios), technique === 'raytraced' ? 0.35 : 0.85);
   }
   const moving = (label: string) => data.moving.find((m) => m.label === label)?.rmse ?? NaN;
   for (const [on, off] of ACCUMULATED) target(`moving object: RMSE against the per-frame truth, ${on} against ${off}`, moving(on) / moving(off), 1.05);

@@ -56,4 +56,10 @@ export interface RayTracedScene {
  * context when 'raytraced' first draws, and again after a context loss, and disposes what it got.
  * alchemy-ao/raytraced's rayTracing(bvh) makes one.
  */
-export type RaySceneSource = (gl: WebGL2RenderingContext) => RayTracedScene & { dispose(): void };
+export type RaySceneSource = (gl: WebGL2RenderingContext) => OwnedRayScene;
+
+/** A ray scene its holder disposes (what a RaySceneSource makes). */
+export interface OwnedRayScene extends RayTracedScene {
+  /** Deletes its textures. */
+  dispose(): void;
+}

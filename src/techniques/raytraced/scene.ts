@@ -9,12 +9,12 @@
  */
 import { assertContext } from '../../gl/lifecycle.js';
 import { createResources } from '../../gl/resources.js';
-import type { Estimator, RaySceneSource, RayTracedScene } from '../passes.js';
+import type { Estimator, OwnedRayScene, RaySceneSource } from '../passes.js';
 import type { Bounds } from '../../scene/mesh.js';
 import { MAX_BVH_DEPTH, type PackedBvh } from './bvh.js';
 import { createRaytracedPass } from './pass.js';
 
-export interface RayScene extends RayTracedScene {
+export interface RayScene extends OwnedRayScene {
   readonly triangleCount: number;
   readonly nodeCount: number;
   /** The triangles' world-space bounds. */
