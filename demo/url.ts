@@ -28,13 +28,24 @@ export function toQuery(params: Params, orbit?: OrbitState, scene: DemoScene = d
   return scene === demoSettings.scene.value ? state : [state, `scene=${scene}`].filter(Boolean).join('&');
 }
 
+/** The test page's most frames (each is drawn before the page answers) and its largest side, in pixels. */
+export const MAX_TEST_FRAMES = 1000;
+export const MAX_TEST_SIZE = 4096;
+
 /** Reads settings, the camera and switches from a query string; problems come back as messages. */
 export function parseQuery(search: string): { patch: Partial<Params>; orbit?: OrbitState; options: DemoOptions; problems: string[] } {
   const state = stateFromQuery(search, SWITCHES);
   const query = new URLSearchParams(search);
-  const int = (key: string, fallback: number) => {
+  /** A positive integer switch, at most `max`: a larger one is refused with a message (the page must not freeze on ?frames=1e9). */
+  const int = (key: string, fallback: number, max: number) => {
+    if (!query.has(key)) return fallback;
     const value = Number(query.get(key));
-    return query.has(key) && Number.isInteger(value) && value > 0 ? value : fallback;
+    if (!Number.isInteger(value) || value <= 0) return fallback;
+    if (value > max) {
+      state.problems.push(`URL: ${key}=${query.get(key)} is more than ${max}; using ${max}`);
+      return max;
+    }
+    return value;
   };
   const asked = query.get('scene');
   let scene: DemoScene = demoSettings.scene.value;
@@ -45,6 +56,6 @@ export function parseQuery(search: string): { patch: Partial<Params>; orbit?: Or
   const obj = query.get('obj');
   return {
     ...state,
-    options: { test: query.has('test'), frames: int('frames', 1), width: int('w', 256), height: int('h', 256), scene, ...(obj ? { obj } : {}) },
+    options: { test: query.has('test'), frames: int('frames', 1, MAX_TEST_FRAMES), width: int('w', 256, MAX_TEST_SIZE), height: int('h', 256, MAX_TEST_SIZE), scene, ...(obj ? { obj } : {}) },
   };
 }

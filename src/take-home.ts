@@ -4,7 +4,7 @@
  * createAOOnly. The demo's copy buttons call these; a browser test pastes the three.js snippet
  * into the three.js example and reads the same settings back.
  */
-import { AO_SETTING_NAMES, defaultParams, paramNames, schema, techniqueReads, type ParamName, type ParamSpec, type Params } from './params.js';
+import { AO_SETTING_NAMES, defaultParams, paramNames, schema, techniqueReads, validateParams, type ParamName, type ParamSpec, type Params } from './params.js';
 
 /** Whether `technique` reads setting `name` (a setting without a technique list is read by all). */
 
@@ -26,9 +26,20 @@ export function aoPatch(params: Params): Partial<Params> {
   return patch as Partial<Params>;
 }
 
-/** A JavaScript literal of the patch, one setting a line (numbers as the shortest text that reads back exactly). */
+/**
+ * A value as JavaScript source: numbers as the shortest text that reads back exactly, strings in
+ * single quotes with every quote, backslash and line break escaped (the settings are validated
+ * first, so a string is an option of the schema; the escape is what keeps the text inert anyway).
+ */
+function valueSource(value: unknown): string {
+  if (typeof value === 'string') return `'${value.replace(/[\\'\n\r\u2028\u2029]/g, (c) => `\\u${c.charCodeAt(0).toString(16).padStart(4, '0')}`)}'`;
+  if (Array.isArray(value)) return `[${value.map(valueSource).join(', ')}]`;
+  return JSON.stringify(value);
+}
+
+/** A JavaScript literal of the patch, one setting a line. */
 function literal(patch: Partial<Params>, indent: string): string {
-  const entries = Object.entries(patch).map(([name, value]) => `${indent}  ${name}: ${JSON.stringify(value).replace(/"/g, "'")},`);
+  const entries = Object.entries(patch).map(([name, value]) => `${indent}  ${name}: ${valueSource(value)},`);
   return entries.length ? `{\n${entries.join('\n')}\n${indent}}` : '{}';
 }
 
@@ -36,6 +47,9 @@ export type SnippetTarget = 'three' | 'aoOnly';
 
 /** Code that applies `params`' AO settings to an AlchemyAOPass named `ao` ('three') or passes them to createAOOnly's render ('aoOnly'). */
 export function settingsSnippet(params: Params, target: SnippetTarget): string {
+  // Settings an app built by hand, checked as a frame checks them: no text reaches the code unchecked.
+  validateParams(params);
+  if (target !== 'three' && target !== 'aoOnly') throw new RangeError(`alchemy-ao: settingsSnippet target '${String(target)}' is not one of 'three', 'aoOnly'`);
   const patch = aoPatch(params);
   const note = Object.keys(patch).length ? '// alchemy-ao settings: those that differ from the defaults' : '// alchemy-ao at its defaults: nothing to set';
   if (target === 'three') return `${note}\nObject.assign(ao.configuration, ${literal(patch, '')});\n`;

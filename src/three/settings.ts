@@ -4,7 +4,7 @@
  * N8AO's is, that refuses a bad value when it is set, so the frame keeps its last good setting.
  */
 import { ShaderChunk } from 'three';
-import { AO_SETTING_NAMES, PIPELINE_ONLY_NAMES, PRESETS, SLICE_TECHNIQUES, schema, techniqueReads, validateParam, type AOSettingName, type ParamName, type Params, type PresetName } from 'alchemy-ao';
+import { AO_SETTING_NAMES, PIPELINE_ONLY_NAMES, PRESETS, schema, techniqueReads, validateParam, type AOSettingName, type ParamName, type Params, type PresetName } from 'alchemy-ao';
 import { patchAomapChunk } from './indirect.js';
 import { DISPLAY_MODES, MODES, PASS_SETTINGS, QUALITY_MODES } from './pass-settings.js';
 
@@ -17,7 +17,15 @@ export type QualityMode = keyof typeof QUALITY_MODES;
 
 export type Mode = (typeof MODES)[number];
 export type DisplayMode = (typeof DISPLAY_MODES)[number];
-export type AOConfiguration = Pick<Params, AOSettingName> & { mode: Mode; displayMode: DisplayMode; transparent: boolean; strength: number; color: [number, number, number] };
+export type AOConfiguration = Pick<Params, AOSettingName> & {
+  mode: Mode;
+  displayMode: DisplayMode;
+  transparent: boolean;
+  strength: number;
+  /** Linear RGB; it takes a THREE.Color too (anything with r, g, b), as N8AO's does, and reads back as [r, g, b]. */
+  get color(): [number, number, number];
+  set color(value: [number, number, number] | { r: number; g: number; b: number });
+};
 
 /** N8AO's display mode names (its setDisplayMode), as ours. */
 const N8AO_DISPLAY_MODES: Record<string, DisplayMode> = { Combined: 'combined', AO: 'ao', 'No AO': 'off', Split: 'split' };
@@ -146,10 +154,18 @@ export function createConfiguration(): Configuration {
     },
     setQualityMode(level) {
       if (!Object.prototype.hasOwnProperty.call(QUALITY_MODES, level)) throw new RangeError(`alchemy-ao/three: no quality mode ${JSON.stringify(level)} (known: ${Object.keys(QUALITY_MODES).map((m) => `'${m}'`).join(', ')})`);
-      const { samples, slices, resolution } = { samples: schema.samples.value, slices: schema.slices.value, resolution: schema.resolution.value, ...QUALITY_MODES[level] } as Pick<Params, 'samples' | 'slices' | 'resolution'>;
-      proxy.samples = samples;
-      proxy.resolution = resolution;
-      if ((SLICE_TECHNIQUES as readonly string[]).includes(values.technique)) proxy.slices = slices;
+      const named: { samples?: number; slices?: number; resolution?: 'full' | 'half' } = QUALITY_MODES[level];
+      // Every level sets the reads (samples, and the slices they are spent on; Medium the
+      // schema's), kept whatever the technique is now, so that the order of setQualityMode and
+      // technique does not matter; the resolution only where the level names it (as N8AO's
+      // setQualityMode leaves halfRes alone).
+      const reads = { samples: named.samples ?? schema.samples.value, slices: named.slices ?? schema.slices.value };
+      for (const [name, value] of Object.entries(reads)) {
+        validateParam(name, value);
+        (values as Record<string, unknown>)[name] = value;
+        (patch as Record<string, unknown>)[name] = value;
+      }
+      if (named.resolution !== undefined) proxy.resolution = named.resolution;
     },
   };
 }

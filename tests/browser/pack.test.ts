@@ -222,8 +222,22 @@ import { buildRoom, orbitCamera, ROOM, loadObj } from 'alchemy-ao/scene';
 });
 
 describe('the published types', () => {
-  it('compile as users compile them: strict, no skipLibCheck, moduleResolution bundler and node16, every entry', () => {
-    const app = createApp('typed', { three: THREE_VERSION, postprocessing: POSTPROCESSING_VERSION, '@types/three': devVersion('@types/three') });
+  it("compile as users compile them: strict, no skipLibCheck, moduleResolution bundler and node16, every entry, and the README's N8AO diff as it reads", () => {
+    const app = createApp('typed', { three: THREE_VERSION, postprocessing: POSTPROCESSING_VERSION, '@types/three': devVersion('@types/three'), 'three-mesh-bvh': devVersion('three-mesh-bvh') });
+    // The diff's new side (its + and unchanged lines), in an app that has a scene, a camera and a composer.
+    const diff = /```diff\n([\s\S]*?)```/.exec(readFileSync(join(repoRoot, 'README.md'), 'utf8'))![1]!;
+    const ours = diff.split('\n').filter((l) => l[0] === '+' || l[0] === ' ').map((l) => l.slice(1));
+    writeFileSync(
+      join(app, 'readme.ts'),
+      `import * as THREE from 'three';
+      import type { EffectComposer } from 'three/addons/postprocessing/EffectComposer.js';
+      ${ours.filter((l) => l.startsWith('import ')).join('\n')}
+      declare const scene: THREE.Scene, camera: THREE.PerspectiveCamera, width: number, height: number, composer: EffectComposer;
+      export function fromN8AO() {
+        ${ours.filter((l) => !l.startsWith('import ')).join('\n')}
+      }
+      `,
+    );
     writeFileSync(
       join(app, 'main.ts'),
       `import { createAOOnly, createPipeline, defaultParams, ContextLostError, type Params } from 'alchemy-ao';
@@ -231,14 +245,16 @@ describe('the published types', () => {
       import { createTargets } from 'alchemy-ao/internals';
       import { AlchemyAOPass } from 'alchemy-ao/three';
       import { AlchemyAOPostPass } from 'alchemy-ao/three/postprocessing';
+      import { createRayScene, objectGeometry, packBvh, rayTracing, type RayScene } from 'alchemy-ao/raytraced';
       const params: Params = defaultParams();
       const options: LoadOptions = { references: 'folder' };
-      export const all = [createAOOnly, createPipeline, ContextLostError, params, options, loadObj, buildRoom, orbitCamera, createTargets, AlchemyAOPass, AlchemyAOPostPass];
+      const rays: RayScene | undefined = undefined;
+      export const all = [createAOOnly, createPipeline, ContextLostError, params, options, loadObj, buildRoom, orbitCamera, createTargets, AlchemyAOPass, AlchemyAOPostPass, createRayScene, objectGeometry, packBvh, rayTracing, rays];
       `,
     );
     const tsc = join(repoRoot, 'node_modules/typescript/bin/tsc');
     for (const [module, moduleResolution] of [['esnext', 'bundler'], ['node16', 'node16']] as const) {
-      writeFileSync(join(app, 'tsconfig.json'), JSON.stringify({ compilerOptions: { strict: true, skipLibCheck: false, noEmit: true, target: 'ES2022', lib: ['ES2022', 'DOM'], module, moduleResolution, types: [] }, files: ['main.ts'] }));
+      writeFileSync(join(app, 'tsconfig.json'), JSON.stringify({ compilerOptions: { strict: true, skipLibCheck: false, noEmit: true, target: 'ES2022', lib: ['ES2022', 'DOM'], module, moduleResolution, types: [] }, files: ['main.ts', 'readme.ts'] }));
       let output = '';
       try {
         execFileSync(process.execPath, [tsc, '-p', join(app, 'tsconfig.json')], { cwd: app, encoding: 'utf8', stdio: 'pipe' });

@@ -48,3 +48,19 @@ describe('take it home', () => {
     expect(Object.keys(json.settings).sort()).toEqual(['ambient', 'debugView', 'radius']);
   });
 });
+
+describe('take-home code is inert text', () => {
+  it('refuses settings not made by withParams (a string holding a quote and code) by name, before any code is written', () => {
+    const hostile = { ...defaultParams(), technique: "gtao', globalThis.pwned = 3, '" } as unknown as Params;
+    for (const target of ['three', 'aoOnly'] as const) expect(() => settingsSnippet(hostile, target)).toThrow(/option 'technique' = 'gtao', globalThis\.pwned = 3, '' is not one of/);
+    expect(() => settingsSnippet(defaultParams(), 'html' as never)).toThrow(/target 'html' is not one of/);
+    expect((globalThis as { pwned?: number }).pwned).toBeUndefined();
+  });
+
+  it('writes every enum option, quotes and all, as a string that reads back as itself', () => {
+    for (const technique of ['alchemy', 'raytraced'] as const) {
+      const params = withParams(defaultParams(), { technique, filter: 'box' });
+      expect(run(settingsSnippet(params, 'aoOnly'), 'aoOnly')).toEqual(aoPatch(params));
+    }
+  });
+});

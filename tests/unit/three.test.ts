@@ -6,7 +6,7 @@
 import { REVISION, ShaderChunk } from 'three';
 import { describe, expect, it } from 'vitest';
 import { patchAomapChunk } from '../../src/three/indirect.js';
-import { AO_SETTING_NAMES, createConfiguration, displayModeOf, PASS_SETTINGS } from '../../src/three/settings.js';
+import { AO_SETTING_NAMES, createConfiguration, displayModeOf, PASS_SETTINGS, type AOConfiguration } from '../../src/three/settings.js';
 import { PRESETS, PRESET_NAMES } from '../../src/presets.js';
 import { schema } from '../../src/params.js';
 
@@ -100,15 +100,37 @@ describe('the pass configuration', () => {
     expect(displayModeOf('Combined')).toBe('combined');
     expect(() => displayModeOf('Split AO')).toThrow(/'Split AO' has no counterpart/);
   });
-  it("takes N8AO's quality levels: Medium is the schema's defaults, the others change samples, slices and resolution", () => {
+  it("takes N8AO's quality levels: Medium is the schema's defaults, the others change samples and slices, and only Performance the resolution", () => {
     const { values, setQualityMode } = createConfiguration();
     setQualityMode('Ultra');
     expect([values.samples, values.slices, values.resolution]).toEqual([64, 4, 'full']);
     setQualityMode('Performance');
     expect([values.samples, values.slices, values.resolution]).toEqual([8, 1, 'half']);
     setQualityMode('Medium');
-    expect([values.samples, values.slices, values.resolution]).toEqual([schema.samples.value, schema.slices.value, schema.resolution.value]);
+    expect([values.samples, values.slices, values.resolution]).toEqual([schema.samples.value, schema.slices.value, 'half']);
+    values.resolution = 'half';
+    setQualityMode('High');
+    expect(values.resolution, 'a level that does not name the resolution leaves it').toBe('half');
     expect(() => setQualityMode('Insane' as never)).toThrow(/no quality mode "Insane" \(known: 'Performance'/);
+  });
+  it('gives the same configuration whatever the order of technique, setQualityMode and resolution', () => {
+    const steps: Record<string, (v: AOConfiguration, q: (level: 'High') => void) => void> = {
+      technique: (v) => (v.technique = 'gtao'),
+      quality: (_v, q) => q('High'),
+      resolution: (v) => (v.resolution = 'half'),
+    };
+    const orders = [['technique', 'quality', 'resolution'], ['quality', 'technique', 'resolution'], ['resolution', 'quality', 'technique'], ['quality', 'resolution', 'technique']];
+    const results = orders.map((order) => {
+      const { values, setQualityMode } = createConfiguration();
+      values.technique = 'alchemy';
+      for (const step of order) steps[step]!(values, setQualityMode);
+      return JSON.stringify(values);
+    });
+    for (const r of results) expect(r).toBe(results[0]);
+    const { values, setQualityMode } = createConfiguration();
+    values.technique = 'raytraced';
+    expect(() => setQualityMode('Ultra'), 'kept for the screen-space estimators while the ray tracer runs').not.toThrow();
+    expect(values.samples).toBe(64);
   });
   it('applies a preset whole or not at all', () => {
     const { values, setPreset, patch } = createConfiguration();

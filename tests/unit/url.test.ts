@@ -70,3 +70,14 @@ describe('presets', () => {
     expect(restored.debugView).toBe('normals');
   });
 });
+
+describe("the test page's switches", () => {
+  it('cap the frame count and the size, saying so, so that ?frames=1e9 cannot freeze the tab', () => {
+    const { options, problems } = parseQuery('?test&frames=1e9&w=100000&h=64');
+    expect(options.frames).toBe(1000);
+    expect(options.width).toBe(4096);
+    expect(options.height).toBe(64);
+    expect(problems).toEqual(['URL: frames=1e9 is more than 1000; using 1000', 'URL: w=100000 is more than 4096; using 4096']);
+    expect(parseQuery('?test&frames=12').options.frames).toBe(12);
+  });
+});
