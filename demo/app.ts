@@ -157,7 +157,7 @@ export async function createApp(canvas: HTMLCanvasElement, initial: Partial<Para
   /** The mover's mesh on the CPU, for the ray-traced truth. */
   let moverMesh: MeshData | undefined;
   /** The ray scene of the scene shown, built the first time 'raytraced' draws it (again after a context loss). */
-  let rays: { mesh: MeshData; scene: RayScene } | undefined;
+  let rays: { mesh: MeshData; gpu: GpuScene; scene: RayScene } | undefined;
   const contextState = watchContext(canvas, events, () => {
     gpu = createGpu(gl, canvas);
     scene.reupload();
@@ -167,16 +167,16 @@ export async function createApp(canvas: HTMLCanvasElement, initial: Partial<Para
   });
   /**
    * With 'raytraced', the pipeline holds the BVH of the scene shown (the static scene: the mover is
-   * not in it, and gets its AO as a receiver only). Built on this thread: a few hundred
-   * milliseconds for the largest shipped scene, once per scene.
+   * not in it, so it receives traced AO and casts its own through GTAO). Built on this thread: a
+   * few hundred milliseconds for the largest study scene, once per scene.
    */
   const traceable = (record: SceneRecord) => {
-    if (params.technique !== 'raytraced' || !params.aoEnabled || rays?.mesh === record.mesh) return;
+    if (params.technique !== 'raytraced' || !params.aoEnabled || (rays?.mesh === record.mesh && rays.gpu === record.gpu)) return;
     const started = performance.now();
     const next = createRayScene(gl, packBvh(meshGeometry(record.mesh)));
-    gpu.pipeline.setRayScene(next);
+    gpu.pipeline.setRayScene(next, [record.gpu]);
     rays?.scene.dispose();
-    rays = { mesh: record.mesh, scene: next };
+    rays = { mesh: record.mesh, gpu: record.gpu, scene: next };
     events.message('info', `ray-traced: ${record.label}'s BVH of ${next.triangleCount} triangles built in ${Math.round(performance.now() - started)} ms, ${(next.bytes / 2 ** 20).toFixed(1)} MiB of textures`);
   };
   /** What a frame draws: the scene, and in the room the mover placed at its time. */

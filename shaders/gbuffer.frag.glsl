@@ -15,7 +15,9 @@
 //                             MOTION 1: an object that moved, whose last clip position comes from
 //                             the vertex stage; MOTION 2: one that stayed, whose last clip position
 //                             is this view position through last frame's camera (one matrix here
-//                             instead of a matrix and a varying per vertex).
+//                             instead of a matrix and a varying per vertex). a = 1 for an object
+//                             outside the ray tracer's BVH (uOnScreen): the occluders the screen
+//                             estimates for it (shaders/gtao.frag.glsl, OCCLUDER_MASK).
 // Faces seen from behind get their normal flipped, so open meshes (walls, a teapot) shade both sides.
 // Defines: MOTION.
 precision highp float;
@@ -34,6 +36,7 @@ uniform mat4 uViewToPreviousClip;    // this frame's view space -> last frame's 
 #if MOTION
 uniform vec2 uInverseSize;           // 1 / the target's size
 uniform vec2 uPreviousDepthRow;      // (m22, m32) of last frame's projection
+uniform float uOnScreen;             // 1: an object the ray tracer's BVH does not hold
 layout(location = 3) out vec4 oMotion;
 #endif
 
@@ -59,6 +62,6 @@ void main() {
   vec4 previousClip = uViewToPreviousClip * vec4(vViewPosition, 1.0);
 #endif
   vec2 previousUV = previousClip.xy / previousClip.w * 0.5 + 0.5;
-  oMotion = vec4(gl_FragCoord.xy * uInverseSize - previousUV, (previousClip.z - uPreviousDepthRow.y) / uPreviousDepthRow.x, 0.0);
+  oMotion = vec4(gl_FragCoord.xy * uInverseSize - previousUV, (previousClip.z - uPreviousDepthRow.y) / uPreviousDepthRow.x, uOnScreen);
 #endif
 }

@@ -31,9 +31,14 @@
 // from a float depth buffer sits up to about 1e-4 |z| off its triangle, and one that lands behind
 // it would see every ray hit (the study's tracer pushes its rays off by the same rule).
 //
+// SCREEN_OCCLUSION: the objects the BVH does not hold (moving, added later) occlude through the
+// screen instead: uScreen holds the visibility GTAO finds with them as its only occluders,
+// relative to none (gtao.frag.glsl, OCCLUDER_MASK), and multiplies the traced visibility, as if
+// the two were independent. Away from such objects it is exactly 1.
+//
 // In:  uDepth, uNormal (G-buffer, view space), uNodes, uTriangles (the BVH, world space).
 // Out: r = visibility, 1 = unoccluded; g = view z (as the other estimators). Background = (1, 0).
-// Defines: STACK_DEPTH (the BVH's depth bound, from its packing).
+// Defines: STACK_DEPTH (the BVH's depth bound, from its packing), SCREEN_OCCLUSION.
 precision highp float;
 precision highp int;
 precision highp sampler2D;
@@ -47,6 +52,9 @@ uniform float uRadius;    // r, scene units
 uniform float uOffset;    // the push off the surface, per unit of 1 + |z|
 uniform int uRays;        // k, rays this frame
 uniform int uFrame;       // f, the frame's index in the sequence
+#if SCREEN_OCCLUSION
+uniform sampler2D uScreen;
+#endif
 
 out vec4 oAO;
 
@@ -156,5 +164,9 @@ void main() {
     vec3 w = t1 * (radius * cos(phi)) + t2 * (radius * sin(phi)) + n * sqrt(max(0.0, 1.0 - u.x));
     if (!raytraced_occluded(origin, w, uRadius)) open++;
   }
-  oAO = vec4(float(open) / float(uRays), z, 0.0, 1.0);
+  float visibility = float(open) / float(uRays);
+#if SCREEN_OCCLUSION
+  visibility *= texelFetch(uScreen, ivec2(gl_FragCoord.xy), 0).r;
+#endif
+  oAO = vec4(visibility, z, 0.0, 1.0);
 }

@@ -55,6 +55,8 @@ export interface AOFrameInputs {
   region?: Rect;
   /** The objects drawn this frame, whose model matrices the next frame's motion vectors start from. */
   objects?: readonly GpuScene[];
+  /** The ray tracer only: the motion target marking the objects its BVH does not hold (ObscuranceInputs.occluders). */
+  occluders?: WebGLTexture;
 }
 
 export interface AOFrameResult {

@@ -62,6 +62,12 @@ export interface ObscuranceInputs {
    * `hasHistory`).
    */
   refine?: { write: 0 | 1; hasHistory: boolean; still: boolean };
+  /**
+   * The ray tracer only: the G-buffer's motion target, whose alpha marks the objects its BVH does
+   * not hold. They occlude through GTAO (with them as its only occluders: AOPassInputs.occluders),
+   * its visibility multiplied into the traced one.
+   */
+  occluders?: WebGLTexture;
 }
 
 export interface ObscuranceResult {
@@ -161,6 +167,20 @@ export function createObscuranceStage(
     timer?.end();
     return { depth, normal, depthMips: chain };
   };
+  /**
+   * For the ray tracer with objects outside its BVH: GTAO with those as its only occluders, into
+   * `scratch` (the filter's intermediate, free until the filter runs); the texture, or undefined
+   * when there is nothing to estimate on screen (or no GTAO among the estimators).
+   */
+  const screenOcclusion = (inputs: ObscuranceInputs, aoInputs: AOPassInputs | Omit<AOPassInputs, 'output'>, scratch: ObscuranceTarget, region: Rect | undefined, frame: Frame): WebGLTexture | undefined => {
+    if (frame.params.technique !== 'raytraced' || !inputs.occluders || !estimators.gtao) return undefined;
+    // Bounded as the rays are (range 1: nothing past r occludes), and without the depth MIP chain,
+    // which the ray tracer does not build (a settings object made a frame, on this path only).
+    const params = frame.params.range === 1 && !frame.params.depthMips ? frame.params : { ...frame.params, range: 1, depthMips: false };
+    const gtaoFrame = params === frame.params ? frame : { ...frame, params };
+    estimators.gtao.render({ ...aoInputs, occluders: inputs.occluders, output: output(scratch, region) }, gtaoFrame);
+    return t[scratch];
+  };
   const passes = {
     separable: createSeparableBlurPass(gl, triangle),
     bilateral2d: createBilateral2dPass(gl, triangle),
@@ -217,8 +237,10 @@ export function createObscuranceStage(
         const region = inputs.region && widen(around, inputs.region, 1, margin, targets.sizeOf('aoRaw'));
         const aoInputs = estimatorInputs(inputs.depth, inputs.normal, targets.sizeOf('aoRaw'), frame, timer);
         const refine = inputs.refine;
+        const screen = screenOcclusion(inputs, aoInputs, 'aoBlurH', region, frame);
         timer?.begin(params.technique);
-        if (refine) {
+        if (screen) estimator('raytraced').render({ ...aoInputs, screen, output: output('aoRaw', region) }, frame);
+        else if (refine) {
           maskInputs.history = refine.write === 0 ? masks.masks1! : masks.masks0!;
           maskInputs.hasHistory = refine.hasHistory;
           maskInputs.still = refine.still;
@@ -237,8 +259,9 @@ export function createObscuranceStage(
       const halfInputs = { depth: t.depthHalf, normal: t.normalHalf };
       const halfRegion = inputs.region && widen(halfAround, inputs.region, 2, margin + 1, targets.sizeOf('aoRawHalf'));
       const aoInputs = estimatorInputs(t.depthHalf, t.normalHalf, targets.sizeOf('depthHalf'), frame, timer);
+      const screen = screenOcclusion(inputs, aoInputs, 'aoBlurHHalf', halfRegion, frame);
       timer?.begin(params.technique);
-      estimator(params.technique).render({ ...aoInputs, output: output('aoRawHalf', halfRegion) }, frame);
+      estimator(params.technique).render({ ...aoInputs, ...(screen ? { screen } : {}), output: output('aoRawHalf', halfRegion) }, frame);
       timer?.end();
       timer?.begin(params.filter);
       const filtered = filter(params.filter, 'aoRawHalf', 'aoBlurHHalf', 'aoHalf', halfInputs, frame, halfRegion);

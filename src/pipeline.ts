@@ -34,6 +34,8 @@ import { createShadingPass } from './passes/shading.js';
 import type { Output } from './passes/types.js';
 import type { RayTracedScene } from './techniques/passes.js';
 import type { Camera } from './scene/camera.js';
+import type { GpuScene } from './scene/gpu.js';
+import type { MotionInputs } from './passes/gbuffer.js';
 
 export const TARGETS = {
   depth: { format: 'r32f', doc: 'view-space z, negative in front of the camera; 0 = background' },
@@ -65,8 +67,12 @@ export interface Pipeline {
    * The static scene the 'raytraced' technique traces, in world space (createRayScene from
    * alchemy-ao/raytraced), or undefined to drop it. The pipeline never disposes it; a frame with
    * 'raytraced' and no live ray scene throws before it draws anything.
+   *
+   * `traced`: the objects whose triangles it holds. Every other object a frame draws (a moving
+   * one, one added later) is seen by the rays as a receiver only, and occludes through GTAO
+   * instead, its visibility multiplied into the traced one. Omitted: every object is traced.
    */
-  setRayScene(scene: RayTracedScene | undefined): void;
+  setRayScene(scene: RayTracedScene | undefined, traced?: readonly GpuScene[]): void;
   /** Reads the obscurance the last frame shaded with, over the viewport (r of 4 floats per pixel, rows bottom-up; 1 everywhere with AO off). */
   readObscurance(): Float32Array;
   /**
@@ -160,6 +166,13 @@ export function createPipeline(gl: WebGL2RenderingContext, width: number, height
     return readTextureAsync(gl, asyncReads, targets.textures[name], TARGETS[name].format, w, h, x, y, `Pipeline.${operation}`);
   };
   const unoccludedViewport = () => new Float32Array(viewport.width * viewport.height * 4).fill(1);
+  /** The objects the ray scene holds (setRayScene's `traced`); undefined: all of them. */
+  let traced: ReadonlySet<GpuScene> | undefined;
+  /**
+   * Motion inputs for a frame that does not accumulate but must mark the untraced objects in the
+   * motion target: last frame is this frame, so the vectors are zero and only the mark counts.
+   */
+  const stillMotion: MotionInputs & { camera: Camera } = { camera: { view: mat4Create(), projection: mat4Create(), near: 0, far: 0 }, previousModel: (object) => object.model };
 
   return {
     get width() {
@@ -203,16 +216,27 @@ export function createPipeline(gl: WebGL2RenderingContext, width: number, height
       const camera = guardBandCamera(bandCamera, viewCamera, guard, viewport.width, viewport.height);
       const inside = guard > 0 ? viewportRegion(region, guard, viewport.width, viewport.height) : undefined;
       const frame = aoFrame.begin(camera, params);
-      const motion = aoFrame.motion;
+      const accumulating = aoFrame.motion;
+      // With the ray tracer and objects its BVH does not hold, the G-buffer marks them (in the
+      // motion target's alpha), for GTAO to take as the only occluders it estimates.
+      const marked = params.aoEnabled && params.technique === 'raytraced' && traced !== undefined && objectsOf(scene).some((object) => !traced!.has(object));
+      let motion = accumulating;
+      if (marked && !motion) {
+        for (let i = 0; i < 16; i++) {
+          stillMotion.camera.view[i] = camera.view[i]!;
+          stillMotion.camera.projection[i] = camera.projection[i]!;
+        }
+        motion = stillMotion;
+      }
       try {
         timer?.begin('gbuffer');
-        if (motion) gbuffer.render({ scene, output: into(gbufferMotionFramebuffer), motion }, frame);
+        if (motion) gbuffer.render({ scene, output: into(gbufferMotionFramebuffer), motion, ...(marked ? { traced } : {}) }, frame);
         else gbuffer.render({ scene, output: into(gbufferFramebuffer) }, frame);
         timer?.end();
         let { ao, raw } = noObscurance;
         shadedWith = undefined;
         if (params.aoEnabled) {
-          const result = aoFrame.render({ depth: t.depth, normal: t.normal, motion: motion && t.motion, objects: motion && objectsOf(scene), region: inside }, frame, timer);
+          const result = aoFrame.render({ depth: t.depth, normal: t.normal, motion: accumulating && t.motion, objects: accumulating && objectsOf(scene), region: inside, ...(marked ? { occluders: t.motion } : {}) }, frame, timer);
           ({ ao, raw } = result);
           shadedWith = result.target;
         }
@@ -230,9 +254,11 @@ export function createPipeline(gl: WebGL2RenderingContext, width: number, height
       life.check('resetHistory');
       aoFrame.reset();
     },
-    setRayScene: (scene) => {
+    setRayScene: (scene, objects) => {
       life.check('setRayScene');
+      if (objects !== undefined && !Array.isArray(objects)) throw new TypeError('alchemy-ao: Pipeline.setRayScene: traced must be an array of the GpuScenes the ray scene holds');
       aoFrame.setRayScene(scene);
+      traced = scene && objects ? new Set(objects) : undefined;
     },
     readTarget: (name) => {
       life.check('readTarget');

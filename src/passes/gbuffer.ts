@@ -30,6 +30,12 @@ export interface GBufferInputs {
   /** Three colour targets (depth, normal, albedo), or four with `motion` (and a motion target). */
   output: Output;
   motion?: MotionInputs;
+  /**
+   * With `motion`: the objects the ray tracer's BVH holds. Every other object is marked in the
+   * motion target's alpha, as an occluder the screen estimates (the ray tracer cannot see it).
+   * Absent: none is marked.
+   */
+  traced?: ReadonlySet<GpuScene>;
 }
 
 /** The objects of a scene input, as a list. */
@@ -59,7 +65,7 @@ export function createGBufferPass(gl: WebGL2RenderingContext): Pass<GBufferInput
   const previousDepthRow = new Float32Array(2);
   const normalMatrix = mat3Create();
   return {
-    render({ scene, output, motion }, { camera }) {
+    render({ scene, output, motion, traced }, { camera }) {
       bindOutput(gl, output);
       if (motion) {
         inverseSize[0] = 1 / output.width;
@@ -91,7 +97,8 @@ export function createGBufferPass(gl: WebGL2RenderingContext): Pass<GBufferInput
           mat4Multiply(previousClip, motion!.camera.projection, previousModelView);
         }
         const program = !motion ? slots.plain.get(PLAIN) : moved ? slots.moved.get(MOVED) : slots.stayed.get(STAYED);
-        const motionUniforms = !motion ? undefined : moved ? { uPreviousModelViewProjection: previousClip, uInverseSize: inverseSize, uPreviousDepthRow: previousDepthRow } : { uViewToPreviousClip: viewToPreviousClip, uInverseSize: inverseSize, uPreviousDepthRow: previousDepthRow };
+        const uOnScreen = traced !== undefined && !traced.has(object) ? 1 : 0;
+        const motionUniforms = !motion ? undefined : moved ? { uPreviousModelViewProjection: previousClip, uInverseSize: inverseSize, uPreviousDepthRow: previousDepthRow, uOnScreen } : { uViewToPreviousClip: viewToPreviousClip, uInverseSize: inverseSize, uPreviousDepthRow: previousDepthRow, uOnScreen };
         for (const draw of object.draws) {
           const uniforms = {
             uModelView: modelView,

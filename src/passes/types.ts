@@ -43,6 +43,14 @@ export interface AOPassInputs {
    * get it.
    */
   refine?: { history: WebGLTexture; hasHistory: boolean; still: boolean };
+  /**
+   * GTAO only: the G-buffer's motion target, whose alpha marks the objects the ray tracer cannot
+   * see (GBufferInputs.traced). Only samples on them occlude, and the estimate is the visibility
+   * they leave relative to none (1 where none is near).
+   */
+  occluders?: WebGLTexture;
+  /** The ray tracer only: that visibility (r), multiplied into the traced one. */
+  screen?: WebGLTexture;
   output: Output;
 }
 

@@ -7,7 +7,10 @@
  * The truth has its own noise: traced here with TRUTH_RAYS stratified rays a pixel, its mean
  * standard error is reported beside each RMSE and is a small part of the limit.
  */
+import { mat4, vec4 } from 'gl-matrix';
 import { describe, expect, it } from 'vitest';
+import { worldAt } from '../../harness/mover.js';
+import { moverModel } from '../../src/scene/builtin.js';
 import { groundTruthAt, pointsAt } from '../../harness/truth/reference.js';
 import { boundingSphere } from '../../src/scene/mesh.js';
 import { studyScenes } from '../../harness/scenes.js';
@@ -92,5 +95,66 @@ describe('the ray tracer refuses what it cannot trace, by name, and keeps the fr
     expect(out.aoOnlyGood).toBe('no error');
     expect(kept, 'the canvas keeps the last good frame').toBe(true);
     expect(error).toBe(0);
+  });
+});
+
+describe('an object outside the BVH (the room\'s mover)', () => {
+  it('darkens the floor under it (through GTAO), is darkened by the room (through the rays), and leaves the static scene farther than r from it exactly as it was', async () => {
+    const radius = 1;
+    const demo = await session.open({}, { width: 160, height: 120 });
+    await demo.call('setOrbit', { target: [0, 1, -5], distance: 7, azimuth: 10, elevation: 20, fovY: 50 });
+    await demo.call('setParams', { technique: 'raytraced', rays: 64, radius, filter: 'none', temporal: false });
+    const read = async (mover: boolean) => {
+      await demo.call('setMover', mover, 0);
+      const ao = await demo.call<{ width: number; height: number; data: string }>('renderAndReadTarget', 'aoRaw');
+      return { ao: new Float32Array(Buffer.from(ao.data, 'base64').buffer.slice(0)), depth: await demo.target('depth') };
+    };
+    const without = await read(false);
+    const withMover = await read(true);
+    const camera = await demo.call<{ view: number[]; projection: number[] }>('camera');
+    const inverseView = mat4.invert(mat4.create(), camera.view as unknown as mat4)!;
+    const toMover = mat4.invert(mat4.create(), moverModel(0, mat4.create()))!;
+    /** A world point's distance to the mover's unit box (its own space is rigid: distances hold). */
+    const distance = (w: vec4) => {
+      const o = vec4.transformMat4(vec4.create(), w, toMover);
+      const d = [Math.max(Math.abs(o[0]) - 0.5, 0), Math.max(-o[1], o[1] - 1, 0), Math.max(Math.abs(o[2]) - 0.5, 0)];
+      return Math.hypot(d[0]!, d[1]!, d[2]!);
+    };
+    let far = 0;
+    let changedFar = 0;
+    let floorNear = 0;
+    let floorDarkening = 0;
+    let moverLow = 0;
+    let moverLowAo = 0;
+    for (let i = 0; i < withMover.ao.length / 4; i++) {
+      const w = worldAt(withMover.depth, camera, i, inverseView);
+      if (!w) continue;
+      const d = distance(w);
+      if (d < 0.02) {
+        // On the mover: its lower part, beside the floor, is occluded by the room the rays see.
+        if (w[1] < 0.25) {
+          moverLow++;
+          moverLowAo += withMover.ao[i * 4]!;
+        }
+        continue;
+      }
+      // The same static surface in both frames (the mover hid none of it here).
+      if (Math.abs(without.depth.data[i * 4]! - withMover.depth.data[i * 4]!) > 1e-6) continue;
+      const change = withMover.ao[i * 4]! - without.ao[i * 4]!;
+      if (d > radius + 0.05) {
+        far++;
+        if (Math.abs(change) > 1e-6) changedFar++;
+      } else if (w[1] < 0.02 && d < 0.25) {
+        floorNear++;
+        floorDarkening -= change;
+      }
+    }
+    const report = JSON.stringify({ far, changedFar, floorNear, floorDarkening: floorDarkening / floorNear, moverLow, moverLowAo: moverLowAo / moverLow });
+    expect(far, report).toBeGreaterThan(5000);
+    expect(changedFar, report).toBe(0);
+    expect(floorNear, report).toBeGreaterThan(20);
+    expect(floorDarkening / floorNear, report).toBeGreaterThan(0.15);
+    expect(moverLow, report).toBeGreaterThan(20);
+    expect(moverLowAo / moverLow, report).toBeLessThan(0.8);
   });
 });

@@ -26,8 +26,8 @@ export function createRaytracedPass(gl: WebGL2RenderingContext, triangle: Fullsc
   return createFullscreenPass<AOPassInputs>(gl, triangle, {
     name: 'raytraced',
     fragment,
-    defines: () => ({ STACK_DEPTH: bvh.depth }),
-    uniforms: ({ depth, normal }, { params, camera, frameIndex = 0 }) => {
+    defines: ({ screen }) => ({ STACK_DEPTH: bvh.depth, SCREEN_OCCLUSION: screen !== undefined }),
+    uniforms: ({ depth, normal, screen }, { params, camera, frameIndex = 0 }) => {
       mat4Invert(viewToWorld, camera.view);
       return {
         ...raytracedUniforms(params, frameIndex),
@@ -37,6 +37,7 @@ export function createRaytracedPass(gl: WebGL2RenderingContext, triangle: Fullsc
         uNormal: normal,
         uNodes: bvh.nodes,
         uTriangles: bvh.triangles,
+        ...(screen ? { uScreen: screen } : {}),
       };
     },
   });

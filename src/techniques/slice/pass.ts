@@ -29,17 +29,18 @@ export function createSlicePass(gl: WebGL2RenderingContext, triangle: Fullscreen
   return createFullscreenPass<AOPassInputs>(gl, triangle, {
     name: spec.name,
     fragment: spec.fragment,
-    defines: ({ refine }, { params }) => {
+    defines: ({ refine, occluders }, { params }) => {
       const { slices, steps } = sliceLayout(params);
-      return { SLICE_COUNT: slices, STEP_COUNT: steps, NOISE_SIZE, DEPTH_MIPS: params.depthMips, DEPTH_MIP_OFFSET, REFINE: refine !== undefined, REFINE_SLICES: REFINE_MAX_SLICES };
+      return { SLICE_COUNT: slices, STEP_COUNT: steps, NOISE_SIZE, DEPTH_MIPS: params.depthMips, DEPTH_MIP_OFFSET, REFINE: refine !== undefined, REFINE_SLICES: REFINE_MAX_SLICES, OCCLUDER_MASK: occluders !== undefined };
     },
-    uniforms: ({ depth, normal, depthMips, refine }, { params, camera, frameIndex = 0 }) => ({
+    uniforms: ({ depth, normal, depthMips, refine, occluders }, { params, camera, frameIndex = 0 }) => ({
       ...spec.uniforms(params, frameIndex, jitter),
       ...projectionConstants(camera.projection, projection),
       uDepth: depth,
       uNormal: normal,
       ...(params.depthMips ? mipsOf(depthMips) : {}),
       ...(refine ? { uMaskHistory: refine.history, uHasMaskHistory: refine.hasHistory ? 1 : 0, uStill: refine.still ? 1 : 0 } : {}),
+      ...(occluders ? { uOccluders: occluders } : {}),
     }),
   });
 }
