@@ -188,3 +188,20 @@ describe('npm run study:temporal -- --quick', () => {
     }
   }, 300_000);
 });
+
+describe('npm run study:raytraced -- --quick', () => {
+  it('scores the ray tracer and GTAO on the held-out view, one frame and accumulated, and a still view of 32 frames beats one', async () => {
+    const out = mkdtempSync(join(tmpdir(), 'alchemy-ao-raytraced-'));
+    try {
+      await runQuick('study/raytraced.ts', out);
+      const run = JSON.parse(readFileSync(join(out, 'raytraced.json'), 'utf8')) as { entries: { label: string }[]; rows: { label: string; rmseTruth: number; truthError: number }[] };
+      expect(run.rows.map((r) => r.label)).toEqual(run.entries.map((e) => e.label));
+      for (const r of run.rows) expect(r.rmseTruth > 0 && r.rmseTruth < 1 && r.truthError > 0, JSON.stringify(r)).toBe(true);
+      const of = (label: string) => run.rows.find((r) => r.label === label)!.rmseTruth;
+      expect(of('raytraced, 4 rays, 32 still frames')).toBeLessThan(of('raytraced, 4 rays, one frame'));
+      expect(of('raytraced, 4 rays, one frame')).toBeLessThan(of('raytraced, 1 ray, one frame'));
+    } finally {
+      rmSync(out, { recursive: true, force: true });
+    }
+  }, 300_000);
+});
