@@ -10,7 +10,7 @@
 import { mat4, vec4 } from 'gl-matrix';
 import { assertNoGlError, boundingSphere, createGpuScene, createGpuTimer, createPipeline, defaultParams, ShaderError, withParams, type Camera, type GpuScene, type GpuTimer, type MeshData, type Params, type Pipeline } from 'alchemy-ao';
 import { buildMover, buildPlane, filesFetch, FILES_ORIGIN, loadModel as loadModelFile, moverModel, orbitAround, orbitCamera, pickModel, PLANE, ROOM, ROOM_FILES, type BuiltinScene, type LoadProgress, type OrbitState } from 'alchemy-ao/scene';
-import { createRayScene, meshGeometry, packBvh, type RayScene } from 'alchemy-ao/raytraced';
+import { createRayScene, meshGeometry, packBvh, packBvhInWorker, type PackedBvh, type RayScene } from 'alchemy-ao/raytraced';
 import type { DemoScene } from './settings.js';
 import type { App as DemoApp } from '../harness/in-page/demo-app.js';
 
@@ -165,19 +165,55 @@ export async function createApp(canvas: HTMLCanvasElement, initial: Partial<Para
     // Its textures went with the old context.
     rays = undefined;
   });
-  /**
-   * With 'raytraced', the pipeline holds the BVH of the scene shown (the static scene: the mover is
-   * not in it, so it receives traced AO and casts its own through GTAO). Built on this thread: a
-   * few hundred milliseconds for the largest study scene, once per scene.
-   */
-  const traceable = (record: SceneRecord) => {
-    if (params.technique !== 'raytraced' || !params.aoEnabled || (rays?.mesh === record.mesh && rays.gpu === record.gpu)) return;
-    const started = performance.now();
-    const next = createRayScene(gl, packBvh(meshGeometry(record.mesh)));
+  /** The BVH being built off the page's thread, for which scene. */
+  let building: { record: SceneRecord; controller: AbortController } | undefined;
+  const adoptRays = (record: SceneRecord, bvh: PackedBvh, started: number) => {
+    const next = createRayScene(gl, bvh);
     gpu.pipeline.setRayScene(next, [record.gpu]);
     rays?.scene.dispose();
     rays = { mesh: record.mesh, gpu: record.gpu, scene: next };
     events.message('info', `ray-traced: ${record.label}'s BVH of ${next.triangleCount} triangles built in ${Math.round(performance.now() - started)} ms, ${(next.bytes / 2 ** 20).toFixed(1)} MiB of textures`);
+  };
+  /**
+   * With 'raytraced', the pipeline holds the BVH of the scene shown (the static scene: the mover is
+   * not in it, so it receives traced AO and casts its own through GTAO). The page builds it in a
+   * worker and draws GTAO until it is there; the test mode (`checked`) builds it at once, so that
+   * every frame a test asks for is the one its settings say.
+   * @returns whether this frame can trace.
+   */
+  const traceable = (record: SceneRecord): boolean => {
+    if (params.technique !== 'raytraced' || !params.aoEnabled || (rays?.mesh === record.mesh && rays.gpu === record.gpu)) return true;
+    const started = performance.now();
+    if (checked) {
+      adoptRays(record, packBvh(meshGeometry(record.mesh)), started);
+      return true;
+    }
+    if (building?.record !== record) {
+      building?.controller.abort();
+      const controller = new AbortController();
+      building = { record, controller };
+      events.message('info', `ray-traced: building ${record.label}'s BVH of ${record.mesh.groups.reduce((n, g) => n + g.indices.length / 3, 0)} triangles in a worker (GTAO until it is there)`);
+      packBvhInWorker(meshGeometry(record.mesh), { signal: controller.signal }).then(
+        (bvh) => {
+          if (building?.controller !== controller || contextState.lost || scene.current !== record) return;
+          building = undefined;
+          adoptRays(record, bvh, started);
+        },
+        (error: Error) => {
+          if (building?.controller !== controller) return;
+          building = undefined;
+          events.message('error', `ray-traced: ${record.label}'s BVH: ${error.message} (drawing GTAO instead)`);
+          params = withParams(params, { technique: 'gtao' });
+        },
+      );
+    }
+    return false;
+  };
+  /** What a frame draws while the BVH is being built: GTAO, with every other setting as it is. */
+  let waiting: { from: Params; params: Params } | undefined;
+  const whileBuilding = () => {
+    if (waiting?.from !== params) waiting = { from: params, params: withParams(params, { technique: 'gtao', temporal: false }) };
+    return waiting.params;
   };
   /** What a frame draws: the scene, and in the room the mover placed at its time. */
   const objects = (record: SceneRecord): GpuScene | GpuScene[] => {
@@ -189,7 +225,10 @@ export async function createApp(canvas: HTMLCanvasElement, initial: Partial<Para
 
   /** One frame; a program that fails to build for these settings falls back to the last good ones. */
   const renderFrame = (record: SceneRecord) => {
-    traceable(record);
+    if (!traceable(record)) {
+      gpu.pipeline.render(objects(record), app.camera(), whileBuilding(), undefined, gpu.timer);
+      return;
+    }
     try {
       gpu.pipeline.render(objects(record), app.camera(), params, undefined, gpu.timer);
       lastGood = params;

@@ -7,7 +7,7 @@
 import { assertNoGlError, describeContext, createAOOnly, createAOOnlyWith, gtaoEstimator, createGBufferPass, TARGETS, createGpuScene, createPipeline, createRandom, FILTERS, paramNames, schema, TECHNIQUES, withParams, type ParamSpec, type Params, type ColourTargetName } from 'alchemy-ao';
 import { buildAnalytic, ANALYTIC, buildCrease, CREASE, buildPole, POLE, type AnalyticScene, buildRoom, cameraPath, settingsJson, settingsSnippet, type CameraPath, type OrbitState, type SnippetTarget, stateToQuery } from 'alchemy-ao/scene';
 import { createResources, createTargets } from 'alchemy-ao/internals';
-import { createRayScene, meshGeometry, packBvh } from 'alchemy-ao/raytraced';
+import { createRayScene, meshGeometry, packBvh, packBvhInWorker } from 'alchemy-ao/raytraced';
 import type { App } from './demo-app.js';
 import { base64ToBytes, bytesToBase64 } from './encode.js';
 import { reprojectedChanges, type FlickerFrame } from '../flicker.js';
@@ -624,6 +624,17 @@ function lifetimeApi(app: App, canvas: HTMLCanvasElement) {
      * given something that is not a packed BVH; whether the canvas kept the last good frame
      * (its pixels before and after, compared); the GL error state after all of them.
      */
+    /** The room's BVH built in the worker against the one built here (whether every array is equal), and the worker's refusal of a bad index. */
+    bvhInWorker: async () => {
+      const here = packBvh(meshGeometry(buildRoom()));
+      const there = await packBvhInWorker(meshGeometry(buildRoom()));
+      const same = (a: Float32Array, b: Float32Array) => a.length === b.length && a.every((v, i) => Object.is(v, b[i]));
+      const refused = await packBvhInWorker({ positions: [0, 0, 0, 1, 0, 0, 0, 1, 0], indices: [0, 1, 9] }).then(() => 'no error', (e: Error) => `${e.name}: ${e.message}`);
+      const aborting = new AbortController();
+      const pending = packBvhInWorker(meshGeometry(buildRoom()), { signal: aborting.signal }).then(() => 'no error', (e: Error) => `${e.name}: ${e.message}`);
+      aborting.abort(new Error('stopped'));
+      return { nodes: same(here.nodes, there.nodes), triangles: same(here.triangles, there.triangles), depth: here.depth === there.depth, refused, aborted: await pending };
+    },
     raytracedRefusals: () => {
       const { gl } = app;
       const pipeline = createPipeline(gl, 32, 32);

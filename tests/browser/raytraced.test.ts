@@ -158,3 +158,15 @@ describe('an object outside the BVH (the room\'s mover)', () => {
     expect(moverLowAo / moverLow, report).toBeLessThan(0.8);
   });
 });
+
+describe('the BVH built in a worker', () => {
+  it('is the BVH built on the page, bit for bit; a bad index is refused by name from there; an abort stops it', async () => {
+    const demo = await session.open({}, { width: 64, height: 64 });
+    const result = await demo.call<{ nodes: boolean; triangles: boolean; depth: boolean; refused: string; aborted: string }>('bvhInWorker');
+    expect(result.nodes).toBe(true);
+    expect(result.triangles).toBe(true);
+    expect(result.depth).toBe(true);
+    expect(result.refused).toMatch(/^RangeError: .*part 0, index 2 is 9, outside its 3 vertices/);
+    expect(result.aborted).toBe('Error: stopped');
+  });
+});

@@ -8,3 +8,4 @@
 export { packBvh, meshGeometry, MAX_BVH_DEPTH, type PackedBvh, type RayGeometry } from './bvh.js';
 export { createRayScene, rayTracing, type RayScene } from './scene.js';
 export { objectGeometry } from './objects.js';
+export { packBvhInWorker, type PackInWorkerOptions } from './worker.js';
