@@ -23,7 +23,8 @@ import { TEMPORAL_TARGETS } from './temporal.js';
 import { defaultParams, PIPELINE_ONLY_NAMES, withParams, type Params, type PipelineOnlyName } from './params.js';
 import { createFullscreenPass } from './passes/fullscreen-pass.js';
 import type { Output } from './passes/types.js';
-import type { RayTracedScene } from './techniques/passes.js';
+import type { Estimator, RayTracedScene } from './techniques/passes.js';
+import { TECHNIQUES } from './techniques/names.js';
 import { projectionConstants, createProjectionConstants } from './uniforms.js';
 import prepareFragment from '../shaders/prepare.frag.glsl?raw';
 import clampFragment from '../shaders/clamp.frag.glsl?raw';
@@ -150,6 +151,13 @@ export function createAOOnly(gl: WebGL2RenderingContext, options: AOOnlyOptions)
 export function createAOOnlyWith(features: AOFeatures, gl: WebGL2RenderingContext, options: AOOnlyOptions): AOOnly {
   if (!gl || typeof gl.isContextLost !== 'function') throw new TypeError('alchemy-ao: createAOOnly needs a WebGL2RenderingContext');
   if (!features || !Array.isArray(features.estimators) || features.estimators.length === 0) throw new TypeError('alchemy-ao: createAOOnlyWith needs features { estimators: [...] } with at least one estimator (e.g. gtaoEstimator)');
+  features.estimators.forEach((e: unknown, i) => {
+    const estimator = e as Partial<Estimator> | null;
+    if (typeof estimator !== 'object' || estimator === null || typeof estimator.create !== 'function' || !(TECHNIQUES as readonly unknown[]).includes(estimator.technique)) {
+      throw new TypeError(`alchemy-ao: createAOOnlyWith features.estimators[${i}] is ${typeof e === 'string' ? `'${e}'` : String(e)}, not an estimator (gtaoEstimator, alchemyEstimator, ...: the values, not their names)`);
+    }
+  });
+  if (features.temporal !== undefined && typeof features.temporal !== 'function') throw new TypeError(`alchemy-ao: createAOOnlyWith features.temporal is ${String(features.temporal)}, not temporalAccumulation (leave it out for none)`);
   const specs: Partial<typeof AO_ONLY_TARGETS> = features.temporal ? AO_ONLY_TARGETS : Object.fromEntries(Object.entries(AO_ONLY_TARGETS).filter(([name]) => !(name in TEMPORAL_TARGETS)));
   const resources = createResources(gl);
   checkFrameSize(gl, 'createAOOnly option', options?.width, options?.height);

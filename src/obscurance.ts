@@ -144,7 +144,18 @@ export function createObscuranceStage(
   for (const { technique } of estimatorList) {
     if (technique === 'raytraced') throw new TypeError("alchemy-ao: the ray tracer's estimator comes with its ray scene: hand the scene to setRayScene rather than listing its estimator");
   }
-  for (const { technique, create } of estimatorList) estimators[technique] ??= create(gl, triangle);
+  const made = (technique: Technique, pass: unknown): Pass<AOPassInputs> => {
+    const p = pass as Partial<Pass<AOPassInputs>> | null;
+    if (typeof p !== 'object' || p === null || typeof p.render !== 'function' || typeof p.dispose !== 'function') throw new TypeError(`alchemy-ao: the '${technique}' estimator's create() returned ${String(pass)}, not a pass { render, dispose }`);
+    return p as Pass<AOPassInputs>;
+  };
+  try {
+    for (const { technique, create } of estimatorList) estimators[technique] ??= made(technique, create(gl, triangle));
+  } catch (error) {
+    // What was made before the bad one goes with it: nothing leaks from a refused create.
+    for (const pass of Object.values(estimators)) pass.dispose();
+    throw error;
+  }
   // The ray tracer joins while a ray scene is set.
   const techniques = new Set(Object.keys(estimators) as Technique[]);
   let rayScene: RayTracedScene | undefined;

@@ -105,6 +105,15 @@ export interface Pipeline {
   dispose(): void;
 }
 
+/** Throws TypeError or RangeError for a camera whose view or projection is not 16 finite numbers (a NaN camera draws nothing, silently). */
+function checkCamera(camera: Camera): void {
+  if (!camera || !camera.view || !camera.projection || camera.view.length !== 16 || camera.projection.length !== 16) throw new TypeError('alchemy-ao: Pipeline.render needs a camera { view, projection, near, far } with 16-number matrices');
+  for (let i = 0; i < 16; i++) {
+    if (!Number.isFinite(camera.view[i]!)) throw new RangeError(`alchemy-ao: Pipeline.render: camera.view[${i}] is ${camera.view[i]}, not a finite number`);
+    if (!Number.isFinite(camera.projection[i]!)) throw new RangeError(`alchemy-ao: Pipeline.render: camera.projection[${i}] is ${camera.projection[i]}, not a finite number`);
+  }
+}
+
 /**
  * Creates the pipeline for a viewport of width x height. Throws RangeError for a size the context
  * cannot hold (before anything is made), ContextLostError on a lost context, and
@@ -201,6 +210,11 @@ export function createPipeline(gl: WebGL2RenderingContext, width: number, height
     render(scene, viewCamera, params, output = canvas, timer) {
       life.check('render');
       checkParams(params);
+      checkCamera(viewCamera);
+      // Before anything is drawn: an object another context made would draw nothing here.
+      for (const object of objectsOf(scene)) {
+        if (object.gl !== gl) throw new Error(`alchemy-ao: Pipeline.render: GpuScene '${object.mesh?.name}' was made on another WebGL context than this pipeline's: make it with createGpuScene on the pipeline's context`);
+      }
       if (params.aoEnabled && params.technique === 'raytraced') {
         const problem = aoFrame.problem(params);
         if (problem) throw new RangeError(`alchemy-ao: Pipeline.render: ${problem}`);

@@ -624,6 +624,48 @@ function lifetimeApi(app: App, canvas: HTMLCanvasElement) {
      * given something that is not a packed BVH; whether the canvas kept the last good frame
      * (its pixels before and after, compared); the GL error state after all of them.
      */
+    /** A mesh with an index past its vertices, a GpuScene from another context, a NaN camera: each error, and whether the canvas kept the good frame. */
+    carelessScenes: () => {
+      const { gl } = app;
+      const pipeline = createPipeline(gl, 32, 32);
+      const room = buildRoom();
+      const scene = createGpuScene(gl, room);
+      const camera = app.camera();
+      const pixels = () => {
+        const out = new Uint8Array(32 * 32 * 4);
+        gl.bindFramebuffer(gl.FRAMEBUFFER, null);
+        gl.readPixels(0, 0, 32, 32, gl.RGBA, gl.UNSIGNED_BYTE, out);
+        return out;
+      };
+      pipeline.render(scene, camera, app.params);
+      const good = pixels();
+      const broken = { ...room, groups: [{ material: 0, indices: Uint32Array.from([0, 1, room.positions.length / 3]) }] };
+      const other = document.createElement('canvas').getContext('webgl2')!;
+      const foreign = createGpuScene(other, room);
+      const nanView = { ...camera, view: Float32Array.from(camera.view, (v, i) => (i === 12 ? NaN : v)) };
+      const out = {
+        indexPastVertices: outcome(() => createGpuScene(gl, broken)),
+        foreignScene: outcome(() => pipeline.render(foreign, camera, app.params)),
+        nanCamera: outcome(() => pipeline.render(scene, nanView as never, app.params)),
+      };
+      const kept = pixels().every((v, i) => v === good[i]);
+      const error = gl.getError();
+      for (const d of [pipeline, scene, foreign]) d.dispose();
+      return { out, kept, error };
+    },
+    /** createAOOnlyWith given what is not an estimator or temporal accumulation: each error, and the live GL objects before and after all of them. */
+    carelessFeatures: () => {
+      const { gl } = app;
+      const before = glLive();
+      const size = { width: 32, height: 32 };
+      const out = {
+        nullEstimator: outcome(() => createAOOnlyWith({ estimators: [null as never] }, gl, size)),
+        nameForEstimator: outcome(() => createAOOnlyWith({ estimators: ['gtao' as never] }, gl, size)),
+        temporalTrue: outcome(() => createAOOnlyWith({ estimators: [gtaoEstimator], temporal: true as never }, gl, size)),
+        createReturnsNull: outcome(() => createAOOnlyWith({ estimators: [gtaoEstimator, { technique: 'alchemy', create: () => null as never }] }, gl, size)),
+      };
+      return { out, before, after: glLive(), error: gl.getError() };
+    },
     /** The room's BVH built in the worker against the one built here (whether every array is equal), and the worker's refusal of a bad index. */
     bvhInWorker: async () => {
       const here = packBvh(meshGeometry(buildRoom()));

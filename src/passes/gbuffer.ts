@@ -87,6 +87,7 @@ export function createGBufferPass(gl: WebGL2RenderingContext): Pass<GBufferInput
       gl.disable(gl.CULL_FACE);
       for (const object of objectsOf(scene)) {
         if (object.disposed) throw new DisposedError('GpuScene', 'render (drawn by the pipeline)');
+        if (object.gl !== gl) throw new Error(`alchemy-ao: GpuScene '${object.mesh.name}' was made on another WebGL context than this pipeline's: make it with createGpuScene on the pipeline's context`);
         mat4Multiply(modelView, camera.view, object.model);
         mat3NormalFromMat4(normalMatrix, modelView);
         const previous = motion?.previousModel(object);

@@ -18,6 +18,8 @@ export interface Draw {
 }
 
 export interface GpuScene {
+  /** The context its buffers live on: a pipeline on another refuses to draw it. */
+  readonly gl: WebGL2RenderingContext;
   readonly mesh: MeshData;
   /** Model -> world. Change its elements to move the object; the pipeline reads them each frame. */
   readonly model: mat4;
@@ -40,8 +42,28 @@ export type ImageMap = ReadonlyMap<string, TexImageSource>;
 
 export const ATTRIBUTES = { aPosition: 0, aNormal: 1, aUV: 2 } as const;
 
-/** Uploads `mesh`. Materials whose map is not in `images` use their colour alone. */
+/**
+ * Why `mesh` cannot be drawn as it is, or undefined: arrays of the wrong length, an index past
+ * the vertices (the GPU would read garbage or nothing, silently), a material that is not there.
+ */
+export function meshProblem(mesh: MeshData): string | undefined {
+  if (!mesh || !(mesh.positions instanceof Float32Array) || !Array.isArray(mesh.groups)) return 'it is not a MeshData (positions, normals, uvs, groups, materials)';
+  const vertices = mesh.positions.length / 3;
+  if (!Number.isInteger(vertices)) return `its ${mesh.positions.length} position values are not a multiple of 3`;
+  if (mesh.normals.length !== mesh.positions.length) return `it has ${mesh.normals.length / 3} normals for ${vertices} vertices`;
+  if (mesh.uvs.length !== vertices * 2) return `it has ${mesh.uvs.length / 2} UVs for ${vertices} vertices`;
+  for (const [g, group] of mesh.groups.entries()) {
+    if (!mesh.materials[group.material]) return `group ${g} names material ${group.material}, of ${mesh.materials.length}`;
+    const indices = group.indices;
+    for (let i = 0; i < indices.length; i++) if (indices[i]! >= vertices) return `group ${g}, index ${i} is ${indices[i]}, past its ${vertices} vertices`;
+  }
+  return undefined;
+}
+
+/** Uploads `mesh`. Materials whose map is not in `images` use their colour alone. Throws RangeError, before it makes anything, for a mesh meshProblem refuses. */
 export function createGpuScene(gl: WebGL2RenderingContext, mesh: MeshData, images: ImageMap = new Map(), model = mat4.create()): GpuScene {
+  const problem = meshProblem(mesh);
+  if (problem) throw new RangeError(`alchemy-ao: createGpuScene: mesh '${String(mesh?.name)}': ${problem}`);
   const resources = createResources(gl);
   const vertexArray = resources.vertexArray();
   gl.bindVertexArray(vertexArray);
@@ -100,6 +122,7 @@ export function createGpuScene(gl: WebGL2RenderingContext, mesh: MeshData, image
   });
   let disposed = false;
   return {
+    gl,
     mesh,
     model,
     draws,

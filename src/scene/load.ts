@@ -35,6 +35,7 @@ export interface LoadOptions {
   /**
    * How long the parse worker may take before it is terminated and the load fails with a
    * ModelError (default: 20 s plus 2 s per MB, far above what a healthy file of that size takes).
+   * Infinity: no limit.
    */
   parseTimeoutMs?: number;
   /** Where the files the model names may come from (see {@link ReferencePolicy}); default 'folder'. */
@@ -85,10 +86,11 @@ export function parseOffThread(request: ParseRequest, options: { signal?: AbortS
       finish();
       reject(aborted(signal));
     };
-    const timer = setTimeout(() => {
+    // setTimeout takes at most 2^31 - 1 ms (past it, it fires at once): beyond that, no limit.
+    const timer = timeoutMs < 2 ** 31 ? setTimeout(() => {
       finish();
       reject(new ModelError(requestFile(request), 0, `parsing took longer than ${(timeoutMs / 1000).toFixed(1)} s and was stopped`));
-    }, timeoutMs);
+    }, timeoutMs) : undefined;
     signal?.addEventListener('abort', onAbort, { once: true });
     worker.onmessage = (event: MessageEvent<{ mesh?: MeshData; images?: GltfImage[]; error?: { file: string; line: number; reason: string } }>) => {
       finish();
@@ -274,7 +276,19 @@ async function loadGltf(model: URL, file: string, doFetch: typeof fetch, policy:
  * gives is checked against `options.references` (default: the model's own folder) before it is
  * fetched.
  */
+/** Throws TypeError or RangeError, naming the option, for a LoadOptions entry of the wrong kind. */
+function checkLoadOptions(options: LoadOptions): void {
+  if (typeof options !== 'object' || options === null) throw new TypeError(`alchemy-ao: loadModel options must be an object, got ${options === null ? 'null' : typeof options}`);
+  const { fetch: f, onProgress, signal, parseTimeoutMs, mainThread } = options;
+  if (f !== undefined && typeof f !== 'function') throw new TypeError(`alchemy-ao: loadModel option 'fetch' must be a function (fetch's signature), got ${typeof f}`);
+  if (onProgress !== undefined && typeof onProgress !== 'function') throw new TypeError(`alchemy-ao: loadModel option 'onProgress' must be a function, got ${typeof onProgress}`);
+  if (signal !== undefined && (typeof signal !== 'object' || signal === null || typeof signal.aborted !== 'boolean' || typeof signal.addEventListener !== 'function')) throw new TypeError("alchemy-ao: loadModel option 'signal' must be an AbortSignal (an AbortController's signal)");
+  if (mainThread !== undefined && typeof mainThread !== 'boolean') throw new TypeError(`alchemy-ao: loadModel option 'mainThread' must be true or false, got ${String(mainThread)}`);
+  if (parseTimeoutMs !== undefined && (typeof parseTimeoutMs !== 'number' || !(parseTimeoutMs > 0))) throw new RangeError(`alchemy-ao: loadModel option 'parseTimeoutMs' = ${String(parseTimeoutMs)} must be a number of milliseconds above 0 (Infinity: no limit)`);
+}
+
 export async function loadModel(url: string, options: LoadOptions = {}): Promise<LoadedModel> {
+  checkLoadOptions(options);
   const doFetch = options.fetch ?? fetch.bind(globalThis);
   const { signal } = options;
   const policy = options.references ?? 'folder';

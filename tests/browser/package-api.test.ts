@@ -116,6 +116,27 @@ describe('AO-only with the estimators an app chose at build time (createAOOnlyWi
     expect(r.history).toMatch(/RangeError: alchemy-ao: AOOnly.readTarget\('history0'\): no such target/);
     expect(r.afterRefusals).toBe(0);
   });
+
+  it('refuses by name a mesh with an index past its vertices, a GpuScene from another context and a NaN camera, and keeps the frame', async () => {
+    const demo = await session.open();
+    const r = await demo.call<{ out: Record<string, string>; kept: boolean; error: number }>('carelessScenes');
+    expect(r.out.indexPastVertices).toMatch(/^RangeError: .*createGpuScene: mesh 'room': group 0, index 2 is \d+, past its \d+ vertices/);
+    expect(r.out.foreignScene).toMatch(/^Error: .*Pipeline\.render: GpuScene 'room' was made on another WebGL context/);
+    expect(r.out.nanCamera).toMatch(/^RangeError: .*camera\.view\[12\] is NaN, not a finite number/);
+    expect(r.kept).toBe(true);
+    expect(r.error).toBe(0);
+  });
+
+  it('refuses by name what is not an estimator or temporal accumulation (null, a name, true, a create that returns null), and leaves no GL object behind', async () => {
+    const demo = await session.open({}, undefined, (p) => p.evaluateOnNewDocument(installGlCounter).then(() => undefined));
+    const r = await demo.call<{ out: Record<string, string>; before: Record<string, number>; after: Record<string, number>; error: number }>('carelessFeatures');
+    expect(r.out.nullEstimator).toMatch(/^TypeError: .*features\.estimators\[0\] is null, not an estimator/);
+    expect(r.out.nameForEstimator).toMatch(/^TypeError: .*features\.estimators\[0\] is 'gtao', not an estimator \(gtaoEstimator, alchemyEstimator, \.\.\.: the values, not their names\)/);
+    expect(r.out.temporalTrue).toMatch(/^TypeError: .*features\.temporal is true, not temporalAccumulation/);
+    expect(r.out.createReturnsNull).toMatch(/^TypeError: .*the 'alchemy' estimator's create\(\) returned null, not a pass/);
+    expect(r.after, 'every create that failed freed what it made').toEqual(r.before);
+    expect(r.error).toBe(0);
+  });
 });
 
 describe('one AO frame: the full pipeline and the AO-only mode run the same code after their inputs', () => {

@@ -83,3 +83,17 @@ describe('loadObj confines what a model makes it fetch', () => {
     await expect(loadObj('http://models.test/m/scene.obj', { fetch, signal: controller.signal })).rejects.toThrow(/abandoned/);
   });
 });
+
+describe('loadModel refuses options of the wrong kind, by name, before it fetches', () => {
+  it('a timeout that is not a positive number, a signal that is not an AbortSignal, an onProgress that is not a function', async () => {
+    const { fetch, asked } = fakeFetch({ 'http://models.test/m/a.obj': QUAD });
+    const url = 'http://models.test/m/a.obj';
+    for (const parseTimeoutMs of [NaN, 0, -1]) await expect(loadObj(url, { fetch, parseTimeoutMs })).rejects.toThrow(new RegExp(`option 'parseTimeoutMs' = ${parseTimeoutMs} must be a number of milliseconds above 0`));
+    await expect(loadObj(url, { fetch, signal: {} as never })).rejects.toThrow(/option 'signal' must be an AbortSignal/);
+    await expect(loadObj(url, { fetch, onProgress: 5 as never })).rejects.toThrow(/option 'onProgress' must be a function, got number/);
+    expect(asked).toEqual([]);
+    // Infinity is no limit, not an instant one.
+    const { mesh } = await loadObj(url, { fetch, parseTimeoutMs: Infinity, mainThread: true });
+    expect(mesh.groups[0]!.indices.length).toBe(3);
+  });
+});
