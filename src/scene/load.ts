@@ -268,14 +268,6 @@ async function loadGltf(model: URL, file: string, doFetch: typeof fetch, policy:
   return { mesh, images: decoded };
 }
 
-/**
- * Loads the model at `url`, by its extension: OBJ (with its MTL files and textures), PLY (ASCII
- * or binary), or glTF 2.0 / GLB (with the buffers and images it names). MTL files are looked up
- * by the OBJ's `mtllib` names, then by the OBJ's own name with .mtl (Sibenik's OBJ names a file
- * that does not exist); texture paths are resolved against the OBJ's URL. Every name the model
- * gives is checked against `options.references` (default: the model's own folder) before it is
- * fetched.
- */
 /** Throws TypeError or RangeError, naming the option, for a LoadOptions entry of the wrong kind. */
 function checkLoadOptions(options: LoadOptions): void {
   if (typeof options !== 'object' || options === null) throw new TypeError(`alchemy-ao: loadModel options must be an object, got ${options === null ? 'null' : typeof options}`);
@@ -287,6 +279,14 @@ function checkLoadOptions(options: LoadOptions): void {
   if (parseTimeoutMs !== undefined && (typeof parseTimeoutMs !== 'number' || !(parseTimeoutMs > 0))) throw new RangeError(`alchemy-ao: loadModel option 'parseTimeoutMs' = ${String(parseTimeoutMs)} must be a number of milliseconds above 0 (Infinity: no limit)`);
 }
 
+/**
+ * Loads the model at `url`, by its extension: OBJ (with its MTL files and textures), PLY (ASCII
+ * or binary), or glTF 2.0 / GLB (with the buffers and images it names). MTL files are looked up
+ * by the OBJ's `mtllib` names, then by the OBJ's own name with .mtl (Sibenik's OBJ names a file
+ * that does not exist); texture paths are resolved against the OBJ's URL. Every name the model
+ * gives is checked against `options.references` (default: the model's own folder) before it is
+ * fetched.
+ */
 export async function loadModel(url: string, options: LoadOptions = {}): Promise<LoadedModel> {
   checkLoadOptions(options);
   const doFetch = options.fetch ?? fetch.bind(globalThis);
