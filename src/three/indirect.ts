@@ -115,7 +115,8 @@ export class IndirectPatcher {
         if (receivesIndirectAO(material) && receives(object, material)) wanted.add(material);
         return;
       }
-      for (const m of material) if (receivesIndirectAO(m) && receives(object, m)) wanted.add(m);
+      // three skips a null entry of a material list; so does the patch.
+      for (const m of material) if (m && receivesIndirectAO(m) && receives(object, m)) wanted.add(m);
     });
     // Deleting the entry being visited is safe in a Set's iteration.
     for (const material of this.mine) if (!wanted.has(material)) this.release(material);

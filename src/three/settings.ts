@@ -136,6 +136,10 @@ export function createConfiguration(): Configuration {
     deleteProperty(_target, key) {
       throw new TypeError(`alchemy-ao/three: configuration.${String(key)} cannot be deleted; set it to a value instead`);
     },
+    // Object.defineProperty would put a value in without the check (and the frames would not see it).
+    defineProperty(_target, key) {
+      throw new TypeError(`alchemy-ao/three: configuration.${String(key)} cannot be defined; assign it (configuration.${String(key)} = value), which checks it`);
+    },
   });
   return {
     values: proxy,

@@ -378,7 +378,8 @@ export class ThreeAO {
         list.length = original.length;
         let changed = false;
         for (let i = 0; i < original.length; i++) {
-          const chosen = choose(object, original[i]!);
+          // three draws nothing for a null entry of a material list; neither does the pass.
+          const chosen = original[i] ? choose(object, original[i]!) : undefined;
           list[i] = chosen ?? original[i]!;
           if (chosen) changed = true;
         }
@@ -405,7 +406,7 @@ export class ThreeAO {
 
   /** Whether `material` on `object` is drawn after the AO, with none (transparent ones only when `transparentLate`). */
   private isLate(object: Drawable, material: Material, transparentLate: boolean): boolean {
-    const flags = object.userData as AOUserData;
+    const flags = flagsOf(object);
     if (flags.cannotReceiveAO === true || flags.cannotCastAO === true) return true;
     return transparentLate && material.transparent && !this.configuration.transparent && flags.treatAsOpaque !== true;
   }
@@ -413,7 +414,7 @@ export class ThreeAO {
   /** Whether `material` on `object` is in the pre-pass, so that it occludes. */
   private casts(object: Drawable, material: Material): boolean {
     if (object.isMesh !== true || !material.visible || !material.colorWrite) return false;
-    const flags = object.userData as AOUserData;
+    const flags = flagsOf(object);
     if (flags.cannotCastAO === true) return false;
     return !material.transparent || this.configuration.transparent || flags.treatAsOpaque === true;
   }
@@ -456,6 +457,10 @@ export class ThreeAO {
     return cutout;
   }
 }
+
+const NO_FLAGS: AOUserData = Object.freeze({});
+/** An object's AO flags: its userData, which an app (and three) may leave null. */
+const flagsOf = (object: Drawable): AOUserData => (object.userData ?? NO_FLAGS) as AOUserData;
 
 /** Points a cut-out's map uniform (and its transform, as three's own refreshTransformUniform does) at `texture`. */
 function setMap(uniform: { value: unknown }, transform: { value: unknown }, texture: Texture | null): void {

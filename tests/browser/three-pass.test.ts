@@ -38,6 +38,7 @@ interface Api {
   frame(): void;
   glError(): number;
   rayTrace(drop?: boolean): Promise<void>;
+  careless(): string;
   loseAndRestoreContext(): Promise<void>;
   disposeAfterRestore(): void;
   resize(width: number, height: number): void;
@@ -125,6 +126,12 @@ function suite(label: string, composers: NonNullable<Setup['composer']>[], serve
           const ao = await aoAt(opened.call, { temporal: true });
           expect(ao.openFloor, JSON.stringify(ao)).toBeGreaterThan(0.98);
           expect(ao.corner, JSON.stringify(ao)).toBeLessThan(ao.openFloor - 0.2);
+          expect(await opened.call((api) => api.glError())).toBe(0);
+        });
+
+        it('draws a mesh whose userData is null and one whose material list holds a null, as three does, in both modes', async () => {
+          await opened.call((api, c: Setup['composer']) => api.setup({ composer: c }), composer);
+          expect(await opened.call((api) => api.careless())).toBe('no error');
           expect(await opened.call((api) => api.glError())).toBe(0);
         });
 

@@ -113,6 +113,11 @@ describe('the pass configuration', () => {
     expect(values.resolution, 'a level that does not name the resolution leaves it').toBe('half');
     expect(() => setQualityMode('Insane' as never)).toThrow(/no quality mode "Insane" \(known: 'Performance'/);
   });
+  it('refuses Object.defineProperty on the configuration (it would bypass the check), naming the setting', () => {
+    const { values } = createConfiguration();
+    expect(() => Object.defineProperty(values, 'radius', { value: -7 })).toThrow(/configuration\.radius cannot be defined; assign it/);
+    expect(values.radius).toBe(schema.radius.value);
+  });
   it('gives the same configuration whatever the order of technique, setQualityMode and resolution', () => {
     const steps: Record<string, (v: AOConfiguration, q: (level: 'High') => void) => void> = {
       technique: (v) => (v.technique = 'gtao'),

@@ -256,6 +256,32 @@ const api = {
     return { corner: api.read('corner'), openFloor: api.read('openFloor') };
   },
   glError: () => renderer!.getContext().getError(),
+  /** Adds what three renders though an app left it careless: a mesh whose userData is null, one whose material list holds a null; then a frame in multiply and in indirect mode. Answers the error, if any. */
+  careless(): string {
+    const box = new THREE.BoxGeometry(0.3, 0.3, 0.3);
+    const a = new THREE.Mesh(box, new THREE.MeshStandardMaterial());
+    (a as unknown as { userData: unknown }).userData = null;
+    a.position.set(0.5, 0.15, 0.5);
+    const grouped = box.clone();
+    grouped.clearGroups();
+    grouped.addGroup(0, 18, 0);
+    grouped.addGroup(18, Infinity, 1);
+    const b = new THREE.Mesh(grouped, [new THREE.MeshStandardMaterial(), null as unknown as THREE.Material]);
+    b.position.set(-0.5, 0.15, 0.5);
+    scene.add(a, b);
+    try {
+      for (const mode of ['multiply', 'indirect']) {
+        Object.assign(pass!.configuration, { mode });
+        api.frame();
+      }
+      return 'no error';
+    } catch (error) {
+      return String(error);
+    } finally {
+      Object.assign(pass!.configuration, { mode: 'multiply' });
+      scene.remove(a, b);
+    }
+  },
   /** Hands the pass the BVH of the room's meshes, as an app does for 'raytraced' (`drop`: takes it away). */
   async rayTrace(drop = false) {
     if (drop) return pass!.setRayScene(undefined);
