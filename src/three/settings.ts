@@ -51,6 +51,17 @@ const N8AO_NAMES: Record<string, string> = {
   gammaCorrection: 'nothing (the pass writes linear light; the composer output pass encodes it)',
   screenSpaceRadius: 'nothing (radius is always in world units)',
   transparencyAware: 'transparent (and userData.treatAsOpaque per object)',
+  accumulate: 'temporal (a still view converges; the history is reprojected when the camera moves)',
+  aoTones: "nothing (the bitmask's thickness and GTAO's thin occluder compensation shape how far occluders reach)",
+  denoiseIterations: "filter (one pass of the chosen filter; 'bilateral' is separable)",
+  biasOffset: "nothing (the slice estimators need no bias; Alchemy's is bias, the ray tracer's rayOffset)",
+  biasMultiplier: "nothing (the slice estimators need no bias; Alchemy's is bias, the ray tracer's rayOffset)",
+  depthBufferType: 'nothing (the pass reads three\'s own depth, logarithmic and reversed included)',
+  depthAwareUpsampling: "resolution: 'half' (its upsample is always depth-aware)",
+  colorMultiply: "mode: 'multiply' (the whole frame) or 'indirect' (ambient and indirect light only)",
+  neuralDenoise: "filter (no neural denoiser here; 'bilateral' is depth- and normal-aware)",
+  autoRenderBeauty: 'nothing (the pass always draws the scene itself, in place of a RenderPass)',
+  stencil: 'nothing (the pass keeps no stencil)',
 };
 
 /**

@@ -9,6 +9,9 @@ import { patchAomapChunk } from '../../src/three/indirect.js';
 import { AO_SETTING_NAMES, createConfiguration, displayModeOf, PASS_SETTINGS, type AOConfiguration } from '../../src/three/settings.js';
 import { PRESETS, PRESET_NAMES } from '../../src/presets.js';
 import { schema } from '../../src/params.js';
+import { readFileSync } from 'node:fs';
+import { join } from 'node:path';
+import { repoRoot } from '../../harness/paths.js';
 
 /** The chunk as each three of the range runs it (its build strips the source's comments). */
 async function chunkOf(pkg: 'three' | 'three-r180'): Promise<string> {
@@ -112,6 +115,18 @@ describe('the pass configuration', () => {
     setQualityMode('High');
     expect(values.resolution, 'a level that does not name the resolution leaves it').toBe('half');
     expect(() => setQualityMode('Insane' as never)).toThrow(/no quality mode "Insane" \(known: 'Performance'/);
+  });
+  it("maps or names every setting of the installed N8AO's configuration: each is ours or refused with ours in the message", () => {
+    const source = readFileSync(join(repoRoot, 'node_modules/n8ao/src/N8AOPass.js'), 'utf8');
+    const block = /this\.configuration = new Proxy\(\{([\s\S]*?)\}, \{/.exec(source)![1]!;
+    const names = [...block.matchAll(/^\s*(\w+):/gm)].map((m) => m[1]!);
+    expect(names.length).toBeGreaterThan(20);
+    const { values } = createConfiguration();
+    const ours = Object.keys(values);
+    for (const name of names) {
+      if (ours.includes(name)) continue;
+      expect(() => ((values as unknown as Record<string, unknown>)[name] = 1), name).toThrow(new RegExp(`no setting '${name}' \\(N8AO's name; here: `));
+    }
   });
   it('refuses Object.defineProperty on the configuration (it would bypass the check), naming the setting', () => {
     const { values } = createConfiguration();
