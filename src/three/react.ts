@@ -15,7 +15,7 @@
 import { EffectComposerContext } from '@react-three/postprocessing';
 import { RenderPass } from 'postprocessing';
 import { createElement, forwardRef, useContext, useEffect, useLayoutEffect, useMemo, useRef } from 'react';
-import { schema, type ParamName, type PresetName } from 'alchemy-ao';
+import { PRESETS, schema, type ParamName, type Params, type PresetName } from 'alchemy-ao';
 import { AlchemyAOPostPass } from './postprocessing.js';
 import { PASS_SETTINGS } from './pass-settings.js';
 import type { AOConfiguration } from './settings.js';
@@ -43,17 +43,25 @@ export const AlchemyAO = forwardRef<AlchemyAOPostPass, AlchemyAOProps>(function 
   const { composer, scene, camera } = useContext(EffectComposerContext);
   const pass = useMemo(() => new AlchemyAOPostPass(scene, camera), [scene, camera]);
   useEffect(() => () => pass.dispose(), [pass]);
-  // The props set last: a prop that goes away puts its setting back to the default.
+  // The props set last, and the preset: a prop that goes away puts its setting back to the
+  // default, and so does a preset that goes away (or gives way to another) for every setting it set.
   const applied = useRef(new Set<string>());
+  const appliedPreset = useRef<PresetName | undefined>(undefined);
   useLayoutEffect(() => {
     const { preset, ...settings } = props as AlchemyAOProps & { children?: unknown };
     delete (settings as { children?: unknown }).children;
     const names = Object.keys(settings);
     const configuration = pass.configuration as unknown as Record<string, unknown>;
-    for (const name of [...applied.current]) if (!names.includes(name)) configuration[name] = defaultOf(name);
-    if (preset !== undefined) pass.setPreset(preset);
+    const gone = new Set([...applied.current].filter((name) => !names.includes(name)));
+    if (appliedPreset.current !== undefined && appliedPreset.current !== preset) {
+      for (const name of Object.keys(PRESETS[appliedPreset.current] as Partial<Params>)) if (name in configuration && !names.includes(name)) gone.add(name);
+    }
+    // Back to the defaults while the technique that reads them is still set: the technique last.
+    for (const name of order([...gone]).reverse()) configuration[name] = defaultOf(name);
+    if (preset !== undefined && preset !== appliedPreset.current) pass.setPreset(preset);
     for (const name of order(names)) configuration[name] = (settings as Record<string, unknown>)[name];
     applied.current = new Set(names);
+    appliedPreset.current = preset;
   });
   useLayoutEffect(() => {
     const renderPass = composer.passes.find((p) => p instanceof RenderPass);

@@ -53,6 +53,11 @@ describe('<AlchemyAO /> in @react-three/postprocessing', () => {
       // The prop goes away: its setting goes back to the default.
       await api.show({});
       const backToDefault = api.pixels();
+      // So does a preset.
+      await api.show({ preset: 'thesis: Crytek' });
+      const withPreset = api.pixels();
+      await api.show({});
+      const presetRemoved = api.pixels();
       await api.show({ mode: 'indirect' });
       const indirectCorner = api.read('corner');
       await api.show(null);
@@ -65,7 +70,7 @@ describe('<AlchemyAO /> in @react-three/postprocessing', () => {
       // room's, draw it again, and count.
       api.releaseMaterials();
       await api.show(null);
-      return { plain, plainCorner, baseline, ao, first, firstCorner, strongerCorner, backToDefault, indirectCorner, unmounted, remounted, glError, after: api.live() };
+      return { plain, plainCorner, baseline, ao, first, firstCorner, strongerCorner, backToDefault, withPreset, presetRemoved, indirectCorner, unmounted, remounted, glError, after: api.live() };
     });
     const report = JSON.stringify({ plainCorner: r.plainCorner, ao: r.ao, firstCorner: r.firstCorner, strongerCorner: r.strongerCorner, indirectCorner: r.indirectCorner });
     expect(r.ao.floor, report).toBeGreaterThan(0.9);
@@ -74,6 +79,8 @@ describe('<AlchemyAO /> in @react-three/postprocessing', () => {
     expect(r.strongerCorner, report).toBeLessThan(r.firstCorner - 0.02);
     expect(r.indirectCorner, report).toBeLessThan(r.plainCorner - 0.05);
     expect(maxDiff(r.backToDefault, r.first), 'a prop removed').toBeLessThanOrEqual(1);
+    expect(maxDiff(r.withPreset, r.first), 'the preset changes the frame').toBeGreaterThan(8);
+    expect(maxDiff(r.presetRemoved, r.first), 'the preset removed').toBeLessThanOrEqual(1);
     expect(maxDiff(r.unmounted, r.plain), 'unmounted').toBeLessThanOrEqual(1);
     expect(maxDiff(r.remounted, r.first), 'remounted').toBeLessThanOrEqual(1);
     expect(r.glError).toBe(0);
