@@ -66,7 +66,11 @@ function createSceneSlot(gl: WebGL2RenderingContext, events: AppEvents) {
       if (!controller.signal.aborted) events.message('error', `${(error as Error).message}${current ? ` (still showing ${current.label})` : ''}`);
       return false;
     } finally {
-      if (pending === controller) pending = undefined;
+      if (pending === controller) {
+        pending = undefined;
+        // Whatever the outcome, the load is over: a failed one must not leave its progress up.
+        events.progress?.({ stage: 'done', done: 1, total: 1 });
+      }
     }
   };
   return {

@@ -429,7 +429,11 @@ async function main() {
     options.scene,
   );
   for (const problem of problems) messages.show('warning', problem);
-  if (options.obj) await app.loadUrl(options.obj);
+  if (options.obj) {
+    await app.loadUrl(options.obj);
+    // The URL's camera is for the model it names: the model's own framing must not replace it.
+    if (orbit) app.orbit = orbit;
+  }
   const openFiles = attachFiles(app);
 
   if (options.test) {

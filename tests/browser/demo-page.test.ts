@@ -103,6 +103,18 @@ describe('the demo page', () => {
     demo.problems.errors = demo.problems.errors.filter((e) => !/404|missing\.obj/.test(e));
   });
 
+  it('clears the loading line when a model fails to load, and keeps the URL\'s camera for a model named in the URL', async () => {
+    const failed = await session.open();
+    expect(await failed.call('loadUrl', '/tests/fixtures/missing.obj')).toBe(false);
+    expect(await failed.page.$eval('#progress', (e) => e.textContent)).toBe('');
+    failed.problems.errors = failed.problems.errors.filter((e) => !/404|missing\.obj/.test(e));
+    const camera = { azimuth: 77, elevation: 11, distance: 3.5, target: [0.1, 0.2, 0.3], fovY: 40 };
+    const loaded = await session.open({ obj: '/tests/fixtures/missing-texture.obj', camera: '0.1,0.2,0.3,3.5,77,11,40' });
+    const orbit = await loaded.call<typeof camera>('orbit');
+    expect([orbit.azimuth, orbit.elevation, orbit.distance, ...orbit.target, orbit.fovY]).toEqual([camera.azimuth, camera.elevation, camera.distance, ...camera.target, camera.fovY]);
+    loaded.problems.errors = loaded.problems.errors.filter((e) => !/404|missing-texture|\.png/.test(e));
+  });
+
   it('rejects an out-of-range setting without changing the frame', async () => {
     const demo = await session.open();
     const before = await demo.canvas();
