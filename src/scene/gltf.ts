@@ -85,6 +85,13 @@ function toMesh(document: Document, file: string, warnings: string[]): { mesh: M
   const n = [0, 0, 0];
   const t = [0, 0];
   let skipped = 0;
+  const indexTotal = { count: 0 };
+  // What the nodes place, counted before anything is built: instancing multiplies a small file.
+  let placed = 0;
+  scene.traverse((node) => {
+    for (const primitive of node.getMesh()?.listPrimitives() ?? []) placed += primitive.getAttribute('POSITION')?.getCount() ?? 0;
+  });
+  if (placed > MAX_VERTICES) throw new ModelError(file, 0, `its nodes place ${placed} vertices, more than the ${MAX_VERTICES} the reader takes (one mesh instanced by many nodes counts once for each)`);
   scene.traverse((node) => {
     const mesh = node.getMesh();
     if (!mesh) return;
@@ -96,17 +103,24 @@ function toMesh(document: Document, file: string, warnings: string[]): { mesh: M
       m[1] * m[6] - m[2] * m[5], m[2] * m[4] - m[0] * m[6], m[0] * m[5] - m[1] * m[4],
     ];
     const flip = m[0] * c[0]! + m[1] * c[1]! + m[2] * c[2]! < 0;
-    for (const primitive of mesh.listPrimitives()) {
-      if (primitive.getMode() !== 4) {
+    for (const [k, primitive] of mesh.listPrimitives().entries()) {
+      const mode = primitive.getMode();
+      if (mode !== 4 && mode !== 5 && mode !== 6) {
         skipped++;
         continue;
       }
+      const where = `mesh '${mesh.getName()}', primitive ${k}`;
       const position = primitive.getAttribute('POSITION');
-      if (!position) throw new ModelError(file, 0, `mesh '${mesh.getName()}' has a primitive without POSITION`);
+      if (!position) throw new ModelError(file, 0, `${where} has no POSITION`);
+      if (position.getElementSize() !== 3) throw new ModelError(file, 0, `${where}: POSITION is ${position.getType()}, not VEC3`);
       const normal = primitive.getAttribute('NORMAL');
       const uv = primitive.getAttribute('TEXCOORD_0');
       const base = positions.length / 3;
       const count = position.getCount();
+      if (normal && (normal.getCount() < count || normal.getElementSize() !== 3)) throw new ModelError(file, 0, `${where}: NORMAL holds ${normal.getCount()} ${normal.getType()} for ${count} positions`);
+      if (uv && (uv.getCount() < count || uv.getElementSize() !== 2)) throw new ModelError(file, 0, `${where}: TEXCOORD_0 holds ${uv.getCount()} ${uv.getType()} for ${count} positions`);
+      // Instancing (one mesh under many nodes) multiplies what a small file holds: bounded.
+      if (base + count > MAX_VERTICES) throw new ModelError(file, 0, `its nodes place more than ${MAX_VERTICES} vertices (at ${where}); the reader stops there`);
       for (let i = 0; i < count; i++) {
         position.getElement(i, p);
         positions.push(m[0] * p[0]! + m[4] * p[1]! + m[8] * p[2]! + m[12], m[1] * p[0]! + m[5] * p[1]! + m[9] * p[2]! + m[13], m[2] * p[0]! + m[6] * p[1]! + m[10] * p[2]! + m[14]);
@@ -126,9 +140,20 @@ function toMesh(document: Document, file: string, warnings: string[]): { mesh: M
       const indices = primitive.getIndices();
       const list = groups.get(indexOf(primitive.getMaterial())) ?? [];
       groups.set(indexOf(primitive.getMaterial()), list);
-      const triangles = indices ? indices.getCount() : count;
-      for (let i = 0; i + 2 < triangles; i += 3) {
-        const [a, b, d] = indices ? [indices.getScalar(i), indices.getScalar(i + 1), indices.getScalar(i + 2)] : [i, i + 1, i + 2];
+      const corners = indices ? indices.getCount() : count;
+      const at = (i: number) => {
+        const v = indices ? indices.getScalar(i) : i;
+        if (!Number.isInteger(v) || v < 0 || v >= count) throw new ModelError(file, 0, `${where}: index ${i} is ${v}, past its ${count} vertices`);
+        return v;
+      };
+      // TRIANGLES (4) three corners a triangle; TRIANGLE_STRIP (5) each corner with the two before
+      // it, every other one turned to keep the winding; TRIANGLE_FAN (6) each pair with the first.
+      const triangleCount = mode === 4 ? Math.floor(corners / 3) : Math.max(0, corners - 2);
+      if (indexTotal.count + triangleCount * 3 > MAX_INDICES) throw new ModelError(file, 0, `its nodes place more than ${MAX_INDICES / 3} triangles (at ${where}); the reader stops there`);
+      indexTotal.count += triangleCount * 3;
+      for (let j = 0; j < triangleCount; j++) {
+        let [a, b, d] = mode === 4 ? [at(3 * j), at(3 * j + 1), at(3 * j + 2)] : mode === 5 ? [at(j), at(j + 1), at(j + 2)] : [at(0), at(j + 1), at(j + 2)];
+        if (mode === 5 && j % 2 === 1) [b, d] = [d, b];
         // A mirroring matrix turns the winding around; keep it counter-clockwise.
         if (flip) list.push(base + a, base + d, base + b);
         else list.push(base + a, base + b, base + d);
@@ -144,6 +169,15 @@ function toMesh(document: Document, file: string, warnings: string[]): { mesh: M
   for (let i = 0; i < out.positions.length; i++) if (!Number.isFinite(out.positions[i]!)) throw new ModelError(file, 0, `vertex ${Math.floor(i / 3)} has a coordinate that is not a finite number`);
   return { mesh: { name: file.replace(/\.(gltf|glb)$/i, ''), ...out, groups: meshGroups, materials: materials.length ? materials : [defaultMaterial()], bounds: computeBounds(out.positions), warnings }, images };
 }
+
+/**
+ * The most vertices and triangle corners a glTF may place, its nodes' instances included (a small
+ * file naming one mesh from ten thousand nodes would otherwise fill the memory): the size of the
+ * study's largest scenes several times over, bounded so that what the reader builds stays near a
+ * gigabyte at most.
+ */
+export const MAX_VERTICES = 4_000_000;
+export const MAX_INDICES = 24_000_000;
 
 /** Reads a glTF model handed over by the main thread (see GltfInput); a broken one is a ModelError naming the file and what is wrong. */
 export async function parseGltf(input: GltfInput): Promise<{ mesh: MeshData; images: GltfImage[] }> {

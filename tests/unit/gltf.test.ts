@@ -161,3 +161,77 @@ describe('glTF and GLB', () => {
     );
   }, 120_000);
 });
+
+/** A .gltf of one primitive (positions, optional indices and UVs, a mode) placed by `nodes` nodes, its buffer handed over beside it. */
+function tinyGltf(options: { positions: number[]; indices?: number[]; mode?: number; positionType?: string; uvs?: number[]; nodes?: number }): GltfInput {
+  const p = Float32Array.from(options.positions);
+  const i = options.indices ? Uint32Array.from(options.indices) : undefined;
+  const t = options.uvs ? Float32Array.from(options.uvs) : undefined;
+  const parts = [p, ...(i ? [i] : []), ...(t ? [t] : [])];
+  const bytes = new Uint8Array(parts.reduce((n, a) => n + a.byteLength, 0));
+  const views: { buffer: number; byteOffset: number; byteLength: number }[] = [];
+  let offset = 0;
+  for (const a of parts) {
+    bytes.set(new Uint8Array(a.buffer), offset);
+    views.push({ buffer: 0, byteOffset: offset, byteLength: a.byteLength });
+    offset += a.byteLength;
+  }
+  const type = options.positionType ?? 'VEC3';
+  const size = type === 'VEC3' ? 3 : 1;
+  const accessors: Record<string, unknown>[] = [{ bufferView: 0, componentType: 5126, count: p.length / size, type, ...(size === 3 ? { min: [-1e3, -1e3, -1e3], max: [1e3, 1e3, 1e3] } : {}) }];
+  const attributes: Record<string, number> = { POSITION: 0 };
+  let indicesAccessor: number | undefined;
+  if (i) {
+    indicesAccessor = accessors.length;
+    accessors.push({ bufferView: 1, componentType: 5125, count: i.length, type: 'SCALAR' });
+  }
+  if (t) {
+    attributes.TEXCOORD_0 = accessors.length;
+    accessors.push({ bufferView: views.length - 1, componentType: 5126, count: t.length / 2, type: 'VEC2' });
+  }
+  const nodeCount = options.nodes ?? 1;
+  const json = {
+    asset: { version: '2.0' },
+    scene: 0,
+    scenes: [{ nodes: Array.from({ length: nodeCount }, (_, k) => k) }],
+    nodes: Array.from({ length: nodeCount }, (_, k) => ({ mesh: 0, translation: [k, 0, 0] })),
+    meshes: [{ name: 'm', primitives: [{ attributes, ...(indicesAccessor !== undefined ? { indices: indicesAccessor } : {}), mode: options.mode ?? 4 }] }],
+    accessors,
+    bufferViews: views,
+    buffers: [{ uri: 'b.bin', byteLength: bytes.byteLength }],
+  };
+  return { file: 'tiny.gltf', json, resources: { 'b.bin': bytes }, warnings: [] };
+}
+
+describe('glTF that lies about its size or shape', () => {
+  const quad = [0, 0, 0, 1, 0, 0, 1, 1, 0, 0, 1, 0];
+  it('refuses an index at or past the vertex count, naming the mesh, primitive and index', async () => {
+    await expect(parseGltf(tinyGltf({ positions: quad.slice(0, 9), indices: [0, 1, 7] }))).rejects.toThrow(/tiny\.gltf.*mesh 'm', primitive 0: index 2 is 7, past its 3 vertices/);
+    await expect(parseGltf(tinyGltf({ positions: quad.slice(0, 9), indices: [0, 1, 65535] }))).rejects.toThrow(/index 2 is 65535, past its 3 vertices/);
+  });
+  it('draws triangle strips and fans (modes 5 and 6) with the winding of their first triangle', async () => {
+    for (const mode of [5, 6]) {
+      const { mesh } = await parseGltf(tinyGltf({ positions: quad, indices: mode === 5 ? [0, 1, 3, 2] : [0, 1, 2, 3], mode }));
+      expect(triangleCount(mesh), `mode ${mode}`).toBe(2);
+      // Both triangles face +z (counter-clockwise seen from +z), as the quad's first does.
+      const idx = mesh.groups[0]!.indices;
+      for (let t = 0; t < 2; t++) {
+        const [a, b, c] = [idx[3 * t]!, idx[3 * t + 1]!, idx[3 * t + 2]!].map((v) => [mesh.positions[3 * v]!, mesh.positions[3 * v + 1]!]);
+        expect((b![0]! - a![0]!) * (c![1]! - a![1]!) - (b![1]! - a![1]!) * (c![0]! - a![0]!), `mode ${mode}, triangle ${t}`).toBeGreaterThan(0);
+      }
+    }
+  });
+  it('refuses a SCALAR POSITION and a TEXCOORD_0 shorter than POSITION, naming them', async () => {
+    await expect(parseGltf(tinyGltf({ positions: quad.slice(0, 9), positionType: 'SCALAR' }))).rejects.toThrow(/POSITION is SCALAR, not VEC3/);
+    await expect(parseGltf(tinyGltf({ positions: quad.slice(0, 9), indices: [0, 1, 2], uvs: [0, 0, 1, 0] }))).rejects.toThrow(/TEXCOORD_0 holds 2 VEC2 for 3 positions/);
+  });
+  it('stops instancing at its stated budget: one mesh under many nodes is refused once they place more than MAX_VERTICES, in bounded time', async () => {
+    const grid = 1000;
+    const positions: number[] = [];
+    for (let k = 0; k < grid * 3; k++) positions.push(k % 7, k % 5, k % 3);
+    const started = performance.now();
+    await expect(parseGltf(tinyGltf({ positions, nodes: 2000 }))).rejects.toThrow(/its nodes place 6000000 vertices, more than the 4000000 the reader takes/);
+    // Reported, not held to a wall-clock limit (timings belong in benchmarks).
+    console.log(`[gltf] 2000 nodes x ${grid * 3} vertices refused in ${Math.round(performance.now() - started)} ms`);
+  });
+});
