@@ -179,6 +179,88 @@ function toMesh(document: Document, file: string, warnings: string[]): { mesh: M
 export const MAX_VERTICES = 4_000_000;
 export const MAX_INDICES = 24_000_000;
 
+const COMPONENT_BYTES: Record<number, number> = { 5120: 1, 5121: 1, 5122: 2, 5123: 2, 5125: 4, 5126: 4 };
+const TYPE_SIZE: Record<string, number> = { SCALAR: 1, VEC2: 2, VEC3: 3, VEC4: 4, MAT2: 4, MAT3: 9, MAT4: 16 };
+
+/**
+ * What is wrong with a glTF's JSON before any of it is read, or undefined: every index it holds
+ * (scene, node, mesh, accessor, buffer view, buffer) names an entry that is there, every
+ * accessor's count is backed by the bytes of its view (a sparse one's too), and one with no view
+ * (zeros, or a sparse overlay on them) counts no more than the reader takes. A reader that trusted
+ * the counts would allocate what they claim: a 700-byte file can claim 3e7 elements.
+ * `bufferBytes` gives each buffer's real length (the GLB's BIN chunk, or the fetched file).
+ */
+export function gltfProblem(json: unknown, bufferBytes: (index: number, uri: string | undefined) => number | undefined): string | undefined {
+  if (typeof json !== 'object' || json === null) return 'is not a glTF JSON object';
+  const g = json as Record<string, unknown>;
+  const list = (name: string) => (Array.isArray(g[name]) ? (g[name] as Record<string, unknown>[]) : []);
+  if (typeof (g.asset as { version?: unknown } | undefined)?.version !== 'string') return 'has no asset.version (every glTF 2.0 file names its version)';
+  const index = (value: unknown, of: string, where: string) => (value === undefined || (Number.isInteger(value) && (value as number) >= 0 && (value as number) < list(of).length) ? undefined : `${where} is ${String(value)}, of ${list(of).length} ${of}`);
+  const buffers = list('buffers');
+  for (const [k, b] of buffers.entries()) {
+    const real = bufferBytes(k, typeof b.uri === 'string' ? b.uri : undefined);
+    if (!Number.isInteger(b.byteLength) || (b.byteLength as number) < 1) return `buffers[${k}].byteLength is ${String(b.byteLength)}`;
+    // EXT_meshopt_compression's fallback buffer holds nothing by design: its views decode from another.
+    const fallback = (b.extensions as { EXT_meshopt_compression?: { fallback?: boolean } } | undefined)?.EXT_meshopt_compression?.fallback === true;
+    if (!fallback && real !== undefined && real < (b.byteLength as number)) return `buffers[${k}] claims ${String(b.byteLength)} bytes and holds ${real}`;
+  }
+  for (const [k, v] of list('bufferViews').entries()) {
+    const bad = index(v.buffer, 'buffers', `bufferViews[${k}].buffer`) ?? (v.buffer === undefined ? `bufferViews[${k}] names no buffer` : undefined);
+    if (bad) return bad;
+    const offset = (v.byteOffset as number | undefined) ?? 0;
+    if (!Number.isInteger(offset) || offset < 0 || !Number.isInteger(v.byteLength) || offset + (v.byteLength as number) > (buffers[v.buffer as number]!.byteLength as number)) return `bufferViews[${k}] (offset ${offset}, ${String(v.byteLength)} bytes) runs past its buffer's ${String(buffers[v.buffer as number]!.byteLength)}`;
+  }
+  const backed = (view: unknown, offset: unknown, count: number, elementBytes: number, where: string) => {
+    const bad = index(view, 'bufferViews', `${where}.bufferView`);
+    if (bad) return bad;
+    const v = list('bufferViews')[view as number]!;
+    const stride = (v.byteStride as number | undefined) ?? elementBytes;
+    const need = ((offset as number | undefined) ?? 0) + (count - 1) * stride + elementBytes;
+    return need > (v.byteLength as number) ? `${where} needs ${need} bytes of bufferViews[${String(view)}], which holds ${String(v.byteLength)}` : undefined;
+  };
+  for (const [k, a] of list('accessors').entries()) {
+    const where = `accessors[${k}]`;
+    const component = COMPONENT_BYTES[a.componentType as number];
+    const size = TYPE_SIZE[a.type as string];
+    if (!component) return `${where}.componentType is ${String(a.componentType)}, not one glTF defines`;
+    if (!size) return `${where}.type is ${String(a.type)}, not one glTF defines`;
+    if (!Number.isInteger(a.count) || (a.count as number) < 1) return `${where}.count is ${String(a.count)}`;
+    const count = a.count as number;
+    if (a.bufferView !== undefined) {
+      const bad = backed(a.bufferView, a.byteOffset, count, component * size, where);
+      if (bad) return bad;
+    } else if (count > MAX_VERTICES) return `${where} has no buffer view and claims ${count} elements, more than the ${MAX_VERTICES} the reader takes`;
+    const sparse = a.sparse as { count?: unknown; indices?: Record<string, unknown>; values?: Record<string, unknown> } | undefined;
+    if (sparse) {
+      if (!Number.isInteger(sparse.count) || (sparse.count as number) < 1 || (sparse.count as number) > count) return `${where}.sparse.count is ${String(sparse.count)}, for ${count} elements`;
+      const indexBytes = COMPONENT_BYTES[sparse.indices?.componentType as number];
+      if (!indexBytes) return `${where}.sparse.indices.componentType is ${String(sparse.indices?.componentType)}`;
+      const bad = backed(sparse.indices?.bufferView, sparse.indices?.byteOffset, sparse.count as number, indexBytes, `${where}.sparse.indices`) ?? backed(sparse.values?.bufferView, sparse.values?.byteOffset, sparse.count as number, component * size, `${where}.sparse.values`);
+      if (bad) return bad;
+    }
+  }
+  for (const [m, mesh] of list('meshes').entries()) {
+    for (const [k, primitive] of ((mesh.primitives as Record<string, unknown>[] | undefined) ?? []).entries()) {
+      const where = `meshes[${m}].primitives[${k}]`;
+      for (const [name, accessor] of Object.entries((primitive.attributes as Record<string, unknown> | undefined) ?? {})) {
+        const bad = index(accessor, 'accessors', `${where}.attributes.${name}`);
+        if (bad) return bad;
+      }
+      const bad = index(primitive.indices, 'accessors', `${where}.indices`) ?? index(primitive.material, 'materials', `${where}.material`);
+      if (bad) return bad;
+    }
+  }
+  for (const [n, node] of list('nodes').entries()) {
+    const bad = index(node.mesh, 'meshes', `nodes[${n}].mesh`) ?? ((node.children as unknown[] | undefined) ?? []).map((c, i) => index(c, 'nodes', `nodes[${n}].children[${i}]`)).find(Boolean);
+    if (bad) return bad;
+  }
+  for (const [s, scene] of list('scenes').entries()) {
+    const bad = ((scene.nodes as unknown[] | undefined) ?? []).map((c, i) => index(c, 'nodes', `scenes[${s}].nodes[${i}]`)).find(Boolean);
+    if (bad) return bad;
+  }
+  return index(g.scene, 'scenes', 'scene');
+}
+
 /** Reads a glTF model handed over by the main thread (see GltfInput); a broken one is a ModelError naming the file and what is wrong. */
 export async function parseGltf(input: GltfInput): Promise<{ mesh: MeshData; images: GltfImage[] }> {
   const { file } = input;
@@ -188,9 +270,20 @@ export async function parseGltf(input: GltfInput): Promise<{ mesh: MeshData; ima
   // it requires that is not here fails with its name.
   const io = new WebIO().registerExtensions([EXTMeshoptCompression, KHRMeshQuantization, KHRTextureTransform, KHRMaterialsUnlit]).registerDependencies({ 'meshopt.decoder': MeshoptDecoder });
   let document: Document;
+  let json: Awaited<ReturnType<WebIO['binaryToJSON']>>;
   try {
-    const json = input.glb ? await io.binaryToJSON(input.glb) : { json: input.json as never, resources: {} };
-    document = await io.readJSON({ json: json.json, resources: { ...json.resources, ...(input.resources as Record<string, Uint8Array<ArrayBuffer>>) } });
+    json = input.glb ? await io.binaryToJSON(input.glb) : { json: input.json as never, resources: {} };
+  } catch (error) {
+    throw new ModelError(file, 0, `is not a glTF this reader can read (${(error as Error).message})`);
+  }
+  // The JSON checked against the bytes that back it before the reader allocates what it claims.
+  const resources = { ...json.resources, ...(input.resources as Record<string, Uint8Array<ArrayBuffer>>) };
+  const glbBin = input.glb ? Object.values(json.resources)[0]?.byteLength : undefined;
+  // A buffer without a URI is the GLB's BIN chunk (buffer 0 only); anywhere else it holds nothing.
+  const problem = gltfProblem(json.json, (k, uri) => (uri !== undefined ? (uri.startsWith('data:') ? undefined : resources[uri]?.byteLength) : k === 0 && input.glb ? (glbBin ?? 0) : 0));
+  if (problem) throw new ModelError(file, 0, problem);
+  try {
+    document = await io.readJSON({ json: json.json, resources });
   } catch (error) {
     const reason = (error as Error).message;
     if (/draco/i.test(reason)) throw new ModelError(file, 0, 'uses KHR_draco_mesh_compression, which this reader does not decode (meshopt-compressed and quantized meshes it does); re-export it without Draco or with EXT_meshopt_compression');

@@ -235,3 +235,32 @@ describe('glTF that lies about its size or shape', () => {
     console.log(`[gltf] 2000 nodes x ${grid * 3} vertices refused in ${Math.round(performance.now() - started)} ms`);
   });
 });
+
+describe('glTF whose JSON claims more than its bytes hold', () => {
+  const base = () => tinyGltf({ positions: [0, 0, 0, 1, 0, 0, 0, 1, 0], indices: [0, 1, 2] });
+  const withJson = (edit: (json: Record<string, any>) => void) => {
+    const input = base();
+    edit(input.json as Record<string, any>);
+    return input;
+  };
+  const cases: [string, (json: Record<string, any>) => void, RegExp][] = [
+    ['a sparse accessor with no view claiming 3e7 elements', (j) => j.accessors.push({ componentType: 5126, count: 3e7, type: 'VEC3', sparse: { count: 1, indices: { bufferView: 1, componentType: 5125 }, values: { bufferView: 0 } } }), /accessors\[2\] has no buffer view and claims 30000000 elements, more than the 4000000/],
+    ['sparse.count 1e9 on a small view', (j) => (j.accessors[0].sparse = { count: 1e9, indices: { bufferView: 1, componentType: 5125 }, values: { bufferView: 0 } }), /accessors\[0\]\.sparse\.count is 1000000000, for 3 elements/],
+    ['an accessor counting past its view', (j) => (j.accessors[0].count = 1e6), /accessors\[0\] needs 12000000 bytes of bufferViews\[0\], which holds 36/],
+    ['a dangling bufferView', (j) => (j.accessors[0].bufferView = 99), /accessors\[0\]\.bufferView is 99, of 2 bufferViews/],
+    ['a dangling buffer', (j) => (j.bufferViews[0].buffer = 99), /bufferViews\[0\]\.buffer is 99, of 1 buffers/],
+    ['a dangling node', (j) => (j.scenes[0].nodes = [99]), /scenes\[0\]\.nodes\[0\] is 99, of 1 nodes/],
+    ['a dangling scene', (j) => (j.scene = 99), /scene is 99, of 1 scenes/],
+    ['componentType 9999', (j) => (j.accessors[0].componentType = 9999), /accessors\[0\]\.componentType is 9999, not one glTF defines/],
+    ['no asset', (j) => delete j.asset, /has no asset\.version/],
+    ['a buffer claiming more than its file', (j) => (j.buffers[0].byteLength = 1e6), /buffers\[0\] claims 1000000 bytes and holds 48/],
+  ];
+  for (const [label, edit, message] of cases) {
+    it(`refuses ${label}, naming the field, before anything is allocated`, async () => {
+      const error = await parseGltf(withJson(edit)).then(() => undefined, (e: Error) => e);
+      expect(error).toBeInstanceOf(ModelError);
+      expect(error!.message).toMatch(/tiny\.gltf/);
+      expect(error!.message).toMatch(message);
+    });
+  }
+});
