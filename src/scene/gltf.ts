@@ -179,6 +179,20 @@ function toMesh(document: Document, file: string, warnings: string[]): { mesh: M
 export const MAX_VERTICES = 4_000_000;
 export const MAX_INDICES = 24_000_000;
 
+/** A GLB's JSON chunk, and its BIN chunk as glTF-Transform names it ('@glb.bin', the buffer without a URI). */
+function glbChunks(glb: Uint8Array): { json: never; resources: Record<string, Uint8Array<ArrayBuffer>> } {
+  const view = new DataView(glb.buffer, glb.byteOffset, glb.byteLength);
+  if (glb.byteLength < 20 || view.getUint32(0, true) !== 0x46546c67 || view.getUint32(4, true) !== 2) throw new Error('not a glTF 2.0 binary (no glTF header)');
+  const jsonLength = view.getUint32(12, true);
+  if (view.getUint32(16, true) !== 0x4e4f534a || 20 + jsonLength > glb.byteLength) throw new Error('its first chunk is not a JSON chunk within the file');
+  const json = JSON.parse(new TextDecoder().decode(glb.subarray(20, 20 + jsonLength))) as never;
+  const at = 20 + jsonLength;
+  if (glb.byteLength < at + 8 || view.getUint32(at + 4, true) !== 0x004e4942) return { json, resources: {} };
+  const binLength = view.getUint32(at, true);
+  if (at + 8 + binLength > glb.byteLength) throw new Error(`its BIN chunk claims ${binLength} bytes past the file's end`);
+  return { json, resources: { '@glb.bin': glb.slice(at + 8, at + 8 + binLength) } };
+}
+
 const COMPONENT_BYTES: Record<number, number> = { 5120: 1, 5121: 1, 5122: 2, 5123: 2, 5125: 4, 5126: 4 };
 const TYPE_SIZE: Record<string, number> = { SCALAR: 1, VEC2: 2, VEC3: 3, VEC4: 4, MAT2: 4, MAT3: 9, MAT4: 16 };
 
@@ -270,15 +284,17 @@ export async function parseGltf(input: GltfInput): Promise<{ mesh: MeshData; ima
   // it requires that is not here fails with its name.
   const io = new WebIO().registerExtensions([EXTMeshoptCompression, KHRMeshQuantization, KHRTextureTransform, KHRMaterialsUnlit]).registerDependencies({ 'meshopt.decoder': MeshoptDecoder });
   let document: Document;
-  let json: Awaited<ReturnType<WebIO['binaryToJSON']>>;
+  let json: { json: never; resources: Record<string, Uint8Array<ArrayBuffer>> };
   try {
-    json = input.glb ? await io.binaryToJSON(input.glb) : { json: input.json as never, resources: {} };
+    // A GLB's chunks read here, not by binaryToJSON, which refuses a buffer or image in a file
+    // beside the GLB (valid glTF: the main thread fetched them under the reference policy).
+    json = input.glb ? glbChunks(input.glb) : { json: input.json as never, resources: {} };
   } catch (error) {
     throw new ModelError(file, 0, `is not a glTF this reader can read (${(error as Error).message})`);
   }
   // The JSON checked against the bytes that back it before the reader allocates what it claims.
   const resources = { ...json.resources, ...(input.resources as Record<string, Uint8Array<ArrayBuffer>>) };
-  const glbBin = input.glb ? Object.values(json.resources)[0]?.byteLength : undefined;
+  const glbBin = json.resources['@glb.bin']?.byteLength;
   // A buffer without a URI is the GLB's BIN chunk (buffer 0 only); anywhere else it holds nothing.
   const problem = gltfProblem(json.json, (k, uri) => (uri !== undefined ? (uri.startsWith('data:') ? undefined : resources[uri]?.byteLength) : k === 0 && input.glb ? (glbBin ?? 0) : 0));
   if (problem) throw new ModelError(file, 0, problem);

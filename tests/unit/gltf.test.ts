@@ -264,3 +264,23 @@ describe('glTF whose JSON claims more than its bytes hold', () => {
     });
   }
 });
+
+describe('a GLB whose buffer and image are files beside it (valid glTF)', () => {
+  it('reads as the same scene as the .gltf that names the same files', async () => {
+    const text = readFileSync(join(GLTF_FIXTURES, 'boxes.gltf'), 'utf8');
+    const jsonBytes = new TextEncoder().encode(text.padEnd(Math.ceil(text.length / 4) * 4, ' '));
+    const glb = new Uint8Array(20 + jsonBytes.length);
+    const view = new DataView(glb.buffer);
+    view.setUint32(0, 0x46546c67, true);
+    view.setUint32(4, 2, true);
+    view.setUint32(8, glb.length, true);
+    view.setUint32(12, jsonBytes.length, true);
+    view.setUint32(16, 0x4e4f534a, true);
+    glb.set(jsonBytes, 20);
+    const resources = { 'boxes.bin': fixture('boxes.bin'), 'checker.png': fixture('checker.png') };
+    const fromGlb = await parseGltf({ file: 'beside.glb', glb, resources, warnings: [] });
+    const fromGltf = await parseGltf({ file: 'boxes.gltf', json: JSON.parse(text), resources, warnings: [] });
+    expect(Array.from(fromGlb.mesh.positions)).toEqual(Array.from(fromGltf.mesh.positions));
+    expect(fromGlb.images.map((i) => i.name)).toEqual(fromGltf.images.map((i) => i.name));
+  });
+});
