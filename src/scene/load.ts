@@ -241,6 +241,7 @@ async function loadGltf(model: URL, file: string, doFetch: typeof fetch, policy:
   for (const { uri, what, required } of named) {
     progress(`fetching ${uri}`, done++, named.length);
     let reason = 'not found';
+    const warned = warnings.length;
     for (const target of resolveReference({ name: uri, file: `${file} (${what})`, line: 0 }, model, policy, warnings)) {
       try {
         resources[uri] = new Uint8Array(await (await fetchOk(target.href, doFetch, signal)).arrayBuffer());
@@ -250,7 +251,9 @@ async function loadGltf(model: URL, file: string, doFetch: typeof fetch, policy:
       }
     }
     if (resources[uri]) continue;
-    if (required) throw new ModelError(file, 0, `its ${what} '${uri}' could not be loaded (${reason})`);
+    // A name the reference policy refused says so, rather than the 404 of the bare name tried instead.
+    const refusal = warnings.slice(warned).join('; ');
+    if (required) throw new ModelError(file, 0, `its ${what} '${uri}' could not be loaded (${reason})${refusal ? `: ${refusal}` : ''}`);
     warnings.push(`${file}: ${what} '${uri}' could not be loaded (${reason}); its materials use their colour`);
   }
   progress(`parsing ${file}`, 1, 2);

@@ -105,6 +105,10 @@ describe('glTF and GLB', () => {
     const loaded = await loadModel('http://example.test/models/escape.gltf', { fetch: patched, mainThread: true });
     expect(escaping.asked).not.toContain('http://example.test/secret/boxes.bin');
     expect(loaded.mesh.warnings.join('\n')).toMatch(/'\.\.\/\.\.\/secret\/boxes\.bin' resolves to http:\/\/example\.test\/secret\/boxes\.bin, outside the model's folder; not fetched/);
+    // Where no file of that name lies beside the model either, the error says the policy refused it, not only the 404.
+    json.buffers[0].uri = '../../secret/elsewhere.bin';
+    const refusing = (async (input: RequestInfo | URL) => (String(input).endsWith('escape.gltf') ? new Response(JSON.stringify(json)) : escaping.fetch(input))) as typeof globalThis.fetch;
+    await expect(loadModel('http://example.test/models/escape.gltf', { fetch: refusing, mainThread: true })).rejects.toThrow(/its buffer 0 '\.\.\/\.\.\/secret\/elsewhere\.bin' could not be loaded \(HTTP 404\): .*outside the model's folder; not fetched/);
   });
 
   it('a broken file is a ModelError that names it and says what is wrong', async () => {
