@@ -15,8 +15,10 @@ const dependencies = Object.keys(manifest.dependencies);
 // So do the optional peers (three, postprocessing: the app's own copies) and the package itself,
 // which the three.js entries import by name so that they share the app's one copy of the core.
 const external = [...dependencies, ...Object.keys(manifest.peerDependencies), 'alchemy-ao'];
-// Pre-bundled for the dev server: the demo's panel.
-const demoOnly = ['lil-gui'];
+// Pre-bundled for the dev server: the demo's panel, and what the workers import by a subpath
+// (the glTF worker's meshopt decoder): found only when a worker first starts, such an import
+// would make the dev server re-optimise and answer the page's next request with a 504.
+const demoOnly = ['lil-gui', 'meshoptimizer/decoder'];
 // Pre-bundled for the dev server only: the examples' three.js is a dev dependency, never a package one.
 const devOnly = ['three-mesh-bvh', 'twgl.js', 'react', 'react-dom', '@react-three/fiber', '@react-three/postprocessing', 'three', 'n8ao', 'postprocessing', 'three/addons/postprocessing/Pass.js', 'three/examples/jsm/postprocessing/Pass.js', 'three/examples/jsm/postprocessing/EffectComposer.js', 'three/examples/jsm/postprocessing/RenderPass.js', 'three/examples/jsm/postprocessing/GTAOPass.js', 'three/examples/jsm/postprocessing/SAOPass.js', 'three/examples/jsm/postprocessing/SSAOPass.js', 'three/examples/jsm/postprocessing/OutputPass.js'];
 
