@@ -1,5 +1,6 @@
 /**
- * alchemy-ao: screen-space ambient occlusion for WebGL2 (GTAO, Alchemy AO, Crytek SSAO). The public API, and nothing else:
+ * alchemy-ao: ambient occlusion for WebGL2 (GTAO, the visibility bitmask, Alchemy AO, Crytek SSAO in screen space; ray-traced
+ * AO from alchemy-ao/raytraced). The public API, and nothing else:
  * the pipeline, the AO-only mode, the passes and the settings. Loading models, built-in scenes and
  * orbit cameras are 'alchemy-ao/scene'; the stages and targets the pipeline is built from are
  * 'alchemy-ao/internals'. An app that imports only this entry bundles no model loader and no worker.

@@ -3,7 +3,7 @@
  * depth and normal, the chosen AO estimator writes raw obscurance, and the chosen filter turns
  * it into the obscurance the frame uses.
  *
- *   full: depth + normal -> AO (Alchemy, Crytek, GTAO or bitmask) -> aoRaw -> filter (H then V when separable) -> ao
+ *   full: depth + normal -> AO (Alchemy, Crytek, GTAO, bitmask or the ray tracer) -> aoRaw -> filter (H then V when separable) -> ao
  *   half: depth + normal -> downsample -> AO -> filter, all at half size -> depth-aware upsample -> ao
  */
 import type { FullscreenTriangle } from './gl/fullscreen.js';

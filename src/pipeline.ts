@@ -2,7 +2,7 @@
  * The frame, as data and then as code. TARGETS declares every texture the frame writes (format
  * and what each channel holds, in which space); render() runs the passes in order:
  *
- *   G-buffer -> AO (GTAO, Alchemy or Crytek) -> filter (H then V when separable) [-> temporal] -> shade
+ *   G-buffer -> AO (GTAO, the bitmask, Alchemy, Crytek or the ray tracer) -> filter (H then V when separable) [-> temporal] -> shade
  *
  * At half resolution the AO and filter run on a downsampled G-buffer and are upsampled before
  * shading; with AO off neither runs. With temporal accumulation the G-buffer also writes motion

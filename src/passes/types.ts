@@ -28,7 +28,7 @@ export interface Frame {
   frameIndex?: number;
 }
 
-/** What every AO estimator reads (GTAO, Alchemy, Crytek): a view-space depth and normal, and where it draws. */
+/** What every AO estimator reads (GTAO, the bitmask, Alchemy, Crytek, the ray tracer): a view-space depth and normal, and where it draws. */
 export interface AOPassInputs {
   /** View-space z (R32F), 0 = background. */
   depth: WebGLTexture;

@@ -2,9 +2,9 @@
 import type { Params } from '../../params.js';
 
 /**
- * Most steps per side of a slice (GTAO, bitmask): the march is unrolled, and SwiftShader fails to build the
- * program well before 32 steps (2 x 32 inlined reads per slice); past a radius of a few dozen
- * pixels more slices buy more than longer marches anyway.
+ * Most steps per side of a slice (GTAO, bitmask): a bound on what one march reads; past a radius
+ * of a few dozen pixels more slices buy more than longer marches (the steps are a plain loop:
+ * unrolled, SwiftShader fails to build the program well before 32).
  */
 export const SLICE_MAX_STEPS = 16;
 
