@@ -26,7 +26,8 @@ export interface SceneSpec {
 }
 
 const OUTSIDE = [{ azimuth: 30, elevation: 25 }, { azimuth: -60, elevation: 12 }, { azimuth: 150, elevation: 35 }];
-const INSIDE = [{ azimuth: 90, elevation: 8, distance: 0.35 }, { azimuth: -30, elevation: 15, distance: 0.25 }, { azimuth: 200, elevation: 5, distance: 0.3 }];
+/** The interiors' cameras: orbit angles, and the distance as a fraction of the bounding radius. */
+export const INSIDE_CAMERAS = [{ azimuth: 90, elevation: 8, distance: 0.35 }, { azimuth: -30, elevation: 15, distance: 0.25 }, { azimuth: 200, elevation: 5, distance: 0.3 }];
 
 export const ROOM_SCENE: SceneSpec = { name: 'room', query: {}, mesh: buildRoom, radius: 1, cameras: [{ azimuth: 28, elevation: 30 }, { azimuth: -35, elevation: 22 }, { azimuth: 140, elevation: 40 }] };
 
@@ -50,8 +51,8 @@ export function studyScenes(quick: boolean): SceneSpec[] {
   if (quick) return [ROOM_SCENE];
   const shared = [
     sharedScene('cornell_box', 'cornell_box', 'CornellBox-Original.obj', 'CornellBox-Original.mtl', [{ azimuth: 0, elevation: 10 }, { azimuth: 25, elevation: 25 }, { azimuth: -20, elevation: 5 }], 0.25),
-    sharedScene('sibenik', 'sibenik', 'sibenik.obj', 'sibenik.mtl', INSIDE),
-    sharedScene('sponza', 'dabrovic_sponza', 'sponza.obj', undefined, INSIDE),
+    sharedScene('sibenik', 'sibenik', 'sibenik.obj', 'sibenik.mtl', INSIDE_CAMERAS),
+    sharedScene('sponza', 'dabrovic_sponza', 'sponza.obj', undefined, INSIDE_CAMERAS),
     sharedScene('bunny', 'bunny', 'stanford-bunny.obj', undefined, OUTSIDE),
     sharedScene('teapot', 'teapot', 'teapot.obj', undefined, OUTSIDE),
     sharedScene('dragon', 'dragon', 'dragon_vrip_res2.ply', undefined, OUTSIDE),

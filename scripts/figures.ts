@@ -3,7 +3,7 @@
  * of demo views at the same camera, written to docs/; docs/three-modes.png is a row of the
  * three.js example's views instead. Rerun after a change to the image.
  */
-import { existsSync, mkdirSync, writeFileSync } from 'node:fs';
+import { existsSync, mkdirSync, readFileSync, writeFileSync } from 'node:fs';
 import { join } from 'node:path';
 import { openDemo } from '../harness/demo-page.js';
 import { decodePng, encodePng, sideBySide, type Image } from '../harness/png.js';
@@ -11,6 +11,10 @@ import { launchBrowser, openPage, startDemoServer } from '../harness/browser.js'
 import { repoRoot, sharedModelsDir } from '../harness/paths.js';
 import { base64ToBytes } from '../harness/in-page/encode.js';
 import { writeTruthColour } from '../demo/truth-colour.js';
+import { INSIDE_CAMERAS } from '../harness/scenes.js';
+import { boundingSphere } from '../src/scene/mesh.js';
+import { parseObj } from '../src/scene/obj.js';
+import { formatCamera } from '../src/url-state.js';
 
 interface Figure {
   file: string;
@@ -35,6 +39,16 @@ const FIGURES: Figure[] = [
 const THREE_FIGURES = [{ file: 'three-modes.png', size: { width: 480, height: 270 }, queries: ['mode=multiply', 'mode=indirect', 'display=ao'] }];
 
 const shared = sharedModelsDir();
+// Inside Sibenik (../shared/models beside the checkout), at the study's first interior camera:
+// GTAO, one frame of the ray tracer at 4 rays, and 64 still frames of it (which converge to the truth).
+const sibenik = shared && join(shared, 'sibenik', 'sibenik.obj');
+if (sibenik && existsSync(sibenik)) {
+  const mesh = parseObj({ obj: readFileSync(sibenik, 'utf8'), objFile: 'sibenik.obj', mtl: [] });
+  const { center, radius } = boundingSphere(mesh.bounds);
+  const spec = INSIDE_CAMERAS[0]!;
+  const query = { obj: `/@fs${sibenik}`, camera: formatCamera({ target: center, distance: spec.distance! * radius, azimuth: spec.azimuth, elevation: spec.elevation, fovY: 50 }), radius: Number((0.1 * radius).toPrecision(2)) };
+  FIGURES.push({ file: 'raytraced.png', size: { width: 320, height: 240 }, panels: [{ ...query, ...AO }, { ...query, ...AO, technique: 'raytraced' }, { ...query, ...AO, technique: 'raytraced', temporal: 'true', frames: 64 }] });
+}
 const server = await startDemoServer(shared ? [shared] : []);
 const browser = await launchBrowser();
 try {
