@@ -3,7 +3,7 @@
  * in the same (view) space. No Node and no DOM: the study (harness/truth/reference.ts) and the
  * demo's "trace the truth" (demo/truth.ts) both build on it.
  */
-import type { MeshData } from '../../src/scene/mesh.js';
+import { meshIndices, type MeshData } from '../../src/scene/mesh.js';
 import type { FloatImage } from '../demo-page.js';
 import { viewPosition } from '../../src/techniques/projection.js';
 
@@ -56,13 +56,6 @@ export function viewSpaceGeometry(mesh: MeshData, view: ArrayLike<number>): { po
     const [x, y, z] = [mesh.positions[i]!, mesh.positions[i + 1]!, mesh.positions[i + 2]!];
     for (let r = 0; r < 3; r++) positions[i + r] = view[r]! * x + view[4 + r]! * y + view[8 + r]! * z + view[12 + r]!;
   }
-  const total = mesh.groups.reduce((s, g) => s + g.indices.length, 0);
-  const indices = new Uint32Array(total);
-  let at = 0;
-  for (const g of mesh.groups) {
-    indices.set(g.indices, at);
-    at += g.indices.length;
-  }
-  return { positions, indices };
+  return { positions, indices: meshIndices(mesh) };
 }
 

@@ -276,3 +276,14 @@ export function mergeMeshes(name: string, parts: readonly { mesh: MeshData; mode
   }
   return { name, positions, normals, uvs, groups, materials, bounds: computeBounds(positions), warnings: [] };
 }
+
+/** Every material group's indices, back to back: the mesh's triangles as one list. */
+export function meshIndices(mesh: MeshData): Uint32Array {
+  const indices = new Uint32Array(mesh.groups.reduce((n, g) => n + g.indices.length, 0));
+  let at = 0;
+  for (const group of mesh.groups) {
+    indices.set(group.indices, at);
+    at += group.indices.length;
+  }
+  return indices;
+}

@@ -11,7 +11,7 @@
  */
 import { BufferAttribute, BufferGeometry } from 'three';
 import { MeshBVH, MeshBVHUniformStruct, SAH } from 'three-mesh-bvh';
-import type { Bounds, MeshData } from '../../scene/mesh.js';
+import { meshIndices, type Bounds, type MeshData } from '../../scene/mesh.js';
 
 /** Triangles to trace: xyz per vertex (world space, or `matrix` takes them there) and three indices each. */
 export interface RayGeometry {
@@ -42,14 +42,7 @@ const MAX_INDEX = 2 ** 24;
 
 /** The triangles of a mesh (all its material groups), as packBvh takes them. */
 export function meshGeometry(mesh: MeshData, matrix?: ArrayLike<number>): RayGeometry {
-  const total = mesh.groups.reduce((n, g) => n + g.indices.length, 0);
-  const indices = new Uint32Array(total);
-  let at = 0;
-  for (const group of mesh.groups) {
-    indices.set(group.indices, at);
-    at += group.indices.length;
-  }
-  return { positions: mesh.positions, indices, ...(matrix ? { matrix } : {}) };
+  return { positions: mesh.positions, indices: meshIndices(mesh), ...(matrix ? { matrix } : {}) };
 }
 
 /**
