@@ -23,7 +23,7 @@ const demoOnly = ['lil-gui', 'meshoptimizer/decoder'];
 const devOnly = ['three-mesh-bvh', 'twgl.js', 'react', 'react-dom', '@react-three/fiber', '@react-three/postprocessing', 'three', 'n8ao', 'postprocessing', 'three/addons/postprocessing/Pass.js', 'three/examples/jsm/postprocessing/Pass.js', 'three/examples/jsm/postprocessing/EffectComposer.js', 'three/examples/jsm/postprocessing/RenderPass.js', 'three/examples/jsm/postprocessing/GTAOPass.js', 'three/examples/jsm/postprocessing/SAOPass.js', 'three/examples/jsm/postprocessing/SSAOPass.js', 'three/examples/jsm/postprocessing/OutputPass.js'];
 
 /** The package's entry points by the names an app imports them with (exact names: 'alchemy-ao' must not swallow 'alchemy-ao/three'). */
-export const ENTRIES = { 'alchemy-ao': 'src/index.ts', 'alchemy-ao/scene': 'src/scene/index.ts', 'alchemy-ao/internals': 'src/internals.ts', 'alchemy-ao/three': 'src/three/index.ts', 'alchemy-ao/three/postprocessing': 'src/three/postprocessing.ts', 'alchemy-ao/three/react': 'src/three/react.ts', 'alchemy-ao/raytraced': 'src/techniques/raytraced/index.ts' } as const;
+export const ENTRIES = { 'alchemy-ao': 'src/index.ts', 'alchemy-ao/scene': 'src/scene/index.ts', 'alchemy-ao/internals': 'src/internals.ts', 'alchemy-ao/three': 'src/three/index.ts', 'alchemy-ao/three/postprocessing': 'src/three/postprocessing.ts', 'alchemy-ao/three/react': 'src/three/react.ts', 'alchemy-ao/raytraced': 'src/techniques/raytraced/index.ts', 'alchemy-ao/raytraced/worker': 'src/techniques/raytraced/worker.ts' } as const;
 const PACKAGE_ALIASES = Object.entries(ENTRIES).map(([name, path]) => ({ find: new RegExp(`^${name.replace(/\//g, '\\/')}$`), replacement: fileURLToPath(new URL(`./${path}`, import.meta.url)) }));
 
 /**
@@ -72,7 +72,7 @@ export default defineConfig(({ mode }) => ({
           // The demo's models are not part of the package.
           copyPublicDir: false,
           sourcemap: true,
-          lib: { entry: { index: ENTRIES['alchemy-ao'], scene: ENTRIES['alchemy-ao/scene'], internals: ENTRIES['alchemy-ao/internals'], three: ENTRIES['alchemy-ao/three'], 'three-postprocessing': ENTRIES['alchemy-ao/three/postprocessing'], 'three-react': ENTRIES['alchemy-ao/three/react'], raytraced: ENTRIES['alchemy-ao/raytraced'] }, formats: ['es'], fileName: (_format, name) => `${name}.js` },
+          lib: { entry: { index: ENTRIES['alchemy-ao'], scene: ENTRIES['alchemy-ao/scene'], internals: ENTRIES['alchemy-ao/internals'], three: ENTRIES['alchemy-ao/three'], 'three-postprocessing': ENTRIES['alchemy-ao/three/postprocessing'], 'three-react': ENTRIES['alchemy-ao/three/react'], raytraced: ENTRIES['alchemy-ao/raytraced'], 'raytraced-worker': ENTRIES['alchemy-ao/raytraced/worker'] }, formats: ['es'], fileName: (_format, name) => `${name}.js` },
           // Chunks without a hash: dist/ is not emptied (the types and the CLI build land there
           // too), so a hashed chunk of an earlier build would stay beside the new one.
           rollupOptions: { external: (id: string) => external.some((d) => id === d || id.startsWith(`${d}/`)), output: { chunkFileNames: '[name]-shared.js' } },

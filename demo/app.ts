@@ -10,7 +10,8 @@
 import { mat4, vec4 } from 'gl-matrix';
 import { assertNoGlError, boundingSphere, createGpuScene, createGpuTimer, createPipeline, defaultParams, ShaderError, withParams, type Camera, type GpuScene, type GpuTimer, type MeshData, type Params, type Pipeline } from 'alchemy-ao';
 import { buildMover, buildPlane, filesFetch, FILES_ORIGIN, loadModel as loadModelFile, moverModel, orbitAround, orbitCamera, pickModel, PLANE, ROOM, ROOM_FILES, type BuiltinScene, type LoadProgress, type OrbitState } from 'alchemy-ao/scene';
-import { createRayScene, meshGeometry, packBvh, packBvhInWorker, type PackedBvh, type RayScene } from 'alchemy-ao/raytraced';
+import { createRayScene, meshGeometry, packBvh, type PackedBvh, type RayScene } from 'alchemy-ao/raytraced';
+import { packBvhInWorker } from 'alchemy-ao/raytraced/worker';
 import type { DemoScene } from './settings.js';
 import type { App as DemoApp } from '../harness/in-page/demo-app.js';
 

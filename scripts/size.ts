@@ -25,9 +25,10 @@ import { repoRoot } from '../harness/paths.js';
  * carries only the technique's name, its two settings and the frame's setRayScene. (0.7 KiB in
  * createAOOnly's bundle, 0.9 KiB in AlchemyAOPass's). The core's files sum to more than that adds:
  * the modules it shares with the ray tracer's entry are a chunk of their own, and each file is
- * gzipped alone.
+ * gzipped alone. The checks that refuse careless calls by name (estimators that are not, a mesh
+ * whose indices run past it, a NaN camera, a GpuScene of another context) cost about half a KiB more.
  */
-export const BUDGET = { index: 40 * 1024, scene: 14 * 1024, worker: 26 * 1024, gltfWorker: 80 * 1024, three: 10 * 1024, raytraced: 5 * 1024 } as const;
+export const BUDGET = { index: 42 * 1024, scene: 14 * 1024, worker: 26 * 1024, gltfWorker: 80 * 1024, three: 10 * 1024, raytraced: 5 * 1024 } as const;
 
 /**
  * The files an entry of dist/ loads before it runs: itself and the chunks it imports statically,
@@ -54,13 +55,13 @@ export function staticClosure(dist: string, entries: readonly string[]): Set<str
  * in a plain WebGL2 app: its own code and the three-mesh-bvh and three it builds the BVH with (a
  * three.js app has three already).
  */
-export const APP_BUDGET = { three: 32 * 1024, aoOnly: 26 * 1024, aoOnlyWith: 20 * 1024, raytraced: 56 * 1024 } as const;
+export const APP_BUDGET = { three: 33 * 1024, aoOnly: 27 * 1024, aoOnlyWith: 21 * 1024, raytraced: 56 * 1024 } as const;
 
 /**
  * Bundles `main` with Vite in `app` (a folder with node_modules) and answers the JavaScript it
  * emitted: the files, their gzip bytes together, and the bundler's warnings.
  */
-export async function bundleCost(app: string, main: string): Promise<{ gzip: number; files: string[]; warnings: string[] }> {
+export async function bundleCost(app: string, main: string): Promise<{ gzip: number; files: string[]; warnings: string[]; code: string }> {
   const { build } = await import('vite');
   const { mkdirSync, writeFileSync, rmSync } = await import('node:fs');
   const root = join(app, `bundle-${Math.random().toString(36).slice(2)}`);
@@ -78,7 +79,7 @@ export async function bundleCost(app: string, main: string): Promise<{ gzip: num
       build: { outDir: join(root, 'dist'), rollupOptions: { onwarn: (warning) => note(String(warning.message ?? warning)) } },
     });
     const emitted = files(join(root, 'dist'));
-    return { gzip: emitted.reduce((n, f) => n + gzipSync(readFileSync(f)).length, 0), files: emitted.map((f) => relative(root, f)), warnings };
+    return { gzip: emitted.reduce((n, f) => n + gzipSync(readFileSync(f)).length, 0), files: emitted.map((f) => relative(root, f)), warnings, code: emitted.map((f) => readFileSync(f, 'utf8')).join('\n') };
   } finally {
     rmSync(root, { recursive: true, force: true });
   }

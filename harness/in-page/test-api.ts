@@ -7,7 +7,8 @@
 import { assertNoGlError, describeContext, createAOOnly, createAOOnlyWith, gtaoEstimator, createGBufferPass, TARGETS, createGpuScene, createPipeline, createRandom, FILTERS, paramNames, schema, TECHNIQUES, withParams, type ParamSpec, type Params, type ColourTargetName } from 'alchemy-ao';
 import { buildAnalytic, ANALYTIC, buildCrease, CREASE, buildPole, POLE, type AnalyticScene, buildRoom, cameraPath, settingsJson, settingsSnippet, type CameraPath, type OrbitState, type SnippetTarget, stateToQuery } from 'alchemy-ao/scene';
 import { createResources, createTargets } from 'alchemy-ao/internals';
-import { createRayScene, meshGeometry, packBvh, packBvhInWorker } from 'alchemy-ao/raytraced';
+import { createRayScene, meshGeometry, packBvh } from 'alchemy-ao/raytraced';
+import { packBvhInWorker } from 'alchemy-ao/raytraced/worker';
 import type { App } from './demo-app.js';
 import { base64ToBytes, bytesToBase64 } from './encode.js';
 import { reprojectedChanges, type FlickerFrame } from '../flicker.js';

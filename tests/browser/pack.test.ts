@@ -65,7 +65,10 @@ describe('npm pack', () => {
     // other packages): only the entries and their chunks import packages.
     const bundled = files.filter((f) => /^dist\/.*\.js$/.test(f) && !f.startsWith('dist/cli/') && !f.startsWith('dist/assets/'));
     const threeFiles = bundled.filter((f) => /^dist\/three[-.]/.test(f));
-    const rayFiles: string[] = bundled.filter((f) => f === 'dist/raytraced.js');
+    // The ray tracer's entries and the chunks only they load (its BVH build).
+    const dist = join(repoRoot, 'dist');
+    const coreClosure = staticClosure(dist, ['index.js']);
+    const rayFiles: string[] = [...staticClosure(dist, ['raytraced.js', 'raytraced-worker.js'])].filter((f) => !coreClosure.has(f)).map((f) => `dist/${f}`);
     const core = bundled.filter((f) => !threeFiles.includes(f) && !rayFiles.includes(f));
     // The ray tracer's entry builds its BVH with three-mesh-bvh (over three's BufferGeometry): optional peers it alone imports.
     expect(importsOf(rayFiles)).toEqual(['three', 'three-mesh-bvh']);
@@ -87,7 +90,7 @@ describe('npm pack', () => {
     const core = staticClosure(dist, ['index.js']);
     const scene = [...staticClosure(dist, ['scene.js'])].filter((f) => !core.has(f));
     const three = [...staticClosure(dist, ['three.js', 'three-postprocessing.js', 'three-react.js'])].filter((f) => !core.has(f));
-    const raytraced = [...staticClosure(dist, ['raytraced.js'])].filter((f) => !core.has(f));
+    const raytraced = [...staticClosure(dist, ['raytraced.js', 'raytraced-worker.js'])].filter((f) => !core.has(f));
     const report = JSON.stringify({ sizes, core: [...core], scene, three, raytraced });
     expect(sizeOf(raytraced), report).toBeLessThanOrEqual(BUDGET.raytraced);
     expect(sizeOf(core), report).toBeLessThanOrEqual(BUDGET.index);
@@ -104,7 +107,9 @@ describe('npm pack', () => {
     const plain = createApp('plain', {});
     const aoOnly = await bundleCost(plain, `import { createAOOnly } from 'alchemy-ao'; window.x = createAOOnly;`);
     const aoOnlyWith = await bundleCost(plain, `import { createAOOnlyWith, gtaoEstimator } from 'alchemy-ao'; window.x = () => createAOOnlyWith({ estimators: [gtaoEstimator] }, null, {});`);
-    const report = JSON.stringify({ base, withPass, aoOnly, aoOnlyWith });
+    const report = JSON.stringify({ base: base.gzip, withPass: withPass.gzip, aoOnly: aoOnly.gzip, aoOnlyWith: aoOnlyWith.gzip });
+    // An app that does not use the ray tracer carries none of it: not its pass, its shader or its BVH build.
+    for (const [name, cost] of Object.entries({ withPass, aoOnly, aoOnlyWith })) for (const marker of ['raytraced_occluded', 'MeshBVH', 'STACK_DEPTH']) expect(cost.code.includes(marker), `${name} holds '${marker}'`).toBe(false);
     for (const cost of [withPass, aoOnly, aoOnlyWith]) {
       expect(cost.files.filter((f) => /worker/i.test(f)), report).toEqual([]);
       expect(cost.warnings.filter((w) => /eval/i.test(w)), report).toEqual([]);
@@ -167,7 +172,9 @@ import { buildRoom, orbitCamera, ROOM, loadObj } from 'alchemy-ao/scene';
     expect(result.triangles).toBeGreaterThan(1000);
     const aoOnly = await bundleCost(app, `import { createAOOnly } from 'alchemy-ao'; window.x = createAOOnly;`);
     const traced = await bundleCost(app, `import { createAOOnly } from 'alchemy-ao'; import { createRayScene, packBvh } from 'alchemy-ao/raytraced'; window.x = [createAOOnly, createRayScene, packBvh];`);
-    expect(traced.gzip - aoOnly.gzip, JSON.stringify({ aoOnly, traced })).toBeLessThanOrEqual(APP_BUDGET.raytraced);
+    expect(traced.gzip - aoOnly.gzip, JSON.stringify({ aoOnly: aoOnly.gzip, traced: traced.gzip })).toBeLessThanOrEqual(APP_BUDGET.raytraced);
+    // The markers the apps without it are searched for are the ray tracer's: its bundle holds them.
+    for (const marker of ['raytraced_occluded', 'MeshBVH', 'STACK_DEPTH']) expect(traced.code.includes(marker), marker).toBe(true);
   }, 300_000);
 
   it('alchemy-ao/three: a three.js app with three and postprocessing installs, bundles and draws AO with both passes', async () => {
