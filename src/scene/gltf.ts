@@ -212,7 +212,17 @@ export function gltfProblem(json: unknown, bufferBytes: (index: number, uri: str
   const index = (value: unknown, of: string, where: string) => (value === undefined || (Number.isInteger(value) && (value as number) >= 0 && (value as number) < list(of).length) ? undefined : `${where} is ${String(value)}, of ${list(of).length} ${of}`);
   const buffers = list('buffers');
   for (const [k, b] of buffers.entries()) {
-    const real = bufferBytes(k, typeof b.uri === 'string' ? b.uri : undefined);
+    const uri = typeof b.uri === 'string' ? b.uri : undefined;
+    let real: number | undefined;
+    if (uri?.startsWith('data:')) {
+      // A data: URI decodes to its bytes here: base64 that is not base64 would read as garbage.
+      const comma = uri.indexOf(',');
+      const base64 = comma > 0 && /;base64$/.test(uri.slice(0, comma));
+      const body = uri.slice(comma + 1);
+      if (!base64) return `buffers[${k}] is a data: URI that is not base64`;
+      if (!/^[A-Za-z0-9+/]*={0,2}$/.test(body) || body.length % 4 === 1) return `buffers[${k}]'s data: URI holds characters that are not base64`;
+      real = Math.floor((body.length * 3) / 4) - (body.endsWith('==') ? 2 : body.endsWith('=') ? 1 : 0);
+    } else real = bufferBytes(k, uri);
     if (!Number.isInteger(b.byteLength) || (b.byteLength as number) < 1) return `buffers[${k}].byteLength is ${String(b.byteLength)}`;
     // EXT_meshopt_compression's fallback buffer holds nothing by design: its views decode from another.
     const fallback = (b.extensions as { EXT_meshopt_compression?: { fallback?: boolean } } | undefined)?.EXT_meshopt_compression?.fallback === true;

@@ -288,3 +288,21 @@ describe('a GLB whose buffer and image are files beside it (valid glTF)', () => 
     expect(fromGlb.images.map((i) => i.name)).toEqual(fromGltf.images.map((i) => i.name));
   });
 });
+
+describe('glTF buffers in data: URIs', () => {
+  const input = (uri: string) => {
+    const base = tinyGltf({ positions: [0, 0, 0, 1, 0, 0, 0, 1, 0], indices: [0, 1, 2] });
+    const json = base.json as Record<string, any>;
+    json.buffers[0].uri = uri;
+    return { ...base, resources: {} };
+  };
+  it('read when the base64 holds the bytes; refused by name when it is not base64 or holds fewer bytes than claimed', async () => {
+    const bytes = (tinyGltf({ positions: [0, 0, 0, 1, 0, 0, 0, 1, 0], indices: [0, 1, 2] }).resources['b.bin'])!;
+    const good = `data:application/octet-stream;base64,${Buffer.from(bytes).toString('base64')}`;
+    const { mesh } = await parseGltf(input(good));
+    expect(mesh.positions.length).toBe(9);
+    await expect(parseGltf(input('data:application/octet-stream;base64,!!!not base64!!!'))).rejects.toThrow(/buffers\[0\]'s data: URI holds characters that are not base64/);
+    await expect(parseGltf(input('data:application/octet-stream;base64,AAAA'))).rejects.toThrow(/buffers\[0\] claims 48 bytes and holds 3/);
+    await expect(parseGltf(input('data:text/plain,hello'))).rejects.toThrow(/buffers\[0\] is a data: URI that is not base64/);
+  });
+});
