@@ -1,7 +1,7 @@
 /**
- * Fuzzing at volume: 10,000 mutated cases per format (OBJ, MTL, PLY in ASCII and binary), each
- * bounded in time. Only a mesh that is safe to upload or a ModelError comes out; anything else
- * (a TypeError from inside a parser, a RangeError from an allocation, a hang) fails.
+ * Fuzzing at volume: 10,000 mutated cases per format (OBJ, MTL, PLY in ASCII and binary, GLB and
+ * glTF JSON), each bounded in time. Only a mesh that is safe to upload or a ModelError comes out;
+ * anything else (a TypeError from inside a parser, a RangeError from an allocation, a hang) fails.
  */
 import fc from 'fast-check';
 import { describe, expect, it } from 'vitest';
@@ -9,10 +9,13 @@ import { ModelError, parseMtl, parseObj } from '../../src/scene/obj.js';
 import { parsePly } from '../../src/scene/ply.js';
 import type { MeshData } from '../../src/scene/mesh.js';
 import { binaryPly } from './ply-files.js';
+import { readFileSync } from 'node:fs';
+import { join } from 'node:path';
+import { budget, timeOf, timeOfAsync } from '../../harness/work-budget.js';
+import { parseGltf } from '../../src/scene/gltf.js';
+import { GLTF_FIXTURES } from '../../scripts/generate-gltf.js';
 
 const CASES = 10_000;
-/** Per case: far above what a healthy parse of these small files takes. */
-const CASE_MS = 250;
 
 const OBJ = 'mtllib m.mtl\nv -1 -1 0\nv 1 -1 0\nv 1 1 0\nv -1 1 0\nv 0 0 1\nvt 0 0\nvt 1 0\nvt 1 1\nvn 0 0 1\nusemtl red\nf 1/1/1 2/2/1 3/3/1 4/1/1\nusemtl blue\nf -5 -4 -1\nf 2 3 5\n';
 const MTL = 'newmtl red\nKd 1 0 0\nKs 0.5 0.5 0.5\nNs 32\nnewmtl blue\nKd 0 0 1\nmap_Kd blue.png\nd 0.5\n';
@@ -44,6 +47,13 @@ const mutatedBytes = (base: Uint8Array) =>
     for (const [at, value] of writes) out[at % out.length] = value;
     return cut === null ? out : out.subarray(0, cut % (out.length + 1));
   });
+
+/**
+ * Per case: many times what the intact file takes to parse here and now (harness/work-budget.ts):
+ * a busy machine slows the bound with the parse, and only one that loops on what a file promises
+ * fails.
+ */
+const CASE_MS = budget(timeOf(() => parseObj({ obj: OBJ, objFile: 'f.obj', mtl: [{ text: MTL, file: 'm.mtl' }] }), 5), 200, 200);
 
 function safe(mesh: MeshData) {
   const vertices = mesh.positions.length / 3;
@@ -100,4 +110,40 @@ describe(`${CASES.toLocaleString('en')} mutated files per format`, () => {
     });
     fc.assert(fc.property(withElements, (bytes) => bounded(() => parsePly(bytes, 'f.ply'))), { numRuns: CASES, seed: 15 });
   }, 120_000);
+  it('GLB and glTF JSON', async () => {
+    const glb = new Uint8Array(readFileSync(join(GLTF_FIXTURES, 'boxes.glb')));
+    const json = readFileSync(join(GLTF_FIXTURES, 'boxes.gltf'), 'utf8');
+    const resources = { 'boxes.bin': new Uint8Array(readFileSync(join(GLTF_FIXTURES, 'boxes.bin'))) };
+    const caseMs = budget(await timeOfAsync(() => parseGltf({ file: 'boxes.glb', glb: glb.slice(), resources: {}, warnings: [] }), 5), 40, 200);
+    const boundedAsync = async (parse: () => Promise<{ mesh: MeshData }>) => {
+      const started = performance.now();
+      try {
+        safe((await parse()).mesh);
+      } catch (error) {
+        if (!(error instanceof ModelError)) throw error;
+      }
+      expect(performance.now() - started).toBeLessThan(caseMs);
+    };
+    await fc.assert(fc.asyncProperty(mutatedBytes(glb), (bytes) => boundedAsync(() => parseGltf({ file: 'f.glb', glb: bytes, resources: {}, warnings: [] }))), { numRuns: CASES / 2, seed: 16 });
+    // The JSON's numbers and names changed: counts, offsets, indices, types.
+    const numbers = [...json.matchAll(/-?\d+(\.\d+)?|"[A-Z0-9_]+"/g)].map((m) => ({ at: m.index!, text: m[0] }));
+    const replacement = fc.constantFrom('0', '-1', '1', '3', '99', '65535', '1e9', '3e7', '1.5', 'null', '"SCALAR"', '"MAT4"', '9999', '"x"');
+    const mutatedJson = fc.array(fc.tuple(fc.nat(numbers.length - 1), replacement), { minLength: 1, maxLength: 4 }).map((edits) => {
+      let text = json;
+      for (const [k, value] of [...edits].sort((a, b) => numbers[b[0]]!.at - numbers[a[0]]!.at)) {
+        const { at, text: old } = numbers[k]!;
+        text = text.slice(0, at) + value + text.slice(at + old.length);
+      }
+      return text;
+    });
+    await fc.assert(fc.asyncProperty(mutatedJson, (text) => boundedAsync(async () => {
+      let parsed: unknown;
+      try {
+        parsed = JSON.parse(text);
+      } catch {
+        throw new ModelError('f.gltf', 0, 'is not JSON');
+      }
+      return parseGltf({ file: 'f.gltf', json: parsed, resources, warnings: [] });
+    })), { numRuns: CASES / 2, seed: 17 });
+  }, 300_000);
 });
