@@ -15,7 +15,7 @@
 import { EffectComposerContext } from '@react-three/postprocessing';
 import { RenderPass } from 'postprocessing';
 import { createElement, forwardRef, useContext, useEffect, useLayoutEffect, useMemo, useRef } from 'react';
-import { PRESETS, schema, type ParamName, type Params, type PresetName } from 'alchemy-ao';
+import { PRESETS, schema, type ParamName, type Params, type PresetName, type RaySceneSource } from 'alchemy-ao';
 import { AlchemyAOPostPass } from './postprocessing.js';
 import { PASS_SETTINGS } from './pass-settings.js';
 import type { AOConfiguration } from './settings.js';
@@ -24,6 +24,11 @@ import type { AOConfiguration } from './settings.js';
 export type AlchemyAOProps = Partial<AOConfiguration> & {
   /** A preset of PRESETS, applied before the other props. */
   preset?: PresetName;
+  /**
+   * The static scene `technique: 'raytraced'` traces: rayTracing(packBvh(objectGeometry(scene)))
+   * from alchemy-ao/raytraced (keep it in a useMemo: a new source uploads again).
+   */
+  rayScene?: RaySceneSource;
 };
 
 /** The default of a configuration entry: the schema's, or the pass's own. */
@@ -47,8 +52,13 @@ export const AlchemyAO = forwardRef<AlchemyAOPostPass, AlchemyAOProps>(function 
   // default, and so does a preset that goes away (or gives way to another) for every setting it set.
   const applied = useRef(new Set<string>());
   const appliedPreset = useRef<PresetName | undefined>(undefined);
+  const appliedRays = useRef<RaySceneSource | undefined>(undefined);
   useLayoutEffect(() => {
-    const { preset, ...settings } = props as AlchemyAOProps & { children?: unknown };
+    const { preset, rayScene, ...settings } = props as AlchemyAOProps & { children?: unknown };
+    if (rayScene !== appliedRays.current) {
+      pass.setRayScene(rayScene);
+      appliedRays.current = rayScene;
+    }
     delete (settings as { children?: unknown }).children;
     const names = Object.keys(settings);
     const configuration = pass.configuration as unknown as Record<string, unknown>;

@@ -8,12 +8,14 @@ import { afterAll, beforeAll, describe, expect, inject, it } from 'vitest';
 import { openPage } from '../../harness/browser.js';
 import { installGlCounter, type GlLive } from '../../harness/in-page/gl-counter.js';
 import { useBrowser } from './demo.js';
+import type { AlchemyAOProps } from '../../src/three/react.js';
 
 const session = useBrowser();
 let page: Page;
 let problems: { errors: string[] };
 
 interface Api {
+  traced(props: AlchemyAOProps): Promise<AlchemyAOProps>;
   start(): Promise<void>;
   show(props: Record<string, unknown> | null, frames?: number): Promise<void>;
   pixels(): number[];
@@ -60,6 +62,9 @@ describe('<AlchemyAO /> in @react-three/postprocessing', () => {
       const presetRemoved = api.pixels();
       await api.show({ mode: 'indirect' });
       const indirectCorner = api.read('corner');
+      // The ray tracer, given the room's BVH as a prop.
+      await api.show(await api.traced({ technique: 'raytraced' }));
+      const tracedCorner = api.read('corner');
       await api.show(null);
       const unmounted = api.pixels();
       await api.show({});
@@ -70,9 +75,10 @@ describe('<AlchemyAO /> in @react-three/postprocessing', () => {
       // room's, draw it again, and count.
       api.releaseMaterials();
       await api.show(null);
-      return { plain, plainCorner, baseline, ao, first, firstCorner, strongerCorner, backToDefault, withPreset, presetRemoved, indirectCorner, unmounted, remounted, glError, after: api.live() };
+      return { plain, plainCorner, baseline, ao, first, firstCorner, strongerCorner, backToDefault, withPreset, presetRemoved, indirectCorner, tracedCorner, unmounted, remounted, glError, after: api.live() };
     });
-    const report = JSON.stringify({ plainCorner: r.plainCorner, ao: r.ao, firstCorner: r.firstCorner, strongerCorner: r.strongerCorner, indirectCorner: r.indirectCorner });
+    const report = JSON.stringify({ plainCorner: r.plainCorner, ao: r.ao, firstCorner: r.firstCorner, strongerCorner: r.strongerCorner, indirectCorner: r.indirectCorner, tracedCorner: r.tracedCorner });
+    expect(r.tracedCorner, report).toBeLessThan(r.plainCorner - 0.05);
     expect(r.ao.floor, report).toBeGreaterThan(0.9);
     expect(r.ao.corner, report).toBeLessThan(r.ao.floor - 0.15);
     expect(r.firstCorner, report).toBeLessThan(r.plainCorner - 0.05);

@@ -42,7 +42,19 @@ const tree = (props: AlchemyAOProps | null) =>
     createElement(EffectComposer, { multisampling: 0, children: props ? createElement(AlchemyAO, props) : [] }),
   );
 
+/** The room's BVH, as an app hands <AlchemyAO rayScene /> (made once). */
+let rays: AlchemyAOProps['rayScene'];
+
 const api = {
+  /** Props with the room's ray scene (built on first use) added. */
+  async traced(props: AlchemyAOProps): Promise<AlchemyAOProps> {
+    if (!rays) {
+      const { objectGeometry, packBvh, rayTracing } = await import('alchemy-ao/raytraced');
+      room.updateMatrixWorld();
+      rays = rayTracing(packBvh(objectGeometry(room)));
+    }
+    return { ...props, rayScene: rays };
+  },
   async start() {
     root = createRoot(canvas);
     await root.configure({
