@@ -7,7 +7,7 @@ import { existsSync, mkdirSync, readFileSync, writeFileSync } from 'node:fs';
 import { join } from 'node:path';
 import { openDemo } from '../harness/demo-page.js';
 import { decodePng, encodePng, sideBySide, type Image } from '../harness/png.js';
-import { launchBrowser, openPage, startDemoServer } from '../harness/browser.js';
+import { launchBrowser, openPage, startDemoServer, withoutKnownSceneNoise } from '../harness/browser.js';
 import { repoRoot, sharedModelsDir } from '../harness/paths.js';
 import { base64ToBytes } from '../harness/in-page/encode.js';
 import { writeTruthColour } from '../demo/truth-colour.js';
@@ -59,7 +59,8 @@ try {
     for (const panel of figure.panels) {
       const demo = await openDemo(browser.browser, server.url, panel, figure.size);
       images.push(await demo.canvas());
-      if (demo.problems.errors.length) throw new Error(demo.problems.errors.join('\n'));
+      const errors = withoutKnownSceneNoise(demo.problems.errors);
+      if (errors.length) throw new Error(errors.join('\n'));
       await demo.close();
     }
     writeFileSync(join(repoRoot, 'docs', figure.file), encodePng(sideBySide(images)));
