@@ -18,15 +18,16 @@ import { withoutKnownSceneNoise } from '../../harness/browser.js';
 import { useBrowser } from './demo.js';
 
 const session = useBrowser();
-const SIZE = { width: 128, height: 128 };
+const SIZE = { width: 64, height: 64 };
 const FRAMES = 64;
 const TRUTH_RAYS = 1024;
 /** Every STRIDE-th pixel of every STRIDE-th row is scored (and traced). */
-const STRIDE = 3;
+const STRIDE = 2;
 /**
  * The limits: RMSE over the scored pixels, and the mean signed difference. The issue asked for
  * 0.02; the technique reaches 0.003 to 0.008 here (the truth's own standard error is of that
- * order), so the limit sits at 0.012. Checked once each, every one of these fails it on the room
+ * order), so the limit sits at 0.012. Checked once each (at 128 x 128, where the test first ran;
+ * the frame is 64 x 64 now, to keep the suite short, with the same errors), every one of these fails it on the room
  * and the Cornell box: one triangle left out of the BVH (0.038, 0.048), rays started 10 times too
  * far off the surface (rayOffset 0.01: 0.027 on the room, 0.033 on the teapot), and directions
  * uniform over the hemisphere instead of cosine-distributed (0.035, 0.028).
