@@ -38,7 +38,8 @@
 //
 // In:  uDepth, uNormal (G-buffer, view space), uNodes, uTriangles (the BVH, world space).
 // Out: r = visibility, 1 = unoccluded; g = view z (as the other estimators). Background = (1, 0).
-// Defines: STACK_DEPTH (the BVH's depth bound, from its packing), SCREEN_OCCLUSION.
+// Defines: STACK_DEPTH (the BVH's depth bound, from its packing), TEXTURE_WIDTH (texels a row of
+// both textures), SCREEN_OCCLUSION.
 precision highp float;
 precision highp int;
 precision highp sampler2D;
@@ -60,9 +61,10 @@ out vec4 oAO;
 
 const float PI = 3.14159265358979;
 
+// Texel `index` of a texture filled row by row, TEXTURE_WIDTH texels a row (a constant: no
+// size query on every fetch of the walk).
 vec4 raytraced_fetch(sampler2D tex, int index) {
-  int width = textureSize(tex, 0).x;
-  return texelFetch(tex, ivec2(index % width, index / width), 0);
+  return texelFetch(tex, ivec2(index % TEXTURE_WIDTH, index / TEXTURE_WIDTH), 0);
 }
 
 // The slab test: whether the ray o + t d, t in [0, tMax], meets the box (inverse direction given).

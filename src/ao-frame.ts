@@ -151,10 +151,11 @@ export function createAOFrame(gl: WebGL2RenderingContext, triangle: FullscreenTr
       refined = keeps && refine.still;
       if (!accumulating) return result;
       timer?.begin('temporal');
-      // The ray tracer's frames are unbiased estimates of the truth itself: in a still view they
-      // are averaged without limit, unfiltered and unclamped (TemporalInputs.converge).
-      const converge = params.technique === 'raytraced' && stage!.still(frame.camera, inputs.objects);
-      const target = stage!.render({ ao: result.ao, raw: result.raw, depth: inputs.depth, normal: inputs.normal, motion: inputs.motion, region: inputs.region, converge }, frame);
+      // An estimator whose frames are unbiased estimates of the truth itself (the ray tracer): in a
+      // still view they are averaged without limit, unfiltered and unclamped (TemporalInputs.converge).
+      const unbiased = obscurance.unbiased(params.technique);
+      const converge = unbiased && stage!.still(frame.camera, inputs.objects);
+      const target = stage!.render({ ao: result.ao, raw: result.raw, depth: inputs.depth, normal: inputs.normal, motion: inputs.motion, region: inputs.region, unbiased, converge }, frame);
       timer?.end();
       stage!.end(frame.camera, inputs.objects ?? NO_OBJECTS);
       return { ao: t[target], raw: result.raw, target };

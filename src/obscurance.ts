@@ -97,6 +97,8 @@ export interface ObscuranceStage {
   setRayScene(scene: RayTracedScene | undefined): void;
   /** Why 'raytraced' cannot run now (no ray scene, or a disposed one), or undefined. */
   rayProblem(): string | undefined;
+  /** Whether `technique`'s frames are unbiased estimates of the truth (Estimator.unbiased). */
+  unbiased(technique: Technique): boolean;
   /** Deletes the passes' programs and textures (the targets are the owner's). */
   dispose(): void;
 }
@@ -158,6 +160,7 @@ export function createObscuranceStage(
   }
   // The ray tracer joins while a ray scene is set.
   const techniques = new Set(Object.keys(estimators) as Technique[]);
+  const unbiased = new Set(estimatorList.filter((e) => e.unbiased).map((e) => e.technique));
   let rayScene: RayTracedScene | undefined;
   const refining = new Set(estimatorList.filter((e) => e.refines).map((e) => e.technique));
   /** What the estimator reads beside its inputs while it keeps masks, written in place each frame. */
@@ -230,11 +233,14 @@ export function createObscuranceStage(
       delete estimators.raytraced;
       techniques.delete('raytraced');
       rayScene = scene;
+      unbiased.delete('raytraced');
       if (pass) {
         estimators.raytraced = pass;
         techniques.add('raytraced');
+        if (scene!.estimator.unbiased) unbiased.add('raytraced');
       }
     },
+    unbiased: (technique) => unbiased.has(technique),
     rayProblem() {
       if (!rayScene) return "technique 'raytraced' needs a ray scene: build one with packBvh and createRayScene (alchemy-ao/raytraced) and hand it to setRayScene";
       if (rayScene.disposed) return "technique 'raytraced': its ray scene was disposed; hand setRayScene a new one";

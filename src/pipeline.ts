@@ -211,8 +211,9 @@ export function createPipeline(gl: WebGL2RenderingContext, width: number, height
       life.check('render');
       checkParams(params);
       checkCamera(viewCamera);
+      const objects = objectsOf(scene);
       // Before anything is drawn: an object another context made would draw nothing here.
-      for (const object of objectsOf(scene)) {
+      for (const object of objects) {
         if (object.gl !== gl) throw new Error(`alchemy-ao: Pipeline.render: GpuScene '${object.mesh?.name}' was made on another WebGL context than this pipeline's: make it with createGpuScene on the pipeline's context`);
       }
       if (params.aoEnabled && params.technique === 'raytraced') {
@@ -233,7 +234,7 @@ export function createPipeline(gl: WebGL2RenderingContext, width: number, height
       const accumulating = aoFrame.motion;
       // With the ray tracer and objects its BVH does not hold, the G-buffer marks them (in the
       // motion target's alpha), for GTAO to take as the only occluders it estimates.
-      const marked = params.aoEnabled && params.technique === 'raytraced' && traced !== undefined && objectsOf(scene).some((object) => !traced!.has(object));
+      const marked = params.aoEnabled && params.technique === 'raytraced' && traced !== undefined && objects.some((object) => !traced!.has(object));
       let motion = accumulating;
       if (marked && !motion) {
         for (let i = 0; i < 16; i++) {
@@ -250,7 +251,7 @@ export function createPipeline(gl: WebGL2RenderingContext, width: number, height
         let { ao, raw } = noObscurance;
         shadedWith = undefined;
         if (params.aoEnabled) {
-          const result = aoFrame.render({ depth: t.depth, normal: t.normal, motion: accumulating && t.motion, objects: accumulating && objectsOf(scene), region: inside, ...(marked ? { occluders: t.motion } : {}) }, frame, timer);
+          const result = aoFrame.render({ depth: t.depth, normal: t.normal, motion: accumulating && t.motion, objects: accumulating && objects, region: inside, ...(marked ? { occluders: t.motion } : {}) }, frame, timer);
           ({ ao, raw } = result);
           shadedWith = result.target;
         }

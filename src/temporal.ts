@@ -44,10 +44,11 @@ export interface TemporalInputs {
   motion?: WebGLTexture;
   /** Where the obscurance is needed (default: everywhere): with a guard band, the viewport. */
   region?: Rect;
+  /** The estimator's frames are unbiased estimates of the truth (Estimator.unbiased). */
+  unbiased?: boolean;
   /**
-   * A still view of an estimator whose frames are unbiased estimates of the truth (the ray
-   * tracer): the history is the plain mean of every raw frame since the view stopped, with no
-   * clamp, no filter and no cap on the frames it holds.
+   * A still view of such an estimator: the history is the plain mean of every raw frame since the
+   * view stopped, with no clamp, no filter and no cap on the frames it holds.
    */
   converge?: boolean;
 }
@@ -124,7 +125,7 @@ export function createTemporalStage(gl: WebGL2RenderingContext, triangle: Fullsc
       // With a region, the history outside it keeps what it last held: after a restart nothing
       // (frame count 0), so a pixel that moves in from the guard band starts a new history.
       const output: Output = { framebuffer: framebuffer[write], width: targets.width, height: targets.height, region: inputs.region };
-      pass.render({ ...inputs, converge: inputs.converge === true, ...(valid ? { history: t[read] } : {}), previous, output }, frame);
+      pass.render({ ...inputs, unbiased: inputs.unbiased === true, converge: inputs.converge === true, ...(valid ? { history: t[read] } : {}), previous, output }, frame);
       return write;
     },
     still(camera, objects) {

@@ -20,20 +20,23 @@ export interface TemporalPassInputs {
   history?: WebGLTexture;
   /** Last frame's camera. */
   previous: Camera;
-  /** A still view of an estimator that converges to the truth: the raw estimate averaged without limit (shaders/temporal.frag.glsl). */
+  /** The estimator's frames are unbiased estimates of the truth (Estimator.unbiased). */
+  unbiased: boolean;
+  /** A still view of such an estimator: the raw estimate averaged without limit (shaders/temporal.frag.glsl). */
   converge: boolean;
   output: Output;
 }
 
 /**
- * The most frames the history counts. The screen-space estimators' frames keep 1024. The ray
- * tracer's: while the view moves, no more than the exponential blend remembers (1 / alpha), so
- * that when it stops the filtered, clamped frames it holds weigh as a few frames of the mean and
- * fade as it grows; while still, 2^24 (a float counts every frame exactly up to there).
+ * The most frames the history counts. The screen-space estimators' frames keep 1024. An unbiased
+ * estimator's (the ray tracer's): while the view moves, no more than the exponential blend
+ * remembers (1 / alpha), so that when it stops the filtered, clamped frames it holds weigh as a
+ * few frames of the mean and fade as it grows; while still, 2^24 (a float counts every frame
+ * exactly up to there).
  */
-function frameCap(params: { technique: string; temporalBlend: number }, converge: boolean): number {
-  if (params.technique !== 'raytraced') return 1024;
-  return converge ? 16777216 : Math.ceil(1 / params.temporalBlend);
+function frameCap(temporalBlend: number, unbiased: boolean, converge: boolean): number {
+  if (!unbiased) return 1024;
+  return converge ? 16777216 : Math.ceil(1 / temporalBlend);
 }
 
 /** Creates the temporal pass. */
@@ -47,11 +50,11 @@ export function createTemporalPass(gl: WebGL2RenderingContext, triangle: Fullscr
     name: 'temporal',
     fragment,
     defines: ({ motion }) => ({ HAS_MOTION: motion !== undefined }),
-    uniforms: ({ ao, raw, depth, normal, motion, history, previous, converge }, { params, camera }) => {
+    uniforms: ({ ao, raw, depth, normal, motion, history, previous, unbiased, converge }, { params, camera }) => {
       // The view is rigid, so its inverse rotation is its transpose.
       mat3FromMat4(viewToWorld, camera.view);
       mat3Transpose(viewToWorld, viewToWorld);
-      const common = { uDepth: depth, uNormal: normal, uAO: ao, uAORaw: raw, uHistory: history ?? ao, uViewToWorld: viewToWorld, uBlend: params.temporalBlend, uHasHistory: history ? 1 : 0, uConverge: converge ? 1 : 0, uFrameCap: frameCap(params, converge) };
+      const common = { uDepth: depth, uNormal: normal, uAO: ao, uAORaw: raw, uHistory: history ?? ao, uViewToWorld: viewToWorld, uBlend: params.temporalBlend, uHasHistory: history ? 1 : 0, uConverge: converge ? 1 : 0, uFrameCap: frameCap(params.temporalBlend, unbiased, converge) };
       projectionConstants(camera.projection, projection);
       if (motion) return { ...common, ...projection, uMotion: motion };
       // This frame's view space -> world -> last frame's view and clip spaces.

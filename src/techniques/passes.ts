@@ -19,6 +19,11 @@ export interface Estimator<T extends Technique = Technique> {
   readonly create: (gl: WebGL2RenderingContext, triangle: FullscreenTriangle) => Pass<AOPassInputs>;
   /** Its pass takes AOPassInputs.refine: its occlusion is a union a still view's frames can grow (the bitmask's sector masks). */
   readonly refines?: boolean;
+  /**
+   * Each frame is an unbiased estimate of the truth itself (the ray tracer): a still view's
+   * temporal history averages its raw frames without limit (TemporalInputs.converge).
+   */
+  readonly unbiased?: boolean;
 }
 
 export const alchemyEstimator: Estimator<'alchemy'> = { technique: 'alchemy', create: createAlchemyPass };

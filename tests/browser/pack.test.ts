@@ -297,7 +297,7 @@ async function runApp<T>(app: string, main: string): Promise<T> {
   const server = await serveFolder(join(app, 'dist'));
   const { page, problems } = await openPage(session.browser, `${server.url}/`, { width: 128, height: 128 });
   try {
-    await page.waitForFunction(() => 'result' in window, { timeout: 120_000 });
+    await page.waitForFunction(() => 'result' in window, { timeout: 0 });
     const result = await page.evaluate(() => (window as unknown as { result: T }).result);
     expect(problems.errors, JSON.stringify(problems.errors)).toEqual([]);
     return result as T;

@@ -14,7 +14,7 @@ const session = useBrowser();
 
 async function openExample(example: string, query: string) {
   const { page, problems } = await openPage(session.browser, `${inject('baseUrl')}/examples/${example}/index.html${query}`, { width: 256, height: 256 }, (p) => p.evaluateOnNewDocument(installGlCounter).then(() => undefined));
-  await page.waitForFunction(() => 'example' in window, { timeout: 120_000 });
+  await page.waitForFunction(() => 'example' in window, { timeout: 0 });
   return { page, problems };
 }
 

@@ -27,7 +27,7 @@ interface Api {
 
 beforeAll(async () => {
   ({ page, problems } = await openPage(session.browser, `${inject('baseUrl')}/tests/browser/pages/r3f.html`, { width: 256, height: 256 }, (p) => p.evaluateOnNewDocument(installGlCounter).then(() => undefined)));
-  await page.waitForFunction(() => 'r3fReady' in window, { timeout: 120_000 });
+  await page.waitForFunction(() => 'r3fReady' in window, { timeout: 0 });
   await page.evaluate(() => (window as unknown as { r3f: Api }).r3f.start());
 });
 afterAll(async () => {

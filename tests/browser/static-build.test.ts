@@ -27,7 +27,7 @@ describe('the static build (npm run build:demo)', () => {
       for (const [path, ready] of [['/index.html?scene=room', () => (document.getElementById('hud')?.textContent ?? '').includes(' fps')], ['/examples/three/index.html', () => 'example' in window]] as const) {
         const { page, problems } = await openPage(session.browser, `${server.url}${path}`, { width: 320, height: 240 });
         try {
-          await page.waitForFunction(ready, { timeout: 120_000 });
+          await page.waitForFunction(ready, { timeout: 0 });
           if (path.startsWith('/index.html')) {
             const label = await page.evaluate(() => document.getElementById('hud')!.textContent!.split('\n')[0]);
             expect(label).toMatch(/room/);

@@ -339,8 +339,9 @@ describe('the panel', () => {
       expect(names).toEqual(expect.arrayContaining(['moving object', 'camera path', 'play camera path']));
       const camera = () => page.evaluate(() => new URLSearchParams(location.search).get('camera'));
       const click = (name: string) => page.evaluate((label) => ([...document.querySelectorAll('.lil-gui .lil-controller')].find((c) => c.querySelector('.lil-name')?.textContent === label)!.querySelector('button, input') as HTMLElement).click(), name);
-      // The URL follows the camera twice a second.
-      await new Promise((resolve) => setTimeout(resolve, 1200));
+      // The URL follows the camera (twice a second): wait until it holds one, however long the
+      // page's first frames take, rather than for a time that a loaded machine may outlast.
+      await page.waitForFunction(() => new URLSearchParams(location.search).get('camera') !== null, { timeout: 0 });
       const start = await camera();
       await click('moving object');
       await click('play camera path');

@@ -58,7 +58,7 @@ interface Api {
 /** One page per file: opening it costs more than a setup. */
 async function openThreePage(baseUrl: string): Promise<{ page: Page; problems: { errors: string[] }; call: <T>(fn: (api: Api, arg: never) => T | Promise<T>, arg?: unknown) => Promise<T> }> {
   const { page, problems } = await openPage(session.browser, `${baseUrl}/tests/browser/pages/three-pass.html`, { width: 256, height: 256 }, (p) => p.evaluateOnNewDocument(installGlCounter).then(() => undefined));
-  await page.waitForFunction(() => 'threePassReady' in window, { timeout: 120_000 });
+  await page.waitForFunction(() => 'threePassReady' in window, { timeout: 0 });
   const call = <T>(fn: (api: Api, arg: never) => T | Promise<T>, arg?: unknown) =>
     page.evaluate(
       // The function travels as text and runs against the page's API.

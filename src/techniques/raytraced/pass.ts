@@ -18,6 +18,8 @@ export interface BvhTextures {
   triangles: WebGLTexture;
   /** The tree's depth: the traversal's stack. */
   depth: number;
+  /** Texels a row of both textures (one index a texel, rows filled in turn). */
+  width: number;
 }
 
 export function createRaytracedPass(gl: WebGL2RenderingContext, triangle: FullscreenTriangle, bvh: BvhTextures): Pass<AOPassInputs> {
@@ -26,7 +28,7 @@ export function createRaytracedPass(gl: WebGL2RenderingContext, triangle: Fullsc
   return createFullscreenPass<AOPassInputs>(gl, triangle, {
     name: 'raytraced',
     fragment,
-    defines: ({ screen }) => ({ STACK_DEPTH: bvh.depth, SCREEN_OCCLUSION: screen !== undefined }),
+    defines: ({ screen }) => ({ STACK_DEPTH: bvh.depth, TEXTURE_WIDTH: bvh.width, SCREEN_OCCLUSION: screen !== undefined }),
     uniforms: ({ depth, normal, screen }, { params, camera, frameIndex = 0 }) => {
       mat4Invert(viewToWorld, camera.view);
       return {

@@ -61,9 +61,9 @@ export function createRayScene(gl: WebGL2RenderingContext, bvh: PackedBvh): RayS
     gl.bindTexture(gl.TEXTURE_2D, null);
     return texture;
   };
-  let textures: { nodes: WebGLTexture; triangles: WebGLTexture; depth: number };
+  let textures: { nodes: WebGLTexture; triangles: WebGLTexture; depth: number; width: number };
   try {
-    textures = { nodes: upload(bvh.nodes, nodeCount * 2), triangles: upload(bvh.triangles, triangleCount * 3), depth };
+    textures = { nodes: upload(bvh.nodes, nodeCount * 2), triangles: upload(bvh.triangles, triangleCount * 3), depth, width: WIDTH };
   } catch (error) {
     resources.dispose();
     throw error;
@@ -71,6 +71,7 @@ export function createRayScene(gl: WebGL2RenderingContext, bvh: PackedBvh): RayS
   let disposed = false;
   const estimator: Estimator<'raytraced'> = {
     technique: 'raytraced',
+    unbiased: true,
     create(context, triangle) {
       if (context !== gl) throw new Error('alchemy-ao: this ray scene was made on another WebGL context than the frame that would trace it');
       if (disposed) throw new Error('alchemy-ao: this ray scene was disposed');

@@ -9,7 +9,7 @@ export const RAYTRACED_TUNING: TechniqueTuning = {
   variants: [],
   axes: () => [],
   studies: (quick) => [
-    { study: 'techniques', label: 'raytraced', patch: { technique: 'raytraced', rays: 4 } },
+    { study: 'techniques', label: 'raytraced', patch: { technique: 'raytraced' } },
     ...(quick ? [1, 4] : [1, 4, 16]).map((rays) => ({ study: 'raytraced rays', label: `raytraced, ${rays} rays`, patch: { technique: 'raytraced', rays } as const })),
   ],
 };
