@@ -18,6 +18,7 @@ import { N8AOPass } from 'n8ao';
 import { BlendFunction, EffectComposer as PmndrsComposer, EffectPass, NormalPass, RenderPass as PmndrsRenderPass, SSAOEffect } from 'postprocessing';
 import { AlchemyAOPass, toBufferGeometry } from 'alchemy-ao/three';
 import { createGpuTimer } from 'alchemy-ao';
+import { objectGeometry, packBvh, rayTracing, type PackedBvh } from 'alchemy-ao/raytraced';
 import { buildRoom, orbitCamera, orbitEye, ROOM } from 'alchemy-ao/scene';
 import { canvasToPngBase64 } from '../harness/in-page/encode.js';
 import { settleTimer } from '../harness/in-page/timing.js';
@@ -34,6 +35,15 @@ const renderFrame = () => (pmndrs ? pmndrs.render() : composer!.render());
 let aoOnly: (() => void) | undefined;
 /** Applies a peer's own settings (the study's tuning) to the pass in the composer. */
 let configure: ((settings: Record<string, number>) => void) | undefined;
+
+/** Each scene's packed BVH, built once: our pass traces it when its technique is 'raytraced'. */
+const bvhOf = new WeakMap<THREE.Scene, PackedBvh>();
+const rayTracingOf = (scene: THREE.Scene) => {
+  scene.updateMatrixWorld(true);
+  const bvh = bvhOf.get(scene) ?? packBvh(objectGeometry(scene));
+  bvhOf.set(scene, bvh);
+  return rayTracing(bvh);
+};
 
 function sceneOf(mesh: Parameters<typeof toBufferGeometry>[0]): THREE.Scene {
   const scene = new THREE.Scene();
@@ -119,6 +129,7 @@ function build(width: number, height: number, peer: Peer, scene: THREE.Scene, ca
     configure = (settings) => Object.assign(pass.configuration, settings);
   } else if (isOurs(peer)) {
     const pass = new AlchemyAOPass(scene, camera, width, height);
+    pass.setRayScene(rayTracingOf(scene));
     Object.assign(pass.configuration, OUR_THREE_ROWS[peer]);
     composer.addPass(pass);
     aoOnly = () => (pass.configuration.displayMode = 'ao');

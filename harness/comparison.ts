@@ -62,6 +62,8 @@ const BENCH_OF: Record<string, Peer> = {
   'alchemy-ao (half resolution)': 'alchemy-ao/three half resolution',
   'alchemy-ao (N = 8)': 'alchemy-ao/three N=8',
   'alchemy-ao (bitmask at the defaults)': 'alchemy-ao/three bitmask',
+  'alchemy-ao (ray-traced, 1 ray)': 'alchemy-ao/three raytraced 1 ray',
+  'alchemy-ao (ray-traced, 4 rays)': 'alchemy-ao/three raytraced 4 rays',
 };
 
 interface Entry {
@@ -184,7 +186,9 @@ ${runLine}${data.oursRun ? ` alchemy-ao's entries re-scored on ${data.oursRun.da
   8-sample setting, in three's EffectComposer; pmndrs postprocessing's SSAOEffect in its own, after
   its NormalPass) run on the study's own meshes, through the study's own view and projection matrices, and show their
   AO alone (\`bench/peers.html\`, the bench's page). alchemy-ao's three.js pass runs through the
-  same page, so both sides share the harness.
+  same page, so both sides share the harness. Its ray-traced entries are not screen space: one
+  frame of rays against the scene's own triangles (a BVH the page builds from the mesh it shows),
+  which no peer reads; they stand here as what an app with a static scene can pick instead.
 - **The tuning** is alchemy-ao's: each peer's own parameters span a grid around r (radius at
   0.5, 1 and 2 r, its other shape parameters around their defaults; \`study/peers.ts\`), and the
   setting whose worst scene class (interiors, rooms, objects) is lowest on the training views
@@ -223,7 +227,7 @@ ${ratioTable(data, times)}
 ${dominated.length ? `Peers that beat every alchemy-ao entry on both error and time: ${dominated.map(baseName).join(', ')}.` : 'No tuned peer has both a lower worst-class error and a lower frame time than every alchemy-ao entry.'}
 
 ${slower(data, times)}alchemy-ao is timed as its three.js pass in the same composer as the peers, at its defaults, at
-half resolution, at N = 8 and with the bitmask estimator; each peer at its defaults, and N8AO also at its 8-sample setting.
+half resolution, at N = 8, with the bitmask estimator and with the ray tracer at 1 and 4 rays; each peer at its defaults, and N8AO also at its 8-sample setting.
 
 ## The held-out views side by side
 

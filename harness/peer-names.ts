@@ -9,6 +9,10 @@ export const OUR_THREE_ROWS = {
   'alchemy-ao/three N=8': { samples: 8 },
   // The visibility bitmask at the defaults otherwise: what its closer estimate costs a frame.
   'alchemy-ao/three bitmask': { technique: 'bitmask' },
+  // Ray-traced AO through the same pass, one frame at 1 and 4 rays: what tracing the scene's
+  // triangles costs beside the screen-space estimators (the page builds the BVH of its scene).
+  'alchemy-ao/three raytraced 1 ray': { technique: 'raytraced', rays: 1 },
+  'alchemy-ao/three raytraced 4 rays': { technique: 'raytraced', rays: 4 },
 } as const;
 
 export const PEERS = ['plain render', 'three GTAOPass', 'three SAOPass', 'three SSAOPass', 'N8AO default', 'N8AO 8 samples', 'pmndrs SSAOEffect', ...(Object.keys(OUR_THREE_ROWS) as (keyof typeof OUR_THREE_ROWS)[])] as const;

@@ -508,7 +508,7 @@ export function threeSettingsTable(): string {
 }
 
 /** The rows of the pass and of the peers it replaces, from the bench run: same scene, camera and composer. */
-const THREE_ROWS = ['alchemy-ao/three multiply', 'alchemy-ao/three indirect', 'alchemy-ao/three half resolution', 'alchemy-ao/three N=8', 'alchemy-ao/three bitmask', 'N8AO default', 'three GTAOPass', 'plain render'];
+const THREE_ROWS = ['alchemy-ao/three multiply', 'alchemy-ao/three indirect', 'alchemy-ao/three half resolution', 'alchemy-ao/three N=8', 'alchemy-ao/three bitmask', 'alchemy-ao/three raytraced 1 ray', 'alchemy-ao/three raytraced 4 rays', 'N8AO default', 'three GTAOPass', 'plain render'];
 export function threeBenchTable(bench: BenchData): string {
   const size = mainSize(bench);
   const rows = THREE_ROWS.flatMap((config) => bench.rows.filter((r) => r.scene === 'room' && r.size === size && r.config === config));

@@ -134,6 +134,10 @@ export const OURS: { name: string; settings: Settings }[] = [
     .map(([name, preset]) => ({ name: `alchemy-ao (${name})`, settings: { ...OUR_DEFAULTS, ...preset } })),
   { name: 'alchemy-ao (Alchemy at the defaults)', settings: { ...OUR_DEFAULTS, technique: 'alchemy' } },
   { name: 'alchemy-ao (bitmask at the defaults)', settings: { ...OUR_DEFAULTS, technique: 'bitmask' } },
+  // Not screen space: one frame of rays against the view's own triangles (bench/peers.ts builds
+  // the BVH of the mesh it loaded), filtered as the defaults filter.
+  { name: 'alchemy-ao (ray-traced, 1 ray)', settings: { ...OUR_DEFAULTS, technique: 'raytraced', rays: 1 } },
+  { name: 'alchemy-ao (ray-traced, 4 rays)', settings: { ...OUR_DEFAULTS, technique: 'raytraced', rays: 4 } },
 ];
 
 export interface PeerResult {

@@ -22,7 +22,7 @@ describe('npm run bench -- --quick', () => {
     expect(output).toMatch(/\| room \| 64x36 \| alchemy N=16 bilateral \|/);
     const report = JSON.parse(readFileSync(join(out, 'bench.json'), 'utf8'));
     const configs = report.rows.map((r: { config: string }) => r.config);
-    for (const peer of ['plain render', 'three GTAOPass', 'three SAOPass', 'three SSAOPass', 'N8AO default', 'N8AO 8 samples', 'alchemy-ao/three multiply', 'alchemy-ao/three indirect', 'alchemy-ao/three half resolution', 'alchemy-ao/three N=8', 'alchemy-ao/three bitmask']) expect(configs).toContain(peer);
+    for (const peer of ['plain render', 'three GTAOPass', 'three SAOPass', 'three SSAOPass', 'N8AO default', 'N8AO 8 samples', 'alchemy-ao/three multiply', 'alchemy-ao/three indirect', 'alchemy-ao/three half resolution', 'alchemy-ao/three N=8', 'alchemy-ao/three bitmask', 'alchemy-ao/three raytraced 1 ray', 'alchemy-ao/three raytraced 4 rays']) expect(configs).toContain(peer);
     for (const n of [8, 16, 32]) {
       expect(configs).toContain(`floor: ${n} depth fetches`);
       expect(configs).toContain(`floor: ${n} depth fetches, unrolled`);
