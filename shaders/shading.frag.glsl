@@ -9,7 +9,8 @@
 // H = normalize(L + V), all in view space. Output is sRGB-encoded for the canvas.
 // VIEW selects a debug view at compile time (VIEW_* defines, generated from the schema's
 // DEBUG_VIEWS): a CPU renderer such as SwiftShader pays for every branch a uniform could take,
-// so the final image's program holds only the final image's code and reads.
+// so the final image's program holds only the final image's code and reads. VIEW_SPLIT is the
+// final image with the AO left of the output's centre and none right of it, a dark line between.
 // In: G-buffer (uDepth, uNormal, uAlbedo), uAO (after the blur), uAORaw (before it; aoRaw view),
 // all the G-buffer's size; the output is smaller by the guard band uGuard on every side
 // (src/guard-band.ts), so output pixel p reads texel p + uGuard.
@@ -48,7 +49,7 @@ void main() {
   vec2 uv = (gl_FragCoord.xy + uGuard) / vec2(textureSize(uDepth, 0));
   float z = gbuffer_depthAt(uv);
   if (depth_isBackground(z)) {
-#if VIEW == VIEW_FINAL || VIEW == VIEW_ALBEDO
+#if VIEW == VIEW_FINAL || VIEW == VIEW_SPLIT || VIEW == VIEW_ALBEDO
     oColor = vec4(color_linearToSrgb(uBackground), 1.0);
 #else
     oColor = vec4(0.0, 0.0, 0.0, 1.0);
@@ -77,7 +78,15 @@ void main() {
   vec4 normal = texture(uNormal, uv);
   vec4 albedo = texture(uAlbedo, uv);
   float ao = mix(1.0, min(texture(uAO, uv).r, 1.0), uAOEnabled);
+#if VIEW == VIEW_SPLIT
+  // The output's centre: the G-buffer is larger by the guard band on each side.
+  float centre = 0.5 * (float(textureSize(uDepth, 0).x) - 2.0 * uGuard);
+  if (gl_FragCoord.x >= centre) ao = 1.0;
+#endif
   color = color_linearToSrgb(blinnPhong(P, normal_decode(normal.rgb), albedo.rgb, albedo.a, normal_decodeShininess(normal.a), ao));
+#if VIEW == VIEW_SPLIT
+  if (abs(gl_FragCoord.x - centre) < 1.0) color = vec3(0.1);
+#endif
 #endif
   oColor = vec4(color, 1.0);
 }

@@ -38,7 +38,7 @@ const SHARED_DOCS = {
   lightColor: 'Directional light colour (Id = Is), multiplied by Kd and Ks.',
   lightAzimuth: 'Direction the light comes from, degrees about the world up axis.',
   lightElevation: 'Angle of the light above the horizon, degrees.',
-  debugView: 'Which buffer is shown: the final frame, the AO after or before the filter, clay (every surface one light grey, lit as the frame is, with the AO on its ambient term), or a G-buffer channel.',
+  debugView: 'Which buffer is shown: the final frame, the final frame split (AO left of the centre, none right of it, as the three.js pass\'s split display mode), the AO after or before the filter, clay (every surface one light grey, lit as the frame is, with the AO on its ambient term), or a G-buffer channel.',
 };
 
 export const PARAM_DOCS: { readonly [K in ParamName]: string } = /* @__PURE__ */ Object.assign({}, SHARED_DOCS, KERNEL_DOCS, SLICE_DOCS, ALCHEMY_DOCS, CRYTEK_DOCS, GTAO_DOCS, BITMASK_DOCS, RAYTRACED_DOCS);

@@ -76,7 +76,7 @@ export interface ColorParam extends ParamBase {
 export type ParamSpec = NumberParam | EnumParam | BooleanParam | ColorParam;
 
 /** Debug views: what the shading pass writes to the screen. */
-export const DEBUG_VIEWS = ['final', 'aoBlurred', 'aoRaw', 'clay', 'positions', 'normals', 'albedo', 'depth'] as const;
+export const DEBUG_VIEWS = ['final', 'split', 'aoBlurred', 'aoRaw', 'clay', 'positions', 'normals', 'albedo', 'depth'] as const;
 export type DebugView = (typeof DEBUG_VIEWS)[number];
 
 export { TECHNIQUES, KERNEL_TECHNIQUES, SLICE_TECHNIQUES, SCREEN_TECHNIQUES, type Technique } from './techniques/names.js';

@@ -27,6 +27,7 @@ const VIEW_DEFINES = debugViewDefines();
 /** What each view's program reads, beyond the depth every view reads; the rest are compiled out. */
 const VIEW_READS: Record<DebugView, readonly string[]> = {
   final: ['uNormal', 'uAlbedo', 'uAO', 'uAOEnabled', 'uAmbient', 'uLightColor', 'uLightDirection', 'uBackground'],
+  split: ['uNormal', 'uAlbedo', 'uAO', 'uAOEnabled', 'uAmbient', 'uLightColor', 'uLightDirection', 'uBackground'],
   aoBlurred: ['uAO'],
   aoRaw: ['uAORaw'],
   clay: ['uNormal', 'uAO', 'uAOEnabled', 'uAmbient', 'uLightColor', 'uLightDirection'],

@@ -73,6 +73,35 @@ describe('the demo page', () => {
     expect(images.none!.aoRaw).toBe(images.bilateral!.aoRaw);
   });
 
+  it('splits the frame: the final image with AO left of the centre, without it right of it, one dark line between', async () => {
+    const demo = await session.open();
+    await demo.call('setParams', { debugView: 'final' });
+    const withAO = await demo.canvas();
+    await demo.call('setParams', { aoEnabled: false });
+    const without = await demo.canvas();
+    await demo.call('setParams', { aoEnabled: true, debugView: 'split' });
+    const split = await demo.canvas();
+    const { width, height } = split;
+    const centre = width / 2;
+    let line = 0;
+    for (let y = 0; y < height; y++) {
+      for (let x = 0; x < width; x++) {
+        const i = (y * width + x) * 4;
+        // The pixel centre x + 0.5 within a pixel of the centre is the line.
+        if (Math.abs(x + 0.5 - centre) < 1) {
+          line += Number(split.data[i] === split.data[i + 1] && split.data[i]! < 40);
+          continue;
+        }
+        const expected = x + 0.5 < centre ? withAO : without;
+        for (let c = 0; c < 3; c++) if (split.data[i + c] !== expected.data[i + c]) throw new Error(`split differs at (${x}, ${y}) from the ${x < centre ? 'AO' : 'no-AO'} frame`);
+      }
+    }
+    // Where the line crosses the background it is the background's colour or darker: count most of it.
+    expect(line).toBeGreaterThan(height);
+    // The two halves differ: the AO is on one side only.
+    expect(digest(withAO)).not.toBe(digest(without));
+  });
+
   it('matches the reference images of its named views', async () => {
     const demo = await session.open();
     compareToReference('room-final', await demo.canvas(), 'colour');
