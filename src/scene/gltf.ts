@@ -12,12 +12,16 @@ import { EXTMeshoptCompression, KHRMaterialsUnlit, KHRMeshQuantization, KHRTextu
 import { MeshoptDecoder } from 'meshoptimizer/decoder';
 import { computeBounds, defaultMaterial, fillMissingNormals, type MaterialData, type MeshData, type MeshGroup } from './mesh.js';
 import { ModelError } from './obj.js';
+import { DEFAULT_GLTF_LIMITS, type GltfLimits } from './parse.js';
 
 /** What the parse worker is handed for a glTF model: the GLB's bytes or the .gltf's JSON, and every external file it names, by the URI it names it with. */
 export interface GltfInput {
   file: string;
+  /** A GLB's bytes, or (`gltf`) a .gltf's: its JSON is parsed where this is read, off the page's thread. */
   glb?: Uint8Array;
-  json?: unknown;
+  gltf?: Uint8Array;
+  /** The most vertices and triangles its nodes may place (LoadOptions.limits). */
+  limits?: GltfLimits;
   resources: Record<string, Uint8Array>;
   /** Problems already met while fetching (a texture that could not be loaded). */
   warnings: string[];
@@ -50,7 +54,7 @@ function toMaterial(material: Material | null, textures: Map<Texture, string>, i
 }
 
 /** The glTF's triangles in world space, with its materials and base-colour images. */
-function toMesh(document: Document, file: string, warnings: string[]): { mesh: MeshData; images: GltfImage[] } {
+function toMesh(document: Document, file: string, warnings: string[], limits: GltfLimits): { mesh: MeshData; images: GltfImage[] } {
   const root = document.getRoot();
   const textures = new Map<Texture, string>();
   const images: GltfImage[] = [];
@@ -91,7 +95,7 @@ function toMesh(document: Document, file: string, warnings: string[]): { mesh: M
   scene.traverse((node) => {
     for (const primitive of node.getMesh()?.listPrimitives() ?? []) placed += primitive.getAttribute('POSITION')?.getCount() ?? 0;
   });
-  if (placed > MAX_VERTICES) throw new ModelError(file, 0, `its nodes place ${placed} vertices, more than the ${MAX_VERTICES} the reader takes (one mesh instanced by many nodes counts once for each)`);
+  if (placed > limits.vertices) throw new ModelError(file, 0, `its nodes place ${placed} vertices, more than the ${limits.vertices} the reader takes (one mesh instanced by many nodes counts once for each; LoadOptions.limits raises it)`);
   scene.traverse((node) => {
     const mesh = node.getMesh();
     if (!mesh) return;
@@ -120,7 +124,7 @@ function toMesh(document: Document, file: string, warnings: string[]): { mesh: M
       if (normal && (normal.getCount() < count || normal.getElementSize() !== 3)) throw new ModelError(file, 0, `${where}: NORMAL holds ${normal.getCount()} ${normal.getType()} for ${count} positions`);
       if (uv && (uv.getCount() < count || uv.getElementSize() !== 2)) throw new ModelError(file, 0, `${where}: TEXCOORD_0 holds ${uv.getCount()} ${uv.getType()} for ${count} positions`);
       // Instancing (one mesh under many nodes) multiplies what a small file holds: bounded.
-      if (base + count > MAX_VERTICES) throw new ModelError(file, 0, `its nodes place more than ${MAX_VERTICES} vertices (at ${where}); the reader stops there`);
+      if (base + count > limits.vertices) throw new ModelError(file, 0, `its nodes place more than ${limits.vertices} vertices (at ${where}); the reader stops there (LoadOptions.limits raises it)`);
       for (let i = 0; i < count; i++) {
         position.getElement(i, p);
         positions.push(m[0] * p[0]! + m[4] * p[1]! + m[8] * p[2]! + m[12], m[1] * p[0]! + m[5] * p[1]! + m[9] * p[2]! + m[13], m[2] * p[0]! + m[6] * p[1]! + m[10] * p[2]! + m[14]);
@@ -149,7 +153,7 @@ function toMesh(document: Document, file: string, warnings: string[]): { mesh: M
       // TRIANGLES (4) three corners a triangle; TRIANGLE_STRIP (5) each corner with the two before
       // it, every other one turned to keep the winding; TRIANGLE_FAN (6) each pair with the first.
       const triangleCount = mode === 4 ? Math.floor(corners / 3) : Math.max(0, corners - 2);
-      if (indexTotal.count + triangleCount * 3 > MAX_INDICES) throw new ModelError(file, 0, `its nodes place more than ${MAX_INDICES / 3} triangles (at ${where}); the reader stops there`);
+      if (indexTotal.count + triangleCount * 3 > 3 * limits.triangles) throw new ModelError(file, 0, `its nodes place more than ${limits.triangles} triangles (at ${where}); the reader stops there (LoadOptions.limits raises it)`);
       indexTotal.count += triangleCount * 3;
       for (let j = 0; j < triangleCount; j++) {
         let [a, b, d] = mode === 4 ? [at(3 * j), at(3 * j + 1), at(3 * j + 2)] : mode === 5 ? [at(j), at(j + 1), at(j + 2)] : [at(0), at(j + 1), at(j + 2)];
@@ -170,14 +174,27 @@ function toMesh(document: Document, file: string, warnings: string[]): { mesh: M
   return { mesh: { name: file.replace(/\.(gltf|glb)$/i, ''), ...out, groups: meshGroups, materials: materials.length ? materials : [defaultMaterial()], bounds: computeBounds(out.positions), warnings }, images };
 }
 
-/**
- * The most vertices and triangle corners a glTF may place, its nodes' instances included (a small
- * file naming one mesh from ten thousand nodes would otherwise fill the memory): the size of the
- * study's largest scenes several times over, bounded so that what the reader builds stays near a
- * gigabyte at most.
- */
-export const MAX_VERTICES = 4_000_000;
-export const MAX_INDICES = 24_000_000;
+/** The default limits (DEFAULT_GLTF_LIMITS, src/scene/parse.ts) as vertices and triangle corners. */
+export const MAX_VERTICES = DEFAULT_GLTF_LIMITS.vertices;
+export const MAX_INDICES = 3 * DEFAULT_GLTF_LIMITS.triangles;
+
+/** A .gltf's JSON from its bytes; not JSON, or not an object, is a ModelError naming the file. */
+export function gltfJson(bytes: Uint8Array, file: string): Record<string, unknown> {
+  try {
+    const json = JSON.parse(new TextDecoder().decode(bytes)) as unknown;
+    if (typeof json !== 'object' || json === null || Array.isArray(json)) throw new Error('not a JSON object');
+    return json as Record<string, unknown>;
+  } catch (error) {
+    throw new ModelError(file, 0, `is not glTF JSON (${(error as Error).message})`);
+  }
+}
+
+/** The URIs a .gltf names for its buffers and images (GltfReferences): what the page must fetch. */
+export function gltfReferences(bytes: Uint8Array, file: string): { buffers: (string | undefined)[]; images: (string | undefined)[] } {
+  const json = gltfJson(bytes, file);
+  const uris = (name: string) => (Array.isArray(json[name]) ? (json[name] as { uri?: unknown }[]) : []).map((entry) => (typeof entry?.uri === 'string' && !entry.uri.startsWith('data:') ? entry.uri : undefined));
+  return { buffers: uris('buffers'), images: uris('images') };
+}
 
 /** A GLB's JSON chunk, and its BIN chunk as glTF-Transform names it ('@glb.bin', the buffer without a URI). */
 function glbChunks(glb: Uint8Array): { json: never; resources: Record<string, Uint8Array<ArrayBuffer>> } {
@@ -204,7 +221,7 @@ const TYPE_SIZE: Record<string, number> = { SCALAR: 1, VEC2: 2, VEC3: 3, VEC4: 4
  * the counts would allocate what they claim: a 700-byte file can claim 3e7 elements.
  * `bufferBytes` gives each buffer's real length (the GLB's BIN chunk, or the fetched file).
  */
-export function gltfProblem(json: unknown, bufferBytes: (index: number, uri: string | undefined) => number | undefined): string | undefined {
+export function gltfProblem(json: unknown, bufferBytes: (index: number, uri: string | undefined) => number | undefined, maxElements = MAX_VERTICES): string | undefined {
   if (typeof json !== 'object' || json === null) return 'is not a glTF JSON object';
   const g = json as Record<string, unknown>;
   const list = (name: string) => (Array.isArray(g[name]) ? (g[name] as Record<string, unknown>[]) : []);
@@ -253,7 +270,7 @@ export function gltfProblem(json: unknown, bufferBytes: (index: number, uri: str
     if (a.bufferView !== undefined) {
       const bad = backed(a.bufferView, a.byteOffset, count, component * size, where);
       if (bad) return bad;
-    } else if (count > MAX_VERTICES) return `${where} has no buffer view and claims ${count} elements, more than the ${MAX_VERTICES} the reader takes`;
+    } else if (count > maxElements) return `${where} has no buffer view and claims ${count} elements, more than the ${maxElements} the reader takes`;
     const sparse = a.sparse as { count?: unknown; indices?: Record<string, unknown>; values?: Record<string, unknown> } | undefined;
     if (sparse) {
       if (!Number.isInteger(sparse.count) || (sparse.count as number) < 1 || (sparse.count as number) > count) return `${where}.sparse.count is ${String(sparse.count)}, for ${count} elements`;
@@ -298,15 +315,16 @@ export async function parseGltf(input: GltfInput): Promise<{ mesh: MeshData; ima
   try {
     // A GLB's chunks read here, not by binaryToJSON, which refuses a buffer or image in a file
     // beside the GLB (valid glTF: the main thread fetched them under the reference policy).
-    json = input.glb ? glbChunks(input.glb) : { json: input.json as never, resources: {} };
+    json = input.glb ? glbChunks(input.glb) : { json: gltfJson(input.gltf ?? new Uint8Array(), file) as never, resources: {} };
   } catch (error) {
+    if (error instanceof ModelError) throw error;
     throw new ModelError(file, 0, `is not a glTF this reader can read (${(error as Error).message})`);
   }
   // The JSON checked against the bytes that back it before the reader allocates what it claims.
   const resources = { ...json.resources, ...(input.resources as Record<string, Uint8Array<ArrayBuffer>>) };
   const glbBin = json.resources['@glb.bin']?.byteLength;
   // A buffer without a URI is the GLB's BIN chunk (buffer 0 only); anywhere else it holds nothing.
-  const problem = gltfProblem(json.json, (k, uri) => (uri !== undefined ? (uri.startsWith('data:') ? undefined : resources[uri]?.byteLength) : k === 0 && input.glb ? (glbBin ?? 0) : 0));
+  const problem = gltfProblem(json.json, (k, uri) => (uri !== undefined ? (uri.startsWith('data:') ? undefined : resources[uri]?.byteLength) : k === 0 && input.glb ? (glbBin ?? 0) : 0), (input.limits ?? DEFAULT_GLTF_LIMITS).vertices);
   if (problem) throw new ModelError(file, 0, problem);
   try {
     document = await io.readJSON({ json: json.json, resources });
@@ -316,7 +334,7 @@ export async function parseGltf(input: GltfInput): Promise<{ mesh: MeshData; ima
     throw new ModelError(file, 0, `is not a glTF this reader can read (${reason})`);
   }
   try {
-    return toMesh(document, file, [...input.warnings]);
+    return toMesh(document, file, [...input.warnings], input.limits ?? DEFAULT_GLTF_LIMITS);
   } catch (error) {
     if (error instanceof ModelError) throw error;
     throw new ModelError(file, 0, `could not be turned into triangles (${(error as Error).message})`);

@@ -7,7 +7,7 @@
 import type { GltfImage } from './gltf.js';
 import type { MeshData } from './mesh.js';
 import { ModelError, type ObjInput } from './obj.js';
-import { requestFile, type ParseRequest, type ParseResult } from './parse.js';
+import { DEFAULT_GLTF_LIMITS, requestFile, type GltfReferences, type GltfReferencesRequest, type ParseRequest, type ParseResult } from './parse.js';
 
 export interface LoadedModel {
   mesh: MeshData;
@@ -40,6 +40,12 @@ export interface LoadOptions {
   parseTimeoutMs?: number;
   /** Where the files the model names may come from (see {@link ReferencePolicy}); default 'folder'. */
   references?: ReferencePolicy;
+  /**
+   * The most vertices and triangles a glTF's nodes may place, instances counted each time (a small
+   * file naming one mesh from ten thousand nodes would otherwise fill the memory). Default 4,000,000
+   * vertices and 8,000,000 triangles; past them the load is a ModelError that says so.
+   */
+  limits?: { vertices?: number; triangles?: number };
 }
 
 /** The parse worker's time limit for a file of `bytes` (see LoadOptions.parseTimeoutMs). */
@@ -50,12 +56,14 @@ const aborted = (signal: AbortSignal | undefined) => new DOMException(`the load 
 /** Parses a request on the calling thread: what the worker does, where there is none (loaded only then). */
 const parseHere = async (request: ParseRequest): Promise<ParseResult> => (await import('./parse.js')).parseRequest(request);
 
-const requestBytes = (request: ParseRequest) =>
+const requestBytes = (request: ParseRequest | GltfReferencesRequest) =>
   'obj' in request
     ? request.obj.obj.length + (request.obj.mtl ?? []).reduce((n, m) => n + m.text.length, 0)
     : 'ply' in request
       ? request.ply.bytes.length
-      : (request.gltf.glb?.length ?? 0) + Object.values(request.gltf.resources).reduce((n, r) => n + r.length, 0);
+      : 'gltfReferences' in request
+        ? request.gltfReferences.bytes.length
+        : (request.gltf.glb?.length ?? request.gltf.gltf?.length ?? 0) + Object.values(request.gltf.resources).reduce((n, r) => n + r.length, 0);
 
 /**
  * Parses in a module worker, so that a large model (Sibenik is 6.7 MB of OBJ text, the full
@@ -65,18 +73,34 @@ const requestBytes = (request: ParseRequest) =>
  * size, and the limit stands behind them so that no page is left with a worker spinning.
  */
 export function parseOffThread(request: ParseRequest, options: { signal?: AbortSignal; timeoutMs?: number } = {}): Promise<ParseResult> {
+  return inWorker<ParseResult>(request, (data: { mesh?: MeshData; images?: GltfImage[] }) => (data.mesh ? (data.images ? { mesh: data.mesh, images: data.images } : { mesh: data.mesh }) : undefined), () => parseHere(request), options);
+}
+
+/** The URIs a .gltf names (GltfReferences), its JSON parsed in the glTF worker: on the page's thread only where there is no worker. */
+function gltfReferencesOffThread(bytes: Uint8Array, file: string, options: { signal?: AbortSignal; timeoutMs?: number; mainThread?: boolean }): Promise<GltfReferences> {
+  const here = async () => (await import('./gltf.js')).gltfReferences(bytes, file);
+  if (typeof Worker === 'undefined' || options.mainThread) return here();
+  return inWorker<GltfReferences>({ gltfReferences: { bytes, file } }, (data: { references?: GltfReferences }) => data.references, here, options);
+}
+
+/**
+ * Runs `request` in its worker (the glTF worker for glTF, else the OBJ / PLY one) and answers
+ * what `answer` reads from the worker's reply (undefined: the reply is the ModelError's fields),
+ * or runs `here` where a worker cannot start; terminated on the answer, on abort or at the limit.
+ */
+function inWorker<T>(request: ParseRequest | GltfReferencesRequest, answer: (data: never) => T | undefined, here: () => Promise<T>, options: { signal?: AbortSignal; timeoutMs?: number }): Promise<T> {
   const { signal } = options;
   if (signal?.aborted) return Promise.reject(aborted(signal));
   let worker: Worker;
   try {
     // Two workers, each its own literal so that bundlers emit both: glTF's reader is large, and a
     // page that loads OBJ or PLY never fetches it.
-    worker = 'gltf' in request ? new Worker(new URL('./gltf-worker.ts', import.meta.url), { type: 'module', name: 'alchemy-ao glTF parser' }) : new Worker(new URL('./parse-worker.ts', import.meta.url), { type: 'module', name: 'alchemy-ao model parser' });
+    worker = 'gltf' in request || 'gltfReferences' in request ? new Worker(new URL('./gltf-worker.ts', import.meta.url), { type: 'module', name: 'alchemy-ao glTF parser' }) : new Worker(new URL('./parse-worker.ts', import.meta.url), { type: 'module', name: 'alchemy-ao model parser' });
   } catch {
-    return Promise.resolve().then(() => parseHere(request));
+    return Promise.resolve().then(here);
   }
   const timeoutMs = options.timeoutMs ?? defaultParseTimeout(requestBytes(request));
-  return new Promise<ParseResult>((resolve, reject) => {
+  return new Promise<T>((resolve, reject) => {
     const finish = () => {
       worker.terminate();
       clearTimeout(timer);
@@ -92,17 +116,17 @@ export function parseOffThread(request: ParseRequest, options: { signal?: AbortS
       reject(new ModelError(requestFile(request), 0, `parsing took longer than ${(timeoutMs / 1000).toFixed(1)} s and was stopped`));
     }, timeoutMs) : undefined;
     signal?.addEventListener('abort', onAbort, { once: true });
-    worker.onmessage = (event: MessageEvent<{ mesh?: MeshData; images?: GltfImage[]; error?: { file: string; line: number; reason: string } }>) => {
+    worker.onmessage = (event: MessageEvent<{ error?: { file: string; line: number; reason: string } }>) => {
       finish();
-      const { mesh, images, error } = event.data;
-      if (mesh) resolve(images ? { mesh, images } : { mesh });
-      else reject(new ModelError(error!.file, error!.line, error!.reason));
+      const result = answer(event.data as never);
+      if (result !== undefined) resolve(result);
+      else reject(new ModelError(event.data.error!.file, event.data.error!.line, event.data.error!.reason));
     };
     worker.onerror = (event) => {
       finish();
       // A worker that failed to start (a bundler that did not emit it): parse here instead.
       event.preventDefault();
-      parseHere(request).then(resolve, reject);
+      here().then(resolve, reject);
     };
     worker.postMessage(request);
   });
@@ -201,28 +225,12 @@ function mapReference(map: string, mtl: readonly { text: string; file: string }[
 }
 
 /** The JSON chunk of a GLB (its first chunk), read without the rest: what the loader needs to find the files it names. */
-function glbJson(bytes: Uint8Array, file: string): GltfJson {
+function glbJsonChunk(bytes: Uint8Array, file: string): Uint8Array {
   const view = new DataView(bytes.buffer, bytes.byteOffset, bytes.byteLength);
   if (bytes.length < 20 || view.getUint32(0, true) !== 0x46546c67) throw new ModelError(file, 0, 'is not a GLB (no glTF magic in its first 4 bytes)');
   const length = view.getUint32(12, true);
   if (view.getUint32(16, true) !== 0x4e4f534a || 20 + length > bytes.length) throw new ModelError(file, 0, 'is a GLB whose first chunk is not its JSON, or is cut short');
-  return parseJson(new TextDecoder().decode(bytes.subarray(20, 20 + length)), file);
-}
-
-/** The part of a glTF's JSON the loader reads: the URIs of its buffers and images. */
-interface GltfJson {
-  buffers?: { uri?: string }[];
-  images?: { uri?: string }[];
-}
-
-function parseJson(text: string, file: string): GltfJson {
-  try {
-    const json = JSON.parse(text) as unknown;
-    if (typeof json !== 'object' || json === null || Array.isArray(json)) throw new Error('not a JSON object');
-    return json as GltfJson;
-  } catch (error) {
-    throw new ModelError(file, 0, `is not glTF JSON (${(error as Error).message})`);
-  }
+  return bytes.slice(20, 20 + length);
 }
 
 /**
@@ -230,13 +238,16 @@ function parseJson(text: string, file: string): GltfJson {
  * the reference policy and fetched (a missing buffer is a ModelError, a missing image a warning
  * and the material colour), then parsed in the worker (src/scene/gltf.ts).
  */
-async function loadGltf(model: URL, file: string, doFetch: typeof fetch, policy: ReferencePolicy, parse: (request: ParseRequest) => Promise<ParseResult>, progress: (stage: string, done: number, total: number) => void, signal?: AbortSignal): Promise<LoadedModel> {
+async function loadGltf(model: URL, file: string, doFetch: typeof fetch, policy: ReferencePolicy, parse: (request: ParseRequest) => Promise<ParseResult>, progress: (stage: string, done: number, total: number) => void, options: LoadOptions): Promise<LoadedModel> {
+  const { signal } = options;
   const bytes = new Uint8Array(await (await fetchOk(model.href, doFetch, signal)).arrayBuffer());
   const glb = /\.glb$/i.test(file);
-  const json = glb ? glbJson(bytes, file) : parseJson(new TextDecoder().decode(bytes), file);
+  // The JSON is read in the glTF worker, not here: a .gltf may carry its buffers inline as data:
+  // URIs, tens of megabytes that would hold the page still while they parse.
+  const references = await gltfReferencesOffThread(glb ? glbJsonChunk(bytes, file) : bytes, file, { ...options, ...(signal ? { signal } : {}) });
   const warnings: string[] = [];
   const resources: Record<string, Uint8Array> = {};
-  const named = [...(json.buffers ?? []).map((b, i) => ({ uri: b.uri, what: `buffer ${i}`, required: true })), ...(json.images ?? []).map((b, i) => ({ uri: b.uri, what: `image ${i}`, required: false }))].filter((r): r is { uri: string; what: string; required: boolean } => typeof r.uri === 'string' && !r.uri.startsWith('data:'));
+  const named = [...references.buffers.map((uri, i) => ({ uri, what: `buffer ${i}`, required: true })), ...references.images.map((uri, i) => ({ uri, what: `image ${i}`, required: false }))].filter((r): r is { uri: string; what: string; required: boolean } => r.uri !== undefined);
   let done = 0;
   for (const { uri, what, required } of named) {
     progress(`fetching ${uri}`, done++, named.length);
@@ -257,7 +268,8 @@ async function loadGltf(model: URL, file: string, doFetch: typeof fetch, policy:
     warnings.push(`${file}: ${what} '${uri}' could not be loaded (${reason}); its materials use their colour`);
   }
   progress(`parsing ${file}`, 1, 2);
-  const { mesh, images = [] } = await parse({ gltf: { file, ...(glb ? { glb: bytes } : { json }), resources, warnings } });
+  const limits = { vertices: options.limits?.vertices ?? DEFAULT_GLTF_LIMITS.vertices, triangles: options.limits?.triangles ?? DEFAULT_GLTF_LIMITS.triangles };
+  const { mesh, images = [] } = await parse({ gltf: { file, ...(glb ? { glb: bytes } : { gltf: bytes }), limits, resources, warnings } });
   const decoded = new Map<string, ImageBitmap>();
   for (const image of images) {
     try {
@@ -280,6 +292,15 @@ function checkLoadOptions(options: LoadOptions): void {
   if (signal !== undefined && (typeof signal !== 'object' || signal === null || typeof signal.aborted !== 'boolean' || typeof signal.addEventListener !== 'function')) throw new TypeError("alchemy-ao: loadModel option 'signal' must be an AbortSignal (an AbortController's signal)");
   if (mainThread !== undefined && typeof mainThread !== 'boolean') throw new TypeError(`alchemy-ao: loadModel option 'mainThread' must be true or false, got ${String(mainThread)}`);
   if (parseTimeoutMs !== undefined && (typeof parseTimeoutMs !== 'number' || !(parseTimeoutMs > 0))) throw new RangeError(`alchemy-ao: loadModel option 'parseTimeoutMs' = ${String(parseTimeoutMs)} must be a number of milliseconds above 0 (Infinity: no limit)`);
+  const { limits } = options;
+  if (limits !== undefined) {
+    if (typeof limits !== 'object' || limits === null) throw new TypeError(`alchemy-ao: loadModel option 'limits' must be an object { vertices?, triangles? }, got ${String(limits)}`);
+    for (const key of Object.keys(limits)) if (key !== 'vertices' && key !== 'triangles') throw new TypeError(`alchemy-ao: loadModel option 'limits' has '${key}'; it takes 'vertices' and 'triangles'`);
+    for (const key of ['vertices', 'triangles'] as const) {
+      const value = limits[key];
+      if (value !== undefined && !(Number.isInteger(value) && value > 0)) throw new RangeError(`alchemy-ao: loadModel option 'limits.${key}' = ${String(value)} must be a whole number above 0`);
+    }
+  }
 }
 
 /**
@@ -313,7 +334,7 @@ export async function loadModel(url: string, options: LoadOptions = {}): Promise
     progress('done', 1, 1);
     return { mesh, images: new Map() };
   }
-  if (/\.(gltf|glb)$/i.test(objFile)) return loadGltf(absolute, objFile, doFetch, policy, parse, progress, signal);
+  if (/\.(gltf|glb)$/i.test(objFile)) return loadGltf(absolute, objFile, doFetch, policy, parse, progress, options);
   const objText = await (await fetchOk(absolute.href, doFetch, signal)).text();
   const materialLibraries = mtllibReferences(objText, objFile);
 

@@ -136,14 +136,7 @@ describe(`${CASES.toLocaleString('en')} mutated files per format`, () => {
       }
       return text;
     });
-    await fc.assert(fc.asyncProperty(mutatedJson, (text) => boundedAsync(async () => {
-      let parsed: unknown;
-      try {
-        parsed = JSON.parse(text);
-      } catch {
-        throw new ModelError('f.gltf', 0, 'is not JSON');
-      }
-      return parseGltf({ file: 'f.gltf', json: parsed, resources, warnings: [] });
-    })), { numRuns: CASES / 2, seed: 17 });
+    // The reader parses the text itself (as the worker does): one that is no longer JSON is its ModelError.
+    await fc.assert(fc.asyncProperty(mutatedJson, (text) => boundedAsync(async () => parseGltf({ file: 'f.gltf', gltf: new TextEncoder().encode(text), resources, warnings: [] }))), { numRuns: CASES / 2, seed: 17 });
   }, 300_000);
 });

@@ -8,12 +8,20 @@ import { readFileSync, readdirSync } from 'node:fs';
 import { join } from 'node:path';
 import fc from 'fast-check';
 import { describe, expect, it } from 'vitest';
-import { parseGltf, type GltfInput } from '../../src/scene/gltf.js';
+import { parseGltf as parseInput, type GltfInput } from '../../src/scene/gltf.js';
 import { loadModel } from '../../src/scene/load.js';
 import { ModelError } from '../../src/scene/obj.js';
 import { triangleCount } from '../../src/scene/mesh.js';
 import { GLTF_FIXTURES, gltfFixtureFiles } from '../../scripts/generate-gltf.js';
 import { budget, timeOfAsync } from '../../harness/work-budget.js';
+
+/** A .gltf's input written as its JSON, for the tests to edit: the reader is handed its bytes, as the worker is. */
+type JsonGltf = Omit<GltfInput, 'gltf'> & { json: unknown };
+const parseGltf = (input: GltfInput | JsonGltf) => {
+  if (!('json' in input)) return parseInput(input);
+  const { json, ...rest } = input;
+  return parseInput({ ...rest, gltf: new TextEncoder().encode(JSON.stringify(json)) });
+};
 
 const fixture = (name: string) => new Uint8Array(readFileSync(join(GLTF_FIXTURES, name)));
 
@@ -42,7 +50,7 @@ describe('glTF and GLB', () => {
 
   for (const form of ['gltf', 'glb'] as const) {
     it(`reads the ${form === 'gltf' ? '.gltf (with its .bin and .png)' : '.glb'} as the scene it describes: node transforms applied, materials and the base-colour texture kept`, async () => {
-      const input: GltfInput = form === 'glb' ? { file: 'boxes.glb', glb: fixture('boxes.glb'), resources: {}, warnings: [] } : { file: 'boxes.gltf', json: JSON.parse(readFileSync(join(GLTF_FIXTURES, 'boxes.gltf'), 'utf8')), resources: { 'boxes.bin': fixture('boxes.bin'), 'checker.png': fixture('checker.png') }, warnings: [] };
+      const input: GltfInput | JsonGltf = form === 'glb' ? { file: 'boxes.glb', glb: fixture('boxes.glb'), resources: {}, warnings: [] } : { file: 'boxes.gltf', json: JSON.parse(readFileSync(join(GLTF_FIXTURES, 'boxes.gltf'), 'utf8')), resources: { 'boxes.bin': fixture('boxes.bin'), 'checker.png': fixture('checker.png') }, warnings: [] };
       const { mesh, images } = await parseGltf(input);
       expect(mesh.positions.length / 3).toBe(72);
       expect(triangleCount(mesh)).toBe(36);
@@ -167,7 +175,7 @@ describe('glTF and GLB', () => {
 });
 
 /** A .gltf of one primitive (positions, optional indices and UVs, a mode) placed by `nodes` nodes, its buffer handed over beside it. */
-function tinyGltf(options: { positions: number[]; indices?: number[]; mode?: number; positionType?: string; uvs?: number[]; nodes?: number }): GltfInput {
+function tinyGltf(options: { positions: number[]; indices?: number[]; mode?: number; positionType?: string; uvs?: number[]; nodes?: number }): JsonGltf {
   const p = Float32Array.from(options.positions);
   const i = options.indices ? Uint32Array.from(options.indices) : undefined;
   const t = options.uvs ? Float32Array.from(options.uvs) : undefined;
@@ -237,6 +245,22 @@ describe('glTF that lies about its size or shape', () => {
     await expect(parseGltf(tinyGltf({ positions, nodes: 2000 }))).rejects.toThrow(/its nodes place 6000000 vertices, more than the 4000000 the reader takes/);
     // Reported, not held to a wall-clock limit (timings belong in benchmarks).
     console.log(`[gltf] 2000 nodes x ${grid * 3} vertices refused in ${Math.round(performance.now() - started)} ms`);
+  });
+
+  it("takes an app's own budget (LoadOptions.limits): lower refuses what the default reads, and the message names the option", async () => {
+    const positions = [0, 0, 0, 1, 0, 0, 0, 1, 0];
+    const { mesh } = await parseGltf(tinyGltf({ positions, indices: [0, 1, 2], nodes: 10 }));
+    expect(mesh.positions.length / 3).toBe(30);
+    await expect(parseGltf({ ...tinyGltf({ positions, indices: [0, 1, 2], nodes: 10 }), limits: { vertices: 20, triangles: 100 } })).rejects.toThrow(/its nodes place 30 vertices, more than the 20 the reader takes .*LoadOptions\.limits raises it/);
+    await expect(parseGltf({ ...tinyGltf({ positions, indices: [0, 1, 2], nodes: 10 }), limits: { vertices: 100, triangles: 5 } })).rejects.toThrow(/its nodes place more than 5 triangles .*LoadOptions\.limits raises it/);
+    // Through loadModel, on the page's thread here (Node): the option reaches the reader, and a bad one is refused by name.
+    const input = tinyGltf({ positions, indices: [0, 1, 2], nodes: 10 });
+    const files: Record<string, Uint8Array> = { 'http://example.test/m/tiny.gltf': new TextEncoder().encode(JSON.stringify(input.json)), 'http://example.test/m/b.bin': input.resources['b.bin']! };
+    const fetch = (async (url: string) => (files[url] ? new Response(files[url] as Uint8Array<ArrayBuffer>) : new Response('', { status: 404 }))) as typeof globalThis.fetch;
+    await expect(loadModel('http://example.test/m/tiny.gltf', { fetch, mainThread: true, limits: { vertices: 20 } })).rejects.toThrow(/more than the 20 the reader takes/);
+    expect((await loadModel('http://example.test/m/tiny.gltf', { fetch, mainThread: true, limits: { vertices: 30 } })).mesh.positions.length).toBe(90);
+    await expect(loadModel('http://example.test/m/tiny.gltf', { fetch, limits: { vertices: -1 } })).rejects.toThrow(/option 'limits\.vertices' = -1 must be a whole number above 0/);
+    await expect(loadModel('http://example.test/m/tiny.gltf', { fetch, limits: { meshes: 3 } as never })).rejects.toThrow(/option 'limits' has 'meshes'; it takes 'vertices' and 'triangles'/);
   });
 });
 
