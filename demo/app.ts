@@ -13,6 +13,7 @@ import { buildMover, buildPlane, filesFetch, FILES_ORIGIN, loadModel as loadMode
 import { createRayScene, meshGeometry, packBvh, type PackedBvh, type RayScene } from 'alchemy-ao/raytraced';
 import { packBvhInWorker } from 'alchemy-ao/raytraced/worker';
 import type { DemoScene } from './settings.js';
+import { frameModel, radiusFor } from './framing.js';
 import type { App as DemoApp } from '../harness/in-page/demo-app.js';
 
 /** A scene as the app keeps it: CPU data (to rebuild after a context loss) and its GPU copy. */
@@ -60,7 +61,7 @@ function createSceneSlot(gl: WebGL2RenderingContext, events: AppEvents) {
     try {
       const { mesh, images } = await loadModelFile(url, { signal: controller.signal, ...(events.progress ? { onProgress: events.progress } : {}), ...(fetchFn ? { fetch: fetchFn } : {}) });
       if (controller.signal.aborted) return false;
-      adopt({ label: mesh.name, mesh, images, boundingRadius: boundingSphere(mesh.bounds).radius, orbit: builtin?.orbit ?? orbitAround(mesh.bounds), probes: builtin?.probes ?? {}, room: builtin === ROOM });
+      adopt({ label: mesh.name, mesh, images, boundingRadius: boundingSphere(mesh.bounds).radius, orbit: builtin?.orbit ?? frameModel(mesh), probes: builtin?.probes ?? {}, room: builtin === ROOM });
       return true;
     } catch (error) {
       // The load a newer one replaced says nothing: the newer one reports.
@@ -150,10 +151,26 @@ export async function createApp(canvas: HTMLCanvasElement, initial: Partial<Para
   const scene = createSceneSlot(gl, events);
   const load = createLoaders(scene, events);
   let orbit: OrbitState = ROOM.orbit;
-  /** Shows the orbit a load framed the new scene with; false when the load failed. */
-  const framed = (next: OrbitState | undefined) => {
-    if (next) orbit = next;
-    return next !== undefined;
+  /** The radius the last loaded model set (its scale), while nobody has changed it since. */
+  let scaledRadius: number | undefined;
+  /**
+   * Shows the orbit a load framed the new scene with; false when the load failed. A model's file
+   * (`model`) also sets the radius to its scale, and says so; a built-in scene after one puts the
+   * default back, unless the radius was changed by hand since.
+   */
+  const framed = (next: OrbitState | undefined, model = false) => {
+    if (!next) return false;
+    orbit = next;
+    const record = scene.current!;
+    if (model) {
+      scaledRadius = radiusFor(record.mesh);
+      params = withParams(params, { radius: scaledRadius });
+      events.message('info', `radius r = ${scaledRadius}: a tenth of ${record.label}'s bounding radius (change it in the panel)`);
+    } else if (scaledRadius !== undefined && params.radius === scaledRadius) {
+      params = withParams(params, { radius: defaultParams().radius });
+      scaledRadius = undefined;
+    }
+    return true;
   };
   let mover = false;
   let moverTime: number | undefined;
@@ -291,8 +308,8 @@ export async function createApp(canvas: HTMLCanvasElement, initial: Partial<Para
       params = withParams(params, patch);
     },
     loadBuiltin: async (name) => void framed(await load.builtin(name)),
-    loadUrl: async (url) => framed(await load.url(url)),
-    loadFiles: async (files) => framed(await load.files(files)),
+    loadUrl: async (url) => framed(await load.url(url), true),
+    loadFiles: async (files) => framed(await load.files(files), true),
     loadMesh: (mesh, label, meshOrbit) => void framed(load.mesh(mesh, label, meshOrbit)),
     camera: () => orbitCamera(orbit, canvas.width / canvas.height, app.sceneRadius),
     render() {

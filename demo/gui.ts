@@ -6,9 +6,13 @@
 import GUI, { type Controller } from 'lil-gui';
 import { PARAM_DOCS, paramNames, schema, PRESET_NAMES, type NumberParam, type ParamGroup, type ParamName, type ParamSpec, type Params, type PresetName } from 'alchemy-ao';
 import { type CameraPath } from 'alchemy-ao/scene';
-import { demoSettings, type DemoScene } from './settings.js';
+import { demoSettings, NARROW_SCREEN, type DemoScene } from './settings.js';
 
 const FOLDERS: Record<ParamGroup, string> = { ao: 'Ambient obscurance', blur: 'Filter', temporal: 'Temporal accumulation', shading: 'Shading', view: 'View' };
+
+/** Settings shown at the panel's top, beside the presets, rather than in their group's folder: what a person tries first. */
+const TOP_LEVEL: readonly ParamName[] = ['technique'];
+
 
 export interface PanelActions {
   change(name: ParamName, value: unknown): void;
@@ -92,7 +96,7 @@ export function createPanel(params: Params, scene: DemoScene, sceneRadius: numbe
   };
   for (const name of paramNames) {
     const spec: ParamSpec = schema[name];
-    const controller = addController(folder(spec.group), model, name, spec, sceneRadius);
+    const controller = addController(TOP_LEVEL.includes(name) ? gui : folder(spec.group), model, name, spec, sceneRadius);
     controller.name(spec.label + (spec.compileTime ? ' *' : ''));
     controller.domElement.title = PARAM_DOCS[name] + (spec.compileTime ? ' (* rebuilds a shader)' : '');
     // Sliders report every step; recompiling a shader per step would stall the tab.
@@ -134,6 +138,10 @@ export function createPanel(params: Params, scene: DemoScene, sceneRadius: numbe
   const copies = Object.fromEntries(Object.keys(TAKE_HOME).map((form) => [form, () => actions.copy(form as TakeHome)]));
   for (const [form, label] of Object.entries(TAKE_HOME)) home.add(copies, form).name(label);
   home.controllers[0]!.domElement.title = 'A link that opens this page with these settings and this camera.';
+  // The page opens with the frame in view: every folder folded (the panel would otherwise cover
+  // a quarter of a desktop window and most of a phone's), and on a narrow screen the panel too.
+  for (const child of gui.folders) child.close();
+  if (window.innerWidth <= NARROW_SCREEN) gui.close();
   return {
     refresh(next) {
       for (const name of paramNames) model[name] = structuredClone(next[name]);

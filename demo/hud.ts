@@ -7,6 +7,7 @@
  * already. Text only (textContent), so nothing from a file name or an MTL reaches the page as HTML.
  */
 import { isObscuranceSetting, paramNames, schema, type Params } from 'alchemy-ao';
+import { NARROW_SCREEN } from './settings.js';
 
 export interface HudFrame {
   params: Params;
@@ -104,14 +105,15 @@ export function createHud(element: HTMLElement, strings: { renderer: string; ven
       history.push(gpu.size ? gpuTotal : frameMs);
       if (history.length > HISTORY) history.shift();
       const timing = gpu.size ? [`GPU ${gpuTotal.toFixed(2)} ms`, ...passLines(gpu)] : ['no GPU timer: graph = frame time'];
+      // On a narrow screen the compact overlay keeps to what it is for: technique, time, the truth's line.
+      const narrow = window.innerWidth <= NARROW_SCREEN && !detailed;
       const compact = [
         cut(`${params.technique} · ${sceneLabel}`),
-        `${smoothed.toFixed(1)} ms · ${(1000 / smoothed).toFixed(0)} fps`,
-        ...timing,
-        cut(strings.renderer),
+        `${smoothed.toFixed(1)} ms · ${(1000 / smoothed).toFixed(0)} fps${narrow && gpu.size ? ` · GPU ${gpuTotal.toFixed(1)} ms` : ''}`,
+        ...(narrow ? [] : [...timing, cut(strings.renderer)]),
         ...(truth ? [cut(truth)] : []),
       ];
-      text.textContent = (detailed ? [...compact, strings.vendor, strings.browser, '', ...describeParams(params), '', 'H: fewer lines'] : [...compact, 'H: all settings']).join('\n');
+      text.textContent = (detailed ? [...compact, strings.vendor, strings.browser, '', ...describeParams(params), '', 'H: fewer lines'] : narrow ? compact : [...compact, 'H: all settings']).join('\n');
       draw();
     },
   };

@@ -9,6 +9,7 @@ import { cameraPath, CAMERA_PATH_FRAMES, orbitRotate, orbitZoom, settingsJson, s
 import { createApp, type App } from './app.js';
 import { createPanel, TAKE_HOME, type TakeHome, type TruthView } from './gui.js';
 import { createTruthTracer, drawTruth, rescore, type TruthImage } from './truth.js';
+import { writeTruthColour } from './truth-colour.js';
 import { tuneForView } from './tune.js';
 import { createHud, createMessages } from './hud.js';
 import type { DemoScene } from './settings.js';
@@ -184,6 +185,14 @@ function createTruthState(app: App, panel: () => ReturnType<typeof createPanel>)
   if (idle) idle(() => tracer.warm(), { timeout: 3000 });
   else setTimeout(() => tracer.warm(), 1000);
   const overlay = document.getElementById('truth') as HTMLCanvasElement;
+  const legend = document.getElementById('legend')!;
+  // The legend's bar in the difference view's own colours: ours - truth from -0.25 to 0.25.
+  const stops = [-0.25, -0.125, 0, 0.125, 0.25].map((d) => {
+    const rgba = new Uint8Array(4);
+    writeTruthColour(rgba, 0, { truth: new Float32Array([0.5]), ours: new Float32Array([0.5 + d]) }, 0, 'difference');
+    return `rgb(${rgba[0]}, ${rgba[1]}, ${rgba[2]})`;
+  });
+  legend.querySelector('i')!.style.background = `linear-gradient(to right, ${stops.join(', ')})`;
   let image: TruthImage | undefined;
   let view: TruthView = 'ours';
   let line: string | undefined;
@@ -200,6 +209,7 @@ function createTruthState(app: App, panel: () => ReturnType<typeof createPanel>)
   const rmseText = (traced: TruthImage) => `${traced.rmse.toFixed(4)}${traced.final ? '' : ` (preview, ${traced.rays} rays)`}`;
   const refresh = () => {
     overlay.style.display = image && view !== 'ours' ? 'block' : 'none';
+    legend.style.display = image && view === 'difference' ? 'flex' : 'none';
     if (image && view !== 'ours') drawTruth(overlay, image, view);
     panel().showTruthState({ running: tracer.running, tuning: tuning !== undefined, view, rmse: image ? rmseText(image) : 'not traced yet' });
   };
@@ -402,6 +412,8 @@ function startInteractive(app: App, openFiles: () => void, fitScene: { current?:
     if (event.target instanceof HTMLInputElement || event.target instanceof HTMLTextAreaElement) return;
     if (event.key === 't' || event.key === 'T') return truth.toggle();
     if (event.key === 'u' || event.key === 'U') return truth.tune();
+    if (event.key === 'a' || event.key === 'A') return apply({ aoEnabled: !app.params.aoEnabled });
+    if (event.key === 's' || event.key === 'S') return apply({ debugView: app.params.debugView === 'split' ? 'final' : 'split' });
     if (event.key !== 'h' && event.key !== 'H') return;
     hud.detailed = !hud.detailed;
     panel.showOverlayDetail(hud.detailed);
@@ -431,8 +443,10 @@ async function main() {
   for (const problem of problems) messages.show('warning', problem);
   if (options.obj) {
     await app.loadUrl(options.obj);
-    // The URL's camera is for the model it names: the model's own framing must not replace it.
+    // The URL's camera and radius are for the model it names: the model's own framing and scale
+    // must not replace them.
     if (orbit) app.orbit = orbit;
+    if (patch.radius !== undefined) app.setParams({ radius: patch.radius });
   }
   const openFiles = attachFiles(app);
 

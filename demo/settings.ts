@@ -5,6 +5,9 @@
 import { type BooleanParam, type EnumParam } from 'alchemy-ao';
 import { CAMERA_PATHS } from 'alchemy-ao/scene';
 
+/** A window at most this wide (a phone held upright): the panel opens folded, the overlay keeps to its first lines. */
+export const NARROW_SCREEN = 600;
+
 export const DEMO_SCENES = ['room', 'plane'] as const;
 export type DemoScene = (typeof DEMO_SCENES)[number];
 

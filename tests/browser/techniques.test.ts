@@ -225,6 +225,17 @@ describe('the page state', () => {
       const ao = foreground(await demo.target('aoRaw'), depth);
       return { red, blue, darkest: Math.min(...ao) };
     };
+    // The page's thread never parses a glTF's JSON (a .gltf can carry tens of megabytes of data:
+    // URIs): the glTF worker reads it, and tells the page which files to fetch.
+    await demo.page.evaluate(() => {
+      const parse = JSON.parse;
+      const page = window as unknown as { gltfJsonParsedHere: number };
+      page.gltfJsonParsedHere = 0;
+      JSON.parse = (text: string, reviver?: Parameters<typeof parse>[1]) => {
+        if (typeof text === 'string' && text.includes('"asset"')) page.gltfJsonParsedHere++;
+        return parse(text, reviver);
+      };
+    });
     for (const [how, files] of [['url', ['/tests/fixtures/gltf/boxes.gltf']], ['drop', ['/tests/fixtures/gltf/boxes.gltf', '/tests/fixtures/gltf/boxes.bin', '/tests/fixtures/gltf/checker.png']], ['drop', ['/tests/fixtures/gltf/boxes.glb']], ['url', ['/tests/fixtures/gltf/boxes.glb']]] as const) {
       await demo.call('loadBuiltin', 'plane');
       const ok = how === 'url' ? await demo.call<boolean>('loadUrl', files[0]) : await demo.call<boolean>('dropFiles', files);
@@ -236,6 +247,7 @@ describe('the page state', () => {
       expect(blue, `${label}: the checker's blue`).toBeGreaterThan(200);
       expect(darkest, `${label}: AO where a box meets the floor`).toBeLessThan(0.8);
     }
+    expect(await demo.page.evaluate(() => (window as unknown as { gltfJsonParsedHere: number }).gltfJsonParsedHere)).toBe(0);
     const before = await demo.canvas();
     expect(await demo.call('dropFiles', ['/tests/fixtures/gltf/broken.glb'])).toBe(false);
     const messages = (await demo.call<string[]>('messages')).join('\n');
@@ -330,6 +342,39 @@ describe('the panel', () => {
       await page.close();
     }
   });
+
+  for (const [device, width, height] of [['a desktop window', 1280, 800], ['an upright phone', 390, 844]] as const) {
+    it(`opens on ${device} (${width} x ${height}) with at most 15% of the canvas covered, the keys and the three.js link on the page, the link clickable`, async () => {
+      const { page, problems } = await openPage(session.browser, `${inject('baseUrl')}/?scene=room`, { width, height });
+      try {
+        await page.waitForFunction(() => (document.getElementById('hud')?.textContent ?? '').includes(' fps'), { timeout: 0 });
+        const seen = await page.evaluate(() => {
+          // What lies over the canvas: the panel, the overlay, the help line, any message, the legend.
+          const boxes = ['.lil-gui.lil-root', '#hud', '#help', '#messages > div', '#progress', '#legend']
+            .flatMap((selector) => [...document.querySelectorAll(selector)])
+            .map((element) => element.getBoundingClientRect())
+            .filter((r) => r.width > 0 && r.height > 0);
+          const area = boxes.reduce((sum, r) => sum + Math.max(0, Math.min(r.right, innerWidth) - Math.max(r.left, 0)) * Math.max(0, Math.min(r.bottom, innerHeight) - Math.max(r.top, 0)), 0);
+          const link = document.querySelector('#help a')!.getBoundingClientRect();
+          const atLink = document.elementFromPoint(link.left + link.width / 2, link.top + link.height / 2);
+          return { boxes: boxes.map((r) => [Math.round(r.left), Math.round(r.top), Math.round(r.width), Math.round(r.height)]), share: area / (innerWidth * innerHeight), help: document.getElementById('help')!.textContent ?? '', linkOnTop: atLink?.closest('a')?.getAttribute('href') ?? String(atLink?.tagName), folded: document.querySelector('.lil-gui.lil-root')!.classList.contains('lil-closed') };
+        });
+        // The sum of the boxes: where two overlap, counted twice, so the share is at most this.
+        expect(seen.share, JSON.stringify(seen)).toBeLessThanOrEqual(0.15);
+        for (const key of ['T: trace the truth', 'U: tune', 'A: AO on/off', 'S: split', 'drop an OBJ, PLY or glTF']) expect(seen.help).toContain(key);
+        expect(seen.linkOnTop).toBe('./examples/three/index.html');
+        expect(seen.folded).toBe(width <= 600);
+        // S splits the frame, A turns the AO off and on: the URL follows.
+        await page.keyboard.press('s');
+        await page.waitForFunction(() => new URLSearchParams(location.search).get('debugView') === 'split', { timeout: 0 });
+        await page.keyboard.press('a');
+        await page.waitForFunction(() => new URLSearchParams(location.search).get('aoEnabled') === 'false', { timeout: 0 });
+        expect(problems.errors).toEqual([]);
+      } finally {
+        await page.close();
+      }
+    });
+  }
 
   it('plays a camera path and stops it where it started, and shows the moving object', async () => {
     const { page, problems } = await openPage(session.browser, `${inject('baseUrl')}/?scene=room`, { width: 480, height: 360 });

@@ -113,7 +113,7 @@ describe('toUniforms', () => {
   });
 
   it('maps the debug view to its index in the schema', () => {
-    expect(debugViewIndex('normals')).toBe(5);
+    expect(debugViewIndex('normals')).toBe(6);
     expect(shadingUniforms(defaultParams(), camera).uAOEnabled).toBe(1);
   });
 });
