@@ -687,7 +687,9 @@ if (process.argv[1] === fileURLToPath(import.meta.url)) {
   if (peersRun) {
     const peers = JSON.parse(readFileSync(peersRun, 'utf8')) as PeersData;
     writeFileSync(join(DATA, 'peers.json'), `${JSON.stringify(peers, null, 1)}\n`);
-    for (const file of writeComparisonFigures(peers, dirname(peersRun))) console.log(`wrote ${file}`);
+    // A run that re-scored alchemy-ao alone (--ours --merge) has no peers' images: the figures stay the peers' run's.
+    if (peers.oursRun) console.log('peers: alchemy-ao re-scored beside an earlier run; docs/comparison-*.png kept (a full study:peers run redraws them)');
+    else for (const file of writeComparisonFigures(peers, dirname(peersRun))) console.log(`wrote ${file}`);
   }
   const raytracedRun = option('raytraced');
   if (raytracedRun) writeFileSync(join(DATA, 'raytraced.json'), `${JSON.stringify(JSON.parse(readFileSync(raytracedRun, 'utf8')), null, 1)}\n`);
