@@ -65,8 +65,6 @@ export function createHud(element: HTMLElement, strings: { renderer: string; ven
   const graph = document.createElement('canvas');
   graph.width = HISTORY;
   graph.height = 20;
-  graph.style.display = 'block';
-  graph.style.marginTop = '3px';
   element.replaceChildren(text, graph);
   const context = graph.getContext('2d');
   const history: number[] = [];

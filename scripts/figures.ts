@@ -38,6 +38,9 @@ const FIGURES: Figure[] = [
 // (the sunlit floor keeps its sunlight), and the obscurance itself.
 const THREE_FIGURES = [{ file: 'three-modes.png', size: { width: 480, height: 270 }, queries: ['mode=multiply', 'mode=indirect', 'display=ao'] }];
 
+// The page as a person first sees it (not the test mode): a desktop window and an upright phone.
+const FIRST_VIEWS = [{ file: 'first-view-desktop.png', size: { width: 1280, height: 800 } }, { file: 'first-view-phone.png', size: { width: 390, height: 844 } }];
+
 const shared = sharedModelsDir();
 // Inside Sibenik (../shared/models beside the checkout), at the study's first interior camera:
 // GTAO, one frame of the ray tracer at 4 rays, and 64 still frames of it (which converge to the truth).
@@ -104,6 +107,14 @@ try {
     }
     writeFileSync(join(repoRoot, 'docs', figure.file), encodePng(sideBySide(images)));
     console.log(`wrote docs/${figure.file}`);
+  }
+  for (const view of FIRST_VIEWS.filter((f) => !only || f.file === only)) {
+    const { page, problems } = await openPage(browser.browser, `${server.url}/`, view.size);
+    await page.waitForFunction(() => (document.getElementById('hud')?.textContent ?? '').includes(' fps'), { timeout: 120_000 });
+    writeFileSync(join(repoRoot, 'docs', view.file), Buffer.from(await page.screenshot({ type: 'png' })));
+    if (problems.errors.length) throw new Error(problems.errors.join('\n'));
+    await page.close();
+    console.log(`wrote docs/${view.file}`);
   }
 } finally {
   await browser.close();
