@@ -22,8 +22,9 @@ import { repoRoot } from '../harness/paths.js';
  * estimators, the slice estimators' depth MIP chain and the bitmask's refinement of a still view
  * included; an app's bundler keeps only what the app imports (APP_BUDGET). The ray tracer's entry
  * (its BVH's build and upload, its pass and shader) is counted beyond the core: an app without it
- * carries only the technique's name, its two settings and the frame's setRayScene. (0.7 KiB in
- * createAOOnly's bundle, 0.9 KiB in AlchemyAOPass's). The core's files sum to more than that adds:
+ * carries only the technique's name, its two settings, the frame's setRayScene and the hooks the
+ * traced frame needs in shaders the core already runs (GTAO over the objects outside the BVH, the
+ * running mean of a still view). The core's files sum to more than that adds:
  * the modules it shares with the ray tracer's entry are a chunk of their own, and each file is
  * gzipped alone. The checks that refuse careless calls by name (estimators that are not, a mesh
  * whose indices run past it, a NaN camera, a GpuScene of another context) cost about half a KiB more.

@@ -265,7 +265,7 @@ export function createAOOnlyWith(features: AOFeatures, gl: WebGL2RenderingContex
         // The ray scene may have changed (or been disposed) since the settings were checked.
         const problem = aoFrame.problem(params);
         if (problem) throw new RangeError(`alchemy-ao: AOOnly.render: ${problem}`);
-        if (!inputs.view || inputs.view.length !== 16) throw new TypeError("alchemy-ao: AOOnly.render with 'raytraced' needs input 'view', the world -> view matrix (16 numbers, column-major): the rays are traced in world space");
+        if (!inputs.view || inputs.view.length !== 16) throw new TypeError("alchemy-ao: AOOnly.render with 'raytraced' needs input 'view' (world -> view, 16 numbers)");
       }
       if (params.temporal && (!inputs.view || inputs.view.length !== 16)) throw new TypeError("alchemy-ao: AOOnly.render with 'temporal' needs input 'view', the world -> view matrix (16 numbers, column-major)");
       for (let i = 0; i < 16; i++) projection[i] = inputs.projection[i]!;

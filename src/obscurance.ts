@@ -144,7 +144,7 @@ export function createObscuranceStage(
   };
   const estimators: Partial<Record<Technique, Pass<AOPassInputs>>> = {};
   for (const { technique } of estimatorList) {
-    if (technique === 'raytraced') throw new TypeError("alchemy-ao: the ray tracer's estimator comes with its ray scene: hand the scene to setRayScene rather than listing its estimator");
+    if (technique === 'raytraced') throw new TypeError("alchemy-ao: the ray tracer's estimator comes with its ray scene: pass that to setRayScene");
   }
   const made = (technique: Technique, pass: unknown): Pass<AOPassInputs> => {
     const p = pass as Partial<Pass<AOPassInputs>> | null;
@@ -160,7 +160,6 @@ export function createObscuranceStage(
   }
   // The ray tracer joins while a ray scene is set.
   const techniques = new Set(Object.keys(estimators) as Technique[]);
-  const unbiased = new Set(estimatorList.filter((e) => e.unbiased).map((e) => e.technique));
   let rayScene: RayTracedScene | undefined;
   const refining = new Set(estimatorList.filter((e) => e.refines).map((e) => e.technique));
   /** What the estimator reads beside its inputs while it keeps masks, written in place each frame. */
@@ -226,24 +225,22 @@ export function createObscuranceStage(
     techniques,
     setRayScene(scene) {
       if (scene === rayScene) return;
-      if (scene !== undefined && (typeof scene !== 'object' || scene === null || typeof scene.estimator?.create !== 'function')) throw new TypeError('alchemy-ao: setRayScene needs a ray scene (createRayScene from alchemy-ao/raytraced) or undefined');
-      if (scene && scene.gl !== gl) throw new Error('alchemy-ao: setRayScene: the ray scene was made on another WebGL context');
+      if (scene !== undefined && typeof scene?.estimator?.create !== 'function') throw new TypeError('alchemy-ao: setRayScene needs createRayScene\'s ray scene, or undefined');
+      // Its estimator refuses a scene of another context, or a disposed one, by name.
       const pass = scene?.estimator.create(gl, triangle);
       estimators.raytraced?.dispose();
       delete estimators.raytraced;
       techniques.delete('raytraced');
       rayScene = scene;
-      unbiased.delete('raytraced');
       if (pass) {
         estimators.raytraced = pass;
         techniques.add('raytraced');
-        if (scene!.estimator.unbiased) unbiased.add('raytraced');
       }
     },
-    unbiased: (technique) => unbiased.has(technique),
+    unbiased: (technique) => (technique === 'raytraced' ? rayScene?.estimator.unbiased === true : estimatorList.some((e) => e.technique === technique && e.unbiased === true)),
     rayProblem() {
-      if (!rayScene) return "technique 'raytraced' needs a ray scene: build one with packBvh and createRayScene (alchemy-ao/raytraced) and hand it to setRayScene";
-      if (rayScene.disposed) return "technique 'raytraced': its ray scene was disposed; hand setRayScene a new one";
+      if (!rayScene) return "technique 'raytraced' needs a ray scene: setRayScene(createRayScene(gl, packBvh(...))) from alchemy-ao/raytraced";
+      if (rayScene.disposed) return "technique 'raytraced': its ray scene was disposed";
       return undefined;
     },
     refines: (params) => canRefine && params.resolution === 'full' && refining.has(params.technique) && sliceLayout(params).slices <= REFINE_MAX_SLICES,
