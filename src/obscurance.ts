@@ -143,9 +143,6 @@ export function createObscuranceStage(
     return out;
   };
   const estimators: Partial<Record<Technique, Pass<AOPassInputs>>> = {};
-  for (const { technique } of estimatorList) {
-    if (technique === 'raytraced') throw new TypeError("alchemy-ao: the ray tracer's estimator comes with its ray scene: pass that to setRayScene");
-  }
   const made = (technique: Technique, pass: unknown): Pass<AOPassInputs> => {
     const p = pass as Partial<Pass<AOPassInputs>> | null;
     if (typeof p !== 'object' || p === null || typeof p.render !== 'function' || typeof p.dispose !== 'function') throw new TypeError(`alchemy-ao: the '${technique}' estimator's create() returned ${String(pass)}, not a pass { render, dispose }`);

@@ -181,7 +181,7 @@ export function createPipeline(gl: WebGL2RenderingContext, width: number, height
    * Motion inputs for a frame that does not accumulate but must mark the untraced objects in the
    * motion target: last frame is this frame, so the vectors are zero and only the mark counts.
    */
-  const stillMotion: MotionInputs & { camera: Camera } = { camera: { view: mat4Create(), projection: mat4Create(), near: 0, far: 0 }, previousModel: (object) => object.model };
+  const stillMotion: Partial<MotionInputs> & Pick<MotionInputs, 'previousModel'> = { previousModel: (object) => object.model };
 
   return {
     get width() {
@@ -237,11 +237,8 @@ export function createPipeline(gl: WebGL2RenderingContext, width: number, height
       const marked = params.aoEnabled && params.technique === 'raytraced' && traced !== undefined && objects.some((object) => !traced!.has(object));
       let motion = accumulating;
       if (marked && !motion) {
-        for (let i = 0; i < 16; i++) {
-          stillMotion.camera.view[i] = camera.view[i]!;
-          stillMotion.camera.projection[i] = camera.projection[i]!;
-        }
-        motion = stillMotion;
+        stillMotion.camera = camera;
+        motion = stillMotion as MotionInputs;
       }
       try {
         timer?.begin('gbuffer');
@@ -271,7 +268,7 @@ export function createPipeline(gl: WebGL2RenderingContext, width: number, height
     },
     setRayScene: (scene, objects) => {
       life.check('setRayScene');
-      if (objects !== undefined && !Array.isArray(objects)) throw new TypeError('alchemy-ao: Pipeline.setRayScene: traced must be an array of the GpuScenes the ray scene holds');
+      if (objects !== undefined && !Array.isArray(objects)) throw new TypeError('alchemy-ao: Pipeline.setRayScene: traced must be an array of GpuScenes');
       aoFrame.setRayScene(scene);
       traced = scene && objects ? new Set(objects) : undefined;
     },
