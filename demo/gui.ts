@@ -4,7 +4,8 @@
  * a tooltip. No range or default is written here; a length's slider follows the scene's size.
  */
 import GUI, { type Controller } from 'lil-gui';
-import { PARAM_DOCS, paramNames, schema, PRESET_NAMES, type NumberParam, type ParamGroup, type ParamName, type ParamSpec, type Params, type PresetName } from 'alchemy-ao';
+import { schema, PRESET_NAMES, type NumberParam, type ParamGroup, type ParamName, type ParamSpec, type Params, type PresetName } from 'alchemy-ao';
+import { PARAM_DOCS, paramNames } from 'alchemy-ao/internals';
 import { type CameraPath } from 'alchemy-ao/scene';
 import { demoSettings, NARROW_SCREEN, type DemoScene } from './settings.js';
 

@@ -6,7 +6,8 @@
  * there on demand (the H key, or the panel's switch), never by default: the panel shows them
  * already. Text only (textContent), so nothing from a file name or an MTL reaches the page as HTML.
  */
-import { isObscuranceSetting, paramNames, schema, type Params } from 'alchemy-ao';
+import { schema, type Params } from 'alchemy-ao';
+import { isObscuranceSetting, paramNames } from 'alchemy-ao/internals';
 import { NARROW_SCREEN } from './settings.js';
 
 export interface HudFrame {

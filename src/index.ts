@@ -2,22 +2,23 @@
  * alchemy-ao: ambient occlusion for WebGL2 (GTAO, the visibility bitmask, Alchemy AO, Crytek SSAO in screen space; ray-traced
  * AO from alchemy-ao/raytraced). The public API, and nothing else:
  * the pipeline, the AO-only mode, the passes and the settings. Loading models, built-in scenes and
- * orbit cameras are 'alchemy-ao/scene'; the stages and targets the pipeline is built from are
- * 'alchemy-ao/internals'. An app that imports only this entry bundles no model loader and no worker.
+ * orbit cameras are 'alchemy-ao/scene'; the stages and targets the pipeline is built from, and
+ * what only this repository's instruments and demo read (the settings' prose and groups, the
+ * pipeline's target list, a seeded random source), are 'alchemy-ao/internals'. An app that
+ * imports only this entry bundles no model loader and no worker. Its export list is held by
+ * tests/unit/public-api.test.ts: adding one is a decision.
  */
-export { createPipeline, TARGETS, type Pipeline, type TargetName, type ColourTargetName } from './pipeline.js';
-export { guardBandCamera, guardPixels, viewportRegion } from './guard-band.js';
+export { createPipeline, type Pipeline, type TargetName, type ColourTargetName } from './pipeline.js';
+export { guardBandCamera } from './guard-band.js';
 export {
   schema,
   defaultParams,
   validateParam,
   validateParams,
   withParams,
-  paramNames,
   PIPELINE_ONLY_NAMES,
   AO_SETTING_NAMES,
   type AOSettingName,
-  describeRange,
   DEBUG_VIEWS,
   TECHNIQUES,
   KERNEL_TECHNIQUES,
@@ -31,19 +32,14 @@ export {
   type PipelineOnlyName,
   type ParamSpec,
   type ParamGroup,
-  OBSCURANCE_GROUPS,
-  isObscuranceSetting,
   techniqueReads,
-  type ObscuranceGroup,
   type NumberParam,
   type EnumParam,
   type BooleanParam,
   type DebugView,
   type Technique,
 } from './params.js';
-export { PARAM_DOCS } from './param-docs.js';
 export { createGBufferPass, type GBufferInputs, type SceneInput, type MotionInputs } from './passes/gbuffer.js';
-export { createTemporalPass, type TemporalPassInputs } from './passes/temporal.js';
 export { createAlchemyPass, type AlchemyInputs } from './techniques/alchemy/pass.js';
 export { createCrytekPass, type CrytekInputs } from './techniques/crytek/pass.js';
 export { createGtaoPass, type GtaoInputs } from './techniques/gtao/pass.js';
@@ -59,7 +55,6 @@ export { MissingExtensionError, assertNoGlError, describeContext } from './gl/co
 export { ContextLostError, DisposedError } from './gl/lifecycle.js';
 export { ShaderError } from './gl/program.js';
 export type { SamplerName } from './sampling/kernel.js';
-export { createRandom } from './sampling/prng.js';
 export { createGpuScene, type GpuScene, type ImageMap } from './scene/gpu.js';
 export { meshFromArrays, mergeMeshes, boundingSphere, computeBounds, type MeshArrays, type MeshData, type MaterialData, type MeshGroup, type Bounds } from './scene/mesh.js';
 export { createAOOnly, createAOOnlyWith, AO_ONLY_TARGETS, type AOOnly, type AOOnlyInputs, type AOOnlyOptions } from './ao-only.js';

@@ -8,8 +8,8 @@
  * changes the band itself needs the pipeline to draw its G-buffer again first.
  */
 import { mat4 } from 'gl-matrix';
-import { createFullscreenTriangle, EVERY_ESTIMATOR, guardBandCamera, viewportRegion, type Camera, type Params, type Pipeline, type RayTracedScene } from 'alchemy-ao';
-import { createObscuranceStage, createResources, createTargets, OBSCURANCE_TARGETS } from 'alchemy-ao/internals';
+import { createFullscreenTriangle, EVERY_ESTIMATOR, guardBandCamera, type Camera, type Params, type Pipeline, type RayTracedScene } from 'alchemy-ao';
+import { createObscuranceStage, createResources, createTargets, OBSCURANCE_TARGETS, viewportRegion } from 'alchemy-ao/internals';
 
 export interface ObscuranceProbe {
   /**

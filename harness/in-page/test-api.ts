@@ -4,9 +4,9 @@
  * only then). Buffers come back base64-encoded. It drives the demo app and the public API; it
  * reaches into nothing else.
  */
-import { assertNoGlError, describeContext, createAOOnly, createAOOnlyWith, gtaoEstimator, createGBufferPass, TARGETS, createGpuScene, createPipeline, createRandom, FILTERS, paramNames, schema, TECHNIQUES, withParams, type ParamSpec, type Params, type ColourTargetName } from 'alchemy-ao';
+import { assertNoGlError, describeContext, createAOOnly, createAOOnlyWith, gtaoEstimator, createGBufferPass, createGpuScene, createPipeline, FILTERS, schema, TECHNIQUES, withParams, type ParamSpec, type Params, type ColourTargetName } from 'alchemy-ao';
 import { buildAnalytic, ANALYTIC, buildCrease, CREASE, buildPole, POLE, type AnalyticScene, buildRoom, cameraPath, settingsJson, settingsSnippet, type CameraPath, type OrbitState, type SnippetTarget, stateToQuery } from 'alchemy-ao/scene';
-import { createResources, createTargets } from 'alchemy-ao/internals';
+import { createRandom, createResources, createTargets, paramNames, TARGETS } from 'alchemy-ao/internals';
 import { createRayScene, meshGeometry, packBvh } from 'alchemy-ao/raytraced';
 import { packBvhInWorker } from 'alchemy-ao/raytraced/worker';
 import type { App } from './demo-app.js';
