@@ -12,8 +12,7 @@ const same = (a: unknown, b: unknown) => JSON.stringify(a) === JSON.stringify(b)
 
 /**
  * The AO settings of `params` that differ from the defaults and that its technique reads, with
- * `technique` first: a pass that refuses a change its technique does not read (AlchemyAOPass)
- * takes them in this order.
+ * `technique` first: what the rest are read by comes first to a person reading the snippet.
  */
 export function aoPatch(params: Params): Partial<Params> {
   const defaults = defaultParams();

@@ -64,10 +64,13 @@ const N8AO_NAMES: Record<string, string> = {
   stencil: 'nothing (the pass keeps no stencil)',
 };
 
+/** The settings already warned about (kept for another technique): each is said once a page. */
+const warnedKept = new Set<string>();
+
 /**
- * Checks one setting against what the pass holds now (`current`): its type and range, and for a
- * setting only some techniques read, that a change of it is one the current technique reads (a
- * change that would do nothing is refused rather than kept).
+ * Checks one setting against what the pass holds now (`current`): its type and range. A setting
+ * only other techniques read is kept, and applies when one of them runs, so that the order in
+ * which an app sets technique and settings does not matter; the console says so once.
  */
 function validateSetting(name: string, value: unknown, current: AOConfiguration): void {
   if (name === 'mode' || name === 'displayMode') {
@@ -104,11 +107,11 @@ function validateSetting(name: string, value: unknown, current: AOConfiguration)
   }
   validateParam(name, value);
   const techniques = (schema[name as ParamName] as { techniques?: readonly string[] }).techniques;
-  // A value the pass already holds changes nothing either way (a whole configuration copied in,
-  // a preset's shared settings): only a change the technique would ignore is refused.
-  if (techniques && !techniques.includes(current.technique) && value !== (current as unknown as Record<string, unknown>)[name]) {
-    const hint = name === 'intensity' ? "; for a stronger or weaker AO under any technique (N8AO's intensity) set strength" : '';
-    throw new TypeError(`alchemy-ao/three: configuration.${name} is read by technique ${techniques.map((t) => `'${t}'`).join(' or ')} only, and the technique is '${current.technique}': it would change nothing (set technique first)${hint}`);
+  // A value the pass already holds changes nothing either way (a whole configuration copied in).
+  if (techniques && !techniques.includes(current.technique) && value !== (current as unknown as Record<string, unknown>)[name] && !warnedKept.has(name)) {
+    warnedKept.add(name);
+    const hint = name === 'intensity' ? " (for a stronger or weaker AO under any technique, N8AO's intensity, set strength)" : '';
+    console.warn(`alchemy-ao/three: configuration.${name} is read by technique ${techniques.map((t) => `'${t}'`).join(' or ')} only; the technique is '${current.technique}', so it is kept until one of those runs${hint}`);
   }
 }
 

@@ -4,7 +4,7 @@
  * configuration's checks.
  */
 import { REVISION, ShaderChunk } from 'three';
-import { describe, expect, it } from 'vitest';
+import { describe, expect, it, vi } from 'vitest';
 import { patchAomapChunk } from '../../src/three/indirect.js';
 import { AO_SETTING_NAMES, createConfiguration, displayModeOf, PASS_SETTINGS, type AOConfiguration } from '../../src/three/settings.js';
 import { PRESETS, PRESET_NAMES } from '../../src/presets.js';
@@ -80,16 +80,20 @@ describe('the pass configuration', () => {
       if ('technique' in PRESETS[name]) expect(values.technique, name).toBe((PRESETS[name] as { technique: string }).technique);
     }
   });
-  it("refuses a setting its technique does not read; strength and color act under every technique", () => {
+  it("keeps a setting its technique does not read, saying so once, and applies it when the technique does; strength and color act under every technique", () => {
     const { values, patch } = createConfiguration();
     expect(values.technique).toBe('gtao');
-    expect(() => (values.intensity = 3)).toThrow(/intensity is read by technique 'alchemy' only, and the technique is 'gtao'.*set strength/);
-    expect(patch).toEqual({});
-    // The value it already holds changes nothing either way, and is taken (a configuration copied in whole).
-    values.intensity = schema.intensity.value;
+    const warn = vi.spyOn(console, 'warn').mockImplementation(() => undefined);
+    try {
+      values.intensity = 3;
+      values.intensity = 4;
+      expect(warn.mock.calls.map((c) => String(c[0]))).toEqual([expect.stringMatching(/intensity is read by technique 'alchemy' only; the technique is 'gtao', so it is kept .*set strength/)]);
+    } finally {
+      warn.mockRestore();
+    }
+    expect(patch).toMatchObject({ intensity: 4 });
     values.technique = 'alchemy';
-    values.intensity = 3;
-    expect(patch).toMatchObject({ technique: 'alchemy', intensity: 3 });
+    expect(patch).toMatchObject({ technique: 'alchemy', intensity: 4 });
     values.strength = 2;
     expect(() => (values.strength = -1)).toThrow(/strength = -1 must be a number in \[0, 8\]/);
     values.color = { r: 1, g: 0, b: 0 } as never;
@@ -133,20 +137,26 @@ describe('the pass configuration', () => {
     expect(() => Object.defineProperty(values, 'radius', { value: -7 })).toThrow(/configuration\.radius cannot be defined; assign it/);
     expect(values.radius).toBe(schema.radius.value);
   });
-  it('gives the same configuration whatever the order of technique, setQualityMode and resolution', () => {
+  it('gives the same configuration whatever the order of technique, thinOccluder, setQualityMode and resolution (every one of the 24)', () => {
     const steps: Record<string, (v: AOConfiguration, q: (level: 'High') => void) => void> = {
       technique: (v) => (v.technique = 'gtao'),
+      thinOccluder: (v) => (v.thinOccluder = 0.5),
       quality: (_v, q) => q('High'),
       resolution: (v) => (v.resolution = 'half'),
     };
-    const orders = [['technique', 'quality', 'resolution'], ['quality', 'technique', 'resolution'], ['resolution', 'quality', 'technique'], ['quality', 'resolution', 'technique']];
+    const permutations = (items: string[]): string[][] => (items.length <= 1 ? [items] : items.flatMap((item, i) => permutations([...items.slice(0, i), ...items.slice(i + 1)]).map((rest) => [item, ...rest])));
+    const orders = permutations(Object.keys(steps));
+    expect(orders.length).toBe(24);
+    const warn = vi.spyOn(console, 'warn').mockImplementation(() => undefined);
     const results = orders.map((order) => {
       const { values, setQualityMode } = createConfiguration();
       values.technique = 'alchemy';
       for (const step of order) steps[step]!(values, setQualityMode);
       return JSON.stringify(values);
     });
+    warn.mockRestore();
     for (const r of results) expect(r).toBe(results[0]);
+    expect(JSON.parse(results[0]!)).toMatchObject({ technique: 'gtao', thinOccluder: 0.5, resolution: 'half' });
     const { values, setQualityMode } = createConfiguration();
     values.technique = 'raytraced';
     expect(() => setQualityMode('Ultra'), 'kept for the screen-space estimators while the ray tracer runs').not.toThrow();
