@@ -118,17 +118,43 @@ export function createHud(element: HTMLElement, strings: { renderer: string; ven
   };
 }
 
-/** Error and warning lines at the bottom of the page; text only. */
+/** The most message lines on the page at once: more would cover the frame (a model's MTL can warn dozens of times). */
+export const MAX_MESSAGE_LINES = 4;
+
+/**
+ * Error and warning lines at the bottom of the page; text only. A line that is already shown is
+ * counted rather than repeated ("(x6)"), and at most MAX_MESSAGE_LINES are on the page: a newer
+ * one pushes out the oldest. `list` keeps every message, for the tests.
+ */
 export function createMessages(element: HTMLElement): { show(kind: 'error' | 'warning' | 'info', text: string, ms?: number): void; list(): string[] } {
   const shown: string[] = [];
+  const lines = new Map<string, { line: HTMLDivElement; count: number; timer: ReturnType<typeof setTimeout> }>();
+  const remove = (key: string) => {
+    const entry = lines.get(key);
+    if (!entry) return;
+    clearTimeout(entry.timer);
+    entry.line.remove();
+    lines.delete(key);
+  };
   return {
     show(kind, text, ms = kind === 'error' ? 15000 : 6000) {
+      shown.push(`${kind}: ${text}`);
+      const key = `${kind}\n${text}`;
+      const same = lines.get(key);
+      if (same) {
+        same.count++;
+        same.line.textContent = `${text} (x${same.count})`;
+        clearTimeout(same.timer);
+        same.timer = setTimeout(() => remove(key), ms);
+        return;
+      }
       const line = document.createElement('div');
       line.className = kind;
       line.textContent = text;
       element.append(line);
-      shown.push(`${kind}: ${text}`);
-      setTimeout(() => line.remove(), ms);
+      lines.set(key, { line, count: 1, timer: setTimeout(() => remove(key), ms) });
+      // The oldest first out (a Map keeps insertion order).
+      while (lines.size > MAX_MESSAGE_LINES) remove(lines.keys().next().value!);
     },
     list: () => [...shown],
   };

@@ -211,6 +211,11 @@ describe('real scenes from ../shared/models', () => {
       const messages = await demo.call<string[]>('messages');
       expect(messages.filter((m) => m.startsWith('error'))).toEqual([]);
       expect(messages.join('\n')).not.toMatch(/texture could not be loaded/);
+      // Sibenik's MTL warns about the same directive again and again: the page shows it once, counted,
+      // and never more than a few lines over the frame.
+      const lines = await demo.page.$$eval('#messages > div', (nodes) => nodes.map((n) => n.textContent ?? ''));
+      expect(lines.length).toBeLessThanOrEqual(4);
+      if (folder === 'sibenik') expect(lines.some((line) => /\(x\d+\)$/.test(line)), lines.join('\n')).toBe(true);
       const depth = await demo.target('depth');
       const ao = foreground(await demo.target('aoRaw'), depth);
       expect(ao.length).toBeGreaterThan(5000);
