@@ -98,7 +98,12 @@ const NO_OBJECTS: readonly GpuScene[] = [];
  * Creates the AO frame over targets its caller owns, with `features` (the obscurance targets
  * always; the history targets too when it accumulates); see the module comment.
  */
-export function createAOFrame(gl: WebGL2RenderingContext, triangle: FullscreenTriangle, targets: Targets<AOFrameTarget | (string & {})>, features: AOFeatures): AOFrame {
+export function createAOFrame(
+  gl: WebGL2RenderingContext,
+  triangle: FullscreenTriangle,
+  targets: Targets<AOFrameTarget | (string & {})>,
+  features: AOFeatures,
+): AOFrame {
   const t = targets.textures as Record<AOFrameTarget, WebGLTexture>;
   const obscurance = createObscuranceStage(gl, triangle, targets, features.estimators);
   let temporal: TemporalStage | undefined;
@@ -120,7 +125,8 @@ export function createAOFrame(gl: WebGL2RenderingContext, triangle: FullscreenTr
         const problem = obscurance.rayProblem();
         if (problem) return problem;
       }
-      if (!obscurance.techniques.has(params.technique)) return `technique '${params.technique}' is not among this frame's estimators (${[...obscurance.techniques].join(', ')}): pass its estimator (e.g. ${params.technique}Estimator) in createAOOnlyWith's features`;
+      if (!obscurance.techniques.has(params.technique))
+        return `technique '${params.technique}' is not among this frame's estimators (${[...obscurance.techniques].join(', ')}): pass its estimator (e.g. ${params.technique}Estimator) in createAOOnlyWith's features`;
       if (params.temporal && !stage) return "'temporal' needs temporal accumulation: pass temporalAccumulation in createAOOnlyWith's features";
       return undefined;
     },
@@ -155,7 +161,10 @@ export function createAOFrame(gl: WebGL2RenderingContext, triangle: FullscreenTr
       // still view they are averaged without limit, unfiltered and unclamped (TemporalInputs.converge).
       const unbiased = obscurance.unbiased(params.technique);
       const converge = unbiased && stage!.still(frame.camera, inputs.objects);
-      const target = stage!.render({ ao: result.ao, raw: result.raw, depth: inputs.depth, normal: inputs.normal, motion: inputs.motion, region: inputs.region, unbiased, converge }, frame);
+      const target = stage!.render(
+        { ao: result.ao, raw: result.raw, depth: inputs.depth, normal: inputs.normal, motion: inputs.motion, region: inputs.region, unbiased, converge },
+        frame,
+      );
       timer?.end();
       stage!.end(frame.camera, inputs.objects ?? NO_OBJECTS);
       return { ao: t[target], raw: result.raw, target };

@@ -31,7 +31,7 @@ import clampFragment from '../shaders/clamp.frag.glsl?raw';
 
 export const AO_ONLY_TARGETS = {
   depth: { format: 'r32f', doc: 'view-space z from the app depth buffer; 0 = background' },
-  normal: { format: 'normal8', doc: 'rgb unit view-space normal (packed, as the G-buffer\'s), from the app or reconstructed from depth' },
+  normal: { format: 'normal8', doc: "rgb unit view-space normal (packed, as the G-buffer's), from the app or reconstructed from depth" },
   ...AO_FRAME_TARGETS,
 } as const satisfies Record<string, TargetSpec>;
 
@@ -116,7 +116,8 @@ function samePatch(a: Partial<Params>, b: Partial<Params>): boolean {
 }
 
 /** A copy the caller cannot change afterwards. */
-const copyPatch = (patch: Partial<Params>): Partial<Params> => Object.fromEntries(Object.entries(patch).map(([k, v]) => [k, Array.isArray(v) ? [...v] : v])) as Partial<Params>;
+const copyPatch = (patch: Partial<Params>): Partial<Params> =>
+  Object.fromEntries(Object.entries(patch).map(([k, v]) => [k, Array.isArray(v) ? [...v] : v])) as Partial<Params>;
 
 /**
  * Why 16 numbers cannot be a projection, or undefined: every entry finite and the matrix
@@ -125,7 +126,8 @@ const copyPatch = (patch: Partial<Params>): Partial<Params> => Object.fromEntrie
 export function projectionProblem(m: ArrayLike<number>): string | undefined {
   for (let i = 0; i < 16; i++) if (typeof m[i] !== 'number' || !Number.isFinite(m[i])) return `entry ${i} is ${String(m[i])}, not a finite number`;
   const det = mat4Determinant(m as unknown as mat4);
-  if (!Number.isFinite(det) || det === 0) return 'it is singular (determinant 0): no view position can be recovered from it (a canvas of height 0 gives such a matrix)';
+  if (!Number.isFinite(det) || det === 0)
+    return 'it is singular (determinant 0): no view position can be recovered from it (a canvas of height 0 gives such a matrix)';
   return undefined;
 }
 
@@ -150,21 +152,34 @@ export function createAOOnly(gl: WebGL2RenderingContext, options: AOOnlyOptions)
  */
 export function createAOOnlyWith(features: AOFeatures, gl: WebGL2RenderingContext, options: AOOnlyOptions): AOOnly {
   if (!gl || typeof gl.isContextLost !== 'function') throw new TypeError('alchemy-ao: createAOOnly needs a WebGL2RenderingContext');
-  if (!features || !Array.isArray(features.estimators) || features.estimators.length === 0) throw new TypeError('alchemy-ao: createAOOnlyWith needs features { estimators: [...] } with at least one estimator (e.g. gtaoEstimator)');
+  if (!features || !Array.isArray(features.estimators) || features.estimators.length === 0)
+    throw new TypeError('alchemy-ao: createAOOnlyWith needs features { estimators: [...] } with at least one estimator (e.g. gtaoEstimator)');
   features.estimators.forEach((e: unknown, i) => {
     const estimator = e as Partial<Estimator> | null;
-    if (typeof estimator !== 'object' || estimator === null || typeof estimator.create !== 'function' || !(TECHNIQUES as readonly unknown[]).includes(estimator.technique)) {
-      throw new TypeError(`alchemy-ao: createAOOnlyWith features.estimators[${i}] is ${typeof e === 'string' ? `'${e}'` : String(e)}, not an estimator (gtaoEstimator, alchemyEstimator, ...: the values, not their names)`);
+    if (
+      typeof estimator !== 'object' ||
+      estimator === null ||
+      typeof estimator.create !== 'function' ||
+      !(TECHNIQUES as readonly unknown[]).includes(estimator.technique)
+    ) {
+      throw new TypeError(
+        `alchemy-ao: createAOOnlyWith features.estimators[${i}] is ${typeof e === 'string' ? `'${e}'` : String(e)}, not an estimator (gtaoEstimator, alchemyEstimator, ...: the values, not their names)`,
+      );
     }
   });
-  if (features.temporal !== undefined && typeof features.temporal !== 'function') throw new TypeError(`alchemy-ao: createAOOnlyWith features.temporal is ${String(features.temporal)}, not temporalAccumulation (leave it out for none)`);
-  const specs: Partial<typeof AO_ONLY_TARGETS> = features.temporal ? AO_ONLY_TARGETS : Object.fromEntries(Object.entries(AO_ONLY_TARGETS).filter(([name]) => !(name in TEMPORAL_TARGETS)));
+  if (features.temporal !== undefined && typeof features.temporal !== 'function')
+    throw new TypeError(`alchemy-ao: createAOOnlyWith features.temporal is ${String(features.temporal)}, not temporalAccumulation (leave it out for none)`);
+  const specs: Partial<typeof AO_ONLY_TARGETS> = features.temporal
+    ? AO_ONLY_TARGETS
+    : Object.fromEntries(Object.entries(AO_ONLY_TARGETS).filter(([name]) => !(name in TEMPORAL_TARGETS)));
   const resources = createResources(gl);
   checkFrameSize(gl, 'createAOOnly option', options?.width, options?.height);
   const encoding = options.normalEncoding ?? 'unit';
-  if (encoding !== 'unit' && encoding !== 'signed') throw new RangeError(`alchemy-ao: createAOOnly option 'normalEncoding' = '${String(encoding)}' is not one of 'unit', 'signed'`);
+  if (encoding !== 'unit' && encoding !== 'signed')
+    throw new RangeError(`alchemy-ao: createAOOnly option 'normalEncoding' = '${String(encoding)}' is not one of 'unit', 'signed'`);
   const depthEncoding = options.depthEncoding ?? 'hardware';
-  if (depthEncoding !== 'hardware' && depthEncoding !== 'view-z') throw new RangeError(`alchemy-ao: createAOOnly option 'depthEncoding' = '${String(depthEncoding)}' is not one of 'hardware', 'view-z'`);
+  if (depthEncoding !== 'hardware' && depthEncoding !== 'view-z')
+    throw new RangeError(`alchemy-ao: createAOOnly option 'depthEncoding' = '${String(depthEncoding)}' is not one of 'hardware', 'view-z'`);
   const constants = createProjectionConstants();
   const { value: parts, dispose } = buildOwned((own) => {
     own(resources);
@@ -181,8 +196,17 @@ export function createAOOnlyWith(features: AOFeatures, gl: WebGL2RenderingContex
         createFullscreenPass<PrepareInputs>(gl, triangle, {
           name: 'prepare-depth',
           fragment: prepareFragment,
-          defines: ({ normal }) => ({ DEPTH_IS_VIEW_Z: depthEncoding === 'view-z', HAS_NORMALS: normal !== undefined, NORMALS_UNIT_ENCODED: encoding === 'unit' }),
-          uniforms: ({ depth, normal, projection }) => ({ uSourceDepth: depth, ...(normal ? { uSourceNormal: normal } : {}), uProjection: projection, ...projectionConstants(projection, constants) }),
+          defines: ({ normal }) => ({
+            DEPTH_IS_VIEW_Z: depthEncoding === 'view-z',
+            HAS_NORMALS: normal !== undefined,
+            NORMALS_UNIT_ENCODED: encoding === 'unit',
+          }),
+          uniforms: ({ depth, normal, projection }) => ({
+            uSourceDepth: depth,
+            ...(normal ? { uSourceNormal: normal } : {}),
+            uProjection: projection,
+            ...projectionConstants(projection, constants),
+          }),
         }),
       ),
       aoFrame: own(createAOFrame(gl, triangle, targets, features)),
@@ -225,7 +249,8 @@ export function createAOOnlyWith(features: AOFeatures, gl: WebGL2RenderingContex
     render(inputs, patch = NO_PATCH) {
       life.check('render');
       if (!inputs || !inputs.depth) throw new TypeError('alchemy-ao: AOOnly.render needs { depth, projection }');
-      if (!inputs.projection || inputs.projection.length !== 16) throw new TypeError('alchemy-ao: AOOnly.render input \'projection\' must be 16 numbers (a column-major mat4)');
+      if (!inputs.projection || inputs.projection.length !== 16)
+        throw new TypeError("alchemy-ao: AOOnly.render input 'projection' must be 16 numbers (a column-major mat4)");
       let changed = false;
       for (let i = 0; i < 16; i++) if (inputs.projection[i] !== checkedProjection[i]) changed = true;
       if (changed) {
@@ -249,11 +274,17 @@ export function createAOOnlyWith(features: AOFeatures, gl: WebGL2RenderingContex
       // value against a copy, so a patch changed in place is seen, and a steady one costs no
       // validation per frame.
       if (lastPatch === undefined || !samePatch(patch, lastPatch)) {
-        if (typeof patch !== 'object' || patch === null) throw new TypeError(`alchemy-ao: AOOnly.render settings must be an object (a patch over the defaults), got ${patch === null ? 'null' : typeof patch}`);
+        if (typeof patch !== 'object' || patch === null)
+          throw new TypeError(
+            `alchemy-ao: AOOnly.render settings must be an object (a patch over the defaults), got ${patch === null ? 'null' : typeof patch}`,
+          );
         // The pipeline's own settings do not apply here: their defaults are ignored, and a patch
         // that asks for one is refused.
         for (const name of PIPELINE_ONLY_NAMES) {
-          if (name in patch && patch[name] !== 0) throw new RangeError(`alchemy-ao: AOOnly.render setting '${name}' = ${String(patch[name])} is the full pipeline's (it needs a G-buffer drawn past the viewport, and the AO-only mode reads your depth as it is); leave it out or at 0`);
+          if (name in patch && patch[name] !== 0)
+            throw new RangeError(
+              `alchemy-ao: AOOnly.render setting '${name}' = ${String(patch[name])} is the full pipeline's (it needs a G-buffer drawn past the viewport, and the AO-only mode reads your depth as it is); leave it out or at 0`,
+            );
         }
         const next = { ...withParams(defaults, patch), ...NO_PIPELINE };
         const problem = aoFrame.problem(next);
@@ -265,13 +296,23 @@ export function createAOOnlyWith(features: AOFeatures, gl: WebGL2RenderingContex
         // The ray scene may have changed (or been disposed) since the settings were checked.
         const problem = aoFrame.problem(params);
         if (problem) throw new RangeError(`alchemy-ao: AOOnly.render: ${problem}`);
-        if (!inputs.view || inputs.view.length !== 16) throw new TypeError("alchemy-ao: AOOnly.render with 'raytraced' needs input 'view' (world -> view, 16 numbers)");
+        if (!inputs.view || inputs.view.length !== 16)
+          throw new TypeError("alchemy-ao: AOOnly.render with 'raytraced' needs input 'view' (world -> view, 16 numbers)");
       }
-      if (params.temporal && (!inputs.view || inputs.view.length !== 16)) throw new TypeError("alchemy-ao: AOOnly.render with 'temporal' needs input 'view', the world -> view matrix (16 numbers, column-major)");
+      if (params.temporal && (!inputs.view || inputs.view.length !== 16))
+        throw new TypeError("alchemy-ao: AOOnly.render with 'temporal' needs input 'view', the world -> view matrix (16 numbers, column-major)");
       for (let i = 0; i < 16; i++) projection[i] = inputs.projection[i]!;
       if (inputs.view) for (let i = 0; i < 16; i++) view[i] = inputs.view[i]!;
       const frame = aoFrame.begin(camera, params);
-      prepare.render({ depth: inputs.depth, ...(inputs.normal ? { normal: inputs.normal } : {}), projection, output: { framebuffer: prepareFramebuffer, width: targets.width, height: targets.height } }, frame);
+      prepare.render(
+        {
+          depth: inputs.depth,
+          ...(inputs.normal ? { normal: inputs.normal } : {}),
+          projection,
+          output: { framebuffer: prepareFramebuffer, width: targets.width, height: targets.height },
+        },
+        frame,
+      );
       const t = targets.textures;
       const { ao, target } = aoFrame.render({ depth: t.depth, normal: t.normal, motion: inputs.motion }, frame);
       returned = target;
@@ -300,7 +341,8 @@ export function createAOOnlyWith(features: AOFeatures, gl: WebGL2RenderingContex
     },
     readTarget: (name) => {
       life.check('readTarget');
-      if (typeof name !== 'string' || !(name in specs)) throw new RangeError(`alchemy-ao: AOOnly.readTarget('${String(name)}'): no such target (targets: ${Object.keys(specs).join(', ')})`);
+      if (typeof name !== 'string' || !(name in specs))
+        throw new RangeError(`alchemy-ao: AOOnly.readTarget('${String(name)}'): no such target (targets: ${Object.keys(specs).join(', ')})`);
       return targets.read(name);
     },
     readObscurance() {

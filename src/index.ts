@@ -56,9 +56,29 @@ export { ContextLostError, DisposedError } from './gl/lifecycle.js';
 export { ShaderError } from './gl/program.js';
 export type { SamplerName } from './sampling/kernel.js';
 export { createGpuScene, type GpuScene, type ImageMap } from './scene/gpu.js';
-export { meshFromArrays, mergeMeshes, boundingSphere, computeBounds, type MeshArrays, type MeshData, type MaterialData, type MeshGroup, type Bounds } from './scene/mesh.js';
+export {
+  meshFromArrays,
+  mergeMeshes,
+  boundingSphere,
+  computeBounds,
+  type MeshArrays,
+  type MeshData,
+  type MaterialData,
+  type MeshGroup,
+  type Bounds,
+} from './scene/mesh.js';
 export { createAOOnly, createAOOnlyWith, AO_ONLY_TARGETS, type AOOnly, type AOOnlyInputs, type AOOnlyOptions } from './ao-only.js';
 export { temporalAccumulation, EVERY_FEATURE, type AOFeatures } from './ao-frame.js';
-export { alchemyEstimator, crytekEstimator, gtaoEstimator, bitmaskEstimator, EVERY_ESTIMATOR, type Estimator, type RayTracedScene, type RaySceneSource, type OwnedRayScene } from './techniques/passes.js';
+export {
+  alchemyEstimator,
+  crytekEstimator,
+  gtaoEstimator,
+  bitmaskEstimator,
+  EVERY_ESTIMATOR,
+  type Estimator,
+  type RayTracedScene,
+  type RaySceneSource,
+  type OwnedRayScene,
+} from './techniques/passes.js';
 export { createGpuTimer, type GpuTimer } from './gl/timer.js';
 export { PRESETS, PRESET_NAMES, type PresetName } from './presets.js';

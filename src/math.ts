@@ -132,9 +132,15 @@ export function mat3Transpose(out: mat3, a: mat3): mat3 {
  * that block is singular.
  */
 export function mat3NormalFromMat4(out: mat3, a: ReadonlyMat4): mat3 | null {
-  const a00 = a[0]!, a01 = a[1]!, a02 = a[2]!;
-  const a10 = a[4]!, a11 = a[5]!, a12 = a[6]!;
-  const a20 = a[8]!, a21 = a[9]!, a22 = a[10]!;
+  const a00 = a[0]!,
+    a01 = a[1]!,
+    a02 = a[2]!;
+  const a10 = a[4]!,
+    a11 = a[5]!,
+    a12 = a[6]!;
+  const a20 = a[8]!,
+    a21 = a[9]!,
+    a22 = a[10]!;
   // The inverse transpose is the cofactor matrix over the determinant.
   const c00 = a11 * a22 - a12 * a21;
   const c01 = a12 * a20 - a10 * a22;

@@ -39,7 +39,10 @@ type ObscuranceTarget = keyof typeof OBSCURANCE_TARGETS;
  * nothing moved (the pipeline); a stage over targets without them never refines.
  */
 export const REFINE_TARGETS = {
-  masks0: { format: 'rg32ui', doc: "the visibility bitmask's sector masks of a still view, accumulated (r: slice 1, g: slice 2; written on even refining frames)" },
+  masks0: {
+    format: 'rg32ui',
+    doc: "the visibility bitmask's sector masks of a still view, accumulated (r: slice 1, g: slice 2; written on even refining frames)",
+  },
   masks1: { format: 'rg32ui', doc: 'as masks0, written on odd refining frames' },
 } as const satisfies Record<string, TargetSpec>;
 
@@ -145,7 +148,8 @@ export function createObscuranceStage(
   const estimators: Partial<Record<Technique, Pass<AOPassInputs>>> = {};
   const made = (technique: Technique, pass: unknown): Pass<AOPassInputs> => {
     const p = pass as Partial<Pass<AOPassInputs>> | null;
-    if (typeof p !== 'object' || p === null || typeof p.render !== 'function' || typeof p.dispose !== 'function') throw new TypeError(`alchemy-ao: the '${technique}' estimator's create() returned ${String(pass)}, not a pass { render, dispose }`);
+    if (typeof p !== 'object' || p === null || typeof p.render !== 'function' || typeof p.dispose !== 'function')
+      throw new TypeError(`alchemy-ao: the '${technique}' estimator's create() returned ${String(pass)}, not a pass { render, dispose }`);
     return p as Pass<AOPassInputs>;
   };
   try {
@@ -182,7 +186,13 @@ export function createObscuranceStage(
    * `scratch` (the filter's intermediate, free until the filter runs); the texture, or undefined
    * when there is nothing to estimate on screen (or no GTAO among the estimators).
    */
-  const screenOcclusion = (inputs: ObscuranceInputs, aoInputs: AOPassInputs | Omit<AOPassInputs, 'output'>, scratch: ObscuranceTarget, region: Rect | undefined, frame: Frame): WebGLTexture | undefined => {
+  const screenOcclusion = (
+    inputs: ObscuranceInputs,
+    aoInputs: AOPassInputs | Omit<AOPassInputs, 'output'>,
+    scratch: ObscuranceTarget,
+    region: Rect | undefined,
+    frame: Frame,
+  ): WebGLTexture | undefined => {
     if (frame.params.technique !== 'raytraced' || !inputs.occluders || !estimators.gtao) return undefined;
     // Bounded as the rays are (range 1: nothing past r occludes), and without the depth MIP chain,
     // which the ray tracer does not build (a settings object made a frame, on this path only).
@@ -200,7 +210,15 @@ export function createObscuranceStage(
   };
 
   /** Runs the chosen filter on `raw` (the AO pass's output) and returns the texture that holds the result. */
-  const filter = (name: Filter, raw: ObscuranceTarget, blurH: ObscuranceTarget, out: ObscuranceTarget, { depth, normal }: ObscuranceInputs, frame: Frame, region: Rect | undefined): ObscuranceTarget => {
+  const filter = (
+    name: Filter,
+    raw: ObscuranceTarget,
+    blurH: ObscuranceTarget,
+    out: ObscuranceTarget,
+    { depth, normal }: ObscuranceInputs,
+    frame: Frame,
+    region: Rect | undefined,
+  ): ObscuranceTarget => {
     switch (name) {
       case 'none':
         return raw;
@@ -222,7 +240,8 @@ export function createObscuranceStage(
     techniques,
     setRayScene(scene) {
       if (scene === rayScene) return;
-      if (scene !== undefined && typeof scene?.estimator?.create !== 'function') throw new TypeError('alchemy-ao: setRayScene needs createRayScene\'s ray scene, or undefined');
+      if (scene !== undefined && typeof scene?.estimator?.create !== 'function')
+        throw new TypeError("alchemy-ao: setRayScene needs createRayScene's ray scene, or undefined");
       // Its estimator refuses a scene of another context, or a disposed one, by name.
       const pass = scene?.estimator.create(gl, triangle);
       estimators.raytraced?.dispose();
@@ -234,7 +253,8 @@ export function createObscuranceStage(
         techniques.add('raytraced');
       }
     },
-    unbiased: (technique) => (technique === 'raytraced' ? rayScene?.estimator.unbiased === true : estimatorList.some((e) => e.technique === technique && e.unbiased === true)),
+    unbiased: (technique) =>
+      technique === 'raytraced' ? rayScene?.estimator.unbiased === true : estimatorList.some((e) => e.technique === technique && e.unbiased === true),
     rayProblem() {
       if (!rayScene) return "technique 'raytraced' needs a ray scene: setRayScene(createRayScene(gl, packBvh(...))) from alchemy-ao/raytraced";
       if (rayScene.disposed) return "technique 'raytraced': its ray scene was disposed";
@@ -255,7 +275,10 @@ export function createObscuranceStage(
           maskInputs.history = refine.write === 0 ? masks.masks1! : masks.masks0!;
           maskInputs.hasHistory = refine.hasHistory;
           maskInputs.still = refine.still;
-          estimator(params.technique).render({ ...aoInputs, refine: maskInputs, output: { framebuffer: refineFramebuffer[refine.write]!, ...targets.sizeOf('aoRaw'), region } }, frame);
+          estimator(params.technique).render(
+            { ...aoInputs, refine: maskInputs, output: { framebuffer: refineFramebuffer[refine.write]!, ...targets.sizeOf('aoRaw'), region } },
+            frame,
+          );
         } else estimator(params.technique).render({ ...aoInputs, output: output('aoRaw', region) }, frame);
         timer?.end();
         timer?.begin(params.filter);

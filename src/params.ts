@@ -88,25 +88,47 @@ export type Filter = (typeof FILTERS)[number];
 export const schema = {
   // --- ambient obscurance (McGuire et al., HPG 2011) -----------------------------------------------
   technique: {
-    kind: 'enum', group: 'ao', value: 'gtao', options: TECHNIQUES, compileTime: true,
+    kind: 'enum',
+    group: 'ao',
+    value: 'gtao',
+    options: TECHNIQUES,
+    compileTime: true,
     label: 'technique',
     // GTAO estimates the cosine-weighted visibility the ray-traced truth measures, and the study
     // finds it closest to that truth in every scene class, interiors most of all (docs/study.md).
     // Alchemy, the algorithm this project is named after, and Crytek stay for comparison.
   },
   samples: {
-    kind: 'number', group: 'ao', techniques: SCREEN_TECHNIQUES, value: 16, min: 4, max: 576, step: 1, integer: true, compileTime: true, symbol: 'N',
+    kind: 'number',
+    group: 'ao',
+    techniques: SCREEN_TECHNIQUES,
+    value: 16,
+    min: 4,
+    max: 576,
+    step: 1,
+    integer: true,
+    compileTime: true,
+    symbol: 'N',
     label: 'samples N',
     // The paper used 12; 16 leaves noise that a 4x4-tile blur removes, at interactive cost.
   },
   resolution: {
-    kind: 'enum', group: 'ao', value: 'full', options: ['full', 'half'],
+    kind: 'enum',
+    group: 'ao',
+    value: 'full',
+    options: ['full', 'half'],
     label: 'AO resolution',
     // Full by default: the reference images and the study measure the estimator itself. Half
     // costs a fraction as much (docs/performance.md); the study reports its error.
   },
   guardBand: {
-    kind: 'number', group: 'ao', value: 0.05, min: 0, max: 0.5, step: 0.01, pipelineOnly: true,
+    kind: 'number',
+    group: 'ao',
+    value: 0.05,
+    min: 0,
+    max: 0.5,
+    step: 0.01,
+    pipelineOnly: true,
     label: 'guard band',
     // A twentieth of the height: the study finds most of a four times wider band's gain inside
     // buildings at a quarter of its extra G-buffer pixels, and nothing worse anywhere (an object
@@ -115,12 +137,28 @@ export const schema = {
     // surfaces, so no fixed count of r covers every view.
   },
   radius: {
-    kind: 'number', group: 'ao', value: 1, min: 0, minExclusive: true, max: Infinity, length: true, sliderMax: 0.5, step: 0.001, symbol: 'r',
+    kind: 'number',
+    group: 'ao',
+    value: 1,
+    min: 0,
+    minExclusive: true,
+    max: Infinity,
+    length: true,
+    sliderMax: 0.5,
+    step: 0.001,
+    symbol: 'r',
     label: 'radius r',
     // A metre: the size of the room's furniture, so creases and contact read at a glance.
   },
   range: {
-    kind: 'number', group: 'ao', techniques: SCREEN_TECHNIQUES, value: 2, min: 0, max: 100, step: 0.05, symbol: 'R',
+    kind: 'number',
+    group: 'ao',
+    techniques: SCREEN_TECHNIQUES,
+    value: 2,
+    min: 0,
+    max: 100,
+    step: 0.05,
+    symbol: 'R',
     label: 'range R',
     // The truth the study measures against counts an occluder only within r of the shaded point.
     // A column seen in front of a far wall lands inside the wall's screen-space kernel while lying
@@ -134,35 +172,67 @@ export const schema = {
   ...ESTIMATOR_SETTINGS,
   // --- blur ---------------------------------------------------------------------------------
   filter: {
-    kind: 'enum', group: 'blur', value: 'bilateral', options: FILTERS,
+    kind: 'enum',
+    group: 'blur',
+    value: 'bilateral',
+    options: FILTERS,
     label: 'filter',
     // The Alchemy paper's choice: keeps AO from bleeding across depth edges.
   },
   blurRadius: {
-    kind: 'number', group: 'blur', value: 2, min: 1, max: 8, step: 1, integer: true, compileTime: true,
+    kind: 'number',
+    group: 'blur',
+    value: 2,
+    min: 1,
+    max: 8,
+    step: 1,
+    integer: true,
+    compileTime: true,
     label: 'blur radius',
     // With sigma 1.7 a radius of 2 spans the 4-pixel noise tile and cancels it exactly (see
     // blurSigma), in 3 reads per direction: the default that keeps the blur under a quarter of the AO pass.
   },
   blurSigma: {
-    kind: 'number', group: 'blur', value: 1.7, min: 0.5, max: 8, step: 0.1, symbol: 'sigma_s',
+    kind: 'number',
+    group: 'blur',
+    value: 1.7,
+    min: 0.5,
+    max: 8,
+    step: 0.1,
+    symbol: 'sigma_s',
     label: 'blur sigma_s',
     // At radius 2, sigma = 2 / sqrt(2 ln 2) = 1.70 makes G(2) = G(0) / 2, so the 5 taps' response
     // at the noise tile's period of 4 pixels, G(0) + 2 G(1) cos(pi/2) + 2 G(2) cos(pi), is 0: the
     // tile's pattern is removed exactly, in each direction. (The thesis used sigma_s 3 at radius 4.)
   },
   blurRangeSigma: {
-    kind: 'number', group: 'blur', value: 0.3, min: 0.01, max: 10, step: 0.01, symbol: 'sigma_r',
+    kind: 'number',
+    group: 'blur',
+    value: 0.3,
+    min: 0.01,
+    max: 10,
+    step: 0.01,
+    symbol: 'sigma_r',
     label: 'range sigma_r',
     // A neighbour 0.3 away in AO keeps 60% weight: small noise averages out, a hard contact edge survives.
   },
   blurDepthTolerance: {
-    kind: 'number', group: 'blur', value: 0.02, min: 0.001, max: 1, step: 0.001,
+    kind: 'number',
+    group: 'blur',
+    value: 0.02,
+    min: 0.001,
+    max: 1,
+    step: 0.001,
     label: 'depth tolerance',
     // 2% of the depth: neighbours on the same surface pass, a silhouette edge does not.
   },
   blurNormalPower: {
-    kind: 'number', group: 'blur', value: 8, min: 0, max: 64, step: 1,
+    kind: 'number',
+    group: 'blur',
+    value: 8,
+    min: 0,
+    max: 64,
+    step: 1,
     label: 'normal power',
     // 8 halves a neighbour's weight at 24 degrees. Depth alone (0, SAO's and the Alchemy paper's
     // filter) finds silhouettes but not creases, where the depth runs on continuously: the blur
@@ -170,46 +240,73 @@ export const schema = {
     // error inside buildings (ribs, mouldings, cornices). It costs two more reads per tap pair.
   },
   temporal: {
-    kind: 'boolean', group: 'temporal', value: false,
+    kind: 'boolean',
+    group: 'temporal',
+    value: false,
     label: 'temporal',
     // Off by default: one frame then depends on nothing before it (the study's references, the
     // screenshot tests, apps that render one still). docs/temporal.md measures what it buys.
   },
   temporalBlend: {
-    kind: 'number', group: 'temporal', value: 0.1, min: 0.02, max: 1, step: 0.01, symbol: 'alpha',
+    kind: 'number',
+    group: 'temporal',
+    value: 0.1,
+    min: 0.02,
+    max: 1,
+    step: 0.01,
+    symbol: 'alpha',
     label: 'temporal blend alpha',
     // A tenth: about ten frames of memory, so a still camera converges within a third of a second
     // at 30 fps and a history that the clamp lets through fades as fast.
   },
   // --- shading (Rouabeh 2018, §4.3-4.4, pass 4) ---------------------------------------------------
   aoEnabled: {
-    kind: 'boolean', group: 'shading', value: true,
+    kind: 'boolean',
+    group: 'shading',
+    value: true,
     label: 'AO on',
     // The point of the project; off shows what the ambient term looks like without it.
   },
   ambient: {
-    kind: 'color', group: 'shading', value: [0.58, 0.6, 0.64],
+    kind: 'color',
+    group: 'shading',
+    value: [0.58, 0.6, 0.64],
     label: 'ambient Ka',
     // A strong, slightly blue sky term, stronger than the key light, so the AO shapes the image.
   },
   lightColor: {
-    kind: 'color', group: 'shading', value: [0.5, 0.47, 0.42],
+    kind: 'color',
+    group: 'shading',
+    value: [0.5, 0.47, 0.42],
     label: 'light colour',
     // A warm key light, weaker than the ambient so the AO stays visible.
   },
   lightAzimuth: {
-    kind: 'number', group: 'shading', value: 35, min: -180, max: 180, step: 1,
+    kind: 'number',
+    group: 'shading',
+    value: 35,
+    min: -180,
+    max: 180,
+    step: 1,
     label: 'light azimuth',
     // From the front right, so the room's back wall is lit.
   },
   lightElevation: {
-    kind: 'number', group: 'shading', value: 55, min: -90, max: 90, step: 1,
+    kind: 'number',
+    group: 'shading',
+    value: 55,
+    min: -90,
+    max: 90,
+    step: 1,
     label: 'light elevation',
     // High enough that the floor is lit, low enough to model the objects.
   },
   // --- view -----------------------------------------------------------------------------------
   debugView: {
-    kind: 'enum', group: 'view', value: 'final', options: DEBUG_VIEWS,
+    kind: 'enum',
+    group: 'view',
+    value: 'final',
+    options: DEBUG_VIEWS,
     label: 'debug view',
     // The shaded frame; the rest show each buffer of the pipeline.
   },
@@ -302,7 +399,10 @@ export function validateParam(name: string, value: unknown): void {
       if (!Array.isArray(value) || value.length !== 3) throw new TypeError(`alchemy-ao: option '${name}' must be an [r, g, b] array of numbers, got ${shown}`);
       for (let i = 0; i < 3; i++) {
         const c: unknown = value[i];
-        if (typeof c !== 'number' || Number.isNaN(c)) throw new TypeError(`alchemy-ao: option '${name}' must be an [r, g, b] array of numbers, got ${shown} (channel ${i} is ${c === undefined ? 'missing' : String(c)})`);
+        if (typeof c !== 'number' || Number.isNaN(c))
+          throw new TypeError(
+            `alchemy-ao: option '${name}' must be an [r, g, b] array of numbers, got ${shown} (channel ${i} is ${c === undefined ? 'missing' : String(c)})`,
+          );
         if (c < 0 || c > 1) throw new RangeError(`alchemy-ao: option '${name}' = ${shown} has a channel outside [0, 1]`);
       }
       return;
@@ -314,7 +414,10 @@ export function validateParam(name: string, value: unknown): void {
  * modified, so a rejected patch leaves the caller's settings (and the frame) as they were.
  */
 export function withParams(base: Params, patch: Partial<Params>): Params {
-  if (typeof patch !== 'object' || patch === null || Array.isArray(patch)) throw new TypeError(`alchemy-ao: withParams needs a patch object of settings, got ${patch === null ? 'null' : Array.isArray(patch) ? 'an array' : typeof patch}`);
+  if (typeof patch !== 'object' || patch === null || Array.isArray(patch))
+    throw new TypeError(
+      `alchemy-ao: withParams needs a patch object of settings, got ${patch === null ? 'null' : Array.isArray(patch) ? 'an array' : typeof patch}`,
+    );
   for (const [name, value] of Object.entries(patch)) validateParam(name, value);
   const next = { ...base, ...patch } as Params;
   for (const name of paramNames) {
@@ -328,7 +431,8 @@ export function withParams(base: Params, patch: Partial<Params>): Params {
  * setting present and valid. Throws the first problem, naming the setting.
  */
 export function validateParams(params: Params): void {
-  if (typeof params !== 'object' || params === null) throw new TypeError(`alchemy-ao: params must be an object of settings (defaultParams(), withParams()), got ${params === null ? 'null' : typeof params}`);
+  if (typeof params !== 'object' || params === null)
+    throw new TypeError(`alchemy-ao: params must be an object of settings (defaultParams(), withParams()), got ${params === null ? 'null' : typeof params}`);
   for (const name of paramNames) {
     if (!(name in params)) throw new TypeError(`alchemy-ao: params lacks '${name}' (build it with withParams(defaultParams(), patch))`);
     validateParam(name, params[name]);

@@ -42,7 +42,10 @@ export const TARGETS = {
   normal: { format: 'normal8', doc: 'rgb unit view-space normal facing the camera, packed (12-bit octahedral); a Blinn-Phong exponent, log scale' },
   albedo: { format: 'srgba8', doc: 'rgb albedo (Kd x diffuse map), stored sRGB, read linear; a specular intensity' },
   zbuffer: { format: 'depth24', doc: 'hardware depth for the G-buffer depth test only' },
-  motion: { format: 'rgba16f', doc: 'temporal only: rg this frame\'s texture coordinate minus last frame\'s for the surface drawn here, b its view z last frame' },
+  motion: {
+    format: 'rgba16f',
+    doc: "temporal only: rg this frame's texture coordinate minus last frame's for the surface drawn here, b its view z last frame",
+  },
   ...AO_FRAME_TARGETS,
   // The pipeline knows what it draws, so a still view can refine (src/ao-frame.ts).
   ...REFINE_TARGETS,
@@ -107,10 +110,12 @@ export interface Pipeline {
 
 /** Throws TypeError or RangeError for a camera whose view or projection is not 16 finite numbers (a NaN camera draws nothing, silently). */
 function checkCamera(camera: Camera): void {
-  if (!camera || !camera.view || !camera.projection || camera.view.length !== 16 || camera.projection.length !== 16) throw new TypeError('alchemy-ao: Pipeline.render needs a camera { view, projection, near, far } with 16-number matrices');
+  if (!camera || !camera.view || !camera.projection || camera.view.length !== 16 || camera.projection.length !== 16)
+    throw new TypeError('alchemy-ao: Pipeline.render needs a camera { view, projection, near, far } with 16-number matrices');
   for (let i = 0; i < 16; i++) {
     if (!Number.isFinite(camera.view[i]!)) throw new RangeError(`alchemy-ao: Pipeline.render: camera.view[${i}] is ${camera.view[i]}, not a finite number`);
-    if (!Number.isFinite(camera.projection[i]!)) throw new RangeError(`alchemy-ao: Pipeline.render: camera.projection[${i}] is ${camera.projection[i]}, not a finite number`);
+    if (!Number.isFinite(camera.projection[i]!))
+      throw new RangeError(`alchemy-ao: Pipeline.render: camera.projection[${i}] is ${camera.projection[i]}, not a finite number`);
   }
 }
 
@@ -163,7 +168,10 @@ export function createPipeline(gl: WebGL2RenderingContext, width: number, height
   const readable = (name: unknown, operation: string): TargetName => {
     // Colour targets only: not the depth buffer, nor the bitmask's integer masks.
     const colour = (n: string) => n in TARGETS && n !== 'zbuffer' && !(n in REFINE_TARGETS);
-    if (typeof name !== 'string' || !colour(name)) throw new RangeError(`alchemy-ao: Pipeline.${operation}('${String(name)}'): no such colour target (targets: ${Object.keys(TARGETS).filter(colour).join(', ')})`);
+    if (typeof name !== 'string' || !colour(name))
+      throw new RangeError(
+        `alchemy-ao: Pipeline.${operation}('${String(name)}'): no such colour target (targets: ${Object.keys(TARGETS).filter(colour).join(', ')})`,
+      );
     return name as TargetName;
   };
   const noObscurance = { ao: unoccluded, raw: unoccluded };
@@ -214,7 +222,10 @@ export function createPipeline(gl: WebGL2RenderingContext, width: number, height
       const objects = objectsOf(scene);
       // Before anything is drawn: an object another context made would draw nothing here.
       for (const object of objects) {
-        if (object.gl !== gl) throw new Error(`alchemy-ao: Pipeline.render: GpuScene '${object.mesh?.name}' was made on another WebGL context than this pipeline's: make it with createGpuScene on the pipeline's context`);
+        if (object.gl !== gl)
+          throw new Error(
+            `alchemy-ao: Pipeline.render: GpuScene '${object.mesh?.name}' was made on another WebGL context than this pipeline's: make it with createGpuScene on the pipeline's context`,
+          );
       }
       if (params.aoEnabled && params.technique === 'raytraced') {
         const problem = aoFrame.problem(params);
@@ -248,7 +259,18 @@ export function createPipeline(gl: WebGL2RenderingContext, width: number, height
         let { ao, raw } = noObscurance;
         shadedWith = undefined;
         if (params.aoEnabled) {
-          const result = aoFrame.render({ depth: t.depth, normal: t.normal, motion: accumulating && t.motion, objects: accumulating && objects, region: inside, ...(marked ? { occluders: t.motion } : {}) }, frame, timer);
+          const result = aoFrame.render(
+            {
+              depth: t.depth,
+              normal: t.normal,
+              motion: accumulating && t.motion,
+              objects: accumulating && objects,
+              region: inside,
+              ...(marked ? { occluders: t.motion } : {}),
+            },
+            frame,
+            timer,
+          );
           ({ ao, raw } = result);
           shadedWith = result.target;
         }

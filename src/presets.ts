@@ -22,7 +22,19 @@ export const PRESETS = {
   'fast: half resolution': { resolution: 'half' },
   // Rouabeh 2018, §4.5, study A: r 0.5, beta 0.005, sigma 0.05, k 6; Gaussian blur strength 2, size 8.
   // The thesis' presets take range 0: its estimators had no range limit.
-  'thesis: fixed study': { technique: 'alchemy', range: 0, sampleSpace: 'hemisphere', relativeToRadius: false, radius: 0.5, bias: 0.005, intensity: 0.05, contrast: 6, filter: 'gaussian', blurSigma: 2, blurRadius: 4 },
+  'thesis: fixed study': {
+    technique: 'alchemy',
+    range: 0,
+    sampleSpace: 'hemisphere',
+    relativeToRadius: false,
+    radius: 0.5,
+    bias: 0.005,
+    intensity: 0.05,
+    contrast: 6,
+    filter: 'gaussian',
+    blurSigma: 2,
+    blurRadius: 4,
+  },
   // Mittring 2007; Rouabeh 2018, §4.3.4: the normal-oriented Crytek SSAO with radius 0.1, raised to the power 3.
   'thesis: Crytek': { technique: 'crytek', range: 0, relativeToRadius: false, radius: 0.1, crytekPower: 3 },
   // Rouabeh 2018, §2.6, §4.3.5: the separable Gaussian, strength 2, kernel size 8 (radius 4).

@@ -27,7 +27,10 @@ import type { Camera } from './scene/camera.js';
 import type { GpuScene } from './scene/gpu.js';
 
 export const TEMPORAL_TARGETS = {
-  history0: { format: 'rgba32f', doc: 'temporal history (written on even frames): r obscurance, g frames accumulated, b view z, a packed world normal (shaders/temporal.frag.glsl)' },
+  history0: {
+    format: 'rgba32f',
+    doc: 'temporal history (written on even frames): r obscurance, g frames accumulated, b view z, a packed world normal (shaders/temporal.frag.glsl)',
+  },
   history1: { format: 'rgba32f', doc: 'temporal history (written on odd frames), as history0' },
 } as const satisfies Record<string, TargetSpec>;
 
@@ -125,7 +128,10 @@ export function createTemporalStage(gl: WebGL2RenderingContext, triangle: Fullsc
       // With a region, the history outside it keeps what it last held: after a restart nothing
       // (frame count 0), so a pixel that moves in from the guard band starts a new history.
       const output: Output = { framebuffer: framebuffer[write], width: targets.width, height: targets.height, region: inputs.region };
-      pass.render({ ...inputs, unbiased: inputs.unbiased === true, converge: inputs.converge === true, ...(valid ? { history: t[read] } : {}), previous, output }, frame);
+      pass.render(
+        { ...inputs, unbiased: inputs.unbiased === true, converge: inputs.converge === true, ...(valid ? { history: t[read] } : {}), previous, output },
+        frame,
+      );
       return write;
     },
     still(camera, objects) {

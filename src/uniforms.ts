@@ -27,10 +27,22 @@ export function projectionConstants(projection: mat4, out: ProjectionConstants =
   const m = projection; // column-major: m[c * 4 + r]
   const { uToTexture: toTexture, uToView: toView } = out;
   // Element by element: this runs every frame, and an array literal would be a fresh allocation.
-  toTexture[0] = m[0]! / 2; toTexture[1] = m[5]! / 2; toTexture[2] = m[8]! / 2; toTexture[3] = m[9]! / 2;
-  toTexture[4] = m[12]! / 2; toTexture[5] = m[13]! / 2; toTexture[6] = m[11]!; toTexture[7] = m[15]!;
-  toView[0] = 2 / m[0]!; toView[1] = 2 / m[5]!; toView[2] = -1 / m[0]!; toView[3] = -1 / m[5]!;
-  toView[4] = -m[8]! / m[0]!; toView[5] = -m[9]! / m[5]!; toView[6] = -m[12]! / m[0]!; toView[7] = -m[13]! / m[5]!;
+  toTexture[0] = m[0]! / 2;
+  toTexture[1] = m[5]! / 2;
+  toTexture[2] = m[8]! / 2;
+  toTexture[3] = m[9]! / 2;
+  toTexture[4] = m[12]! / 2;
+  toTexture[5] = m[13]! / 2;
+  toTexture[6] = m[11]!;
+  toTexture[7] = m[15]!;
+  toView[0] = 2 / m[0]!;
+  toView[1] = 2 / m[5]!;
+  toView[2] = -1 / m[0]!;
+  toView[3] = -1 / m[5]!;
+  toView[4] = -m[8]! / m[0]!;
+  toView[5] = -m[9]! / m[5]!;
+  toView[6] = -m[12]! / m[0]!;
+  toView[7] = -m[13]! / m[5]!;
   return out;
 }
 
@@ -162,7 +174,9 @@ export function shadingUniforms(params: Params, camera: Camera, projection?: { u
  * each option (camelCase to SNAKE_CASE) and, given the current value, `PREFIX` = its index.
  */
 export function enumDefines(prefix: string, options: readonly string[], value?: string): Record<string, number> {
-  const defines: Record<string, number> = Object.fromEntries(options.map((option, i) => [`${prefix}_${option.replace(/[A-Z]/g, (c) => `_${c}`).toUpperCase()}`, i]));
+  const defines: Record<string, number> = Object.fromEntries(
+    options.map((option, i) => [`${prefix}_${option.replace(/[A-Z]/g, (c) => `_${c}`).toUpperCase()}`, i]),
+  );
   if (value !== undefined) defines[prefix] = options.indexOf(value);
   return defines;
 }

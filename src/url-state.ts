@@ -32,7 +32,8 @@ export function parseCamera(text: string): OrbitState | string {
   const values = text.split(',').map(Number);
   if (values.length !== 7 || values.some((v) => !Number.isFinite(v))) return `camera must be 7 numbers tx,ty,tz,distance,azimuth,elevation,fov, got '${text}'`;
   const [tx, ty, tz, distance, azimuth, elevation, fovY] = values as [number, number, number, number, number, number, number];
-  if (!(distance > 0) || !(fovY > 0 && fovY < 180) || Math.abs(elevation) > 90) return `camera '${text}' has a distance <= 0, a fov outside (0, 180) or an elevation outside [-90, 90]`;
+  if (!(distance > 0) || !(fovY > 0 && fovY < 180) || Math.abs(elevation) > 90)
+    return `camera '${text}' has a distance <= 0, a fov outside (0, 180) or an elevation outside [-90, 90]`;
   return { target: [tx, ty, tz], distance, azimuth, elevation, fovY };
 }
 

@@ -2,7 +2,10 @@
 
 /** The error thrown for a missing capability; it names the extension and why it is needed. */
 export class MissingExtensionError extends Error {
-  constructor(readonly extension: string, why: string) {
+  constructor(
+    readonly extension: string,
+    why: string,
+  ) {
     super(`alchemy-ao: this WebGL2 context lacks ${extension}, needed ${why}`);
     this.name = 'MissingExtensionError';
   }

@@ -48,7 +48,8 @@ export function numberLines(source: string): string {
 /** Loops longer than this stay loops: unrolled N = 576 reference kernels would take minutes to compile. */
 export const UNROLL_LIMIT = 64;
 
-const UNROLL = /^[ \t]*#pragma[ \t]+unroll[ \t]*\n[ \t]*for[ \t]*\([ \t]*int[ \t]+(\w+)[ \t]*=[ \t]*0[ \t]*;[ \t]*\1[ \t]*<[ \t]*(\w+)[ \t]*;[ \t]*\1\+\+[ \t]*\)[ \t]*\{/gm;
+const UNROLL =
+  /^[ \t]*#pragma[ \t]+unroll[ \t]*\n[ \t]*for[ \t]*\([ \t]*int[ \t]+(\w+)[ \t]*=[ \t]*0[ \t]*;[ \t]*\1[ \t]*<[ \t]*(\w+)[ \t]*;[ \t]*\1\+\+[ \t]*\)[ \t]*\{/gm;
 
 /**
  * Unrolls every `#pragma unroll` loop of the form `for (int i = 0; i < COUNT; i++) { ... }` whose

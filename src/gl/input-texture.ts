@@ -29,11 +29,19 @@ const STATUS: Record<number, string> = {
  * fit for `role` and of `reference`'s size (`reference`: one of our own targets, colour-renderable,
  * at the size the input must have).
  */
-export function checkInputTexture(gl: WebGL2RenderingContext, scratch: WebGLFramebuffer, reference: WebGLTexture, texture: unknown, role: InputRole, name: string): void {
+export function checkInputTexture(
+  gl: WebGL2RenderingContext,
+  scratch: WebGLFramebuffer,
+  reference: WebGLTexture,
+  texture: unknown,
+  role: InputRole,
+  name: string,
+): void {
   const fail = (why: string): never => {
     throw new TypeError(`alchemy-ao: AOOnly.render input '${name}': ${why}`);
   };
-  if (typeof WebGLTexture !== 'undefined' && !(texture instanceof WebGLTexture)) fail(`must be a WebGLTexture, got ${texture === null ? 'null' : typeof texture}`);
+  if (typeof WebGLTexture !== 'undefined' && !(texture instanceof WebGLTexture))
+    fail(`must be a WebGLTexture, got ${texture === null ? 'null' : typeof texture}`);
   // False for a deleted texture, one of another context, and one never bound (so never made).
   if (!gl.isTexture(texture as WebGLTexture)) fail('is not a live texture of this context (deleted, never bound, or made on another context)');
   const tex = texture as WebGLTexture;
@@ -50,8 +58,12 @@ export function checkInputTexture(gl: WebGL2RenderingContext, scratch: WebGLFram
   gl.activeTexture(unit);
   if (!is2d) fail('is not a 2D texture');
   const mips: number[] = [gl.NEAREST_MIPMAP_NEAREST, gl.NEAREST_MIPMAP_LINEAR, gl.LINEAR_MIPMAP_NEAREST, gl.LINEAR_MIPMAP_LINEAR];
-  if (mips.includes(min)) fail('has a mipmap minification filter (the default); set TEXTURE_MIN_FILTER to NEAREST: without mip levels the texture is incomplete and reads as 0');
-  if (role !== 'normal' && (min !== gl.NEAREST || mag !== gl.NEAREST)) fail(`is LINEAR-filtered; ${role === 'motion' ? 'motion vectors' : 'depth'} must be NEAREST (a depth texture is incomplete with LINEAR, and values between texels mean nothing)`);
+  if (mips.includes(min))
+    fail('has a mipmap minification filter (the default); set TEXTURE_MIN_FILTER to NEAREST: without mip levels the texture is incomplete and reads as 0');
+  if (role !== 'normal' && (min !== gl.NEAREST || mag !== gl.NEAREST))
+    fail(
+      `is LINEAR-filtered; ${role === 'motion' ? 'motion vectors' : 'depth'} must be NEAREST (a depth texture is incomplete with LINEAR, and values between texels mean nothing)`,
+    );
   if (role === 'depth' && compare !== gl.NONE) fail('has TEXTURE_COMPARE_MODE set (a shadow-map sampler); set it to NONE');
 
   const previous = gl.getParameter(gl.FRAMEBUFFER_BINDING) as WebGLFramebuffer | null;
@@ -61,12 +73,22 @@ export function checkInputTexture(gl: WebGL2RenderingContext, scratch: WebGLFram
   gl.framebufferTexture2D(gl.FRAMEBUFFER, attachment, gl.TEXTURE_2D, tex, 0);
   gl.framebufferTexture2D(gl.FRAMEBUFFER, referenceAt, gl.TEXTURE_2D, reference, 0);
   const status = gl.checkFramebufferStatus(gl.FRAMEBUFFER);
-  const type = status === gl.FRAMEBUFFER_COMPLETE && role !== 'depth' ? (gl.getFramebufferAttachmentParameter(gl.FRAMEBUFFER, attachment, gl.FRAMEBUFFER_ATTACHMENT_COMPONENT_TYPE) as number) : 0;
+  const type =
+    status === gl.FRAMEBUFFER_COMPLETE && role !== 'depth'
+      ? (gl.getFramebufferAttachmentParameter(gl.FRAMEBUFFER, attachment, gl.FRAMEBUFFER_ATTACHMENT_COMPONENT_TYPE) as number)
+      : 0;
   gl.framebufferTexture2D(gl.FRAMEBUFFER, attachment, gl.TEXTURE_2D, null, 0);
   gl.framebufferTexture2D(gl.FRAMEBUFFER, referenceAt, gl.TEXTURE_2D, null, 0);
   gl.bindFramebuffer(gl.FRAMEBUFFER, previous);
   if (status !== gl.FRAMEBUFFER_COMPLETE) {
-    const expected = role === 'depth' ? 'a depth texture (DEPTH_COMPONENT16/24/32F)' : role === 'view-z' ? 'a float texture (R32F)' : role === 'motion' ? 'a float texture (RGBA16F)' : 'a colour texture (RGBA8)';
+    const expected =
+      role === 'depth'
+        ? 'a depth texture (DEPTH_COMPONENT16/24/32F)'
+        : role === 'view-z'
+          ? 'a float texture (R32F)'
+          : role === 'motion'
+            ? 'a float texture (RGBA16F)'
+            : 'a colour texture (RGBA8)';
     fail(`${STATUS[status] ?? `framebuffer status 0x${status.toString(16)}`}; expected ${expected} of the AO's size`);
   }
   if (type === gl.INT || type === gl.UNSIGNED_INT) fail('is an integer texture; a sampler2D cannot read it');

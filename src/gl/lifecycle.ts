@@ -50,7 +50,11 @@ export function createLifecycle(gl: WebGL2RenderingContext, what: string, witnes
     check(operation) {
       if (disposed) throw new DisposedError(what, operation);
       if (gl.isContextLost()) throw new ContextLostError(`${what}.${operation}`);
-      if (!gl.isTexture(witness)) throw new ContextLostError(`${what}.${operation}`, `this ${what} was made before the context was lost and restored, and its GL objects went with it; create a new one`);
+      if (!gl.isTexture(witness))
+        throw new ContextLostError(
+          `${what}.${operation}`,
+          `this ${what} was made before the context was lost and restored, and its GL objects went with it; create a new one`,
+        );
     },
     end() {
       if (disposed) return false;
@@ -103,8 +107,13 @@ export function buildOwned<T>(build: (own: <D extends Disposable>(part: D) => D)
  * the caller expects).
  */
 export function checkFrameSize(gl: WebGL2RenderingContext | undefined, where: string, width: unknown, height: unknown): void {
-  const max = gl ? Math.min(gl.getParameter(gl.MAX_TEXTURE_SIZE) as number, ...((gl.getParameter(gl.MAX_VIEWPORT_DIMS) as Int32Array | null) ?? [Infinity])) : Infinity;
-  for (const [name, value] of [['width', width], ['height', height]] as const) {
+  const max = gl
+    ? Math.min(gl.getParameter(gl.MAX_TEXTURE_SIZE) as number, ...((gl.getParameter(gl.MAX_VIEWPORT_DIMS) as Int32Array | null) ?? [Infinity]))
+    : Infinity;
+  for (const [name, value] of [
+    ['width', width],
+    ['height', height],
+  ] as const) {
     if (typeof value !== 'number') throw new TypeError(`alchemy-ao: ${where} ${name} must be a number, got ${String(value)}`);
     if (!Number.isInteger(value) || value < 1) throw new RangeError(`alchemy-ao: ${where} ${name} = ${value} must be a whole number of pixels, at least 1`);
     if (value > max) throw new RangeError(`alchemy-ao: ${where} ${name} = ${value} is larger than this context's largest texture (${max} pixels)`);

@@ -81,29 +81,46 @@ function setterFor(gl: WebGL2RenderingContext, type: number, location: WebGLUnif
   type Flat = Float32List & Int32List & Uint32List;
   const flat = (value: unknown) => value as Flat;
   switch (type) {
-    case gl.FLOAT: return (v) => (typeof v === 'number' ? gl.uniform1f(location, v) : gl.uniform1fv(location, flat(v)));
-    case gl.FLOAT_VEC2: return (v) => gl.uniform2fv(location, flat(v));
-    case gl.FLOAT_VEC3: return (v) => gl.uniform3fv(location, flat(v));
-    case gl.FLOAT_VEC4: return (v) => gl.uniform4fv(location, flat(v));
+    case gl.FLOAT:
+      return (v) => (typeof v === 'number' ? gl.uniform1f(location, v) : gl.uniform1fv(location, flat(v)));
+    case gl.FLOAT_VEC2:
+      return (v) => gl.uniform2fv(location, flat(v));
+    case gl.FLOAT_VEC3:
+      return (v) => gl.uniform3fv(location, flat(v));
+    case gl.FLOAT_VEC4:
+      return (v) => gl.uniform4fv(location, flat(v));
     case gl.INT:
-    case gl.BOOL: return (v) => (typeof v === 'number' || typeof v === 'boolean' ? gl.uniform1i(location, Number(v)) : gl.uniform1iv(location, flat(v)));
+    case gl.BOOL:
+      return (v) => (typeof v === 'number' || typeof v === 'boolean' ? gl.uniform1i(location, Number(v)) : gl.uniform1iv(location, flat(v)));
     case gl.INT_VEC2:
-    case gl.BOOL_VEC2: return (v) => gl.uniform2iv(location, flat(v));
+    case gl.BOOL_VEC2:
+      return (v) => gl.uniform2iv(location, flat(v));
     case gl.INT_VEC3:
-    case gl.BOOL_VEC3: return (v) => gl.uniform3iv(location, flat(v));
+    case gl.BOOL_VEC3:
+      return (v) => gl.uniform3iv(location, flat(v));
     case gl.INT_VEC4:
-    case gl.BOOL_VEC4: return (v) => gl.uniform4iv(location, flat(v));
-    case gl.UNSIGNED_INT: return (v) => (typeof v === 'number' ? gl.uniform1ui(location, v) : gl.uniform1uiv(location, flat(v)));
-    case gl.UNSIGNED_INT_VEC2: return (v) => gl.uniform2uiv(location, flat(v));
-    case gl.FLOAT_MAT2: return (v) => gl.uniformMatrix2fv(location, false, flat(v));
-    case gl.FLOAT_MAT3: return (v) => gl.uniformMatrix3fv(location, false, flat(v));
-    case gl.FLOAT_MAT4: return (v) => gl.uniformMatrix4fv(location, false, flat(v));
-    default: throw new ShaderError(`uniform ${name}: GLSL type 0x${type.toString(16)} has no setter here`);
+    case gl.BOOL_VEC4:
+      return (v) => gl.uniform4iv(location, flat(v));
+    case gl.UNSIGNED_INT:
+      return (v) => (typeof v === 'number' ? gl.uniform1ui(location, v) : gl.uniform1uiv(location, flat(v)));
+    case gl.UNSIGNED_INT_VEC2:
+      return (v) => gl.uniform2uiv(location, flat(v));
+    case gl.FLOAT_MAT2:
+      return (v) => gl.uniformMatrix2fv(location, false, flat(v));
+    case gl.FLOAT_MAT3:
+      return (v) => gl.uniformMatrix3fv(location, false, flat(v));
+    case gl.FLOAT_MAT4:
+      return (v) => gl.uniformMatrix4fv(location, false, flat(v));
+    default:
+      throw new ShaderError(`uniform ${name}: GLSL type 0x${type.toString(16)} has no setter here`);
   }
 }
 
 /** Active uniform names (arrays by their base name), the texture target of each sampler, and a setter for each other uniform. */
-function activeUniforms(gl: WebGL2RenderingContext, program: WebGLProgram): { names: Set<string>; samplers: Map<string, number>; setters: Map<string, Setter> } {
+function activeUniforms(
+  gl: WebGL2RenderingContext,
+  program: WebGLProgram,
+): { names: Set<string>; samplers: Map<string, number>; setters: Map<string, Setter> } {
   const names = new Set<string>();
   const samplers = new Map<string, number>();
   const setters = new Map<string, Setter>();
@@ -234,11 +251,7 @@ export function sameDefines(a: Defines, b: Defines): boolean {
   return count === 0;
 }
 
-export function createProgramSlot(
-  gl: WebGL2RenderingContext,
-  resources: Resources,
-  source: Omit<ProgramSource, 'defines'>,
-): ProgramSlot {
+export function createProgramSlot(gl: WebGL2RenderingContext, resources: Resources, source: Omit<ProgramSource, 'defines'>): ProgramSlot {
   let built: Defines = {};
   let current: Program | undefined;
   return {

@@ -11,7 +11,16 @@ import { ContextLostError } from './lifecycle.js';
  * `framebuffer`, which it attaches the texture to and detaches again: 4 floats per pixel, rows
  * bottom-up (GL order).
  */
-export function readTexture(gl: WebGL2RenderingContext, framebuffer: WebGLFramebuffer, texture: WebGLTexture, format: TargetFormat, width: number, height: number, x = 0, y = 0): Float32Array {
+export function readTexture(
+  gl: WebGL2RenderingContext,
+  framebuffer: WebGLFramebuffer,
+  texture: WebGLTexture,
+  format: TargetFormat,
+  width: number,
+  height: number,
+  x = 0,
+  y = 0,
+): Float32Array {
   const data = storage(format, width, height);
   readInto(gl, framebuffer, texture, () => gl.readPixels(x, y, width, height, gl.RGBA, FORMATS[format].float ? gl.FLOAT : gl.UNSIGNED_BYTE, data));
   return decoded(format, data);
@@ -27,7 +36,17 @@ const POLL_MS = 4;
  * texels are those the texture holds when this is called, whatever is drawn after. Rejects with
  * ContextLostError (naming `where`) when the context is lost before the copy is fetched.
  */
-export function readTextureAsync(gl: WebGL2RenderingContext, framebuffer: WebGLFramebuffer, texture: WebGLTexture, format: TargetFormat, width: number, height: number, x = 0, y = 0, where = 'readTextureAsync'): Promise<Float32Array> {
+export function readTextureAsync(
+  gl: WebGL2RenderingContext,
+  framebuffer: WebGLFramebuffer,
+  texture: WebGLTexture,
+  format: TargetFormat,
+  width: number,
+  height: number,
+  x = 0,
+  y = 0,
+  where = 'readTextureAsync',
+): Promise<Float32Array> {
   const data = storage(format, width, height);
   const buffer = gl.createBuffer();
   gl.bindBuffer(gl.PIXEL_PACK_BUFFER, buffer);

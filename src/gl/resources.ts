@@ -48,12 +48,24 @@ export function createResources(gl: WebGL2RenderingContext): Resources {
   };
   const destroy = (object: GlObject, kind: Kind) => {
     switch (kind) {
-      case 'texture': gl.deleteTexture(object as WebGLTexture); break;
-      case 'framebuffer': gl.deleteFramebuffer(object as WebGLFramebuffer); break;
-      case 'buffer': gl.deleteBuffer(object as WebGLBuffer); break;
-      case 'vertexArray': gl.deleteVertexArray(object as WebGLVertexArrayObject); break;
-      case 'program': gl.deleteProgram(object as WebGLProgram); break;
-      case 'query': gl.deleteQuery(object as WebGLQuery); break;
+      case 'texture':
+        gl.deleteTexture(object as WebGLTexture);
+        break;
+      case 'framebuffer':
+        gl.deleteFramebuffer(object as WebGLFramebuffer);
+        break;
+      case 'buffer':
+        gl.deleteBuffer(object as WebGLBuffer);
+        break;
+      case 'vertexArray':
+        gl.deleteVertexArray(object as WebGLVertexArrayObject);
+        break;
+      case 'program':
+        gl.deleteProgram(object as WebGLProgram);
+        break;
+      case 'query':
+        gl.deleteQuery(object as WebGLQuery);
+        break;
     }
   };
   return {

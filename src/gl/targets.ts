@@ -103,7 +103,13 @@ function allocateTextures<Name extends string>(gl: WebGL2RenderingContext, resou
 }
 
 /** Re-specifies each target's storage for a frame of w x h. */
-function specifyStorage<Name extends string>(gl: WebGL2RenderingContext, specs: Readonly<Record<Name, TargetSpec>>, textures: Record<Name, WebGLTexture>, w: number, h: number): void {
+function specifyStorage<Name extends string>(
+  gl: WebGL2RenderingContext,
+  specs: Readonly<Record<Name, TargetSpec>>,
+  textures: Record<Name, WebGLTexture>,
+  w: number,
+  h: number,
+): void {
   for (const name of Object.keys(specs) as Name[]) {
     const info = FORMATS[specs[name].format];
     const size = targetSize(specs[name], w, h);
@@ -118,11 +124,7 @@ function specifyStorage<Name extends string>(gl: WebGL2RenderingContext, specs: 
  * EXT_color_buffer_float when any target is a float format. Storage is given on the first
  * resize().
  */
-export function createTargets<Name extends string>(
-  gl: WebGL2RenderingContext,
-  resources: Resources,
-  specs: Readonly<Record<Name, TargetSpec>>,
-): Targets<Name> {
+export function createTargets<Name extends string>(gl: WebGL2RenderingContext, resources: Resources, specs: Readonly<Record<Name, TargetSpec>>): Targets<Name> {
   const names = Object.keys(specs) as Name[];
   const floats = names.filter((n) => FORMATS[specs[n].format].float);
   if (floats.length) requireExtension(gl, 'EXT_color_buffer_float', `to render to the float targets (${floats.join(', ')})`);
@@ -146,7 +148,8 @@ export function createTargets<Name extends string>(
     sizeOf: (name) => sizes[name]!,
     framebuffer(colors, depth) {
       const all = [...colors, ...(depth !== undefined ? [depth] : [])];
-      if (new Set(all.map((name) => specs[name].scale ?? 'full')).size > 1) throw new Error(`alchemy-ao: framebuffer [${colors.join(', ')}] mixes full- and half-size targets`);
+      if (new Set(all.map((name) => specs[name].scale ?? 'full')).size > 1)
+        throw new Error(`alchemy-ao: framebuffer [${colors.join(', ')}] mixes full- and half-size targets`);
       const fbo = resources.framebuffer();
       gl.bindFramebuffer(gl.FRAMEBUFFER, fbo);
       colors.forEach((name, i) => gl.framebufferTexture2D(gl.FRAMEBUFFER, gl.COLOR_ATTACHMENT0 + i, gl.TEXTURE_2D, textures[name], 0));

@@ -55,7 +55,11 @@ export function createGBufferPass(gl: WebGL2RenderingContext): Pass<GBufferInput
   const source = { name: 'gbuffer', vertex, fragment };
   // One slot per variant: a frame with one moving object among static ones switches between two
   // programs per draw, and a single slot would rebuild at each switch.
-  const slots = { plain: createProgramSlot(gl, resources, source), moved: createProgramSlot(gl, resources, source), stayed: createProgramSlot(gl, resources, source) };
+  const slots = {
+    plain: createProgramSlot(gl, resources, source),
+    moved: createProgramSlot(gl, resources, source),
+    stayed: createProgramSlot(gl, resources, source),
+  };
   const modelView = mat4Create();
   const previousModelView = mat4Create();
   const previousClip = mat4Create();
@@ -87,7 +91,10 @@ export function createGBufferPass(gl: WebGL2RenderingContext): Pass<GBufferInput
       gl.disable(gl.CULL_FACE);
       for (const object of objectsOf(scene)) {
         if (object.disposed) throw new DisposedError('GpuScene', 'render (drawn by the pipeline)');
-        if (object.gl !== gl) throw new Error(`alchemy-ao: GpuScene '${object.mesh.name}' was made on another WebGL context than this pipeline's: make it with createGpuScene on the pipeline's context`);
+        if (object.gl !== gl)
+          throw new Error(
+            `alchemy-ao: GpuScene '${object.mesh.name}' was made on another WebGL context than this pipeline's: make it with createGpuScene on the pipeline's context`,
+          );
         mat4Multiply(modelView, camera.view, object.model);
         mat3NormalFromMat4(normalMatrix, modelView);
         const previous = motion?.previousModel(object);
@@ -99,7 +106,11 @@ export function createGBufferPass(gl: WebGL2RenderingContext): Pass<GBufferInput
         }
         const program = !motion ? slots.plain.get(PLAIN) : moved ? slots.moved.get(MOVED) : slots.stayed.get(STAYED);
         const uOnScreen = traced !== undefined && !traced.has(object) ? 1 : 0;
-        const motionUniforms = !motion ? undefined : moved ? { uPreviousModelViewProjection: previousClip, uInverseSize: inverseSize, uPreviousDepthRow: previousDepthRow, uOnScreen } : { uViewToPreviousClip: viewToPreviousClip, uInverseSize: inverseSize, uPreviousDepthRow: previousDepthRow, uOnScreen };
+        const motionUniforms = !motion
+          ? undefined
+          : moved
+            ? { uPreviousModelViewProjection: previousClip, uInverseSize: inverseSize, uPreviousDepthRow: previousDepthRow, uOnScreen }
+            : { uViewToPreviousClip: viewToPreviousClip, uInverseSize: inverseSize, uPreviousDepthRow: previousDepthRow, uOnScreen };
         for (const draw of object.draws) {
           const uniforms = {
             uModelView: modelView,

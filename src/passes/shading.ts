@@ -52,6 +52,15 @@ export function createShadingPass(gl: WebGL2RenderingContext, triangle: Fullscre
     fragment,
     // One program per debug view (VIEW): the final image's holds only what it reads.
     defines: (_, { params }) => ({ ...VIEW_DEFINES, VIEW: debugViewIndex(params.debugView) }),
-    uniforms: ({ depth, normal, albedo, ao, aoRaw, guard }, { params, camera }) => shadingRecord(params.debugView, { ...shadingUniforms(params, camera, projection), uDepth: depth, uNormal: normal, uAlbedo: albedo, uAO: ao, uAORaw: aoRaw, uGuard: guard ?? 0 }),
+    uniforms: ({ depth, normal, albedo, ao, aoRaw, guard }, { params, camera }) =>
+      shadingRecord(params.debugView, {
+        ...shadingUniforms(params, camera, projection),
+        uDepth: depth,
+        uNormal: normal,
+        uAlbedo: albedo,
+        uAO: ao,
+        uAORaw: aoRaw,
+        uGuard: guard ?? 0,
+      }),
   });
 }

@@ -54,7 +54,18 @@ export function createTemporalPass(gl: WebGL2RenderingContext, triangle: Fullscr
       // The view is rigid, so its inverse rotation is its transpose.
       mat3FromMat4(viewToWorld, camera.view);
       mat3Transpose(viewToWorld, viewToWorld);
-      const common = { uDepth: depth, uNormal: normal, uAO: ao, uAORaw: raw, uHistory: history ?? ao, uViewToWorld: viewToWorld, uBlend: params.temporalBlend, uHasHistory: history ? 1 : 0, uConverge: converge ? 1 : 0, uFrameCap: frameCap(params.temporalBlend, unbiased, converge) };
+      const common = {
+        uDepth: depth,
+        uNormal: normal,
+        uAO: ao,
+        uAORaw: raw,
+        uHistory: history ?? ao,
+        uViewToWorld: viewToWorld,
+        uBlend: params.temporalBlend,
+        uHasHistory: history ? 1 : 0,
+        uConverge: converge ? 1 : 0,
+        uFrameCap: frameCap(params.temporalBlend, unbiased, converge),
+      };
       projectionConstants(camera.projection, projection);
       if (motion) return { ...common, ...projection, uMotion: motion };
       // This frame's view space -> world -> last frame's view and clip spaces.

@@ -198,12 +198,23 @@ export function createKernel(sampler: SamplerName, n: number, seed: number): Flo
   const random = createRandom(seed);
   let points: KernelPoint[];
   switch (sampler) {
-    case 'random': points = randomPoints(n, random); break;
-    case 'uniform': points = uniformPoints(n); break;
-    case 'stratified': points = stratifiedPoints(n, random); break;
-    case 'cosine': points = cosinePoints(n, random); break;
-    case 'hammersley': points = hammersleyPoints(n); break;
-    default: throw new RangeError(`createKernel: unknown sampler '${String(sampler)}'`);
+    case 'random':
+      points = randomPoints(n, random);
+      break;
+    case 'uniform':
+      points = uniformPoints(n);
+      break;
+    case 'stratified':
+      points = stratifiedPoints(n, random);
+      break;
+    case 'cosine':
+      points = cosinePoints(n, random);
+      break;
+    case 'hammersley':
+      points = hammersleyPoints(n);
+      break;
+    default:
+      throw new RangeError(`createKernel: unknown sampler '${String(sampler)}'`);
   }
   const out = new Float32Array(n * 4);
   points.forEach(({ dir, t, weight }, i) => {

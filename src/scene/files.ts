@@ -27,7 +27,8 @@ export function filesFetch(files: readonly File[]): typeof fetch {
 /** The model (an OBJ, a PLY, a glTF or a GLB) among the picked files, or an error that says what was picked instead. */
 export function pickModel(files: readonly File[]): File {
   const models = files.filter((f) => /\.(obj|ply|gltf|glb)$/i.test(f.name));
-  if (models.length === 0) throw new Error(`no .obj, .ply, .gltf or .glb among the ${files.length} picked file(s): ${files.map((f) => f.name).join(', ') || 'none'}`);
+  if (models.length === 0)
+    throw new Error(`no .obj, .ply, .gltf or .glb among the ${files.length} picked file(s): ${files.map((f) => f.name).join(', ') || 'none'}`);
   if (models.length > 1) throw new Error(`pick one model (.obj, .ply, .gltf or .glb) at a time (got ${models.map((f) => f.name).join(', ')})`);
   return models[0]!;
 }

@@ -47,7 +47,12 @@ function toMaterial(material: Material | null, textures: Map<Texture, string>, i
   if (!material) return defaultMaterial();
   const [r, g, b] = material.getBaseColorFactor();
   const roughness = Math.min(1, Math.max(0.05, material.getRoughnessFactor()));
-  const out: MaterialData = { name: material.getName() || `material ${index}`, diffuse: [r, g, b].map((c) => Math.min(1, Math.max(0, c))) as [number, number, number], specular: 0.5 * (1 - roughness), shininess: Math.min(512, 2 / roughness ** 4 - 2) };
+  const out: MaterialData = {
+    name: material.getName() || `material ${index}`,
+    diffuse: [r, g, b].map((c) => Math.min(1, Math.max(0, c))) as [number, number, number],
+    specular: 0.5 * (1 - roughness),
+    shininess: Math.min(512, 2 / roughness ** 4 - 2),
+  };
   const texture = material.getBaseColorTexture();
   if (texture) out.diffuseMap = textures.get(texture);
   return out;
@@ -66,7 +71,8 @@ function toMesh(document: Document, file: string, warnings: string[], limits: Gl
     taken.add(name);
     textures.set(texture, name);
     const bytes = texture.getImage();
-    if (bytes && root.listMaterials().some((m) => m.getBaseColorTexture() === texture)) images.push({ name, bytes: bytes.slice(), mimeType: texture.getMimeType() || 'image/png' });
+    if (bytes && root.listMaterials().some((m) => m.getBaseColorTexture() === texture))
+      images.push({ name, bytes: bytes.slice(), mimeType: texture.getMimeType() || 'image/png' });
   });
   const materials: MaterialData[] = [];
   const materialIndex = new Map<Material | null, number>();
@@ -95,16 +101,27 @@ function toMesh(document: Document, file: string, warnings: string[], limits: Gl
   scene.traverse((node) => {
     for (const primitive of node.getMesh()?.listPrimitives() ?? []) placed += primitive.getAttribute('POSITION')?.getCount() ?? 0;
   });
-  if (placed > limits.vertices) throw new ModelError(file, 0, `its nodes place ${placed} vertices, more than the ${limits.vertices} the reader takes (one mesh instanced by many nodes counts once for each; LoadOptions.limits raises it)`);
+  if (placed > limits.vertices)
+    throw new ModelError(
+      file,
+      0,
+      `its nodes place ${placed} vertices, more than the ${limits.vertices} the reader takes (one mesh instanced by many nodes counts once for each; LoadOptions.limits raises it)`,
+    );
   scene.traverse((node) => {
     const mesh = node.getMesh();
     if (!mesh) return;
     const m = node.getWorldMatrix();
     // Normals turn by the inverse transpose of the matrix's 3 x 3 (its cofactors, up to scale).
     const c = [
-      m[5] * m[10] - m[6] * m[9], m[6] * m[8] - m[4] * m[10], m[4] * m[9] - m[5] * m[8],
-      m[9] * m[2] - m[10] * m[1], m[10] * m[0] - m[8] * m[2], m[8] * m[1] - m[9] * m[0],
-      m[1] * m[6] - m[2] * m[5], m[2] * m[4] - m[0] * m[6], m[0] * m[5] - m[1] * m[4],
+      m[5] * m[10] - m[6] * m[9],
+      m[6] * m[8] - m[4] * m[10],
+      m[4] * m[9] - m[5] * m[8],
+      m[9] * m[2] - m[10] * m[1],
+      m[10] * m[0] - m[8] * m[2],
+      m[8] * m[1] - m[9] * m[0],
+      m[1] * m[6] - m[2] * m[5],
+      m[2] * m[4] - m[0] * m[6],
+      m[0] * m[5] - m[1] * m[4],
     ];
     const flip = m[0] * c[0]! + m[1] * c[1]! + m[2] * c[2]! < 0;
     for (const [k, primitive] of mesh.listPrimitives().entries()) {
@@ -121,13 +138,24 @@ function toMesh(document: Document, file: string, warnings: string[], limits: Gl
       const uv = primitive.getAttribute('TEXCOORD_0');
       const base = positions.length / 3;
       const count = position.getCount();
-      if (normal && (normal.getCount() < count || normal.getElementSize() !== 3)) throw new ModelError(file, 0, `${where}: NORMAL holds ${normal.getCount()} ${normal.getType()} for ${count} positions`);
-      if (uv && (uv.getCount() < count || uv.getElementSize() !== 2)) throw new ModelError(file, 0, `${where}: TEXCOORD_0 holds ${uv.getCount()} ${uv.getType()} for ${count} positions`);
+      if (normal && (normal.getCount() < count || normal.getElementSize() !== 3))
+        throw new ModelError(file, 0, `${where}: NORMAL holds ${normal.getCount()} ${normal.getType()} for ${count} positions`);
+      if (uv && (uv.getCount() < count || uv.getElementSize() !== 2))
+        throw new ModelError(file, 0, `${where}: TEXCOORD_0 holds ${uv.getCount()} ${uv.getType()} for ${count} positions`);
       // Instancing (one mesh under many nodes) multiplies what a small file holds: bounded.
-      if (base + count > limits.vertices) throw new ModelError(file, 0, `its nodes place more than ${limits.vertices} vertices (at ${where}); the reader stops there (LoadOptions.limits raises it)`);
+      if (base + count > limits.vertices)
+        throw new ModelError(
+          file,
+          0,
+          `its nodes place more than ${limits.vertices} vertices (at ${where}); the reader stops there (LoadOptions.limits raises it)`,
+        );
       for (let i = 0; i < count; i++) {
         position.getElement(i, p);
-        positions.push(m[0] * p[0]! + m[4] * p[1]! + m[8] * p[2]! + m[12], m[1] * p[0]! + m[5] * p[1]! + m[9] * p[2]! + m[13], m[2] * p[0]! + m[6] * p[1]! + m[10] * p[2]! + m[14]);
+        positions.push(
+          m[0] * p[0]! + m[4] * p[1]! + m[8] * p[2]! + m[12],
+          m[1] * p[0]! + m[5] * p[1]! + m[9] * p[2]! + m[13],
+          m[2] * p[0]! + m[6] * p[1]! + m[10] * p[2]! + m[14],
+        );
         if (normal) {
           normal.getElement(i, n);
           const x = c[0]! * n[0]! + c[1]! * n[1]! + c[2]! * n[2]!;
@@ -153,7 +181,12 @@ function toMesh(document: Document, file: string, warnings: string[], limits: Gl
       // TRIANGLES (4) three corners a triangle; TRIANGLE_STRIP (5) each corner with the two before
       // it, every other one turned to keep the winding; TRIANGLE_FAN (6) each pair with the first.
       const triangleCount = mode === 4 ? Math.floor(corners / 3) : Math.max(0, corners - 2);
-      if (indexTotal.count + triangleCount * 3 > 3 * limits.triangles) throw new ModelError(file, 0, `its nodes place more than ${limits.triangles} triangles (at ${where}); the reader stops there (LoadOptions.limits raises it)`);
+      if (indexTotal.count + triangleCount * 3 > 3 * limits.triangles)
+        throw new ModelError(
+          file,
+          0,
+          `its nodes place more than ${limits.triangles} triangles (at ${where}); the reader stops there (LoadOptions.limits raises it)`,
+        );
       indexTotal.count += triangleCount * 3;
       for (let j = 0; j < triangleCount; j++) {
         let [a, b, d] = mode === 4 ? [at(3 * j), at(3 * j + 1), at(3 * j + 2)] : mode === 5 ? [at(j), at(j + 1), at(j + 2)] : [at(0), at(j + 1), at(j + 2)];
@@ -170,8 +203,19 @@ function toMesh(document: Document, file: string, warnings: string[], limits: Gl
   const out = { positions: Float32Array.from(positions), normals: Float32Array.from(normals), uvs: Float32Array.from(uvs) };
   const filled = fillMissingNormals(out.positions, out.normals, meshGroups);
   if (filled) warnings.push(`${file}: computed normals for ${filled} of ${positions.length / 3} vertices`);
-  for (let i = 0; i < out.positions.length; i++) if (!Number.isFinite(out.positions[i]!)) throw new ModelError(file, 0, `vertex ${Math.floor(i / 3)} has a coordinate that is not a finite number`);
-  return { mesh: { name: file.replace(/\.(gltf|glb)$/i, ''), ...out, groups: meshGroups, materials: materials.length ? materials : [defaultMaterial()], bounds: computeBounds(out.positions), warnings }, images };
+  for (let i = 0; i < out.positions.length; i++)
+    if (!Number.isFinite(out.positions[i]!)) throw new ModelError(file, 0, `vertex ${Math.floor(i / 3)} has a coordinate that is not a finite number`);
+  return {
+    mesh: {
+      name: file.replace(/\.(gltf|glb)$/i, ''),
+      ...out,
+      groups: meshGroups,
+      materials: materials.length ? materials : [defaultMaterial()],
+      bounds: computeBounds(out.positions),
+      warnings,
+    },
+    images,
+  };
 }
 
 /** The default limits (DEFAULT_GLTF_LIMITS, src/scene/parse.ts) as vertices and triangle corners. */
@@ -192,7 +236,10 @@ export function gltfJson(bytes: Uint8Array, file: string): Record<string, unknow
 /** The URIs a .gltf names for its buffers and images (GltfReferences): what the page must fetch. */
 export function gltfReferences(bytes: Uint8Array, file: string): { buffers: (string | undefined)[]; images: (string | undefined)[] } {
   const json = gltfJson(bytes, file);
-  const uris = (name: string) => (Array.isArray(json[name]) ? (json[name] as { uri?: unknown }[]) : []).map((entry) => (typeof entry?.uri === 'string' && !entry.uri.startsWith('data:') ? entry.uri : undefined));
+  const uris = (name: string) =>
+    (Array.isArray(json[name]) ? (json[name] as { uri?: unknown }[]) : []).map((entry) =>
+      typeof entry?.uri === 'string' && !entry.uri.startsWith('data:') ? entry.uri : undefined,
+    );
   return { buffers: uris('buffers'), images: uris('images') };
 }
 
@@ -221,12 +268,19 @@ const TYPE_SIZE: Record<string, number> = { SCALAR: 1, VEC2: 2, VEC3: 3, VEC4: 4
  * the counts would allocate what they claim: a 700-byte file can claim 3e7 elements.
  * `bufferBytes` gives each buffer's real length (the GLB's BIN chunk, or the fetched file).
  */
-export function gltfProblem(json: unknown, bufferBytes: (index: number, uri: string | undefined) => number | undefined, maxElements = MAX_VERTICES): string | undefined {
+export function gltfProblem(
+  json: unknown,
+  bufferBytes: (index: number, uri: string | undefined) => number | undefined,
+  maxElements = MAX_VERTICES,
+): string | undefined {
   if (typeof json !== 'object' || json === null) return 'is not a glTF JSON object';
   const g = json as Record<string, unknown>;
   const list = (name: string) => (Array.isArray(g[name]) ? (g[name] as Record<string, unknown>[]) : []);
   if (typeof (g.asset as { version?: unknown } | undefined)?.version !== 'string') return 'has no asset.version (every glTF 2.0 file names its version)';
-  const index = (value: unknown, of: string, where: string) => (value === undefined || (Number.isInteger(value) && (value as number) >= 0 && (value as number) < list(of).length) ? undefined : `${where} is ${String(value)}, of ${list(of).length} ${of}`);
+  const index = (value: unknown, of: string, where: string) =>
+    value === undefined || (Number.isInteger(value) && (value as number) >= 0 && (value as number) < list(of).length)
+      ? undefined
+      : `${where} is ${String(value)}, of ${list(of).length} ${of}`;
   const buffers = list('buffers');
   for (const [k, b] of buffers.entries()) {
     const uri = typeof b.uri === 'string' ? b.uri : undefined;
@@ -249,7 +303,13 @@ export function gltfProblem(json: unknown, bufferBytes: (index: number, uri: str
     const bad = index(v.buffer, 'buffers', `bufferViews[${k}].buffer`) ?? (v.buffer === undefined ? `bufferViews[${k}] names no buffer` : undefined);
     if (bad) return bad;
     const offset = (v.byteOffset as number | undefined) ?? 0;
-    if (!Number.isInteger(offset) || offset < 0 || !Number.isInteger(v.byteLength) || offset + (v.byteLength as number) > (buffers[v.buffer as number]!.byteLength as number)) return `bufferViews[${k}] (offset ${offset}, ${String(v.byteLength)} bytes) runs past its buffer's ${String(buffers[v.buffer as number]!.byteLength)}`;
+    if (
+      !Number.isInteger(offset) ||
+      offset < 0 ||
+      !Number.isInteger(v.byteLength) ||
+      offset + (v.byteLength as number) > (buffers[v.buffer as number]!.byteLength as number)
+    )
+      return `bufferViews[${k}] (offset ${offset}, ${String(v.byteLength)} bytes) runs past its buffer's ${String(buffers[v.buffer as number]!.byteLength)}`;
   }
   const backed = (view: unknown, offset: unknown, count: number, elementBytes: number, where: string) => {
     const bad = index(view, 'bufferViews', `${where}.bufferView`);
@@ -273,10 +333,13 @@ export function gltfProblem(json: unknown, bufferBytes: (index: number, uri: str
     } else if (count > maxElements) return `${where} has no buffer view and claims ${count} elements, more than the ${maxElements} the reader takes`;
     const sparse = a.sparse as { count?: unknown; indices?: Record<string, unknown>; values?: Record<string, unknown> } | undefined;
     if (sparse) {
-      if (!Number.isInteger(sparse.count) || (sparse.count as number) < 1 || (sparse.count as number) > count) return `${where}.sparse.count is ${String(sparse.count)}, for ${count} elements`;
+      if (!Number.isInteger(sparse.count) || (sparse.count as number) < 1 || (sparse.count as number) > count)
+        return `${where}.sparse.count is ${String(sparse.count)}, for ${count} elements`;
       const indexBytes = COMPONENT_BYTES[sparse.indices?.componentType as number];
       if (!indexBytes) return `${where}.sparse.indices.componentType is ${String(sparse.indices?.componentType)}`;
-      const bad = backed(sparse.indices?.bufferView, sparse.indices?.byteOffset, sparse.count as number, indexBytes, `${where}.sparse.indices`) ?? backed(sparse.values?.bufferView, sparse.values?.byteOffset, sparse.count as number, component * size, `${where}.sparse.values`);
+      const bad =
+        backed(sparse.indices?.bufferView, sparse.indices?.byteOffset, sparse.count as number, indexBytes, `${where}.sparse.indices`) ??
+        backed(sparse.values?.bufferView, sparse.values?.byteOffset, sparse.count as number, component * size, `${where}.sparse.values`);
       if (bad) return bad;
     }
   }
@@ -292,7 +355,9 @@ export function gltfProblem(json: unknown, bufferBytes: (index: number, uri: str
     }
   }
   for (const [n, node] of list('nodes').entries()) {
-    const bad = index(node.mesh, 'meshes', `nodes[${n}].mesh`) ?? ((node.children as unknown[] | undefined) ?? []).map((c, i) => index(c, 'nodes', `nodes[${n}].children[${i}]`)).find(Boolean);
+    const bad =
+      index(node.mesh, 'meshes', `nodes[${n}].mesh`) ??
+      ((node.children as unknown[] | undefined) ?? []).map((c, i) => index(c, 'nodes', `nodes[${n}].children[${i}]`)).find(Boolean);
     if (bad) return bad;
   }
   for (const [s, scene] of list('scenes').entries()) {
@@ -309,7 +374,9 @@ export async function parseGltf(input: GltfInput): Promise<{ mesh: MeshData; ima
   // The extensions that change how geometry or the base colour is read (compressed and quantized
   // meshes, texture transforms, unlit materials); others a file merely uses are dropped, and one
   // it requires that is not here fails with its name.
-  const io = new WebIO().registerExtensions([EXTMeshoptCompression, KHRMeshQuantization, KHRTextureTransform, KHRMaterialsUnlit]).registerDependencies({ 'meshopt.decoder': MeshoptDecoder });
+  const io = new WebIO()
+    .registerExtensions([EXTMeshoptCompression, KHRMeshQuantization, KHRTextureTransform, KHRMaterialsUnlit])
+    .registerDependencies({ 'meshopt.decoder': MeshoptDecoder });
   let document: Document;
   let json: { json: never; resources: Record<string, Uint8Array<ArrayBuffer>> };
   try {
@@ -324,13 +391,22 @@ export async function parseGltf(input: GltfInput): Promise<{ mesh: MeshData; ima
   const resources = { ...json.resources, ...(input.resources as Record<string, Uint8Array<ArrayBuffer>>) };
   const glbBin = json.resources['@glb.bin']?.byteLength;
   // A buffer without a URI is the GLB's BIN chunk (buffer 0 only); anywhere else it holds nothing.
-  const problem = gltfProblem(json.json, (k, uri) => (uri !== undefined ? (uri.startsWith('data:') ? undefined : resources[uri]?.byteLength) : k === 0 && input.glb ? (glbBin ?? 0) : 0), (input.limits ?? DEFAULT_GLTF_LIMITS).vertices);
+  const problem = gltfProblem(
+    json.json,
+    (k, uri) => (uri !== undefined ? (uri.startsWith('data:') ? undefined : resources[uri]?.byteLength) : k === 0 && input.glb ? (glbBin ?? 0) : 0),
+    (input.limits ?? DEFAULT_GLTF_LIMITS).vertices,
+  );
   if (problem) throw new ModelError(file, 0, problem);
   try {
     document = await io.readJSON({ json: json.json, resources });
   } catch (error) {
     const reason = (error as Error).message;
-    if (/draco/i.test(reason)) throw new ModelError(file, 0, 'uses KHR_draco_mesh_compression, which this reader does not decode (meshopt-compressed and quantized meshes it does); re-export it without Draco or with EXT_meshopt_compression');
+    if (/draco/i.test(reason))
+      throw new ModelError(
+        file,
+        0,
+        'uses KHR_draco_mesh_compression, which this reader does not decode (meshopt-compressed and quantized meshes it does); re-export it without Draco or with EXT_meshopt_compression',
+      );
     throw new ModelError(file, 0, `is not a glTF this reader can read (${reason})`);
   }
   try {

@@ -47,7 +47,8 @@ export const ATTRIBUTES = { aPosition: 0, aNormal: 1, aUV: 2 } as const;
  * the vertices (the GPU would read garbage or nothing, silently), a material that is not there.
  */
 export function meshProblem(mesh: MeshData): string | undefined {
-  if (!mesh || !(mesh.positions instanceof Float32Array) || !Array.isArray(mesh.groups)) return 'it is not a MeshData (positions, normals, uvs, groups, materials)';
+  if (!mesh || !(mesh.positions instanceof Float32Array) || !Array.isArray(mesh.groups))
+    return 'it is not a MeshData (positions, normals, uvs, groups, materials)';
   const vertices = mesh.positions.length / 3;
   if (!Number.isInteger(vertices)) return `its ${mesh.positions.length} position values are not a multiple of 3`;
   if (mesh.normals.length !== mesh.positions.length) return `it has ${mesh.normals.length / 3} normals for ${vertices} vertices`;

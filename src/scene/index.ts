@@ -6,11 +6,48 @@
  * paths, and the demo's URL state and take-home snippets.
  */
 export { parseObj, prepareObj, parseMtl, ModelError, type ObjInput } from './obj.js';
-export { loadModel, loadObj, referenceAllowed, defaultParseTimeout, type LoadedModel, type LoadProgress, type LoadOptions, type ReferencePolicy } from './load.js';
+export {
+  loadModel,
+  loadObj,
+  referenceAllowed,
+  defaultParseTimeout,
+  type LoadedModel,
+  type LoadProgress,
+  type LoadOptions,
+  type ReferencePolicy,
+} from './load.js';
 export { parsePly } from './ply.js';
 export { filesFetch, pickModel, pickObj, FILES_ORIGIN } from './files.js';
 export { type GltfImage } from './gltf.js';
-export { buildRoom, buildPlane, buildCrease, buildPole, buildAnalytic, ANALYTIC, buildMover, moverModel, MOVER_PERIOD, ROOM, ROOM_FILES, PLANE, CREASE, POLE, type BuiltinScene, type AnalyticScene } from './builtin.js';
-export { orbitCamera, orbitRotate, orbitZoom, orbitEye, orbitAround, cameraPath, CAMERA_PATHS, CAMERA_PATH_FRAMES, type CameraPath, type OrbitState } from './camera.js';
+export {
+  buildRoom,
+  buildPlane,
+  buildCrease,
+  buildPole,
+  buildAnalytic,
+  ANALYTIC,
+  buildMover,
+  moverModel,
+  MOVER_PERIOD,
+  ROOM,
+  ROOM_FILES,
+  PLANE,
+  CREASE,
+  POLE,
+  type BuiltinScene,
+  type AnalyticScene,
+} from './builtin.js';
+export {
+  orbitCamera,
+  orbitRotate,
+  orbitZoom,
+  orbitEye,
+  orbitAround,
+  cameraPath,
+  CAMERA_PATHS,
+  CAMERA_PATH_FRAMES,
+  type CameraPath,
+  type OrbitState,
+} from './camera.js';
 export { stateToQuery, stateFromQuery, parseCamera, formatCamera } from '../url-state.js';
 export { aoPatch, settingsSnippet, settingsJson, type SnippetTarget } from '../take-home.js';

@@ -51,7 +51,8 @@ export interface LoadOptions {
 /** The parse worker's time limit for a file of `bytes` (see LoadOptions.parseTimeoutMs). */
 export const defaultParseTimeout = (bytes: number) => 20_000 + (bytes / 1e6) * 2_000;
 
-const aborted = (signal: AbortSignal | undefined) => new DOMException(`the load was abandoned${signal?.reason instanceof Error ? ` (${signal.reason.message})` : ''}`, 'AbortError');
+const aborted = (signal: AbortSignal | undefined) =>
+  new DOMException(`the load was abandoned${signal?.reason instanceof Error ? ` (${signal.reason.message})` : ''}`, 'AbortError');
 
 /** Parses a request on the calling thread: what the worker does, where there is none (loaded only then). */
 const parseHere = async (request: ParseRequest): Promise<ParseResult> => (await import('./parse.js')).parseRequest(request);
@@ -73,11 +74,21 @@ const requestBytes = (request: ParseRequest | GltfReferencesRequest) =>
  * size, and the limit stands behind them so that no page is left with a worker spinning.
  */
 export function parseOffThread(request: ParseRequest, options: { signal?: AbortSignal; timeoutMs?: number } = {}): Promise<ParseResult> {
-  return inWorker<ParseResult>(request, (data: { mesh?: MeshData; images?: GltfImage[] }) => (data.mesh ? (data.images ? { mesh: data.mesh, images: data.images } : { mesh: data.mesh }) : undefined), () => parseHere(request), options);
+  return inWorker<ParseResult>(
+    request,
+    (data: { mesh?: MeshData; images?: GltfImage[] }) =>
+      data.mesh ? (data.images ? { mesh: data.mesh, images: data.images } : { mesh: data.mesh }) : undefined,
+    () => parseHere(request),
+    options,
+  );
 }
 
 /** The URIs a .gltf names (GltfReferences), its JSON parsed in the glTF worker: on the page's thread only where there is no worker. */
-function gltfReferencesOffThread(bytes: Uint8Array, file: string, options: { signal?: AbortSignal; timeoutMs?: number; mainThread?: boolean }): Promise<GltfReferences> {
+function gltfReferencesOffThread(
+  bytes: Uint8Array,
+  file: string,
+  options: { signal?: AbortSignal; timeoutMs?: number; mainThread?: boolean },
+): Promise<GltfReferences> {
   const here = async () => (await import('./gltf.js')).gltfReferences(bytes, file);
   if (typeof Worker === 'undefined' || options.mainThread) return here();
   return inWorker<GltfReferences>({ gltfReferences: { bytes, file } }, (data: { references?: GltfReferences }) => data.references, here, options);
@@ -88,14 +99,22 @@ function gltfReferencesOffThread(bytes: Uint8Array, file: string, options: { sig
  * what `answer` reads from the worker's reply (undefined: the reply is the ModelError's fields),
  * or runs `here` where a worker cannot start; terminated on the answer, on abort or at the limit.
  */
-function inWorker<T>(request: ParseRequest | GltfReferencesRequest, answer: (data: never) => T | undefined, here: () => Promise<T>, options: { signal?: AbortSignal; timeoutMs?: number }): Promise<T> {
+function inWorker<T>(
+  request: ParseRequest | GltfReferencesRequest,
+  answer: (data: never) => T | undefined,
+  here: () => Promise<T>,
+  options: { signal?: AbortSignal; timeoutMs?: number },
+): Promise<T> {
   const { signal } = options;
   if (signal?.aborted) return Promise.reject(aborted(signal));
   let worker: Worker;
   try {
     // Two workers, each its own literal so that bundlers emit both: glTF's reader is large, and a
     // page that loads OBJ or PLY never fetches it.
-    worker = 'gltf' in request || 'gltfReferences' in request ? new Worker(new URL('./gltf-worker.ts', import.meta.url), { type: 'module', name: 'alchemy-ao glTF parser' }) : new Worker(new URL('./parse-worker.ts', import.meta.url), { type: 'module', name: 'alchemy-ao model parser' });
+    worker =
+      'gltf' in request || 'gltfReferences' in request
+        ? new Worker(new URL('./gltf-worker.ts', import.meta.url), { type: 'module', name: 'alchemy-ao glTF parser' })
+        : new Worker(new URL('./parse-worker.ts', import.meta.url), { type: 'module', name: 'alchemy-ao model parser' });
   } catch {
     return Promise.resolve().then(here);
   }
@@ -111,10 +130,13 @@ function inWorker<T>(request: ParseRequest | GltfReferencesRequest, answer: (dat
       reject(aborted(signal));
     };
     // setTimeout takes at most 2^31 - 1 ms (past it, it fires at once): beyond that, no limit.
-    const timer = timeoutMs < 2 ** 31 ? setTimeout(() => {
-      finish();
-      reject(new ModelError(requestFile(request), 0, `parsing took longer than ${(timeoutMs / 1000).toFixed(1)} s and was stopped`));
-    }, timeoutMs) : undefined;
+    const timer =
+      timeoutMs < 2 ** 31
+        ? setTimeout(() => {
+            finish();
+            reject(new ModelError(requestFile(request), 0, `parsing took longer than ${(timeoutMs / 1000).toFixed(1)} s and was stopped`));
+          }, timeoutMs)
+        : undefined;
     signal?.addEventListener('abort', onAbort, { once: true });
     worker.onmessage = (event: MessageEvent<{ error?: { file: string; line: number; reason: string } }>) => {
       finish();
@@ -184,7 +206,9 @@ function resolveReference(ref: Reference, model: URL, policy: ReferencePolicy, w
   }
   if (target && referenceAllowed(target, model, policy)) return [target];
   const fallback = new URL(encodeURIComponent(baseName(ref.name.replace(/\\/g, '/'))), model);
-  warnings.push(`${ref.file}:${ref.line}: '${ref.name}' ${target ? `resolves to ${target.href}, outside the model's ${policy === 'origin' ? 'origin' : 'folder'}` : 'is not a URL'}; not fetched (LoadOptions.references 'origin' or 'any' allows it)${baseName(fallback.pathname) ? `, looking for ${baseName(fallback.pathname)} beside the model instead` : ''}`);
+  warnings.push(
+    `${ref.file}:${ref.line}: '${ref.name}' ${target ? `resolves to ${target.href}, outside the model's ${policy === 'origin' ? 'origin' : 'folder'}` : 'is not a URL'}; not fetched (LoadOptions.references 'origin' or 'any' allows it)${baseName(fallback.pathname) ? `, looking for ${baseName(fallback.pathname)} beside the model instead` : ''}`,
+  );
   return baseName(fallback.pathname) ? [fallback] : [];
 }
 
@@ -219,7 +243,8 @@ function mtllibReferences(text: string, file: string): Reference[] {
 function mapReference(map: string, mtl: readonly { text: string; file: string }[]): Reference {
   for (const { text, file } of mtl) {
     const lines = text.split('\n');
-    for (let i = 0; i < lines.length; i++) if (/^[ \t]*map_Kd[ \t]/.test(lines[i]!) && lines[i]!.replace(/\\/g, '/').includes(map)) return { name: map, file, line: i + 1 };
+    for (let i = 0; i < lines.length; i++)
+      if (/^[ \t]*map_Kd[ \t]/.test(lines[i]!) && lines[i]!.replace(/\\/g, '/').includes(map)) return { name: map, file, line: i + 1 };
   }
   return { name: map, file: mtl[0]?.file ?? '?', line: 0 };
 }
@@ -229,7 +254,8 @@ function glbJsonChunk(bytes: Uint8Array, file: string): Uint8Array {
   const view = new DataView(bytes.buffer, bytes.byteOffset, bytes.byteLength);
   if (bytes.length < 20 || view.getUint32(0, true) !== 0x46546c67) throw new ModelError(file, 0, 'is not a GLB (no glTF magic in its first 4 bytes)');
   const length = view.getUint32(12, true);
-  if (view.getUint32(16, true) !== 0x4e4f534a || 20 + length > bytes.length) throw new ModelError(file, 0, 'is a GLB whose first chunk is not its JSON, or is cut short');
+  if (view.getUint32(16, true) !== 0x4e4f534a || 20 + length > bytes.length)
+    throw new ModelError(file, 0, 'is a GLB whose first chunk is not its JSON, or is cut short');
   return bytes.slice(20, 20 + length);
 }
 
@@ -238,7 +264,15 @@ function glbJsonChunk(bytes: Uint8Array, file: string): Uint8Array {
  * the reference policy and fetched (a missing buffer is a ModelError, a missing image a warning
  * and the material colour), then parsed in the worker (src/scene/gltf.ts).
  */
-async function loadGltf(model: URL, file: string, doFetch: typeof fetch, policy: ReferencePolicy, parse: (request: ParseRequest) => Promise<ParseResult>, progress: (stage: string, done: number, total: number) => void, options: LoadOptions): Promise<LoadedModel> {
+async function loadGltf(
+  model: URL,
+  file: string,
+  doFetch: typeof fetch,
+  policy: ReferencePolicy,
+  parse: (request: ParseRequest) => Promise<ParseResult>,
+  progress: (stage: string, done: number, total: number) => void,
+  options: LoadOptions,
+): Promise<LoadedModel> {
   const { signal } = options;
   const bytes = new Uint8Array(await (await fetchOk(model.href, doFetch, signal)).arrayBuffer());
   const glb = /\.glb$/i.test(file);
@@ -247,7 +281,10 @@ async function loadGltf(model: URL, file: string, doFetch: typeof fetch, policy:
   const references = await gltfReferencesOffThread(glb ? glbJsonChunk(bytes, file) : bytes, file, { ...options, ...(signal ? { signal } : {}) });
   const warnings: string[] = [];
   const resources: Record<string, Uint8Array> = {};
-  const named = [...references.buffers.map((uri, i) => ({ uri, what: `buffer ${i}`, required: true })), ...references.images.map((uri, i) => ({ uri, what: `image ${i}`, required: false }))].filter((r): r is { uri: string; what: string; required: boolean } => r.uri !== undefined);
+  const named = [
+    ...references.buffers.map((uri, i) => ({ uri, what: `buffer ${i}`, required: true })),
+    ...references.images.map((uri, i) => ({ uri, what: `image ${i}`, required: false })),
+  ].filter((r): r is { uri: string; what: string; required: boolean } => r.uri !== undefined);
   let done = 0;
   for (const { uri, what, required } of named) {
     progress(`fetching ${uri}`, done++, named.length);
@@ -285,20 +322,35 @@ async function loadGltf(model: URL, file: string, doFetch: typeof fetch, policy:
 
 /** Throws TypeError or RangeError, naming the option, for a LoadOptions entry of the wrong kind. */
 function checkLoadOptions(options: LoadOptions): void {
-  if (typeof options !== 'object' || options === null) throw new TypeError(`alchemy-ao: loadModel options must be an object, got ${options === null ? 'null' : typeof options}`);
+  if (typeof options !== 'object' || options === null)
+    throw new TypeError(`alchemy-ao: loadModel options must be an object, got ${options === null ? 'null' : typeof options}`);
   const { fetch: f, onProgress, signal, parseTimeoutMs, mainThread } = options;
-  if (f !== undefined && typeof f !== 'function') throw new TypeError(`alchemy-ao: loadModel option 'fetch' must be a function (fetch's signature), got ${typeof f}`);
-  if (onProgress !== undefined && typeof onProgress !== 'function') throw new TypeError(`alchemy-ao: loadModel option 'onProgress' must be a function, got ${typeof onProgress}`);
-  if (signal !== undefined && (typeof signal !== 'object' || signal === null || typeof signal.aborted !== 'boolean' || typeof signal.addEventListener !== 'function')) throw new TypeError("alchemy-ao: loadModel option 'signal' must be an AbortSignal (an AbortController's signal)");
-  if (mainThread !== undefined && typeof mainThread !== 'boolean') throw new TypeError(`alchemy-ao: loadModel option 'mainThread' must be true or false, got ${String(mainThread)}`);
-  if (parseTimeoutMs !== undefined && (typeof parseTimeoutMs !== 'number' || !(parseTimeoutMs > 0))) throw new RangeError(`alchemy-ao: loadModel option 'parseTimeoutMs' = ${String(parseTimeoutMs)} must be a number of milliseconds above 0 (Infinity: no limit)`);
+  if (f !== undefined && typeof f !== 'function')
+    throw new TypeError(`alchemy-ao: loadModel option 'fetch' must be a function (fetch's signature), got ${typeof f}`);
+  if (onProgress !== undefined && typeof onProgress !== 'function')
+    throw new TypeError(`alchemy-ao: loadModel option 'onProgress' must be a function, got ${typeof onProgress}`);
+  if (
+    signal !== undefined &&
+    (typeof signal !== 'object' || signal === null || typeof signal.aborted !== 'boolean' || typeof signal.addEventListener !== 'function')
+  )
+    throw new TypeError("alchemy-ao: loadModel option 'signal' must be an AbortSignal (an AbortController's signal)");
+  if (mainThread !== undefined && typeof mainThread !== 'boolean')
+    throw new TypeError(`alchemy-ao: loadModel option 'mainThread' must be true or false, got ${String(mainThread)}`);
+  if (parseTimeoutMs !== undefined && (typeof parseTimeoutMs !== 'number' || !(parseTimeoutMs > 0)))
+    throw new RangeError(
+      `alchemy-ao: loadModel option 'parseTimeoutMs' = ${String(parseTimeoutMs)} must be a number of milliseconds above 0 (Infinity: no limit)`,
+    );
   const { limits } = options;
   if (limits !== undefined) {
-    if (typeof limits !== 'object' || limits === null) throw new TypeError(`alchemy-ao: loadModel option 'limits' must be an object { vertices?, triangles? }, got ${String(limits)}`);
-    for (const key of Object.keys(limits)) if (key !== 'vertices' && key !== 'triangles') throw new TypeError(`alchemy-ao: loadModel option 'limits' has '${key}'; it takes 'vertices' and 'triangles'`);
+    if (typeof limits !== 'object' || limits === null)
+      throw new TypeError(`alchemy-ao: loadModel option 'limits' must be an object { vertices?, triangles? }, got ${String(limits)}`);
+    for (const key of Object.keys(limits))
+      if (key !== 'vertices' && key !== 'triangles')
+        throw new TypeError(`alchemy-ao: loadModel option 'limits' has '${key}'; it takes 'vertices' and 'triangles'`);
     for (const key of ['vertices', 'triangles'] as const) {
       const value = limits[key];
-      if (value !== undefined && !(Number.isInteger(value) && value > 0)) throw new RangeError(`alchemy-ao: loadModel option 'limits.${key}' = ${String(value)} must be a whole number above 0`);
+      if (value !== undefined && !(Number.isInteger(value) && value > 0))
+        throw new RangeError(`alchemy-ao: loadModel option 'limits.${key}' = ${String(value)} must be a whole number above 0`);
     }
   }
 }
@@ -316,7 +368,8 @@ export async function loadModel(url: string, options: LoadOptions = {}): Promise
   const doFetch = options.fetch ?? fetch.bind(globalThis);
   const { signal } = options;
   const policy = options.references ?? 'folder';
-  if (policy !== 'folder' && policy !== 'origin' && policy !== 'any') throw new RangeError(`alchemy-ao: loadModel option 'references' = '${String(policy)}' is not one of 'folder', 'origin', 'any'`);
+  if (policy !== 'folder' && policy !== 'origin' && policy !== 'any')
+    throw new RangeError(`alchemy-ao: loadModel option 'references' = '${String(policy)}' is not one of 'folder', 'origin', 'any'`);
   const progress = (stage: string, done: number, total: number) => options.onProgress?.({ stage, done, total });
   const objFile = baseName(url);
   const absolute = new URL(url, globalThis.location?.href ?? 'http://localhost/');
@@ -355,7 +408,8 @@ export async function loadModel(url: string, options: LoadOptions = {}): Promise
   for (const ref of materialLibraries) if (!(await tryMtl(ref))) missing.push(ref.name);
   const ownName = `${objFile.replace(/\.obj$/i, '')}.mtl`;
   if (mtl.length === 0 && materialLibraries.length > 0) {
-    if (!missing.includes(ownName) && (await tryMtl({ name: ownName.replace(/[%#?]/g, encodeURIComponent), file: objFile, line: 0 }))) warnings.push(`${objFile}: mtllib ${missing.join(', ')} not found; used ${ownName}`);
+    if (!missing.includes(ownName) && (await tryMtl({ name: ownName.replace(/[%#?]/g, encodeURIComponent), file: objFile, line: 0 })))
+      warnings.push(`${objFile}: mtllib ${missing.join(', ')} not found; used ${ownName}`);
     else warnings.push(`${objFile}: mtllib ${missing.join(', ')} not found; every material is grey`);
   } else if (missing.length > 0) {
     warnings.push(`${objFile}: mtllib ${missing.join(', ')} not found`);

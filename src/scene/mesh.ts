@@ -74,7 +74,9 @@ export function fillMissingNormals(positions: Float32Array, normals: Float32Arra
   const needs = new Uint8Array(vertexCount);
   let missing = 0;
   for (let v = 0; v < vertexCount; v++) {
-    const x = normals[v * 3]!, y = normals[v * 3 + 1]!, z = normals[v * 3 + 2]!;
+    const x = normals[v * 3]!,
+      y = normals[v * 3 + 1]!,
+      z = normals[v * 3 + 2]!;
     const length = Math.hypot(x, y, z);
     if (!(length > 1e-12) || !Number.isFinite(length)) {
       needs[v] = 1;
@@ -93,12 +95,22 @@ export function fillMissingNormals(positions: Float32Array, normals: Float32Arra
   for (const group of groups) {
     const indices = group.indices;
     for (let i = 0; i + 2 < indices.length; i += 3) {
-      const a = indices[i]!, b = indices[i + 1]!, c = indices[i + 2]!;
+      const a = indices[i]!,
+        b = indices[i + 1]!,
+        c = indices[i + 2]!;
       if (!needs[a] && !needs[b] && !needs[c]) continue;
-      const ax = positions[a * 3]!, ay = positions[a * 3 + 1]!, az = positions[a * 3 + 2]!;
-      const e1x = positions[b * 3]! - ax, e1y = positions[b * 3 + 1]! - ay, e1z = positions[b * 3 + 2]! - az;
-      const e2x = positions[c * 3]! - ax, e2y = positions[c * 3 + 1]! - ay, e2z = positions[c * 3 + 2]! - az;
-      const nx = e1y * e2z - e1z * e2y, ny = e1z * e2x - e1x * e2z, nz = e1x * e2y - e1y * e2x;
+      const ax = positions[a * 3]!,
+        ay = positions[a * 3 + 1]!,
+        az = positions[a * 3 + 2]!;
+      const e1x = positions[b * 3]! - ax,
+        e1y = positions[b * 3 + 1]! - ay,
+        e1z = positions[b * 3 + 2]! - az;
+      const e2x = positions[c * 3]! - ax,
+        e2y = positions[c * 3 + 1]! - ay,
+        e2z = positions[c * 3 + 2]! - az;
+      const nx = e1y * e2z - e1z * e2y,
+        ny = e1z * e2x - e1x * e2z,
+        nz = e1x * e2y - e1y * e2x;
       for (const v of [a, b, c]) {
         if (!needs[v]) continue;
         sums[v * 3] = sums[v * 3]! + nx;
@@ -188,12 +200,18 @@ function checkedMaterial(name: string, material: Partial<MaterialData> | undefin
   }
   if (diffuse !== undefined) {
     if (!Array.isArray(diffuse) || diffuse.length !== 3) throw new TypeError(`${where}.diffuse must be [r, g, b]`);
-    for (let c = 0; c < 3; c++) if (typeof diffuse[c] !== 'number' || !(diffuse[c]! >= 0 && diffuse[c]! <= 1)) throw new RangeError(`${where}.diffuse[${c}] = ${String(diffuse[c])} must be a number in [0, 1]`);
+    for (let c = 0; c < 3; c++)
+      if (typeof diffuse[c] !== 'number' || !(diffuse[c]! >= 0 && diffuse[c]! <= 1))
+        throw new RangeError(`${where}.diffuse[${c}] = ${String(diffuse[c])} must be a number in [0, 1]`);
     out.diffuse = [diffuse[0]!, diffuse[1]!, diffuse[2]!];
   }
-  for (const [key, value] of [['specular', specular], ['shininess', shininess]] as const) {
+  for (const [key, value] of [
+    ['specular', specular],
+    ['shininess', shininess],
+  ] as const) {
     if (value === undefined) continue;
-    if (typeof value !== 'number' || !Number.isFinite(value) || value < 0) throw new RangeError(`${where}.${key} = ${String(value)} must be a finite number >= 0`);
+    if (typeof value !== 'number' || !Number.isFinite(value) || value < 0)
+      throw new RangeError(`${where}.${key} = ${String(value)} must be a finite number >= 0`);
     out[key] = value;
   }
   if (diffuseMap !== undefined) {
@@ -210,7 +228,8 @@ function checkedMaterial(name: string, material: Partial<MaterialData> | undefin
 export function meshFromArrays(arrays: MeshArrays): MeshData {
   const name = arrays.name ?? 'mesh';
   const positions = Float32Array.from(arrays.positions ?? []);
-  if (positions.length === 0 || positions.length % 3 !== 0) throw new TypeError(`alchemy-ao: meshFromArrays '${name}': positions must hold 3 numbers per vertex, got ${positions.length}`);
+  if (positions.length === 0 || positions.length % 3 !== 0)
+    throw new TypeError(`alchemy-ao: meshFromArrays '${name}': positions must hold 3 numbers per vertex, got ${positions.length}`);
   const bad = positions.findIndex((v) => !Number.isFinite(v));
   if (bad >= 0) throw new RangeError(`alchemy-ao: meshFromArrays '${name}': positions[${bad}] is ${positions[bad]}`);
   const vertexCount = positions.length / 3;
@@ -221,12 +240,16 @@ export function meshFromArrays(arrays: MeshArrays): MeshData {
     if (given.length % 3 !== 0) throw new TypeError(`alchemy-ao: meshFromArrays '${name}': indices must hold 3 per triangle, got ${given.length}`);
     for (let k = 0; k < given.length; k++) {
       const i = given[k];
-      if (typeof i !== 'number' || !Number.isInteger(i) || i < 0 || i >= vertexCount) throw new RangeError(`alchemy-ao: meshFromArrays '${name}': indices[${k}] = ${String(i)} is not a vertex index (an integer in [0, ${vertexCount - 1}])`);
+      if (typeof i !== 'number' || !Number.isInteger(i) || i < 0 || i >= vertexCount)
+        throw new RangeError(
+          `alchemy-ao: meshFromArrays '${name}': indices[${k}] = ${String(i)} is not a vertex index (an integer in [0, ${vertexCount - 1}])`,
+        );
     }
   }
   const indices = given ? Uint32Array.from(given) : Uint32Array.from({ length: vertexCount }, (_, i) => i);
   const check = (array: ArrayLike<number> | undefined, size: number, what: string) => {
-    if (array && array.length !== vertexCount * size) throw new TypeError(`alchemy-ao: meshFromArrays '${name}': ${what} must hold ${size} numbers per vertex (${vertexCount * size}), got ${array.length}`);
+    if (array && array.length !== vertexCount * size)
+      throw new TypeError(`alchemy-ao: meshFromArrays '${name}': ${what} must hold ${size} numbers per vertex (${vertexCount * size}), got ${array.length}`);
   };
   check(arrays.normals, 3, 'normals');
   check(arrays.uvs, 2, 'uvs');

@@ -14,7 +14,16 @@
  * Errors name the file and the 1-based line. Pure: no DOM, no GL, runs in Node.
  */
 import * as objLoaderModule from 'webgl-obj-loader';
-import { computeBounds, defaultMaterial, dropZeroAreaTriangles, fillMissingNormals, firstNonFinite, type MaterialData, type MeshData, type MeshGroup } from './mesh.js';
+import {
+  computeBounds,
+  defaultMaterial,
+  dropZeroAreaTriangles,
+  fillMissingNormals,
+  firstNonFinite,
+  type MaterialData,
+  type MeshData,
+  type MeshGroup,
+} from './mesh.js';
 
 // webgl-obj-loader ships a UMD bundle: Vite exposes its exports as named ones, Node's ESM
 // loader only as `default`. Take whichever is there.
@@ -22,7 +31,11 @@ const objLoader = ((objLoaderModule as unknown as { default?: typeof objLoaderMo
 
 /** A model file that cannot be read. `file` and `line` (1-based; 0 when no line applies) say where. */
 export class ModelError extends Error {
-  constructor(readonly file: string, readonly line: number, readonly reason: string) {
+  constructor(
+    readonly file: string,
+    readonly line: number,
+    readonly reason: string,
+  ) {
     super(line > 0 ? `${file}:${line}: ${reason}` : `${file}: ${reason}`);
     this.name = 'ModelError';
   }

@@ -43,7 +43,8 @@ export interface GltfLimits {
 export const DEFAULT_GLTF_LIMITS: Readonly<GltfLimits> = { vertices: 4_000_000, triangles: 8_000_000 };
 
 /** The file a request parses, for its errors. */
-export const requestFile = (request: ParseRequest | GltfReferencesRequest) => ('obj' in request ? request.obj.objFile : 'ply' in request ? request.ply.file : 'gltf' in request ? request.gltf.file : request.gltfReferences.file);
+export const requestFile = (request: ParseRequest | GltfReferencesRequest) =>
+  'obj' in request ? request.obj.objFile : 'ply' in request ? request.ply.file : 'gltf' in request ? request.gltf.file : request.gltfReferences.file;
 
 /** Parses a request on this thread: the workers do this, and the loader where there is no worker. */
 export async function parseRequest(request: ParseRequest): Promise<ParseResult> {
@@ -56,7 +57,10 @@ export async function parseRequest(request: ParseRequest): Promise<ParseResult> 
  * Inside a worker: answers each message with `parse`'s result (the mesh's arrays and the images'
  * bytes transferred, not copied) or with the ModelError's fields.
  */
-export function answerRequests(parse: (request: ParseRequest) => Promise<ParseResult> | ParseResult, references?: (request: GltfReferencesRequest['gltfReferences']) => GltfReferences): void {
+export function answerRequests(
+  parse: (request: ParseRequest) => Promise<ParseResult> | ParseResult,
+  references?: (request: GltfReferencesRequest['gltfReferences']) => GltfReferences,
+): void {
   self.onmessage = async (event: MessageEvent<ParseRequest | GltfReferencesRequest>) => {
     const request = event.data;
     try {
@@ -66,11 +70,22 @@ export function answerRequests(parse: (request: ParseRequest) => Promise<ParseRe
         return;
       }
       const { mesh, images } = await parse(request);
-      const transfer = [mesh.positions.buffer, mesh.normals.buffer, mesh.uvs.buffer, ...mesh.groups.map((g) => g.indices.buffer), ...(images ?? []).map((i) => i.bytes.buffer)];
+      const transfer = [
+        mesh.positions.buffer,
+        mesh.normals.buffer,
+        mesh.uvs.buffer,
+        ...mesh.groups.map((g) => g.indices.buffer),
+        ...(images ?? []).map((i) => i.bytes.buffer),
+      ];
       (self as unknown as Worker).postMessage({ mesh, images }, transfer as Transferable[]);
     } catch (error) {
       const e = error as Error;
-      (self as unknown as Worker).postMessage({ error: error instanceof ModelError ? { file: error.file, line: error.line, reason: error.reason } : { file: requestFile(request), line: 0, reason: `parser failed: ${e.message}` } });
+      (self as unknown as Worker).postMessage({
+        error:
+          error instanceof ModelError
+            ? { file: error.file, line: error.line, reason: error.reason }
+            : { file: requestFile(request), line: 0, reason: `parser failed: ${e.message}` },
+      });
     }
   };
 }

@@ -11,7 +11,24 @@ import { computeBounds, defaultMaterial, dropZeroAreaTriangles, fillMissingNorma
 import { ModelError } from './obj.js';
 
 /** Bytes of each scalar type, by both of its PLY names. */
-const TYPE_SIZE: Record<string, number> = { char: 1, int8: 1, uchar: 1, uint8: 1, short: 2, int16: 2, ushort: 2, uint16: 2, int: 4, int32: 4, uint: 4, uint32: 4, float: 4, float32: 4, double: 8, float64: 8 };
+const TYPE_SIZE: Record<string, number> = {
+  char: 1,
+  int8: 1,
+  uchar: 1,
+  uint8: 1,
+  short: 2,
+  int16: 2,
+  ushort: 2,
+  uint16: 2,
+  int: 4,
+  int32: 4,
+  uint: 4,
+  uint32: 4,
+  float: 4,
+  float32: 4,
+  double: 8,
+  float64: 8,
+};
 
 interface Property {
   name: string;
@@ -45,7 +62,8 @@ function parseHeader(text: string, file: string): Header {
     const words = lines[i]!.trim().split(/\s+/);
     const at = i + 1;
     if (words[0] === 'end_header') {
-      if (format !== 'ascii' && format !== 'binary_little_endian' && format !== 'binary_big_endian') throw new ModelError(file, 2, `format '${format}' is not a PLY format (ascii, binary_little_endian, binary_big_endian)`);
+      if (format !== 'ascii' && format !== 'binary_little_endian' && format !== 'binary_big_endian')
+        throw new ModelError(file, 2, `format '${format}' is not a PLY format (ascii, binary_little_endian, binary_big_endian)`);
       // A row of no properties takes no bytes, so no size check could bound how many there are.
       const empty = elements.find((e) => e.count > 0 && e.properties.length === 0);
       if (empty) throw new ModelError(file, empty.line, `element '${empty.name}' has ${empty.count} rows but no properties`);
@@ -60,8 +78,10 @@ function parseHeader(text: string, file: string): Header {
     } else if (words[0] === 'property') {
       const element = elements[elements.length - 1];
       if (!element) throw new ModelError(file, at, 'property before any element');
-      const property: Property = words[1] === 'list' ? { name: words[4] ?? '', countType: words[2] ?? '', type: words[3] ?? '' } : { name: words[2] ?? '', type: words[1] ?? '' };
-      for (const type of [property.type, property.countType].filter((t): t is string => t !== undefined)) if (!(type in TYPE_SIZE)) throw new ModelError(file, at, `property '${property.name}' has an unknown type '${type}'`);
+      const property: Property =
+        words[1] === 'list' ? { name: words[4] ?? '', countType: words[2] ?? '', type: words[3] ?? '' } : { name: words[2] ?? '', type: words[1] ?? '' };
+      for (const type of [property.type, property.countType].filter((t): t is string => t !== undefined))
+        if (!(type in TYPE_SIZE)) throw new ModelError(file, at, `property '${property.name}' has an unknown type '${type}'`);
       element.properties.push(property);
     }
   }
@@ -77,7 +97,8 @@ interface RowReader {
 function asciiRows(body: string, header: Header, file: string): RowReader {
   const lines = body.split(/\r?\n/);
   // A count no file could hold is refused before its arrays are allocated.
-  for (const e of header.elements) if (e.count > lines.length) throw new ModelError(file, header.lines, `element '${e.name}' promises ${e.count} rows, the file holds ${lines.length} lines`);
+  for (const e of header.elements)
+    if (e.count > lines.length) throw new ModelError(file, header.lines, `element '${e.name}' promises ${e.count} rows, the file holds ${lines.length} lines`);
   let at = 0;
   return {
     next(element, index) {
@@ -98,7 +119,8 @@ function binaryRows(bytes: Uint8Array, start: number, header: Header, file: stri
   const little = header.format === 'binary_little_endian';
   // The least each row can take (a list of none): a count the data cannot hold is refused now.
   const least = header.elements.reduce((n, e) => n + e.count * e.properties.reduce((s, p) => s + TYPE_SIZE[p.countType ?? p.type]!, 0), 0);
-  if (least > bytes.length - start) throw new ModelError(file, 0, `byte ${start}: the header promises at least ${least} bytes of data, the file holds ${bytes.length - start}`);
+  if (least > bytes.length - start)
+    throw new ModelError(file, 0, `byte ${start}: the header promises at least ${least} bytes of data, the file holds ${bytes.length - start}`);
   let at = start;
   const read = (type: string, what: string): number => {
     const size = TYPE_SIZE[type]!;
@@ -106,14 +128,29 @@ function binaryRows(bytes: Uint8Array, start: number, header: Header, file: stri
     const offset = at;
     at += size;
     switch (type) {
-      case 'char': case 'int8': return view.getInt8(offset);
-      case 'uchar': case 'uint8': return view.getUint8(offset);
-      case 'short': case 'int16': return view.getInt16(offset, little);
-      case 'ushort': case 'uint16': return view.getUint16(offset, little);
-      case 'int': case 'int32': return view.getInt32(offset, little);
-      case 'uint': case 'uint32': return view.getUint32(offset, little);
-      case 'float': case 'float32': return view.getFloat32(offset, little);
-      default: return view.getFloat64(offset, little);
+      case 'char':
+      case 'int8':
+        return view.getInt8(offset);
+      case 'uchar':
+      case 'uint8':
+        return view.getUint8(offset);
+      case 'short':
+      case 'int16':
+        return view.getInt16(offset, little);
+      case 'ushort':
+      case 'uint16':
+        return view.getUint16(offset, little);
+      case 'int':
+      case 'int32':
+        return view.getInt32(offset, little);
+      case 'uint':
+      case 'uint32':
+        return view.getUint32(offset, little);
+      case 'float':
+      case 'float32':
+        return view.getFloat32(offset, little);
+      default:
+        return view.getFloat64(offset, little);
     }
   };
   let rowStart = start;
@@ -127,7 +164,8 @@ function binaryRows(bytes: Uint8Array, start: number, header: Header, file: stri
         continue;
       }
       const count = read(p.countType, what);
-      if (!Number.isInteger(count) || count < 0 || at + count * TYPE_SIZE[p.type]! > bytes.length) throw new ModelError(file, 0, `byte ${at}: ${what} has a list of ${count}, past the end of the file`);
+      if (!Number.isInteger(count) || count < 0 || at + count * TYPE_SIZE[p.type]! > bytes.length)
+        throw new ModelError(file, 0, `byte ${at}: ${what} has a list of ${count}, past the end of the file`);
       values.push(count);
       for (let k = 0; k < count; k++) values.push(read(p.type, what));
     }
@@ -148,7 +186,8 @@ function splitBinary(bytes: Uint8Array, file: string): { header: string; start: 
     if (bytes[end] !== 10) continue;
     return { header: String.fromCharCode(...bytes.subarray(0, i + marker.length)), start: end + 1 };
   }
-  if (bytes.length < 3 || String.fromCharCode(...bytes.subarray(0, 3)) !== 'ply') throw new ModelError(file, 1, "not a PLY file (the first line must be 'ply')");
+  if (bytes.length < 3 || String.fromCharCode(...bytes.subarray(0, 3)) !== 'ply')
+    throw new ModelError(file, 1, "not a PLY file (the first line must be 'ply')");
   throw new ModelError(file, 0, 'no end_header in the first 64 KiB');
 }
 
@@ -197,7 +236,8 @@ function meshOf(header: Header, rows: RowReader, file: string): MeshData {
   const hasNormals = nx >= 0 && ny >= 0 && nz >= 0;
   const faceList = face.properties.findIndex((p) => p.countType !== undefined && (p.name === 'vertex_indices' || p.name === 'vertex_index'));
   if (faceList < 0) throw new ModelError(file, header.lines, 'the face element has no vertex_indices list');
-  if (face.properties.slice(0, faceList).some((p) => p.countType !== undefined)) throw new ModelError(file, header.lines, 'the face element has a list before vertex_indices');
+  if (face.properties.slice(0, faceList).some((p) => p.countType !== undefined))
+    throw new ModelError(file, header.lines, 'the face element has a list before vertex_indices');
 
   const positions = new Float32Array(vertex.count * 3);
   const normals = new Float32Array(vertex.count * 3).fill(NaN);

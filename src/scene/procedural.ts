@@ -84,14 +84,17 @@ export class MeshBuilder {
       const a = (i / segments) * 2 * Math.PI;
       const n: Vec3 = [Math.sin(a), 0, Math.cos(a)];
       for (let k = 0; k < 2; k++) {
-        ring[k]!.push(this.vertex(add(base, [n[0] * radius, k * height, n[2] * radius]), n, [i / segments * 2, k * height * 0.5]));
+        ring[k]!.push(this.vertex(add(base, [n[0] * radius, k * height, n[2] * radius]), n, [(i / segments) * 2, k * height * 0.5]));
       }
     }
     for (let i = 0; i < segments; i++) {
       this.triangle(material, ring[0]![i]!, ring[0]![i + 1]!, ring[1]![i + 1]!);
       this.triangle(material, ring[0]![i]!, ring[1]![i + 1]!, ring[1]![i]!);
     }
-    for (const [y, ny] of [[0, -1], [height, 1]] as const) {
+    for (const [y, ny] of [
+      [0, -1],
+      [height, 1],
+    ] as const) {
       const centre = this.vertex(add(base, [0, y, 0]), [0, ny, 0], [0.5, 0.5]);
       const edge: number[] = [];
       for (let i = 0; i <= segments; i++) {
@@ -120,7 +123,10 @@ export class MeshBuilder {
     }
     for (let r = 0; r < rings; r++) {
       for (let s = 0; s < segments; s++) {
-        const a = grid[r]![s]!, b = grid[r + 1]![s]!, c = grid[r + 1]![s + 1]!, d = grid[r]![s + 1]!;
+        const a = grid[r]![s]!,
+          b = grid[r + 1]![s]!,
+          c = grid[r + 1]![s + 1]!,
+          d = grid[r]![s + 1]!;
         if (r > 0) this.triangle(material, a, b, d);
         if (r < rings - 1) this.triangle(material, d, b, c);
       }
@@ -169,7 +175,10 @@ export class MeshBuilder {
     }
     for (let i = 0; i < steps; i++) {
       for (let j = 0; j < sides; j++) {
-        const a = grid[i]![j]!, b = grid[i + 1]![j]!, c = grid[i + 1]![j + 1]!, d = grid[i]![j + 1]!;
+        const a = grid[i]![j]!,
+          b = grid[i + 1]![j]!,
+          c = grid[i + 1]![j + 1]!,
+          d = grid[i]![j + 1]!;
         this.triangle(material, a, d, c);
         this.triangle(material, a, c, b);
       }
@@ -220,7 +229,13 @@ export function toObj(mesh: MeshData, mtlFile: string, header: string): string {
 export function toMtl(materials: readonly MaterialData[], header: string): string {
   const lines = header.split('\n').map((line) => `# ${line}`);
   for (const m of materials) {
-    lines.push('', `newmtl ${m.name}`, `Kd ${m.diffuse.map(fmt).join(' ')}`, `Ks ${fmt(m.specular)} ${fmt(m.specular)} ${fmt(m.specular)}`, `Ns ${fmt(m.shininess)}`);
+    lines.push(
+      '',
+      `newmtl ${m.name}`,
+      `Kd ${m.diffuse.map(fmt).join(' ')}`,
+      `Ks ${fmt(m.specular)} ${fmt(m.specular)} ${fmt(m.specular)}`,
+      `Ns ${fmt(m.shininess)}`,
+    );
     if (m.diffuseMap) lines.push(`map_Kd ${m.diffuseMap}`);
   }
   return `${lines.join('\n')}\n`;

@@ -26,7 +26,9 @@ export const TECHNIQUE_INFO = {
 /** An AO estimator: the `technique` setting's options. */
 export type Technique = keyof typeof TECHNIQUE_INFO;
 /** Each technique's family. */
-export const TECHNIQUE_FAMILIES: { readonly [T in Technique]: (typeof TECHNIQUE_INFO)[T]['family'] } = Object.fromEntries(Object.entries(TECHNIQUE_INFO).map(([name, info]) => [name, info.family])) as never;
+export const TECHNIQUE_FAMILIES: { readonly [T in Technique]: (typeof TECHNIQUE_INFO)[T]['family'] } = Object.fromEntries(
+  Object.entries(TECHNIQUE_INFO).map(([name, info]) => [name, info.family]),
+) as never;
 /** Each technique's name as prose and tables write it. */
 export const techniqueTitle = (technique: Technique): string => TECHNIQUE_INFO[technique].title;
 export type KernelTechnique = { [T in Technique]: (typeof TECHNIQUE_INFO)[T]['family'] extends 'kernel' ? T : never }[Technique];

@@ -25,7 +25,26 @@ export interface GBuffer {
 }
 
 /** The settings the references read: the schema's, with the technique a plain name. */
-export type EstimatorSettings = Pick<Params, 'sampleSpace' | 'samples' | 'radius' | 'relativeToRadius' | 'bias' | 'intensity' | 'contrast' | 'epsilon' | 'crytekBias' | 'crytekPower' | 'range' | 'slices' | 'depthMips' | 'thinOccluder' | 'gtaoThinCompensation' | 'gtaoPower' | 'thickness'> & { technique: ScreenTechnique };
+export type EstimatorSettings = Pick<
+  Params,
+  | 'sampleSpace'
+  | 'samples'
+  | 'radius'
+  | 'relativeToRadius'
+  | 'bias'
+  | 'intensity'
+  | 'contrast'
+  | 'epsilon'
+  | 'crytekBias'
+  | 'crytekPower'
+  | 'range'
+  | 'slices'
+  | 'depthMips'
+  | 'thinOccluder'
+  | 'gtaoThinCompensation'
+  | 'gtaoPower'
+  | 'thickness'
+> & { technique: ScreenTechnique };
 
 /** xyz and w per kernel point (N x 4), and (cos, sin) per noise texel (4 x 4 x 2, row-major). */
 export interface Samples {

@@ -16,7 +16,19 @@ import { ThreeAO } from './three-ao.js';
 
 export { ThreeAO, type AOUserData } from './three-ao.js';
 export { toBufferGeometry } from './geometry.js';
-export { PASS_SETTINGS, AO_SETTING_NAMES, MODES, DISPLAY_MODES, QUALITY_MODES, displayModeOf, type QualityMode, type AOConfiguration, type AOSettingName, type Mode, type DisplayMode } from './settings.js';
+export {
+  PASS_SETTINGS,
+  AO_SETTING_NAMES,
+  MODES,
+  DISPLAY_MODES,
+  QUALITY_MODES,
+  displayModeOf,
+  type QualityMode,
+  type AOConfiguration,
+  type AOSettingName,
+  type Mode,
+  type DisplayMode,
+} from './settings.js';
 export { patchAomapChunk, receivesIndirectAO } from './indirect.js';
 export { THREE_RANGE } from './webgl-texture.js';
 export { PRESETS, PRESET_NAMES, type PresetName } from 'alchemy-ao';
@@ -57,7 +69,8 @@ export class ComposerAO {
 
   /** The static scene 'raytraced' traces (ThreeAO.setRayScene), kept until the GL work exists. */
   setRayScene(source: RaySceneSource | undefined): void {
-    if (source !== undefined && typeof source !== 'function') throw new TypeError('alchemy-ao/three: setRayScene needs rayTracing(bvh) from alchemy-ao/raytraced, or undefined');
+    if (source !== undefined && typeof source !== 'function')
+      throw new TypeError('alchemy-ao/three: setRayScene needs rayTracing(bvh) from alchemy-ao/raytraced, or undefined');
     this.raySource = source;
     this.ao?.setRayScene(source);
   }
@@ -80,7 +93,8 @@ export class ComposerAO {
 
   /** Renders the scene with AO into `target` (null: the canvas); the GL work is created on the first call. */
   render(renderer: WebGLRenderer, target: WebGLRenderTarget | null, clear: boolean): void {
-    if (this.ao && this.ao.renderer !== renderer) throw new Error('alchemy-ao/three: the pass was first rendered with another WebGLRenderer; make one pass per renderer');
+    if (this.ao && this.ao.renderer !== renderer)
+      throw new Error('alchemy-ao/three: the pass was first rendered with another WebGLRenderer; make one pass per renderer');
     // A lost context has no extensions to build on: wait for it to come back.
     if (!this.ao && renderer.getContext().isContextLost()) return;
     if (!this.ao) {
@@ -128,7 +142,9 @@ class RenderPassWatch {
     if (this.scene !== scene) this.install(scene, camera);
     // three counts every render() in info.render.frame: equal means nothing was drawn in between.
     if (renderer.info.render.frame === this.foreignFrame) {
-      console.warn('alchemy-ao/three: the scene was drawn with this camera just before the pass ran (a RenderPass in front of it?). AlchemyAOPass and AlchemyAOPostPass draw the scene themselves, in place of a RenderPass: remove the RenderPass, or every frame draws the scene twice.');
+      console.warn(
+        'alchemy-ao/three: the scene was drawn with this camera just before the pass ran (a RenderPass in front of it?). AlchemyAOPass and AlchemyAOPostPass draw the scene themselves, in place of a RenderPass: remove the RenderPass, or every frame draws the scene twice.',
+      );
       this.stop();
       return;
     }

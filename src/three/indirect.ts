@@ -10,7 +10,16 @@
  * obscurance reaches follows three's version. A three whose chunk lacks that line gets an error
  * that says so, rather than a silently unoccluded frame.
  */
-import { REVISION, ShaderChunk, type IUniform, type Material, type Object3D, type Texture, type WebGLProgramParametersWithUniforms, type WebGLRenderer } from 'three';
+import {
+  REVISION,
+  ShaderChunk,
+  type IUniform,
+  type Material,
+  type Object3D,
+  type Texture,
+  type WebGLProgramParametersWithUniforms,
+  type WebGLRenderer,
+} from 'three';
 
 /** The uniforms every patched material reads. */
 export interface IndirectUniforms {
@@ -44,7 +53,9 @@ const GUARD = /#ifdef\s+USE_AOMAP/;
 export function patchAomapChunk(chunk: string, revision: string = REVISION): string {
   const line = AO_LINE.exec(chunk);
   if (!line || !GUARD.test(chunk)) {
-    throw new Error(`alchemy-ao/three: three r${revision}'s aomap_fragment chunk has no '#ifdef USE_AOMAP' guard around 'float ambientOcclusion = ...;', which indirect-only AO rewrites; use mode 'multiply' with this three version`);
+    throw new Error(
+      `alchemy-ao/three: three r${revision}'s aomap_fragment chunk has no '#ifdef USE_AOMAP' guard around 'float ambientOcclusion = ...;', which indirect-only AO rewrites; use mode 'multiply' with this three version`,
+    );
   }
   const [whole, indent, materialTerm] = line as unknown as [string, string, string];
   const replacement = [

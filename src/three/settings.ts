@@ -4,7 +4,18 @@
  * N8AO's is, that refuses a bad value when it is set, so the frame keeps its last good setting.
  */
 import { ShaderChunk } from 'three';
-import { AO_SETTING_NAMES, PIPELINE_ONLY_NAMES, PRESETS, schema, techniqueReads, validateParam, type AOSettingName, type ParamName, type Params, type PresetName } from 'alchemy-ao';
+import {
+  AO_SETTING_NAMES,
+  PIPELINE_ONLY_NAMES,
+  PRESETS,
+  schema,
+  techniqueReads,
+  validateParam,
+  type AOSettingName,
+  type ParamName,
+  type Params,
+  type PresetName,
+} from 'alchemy-ao';
 import { patchAomapChunk } from './indirect.js';
 import { DISPLAY_MODES, MODES, PASS_SETTINGS, QUALITY_MODES } from './pass-settings.js';
 
@@ -35,7 +46,13 @@ export function displayModeOf(name: string): DisplayMode {
   if ((DISPLAY_MODES as readonly string[]).includes(name)) return name as DisplayMode;
   const mode = N8AO_DISPLAY_MODES[name];
   if (mode) return mode;
-  throw new RangeError(`alchemy-ao/three: no display mode ${JSON.stringify(name)} (ours: ${DISPLAY_MODES.map((m) => `'${m}'`).join(', ')}; N8AO's: ${Object.keys(N8AO_DISPLAY_MODES).map((m) => `'${m}'`).join(', ')}${name === 'Split AO' ? "; N8AO's 'Split AO' has no counterpart here" : ''})`);
+  throw new RangeError(
+    `alchemy-ao/three: no display mode ${JSON.stringify(name)} (ours: ${DISPLAY_MODES.map((m) => `'${m}'`).join(', ')}; N8AO's: ${Object.keys(
+      N8AO_DISPLAY_MODES,
+    )
+      .map((m) => `'${m}'`)
+      .join(', ')}${name === 'Split AO' ? "; N8AO's 'Split AO' has no counterpart here" : ''})`,
+  );
 }
 
 /** N8AO's setting names, so a configuration copied from N8AO gets told what ours are called. */
@@ -56,7 +73,7 @@ const N8AO_NAMES: Record<string, string> = {
   denoiseIterations: "filter (one pass of the chosen filter; 'bilateral' is separable)",
   biasOffset: "nothing (the slice estimators need no bias; Alchemy's is bias, the ray tracer's rayOffset)",
   biasMultiplier: "nothing (the slice estimators need no bias; Alchemy's is bias, the ray tracer's rayOffset)",
-  depthBufferType: 'nothing (the pass reads three\'s own depth, logarithmic and reversed included)',
+  depthBufferType: "nothing (the pass reads three's own depth, logarithmic and reversed included)",
   depthAwareUpsampling: "resolution: 'half' (its upsample is always depth-aware)",
   colorMultiply: "mode: 'multiply' (the whole frame) or 'indirect' (ambient and indirect light only)",
   neuralDenoise: "filter (no neural denoiser here; 'bilateral' is depth- and normal-aware)",
@@ -75,11 +92,15 @@ const warnedKept = new Set<string>();
 function validateSetting(name: string, value: unknown, current: AOConfiguration): void {
   if (name === 'mode' || name === 'displayMode') {
     const options: readonly string[] = PASS_SETTINGS[name].options;
-    if (typeof value !== 'string' || !options.includes(value)) throw new RangeError(`alchemy-ao/three: configuration.${name} = ${JSON.stringify(value)} is not one of ${options.map((o) => `'${o}'`).join(', ')}`);
+    if (typeof value !== 'string' || !options.includes(value))
+      throw new RangeError(`alchemy-ao/three: configuration.${name} = ${JSON.stringify(value)} is not one of ${options.map((o) => `'${o}'`).join(', ')}`);
     // A three whose shader chunk cannot take the patch refuses the mode here, and the frame stays in multiply.
     if (name === 'mode' && value === 'indirect') {
       patchAomapChunk(ShaderChunk.aomap_fragment);
-      if (current.color.some((c) => c !== 0)) throw new RangeError(`alchemy-ao/three: configuration.mode = 'indirect' with color [${current.color.join(', ')}]: indirect mode darkens three's own ambient-occlusion term, which has no colour; set color to [0, 0, 0] first`);
+      if (current.color.some((c) => c !== 0))
+        throw new RangeError(
+          `alchemy-ao/three: configuration.mode = 'indirect' with color [${current.color.join(', ')}]: indirect mode darkens three's own ambient-occlusion term, which has no colour; set color to [0, 0, 0] first`,
+        );
     }
     return;
   }
@@ -89,13 +110,17 @@ function validateSetting(name: string, value: unknown, current: AOConfiguration)
   }
   if (name === 'strength') {
     const { min, max } = PASS_SETTINGS.strength;
-    if (typeof value !== 'number' || !(value >= min && value <= max)) throw new RangeError(`alchemy-ao/three: configuration.strength = ${JSON.stringify(value)} must be a number in [${min}, ${max}]`);
+    if (typeof value !== 'number' || !(value >= min && value <= max))
+      throw new RangeError(`alchemy-ao/three: configuration.strength = ${JSON.stringify(value)} must be a number in [${min}, ${max}]`);
     return;
   }
   if (name === 'color') {
     const ok = Array.isArray(value) && value.length === 3 && [0, 1, 2].every((i) => typeof value[i] === 'number' && value[i] >= 0 && value[i] <= 1);
     if (!ok) throw new RangeError(`alchemy-ao/three: configuration.color = ${JSON.stringify(value)} must be [r, g, b], each a number in [0, 1] (linear)`);
-    if (current.mode === 'indirect' && (value as number[]).some((c) => c !== 0)) throw new RangeError("alchemy-ao/three: configuration.color: indirect mode darkens three's own ambient-occlusion term, which has no colour; use mode 'multiply' for a coloured AO");
+    if (current.mode === 'indirect' && (value as number[]).some((c) => c !== 0))
+      throw new RangeError(
+        "alchemy-ao/three: configuration.color: indirect mode darkens three's own ambient-occlusion term, which has no colour; use mode 'multiply' for a coloured AO",
+      );
     return;
   }
   if ((PIPELINE_ONLY_NAMES as string[]).includes(name)) {
@@ -103,7 +128,9 @@ function validateSetting(name: string, value: unknown, current: AOConfiguration)
   }
   if (!(AO_SETTING_NAMES as string[]).includes(name)) {
     const hint = N8AO_NAMES[name] ? ` (N8AO's name; here: ${N8AO_NAMES[name]})` : '';
-    throw new TypeError(`alchemy-ao/three: configuration has no setting '${name}'${hint}; known: ${[...AO_SETTING_NAMES, ...Object.keys(PASS_SETTINGS)].join(', ')}`);
+    throw new TypeError(
+      `alchemy-ao/three: configuration has no setting '${name}'${hint}; known: ${[...AO_SETTING_NAMES, ...Object.keys(PASS_SETTINGS)].join(', ')}`,
+    );
   }
   validateParam(name, value);
   const techniques = (schema[name as ParamName] as { techniques?: readonly string[] }).techniques;
@@ -111,7 +138,9 @@ function validateSetting(name: string, value: unknown, current: AOConfiguration)
   if (techniques && !techniques.includes(current.technique) && value !== (current as unknown as Record<string, unknown>)[name] && !warnedKept.has(name)) {
     warnedKept.add(name);
     const hint = name === 'intensity' ? " (for a stronger or weaker AO under any technique, N8AO's intensity, set strength)" : '';
-    console.warn(`alchemy-ao/three: configuration.${name} is read by technique ${techniques.map((t) => `'${t}'`).join(' or ')} only; the technique is '${current.technique}', so it is kept until one of those runs${hint}`);
+    console.warn(
+      `alchemy-ao/three: configuration.${name} is read by technique ${techniques.map((t) => `'${t}'`).join(' or ')} only; the technique is '${current.technique}', so it is kept until one of those runs${hint}`,
+    );
   }
 }
 
@@ -152,14 +181,17 @@ export function createConfiguration(): Configuration {
     },
     // Object.defineProperty would put a value in without the check (and the frames would not see it).
     defineProperty(_target, key) {
-      throw new TypeError(`alchemy-ao/three: configuration.${String(key)} cannot be defined; assign it (configuration.${String(key)} = value), which checks it`);
+      throw new TypeError(
+        `alchemy-ao/three: configuration.${String(key)} cannot be defined; assign it (configuration.${String(key)} = value), which checks it`,
+      );
     },
   });
   return {
     values: proxy,
     patch,
     setPreset(name) {
-      if (!Object.prototype.hasOwnProperty.call(PRESETS, name)) throw new RangeError(`alchemy-ao/three: no preset '${String(name)}' (known: ${Object.keys(PRESETS).join(', ')})`);
+      if (!Object.prototype.hasOwnProperty.call(PRESETS, name))
+        throw new RangeError(`alchemy-ao/three: no preset '${String(name)}' (known: ${Object.keys(PRESETS).join(', ')})`);
       // What of the preset the pass reads: its AO and filter settings (not the full pipeline's
       // guard band, nor the shading), and of those what the preset's technique reads.
       const technique = (PRESETS[name] as Partial<Params>).technique ?? values.technique;
@@ -168,10 +200,16 @@ export function createConfiguration(): Configuration {
       // The technique first, then every value checked against it, so a preset is applied entirely or not at all.
       const after = { ...values, technique } as AOConfiguration;
       for (const [key, value] of preset) validateSetting(key, value, after);
-      for (const [key, value] of preset.sort(([a], [b]) => Number(b === 'technique') - Number(a === 'technique'))) (proxy as Record<string, unknown>)[key] = value;
+      for (const [key, value] of preset.sort(([a], [b]) => Number(b === 'technique') - Number(a === 'technique')))
+        (proxy as Record<string, unknown>)[key] = value;
     },
     setQualityMode(level) {
-      if (!Object.prototype.hasOwnProperty.call(QUALITY_MODES, level)) throw new RangeError(`alchemy-ao/three: no quality mode ${JSON.stringify(level)} (known: ${Object.keys(QUALITY_MODES).map((m) => `'${m}'`).join(', ')})`);
+      if (!Object.prototype.hasOwnProperty.call(QUALITY_MODES, level))
+        throw new RangeError(
+          `alchemy-ao/three: no quality mode ${JSON.stringify(level)} (known: ${Object.keys(QUALITY_MODES)
+            .map((m) => `'${m}'`)
+            .join(', ')})`,
+        );
       const named: { samples?: number; slices?: number; resolution?: 'full' | 'half' } = QUALITY_MODES[level];
       // Every level sets the reads (samples, and the slices they are spent on; Medium the
       // schema's), kept whatever the technique is now, so that the order of setQualityMode and

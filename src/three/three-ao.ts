@@ -101,7 +101,12 @@ export class ThreeAO {
   private readonly quadCamera = new OrthographicCamera();
   private readonly aoTexture = new ExternalTexture();
   /** The composite's uniforms (multiply and the AO display); patched materials read the patcher's shared pair. */
-  private readonly uniforms: IndirectUniforms & { alchemyAOColor: { value: Color } } = { alchemyAOMap: { value: this.aoTexture }, alchemyAOSplit: { value: NOWHERE }, alchemyAOStrength: { value: 1 }, alchemyAOColor: { value: new Color(0, 0, 0) } };
+  private readonly uniforms: IndirectUniforms & { alchemyAOColor: { value: Color } } = {
+    alchemyAOMap: { value: this.aoTexture },
+    alchemyAOSplit: { value: NOWHERE },
+    alchemyAOStrength: { value: 1 },
+    alchemyAOColor: { value: new Color(0, 0, 0) },
+  };
   private patcher: IndirectPatcher | undefined;
   // Per-frame bookkeeping kept between frames rather than made again for every object.
   private readonly swappedObjects: Drawable[] = [];
@@ -126,7 +131,8 @@ export class ThreeAO {
     settings: Configuration = createConfiguration(),
   ) {
     const gl = renderer.getContext();
-    if (typeof WebGL2RenderingContext === 'undefined' || !(gl instanceof WebGL2RenderingContext)) throw new TypeError('alchemy-ao/three: the renderer must be a WebGLRenderer on a WebGL2 context');
+    if (typeof WebGL2RenderingContext === 'undefined' || !(gl instanceof WebGL2RenderingContext))
+      throw new TypeError('alchemy-ao/three: the renderer must be a WebGLRenderer on a WebGL2 context');
     const [w, h] = checkSize(gl, 'size', width, height);
     this.ao = this.createObscurance(w, h);
     this.settings = settings;
@@ -137,7 +143,11 @@ export class ThreeAO {
     normal.type = UnsignedByteType;
     viewZ.format = RedFormat;
     viewZ.type = FloatType;
-    this.prepassMaterials = { [FrontSide]: this.makePrepassMaterial(FrontSide), [BackSide]: this.makePrepassMaterial(BackSide), [DoubleSide]: this.makePrepassMaterial(DoubleSide) } as Record<Side, ShaderMaterial>;
+    this.prepassMaterials = {
+      [FrontSide]: this.makePrepassMaterial(FrontSide),
+      [BackSide]: this.makePrepassMaterial(BackSide),
+      [DoubleSide]: this.makePrepassMaterial(DoubleSide),
+    } as Record<Side, ShaderMaterial>;
     this.composite = new ShaderMaterial({
       name: 'alchemy-ao composite',
       vertexShader: compositeVertex,
@@ -181,7 +191,8 @@ export class ThreeAO {
    */
   setRayScene(source: RaySceneSource | undefined): void {
     if (this.disposed) throw new DisposedError('AlchemyAOPass', 'setRayScene');
-    if (source !== undefined && typeof source !== 'function') throw new TypeError('alchemy-ao/three: setRayScene needs rayTracing(bvh) from alchemy-ao/raytraced, or undefined');
+    if (source !== undefined && typeof source !== 'function')
+      throw new TypeError('alchemy-ao/three: setRayScene needs rayTracing(bvh) from alchemy-ao/raytraced, or undefined');
     this.ao.setRayScene(undefined);
     if (!this.renderer.getContext().isContextLost()) this.rays?.dispose();
     this.rays = undefined;
@@ -251,14 +262,20 @@ export class ThreeAO {
         this.patcher.update(this.scene, (object, material) => !this.isLate(object, material, true));
         let late = 0;
         this.patcher.draw(this.aoTexture, split, c.strength, () => {
-          late = this.withMaterials((object, material) => (this.isLate(object, material, false) ? this.hidden : undefined), () => renderer.render(this.scene, this.camera));
+          late = this.withMaterials(
+            (object, material) => (this.isLate(object, material, false) ? this.hidden : undefined),
+            () => renderer.render(this.scene, this.camera),
+          );
         });
         if (late > 0) this.renderLate(false);
         return;
       }
       this.patcher?.clear();
       // multiply: what receives AO, times A, then what does not over it.
-      const late = this.withMaterials((object, material) => (this.isLate(object, material, true) ? this.hidden : undefined), () => renderer.render(this.scene, this.camera));
+      const late = this.withMaterials(
+        (object, material) => (this.isLate(object, material, true) ? this.hidden : undefined),
+        () => renderer.render(this.scene, this.camera),
+      );
       if (split !== NOWHERE) {
         this.uniforms.alchemyAOSplit.value = split;
         this.drawComposite(true);
@@ -326,7 +343,10 @@ export class ThreeAO {
     const normals = webglTextureOf(renderer, normal!);
     renderer.resetState();
     try {
-      this.aoTexture.sourceTexture = this.ao.render({ depth, normal: normals, projection: this.camera.projectionMatrix.elements, view: this.camera.matrixWorldInverse.elements }, this.settings.patch);
+      this.aoTexture.sourceTexture = this.ao.render(
+        { depth, normal: normals, projection: this.camera.projectionMatrix.elements, view: this.camera.matrixWorldInverse.elements },
+        this.settings.patch,
+      );
     } finally {
       renderer.resetState();
     }
@@ -353,7 +373,10 @@ export class ThreeAO {
     // The shadow maps are the first render's: with the other objects hidden they would lose their casters.
     renderer.shadowMap.autoUpdate = false;
     try {
-      this.withMaterials((object, material) => (this.isLate(object, material, transparentLate) ? undefined : this.hidden), () => renderer.render(scene, this.camera));
+      this.withMaterials(
+        (object, material) => (this.isLate(object, material, transparentLate) ? undefined : this.hidden),
+        () => renderer.render(scene, this.camera),
+      );
     } finally {
       if (background !== undefined) (scene as unknown as { background: unknown }).background = background;
       renderer.shadowMap.autoUpdate = shadowAutoUpdate;
@@ -428,7 +451,14 @@ export class ThreeAO {
     let cutout = this.cutouts.get(material);
     if (!cutout) {
       const made = this.makePrepassMaterial(material.side);
-      Object.assign(made.uniforms, { map: { value: null }, mapTransform: { value: new Matrix3() }, alphaMap: { value: null }, alphaMapTransform: { value: new Matrix3() }, alphaTest: { value: 0 }, uOpacity: { value: 1 } });
+      Object.assign(made.uniforms, {
+        map: { value: null },
+        mapTransform: { value: new Matrix3() },
+        alphaMap: { value: null },
+        alphaMapTransform: { value: new Matrix3() },
+        alphaTest: { value: 0 },
+        uOpacity: { value: 1 },
+      });
       // The app's material goes, and its cut-out with it: an app that replaces materials leaves none behind.
       const release = () => {
         made.dispose();

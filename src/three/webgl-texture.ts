@@ -14,7 +14,9 @@ export const THREE_RANGE = '>=0.180.0 <0.188.0';
 export function webglTextureOf(renderer: WebGLRenderer, texture: Texture): WebGLTexture {
   const handle = (renderer.properties.get(texture) as { __webglTexture?: unknown }).__webglTexture;
   if (typeof WebGLTexture === 'undefined' || !(handle instanceof WebGLTexture)) {
-    throw new Error(`alchemy-ao/three: three r${REVISION} keeps no WebGLTexture at renderer.properties.get(texture).__webglTexture after rendering into it; alchemy-ao/three supports three ${THREE_RANGE}`);
+    throw new Error(
+      `alchemy-ao/three: three r${REVISION} keeps no WebGLTexture at renderer.properties.get(texture).__webglTexture after rendering into it; alchemy-ao/three supports three ${THREE_RANGE}`,
+    );
   }
   return handle;
 }

@@ -13,7 +13,9 @@ import fragment from '../../../shaders/alchemy.frag.glsl?raw';
 export type AlchemyInputs = AOPassInputs;
 
 /** SAMPLE_SPACE's #defines for each option, built once (the frame asks for them every draw). */
-const SAMPLE_SPACE_DEFINES = Object.fromEntries(ALCHEMY_SETTINGS.sampleSpace.options.map((space) => [space, Object.freeze(enumDefines('SAMPLE_SPACE', ALCHEMY_SETTINGS.sampleSpace.options, space))])) as Record<Params['sampleSpace'], Defines>;
+const SAMPLE_SPACE_DEFINES = Object.fromEntries(
+  ALCHEMY_SETTINGS.sampleSpace.options.map((space) => [space, Object.freeze(enumDefines('SAMPLE_SPACE', ALCHEMY_SETTINGS.sampleSpace.options, space))]),
+) as Record<Params['sampleSpace'], Defines>;
 
 /** Creates the Alchemy AO pass (raw obscurance from view-space depth and normals). */
 export function createAlchemyPass(gl: WebGL2RenderingContext, triangle: FullscreenTriangle): Pass<AlchemyInputs> {

@@ -23,5 +23,10 @@ function evaluate(pixel: PixelContext): number | 'ambiguous' {
 
 export const ALCHEMY_REFERENCE: TechniqueReference = {
   evaluate,
-  mutations: (p) => [['beta with its sign flipped', { bias: -p.bias }], ['sigma halved', { intensity: p.intensity / 2 }], ['k off by one', { contrast: p.contrast + 1 }], ...(p.range > 0 ? [['the range doubled', { range: p.range * 2 }] as [string, { range: number }]] : [])],
+  mutations: (p) => [
+    ['beta with its sign flipped', { bias: -p.bias }],
+    ['sigma halved', { intensity: p.intensity / 2 }],
+    ['k off by one', { contrast: p.contrast + 1 }],
+    ...(p.range > 0 ? [['the range doubled', { range: p.range * 2 }] as [string, { range: number }]] : []),
+  ],
 };

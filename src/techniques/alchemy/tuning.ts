@@ -6,7 +6,12 @@ export const ALCHEMY_TUNING: TechniqueTuning = {
     { name: 'alchemy', patch: { technique: 'alchemy', sampleSpace: 'screen' } },
     { name: 'alchemy, hemisphere', patch: { technique: 'alchemy', sampleSpace: 'hemisphere' } },
   ],
-  axes: (quick) => [['intensity', quick ? [0.125, 0.5] : [0.125, 0.25, 0.5]], ['contrast', quick ? [2, 4] : [2, 4, 6]], ['bias', [0.002]], ['range', [0, 2]]],
+  axes: (quick) => [
+    ['intensity', quick ? [0.125, 0.5] : [0.125, 0.25, 0.5]],
+    ['contrast', quick ? [2, 4] : [2, 4, 6]],
+    ['bias', [0.002]],
+    ['range', [0, 2]],
+  ],
   studies: () => [
     { study: 'techniques', label: 'alchemy', patch: { technique: 'alchemy', samples: 16 } },
     // The thesis' sampling (a normal-oriented hemisphere) against the paper's (a disk facing the camera, the default).

@@ -72,5 +72,12 @@ function evaluate(pixel: PixelContext): number | 'ambiguous' {
 
 export const BITMASK_REFERENCE: TechniqueReference = {
   evaluate,
-  mutations: (p) => [...withoutChain(p), ['the thickness halved', { thickness: p.thickness / 2 }], ['the thickness with its sign flipped (pushed towards the eye)', { thickness: -p.thickness }], ['one slice more', { slices: p.slices + 1 }], ['the radius halved', { radius: p.radius / 2 }], ...(p.range > 0 ? [['the ball at half its radius', { range: p.range / 2 }] as [string, Partial<typeof p>]] : [])],
+  mutations: (p) => [
+    ...withoutChain(p),
+    ['the thickness halved', { thickness: p.thickness / 2 }],
+    ['the thickness with its sign flipped (pushed towards the eye)', { thickness: -p.thickness }],
+    ['one slice more', { slices: p.slices + 1 }],
+    ['the radius halved', { radius: p.radius / 2 }],
+    ...(p.range > 0 ? [['the ball at half its radius', { range: p.range / 2 }] as [string, Partial<typeof p>]] : []),
+  ],
 };

@@ -13,10 +13,18 @@ export const BITMASK_TUNING: TechniqueTuning = {
   studies: (quick) => [
     { study: 'techniques', label: 'bitmask', patch: { technique: 'bitmask', samples: 16 } },
     // Its thickness (in r) and what more samples buy it (at the default range).
-    ...(quick ? [0.25, 1] : [0.1, 0.25, 0.5, 1, 2, 4]).map((thickness) => ({ study: 'bitmask thickness', label: `bitmask, thickness ${thickness}`, patch: { technique: 'bitmask', samples: 16, thickness } as const })),
+    ...(quick ? [0.25, 1] : [0.1, 0.25, 0.5, 1, 2, 4]).map((thickness) => ({
+      study: 'bitmask thickness',
+      label: `bitmask, thickness ${thickness}`,
+      patch: { technique: 'bitmask', samples: 16, thickness } as const,
+    })),
     ...[8, 16, 32].map((samples) => ({ study: 'bitmask samples', label: `bitmask N=${samples}`, patch: { technique: 'bitmask', samples } as const })),
     // The depth MIP chain for the far steps, at the default N and at twice it.
-    ...[16, 32].map((samples) => ({ study: 'depth MIP chain', label: `bitmask N=${samples}, depth MIP chain`, patch: { technique: 'bitmask', samples, depthMips: true } as const })),
+    ...[16, 32].map((samples) => ({
+      study: 'depth MIP chain',
+      label: `bitmask N=${samples}, depth MIP chain`,
+      patch: { technique: 'bitmask', samples, depthMips: true } as const,
+    })),
     // Its N reads as few long marches or many short ones.
     ...sliceLayoutStudies('bitmask', quick),
   ],

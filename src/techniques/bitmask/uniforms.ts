@@ -15,5 +15,10 @@ export interface BitmaskUniforms {
 
 /** The bitmask pass's uniforms (its slices and steps are #defines: sliceLayout; `jitter` receives its vector). */
 export function bitmaskUniforms(params: Params, frameIndex = 0, jitter?: [number, number]): BitmaskUniforms {
-  return { uRadius: params.radius, uBall: params.range * params.radius, uThickness: params.thickness * params.radius, uJitter: temporalJitter(frameIndex, jitter) };
+  return {
+    uRadius: params.radius,
+    uBall: params.range * params.radius,
+    uThickness: params.thickness * params.radius,
+    uJitter: temporalJitter(frameIndex, jitter),
+  };
 }

@@ -25,5 +25,10 @@ function evaluate(pixel: PixelContext): number | 'ambiguous' {
 
 export const CRYTEK_REFERENCE: TechniqueReference = {
   evaluate,
-  mutations: (p) => [p.range > 0 ? ['the range halved', { range: p.range / 2 }] : ['the depth bias with its sign flipped', { crytekBias: -p.crytekBias }], ['the count halved', { samples: p.samples / 2 }], ['p off by one', { crytekPower: p.crytekPower + 1 }], ...(p.range > 0 ? [['the range doubled', { range: p.range * 2 }] as [string, { range: number }]] : [])],
+  mutations: (p) => [
+    p.range > 0 ? ['the range halved', { range: p.range / 2 }] : ['the depth bias with its sign flipped', { crytekBias: -p.crytekBias }],
+    ['the count halved', { samples: p.samples / 2 }],
+    ['p off by one', { crytekPower: p.crytekPower + 1 }],
+    ...(p.range > 0 ? [['the range doubled', { range: p.range * 2 }] as [string, { range: number }]] : []),
+  ],
 };

@@ -3,7 +3,11 @@ import type { TechniqueTuning } from '../tuning.js';
 
 export const CRYTEK_TUNING: TechniqueTuning = {
   variants: [{ name: 'crytek', patch: { technique: 'crytek' } }],
-  axes: (quick) => [['crytekPower', quick ? [1, 2] : [1, 2, 3]], ['crytekBias', quick ? [0.02] : [0.02, 0.05]], ['range', [0, 2]]],
+  axes: (quick) => [
+    ['crytekPower', quick ? [1, 2] : [1, 2, 3]],
+    ['crytekBias', quick ? [0.02] : [0.02, 0.05]],
+    ['range', [0, 2]],
+  ],
   studies: () => [
     { study: 'techniques', label: 'crytek', patch: { technique: 'crytek', samples: 16 } },
     // The thesis' units: the depth bias in scene units rather than relative to r.

@@ -41,5 +41,14 @@ function evaluate(pixel: PixelContext): number | 'ambiguous' {
 
 export const GTAO_REFERENCE: TechniqueReference = {
   evaluate,
-  mutations: (p) => [...withoutChain(p), ['one slice more', { slices: p.slices + 1 }], ['the radius halved', { radius: p.radius / 2 }], p.thinOccluder > 0 ? ['the thickness heuristic off', { thinOccluder: 0 }] : ['the range halved', { range: p.range / 2 }], ...(p.gtaoThinCompensation > 0 && p.range > 0 ? [['the compensation four times as large', { gtaoThinCompensation: 4 * p.gtaoThinCompensation }] as [string, Partial<typeof p>]] : []), ...(p.gtaoPower !== 1 ? [['the power 1', { gtaoPower: 1 }] as [string, Partial<typeof p>]] : [])],
+  mutations: (p) => [
+    ...withoutChain(p),
+    ['one slice more', { slices: p.slices + 1 }],
+    ['the radius halved', { radius: p.radius / 2 }],
+    p.thinOccluder > 0 ? ['the thickness heuristic off', { thinOccluder: 0 }] : ['the range halved', { range: p.range / 2 }],
+    ...(p.gtaoThinCompensation > 0 && p.range > 0
+      ? [['the compensation four times as large', { gtaoThinCompensation: 4 * p.gtaoThinCompensation }] as [string, Partial<typeof p>]]
+      : []),
+    ...(p.gtaoPower !== 1 ? [['the power 1', { gtaoPower: 1 }] as [string, Partial<typeof p>]] : []),
+  ],
 };

@@ -3,13 +3,25 @@ import type { ParamSpec } from '../../params.js';
 /** GTAO's own settings (Jimenez et al. 2016; XeGTAO): its two thickness models and the power of its visibility. */
 export const GTAO_SETTINGS = {
   thinOccluder: {
-    kind: 'number', group: 'ao', techniques: ['gtao'], value: 0, min: 0, max: 0.95, step: 0.05,
+    kind: 'number',
+    group: 'ao',
+    techniques: ['gtao'],
+    value: 0,
+    min: 0,
+    max: 0.95,
+    step: 0.05,
     label: 'GTAO horizon decay',
     // Jimenez et al.'s thickness heuristic: a sample below the horizon pulls it back by this
     // fraction. Not XeGTAO's "thin occluder compensation", which is gtaoThinCompensation below.
   },
   gtaoThinCompensation: {
-    kind: 'number', group: 'ao', techniques: ['gtao'], value: 0.35, min: 0, max: 4, step: 0.05,
+    kind: 'number',
+    group: 'ao',
+    techniques: ['gtao'],
+    value: 0.35,
+    min: 0,
+    max: 4,
+    step: 0.05,
     label: 'GTAO thin occluder compensation',
     // XeGTAO's ThinOccluderCompensation: a sample's view-z offset from P is stretched by (1 + c)
     // before the range weight, so what stands far in front of or behind P in depth (a column
@@ -18,7 +30,13 @@ export const GTAO_SETTINGS = {
     // study's training views (docs/study.md): without it the interiors' columns turn into walls.
   },
   gtaoPower: {
-    kind: 'number', group: 'ao', techniques: ['gtao'], value: 1.1, min: 0.5, max: 4, step: 0.05,
+    kind: 'number',
+    group: 'ao',
+    techniques: ['gtao'],
+    value: 1.1,
+    min: 0.5,
+    max: 4,
+    step: 0.05,
     label: 'GTAO power',
     // Slightly above the paper's 1: a horizon is the highest of a few samples, so between steps
     // it is missed and the estimate errs open; XeGTAO raises its result to a power for the same

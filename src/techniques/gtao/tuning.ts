@@ -17,11 +17,25 @@ export const GTAO_TUNING: TechniqueTuning = {
     // What more samples buy GTAO (its cost per sample differs from the kernel estimators').
     ...[8, 16, 32].map((samples) => ({ study: 'gtao samples', label: `gtao N=${samples}`, patch: { technique: 'gtao', samples } as const })),
     // Its power (XeGTAO's final value power) at the default range and the truth's own.
-    ...(quick ? [2] : [1, 2]).flatMap((range) => (quick ? [1, 2] : [1, 1.25, 1.5, 2]).map((gtaoPower) => ({ study: 'gtao power', label: `gtao, R = ${range}, power ${gtaoPower}`, patch: { technique: 'gtao', samples: 16, range, gtaoPower } as const }))),
+    ...(quick ? [2] : [1, 2]).flatMap((range) =>
+      (quick ? [1, 2] : [1, 1.25, 1.5, 2]).map((gtaoPower) => ({
+        study: 'gtao power',
+        label: `gtao, R = ${range}, power ${gtaoPower}`,
+        patch: { technique: 'gtao', samples: 16, range, gtaoPower } as const,
+      })),
+    ),
     // Its thickness model (XeGTAO's thin occluder compensation): how much sooner a sample far in depth fades.
-    ...(quick ? [0, 1] : [0, 0.25, 0.5, 1, 2, 4]).map((c) => ({ study: 'gtao thin compensation', label: `gtao, thin compensation ${c}`, patch: { technique: 'gtao', samples: 16, gtaoThinCompensation: c } as const })),
+    ...(quick ? [0, 1] : [0, 0.25, 0.5, 1, 2, 4]).map((c) => ({
+      study: 'gtao thin compensation',
+      label: `gtao, thin compensation ${c}`,
+      patch: { technique: 'gtao', samples: 16, gtaoThinCompensation: c } as const,
+    })),
     // The depth MIP chain for the far steps, at the default N and at twice it.
-    ...[16, 32].map((samples) => ({ study: 'depth MIP chain', label: `gtao N=${samples}, depth MIP chain`, patch: { technique: 'gtao', samples, depthMips: true } as const })),
+    ...[16, 32].map((samples) => ({
+      study: 'depth MIP chain',
+      label: `gtao N=${samples}, depth MIP chain`,
+      patch: { technique: 'gtao', samples, depthMips: true } as const,
+    })),
     // Its N reads as few long marches or many short ones.
     ...sliceLayoutStudies('gtao', quick),
   ],

@@ -16,5 +16,12 @@ export interface GtaoUniforms {
 
 /** The GTAO pass's uniforms for these settings (its slices and steps are #defines: sliceLayout; `fade` and `jitter` receive their vectors, as for alchemyUniforms). */
 export function gtaoUniforms(params: Params, fade?: [number, number], frameIndex = 0, jitter?: [number, number]): GtaoUniforms {
-  return { uRadius: params.radius, uRangeFade: rangeFade(params, fade), uThinOccluder: params.thinOccluder, uDepthStretch: 1 + params.gtaoThinCompensation, uPower: params.gtaoPower, uJitter: temporalJitter(frameIndex, jitter) };
+  return {
+    uRadius: params.radius,
+    uRangeFade: rangeFade(params, fade),
+    uThinOccluder: params.thinOccluder,
+    uDepthStretch: 1 + params.gtaoThinCompensation,
+    uPower: params.gtaoPower,
+    uJitter: temporalJitter(frameIndex, jitter),
+  };
 }

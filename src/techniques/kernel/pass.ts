@@ -68,7 +68,15 @@ export function createKernelPass(gl: WebGL2RenderingContext, triangle: Fullscree
       }
       const program = slot.get({ ...spec.defines?.(frame), SAMPLE_COUNT: params.samples, NOISE_SIZE, KERNEL_IN_UNIFORMS: inUniforms });
       bindOutput(gl, output);
-      program.use({ ...spec.uniforms(frame), ...projectionConstants(frame.camera.projection, projection), uDepth: depth, uNormal: normal, ...(inUniforms ? { uKernelPoints: kernel } : { uKernel: kernelTexture }), uNoise: noiseTexture, uNoiseTurn: noiseTurn(frame.frameIndex ?? 0, turn) });
+      program.use({
+        ...spec.uniforms(frame),
+        ...projectionConstants(frame.camera.projection, projection),
+        uDepth: depth,
+        uNormal: normal,
+        ...(inUniforms ? { uKernelPoints: kernel } : { uKernel: kernelTexture }),
+        uNoise: noiseTexture,
+        uNoiseTurn: noiseTurn(frame.frameIndex ?? 0, turn),
+      });
       triangle.draw();
     },
     dispose: () => resources.dispose(),

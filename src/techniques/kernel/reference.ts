@@ -23,7 +23,11 @@ export interface KernelSample {
  * Visits the pixel's kernel samples in order; 'ambiguous' when one falls within a hair of a texel
  * edge, or when `visit` says so.
  */
-export function forEachKernelSample({ g, s, p, x, y, P, n }: PixelContext, onScreenDisk: boolean, visit: (sample: KernelSample) => 'ambiguous' | void): 'ambiguous' | void {
+export function forEachKernelSample(
+  { g, s, p, x, y, P, n }: PixelContext,
+  onScreenDisk: boolean,
+  visit: (sample: KernelSample) => 'ambiguous' | void,
+): 'ambiguous' | void {
   const { width, height, projection: m } = g;
   const noiseAt = ((y % s.noiseSize) * s.noiseSize + (x % s.noiseSize)) * 2;
   const rotation = [s.noise[noiseAt]!, s.noise[noiseAt + 1]!] as const;

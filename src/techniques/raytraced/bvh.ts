@@ -55,7 +55,8 @@ export function packBvh(geometry: RayGeometry | readonly RayGeometry[]): PackedB
   let vertexCount = 0;
   let indexCount = 0;
   parts.forEach((part, p) => {
-    if (part.positions.length % 3 !== 0) throw new RangeError(`alchemy-ao: packBvh: part ${p} has ${part.positions.length} position values, not a multiple of 3`);
+    if (part.positions.length % 3 !== 0)
+      throw new RangeError(`alchemy-ao: packBvh: part ${p} has ${part.positions.length} position values, not a multiple of 3`);
     if (part.indices.length % 3 !== 0) throw new RangeError(`alchemy-ao: packBvh: part ${p} has ${part.indices.length} indices, not a multiple of 3`);
     if (part.matrix && part.matrix.length !== 16) throw new RangeError(`alchemy-ao: packBvh: part ${p}'s matrix has ${part.matrix.length} entries, not 16`);
     vertexCount += part.positions.length / 3;
@@ -84,11 +85,13 @@ export function packBvh(geometry: RayGeometry | readonly RayGeometry[]): PackedB
         positions[o + 1] = y;
         positions[o + 2] = z;
       }
-      if (!Number.isFinite(positions[o]!) || !Number.isFinite(positions[o + 1]!) || !Number.isFinite(positions[o + 2]!)) throw new RangeError(`alchemy-ao: packBvh: part ${p}, vertex ${v} is not finite (${x}, ${y}, ${z})`);
+      if (!Number.isFinite(positions[o]!) || !Number.isFinite(positions[o + 1]!) || !Number.isFinite(positions[o + 2]!))
+        throw new RangeError(`alchemy-ao: packBvh: part ${p}, vertex ${v} is not finite (${x}, ${y}, ${z})`);
     }
     for (let i = 0; i < part.indices.length; i++) {
       const index = part.indices[i]!;
-      if (!Number.isInteger(index) || index < 0 || index >= count) throw new RangeError(`alchemy-ao: packBvh: part ${p}, index ${i} is ${index}, outside its ${count} vertices`);
+      if (!Number.isInteger(index) || index < 0 || index >= count)
+        throw new RangeError(`alchemy-ao: packBvh: part ${p}, index ${i} is ${index}, outside its ${count} vertices`);
       indices[at++] = base + index;
     }
     base += count;

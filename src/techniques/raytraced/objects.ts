@@ -24,7 +24,8 @@ export function objectGeometry(root: Object3D, include: (mesh: Object3D) => bool
     if (mesh.isMesh !== true || mesh.isSkinnedMesh === true || mesh.isInstancedMesh === true || !include(mesh)) return;
     const position = mesh.geometry.attributes.position;
     if (!position) return;
-    if (position.itemSize !== 3) throw new RangeError(`alchemy-ao: objectGeometry: mesh '${mesh.name || mesh.uuid}' has a position attribute of ${position.itemSize} components, not 3`);
+    if (position.itemSize !== 3)
+      throw new RangeError(`alchemy-ao: objectGeometry: mesh '${mesh.name || mesh.uuid}' has a position attribute of ${position.itemSize} components, not 3`);
     const indices = mesh.geometry.index?.array ?? Uint32Array.from({ length: position.count - (position.count % 3) }, (_, i) => i);
     if (indices.length < 3) return;
     parts.push({ positions: position.array, indices, matrix: mesh.matrixWorld.elements });

@@ -36,15 +36,25 @@ const WIDTH = 2048;
 export function createRayScene(gl: WebGL2RenderingContext, bvh: PackedBvh): RayScene {
   if (!gl || typeof gl.isContextLost !== 'function') throw new TypeError('alchemy-ao: createRayScene needs a WebGL2RenderingContext');
   assertContext(gl, 'createRayScene');
-  if (!bvh || !(bvh.nodes instanceof Float32Array) || !(bvh.triangles instanceof Float32Array)) throw new TypeError('alchemy-ao: createRayScene needs a packed BVH (packBvh from alchemy-ao/raytraced)');
+  if (!bvh || !(bvh.nodes instanceof Float32Array) || !(bvh.triangles instanceof Float32Array))
+    throw new TypeError('alchemy-ao: createRayScene needs a packed BVH (packBvh from alchemy-ao/raytraced)');
   const { nodeCount, triangleCount, depth } = bvh;
-  if (!Number.isInteger(nodeCount) || nodeCount < 1 || bvh.nodes.length !== nodeCount * 8) throw new RangeError(`alchemy-ao: createRayScene: the BVH's nodes hold ${bvh.nodes.length} floats, not 8 for each of its ${nodeCount} nodes`);
-  if (!Number.isInteger(triangleCount) || triangleCount < 1 || bvh.triangles.length !== triangleCount * 12) throw new RangeError(`alchemy-ao: createRayScene: the BVH's triangles hold ${bvh.triangles.length} floats, not 12 for each of its ${triangleCount} triangles`);
-  if (!Number.isInteger(depth) || depth < 1 || depth > MAX_BVH_DEPTH) throw new RangeError(`alchemy-ao: createRayScene: the BVH's depth ${depth} is outside [1, ${MAX_BVH_DEPTH}]`);
+  if (!Number.isInteger(nodeCount) || nodeCount < 1 || bvh.nodes.length !== nodeCount * 8)
+    throw new RangeError(`alchemy-ao: createRayScene: the BVH's nodes hold ${bvh.nodes.length} floats, not 8 for each of its ${nodeCount} nodes`);
+  if (!Number.isInteger(triangleCount) || triangleCount < 1 || bvh.triangles.length !== triangleCount * 12)
+    throw new RangeError(
+      `alchemy-ao: createRayScene: the BVH's triangles hold ${bvh.triangles.length} floats, not 12 for each of its ${triangleCount} triangles`,
+    );
+  if (!Number.isInteger(depth) || depth < 1 || depth > MAX_BVH_DEPTH)
+    throw new RangeError(`alchemy-ao: createRayScene: the BVH's depth ${depth} is outside [1, ${MAX_BVH_DEPTH}]`);
   const limit = gl.getParameter(gl.MAX_TEXTURE_SIZE) as number;
   const rows = (texels: number) => Math.ceil(texels / WIDTH);
-  for (const [what, texels] of [['nodes', nodeCount * 2], ['triangles', triangleCount * 3]] as const) {
-    if (rows(texels) > limit) throw new RangeError(`alchemy-ao: createRayScene: the BVH's ${what} need a ${WIDTH} x ${rows(texels)} texture, past this context's largest (${limit})`);
+  for (const [what, texels] of [
+    ['nodes', nodeCount * 2],
+    ['triangles', triangleCount * 3],
+  ] as const) {
+    if (rows(texels) > limit)
+      throw new RangeError(`alchemy-ao: createRayScene: the BVH's ${what} need a ${WIDTH} x ${rows(texels)} texture, past this context's largest (${limit})`);
   }
   const resources = createResources(gl);
   const upload = (data: Float32Array, texels: number): WebGLTexture => {

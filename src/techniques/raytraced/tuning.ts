@@ -10,6 +10,10 @@ export const RAYTRACED_TUNING: TechniqueTuning = {
   axes: () => [],
   studies: (quick) => [
     { study: 'techniques', label: 'raytraced', patch: { technique: 'raytraced' } },
-    ...(quick ? [1, 4] : [1, 4, 16]).map((rays) => ({ study: 'raytraced rays', label: `raytraced, ${rays} rays`, patch: { technique: 'raytraced', rays } as const })),
+    ...(quick ? [1, 4] : [1, 4, 16]).map((rays) => ({
+      study: 'raytraced rays',
+      label: `raytraced, ${rays} rays`,
+      patch: { technique: 'raytraced', rays } as const,
+    })),
   ],
 };

@@ -50,6 +50,12 @@ export function packBvhInWorker(geometry: RayGeometry | readonly RayGeometry[], 
       }
     };
     // Plain copies: the caller's arrays stay the caller's (a mesh still drawn, say).
-    worker.postMessage(parts.map((p) => ({ positions: Float32Array.from(p.positions), indices: Uint32Array.from(p.indices), ...(p.matrix ? { matrix: Array.from(p.matrix) } : {}) })));
+    worker.postMessage(
+      parts.map((p) => ({
+        positions: Float32Array.from(p.positions),
+        indices: Uint32Array.from(p.indices),
+        ...(p.matrix ? { matrix: Array.from(p.matrix) } : {}),
+      })),
+    );
   });
 }

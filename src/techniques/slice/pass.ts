@@ -31,7 +31,16 @@ export function createSlicePass(gl: WebGL2RenderingContext, triangle: Fullscreen
     fragment: spec.fragment,
     defines: ({ refine, occluders }, { params }) => {
       const { slices, steps } = sliceLayout(params);
-      return { SLICE_COUNT: slices, STEP_COUNT: steps, NOISE_SIZE, DEPTH_MIPS: params.depthMips, DEPTH_MIP_OFFSET, REFINE: refine !== undefined, REFINE_SLICES: REFINE_MAX_SLICES, OCCLUDER_MASK: occluders !== undefined };
+      return {
+        SLICE_COUNT: slices,
+        STEP_COUNT: steps,
+        NOISE_SIZE,
+        DEPTH_MIPS: params.depthMips,
+        DEPTH_MIP_OFFSET,
+        REFINE: refine !== undefined,
+        REFINE_SLICES: REFINE_MAX_SLICES,
+        OCCLUDER_MASK: occluders !== undefined,
+      };
     },
     uniforms: ({ depth, normal, depthMips, refine, occluders }, { params, camera, frameIndex = 0 }) => ({
       ...spec.uniforms(params, frameIndex, jitter),

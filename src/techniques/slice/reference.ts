@@ -105,4 +105,5 @@ export const elevationAngle = (m: number) => (m <= 1 ? Math.asin(m) : Math.PI - 
 export const arc = (h: number, s: SliceGeometry) => (s.cosGamma + 2 * h * Math.sin(s.gamma) - Math.cos(2 * h - s.gamma)) / 4;
 
 /** With the depth MIP chain on, the formula change that reads every step at full resolution instead. */
-export const withoutChain = (p: EstimatorSettings): [string, Partial<EstimatorSettings>][] => (p.depthMips ? [['the chain not read (every step at full resolution)', { depthMips: false }]] : []);
+export const withoutChain = (p: EstimatorSettings): [string, Partial<EstimatorSettings>][] =>
+  p.depthMips ? [['the chain not read (every step at full resolution)', { depthMips: false }]] : [];

@@ -8,6 +8,22 @@ import type { Params } from '../../params.js';
  * (and so no accumulation of turned slices) removes.
  */
 export function sliceLayoutStudies(technique: 'gtao' | 'bitmask', quick: boolean): { study: string; label: string; patch: Partial<Params> }[] {
-  const layouts: readonly [number, number][] = quick ? [[16, 1], [16, 2]] : [[16, 1], [16, 2], [16, 4], [32, 2], [64, 2], [64, 8]];
-  return layouts.map(([samples, slices]) => ({ study: 'slice layout', label: `${technique}, ${slices} x ${samples / (2 * slices)} steps`, patch: { technique, samples, slices } }));
+  const layouts: readonly [number, number][] = quick
+    ? [
+        [16, 1],
+        [16, 2],
+      ]
+    : [
+        [16, 1],
+        [16, 2],
+        [16, 4],
+        [32, 2],
+        [64, 2],
+        [64, 8],
+      ];
+  return layouts.map(([samples, slices]) => ({
+    study: 'slice layout',
+    label: `${technique}, ${slices} x ${samples / (2 * slices)} steps`,
+    patch: { technique, samples, slices },
+  }));
 }
