@@ -143,7 +143,7 @@ describe('npm run study:peers -- --quick', () => {
         }
       }
       const tuned = 'tuned: gtao' in TUNED_PRESETS ? ['alchemy-ao (tuned: gtao)'] : [];
-      expect(run.ours.map((o) => o.name)).toEqual(['alchemy-ao (defaults: GTAO)', 'alchemy-ao (half resolution)', 'alchemy-ao (N = 8)', ...tuned, 'alchemy-ao (Alchemy at the defaults)', 'alchemy-ao (bitmask at the defaults)']);
+      expect(run.ours.map((o) => o.name)).toEqual(['alchemy-ao (defaults: GTAO)', 'alchemy-ao (half resolution)', 'alchemy-ao (N = 8)', ...tuned, 'alchemy-ao (Alchemy at the defaults)', 'alchemy-ao (bitmask at the defaults)', 'alchemy-ao (ray-traced, 1 ray)', 'alchemy-ao (ray-traced, 4 rays)']);
       for (const o of run.ours) expect(o.rmse > 0 && o.rmse < 1, o.name).toBe(true);
       expect(existsSync(join(out, run.ours[0]!.image!))).toBe(true);
     } finally {

@@ -77,5 +77,6 @@ describe('the demo frames a loaded model', () => {
       const eye = orbitEye(frameModel(mesh));
       expect(inside(mesh, eye), scene.name).toBe(building);
     }
-  });
+    // Six models parsed (the dragon's PLY among them): seconds on a busy machine.
+  }, 120_000);
 });
