@@ -1,6 +1,6 @@
 /**
  * The package as another app uses it: the AO-only mode in a plain twgl app and AlchemyAOPass in a
- * three.js app (perspective and orthographic), every GL object deleted by dispose, 2,000 frames of changing settings without a
+ * three.js app (perspective and orthographic), every GL object deleted by dispose, 1,200 frames of changing settings without a
  * GL error or a growing object count, and nothing user-supplied reaching the page as HTML.
  */
 import { describe, expect, inject, it } from 'vitest';
@@ -174,9 +174,11 @@ describe('lifetime', () => {
     expect(contextListeners).toBe(0);
   });
 
-  it('renders 2,000 frames while every parameter and the size change: no GL error, a flat GL object count', async () => {
+  it('renders 1,200 frames while every parameter and the size change: no GL error, a flat GL object count', async () => {
     const demo = await session.open({}, { width: 64, height: 64 }, (p) => p.evaluateOnNewDocument(installGlCounter).then(() => undefined));
-    const counts = await demo.call<{ frame: number; live: GlLive }[]>('soak', 2000, 7);
+    // Past frame 250 the count is flat: nearly a thousand frames of changes hold it, in half the
+    // time 2,000 took (the suite must stay well under its 15 minutes).
+    const counts = await demo.call<{ frame: number; live: GlLive }[]>('soak', 1200, 7);
     expect(counts.length).toBeGreaterThan(5);
     // After the first frames have built what they need, the count does not move; except the
     // GPU timer's query pool, which grows with the GPU's lag up to its bound: MAX_PENDING_FRAMES

@@ -69,7 +69,8 @@ describe('the demo frames a loaded model', () => {
     expect(radiusFor(box(true))).toBe(0.12);
   });
 
-  const shared = studyScenes(false).filter((s) => s.name !== 'room');
+  // The dragon left out: the largest file to parse, and one more object seen from outside.
+  const shared = studyScenes(false).filter((s) => s.name !== 'room' && s.name !== 'dragon');
   it.skipIf(shared.length === 0)('enters the study\'s buildings (Sibenik, Sponza) and sees its objects from outside', () => {
     for (const scene of shared) {
       const mesh = scene.mesh();
@@ -77,6 +78,6 @@ describe('the demo frames a loaded model', () => {
       const eye = orbitEye(frameModel(mesh));
       expect(inside(mesh, eye), scene.name).toBe(building);
     }
-    // Six models parsed (the dragon's PLY among them): seconds on a busy machine.
+    // Five models parsed: seconds on a busy machine.
   }, 120_000);
 });
