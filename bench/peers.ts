@@ -36,13 +36,14 @@ let aoOnly: (() => void) | undefined;
 /** Applies a peer's own settings (the study's tuning) to the pass in the composer. */
 let configure: ((settings: Record<string, number>) => void) | undefined;
 
-/** Each scene's packed BVH, built once: our pass traces it when its technique is 'raytraced'. */
+/** Each scene's packed BVH, built once, when our pass first draws 'raytraced' (the other rows never build one). */
 const bvhOf = new WeakMap<THREE.Scene, PackedBvh>();
-const rayTracingOf = (scene: THREE.Scene) => {
-  scene.updateMatrixWorld(true);
-  const bvh = bvhOf.get(scene) ?? packBvh(objectGeometry(scene));
-  bvhOf.set(scene, bvh);
-  return rayTracing(bvh);
+const rayTracingOf = (scene: THREE.Scene) => (gl: WebGL2RenderingContext) => {
+  if (!bvhOf.has(scene)) {
+    scene.updateMatrixWorld(true);
+    bvhOf.set(scene, packBvh(objectGeometry(scene)));
+  }
+  return rayTracing(bvhOf.get(scene)!)(gl);
 };
 
 function sceneOf(mesh: Parameters<typeof toBufferGeometry>[0]): THREE.Scene {

@@ -189,7 +189,7 @@ export function createPipeline(gl: WebGL2RenderingContext, width: number, height
    * Motion inputs for a frame that does not accumulate but must mark the untraced objects in the
    * motion target: last frame is this frame, so the vectors are zero and only the mark counts.
    */
-  const stillMotion: Partial<MotionInputs> & Pick<MotionInputs, 'previousModel'> = { previousModel: (object) => object.model };
+  const stillMotion: MotionInputs = { camera: bandCamera, previousModel: (object) => object.model };
 
   return {
     get width() {
@@ -249,7 +249,7 @@ export function createPipeline(gl: WebGL2RenderingContext, width: number, height
       let motion = accumulating;
       if (marked && !motion) {
         stillMotion.camera = camera;
-        motion = stillMotion as MotionInputs;
+        motion = stillMotion;
       }
       try {
         timer?.begin('gbuffer');

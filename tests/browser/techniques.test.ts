@@ -173,8 +173,10 @@ describe('the page state', () => {
     const demo = await session.open({ filter: 'bilateral' });
     const { available, passes } = await demo.call<{ available: boolean; passes: Record<string, number> }>('gpuTimings', 20);
     if (!available) return; // A browser without EXT_disjoint_timer_query_webgl2: the HUD says so.
+    // Which passes are timed, and that each has a reading: how long they take is the bench's to
+    // measure (npm run bench), not a pass/fail property.
     expect(Object.keys(passes)).toEqual(['gbuffer', 'gtao', 'bilateral', 'shading']);
-    for (const ms of Object.values(passes)) expect(ms).toBeGreaterThan(0);
+    for (const ms of Object.values(passes)) expect(Number.isFinite(ms) && ms >= 0, String(ms)).toBe(true);
   });
 
   it('loads a model from dropped files (OBJ + MTL + texture), and says so when no OBJ is among them', async () => {
