@@ -21,15 +21,16 @@ import { repoRoot } from '../harness/paths.js';
  * The core's file holds everything it exports, the settings' prose (PARAM_DOCS) and all four
  * estimators, the slice estimators' depth MIP chain and the bitmask's refinement of a still view
  * included; an app's bundler keeps only what the app imports (APP_BUDGET). The ray tracer's entry
- * (its BVH's build and upload, its pass and shader) is counted beyond the core: an app without it
- * carries only the technique's name, its two settings, the frame's setRayScene and the hooks the
- * traced frame needs in shaders the core already runs (GTAO over the objects outside the BVH, the
- * running mean of a still view). The core's files sum to more than that adds:
+ * (its BVH's build and upload, its pass and shader, and GTAO's variant for the objects outside its
+ * BVH, which it compiles from GTAO's shader with its own chunk in place of gtao_occluders) is
+ * counted beyond the core: an app without it carries only the technique's name, its two settings,
+ * the frame's setRayScene, the G-buffer's mark on untraced objects and the running mean of a still
+ * view in the temporal shader. The core's files sum to more than that adds:
  * the modules it shares with the ray tracer's entry are a chunk of their own, and each file is
  * gzipped alone. The checks that refuse careless calls by name (estimators that are not, a mesh
  * whose indices run past it, a NaN camera, a GpuScene of another context) cost about half a KiB more.
  */
-export const BUDGET = { index: 42 * 1024, scene: 14 * 1024, worker: 26 * 1024, gltfWorker: 80 * 1024, three: 10 * 1024, raytraced: 5 * 1024 } as const;
+export const BUDGET = { index: 42 * 1024, scene: 14 * 1024, worker: 26 * 1024, gltfWorker: 80 * 1024, three: 10 * 1024, raytraced: 6 * 1024 } as const;
 
 /**
  * The files an entry of dist/ loads before it runs: itself and the chunks it imports statically,

@@ -17,7 +17,7 @@
 //                             is this view position through last frame's camera (one matrix here
 //                             instead of a matrix and a varying per vertex). a = 1 for an object
 //                             outside the ray tracer's BVH (uOnScreen): the occluders the screen
-//                             estimates for it (shaders/gtao.frag.glsl, OCCLUDER_MASK).
+//                             estimates for it (shaders/raytraced/occluders.glsl).
 // Faces seen from behind get their normal flipped, so open meshes (walls, a teapot) shade both sides.
 // Defines: MOTION.
 precision highp float;

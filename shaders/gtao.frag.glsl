@@ -51,11 +51,9 @@
 // phi; stratified over the tile, the 16 pixels take 16 S evenly spaced directions, which the 4 x 4
 // filter averages. A step off screen or on background leaves the horizon as it is.
 //
-// OCCLUDER_MASK (beside the ray tracer: shaders/raytraced.frag.glsl): only samples on the objects
-// the ray tracer's BVH does not hold occlude (uOccluders' alpha, from the G-buffer), and the
-// estimate is the visibility they leave over the visibility of the same slices with no occluder,
-// in [0, 1]: exactly 1 where none is near, so it multiplies into the traced visibility and
-// changes nothing else.
+// What counts as an occluder, and the estimate made of the slices, come from the chunk
+// gtao_occluders (shaders/chunks/gtao_occluders.glsl), which alchemy-ao/raytraced replaces to
+// estimate only the objects outside its BVH (shaders/raytraced/occluders.glsl).
 //
 // In:  uDepth, uNormal (G-buffer). Out: r = visibility, 1 = unoccluded (at or above 1 where nothing occludes: see the end),
 // g = view z (as alchemy.frag.glsl). Background = (1, 0).
@@ -72,10 +70,8 @@ uniform float uThinOccluder; // the thickness heuristic's blend, [0, 1)
 uniform float uDepthStretch; // 1 + c: a sample's view-z offset stretched before the range weight (XeGTAO's thin occluder compensation)
 uniform vec2 uJitter;        // the frame's shift of both strata (0 for a still image; temporal accumulation: src/uniforms.ts)
 uniform float uPower;        // the estimate's exponent (1 = the paper's; see the end)
-#if OCCLUDER_MASK
-uniform sampler2D uOccluders; // a = 1 on what the ray tracer cannot see (the G-buffer's motion target)
-bool gtao_sawOccluder = false; // whether any step landed on one: if none did, the estimate is exactly 1
-#endif
+
+#include <gtao_occluders>
 
 out vec2 oObscurance;
 
@@ -88,11 +84,7 @@ float gtao_step(float horizon, vec2 st, float pixels, vec2 size, vec3 P, vec3 n,
   vec3 v = projection_viewPosition(q, zq) - P;
   float e = clamp(uRangeFade.x - uRangeFade.y * length(vec3(v.xy, v.z * uDepthStretch)), 0.0, 1.0) * slice_elevation(v, n, invLength, tangent);
   float next = e > horizon ? e : mix(horizon, e, uThinOccluder);
-#if OCCLUDER_MASK
-  if (texture(uOccluders, q).a < 0.5) return horizon;
-  gtao_sawOccluder = gtao_sawOccluder || (projection_onScreen(st) && !depth_isBackground(zq));
-#endif
-  return projection_onScreen(st) && !depth_isBackground(zq) ? next : horizon;
+  return gtao_occluders_visible(q, st, zq) ? next : horizon;
 }
 
 void main() {
@@ -109,7 +101,6 @@ void main() {
   float uStep = p.strata.y;
 
   float visibility = 0.0;
-  float open = 0.0; // the same slices with nothing in them (OCCLUDER_MASK)
   for (int i = 0; i < SLICE_COUNT; i++) {
     // The slice's tangent T at azimuth phi about V, and the screen direction P + e T moves along.
     float phi = PI * (float(i) + u) / float(SLICE_COUNT);
@@ -130,23 +121,11 @@ void main() {
     float h1 = max(slice.gamma + HALF_PI - slice_elevationAngle(horizon1), 0.0);
     float h0 = min(slice.gamma - HALF_PI + slice_elevationAngle(horizon0), 0.0);
     visibility += slice.npLength * (slice_arc(h0, slice) + slice_arc(h1, slice));
-#if OCCLUDER_MASK
-    open += slice.npLength * (slice_arc(min(slice.gamma - HALF_PI, 0.0), slice) + slice_arc(max(slice.gamma + HALF_PI, 0.0), slice));
-#endif
+    gtao_occluders_slice(slice);
   }
-#if OCCLUDER_MASK
-  float relative = gtao_sawOccluder && open > 1e-6 ? clamp(visibility / open, 0.0, 1.0) : 1.0;
-  oObscurance = vec2(uPower == 1.0 ? relative : pow(relative, uPower), p.z);
-  return;
-#endif
-  // Not clamped at 1: a pixel's few slices give a quadrature sample of the integral over phi that
-  // lies above or below it (at grazing angles by tens of percent), and the filter's average of
-  // them is what converges; clamping each first would bias the average low. The R8 target after
-  // the filter and the shading pass clamp.
-  //
   // Raised to uPower (XeGTAO's final value power): each horizon is the highest of a few samples,
   // so the march misses part of it between steps and the estimate errs open; a power above 1
   // darkens in proportion to what is occluded already, leaving an open plane (1) as it is.
-  float estimate = max(visibility / float(SLICE_COUNT), 0.0);
+  float estimate = gtao_occluders_estimate(visibility);
   oObscurance = vec2(uPower == 1.0 ? estimate : pow(estimate, uPower), p.z);
 }

@@ -33,7 +33,7 @@
 //
 // SCREEN_OCCLUSION: the objects the BVH does not hold (moving, added later) occlude through the
 // screen instead: uScreen holds the visibility GTAO finds with them as its only occluders,
-// relative to none (gtao.frag.glsl, OCCLUDER_MASK), and multiplies the traced visibility, as if
+// relative to none (raytraced/occluders.glsl), and multiplies the traced visibility, as if
 // the two were independent. Away from such objects it is exactly 1.
 //
 // In:  uDepth, uNormal (G-buffer, view space), uNodes, uTriangles (the BVH, world space).

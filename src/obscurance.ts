@@ -67,8 +67,8 @@ export interface ObscuranceInputs {
   refine?: { write: 0 | 1; hasHistory: boolean; still: boolean };
   /**
    * The ray tracer only: the G-buffer's motion target, whose alpha marks the objects its BVH does
-   * not hold. They occlude through GTAO (with them as its only occluders: AOPassInputs.occluders),
-   * its visibility multiplied into the traced one.
+   * not hold. They occlude through the ray scene's occluder pass (GTAO with them as its only
+   * occluders: AOPassInputs.occluders), its visibility multiplied into the traced one.
    */
   occluders?: WebGLTexture;
 }
@@ -162,6 +162,7 @@ export function createObscuranceStage(
   // The ray tracer joins while a ray scene is set.
   const techniques = new Set(Object.keys(estimators) as Technique[]);
   let rayScene: RayTracedScene | undefined;
+  let rayOccluders: Pass<AOPassInputs> | undefined;
   const refining = new Set(estimatorList.filter((e) => e.refines).map((e) => e.technique));
   /** What the estimator reads beside its inputs while it keeps masks, written in place each frame. */
   const maskInputs = { history: t.aoRaw, hasHistory: false, still: false };
@@ -182,9 +183,9 @@ export function createObscuranceStage(
     return { depth, normal, depthMips: chain };
   };
   /**
-   * For the ray tracer with objects outside its BVH: GTAO with those as its only occluders, into
-   * `scratch` (the filter's intermediate, free until the filter runs); the texture, or undefined
-   * when there is nothing to estimate on screen (or no GTAO among the estimators).
+   * For the ray tracer with objects outside its BVH: its scene's occluder pass (GTAO with those as
+   * its only occluders), into `scratch` (the filter's intermediate, free until the filter runs);
+   * the texture, or undefined when there is nothing to estimate on screen.
    */
   const screenOcclusion = (
     inputs: ObscuranceInputs,
@@ -193,12 +194,12 @@ export function createObscuranceStage(
     region: Rect | undefined,
     frame: Frame,
   ): WebGLTexture | undefined => {
-    if (frame.params.technique !== 'raytraced' || !inputs.occluders || !estimators.gtao) return undefined;
+    if (frame.params.technique !== 'raytraced' || !inputs.occluders || !rayOccluders) return undefined;
     // Bounded as the rays are (range 1: nothing past r occludes), and without the depth MIP chain,
     // which the ray tracer does not build (a settings object made a frame, on this path only).
     const params = frame.params.range === 1 && !frame.params.depthMips ? frame.params : { ...frame.params, range: 1, depthMips: false };
     const gtaoFrame = params === frame.params ? frame : { ...frame, params };
-    estimators.gtao.render({ ...aoInputs, occluders: inputs.occluders, output: output(scratch, region) }, gtaoFrame);
+    rayOccluders.render({ ...aoInputs, occluders: inputs.occluders, output: output(scratch, region) }, gtaoFrame);
     return t[scratch];
   };
   const passes = {
@@ -244,10 +245,19 @@ export function createObscuranceStage(
         throw new TypeError("alchemy-ao: setRayScene needs createRayScene's ray scene, or undefined");
       // Its estimator refuses a scene of another context, or a disposed one, by name.
       const pass = scene?.estimator.create(gl, triangle);
+      let occluders: Pass<AOPassInputs> | undefined;
+      try {
+        occluders = scene?.occluders(gl, triangle);
+      } catch (error) {
+        pass?.dispose();
+        throw error;
+      }
       estimators.raytraced?.dispose();
+      rayOccluders?.dispose();
       delete estimators.raytraced;
       techniques.delete('raytraced');
       rayScene = scene;
+      rayOccluders = occluders;
       if (pass) {
         estimators.raytraced = pass;
         techniques.add('raytraced');
@@ -256,7 +266,7 @@ export function createObscuranceStage(
     unbiased: (technique) =>
       technique === 'raytraced' ? rayScene?.estimator.unbiased === true : estimatorList.some((e) => e.technique === technique && e.unbiased === true),
     rayProblem() {
-      if (!rayScene) return "technique 'raytraced' needs a ray scene: setRayScene(createRayScene(gl, packBvh(...))) from alchemy-ao/raytraced";
+      if (!rayScene) return "technique 'raytraced' needs a ray scene (setRayScene, alchemy-ao/raytraced)";
       if (rayScene.disposed) return "technique 'raytraced': its ray scene was disposed";
       return undefined;
     },
@@ -307,6 +317,7 @@ export function createObscuranceStage(
     },
     dispose() {
       for (const pass of [...Object.values(estimators), ...Object.values(passes), depthMips]) pass.dispose();
+      rayOccluders?.dispose();
     },
   };
 }

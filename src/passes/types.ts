@@ -44,9 +44,10 @@ export interface AOPassInputs {
    */
   refine?: { history: WebGLTexture; hasHistory: boolean; still: boolean };
   /**
-   * GTAO only: the G-buffer's motion target, whose alpha marks the objects the ray tracer cannot
-   * see (GBufferInputs.traced). Only samples on them occlude, and the estimate is the visibility
-   * they leave relative to none (1 where none is near).
+   * The ray tracer's occluder pass only (RayTracedScene.occluders, GTAO's march): the G-buffer's
+   * motion target, whose alpha marks the objects the ray tracer cannot see (GBufferInputs.traced).
+   * Only samples on them occlude, and the estimate is the visibility they leave relative to none
+   * (1 where none is near).
    */
   occluders?: WebGLTexture;
   /** The ray tracer only: that visibility (r), multiplied into the traced one. */

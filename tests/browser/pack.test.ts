@@ -109,7 +109,7 @@ describe('npm pack', () => {
     const aoOnlyWith = await bundleCost(plain, `import { createAOOnlyWith, gtaoEstimator } from 'alchemy-ao'; window.x = () => createAOOnlyWith({ estimators: [gtaoEstimator] }, null, {});`);
     const report = JSON.stringify({ base: base.gzip, withPass: withPass.gzip, aoOnly: aoOnly.gzip, aoOnlyWith: aoOnlyWith.gzip });
     // An app that does not use the ray tracer carries none of it: not its pass, its shader or its BVH build.
-    for (const [name, cost] of Object.entries({ withPass, aoOnly, aoOnlyWith })) for (const marker of ['raytraced_occluded', 'MeshBVH', 'STACK_DEPTH']) expect(cost.code.includes(marker), `${name} holds '${marker}'`).toBe(false);
+    for (const [name, cost] of Object.entries({ withPass, aoOnly, aoOnlyWith })) for (const marker of ['raytraced_occluded', 'MeshBVH', 'STACK_DEPTH', 'gtao_occluders_saw']) expect(cost.code.includes(marker), `${name} holds '${marker}'`).toBe(false);
     for (const cost of [withPass, aoOnly, aoOnlyWith]) {
       expect(cost.files.filter((f) => /worker/i.test(f)), report).toEqual([]);
       expect(cost.warnings.filter((w) => /eval/i.test(w)), report).toEqual([]);
@@ -174,7 +174,7 @@ import { buildRoom, orbitCamera, ROOM, loadObj } from 'alchemy-ao/scene';
     const traced = await bundleCost(app, `import { createAOOnly } from 'alchemy-ao'; import { createRayScene, packBvh } from 'alchemy-ao/raytraced'; window.x = [createAOOnly, createRayScene, packBvh];`);
     expect(traced.gzip - aoOnly.gzip, JSON.stringify({ aoOnly: aoOnly.gzip, traced: traced.gzip })).toBeLessThanOrEqual(APP_BUDGET.raytraced);
     // The markers the apps without it are searched for are the ray tracer's: its bundle holds them.
-    for (const marker of ['raytraced_occluded', 'MeshBVH', 'STACK_DEPTH']) expect(traced.code.includes(marker), marker).toBe(true);
+    for (const marker of ['raytraced_occluded', 'MeshBVH', 'STACK_DEPTH', 'gtao_occluders_saw']) expect(traced.code.includes(marker), marker).toBe(true);
   }, 300_000);
 
   it('alchemy-ao/three: a three.js app with three and postprocessing installs, bundles and draws AO with both passes', async () => {

@@ -86,7 +86,7 @@ describe('the ray tracer refuses what it cannot trace, by name, and keeps the fr
   it('without a ray scene, with a disposed one, with one from another context, and given something that is not a packed BVH', async () => {
     const demo = await session.open({}, { width: 64, height: 64 });
     const { out, kept, error } = await demo.call<{ out: Record<string, string>; kept: boolean; error: number }>('raytracedRefusals');
-    expect(out.none).toMatch(/^RangeError: .*Pipeline\.render: technique 'raytraced' needs a ray scene: setRayScene\(createRayScene/);
+    expect(out.none).toMatch(/^RangeError: .*Pipeline\.render: technique 'raytraced' needs a ray scene \(setRayScene, alchemy-ao\/raytraced\)/);
     expect(out.disposed).toMatch(/^RangeError: .*its ray scene was disposed/);
     expect(out.foreign).toMatch(/^Error: .*made on another WebGL context/);
     expect(out.notABvh).toMatch(/^TypeError: .*createRayScene needs a packed BVH/);

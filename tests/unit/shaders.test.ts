@@ -92,6 +92,12 @@ describe('every shader file', () => {
       for (const fn of functions) expect(fn, name).toMatch(new RegExp(`^${name}_`));
     }
   });
+  it("the ray tracer's occluder chunk (shaders/raytraced/occluders.glsl) defines what GTAO's chunk gtao_occluders does, and GTAO includes that chunk once", () => {
+    const signatures = (source: string) => [...source.matchAll(/^(\w+\s+\w+\s*\([^)]*\))/gm)].map((m) => m[1]!.replace(/\s+/g, ' ')).sort();
+    const replacement = readFileSync(join(shaderDir, 'raytraced/occluders.glsl'), 'utf8');
+    expect(signatures(replacement)).toEqual(signatures(chunks.gtao_occluders!));
+    expect(readFileSync(join(shaderDir, 'gtao.frag.glsl'), 'utf8').match(/^#include <gtao_occluders>$/gm)).toHaveLength(1);
+  });
   it('the shading shader and the schema share one list of debug views', () => {
     const defines = debugViewDefines();
     expect(Object.values(defines)).toEqual(DEBUG_VIEWS.map((_, i) => i));

@@ -8,9 +8,25 @@ import fragment from '../../../shaders/gtao.frag.glsl?raw';
 /** What every AO estimator reads (passes/types.ts). */
 export type GtaoInputs = AOPassInputs;
 
-/** Creates the GTAO pass (raw visibility from view-space depth and normals). */
-export function createGtaoPass(gl: WebGL2RenderingContext, triangle: FullscreenTriangle): Pass<GtaoInputs> {
+/**
+ * GTAO's march with another idea of what occludes: GLSL that takes the place of the chunk
+ * gtao_occluders (shaders/chunks/gtao_occluders.glsl says what it defines), and the uniforms it
+ * declares. alchemy-ao/raytraced makes one for the objects outside its BVH, so that the core's
+ * shader carries none of it.
+ */
+export interface GtaoVariant {
+  name: string;
+  occluders: string;
+  uniforms(inputs: GtaoInputs): object;
+}
+
+/** Creates the GTAO pass (raw visibility from view-space depth and normals), or a variant of it. */
+export function createGtaoPass(gl: WebGL2RenderingContext, triangle: FullscreenTriangle, variant?: GtaoVariant): Pass<GtaoInputs> {
   // Its range fade, written in place each frame.
   const fade: [number, number] = [0, 0];
-  return createSlicePass(gl, triangle, { name: 'gtao', fragment, uniforms: (params, frameIndex, jitter) => gtaoUniforms(params, fade, frameIndex, jitter) });
+  return createSlicePass(gl, triangle, {
+    name: variant?.name ?? 'gtao',
+    fragment: variant ? fragment.replace('#include <gtao_occluders>', variant.occluders) : fragment,
+    uniforms: (params, frameIndex, jitter, inputs) => ({ ...gtaoUniforms(params, fade, frameIndex, jitter), ...variant?.uniforms(inputs) }),
+  });
 }

@@ -12,6 +12,7 @@ import { createResources } from '../../gl/resources.js';
 import type { Estimator, OwnedRayScene, RaySceneSource } from '../passes.js';
 import type { Bounds } from '../../scene/mesh.js';
 import { MAX_BVH_DEPTH, type PackedBvh } from './bvh.js';
+import { createOccluderPass } from './occluders.js';
 import { createRaytracedPass } from './pass.js';
 
 export interface RayScene extends OwnedRayScene {
@@ -79,18 +80,25 @@ export function createRayScene(gl: WebGL2RenderingContext, bvh: PackedBvh): RayS
     throw error;
   }
   let disposed = false;
+  const usable = (context: WebGL2RenderingContext) => {
+    if (context !== gl) throw new Error('alchemy-ao: this ray scene was made on another WebGL context than the frame that would trace it');
+    if (disposed) throw new Error('alchemy-ao: this ray scene was disposed');
+  };
   const estimator: Estimator<'raytraced'> = {
     technique: 'raytraced',
     unbiased: true,
     create(context, triangle) {
-      if (context !== gl) throw new Error('alchemy-ao: this ray scene was made on another WebGL context than the frame that would trace it');
-      if (disposed) throw new Error('alchemy-ao: this ray scene was disposed');
+      usable(context);
       return createRaytracedPass(gl, triangle, textures);
     },
   };
   return {
     gl,
     estimator,
+    occluders(context, triangle) {
+      usable(context);
+      return createOccluderPass(gl, triangle);
+    },
     triangleCount,
     nodeCount,
     bounds: bvh.bounds,

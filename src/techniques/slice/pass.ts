@@ -3,8 +3,8 @@
  * depth MIP chain and (the bitmask only) whether it keeps sector masks as #defines (only those
  * are compiled in, so N and the other settings rebuild nothing unless the steps change, and a
  * view that stops or starts moving rebuilds nothing: stillness is a uniform), and the projection,
- * the G-buffer, the chain and the masks as uniforms. gtao/pass.ts and bitmask/pass.ts say which shader and which scalar
- * uniforms, the strata's jitter written into a vector the pass keeps (a technique that needs
+ * the G-buffer, the chain and the masks as uniforms. gtao/pass.ts and bitmask/pass.ts say which shader and which
+ * uniforms of their own, the strata's jitter written into a vector the pass keeps (a technique that needs
  * more keeps its own: GTAO's range fade).
  */
 import type { FullscreenTriangle } from '../../gl/fullscreen.js';
@@ -18,8 +18,8 @@ import { DEPTH_MIP_OFFSET, REFINE_MAX_SLICES, sliceLayout } from './layout.js';
 export interface SlicePassSpec {
   name: string;
   fragment: string;
-  /** The technique's scalar uniforms for this frame; `jitter` receives the strata's shift. */
-  uniforms(params: Params, frameIndex: number, jitter: [number, number]): object;
+  /** The technique's uniforms for this frame; `jitter` receives the strata's shift. */
+  uniforms(params: Params, frameIndex: number, jitter: [number, number], inputs: AOPassInputs): object;
 }
 
 export function createSlicePass(gl: WebGL2RenderingContext, triangle: FullscreenTriangle, spec: SlicePassSpec): Pass<AOPassInputs> {
@@ -29,7 +29,7 @@ export function createSlicePass(gl: WebGL2RenderingContext, triangle: Fullscreen
   return createFullscreenPass<AOPassInputs>(gl, triangle, {
     name: spec.name,
     fragment: spec.fragment,
-    defines: ({ refine, occluders }, { params }) => {
+    defines: ({ refine }, { params }) => {
       const { slices, steps } = sliceLayout(params);
       return {
         SLICE_COUNT: slices,
@@ -39,18 +39,19 @@ export function createSlicePass(gl: WebGL2RenderingContext, triangle: Fullscreen
         DEPTH_MIP_OFFSET,
         REFINE: refine !== undefined,
         REFINE_SLICES: REFINE_MAX_SLICES,
-        OCCLUDER_MASK: occluders !== undefined,
       };
     },
-    uniforms: ({ depth, normal, depthMips, refine, occluders }, { params, camera, frameIndex = 0 }) => ({
-      ...spec.uniforms(params, frameIndex, jitter),
-      ...projectionConstants(camera.projection, projection),
-      uDepth: depth,
-      uNormal: normal,
-      ...(params.depthMips ? mipsOf(depthMips) : {}),
-      ...(refine ? { uMaskHistory: refine.history, uHasMaskHistory: refine.hasHistory ? 1 : 0, uStill: refine.still ? 1 : 0 } : {}),
-      ...(occluders ? { uOccluders: occluders } : {}),
-    }),
+    uniforms: (inputs, { params, camera, frameIndex = 0 }) => {
+      const { depth, normal, depthMips, refine } = inputs;
+      return {
+        ...spec.uniforms(params, frameIndex, jitter, inputs),
+        ...projectionConstants(camera.projection, projection),
+        uDepth: depth,
+        uNormal: normal,
+        ...(params.depthMips ? mipsOf(depthMips) : {}),
+        ...(refine ? { uMaskHistory: refine.history, uHasMaskHistory: refine.hasHistory ? 1 : 0, uStill: refine.still ? 1 : 0 } : {}),
+      };
+    },
   });
 }
 
