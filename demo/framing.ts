@@ -10,7 +10,7 @@
  * a few hundred milliseconds for a 200,000-triangle model, a small part of its load.
  */
 import type { MeshData } from 'alchemy-ao';
-import { orbitAround, type OrbitState } from 'alchemy-ao/scene';
+import { aoRadiusFor, orbitAround, type OrbitState } from 'alchemy-ao/scene';
 
 /**
  * Of the rays, at least this share must hit something (an open box, the Cornell box, loses a
@@ -95,9 +95,5 @@ export function frameModel(mesh: MeshData): OrbitState {
   return { target, distance: front + back, azimuth: alongX ? -90 : 180, elevation: 8, fovY: 60 };
 }
 
-/** The AO radius a model starts with: a tenth of its bounding radius, to two digits (the study's rule for its scenes). */
-export function radiusFor(mesh: MeshData): number {
-  const { min, max } = mesh.bounds;
-  const boundingRadius = Math.hypot(max[0]! - min[0]!, max[1]! - min[1]!, max[2]! - min[2]!) / 2;
-  return Number((0.1 * boundingRadius).toPrecision(2));
-}
+/** The AO radius a model starts with: the study's rule for its scenes (aoRadiusFor). */
+export const radiusFor = (mesh: MeshData): number => aoRadiusFor(mesh.bounds);

@@ -12,7 +12,7 @@ import { repoRoot, sharedModelsDir } from '../harness/paths.js';
 import { base64ToBytes } from '../harness/in-page/encode.js';
 import { writeTruthColour } from '../demo/truth-colour.js';
 import { INSIDE_CAMERAS } from '../harness/scenes.js';
-import { boundingSphere } from '../src/scene/mesh.js';
+import { aoRadiusFor, boundingSphere } from '../src/scene/mesh.js';
 import { parseObj } from '../src/scene/obj.js';
 import { formatCamera } from '../src/url-state.js';
 
@@ -49,7 +49,7 @@ if (sibenik && existsSync(sibenik)) {
   const mesh = parseObj({ obj: readFileSync(sibenik, 'utf8'), objFile: 'sibenik.obj', mtl: [] });
   const { center, radius } = boundingSphere(mesh.bounds);
   const spec = INSIDE_CAMERAS[0]!;
-  const query = { obj: `/@fs${sibenik}`, camera: formatCamera({ target: center, distance: spec.distance! * radius, azimuth: spec.azimuth, elevation: spec.elevation, fovY: 50 }), radius: Number((0.1 * radius).toPrecision(2)) };
+  const query = { obj: `/@fs${sibenik}`, camera: formatCamera({ target: center, distance: spec.distance! * radius, azimuth: spec.azimuth, elevation: spec.elevation, fovY: 50 }), radius: aoRadiusFor(mesh.bounds) };
   FIGURES.push({ file: 'raytraced.png', size: { width: 320, height: 240 }, panels: [{ ...query, ...AO }, { ...query, ...AO, technique: 'raytraced' }, { ...query, ...AO, technique: 'raytraced', temporal: 'true', frames: 64 }] });
 }
 const server = await startDemoServer(shared ? [shared] : []);

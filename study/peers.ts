@@ -20,7 +20,7 @@ import { mkdirSync, readFileSync, writeFileSync } from 'node:fs';
 import { join, resolve } from 'node:path';
 import { PNG } from 'pngjs';
 import { schema } from '../src/params.js';
-import { boundingSphere, type MeshData } from '../src/scene/mesh.js';
+import { aoRadiusFor, type MeshData } from '../src/scene/mesh.js';
 import { TUNED_PRESETS } from '../src/tuned-presets.js';
 import { parseArgs } from '../harness/args.js';
 import { openDemo } from '../harness/demo-page.js';
@@ -153,7 +153,6 @@ export interface PeerResult {
 }
 
 const mean = (values: readonly number[]) => values.reduce((a, b) => a + b, 0) / Math.max(1, values.length);
-const roundRadius = (r: number) => Number(r.toPrecision(2));
 
 function byClass(errors: readonly number[], scenes: readonly string[]): Partial<Record<SceneClass, number>> {
   const sums: Partial<Record<SceneClass, number[]>> = {};
@@ -220,7 +219,7 @@ async function main() {
   const views: { scene: SceneSpec; mesh: MeshData; camera: number; radius: number }[] = [];
   for (const scene of scenes) {
     const mesh = scene.mesh();
-    const radius = scene.radius ?? roundRadius(0.1 * boundingSphere(mesh.bounds).radius);
+    const radius = scene.radius ?? aoRadiusFor(mesh.bounds);
     radii[scene.name] = radius;
     for (const camera of scene.cameras.keys()) views.push({ scene, mesh, camera, radius });
   }

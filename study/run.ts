@@ -20,7 +20,7 @@
 import { mkdirSync, readFileSync, writeFileSync } from 'node:fs';
 import { join, resolve } from 'node:path';
 import type { Params } from '../src/params.js';
-import { boundingSphere } from '../src/scene/mesh.js';
+import { aoRadiusFor } from '../src/scene/mesh.js';
 import { parseArgs } from '../harness/args.js';
 import { machineInfo } from '../harness/machine.js';
 import { repoRoot } from '../harness/paths.js';
@@ -153,7 +153,7 @@ async function main() {
   const session = await openStudyBrowser(options.size);
   const open = (query: Record<string, string | number>) => session.open(query);
   const closeChecked = (view: View) => session.closeChecked(view.demo);
-  const radiusOf = (scene: (typeof scenes)[number], mesh: ReturnType<(typeof scenes)[number]['mesh']>) => scene.radius ?? roundRadius(0.1 * boundingSphere(mesh.bounds).radius);
+  const radiusOf = (scene: (typeof scenes)[number], mesh: ReturnType<(typeof scenes)[number]['mesh']>) => scene.radius ?? aoRadiusFor(mesh.bounds);
   try {
     for (const scene of scenes) {
       const mesh = scene.mesh();

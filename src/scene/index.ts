@@ -17,6 +17,7 @@ export {
   type ReferencePolicy,
 } from './load.js';
 export { parsePly } from './ply.js';
+export { aoRadiusFor } from './mesh.js';
 export { filesFetch, pickModel, pickObj, FILES_ORIGIN } from './files.js';
 export { type GltfImage } from './gltf.js';
 export {

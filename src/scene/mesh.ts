@@ -65,6 +65,15 @@ export function boundingSphere(bounds: Bounds): { center: [number, number, numbe
 }
 
 /**
+ * The AO radius r a model of these bounds starts with: a tenth of its bounding sphere's radius, to
+ * two significant digits. The study's rule for every scene without a radius of its own, and the
+ * demo's for a loaded model: AO reaches about as far, relative to the model, whatever its units.
+ */
+export function aoRadiusFor(bounds: Bounds): number {
+  return Number((0.1 * boundingSphere(bounds).radius).toPrecision(2));
+}
+
+/**
  * Normalises every normal, and fills those of vertices whose normal is missing, NaN or zero with the area-weighted sum
  * of the normals of the triangles that use them (the cross product's length is twice the area,
  * so zero-area faces add nothing). Returns how many vertices it filled.
