@@ -43,7 +43,7 @@
 // Steps, slices and strata are GTAO's (gtao.frag.glsl).
 //
 //
-// Refining a still view (REFINE: the pass keeps its masks, src/obscurance.ts; uStill: nothing
+// Refining a still view (REFINE: the pass keeps its masks, src/techniques/bitmask/pass.ts; uStill: nothing
 // moved since the last frame): the slices keep their angles and the sectors their grid from frame
 // to frame, only the steps move along each slice (the strata's second coordinate), and each
 // slice's mask is ORed into the one the last frame left (uMaskHistory, this very pixel: nothing

@@ -115,10 +115,6 @@ export function createAOFrame(
   }
   const stage = temporal;
   let accumulating = false;
-  /** Whether the last frame grew the masks of a still view (into the mask target this one reads: REFINE_TARGETS). */
-  let refined = false;
-  /** What the obscurance stage gets while the estimator keeps its masks, written in place each frame. */
-  const refine: { write: 0 | 1; hasHistory: boolean; still: boolean } = { write: 0, hasHistory: false, still: false };
   return {
     problem(params) {
       if (params.technique === 'raytraced') {
@@ -132,10 +128,7 @@ export function createAOFrame(
     },
     begin(camera, params) {
       accumulating = params.temporal && params.aoEnabled && stage !== undefined;
-      if (!accumulating) {
-        stage?.reset();
-        refined = false;
-      }
+      if (!accumulating) stage?.reset();
       return { params, camera, frameIndex: accumulating ? stage!.begin(camera, params) : 0 };
     },
     get motion() {
@@ -143,24 +136,16 @@ export function createAOFrame(
     },
     render(inputs, frame, timer) {
       const { params } = frame;
-      // While it accumulates, an estimator that can keeps its masks every frame (so its program is
-      // the same whether the view moves or not); a still view grows last frame's union of
-      // occluders (see REFINE_TARGETS), and anything that moved, a cut or a change of settings
-      // starts it again.
-      const keeps = accumulating && obscurance.refines(params);
-      if (keeps) {
-        refine.still = stage!.still(frame.camera, inputs.objects);
-        refine.hasHistory = refine.still && refined;
-      }
-      const result: AOFrameResult = obscurance.render(keeps ? { ...inputs, refine } : inputs, frame, timer);
-      if (keeps) refine.write = refine.write === 0 ? 1 : 0;
-      refined = keeps && refine.still;
+      // While it accumulates, whether nothing moved, where the owner says what it draws: an
+      // estimator that keeps state between frames reads it (Frame.still; the bitmask's masks).
+      if (accumulating && inputs.objects) frame.still = stage!.still(frame.camera, inputs.objects);
+      const result: AOFrameResult = obscurance.render(inputs, frame, timer);
       if (!accumulating) return result;
       timer?.begin('temporal');
       // An estimator whose frames are unbiased estimates of the truth itself (the ray tracer): in a
       // still view they are averaged without limit, unfiltered and unclamped (TemporalInputs.converge).
       const unbiased = obscurance.unbiased(params.technique);
-      const converge = unbiased && stage!.still(frame.camera, inputs.objects);
+      const converge = unbiased && frame.still === true;
       const target = stage!.render(
         { ao: result.ao, raw: result.raw, depth: inputs.depth, normal: inputs.normal, motion: inputs.motion, region: inputs.region, unbiased, converge },
         frame,
@@ -169,10 +154,7 @@ export function createAOFrame(
       stage!.end(frame.camera, inputs.objects ?? NO_OBJECTS);
       return { ao: t[target], raw: result.raw, target };
     },
-    reset: () => {
-      stage?.reset();
-      refined = false;
-    },
+    reset: () => stage?.reset(),
     setRayScene: (scene) => obscurance.setRayScene(scene),
     dispose() {
       obscurance.dispose();

@@ -10,7 +10,7 @@
 export { createTargets, type Targets, type TargetSpec, type Rect, type TargetFormat } from './gl/targets.js';
 export { createResources, type Resources } from './gl/resources.js';
 export { createAOFrame, AO_FRAME_TARGETS, type AOFrame, type AOFrameInputs, type AOFrameResult } from './ao-frame.js';
-export { createObscuranceStage, OBSCURANCE_TARGETS, REFINE_TARGETS, type ObscuranceStage, type ObscuranceInputs, type ObscuranceResult } from './obscurance.js';
+export { createObscuranceStage, OBSCURANCE_TARGETS, type ObscuranceStage, type ObscuranceInputs, type ObscuranceResult } from './obscurance.js';
 export { createTemporalStage, TEMPORAL_TARGETS, type TemporalStage, type TemporalInputs } from './temporal.js';
 export { buildOwned, checkFrameSize, createLifecycle, type Lifecycle, type Disposable, type Owned } from './gl/lifecycle.js';
 export { TARGETS } from './pipeline.js';

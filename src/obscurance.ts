@@ -16,7 +16,6 @@ import type { AOPassInputs, Frame, Output, Pass } from './passes/types.js';
 import type { Estimator, RayTracedScene } from './techniques/passes.js';
 import type { Technique } from './techniques/names.js';
 import { createDepthMipChain } from './techniques/slice/depth-mips.js';
-import { REFINE_MAX_SLICES, sliceLayout } from './techniques/slice/layout.js';
 
 /** The targets the stage writes; their owner (pipeline or AO-only) allocates and sizes them. */
 export const OBSCURANCE_TARGETS = {
@@ -32,22 +31,6 @@ export const OBSCURANCE_TARGETS = {
 
 type ObscuranceTarget = keyof typeof OBSCURANCE_TARGETS;
 
-/**
- * The visibility bitmask's sector masks (ObscuranceInputs.refine), one slice a channel (so at most
- * REFINE_MAX_SLICES slices): in a still view each frame ORs the masks its steps mark into last
- * frame's, so the union grows towards the dense march's. Allocated by an owner that knows when
- * nothing moved (the pipeline); a stage over targets without them never refines.
- */
-export const REFINE_TARGETS = {
-  masks0: {
-    format: 'rg32ui',
-    doc: "the visibility bitmask's sector masks of a still view, accumulated (r: slice 1, g: slice 2; written on even refining frames)",
-  },
-  masks1: { format: 'rg32ui', doc: 'as masks0, written on odd refining frames' },
-} as const satisfies Record<string, TargetSpec>;
-
-type RefineTarget = keyof typeof REFINE_TARGETS;
-
 export interface ObscuranceInputs {
   /** View-space z (R32F), 0 = background. */
   depth: WebGLTexture;
@@ -59,12 +42,6 @@ export interface ObscuranceInputs {
    * reads; the depth and normals are read everywhere.
    */
   region?: Rect;
-  /**
-   * Keep the estimator's sector masks (only where `refines(params)`): it writes them to masks0
-   * (`write` 0) or masks1, and in a `still` view ORs them into those of the frame before (when
-   * `hasHistory`).
-   */
-  refine?: { write: 0 | 1; hasHistory: boolean; still: boolean };
   /**
    * The ray tracer only: the G-buffer's motion target, whose alpha marks the objects its BVH does
    * not hold. They occlude through the ray scene's occluder pass (GTAO with them as its only
@@ -85,12 +62,6 @@ export interface ObscuranceResult {
 export interface ObscuranceStage {
   /** The techniques it was given estimators for: render refuses any other. */
   readonly techniques: ReadonlySet<Technique>;
-  /**
-   * Whether frames with `params` can refine a still view here: the targets include REFINE_TARGETS,
-   * the technique's estimator keeps masks (Estimator.refines), at full resolution and with at most
-   * REFINE_MAX_SLICES slices.
-   */
-  refines(params: Params): boolean;
   /** Renders AO, its filter and (at half resolution) the resampling; returns the textures that hold the result. */
   render(inputs: ObscuranceInputs, frame: Frame, timer?: GpuTimer): ObscuranceResult;
   /**
@@ -122,11 +93,7 @@ export function createObscuranceStage(
   const names = Object.keys(OBSCURANCE_TARGETS).filter((name) => name !== 'depthHalf' && name !== 'normalHalf') as ObscuranceTarget[];
   const framebuffer = Object.fromEntries(names.map((name) => [name, targets.framebuffer([name])])) as Record<ObscuranceTarget, WebGLFramebuffer>;
   const halfGBuffer = targets.framebuffer(['depthHalf', 'normalHalf']);
-  // The AO pass's output with each mask target beside it, where the owner allocated them.
-  const masks = targets.textures as Partial<Record<RefineTarget, WebGLTexture>>;
-  const canRefine = masks.masks0 !== undefined && masks.masks1 !== undefined;
-  const refineFramebuffer = canRefine ? [targets.framebuffer(['aoRaw', 'masks0']), targets.framebuffer(['aoRaw', 'masks1'])] : [];
-  const output = (name: ObscuranceTarget, region?: Rect): Output => ({ framebuffer: framebuffer[name], ...targets.sizeOf(name), region });
+  const output = (name: ObscuranceTarget, region?: Rect): Output => ({ framebuffer: framebuffer[name], texture: t[name], ...targets.sizeOf(name), region });
   /** The widened regions, kept between frames and written in place. */
   const around: Rect = { x: 0, y: 0, width: 0, height: 0 };
   const halfAround: Rect = { x: 0, y: 0, width: 0, height: 0 };
@@ -163,9 +130,6 @@ export function createObscuranceStage(
   const techniques = new Set(Object.keys(estimators) as Technique[]);
   let rayScene: RayTracedScene | undefined;
   let rayOccluders: Pass<AOPassInputs> | undefined;
-  const refining = new Set(estimatorList.filter((e) => e.refines).map((e) => e.technique));
-  /** What the estimator reads beside its inputs while it keeps masks, written in place each frame. */
-  const maskInputs = { history: t.aoRaw, hasHistory: false, still: false };
   /** The estimator's pass; the AO frame's owners refuse a missing technique before a frame starts (AOFrame.problem), so reaching here without one is a bug. */
   const estimator = (technique: Technique): Pass<AOPassInputs> => {
     const pass = estimators[technique];
@@ -270,26 +234,15 @@ export function createObscuranceStage(
       if (rayScene.disposed) return "technique 'raytraced': its ray scene was disposed";
       return undefined;
     },
-    refines: (params) => canRefine && params.resolution === 'full' && refining.has(params.technique) && sliceLayout(params).slices <= REFINE_MAX_SLICES,
     render(inputs, frame, timer) {
       const { params } = frame;
       const margin = params.blurRadius + 2;
       if (params.resolution === 'full') {
         const region = inputs.region && widen(around, inputs.region, 1, margin, targets.sizeOf('aoRaw'));
         const aoInputs = estimatorInputs(inputs.depth, inputs.normal, targets.sizeOf('aoRaw'), frame, timer);
-        const refine = inputs.refine;
         const screen = screenOcclusion(inputs, aoInputs, 'aoBlurH', region, frame);
         timer?.begin(params.technique);
-        if (screen) estimator('raytraced').render({ ...aoInputs, screen, output: output('aoRaw', region) }, frame);
-        else if (refine) {
-          maskInputs.history = refine.write === 0 ? masks.masks1! : masks.masks0!;
-          maskInputs.hasHistory = refine.hasHistory;
-          maskInputs.still = refine.still;
-          estimator(params.technique).render(
-            { ...aoInputs, refine: maskInputs, output: { framebuffer: refineFramebuffer[refine.write]!, ...targets.sizeOf('aoRaw'), region } },
-            frame,
-          );
-        } else estimator(params.technique).render({ ...aoInputs, output: output('aoRaw', region) }, frame);
+        estimator(params.technique).render({ ...aoInputs, ...(screen ? { screen } : {}), output: output('aoRaw', region) }, frame);
         timer?.end();
         timer?.begin(params.filter);
         const ao = filter(params.filter, 'aoRaw', 'aoBlurH', 'ao', inputs, frame, region);

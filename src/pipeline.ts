@@ -27,7 +27,6 @@ import { createResources } from './gl/resources.js';
 import { createConstantTexture, createTargets, type Rect, type TargetSpec } from './gl/targets.js';
 import { guardBandCamera, guardPixels, viewportRegion } from './guard-band.js';
 import { AO_FRAME_TARGETS, createAOFrame, EVERY_FEATURE } from './ao-frame.js';
-import { REFINE_TARGETS } from './obscurance.js';
 import { createParamsCheck, type Params } from './params.js';
 import { createGBufferPass, objectsOf, type SceneInput } from './passes/gbuffer.js';
 import { createShadingPass } from './passes/shading.js';
@@ -47,13 +46,11 @@ export const TARGETS = {
     doc: "temporal only: rg this frame's texture coordinate minus last frame's for the surface drawn here, b its view z last frame",
   },
   ...AO_FRAME_TARGETS,
-  // The pipeline knows what it draws, so a still view can refine (src/ao-frame.ts).
-  ...REFINE_TARGETS,
 } as const satisfies Record<string, TargetSpec>;
 
 export type TargetName = keyof typeof TARGETS;
-/** The targets that read back as colour: not the depth buffer, nor the bitmask's integer masks. */
-export type ColourTargetName = Exclude<TargetName, 'zbuffer' | keyof typeof REFINE_TARGETS>;
+/** The targets that read back as colour: not the depth buffer. */
+export type ColourTargetName = Exclude<TargetName, 'zbuffer'>;
 
 export interface Pipeline {
   /** Resizes every target to a viewport of width x height (plus the guard band); does nothing when the size is unchanged. */
@@ -166,8 +163,8 @@ export function createPipeline(gl: WebGL2RenderingContext, width: number, height
     return viewportRegion(halfRegion, guard / 2, Math.ceil(viewport.width / 2), Math.ceil(viewport.height / 2));
   };
   const readable = (name: unknown, operation: string): TargetName => {
-    // Colour targets only: not the depth buffer, nor the bitmask's integer masks.
-    const colour = (n: string) => n in TARGETS && n !== 'zbuffer' && !(n in REFINE_TARGETS);
+    // Colour targets only: not the depth buffer.
+    const colour = (n: string) => n in TARGETS && n !== 'zbuffer';
     if (typeof name !== 'string' || !colour(name))
       throw new RangeError(
         `alchemy-ao: Pipeline.${operation}('${String(name)}'): no such colour target (targets: ${Object.keys(TARGETS).filter(colour).join(', ')})`,

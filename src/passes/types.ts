@@ -9,6 +9,11 @@ export interface Output {
   width: number;
   height: number;
   /**
+   * The texture at its first colour attachment, where the owner says: a pass that writes a
+   * second attachment of its own (the bitmask's sector masks) makes a framebuffer of the two.
+   */
+  texture?: WebGLTexture;
+  /**
    * The part of it to draw (default: all of it). A full-screen pass draws only there; its
    * fragments keep their window coordinates, so a shader's texture coordinate
    * (gl_FragCoord / size) is the same as when it draws the whole target.
@@ -26,6 +31,13 @@ export interface Frame {
    * temporalJitter). 0 or absent: the same pattern every frame.
    */
   frameIndex?: number;
+  /**
+   * While frames accumulate, where the owner knows what it draws (the pipeline): whether nothing
+   * moved since the last frame (its camera, its objects, the settings, no cut). Undefined: not
+   * accumulating, or the owner cannot tell (the AO-only mode). A pass that keeps state of its own
+   * between frames (the bitmask's masks) reads it.
+   */
+  still?: boolean;
 }
 
 /** What every AO estimator reads (GTAO, the bitmask, Alchemy, Crytek, the ray tracer): a view-space depth and normal, and where it draws. */
@@ -36,13 +48,6 @@ export interface AOPassInputs {
   normal: WebGLTexture;
   /** The depth MIP chain the slice estimators' far steps read with `depthMips` (src/techniques/slice/depth-mips.ts). */
   depthMips?: { texture: WebGLTexture; levels: number };
-  /**
-   * The visibility bitmask keeping its sector masks (src/obscurance.ts): `output` has a mask
-   * target as its second attachment; in a `still` view the slices and the sector grid hold and the
-   * masks are ORed into last frame's (`history`, read when `hasHistory`). Other estimators never
-   * get it.
-   */
-  refine?: { history: WebGLTexture; hasHistory: boolean; still: boolean };
   /**
    * The ray tracer's occluder pass only (RayTracedScene.occluders, GTAO's march): the G-buffer's
    * motion target, whose alpha marks the objects the ray tracer cannot see (GBufferInputs.traced).

@@ -17,8 +17,6 @@ export interface Estimator<T extends Technique = Technique> {
   readonly technique: T;
   /** Makes its pass: called once, when the obscurance stage is created. */
   readonly create: (gl: WebGL2RenderingContext, triangle: FullscreenTriangle) => Pass<AOPassInputs>;
-  /** Its pass takes AOPassInputs.refine: its occlusion is a union a still view's frames can grow (the bitmask's sector masks). */
-  readonly refines?: boolean;
   /**
    * Each frame is an unbiased estimate of the truth itself (the ray tracer): a still view's
    * temporal history averages its raw frames without limit (TemporalInputs.converge).
@@ -29,7 +27,7 @@ export interface Estimator<T extends Technique = Technique> {
 export const alchemyEstimator: Estimator<'alchemy'> = { technique: 'alchemy', create: createAlchemyPass };
 export const crytekEstimator: Estimator<'crytek'> = { technique: 'crytek', create: createCrytekPass };
 export const gtaoEstimator: Estimator<'gtao'> = { technique: 'gtao', create: createGtaoPass };
-export const bitmaskEstimator: Estimator<'bitmask'> = { technique: 'bitmask', create: createBitmaskPass, refines: true };
+export const bitmaskEstimator: Estimator<'bitmask'> = { technique: 'bitmask', create: createBitmaskPass };
 
 /**
  * Every screen-space technique's estimator: the compiler names one that lacks it. The ray tracer's

@@ -236,7 +236,7 @@ describe('careless and hostile callers', () => {
     expect(o.inPlaceChange).toMatch(/^RangeError: .*'samples' = 100000/);
     expect(o.goodParams).toBe('no error');
     expect(o.readTargetNope).toMatch(/^RangeError: .*Pipeline\.readTarget\('nope'\): no such colour target \(targets: depth, normal/);
-    // The bitmask's integer masks are targets, but not colour: refused by name, never read as floats.
+    // The bitmask's integer masks are its pass's own, not the pipeline's targets: refused by name, never read as floats.
     expect(o.readTargetMasks).toMatch(/^RangeError: .*Pipeline\.readTarget\('masks0'\): no such colour target/);
     expect(o.aoOnlyReadTargetNope).toMatch(/^RangeError: .*AOOnly\.readTarget\('nope'\)/);
     expect(o.withParamsUndefined).toMatch(/^TypeError: .*withParams needs a patch object of settings, got undefined/);

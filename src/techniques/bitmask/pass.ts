@@ -1,14 +1,110 @@
-/** Visibility-bitmask pass: occupied sectors of GTAO's slices (Therrien et al. 2023; shaders/bitmask.frag.glsl). */
+/**
+ * Visibility-bitmask pass: occupied sectors of GTAO's slices (Therrien et al. 2023;
+ * shaders/bitmask.frag.glsl). It owns what it keeps between frames: while frames accumulate in a
+ * view whose owner can tell that nothing moved (Frame.still, the pipeline), it writes each
+ * slice's sector mask beside the obscurance, into one of two mask textures of its own, and in a
+ * still view ORs the masks of the frame before into them, so the union grows towards the dense
+ * march's. Anything that moved, a cut or a change of settings makes Frame.still false, and the
+ * next still frame starts the union again.
+ */
 import type { FullscreenTriangle } from '../../gl/fullscreen.js';
-import type { AOPassInputs, Pass } from '../../passes/types.js';
+import { createResources } from '../../gl/resources.js';
+import { createTargets } from '../../gl/targets.js';
+import type { AOPassInputs, Frame, Output, Pass } from '../../passes/types.js';
 import { createSlicePass } from '../slice/pass.js';
+import { sliceLayout } from '../slice/layout.js';
 import { bitmaskUniforms } from './uniforms.js';
 import fragment from '../../../shaders/bitmask.frag.glsl?raw';
 
 /** What every AO estimator reads (passes/types.ts). */
 export type BitmaskInputs = AOPassInputs;
 
+/** Most slices whose sector masks the pass keeps: one 32-bit mask a channel of an rg32ui texel (REFINE_SLICES in the shader). */
+export const REFINE_MAX_SLICES = 2;
+
+const MASKS = {
+  masks0: { format: 'rg32ui', doc: "the bitmask's sector masks, written on even refining frames (r: slice 1, g: slice 2)" },
+  masks1: { format: 'rg32ui', doc: 'as masks0, written on odd refining frames' },
+} as const;
+
+/** The masks a refining frame reads and writes, written in place each frame. */
+interface Refine {
+  history: WebGLTexture;
+  hasHistory: boolean;
+  still: boolean;
+}
+
 /** Creates the visibility-bitmask pass (raw visibility from view-space depth and normals); its slices and steps are GTAO's for the same N. */
 export function createBitmaskPass(gl: WebGL2RenderingContext, triangle: FullscreenTriangle): Pass<BitmaskInputs> {
-  return createSlicePass(gl, triangle, { name: 'bitmask', fragment, uniforms: bitmaskUniforms });
+  const march = createSlicePass<BitmaskInputs & { refine?: Refine }>(gl, triangle, {
+    name: 'bitmask',
+    fragment,
+    defines: ({ refine }) => ({ REFINE: refine !== undefined, REFINE_SLICES: REFINE_MAX_SLICES }),
+    uniforms: (params, frameIndex, jitter, { refine }) => ({
+      ...bitmaskUniforms(params, frameIndex, jitter),
+      ...(refine ? { uMaskHistory: refine.history, uHasMaskHistory: refine.hasHistory ? 1 : 0, uStill: refine.still ? 1 : 0 } : {}),
+    }),
+  });
+  // The masks, made when a frame first refines and kept until dispose.
+  const resources = createResources(gl);
+  let masks: ReturnType<typeof createTargets<keyof typeof MASKS>> | undefined;
+  /** The framebuffers [the output's texture, masks0] and [..., masks1], for the texture they were made for. */
+  let framebuffers: { texture: WebGLTexture; pair: [WebGLFramebuffer, WebGLFramebuffer] } | undefined;
+  let write: 0 | 1 = 0;
+  /** Whether the last frame grew the union of a still view (the masks `write` does not point at hold it). */
+  let grown = false;
+  const refine: Refine = { history: null as unknown as WebGLTexture, hasHistory: false, still: false };
+  const refineOutput: Output = { framebuffer: null, width: 0, height: 0 };
+
+  const pairFor = (texture: WebGLTexture, targets: NonNullable<typeof masks>): [WebGLFramebuffer, WebGLFramebuffer] => {
+    if (framebuffers?.texture === texture) return framebuffers.pair;
+    if (framebuffers) for (const fbo of framebuffers.pair) resources.release(fbo);
+    const make = (mask: WebGLTexture): WebGLFramebuffer => {
+      const fbo = resources.framebuffer();
+      gl.bindFramebuffer(gl.FRAMEBUFFER, fbo);
+      gl.framebufferTexture2D(gl.FRAMEBUFFER, gl.COLOR_ATTACHMENT0, gl.TEXTURE_2D, texture, 0);
+      gl.framebufferTexture2D(gl.FRAMEBUFFER, gl.COLOR_ATTACHMENT1, gl.TEXTURE_2D, mask, 0);
+      gl.drawBuffers([gl.COLOR_ATTACHMENT0, gl.COLOR_ATTACHMENT1]);
+      gl.bindFramebuffer(gl.FRAMEBUFFER, null);
+      return fbo;
+    };
+    framebuffers = { texture, pair: [make(targets.textures.masks0), make(targets.textures.masks1)] };
+    return framebuffers.pair;
+  };
+
+  /** Whether this frame keeps masks: accumulating where stillness is known, at full resolution (into a target whose texture it is given), with few enough slices. */
+  const refines = (inputs: BitmaskInputs, frame: Frame): boolean =>
+    frame.still !== undefined &&
+    frame.params.resolution === 'full' &&
+    inputs.output.texture !== undefined &&
+    sliceLayout(frame.params).slices <= REFINE_MAX_SLICES;
+
+  return {
+    render(inputs, frame) {
+      if (!refines(inputs, frame)) {
+        grown = false;
+        march.render(inputs, frame);
+        return;
+      }
+      const { output } = inputs;
+      masks ??= createTargets(gl, resources, MASKS);
+      // A new size re-specifies the masks: what they held is gone.
+      if (masks.resize(output.width, output.height)) grown = false;
+      const pair = pairFor(output.texture!, masks);
+      refine.still = frame.still === true;
+      refine.hasHistory = refine.still && grown;
+      refine.history = write === 0 ? masks.textures.masks1 : masks.textures.masks0;
+      refineOutput.framebuffer = pair[write];
+      refineOutput.width = output.width;
+      refineOutput.height = output.height;
+      refineOutput.region = output.region;
+      march.render({ ...inputs, refine, output: refineOutput }, frame);
+      write = write === 0 ? 1 : 0;
+      grown = refine.still;
+    },
+    dispose() {
+      march.dispose();
+      resources.dispose();
+    },
+  };
 }

@@ -13,12 +13,6 @@ export function sliceLayout(params: Pick<Params, 'samples' | 'slices'>): { slice
   return { slices: params.slices, steps: Math.min(SLICE_MAX_STEPS, Math.max(1, Math.round(params.samples / (2 * params.slices)))) };
 }
 
-/**
- * Most slices whose sector masks a refining bitmask keeps (src/obscurance.ts REFINE_TARGETS): one
- * 32-bit mask per channel of an rg32ui texel. A #define of the slice passes (REFINE_SLICES).
- */
-export const REFINE_MAX_SLICES = 2;
-
 /** The depth MIP chain's levels beyond the G-buffer's own (src/techniques/slice/depth-mips.ts): a step 2^(k + DEPTH_MIP_OFFSET) pixels long reads level k, up to this. */
 export const DEPTH_MIP_LEVELS = 4;
 /** The step length, as a power of 2 pixels, from which the chain's level 1 is read (XeGTAO's DepthMIPSamplingOffset; a #define of the slice passes). */
