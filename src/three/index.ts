@@ -13,8 +13,10 @@ import { Pass } from 'three/addons/postprocessing/Pass.js';
 import type { PresetName, RaySceneSource } from 'alchemy-ao';
 import { createConfiguration, displayModeOf, type AOConfiguration, type Configuration, type DisplayMode, type QualityMode } from './settings.js';
 import { ThreeAO } from './three-ao.js';
+import { forwardControls, type AOControls } from './controls.js';
 
 export { ThreeAO, type AOUserData } from './three-ao.js';
+export { type AOControls } from './controls.js';
 export { toBufferGeometry } from './geometry.js';
 export {
   PASS_SETTINGS,
@@ -37,7 +39,7 @@ export { PRESETS, PRESET_NAMES, type PresetName } from 'alchemy-ao';
  * The composer side both composers share: the configuration exists from construction (so it can
  * be set before the first frame), the GL work from the first render, when the renderer is known.
  */
-export class ComposerAO {
+export class ComposerAO implements AOControls {
   private readonly settings: Configuration = createConfiguration();
   private ao: ThreeAO | undefined;
   private size: [number, number];
@@ -57,17 +59,15 @@ export class ComposerAO {
     return this.settings.values;
   }
 
-  /** Applies a named preset's AO and filter settings, whole or not at all. */
   setPreset(name: PresetName): void {
     this.settings.setPreset(name);
   }
 
-  /** With `temporal` on: the next frame starts a new history (a camera cut). */
   resetHistory(): void {
     this.ao?.resetHistory();
   }
 
-  /** The static scene 'raytraced' traces (ThreeAO.setRayScene), kept until the GL work exists. */
+  // Kept until the GL work exists, then handed to it.
   setRayScene(source: RaySceneSource | undefined): void {
     if (source !== undefined && typeof source !== 'function')
       throw new TypeError('alchemy-ao/three: setRayScene needs rayTracing(bvh) from alchemy-ao/raytraced, or undefined');
@@ -75,12 +75,10 @@ export class ComposerAO {
     this.ao?.setRayScene(source);
   }
 
-  /** Sets `displayMode` by our name or N8AO's ('Combined', 'AO', 'No AO', 'Split'). */
   setDisplayMode(mode: DisplayMode | 'Combined' | 'AO' | 'No AO' | 'Split'): void {
     this.settings.values.displayMode = displayModeOf(mode);
   }
 
-  /** N8AO's quality levels ('Performance', 'Low', 'Medium', 'High', 'Ultra': QUALITY_MODES). */
   setQualityMode(level: QualityMode): void {
     this.settings.setQualityMode(level);
   }
@@ -182,9 +180,17 @@ class RenderPassWatch {
   }
 }
 
+/** Renders `scene` from `camera` with AO, in place of three's RenderPass; its controls are AOControls. */
+export interface AlchemyAOPass extends AOControls {}
+
 /** Renders `scene` from `camera` with AO, in place of three's RenderPass. */
 export class AlchemyAOPass extends Pass {
+  /** The work the pass's controls and frames go to (AOControls, forwarded: forwardControls). */
   private readonly work: ComposerAO;
+
+  static {
+    forwardControls(this);
+  }
 
   constructor(scene: Object3D, camera: Camera, width: number, height: number) {
     super();
@@ -192,11 +198,6 @@ export class AlchemyAOPass extends Pass {
     // As RenderPass: it draws into the read buffer and clears it first.
     this.needsSwap = false;
     this.clear = true;
-  }
-
-  /** The AO and filter settings of alchemy-ao's schema, and mode, displayMode, transparent. */
-  get configuration(): AOConfiguration {
-    return this.work.configuration;
   }
 
   get scene(): Object3D {
@@ -213,35 +214,6 @@ export class AlchemyAOPass extends Pass {
 
   set camera(camera: Camera) {
     this.work.camera = camera;
-  }
-
-  /** Applies a named preset's AO and filter settings (`PRESETS`), whole or not at all. */
-  setPreset(name: PresetName): void {
-    this.work.setPreset(name);
-  }
-
-  /** With `temporal` on: the next frame starts a new history (call it on a camera cut). */
-  resetHistory(): void {
-    this.work.resetHistory();
-  }
-
-  /**
-   * The static scene `technique: 'raytraced'` traces, or undefined to drop it:
-   * `pass.setRayScene(rayTracing(packBvh(objectGeometry(scene))))` with alchemy-ao/raytraced.
-   * Uploaded when 'raytraced' first draws; rebuild it (a new source) when the static scene changes.
-   */
-  setRayScene(source: RaySceneSource | undefined): void {
-    this.work.setRayScene(source);
-  }
-
-  /** Sets `displayMode` by our name or N8AO's ('Combined', 'AO', 'No AO', 'Split'): N8AO's setDisplayMode. */
-  setDisplayMode(mode: DisplayMode | 'Combined' | 'AO' | 'No AO' | 'Split'): void {
-    this.work.setDisplayMode(mode);
-  }
-
-  /** N8AO's quality levels ('Performance', 'Low', 'Medium', 'High', 'Ultra': QUALITY_MODES): N8AO's setQualityMode. */
-  setQualityMode(level: QualityMode): void {
-    this.work.setQualityMode(level);
   }
 
   /** Called by the composer with the drawing-buffer size. */

@@ -8,54 +8,27 @@
  */
 import type { Camera, Object3D, Scene, WebGLRenderer, WebGLRenderTarget } from 'three';
 import { Pass } from 'postprocessing';
-import type { PresetName, RaySceneSource } from 'alchemy-ao';
 import { ComposerAO } from './index.js';
-import type { AOConfiguration, DisplayMode, QualityMode } from './settings.js';
+import { forwardControls, type AOControls } from './controls.js';
+
+/** Renders `scene` from `camera` with AO, in place of postprocessing's RenderPass; its controls are AOControls, as AlchemyAOPass's. */
+export interface AlchemyAOPostPass extends AOControls {}
 
 /** Renders `scene` from `camera` with AO, in place of postprocessing's RenderPass; the same configuration as AlchemyAOPass. */
 export class AlchemyAOPostPass extends Pass {
+  /** The work the pass's controls and frames go to (AOControls, forwarded: forwardControls). */
   private readonly work: ComposerAO;
   /** Whether the input buffer is cleared first (as RenderPass's clearPass). */
   clear = true;
+
+  static {
+    forwardControls(this);
+  }
 
   constructor(scene: Object3D, camera: Camera, width = 1, height = 1) {
     super('AlchemyAOPostPass', scene as Scene, camera);
     this.work = new ComposerAO(scene, camera, width, height);
     this.needsSwap = false;
-  }
-
-  /** The AO and filter settings of alchemy-ao's schema, and mode, displayMode, transparent. */
-  get configuration(): AOConfiguration {
-    return this.work.configuration;
-  }
-
-  /** Applies a named preset's AO and filter settings (`PRESETS`), whole or not at all. */
-  setPreset(name: PresetName): void {
-    this.work.setPreset(name);
-  }
-
-  /** With `temporal` on: the next frame starts a new history (call it on a camera cut). */
-  resetHistory(): void {
-    this.work.resetHistory();
-  }
-
-  /**
-   * The static scene `technique: 'raytraced'` traces, or undefined to drop it:
-   * `pass.setRayScene(rayTracing(packBvh(objectGeometry(scene))))` with alchemy-ao/raytraced.
-   * Uploaded when 'raytraced' first draws; rebuild it (a new source) when the static scene changes.
-   */
-  setRayScene(source: RaySceneSource | undefined): void {
-    this.work.setRayScene(source);
-  }
-
-  /** Sets `displayMode` by our name or N8AO's ('Combined', 'AO', 'No AO', 'Split'): N8AO's setDisplayMode. */
-  setDisplayMode(mode: DisplayMode | 'Combined' | 'AO' | 'No AO' | 'Split'): void {
-    this.work.setDisplayMode(mode);
-  }
-
-  /** N8AO's quality levels ('Performance', 'Low', 'Medium', 'High', 'Ultra': QUALITY_MODES): N8AO's setQualityMode. */
-  setQualityMode(level: QualityMode): void {
-    this.work.setQualityMode(level);
   }
 
   /** Called by the composer with the drawing-buffer size. */

@@ -56,6 +56,7 @@ import { checkFrameSize } from 'alchemy-ao/internals';
 import { IndirectPatcher, NOWHERE, type IndirectUniforms } from './indirect.js';
 import { createConfiguration, displayModeOf, type AOConfiguration, type Configuration, type DisplayMode, type QualityMode } from './settings.js';
 import { webglTextureOf } from './webgl-texture.js';
+import type { AOControls } from './controls.js';
 import prepassVertex from '../../shaders/three/prepass.vert.glsl?raw';
 import prepassFragment from '../../shaders/three/prepass.frag.glsl?raw';
 import compositeVertex from '../../shaders/three/composite.vert.glsl?raw';
@@ -88,8 +89,7 @@ function checkSize(gl: WebGL2RenderingContext, where: string, width: unknown, he
 }
 
 /** The scene from the camera with AO, into a render target or the canvas; see the module comment. */
-export class ThreeAO {
-  /** The settings (see settings.ts): assign to change; a bad value throws and changes nothing. */
+export class ThreeAO implements AOControls {
   readonly configuration: AOConfiguration;
   private readonly settings: Configuration;
   private ao: AOOnly;
@@ -174,21 +174,14 @@ export class ThreeAO {
     return this.prepass.height;
   }
 
-  /** Applies a named preset's AO and filter settings (PRESETS, as in the demo's panel). */
   setPreset(name: PresetName): void {
     this.settings.setPreset(name);
   }
 
-  /** With `temporal` on: the next frame starts a new history (call it on a camera cut). */
   resetHistory(): void {
     this.ao.resetHistory();
   }
 
-  /**
-   * The static scene `technique: 'raytraced'` traces: rayTracing(packBvh(objectGeometry(scene)))
-   * from alchemy-ao/raytraced, or undefined to drop it. Uploaded when 'raytraced' first draws (and
-   * again after a context loss); the upload is deleted with the pass or the next source.
-   */
   setRayScene(source: RaySceneSource | undefined): void {
     if (this.disposed) throw new DisposedError('AlchemyAOPass', 'setRayScene');
     if (source !== undefined && typeof source !== 'function')
@@ -199,12 +192,10 @@ export class ThreeAO {
     this.raySource = source;
   }
 
-  /** Sets `displayMode` by our name or N8AO's ('Combined', 'AO', 'No AO', 'Split'). */
   setDisplayMode(mode: DisplayMode | 'Combined' | 'AO' | 'No AO' | 'Split'): void {
     this.configuration.displayMode = displayModeOf(mode);
   }
 
-  /** N8AO's quality levels ('Performance', 'Low', 'Medium', 'High', 'Ultra': QUALITY_MODES). */
   setQualityMode(level: QualityMode): void {
     this.settings.setQualityMode(level);
   }

@@ -170,3 +170,29 @@ describe('the pass configuration', () => {
     expect(() => setPreset('nope' as never)).toThrow(/no preset 'nope' \(known: default,/);
   });
 });
+
+describe("the composers' passes", () => {
+  // Their controls are ComposerAO's, put on each class once (src/three/controls.ts): each must
+  // reach the pass's own configuration, before any renderer exists.
+  it('both answer every control of AOControls, each acting on that pass alone, and refuse what ComposerAO refuses', async () => {
+    const { Object3D, PerspectiveCamera } = await import('three');
+    const { AlchemyAOPass } = await import('../../src/three/index.js');
+    const { AlchemyAOPostPass } = await import('../../src/three/postprocessing.js');
+    for (const Pass of [AlchemyAOPass, AlchemyAOPostPass]) {
+      const pass = new Pass(new Object3D(), new PerspectiveCamera(), 64, 64);
+      const other = new Pass(new Object3D(), new PerspectiveCamera(), 64, 64);
+      pass.setDisplayMode('AO');
+      expect(pass.configuration.displayMode, Pass.name).toBe('ao');
+      pass.setQualityMode('Ultra');
+      expect(pass.configuration.samples, Pass.name).toBe(64);
+      pass.setPreset(PRESET_NAMES[0]!);
+      expect(() => pass.setRayScene(42 as never), Pass.name).toThrow(/setRayScene needs rayTracing/);
+      pass.setRayScene(undefined);
+      pass.resetHistory();
+      expect(other.configuration.displayMode, Pass.name).toBe(PASS_SETTINGS.displayMode.value);
+      expect(other.configuration.samples, Pass.name).toBe(schema.samples.value);
+      pass.dispose();
+      other.dispose();
+    }
+  });
+});
