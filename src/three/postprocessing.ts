@@ -8,7 +8,7 @@
  */
 import type { Camera, Object3D, Scene, WebGLRenderer, WebGLRenderTarget } from 'three';
 import { Pass } from 'postprocessing';
-import { ComposerAO } from './index.js';
+import { ComposerAO } from './composer-ao.js';
 import { forwardControls, type AOControls } from './controls.js';
 
 /** Renders `scene` from `camera` with AO, in place of postprocessing's RenderPass; its controls are AOControls, as AlchemyAOPass's. */
