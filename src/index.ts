@@ -42,7 +42,7 @@ export {
 export { createGBufferPass, type GBufferInputs, type SceneInput, type MotionInputs } from './passes/gbuffer.js';
 export { createAlchemyPass, type AlchemyInputs } from './techniques/alchemy/pass.js';
 export { createCrytekPass, type CrytekInputs } from './techniques/crytek/pass.js';
-export { createGtaoPass, type GtaoInputs } from './techniques/gtao/pass.js';
+export { createGtaoPass, type GtaoInputs, type GtaoVariant } from './techniques/gtao/pass.js';
 export { createBitmaskPass, type BitmaskInputs } from './techniques/bitmask/pass.js';
 export { createSeparableBlurPass, createBilateral2dPass, createBoxBlurPass, type SeparableBlurInputs, type FilterInputs } from './passes/blur.js';
 export { createFullscreenPass, type FullscreenPassSpec } from './passes/fullscreen-pass.js';

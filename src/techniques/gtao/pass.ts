@@ -15,8 +15,11 @@ export type GtaoInputs = AOPassInputs;
  * shader carries none of it.
  */
 export interface GtaoVariant {
+  /** The program's name in error messages. */
   name: string;
+  /** GLSL in place of the chunk gtao_occluders: the same three functions (a unit test holds the ray tracer's to their signatures). */
   occluders: string;
+  /** The uniforms `occluders` declares, for these inputs. */
   uniforms(inputs: GtaoInputs): object;
 }
 
