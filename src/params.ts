@@ -94,9 +94,10 @@ export const schema = {
     options: TECHNIQUES,
     compileTime: true,
     label: 'technique',
-    // GTAO estimates the cosine-weighted visibility the ray-traced truth measures, and the study
-    // finds it closest to that truth in every scene class, interiors most of all (docs/study.md).
-    // Alchemy, the algorithm this project is named after, and Crytek stay for comparison.
+    // GTAO estimates the cosine-weighted visibility the ray-traced truth measures, at the lowest
+    // cost of the two estimators that do (the bitmask's sectors cost more a step); docs/study.md
+    // compares every technique against that truth by scene class. Alchemy, the algorithm this
+    // project is named after, and Crytek stay for comparison.
   },
   samples: {
     kind: 'number',
