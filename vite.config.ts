@@ -73,8 +73,9 @@ export default defineConfig(({ mode }) => ({
           copyPublicDir: false,
           sourcemap: true,
           lib: { entry: { index: ENTRIES['alchemy-ao'], scene: ENTRIES['alchemy-ao/scene'], internals: ENTRIES['alchemy-ao/internals'], three: ENTRIES['alchemy-ao/three'], 'three-postprocessing': ENTRIES['alchemy-ao/three/postprocessing'], 'three-react': ENTRIES['alchemy-ao/three/react'], raytraced: ENTRIES['alchemy-ao/raytraced'], 'raytraced-worker': ENTRIES['alchemy-ao/raytraced/worker'] }, formats: ['es'], fileName: (_format, name) => `${name}.js` },
-          // Chunks without a hash: dist/ is not emptied (the types and the CLI build land there
-          // too), so a hashed chunk of an earlier build would stay beside the new one.
+          // Chunks without a hash, named for what they hold. dist/ is not emptied here (the CLI's
+          // build lands there too): `npm run build:lib` clears all of it but dist/cli first, so a
+          // chunk an earlier build named otherwise never ships beside the new one.
           rollupOptions: { external: (id: string) => external.some((d) => id === d || id.startsWith(`${d}/`)), output: { chunkFileNames: '[name]-shared.js' } },
         }
       : mode === 'render-page'

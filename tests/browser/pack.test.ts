@@ -64,10 +64,10 @@ describe('npm pack', () => {
     // The workers under dist/assets/ carry their dependencies inside (and their error messages name
     // other packages): only the entries and their chunks import packages.
     const bundled = files.filter((f) => /^dist\/.*\.js$/.test(f) && !f.startsWith('dist/cli/') && !f.startsWith('dist/assets/'));
-    const threeFiles = bundled.filter((f) => /^dist\/three[-.]/.test(f));
-    // The ray tracer's entries and the chunks only they load (its BVH build).
+    // The three.js entries and the chunks only they load; the ray tracer's entries and the chunks only they load (its BVH build).
     const dist = join(repoRoot, 'dist');
     const coreClosure = staticClosure(dist, ['index.js']);
+    const threeFiles: string[] = [...staticClosure(dist, ['three.js', 'three-postprocessing.js', 'three-react.js'])].filter((f) => !coreClosure.has(f)).map((f) => `dist/${f}`);
     const rayFiles: string[] = [...staticClosure(dist, ['raytraced.js', 'raytraced-worker.js'])].filter((f) => !coreClosure.has(f)).map((f) => `dist/${f}`);
     const core = bundled.filter((f) => !threeFiles.includes(f) && !rayFiles.includes(f));
     // The ray tracer's entry builds its BVH with three-mesh-bvh (over three's BufferGeometry): optional peers it alone imports.
