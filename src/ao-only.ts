@@ -20,7 +20,7 @@ import { createResources } from './gl/resources.js';
 import { createTargets, type TargetSpec } from './gl/targets.js';
 import { AO_FRAME_TARGETS, createAOFrame, EVERY_FEATURE, type AOFeatures } from './ao-frame.js';
 import { TEMPORAL_TARGETS } from './temporal.js';
-import { defaultParams, PIPELINE_ONLY_NAMES, withParams, type Params, type PipelineOnlyName } from './params.js';
+import { copySettings, defaultParams, PIPELINE_ONLY_NAMES, sameSetting, withParams, type Params, type PipelineOnlyName } from './params.js';
 import { createFullscreenPass } from './passes/fullscreen-pass.js';
 import type { Output } from './passes/types.js';
 import type { Estimator, RayTracedScene } from './techniques/passes.js';
@@ -99,25 +99,16 @@ const NO_PATCH: Partial<Params> = Object.freeze({});
 /** The full pipeline's own settings, as this mode runs them: off. */
 const NO_PIPELINE = Object.freeze(Object.fromEntries(PIPELINE_ONLY_NAMES.map((name) => [name, 0]))) as Pick<Params, PipelineOnlyName>;
 
-/** Whether two patches hold the same settings (colour arrays compared by channel). Runs each frame, so it allocates nothing. */
+/** Whether two patches name the same settings with the same values (sameSetting). Runs each frame, so it allocates nothing. */
 function samePatch(a: Partial<Params>, b: Partial<Params>): boolean {
   let keys = 0;
   for (const key in a) {
     keys++;
-    const x = a[key as keyof Params];
-    const y = b[key as keyof Params];
-    if (Array.isArray(x)) {
-      if (!Array.isArray(y) || x.length !== y.length) return false;
-      for (let i = 0; i < x.length; i++) if (x[i] !== y[i]) return false;
-    } else if (x !== y) return false;
+    if (!sameSetting(a[key as keyof Params], b[key as keyof Params])) return false;
   }
   for (const _ in b) keys--;
   return keys === 0;
 }
-
-/** A copy the caller cannot change afterwards. */
-const copyPatch = (patch: Partial<Params>): Partial<Params> =>
-  Object.fromEntries(Object.entries(patch).map(([k, v]) => [k, Array.isArray(v) ? [...v] : v])) as Partial<Params>;
 
 /**
  * Why 16 numbers cannot be a projection, or undefined: every entry finite and the matrix
@@ -290,7 +281,7 @@ export function createAOOnlyWith(features: AOFeatures, gl: WebGL2RenderingContex
         const problem = aoFrame.problem(next);
         if (problem) throw new RangeError(`alchemy-ao: AOOnly.render: ${problem}`);
         params = next;
-        lastPatch = copyPatch(patch);
+        lastPatch = copySettings(patch);
       }
       if (params.technique === 'raytraced') {
         // The ray scene may have changed (or been disposed) since the settings were checked.

@@ -441,32 +441,45 @@ export function validateParams(params: Params): void {
 }
 
 /**
+ * Whether two values of a setting are the same: numbers, strings and booleans as they are, a colour
+ * channel by channel. Every "did this setting change" check compares with it (the renderer's check
+ * below, the AO-only mode's patch, the temporal history's settings); it allocates nothing, since
+ * those run every frame.
+ */
+export function sameSetting(a: unknown, b: unknown): boolean {
+  if (!Array.isArray(a)) return a === b;
+  if (!Array.isArray(b) || a.length !== b.length) return false;
+  for (let i = 0; i < a.length; i++) if (a[i] !== b[i]) return false;
+  return true;
+}
+
+/** A copy of a settings record that later changes to it, or to its colours in place, cannot reach. */
+export function copySettings<T extends Partial<Params>>(settings: T): T {
+  const copy = {} as Record<string, unknown>;
+  for (const [name, value] of Object.entries(settings)) copy[name] = Array.isArray(value) ? [...value] : value;
+  return copy as T;
+}
+
+/**
  * Remembers the last Params object a renderer validated, field by field, so that a frame with the
  * same settings costs a comparison (no allocation) and any change, in place or a new object, is
  * validated before it reaches a shader.
  */
 export function createParamsCheck(): (params: Params) => void {
-  const seen = {} as Record<ParamName, unknown>;
-  let valid = false;
+  let seen: Params | undefined;
   return (params) => {
-    if (valid && typeof params === 'object' && params !== null) {
+    if (seen && typeof params === 'object' && params !== null) {
       let same = true;
       for (const name of paramNames) {
-        const a = params[name];
-        const b = seen[name];
-        if (Array.isArray(a)) {
-          if (!Array.isArray(b) || a[0] !== b[0] || a[1] !== b[1] || a[2] !== b[2] || a.length !== b.length) same = false;
-        } else if (a !== b) same = false;
-        if (!same) break;
+        if (!sameSetting(params[name], seen[name])) {
+          same = false;
+          break;
+        }
       }
       if (same) return;
     }
-    valid = false;
+    seen = undefined;
     validateParams(params);
-    for (const name of paramNames) {
-      const value = params[name];
-      seen[name] = Array.isArray(value) ? [...value] : value;
-    }
-    valid = true;
+    seen = copySettings(params);
   };
 }

@@ -19,7 +19,7 @@ import type { mat4 } from 'gl-matrix';
 import { mat4Clone, mat4Copy, mat4Create, mat4ExactEquals } from './math.js';
 import type { FullscreenTriangle } from './gl/fullscreen.js';
 import type { Rect, Targets, TargetSpec } from './gl/targets.js';
-import { paramNames, schema, type ParamName, type Params } from './params.js';
+import { paramNames, sameSetting, schema, type ParamName, type Params } from './params.js';
 import type { MotionInputs } from './passes/gbuffer.js';
 import { createTemporalPass } from './passes/temporal.js';
 import type { Frame, Output } from './passes/types.js';
@@ -102,7 +102,7 @@ export function createTemporalStage(gl: WebGL2RenderingContext, triangle: Fullsc
   // A loop, not every(): it runs each frame, and a callback would be a closure per call.
   const sameSettings = (a: Params, b: Params) => {
     if (a === b) return true;
-    for (const name of OBSCURANCE_SETTINGS) if (a[name] !== b[name]) return false;
+    for (const name of OBSCURANCE_SETTINGS) if (!sameSetting(a[name], b[name])) return false;
     return true;
   };
   const motion: MotionInputs = {

@@ -1,7 +1,7 @@
 import { existsSync, readdirSync, readFileSync } from 'node:fs';
 import { join } from 'node:path';
 import { describe, expect, it } from 'vitest';
-import { defaultParams, paramNames, schema, validateParam, withParams, type ParamSpec } from '../../src/params.js';
+import { copySettings, createParamsCheck, defaultParams, paramNames, sameSetting, schema, validateParam, withParams, type ParamSpec } from '../../src/params.js';
 import { PARAM_DOCS } from '../../src/param-docs.js';
 import { repoRoot } from '../../harness/paths.js';
 
@@ -72,5 +72,26 @@ describe('the parameter schema', () => {
     expect(base.ambient).toEqual([...schema.ambient.value]);
     expect(() => withParams(base, { radius: 2, samples: 1 })).toThrow(RangeError);
     expect(base.radius).toBe(schema.radius.value);
+  });
+});
+
+describe('the one "did a setting change" comparison', () => {
+  it('compares colours by channel, and the renderer check validates again whatever changed, in place or in a new object, and only then', () => {
+    expect(sameSetting([0.1, 0.2, 0.3], [0.1, 0.2, 0.3])).toBe(true);
+    expect(sameSetting([0.1, 0.2, 0.3], [0.1, 0.2, 0.4])).toBe(false);
+    expect(sameSetting(16, 16)).toBe(true);
+    expect(sameSetting('gtao', 'bitmask')).toBe(false);
+    const params = defaultParams();
+    const copy = copySettings(params);
+    (params.ambient as number[])[0] = 0.5;
+    expect(copy.ambient).not.toEqual(params.ambient);
+    const check = createParamsCheck();
+    check(params);
+    // A colour changed in place to a bad value is seen and refused; the same settings pass unchecked.
+    (params.ambient as number[])[1] = Number.NaN;
+    expect(() => check(params)).toThrow(/ambient/);
+    (params.ambient as number[])[1] = 0.2;
+    expect(() => check(params)).not.toThrow();
+    expect(() => check({ ...params, samples: 100000 })).toThrow(/samples/);
   });
 });
