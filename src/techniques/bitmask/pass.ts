@@ -53,7 +53,8 @@ export function createBitmaskPass(gl: WebGL2RenderingContext, triangle: Fullscre
   let write: 0 | 1 = 0;
   /** Whether the last frame grew the union of a still view (the masks `write` does not point at hold it). */
   let grown = false;
-  const refine: Refine = { history: null as unknown as WebGLTexture, hasHistory: false, still: false };
+  /** What the march reads while it refines, made with the masks and written in place each frame. */
+  let refine: Refine | undefined;
   const refineOutput: Output = { framebuffer: null, width: 0, height: 0 };
 
   const pairFor = (texture: WebGLTexture, targets: NonNullable<typeof masks>): [WebGLFramebuffer, WebGLFramebuffer] => {
@@ -88,6 +89,7 @@ export function createBitmaskPass(gl: WebGL2RenderingContext, triangle: Fullscre
       }
       const { output } = inputs;
       masks ??= createTargets(gl, resources, MASKS);
+      refine ??= { history: masks.textures.masks1, hasHistory: false, still: false };
       // A new size re-specifies the masks: what they held is gone.
       if (masks.resize(output.width, output.height)) grown = false;
       const pair = pairFor(output.texture!, masks);
