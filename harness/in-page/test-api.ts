@@ -458,8 +458,11 @@ function lifetimeApi(app: App, canvas: HTMLCanvasElement) {
         if (frame % 50 === 0) [canvas.width, canvas.height] = sizes[(frame / 50) % sizes.length]!;
         app.render();
         assertNoGlError(app.gl, `soak frame ${frame}`);
-        if (frame % 250 === 0 || frame === frames - 1) counts.push({ frame, live: glLive() });
+        if (frame % 100 === 0 || frame === frames - 1) counts.push({ frame, live: glLive() });
       }
+      // Wait for the frames to be drawn: the renderer queues them, and a page opened after this one
+      // would otherwise wait behind them (a later test paying for this one's frames).
+      app.gl.readPixels(0, 0, 1, 1, app.gl.RGBA, app.gl.UNSIGNED_BYTE, new Uint8Array(4));
       return counts;
     },
     /**

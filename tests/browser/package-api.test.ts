@@ -1,6 +1,6 @@
 /**
  * The package as another app uses it: the AO-only mode in a plain twgl app and AlchemyAOPass in a
- * three.js app (perspective and orthographic), every GL object deleted by dispose, 1,200 frames of changing settings without a
+ * three.js app (perspective and orthographic), every GL object deleted by dispose, 800 frames of changing settings without a
  * GL error or a growing object count, and nothing user-supplied reaching the page as HTML.
  */
 import { describe, expect, inject, it } from 'vitest';
@@ -174,12 +174,13 @@ describe('lifetime', () => {
     expect(contextListeners).toBe(0);
   });
 
-  it('renders 1,200 frames while every parameter and the size change: no GL error, a flat GL object count', async () => {
+  it('renders 800 frames while every parameter and the size change: no GL error, a flat GL object count', async () => {
     const demo = await session.open({}, { width: 64, height: 64 }, (p) => p.evaluateOnNewDocument(installGlCounter).then(() => undefined));
-    // Past frame 250 the count is flat: nearly a thousand frames of changes hold it, in half the
-    // time 2,000 took (the suite must stay well under its 15 minutes).
-    const counts = await demo.call<{ frame: number; live: GlLive }[]>('soak', 1200, 7);
-    expect(counts.length).toBeGreaterThan(5);
+    // Past frame 250 the count is flat: the 500 frames after it, read every 100, hold it (eight
+    // changes of the compile-time settings among them). Each frame costs the CPU renderer tens of
+    // milliseconds, and the suite must stay well under its 15 minutes.
+    const counts = await demo.call<{ frame: number; live: GlLive }[]>('soak', 800, 7);
+    expect(counts.filter((c) => c.frame >= 250).length).toBeGreaterThanOrEqual(5);
     // After the first frames have built what they need, the count does not move; except the
     // GPU timer's query pool, which grows with the GPU's lag up to its bound: MAX_PENDING_FRAMES
     // + 1 frames of at most 8 timed passes (G-buffer, downsample, depth MIP chain, AO, two blur
