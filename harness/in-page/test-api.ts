@@ -318,9 +318,13 @@ function temporalApi(app: App) {
 /** GPU timings of the app's frames. */
 function timingApi(app: App) {
   return {
-    /** Renders up to `frames` frames until one is measured; returns the GPU ms per pass of the latest. */
-    gpuTimings: async (frames = 6) => {
-      for (let i = 0; i < frames && app.timer.latest().size === 0; i++) {
+    /**
+     * Renders frames until one is measured, however many that takes (the caller's timeout guards a
+     * hang: a loaded machine answers the timer's queries later, and a cap on frames would fail
+     * there); returns the GPU ms per pass of the latest. Without timer queries, at once.
+     */
+    gpuTimings: async () => {
+      while (app.timer.available && app.timer.latest().size === 0) {
         app.render();
         app.gl.finish();
         await new Promise((resolve) => setTimeout(resolve, 20));

@@ -132,7 +132,7 @@ describe('scene units', () => {
 describe('AO off', () => {
   it('runs no AO and no filter pass, and shades exactly as with obscurance 1', async () => {
     const demo = await session.open({ aoEnabled: 'false' });
-    const timings = await demo.call<{ available: boolean; passes: Record<string, number> }>('gpuTimings', 8);
+    const timings = await demo.call<{ available: boolean; passes: Record<string, number> }>('gpuTimings');
     if (timings.available) expect(Object.keys(timings.passes).sort()).toEqual(['gbuffer', 'shading']);
     const off = await demo.canvas();
     // Obscurance 1 everywhere with AO on: Alchemy with r far below a pixel (the tests below show

@@ -171,7 +171,7 @@ describe('the page state', () => {
 
   it('times each pass on the GPU where the browser offers timer queries', async () => {
     const demo = await session.open({ filter: 'bilateral' });
-    const { available, passes } = await demo.call<{ available: boolean; passes: Record<string, number> }>('gpuTimings', 20);
+    const { available, passes } = await demo.call<{ available: boolean; passes: Record<string, number> }>('gpuTimings');
     if (!available) return; // A browser without EXT_disjoint_timer_query_webgl2: the HUD says so.
     // Which passes are timed, and that each has a reading: how long they take is the bench's to
     // measure (npm run bench), not a pass/fail property.
