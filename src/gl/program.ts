@@ -27,6 +27,12 @@ export interface ProgramSource {
   vertex: string;
   fragment: string;
   defines?: Defines;
+  /**
+   * Chunks that take the place of the shared ones of the same name (shaders/chunks) for this
+   * program alone: how a variant of a shader swaps one piece (alchemy-ao/raytraced's GTAO over the
+   * objects its BVH lacks replaces gtao_occluders).
+   */
+  chunks?: Readonly<Record<string, string>>;
 }
 
 export interface Program {
@@ -56,8 +62,8 @@ function compile(gl: WebGL2RenderingContext, type: number, source: string, label
 }
 
 /** Assembles the final GLSL of one stage: includes, `#pragma unroll` loops, then defines after `#version`. */
-export function assembleSource(source: string, defines: Defines, label: string): string {
-  return injectDefines(unrollLoops(resolveIncludes(source, chunks, label), defines, label), defines, label);
+export function assembleSource(source: string, defines: Defines, label: string, replaced?: Readonly<Record<string, string>>): string {
+  return injectDefines(unrollLoops(resolveIncludes(source, replaced ? { ...chunks, ...replaced } : chunks, label), defines, label), defines, label);
 }
 
 /** The texture target each sampler type binds to. */
@@ -170,8 +176,8 @@ function remembered(value: unknown, last: unknown): unknown {
 /** Compiles and links `source`; the program is tracked by `resources`. */
 export function createProgram(gl: WebGL2RenderingContext, resources: Resources, source: ProgramSource): Program {
   const defines = source.defines ?? {};
-  const vs = compile(gl, gl.VERTEX_SHADER, assembleSource(source.vertex, defines, `${source.name}.vert`), `${source.name} vertex shader`);
-  const fs = compile(gl, gl.FRAGMENT_SHADER, assembleSource(source.fragment, defines, `${source.name}.frag`), `${source.name} fragment shader`);
+  const vs = compile(gl, gl.VERTEX_SHADER, assembleSource(source.vertex, defines, `${source.name}.vert`, source.chunks), `${source.name} vertex shader`);
+  const fs = compile(gl, gl.FRAGMENT_SHADER, assembleSource(source.fragment, defines, `${source.name}.frag`, source.chunks), `${source.name} fragment shader`);
   const program = gl.createProgram();
   if (!program) throw new ShaderError(`${source.name}: gl.createProgram returned null (context lost?)`);
   gl.attachShader(program, vs);

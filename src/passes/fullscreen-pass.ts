@@ -13,6 +13,8 @@ import { bindOutput, type Frame, type Output, type Pass } from './types.js';
 export interface FullscreenPassSpec<Inputs> {
   name: string;
   fragment: string;
+  /** Chunks that replace the shared ones of the same name for this pass's program (ProgramSource.chunks). */
+  chunks?: Readonly<Record<string, string>>;
   /** The #defines for this draw; a change rebuilds the program. */
   defines(inputs: Inputs, frame: Frame): Defines;
   /** The uniform record for this draw; its keys must be exactly the program's active uniforms. */
@@ -26,7 +28,12 @@ export function createFullscreenPass<Inputs extends { output: Output }>(
   spec: FullscreenPassSpec<Inputs>,
 ): Pass<Inputs> {
   const resources = createResources(gl);
-  const slot = createProgramSlot(gl, resources, { name: spec.name, vertex: fullscreenVertex, fragment: spec.fragment });
+  const slot = createProgramSlot(gl, resources, {
+    name: spec.name,
+    vertex: fullscreenVertex,
+    fragment: spec.fragment,
+    ...(spec.chunks ? { chunks: spec.chunks } : {}),
+  });
   return {
     render(inputs, frame) {
       const program = slot.get(spec.defines(inputs, frame));

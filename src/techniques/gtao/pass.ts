@@ -27,9 +27,12 @@ export interface GtaoVariant {
 export function createGtaoPass(gl: WebGL2RenderingContext, triangle: FullscreenTriangle, variant?: GtaoVariant): Pass<GtaoInputs> {
   // Its range fade, written in place each frame.
   const fade: [number, number] = [0, 0];
+  if (!variant)
+    return createSlicePass(gl, triangle, { name: 'gtao', fragment, uniforms: (params, frameIndex, jitter) => gtaoUniforms(params, fade, frameIndex, jitter) });
   return createSlicePass(gl, triangle, {
-    name: variant?.name ?? 'gtao',
-    fragment: variant ? fragment.replace('#include <gtao_occluders>', variant.occluders) : fragment,
-    uniforms: (params, frameIndex, jitter, inputs) => ({ ...gtaoUniforms(params, fade, frameIndex, jitter), ...variant?.uniforms(inputs) }),
+    name: variant.name,
+    fragment,
+    chunks: { gtao_occluders: variant.occluders },
+    uniforms: (params, frameIndex, jitter, inputs) => ({ ...gtaoUniforms(params, fade, frameIndex, jitter), ...variant.uniforms(inputs) }),
   });
 }

@@ -18,6 +18,8 @@ import { DEPTH_MIP_OFFSET, sliceLayout } from './layout.js';
 export interface SlicePassSpec<Inputs extends AOPassInputs> {
   name: string;
   fragment: string;
+  /** Chunks that replace shared ones for this pass's program (FullscreenPassSpec.chunks). */
+  chunks?: Readonly<Record<string, string>>;
   /** The technique's own #defines for these inputs, beside the layout's. */
   defines?(inputs: Inputs): Defines;
   /** The technique's uniforms for this frame; `jitter` receives the strata's shift. */
@@ -35,6 +37,7 @@ export function createSlicePass<Inputs extends AOPassInputs = AOPassInputs>(
   return createFullscreenPass<Inputs>(gl, triangle, {
     name: spec.name,
     fragment: spec.fragment,
+    ...(spec.chunks ? { chunks: spec.chunks } : {}),
     defines: (inputs, { params }) => {
       const { slices, steps } = sliceLayout(params);
       return { SLICE_COUNT: slices, STEP_COUNT: steps, NOISE_SIZE, DEPTH_MIPS: params.depthMips, DEPTH_MIP_OFFSET, ...spec.defines?.(inputs) };
