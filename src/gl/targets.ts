@@ -120,6 +120,29 @@ function specifyStorage<Name extends string>(
 }
 
 /**
+ * A framebuffer over `colors` (attachments 0, 1, ... in order, every one drawn to) and, when
+ * given, a depth texture, recorded in `resources`. Targets.framebuffer makes its own with it; a
+ * pass that writes a target of its own beside one it is handed (the bitmask's masks) makes one
+ * too. With `label`, it must be complete now.
+ */
+export function createFramebuffer(
+  gl: WebGL2RenderingContext,
+  resources: Resources,
+  colors: readonly WebGLTexture[],
+  depth?: WebGLTexture,
+  label?: string,
+): WebGLFramebuffer {
+  const fbo = resources.framebuffer();
+  gl.bindFramebuffer(gl.FRAMEBUFFER, fbo);
+  colors.forEach((texture, i) => gl.framebufferTexture2D(gl.FRAMEBUFFER, gl.COLOR_ATTACHMENT0 + i, gl.TEXTURE_2D, texture, 0));
+  if (depth !== undefined) gl.framebufferTexture2D(gl.FRAMEBUFFER, gl.DEPTH_ATTACHMENT, gl.TEXTURE_2D, depth, 0);
+  gl.drawBuffers(colors.map((_, i) => gl.COLOR_ATTACHMENT0 + i));
+  gl.bindFramebuffer(gl.FRAMEBUFFER, null);
+  if (label !== undefined) checkComplete(gl, fbo, label);
+  return fbo;
+}
+
+/**
  * Creates the textures of `specs` and, on demand, framebuffers over them. Requires
  * EXT_color_buffer_float when any target is a float format. Storage is given on the first
  * resize().
@@ -150,12 +173,12 @@ export function createTargets<Name extends string>(gl: WebGL2RenderingContext, r
       const all = [...colors, ...(depth !== undefined ? [depth] : [])];
       if (new Set(all.map((name) => specs[name].scale ?? 'full')).size > 1)
         throw new Error(`alchemy-ao: framebuffer [${colors.join(', ')}] mixes full- and half-size targets`);
-      const fbo = resources.framebuffer();
-      gl.bindFramebuffer(gl.FRAMEBUFFER, fbo);
-      colors.forEach((name, i) => gl.framebufferTexture2D(gl.FRAMEBUFFER, gl.COLOR_ATTACHMENT0 + i, gl.TEXTURE_2D, textures[name], 0));
-      if (depth !== undefined) gl.framebufferTexture2D(gl.FRAMEBUFFER, gl.DEPTH_ATTACHMENT, gl.TEXTURE_2D, textures[depth], 0);
-      gl.drawBuffers(colors.map((_, i) => gl.COLOR_ATTACHMENT0 + i));
-      gl.bindFramebuffer(gl.FRAMEBUFFER, null);
+      const fbo = createFramebuffer(
+        gl,
+        resources,
+        colors.map((name) => textures[name]),
+        depth !== undefined ? textures[depth] : undefined,
+      );
       const label = all.join(', ');
       framebuffers.push({ fbo, label });
       if (width > 0) checkComplete(gl, fbo, label);

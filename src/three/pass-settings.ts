@@ -41,7 +41,7 @@ export const PASS_SETTINGS = {
 /**
  * N8AO's quality levels (setQualityMode), as settings of ours: the sample count N (the kernel
  * techniques' samples; the slice estimators march N / (2 slices) steps a side of each slice,
- * rounded, at most 16), the slice estimators' slices, and the resolution. Medium is the
+ * rounded, at most SLICE_MAX_STEPS), the slice estimators' slices, and the resolution. Medium is the
  * schema's defaults (setQualityMode reads them there, so they are written once); each other
  * level says what it changes.
  */

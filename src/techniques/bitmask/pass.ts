@@ -9,7 +9,7 @@
  */
 import type { FullscreenTriangle } from '../../gl/fullscreen.js';
 import { createResources } from '../../gl/resources.js';
-import { createTargets } from '../../gl/targets.js';
+import { createFramebuffer, createTargets } from '../../gl/targets.js';
 import type { AOPassInputs, Frame, Output, Pass } from '../../passes/types.js';
 import { createSlicePass } from '../slice/pass.js';
 import { sliceLayout } from '../slice/layout.js';
@@ -27,6 +27,10 @@ const MASKS = {
   masks1: { format: 'rg32ui', doc: 'as masks0, written on odd refining frames' },
 } as const;
 
+/** The bitmask's own #defines, refining or not (made once: the slice pass asks each frame). */
+const REFINING = { REFINE: true, REFINE_SLICES: REFINE_MAX_SLICES } as const;
+const MARCHING = { REFINE: false, REFINE_SLICES: REFINE_MAX_SLICES } as const;
+
 /** The masks a refining frame reads and writes, written in place each frame. */
 interface Refine {
   history: WebGLTexture;
@@ -39,7 +43,7 @@ export function createBitmaskPass(gl: WebGL2RenderingContext, triangle: Fullscre
   const march = createSlicePass<BitmaskInputs & { refine?: Refine }>(gl, triangle, {
     name: 'bitmask',
     fragment,
-    defines: ({ refine }) => ({ REFINE: refine !== undefined, REFINE_SLICES: REFINE_MAX_SLICES }),
+    defines: ({ refine }) => (refine ? REFINING : MARCHING),
     uniforms: (params, frameIndex, jitter, { refine }) => ({
       ...bitmaskUniforms(params, frameIndex, jitter),
       ...(refine ? { uMaskHistory: refine.history, uHasMaskHistory: refine.hasHistory ? 1 : 0, uStill: refine.still ? 1 : 0 } : {}),
@@ -60,16 +64,8 @@ export function createBitmaskPass(gl: WebGL2RenderingContext, triangle: Fullscre
   const pairFor = (texture: WebGLTexture, targets: NonNullable<typeof masks>): [WebGLFramebuffer, WebGLFramebuffer] => {
     if (framebuffers?.texture === texture) return framebuffers.pair;
     if (framebuffers) for (const fbo of framebuffers.pair) resources.release(fbo);
-    const make = (mask: WebGLTexture): WebGLFramebuffer => {
-      const fbo = resources.framebuffer();
-      gl.bindFramebuffer(gl.FRAMEBUFFER, fbo);
-      gl.framebufferTexture2D(gl.FRAMEBUFFER, gl.COLOR_ATTACHMENT0, gl.TEXTURE_2D, texture, 0);
-      gl.framebufferTexture2D(gl.FRAMEBUFFER, gl.COLOR_ATTACHMENT1, gl.TEXTURE_2D, mask, 0);
-      gl.drawBuffers([gl.COLOR_ATTACHMENT0, gl.COLOR_ATTACHMENT1]);
-      gl.bindFramebuffer(gl.FRAMEBUFFER, null);
-      return fbo;
-    };
-    framebuffers = { texture, pair: [make(targets.textures.masks0), make(targets.textures.masks1)] };
+    const make = (mask: 'masks0' | 'masks1') => createFramebuffer(gl, resources, [texture, targets.textures[mask]], undefined, `the output, ${mask}`);
+    framebuffers = { texture, pair: [make('masks0'), make('masks1')] };
     return framebuffers.pair;
   };
 
