@@ -129,7 +129,6 @@ export function createObscuranceStage(
   // The ray tracer joins while a ray scene is set.
   const techniques = new Set(Object.keys(estimators) as Technique[]);
   let rayScene: RayTracedScene | undefined;
-  let rayOccluders: Pass<AOPassInputs> | undefined;
   /** The estimator's pass; the AO frame's owners refuse a missing technique before a frame starts (AOFrame.problem), so reaching here without one is a bug. */
   const estimator = (technique: Technique): Pass<AOPassInputs> => {
     const pass = estimators[technique];
@@ -145,26 +144,6 @@ export function createObscuranceStage(
     const chain = depthMips.render(depth, size.width, size.height);
     timer?.end();
     return { depth, normal, depthMips: chain };
-  };
-  /**
-   * For the ray tracer with objects outside its BVH: its scene's occluder pass (GTAO with those as
-   * its only occluders), into `scratch` (the filter's intermediate, free until the filter runs);
-   * the texture, or undefined when there is nothing to estimate on screen.
-   */
-  const screenOcclusion = (
-    inputs: ObscuranceInputs,
-    aoInputs: AOPassInputs | Omit<AOPassInputs, 'output'>,
-    scratch: ObscuranceTarget,
-    region: Rect | undefined,
-    frame: Frame,
-  ): WebGLTexture | undefined => {
-    if (frame.params.technique !== 'raytraced' || !inputs.occluders || !rayOccluders) return undefined;
-    // Bounded as the rays are (range 1: nothing past r occludes), and without the depth MIP chain,
-    // which the ray tracer does not build (a settings object made a frame, on this path only).
-    const params = frame.params.range === 1 && !frame.params.depthMips ? frame.params : { ...frame.params, range: 1, depthMips: false };
-    const gtaoFrame = params === frame.params ? frame : { ...frame, params };
-    rayOccluders.render({ ...aoInputs, occluders: inputs.occluders, output: output(scratch, region) }, gtaoFrame);
-    return t[scratch];
   };
   const passes = {
     separable: createSeparableBlurPass(gl, triangle),
@@ -209,19 +188,10 @@ export function createObscuranceStage(
         throw new TypeError("alchemy-ao: setRayScene needs createRayScene's ray scene, or undefined");
       // Its estimator refuses a scene of another context, or a disposed one, by name.
       const pass = scene?.estimator.create(gl, triangle);
-      let occluders: Pass<AOPassInputs> | undefined;
-      try {
-        occluders = scene?.occluders(gl, triangle);
-      } catch (error) {
-        pass?.dispose();
-        throw error;
-      }
       estimators.raytraced?.dispose();
-      rayOccluders?.dispose();
       delete estimators.raytraced;
       techniques.delete('raytraced');
       rayScene = scene;
-      rayOccluders = occluders;
       if (pass) {
         estimators.raytraced = pass;
         techniques.add('raytraced');
@@ -240,9 +210,11 @@ export function createObscuranceStage(
       if (params.resolution === 'full') {
         const region = inputs.region && widen(around, inputs.region, 1, margin, targets.sizeOf('aoRaw'));
         const aoInputs = estimatorInputs(inputs.depth, inputs.normal, targets.sizeOf('aoRaw'), frame, timer);
-        const screen = screenOcclusion(inputs, aoInputs, 'aoBlurH', region, frame);
         timer?.begin(params.technique);
-        estimator(params.technique).render({ ...aoInputs, ...(screen ? { screen } : {}), output: output('aoRaw', region) }, frame);
+        estimator(params.technique).render(
+          { ...aoInputs, occluders: inputs.occluders, scratch: output('aoBlurH', region), output: output('aoRaw', region) },
+          frame,
+        );
         timer?.end();
         timer?.begin(params.filter);
         const ao = filter(params.filter, 'aoRaw', 'aoBlurH', 'ao', inputs, frame, region);
@@ -256,9 +228,11 @@ export function createObscuranceStage(
       const halfInputs = { depth: t.depthHalf, normal: t.normalHalf };
       const halfRegion = inputs.region && widen(halfAround, inputs.region, 2, margin + 1, targets.sizeOf('aoRawHalf'));
       const aoInputs = estimatorInputs(t.depthHalf, t.normalHalf, targets.sizeOf('depthHalf'), frame, timer);
-      const screen = screenOcclusion(inputs, aoInputs, 'aoBlurHHalf', halfRegion, frame);
       timer?.begin(params.technique);
-      estimator(params.technique).render({ ...aoInputs, ...(screen ? { screen } : {}), output: output('aoRawHalf', halfRegion) }, frame);
+      estimator(params.technique).render(
+        { ...aoInputs, occluders: inputs.occluders, scratch: output('aoBlurHHalf', halfRegion), output: output('aoRawHalf', halfRegion) },
+        frame,
+      );
       timer?.end();
       timer?.begin(params.filter);
       const filtered = filter(params.filter, 'aoRawHalf', 'aoBlurHHalf', 'aoHalf', halfInputs, frame, halfRegion);
@@ -270,7 +244,6 @@ export function createObscuranceStage(
     },
     dispose() {
       for (const pass of [...Object.values(estimators), ...Object.values(passes), depthMips]) pass.dispose();
-      rayOccluders?.dispose();
     },
   };
 }

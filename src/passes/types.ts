@@ -49,14 +49,14 @@ export interface AOPassInputs {
   /** The depth MIP chain the slice estimators' far steps read with `depthMips` (src/techniques/slice/depth-mips.ts). */
   depthMips?: { texture: WebGLTexture; levels: number };
   /**
-   * The ray tracer's occluder pass only (RayTracedScene.occluders, GTAO's march): the G-buffer's
-   * motion target, whose alpha marks the objects the ray tracer cannot see (GBufferInputs.traced).
-   * Only samples on them occlude, and the estimate is the visibility they leave relative to none
-   * (1 where none is near).
+   * The ray tracer only: the G-buffer's motion target, whose alpha marks the objects its BVH does
+   * not hold (GBufferInputs.traced). Its occluder pass (GTAO's march) takes samples on them as the
+   * only occluders, and the visibility they leave relative to none (1 where none is near) is
+   * multiplied into the traced one.
    */
   occluders?: WebGLTexture;
-  /** The ray tracer only: that visibility (r), multiplied into the traced one. */
-  screen?: WebGLTexture;
+  /** A target the pass may draw into before its output (the filter's intermediate, free until the filter runs): where the ray tracer's occluder pass draws. */
+  scratch?: Output;
   output: Output;
 }
 

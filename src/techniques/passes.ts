@@ -46,14 +46,12 @@ export const EVERY_ESTIMATOR: readonly Estimator[] = /* @__PURE__ */ Object.free
 
 /**
  * What the obscurance stage needs of a ray scene (alchemy-ao/raytraced createRayScene): the context
- * its textures live on, the estimator that traces them, the pass that estimates on screen what its
- * BVH does not hold (AOPassInputs.occluders), and whether it was disposed.
+ * its textures live on, the estimator that traces them (its pass also estimates on screen what the
+ * BVH does not hold: AOPassInputs.occluders), and whether it was disposed.
  */
 export interface RayTracedScene {
   readonly gl: WebGL2RenderingContext;
   readonly estimator: Estimator<'raytraced'>;
-  /** Makes the pass that estimates, on screen, the occlusion of the objects its BVH does not hold (GTAO with them as its only occluders). */
-  readonly occluders: (gl: WebGL2RenderingContext, triangle: FullscreenTriangle) => Pass<AOPassInputs>;
   readonly disposed: boolean;
 }
 

@@ -2,13 +2,16 @@
  * The ray-traced pass: k cosine-distributed rays a pixel against the scene's BVH
  * (shaders/raytraced.frag.glsl). It reads the BVH's textures from the ray scene that made it
  * (scene.ts); the obscurance stage gets it from there, never from a list of its own, so an app
- * that never builds a ray scene never bundles this file.
+ * that never builds a ray scene never bundles this file. Where the frame marks objects the BVH
+ * does not hold (AOPassInputs.occluders), it first runs its own occluder pass (occluders.ts) into
+ * the stage's scratch target and multiplies that visibility in.
  */
 import type { FullscreenTriangle } from '../../gl/fullscreen.js';
 import { mat4Create, mat4Invert } from '../../math.js';
 import { createFullscreenPass } from '../../passes/fullscreen-pass.js';
-import type { AOPassInputs, Pass } from '../../passes/types.js';
+import type { AOPassInputs, Frame, Pass } from '../../passes/types.js';
 import { createProjectionConstants, projectionConstants } from '../../uniforms.js';
+import { createOccluderPass } from './occluders.js';
 import { raytracedUniforms } from './uniforms.js';
 import fragment from '../../../shaders/raytraced.frag.glsl?raw';
 
@@ -25,7 +28,7 @@ export interface BvhTextures {
 export function createRaytracedPass(gl: WebGL2RenderingContext, triangle: FullscreenTriangle, bvh: BvhTextures): Pass<AOPassInputs> {
   const projection = createProjectionConstants();
   const viewToWorld = mat4Create();
-  return createFullscreenPass<AOPassInputs>(gl, triangle, {
+  const trace = createFullscreenPass<AOPassInputs & { screen?: WebGLTexture }>(gl, triangle, {
     name: 'raytraced',
     fragment,
     defines: ({ screen }) => ({ STACK_DEPTH: bvh.depth, TEXTURE_WIDTH: bvh.width, SCREEN_OCCLUSION: screen !== undefined }),
@@ -43,4 +46,26 @@ export function createRaytracedPass(gl: WebGL2RenderingContext, triangle: Fullsc
       };
     },
   });
+  let occluders: Pass<AOPassInputs>;
+  try {
+    occluders = createOccluderPass(gl, triangle);
+  } catch (error) {
+    trace.dispose();
+    throw error;
+  }
+  /** The occluder pass's frame: bounded as the rays are (range 1: nothing past r occludes), and without the depth MIP chain, which the ray tracer does not build. */
+  const occluderFrame = (frame: Frame): Frame =>
+    frame.params.range === 1 && !frame.params.depthMips ? frame : { ...frame, params: { ...frame.params, range: 1, depthMips: false } };
+  return {
+    render(inputs, frame) {
+      const { occluders: marked, scratch } = inputs;
+      if (!marked || !scratch?.texture) return trace.render(inputs, frame);
+      occluders.render({ ...inputs, output: scratch }, occluderFrame(frame));
+      trace.render({ ...inputs, screen: scratch.texture }, frame);
+    },
+    dispose() {
+      trace.dispose();
+      occluders.dispose();
+    },
+  };
 }

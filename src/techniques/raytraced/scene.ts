@@ -12,7 +12,6 @@ import { createResources } from '../../gl/resources.js';
 import type { Estimator, OwnedRayScene, RaySceneSource } from '../passes.js';
 import type { Bounds } from '../../scene/mesh.js';
 import { MAX_BVH_DEPTH, type PackedBvh } from './bvh.js';
-import { createOccluderPass } from './occluders.js';
 import { createRaytracedPass } from './pass.js';
 
 export interface RayScene extends OwnedRayScene {
@@ -95,10 +94,6 @@ export function createRayScene(gl: WebGL2RenderingContext, bvh: PackedBvh): RayS
   return {
     gl,
     estimator,
-    occluders(context, triangle) {
-      usable(context);
-      return createOccluderPass(gl, triangle);
-    },
     triangleCount,
     nodeCount,
     bounds: bvh.bounds,
