@@ -4,8 +4,8 @@
  * a tooltip. No range or default is written here; a length's slider follows the scene's size.
  */
 import GUI, { type Controller } from 'lil-gui';
-import { schema, PRESET_NAMES, type NumberParam, type ParamGroup, type ParamName, type ParamSpec, type Params, type PresetName } from 'alchemy-ao';
-import { PARAM_DOCS, paramNames } from 'alchemy-ao/internals';
+import { schema, PRESET_NAMES, SLICE_TECHNIQUES, type NumberParam, type ParamGroup, type ParamName, type ParamSpec, type Params, type PresetName } from 'alchemy-ao';
+import { PARAM_DOCS, paramNames, sliceLayout } from 'alchemy-ao/internals';
 import { type CameraPath } from 'alchemy-ao/scene';
 import { demoSettings, NARROW_SCREEN, type DemoScene } from './settings.js';
 
@@ -95,6 +95,13 @@ export function createPanel(params: Params, scene: DemoScene, sceneRadius: numbe
   const showTechnique = (technique: string) => {
     for (const { controller, techniques } of perTechnique) controller.enable(techniques.includes(technique));
   };
+  const layout = { reads: '' };
+  let layoutController: Controller | undefined;
+  const showLayout = (settings: Params) => {
+    const { slices, steps } = sliceLayout(settings);
+    layout.reads = (SLICE_TECHNIQUES as readonly string[]).includes(settings.technique) ? `${slices} x 2 x ${steps} = ${2 * slices * steps}` : '-';
+    layoutController?.updateDisplay();
+  };
   for (const name of paramNames) {
     const spec: ParamSpec = schema[name];
     const controller = addController(TOP_LEVEL.includes(name) ? gui : folder(spec.group), model, name, spec, sceneRadius);
@@ -105,6 +112,11 @@ export function createPanel(params: Params, scene: DemoScene, sceneRadius: numbe
     else controller.onChange((value: unknown) => actions.change(name, Array.isArray(value) ? [...value] : value));
     if (spec.kind === 'number' && spec.length) lengths.push({ controller, spec });
     if (spec.techniques) perTechnique.push({ controller, techniques: spec.techniques });
+    if (name === 'samples') {
+      // How a slice estimator spends N (sliceLayout): a rounded N reads what this row says.
+      layoutController = folder(spec.group).add(layout, 'reads').name('reads: slices x 2 x steps').disable();
+      layoutController.domElement.title = 'The depths GTAO and the bitmask read for N: slices x 2 sides x N / (2 slices) steps a side, rounded, at most 16 steps a side.';
+    }
     if (name === 'technique') controller.onChange((value: string) => {
       showTechnique(value);
       actions.change(name, value);
@@ -112,6 +124,7 @@ export function createPanel(params: Params, scene: DemoScene, sceneRadius: numbe
     controllers.push(controller);
   }
   showTechnique(params.technique);
+  showLayout(params);
   const sceneSpec = demoSettings.scene;
   const sceneController = folder(sceneSpec.group).add(model, 'scene', [...sceneSpec.options]).name(sceneSpec.label).onChange((name: DemoScene) => actions.scene(name));
   sceneController.domElement.title = sceneSpec.doc;
@@ -148,6 +161,7 @@ export function createPanel(params: Params, scene: DemoScene, sceneRadius: numbe
       for (const name of paramNames) model[name] = structuredClone(next[name]);
       for (const controller of controllers) controller.updateDisplay();
       showTechnique(next.technique);
+      showLayout(next);
     },
     showTruthState({ running, tuning, view, rmse }) {
       traceButton.name(running ? 'cancel the trace (T)' : 'trace the truth for this view (T)');

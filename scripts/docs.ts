@@ -18,7 +18,8 @@
 import { existsSync, readFileSync, writeFileSync } from 'node:fs';
 import { dirname, join } from 'node:path';
 import { fileURLToPath } from 'node:url';
-import { describeRange, paramNames, schema, TECHNIQUES, type ParamSpec } from '../src/params.js';
+import { defaultParams, describeRange, paramNames, schema, TECHNIQUES, withParams, type ParamSpec } from '../src/params.js';
+import { sliceLayout } from '../src/techniques/slice/layout.js';
 import { PARAM_DOCS } from '../src/param-docs.js';
 import { PASS_SETTINGS, QUALITY_MODES } from '../src/three/pass-settings.js';
 import { comparisonPage, figurePanels, FIGURE_SCENES, paretoSvg, type FrameTimes, type PeersData } from '../harness/comparison.js';
@@ -489,8 +490,17 @@ export function qualityModesTable(study: StudyData): string {
     return values.length ? values.reduce((a, b) => a + b, 0) / values.length : undefined;
   };
   return `${table(
-    ['level', 'sets', ...classes.map((c) => `RMSE, ${c}`), 'AO + filter ms'],
-    Object.entries(QUALITY_MODES).map(([level, patch]) => [level, Object.entries(patch).map(([k, v]) => `${k} ${String(v)}`).join(', ') || 'the defaults', ...classes.map((c) => f4(classMean(level, c))), f1(study.summary.find((r) => r.study === 'quality modes' && r.label === level)?.ms)]),
+    ['level', 'sets', 'GTAO and the bitmask read', ...classes.map((c) => `RMSE, ${c}`), 'AO + filter ms'],
+    Object.entries(QUALITY_MODES).map(([level, patch]) => {
+      const { slices, steps } = sliceLayout(withParams(defaultParams(), patch));
+      return [
+        level,
+        Object.entries(patch).map(([k, v]) => `${k} ${String(v)}`).join(', ') || 'the defaults',
+        `${slices} ${slices === 1 ? 'slice' : 'slices'} x 2 sides x ${steps} steps = ${2 * slices * steps}`,
+        ...classes.map((c) => f4(classMean(level, c))),
+        f1(study.summary.find((r) => r.study === 'quality modes' && r.label === level)?.ms),
+      ];
+    }),
   )}\n\nRMSE of the obscurance against ray-traced AO on each scene's first camera at its own radius, averaged per class; milliseconds of the AO and filter passes on the study's renderer (${study.renderer.replace(/^ANGLE \((.*)\)$/, '$1').split(',')[1]?.trim() ?? study.renderer}), for comparing the levels with each other. The full pipeline with the defaults (GTAO) otherwise; the pass runs the same estimator.`;
 }
 

@@ -15,6 +15,7 @@ export {
   defaultParams,
   validateParam,
   validateParams,
+  settingsProblem,
   withParams,
   PIPELINE_ONLY_NAMES,
   AO_SETTING_NAMES,

@@ -19,3 +19,4 @@ export { paramNames, describeRange, OBSCURANCE_GROUPS, isObscuranceSetting, type
 export { PARAM_DOCS } from './param-docs.js';
 export { createTemporalPass, type TemporalPassInputs } from './passes/temporal.js';
 export { createRandom } from './sampling/prng.js';
+export { sliceLayout, SLICE_MAX_STEPS } from './techniques/slice/layout.js';

@@ -10,6 +10,7 @@
 import { SAMPLER_NAMES } from './sampling/kernel.js';
 import { SCREEN_TECHNIQUES, TECHNIQUES, type Technique } from './techniques/names.js';
 import { ESTIMATOR_SETTINGS } from './techniques/settings.js';
+import { sliceLayoutProblem } from './techniques/slice/layout.js';
 
 /** Which part of the frame a parameter belongs to (a folder in the panel, a block in the docs). */
 export type ParamGroup = 'ao' | 'blur' | 'temporal' | 'shading' | 'view';
@@ -424,7 +425,18 @@ export function withParams(base: Params, patch: Partial<Params>): Params {
   for (const name of paramNames) {
     if (schema[name].kind === 'color') (next as Record<string, unknown>)[name] = [...(next[name] as number[])];
   }
+  const problem = settingsProblem(next);
+  if (problem) throw new RangeError(`alchemy-ao: ${problem}`);
   return next;
+}
+
+/**
+ * Why settings that are each valid cannot run together, or undefined: the one rule across
+ * settings (a slice estimator's N past what its slices march: sliceLayoutProblem). withParams,
+ * validateParams and the three.js configuration all ask it, so every way in refuses the same.
+ */
+export function settingsProblem(params: Pick<Params, 'technique' | 'samples' | 'slices'>): string | undefined {
+  return sliceLayoutProblem(params);
 }
 
 /**
@@ -438,6 +450,8 @@ export function validateParams(params: Params): void {
     if (!(name in params)) throw new TypeError(`alchemy-ao: params lacks '${name}' (build it with withParams(defaultParams(), patch))`);
     validateParam(name, params[name]);
   }
+  const problem = settingsProblem(params);
+  if (problem) throw new RangeError(`alchemy-ao: ${problem}`);
 }
 
 /**

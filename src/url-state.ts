@@ -5,7 +5,7 @@
  * inverses, so a view is shared and reopened exactly (seed included). The demo, the headless
  * renderer (`alchemy-ao render`) and apps that want shareable links all use this one format.
  */
-import { defaultParams, paramNames, schema, validateParam, type ParamName, type Params } from './params.js';
+import { defaultParams, paramNames, schema, settingsProblem, validateParam, type ParamName, type Params } from './params.js';
 import type { OrbitState } from './scene/camera.js';
 
 function parseValue(name: ParamName, text: string): unknown {
@@ -75,6 +75,12 @@ export function stateFromQuery(search: string, ignore: ReadonlySet<string> = new
     } catch (error) {
       problems.push(`URL: ${(error as Error).message}`);
     }
+  }
+  // Settings valid one by one that cannot run together (settingsProblem): N is the one not applied.
+  const problem = 'samples' in patch ? settingsProblem({ ...defaultParams(), ...patch }) : undefined;
+  if (problem) {
+    problems.push(`URL: ${problem}; samples=${String(patch.samples)} not applied`);
+    delete patch.samples;
   }
   let orbit: OrbitState | undefined;
   const cameraText = query.get('camera');

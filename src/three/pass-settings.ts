@@ -41,9 +41,10 @@ export const PASS_SETTINGS = {
 /**
  * N8AO's quality levels (setQualityMode), as settings of ours: the sample count N (the kernel
  * techniques' samples; the slice estimators march N / (2 slices) steps a side of each slice,
- * rounded, at most SLICE_MAX_STEPS), the slice estimators' slices, and the resolution. Medium is the
- * schema's defaults (setQualityMode reads them there, so they are written once); each other
- * level says what it changes.
+ * rounded, at most SLICE_MAX_STEPS), the slice estimators' slices, and the resolution.
+ * docs/three.md's table of the levels says what each level reads. Medium is the schema's
+ * defaults (setQualityMode reads them there, so they are written once); each other level says
+ * what it changes.
  */
 export const QUALITY_MODES = {
   Performance: { samples: 8, slices: 1, resolution: 'half' },

@@ -9,6 +9,7 @@ import {
   PIPELINE_ONLY_NAMES,
   PRESETS,
   schema,
+  settingsProblem,
   techniqueReads,
   validateParam,
   type AOSettingName,
@@ -133,6 +134,8 @@ function validateSetting(name: string, value: unknown, current: AOConfiguration)
     );
   }
   validateParam(name, value);
+  const problem = settingsProblem({ ...current, [name]: value });
+  if (problem) throw new RangeError(`alchemy-ao/three: configuration.${name} = ${JSON.stringify(value)}: ${problem}`);
   const techniques = (schema[name as ParamName] as { techniques?: readonly string[] }).techniques;
   // A value the pass already holds changes nothing either way (a whole configuration copied in).
   if (techniques && !techniques.includes(current.technique) && value !== (current as unknown as Record<string, unknown>)[name] && !warnedKept.has(name)) {
@@ -197,11 +200,15 @@ export function createConfiguration(): Configuration {
       const technique = (PRESETS[name] as Partial<Params>).technique ?? values.technique;
       const applies = ([key]: [string, unknown]) => (AO_SETTING_NAMES as string[]).includes(key) && techniqueReads(key as ParamName, technique);
       const preset = Object.entries(PRESETS[name] as Partial<Params>).filter(applies);
-      // The technique first, then every value checked against it, so a preset is applied entirely or not at all.
-      const after = { ...values, technique } as AOConfiguration;
+      // Every value checked against the configuration the whole preset makes, then written, so a
+      // preset is applied entirely or not at all (and a step between two of its values, such as
+      // its technique beside the old sample count, is never checked on its own).
+      const after = { ...values, ...Object.fromEntries(preset) } as AOConfiguration;
       for (const [key, value] of preset) validateSetting(key, value, after);
-      for (const [key, value] of preset.sort(([a], [b]) => Number(b === 'technique') - Number(a === 'technique')))
-        (proxy as Record<string, unknown>)[key] = value;
+      for (const [key, value] of preset) {
+        (values as Record<string, unknown>)[key] = Array.isArray(value) ? [...value] : value;
+        (patch as Record<string, unknown>)[key] = value;
+      }
     },
     setQualityMode(level) {
       if (!Object.prototype.hasOwnProperty.call(QUALITY_MODES, level))

@@ -3,7 +3,7 @@ import { describe, expect, it } from 'vitest';
 import { imageKey } from '../../harness/settings.js';
 
 describe('imageKey', () => {
-  const reference = { samples: 576, filter: 'none', resolution: 'full' } as const;
+  const reference = { technique: 'alchemy', samples: 576, filter: 'none', resolution: 'full' } as const;
   it('tells apart configurations that differ only in sample space, sampler, units or any AO setting', () => {
     const base = imageKey({ ...reference, technique: 'alchemy', sampleSpace: 'screen' });
     expect(imageKey({ ...reference, technique: 'alchemy', sampleSpace: 'hemisphere' })).not.toBe(base);
@@ -13,7 +13,8 @@ describe('imageKey', () => {
     expect(imageKey({ ...reference, radius: 2.7 })).not.toBe(imageKey({ ...reference, radius: 2.1 }));
   });
   it('is the same for the same image, however the patch was written', () => {
-    expect(imageKey({ ...reference, technique: 'gtao' })).toBe(imageKey({ ...reference }));
+    const slices = { samples: 64, filter: 'none', resolution: 'full' } as const;
+    expect(imageKey({ ...slices, technique: 'gtao' })).toBe(imageKey({ ...slices }));
     expect(imageKey({ ...reference, debugView: 'normals' })).toBe(imageKey({ ...reference }));
   });
 });

@@ -169,6 +169,22 @@ describe('the pass configuration', () => {
     expect(patch).toMatchObject({ technique: 'crytek', radius: 0.1, crytekPower: 3 });
     expect(() => setPreset('nope' as never)).toThrow(/no preset 'nope' \(known: default,/);
   });
+  it("refuses an N the slices cannot march in either order, and takes a preset that changes both at once", () => {
+    const { values, setPreset, patch } = createConfiguration();
+    expect(() => (values.samples = 128), 'GTAO with 2 slices marches at most 64 reads').toThrow(/configuration.samples = 128: .*lower samples or raise slices/);
+    expect(values.samples).toBe(16);
+    values.technique = 'alchemy';
+    values.samples = 128;
+    expect(() => (values.technique = 'gtao')).toThrow(RangeError);
+    expect(values.technique).toBe('alchemy');
+    values.slices = 4;
+    values.technique = 'gtao';
+    values.technique = 'alchemy';
+    // The default preset puts GTAO and N = 16 back together: never checked one value at a time.
+    setPreset('default');
+    expect(values).toMatchObject({ technique: 'gtao', samples: 16, slices: 2 });
+    expect(patch).toMatchObject({ technique: 'gtao', samples: 16, slices: 2 });
+  });
 });
 
 describe("the composers' passes", () => {

@@ -1,6 +1,6 @@
 import { mat4, vec3 } from 'gl-matrix';
 import { describe, expect, it } from 'vitest';
-import { defaultParams, withParams } from '../../src/params.js';
+import { defaultParams, settingsProblem, validateParams, withParams } from '../../src/params.js';
 import { bilateral2dUniforms, debugViewIndex, lightDirectionWorld, projectionConstants, rangeFade, separableBlurUniforms, shadingUniforms } from '../../src/uniforms.js';
 import { alchemyUniforms } from '../../src/techniques/alchemy/uniforms.js';
 import { crytekUniforms } from '../../src/techniques/crytek/uniforms.js';
@@ -154,6 +154,20 @@ describe('the range weight and the GTAO layout', () => {
     expect(layout(16, 2)).toEqual({ slices: 2, steps: 4 });
     expect(layout(16, 4)).toEqual({ slices: 4, steps: 2 });
     expect(layout(4, 16)).toEqual({ slices: 16, steps: 1 });
-    expect(layout(576, 2)).toEqual({ slices: 2, steps: SLICE_MAX_STEPS });
+    expect(layout(64, 2)).toEqual({ slices: 2, steps: SLICE_MAX_STEPS });
+    expect(layout(32, 3)).toEqual({ slices: 3, steps: 5 });
+  });
+
+  it('refuses N past what a slice estimator marches, by every way in, and takes it for a kernel estimator', () => {
+    const most = 2 * 2 * SLICE_MAX_STEPS;
+    expect(() => withParams(defaultParams(), { samples: most + 1, slices: 2 })).toThrow(new RegExp(`at most ${SLICE_MAX_STEPS} steps a side, so 2 x 2 x ${SLICE_MAX_STEPS} = ${most} reads`));
+    expect(() => withParams(defaultParams(), { technique: 'bitmask', samples: 576 })).toThrow(RangeError);
+    expect(() => validateParams({ ...defaultParams(), samples: 576 })).toThrow(/lower samples or raise slices/);
+    expect(withParams(defaultParams(), { samples: 512, slices: 16 }).samples).toBe(512);
+    const kernel = withParams(defaultParams(), { technique: 'alchemy', samples: 576 });
+    expect(kernel.samples).toBe(576);
+    // A kernel estimator's N turned slice estimator is refused, and the settings stay as they were.
+    expect(() => withParams(kernel, { technique: 'gtao' })).toThrow(/'gtao' reads with slices = 2/);
+    expect(settingsProblem(withParams(kernel, { technique: 'gtao', slices: 16, samples: 512 }))).toBeUndefined();
   });
 });

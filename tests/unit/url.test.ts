@@ -3,6 +3,7 @@ import { defaultParams, paramNames, schema, withParams, type ParamSpec, type Par
 import { PRESETS, PRESET_NAMES } from '../../src/presets.js';
 import { createRandom } from '../../src/sampling/prng.js';
 import { parseQuery, toQuery } from '../../demo/url.js';
+import { SLICE_MAX_STEPS } from '../../src/techniques/slice/layout.js';
 
 /** A random valid settings object: every parameter drawn from its own range. */
 function randomParams(seed: number): Params {
@@ -22,6 +23,8 @@ function randomParams(seed: number): Params {
       case 'color': patch[name] = [random(), random(), random()]; break;
     }
   }
+  // N within what the slices march (settingsProblem), as any state the demo can hold.
+  patch.samples = Math.min(patch.samples as number, 2 * (patch.slices as number) * SLICE_MAX_STEPS);
   return withParams(defaultParams(), patch as Partial<Params>);
 }
 
@@ -49,6 +52,13 @@ describe('the URL state', () => {
     expect(problems.join('\n')).toMatch(/unknown setting 'nope'/);
     expect(problems.join('\n')).toMatch(/'filter' = 'median'/);
     expect(problems.join('\n')).toMatch(/camera must be 7 numbers/);
+  });
+
+  it('leaves out an N the slices cannot march, and says so', () => {
+    const { patch, problems } = parseQuery('?technique=gtao&samples=200&slices=2&radius=0.5');
+    expect(patch).toEqual({ technique: 'gtao', slices: 2, radius: 0.5 });
+    expect(problems.join('\n')).toMatch(/samples=200 not applied/);
+    expect(parseQuery('?technique=alchemy&samples=200').patch).toEqual({ technique: 'alchemy', samples: 200 });
   });
 
   it('reads the test switches', () => {

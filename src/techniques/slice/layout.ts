@@ -1,5 +1,6 @@
 /** How the slice estimators spend their N depth reads: slices, and steps along each side of each. */
 import type { Params } from '../../params.js';
+import { SLICE_TECHNIQUES, type Technique } from '../names.js';
 
 /**
  * Most steps per side of a slice (GTAO, bitmask): a bound on what one march reads; past a radius
@@ -11,6 +12,19 @@ export const SLICE_MAX_STEPS = 16;
 /** The slice estimators' slices and steps per side for N depth reads: N / (2 slices) steps, at least 1 and at most SLICE_MAX_STEPS. */
 export function sliceLayout(params: Pick<Params, 'samples' | 'slices'>): { slices: number; steps: number } {
   return { slices: params.slices, steps: Math.min(SLICE_MAX_STEPS, Math.max(1, Math.round(params.samples / (2 * params.slices)))) };
+}
+
+/**
+ * Why these settings ask a slice estimator for more reads than it makes (N past 2 x slices x
+ * SLICE_MAX_STEPS), or undefined: the schema refuses such a combination (params.ts
+ * settingsProblem) rather than read fewer depths than N says. A rounded N (32 over 3 slices reads
+ * 30) is honoured to the step; the demo's panel shows the layout.
+ */
+export function sliceLayoutProblem(params: Pick<Params, 'technique' | 'samples' | 'slices'>): string | undefined {
+  if (!(SLICE_TECHNIQUES as readonly Technique[]).includes(params.technique)) return undefined;
+  const most = 2 * params.slices * SLICE_MAX_STEPS;
+  if (params.samples <= most) return undefined;
+  return `samples N = ${params.samples} is more than '${params.technique}' reads with slices = ${params.slices}: a slice estimator marches at most ${SLICE_MAX_STEPS} steps a side, so 2 x ${params.slices} x ${SLICE_MAX_STEPS} = ${most} reads; lower samples or raise slices`;
 }
 
 /** The depth MIP chain's levels beyond the G-buffer's own (src/techniques/slice/depth-mips.ts): a step 2^(k + DEPTH_MIP_OFFSET) pixels long reads level k, up to this. */
