@@ -145,7 +145,7 @@ describe('one AO frame: the full pipeline and the AO-only mode run the same code
     for (const technique of ['gtao', 'alchemy', 'crytek', 'bitmask'] as const) {
       for (const [temporal, frames] of [[false, 1], [true, 4]] as const) {
         for (const resolution of ['full', 'half'] as const) {
-          // The one difference, below: the pipeline refines the bitmask's still view.
+          // The one difference, below: the pipeline ORs the bitmask's still view into its masks.
           if (technique === 'bitmask' && temporal && resolution === 'full') continue;
           const label = `${technique}, temporal ${temporal}, ${resolution}`;
           const { max, mean, pipelineMean } = await demo.call<{ max: number; mean: number; pipelineMean: number }>('sameObscurance', { technique, temporal, resolution }, frames);
@@ -157,7 +157,7 @@ describe('one AO frame: the full pipeline and the AO-only mode run the same code
     }
   });
 
-  it('except that the pipeline, which knows nothing moved, refines the visibility bitmask of a still view, and the AO-only mode does not', async () => {
+  it('except that the pipeline, which knows nothing moved, keeps the visibility bitmask of a still view from frame to frame, and the AO-only mode does not', async () => {
     const demo = await session.open();
     const { mean, pipelineMean } = await demo.call<{ max: number; mean: number; pipelineMean: number }>('sameObscurance', { technique: 'bitmask', temporal: true, resolution: 'full' }, 8);
     // The pipeline's union of sector masks has grown over the frames; the AO-only mode's frames each start afresh.

@@ -214,7 +214,7 @@ describe('a still camera', () => {
     expect(values.filter((v) => Math.abs(Math.min(1, v) - 1) < 0.02).length / values.length).toBeGreaterThan(0.99);
   });
 
-  it('refines with the visibility bitmask: the raw obscurance only darkens frame to frame, and 32 frames of N = 16 come close to one frame marching 4x the steps', async () => {
+  it('sharpens a still view with the visibility bitmask: the raw obscurance only darkens frame to frame, and 32 frames of N = 16 come close to one frame marching 4x the steps', async () => {
     // A union of sector masks is not a mean: frames whose steps move along fixed slices, each
     // ORed into the last, mark what a dense march of those slices marks.
     const demo = await session.open({ technique: 'bitmask', filter: 'none' }, SIZE);

@@ -49,7 +49,7 @@ export function createBitmaskPass(gl: WebGL2RenderingContext, triangle: Fullscre
       ...(refine ? { uMaskHistory: refine.history, uHasMaskHistory: refine.hasHistory ? 1 : 0, uStill: refine.still ? 1 : 0 } : {}),
     }),
   });
-  // The masks, made when a frame first refines and kept until dispose.
+  // The masks, made when a frame first keeps them and kept until dispose.
   const resources = createResources(gl);
   let masks: ReturnType<typeof createTargets<keyof typeof MASKS>> | undefined;
   /** The framebuffers [the output's texture, masks0] and [..., masks1], for the texture they were made for. */
@@ -57,7 +57,7 @@ export function createBitmaskPass(gl: WebGL2RenderingContext, triangle: Fullscre
   let write: 0 | 1 = 0;
   /** Whether the last frame grew the union of a still view (the masks `write` does not point at hold it). */
   let grown = false;
-  /** What the march reads while it refines, made with the masks and written in place each frame. */
+  /** What the march reads while it keeps masks, made with the masks and written in place each frame. */
   let refine: Refine | undefined;
   const refineOutput: Output = { framebuffer: null, width: 0, height: 0 };
 
@@ -70,7 +70,7 @@ export function createBitmaskPass(gl: WebGL2RenderingContext, triangle: Fullscre
   };
 
   /** Whether this frame keeps masks: accumulating where stillness is known, at full resolution (into a target whose texture it is given), with few enough slices. */
-  const refines = (inputs: BitmaskInputs, frame: Frame): boolean =>
+  const keepsMasks = (inputs: BitmaskInputs, frame: Frame): boolean =>
     frame.still !== undefined &&
     frame.params.resolution === 'full' &&
     inputs.output.texture !== undefined &&
@@ -78,7 +78,7 @@ export function createBitmaskPass(gl: WebGL2RenderingContext, triangle: Fullscre
 
   return {
     render(inputs, frame) {
-      if (!refines(inputs, frame)) {
+      if (!keepsMasks(inputs, frame)) {
         grown = false;
         march.render(inputs, frame);
         return;
