@@ -3,7 +3,7 @@
  * of its parts and its shader, every folder is a technique or a family, and the settings each
  * technique's folder declares are the ones the schema says that technique reads.
  */
-import { existsSync, readdirSync, statSync } from 'node:fs';
+import { existsSync, readdirSync, readFileSync, statSync } from 'node:fs';
 import { join } from 'node:path';
 import { describe, expect, it } from 'vitest';
 import { repoRoot } from '../../harness/paths.js';
@@ -53,6 +53,27 @@ describe('one folder per technique', () => {
       expect(tuning.axes(false).length, technique).toBeGreaterThan(0);
       expect(tuning.studies(true).some((s) => s.study === 'techniques' && s.label === technique), technique).toBe(true);
       expect(TECHNIQUE_REFERENCES[technique].mutations({ ...Object.fromEntries(Object.entries(schema).map(([k, v]) => [k, v.value])), technique } as never).length, technique).toBeGreaterThanOrEqual(2);
+    }
+  });
+
+  it("keeps a technique's own render targets in its folder: no other file of the library, demo or instruments names them", () => {
+    const files = (dir: string): string[] =>
+      readdirSync(dir).flatMap((name) => {
+        const path = join(dir, name);
+        return statSync(path).isDirectory() ? files(path) : path.endsWith('.ts') ? [path] : [];
+      });
+    // A target spec is a name given a format (gl/targets.ts TargetSpec).
+    const owned = TECHNIQUES.flatMap((technique) =>
+      files(join(root, technique)).flatMap((file) => [...readFileSync(file, 'utf8').matchAll(/(\w+): \{ format: '/g)].map((m) => ({ technique, name: m[1]! }))),
+    );
+    // The bitmask's sector masks are its own (the check is not empty).
+    expect(owned.map((o) => o.name)).toEqual(expect.arrayContaining(['masks0', 'masks1']));
+    // The tests and the test harness may name one, to see it refused where it is not.
+    const outside = ['src', 'demo', 'study', 'bench', 'scripts'].flatMap((dir) => files(join(repoRoot, dir)));
+    for (const { technique, name } of owned) {
+      const word = new RegExp(`\\b${name}\\b`);
+      const naming = outside.filter((file) => !file.startsWith(join(root, technique) + '/') && word.test(readFileSync(file, 'utf8')));
+      expect(naming, `${technique}'s target ${name}`).toEqual([]);
     }
   });
 
