@@ -34,6 +34,12 @@ interface ParamBase {
    * the app (or three) drew, and refuse a value other than the default.
    */
   pipelineOnly?: boolean;
+  /**
+   * A knob the study turns to explain an estimator (how its kernel is drawn, stored and seeded,
+   * a numerical guard), not one an app tunes: the pipeline and the AO-only mode take it, the
+   * three.js passes' configuration does not (alchemy-ao/three STUDY_ONLY_NAMES).
+   */
+  studyOnly?: boolean;
 }
 
 export interface NumberParam extends ParamBase {
@@ -342,7 +348,11 @@ export const paramNames = Object.keys(schema) as ParamName[];
 export type PipelineOnlyName = { [K in ParamName]: Schema[K] extends { pipelineOnly: true } ? K : never }[ParamName];
 export const PIPELINE_ONLY_NAMES = paramNames.filter((name) => (schema[name] as { pipelineOnly?: boolean }).pipelineOnly) as PipelineOnlyName[];
 
-/** The settings an app's AO takes (the AO-only mode's patch, the three.js passes' configuration): OBSCURANCE_GROUPS' less the full pipeline's own. */
+/** The study's own knobs (`studyOnly`): the three.js passes' configuration leaves them out. */
+export type StudyOnlyName = { [K in ParamName]: Schema[K] extends { studyOnly: true } ? K : never }[ParamName];
+export const STUDY_ONLY_NAMES = paramNames.filter((name) => (schema[name] as { studyOnly?: boolean }).studyOnly) as StudyOnlyName[];
+
+/** The settings an app's AO takes (the AO-only mode's patch; the three.js passes' configuration less STUDY_ONLY_NAMES): OBSCURANCE_GROUPS' less the full pipeline's own. */
 export type AOSettingName = Exclude<{ [K in ParamName]: Schema[K]['group'] extends ObscuranceGroup ? K : never }[ParamName], PipelineOnlyName>;
 export const AO_SETTING_NAMES = paramNames.filter((name) => isObscuranceSetting(name) && !(PIPELINE_ONLY_NAMES as string[]).includes(name)) as AOSettingName[];
 

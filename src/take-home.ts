@@ -4,7 +4,18 @@
  * createAOOnly. The demo's copy buttons call these; a browser test pastes the three.js snippet
  * into the three.js example and reads the same settings back.
  */
-import { AO_SETTING_NAMES, defaultParams, paramNames, schema, techniqueReads, validateParams, type ParamName, type ParamSpec, type Params } from './params.js';
+import {
+  AO_SETTING_NAMES,
+  defaultParams,
+  paramNames,
+  schema,
+  STUDY_ONLY_NAMES,
+  techniqueReads,
+  validateParams,
+  type ParamName,
+  type ParamSpec,
+  type Params,
+} from './params.js';
 
 /** Whether `technique` reads setting `name` (a setting without a technique list is read by all). */
 
@@ -51,7 +62,13 @@ export function settingsSnippet(params: Params, target: SnippetTarget): string {
   if (target !== 'three' && target !== 'aoOnly') throw new RangeError(`alchemy-ao: settingsSnippet target '${String(target)}' is not one of 'three', 'aoOnly'`);
   const patch = aoPatch(params);
   const note = Object.keys(patch).length ? '// alchemy-ao settings: those that differ from the defaults' : '// alchemy-ao at its defaults: nothing to set';
-  if (target === 'three') return `${note}\nObject.assign(ao.configuration, ${literal(patch, '')});\n`;
+  if (target === 'three') {
+    // The pass's configuration has no study knob (STUDY_ONLY_NAMES): one set here is said, not written.
+    const knobs = Object.keys(patch).filter((name) => (STUDY_ONLY_NAMES as string[]).includes(name));
+    for (const name of knobs) delete (patch as Record<string, unknown>)[name];
+    const left = knobs.length ? `\n// left out: ${knobs.join(', ')} (study knobs; the three.js pass keeps their defaults, createAOOnly takes them)` : '';
+    return `${note}${left}\nObject.assign(ao.configuration, ${literal(patch, '')});\n`;
+  }
   return `${note}\nconst settings = ${literal(patch, '')};\nconst obscurance = ao.render({ depth, projection }, settings); // each frame\n`;
 }
 

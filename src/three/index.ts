@@ -18,14 +18,14 @@ export { type AOControls } from './controls.js';
 export { toBufferGeometry } from './geometry.js';
 export {
   PASS_SETTINGS,
-  AO_SETTING_NAMES,
+  THREE_SETTING_NAMES,
   MODES,
   DISPLAY_MODES,
   QUALITY_MODES,
   displayModeOf,
   type QualityMode,
   type AOConfiguration,
-  type AOSettingName,
+  type ThreeSettingName,
   type Mode,
   type DisplayMode,
 } from './settings.js';

@@ -8,6 +8,7 @@ import {
   AO_SETTING_NAMES,
   PIPELINE_ONLY_NAMES,
   PRESETS,
+  STUDY_ONLY_NAMES,
   schema,
   settingsProblem,
   techniqueReads,
@@ -16,12 +17,19 @@ import {
   type ParamName,
   type Params,
   type PresetName,
+  type StudyOnlyName,
 } from 'alchemy-ao';
 import { patchAomapChunk } from './indirect.js';
 import { DISPLAY_MODES, MODES, PASS_SETTINGS, QUALITY_MODES } from './pass-settings.js';
 
 /** The schema settings the pass reads (src/params.ts). */
-export { AO_SETTING_NAMES, type AOSettingName } from 'alchemy-ao';
+/**
+ * The schema settings the pass's configuration holds: an app's AO settings (AO_SETTING_NAMES) less
+ * the study's own knobs (STUDY_ONLY_NAMES: the kernel's sampler, storage and seed, Alchemy's
+ * epsilon), which the pipeline and createAOOnly still take.
+ */
+export type ThreeSettingName = Exclude<AOSettingName, StudyOnlyName>;
+export const THREE_SETTING_NAMES = AO_SETTING_NAMES.filter((name) => !(STUDY_ONLY_NAMES as string[]).includes(name)) as ThreeSettingName[];
 
 export { MODES, DISPLAY_MODES, PASS_SETTINGS, QUALITY_MODES } from './pass-settings.js';
 
@@ -29,7 +37,7 @@ export type QualityMode = keyof typeof QUALITY_MODES;
 
 export type Mode = (typeof MODES)[number];
 export type DisplayMode = (typeof DISPLAY_MODES)[number];
-export type AOConfiguration = Pick<Params, AOSettingName> & {
+export type AOConfiguration = Pick<Params, ThreeSettingName> & {
   mode: Mode;
   displayMode: DisplayMode;
   transparent: boolean;
@@ -127,10 +135,14 @@ function validateSetting(name: string, value: unknown, current: AOConfiguration)
   if ((PIPELINE_ONLY_NAMES as string[]).includes(name)) {
     throw new TypeError(`alchemy-ao/three: configuration.${name} is the full pipeline's setting: the pass reads the depth three draws at the viewport's size`);
   }
-  if (!(AO_SETTING_NAMES as string[]).includes(name)) {
+  if ((STUDY_ONLY_NAMES as string[]).includes(name))
+    throw new TypeError(
+      `alchemy-ao/three: configuration.${name} is one of the study's knobs (STUDY_ONLY_NAMES), which the pass leaves at the schema's default; createAOOnly and the pipeline take it`,
+    );
+  if (!(THREE_SETTING_NAMES as string[]).includes(name)) {
     const hint = N8AO_NAMES[name] ? ` (N8AO's name; here: ${N8AO_NAMES[name]})` : '';
     throw new TypeError(
-      `alchemy-ao/three: configuration has no setting '${name}'${hint}; known: ${[...AO_SETTING_NAMES, ...Object.keys(PASS_SETTINGS)].join(', ')}`,
+      `alchemy-ao/three: configuration has no setting '${name}'${hint}; known: ${[...THREE_SETTING_NAMES, ...Object.keys(PASS_SETTINGS)].join(', ')}`,
     );
   }
   validateParam(name, value);
@@ -160,7 +172,7 @@ export interface Configuration {
 
 export function createConfiguration(): Configuration {
   const values = {
-    ...(Object.fromEntries(AO_SETTING_NAMES.map((name) => [name, schema[name].value])) as Pick<Params, AOSettingName>),
+    ...(Object.fromEntries(THREE_SETTING_NAMES.map((name) => [name, schema[name].value])) as Pick<Params, ThreeSettingName>),
     mode: PASS_SETTINGS.mode.value,
     displayMode: PASS_SETTINGS.displayMode.value,
     transparent: PASS_SETTINGS.transparent.value as boolean,
@@ -174,7 +186,7 @@ export function createConfiguration(): Configuration {
       // A three Color (or any { r, g, b }) is taken for a colour, as N8AO takes one.
       const value = key === 'color' && given && typeof given === 'object' && !Array.isArray(given) && 'r' in given ? [given.r, given.g, given.b] : given;
       validateSetting(key, value, target);
-      if ((AO_SETTING_NAMES as string[]).includes(key)) (patch as Record<string, unknown>)[key] = value;
+      if ((THREE_SETTING_NAMES as string[]).includes(key)) (patch as Record<string, unknown>)[key] = value;
       // A colour is copied: the caller's array changed later must not change the frame unchecked.
       (target as Record<string, unknown>)[key] = key === 'color' ? [...(value as number[])] : value;
       return true;
@@ -198,7 +210,13 @@ export function createConfiguration(): Configuration {
       // What of the preset the pass reads: its AO and filter settings (not the full pipeline's
       // guard band, nor the shading), and of those what the preset's technique reads.
       const technique = (PRESETS[name] as Partial<Params>).technique ?? values.technique;
-      const applies = ([key]: [string, unknown]) => (AO_SETTING_NAMES as string[]).includes(key) && techniqueReads(key as ParamName, technique);
+      // A study knob the preset sets away from its default would be lost here: refused, by name.
+      for (const [key, value] of Object.entries(PRESETS[name] as Partial<Params>))
+        if ((STUDY_ONLY_NAMES as string[]).includes(key) && value !== schema[key as ParamName].value)
+          throw new RangeError(
+            `alchemy-ao/three: preset '${name}' sets ${key}, one of the study's knobs the pass leaves at its default (createAOOnly takes it)`,
+          );
+      const applies = ([key]: [string, unknown]) => (THREE_SETTING_NAMES as string[]).includes(key) && techniqueReads(key as ParamName, technique);
       const preset = Object.entries(PRESETS[name] as Partial<Params>).filter(applies);
       // Every value checked against the configuration the whole preset makes, then written, so a
       // preset is applied entirely or not at all (and a step between two of its values, such as

@@ -13,7 +13,7 @@ const PUBLIC = [
   'createPipeline', 'createAOOnly', 'createAOOnlyWith', 'AO_ONLY_TARGETS', 'temporalAccumulation', 'EVERY_FEATURE',
   'alchemyEstimator', 'crytekEstimator', 'gtaoEstimator', 'bitmaskEstimator', 'EVERY_ESTIMATOR',
   // The settings: the schema, its checks, its lists, the presets.
-  'schema', 'defaultParams', 'validateParam', 'validateParams', 'settingsProblem', 'withParams', 'techniqueReads', 'AO_SETTING_NAMES', 'PIPELINE_ONLY_NAMES',
+  'schema', 'defaultParams', 'validateParam', 'validateParams', 'settingsProblem', 'withParams', 'techniqueReads', 'AO_SETTING_NAMES', 'PIPELINE_ONLY_NAMES', 'STUDY_ONLY_NAMES',
   'DEBUG_VIEWS', 'TECHNIQUES', 'KERNEL_TECHNIQUES', 'SLICE_TECHNIQUES', 'SCREEN_TECHNIQUES', 'SAMPLERS', 'FILTERS', 'PRESETS', 'PRESET_NAMES',
   // The passes, for a frame an app composes itself (docs/guide.md, "The pieces").
   'createGBufferPass', 'createAlchemyPass', 'createCrytekPass', 'createGtaoPass', 'createBitmaskPass', 'createSeparableBlurPass', 'createBilateral2dPass',

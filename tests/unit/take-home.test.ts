@@ -39,6 +39,14 @@ describe('take it home', () => {
     expect(settingsSnippet(defaultParams(), 'three')).toMatch(/at its defaults/);
   });
 
+  it("leaves the study's knobs out of the three.js code, saying so, and keeps them for createAOOnly", () => {
+    const params = withParams(defaultParams(), { technique: 'alchemy', sampler: 'stratified', seed: 7, radius: 0.5 });
+    const code = settingsSnippet(params, 'three');
+    expect(code).toMatch(/left out: sampler, seed \(study knobs/);
+    expect(run(code, 'three')).toEqual({ '0:technique': 'alchemy', '1:radius': 0.5 });
+    expect(run(settingsSnippet(params, 'aoOnly'), 'aoOnly')).toMatchObject({ sampler: 'stratified', seed: 7 });
+  });
+
   it('the JSON holds every changed setting (shading included) and the camera, and reads back to the same settings', () => {
     const params = withParams(defaultParams(), { radius: 0.7, ambient: [0.2, 0.2, 0.2], debugView: 'clay' });
     const camera = { target: [0, 1, 0], distance: 4, azimuth: 30, elevation: 20, fovY: 50 };

@@ -6,9 +6,9 @@
 import { REVISION, ShaderChunk } from 'three';
 import { describe, expect, it, vi } from 'vitest';
 import { patchAomapChunk } from '../../src/three/indirect.js';
-import { AO_SETTING_NAMES, createConfiguration, displayModeOf, PASS_SETTINGS, type AOConfiguration } from '../../src/three/settings.js';
+import { THREE_SETTING_NAMES as AO_SETTING_NAMES, createConfiguration, displayModeOf, PASS_SETTINGS, type AOConfiguration } from '../../src/three/settings.js';
 import { PRESETS, PRESET_NAMES } from '../../src/presets.js';
-import { schema } from '../../src/params.js';
+import { schema, STUDY_ONLY_NAMES } from '../../src/params.js';
 import { readFileSync } from 'node:fs';
 import { join } from 'node:path';
 import { repoRoot } from '../../harness/paths.js';
@@ -55,6 +55,18 @@ describe('the pass configuration', () => {
     expect(values.mode).toBe(PASS_SETTINGS.mode.value);
     expect(values.displayMode).toBe('combined');
     expect(values.transparent).toBe(false);
+  });
+  it("leaves the study's knobs out (the kernel's sampler, storage and seed, Alchemy's epsilon), refusing each by name, and every preset keeps them at their defaults", () => {
+    const { values } = createConfiguration();
+    expect(STUDY_ONLY_NAMES).toEqual(expect.arrayContaining(['sampler', 'kernelStorage', 'seed', 'epsilon']));
+    for (const name of STUDY_ONLY_NAMES) {
+      expect(AO_SETTING_NAMES, name).not.toContain(name);
+      expect(name in values, name).toBe(false);
+      expect(() => ((values as unknown as Record<string, unknown>)[name] = schema[name].value), name).toThrow(new RegExp(`configuration.${name} is one of the study's knobs`));
+    }
+    // So that every preset applies through the pass as it does through the pipeline.
+    for (const name of PRESET_NAMES)
+      for (const knob of STUDY_ONLY_NAMES) if (knob in PRESETS[name]) expect((PRESETS[name] as Record<string, unknown>)[knob], `${name}: ${knob}`).toBe(schema[knob].value);
   });
   it('refuses a bad value before it lands, and records good ones in the patch the AO reads', () => {
     const { values, patch } = createConfiguration();

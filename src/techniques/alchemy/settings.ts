@@ -62,6 +62,7 @@ export const ALCHEMY_SETTINGS = {
     sliderMax: 0.01,
     step: 1e-6,
     symbol: 'epsilon',
+    studyOnly: true,
     label: 'epsilon',
     // McGuire et al., HPG 2011: small against v.v at the kernel's smallest distance (0.1 r)^2.
   },

@@ -10,6 +10,7 @@ export const KERNEL_SETTINGS = {
     techniques: KERNEL_TECHNIQUES,
     value: 'random',
     options: SAMPLER_NAMES,
+    studyOnly: true,
     label: 'sampler',
     // The original Alchemy choice; the study compares the others against it.
   },
@@ -20,6 +21,7 @@ export const KERNEL_SETTINGS = {
     value: 'texture',
     options: ['texture', 'uniforms'],
     compileTime: true,
+    studyOnly: true,
     label: 'kernel storage',
     // The texture: any N with one fetch per sample, and the faster of the two on SwiftShader
     // (docs/performance.md). On a GPU both are cheap beside the depth reads.
@@ -43,6 +45,7 @@ export const KERNEL_SETTINGS = {
     max: 2147483647,
     step: 1,
     integer: true,
+    studyOnly: true,
     label: 'seed',
     // Any fixed value: the point is that one seed gives one image.
   },
