@@ -136,7 +136,7 @@ export function parametersTable(): string {
     ['parameter', 'group', 'default', 'range', 'what it does'],
     paramNames.map((name) => {
       const spec: ParamSpec = schema[name];
-      return [nameOf(name, spec), spec.group, defaultOf(spec), rangeOf(spec), `${PARAM_DOCS[name]}${spec.compileTime ? ' Rebuilds a shader.' : ''}`];
+      return [nameOf(name, spec), spec.group, defaultOf(spec), rangeOf(spec), `${PARAM_DOCS[name]}${spec.compileTime ? ' Rebuilds a shader.' : ''}${spec.studyOnly ? " A study knob: not in the three.js passes' configuration." : ''}`];
     }),
   );
 }
