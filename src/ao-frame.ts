@@ -20,9 +20,10 @@ import type { Frame } from './passes/types.js';
 import type { Camera } from './scene/camera.js';
 import type { GpuScene } from './scene/gpu.js';
 import { EVERY_ESTIMATOR, type Estimator, type RayTracedScene } from './techniques/passes.js';
-import { createTemporalStage, TEMPORAL_TARGETS, type TemporalStage } from './temporal.js';
+import { createTemporalStage, type TemporalStage } from './temporal/stage.js';
 
-export const AO_FRAME_TARGETS = { ...OBSCURANCE_TARGETS, ...TEMPORAL_TARGETS } as const satisfies Record<string, TargetSpec>;
+/** The targets the AO frame's owner makes for it: the obscurance stage's (the temporal stage and the bitmask keep their own). */
+export const AO_FRAME_TARGETS = OBSCURANCE_TARGETS satisfies Record<string, TargetSpec>;
 
 type AOFrameTarget = keyof typeof AO_FRAME_TARGETS;
 
@@ -64,8 +65,8 @@ export interface AOFrameResult {
   ao: WebGLTexture;
   /** The obscurance before the filter (half size at half resolution), for the aoRaw view. */
   raw: WebGLTexture;
-  /** Which target `ao` is. */
-  target: 'ao' | 'aoRaw' | keyof typeof TEMPORAL_TARGETS;
+  /** Which target `ao` is: one of the owner's, or the temporal stage's history (AOFrame.readHistory). */
+  target: 'ao' | 'aoRaw' | 'history';
 }
 
 export interface AOFrame {
@@ -88,7 +89,9 @@ export interface AOFrame {
    * `temporal` without temporal accumulation. Its owners ask before a frame draws anything.
    */
   problem(params: Params): string | undefined;
-  /** Deletes the passes' programs (the targets are the owner's). */
+  /** The history the last accumulating frame wrote (its `target` 'history'), in `rect`: RGBA32F, r the obscurance. */
+  readHistory(rect?: Rect): Float32Array;
+  /** Deletes the passes' programs and the temporal stage's history (the owner's targets are the owner's). */
   dispose(): void;
 }
 
@@ -146,16 +149,20 @@ export function createAOFrame(
       // still view they are averaged without limit, unfiltered and unclamped (TemporalInputs.converge).
       const unbiased = obscurance.unbiased(params.technique);
       const converge = unbiased && frame.still === true;
-      const target = stage!.render(
+      const history = stage!.render(
         { ao: result.ao, raw: result.raw, depth: inputs.depth, normal: inputs.normal, motion: inputs.motion, region: inputs.region, unbiased, converge },
         frame,
       );
       timer?.end();
       stage!.end(frame.camera, inputs.objects ?? NO_OBJECTS);
-      return { ao: t[target], raw: result.raw, target };
+      return { ao: history, raw: result.raw, target: 'history' };
     },
     reset: () => stage?.reset(),
     setRayScene: (scene) => obscurance.setRayScene(scene),
+    readHistory(rect) {
+      if (!stage) throw new Error('alchemy-ao: this AO frame has no temporal accumulation');
+      return stage.read(rect);
+    },
     dispose() {
       obscurance.dispose();
       stage?.dispose();

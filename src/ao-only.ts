@@ -19,7 +19,6 @@ import { buildOwned, checkFrameSize, createLifecycle } from './gl/lifecycle.js';
 import { createResources } from './gl/resources.js';
 import { createTargets, type TargetSpec } from './gl/targets.js';
 import { AO_FRAME_TARGETS, createAOFrame, EVERY_FEATURE, type AOFeatures } from './ao-frame.js';
-import { TEMPORAL_TARGETS } from './temporal.js';
 import { copySettings, defaultParams, PIPELINE_ONLY_NAMES, sameSetting, withParams, type Params, type PipelineOnlyName } from './params.js';
 import { createFullscreenPass } from './passes/fullscreen-pass.js';
 import type { Output } from './passes/types.js';
@@ -160,9 +159,6 @@ export function createAOOnlyWith(features: AOFeatures, gl: WebGL2RenderingContex
   });
   if (features.temporal !== undefined && typeof features.temporal !== 'function')
     throw new TypeError(`alchemy-ao: createAOOnlyWith features.temporal is ${String(features.temporal)}, not temporalAccumulation (leave it out for none)`);
-  const specs: Partial<typeof AO_ONLY_TARGETS> = features.temporal
-    ? AO_ONLY_TARGETS
-    : Object.fromEntries(Object.entries(AO_ONLY_TARGETS).filter(([name]) => !(name in TEMPORAL_TARGETS)));
   const resources = createResources(gl);
   checkFrameSize(gl, 'createAOOnly option', options?.width, options?.height);
   const encoding = options.normalEncoding ?? 'unit';
@@ -174,8 +170,8 @@ export function createAOOnlyWith(features: AOFeatures, gl: WebGL2RenderingContex
   const constants = createProjectionConstants();
   const { value: parts, dispose } = buildOwned((own) => {
     own(resources);
-    // The history targets' names are in the type but, without accumulation, not allocated: no pass reads them then.
-    const targets = createTargets(gl, resources, specs as typeof AO_ONLY_TARGETS);
+    // The history is the temporal stage's own (made when it first accumulates), not among these.
+    const targets = createTargets(gl, resources, AO_ONLY_TARGETS);
     targets.resize(options.width, options.height);
     const triangle = own(createFullscreenTriangle(gl));
     return {
@@ -228,7 +224,7 @@ export function createAOOnlyWith(features: AOFeatures, gl: WebGL2RenderingContex
   // Float64: three hands over plain (double) arrays, which a Float32 copy would never equal again.
   const checkedProjection = new Float64Array(16).fill(NaN);
   /** The target the last render returned. */
-  let returned: keyof typeof AO_ONLY_TARGETS | undefined;
+  let returned: keyof typeof AO_ONLY_TARGETS | 'history' | undefined;
 
   return {
     get width() {
@@ -332,12 +328,13 @@ export function createAOOnlyWith(features: AOFeatures, gl: WebGL2RenderingContex
     },
     readTarget: (name) => {
       life.check('readTarget');
-      if (typeof name !== 'string' || !(name in specs))
-        throw new RangeError(`alchemy-ao: AOOnly.readTarget('${String(name)}'): no such target (targets: ${Object.keys(specs).join(', ')})`);
+      if (typeof name !== 'string' || !(name in AO_ONLY_TARGETS))
+        throw new RangeError(`alchemy-ao: AOOnly.readTarget('${String(name)}'): no such target (targets: ${Object.keys(AO_ONLY_TARGETS).join(', ')})`);
       return targets.read(name);
     },
     readObscurance() {
       life.check('readObscurance');
+      if (returned === 'history') return aoFrame.readHistory();
       return returned ? targets.read(returned) : new Float32Array(targets.width * targets.height * 4).fill(1);
     },
     dispose() {

@@ -11,12 +11,12 @@ export { createTargets, type Targets, type TargetSpec, type Rect, type TargetFor
 export { createResources, type Resources } from './gl/resources.js';
 export { createAOFrame, AO_FRAME_TARGETS, type AOFrame, type AOFrameInputs, type AOFrameResult } from './ao-frame.js';
 export { createObscuranceStage, OBSCURANCE_TARGETS, type ObscuranceStage, type ObscuranceInputs, type ObscuranceResult } from './obscurance.js';
-export { createTemporalStage, TEMPORAL_TARGETS, type TemporalStage, type TemporalInputs } from './temporal.js';
+export { createTemporalStage, type TemporalStage, type TemporalInputs } from './temporal/stage.js';
 export { buildOwned, checkFrameSize, createLifecycle, type Lifecycle, type Disposable, type Owned } from './gl/lifecycle.js';
 export { TARGETS } from './pipeline.js';
 export { guardPixels, viewportRegion } from './guard-band.js';
 export { paramNames, describeRange, OBSCURANCE_GROUPS, isObscuranceSetting, type ObscuranceGroup } from './params.js';
 export { PARAM_DOCS } from './param-docs.js';
-export { createTemporalPass, type TemporalPassInputs } from './passes/temporal.js';
+export { createTemporalPass, type TemporalPassInputs } from './temporal/pass.js';
 export { createRandom } from './sampling/prng.js';
 export { sliceLayout, SLICE_MAX_STEPS } from './techniques/slice/layout.js';

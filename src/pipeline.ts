@@ -6,7 +6,7 @@
  *
  * At half resolution the AO and filter run on a downsampled G-buffer and are upsampled before
  * shading; with AO off neither runs. With temporal accumulation the G-buffer also writes motion
- * vectors and the filtered obscurance is blended with the last frame's (src/temporal.ts).
+ * vectors and the filtered obscurance is blended with the last frame's (src/temporal/).
  * Everything between the G-buffer and the shading is the AO frame (src/ao-frame.ts), which the
  * AO-only mode (src/ao-only.ts) runs too. The demo's overlay is drawn in the DOM, over the canvas.
  *
@@ -154,8 +154,9 @@ export function createPipeline(gl: WebGL2RenderingContext, width: number, height
   const bandCamera: Camera = { view: mat4Create(), projection: mat4Create(), near: 0, far: 0 };
   const region: Rect = { x: 0, y: 0, width, height };
   const halfRegion: Rect = { x: 0, y: 0, width, height };
-  /** Which target the last frame shaded with (undefined: none, AO off). */
-  let shadedWith: TargetName | undefined;
+  /** Which target the last frame shaded with (undefined: none, AO off; 'history': the temporal stage's, shadedTexture). */
+  let shadedWith: TargetName | 'history' | undefined;
+  let shadedTexture: WebGLTexture | undefined;
   const into = (framebuffer: WebGLFramebuffer | null): Output => ({ framebuffer, width: targets.width, height: targets.height });
   /** The viewport's part of a target: half-size targets hold it at half the offset and size. */
   const viewportOf = (name: TargetName): Rect => {
@@ -174,10 +175,12 @@ export function createPipeline(gl: WebGL2RenderingContext, width: number, height
   const noObscurance = { ao: unoccluded, raw: unoccluded };
   /** The framebuffer the asynchronous reads attach their texture to, made by the first one. */
   let asyncReads: WebGLFramebuffer | undefined;
-  const readAsync = (name: TargetName, operation: string): Promise<Float32Array> => {
-    const { x, y, width: w, height: h } = viewportOf(name);
+  const readAsync = (name: TargetName | 'history', operation: string): Promise<Float32Array> => {
+    // The history is full size, as 'ao' is, and RGBA32F.
+    const { x, y, width: w, height: h } = viewportOf(name === 'history' ? 'ao' : name);
     asyncReads ??= resources.framebuffer();
-    return readTextureAsync(gl, asyncReads, targets.textures[name], TARGETS[name].format, w, h, x, y, `Pipeline.${operation}`);
+    const [texture, format] = name === 'history' ? [shadedTexture!, 'rgba32f' as const] : [targets.textures[name], TARGETS[name].format];
+    return readTextureAsync(gl, asyncReads, texture, format, w, h, x, y, `Pipeline.${operation}`);
   };
   const unoccludedViewport = () => new Float32Array(viewport.width * viewport.height * 4).fill(1);
   /** The objects the ray scene holds (setRayScene's `traced`); undefined: all of them. */
@@ -270,6 +273,7 @@ export function createPipeline(gl: WebGL2RenderingContext, width: number, height
           );
           ({ ao, raw } = result);
           shadedWith = result.target;
+          shadedTexture = result.ao;
         }
         timer?.begin('shading');
         shading.render({ depth: t.depth, normal: t.normal, albedo: t.albedo, ao, aoRaw: raw, guard, output }, frame);
@@ -298,6 +302,7 @@ export function createPipeline(gl: WebGL2RenderingContext, width: number, height
     },
     readObscurance() {
       life.check('readObscurance');
+      if (shadedWith === 'history') return aoFrame.readHistory(viewportOf('ao'));
       if (shadedWith) return targets.read(shadedWith, viewportOf(shadedWith));
       return unoccludedViewport();
     },

@@ -558,7 +558,7 @@ function lifetimeApi(app: App, canvas: HTMLCanvasElement) {
       };
       const bitmask = refusal(() => lean.render(inputs, { technique: 'bitmask' }));
       const temporal = refusal(() => lean.render(inputs, { temporal: true }));
-      const history = refusal(() => lean.readTarget('history0'));
+      const history = refusal(() => lean.readTarget('history0' as never));
       lean.render(inputs);
       const afterRefusals = largestDifference(lean.readObscurance(), good);
       for (const d of [lean, full]) d.dispose();

@@ -1,5 +1,5 @@
 /**
- * Temporal accumulation (src/temporal.ts, shaders/temporal.frag.glsl): the G-buffer's motion
+ * Temporal accumulation (src/temporal/, shaders/temporal.frag.glsl): the G-buffer's motion
  * vectors carry every pixel back to where its surface was one frame ago, for the camera's motion
  * and a moving object's alike; a disocclusion takes no history; a still camera converges; the
  * history restarts where it must; and without the setting nothing of it leaks into a frame.

@@ -56,23 +56,25 @@ describe('one folder per technique', () => {
     }
   });
 
-  it("keeps a technique's own render targets in its folder: no other file of the library, demo or instruments names them", () => {
+  it("keeps a technique's own render targets, and the temporal stage's, in its folder: no other file of the library, demo or instruments names them", () => {
     const files = (dir: string): string[] =>
       readdirSync(dir).flatMap((name) => {
         const path = join(dir, name);
         return statSync(path).isDirectory() ? files(path) : path.endsWith('.ts') ? [path] : [];
       });
     // A target spec is a name given a format (gl/targets.ts TargetSpec).
-    const owned = TECHNIQUES.flatMap((technique) =>
-      files(join(root, technique)).flatMap((file) => [...readFileSync(file, 'utf8').matchAll(/(\w+): \{ format: '/g)].map((m) => ({ technique, name: m[1]! }))),
+    // Each technique's folder, and the temporal stage's (its history), own what they declare.
+    const owners = [...TECHNIQUES.map((technique) => ({ technique: technique as string, folder: join(root, technique) })), { technique: 'temporal', folder: join(repoRoot, 'src/temporal') }];
+    const owned = owners.flatMap(({ technique, folder }) =>
+      files(folder).flatMap((file) => [...readFileSync(file, 'utf8').matchAll(/(\w+): \{\s*format: '/g)].map((m) => ({ technique, folder, name: m[1]! }))),
     );
-    // The bitmask's sector masks are its own (the check is not empty).
-    expect(owned.map((o) => o.name)).toEqual(expect.arrayContaining(['masks0', 'masks1']));
+    // The bitmask's sector masks and the temporal history are their own (the check is not empty).
+    expect(owned.map((o) => o.name)).toEqual(expect.arrayContaining(['masks0', 'masks1', 'history0', 'history1']));
     // The tests and the test harness may name one, to see it refused where it is not.
     const outside = ['src', 'demo', 'study', 'bench', 'scripts'].flatMap((dir) => files(join(repoRoot, dir)));
-    for (const { technique, name } of owned) {
+    for (const { technique, folder, name } of owned) {
       const word = new RegExp(`\\b${name}\\b`);
-      const naming = outside.filter((file) => !file.startsWith(join(root, technique) + '/') && word.test(readFileSync(file, 'utf8')));
+      const naming = outside.filter((file) => !file.startsWith(folder + '/') && word.test(readFileSync(file, 'utf8')));
       expect(naming, `${technique}'s target ${name}`).toEqual([]);
     }
   });

@@ -3,8 +3,8 @@ import { mat3Create, mat3FromMat4, mat3Transpose, mat4Create, mat4Invert, mat4Mu
 import type { FullscreenTriangle } from '../gl/fullscreen.js';
 import type { Camera } from '../scene/camera.js';
 import { projectionConstants, createProjectionConstants } from '../uniforms.js';
-import { createFullscreenPass } from './fullscreen-pass.js';
-import type { Output, Pass } from './types.js';
+import { createFullscreenPass } from '../passes/fullscreen-pass.js';
+import type { Output, Pass } from '../passes/types.js';
 import fragment from '../../shaders/temporal.frag.glsl?raw';
 
 export interface TemporalPassInputs {

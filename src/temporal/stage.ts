@@ -1,8 +1,9 @@
 /**
  * The temporal stage: the state temporal accumulation keeps between frames, around the pass that
- * blends it (src/passes/temporal.ts). It holds two history targets (each frame reads one and
- * writes the other), last frame's camera, each object's last model matrix (for the G-buffer's
- * motion vectors) and the frame count that turns the AO passes' sampling pattern.
+ * blends it (pass.ts). It owns two history targets (each frame reads one and writes the other),
+ * made when it first accumulates, at the size of the frame it is given, and deleted with it; and
+ * it keeps last frame's camera, each object's last model matrix (for the G-buffer's motion
+ * vectors) and the frame count that turns the AO passes' sampling pattern.
  *
  * The history restarts (no frame reads it) after a resize, a change of any setting that changes
  * the obscurance, and reset(): an app calls that on a camera cut, which the depth and normal tests
@@ -16,17 +17,18 @@
  *   end(camera, objects)   -> remembers the camera and the objects' matrices
  */
 import type { mat4 } from 'gl-matrix';
-import { mat4Clone, mat4Copy, mat4Create, mat4ExactEquals } from './math.js';
-import type { FullscreenTriangle } from './gl/fullscreen.js';
-import type { Rect, Targets, TargetSpec } from './gl/targets.js';
-import { paramNames, sameSetting, schema, type ParamName, type Params } from './params.js';
-import type { MotionInputs } from './passes/gbuffer.js';
-import { createTemporalPass } from './passes/temporal.js';
-import type { Frame, Output } from './passes/types.js';
-import type { Camera } from './scene/camera.js';
-import type { GpuScene } from './scene/gpu.js';
+import { mat4Clone, mat4Copy, mat4Create, mat4ExactEquals } from '../math.js';
+import type { FullscreenTriangle } from '../gl/fullscreen.js';
+import { createResources } from '../gl/resources.js';
+import { createTargets, type Rect, type Targets, type TargetSpec } from '../gl/targets.js';
+import { paramNames, sameSetting, schema, type ParamName, type Params } from '../params.js';
+import type { MotionInputs } from '../passes/gbuffer.js';
+import type { Frame, Output } from '../passes/types.js';
+import type { Camera } from '../scene/camera.js';
+import type { GpuScene } from '../scene/gpu.js';
+import { createTemporalPass } from './pass.js';
 
-export const TEMPORAL_TARGETS = {
+const HISTORY = {
   history0: {
     format: 'rgba32f',
     doc: 'temporal history (written on even frames): r obscurance, g frames accumulated, b view z, a packed world normal (shaders/temporal.frag.glsl)',
@@ -34,7 +36,7 @@ export const TEMPORAL_TARGETS = {
   history1: { format: 'rgba32f', doc: 'temporal history (written on odd frames), as history0' },
 } as const satisfies Record<string, TargetSpec>;
 
-type HistoryTarget = keyof typeof TEMPORAL_TARGETS;
+type HistoryTarget = keyof typeof HISTORY;
 
 /** The settings whose change makes the history another estimate's: every AO and filter setting (not the accumulation's own). */
 const OBSCURANCE_SETTINGS: readonly ParamName[] = paramNames.filter((name) => schema[name].group === 'ao' || schema[name].group === 'blur');
@@ -61,8 +63,10 @@ export interface TemporalStage {
   begin(camera: Camera, params: Params): number;
   /** Last frame's camera and each object's last model matrix, for the G-buffer's motion vectors. */
   readonly motion: MotionInputs;
-  /** Blends this frame's obscurance into the history; returns the target that holds the result. */
-  render(inputs: TemporalInputs, frame: Frame): HistoryTarget;
+  /** Blends this frame's obscurance into the history; returns the history texture that holds the result. */
+  render(inputs: TemporalInputs, frame: Frame): WebGLTexture;
+  /** The history the last frame wrote (RGBA32F: r obscurance, g frames, b view z, a normal), in `rect` of the frame (Targets.read). */
+  read(rect?: Rect): Float32Array;
   /**
    * Whether nothing moved since the frame it remembers: its history holds, the camera is the same
    * (view and projection, entry by entry) and the same objects are drawn with the same model
@@ -73,7 +77,7 @@ export interface TemporalStage {
   end(camera: Camera, objects: readonly GpuScene[]): void;
   /** The next frame starts a new history (a camera cut). */
   reset(): void;
-  /** Deletes the pass's program (the targets are the owner's). */
+  /** Deletes the pass's program and the history targets. */
   dispose(): void;
 }
 
@@ -84,10 +88,14 @@ function copyCamera(to: Camera, from: Camera): void {
   to.far = from.far;
 }
 
-/** Creates the temporal stage over targets its caller owns (they must include TEMPORAL_TARGETS). */
-export function createTemporalStage(gl: WebGL2RenderingContext, triangle: FullscreenTriangle, targets: Targets<HistoryTarget | (string & {})>): TemporalStage {
-  const t = targets.textures as Record<HistoryTarget, WebGLTexture>;
-  const framebuffer = { history0: targets.framebuffer(['history0']), history1: targets.framebuffer(['history1']) };
+/** Creates the temporal stage for frames of `frame`'s size (the AO frame's targets: it reads their width and height when a frame begins). */
+export function createTemporalStage(
+  gl: WebGL2RenderingContext,
+  triangle: FullscreenTriangle,
+  frame: { readonly width: number; readonly height: number },
+): TemporalStage {
+  const resources = createResources(gl);
+  let history: { targets: Targets<HistoryTarget>; framebuffer: Record<HistoryTarget, WebGLFramebuffer> } | undefined;
   const pass = createTemporalPass(gl, triangle);
   const previous: Camera = { view: mat4Create(), projection: mat4Create(), near: 0, far: 0 };
   /** The objects' model matrices as the last frame drew them. */
@@ -96,9 +104,19 @@ export function createTemporalStage(gl: WebGL2RenderingContext, triangle: Fullsc
   const drawn: GpuScene[] = [];
   let frames = 0;
   let valid = false;
-  let width = 0;
-  let height = 0;
   let settings: Params | undefined;
+  /** The target the last frame wrote. */
+  let written: HistoryTarget = 'history0';
+  /** Made on the first frame that accumulates (a pipeline with `temporal` off never holds them), then resized with the frame. */
+  const historyFor = (width: number, height: number) => {
+    if (!history) {
+      const targets = createTargets(gl, resources, HISTORY);
+      history = { targets, framebuffer: { history0: targets.framebuffer(['history0']), history1: targets.framebuffer(['history1']) } };
+    }
+    // A new size re-specifies the textures: what they held is gone.
+    if (history.targets.resize(width, height)) valid = false;
+    return history;
+  };
   // A loop, not every(): it runs each frame, and a callback would be a closure per call.
   const sameSettings = (a: Params, b: Params) => {
     if (a === b) return true;
@@ -112,27 +130,39 @@ export function createTemporalStage(gl: WebGL2RenderingContext, triangle: Fullsc
   return {
     motion,
     begin(camera, params) {
-      if (!valid || width !== targets.width || height !== targets.height || !settings || !sameSettings(settings, params)) {
+      historyFor(frame.width, frame.height);
+      if (!valid || !settings || !sameSettings(settings, params)) {
         valid = false;
         // With no last frame, last frame's camera is this one: motion is zero where nothing moves.
         copyCamera(previous, camera);
       }
-      width = targets.width;
-      height = targets.height;
       settings = params;
       return frames;
     },
-    render(inputs, frame) {
+    render(inputs, at) {
+      const { targets, framebuffer } = historyFor(frame.width, frame.height);
       const write: HistoryTarget = frames % 2 === 0 ? 'history0' : 'history1';
       const read: HistoryTarget = write === 'history0' ? 'history1' : 'history0';
       // With a region, the history outside it keeps what it last held: after a restart nothing
       // (frame count 0), so a pixel that moves in from the guard band starts a new history.
       const output: Output = { framebuffer: framebuffer[write], width: targets.width, height: targets.height, region: inputs.region };
       pass.render(
-        { ...inputs, unbiased: inputs.unbiased === true, converge: inputs.converge === true, ...(valid ? { history: t[read] } : {}), previous, output },
-        frame,
+        {
+          ...inputs,
+          unbiased: inputs.unbiased === true,
+          converge: inputs.converge === true,
+          ...(valid ? { history: targets.textures[read] } : {}),
+          previous,
+          output,
+        },
+        at,
       );
-      return write;
+      written = write;
+      return targets.textures[write];
+    },
+    read(rect) {
+      if (!history) throw new Error('alchemy-ao: the temporal stage has no history yet (no frame has accumulated)');
+      return history.targets.read(written, rect);
     },
     still(camera, objects) {
       if (!valid || !objects || objects.length !== drawn.length) return false;
@@ -159,6 +189,10 @@ export function createTemporalStage(gl: WebGL2RenderingContext, triangle: Fullsc
     reset() {
       valid = false;
     },
-    dispose: () => pass.dispose(),
+    dispose() {
+      pass.dispose();
+      resources.dispose();
+      history = undefined;
+    },
   };
 }
