@@ -19,7 +19,7 @@ import { buildOwned, checkFrameSize, createLifecycle } from './gl/lifecycle.js';
 import { createResources } from './gl/resources.js';
 import { createTargets, type TargetSpec } from './gl/targets.js';
 import { AO_FRAME_TARGETS, createAOFrame, EVERY_FEATURE, type AOFeatures } from './ao-frame.js';
-import { copySettings, defaultParams, PIPELINE_ONLY_NAMES, sameSetting, withParams, type Params, type PipelineOnlyName } from './params.js';
+import { copySettings, defaultParams, PIPELINE_ONLY_NAMES, sameSettings, withParams, type Params, type PipelineOnlyName } from './params.js';
 import { createFullscreenPass } from './passes/fullscreen-pass.js';
 import type { Output } from './passes/types.js';
 import type { Estimator, RayTracedScene } from './techniques/passes.js';
@@ -97,17 +97,6 @@ interface PrepareInputs {
 const NO_PATCH: Partial<Params> = Object.freeze({});
 /** The full pipeline's own settings, as this mode runs them: off. */
 const NO_PIPELINE = Object.freeze(Object.fromEntries(PIPELINE_ONLY_NAMES.map((name) => [name, 0]))) as Pick<Params, PipelineOnlyName>;
-
-/** Whether two patches name the same settings with the same values (sameSetting). Runs each frame, so it allocates nothing. */
-function samePatch(a: Partial<Params>, b: Partial<Params>): boolean {
-  let keys = 0;
-  for (const key in a) {
-    keys++;
-    if (!sameSetting(a[key as keyof Params], b[key as keyof Params])) return false;
-  }
-  for (const _ in b) keys--;
-  return keys === 0;
-}
 
 /**
  * Why 16 numbers cannot be a projection, or undefined: every entry finite and the matrix
@@ -260,7 +249,7 @@ export function createAOOnlyWith(features: AOFeatures, gl: WebGL2RenderingContex
       // The defaults with this patch, validated again only when a setting changed: compared by
       // value against a copy, so a patch changed in place is seen, and a steady one costs no
       // validation per frame.
-      if (lastPatch === undefined || !samePatch(patch, lastPatch)) {
+      if (lastPatch === undefined || !sameSettings(patch, lastPatch)) {
         if (typeof patch !== 'object' || patch === null)
           throw new TypeError(
             `alchemy-ao: AOOnly.render settings must be an object (a patch over the defaults), got ${patch === null ? 'null' : typeof patch}`,

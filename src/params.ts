@@ -466,15 +466,34 @@ export function validateParams(params: Params): void {
 
 /**
  * Whether two values of a setting are the same: numbers, strings and booleans as they are, a colour
- * channel by channel. Every "did this setting change" check compares with it (the renderer's check
- * below, the AO-only mode's patch, the temporal history's settings); it allocates nothing, since
- * those run every frame.
+ * channel by channel (sameSettings compares with it).
  */
 export function sameSetting(a: unknown, b: unknown): boolean {
   if (!Array.isArray(a)) return a === b;
   if (!Array.isArray(b) || a.length !== b.length) return false;
   for (let i = 0; i < a.length; i++) if (a[i] !== b[i]) return false;
   return true;
+}
+
+/**
+ * The one "did the settings change" check: whether `a` and `b` hold the same value (sameSetting)
+ * for each of `names`, or, without names, name the same settings with the same values (two
+ * patches). The renderer's check below, the AO-only mode's patch and the temporal history's
+ * settings all ask it; it allocates nothing, since they ask every frame.
+ */
+export function sameSettings(a: Partial<Params>, b: Partial<Params>, names?: readonly ParamName[]): boolean {
+  if (a === b) return true;
+  if (names) {
+    for (const name of names) if (!sameSetting(a[name], b[name])) return false;
+    return true;
+  }
+  let keys = 0;
+  for (const key in a) {
+    keys++;
+    if (!(key in b) || !sameSetting(a[key as ParamName], b[key as ParamName])) return false;
+  }
+  for (const _ in b) keys--;
+  return keys === 0;
 }
 
 /** A copy of a settings record that later changes to it, or to its colours in place, cannot reach. */
@@ -492,16 +511,8 @@ export function copySettings<T extends Partial<Params>>(settings: T): T {
 export function createParamsCheck(): (params: Params) => void {
   let seen: Params | undefined;
   return (params) => {
-    if (seen && typeof params === 'object' && params !== null) {
-      let same = true;
-      for (const name of paramNames) {
-        if (!sameSetting(params[name], seen[name])) {
-          same = false;
-          break;
-        }
-      }
-      if (same) return;
-    }
+    // Against a copy (never `seen === params`): a change made in place is seen.
+    if (seen && typeof params === 'object' && params !== null && sameSettings(params, seen, paramNames)) return;
     seen = undefined;
     validateParams(params);
     seen = copySettings(params);

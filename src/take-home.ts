@@ -8,6 +8,7 @@ import {
   AO_SETTING_NAMES,
   defaultParams,
   paramNames,
+  sameSetting,
   schema,
   STUDY_ONLY_NAMES,
   techniqueReads,
@@ -16,10 +17,6 @@ import {
   type ParamSpec,
   type Params,
 } from './params.js';
-
-/** Whether `technique` reads setting `name` (a setting without a technique list is read by all). */
-
-const same = (a: unknown, b: unknown) => JSON.stringify(a) === JSON.stringify(b);
 
 /**
  * The AO settings of `params` that differ from the defaults and that its technique reads, with
@@ -30,7 +27,7 @@ export function aoPatch(params: Params): Partial<Params> {
   const patch: Record<string, unknown> = {};
   if (params.technique !== defaults.technique) patch.technique = params.technique;
   for (const name of AO_SETTING_NAMES) {
-    if (name === 'technique' || !techniqueReads(name, params.technique) || same(params[name], defaults[name])) continue;
+    if (name === 'technique' || !techniqueReads(name, params.technique) || sameSetting(params[name], defaults[name])) continue;
     patch[name] = structuredClone(params[name]);
   }
   return patch as Partial<Params>;
@@ -75,6 +72,6 @@ export function settingsSnippet(params: Params, target: SnippetTarget): string {
 /** The settings (every one that differs from the defaults, shading and view included) and the camera, as the demo's JSON. */
 export function settingsJson(params: Params, camera?: unknown): string {
   const defaults = defaultParams();
-  const settings = Object.fromEntries(paramNames.filter((name) => !same(params[name], defaults[name])).map((name) => [name, params[name]]));
+  const settings = Object.fromEntries(paramNames.filter((name) => !sameSetting(params[name], defaults[name])).map((name) => [name, params[name]]));
   return `${JSON.stringify(camera === undefined ? { settings } : { settings, camera }, null, 2)}\n`;
 }

@@ -474,6 +474,30 @@ function lifetimeApi(app: App, canvas: HTMLCanvasElement) {
      * of that same object in place, renders again, and returns the mean obscurance of each render
      * and of a fresh instance given the changed settings.
      */
+    /** The pipeline's history, in frames counted (the g channel), before and after a setting of the app's own object changes in place, and after a reset. */
+    historyInPlace: () => {
+      const pipeline = createPipeline(app.gl, 32, 32);
+      const scene = createGpuScene(app.gl, buildRoom());
+      const params = withParams(app.params, { guardBand: 0, temporal: true });
+      const counted = () => {
+        const data = pipeline.readObscurance();
+        let most = 0;
+        for (let i = 1; i < data.length; i += 4) most = Math.max(most, data[i]!);
+        return most;
+      };
+      for (let i = 0; i < 6; i++) pipeline.render(scene, app.camera(), params);
+      const before = counted();
+      params.radius *= 0.5;
+      pipeline.render(scene, app.camera(), params);
+      const afterInPlace = counted();
+      pipeline.render(scene, app.camera(), params);
+      pipeline.resetHistory();
+      pipeline.render(scene, app.camera(), params);
+      const afterReset = counted();
+      pipeline.dispose();
+      scene.dispose();
+      return { before, afterInPlace, afterReset };
+    },
     aoOnlyPatchInPlace: () => {
       const { gl } = app;
       app.render();

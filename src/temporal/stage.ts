@@ -21,7 +21,7 @@ import { mat4Clone, mat4Copy, mat4Create, mat4ExactEquals } from '../math.js';
 import type { FullscreenTriangle } from '../gl/fullscreen.js';
 import { createResources } from '../gl/resources.js';
 import { createTargets, type Rect, type Targets, type TargetSpec } from '../gl/targets.js';
-import { paramNames, sameSetting, schema, type ParamName, type Params } from '../params.js';
+import { copySettings, paramNames, sameSettings, schema, type ParamName, type Params } from '../params.js';
 import type { MotionInputs } from '../passes/gbuffer.js';
 import type { Frame, Output } from '../passes/types.js';
 import type { Camera } from '../scene/camera.js';
@@ -117,12 +117,6 @@ export function createTemporalStage(
     if (history.targets.resize(width, height)) valid = false;
     return history;
   };
-  // A loop, not every(): it runs each frame, and a callback would be a closure per call.
-  const sameSettings = (a: Params, b: Params) => {
-    if (a === b) return true;
-    for (const name of OBSCURANCE_SETTINGS) if (!sameSetting(a[name], b[name])) return false;
-    return true;
-  };
   const motion: MotionInputs = {
     camera: previous,
     previousModel: (object) => object.previousModel ?? models.get(object) ?? object.model,
@@ -131,12 +125,14 @@ export function createTemporalStage(
     motion,
     begin(camera, params) {
       historyFor(frame.width, frame.height);
-      if (!valid || !settings || !sameSettings(settings, params)) {
+      const changed = !settings || !sameSettings(settings, params, OBSCURANCE_SETTINGS);
+      if (!valid || changed) {
         valid = false;
         // With no last frame, last frame's camera is this one: motion is zero where nothing moves.
         copyCamera(previous, camera);
       }
-      settings = params;
+      // A copy, made only on a change: the app's own object changed in place is then seen too.
+      if (changed) settings = copySettings(params);
       return frames;
     },
     render(inputs, at) {

@@ -169,6 +169,16 @@ describe('history', () => {
   });
 });
 
+describe('a setting changed in place', () => {
+  it("restarts the history when the app changes its own settings object rather than passing a new one", async () => {
+    const demo = await session.open({}, SIZE);
+    const { before, afterInPlace, afterReset } = await demo.call<{ before: number; afterInPlace: number; afterReset: number }>('historyInPlace');
+    expect(before, 'six frames counted').toBeGreaterThan(afterReset);
+    // The radius changed in the object the last frame was given: the history is another estimate's.
+    expect(afterInPlace).toBe(afterReset);
+  });
+});
+
 describe('a still camera', () => {
   it('averages the sampling noise away: unfiltered, 8 frames at N = 16 are closer to the 576-sample reference than one frame at N = 64', async () => {
     // Alchemy's estimator is a mean over its kernel, so frames whose kernels turn by the R2

@@ -1,7 +1,7 @@
 import { existsSync, readdirSync, readFileSync } from 'node:fs';
 import { join } from 'node:path';
 import { describe, expect, it } from 'vitest';
-import { copySettings, createParamsCheck, defaultParams, paramNames, sameSetting, schema, validateParam, withParams, type ParamSpec } from '../../src/params.js';
+import { copySettings, createParamsCheck, defaultParams, paramNames, sameSetting, sameSettings, schema, validateParam, withParams, type ParamSpec } from '../../src/params.js';
 import { PARAM_DOCS } from '../../src/param-docs.js';
 import { repoRoot } from '../../harness/paths.js';
 
@@ -93,5 +93,18 @@ describe('the one "did a setting change" comparison', () => {
     (params.ambient as number[])[1] = 0.2;
     expect(() => check(params)).not.toThrow();
     expect(() => check({ ...params, samples: 100000 })).toThrow(/samples/);
+  });
+
+  it('compares whole settings over named settings, and two patches by what they name', () => {
+    const a = defaultParams();
+    const b = { ...a, ambient: [...a.ambient] as typeof a.ambient, radius: a.radius * 2 };
+    expect(sameSettings(a, b, ['samples', 'ambient'])).toBe(true);
+    expect(sameSettings(a, b, ['samples', 'radius'])).toBe(false);
+    expect(sameSettings({ radius: 1, ambient: [0.1, 0.2, 0.3] }, { ambient: [0.1, 0.2, 0.3], radius: 1 })).toBe(true);
+    expect(sameSettings({ radius: 1 }, { radius: 1, samples: 16 })).toBe(false);
+    expect(sameSettings({ radius: 1, samples: 16 }, { radius: 1 })).toBe(false);
+    // A patch that names a setting as undefined is not one that leaves it out.
+    expect(sameSettings({ radius: undefined } as never, { samples: undefined } as never)).toBe(false);
+    expect(sameSettings({}, {})).toBe(true);
   });
 });
