@@ -5,7 +5,7 @@
  */
 import GUI, { type Controller } from 'lil-gui';
 import { schema, PRESET_NAMES, SLICE_TECHNIQUES, type NumberParam, type ParamGroup, type ParamName, type ParamSpec, type Params, type PresetName } from 'alchemy-ao';
-import { PARAM_DOCS, paramNames, sliceLayout } from 'alchemy-ao/internals';
+import { PARAM_DOCS, paramNames, SLICE_MAX_STEPS, sliceLayout } from 'alchemy-ao/internals';
 import { type CameraPath } from 'alchemy-ao/scene';
 import { demoSettings, NARROW_SCREEN, type DemoScene } from './settings.js';
 
@@ -97,10 +97,14 @@ export function createPanel(params: Params, scene: DemoScene, sceneRadius: numbe
   };
   const layout = { reads: '' };
   let layoutController: Controller | undefined;
+  let samplesController: Controller | undefined;
   const showLayout = (settings: Params) => {
     const { slices, steps } = sliceLayout(settings);
-    layout.reads = (SLICE_TECHNIQUES as readonly string[]).includes(settings.technique) ? `${slices} x 2 x ${steps} = ${2 * slices * steps}` : '-';
+    const slice = (SLICE_TECHNIQUES as readonly string[]).includes(settings.technique);
+    layout.reads = slice ? `${slices} x 2 x ${steps} = ${2 * slices * steps}` : '-';
     layoutController?.updateDisplay();
+    // The slider ends where the slices' marches do (a larger N is refused: settingsProblem).
+    samplesController?.max(slice ? 2 * settings.slices * SLICE_MAX_STEPS : schema.samples.max).updateDisplay();
   };
   for (const name of paramNames) {
     const spec: ParamSpec = schema[name];
@@ -113,6 +117,7 @@ export function createPanel(params: Params, scene: DemoScene, sceneRadius: numbe
     if (spec.kind === 'number' && spec.length) lengths.push({ controller, spec });
     if (spec.techniques) perTechnique.push({ controller, techniques: spec.techniques });
     if (name === 'samples') {
+      samplesController = controller;
       // How a slice estimator spends N (sliceLayout): a rounded N reads what this row says.
       layoutController = folder(spec.group).add(layout, 'reads').name('reads: slices x 2 x steps').disable();
       layoutController.domElement.title = 'The depths GTAO and the bitmask read for N: slices x 2 sides x N / (2 slices) steps a side, rounded, at most 16 steps a side.';
