@@ -6,7 +6,7 @@
 import type { Camera, Object3D, WebGLRenderer, WebGLRenderTarget } from 'three';
 import type { PresetName, RaySceneSource } from 'alchemy-ao';
 import type { AOControls } from './controls.js';
-import { createConfiguration, displayModeOf, type AOConfiguration, type Configuration, type DisplayMode, type QualityMode } from './settings.js';
+import { createConfiguration, type AOConfiguration, type Configuration, type DisplayMode, type QualityMode } from './settings.js';
 import { ThreeAO } from './three-ao.js';
 
 /** See the module comment. */
@@ -47,7 +47,7 @@ export class ComposerAO implements AOControls {
   }
 
   setDisplayMode(mode: DisplayMode | 'Combined' | 'AO' | 'No AO' | 'Split'): void {
-    this.settings.values.displayMode = displayModeOf(mode);
+    this.settings.setDisplayMode(mode);
   }
 
   setQualityMode(level: QualityMode): void {

@@ -168,6 +168,8 @@ export interface Configuration {
   setPreset(name: PresetName): void;
   /** Applies an N8AO quality level (QUALITY_MODES): samples, GTAO's slices where GTAO runs, resolution. */
   setQualityMode(level: QualityMode): void;
+  /** Sets displayMode by our name or N8AO's (displayModeOf). */
+  setDisplayMode(mode: DisplayMode | 'Combined' | 'AO' | 'No AO' | 'Split'): void;
 }
 
 export function createConfiguration(): Configuration {
@@ -227,6 +229,9 @@ export function createConfiguration(): Configuration {
         (values as Record<string, unknown>)[key] = Array.isArray(value) ? [...value] : value;
         (patch as Record<string, unknown>)[key] = value;
       }
+    },
+    setDisplayMode(mode) {
+      proxy.displayMode = displayModeOf(mode);
     },
     setQualityMode(level) {
       if (!Object.prototype.hasOwnProperty.call(QUALITY_MODES, level))

@@ -54,7 +54,7 @@ import {
 import { createAOOnly, DisposedError, type AOOnly, type PresetName, type RaySceneSource } from 'alchemy-ao';
 import { checkFrameSize } from 'alchemy-ao/internals';
 import { IndirectPatcher, NOWHERE, type IndirectUniforms } from './indirect.js';
-import { createConfiguration, displayModeOf, type AOConfiguration, type Configuration, type DisplayMode, type QualityMode } from './settings.js';
+import { createConfiguration, type AOConfiguration, type Configuration, type DisplayMode, type QualityMode } from './settings.js';
 import { webglTextureOf } from './webgl-texture.js';
 import type { AOControls } from './controls.js';
 import prepassVertex from '../../shaders/three/prepass.vert.glsl?raw';
@@ -193,7 +193,7 @@ export class ThreeAO implements AOControls {
   }
 
   setDisplayMode(mode: DisplayMode | 'Combined' | 'AO' | 'No AO' | 'Split'): void {
-    this.configuration.displayMode = displayModeOf(mode);
+    this.settings.setDisplayMode(mode);
   }
 
   setQualityMode(level: QualityMode): void {
