@@ -73,7 +73,7 @@ export interface Pipeline {
    * instead, its visibility multiplied into the traced one. Omitted: every object is traced.
    */
   setRayScene(scene: RayTracedScene | undefined, traced?: readonly GpuScene[]): void;
-  /** Reads the obscurance the last frame shaded with, over the viewport (r of 4 floats per pixel, rows bottom-up; 1 everywhere with AO off). */
+  /** Reads the obscurance the last frame shaded with, over the viewport (r of 4 floats per pixel, rows bottom-up; 1 everywhere with AO off, and before the first frame after a resize). */
   readObscurance(): Float32Array;
   /**
    * Reads a target back over the viewport (its guard band left out) as 4 floats per pixel, rows
@@ -211,7 +211,8 @@ export function createPipeline(gl: WebGL2RenderingContext, width: number, height
       life.check('resize');
       checkFrameSize(gl, 'Pipeline.resize', w, h);
       checkFrameSize(gl, 'Pipeline.resize (with its guard band)', w + 2 * guard, h + 2 * guard);
-      targets.resize(w + 2 * guard, h + 2 * guard);
+      // A new size re-specifies the targets: the last frame's obscurance is gone (as in the AO-only mode).
+      if (targets.resize(w + 2 * guard, h + 2 * guard)) shadedWith = shadedTexture = undefined;
       viewport.width = canvas.width = w;
       viewport.height = canvas.height = h;
     },
