@@ -498,6 +498,27 @@ function lifetimeApi(app: App, canvas: HTMLCanvasElement) {
       scene.dispose();
       return { before, afterInPlace, afterReset };
     },
+    /** The live textures of a pipeline without accumulation, once it accumulates, and after dispose, each against the count before it was made. */
+    historyTextures: () => {
+      const textures = () => glLive().Texture ?? 0;
+      const start = textures();
+      const pipeline = createPipeline(app.gl, 32, 32);
+      const scene = createGpuScene(app.gl, buildRoom());
+      const base = textures();
+      const off = withParams(app.params, { guardBand: 0, temporal: false });
+      for (let i = 0; i < 3; i++) pipeline.render(scene, app.camera(), off);
+      const withoutTemporal = textures() - base;
+      const on = withParams(off, { temporal: true });
+      for (let i = 0; i < 3; i++) pipeline.render(scene, app.camera(), on);
+      const accumulating = textures() - base;
+      pipeline.render(scene, app.camera(), off);
+      pipeline.resize(48, 40);
+      pipeline.render(scene, app.camera(), on);
+      const afterResize = textures() - base;
+      pipeline.dispose();
+      scene.dispose();
+      return { withoutTemporal, accumulating, afterResize, afterDispose: textures() - start };
+    },
     aoOnlyPatchInPlace: () => {
       const { gl } = app;
       app.render();

@@ -169,6 +169,15 @@ describe('history', () => {
   });
 });
 
+describe('the history', () => {
+  it('is the temporal stage\'s own: two textures made on the first frame that accumulates, kept through a resize, gone with the pipeline', async () => {
+    const demo = await session.open({}, SIZE, (p) => p.evaluateOnNewDocument(installGlCounter).then(() => undefined));
+    const counts = await demo.call<{ withoutTemporal: number; accumulating: number; afterResize: number; afterDispose: number }>('historyTextures');
+    // When the pipeline made them among its own targets, it held them from creation (0 here, not 2).
+    expect(counts).toEqual({ withoutTemporal: 0, accumulating: 2, afterResize: 2, afterDispose: 0 });
+  });
+});
+
 describe('a setting changed in place', () => {
   it("restarts the history when the app changes its own settings object rather than passing a new one", async () => {
     const demo = await session.open({}, SIZE);
