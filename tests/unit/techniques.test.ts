@@ -7,8 +7,14 @@ import { existsSync, readdirSync, readFileSync, statSync } from 'node:fs';
 import { join } from 'node:path';
 import { describe, expect, it } from 'vitest';
 import { repoRoot } from '../../harness/paths.js';
-import { schema } from '../../src/params.js';
-import { SCREEN_TECHNIQUES, TECHNIQUE_INFO, TECHNIQUES } from '../../src/techniques/names.js';
+import { defaultParams, schema, techniqueReads, withParams, type ParamName, type Params } from '../../src/params.js';
+import { alchemyUniforms } from '../../src/techniques/alchemy/uniforms.js';
+import { bitmaskUniforms } from '../../src/techniques/bitmask/uniforms.js';
+import { crytekUniforms } from '../../src/techniques/crytek/uniforms.js';
+import { gtaoUniforms } from '../../src/techniques/gtao/uniforms.js';
+import { raytracedUniforms } from '../../src/techniques/raytraced/uniforms.js';
+import { sliceLayout } from '../../src/techniques/slice/layout.js';
+import { SCREEN_TECHNIQUES, TECHNIQUE_INFO, TECHNIQUES, type Technique } from '../../src/techniques/names.js';
 import { TECHNIQUE_REFERENCES } from '../../src/techniques/references.js';
 import { TECHNIQUE_TUNING } from '../../src/techniques/tuning.js';
 import { ALCHEMY_SETTINGS } from '../../src/techniques/alchemy/settings.js';
@@ -77,6 +83,34 @@ describe('one folder per technique', () => {
       const naming = outside.filter((file) => !file.startsWith(folder + '/') && word.test(readFileSync(file, 'utf8')));
       expect(naming, `${technique}'s target ${name}`).toEqual([]);
     }
+  });
+
+  it("reads, in each estimator's uniforms and layout, only settings the schema says that technique reads (what the panel greys out is unread)", () => {
+    const read = (technique: Technique, use: (params: Params) => unknown): string[] => {
+      const names = new Set<string>();
+      const params = new Proxy(withParams(defaultParams(), { technique }), {
+        get(target, key, receiver) {
+          if (typeof key === 'string') names.add(key);
+          return Reflect.get(target, key, receiver) as unknown;
+        },
+      });
+      use(params);
+      return [...names];
+    };
+    const uses: Record<Technique, (params: Params) => unknown> = {
+      alchemy: (p) => alchemyUniforms(p, [0, 0]),
+      crytek: (p) => crytekUniforms(p, [0, 0]),
+      gtao: (p) => (gtaoUniforms(p, [0, 0], 3, [0, 0]), sliceLayout(p)),
+      bitmask: (p) => (bitmaskUniforms(p, 3, [0, 0]), sliceLayout(p)),
+      raytraced: (p) => raytracedUniforms(p, 3),
+    };
+    for (const technique of TECHNIQUES) {
+      const names = read(technique, uses[technique]);
+      expect(names.length, technique).toBeGreaterThan(0);
+      for (const name of names) expect(techniqueReads(name as ParamName, technique), `${technique} reads ${name}`).toBe(true);
+    }
+    // The check sees a read outside the slice: GTAO's uniforms given to Alchemy would read GTAO's own.
+    expect(read('alchemy', (p) => gtaoUniforms(p, [0, 0])).some((name) => !techniqueReads(name as ParamName, 'alchemy'))).toBe(true);
   });
 
   it('gives the ray tracer its row in the study and nothing to auto-tune (more rays are always closer to the truth)', () => {
