@@ -17,7 +17,9 @@ import { repoRoot } from '../harness/paths.js';
  * schema), the scene entry (OBJ, MTL, PLY and glTF loading, the built-in scenes, orbit cameras)
  * beyond the core, its OBJ/PLY parse worker (webgl-obj-loader and both parsers), its glTF worker
  * (glTF-Transform with the meshopt decoder: fetched only by a page that loads a glTF), and the
- * three.js entries together. Each counts what its entry loads (staticClosure), not every file.
+ * three.js entries together (the pre-pass and composite, both composers' passes and the react
+ * component, the configuration and its checks, and the scene-graph test that tells a still view).
+ * Each counts what its entry loads (staticClosure), not every file.
  * The core's file holds everything it exports, the settings' prose (PARAM_DOCS) and all four
  * estimators, the slice estimators' depth MIP chain and the bitmask's refinement of a still view
  * included; an app's bundler keeps only what the app imports (APP_BUDGET). The ray tracer's entry
@@ -30,7 +32,7 @@ import { repoRoot } from '../harness/paths.js';
  * gzipped alone. The checks that refuse careless calls by name (estimators that are not, a mesh
  * whose indices run past it, a NaN camera, a GpuScene of another context) cost about half a KiB more.
  */
-export const BUDGET = { index: 42 * 1024, scene: 14 * 1024, worker: 26 * 1024, gltfWorker: 80 * 1024, three: 10 * 1024, raytraced: 6 * 1024 } as const;
+export const BUDGET = { index: 42 * 1024, scene: 14 * 1024, worker: 26 * 1024, gltfWorker: 80 * 1024, three: 11 * 1024, raytraced: 6 * 1024 } as const;
 
 /**
  * The files an entry of dist/ loads before it runs: itself and the chunks it imports statically,

@@ -56,6 +56,8 @@ export interface AOFrameInputs {
   region?: Rect;
   /** The objects drawn this frame, whose model matrices the next frame's motion vectors start from. */
   objects?: readonly GpuScene[];
+  /** Where the owner does not know the objects (the AO-only mode): the app's word that nothing moved (AOOnlyInputs.still). */
+  still?: boolean;
   /** The ray tracer only: the motion target marking the objects its BVH does not hold (ObscuranceInputs.occluders). */
   occluders?: WebGLTexture;
 }
@@ -141,7 +143,10 @@ export function createAOFrame(
       const { params } = frame;
       // While it accumulates, whether nothing moved, where the owner says what it draws: an
       // estimator that keeps state between frames reads it (Frame.still; the bitmask's masks).
+      // An owner that does not know what it draws may have the app's word for it (the camera is
+      // still compared, against a frame that drew no objects).
       if (accumulating && inputs.objects) frame.still = stage!.still(frame.camera, inputs.objects);
+      else if (accumulating && inputs.still !== undefined) frame.still = inputs.still && stage!.still(frame.camera, NO_OBJECTS);
       const result: AOFrameResult = obscurance.render(inputs, frame, timer);
       if (!accumulating) return result;
       timer?.begin('temporal');

@@ -49,6 +49,13 @@ export interface AOOnlyInputs {
    * RGBA32F, NEAREST, the AO's size). Without it the history is reprojected through depth.
    */
   motion?: WebGLTexture;
+  /**
+   * Optional, with `temporal`: the app's word that nothing it draws moved or changed since the
+   * last render (the camera is compared here as well). A still view lets the ray tracer average
+   * its frames without limit and the bitmask refine its masks, as the full pipeline does when it
+   * sees nothing move. Left out or false: the history blends as under motion.
+   */
+  still?: boolean;
 }
 
 export interface AOOnlyOptions {
@@ -275,6 +282,8 @@ export function createAOOnlyWith(features: AOFeatures, gl: WebGL2RenderingContex
         if (!inputs.view || inputs.view.length !== 16)
           throw new TypeError("alchemy-ao: AOOnly.render with 'raytraced' needs input 'view' (world -> view, 16 numbers)");
       }
+      if (inputs.still !== undefined && typeof inputs.still !== 'boolean')
+        throw new TypeError(`alchemy-ao: AOOnly.render input 'still' must be true or false (or left out), got ${typeof inputs.still}`);
       if (params.temporal && (!inputs.view || inputs.view.length !== 16))
         throw new TypeError("alchemy-ao: AOOnly.render with 'temporal' needs input 'view', the world -> view matrix (16 numbers, column-major)");
       for (let i = 0; i < 16; i++) projection[i] = inputs.projection[i]!;
@@ -290,7 +299,10 @@ export function createAOOnlyWith(features: AOFeatures, gl: WebGL2RenderingContex
         frame,
       );
       const t = targets.textures;
-      const { ao, target } = aoFrame.render({ depth: t.depth, normal: t.normal, motion: inputs.motion }, frame);
+      const { ao, target } = aoFrame.render(
+        { depth: t.depth, normal: t.normal, motion: inputs.motion, ...(inputs.still === undefined ? {} : { still: inputs.still }) },
+        frame,
+      );
       returned = target;
       // Without a filter the frame ends on a float target, whose estimate may pass 1: the texture
       // handed out holds [0, 1], as the app's ambient term expects ('ao' is unused this frame).

@@ -519,6 +519,41 @@ function lifetimeApi(app: App, canvas: HTMLCanvasElement) {
       scene.dispose();
       return { withoutTemporal, accumulating, afterResize, afterDispose: textures() - start };
     },
+    /** The frames the AO-only mode's ray-traced history counts (its g channel) after 24 frames: untold, told still, told not still; and a bad 'still' refused. */
+    aoOnlyStill: () => {
+      const { gl } = app;
+      const size = { width: 32, height: 32 };
+      const { depth, dispose: disposeDepth } = roomDepth(app, size);
+      const rays = createRayScene(gl, packBvh(meshGeometry(buildRoom())));
+      const ao = createAOOnly(gl, size);
+      ao.setRayScene(rays);
+      const { projection, view } = app.camera();
+      const settings = { technique: 'raytraced', temporal: true, temporalBlend: 0.1 } as const;
+      const counted = () => {
+        const data = ao.readObscurance();
+        let most = 0;
+        for (let i = 1; i < data.length; i += 4) most = Math.max(most, data[i]!);
+        return most;
+      };
+      const run = (still?: boolean) => {
+        ao.resetHistory();
+        for (let i = 0; i < 24; i++) ao.render({ depth, projection, view, ...(still === undefined ? {} : { still }) }, settings);
+        return counted();
+      };
+      const untold = run();
+      const still = run(true);
+      const moving = run(false);
+      let refused = '';
+      try {
+        ao.render({ depth, projection, view, still: 'yes' as never }, settings);
+      } catch (error) {
+        refused = String(error);
+      }
+      ao.dispose();
+      rays.dispose();
+      disposeDepth();
+      return { untold, still, moving, refused };
+    },
     aoOnlyPatchInPlace: () => {
       const { gl } = app;
       app.render();

@@ -32,10 +32,10 @@ export interface Frame {
    */
   frameIndex?: number;
   /**
-   * While frames accumulate, where the owner knows what it draws (the pipeline): whether nothing
-   * moved since the last frame (its camera, its objects, the settings, no cut). Undefined: not
-   * accumulating, or the owner cannot tell (the AO-only mode). A pass that keeps state of its own
-   * between frames (the bitmask's masks) reads it.
+   * While frames accumulate, where the owner knows what it draws (the pipeline) or the app says
+   * (AOOnlyInputs.still): whether nothing moved since the last frame (its camera, its objects, the
+   * settings, no cut). Undefined: not accumulating, or nobody can tell. A pass that keeps state of
+   * its own between frames (the bitmask's masks) reads it.
    */
   still?: boolean;
 }

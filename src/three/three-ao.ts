@@ -54,6 +54,7 @@ import {
 import { createAOOnly, DisposedError, type AOOnly, type PresetName, type RaySceneSource } from 'alchemy-ao';
 import { checkFrameSize } from 'alchemy-ao/internals';
 import { IndirectPatcher, NOWHERE, type IndirectUniforms } from './indirect.js';
+import { createStillness } from './stillness.js';
 import { createConfiguration, type AOConfiguration, type Configuration, type DisplayMode, type QualityMode } from './settings.js';
 import { webglTextureOf } from './webgl-texture.js';
 import type { AOControls } from './controls.js';
@@ -118,6 +119,8 @@ export class ThreeAO implements AOControls {
   private readonly cutoutReleases = new Map<Material, () => void>();
   private readonly clearColor = new Color();
   private disposed = false;
+  /** Whether the scene graph shows anything moved since the last frame (with `temporal`). */
+  private readonly stillness = createStillness();
   /** Where the ray tracer's scene comes from (setRayScene), and the one made from it on this context. */
   private raySource: RaySceneSource | undefined;
   private rays: ReturnType<RaySceneSource> | undefined;
@@ -334,8 +337,10 @@ export class ThreeAO implements AOControls {
     const normals = webglTextureOf(renderer, normal!);
     renderer.resetState();
     try {
+      // The graph's world matrices are this frame's now (the pre-pass updated them).
+      const still = this.configuration.temporal ? { still: this.stillness(scene) } : {};
       this.aoTexture.sourceTexture = this.ao.render(
-        { depth, normal: normals, projection: this.camera.projectionMatrix.elements, view: this.camera.matrixWorldInverse.elements },
+        { depth, normal: normals, projection: this.camera.projectionMatrix.elements, view: this.camera.matrixWorldInverse.elements, ...still },
         this.settings.patch,
       );
     } finally {

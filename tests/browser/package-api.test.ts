@@ -93,6 +93,19 @@ describe('AO-only settings', () => {
   });
 });
 
+describe('AO-only, told the view is still', () => {
+  it('averages the ray tracer without limit, as the pipeline does when it sees nothing move; untold or told otherwise, the count stops at 1 / alpha', async () => {
+    const demo = await session.open();
+    const { untold, still, moving, refused } = await demo.call<{ untold: number; still: number; moving: number; refused: string }>('aoOnlyStill');
+    // temporalBlend 0.1: under motion the running mean counts at most 10 frames.
+    expect(untold).toBe(10);
+    expect(moving).toBe(10);
+    // The first frame after the reset has no history to be still against: 23 of the 24 count on.
+    expect(still).toBeGreaterThanOrEqual(23);
+    expect(refused).toMatch(/TypeError: alchemy-ao: AOOnly.render input 'still' must be true or false/);
+  });
+});
+
 describe('AO-only without a filter', () => {
   it('hands out obscurance in [0, 1] though the slice estimators raw quadrature passes 1', async () => {
     const demo = await session.open();

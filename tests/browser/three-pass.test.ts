@@ -38,6 +38,7 @@ interface Api {
   frame(): void;
   glError(): number;
   rayTrace(drop?: boolean): Promise<void>;
+  countedFrames(moving: boolean, frames: number): number;
   careless(): string;
   loseAndRestoreContext(): Promise<void>;
   disposeAfterRestore(): void;
@@ -145,6 +146,17 @@ function suite(label: string, composers: NonNullable<Setup['composer']>[], serve
           expect(await opened.call((api) => api.glError())).toBe(0);
           // Back to GTAO and the ray scene dropped: its textures and its pass's program are gone.
           expect(await opened.call((api) => (api.configure({ technique: 'gtao' }), api.rayTrace(true), api.frame(), api.live()))).toEqual(baseline);
+        });
+
+        it.runIf(composer === 'three')('raytraced with temporal: a still scene is averaged without limit (the history counts every frame), a moving one at 1 / alpha', async () => {
+          await opened.call((api, c: Setup['composer']) => api.setup({ composer: c }), composer);
+          await opened.call((api) => api.rayTrace());
+          const still = await opened.call((api) => api.countedFrames(false, 20));
+          const moving = await opened.call((api) => api.countedFrames(true, 20));
+          await opened.call((api) => api.rayTrace(true));
+          // temporalBlend 0.1: motion caps the count at 10; the first frame after the reset is not yet still.
+          expect(moving).toBe(10);
+          expect(still).toBeGreaterThanOrEqual(19);
         });
 
         it('the composer runs its next pass on our output (an inverting pass after ours)', async () => {

@@ -282,6 +282,34 @@ const api = {
       scene.remove(a, b);
     }
   },
+  /**
+   * The frames the ray tracer's history counts after `frames` frames with temporal (read from the
+   * AO-only mode inside the pass: the g channel of its history), in a still view, or with a small
+   * mesh moving far out of view (which changes no pixel, but is motion the pass must assume).
+   */
+  countedFrames(moving: boolean, frames: number): number {
+    const mover = new THREE.Mesh(new THREE.BoxGeometry(0.01, 0.01, 0.01), new THREE.MeshBasicMaterial());
+    mover.position.set(0, -1000, 0);
+    if (moving) scene.add(mover);
+    try {
+      Object.assign(pass!.configuration, { technique: 'raytraced', rays: 1, temporal: true, temporalBlend: 0.1, displayMode: 'ao' });
+      (pass as unknown as { resetHistory(): void }).resetHistory();
+      for (let i = 0; i < frames; i++) {
+        mover.position.x += 0.01;
+        api.frame();
+      }
+      const inner = (pass as unknown as { work: { ao: { ao: { readObscurance(): Float32Array } } } }).work.ao.ao;
+      const data = inner.readObscurance();
+      let most = 0;
+      for (let i = 1; i < data.length; i += 4) most = Math.max(most, data[i]!);
+      return most;
+    } finally {
+      scene.remove(mover);
+      mover.geometry.dispose();
+      mover.material.dispose();
+      Object.assign(pass!.configuration, { technique: 'gtao', temporal: false, displayMode: 'combined' });
+    }
+  },
   /** Hands the pass the BVH of the room's meshes, as an app does for 'raytraced' (`drop`: takes it away). */
   async rayTrace(drop = false) {
     if (drop) return pass!.setRayScene(undefined);
