@@ -22,7 +22,6 @@ import {
 import { patchAomapChunk } from './indirect.js';
 import { DISPLAY_MODES, MODES, PASS_SETTINGS, QUALITY_MODES } from './pass-settings.js';
 
-/** The schema settings the pass reads (src/params.ts). */
 /**
  * The schema settings the pass's configuration holds: an app's AO settings (AO_SETTING_NAMES) less
  * the study's own knobs (STUDY_ONLY_NAMES: the kernel's sampler, storage and seed, Alchemy's
