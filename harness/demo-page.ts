@@ -55,7 +55,8 @@ export async function openDemo(
   try {
     await page.waitForFunction(
       () => (window as unknown as { alchemyReady?: boolean }).alchemyReady === true || document.querySelector('#messages .error') !== null,
-      { timeout: 300_000, polling: 100 },
+      // No limit of its own: the test's timeout guards a hang, and a loaded machine is only slower.
+      { timeout: 0, polling: 100 },
     );
   } catch (error) {
     await page.close();
