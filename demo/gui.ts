@@ -120,7 +120,7 @@ export function createPanel(params: Params, scene: DemoScene, sceneRadius: numbe
       samplesController = controller;
       // How a slice estimator spends N (sliceLayout): a rounded N reads what this row says.
       layoutController = folder(spec.group).add(layout, 'reads').name('reads: slices x 2 x steps').disable();
-      layoutController.domElement.title = 'The depths GTAO and the bitmask read for N: slices x 2 sides x N / (2 slices) steps a side, rounded, at most 16 steps a side.';
+      layoutController.domElement.title = `The depths GTAO and the bitmask read for N: slices x 2 sides x N / (2 slices) steps a side, rounded, at most ${SLICE_MAX_STEPS} steps a side.`;
     }
     if (name === 'technique') controller.onChange((value: string) => {
       showTechnique(value);

@@ -299,10 +299,7 @@ export function createAOOnlyWith(features: AOFeatures, gl: WebGL2RenderingContex
         frame,
       );
       const t = targets.textures;
-      const { ao, target } = aoFrame.render(
-        { depth: t.depth, normal: t.normal, motion: inputs.motion, ...(inputs.still === undefined ? {} : { still: inputs.still }) },
-        frame,
-      );
+      const { ao, target } = aoFrame.render({ depth: t.depth, normal: t.normal, motion: inputs.motion, still: inputs.still }, frame);
       returned = target;
       // Without a filter the frame ends on a float target, whose estimate may pass 1: the texture
       // handed out holds [0, 1], as the app's ambient term expects ('ao' is unused this frame).

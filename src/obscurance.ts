@@ -212,7 +212,7 @@ export function createObscuranceStage(
         const aoInputs = estimatorInputs(inputs.depth, inputs.normal, targets.sizeOf('aoRaw'), frame, timer);
         timer?.begin(params.technique);
         estimator(params.technique).render(
-          { ...aoInputs, occluders: inputs.occluders, scratch: output('aoBlurH', region), output: output('aoRaw', region) },
+          { ...aoInputs, occluders: inputs.occluders, scratch: inputs.occluders && output('aoBlurH', region), output: output('aoRaw', region) },
           frame,
         );
         timer?.end();
@@ -230,7 +230,7 @@ export function createObscuranceStage(
       const aoInputs = estimatorInputs(t.depthHalf, t.normalHalf, targets.sizeOf('depthHalf'), frame, timer);
       timer?.begin(params.technique);
       estimator(params.technique).render(
-        { ...aoInputs, occluders: inputs.occluders, scratch: output('aoBlurHHalf', halfRegion), output: output('aoRawHalf', halfRegion) },
+        { ...aoInputs, occluders: inputs.occluders, scratch: inputs.occluders && output('aoBlurHHalf', halfRegion), output: output('aoRawHalf', halfRegion) },
         frame,
       );
       timer?.end();

@@ -7,6 +7,7 @@
 import type { ParamName } from './params.js';
 import { KERNEL_DOCS } from './techniques/kernel/docs.js';
 import { SLICE_DOCS } from './techniques/slice/docs.js';
+import { SLICE_MAX_STEPS } from './techniques/slice/layout.js';
 import { ALCHEMY_DOCS } from './techniques/alchemy/docs.js';
 import { CRYTEK_DOCS } from './techniques/crytek/docs.js';
 import { GTAO_DOCS } from './techniques/gtao/docs.js';
@@ -21,8 +22,7 @@ import { RAYTRACED_DOCS } from './techniques/raytraced/docs.js';
 const SHARED_DOCS = {
   technique:
     "Screen-space AO estimator: Alchemy ambient obscurance (McGuire et al. 2011), Crytek SSAO (Mittring 2007), horizon-based GTAO (Jimenez et al. 2016), the visibility bitmask (Therrien et al. 2023), which counts occupied sectors of each slice instead of keeping a horizon, so thin occluders let light pass and accumulated frames converge; or ray-traced AO, rays against the scene's triangles (the definition itself, where the screen cannot see: it needs a ray scene, alchemy-ao/raytraced).",
-  samples:
-    "Alchemy's and Crytek's kernel points per pixel; GTAO's and the bitmask's depth reads, N / (2 slices) steps along each side of each slice, rounded and at least 1: at most 16 steps a side, so an N past 2 x slices x 16 is refused with those techniques (the demo's panel shows the reads).",
+  samples: `Alchemy's and Crytek's kernel points per pixel; GTAO's and the bitmask's depth reads, N / (2 slices) steps along each side of each slice, rounded and at least 1: at most ${SLICE_MAX_STEPS} steps a side, so an N past 2 x slices x ${SLICE_MAX_STEPS} is refused with those techniques (the demo's panel shows the reads).`,
   resolution:
     'half: the AO and its filter run at half width and height on a subsampled G-buffer, then a depth-aware upsample brings the obscurance back to full size.',
   guardBand:

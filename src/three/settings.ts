@@ -181,15 +181,19 @@ export function createConfiguration(): Configuration {
     color: [...PASS_SETTINGS.color.value] as [number, number, number],
   } as AOConfiguration;
   const patch: Partial<Params> = {};
+  /** Writes a checked value: into the patch the AO reads where it is a schema setting, and a colour as a copy (the caller's array changed later must not change the frame unchecked). */
+  const write = (key: string, value: unknown) => {
+    const stored = Array.isArray(value) ? [...(value as unknown[])] : value;
+    if ((THREE_SETTING_NAMES as string[]).includes(key)) (patch as Record<string, unknown>)[key] = stored;
+    (values as Record<string, unknown>)[key] = stored;
+  };
   const proxy = new Proxy(values, {
     set(target, key, given) {
       if (typeof key !== 'string') return false;
       // A three Color (or any { r, g, b }) is taken for a colour, as N8AO takes one.
       const value = key === 'color' && given && typeof given === 'object' && !Array.isArray(given) && 'r' in given ? [given.r, given.g, given.b] : given;
       validateSetting(key, value, target);
-      if ((THREE_SETTING_NAMES as string[]).includes(key)) (patch as Record<string, unknown>)[key] = value;
-      // A colour is copied: the caller's array changed later must not change the frame unchecked.
-      (target as Record<string, unknown>)[key] = key === 'color' ? [...(value as number[])] : value;
+      write(key, value);
       return true;
     },
     deleteProperty(_target, key) {
@@ -224,10 +228,7 @@ export function createConfiguration(): Configuration {
       // its technique beside the old sample count, is never checked on its own).
       const after = { ...values, ...Object.fromEntries(preset) } as AOConfiguration;
       for (const [key, value] of preset) validateSetting(key, value, after);
-      for (const [key, value] of preset) {
-        (values as Record<string, unknown>)[key] = Array.isArray(value) ? [...value] : value;
-        (patch as Record<string, unknown>)[key] = value;
-      }
+      for (const [key, value] of preset) write(key, value);
     },
     setDisplayMode(mode) {
       proxy.displayMode = displayModeOf(mode);
@@ -247,8 +248,7 @@ export function createConfiguration(): Configuration {
       const reads = { samples: named.samples ?? schema.samples.value, slices: named.slices ?? schema.slices.value };
       for (const [name, value] of Object.entries(reads)) {
         validateParam(name, value);
-        (values as Record<string, unknown>)[name] = value;
-        (patch as Record<string, unknown>)[name] = value;
+        write(name, value);
       }
       if (named.resolution !== undefined) proxy.resolution = named.resolution;
     },

@@ -338,9 +338,9 @@ export class ThreeAO implements AOControls {
     renderer.resetState();
     try {
       // The graph's world matrices are this frame's now (the pre-pass updated them).
-      const still = this.configuration.temporal ? { still: this.stillness(scene) } : {};
+      const still = this.configuration.temporal ? this.stillness(scene) : undefined;
       this.aoTexture.sourceTexture = this.ao.render(
-        { depth, normal: normals, projection: this.camera.projectionMatrix.elements, view: this.camera.matrixWorldInverse.elements, ...still },
+        { depth, normal: normals, projection: this.camera.projectionMatrix.elements, view: this.camera.matrixWorldInverse.elements, still },
         this.settings.patch,
       );
     } finally {
