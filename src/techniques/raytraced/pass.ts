@@ -9,6 +9,7 @@
 import type { FullscreenTriangle } from '../../gl/fullscreen.js';
 import { mat4Create, mat4Invert } from '../../math.js';
 import { createFullscreenPass } from '../../passes/fullscreen-pass.js';
+import { copySettings, paramNames, sameSettings, type Params } from '../../params.js';
 import type { AOPassInputs, Frame, Pass } from '../../passes/types.js';
 import { createProjectionConstants, projectionConstants } from '../../uniforms.js';
 import { createOccluderPass } from './occluders.js';
@@ -53,9 +54,29 @@ export function createRaytracedPass(gl: WebGL2RenderingContext, triangle: Fullsc
     trace.dispose();
     throw error;
   }
-  /** The occluder pass's frame: bounded as the rays are (range 1: nothing past r occludes), and without the depth MIP chain, which the ray tracer does not build. */
-  const occluderFrame = (frame: Frame): Frame =>
-    frame.params.range === 1 && !frame.params.depthMips ? frame : { ...frame, params: { ...frame.params, range: 1, depthMips: false } };
+  /**
+   * The occluder pass's frame: bounded as the rays are (range 1: nothing past r occludes), and
+   * without the depth MIP chain, which the ray tracer does not build. Its settings are made again
+   * only when the frame's change (sameSettings, against a copy: a change in place is seen), and
+   * the frame record is written in place, so a steady view allocates nothing here.
+   */
+  let seen: Params | undefined;
+  let bounded: Params | undefined;
+  let at: Frame | undefined;
+  const occluderFrame = (frame: Frame): Frame => {
+    const { params } = frame;
+    if (params.range === 1 && !params.depthMips) return frame;
+    if (!seen || !bounded || !sameSettings(params, seen, paramNames)) {
+      seen = copySettings(params);
+      bounded = { ...params, range: 1, depthMips: false };
+    }
+    at ??= { ...frame };
+    at.params = bounded;
+    at.camera = frame.camera;
+    at.frameIndex = frame.frameIndex;
+    at.still = frame.still;
+    return at;
+  };
   return {
     render(inputs, frame) {
       const { occluders: marked, scratch } = inputs;
