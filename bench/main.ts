@@ -84,7 +84,7 @@ const api = {
       defines: () => ({ FETCHES: fetches, UNROLLED: unrolled }),
       uniforms: () => ({ uDepth: pipeline.depthTexture }),
     });
-    const frame = { params: defaultParams(), camera };
+    const frame = { camera };
     const result = await time(frames, warmup, () => {
       timer.begin(`floor${fetches}${unrolled ? ' unrolled' : ''}`);
       pass.render({ output: { framebuffer, width: targets.width, height: targets.height } }, frame);

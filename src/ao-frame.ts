@@ -2,7 +2,8 @@
  * The AO frame: what the full pipeline and the AO-only mode both run once they hold a view-space
  * depth and normal, in one place.
  *
- *   begin(camera, params) -> the Frame every pass reads (and, with accumulation, motion inputs)
+ *   configure(settings)   -> on a change: the settings pushed to every stage and pass that reads them
+ *   begin(camera)         -> the Frame every pass reads (and, with accumulation, motion inputs)
  *   render(inputs, frame) -> obscurance stage (AO -> filter [-> resample]) [-> temporal blend]
  *
  * `begin` comes before the G-buffer because the G-buffer's motion vectors need last frame's
@@ -16,7 +17,7 @@ import type { GpuTimer } from './gl/timer.js';
 import { createObscuranceStage, OBSCURANCE_TARGETS } from './obscurance.js';
 import type { Params } from './params.js';
 import type { MotionInputs } from './passes/gbuffer.js';
-import type { Frame } from './passes/types.js';
+import { unconfigured, type Frame } from './passes/types.js';
 import type { Camera } from './scene/camera.js';
 import type { GpuScene } from './scene/gpu.js';
 import { EVERY_ESTIMATOR, type Estimator, type RayTracedScene } from './techniques/passes.js';
@@ -73,11 +74,17 @@ export interface AOFrameResult {
 
 export interface AOFrame {
   /**
-   * Starts a frame seen by `camera` with `params`: decides whether temporal accumulation runs
-   * (`temporal` with AO on) and whether its history restarts, and answers the Frame the G-buffer
-   * and the AO passes read. Without accumulation the history is dropped.
+   * Takes the settings (validated, and refused by `problem` before they get here), before the
+   * first frame and after each change, never once a frame: the obscurance stage, its passes and
+   * the temporal stage derive what they draw from them now.
    */
-  begin(camera: Camera, params: Params): Frame;
+  configure(settings: Readonly<Params>): void;
+  /**
+   * Starts a frame seen by `camera` with the settings last configured: decides whether temporal
+   * accumulation runs (`temporal` with AO on) and whether its history restarts, and answers the
+   * Frame the G-buffer and the AO passes read. Without accumulation the history is dropped.
+   */
+  begin(camera: Camera): Frame;
   /** What the G-buffer needs to draw motion vectors for the frame begun last, or undefined when it does not accumulate. */
   readonly motion: MotionInputs | undefined;
   /** The obscurance of `inputs` for `frame`: AO, filter, and (accumulating) the blend with the history, which it then remembers. */
@@ -120,7 +127,13 @@ export function createAOFrame(
   }
   const stage = temporal;
   let accumulating = false;
+  let settings: Readonly<Params> | undefined;
   return {
+    configure(next) {
+      settings = next;
+      obscurance.configure(next);
+      stage?.configure(next);
+    },
     problem(params) {
       if (params.technique === 'raytraced') {
         const problem = obscurance.rayProblem();
@@ -131,16 +144,17 @@ export function createAOFrame(
       if (params.temporal && !stage) return "'temporal' needs temporal accumulation: pass temporalAccumulation in createAOOnlyWith's features";
       return undefined;
     },
-    begin(camera, params) {
-      accumulating = params.temporal && params.aoEnabled && stage !== undefined;
+    begin(camera) {
+      if (!settings) throw unconfigured('AO frame');
+      accumulating = settings.temporal && settings.aoEnabled && stage !== undefined;
       if (!accumulating) stage?.reset();
-      return { params, camera, frameIndex: accumulating ? stage!.begin(camera, params) : 0 };
+      return { camera, frameIndex: accumulating ? stage!.begin(camera) : 0 };
     },
     get motion() {
       return accumulating ? stage!.motion : undefined;
     },
     render(inputs, frame, timer) {
-      const { params } = frame;
+      const params = settings!;
       // While it accumulates, whether nothing moved, where the owner says what it draws: an
       // estimator that keeps state between frames reads it (Frame.still; the bitmask's masks).
       // An owner that does not know what it draws may have the app's word for it (the camera is

@@ -274,6 +274,7 @@ export function createAOOnlyWith(features: AOFeatures, gl: WebGL2RenderingContex
         if (problem) throw new RangeError(`alchemy-ao: AOOnly.render: ${problem}`);
         params = next;
         lastPatch = copySettings(patch);
+        aoFrame.configure(params);
       }
       if (params.technique === 'raytraced') {
         // The ray scene may have changed (or been disposed) since the settings were checked.
@@ -288,7 +289,7 @@ export function createAOOnlyWith(features: AOFeatures, gl: WebGL2RenderingContex
         throw new TypeError("alchemy-ao: AOOnly.render with 'temporal' needs input 'view', the world -> view matrix (16 numbers, column-major)");
       for (let i = 0; i < 16; i++) projection[i] = inputs.projection[i]!;
       if (inputs.view) for (let i = 0; i < 16; i++) view[i] = inputs.view[i]!;
-      const frame = aoFrame.begin(camera, params);
+      const frame = aoFrame.begin(camera);
       prepare.render(
         {
           depth: inputs.depth,

@@ -12,7 +12,7 @@ import type { GpuTimer } from './gl/timer.js';
 import { techniqueReads, type Filter, type Params } from './params.js';
 import { createBilateral2dPass, createBoxBlurPass, createSeparableBlurPass } from './passes/blur.js';
 import { createDownsamplePass, createUpsamplePass } from './passes/resample.js';
-import type { AOPassInputs, Frame, Output, Pass } from './passes/types.js';
+import { unconfigured, type AOPassInputs, type Frame, type Output, type Pass } from './passes/types.js';
 import type { Estimator, RayTracedScene } from './techniques/passes.js';
 import type { Technique } from './techniques/names.js';
 import { createDepthMipChain } from './techniques/slice/depth-mips.js';
@@ -62,7 +62,12 @@ export interface ObscuranceResult {
 export interface ObscuranceStage {
   /** The techniques it was given estimators for: render refuses any other. */
   readonly techniques: ReadonlySet<Technique>;
-  /** Renders AO, its filter and (at half resolution) the resampling; returns the textures that hold the result. */
+  /**
+   * Takes the settings (validated: validateParams), before the first render and after each change:
+   * which technique, filter and resolution run, and what each pass reads, pushed to them.
+   */
+  configure(settings: Readonly<Params>): void;
+  /** Renders AO, its filter and (at half resolution) the resampling with the settings last configured; returns the textures that hold the result. */
   render(inputs: ObscuranceInputs, frame: Frame, timer?: GpuTimer): ObscuranceResult;
   /**
    * The scene the ray tracer traces ('raytraced'), or undefined to drop it: its estimator's pass is
@@ -137,8 +142,13 @@ export function createObscuranceStage(
   };
   const depthMips = createDepthMipChain(gl, triangle);
   /** The estimator's inputs: with `depthMips`, a slice estimator's far steps read the chain built from `depth` (of `size`) first. */
-  const estimatorInputs = (depth: WebGLTexture, normal: WebGLTexture, size: { width: number; height: number }, frame: Frame, timer: GpuTimer | undefined) => {
-    const { params } = frame;
+  const estimatorInputs = (
+    depth: WebGLTexture,
+    normal: WebGLTexture,
+    size: { width: number; height: number },
+    params: Readonly<Params>,
+    timer: GpuTimer | undefined,
+  ) => {
     if (!params.depthMips || !techniqueReads('depthMips', params.technique)) return { depth, normal };
     timer?.begin('depthMips');
     const chain = depthMips.render(depth, size.width, size.height);
@@ -180,8 +190,17 @@ export function createObscuranceStage(
     }
   };
 
+  /** The settings last configured. */
+  let settings: Readonly<Params> | undefined;
+  const configurable = [passes.separable, passes.bilateral2d, passes.upsample] as const;
+
   return {
     techniques,
+    configure(next) {
+      settings = next;
+      for (const pass of Object.values(estimators)) pass.configure?.(next);
+      for (const pass of configurable) pass.configure!(next);
+    },
     setRayScene(scene) {
       if (scene === rayScene) return;
       if (scene !== undefined && typeof scene?.estimator?.create !== 'function')
@@ -193,6 +212,7 @@ export function createObscuranceStage(
       techniques.delete('raytraced');
       rayScene = scene;
       if (pass) {
+        if (settings) pass.configure?.(settings);
         estimators.raytraced = pass;
         techniques.add('raytraced');
       }
@@ -205,11 +225,12 @@ export function createObscuranceStage(
       return undefined;
     },
     render(inputs, frame, timer) {
-      const { params } = frame;
+      const params = settings;
+      if (!params) throw unconfigured('obscurance');
       const margin = params.blurRadius + 2;
       if (params.resolution === 'full') {
         const region = inputs.region && widen(around, inputs.region, 1, margin, targets.sizeOf('aoRaw'));
-        const aoInputs = estimatorInputs(inputs.depth, inputs.normal, targets.sizeOf('aoRaw'), frame, timer);
+        const aoInputs = estimatorInputs(inputs.depth, inputs.normal, targets.sizeOf('aoRaw'), params, timer);
         timer?.begin(params.technique);
         estimator(params.technique).render(
           { ...aoInputs, occluders: inputs.occluders, scratch: inputs.occluders && output('aoBlurH', region), output: output('aoRaw', region) },
@@ -227,7 +248,7 @@ export function createObscuranceStage(
       timer?.end();
       const halfInputs = { depth: t.depthHalf, normal: t.normalHalf };
       const halfRegion = inputs.region && widen(halfAround, inputs.region, 2, margin + 1, targets.sizeOf('aoRawHalf'));
-      const aoInputs = estimatorInputs(t.depthHalf, t.normalHalf, targets.sizeOf('depthHalf'), frame, timer);
+      const aoInputs = estimatorInputs(t.depthHalf, t.normalHalf, targets.sizeOf('depthHalf'), params, timer);
       timer?.begin(params.technique);
       estimator(params.technique).render(
         { ...aoInputs, occluders: inputs.occluders, scratch: inputs.occluders && output('aoBlurHHalf', halfRegion), output: output('aoRawHalf', halfRegion) },

@@ -478,8 +478,9 @@ export function sameSetting(a: unknown, b: unknown): boolean {
 /**
  * The one "did the settings change" check: whether `a` and `b` hold the same value (sameSetting)
  * for each of `names`, or, without names, name the same settings with the same values (two
- * patches). The renderer's check below, the AO-only mode's patch and the temporal history's
- * settings all ask it; it allocates nothing, since they ask every frame.
+ * patches). The renderer's check below and the AO-only mode's patch ask it every frame, so it
+ * allocates nothing; the temporal stage asks it when settings are pushed, whether the change
+ * touches the obscurance.
  */
 export function sameSettings(a: Partial<Params>, b: Partial<Params>, names?: readonly ParamName[]): boolean {
   if (a === b) return true;
@@ -506,15 +507,17 @@ export function copySettings<T extends Partial<Params>>(settings: T): T {
 /**
  * Remembers the last Params object a renderer validated, field by field, so that a frame with the
  * same settings costs a comparison (no allocation) and any change, in place or a new object, is
- * validated before it reaches a shader.
+ * validated before it reaches a shader. It answers the validated copy when the settings changed
+ * (what the renderer pushes to its passes: Pass.configure), undefined when they did not.
  */
-export function createParamsCheck(): (params: Params) => void {
+export function createParamsCheck(): (params: Params) => Params | undefined {
   let seen: Params | undefined;
   return (params) => {
     // Against a copy (never `seen === params`): a change made in place is seen.
-    if (seen && typeof params === 'object' && params !== null && sameSettings(params, seen, paramNames)) return;
+    if (seen && typeof params === 'object' && params !== null && sameSettings(params, seen, paramNames)) return undefined;
     seen = undefined;
     validateParams(params);
     seen = copySettings(params);
+    return seen;
   };
 }

@@ -218,7 +218,12 @@ export function createPipeline(gl: WebGL2RenderingContext, width: number, height
     },
     render(scene, viewCamera, params, output = canvas, timer) {
       life.check('render');
-      checkParams(params);
+      // A change is validated, then pushed to every pass that reads settings, once.
+      const changed = checkParams(params);
+      if (changed) {
+        aoFrame.configure(changed);
+        shading.configure!(changed);
+      }
       checkCamera(viewCamera);
       const objects = objectsOf(scene);
       // Before anything is drawn: an object another context made would draw nothing here.
@@ -242,7 +247,7 @@ export function createPipeline(gl: WebGL2RenderingContext, width: number, height
       // Every pass sees the widened camera; only the shading pass maps the viewport back.
       const camera = guardBandCamera(bandCamera, viewCamera, guard, viewport.width, viewport.height);
       const inside = guard > 0 ? viewportRegion(region, guard, viewport.width, viewport.height) : undefined;
-      const frame = aoFrame.begin(camera, params);
+      const frame = aoFrame.begin(camera);
       const accumulating = aoFrame.motion;
       // With the ray tracer and objects its BVH does not hold, the G-buffer marks them (in the
       // motion target's alpha), for GTAO to take as the only occluders it estimates.

@@ -32,7 +32,8 @@ export function createObscuranceProbe(gl: WebGL2RenderingContext): ObscurancePro
       stage.setRayScene(rays);
       targets.resize(width + 2 * guard, height + 2 * guard);
       const region = viewportRegion({ x: 0, y: 0, width: 0, height: 0 }, guard, width, height);
-      const { target } = stage.render({ depth: pipeline.depthTexture, normal: pipeline.normalTexture, region }, { params, camera: guardBandCamera(band, camera, guard, width, height) });
+      stage.configure(params);
+      const { target } = stage.render({ depth: pipeline.depthTexture, normal: pipeline.normalTexture, region }, { camera: guardBandCamera(band, camera, guard, width, height) });
       return targets.read(target, region);
     },
     dispose() {

@@ -4,7 +4,7 @@
  * only then). Buffers come back base64-encoded. It drives the demo app and the public API; it
  * reaches into nothing else.
  */
-import { assertNoGlError, describeContext, createAOOnly, createAOOnlyWith, gtaoEstimator, createGBufferPass, createGpuScene, createPipeline, FILTERS, schema, TECHNIQUES, withParams, type ParamSpec, type Params, type ColourTargetName } from 'alchemy-ao';
+import { assertNoGlError, describeContext, createAOOnly, createAOOnlyWith, createFullscreenTriangle, createGtaoPass, gtaoEstimator, type Estimator, createGBufferPass, createGpuScene, createPipeline, FILTERS, schema, TECHNIQUES, withParams, type ParamSpec, type Params, type ColourTargetName } from 'alchemy-ao';
 import { buildAnalytic, ANALYTIC, buildCrease, CREASE, buildPole, POLE, type AnalyticScene, buildRoom, cameraPath, settingsJson, settingsSnippet, type CameraPath, type OrbitState, type SnippetTarget, stateToQuery } from 'alchemy-ao/scene';
 import { createRandom, createResources, createTargets, paramNames, TARGETS } from 'alchemy-ao/internals';
 import { createRayScene, meshGeometry, packBvh } from 'alchemy-ao/raytraced';
@@ -380,7 +380,7 @@ function roomDepth(app: App, size: { width: number; height: number }): { depth: 
   targets.resize(size.width, size.height);
   const scene = createGpuScene(gl, buildRoom());
   const gbuffer = createGBufferPass(gl);
-  gbuffer.render({ scene, output: { framebuffer: targets.framebuffer(['depth', 'normal', 'albedo'], 'zbuffer'), ...size } }, { params: app.params, camera: app.camera() });
+  gbuffer.render({ scene, output: { framebuffer: targets.framebuffer(['depth', 'normal', 'albedo'], 'zbuffer'), ...size } }, { camera: app.camera() });
   return {
     depth: targets.textures.zbuffer,
     dispose() {
@@ -645,6 +645,45 @@ function lifetimeApi(app: App, canvas: HTMLCanvasElement) {
       disposeDepth();
       assertNoGlError(gl, 'createAOOnlyWith');
       return { difference, bitmask, temporal, history, afterRefusals };
+    },
+    /**
+     * Settings pushed, not polled: an estimator whose pass records each configure it is given,
+     * through createAOOnlyWith: the radius of each call over frames with the same patch, a patch
+     * changed in place, and a new one; and the error of a pass drawn before it was configured.
+     */
+    pushedSettings: () => {
+      const { gl } = app;
+      const size = { width: 32, height: 32 };
+      const { depth, dispose: disposeDepth } = roomDepth(app, size);
+      const inputs = { depth, projection: app.camera().projection };
+      const configured: number[] = [];
+      const recording: Estimator<'gtao'> = {
+        technique: 'gtao',
+        create: (context, triangle) => {
+          const pass = gtaoEstimator.create(context, triangle);
+          return {
+            configure(settings) {
+              configured.push(settings.radius);
+              pass.configure!(settings);
+            },
+            render: (passInputs, frame) => pass.render(passInputs, frame),
+            dispose: () => pass.dispose(),
+          };
+        },
+      };
+      const ao = createAOOnlyWith({ estimators: [recording] }, gl, size);
+      const patch = { radius: 0.5 };
+      for (let i = 0; i < 4; i++) ao.render(inputs, patch);
+      patch.radius = 0.7;
+      for (let i = 0; i < 4; i++) ao.render(inputs, patch);
+      for (let i = 0; i < 4; i++) ao.render(inputs, { radius: 0.9 });
+      const triangle = createFullscreenTriangle(gl);
+      const bare = createGtaoPass(gl, triangle);
+      const unconfigured = outcome(() => bare.render({ depth, normal: depth, output: { framebuffer: null, ...size } }, { camera: app.camera() }));
+      for (const d of [bare, triangle, ao]) d.dispose();
+      disposeDepth();
+      assertNoGlError(gl, 'pushedSettings');
+      return { configured, unconfigured };
     },
     /**
      * The full pipeline and the AO-only mode on the same depth and normals: the pipeline renders

@@ -39,22 +39,33 @@ export interface FilterInputs {
  */
 export function createSeparableBlurPass(gl: WebGL2RenderingContext, triangle: FullscreenTriangle): Pass<SeparableBlurInputs> {
   const step = new Float32Array(2);
+  /** What each kind of filter (index 0 Gaussian, 1 edge-aware) reads of the settings, derived when they are pushed. */
+  let taps = 0;
+  const readsNormals = [false, false];
+  const scalars: Record<string, unknown>[] = [{}, {}];
   return createFullscreenPass<SeparableBlurInputs>(gl, triangle, {
     name: 'separable-blur',
     fragment: separableFragment,
-    defines: ({ edgeAware, aoLinear }, { params }) => ({
-      TAP_COUNT: Math.ceil(params.blurRadius / 2),
+    configure(settings) {
+      taps = Math.ceil(settings.blurRadius / 2);
+      for (const kind of [0, 1]) {
+        readsNormals[kind] = blurReadsNormals(settings, kind === 1);
+        scalars[kind] = separableBlurUniforms(settings, kind === 1);
+      }
+    },
+    defines: ({ edgeAware, aoLinear }) => ({
+      TAP_COUNT: taps,
       EDGE_AWARE: edgeAware,
-      NORMAL_AWARE: blurReadsNormals(params, edgeAware),
+      NORMAL_AWARE: readsNormals[+edgeAware]!,
       LINEAR_TAPS: aoLinear,
     }),
-    uniforms: ({ ao, normal, direction, edgeAware, output }, { params }) => {
+    uniforms: ({ ao, normal, direction, edgeAware, output }) => {
       step[0] = direction === 'horizontal' ? 1 / output.width : 0;
       step[1] = direction === 'vertical' ? 1 / output.height : 0;
       return {
-        ...separableBlurUniforms(params, edgeAware),
+        ...scalars[+edgeAware],
         uAO: ao,
-        ...(blurReadsNormals(params, edgeAware) ? { uNormal: normal } : {}),
+        ...(readsNormals[+edgeAware] ? { uNormal: normal } : {}),
         uStep: step,
       };
     },
@@ -63,11 +74,17 @@ export function createSeparableBlurPass(gl: WebGL2RenderingContext, triangle: Fu
 
 /** Creates the thesis' one-pass 2D bilateral filter (range term on the AO). */
 export function createBilateral2dPass(gl: WebGL2RenderingContext, triangle: FullscreenTriangle): Pass<FilterInputs> {
+  let radius = 0;
+  let scalars: ReturnType<typeof bilateral2dUniforms> | undefined;
   return createFullscreenPass<FilterInputs>(gl, triangle, {
     name: 'bilateral-2d',
     fragment: bilateral2dFragment,
-    defines: (_, { params }) => ({ BLUR_RADIUS: params.blurRadius }),
-    uniforms: ({ ao, depth }, { params }) => ({ ...bilateral2dUniforms(params), uAO: ao, uDepth: depth }),
+    configure(settings) {
+      radius = settings.blurRadius;
+      scalars = bilateral2dUniforms(settings);
+    },
+    defines: () => ({ BLUR_RADIUS: radius }),
+    uniforms: ({ ao, depth }) => ({ ...scalars, uAO: ao, uDepth: depth }),
   });
 }
 

@@ -38,10 +38,14 @@ export function createDownsamplePass(gl: WebGL2RenderingContext, triangle: Fulls
 
 /** Creates the depth-aware upsample of half-size obscurance to full size. */
 export function createUpsamplePass(gl: WebGL2RenderingContext, triangle: FullscreenTriangle): Pass<UpsampleInputs> {
+  let tolerance = 0;
   return createFullscreenPass<UpsampleInputs>(gl, triangle, {
     name: 'upsample',
     fragment: upsampleFragment,
+    configure: (settings) => {
+      tolerance = settings.blurDepthTolerance;
+    },
     defines: () => ({}),
-    uniforms: ({ depth, aoHalf }, { params }) => ({ uDepth: depth, uAOHalf: aoHalf, uDepthTolerance: params.blurDepthTolerance }),
+    uniforms: ({ depth, aoHalf }) => ({ uDepth: depth, uAOHalf: aoHalf, uDepthTolerance: tolerance }),
   });
 }

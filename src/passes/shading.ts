@@ -3,7 +3,8 @@
  * the debug views (shaders/shading.frag.glsl).
  */
 import type { FullscreenTriangle } from '../gl/fullscreen.js';
-import type { DebugView } from '../params.js';
+import type { Defines } from '../gl/include.js';
+import type { DebugView, Params } from '../params.js';
 import { debugViewDefines, debugViewIndex, shadingUniforms, createProjectionConstants } from '../uniforms.js';
 import { createFullscreenPass } from './fullscreen-pass.js';
 import type { Output, Pass } from './types.js';
@@ -47,14 +48,21 @@ function shadingRecord(view: DebugView, all: Record<string, unknown>): Record<st
 /** Creates the Blinn-Phong shading pass, which also draws the debug views. */
 export function createShadingPass(gl: WebGL2RenderingContext, triangle: FullscreenTriangle): Pass<ShadingInputs> {
   const projection = createProjectionConstants();
+  let settings: Readonly<Params> | undefined;
+  let defines: Defines = {};
   return createFullscreenPass<ShadingInputs>(gl, triangle, {
     name: 'shading',
     fragment,
-    // One program per debug view (VIEW): the final image's holds only what it reads.
-    defines: (_, { params }) => ({ ...VIEW_DEFINES, VIEW: debugViewIndex(params.debugView) }),
-    uniforms: ({ depth, normal, albedo, ao, aoRaw, guard }, { params, camera }) =>
-      shadingRecord(params.debugView, {
-        ...shadingUniforms(params, camera, projection),
+    configure(next) {
+      settings = next;
+      // One program per debug view (VIEW): the final image's holds only what it reads.
+      defines = { ...VIEW_DEFINES, VIEW: debugViewIndex(next.debugView) };
+    },
+    defines: () => defines,
+    // The light's direction is turned into the view each frame: it needs the settings and the camera.
+    uniforms: ({ depth, normal, albedo, ao, aoRaw, guard }, { camera }) =>
+      shadingRecord(settings!.debugView, {
+        ...shadingUniforms(settings!, camera, projection),
         uDepth: depth,
         uNormal: normal,
         uAlbedo: albedo,

@@ -21,9 +21,12 @@ export interface Output {
   region?: Rect;
 }
 
-/** The per-frame settings every pass reads from. */
+/**
+ * What changes every frame, as every pass draws it: the camera and where the frame stands in a
+ * temporal sequence. The settings are not here: an owner pushes them to each pass when they change
+ * (Pass.configure), and the pass derives its #defines and uniform values from them there, once.
+ */
 export interface Frame {
-  params: Params;
   camera: Camera;
   /**
    * Which frame of the temporal sequence this is (src/ao-frame.ts counts them): the AO passes
@@ -60,9 +63,15 @@ export interface AOPassInputs {
   output: Output;
 }
 
-/** One pass: render its inputs into an output; dispose deletes everything it created. */
+/**
+ * One pass: render its inputs into an output; dispose deletes everything it created. A pass that
+ * reads settings has `configure`, which its owner calls before the first render and again after
+ * every change of the settings, never once a frame.
+ */
 export interface Pass<Inputs> {
-  /** Draws into `inputs.output` for this frame's settings and camera. */
+  /** Takes the settings the pass reads (a validated, complete record: validateParams) and derives from them what its draws need. */
+  configure?(settings: Readonly<Params>): void;
+  /** Draws into `inputs.output` for this frame's camera, with the settings it was last given. */
   render(inputs: Inputs, frame: Frame): void;
   /** Deletes every GL object the pass created. */
   dispose(): void;
@@ -73,4 +82,9 @@ export function bindOutput(gl: WebGL2RenderingContext, output: Output): void {
   const region = output.region;
   if (region) gl.viewport(region.x, region.y, region.width, region.height);
   else gl.viewport(0, 0, output.width, output.height);
+}
+
+/** The error a pass (or stage) that reads settings throws when it is asked to draw before it was given them. */
+export function unconfigured(name: string): Error {
+  return new Error(`alchemy-ao: '${name}' was asked to draw before it was given its settings (configure)`);
 }

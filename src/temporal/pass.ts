@@ -46,11 +46,15 @@ export function createTemporalPass(gl: WebGL2RenderingContext, triangle: Fullscr
   const inverseView = mat4Create();
   const reproject = mat4Create();
   const previousViewZ = new Float32Array(4);
+  let blend = 0;
   return createFullscreenPass<TemporalPassInputs>(gl, triangle, {
     name: 'temporal',
     fragment,
+    configure: (settings) => {
+      blend = settings.temporalBlend;
+    },
     defines: ({ motion }) => ({ HAS_MOTION: motion !== undefined }),
-    uniforms: ({ ao, raw, depth, normal, motion, history, previous, unbiased, converge }, { params, camera }) => {
+    uniforms: ({ ao, raw, depth, normal, motion, history, previous, unbiased, converge }, { camera }) => {
       // The view is rigid, so its inverse rotation is its transpose.
       mat3FromMat4(viewToWorld, camera.view);
       mat3Transpose(viewToWorld, viewToWorld);
@@ -61,10 +65,10 @@ export function createTemporalPass(gl: WebGL2RenderingContext, triangle: Fullscr
         uAORaw: raw,
         uHistory: history ?? ao,
         uViewToWorld: viewToWorld,
-        uBlend: params.temporalBlend,
+        uBlend: blend,
         uHasHistory: history ? 1 : 0,
         uConverge: converge ? 1 : 0,
-        uFrameCap: frameCap(params.temporalBlend, unbiased, converge),
+        uFrameCap: frameCap(blend, unbiased, converge),
       };
       projectionConstants(camera.projection, projection);
       if (motion) return { ...common, ...projection, uMotion: motion };

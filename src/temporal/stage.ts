@@ -11,7 +11,8 @@
  * or near and far following the camera, as the demo's orbit does) keeps it: the motion vectors go
  * through last frame's projection.
  *
- *   begin(camera, params)  -> this frame's index in the sequence (the AO passes' Frame.frameIndex)
+ *   configure(settings)    -> on a change of settings: restarts the history if the obscurance changes
+ *   begin(camera)          -> this frame's index in the sequence (the AO passes' Frame.frameIndex)
  *   motion                 -> what the G-buffer needs for motion vectors
  *   render(inputs, frame)  -> the accumulated obscurance
  *   end(camera, objects)   -> remembers the camera and the objects' matrices
@@ -59,8 +60,13 @@ export interface TemporalInputs {
 }
 
 export interface TemporalStage {
-  /** Starts a frame: decides whether the history restarts; returns its index in the sequence (Frame.frameIndex). */
-  begin(camera: Camera, params: Params): number;
+  /**
+   * Takes the settings, when they change (Pass.configure): the blend's, and a change of any
+   * setting that changes the obscurance restarts the history.
+   */
+  configure(settings: Readonly<Params>): void;
+  /** Starts a frame (after configure); returns its index in the sequence (Frame.frameIndex). */
+  begin(camera: Camera): number;
   /** Last frame's camera and each object's last model matrix, for the G-buffer's motion vectors. */
   readonly motion: MotionInputs;
   /** Blends this frame's obscurance into the history; returns the history texture that holds the result. */
@@ -123,16 +129,19 @@ export function createTemporalStage(
   };
   return {
     motion,
-    begin(camera, params) {
-      historyFor(frame.width, frame.height);
-      const changed = !settings || !sameSettings(settings, params, OBSCURANCE_SETTINGS);
-      if (!valid || changed) {
+    configure(next) {
+      pass.configure!(next);
+      // Against a copy of the obscurance's settings as they were: the blend's own may change
+      // without a restart.
+      if (!settings || !sameSettings(settings, next, OBSCURANCE_SETTINGS)) {
         valid = false;
-        // With no last frame, last frame's camera is this one: motion is zero where nothing moves.
-        copyCamera(previous, camera);
+        settings = copySettings(next);
       }
-      // A copy, made only on a change: the app's own object changed in place is then seen too.
-      if (changed) settings = copySettings(params);
+    },
+    begin(camera) {
+      historyFor(frame.width, frame.height);
+      // With no last frame, last frame's camera is this one: motion is zero where nothing moves.
+      if (!valid) copyCamera(previous, camera);
       return frames;
     },
     render(inputs, at) {

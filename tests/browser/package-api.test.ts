@@ -152,6 +152,15 @@ describe('AO-only with the estimators an app chose at build time (createAOOnlyWi
   });
 });
 
+describe('settings are pushed to the passes, not polled by them', () => {
+  it('configures an estimator once per change of settings (a new patch or one changed in place), never per frame, and refuses a pass drawn before it was configured', async () => {
+    const demo = await session.open();
+    const r = await demo.call<{ configured: number[]; unconfigured: string }>('pushedSettings');
+    expect(r.configured).toEqual([0.5, 0.7, 0.9]);
+    expect(r.unconfigured).toMatch(/^Error: alchemy-ao: 'gtao' was asked to draw before it was given its settings \(configure\)/);
+  });
+});
+
 describe('one AO frame: the full pipeline and the AO-only mode run the same code after their inputs', () => {
   it('given the same depth and normals (and motion vectors), both shade with the same obscurance within 1/255, for every technique, with temporal accumulation off and on, at full and half resolution', async () => {
     const demo = await session.open();

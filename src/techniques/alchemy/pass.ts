@@ -12,7 +12,7 @@ import fragment from '../../../shaders/alchemy.frag.glsl?raw';
 /** What every AO estimator reads (passes/types.ts). */
 export type AlchemyInputs = AOPassInputs;
 
-/** SAMPLE_SPACE's #defines for each option, built once (the frame asks for them every draw). */
+/** SAMPLE_SPACE's #defines for each option, built once. */
 const SAMPLE_SPACE_DEFINES = Object.fromEntries(
   ALCHEMY_SETTINGS.sampleSpace.options.map((space) => [space, Object.freeze(enumDefines('SAMPLE_SPACE', ALCHEMY_SETTINGS.sampleSpace.options, space))]),
 ) as Record<Params['sampleSpace'], Defines>;
@@ -23,7 +23,7 @@ export function createAlchemyPass(gl: WebGL2RenderingContext, triangle: Fullscre
   return createKernelPass(gl, triangle, {
     name: 'alchemy-ao',
     fragment,
-    uniforms: ({ params }) => ({ ...alchemyUniforms(params, fade) }),
-    defines: ({ params }) => SAMPLE_SPACE_DEFINES[params.sampleSpace],
+    uniforms: (settings) => ({ ...alchemyUniforms(settings, fade) }),
+    defines: (settings) => SAMPLE_SPACE_DEFINES[settings.sampleSpace],
   });
 }

@@ -13,7 +13,8 @@ import { createFramebuffer, createTargets } from '../../gl/targets.js';
 import type { AOPassInputs, Frame, Output, Pass } from '../../passes/types.js';
 import { createSlicePass } from '../slice/pass.js';
 import { sliceLayout } from '../slice/layout.js';
-import { bitmaskUniforms } from './uniforms.js';
+import { temporalJitter } from '../../uniforms.js';
+import { bitmaskUniforms, type BitmaskUniforms } from './uniforms.js';
 import fragment from '../../../shaders/bitmask.frag.glsl?raw';
 
 /** What every AO estimator reads (passes/types.ts). */
@@ -40,14 +41,22 @@ interface Refine {
 
 /** Creates the visibility-bitmask pass (raw visibility from view-space depth and normals); its slices and steps are GTAO's for the same N. */
 export function createBitmaskPass(gl: WebGL2RenderingContext, triangle: FullscreenTriangle): Pass<BitmaskInputs> {
+  const jitter: [number, number] = [0, 0];
+  let scalars: BitmaskUniforms | undefined;
+  /** Whether these settings let it keep masks: at full resolution, with few enough slices. */
+  let refinable = false;
   const march = createSlicePass<BitmaskInputs & { refine?: Refine }>(gl, triangle, {
     name: 'bitmask',
     fragment,
+    configure(settings) {
+      scalars = bitmaskUniforms(settings, 0, jitter);
+      refinable = settings.resolution === 'full' && sliceLayout(settings).slices <= REFINE_MAX_SLICES;
+    },
     defines: ({ refine }) => (refine ? REFINING : MARCHING),
-    uniforms: (params, frameIndex, jitter, { refine }) => ({
-      ...bitmaskUniforms(params, frameIndex, jitter),
-      ...(refine ? { uMaskHistory: refine.history, uHasMaskHistory: refine.hasHistory ? 1 : 0, uStill: refine.still ? 1 : 0 } : {}),
-    }),
+    uniforms: (frameIndex, { refine }) => {
+      temporalJitter(frameIndex, jitter);
+      return refine ? { ...scalars, uMaskHistory: refine.history, uHasMaskHistory: refine.hasHistory ? 1 : 0, uStill: refine.still ? 1 : 0 } : scalars!;
+    },
   });
   // The masks, made when a frame first keeps them and kept until dispose.
   const resources = createResources(gl);
@@ -69,14 +78,11 @@ export function createBitmaskPass(gl: WebGL2RenderingContext, triangle: Fullscre
     return framebuffers.pair;
   };
 
-  /** Whether this frame keeps masks: accumulating where stillness is known, at full resolution (into a target whose texture it is given), with few enough slices. */
-  const keepsMasks = (inputs: BitmaskInputs, frame: Frame): boolean =>
-    frame.still !== undefined &&
-    frame.params.resolution === 'full' &&
-    inputs.output.texture !== undefined &&
-    sliceLayout(frame.params).slices <= REFINE_MAX_SLICES;
+  /** Whether this frame keeps masks: accumulating where stillness is known, into a target whose texture it is given, with settings that allow it. */
+  const keepsMasks = (inputs: BitmaskInputs, frame: Frame): boolean => frame.still !== undefined && refinable && inputs.output.texture !== undefined;
 
   return {
+    configure: march.configure,
     render(inputs, frame) {
       if (!keepsMasks(inputs, frame)) {
         grown = false;

@@ -11,5 +11,5 @@ export type CrytekInputs = AOPassInputs;
 /** Creates the Crytek SSAO pass (raw obscurance from view-space depth and normals). */
 export function createCrytekPass(gl: WebGL2RenderingContext, triangle: FullscreenTriangle): Pass<CrytekInputs> {
   const fade: [number, number] = [0, 0];
-  return createKernelPass(gl, triangle, { name: 'crytek-ssao', fragment, uniforms: ({ params }) => ({ ...crytekUniforms(params, fade) }) });
+  return createKernelPass(gl, triangle, { name: 'crytek-ssao', fragment, uniforms: (settings) => ({ ...crytekUniforms(settings, fade) }) });
 }

@@ -2,7 +2,9 @@
 import type { FullscreenTriangle } from '../../gl/fullscreen.js';
 import type { AOPassInputs, Pass } from '../../passes/types.js';
 import { createSlicePass } from '../slice/pass.js';
-import { gtaoUniforms } from './uniforms.js';
+import type { Params } from '../../params.js';
+import { temporalJitter } from '../../uniforms.js';
+import { gtaoUniforms, type GtaoUniforms } from './uniforms.js';
 import fragment from '../../../shaders/gtao.frag.glsl?raw';
 
 /** What every AO estimator reads (passes/types.ts). */
@@ -25,14 +27,24 @@ export interface GtaoVariant {
 
 /** Creates the GTAO pass (raw visibility from view-space depth and normals), or a variant of it. */
 export function createGtaoPass(gl: WebGL2RenderingContext, triangle: FullscreenTriangle, variant?: GtaoVariant): Pass<GtaoInputs> {
-  // Its range fade, written in place each frame.
+  // The record of its settings' uniforms, made when they are pushed; its range fade and the
+  // strata's jitter are vectors it keeps, the jitter written in place each frame.
   const fade: [number, number] = [0, 0];
-  if (!variant)
-    return createSlicePass(gl, triangle, { name: 'gtao', fragment, uniforms: (params, frameIndex, jitter) => gtaoUniforms(params, fade, frameIndex, jitter) });
+  const jitter: [number, number] = [0, 0];
+  let scalars: GtaoUniforms | undefined;
+  const configure = (settings: Readonly<Params>) => {
+    scalars = gtaoUniforms(settings, fade, 0, jitter);
+  };
+  const own = (frameIndex: number) => {
+    temporalJitter(frameIndex, jitter);
+    return scalars!;
+  };
+  if (!variant) return createSlicePass(gl, triangle, { name: 'gtao', fragment, configure, uniforms: own });
   return createSlicePass(gl, triangle, {
     name: variant.name,
     fragment,
     chunks: { gtao_occluders: variant.occluders },
-    uniforms: (params, frameIndex, jitter, inputs) => ({ ...gtaoUniforms(params, fade, frameIndex, jitter), ...variant.uniforms(inputs) }),
+    configure,
+    uniforms: (frameIndex, inputs) => ({ ...own(frameIndex), ...variant.uniforms(inputs) }),
   });
 }

@@ -1,7 +1,8 @@
 /**
  * What the AO estimators that read a sample kernel and a per-pixel rotation share (Alchemy, in
  * either sample space, and Crytek): a kernel texture and a noise texture, re-uploaded only when
- * sampler, N or seed change, and a fragment shader whose loop bound N is a #define. alchemy/pass.ts
+ * sampler, N or seed change (when the settings are pushed), and a fragment shader whose loop bound
+ * N is a #define. alchemy/pass.ts
  * and crytek/pass.ts say which shader, which uniforms and which further #defines.
  */
 import { fullscreenVertex, type FullscreenTriangle } from '../../gl/fullscreen.js';
@@ -11,15 +12,16 @@ import { createResources } from '../../gl/resources.js';
 import { createKernel } from '../../sampling/kernel.js';
 import { createNoise, NOISE_SIZE } from '../../sampling/noise.js';
 import { noiseTurn, projectionConstants, createProjectionConstants } from '../../uniforms.js';
-import { bindOutput, type AOPassInputs, type Frame, type Pass } from '../../passes/types.js';
+import type { Params } from '../../params.js';
+import { bindOutput, unconfigured, type AOPassInputs, type Pass } from '../../passes/types.js';
 
 export interface KernelPassSpec {
   name: string;
   fragment: string;
-  /** The technique's scalar uniforms (the textures are added here). */
-  uniforms(frame: Frame): Record<string, unknown>;
-  /** The technique's own #defines, beside N, the noise size and the kernel storage. */
-  defines?(frame: Frame): Defines;
+  /** The technique's scalar uniforms for these settings (the textures are added here): made when they are pushed. */
+  uniforms(settings: Readonly<Params>): Record<string, unknown>;
+  /** The technique's own #defines for these settings, beside N, the noise size and the kernel storage. */
+  defines?(settings: Readonly<Params>): Defines;
 }
 
 function upload(gl: WebGL2RenderingContext, texture: WebGLTexture, internalFormat: number, format: number, width: number, height: number, data: Float32Array) {
@@ -53,23 +55,32 @@ export function createKernelPass(gl: WebGL2RenderingContext, triangle: Fullscree
   let noiseSeed = -1;
   const projection = createProjectionConstants();
   const turn: [number, number] = [1, 0];
+  /** What the settings make of the draw, derived when they are pushed. */
+  let scalars: Record<string, unknown> | undefined;
+  let defines: Defines = {};
+  let inUniforms = false;
   return {
+    configure(settings) {
+      // The kernel and the noise are uploaded again only for a setting they are made from.
+      if (settings.sampler !== uploaded.sampler || settings.samples !== uploaded.samples || settings.seed !== uploaded.seed) {
+        kernel = createKernel(settings.sampler, settings.samples, settings.seed);
+        upload(gl, kernelTexture, gl.RGBA32F, gl.RGBA, settings.samples, 1, kernel);
+        Object.assign(uploaded, { sampler: settings.sampler, samples: settings.samples, seed: settings.seed });
+      }
+      if (settings.seed !== noiseSeed) {
+        upload(gl, noiseTexture, gl.RG32F, gl.RG, NOISE_SIZE, NOISE_SIZE, createNoise(settings.seed));
+        noiseSeed = settings.seed;
+      }
+      inUniforms = settings.kernelStorage === 'uniforms' && settings.samples <= UNIFORM_KERNEL_LIMIT;
+      defines = { ...spec.defines?.(settings), SAMPLE_COUNT: settings.samples, NOISE_SIZE, KERNEL_IN_UNIFORMS: inUniforms };
+      scalars = spec.uniforms(settings);
+    },
     render({ depth, normal, output }, frame) {
-      const { params } = frame;
-      if (params.sampler !== uploaded.sampler || params.samples !== uploaded.samples || params.seed !== uploaded.seed) {
-        kernel = createKernel(params.sampler, params.samples, params.seed);
-        upload(gl, kernelTexture, gl.RGBA32F, gl.RGBA, params.samples, 1, kernel);
-        Object.assign(uploaded, { sampler: params.sampler, samples: params.samples, seed: params.seed });
-      }
-      const inUniforms = params.kernelStorage === 'uniforms' && params.samples <= UNIFORM_KERNEL_LIMIT;
-      if (params.seed !== noiseSeed) {
-        upload(gl, noiseTexture, gl.RG32F, gl.RG, NOISE_SIZE, NOISE_SIZE, createNoise(params.seed));
-        noiseSeed = params.seed;
-      }
-      const program = slot.get({ ...spec.defines?.(frame), SAMPLE_COUNT: params.samples, NOISE_SIZE, KERNEL_IN_UNIFORMS: inUniforms });
+      if (!scalars) throw unconfigured(spec.name);
+      const program = slot.get(defines);
       bindOutput(gl, output);
       program.use({
-        ...spec.uniforms(frame),
+        ...scalars,
         ...projectionConstants(frame.camera.projection, projection),
         uDepth: depth,
         uNormal: normal,

@@ -9,11 +9,10 @@
 import type { FullscreenTriangle } from '../../gl/fullscreen.js';
 import { mat4Create, mat4Invert } from '../../math.js';
 import { createFullscreenPass } from '../../passes/fullscreen-pass.js';
-import { copySettings, paramNames, sameSettings, type Params } from '../../params.js';
-import type { AOPassInputs, Frame, Pass } from '../../passes/types.js';
+import type { AOPassInputs, Pass } from '../../passes/types.js';
 import { createProjectionConstants, projectionConstants } from '../../uniforms.js';
 import { createOccluderPass } from './occluders.js';
-import { raytracedUniforms } from './uniforms.js';
+import { raytracedUniforms, type RaytracedUniforms } from './uniforms.js';
 import fragment from '../../../shaders/raytraced.frag.glsl?raw';
 
 /** The BVH on the GPU, as the pass reads it. */
@@ -29,14 +28,19 @@ export interface BvhTextures {
 export function createRaytracedPass(gl: WebGL2RenderingContext, triangle: FullscreenTriangle, bvh: BvhTextures): Pass<AOPassInputs> {
   const projection = createProjectionConstants();
   const viewToWorld = mat4Create();
+  let scalars: RaytracedUniforms | undefined;
   const trace = createFullscreenPass<AOPassInputs & { screen?: WebGLTexture }>(gl, triangle, {
     name: 'raytraced',
     fragment,
+    configure(settings) {
+      scalars = raytracedUniforms(settings);
+    },
     defines: ({ screen }) => ({ STACK_DEPTH: bvh.depth, TEXTURE_WIDTH: bvh.width, SCREEN_OCCLUSION: screen !== undefined }),
-    uniforms: ({ depth, normal, screen }, { params, camera, frameIndex = 0 }) => {
+    uniforms: ({ depth, normal, screen }, { camera, frameIndex = 0 }) => {
       mat4Invert(viewToWorld, camera.view);
+      scalars!.uFrame = frameIndex;
       return {
-        ...raytracedUniforms(params, frameIndex),
+        ...scalars,
         ...projectionConstants(camera.projection, projection),
         uViewToWorld: viewToWorld,
         uDepth: depth,
@@ -54,34 +58,17 @@ export function createRaytracedPass(gl: WebGL2RenderingContext, triangle: Fullsc
     trace.dispose();
     throw error;
   }
-  /**
-   * The occluder pass's frame: bounded as the rays are (range 1: nothing past r occludes), and
-   * without the depth MIP chain, which the ray tracer does not build. Its settings are made again
-   * only when the frame's change (sameSettings, against a copy: a change in place is seen), and
-   * the frame record is written in place, so a steady view allocates nothing here.
-   */
-  let seen: Params | undefined;
-  let bounded: Params | undefined;
-  let at: Frame | undefined;
-  const occluderFrame = (frame: Frame): Frame => {
-    const { params } = frame;
-    if (params.range === 1 && !params.depthMips) return frame;
-    if (!seen || !bounded || !sameSettings(params, seen, paramNames)) {
-      seen = copySettings(params);
-      bounded = { ...params, range: 1, depthMips: false };
-    }
-    at ??= { ...frame };
-    at.params = bounded;
-    at.camera = frame.camera;
-    at.frameIndex = frame.frameIndex;
-    at.still = frame.still;
-    return at;
-  };
   return {
+    configure(settings) {
+      trace.configure!(settings);
+      // The occluder pass is bounded as the rays are (range 1: nothing past r occludes), and reads
+      // no depth MIP chain, which the ray tracer does not build.
+      occluders.configure!(settings.range === 1 && !settings.depthMips ? settings : { ...settings, range: 1, depthMips: false });
+    },
     render(inputs, frame) {
       const { occluders: marked, scratch } = inputs;
       if (!marked || !scratch?.texture) return trace.render(inputs, frame);
-      occluders.render({ ...inputs, output: scratch }, occluderFrame(frame));
+      occluders.render({ ...inputs, output: scratch }, frame);
       trace.render({ ...inputs, screen: scratch.texture }, frame);
     },
     dispose() {

@@ -1,10 +1,11 @@
 /**
  * What the slice estimators' passes share (GTAO, the visibility bitmask): the slice layout and the
- * depth MIP chain as #defines (only those are compiled in, so N and the other settings rebuild
- * nothing unless the steps change), the projection, the G-buffer and the chain as uniforms.
+ * depth MIP chain as #defines, derived when the settings are pushed (only those are compiled in,
+ * so N and the other settings rebuild nothing unless the steps change), the projection, the
+ * G-buffer and the chain as uniforms.
  * gtao/pass.ts and bitmask/pass.ts say which shader, which #defines and uniforms of their own (the
- * bitmask's masks of a still view), the strata's jitter written into a vector the pass keeps (a
- * technique that needs more keeps its own: GTAO's range fade).
+ * bitmask's masks of a still view); each keeps the vectors it writes in place (the strata's
+ * jitter, GTAO's range fade).
  */
 import type { FullscreenTriangle } from '../../gl/fullscreen.js';
 import type { Defines } from '../../gl/include.js';
@@ -20,10 +21,12 @@ export interface SlicePassSpec<Inputs extends AOPassInputs> {
   fragment: string;
   /** Chunks that replace shared ones for this pass's program (FullscreenPassSpec.chunks). */
   chunks?: Readonly<Record<string, string>>;
+  /** Takes the settings when they are pushed (Pass.configure), after the layout's are derived. */
+  configure(settings: Readonly<Params>): void;
   /** The technique's own #defines for these inputs, beside the layout's. */
   defines?(inputs: Inputs): Defines;
-  /** The technique's uniforms for this frame; `jitter` receives the strata's shift. */
-  uniforms(params: Params, frameIndex: number, jitter: [number, number], inputs: Inputs): object;
+  /** The technique's uniforms for this frame (the settings' values it derived, and the strata's shift for `frameIndex`). */
+  uniforms(frameIndex: number, inputs: Inputs): object;
 }
 
 export function createSlicePass<Inputs extends AOPassInputs = AOPassInputs>(
@@ -33,21 +36,26 @@ export function createSlicePass<Inputs extends AOPassInputs = AOPassInputs>(
 ): Pass<Inputs> {
   // Written in place each frame: the program keeps its own copy to compare against.
   const projection = createProjectionConstants();
-  const jitter: [number, number] = [0, 0];
+  /** The layout's #defines and whether far steps read the chain, derived when the settings are pushed. */
+  let layout: Defines = {};
+  let depthMips = false;
   return createFullscreenPass<Inputs>(gl, triangle, {
     name: spec.name,
     fragment: spec.fragment,
     ...(spec.chunks ? { chunks: spec.chunks } : {}),
-    defines: (inputs, { params }) => {
-      const { slices, steps } = sliceLayout(params);
-      return { SLICE_COUNT: slices, STEP_COUNT: steps, NOISE_SIZE, DEPTH_MIPS: params.depthMips, DEPTH_MIP_OFFSET, ...spec.defines?.(inputs) };
+    configure(settings) {
+      const { slices, steps } = sliceLayout(settings);
+      depthMips = settings.depthMips;
+      layout = { SLICE_COUNT: slices, STEP_COUNT: steps, NOISE_SIZE, DEPTH_MIPS: depthMips, DEPTH_MIP_OFFSET };
+      spec.configure(settings);
     },
-    uniforms: (inputs, { params, camera, frameIndex = 0 }) => ({
-      ...spec.uniforms(params, frameIndex, jitter, inputs),
+    defines: (inputs) => (spec.defines ? { ...layout, ...spec.defines(inputs) } : layout),
+    uniforms: (inputs, { camera, frameIndex = 0 }) => ({
+      ...spec.uniforms(frameIndex, inputs),
       ...projectionConstants(camera.projection, projection),
       uDepth: inputs.depth,
       uNormal: inputs.normal,
-      ...(params.depthMips ? mipsOf(inputs.depthMips) : {}),
+      ...(depthMips ? mipsOf(inputs.depthMips) : {}),
     }),
   });
 }
