@@ -3,7 +3,7 @@
  * and the viewport into exactly what each shader reads (XeGTAO's settings -> constants step).
  * Each writes into a record or vector the caller keeps, and they are unit-tested in Node.
  */
-import type { vec3, mat4 } from 'gl-matrix';
+import type { mat3, vec3, mat4 } from 'gl-matrix';
 import { mat3Create, mat3FromMat4, vec3Normalize, vec3TransformMat3 } from './math.js';
 import { DEBUG_VIEWS, type DebugView, type Params } from './params.js';
 import { gaussianWeights, pairedTaps } from './sampling/gaussian.js';
@@ -151,13 +151,29 @@ export function debugViewIndex(view: DebugView): number {
 }
 
 /**
- * The shading pass's uniforms: the light moved into view space (the debug view is a #define,
- * debugViewIndex). `projection` receives the projection constants, so a pass that keeps one
- * allocates none per frame.
+ * What a pass that draws every frame keeps for shadingUniforms: the light's world direction
+ * (lightDirectionWorld of the settings, made when they change) and the vectors written in place.
  */
-export function shadingUniforms(params: Params, camera: Camera, projection?: { uToTexture: Float32Array; uToView: Float32Array }): ShadingUniforms {
-  const toView = mat3FromMat4(mat3Create(), camera.view);
-  const direction = vec3TransformMat3(new Float32Array(3) as vec3, lightDirectionWorld(params.lightAzimuth, params.lightElevation), toView);
+export interface ShadingScratch {
+  world: vec3;
+  toView: mat3;
+  direction: vec3;
+}
+
+/**
+ * The shading pass's uniforms: the light moved into view space (the debug view is a #define,
+ * debugViewIndex). `projection` receives the projection constants and `scratch` the light's
+ * vectors, so a pass that keeps both allocates none of them per frame.
+ */
+export function shadingUniforms(
+  params: Params,
+  camera: Camera,
+  projection?: { uToTexture: Float32Array; uToView: Float32Array },
+  scratch?: ShadingScratch,
+): ShadingUniforms {
+  const toView = mat3FromMat4(scratch?.toView ?? mat3Create(), camera.view);
+  const world = scratch?.world ?? lightDirectionWorld(params.lightAzimuth, params.lightElevation);
+  const direction = vec3TransformMat3(scratch?.direction ?? (new Float32Array(3) as vec3), world, toView);
   return {
     ...projectionConstants(camera.projection, projection),
     uAOEnabled: params.aoEnabled ? 1 : 0,

@@ -5,7 +5,9 @@
 import type { FullscreenTriangle } from '../gl/fullscreen.js';
 import type { Defines } from '../gl/include.js';
 import type { DebugView, Params } from '../params.js';
-import { debugViewDefines, debugViewIndex, shadingUniforms, createProjectionConstants } from '../uniforms.js';
+import type { vec3 } from 'gl-matrix';
+import { mat3Create } from '../math.js';
+import { debugViewDefines, debugViewIndex, lightDirectionWorld, shadingUniforms, createProjectionConstants, type ShadingScratch } from '../uniforms.js';
 import { createFullscreenPass } from './fullscreen-pass.js';
 import type { Output, Pass } from './types.js';
 import fragment from '../../shaders/shading.frag.glsl?raw';
@@ -50,6 +52,7 @@ export function createShadingPass(gl: WebGL2RenderingContext, triangle: Fullscre
   const projection = createProjectionConstants();
   let settings: Readonly<Params> | undefined;
   let defines: Defines = {};
+  const scratch: ShadingScratch = { world: lightDirectionWorld(0, 0), toView: mat3Create(), direction: new Float32Array(3) as vec3 };
   return createFullscreenPass<ShadingInputs>(gl, triangle, {
     name: 'shading',
     fragment,
@@ -57,12 +60,13 @@ export function createShadingPass(gl: WebGL2RenderingContext, triangle: Fullscre
       settings = next;
       // One program per debug view (VIEW): the final image's holds only what it reads.
       defines = { ...VIEW_DEFINES, VIEW: debugViewIndex(next.debugView) };
+      scratch.world = lightDirectionWorld(next.lightAzimuth, next.lightElevation);
     },
     defines: () => defines,
     // The light's direction is turned into the view each frame: it needs the settings and the camera.
     uniforms: ({ depth, normal, albedo, ao, aoRaw, guard }, { camera }) =>
       shadingRecord(settings!.debugView, {
-        ...shadingUniforms(settings!, camera, projection),
+        ...shadingUniforms(settings!, camera, projection, scratch),
         uDepth: depth,
         uNormal: normal,
         uAlbedo: albedo,
