@@ -5,14 +5,15 @@
  * Browser tests, the study and the bench all render through this module, so the flags that
  * make WebGL2 work headless (and keep Chromium quiet on a closed network) live in one place.
  */
-import { mkdtempSync, rmSync } from 'node:fs';
+import { mkdtempSync, realpathSync, rmSync } from 'node:fs';
 import { tmpdir } from 'node:os';
 import { join } from 'node:path';
 import puppeteer, { type Browser, type Page } from 'puppeteer';
-import { createServer, type ViteDevServer } from 'vite';
+import { createServer, type Plugin, type ViteDevServer } from 'vite';
 
 import { chromeFlags, findChrome } from './chrome.js';
 import { repoRoot } from './paths.js';
+import { serveFile } from './static-server.js';
 export { repoRoot };
 
 export { chromeFlags };
@@ -58,7 +59,8 @@ export interface DemoServer {
  * Serves the demo with Vite on a free loopback port. `fsAllow` adds folders the page may fetch
  * through `/@fs/` (the shared test models live beside the checkout, not in it).
  */
-export async function startDemoServer(fsAllow: string[] = [], options: { alias?: { find: RegExp; replacement: string }[] } = {}): Promise<DemoServer> {
+export async function startDemoServer(fsAllow: string[] = [], options: { alias?: { find: RegExp; replacement: string }[]; mount?: { path: string; folder: string } } = {}): Promise<DemoServer> {
+  const mount = options.mount;
   const server: ViteDevServer = await createServer({
     root: repoRoot,
     configFile: join(repoRoot, 'vite.config.ts'),
@@ -68,11 +70,23 @@ export async function startDemoServer(fsAllow: string[] = [], options: { alias?:
     ...(options.alias ? { resolve: { alias: options.alias } } : {}),
     server: { host: '127.0.0.1', port: 0, strictPort: false, hmr: false, fs: { allow: [repoRoot, ...fsAllow] } },
     optimizeDeps: { noDiscovery: true, include: [] },
+    // A built folder served as it is under `mount.path`, ahead of Vite's own handlers.
+    ...(mount ? { plugins: [mountFolder(mount.path, realpathSync(mount.folder))] } : {}),
   });
   await server.listen();
   const address = server.httpServer?.address();
   if (!address || typeof address === 'string') throw new Error('harness: Vite did not report a port');
   return { url: `http://127.0.0.1:${address.port}`, close: () => server.close() };
+}
+
+/** A dev-server plugin that answers every request under `path` with the file it names in `root`. */
+function mountFolder(path: string, root: string): Plugin {
+  return {
+    name: 'alchemy-ao:mount-folder',
+    configureServer(server) {
+      server.middlewares.use(path, (req, res) => serveFile(root, new URL(req.url ?? '/', 'http://x').pathname, res));
+    },
+  };
 }
 
 /** What went wrong on a page: uncaught errors, console errors, failed requests. */

@@ -4,7 +4,7 @@
  * it to serve what a build wrote, so a page that only works under Vite's dev server fails them.
  */
 import { readFileSync, realpathSync, statSync } from 'node:fs';
-import { createServer } from 'node:http';
+import { createServer, type ServerResponse } from 'node:http';
 import { extname, join, sep } from 'node:path';
 
 const TYPES: Record<string, string> = {
@@ -20,19 +20,25 @@ const TYPES: Record<string, string> = {
   '.mtl': 'text/plain',
 };
 
+/**
+ * Answers a request for `path` (a URL path, `/` being index.html) with the file it names under
+ * `root` (a real path), or a 404: nothing outside the folder, no listing, no fallback.
+ */
+export function serveFile(root: string, path: string, res: ServerResponse): void {
+  try {
+    const decoded = decodeURIComponent(path);
+    const file = realpathSync(join(root, decoded === '/' || decoded === '' ? 'index.html' : decoded));
+    if ((file !== root && !file.startsWith(root + sep)) || !statSync(file).isFile()) throw new Error('not a file in the folder');
+    res.writeHead(200, { 'content-type': TYPES[extname(file)] ?? 'application/octet-stream' }).end(readFileSync(file));
+  } catch {
+    res.writeHead(404).end();
+  }
+}
+
 /** Serves `folder` on 127.0.0.1 at a free port; `/` is index.html. */
 export async function serveFolder(folder: string): Promise<{ url: string; close(): Promise<void> }> {
   const root = realpathSync(folder);
-  const server = createServer((req, res) => {
-    try {
-      const path = decodeURIComponent(new URL(req.url ?? '/', 'http://x').pathname);
-      const file = realpathSync(join(root, path === '/' ? 'index.html' : path));
-      if ((file !== root && !file.startsWith(root + sep)) || !statSync(file).isFile()) throw new Error('not a file in the folder');
-      res.writeHead(200, { 'content-type': TYPES[extname(file)] ?? 'application/octet-stream' }).end(readFileSync(file));
-    } catch {
-      res.writeHead(404).end();
-    }
-  });
+  const server = createServer((req, res) => serveFile(root, new URL(req.url ?? '/', 'http://x').pathname, res));
   await new Promise<void>((resolve) => server.listen(0, '127.0.0.1', resolve));
   const { port } = server.address() as { port: number };
   // Chromium keeps its sockets to a host open (and may hold one preconnected with no request on it)

@@ -38,7 +38,7 @@ export function useBrowser(): BrowserSession {
       return browser;
     },
     async open(query = {}, size = { width: 256, height: 256 }, beforeLoad) {
-      const demo = await openDemo(this.browser, inject('baseUrl'), query, size, beforeLoad);
+      const demo = await openDemo(this.browser, inject('demoUrl'), query, size, beforeLoad);
       opened.push(demo);
       return demo;
     },
