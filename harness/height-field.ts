@@ -40,9 +40,12 @@ export interface HeightFieldOptions {
   raysPerSide: number;
 }
 
-/** The options that GTAO's dense limit is held to: a height field, hits weighed by the range weight g (schema.range) out to R r. */
-export function gtaoLimit(radius: number, range: number, raysPerSide = 16): HeightFieldOptions {
-  return { radius, bound: Infinity, thickness: Infinity, weight: (d) => (range > 0 ? Math.min(1, Math.max(0, 4 - (4 * d) / (range * radius))) : 1), raysPerSide };
+/**
+ * The options that GTAO's dense limit is held to: hits weighed by the range weight g (schema.range)
+ * out to R r, behind a height field (thickness 0) or slabs of thickness t r (schema.gtaoThickness).
+ */
+export function gtaoLimit(radius: number, range: number, raysPerSide = 16, thickness = 0): HeightFieldOptions {
+  return { radius, bound: Infinity, thickness: thickness > 0 ? thickness * radius : Infinity, weight: (d) => (range > 0 ? Math.min(1, Math.max(0, 4 - (4 * d) / (range * radius))) : 1), raysPerSide };
 }
 
 /** The options that the bitmask's dense limit is held to: slabs of thickness t r, hits counted within R r (r where R = 0). */

@@ -35,12 +35,22 @@
 // Bounded like the truth (its rays stop at r): a sample at distance d lifts the horizon only by
 // its range weight g(d) = clamp(a - b d, 0, 1) (schema.range; alchemy.frag.glsl), its elevation
 // measure being scaled by it towards its side's low horizon, n_p -+ pi/2 (XeGTAO's falloff). d
-// is taken with the view-z offset stretched by 1 + c (uDepthStretch: XeGTAO's thin occluder
-// compensation), so that a column far in front of P in depth fades before one beside it: a depth
-// buffer is a height field, infinitely thick behind every visible surface. The report's thickness
-// heuristic (a decay of the horizon, not XeGTAO's compensation): a sample below the current
-// horizon pulls it back by uThinOccluder, so that a thin object in front counts less than a wall;
-// 0 = plain maximum.
+// may be taken with the view-z offset stretched by 1 + c (uDepthStretch: XeGTAO's thin occluder
+// compensation), so that a column far in front of P in depth fades before one beside it.
+//
+// Thickness. A depth buffer read as a height field is infinitely thick behind every visible
+// surface: a column before an aisle hides the whole arc under it, and a thin shell overhanging P
+// hides the arc around the normal. Each sample is instead a slab of thickness t r along its view
+// ray (uThickness; the bitmask's model, Therrien et al. 2023), which hides only the arc between
+// its front face and its back, [M(E_back), M(E_front)] with M(E) = 1 - cos E (the cosine-weighted
+// share of the side's arc from its tangent line up to E, in the slice's plane). A horizon holds
+// one angle, not a set of arcs, so each side keeps one arc: a sample's arc that meets it joins it
+// (the steps up a wall, each a short slab, make one arc), one that does not replaces it when it
+// hides more. The side's horizon is the elevation that hides as much from the tangent line,
+// E = acos(1 - (M_front - M_back)). With t = 0 (a height field) every arc starts on the tangent
+// plane, the arc is [0, the highest M], and this is the paper's horizon exactly. The report's
+// thickness heuristic (a decay of the horizon, not XeGTAO's compensation): a sample below the
+// current horizon pulls it back by uThinOccluder; 0 = plain maximum.
 //
 // Samples: SLICE_COUNT directions pi / S apart, at phi_i = pi (i + u) / S, and STEP_COUNT steps
 // each way at distances ((j + u') / STEP_COUNT)^2 of the projected radius, at least a pixel away.
@@ -70,21 +80,41 @@ uniform float uThinOccluder; // the thickness heuristic's blend, [0, 1)
 uniform float uDepthStretch; // 1 + c: a sample's view-z offset stretched before the range weight (XeGTAO's thin occluder compensation)
 uniform vec2 uJitter;        // the frame's shift of both strata (0 for a still image; temporal accumulation: src/uniforms.ts)
 uniform float uPower;        // the estimate's exponent (1 = the paper's; see the end)
+uniform float uThickness;    // t r, scene units: how far behind its front face a sample occludes (0: a height field, infinitely thick)
 
 #include <gtao_occluders>
 
 out vec2 oObscurance;
 
-// One step of the march: the highest elevation measure (slice_elevation) after the sample at
-// texture coordinate st, seen from the side whose tangent line is `tangent` (n is P's unit normal,
+// M(E) = 1 - cos E from slice_elevation's measure m of E (sin E, or 2 - sin E past the normal).
+float gtao_measure(float m) {
+  float c = m <= 1.0 ? sqrt(max(1.0 - m * m, 0.0)) : -sqrt(max(1.0 - (2.0 - m) * (2.0 - m), 0.0));
+  return 1.0 - c;
+}
+
+// One step of the march: the side's occluded arc (above) after the sample at texture
+// coordinate st, seen from the side whose tangent line is `tangent` (n is P's unit normal,
 // 1 / invLength = |n_p|).
-float gtao_step(float horizon, vec2 st, float pixels, vec2 size, vec3 P, vec3 n, float invLength, vec3 tangent) {
+vec2 gtao_step(vec2 occluded, vec2 st, float pixels, vec2 size, vec3 P, vec3 n, float invLength, vec3 tangent) {
   vec2 q;
   float zq = slice_sample(st, pixels, size, q);
-  vec3 v = projection_viewPosition(q, zq) - P;
-  float e = clamp(uRangeFade.x - uRangeFade.y * length(vec3(v.xy, v.z * uDepthStretch)), 0.0, 1.0) * slice_elevation(v, n, invLength, tangent);
-  float next = e > horizon ? e : mix(horizon, e, uThinOccluder);
-  return gtao_occluders_visible(q, st, zq) ? next : horizon;
+  vec3 Q = projection_viewPosition(q, zq);
+  vec3 v = Q - P;
+  float g = clamp(uRangeFade.x - uRangeFade.y * length(vec3(v.xy, v.z * uDepthStretch)), 0.0, 1.0);
+  // The arc the sample hides, [back, front] in M: from the tangent plane for a height field.
+  float front = gtao_measure(g * slice_elevation(v, n, invLength, tangent));
+  float back = 0.0;
+  if (uThickness > 0.0) {
+    // The slab's back: along the view ray away from the eye, or along -z for an orthographic camera.
+    vec3 ray = uToTexture[1].z != 0.0 ? normalize(Q) : vec3(0.0, 0.0, -1.0);
+    back = min(gtao_measure(g * slice_elevation(v + uThickness * ray, n, invLength, tangent)), front);
+  }
+  vec2 next = occluded;
+  if (back <= occluded.y && front >= occluded.x) next = vec2(min(occluded.x, back), max(occluded.y, front));
+  else if (front - back > occluded.y - occluded.x) next = vec2(back, front);
+  // The report's decay: a sample below the horizon pulls it back.
+  if (front < occluded.y) next.y = mix(next.y, max(front, next.x), uThinOccluder);
+  return gtao_occluders_visible(q, st, zq) ? next : occluded;
 }
 
 void main() {
@@ -106,20 +136,21 @@ void main() {
     float phi = PI * (float(i) + u) / float(SLICE_COUNT);
     Slice slice = slice_at(phi, p.e1, p.e2, P, n, p.V, p.w, size);
     float invLength = 1.0 / max(slice.npLength, 1e-12);
-    float horizon1 = 0.0;
-    float horizon0 = 0.0;
+    vec2 occluded1 = vec2(0.0);
+    vec2 occluded0 = vec2(0.0);
     // A plain loop, not unrolled: inside the slice loop, SwiftShader fails to build the program
     // once 16 steps are unrolled, and a GPU's compiler unrolls a constant bound itself.
     for (int j = 0; j < STEP_COUNT; j++) {
       float t = (float(j) + uStep) / float(STEP_COUNT);
       float pixels = max(t * t * p.radiusPixels, 1.0);
       vec2 offset = slice.d * pixels / size;
-      horizon1 = gtao_step(horizon1, uv + offset, pixels, size, P, n, invLength, slice.tangent);
-      horizon0 = gtao_step(horizon0, uv - offset, pixels, size, P, n, invLength, -slice.tangent);
+      occluded1 = gtao_step(occluded1, uv + offset, pixels, size, P, n, invLength, slice.tangent);
+      occluded0 = gtao_step(occluded0, uv - offset, pixels, size, P, n, invLength, -slice.tangent);
     }
-    // V itself is never occluded (P is seen along it), so neither horizon passes it.
-    float h1 = max(slice.gamma + HALF_PI - slice_elevationAngle(horizon1), 0.0);
-    float h0 = min(slice.gamma - HALF_PI + slice_elevationAngle(horizon0), 0.0);
+    // Each side's horizon hides its occluded measure; V itself is never occluded (P is seen along
+    // it), so neither horizon passes it.
+    float h1 = max(slice.gamma + HALF_PI - acos(clamp(1.0 - (occluded1.y - occluded1.x), -1.0, 1.0)), 0.0);
+    float h0 = min(slice.gamma - HALF_PI + acos(clamp(1.0 - (occluded0.y - occluded0.x), -1.0, 1.0)), 0.0);
     visibility += slice.npLength * (slice_arc(h0, slice) + slice_arc(h1, slice));
     gtao_occluders_slice(slice);
   }

@@ -43,6 +43,7 @@ export type EstimatorSettings = Pick<
   | 'thinOccluder'
   | 'gtaoThinCompensation'
   | 'gtaoPower'
+  | 'gtaoThickness'
   | 'thickness'
 > & { technique: ScreenTechnique };
 

@@ -312,11 +312,11 @@ describe('the slice estimators: GTAO, and the visibility bitmask where it shares
   });
 });
 
-describe('the visibility bitmask', () => {
-  it('lets light pass behind a thin pole: the wall beside it stays within 0.02 of its ray-traced value (1), where GTAO darkens a halo', async () => {
+describe('slabs of a thickness (the visibility bitmask, GTAO)', () => {
+  it('let light pass behind a thin pole: the wall beside it stays within 0.02 of its ray-traced value (1), where a height field darkens a halo', async () => {
     // r = 0.5; the pole, 4 cm wide, stands 0.6 (1.2 r) in front of the wall: no ray of length r
     // from the wall reaches it, so the truth is 1 on the whole wall. The range (R = 2) gives it
-    // full weight in both estimators; the bitmask's thickness is the pole's own (0.08 r).
+    // full weight in both estimators; the slabs' thickness is the pole's own (0.08 r).
     const demo = await session.open({ radius: 0.5 });
     await demo.call('loadPole', 0.6, 0.04);
     /** The mean obscurance of the wall pixels within 24 pixels of the pole in their row, over the middle half of the rows. */
@@ -339,11 +339,13 @@ describe('the visibility bitmask', () => {
       return values;
     };
     const bitmask = await besideThePole({ technique: 'bitmask', thickness: 0.08 });
-    // GTAO's plain height field: its thin occluder compensation (on by default) fades a pole this
-    // far in front of the wall in depth, which is what it is for.
-    const gtao = await besideThePole({ technique: 'gtao', gtaoThinCompensation: 0 });
+    const gtaoSlabs = await besideThePole({ technique: 'gtao', gtaoThickness: 0.08, gtaoThinCompensation: 0 });
+    // GTAO's plain height field (no slabs, no thin occluder compensation): the slabs, on by
+    // default, let light pass behind a pole as the bitmask's do, which is what they are for.
+    const gtao = await besideThePole({ technique: 'gtao', gtaoThickness: 0, gtaoThinCompensation: 0 });
     expect(bitmask.length, 'wall pixels beside the pole').toBeGreaterThan(1000);
     expect(1 - mean(bitmask), `bitmask: mean ${mean(bitmask).toFixed(3)}`).toBeLessThanOrEqual(0.02);
+    expect(1 - mean(gtaoSlabs), `gtao with slabs: mean ${mean(gtaoSlabs).toFixed(3)}`).toBeLessThanOrEqual(0.02);
     // The same scene is a fair test: GTAO's height field makes the pole a wall.
     expect(1 - mean(gtao), `gtao: mean ${mean(gtao).toFixed(3)}`).toBeGreaterThan(0.05);
 

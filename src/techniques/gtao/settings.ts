@@ -1,6 +1,6 @@
 import type { ParamSpec } from '../../params.js';
 
-/** GTAO's own settings (Jimenez et al. 2016; XeGTAO): its two thickness models and the power of its visibility. */
+/** GTAO's own settings (Jimenez et al. 2016; XeGTAO): its thickness models and the power of its visibility. */
 export const GTAO_SETTINGS = {
   thinOccluder: {
     kind: 'number',
@@ -18,16 +18,31 @@ export const GTAO_SETTINGS = {
     kind: 'number',
     group: 'ao',
     techniques: ['gtao'],
-    value: 0.35,
+    value: 0,
     min: 0,
     max: 4,
     step: 0.05,
     label: 'GTAO thin occluder compensation',
     // XeGTAO's ThinOccluderCompensation: a sample's view-z offset from P is stretched by (1 + c)
     // before the range weight, so what stands far in front of or behind P in depth (a column
-    // before an aisle) fades sooner than what lies beside it. A height field is infinitely thick
-    // behind every visible surface; this is the cheap answer to it. Chosen with gtaoPower on the
-    // study's training views (docs/study.md): without it the interiors' columns turn into walls.
+    // before an aisle) fades sooner than what lies beside it. Off by default: the slabs of
+    // gtaoThickness answer the same problem from the geometry, and with them the study's
+    // training views are closer to the truth without it (docs/study.md).
+  },
+  gtaoThickness: {
+    kind: 'number',
+    group: 'ao',
+    techniques: ['gtao'],
+    value: 0.75,
+    min: 0,
+    max: 16,
+    step: 0.05,
+    symbol: 't',
+    label: 'GTAO thickness t',
+    // Relative to r, as the bitmask's. A height field (0) turns every column before an aisle into
+    // a wall and every thin shell over P into a roof; slabs of t r hide only what lies behind them.
+    // Chosen on the study's training views: thinner slabs leave gaps between the few steps of a
+    // march (rooms lighten), thicker ones fall back towards the height field.
   },
   gtaoPower: {
     kind: 'number',

@@ -8,7 +8,8 @@ export const GTAO_TUNING: TechniqueTuning = {
     ['range', quick ? [1, 2] : [1, 1.5, 2]],
     ['slices', quick ? [2] : [1, 2]],
     ['thinOccluder', [0]],
-    ['gtaoThinCompensation', quick ? [0, 0.35] : [0, 0.25, 0.35, 0.5, 1]],
+    ['gtaoThinCompensation', quick ? [0] : [0, 0.35]],
+    ['gtaoThickness', quick ? [0, 0.75] : [0, 0.75, 1, 1.5]],
     ['gtaoPower', quick ? [1, 1.1] : [1, 1.1, 1.25, 1.5]],
     ['blurNormalPower', quick ? [0] : [0, 8]],
   ],
@@ -24,7 +25,13 @@ export const GTAO_TUNING: TechniqueTuning = {
         patch: { technique: 'gtao', samples: 16, range, gtaoPower } as const,
       })),
     ),
-    // Its thickness model (XeGTAO's thin occluder compensation): how much sooner a sample far in depth fades.
+    // Its slabs' thickness, from thin to a height field (0).
+    ...(quick ? [0, 0.75] : [0, 0.5, 0.75, 1, 2]).map((t) => ({
+      study: 'gtao thickness',
+      label: `gtao, thickness ${t}`,
+      patch: { technique: 'gtao', samples: 16, gtaoThickness: t } as const,
+    })),
+    // XeGTAO's thin occluder compensation: how much sooner a sample far in depth fades.
     ...(quick ? [0, 1] : [0, 0.25, 0.5, 1, 2, 4]).map((c) => ({
       study: 'gtao thin compensation',
       label: `gtao, thin compensation ${c}`,

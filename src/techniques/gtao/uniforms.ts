@@ -10,6 +10,8 @@ export interface GtaoUniforms {
   /** 1 + c: the view-z stretch of a sample's offset before the range weight (XeGTAO's thin occluder compensation). */
   uDepthStretch: number;
   uPower: number;
+  /** t r, scene units: each sample's slab along its view ray (0: a height field). */
+  uThickness: number;
   /** The frame's shift of the slice and step strata (temporalJitter). */
   uJitter: [number, number];
 }
@@ -22,6 +24,7 @@ export function gtaoUniforms(params: Params, fade?: [number, number], frameIndex
     uThinOccluder: params.thinOccluder,
     uDepthStretch: 1 + params.gtaoThinCompensation,
     uPower: params.gtaoPower,
+    uThickness: params.gtaoThickness * params.radius,
     uJitter: temporalJitter(frameIndex, jitter),
   };
 }
