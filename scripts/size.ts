@@ -57,9 +57,10 @@ export function staticClosure(dist: string, entries: readonly string[]): Set<str
  * WebGL2 app, and createAOOnlyWith given GTAO's estimator alone there. The first is N8AO's habit
  * to beat (it adds about 100 KiB). `raytraced` is what alchemy-ao/raytraced adds to createAOOnly
  * in a plain WebGL2 app: its own code and the three-mesh-bvh and three it builds the BVH with (a
- * three.js app has three already).
+ * three.js app has three already). The three.js app's went from 33 to 34 KiB with GTAO's slabs,
+ * the default technique's thickness model: the pass itself did not grow.
  */
-export const APP_BUDGET = { three: 33 * 1024, aoOnly: 27 * 1024, aoOnlyWith: 21 * 1024, raytraced: 56 * 1024 } as const;
+export const APP_BUDGET = { three: 34 * 1024, aoOnly: 27 * 1024, aoOnlyWith: 21 * 1024, raytraced: 56 * 1024 } as const;
 
 /**
  * Bundles `main` with Vite in `app` (a folder with node_modules) and answers the JavaScript it
