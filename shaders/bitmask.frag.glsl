@@ -103,7 +103,7 @@ uint bitmask_sample(vec2 st, float pixels, vec2 size, vec3 P, vec3 n, float invL
   if (!projection_onScreen(st) || depth_isBackground(zq)) return 0u;
   vec3 Q = projection_viewPosition(q, zq);
   // Back along the view ray: away from the eye at the origin, or along -z for an orthographic camera.
-  vec3 ray = uToTexture[1].z != 0.0 ? normalize(Q) : vec3(0.0, 0.0, -1.0);
+  vec3 ray = projection_awayFromEye(Q);
   // The slab [0, t] along it, cut to the ball of radius uBall about P.
   float s0 = 0.0;
   float s1 = uThickness;

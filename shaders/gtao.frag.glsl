@@ -105,9 +105,8 @@ vec2 gtao_step(vec2 occluded, vec2 st, float pixels, vec2 size, vec3 P, vec3 n, 
   float front = gtao_measure(g * slice_elevation(v, n, invLength, tangent));
   float back = 0.0;
   if (uThickness > 0.0) {
-    // The slab's back: along the view ray away from the eye, or along -z for an orthographic camera.
-    vec3 ray = uToTexture[1].z != 0.0 ? normalize(Q) : vec3(0.0, 0.0, -1.0);
-    back = min(gtao_measure(g * slice_elevation(v + uThickness * ray, n, invLength, tangent)), front);
+    // The slab's back, along the view ray behind Q.
+    back = min(gtao_measure(g * slice_elevation(v + uThickness * projection_awayFromEye(Q), n, invLength, tangent)), front);
   }
   vec2 next = occluded;
   if (back <= occluded.y && front >= occluded.x) next = vec2(min(occluded.x, back), max(occluded.y, front));

@@ -123,7 +123,7 @@ void main() {
   // depth it spans on the surface's plane, from the angle between the normal and the view ray.
   float w = uToTexture[1].z * z + uToTexture[1].w;
   float footprint = w / (uToTexture[0].x * size.x);
-  vec3 ray = uToTexture[1].z != 0.0 ? normalize(P.xyz) : vec3(0.0, 0.0, -1.0);
+  vec3 ray = projection_awayFromEye(P.xyz);
   float c = max(abs(dot(viewNormal, ray)), 0.05);
   float tolerance = 0.01 * abs(previousZ) + 2.0 * footprint * sqrt(max(1.0 - c * c, 0.0)) / c;
 

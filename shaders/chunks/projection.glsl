@@ -20,6 +20,12 @@ vec3 projection_viewPosition(vec2 uv, float z) {
   return vec3(w * (uv * uToView[0].xy + uToView[0].zw) + z * uToView[1].xy + uToView[1].zw, z);
 }
 
+// The unit direction away from the eye through the view-space point X: its view ray, continued
+// behind it (along -z for an orthographic projection, whose m23 is 0).
+vec3 projection_awayFromEye(vec3 X) {
+  return uToTexture[1].z != 0.0 ? normalize(X) : vec3(0.0, 0.0, -1.0);
+}
+
 // The centre of the texel that texture coordinate st falls in, in a target of `size` texels, so
 // that a position rebuilt there (projection_viewPosition) is exactly the one whose depth a
 // nearest-filtered read returns.

@@ -124,8 +124,8 @@ bool slice_pixel(out SlicePixel p, float radius, vec2 jitter) {
   if (!gbuffer_pixel(p.size, p.uv, p.z)) return false;
   p.P = projection_viewPosition(p.uv, p.z);
   p.n = gbuffer_normalAt(p.uv);
-  // m23 = 0 for an orthographic projection: every view ray is parallel to +z.
-  p.V = uToTexture[1].z != 0.0 ? normalize(-p.P) : vec3(0.0, 0.0, 1.0);
+  // Towards the eye along P's view ray (+z for an orthographic projection).
+  p.V = -projection_awayFromEye(p.P);
   // r in pixels at P's depth: d st / d x = (m00 / 2) / w (chunks/projection.glsl).
   p.w = uToTexture[1].z * p.z + uToTexture[1].w;
   p.radiusPixels = radius * uToTexture[0].x / p.w * p.size.x;

@@ -11,7 +11,7 @@
 import { describe, expect, it } from 'vitest';
 import { bitmaskLimit, gtaoLimit, heightFieldVisibility, type HeightFieldOptions } from '../../harness/height-field.js';
 import type { AnalyticScene } from '../../src/scene/builtin.js';
-import { defaultParams, withParams, type Params } from '../../src/params.js';
+import { defaultParams, schema, withParams, type Params } from '../../src/params.js';
 import { readGBuffer, useBrowser } from './demo.js';
 
 const session = useBrowser();
@@ -48,7 +48,8 @@ const VIEWS: View[] = [
 
 const ESTIMATORS: [string, Partial<Params>, (p: Params) => HeightFieldOptions][] = [
   ['GTAO against the height field', { technique: 'gtao', thinOccluder: 0, gtaoThinCompensation: 0, gtaoThickness: 0, gtaoPower: 1 }, (p) => gtaoLimit(p.radius, p.range)],
-  ['GTAO against slabs of thickness t r', { technique: 'gtao', thinOccluder: 0, gtaoThinCompensation: 0, gtaoThickness: 0.75, gtaoPower: 1 }, (p) => gtaoLimit(p.radius, p.range, 16, p.gtaoThickness)],
+  // At the shipped thickness (the schema's default), whatever the study chose.
+  ['GTAO against slabs of thickness t r', { technique: 'gtao', thinOccluder: 0, gtaoThinCompensation: 0, gtaoThickness: schema.gtaoThickness.value, gtaoPower: 1 }, (p) => gtaoLimit(p.radius, p.range, 16, p.gtaoThickness)],
   ['the bitmask against slabs of thickness t r', { technique: 'bitmask', thickness: 1 }, (p) => bitmaskLimit(p.radius, p.range, p.thickness)],
 ];
 

@@ -8,8 +8,8 @@
  * pushed back by up to t r along its view ray) cut to the ball of R r about P.
  */
 import type { Vec3 } from '../projection.js';
-import { dot, normalize, sub, type PixelContext, type TechniqueReference } from '../reference.js';
-import { arc, elevationAngle, elevationMeasure, slicesOf, withoutChain } from '../slice/reference.js';
+import { dot, sub, type PixelContext, type TechniqueReference } from '../reference.js';
+import { arc, awayFromEye, elevationAngle, elevationMeasure, slicesOf, withoutChain } from '../slice/reference.js';
 
 /** Sectors per slice of the visibility bitmask (shaders/bitmask.frag.glsl). */
 const SECTORS = 32;
@@ -35,7 +35,7 @@ function evaluate(pixel: PixelContext): number | 'ambiguous' {
         const Q = sample(s, pixels, side);
         if (Q === 'ambiguous') return 'ambiguous';
         if (!Q) continue;
-        const ray = ortho ? ([0, 0, -1] as Vec3) : normalize(Q);
+        const ray = awayFromEye(Q, ortho);
         // The slab Q + s ray, s in [0, t r], cut to the ball |X - P| <= R r (no cut at R = 0).
         let [s0, s1] = [0, thickness];
         if (p.range > 0) {

@@ -13,8 +13,7 @@
  * thin-occluder fraction), and E = acos(1 - (M_front - M_back)) is its horizon.
  */
 import { rangeWeight, sub, type PixelContext, type TechniqueReference } from '../reference.js';
-import type { Vec3 } from '../projection.js';
-import { arc, elevationMeasure, slicesOf, withoutChain } from '../slice/reference.js';
+import { arc, awayFromEye, elevationMeasure, slicesOf, withoutChain } from '../slice/reference.js';
 
 /** M(E) = 1 - cos E from the elevation measure m of E (shaders/gtao.frag.glsl gtao_measure). */
 const occludedMeasure = (m: number) => 1 - (m <= 1 ? Math.sqrt(Math.max(1 - m * m, 0)) : -Math.sqrt(Math.max(1 - (2 - m) ** 2, 0)));
@@ -41,9 +40,8 @@ function evaluate(pixel: PixelContext): number | 'ambiguous' {
         const front = occludedMeasure(g * elevationMeasure(v, n, s, side === 0 ? -1 : 1));
         let back = 0;
         if (thickness > 0) {
-          // The slab's back, along the view ray away from the eye (-z for an orthographic camera).
-          const length = Math.hypot(...Q);
-          const ray: Vec3 = ortho ? [0, 0, -1] : [Q[0] / length, Q[1] / length, Q[2] / length];
+          // The slab's back, along the view ray behind Q.
+          const ray = awayFromEye(Q, ortho);
           back = Math.min(
             occludedMeasure(g * elevationMeasure([v[0] + thickness * ray[0], v[1] + thickness * ray[1], v[2] + thickness * ray[2]], n, s, side === 0 ? -1 : 1)),
             front,

@@ -84,6 +84,9 @@ export function slicesOf({ g, p, x, y, P, n }: PixelContext) {
   return { strata, slice, sample, distances, ortho };
 }
 
+/** The unit direction away from the eye through X: its view ray continued behind it (-z when orthographic; chunks/projection.glsl projection_awayFromEye). */
+export const awayFromEye = (X: Vec3, ortho: boolean): Vec3 => (ortho ? [0, 0, -1] : normalize(X));
+
 /** sin E below which a sample counts as on P's plane (chunks/slice.glsl SLICE_PLANE). */
 const SLICE_PLANE = 0.01;
 
