@@ -53,7 +53,10 @@
 // current horizon pulls it back by uThinOccluder; 0 = plain maximum.
 //
 // Samples: SLICE_COUNT directions pi / S apart, at phi_i = pi (i + u) / S, and STEP_COUNT steps
-// each way at distances ((j + u') / STEP_COUNT)^2 of the projected radius, at least a pixel away.
+// each way at distances ((j + u') / STEP_COUNT)^2 of the march's reach m r projected at P (uRadius),
+// at least a pixel away. A side's horizon is the highest of its few steps, so with m = 1 the
+// farthest, on average well inside r, sets it where the truth's rays reach r; m > 1 moves the last
+// steps out towards r (the range weight and the slabs keep r).
 // u and u' are strata of a 4 x 4 tile: u = (b + 1/2) / 16 with b the pixel's entry in the Bayer
 // matrix, u' the same for 7 b mod 16, both shifted by the frame's jitter (mod 1) when frames
 // accumulate. A slice's value depends on its angle to the normal's tilt
@@ -74,7 +77,7 @@ precision highp int;
 #include <gbuffer>
 #include <slice>
 
-uniform float uRadius;       // r, scene units
+uniform float uRadius;       // m r, scene units: how far the march reaches (gtaoReach m)
 uniform vec2 uRangeFade;     // (a, b) of the range weight g(d) = clamp(a - b d, 0, 1)
 uniform float uThinOccluder; // the thickness heuristic's blend, [0, 1)
 uniform float uDepthStretch; // 1 + c: a sample's view-z offset stretched before the range weight (XeGTAO's thin occluder compensation)

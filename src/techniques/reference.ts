@@ -44,6 +44,7 @@ export type EstimatorSettings = Pick<
   | 'gtaoThinCompensation'
   | 'gtaoPower'
   | 'gtaoThickness'
+  | 'gtaoReach'
   | 'thickness'
 > & { technique: ScreenTechnique };
 

@@ -4,7 +4,7 @@
  *   A = ((1 / S) sum_slices |n_p| (a(h0) + a(h1)))^power,  a(h) = (cos gamma + 2 h sin gamma - cos(2 h - gamma)) / 4,
  *   h1 = max(gamma + pi/2 - E1, 0), h0 = min(gamma - pi/2 + E0, 0), E = the highest elevation on the side,
  *
- * each sample's elevation above P's tangent plane (in [0, pi]: past pi/2 it overhangs P) as the
+ * the steps out to m r on screen (m the march's reach), each sample's elevation above P's tangent plane (in [0, pi]: past pi/2 it overhangs P) as the
  * shader's measure (sin E, or 2 - sin E past the normal) scaled by the range weight g of its
  * distance with the view-z offset stretched by 1 + c (XeGTAO's thin occluder compensation). Each
  * sample is a slab of thickness t r along its view ray (0: a height field): it hides the arc
@@ -21,7 +21,7 @@ const occludedMeasure = (m: number) => 1 - (m <= 1 ? Math.sqrt(Math.max(1 - m * 
 /** GTAO at pixel (x, y) of a perspective or orthographic view. */
 function evaluate(pixel: PixelContext): number | 'ambiguous' {
   const { p, P, n } = pixel;
-  const { slice, sample, distances, ortho } = slicesOf(pixel);
+  const { slice, sample, distances, ortho } = slicesOf(pixel, p.gtaoReach);
   const thickness = p.gtaoThickness * p.radius;
   let visibility = 0;
   for (let i = 0; i < p.slices; i++) {
@@ -75,6 +75,7 @@ export const GTAO_REFERENCE: TechniqueReference = {
     ...(p.gtaoThinCompensation > 0 && p.range > 0
       ? [['the compensation four times as large', { gtaoThinCompensation: 4 * p.gtaoThinCompensation }] as [string, Partial<typeof p>]]
       : []),
+    ...(p.gtaoReach !== 1 ? [['the march reaching r', { gtaoReach: 1 }] as [string, Partial<typeof p>]] : []),
     ...(p.gtaoPower !== 1 ? [['the power 1', { gtaoPower: 1 }] as [string, Partial<typeof p>]] : []),
     ...(p.gtaoThickness > 0
       ? [

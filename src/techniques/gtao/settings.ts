@@ -44,6 +44,22 @@ export const GTAO_SETTINGS = {
     // Chosen on the study's training views: thinner slabs leave gaps between the few steps of a
     // march (rooms lighten), thicker ones fall back towards the height field.
   },
+  gtaoReach: {
+    kind: 'number',
+    group: 'ao',
+    techniques: ['gtao'],
+    value: 1,
+    min: 0.25,
+    max: 4,
+    step: 0.05,
+    label: 'GTAO march reach',
+    // How far the march reaches on screen, as a multiple of r projected at P; r itself, the range
+    // weight and the slabs stay as they are. A horizon is the highest of a few steps, so the
+    // farthest step, on average well inside r, sets it where the truth's rays reach r: creases
+    // and the floor around objects come out lighter than the truth's. Reaching past r lets the
+    // last steps land near r (XeGTAO's radius multiplier serves the same bias, but scales its
+    // falloff with it; here R keeps the falloff).
+  },
   gtaoPower: {
     kind: 'number',
     group: 'ao',

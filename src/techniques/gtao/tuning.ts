@@ -1,4 +1,4 @@
-/** GTAO's auto-tune axes (R, slices, its thin-occluder fraction and power, the filter's normal weight), and its sweeps in the study. */
+/** GTAO's auto-tune axes (R, slices, its thin-occluder fraction, thickness, reach and power, the filter's normal weight), and its sweeps in the study. */
 import { sliceLayoutStudies } from '../slice/tuning.js';
 import type { TechniqueTuning } from '../tuning.js';
 
@@ -8,8 +8,11 @@ export const GTAO_TUNING: TechniqueTuning = {
     ['range', quick ? [1, 2] : [1, 1.5, 2]],
     ['slices', quick ? [2] : [1, 2]],
     ['thinOccluder', [0]],
-    ['gtaoThinCompensation', quick ? [0] : [0, 0.35]],
+    // XeGTAO's thin occluder compensation is left to its sweep below: beside the slabs the
+    // auto-tune never chose it, and the grid's size is the study's time.
+    ['gtaoThinCompensation', [0]],
     ['gtaoThickness', quick ? [0, 0.75] : [0, 0.75, 1, 1.5]],
+    ['gtaoReach', quick ? [1] : [1, 1.25]],
     ['gtaoPower', quick ? [1, 1.1] : [1, 1.1, 1.25, 1.5]],
     ['blurNormalPower', quick ? [0] : [0, 8]],
   ],
@@ -30,6 +33,12 @@ export const GTAO_TUNING: TechniqueTuning = {
       study: 'gtao thickness',
       label: `gtao, thickness ${t}`,
       patch: { technique: 'gtao', samples: 16, gtaoThickness: t } as const,
+    })),
+    // How far the march reaches past r, against the sparse steps' lighter horizons.
+    ...(quick ? [1, 1.5] : [1, 1.25, 1.5, 2]).map((m) => ({
+      study: 'gtao reach',
+      label: `gtao, reach ${m} r`,
+      patch: { technique: 'gtao', samples: 16, gtaoReach: m } as const,
     })),
     // XeGTAO's thin occluder compensation: how much sooner a sample far in depth fades.
     ...(quick ? [0, 1] : [0, 0.25, 0.5, 1, 2, 4]).map((c) => ({

@@ -4,6 +4,7 @@ import { rangeFade, temporalJitter } from '../../uniforms.js';
 
 /** Scalar uniforms of the GTAO pass. */
 export interface GtaoUniforms {
+  /** r times the march's reach (gtaoReach): how far the steps go on screen. */
   uRadius: number;
   uRangeFade: [number, number];
   uThinOccluder: number;
@@ -19,7 +20,7 @@ export interface GtaoUniforms {
 /** The GTAO pass's uniforms for these settings (its slices and steps are #defines: sliceLayout; `fade` and `jitter` receive their vectors, as for alchemyUniforms). */
 export function gtaoUniforms(params: Params, fade?: [number, number], frameIndex = 0, jitter?: [number, number]): GtaoUniforms {
   return {
-    uRadius: params.radius,
+    uRadius: params.radius * params.gtaoReach,
     uRangeFade: rangeFade(params, fade),
     uThinOccluder: params.thinOccluder,
     uDepthStretch: 1 + params.gtaoThinCompensation,

@@ -19,13 +19,13 @@ export interface SliceGeometry {
   tangent: Vec3;
 }
 
-/** What the slice estimators (GTAO, bitmask) share at pixel (x, y): the strata, the layout and each slice's geometry. */
-export function slicesOf({ g, p, x, y, P, n }: PixelContext) {
+/** What the slice estimators (GTAO, bitmask) share at pixel (x, y): the strata, the layout and each slice's geometry; the march reaches `reach` r on screen. */
+export function slicesOf({ g, p, x, y, P, n }: PixelContext, reach = 1) {
   const { width, projection: m } = g;
   const ortho = m[11] === 0;
   const V = ortho ? ([0, 0, 1] as Vec3) : normalize([-P[0], -P[1], -P[2]]);
   const w = m[11]! * P[2] + m[15]!;
-  const radiusPixels = ((p.radius * m[0]!) / 2 / w) * width;
+  const radiusPixels = ((reach * p.radius * m[0]!) / 2 / w) * width;
   const e1 = normalize(cross([0, 1, 0], V));
   const e2 = cross(V, e1);
   const b = BAYER[(y & 3) * 4 + (x & 3)]!;
