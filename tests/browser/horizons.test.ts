@@ -47,9 +47,9 @@ const VIEWS: View[] = [
 ];
 
 const ESTIMATORS: [string, Partial<Params>, (p: Params) => HeightFieldOptions][] = [
-  ['GTAO against the height field', { technique: 'gtao', thinOccluder: 0, gtaoThinCompensation: 0, gtaoThickness: 0, gtaoPower: 1 }, (p) => gtaoLimit(p.radius, p.range)],
+  ['GTAO against the height field', { technique: 'gtao', thinOccluder: 0, gtaoThinCompensation: 0, gtaoThickness: 0, gtaoReach: 1, gtaoPower: 1 }, (p) => gtaoLimit(p.radius, p.range)],
   // At the shipped thickness (the schema's default), whatever the study chose.
-  ['GTAO against slabs of thickness t r', { technique: 'gtao', thinOccluder: 0, gtaoThinCompensation: 0, gtaoThickness: schema.gtaoThickness.value, gtaoPower: 1 }, (p) => gtaoLimit(p.radius, p.range, 16, p.gtaoThickness)],
+  ['GTAO against slabs of thickness t r', { technique: 'gtao', thinOccluder: 0, gtaoThinCompensation: 0, gtaoThickness: schema.gtaoThickness.value, gtaoReach: 1, gtaoPower: 1 }, (p) => gtaoLimit(p.radius, p.range, 16, p.gtaoThickness)],
   ['the bitmask against slabs of thickness t r', { technique: 'bitmask', thickness: 1 }, (p) => bitmaskLimit(p.radius, p.range, p.thickness)],
 ];
 
