@@ -40,7 +40,8 @@
 // so a slab that passes P at more than rho marks nothing, and one that enters the ball behind
 // its front face (a pole in front of the wall P lies on) marks only what lies within rho. GTAO
 // cannot cut a horizon so and fades it (XeGTAO's falloff); the slab is the thing the ray hits.
-// Steps, slices and strata are GTAO's (gtao.frag.glsl).
+// Steps, slices and strata are GTAO's (gtao.frag.glsl), the march reaching m r (uRadius; the
+// ball keeps R r): a sector found by the few steps is missed between them as a horizon is.
 //
 //
 // Refining a still view (REFINE: the pass keeps its masks, src/techniques/bitmask/pass.ts; uStill: nothing
@@ -62,7 +63,7 @@ precision highp int;
 #include <gbuffer>
 #include <slice>
 
-uniform float uRadius;       // r, scene units
+uniform float uRadius;       // m r, scene units: how far the march reaches (schema.reach)
 uniform float uBall;         // rho = R r, scene units: occluders count within it of P (0: no bound)
 uniform float uThickness;    // t, scene units: how far behind its front face a sample occludes
 uniform vec2 uJitter;        // the frame's shift of the strata (0 for a still image)

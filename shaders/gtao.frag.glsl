@@ -77,7 +77,7 @@ precision highp int;
 #include <gbuffer>
 #include <slice>
 
-uniform float uRadius;       // m r, scene units: how far the march reaches (gtaoReach m)
+uniform float uRadius;       // m r, scene units: how far the march reaches (schema.reach)
 uniform vec2 uRangeFade;     // (a, b) of the range weight g(d) = clamp(a - b d, 0, 1)
 uniform float uThinOccluder; // the thickness heuristic's blend, [0, 1)
 uniform float uDepthStretch; // 1 + c: a sample's view-z offset stretched before the range weight (XeGTAO's thin occluder compensation)

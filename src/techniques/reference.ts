@@ -44,7 +44,7 @@ export type EstimatorSettings = Pick<
   | 'gtaoThinCompensation'
   | 'gtaoPower'
   | 'gtaoThickness'
-  | 'gtaoReach'
+  | 'reach'
   | 'thickness'
 > & { technique: ScreenTechnique };
 

@@ -27,8 +27,9 @@ const CASES: [string, Partial<Params>][] = [
   ['GTAO', { technique: 'gtao' }],
   ['GTAO, 3 slices, N = 24, thin occluders 0.5, no range limit', { technique: 'gtao', slices: 3, samples: 24, thinOccluder: 0.5, range: 0 }],
   ['GTAO, thin occluder compensation 1 on a height field (XeGTAO\'s thickness model)', { technique: 'gtao', gtaoThinCompensation: 1, gtaoThickness: 0 }],
-  ['GTAO, the march reaching 1.5 r', { technique: 'gtao', gtaoReach: 1.5 }],
+  ['GTAO, the march reaching 1.5 r', { technique: 'gtao', reach: 1.5 }],
   ['visibility bitmask', { technique: 'bitmask' }],
+  ['visibility bitmask, the march reaching 1.5 r', { technique: 'bitmask', reach: 1.5 }],
   ['visibility bitmask, 3 slices, N = 24, thickness 0.3 r, no range limit', { technique: 'bitmask', slices: 3, samples: 24, thickness: 0.3, range: 0 }],
   // Far steps from the depth MIP chain: r = 2 puts most of them past its first level's threshold.
   ['GTAO, depth MIP chain, r = 2', { technique: 'gtao', depthMips: true, radius: 2 }],

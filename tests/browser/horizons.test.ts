@@ -47,10 +47,13 @@ const VIEWS: View[] = [
 ];
 
 const ESTIMATORS: [string, Partial<Params>, (p: Params) => HeightFieldOptions][] = [
-  ['GTAO against the height field', { technique: 'gtao', thinOccluder: 0, gtaoThinCompensation: 0, gtaoThickness: 0, gtaoReach: 1, gtaoPower: 1 }, (p) => gtaoLimit(p.radius, p.range)],
+  ['GTAO against the height field', { technique: 'gtao', thinOccluder: 0, gtaoThinCompensation: 0, gtaoThickness: 0, reach: 1, gtaoPower: 1 }, (p) => gtaoLimit(p.radius, p.range)],
   // At the shipped thickness (the schema's default), whatever the study chose.
-  ['GTAO against slabs of thickness t r', { technique: 'gtao', thinOccluder: 0, gtaoThinCompensation: 0, gtaoThickness: schema.gtaoThickness.value, gtaoReach: 1, gtaoPower: 1 }, (p) => gtaoLimit(p.radius, p.range, 16, p.gtaoThickness)],
-  ['the bitmask against slabs of thickness t r', { technique: 'bitmask', thickness: 1 }, (p) => bitmaskLimit(p.radius, p.range, p.thickness)],
+  ['GTAO against slabs of thickness t r', { technique: 'gtao', thinOccluder: 0, gtaoThinCompensation: 0, gtaoThickness: schema.gtaoThickness.value, reach: 1, gtaoPower: 1 }, (p) => gtaoLimit(p.radius, p.range, 16, p.gtaoThickness)],
+  // At t = 1: at the shipped, thinner slabs the room's first camera lands just past this row's
+  // limit on its occluded pixels, the gaps thinner slabs leave between even 32 steps a side where
+  // the floor is seen at a grazing angle (the rays pass them; a march's steps do not).
+  ['the bitmask against slabs of thickness t r', { technique: 'bitmask', thickness: 1, reach: 1 }, (p) => bitmaskLimit(p.radius, p.range, p.thickness)],
 ];
 
 describe('the slice estimators at a dense setting against rays traced through the G-buffer', () => {

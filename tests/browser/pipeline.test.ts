@@ -311,36 +311,42 @@ describe('the slice estimators: GTAO, and the visibility bitmask where it shares
     expect(along[along.length - 1]! - along[0]!).toBeGreaterThan(0.3);
   });
 
-  it('at N = 16 finds the floor beside a crease lighter than its truth, and reaching past r brings it closer', async () => {
-    // The truth another way: a floor point a r from an unbounded wall, its rays bounded at r, is
-    // hidden along the directions w with a / (sin theta cos phi) <= 1 (phi from the wall's normal
-    // in the floor's plane), whose cosine-weighted share integrates to (acos a - a sqrt(1 - a^2)) / pi.
-    const truth = (a: number) => 1 - (Math.acos(a) - a * Math.sqrt(1 - a * a)) / Math.PI;
-    const demo = await session.open({ technique: 'gtao', radius: 0.5, gtaoPower: 1 });
-    await demo.call('loadCrease');
-    /** The mean signed error (ours - truth) over 40 pixels along the crease at each distance a r. */
-    const errors = async (gtaoReach: number) => {
-      await demo.call('setParams', { gtaoReach });
-      const ao = await demo.target('ao');
-      const out: number[] = [];
-      for (const a of [0.3, 0.45, 0.6]) {
-        const along: number[] = [];
-        for (let i = 0; i < 40; i++) {
-          const [x, y] = await demo.call<[number, number]>('project', [-1 + i / 20, 0, 0.5 * a]);
-          along.push(sample(ao, x, y));
+  // Both slice estimators: the bitmask's sectors come from the same steps (its wall 4 r thick).
+  for (const [label, patch] of [
+    ['gtao', { technique: 'gtao', gtaoPower: 1 }],
+    ['bitmask', { technique: 'bitmask', thickness: 4 }],
+  ] as const) {
+    it(`${label}: at N = 16 finds the floor beside a crease lighter than its truth, and reaching past r brings it closer`, async () => {
+      // The truth another way: a floor point a r from an unbounded wall, its rays bounded at r, is
+      // hidden along the directions w with a / (sin theta cos phi) <= 1 (phi from the wall's normal
+      // in the floor's plane), whose cosine-weighted share integrates to (acos a - a sqrt(1 - a^2)) / pi.
+      const truth = (a: number) => 1 - (Math.acos(a) - a * Math.sqrt(1 - a * a)) / Math.PI;
+      const demo = await session.open({ ...patch, radius: 0.5 });
+      await demo.call('loadCrease');
+      /** The mean signed error (ours - truth) over 40 pixels along the crease at each distance a r. */
+      const errors = async (reach: number) => {
+        await demo.call('setParams', { reach });
+        const ao = await demo.target('ao');
+        const out: number[] = [];
+        for (const a of [0.3, 0.45, 0.6]) {
+          const along: number[] = [];
+          for (let i = 0; i < 40; i++) {
+            const [x, y] = await demo.call<[number, number]>('project', [-1 + i / 20, 0, 0.5 * a]);
+            along.push(sample(ao, x, y));
+          }
+          out.push(mean(along) - truth(a));
         }
-        out.push(mean(along) - truth(a));
-      }
-      return out;
-    };
-    const paper = await errors(1);
-    const reaching = await errors(1.25);
-    const text = `reach 1: ${paper.map((e) => e.toFixed(3)).join(' ')}; reach 1.25: ${reaching.map((e) => e.toFixed(3)).join(' ')}`;
-    // The farthest of 4 squared steps lies on average well inside r, so the wall's horizon comes
-    // out low wherever the truth's longest rays reach it.
-    for (const e of paper) expect(e, text).toBeGreaterThan(0.025);
-    for (const [i, e] of reaching.entries()) expect(Math.abs(e), text).toBeLessThan(Math.min(0.02, paper[i]! / 2));
-  });
+        return out;
+      };
+      const paper = await errors(1);
+      const reaching = await errors(1.25);
+      const text = `reach 1: ${paper.map((e) => e.toFixed(3)).join(' ')}; reach 1.25: ${reaching.map((e) => e.toFixed(3)).join(' ')}`;
+      // The farthest of 4 squared steps lies on average well inside r, so the wall's horizon comes
+      // out low wherever the truth's longest rays reach it.
+      for (const e of paper) expect(e, text).toBeGreaterThan(0.025);
+      for (const [i, e] of reaching.entries()) expect(Math.abs(e), text).toBeLessThan(Math.min(0.02, paper[i]! / 2));
+    });
+  }
 });
 
 describe('slabs of a thickness (the visibility bitmask, GTAO)', () => {

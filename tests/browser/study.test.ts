@@ -88,7 +88,7 @@ describe('npm run study -- --quick', () => {
         tuned: Record<string, { technique: string; sampler: string; trainingRmse: number; defaultTrainingRmse: number; trainingByClass: Record<string, number>; defaultTrainingByClass: Record<string, number> }>;
         heldOut: { rmseDefault: number; rmseTuned: number; image: string; truth: string }[];
       };
-      expect(new Set(study.cells.map((c) => c.study))).toEqual(new Set(['A: samplers', 'B: kernel size', 'filters', 'techniques', 'resolution', 'range', 'quality modes', 'gtao samples', 'bitmask thickness', 'bitmask samples', 'depth MIP chain', 'slice layout', 'defaults', 'blur normal power', 'gtao power', 'gtao thickness', 'gtao reach', 'gtao thin compensation', 'guard band', 'raytraced rays']));
+      expect(new Set(study.cells.map((c) => c.study))).toEqual(new Set(['A: samplers', 'B: kernel size', 'filters', 'techniques', 'resolution', 'range', 'quality modes', 'gtao samples', 'bitmask thickness', 'bitmask samples', 'depth MIP chain', 'slice layout', 'defaults', 'blur normal power', 'gtao power', 'gtao thickness', 'march reach', 'gtao thin compensation', 'guard band', 'raytraced rays']));
       // The auto-tune chose per technique and sampler from its grid, which holds the defaults,
       // so its worst scene class is never worse than theirs on the training views; and it
       // scored each choice on the held-out camera, keeping the tuned image there.

@@ -9,7 +9,7 @@
  */
 import type { Vec3 } from '../projection.js';
 import { dot, sub, type PixelContext, type TechniqueReference } from '../reference.js';
-import { arc, awayFromEye, elevationAngle, elevationMeasure, slicesOf, withoutChain } from '../slice/reference.js';
+import { arc, awayFromEye, elevationAngle, elevationMeasure, reachMutation, slicesOf, withoutChain } from '../slice/reference.js';
 
 /** Sectors per slice of the visibility bitmask (shaders/bitmask.frag.glsl). */
 const SECTORS = 32;
@@ -74,6 +74,7 @@ export const BITMASK_REFERENCE: TechniqueReference = {
   evaluate,
   mutations: (p) => [
     ...withoutChain(p),
+    ...reachMutation(p),
     ['the thickness halved', { thickness: p.thickness / 2 }],
     ['the thickness with its sign flipped (pushed towards the eye)', { thickness: -p.thickness }],
     ['one slice more', { slices: p.slices + 1 }],

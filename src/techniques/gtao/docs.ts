@@ -8,8 +8,6 @@ export const GTAO_DOCS: { readonly [K in keyof typeof GTAO_SETTINGS]: string } =
     "GTAO only: XeGTAO's thin occluder compensation c, a sample's view-z offset from the shaded point stretched by 1 + c before the range weight, so an occluder far in front of or behind it in depth counts less; 0 = the plain range weight.",
   gtaoThickness:
     "GTAO only: how far behind its front face each sample occludes, along its view ray, in units of r (the bitmask's slab): a column hides only the arc it covers, not everything under it; 0 = a height field, infinitely thick behind every visible surface (the paper's horizon).",
-  gtaoReach:
-    "GTAO only: how far the horizon march reaches on screen, as a multiple of r projected at the shaded point; r, the range weight and the slabs stay as they are. Above 1 the last of the few steps land near r, where the truth's rays end, instead of well inside it; 1 = the paper's march.",
   gtaoPower:
     "GTAO only: the visibility raised to this power (XeGTAO's final value power); above 1 darkens what the horizon march, finding each horizon from a few steps, leaves too open. 1 = the paper's estimate.",
 };

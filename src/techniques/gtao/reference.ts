@@ -13,7 +13,7 @@
  * thin-occluder fraction), and E = acos(1 - (M_front - M_back)) is its horizon.
  */
 import { rangeWeight, sub, type PixelContext, type TechniqueReference } from '../reference.js';
-import { arc, awayFromEye, elevationMeasure, slicesOf, withoutChain } from '../slice/reference.js';
+import { arc, awayFromEye, elevationMeasure, reachMutation, slicesOf, withoutChain } from '../slice/reference.js';
 
 /** M(E) = 1 - cos E from the elevation measure m of E (shaders/gtao.frag.glsl gtao_measure). */
 const occludedMeasure = (m: number) => 1 - (m <= 1 ? Math.sqrt(Math.max(1 - m * m, 0)) : -Math.sqrt(Math.max(1 - (2 - m) ** 2, 0)));
@@ -21,7 +21,7 @@ const occludedMeasure = (m: number) => 1 - (m <= 1 ? Math.sqrt(Math.max(1 - m * 
 /** GTAO at pixel (x, y) of a perspective or orthographic view. */
 function evaluate(pixel: PixelContext): number | 'ambiguous' {
   const { p, P, n } = pixel;
-  const { slice, sample, distances, ortho } = slicesOf(pixel, p.gtaoReach);
+  const { slice, sample, distances, ortho } = slicesOf(pixel);
   const thickness = p.gtaoThickness * p.radius;
   let visibility = 0;
   for (let i = 0; i < p.slices; i++) {
@@ -69,13 +69,13 @@ export const GTAO_REFERENCE: TechniqueReference = {
   evaluate,
   mutations: (p) => [
     ...withoutChain(p),
+    ...reachMutation(p),
     ['one slice more', { slices: p.slices + 1 }],
     ['the radius halved', { radius: p.radius / 2 }],
     p.thinOccluder > 0 ? ['the thickness heuristic off', { thinOccluder: 0 }] : ['the range halved', { range: p.range / 2 }],
     ...(p.gtaoThinCompensation > 0 && p.range > 0
       ? [['the compensation four times as large', { gtaoThinCompensation: 4 * p.gtaoThinCompensation }] as [string, Partial<typeof p>]]
       : []),
-    ...(p.gtaoReach !== 1 ? [['the march reaching r', { gtaoReach: 1 }] as [string, Partial<typeof p>]] : []),
     ...(p.gtaoPower !== 1 ? [['the power 1', { gtaoPower: 1 }] as [string, Partial<typeof p>]] : []),
     ...(p.gtaoThickness > 0
       ? [

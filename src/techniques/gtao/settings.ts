@@ -33,7 +33,7 @@ export const GTAO_SETTINGS = {
     kind: 'number',
     group: 'ao',
     techniques: ['gtao'],
-    value: 0.75,
+    value: 0.65,
     min: 0,
     max: 16,
     step: 0.05,
@@ -41,24 +41,9 @@ export const GTAO_SETTINGS = {
     label: 'GTAO thickness t',
     // Relative to r, as the bitmask's. A height field (0) turns every column before an aisle into
     // a wall and every thin shell over P into a roof; slabs of t r hide only what lies behind them.
-    // Chosen on the study's training views: thinner slabs leave gaps between the few steps of a
-    // march (rooms lighten), thicker ones fall back towards the height field.
-  },
-  gtaoReach: {
-    kind: 'number',
-    group: 'ao',
-    techniques: ['gtao'],
-    value: 1,
-    min: 0.25,
-    max: 4,
-    step: 0.05,
-    label: 'GTAO march reach',
-    // How far the march reaches on screen, as a multiple of r projected at P; r itself, the range
-    // weight and the slabs stay as they are. A horizon is the highest of a few steps, so the
-    // farthest step, on average well inside r, sets it where the truth's rays reach r: creases
-    // and the floor around objects come out lighter than the truth's. Reaching past r lets the
-    // last steps land near r (XeGTAO's radius multiplier serves the same bias, but scales its
-    // falloff with it; here R keeps the falloff).
+    // Chosen with the march's reach on the study's training views: thinner slabs leave gaps
+    // between the few steps of a march (rooms lighten), thicker ones fall back towards the height
+    // field (interiors darken).
   },
   gtaoPower: {
     kind: 'number',

@@ -1,5 +1,5 @@
-/** GTAO's auto-tune axes (R, slices, its thin-occluder fraction, thickness, reach and power, the filter's normal weight), and its sweeps in the study. */
-import { sliceLayoutStudies } from '../slice/tuning.js';
+/** GTAO's auto-tune axes (R, slices, the march's reach, its thin-occluder fraction, thickness and power, the filter's normal weight), and its sweeps in the study. */
+import { sliceLayoutStudies, sliceReachStudies } from '../slice/tuning.js';
 import type { TechniqueTuning } from '../tuning.js';
 
 export const GTAO_TUNING: TechniqueTuning = {
@@ -11,8 +11,8 @@ export const GTAO_TUNING: TechniqueTuning = {
     // XeGTAO's thin occluder compensation is left to its sweep below: beside the slabs the
     // auto-tune never chose it, and the grid's size is the study's time.
     ['gtaoThinCompensation', [0]],
-    ['gtaoThickness', quick ? [0, 0.75] : [0, 0.75, 1, 1.5]],
-    ['gtaoReach', quick ? [1] : [1, 1.25]],
+    ['gtaoThickness', quick ? [0, 0.65] : [0, 0.65, 1]],
+    ['reach', quick ? [1.1] : [1, 1.1, 1.25]],
     ['gtaoPower', quick ? [1, 1.1] : [1, 1.1, 1.25, 1.5]],
     ['blurNormalPower', quick ? [0] : [0, 8]],
   ],
@@ -29,17 +29,12 @@ export const GTAO_TUNING: TechniqueTuning = {
       })),
     ),
     // Its slabs' thickness, from thin to a height field (0).
-    ...(quick ? [0, 0.75] : [0, 0.5, 0.75, 1, 2]).map((t) => ({
+    ...(quick ? [0, 0.65] : [0, 0.5, 0.65, 0.75, 1, 2]).map((t) => ({
       study: 'gtao thickness',
       label: `gtao, thickness ${t}`,
       patch: { technique: 'gtao', samples: 16, gtaoThickness: t } as const,
     })),
-    // How far the march reaches past r, against the sparse steps' lighter horizons.
-    ...(quick ? [1, 1.5] : [1, 1.25, 1.5, 2]).map((m) => ({
-      study: 'gtao reach',
-      label: `gtao, reach ${m} r`,
-      patch: { technique: 'gtao', samples: 16, gtaoReach: m } as const,
-    })),
+    ...sliceReachStudies('gtao', quick),
     // XeGTAO's thin occluder compensation: how much sooner a sample far in depth fades.
     ...(quick ? [0, 1] : [0, 0.25, 0.5, 1, 2, 4]).map((c) => ({
       study: 'gtao thin compensation',

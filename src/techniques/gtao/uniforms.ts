@@ -4,7 +4,7 @@ import { rangeFade, temporalJitter } from '../../uniforms.js';
 
 /** Scalar uniforms of the GTAO pass. */
 export interface GtaoUniforms {
-  /** r times the march's reach (gtaoReach): how far the steps go on screen. */
+  /** m r, the march's reach (schema.reach): how far the steps go on screen. */
   uRadius: number;
   uRangeFade: [number, number];
   uThinOccluder: number;
@@ -20,7 +20,7 @@ export interface GtaoUniforms {
 /** The GTAO pass's uniforms for these settings (its slices and steps are #defines: sliceLayout; `fade` and `jitter` receive their vectors, as for alchemyUniforms). */
 export function gtaoUniforms(params: Params, fade?: [number, number], frameIndex = 0, jitter?: [number, number]): GtaoUniforms {
   return {
-    uRadius: params.radius * params.gtaoReach,
+    uRadius: params.radius * params.reach,
     uRangeFade: rangeFade(params, fade),
     uThinOccluder: params.thinOccluder,
     uDepthStretch: 1 + params.gtaoThinCompensation,

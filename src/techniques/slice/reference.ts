@@ -1,7 +1,7 @@
 /**
  * What the slice estimators' references (GTAO, bitmask) share at a pixel, as shaders/chunks/slice.glsl
  * does it: slice i at azimuth pi (i + u) / S about V, marched along its screen direction, steps at
- * ((j + u') / M)^2 of the projected radius, u and u' strata of the 4 x 4 Bayer matrix.
+ * ((j + u') / M)^2 of the march's reach m r projected, u and u' strata of the 4 x 4 Bayer matrix.
  */
 import { cross, dot, normalize, sub, texelOf, type EstimatorSettings, type PixelContext } from '../reference.js';
 import { toTexture, viewPosition, type Vec3 } from '../projection.js';
@@ -19,13 +19,13 @@ export interface SliceGeometry {
   tangent: Vec3;
 }
 
-/** What the slice estimators (GTAO, bitmask) share at pixel (x, y): the strata, the layout and each slice's geometry; the march reaches `reach` r on screen. */
-export function slicesOf({ g, p, x, y, P, n }: PixelContext, reach = 1) {
+/** What the slice estimators (GTAO, bitmask) share at pixel (x, y): the strata, the layout and each slice's geometry, the march reaching m r on screen (schema.reach). */
+export function slicesOf({ g, p, x, y, P, n }: PixelContext) {
   const { width, projection: m } = g;
   const ortho = m[11] === 0;
   const V = ortho ? ([0, 0, 1] as Vec3) : normalize([-P[0], -P[1], -P[2]]);
   const w = m[11]! * P[2] + m[15]!;
-  const radiusPixels = ((reach * p.radius * m[0]!) / 2 / w) * width;
+  const radiusPixels = ((p.reach * p.radius * m[0]!) / 2 / w) * width;
   const e1 = normalize(cross([0, 1, 0], V));
   const e2 = cross(V, e1);
   const b = BAYER[(y & 3) * 4 + (x & 3)]!;
@@ -110,3 +110,6 @@ export const arc = (h: number, s: SliceGeometry) => (s.cosGamma + 2 * h * Math.s
 /** With the depth MIP chain on, the formula change that reads every step at full resolution instead. */
 export const withoutChain = (p: EstimatorSettings): [string, Partial<EstimatorSettings>][] =>
   p.depthMips ? [['the chain not read (every step at full resolution)', { depthMips: false }]] : [];
+
+/** With a reach other than r, the mutation a reference must tell apart: the march reaching r. */
+export const reachMutation = (p: EstimatorSettings): [string, Partial<EstimatorSettings>][] => (p.reach !== 1 ? [['the march reaching r', { reach: 1 }]] : []);

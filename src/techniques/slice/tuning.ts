@@ -27,3 +27,12 @@ export function sliceLayoutStudies(technique: 'gtao' | 'bitmask', quick: boolean
     patch: { technique, samples, slices },
   }));
 }
+
+/** How far the march reaches past r (schema.reach), at N = 16: what it buys against the few steps' lighter horizons, and what it costs where occluders lie beyond r. */
+export function sliceReachStudies(technique: 'gtao' | 'bitmask', quick: boolean): { study: string; label: string; patch: Partial<Params> }[] {
+  return (quick ? [1, 1.5] : [1, 1.1, 1.25, 1.5, 2]).map((reach) => ({
+    study: 'march reach',
+    label: `${technique}, reach ${reach} r`,
+    patch: { technique, samples: 16, reach },
+  }));
+}
