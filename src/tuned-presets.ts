@@ -9,4 +9,6 @@ export const TUNED_PRESETS = {
   'tuned: alchemy': { relativeToRadius: true, technique: 'alchemy', sampleSpace: 'screen', sampler: 'random', samples: 16, intensity: 0.125, contrast: 4, bias: 0.002, range: 0 },
   'tuned: alchemy, hemisphere': { relativeToRadius: true, technique: 'alchemy', sampleSpace: 'hemisphere', sampler: 'random', samples: 16, intensity: 0.125, contrast: 2, bias: 0.002, range: 0 },
   'tuned: crytek': { relativeToRadius: true, technique: 'crytek', sampler: 'random', samples: 16 },
+  'tuned: gtao': { technique: 'gtao', samples: 16, range: 2, slices: 2, thinOccluder: 0, gtaoThinCompensation: 0, gtaoThickness: 0.65, reach: 1, gtaoPower: 1.25, blurNormalPower: 8 },
+  'tuned: bitmask': { technique: 'bitmask', samples: 16 },
 } as const satisfies Record<string, Partial<Params>>;
