@@ -141,6 +141,8 @@ const configs: { config: string; patch: Partial<Params>; samples?: number; filte
   { config: 'gtao N=16 bilateral, thin compensation 1', patch: { technique: 'gtao' as const, samples: 16, filter: 'bilateral' as const, gtaoThinCompensation: 1 }, samples: 16, filter: 'bilateral' },
   // Its slabs (on by default): the row without them is what the second elevation a step costs.
   { config: 'gtao N=16 bilateral, height field (no slabs)', patch: { technique: 'gtao' as const, samples: 16, filter: 'bilateral' as const, gtaoThickness: 0 }, samples: 16, filter: 'bilateral' },
+  // The march's reach past r (the default): the row at r is what the longer steps cost in cache.
+  { config: 'gtao N=16 bilateral, reach r (the paper\'s march)', patch: { technique: 'gtao' as const, samples: 16, filter: 'bilateral' as const, reach: 1 }, samples: 16, filter: 'bilateral' },
   { config: 'bitmask N=16 bilateral', patch: { technique: 'bitmask' as const, samples: 16, filter: 'bilateral' as const }, samples: 16, filter: 'bilateral' },
   { config: 'bitmask N=16 bilateral, depth MIP chain', patch: { technique: 'bitmask' as const, samples: 16, filter: 'bilateral' as const, depthMips: true }, samples: 16, filter: 'bilateral' },
   // What the defaults' guard band and the filter's normal weight cost: the defaults without each.

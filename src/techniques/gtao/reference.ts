@@ -4,8 +4,8 @@
  *   A = ((1 / S) sum_slices |n_p| (a(h0) + a(h1)))^power,  a(h) = (cos gamma + 2 h sin gamma - cos(2 h - gamma)) / 4,
  *   h1 = max(gamma + pi/2 - E1, 0), h0 = min(gamma - pi/2 + E0, 0), E = the highest elevation on the side,
  *
- * the steps out to m r on screen (m the march's reach), each sample's elevation above P's tangent plane (in [0, pi]: past pi/2 it overhangs P) as the
- * shader's measure (sin E, or 2 - sin E past the normal) scaled by the range weight g of its
+ * the steps out to m r on screen (m the march's reach), each sample's elevation above P's tangent
+ * plane (in [0, pi]: past pi/2 it overhangs P) as the shader's measure (sin E, or 2 - sin E past the normal) scaled by the range weight g of its
  * distance with the view-z offset stretched by 1 + c (XeGTAO's thin occluder compensation). Each
  * sample is a slab of thickness t r along its view ray (0: a height field): it hides the arc
  * [M(E_back), M(E_front)] of its side, M(E) = 1 - cos E; the side keeps one arc (one that meets it
