@@ -1,5 +1,7 @@
 /** GTAO's auto-tune axes (R, slices, the march's reach, its thin-occluder fraction, thickness and power, the filter's normal weight), and its sweeps in the study. */
-import { sliceLayoutStudies, sliceReachStudies } from '../slice/tuning.js';
+import { SLICE_SETTINGS } from '../slice/settings.js';
+import { sliceLayoutStudies, sliceReachStudies, withDefault } from '../slice/tuning.js';
+import { GTAO_SETTINGS } from './settings.js';
 import type { TechniqueTuning } from '../tuning.js';
 
 export const GTAO_TUNING: TechniqueTuning = {
@@ -11,8 +13,8 @@ export const GTAO_TUNING: TechniqueTuning = {
     // XeGTAO's thin occluder compensation is left to its sweep below: beside the slabs the
     // auto-tune never chose it, and the grid's size is the study's time.
     ['gtaoThinCompensation', [0]],
-    ['gtaoThickness', quick ? [0, 0.65] : [0, 0.65, 1]],
-    ['reach', quick ? [1.1] : [1, 1.1, 1.25]],
+    ['gtaoThickness', withDefault(quick ? [0] : [0, 1], GTAO_SETTINGS.gtaoThickness.value)],
+    ['reach', withDefault(quick ? [] : [1, 1.25], SLICE_SETTINGS.reach.value)],
     ['gtaoPower', quick ? [1, 1.1] : [1, 1.1, 1.25, 1.5]],
     ['blurNormalPower', quick ? [0] : [0, 8]],
   ],
@@ -29,7 +31,7 @@ export const GTAO_TUNING: TechniqueTuning = {
       })),
     ),
     // Its slabs' thickness, from thin to a height field (0).
-    ...(quick ? [0, 0.65] : [0, 0.5, 0.65, 0.75, 1, 2]).map((t) => ({
+    ...withDefault(quick ? [0] : [0, 0.5, 0.75, 1, 2], GTAO_SETTINGS.gtaoThickness.value).map((t) => ({
       study: 'gtao thickness',
       label: `gtao, thickness ${t}`,
       patch: { technique: 'gtao', samples: 16, gtaoThickness: t } as const,

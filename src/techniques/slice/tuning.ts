@@ -1,5 +1,9 @@
 /** What the study varies of the slice family as a whole (GTAO and the bitmask alike). */
 import type { Params } from '../../params.js';
+import { SLICE_SETTINGS } from './settings.js';
+
+/** `values` with the shipped default among them, in order: a grid or sweep around the default that the settings own, not a copy of it. */
+export const withDefault = (values: readonly number[], value: number): number[] => [...new Set([...values, value])].sort((a, b) => a - b);
 
 /**
  * The slice estimators' layout sweep: the same technique with its N reads spent on few slices of
@@ -30,7 +34,7 @@ export function sliceLayoutStudies(technique: 'gtao' | 'bitmask', quick: boolean
 
 /** How far the march reaches past r (schema.reach), at N = 16: what it buys against the few steps' lighter horizons, and what it costs where occluders lie beyond r. */
 export function sliceReachStudies(technique: 'gtao' | 'bitmask', quick: boolean): { study: string; label: string; patch: Partial<Params> }[] {
-  return (quick ? [1, 1.5] : [1, 1.1, 1.25, 1.5, 2]).map((reach) => ({
+  return withDefault(quick ? [1] : [1, 1.25, 1.5, 2], SLICE_SETTINGS.reach.value).map((reach) => ({
     study: 'march reach',
     label: `${technique}, reach ${reach} r`,
     patch: { technique, samples: 16, reach },
